@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.20)
+project(polycone VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(POLYCONE_BUILD_TESTS "Build the tests" ON)
+option(POLYCONE_BUILD_BENCH "Build the benchmarks (need cddlib)" ON)
+option(POLYCONE_BUILD_EXAMPLES "Build the examples" ON)
+option(POLYCONE_WERROR "Treat warnings as errors" OFF)
+option(POLYCONE_SANITIZE "Build with ASan and UBSan" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(polyconeGMP)
+
+set(POLYCONE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(POLYCONE_WERROR)
+  list(APPEND POLYCONE_WARNINGS -Werror)
+endif()
+if(POLYCONE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+add_subdirectory(apps/polycone)
+
+if(POLYCONE_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(POLYCONE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(POLYCONE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# ---- install / export: find_package(polycone) gives polycone::polycone ----
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/polycone DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS polycone EXPORT polyconeTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS polycone_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT polyconeTargets NAMESPACE polycone::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/polycone)
+configure_package_config_file(cmake/polyconeConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/polyconeConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/polycone)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/polyconeConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/polyconeConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/polyconeConfigVersion.cmake
+              cmake/polyconeGMP.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/polycone)

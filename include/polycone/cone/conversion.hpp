@@ -1,0 +1,82 @@
+#pragma once
+// Exact conversion between face and span form by the double description method
+// (Motzkin et al.; Fukuda & Prodon), with combinatorial adjacency tests on zero sets.
+//
+// Arithmetic: integers throughout (fraction-free combination of rays, then division by
+// the gcd). The computation first runs in checked 64-bit integers, then in checked
+// 128-bit integers if an operation overflows, then in GMP; the answer is the same in
+// every case, only the speed differs.
+//
+// Results are minimal and canonical:
+//  - span form: one primitive integer ray per extreme ray, reduced orthogonally modulo
+//    the lineality space, plus the reduced-row-echelon integer basis of the lineality
+//    space; rays sorted lexicographically.
+//  - face form: one primitive row per facet, reduced orthogonally modulo the implicit
+//    equalities, plus the reduced-row-echelon integer basis of the equalities.
+// So equal cones give identical bytes, on every run and machine.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "polycone/cone/forms.hpp"
+
+namespace polycone {
+
+/// Order in which the double description method inserts the rows.
+enum class RowOrder {
+  lex_min,    ///< lexicographically smallest row first (cddlib's default)
+  max_index,  ///< rows in the order given, from the first
+  min_cutoff, ///< at each step the row that cuts off the fewest rays
+};
+
+/// Which integer width the conversion finished in (all give the same answer).
+enum class ArithmeticUsed { int64, int128, gmp };
+
+struct ConversionOptions {
+  RowOrder order = RowOrder::lex_min;
+  /// Largest number of rays held at any step of the computation. Intermediate cones can
+  /// be much larger than the answer; past this a LimitError is thrown, long before memory
+  /// runs out (a million rays of dimension 20 over 64 constraints take about 0.5 GB).
+  std::size_t max_rays = 1'000'000;
+  /// Force GMP from the start (for tests of the fast paths).
+  bool gmp_only = false;
+};
+
+struct ConversionStats {
+  std::size_t max_intermediate_rays = 0;  ///< the peak number of rays held
+  ArithmeticUsed arithmetic = ArithmeticUsed::int64;
+};
+
+/// Face form -> minimal span form.
+/// Cost: output-sensitive in practice, worst case exponential in the dimension.
+/// @throws InputError if a row has the wrong length. @throws LimitError past max_rays.
+SpanForm to_span_form(const FaceForm& face, const ConversionOptions& options = {},
+                      ConversionStats* stats = nullptr);
+
+/// Span form -> minimal face form. By polarity: span{U} + lin{L} = face{W} with
+/// equalities M exactly when face{U} with equalities L = span{W} + lin{M}.
+FaceForm to_face_form(const SpanForm& span, const ConversionOptions& options = {},
+                      ConversionStats* stats = nullptr);
+
+/// The same conversions in double precision, for `--float`.
+///
+/// Tolerance: a value v of a dot product a . r is treated as zero when
+/// |v| <= eps * (|a|_inf * |r|_inf * dim), with eps = 1e-9 by default; rays are scaled to
+/// max-abs 1 after each combination. Like any float code this may give a wrong answer on
+/// near-degenerate input; the exact default never does.
+struct FloatFaceForm {
+  std::size_t dim = 0;
+  std::vector<std::vector<double>> inequalities, equalities;
+};
+struct FloatSpanForm {
+  std::size_t dim = 0;
+  std::vector<std::vector<double>> rays, lines;
+};
+struct FloatOptions {
+  double eps = 1e-9;
+  std::size_t max_rays = 1'000'000;
+};
+FloatSpanForm to_span_form_float(const FloatFaceForm& face, const FloatOptions& options = {});
+FloatFaceForm to_face_form_float(const FloatSpanForm& span, const FloatOptions& options = {});
+
+}  // namespace polycone

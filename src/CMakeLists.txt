@@ -1,0 +1,20 @@
+add_library(polycone
+  errors.cpp
+  numeric/integer.cpp
+  linalg/elimination.cpp
+  cone/forms.cpp
+  cone/double_description.cpp
+  cone/canonical.cpp
+  cone/conversion.cpp
+  cone/cone.cpp
+  io/cdd_format.cpp
+  io/cdd_cone.cpp
+)
+add_library(polycone::polycone ALIAS polycone)
+target_include_directories(polycone PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(polycone PUBLIC cxx_std_20)
+target_compile_options(polycone PRIVATE ${POLYCONE_WARNINGS})
+target_link_libraries(polycone PUBLIC polycone_gmp::gmpxx)
+set_target_properties(polycone PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# polycone_add_test(NAME SOURCE... [LIBS lib...]): one GoogleTest binary, registered with CTest.
+function(polycone_add_test name)
+  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE polycone::polycone GTest::gtest_main ${T_LIBS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_compile_options(${name} PRIVATE ${POLYCONE_WARNINGS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# cddlib is GPL: it is linked into tests and benchmarks only, never into the library.
+find_library(POLYCONE_CDDGMP_LIBRARY cddgmp REQUIRED)
+add_library(polycone_test_cddgmp INTERFACE)
+target_link_libraries(polycone_test_cddgmp INTERFACE ${POLYCONE_CDDGMP_LIBRARY} polycone_gmp::gmpxx)
+target_include_directories(polycone_test_cddgmp INTERFACE /usr/include/cdd)
+target_compile_definitions(polycone_test_cddgmp INTERFACE GMPRATIONAL)
+
+add_subdirectory(numeric)
+add_subdirectory(linalg)
+add_subdirectory(cone)
+add_subdirectory(io)
+add_subdirectory(cli)
+add_subdirectory(consumer)
