@@ -26,7 +26,6 @@ namespace polycone {
 enum class RowOrder {
   lex_min,    ///< lexicographically smallest row first (cddlib's default)
   max_index,  ///< rows in the order given, from the first
-  min_cutoff, ///< at each step the row that cuts off the fewest rays
 };
 
 /// Which integer width the conversion finished in (all give the same answer).

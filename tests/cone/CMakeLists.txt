@@ -1,0 +1,8 @@
+add_library(polycone_test_support STATIC ../support/cdd_oracle.cpp)
+target_link_libraries(polycone_test_support PUBLIC polycone::polycone polycone_test_cddgmp)
+target_include_directories(polycone_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+
+polycone_add_test(test_conversion_families test_conversion_families.cpp)
+polycone_add_test(test_conversion_properties test_conversion_properties.cpp)
+polycone_add_test(test_conversion_cddlib test_conversion_cddlib.cpp LIBS polycone_test_support)
+polycone_add_test(test_cone test_cone.cpp)

@@ -1,0 +1,151 @@
+// Seeded property tests on random cones in dimensions 2 to 8, degenerate ones included.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "polycone/cone/cone.hpp"
+#include "polycone/cone/conversion.hpp"
+#include "polycone/linalg/elimination.hpp"
+#include "support/cone_checks.hpp"
+#include "support/random_cones.hpp"
+
+namespace polycone {
+namespace {
+
+using testing::RandomConeSpec;
+
+// The spec of case k: dimensions 2..8, a few to many rows, every fourth degenerate, some
+// with equalities, some drawn in a subspace (so the cone has a lineality space).
+RandomConeSpec spec_for(std::mt19937_64& rng, int k) {
+  RandomConeSpec s;
+  s.dim = 2 + static_cast<std::size_t>(k % 7);
+  s.rows = 1 + rng() % (3 * s.dim);
+  s.max_abs = 1 + static_cast<int>(rng() % 4);
+  s.degenerate = k % 4 == 0;
+  s.in_subspace = k % 5 == 1;
+  s.equalities = k % 6 == 2 ? 1 + rng() % 2 : 0;
+  return s;
+}
+
+void check_span_form(const FaceForm& f, const SpanForm& s) {
+  // every output ray satisfies every input row; every line satisfies them with equality
+  ASSERT_TRUE(testing::span_in_face(s, f));
+  // every output ray is extreme (rank test), and the lines are independent
+  for (const auto& r : s.rays) EXPECT_TRUE(testing::is_extreme(f, r, s.lines.size())) << to_string(r);
+  EXPECT_EQ(rank(s.lines, s.dim), s.lines.size());
+  // the lines span the whole lineality space of f
+  Matrix all = f.inequalities;
+  all.insert(all.end(), f.equalities.begin(), f.equalities.end());
+  EXPECT_EQ(s.lines.size(), f.dim - rank(all, f.dim));
+}
+
+TEST(ConversionProperties, FaceSpanFaceIsTheSameCone) {
+  std::mt19937_64 rng(20261213);
+  for (int k = 0; k < 600; ++k) {
+    const RandomConeSpec spec = spec_for(rng, k);
+    const FaceForm f = testing::random_face_form(rng, spec);
+    SCOPED_TRACE(::testing::Message() << "case " << k << " dim " << spec.dim);
+    const SpanForm s = to_span_form(f);
+    check_span_form(f, s);
+    const FaceForm g = to_face_form(s);
+    // span(s) is in face(g), and face(g)'s span is in face(f): mutual containment
+    ASSERT_TRUE(testing::span_in_face(s, g));
+    const SpanForm s2 = to_span_form(g);
+    ASSERT_TRUE(testing::span_in_face(s2, f));
+    // canonical forms: the same cone gives the same vectors
+    EXPECT_EQ(s2.rays, s.rays);
+    EXPECT_EQ(s2.lines, s.lines);
+    // g is minimal: each row is a facet of span(s) (tight on a ray set of full rank - 1)
+    const FaceForm sf{s.dim, s.rays, s.lines};  // the polar, whose extreme rays are g's rows
+    for (const auto& a : g.inequalities) EXPECT_TRUE(testing::is_extreme(sf, a, g.equalities.size()));
+  }
+}
+
+TEST(ConversionProperties, PolarOfPolarIsTheCone) {
+  std::mt19937_64 rng(7);
+  for (int k = 0; k < 300; ++k) {
+    const RandomConeSpec spec = spec_for(rng, k);
+    const SpanForm s = testing::random_span_form(rng, spec);
+    SCOPED_TRACE(::testing::Message() << "case " << k);
+    // A* in face form is face{rays} with equalities lines; compute its span form, which is
+    // the face form of A** = A read as rows. It must describe span(s).
+    const Cone a = Cone::from_span(s);
+    const Cone polar = a.polar();
+    const SpanForm ps = polar.span();  // computed: = the minimal face form of A
+    const FaceForm a_face{s.dim, ps.rays, ps.lines};
+    EXPECT_TRUE(testing::span_in_face(s, a_face));
+    // and (A*)* computed by converting again contains nothing more than A
+    const Cone back = polar.polar();
+    const SpanForm bs = back.span();
+    EXPECT_TRUE(testing::span_in_face(bs, a_face));
+    EXPECT_EQ(bs.rays, a.span().rays);
+    EXPECT_EQ(bs.lines, a.span().lines);
+  }
+}
+
+TEST(ConversionProperties, MachineIntegerAndGmpPathsAgree) {
+  std::mt19937_64 rng(99);
+  ConversionOptions gmp;
+  gmp.gmp_only = true;
+  for (int k = 0; k < 200; ++k) {
+    RandomConeSpec spec = spec_for(rng, k);
+    spec.max_abs = k % 3 == 0 ? 1000000 : spec.max_abs;  // large entries force escalation
+    const FaceForm f = testing::random_face_form(rng, spec);
+    ConversionStats st;
+    const SpanForm fast = to_span_form(f, {}, &st);
+    const SpanForm slow = to_span_form(f, gmp);
+    EXPECT_EQ(fast.rays, slow.rays) << "case " << k;
+    EXPECT_EQ(fast.lines, slow.lines) << "case " << k;
+  }
+}
+
+TEST(ConversionProperties, OverflowEscalatesToWiderIntegers) {
+  // Entries near 2^62 overflow int64 products at once; the answer must still be exact.
+  const Integer big = Integer(1) << 62;
+  FaceForm f{3, {{big, 1, 0}, {-1, big, 1}, {0, -1, big}, {1, 1, 1}}, {}};
+  ConversionStats st;
+  const SpanForm s = to_span_form(f, {}, &st);
+  EXPECT_NE(st.arithmetic, ArithmeticUsed::int64);
+  check_span_form(f, s);
+  ConversionOptions gmp;
+  gmp.gmp_only = true;
+  EXPECT_EQ(to_span_form(f, gmp).rays, s.rays);
+}
+
+TEST(ConversionProperties, RowOrderDoesNotChangeTheAnswer) {
+  std::mt19937_64 rng(3);
+  ConversionOptions given;
+  given.order = RowOrder::max_index;
+  for (int k = 0; k < 150; ++k) {
+    const FaceForm f = testing::random_face_form(rng, spec_for(rng, k));
+    const SpanForm a = to_span_form(f);
+    const SpanForm b = to_span_form(f, given);
+    EXPECT_EQ(a.rays, b.rays);
+    EXPECT_EQ(a.lines, b.lines);
+  }
+}
+
+TEST(ConversionProperties, FloatModeAgreesOnWellConditionedInput) {
+  std::mt19937_64 rng(11);
+  for (int k = 0; k < 150; ++k) {
+    RandomConeSpec spec = spec_for(rng, k);
+    spec.degenerate = false;
+    const FaceForm f = testing::random_face_form(rng, spec);
+    const SpanForm s = to_span_form(f);
+    FloatFaceForm ff{f.dim, {}, {}};
+    for (const auto& r : f.inequalities) {
+      ff.inequalities.emplace_back();
+      for (const auto& x : r) ff.inequalities.back().push_back(x.get_d());
+    }
+    for (const auto& r : f.equalities) {
+      ff.equalities.emplace_back();
+      for (const auto& x : r) ff.equalities.back().push_back(x.get_d());
+    }
+    const FloatSpanForm fs = to_span_form_float(ff);
+    EXPECT_EQ(fs.rays.size(), s.rays.size()) << "case " << k;
+    EXPECT_EQ(fs.lines.size(), s.lines.size()) << "case " << k;
+  }
+}
+
+}  // namespace
+}  // namespace polycone

@@ -1,0 +1,1 @@
+polycone_add_test(test_elimination test_elimination.cpp)

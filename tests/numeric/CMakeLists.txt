@@ -1,0 +1,1 @@
+polycone_add_test(test_integer test_integer.cpp)
