@@ -26,6 +26,10 @@ if(POLYCONE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(POLYCONE_BUILD_TESTS)
+  enable_testing()
+endif()
+
 add_subdirectory(src)
 add_subdirectory(apps/polycone)
 
@@ -33,7 +37,6 @@ if(POLYCONE_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 if(POLYCONE_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(POLYCONE_BUILD_BENCH)

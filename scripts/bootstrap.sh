@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs the Debian packages that polycone needs to build, test and benchmark, where
+# they are missing. Safe to run again: it installs nothing when all are present.
+#
+#   scripts/bootstrap.sh          # as root, or with sudo available
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config  # toolchain
+  libgmp-dev                        # exact integers and rationals (the library's only dependency)
+  libcli11-dev nlohmann-json3-dev   # the command line tool
+  libgtest-dev libgmock-dev         # tests
+  libbenchmark-dev                  # benchmarks
+  libcdd-dev libcdd-tools           # cddlib: test and benchmark oracle only (GPL, never linked into the library)
+  python3
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "bootstrap: all packages present"
+  exit 0
+fi
+
+echo "bootstrap: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "bootstrap: need root or sudo to install ${missing[*]}" >&2; exit 1; }
+  SUDO="sudo"
+fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
