@@ -2,6 +2,7 @@ add_library(polycone
   errors.cpp
   numeric/integer.cpp
   linalg/elimination.cpp
+  lp/simplex.cpp
   cone/forms.cpp
   cone/double_description.cpp
   cone/canonical.cpp

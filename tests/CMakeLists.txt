@@ -20,6 +20,7 @@ target_compile_definitions(polycone_test_cddgmp INTERFACE GMPRATIONAL)
 
 add_subdirectory(numeric)
 add_subdirectory(linalg)
+add_subdirectory(lp)
 add_subdirectory(cone)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
   add_subdirectory(io)

@@ -1,0 +1,1 @@
+polycone_add_test(test_simplex test_simplex.cpp)
