@@ -8,6 +8,9 @@ add_library(polycone
   cone/canonical.cpp
   cone/conversion.cpp
   cone/cone.cpp
+  cone/operations.cpp
+  cone/decisions.cpp
+  cone/cone_union.cpp
   io/cdd_format.cpp
   io/cdd_cone.cpp
 )

@@ -38,6 +38,10 @@ class Cone {
 
   bool has_face_form() const noexcept { return face_.has_value(); }
   bool has_span_form() const noexcept { return span_.has_value(); }
+  /// The face or span form held now, minimal or not, without computing anything; nullptr
+  /// when the cone holds only the other form. Decisions use these to avoid conversions.
+  const FaceForm* stored_face() const noexcept { return face_ ? &*face_ : nullptr; }
+  const SpanForm* stored_span() const noexcept { return span_ ? &*span_ : nullptr; }
 
   /// Invariant check for tests: every stored vector has length ambient_dim(), and when
   /// both forms are stored, every ray and line satisfies every row.
