@@ -11,8 +11,16 @@ add_library(polycone
   cone/operations.cpp
   cone/decisions.cpp
   cone/cone_union.cpp
+  contact/scene.cpp
+  analysis/displacements.cpp
+  analysis/forces.cpp
+  analysis/analyze.cpp
   io/cdd_format.cpp
   io/cdd_cone.cpp
+  io/json_value.cpp
+  io/scene_json.cpp
+  io/report_json.cpp
+  io/report_text.cpp
 )
 add_library(polycone::polycone ALIAS polycone)
 target_include_directories(polycone PUBLIC
@@ -21,4 +29,7 @@ target_include_directories(polycone PUBLIC
 target_compile_features(polycone PUBLIC cxx_std_20)
 target_compile_options(polycone PRIVATE ${POLYCONE_WARNINGS})
 target_link_libraries(polycone PUBLIC polycone_gmp::gmpxx)
+# nlohmann-json is header-only and used inside the library only (scene files).
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+target_link_libraries(polycone PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 set_target_properties(polycone PROPERTIES POSITION_INDEPENDENT_CODE ON)

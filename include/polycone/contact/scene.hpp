@@ -1,0 +1,66 @@
+#pragma once
+// Contacts and scenes (CONVENTIONS.md 2): a moving body touched at points, each contact
+// giving d = [n; x cross n] and the constraint d . dq <= 0 (Hirai & Asada, eq. 4-6).
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "polycone/numeric/integer.hpp"
+
+namespace polycone {
+
+enum class Space { planar, spatial };
+
+/// Degrees of freedom: 3 for a planar body (dx, dy, dtheta), 6 for a spatial one.
+std::size_t dof(Space space);
+/// Coordinates of a point or normal: 2 or 3.
+std::size_t point_dim(Space space);
+
+/// How a contact with several normals constrains the body.
+enum class Combine {
+  all,  ///< intersection: a point in a concave edge or corner of the body
+  any,  ///< union: a point on a convex edge or vertex of the body
+};
+
+struct Contact {
+  std::string name;                          ///< optional, for reports
+  std::vector<Rational> point;               ///< x, in the scene's frame
+  std::vector<std::vector<Rational>> normals;  ///< n, from the body toward what it touches
+  Combine combine = Combine::all;
+  /// Coulomb friction coefficient mu >= 0 (no value: frictionless).
+  std::optional<Rational> friction;
+};
+
+struct Scene {
+  std::string name;
+  Space space = Space::planar;
+  std::vector<Contact> contacts;
+  /// Edges of the inscribed friction pyramid of a spatial contact (planar cones are exact
+  /// with 2 edges). 8 by default: at mu = 0.5 the pyramid keeps 92% of the cone's radius.
+  std::size_t friction_edges = 8;
+  /// The body's outline for pictures (planar: polygon vertices in order); may be empty.
+  std::vector<std::vector<Rational>> outline;
+};
+
+/// Checks sizes and values: points and normals of point_dim numbers, nonzero normals,
+/// at least one normal per contact, mu >= 0, friction_edges >= 3 for spatial friction.
+/// @throws InputError naming the contact ("contacts[3].normal: ...").
+void validate(const Scene& scene);
+
+/// d = [n; x cross n] as a primitive integer vector (a positive multiple, so the same
+/// constraint). In the plane x cross n = x_x n_y - x_y n_x.
+Vector contact_vector(Space space, const std::vector<Rational>& point,
+                      const std::vector<Rational>& normal);
+
+/// The wrench [f; x cross f] of a force f applied at x (the same map as contact_vector).
+Vector wrench(Space space, const std::vector<Rational>& point, const std::vector<Rational>& force);
+
+/// The edges of the contact's friction cone around normal n: planar, exactly n +- mu n_perp;
+/// spatial, `edges` rational vectors inside the Coulomb cone {f | |f_t| <= mu f_n} (inscribed:
+/// rational approximations of the ideal pyramid's edges, pulled inward until they are
+/// exactly inside). mu = 0 gives n alone.
+std::vector<std::vector<Rational>> friction_edges(Space space, const std::vector<Rational>& normal,
+                                                  const Rational& mu, std::size_t edges);
+
+}  // namespace polycone

@@ -1,0 +1,39 @@
+#include "polycone/analysis/analyze.hpp"
+
+#include <numeric>
+
+#include "polycone/cone/operations.hpp"
+
+namespace polycone {
+
+ConeUnion translational_directions(const DisplacementSet& a) {
+  const std::size_t t = a.dof == 3 ? 2 : 3;  // translations come first (CONVENTIONS.md 2)
+  FaceForm no_rotation{a.dof, {}, {}};
+  for (std::size_t k = t; k < a.dof; ++k) {
+    Vector e(a.dof, Integer(0));
+    e[k] = 1;
+    no_rotation.equalities.push_back(e);
+  }
+  const Cone fixed_orientation = Cone::from_face(no_rotation);
+  std::vector<std::size_t> coords(t);
+  std::iota(coords.begin(), coords.end(), 0);
+  ConeUnion u(t);
+  for (const auto& p : a.pieces) u.add(projection(intersection(p.cone, fixed_orientation), coords));
+  return u.simplified();
+}
+
+Analysis analyze(const Scene& scene, const AnalysisOptions& options) {
+  Analysis r;
+  r.dof = dof(scene.space);
+  r.form_closure = form_closure(scene, options);
+  r.accessible = !r.form_closure.closed;
+  r.displacement_set = admissible_displacements(scene, options);
+  r.translational = translational_directions(r.displacement_set);
+  r.force_set = admissible_forces(r.displacement_set);
+  r.hybrid = hybrid_control(r.displacement_set, r.force_set);
+  for (const auto& c : scene.contacts) r.has_friction = r.has_friction || (c.friction && *c.friction > 0);
+  r.force_closure = force_closure(scene);
+  return r;
+}
+
+}  // namespace polycone

@@ -1,0 +1,126 @@
+#include "polycone/analysis/displacements.hpp"
+
+#include <string>
+
+#include "polycone/errors.hpp"
+
+namespace polycone {
+namespace {
+
+// The scene as a tree: the rows every piece has, then one level per "any" contact.
+struct Tree {
+  std::size_t dof = 0;
+  Matrix common;
+  std::vector<Matrix> levels;  // alternatives of each "any" contact (single normals: common)
+};
+
+Tree build_tree(const Scene& scene) {
+  validate(scene);
+  Tree t;
+  t.dof = dof(scene.space);
+  for (const auto& c : scene.contacts) {
+    Matrix rows;
+    for (const auto& n : c.normals) rows.push_back(contact_vector(scene.space, c.point, n));
+    if (c.combine == Combine::all || rows.size() == 1)
+      t.common.insert(t.common.end(), rows.begin(), rows.end());
+    else
+      t.levels.push_back(std::move(rows));
+  }
+  return t;
+}
+
+// Depth-first walk; visit(choice, rows) is called on every nonzero leaf, prune(choice,
+// certificate) on every cut branch. visit returns false to stop the walk.
+template <class Visit, class Prune>
+std::size_t walk(const Tree& t, const AnalysisOptions& options, Visit visit, Prune prune) {
+  std::size_t examined = 0;
+  std::vector<std::size_t> choice;
+  Matrix rows = t.common;
+  bool stop = false;
+  auto rec = [&](auto&& self, std::size_t level) -> void {
+    if (stop) return;
+    if (++examined > options.max_pieces)
+      throw LimitError("the admissible displacement set needs more than " +
+                       std::to_string(options.max_pieces) +
+                       " pieces examined; raise the limit (--max-pieces) to go on");
+    const Cone partial = Cone::from_face(FaceForm{t.dof, rows, {}});
+    NonzeroResult nz = is_nonzero(partial, options.method == Method::conversion
+                                               ? Method::conversion : Method::lp);
+    if (!nz.nonzero) {
+      prune(choice, std::move(nz));
+      return;
+    }
+    if (level == t.levels.size()) {
+      if (!visit(choice, rows, nz)) stop = true;
+      return;
+    }
+    for (std::size_t k = 0; k < t.levels[level].size() && !stop; ++k) {
+      choice.push_back(k);
+      rows.push_back(t.levels[level][k]);
+      self(self, level + 1);
+      rows.pop_back();
+      choice.pop_back();
+    }
+  };
+  rec(rec, 0);
+  return examined;
+}
+
+}  // namespace
+
+ConeUnion DisplacementSet::as_union() const {
+  ConeUnion u(dof);
+  for (const auto& p : pieces) u.add(p.cone);
+  return u;
+}
+
+DisplacementSet admissible_displacements(const Scene& scene, const AnalysisOptions& options) {
+  const Tree t = build_tree(scene);
+  DisplacementSet out;
+  out.dof = t.dof;
+  for (const auto& level : t.levels) {
+    const std::size_t k = level.size();
+    out.pieces_total = out.pieces_total > static_cast<std::size_t>(-1) / k
+                           ? static_cast<std::size_t>(-1) : out.pieces_total * k;
+  }
+  std::vector<Piece> leaves;
+  out.pieces_examined = walk(
+      t, options,
+      [&](const std::vector<std::size_t>& choice, const Matrix& rows, const NonzeroResult&) {
+        leaves.push_back(Piece{choice, Cone::from_face(FaceForm{t.dof, rows, {}})});
+        return true;
+      },
+      [](const std::vector<std::size_t>&, NonzeroResult&&) {});
+  // drop pieces contained in others (of equal pieces, the first is kept)
+  std::vector<bool> keep(leaves.size(), true);
+  for (std::size_t a = 0; a < leaves.size() && options.simplify; ++a)
+    for (std::size_t b = 0; b < leaves.size() && keep[a]; ++b) {
+      if (a == b || !keep[b]) continue;
+      if (!is_subset(leaves[a].cone, leaves[b].cone, options.method).subset) continue;
+      if (b < a || !is_subset(leaves[b].cone, leaves[a].cone, options.method).subset) keep[a] = false;
+    }
+  for (std::size_t a = 0; a < leaves.size(); ++a)
+    if (keep[a]) out.pieces.push_back(std::move(leaves[a]));
+  return out;
+}
+
+FormClosure form_closure(const Scene& scene, const AnalysisOptions& options) {
+  const Tree t = build_tree(scene);
+  FormClosure out;
+  out.closed = true;
+  out.pieces_examined = walk(
+      t, options,
+      [&](const std::vector<std::size_t>& choice, const Matrix&, const NonzeroResult& nz) {
+        out.closed = false;
+        out.escape = nz.element;
+        out.escape_choice = choice;
+        return false;
+      },
+      [&](const std::vector<std::size_t>& choice, NonzeroResult&& nz) {
+        out.certificates.push_back(ClosureCertificate{choice, std::move(nz)});
+      });
+  if (!out.closed) out.certificates.clear();
+  return out;
+}
+
+}  // namespace polycone

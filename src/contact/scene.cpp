@@ -1,0 +1,148 @@
+#include "polycone/contact/scene.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "polycone/errors.hpp"
+
+namespace polycone {
+
+std::size_t dof(Space space) { return space == Space::planar ? 3 : 6; }
+std::size_t point_dim(Space space) { return space == Space::planar ? 2 : 3; }
+
+namespace {
+
+std::string where(std::size_t i, const std::string& key) {
+  return "contacts[" + std::to_string(i) + "]." + key;
+}
+
+bool is_zero(const std::vector<Rational>& v) {
+  for (const auto& x : v)
+    if (x != 0) return false;
+  return true;
+}
+
+std::vector<Rational> cross(const std::vector<Rational>& a, const std::vector<Rational>& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+Rational dot(const std::vector<Rational>& a, const std::vector<Rational>& b) {
+  Rational s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
+  return s;
+}
+
+}  // namespace
+
+void validate(const Scene& scene) {
+  const std::size_t k = point_dim(scene.space);
+  for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
+    const Contact& c = scene.contacts[i];
+    if (c.point.size() != k)
+      throw InputError(where(i, "point") + ": expected " + std::to_string(k) + " numbers for a " +
+                       (scene.space == Space::planar ? "planar" : "spatial") + " scene, got " +
+                       std::to_string(c.point.size()));
+    if (c.normals.empty()) throw InputError(where(i, "normal") + ": a contact needs a normal");
+    for (std::size_t j = 0; j < c.normals.size(); ++j) {
+      const std::string key = c.normals.size() == 1 ? "normal" : "normals[" + std::to_string(j) + "]";
+      if (c.normals[j].size() != k)
+        throw InputError(where(i, key) + ": expected " + std::to_string(k) + " numbers for a " +
+                         (scene.space == Space::planar ? "planar" : "spatial") + " scene, got " +
+                         std::to_string(c.normals[j].size()));
+      if (is_zero(c.normals[j])) throw InputError(where(i, key) + ": the normal is zero");
+    }
+    if (c.friction && *c.friction < 0)
+      throw InputError(where(i, "friction") + ": must be >= 0, got " + c.friction->get_str());
+  }
+  if (scene.space == Space::spatial && scene.friction_edges < 3)
+    throw InputError("friction_edges: a spatial friction pyramid needs at least 3 edges");
+  for (std::size_t i = 0; i < scene.outline.size(); ++i)
+    if (scene.outline[i].size() != k)
+      throw InputError("outline[" + std::to_string(i) + "]: expected " + std::to_string(k) + " numbers");
+}
+
+Vector wrench(Space space, const std::vector<Rational>& x, const std::vector<Rational>& f) {
+  std::vector<Rational> d(f);
+  if (space == Space::planar) {
+    d.push_back(x[0] * f[1] - x[1] * f[0]);
+  } else {
+    const auto m = cross(x, f);
+    d.insert(d.end(), m.begin(), m.end());
+  }
+  return primitive_integer_vector(d);
+}
+
+Vector contact_vector(Space space, const std::vector<Rational>& point,
+                      const std::vector<Rational>& normal) {
+  return wrench(space, point, normal);
+}
+
+namespace {
+
+// Best rational approximation with denominator <= max_den (continued fractions).
+Rational approximate(double x, long max_den) {
+  Rational r = rational_from_double(x);
+  if (r.get_den() <= max_den) return r;
+  Integer p0 = 0, q0 = 1, p1 = 1, q1 = 0;
+  Rational v = r;
+  for (int iter = 0; iter < 64; ++iter) {
+    Integer a = v.get_num() / v.get_den();
+    if (v.get_num() < 0 && a * v.get_den() != v.get_num()) a -= 1;  // floor
+    Integer p2 = a * p1 + p0, q2 = a * q1 + q0;
+    if (q2 > max_den) break;
+    p0 = p1; q0 = q1; p1 = p2; q1 = q2;
+    Rational frac = v - Rational(a);
+    if (frac == 0) break;
+    v = 1 / frac;
+  }
+  Rational out(p1, q1);
+  out.canonicalize();
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::vector<Rational>> friction_edges(Space space, const std::vector<Rational>& n,
+                                                  const Rational& mu, std::size_t edges) {
+  if (mu == 0) return {n};
+  if (space == Space::planar) {
+    const std::vector<Rational> perp{-n[1], n[0]};  // |perp| = |n|: the cone is exact
+    return {{n[0] + mu * perp[0], n[1] + mu * perp[1]}, {n[0] - mu * perp[0], n[1] - mu * perp[1]}};
+  }
+  // Tangent basis u, v of the plane orthogonal to n, with |u| = |v| = |n| in doubles.
+  const double nx = n[0].get_d(), ny = n[1].get_d(), nz = n[2].get_d();
+  const double nn = std::sqrt(nx * nx + ny * ny + nz * nz);
+  // the coordinate axis least aligned with n, crossed with n, gives a tangent u
+  const double abs_n[3] = {std::fabs(nx), std::fabs(ny), std::fabs(nz)};
+  const int k = abs_n[0] <= abs_n[1] && abs_n[0] <= abs_n[2] ? 0 : (abs_n[1] <= abs_n[2] ? 1 : 2);
+  const double ax = k == 0, ay = k == 1, az = k == 2;
+  double ux = ny * az - nz * ay, uy = nz * ax - nx * az, uz = nx * ay - ny * ax;
+  const double un = std::sqrt(ux * ux + uy * uy + uz * uz);
+  ux *= nn / un; uy *= nn / un; uz *= nn / un;
+  const double vx = (ny * uz - nz * uy) / nn, vy = (nz * ux - nx * uz) / nn, vz = (nx * uy - ny * ux) / nn;
+  const double m = mu.get_d();
+  const Rational n2 = dot(n, n);
+  std::vector<std::vector<Rational>> out;
+  for (std::size_t e = 0; e < edges; ++e) {
+    const double th = 2 * M_PI * static_cast<double>(e) / static_cast<double>(edges);
+    const double c = std::cos(th), s = std::sin(th);
+    double shrink = 1.0;
+    for (;;) {
+      const double t = m * shrink;
+      std::vector<Rational> f{approximate(nx + t * (c * ux + s * vx), 1000000),
+                              approximate(ny + t * (c * uy + s * vy), 1000000),
+                              approximate(nz + t * (c * uz + s * vz), 1000000)};
+      // exactly inside {|f_t|^2 <= mu^2 f_n^2 / |n|^2 ... }: with f_n = f.n / |n| and
+      // |f_t|^2 = |f|^2 - f_n^2, the test |f|^2 |n|^2 - (f.n)^2 <= mu^2 (f.n)^2, f.n > 0
+      const Rational fn = dot(f, n);
+      if (fn > 0 && dot(f, f) * n2 - fn * fn <= mu * mu * fn * fn) {
+        out.push_back(std::move(f));
+        break;
+      }
+      shrink *= 0.999999;
+    }
+  }
+  return out;
+}
+
+}  // namespace polycone

@@ -1,0 +1,100 @@
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+#include "polycone/io/report.hpp"
+
+namespace polycone {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json number(const Integer& x) {
+  if (x.fits_slong_p()) return json(x.get_si());
+  return json(x.get_str());
+}
+
+json vec(const Vector& v) {
+  json a = json::array();
+  for (const auto& x : v) a.push_back(number(x));
+  return a;
+}
+
+json mat(const Matrix& m) {
+  json a = json::array();
+  for (const auto& v : m) a.push_back(vec(v));
+  return a;
+}
+
+json cone(const Cone& c) {
+  return json{{"rays", mat(c.span().rays)},
+              {"lines", mat(c.span().lines)},
+              {"faces", mat(c.face().inequalities)},
+              {"equalities", mat(c.face().equalities)}};
+}
+
+json indices(const std::vector<std::size_t>& v) {
+  json a = json::array();
+  for (auto x : v) a.push_back(x);
+  return a;
+}
+
+json names(const std::vector<std::string>& v) {
+  json a = json::array();
+  for (const auto& x : v) a.push_back(x);
+  return a;
+}
+
+}  // namespace
+
+void write_report_json(std::ostream& out, const Scene& scene, const Analysis& a) {
+  json j;
+  j["polycone"] = 1;
+  j["name"] = scene.name;
+  j["space"] = scene.space == Space::planar ? "planar" : "spatial";
+  j["dof"] = a.dof;
+  j["axes"] = json{{"displacement", names(displacement_axes(scene.space))},
+                   {"force", names(force_axes(scene.space))}};
+  j["form_closure"] = a.form_closure.closed;
+  j["accessible"] = a.accessible;
+  j["detachable"] = a.accessible;
+  json pieces = json::array();
+  for (const auto& p : a.displacement_set.pieces) pieces.push_back(cone(p.cone));
+  j["displacement_set"] = pieces;
+  j["force_set"] = cone(a.force_set);
+  j["pieces"] = json{{"total", a.displacement_set.pieces_total},
+                     {"examined", a.displacement_set.pieces_examined},
+                     {"nonzero", a.displacement_set.pieces.size()},
+                     {"form_closure_examined", a.form_closure.pieces_examined}};
+  if (a.form_closure.closed) {
+    json g = json::array();
+    for (const auto& c : a.form_closure.certificates) {
+      g.push_back(json{{"choice", indices(c.choice)},
+                       {"rows", mat(c.certificate.rows.inequalities)},
+                       {"multipliers", vec(c.certificate.inequality_multipliers)},
+                       {"equality_rows", mat(c.certificate.rows.equalities)},
+                       {"equality_multipliers", vec(c.certificate.equality_multipliers)}});
+    }
+    j["form_closure_certificate"] = json{{"gordan", g}};
+  } else {
+    j["form_closure_certificate"] =
+        json{{"escape", vec(a.form_closure.escape)}, {"choice", indices(a.form_closure.escape_choice)}};
+  }
+  json t = json::array();
+  for (const auto& p : a.translational.pieces()) t.push_back(cone(p));
+  j["translational_directions"] = t;
+  json uni = json::array();
+  for (const auto& m : a.hybrid.position_unidirectional) uni.push_back(mat(m));
+  j["hybrid_control"] = json{{"position_bidirectional", mat(a.hybrid.position_bidirectional)},
+                             {"position_unidirectional", uni},
+                             {"force_bidirectional", mat(a.hybrid.force_bidirectional)},
+                             {"force_unidirectional", mat(a.hybrid.force_unidirectional)}};
+  j["friction"] = a.has_friction;
+  j["force_closure"] = a.force_closure.closed;
+  if (a.force_closure.closed)
+    j["force_closure_certificate"] = json{{"multipliers", vec(a.force_closure.certificate.inequality_multipliers)}};
+  else
+    j["force_closure_certificate"] = json{{"unbalanced_wrench", vec(a.force_closure.unbalanced_wrench)}};
+  out << j.dump(2) << '\n';
+}
+
+}  // namespace polycone
