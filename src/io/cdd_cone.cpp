@@ -115,6 +115,12 @@ CddMatrix cdd_matrix_of(const SpanForm& s, bool homogeneous) {
       m.linearity.push_back(m.rows.size());
       add(l);
     }
+    if (m.rows.empty()) {
+      // {0}: cddlib writes the origin as a point, so the file is not read as empty
+      std::vector<Rational> origin(m.cols, Rational(0));
+      origin[0] = 1;
+      m.rows.push_back(std::move(origin));
+    }
     return m;
   }
   // A ray (t, v) of the homogenized cone with t > 0 is the point v / t.
@@ -185,6 +191,11 @@ CddMatrix float_matrix(Representation rep, std::size_t cols, bool homogeneous,
   for (const auto& v : lin) {
     m.linearity.push_back(m.rows.size());
     add(v, negate_rows, false);
+  }
+  if (rep == Representation::V && homogeneous && m.rows.empty()) {
+    std::vector<Rational> origin(cols, Rational(0));  // {0}, written as cddlib does
+    origin[0] = 1;
+    m.rows.push_back(std::move(origin));
   }
   return m;
 }

@@ -47,7 +47,7 @@ bool parse_rational(const std::string& t, Rational& out) {
       ++j;
     }
     if (!all_digits(t, i, slash) || !all_digits(t, j, t.size())) return false;
-    Integer num(t.substr(i, slash - i)), den(t.substr(j));
+    Integer num(t.substr(i, slash - i), 10), den(t.substr(j), 10);
     if (den == 0) return false;
     if (negative != den_negative) num = -num;
     Rational r(num, den);
@@ -84,8 +84,8 @@ bool parse_rational(const std::string& t, Rational& out) {
   }
   exponent -= static_cast<long>(frac_part.size());
   if (exponent > kMaxExponent || exponent < -kMaxExponent - 1000) return false;
-  Integer mant(int_part.empty() ? std::string("0") : int_part);
-  if (!frac_part.empty()) mant = Integer(int_part + frac_part);
+  Integer mant(int_part.empty() ? std::string("0") : int_part, 10);
+  if (!frac_part.empty()) mant = Integer(int_part + frac_part, 10);
   Integer p10;
   mpz_ui_pow_ui(p10.get_mpz_t(), 10, static_cast<unsigned long>(exponent < 0 ? -exponent : exponent));
   Rational r = exponent >= 0 ? Rational(mant * p10) : Rational(mant, p10);

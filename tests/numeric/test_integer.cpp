@@ -25,6 +25,11 @@ TEST(ParseRational, IntegersFractionsDecimals) {
   EXPECT_EQ(parsed("2."), Rational(2));
   EXPECT_EQ(parsed("1.5e-3"), Rational(3, 2000));
   EXPECT_EQ(parsed("1E3"), Rational(1000));
+  // leading zeros are decimal, never octal
+  EXPECT_EQ(parsed("010/03"), Rational(10, 3));
+  EXPECT_EQ(parsed("08"), Rational(8));
+  EXPECT_EQ(parsed("0.125"), Rational(1, 8));
+  EXPECT_EQ(parsed("-0.0009765625"), Rational(-1, 1024));
   EXPECT_EQ(parsed("123456789012345678901234567890"),
             Rational(Integer("123456789012345678901234567890")));
 }

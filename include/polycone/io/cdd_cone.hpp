@@ -29,7 +29,8 @@ SpanForm span_form_of(const CddMatrix& m);
 /// homogenized polyhedron when homogeneous is false).
 CddMatrix cdd_matrix_of(const FaceForm& f, bool homogeneous);
 /// Writes a span form as a V matrix; when homogeneous is false the rays (t, v) with t > 0
-/// become points `1 v/t`, printed first.
+/// become points `1 v/t`, printed first. The cone {0} is written as the single point
+/// `1 0 .. 0`, as cddlib does, because cddlib reads an empty V-representation as an error.
 CddMatrix cdd_matrix_of(const SpanForm& s, bool homogeneous);
 
 /// The other representation of the same cone or polyhedron: H -> V or V -> H, exact.

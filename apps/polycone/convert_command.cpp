@@ -1,0 +1,145 @@
+// `polycone convert`: face form <-> span form of a cdd file (CONVENTIONS.md 4).
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <utility>
+
+#include "benchmark.hpp"
+#include "command.hpp"
+#include "exit_codes.hpp"
+#include "polycone/cone/conversion.hpp"
+#include "polycone/errors.hpp"
+#include "polycone/io/cdd_cone.hpp"
+#include "polycone/io/cdd_format.hpp"
+
+namespace polycone::cli {
+namespace {
+
+struct ConvertArgs {
+  std::string file;
+  std::string output;  // empty: stdout
+  bool use_float = false;
+  std::size_t max_rays = ConversionOptions{}.max_rays;
+  bool benchmark = false;
+};
+
+CddMatrix convert_unnamed(const ConvertArgs& args, const CddMatrix& input) {
+  if (args.use_float) {
+    FloatOptions options;
+    options.max_rays = args.max_rays;
+    return convert_float(input, options);
+  }
+  ConversionOptions options;
+  options.max_rays = args.max_rays;
+  return convert(input, options);
+}
+
+// The library does not know which file a matrix came from; a message about the input
+// (a V row with a negative first entry, say) must name it (CONVENTIONS.md 4, exit code 2).
+CddMatrix convert_once(const ConvertArgs& args, const CddMatrix& input) {
+  try {
+    return convert_unnamed(args, input);
+  } catch (const ParseError&) {
+    throw;
+  } catch (const InputError& e) {
+    throw InputError(args.file + ": " + e.what());
+  }
+}
+
+// The output is written only once the conversion succeeded, so that a failed run leaves
+// an existing OUT untouched.
+void write_result(const ConvertArgs& args, const CddMatrix& result) {
+  if (args.output.empty()) {
+    write_cdd(std::cout, result);
+    std::cout.flush();
+    if (!std::cout) throw OutputError("cannot write to the standard output");
+    return;
+  }
+  std::ofstream out(args.output, std::ios::binary | std::ios::trunc);
+  if (!out) {
+    throw OutputError(args.output + ": cannot open for writing: " + std::strerror(errno));
+  }
+  write_cdd(out, result);
+  out.close();
+  if (!out) throw OutputError(args.output + ": cannot write");
+}
+
+// Times the conversion alone: reading the file and destroying the result are outside
+// the timed region, as in the bench drivers.
+void print_benchmark(const ConvertArgs& args, const CddMatrix& input) {
+  const auto timed_conversion = [&](CddMatrix* keep) {
+    const auto start = std::chrono::steady_clock::now();
+    CddMatrix result = convert_once(args, input);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (keep != nullptr) *keep = std::move(result);
+    return seconds;
+  };
+  CddMatrix first_result;
+  const double first = timed_conversion(&first_result);
+  const OutputCounts counts = count_output(first_result);
+  if (counts.n_vertices != 0) {
+    std::cerr << "polycone: note: " << counts.n_vertices << " vertex rows in output\n";
+  }
+  const BenchmarkTimes times = run_benchmark([&] { return timed_conversion(nullptr); }, first,
+                                             BenchmarkSettings::from_environment());
+  const char* direction = input.representation == Representation::H ? "HtoV" : "VtoH";
+  std::cout << benchmark_line(args.file, direction, counts, times) << std::flush;
+  if (!std::cout) throw OutputError("cannot write to the standard output");
+}
+
+// CLI::PositiveNumber would accept 2.5 and print the whole range of a double on error.
+CLI::Validator positive_count() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const bool digits =
+            !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        if (!digits || text.find_first_not_of('0') == std::string::npos) {
+          return "expected a positive integer, found '" + text + "'";
+        }
+        return {};
+      },
+      "POSITIVE");
+}
+
+int run_convert(const ConvertArgs& args) {
+  const CddMatrix input = read_cdd_file(args.file);
+  if (args.benchmark) {
+    print_benchmark(args, input);
+  } else {
+    write_result(args, convert_once(args, input));
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_convert_command(CLI::App& parent) {
+  auto args = std::make_shared<ConvertArgs>();
+  CLI::App* app = parent.add_subcommand(
+      "convert",
+      "Convert a cdd file between face form (H-representation, .ine) and span form "
+      "(V-representation, .ext); the result is minimal and written in cdd format.");
+  app->add_option("FILE", args->file, "Input file in cddlib's .ine / .ext format")->required();
+  app->add_flag("--float", args->use_float,
+                "Compute in double precision (output number type real) instead of exactly");
+  CLI::Option* output =
+      app->add_option("-o,--output", args->output, "Write the result to OUT instead of stdout")
+          ->option_text("OUT");
+  app->add_option("--max-rays", args->max_rays,
+                  "Largest number of rays held at any step of the conversion; past it, stop "
+                  "with exit code 3")
+      ->capture_default_str()
+      ->check(positive_count());
+  app->add_flag("--benchmark", args->benchmark,
+                "Time the conversion (env BENCH_TARGET, BENCH_LONG) and print one line "
+                "'polycone FILE DIR N_OUT N_LIN MEDIAN_US MIN_US REPS' instead of the result")
+      ->excludes(output);
+  return {app, [args] { return run_convert(*args); }};
+}
+
+}  // namespace polycone::cli

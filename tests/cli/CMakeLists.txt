@@ -1,0 +1,9 @@
+# Golden tests of the CLI: test_cli runs the built `polycone` on the files in bad/ (one
+# test per line of bad/expected.tsv: exit code and message) and good/ (outputs checked by
+# reading them back with read_cdd).
+polycone_add_test(test_cli test_cli.cpp)
+add_dependencies(test_cli polycone_cli)
+target_compile_definitions(test_cli PRIVATE
+  POLYCONE_CLI_PATH="$<TARGET_FILE:polycone_cli>"
+  POLYCONE_CLI_DATA="${CMAKE_CURRENT_SOURCE_DIR}"
+  POLYCONE_VERSION="${PROJECT_VERSION}")

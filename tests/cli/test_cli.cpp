@@ -1,0 +1,346 @@
+// Golden tests of the polycone CLI: runs the built binary as a user would, and checks exit
+// codes (CONVENTIONS.md 4), messages and outputs.
+//
+// The bad inputs and what they must give are listed in bad/expected.tsv, one test each;
+// the good inputs are in good/. POLYCONE_CLI_PATH and POLYCONE_CLI_DATA come from CMake.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "polycone/io/cdd_format.hpp"
+
+namespace polycone {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kCli = POLYCONE_CLI_PATH;
+const fs::path kData = POLYCONE_CLI_DATA;
+
+std::string shell_quoted(const std::string& s) {
+  std::string q = "'";
+  for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+struct CliRun {
+  int code = -1;  // the exit code; -1 if the process did not exit normally
+  std::string out, err;
+};
+
+// Runs `polycone ARGS` in directory `cwd` with extra environment assignments `env`.
+CliRun run_cli(const std::vector<std::string>& args, const fs::path& cwd = kData / "good",
+               const std::string& env = "") {
+  static int counter = 0;
+  const fs::path base =
+      fs::temp_directory_path() /
+      ("polycone_test_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+  const fs::path out = base.string() + ".out", err = base.string() + ".err";
+  // Appends only: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string here.
+  std::string command = "cd ";
+  command += shell_quoted(cwd.string());
+  command += " && ";
+  command += env;
+  command += ' ';
+  command += shell_quoted(kCli);
+  for (const std::string& a : args) {
+    command += ' ';
+    command += shell_quoted(a);
+  }
+  command += " >";
+  command += shell_quoted(out.string());
+  command += " 2>";
+  command += shell_quoted(err.string());
+  const int status = std::system(command.c_str());
+  CliRun run;
+  if (status != -1 && WIFEXITED(status)) run.code = WEXITSTATUS(status);
+  run.out = slurp(out);
+  run.err = slurp(err);
+  fs::remove(out);
+  fs::remove(err);
+  return run;
+}
+
+CddMatrix parse(const std::string& text) {
+  std::istringstream in(text);
+  return read_cdd(in, "<polycone output>");
+}
+
+// The rows as a set, each scaled by a positive number to make its first nonzero entry
+// +-1, so that outputs compare whatever positive scaling the conversion chose.
+std::set<std::vector<Rational>> directions(const CddMatrix& m) {
+  std::set<std::vector<Rational>> rows;
+  for (std::vector<Rational> row : m.rows) {
+    const auto nonzero =
+        std::find_if(row.begin(), row.end(), [](const Rational& x) { return sgn(x) != 0; });
+    if (nonzero != row.end()) {
+      const Rational scale = abs(*nonzero);
+      for (Rational& x : row) x /= scale;
+    }
+    rows.insert(row);
+  }
+  return rows;
+}
+
+std::vector<Rational> row_of(std::initializer_list<int> entries) {
+  std::vector<Rational> row;
+  for (const int e : entries) row.emplace_back(e);
+  return row;
+}
+
+// An error: one line on stderr with the "polycone: " prefix (no stack trace), nothing on
+// stdout.
+void expect_one_line_error(const CliRun& run, int code) {
+  EXPECT_EQ(run.code, code) << run.err;
+  EXPECT_EQ(run.out, "");
+  EXPECT_EQ(run.err.rfind("polycone: ", 0), 0u) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+}
+
+// ---- bad inputs, from bad/expected.tsv ----
+
+struct BadCase {
+  std::string file;
+  int code = 0;
+  std::string pattern;
+};
+
+// Names the case in gtest's output instead of dumping its bytes.
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.file; }
+
+std::vector<BadCase> load_bad_cases() {
+  std::ifstream in(kData / "bad" / "expected.tsv");
+  std::vector<BadCase> cases;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::size_t tab1 = line.find('\t');
+    const std::size_t tab2 = line.find('\t', tab1 + 1);
+    if (tab1 == std::string::npos || tab2 == std::string::npos) {
+      cases.push_back({"malformed table line: " + line, -1, ""});
+      continue;
+    }
+    cases.push_back({line.substr(0, tab1),
+                     std::atoi(line.substr(tab1 + 1, tab2 - tab1 - 1).c_str()),
+                     line.substr(tab2 + 1)});
+  }
+  return cases;
+}
+
+class BadInput : public testing::TestWithParam<BadCase> {};
+
+TEST_P(BadInput, ExitCodeAndMessage) {
+  const BadCase& c = GetParam();
+  ASSERT_NE(c.code, -1) << c.file;
+  const CliRun run = run_cli({"convert", c.file}, kData / "bad");
+  expect_one_line_error(run, c.code);
+  std::string message = run.err;
+  if (!message.empty() && message.back() == '\n') message.pop_back();
+  EXPECT_TRUE(std::regex_search(message, std::regex(c.pattern)))
+      << "stderr:   " << message << "\nexpected: " << c.pattern;
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, BadInput, testing::ValuesIn(load_bad_cases()),
+                         [](const testing::TestParamInfo<BadCase>& param_info) {
+                           std::string name = param_info.param.file;
+                           for (char& ch : name) {
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           }
+                           return name;
+                         });
+
+TEST(BadInputTable, IsComplete) { EXPECT_GE(load_bad_cases().size(), 15u); }
+
+TEST(BadInput, FailedRunLeavesNoOutputFile) {
+  const fs::path out = fs::temp_directory_path() / "polycone_test_cli_not_written.ext";
+  fs::remove(out);
+  const CliRun run = run_cli({"convert", "truncated.ine", "-o", out.string()}, kData / "bad");
+  expect_one_line_error(run, 2);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// ---- good inputs ----
+
+TEST(Convert, SquareGivesItsFourVertices) {
+  const CliRun run = run_cli({"convert", "square.ine"});
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_EQ(run.err, "");
+  const CddMatrix v = parse(run.out);
+  EXPECT_EQ(v.representation, Representation::V);
+  EXPECT_TRUE(v.linearity.empty());
+  EXPECT_EQ(directions(v),
+            (std::set<std::vector<Rational>>{row_of({1, 1, 1}), row_of({1, 1, -1}),
+                                             row_of({1, -1, 1}), row_of({1, -1, -1})}));
+}
+
+TEST(Convert, CubeGivesItsEightVerticesAndBack) {
+  const CliRun run = run_cli({"convert", "cube.ine"});
+  ASSERT_EQ(run.code, 0) << run.err;
+  const CddMatrix v = parse(run.out);
+  std::set<std::vector<Rational>> vertices;
+  for (const int x : {-1, 1}) {
+    for (const int y : {-1, 1}) {
+      for (const int z : {-1, 1}) vertices.insert(row_of({1, x, y, z}));
+    }
+  }
+  EXPECT_EQ(directions(v), vertices);
+
+  // V -> H gives exactly the six facets back.
+  const fs::path ext = fs::temp_directory_path() / "polycone_test_cli_cube.ext";
+  std::ofstream(ext) << run.out;
+  const CliRun back = run_cli({"convert", ext.string()});
+  fs::remove(ext);
+  ASSERT_EQ(back.code, 0) << back.err;
+  EXPECT_EQ(directions(parse(back.out)), directions(parse(slurp(kData / "good" / "cube.ine"))));
+}
+
+TEST(Convert, ConeBothWays) {
+  const CddMatrix h = parse(slurp(kData / "good" / "cone.ine"));
+  const CddMatrix v = parse(slurp(kData / "good" / "cone.ext"));
+  const CliRun to_v = run_cli({"convert", "cone.ine"});
+  ASSERT_EQ(to_v.code, 0) << to_v.err;
+  EXPECT_EQ(directions(parse(to_v.out)), directions(v));
+  const CliRun to_h = run_cli({"convert", "cone.ext"});
+  ASSERT_EQ(to_h.code, 0) << to_h.err;
+  EXPECT_EQ(directions(parse(to_h.out)), directions(h));
+}
+
+TEST(Convert, FloatGivesRealNumbers) {
+  const CliRun run = run_cli({"convert", "cone.ine", "--float"});
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_NE(run.out.find(" real\n"), std::string::npos) << run.out;
+  const CddMatrix v = parse(run.out);
+  EXPECT_EQ(v.number_type, NumberType::real);
+  EXPECT_EQ(directions(v), directions(parse(slurp(kData / "good" / "cone.ext"))));
+}
+
+TEST(Convert, OutputFile) {
+  const fs::path out = fs::temp_directory_path() / "polycone_test_cli_square.ext";
+  fs::remove(out);
+  const CliRun run = run_cli({"convert", "square.ine", "-o", out.string()});
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_EQ(run.out, "");
+  EXPECT_EQ(parse(slurp(out)).rows.size(), 4u);
+  EXPECT_EQ(slurp(out), run_cli({"convert", "square.ine"}).out);  // deterministic bytes
+  fs::remove(out);
+}
+
+TEST(Convert, UnwritableOutputIsExitCode2) {
+  const CliRun run = run_cli({"convert", "square.ine", "-o", "/nonexistent/dir/out.ext"});
+  expect_one_line_error(run, 2);
+  EXPECT_NE(run.err.find("/nonexistent/dir/out.ext: cannot open for writing"), std::string::npos)
+      << run.err;
+}
+
+TEST(Convert, MaxRaysLimitIsExitCode3) {
+  // The cube has 8 vertices: no conversion can hold only 1 ray.
+  expect_one_line_error(run_cli({"convert", "cube.ine", "--max-rays", "1"}), 3);
+  expect_one_line_error(run_cli({"convert", "cube.ine", "--max-rays", "1", "--float"}), 3);
+}
+
+// ---- --benchmark: the bench drivers' line ----
+
+std::vector<std::string> tab_fields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream in(line);
+  std::string field;
+  while (std::getline(in, field, '\t')) fields.push_back(field);
+  return fields;
+}
+
+void expect_benchmark_line(const std::string& file, const std::string& dir, int n_out, int n_lin) {
+  const CliRun run = run_cli({"convert", file, "--benchmark"}, kData / "good", "BENCH_TARGET=0.02");
+  ASSERT_EQ(run.code, 0) << run.err;
+  ASSERT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1) << run.out;
+  ASSERT_EQ(run.out.back(), '\n');
+  const std::vector<std::string> f = tab_fields(run.out.substr(0, run.out.size() - 1));
+  ASSERT_EQ(f.size(), 8u) << run.out;
+  EXPECT_EQ(f[0], "polycone");
+  EXPECT_EQ(f[1], file);
+  EXPECT_EQ(f[2], dir);
+  EXPECT_EQ(f[3], std::to_string(n_out));
+  EXPECT_EQ(f[4], std::to_string(n_lin));
+  const std::regex microseconds(R"([0-9]+\.[0-9]{3})");
+  EXPECT_TRUE(std::regex_match(f[5], microseconds)) << f[5];
+  EXPECT_TRUE(std::regex_match(f[6], microseconds)) << f[6];
+  EXPECT_LE(std::stod(f[6]), std::stod(f[5]));  // min <= median
+  EXPECT_GE(std::stol(f[7]), 3);                // at least 3 batches of at least one call
+}
+
+TEST(Benchmark, DriversLineFormat) {
+  expect_benchmark_line("cone.ine", "HtoV", 4, 0);
+  expect_benchmark_line("cone.ext", "VtoH", 4, 0);
+  expect_benchmark_line("halfspace.ine", "HtoV", 1, 2);
+  expect_benchmark_line("halfplane.ext", "VtoH", 1, 1);
+}
+
+TEST(Benchmark, NamesTheBaseNameAndHonoursBenchLong) {
+  // BENCH_LONG=0: the warm-up is longer, so it is the only sample.
+  const CliRun run = run_cli({"convert", (kData / "good" / "cone.ine").string(), "--benchmark"},
+                             kData, "BENCH_LONG=0");
+  ASSERT_EQ(run.code, 0) << run.err;
+  const std::vector<std::string> f = tab_fields(run.out.substr(0, run.out.size() - 1));
+  ASSERT_EQ(f.size(), 8u) << run.out;
+  EXPECT_EQ(f[1], "cone.ine");
+  EXPECT_EQ(f[5], f[6]);
+  EXPECT_EQ(f[7], "1");
+}
+
+// ---- usage ----
+
+TEST(Usage, ErrorsAreExitCode2) {
+  const std::vector<std::vector<std::string>> bad_usages = {
+      {},
+      {"frobnicate"},
+      {"convert"},
+      {"convert", "square.ine", "--no-such-flag"},
+      {"convert", "square.ine", "--max-rays", "0"},
+      {"convert", "square.ine", "--max-rays", "-1"},
+      {"convert", "square.ine", "--max-rays", "many"},
+      {"convert", "square.ine", "--benchmark", "-o", "x.ext"},
+      {"convert", "square.ine", "cube.ine"},
+  };
+  for (const std::vector<std::string>& args : bad_usages) {
+    const CliRun run = run_cli(args);
+    std::string joined;
+    for (const std::string& a : args) joined += " " + a;
+    EXPECT_EQ(run.code, 2) << "polycone" << joined << "\n" << run.err;
+    EXPECT_EQ(run.out, "") << joined;
+    EXPECT_EQ(run.err.rfind("polycone: ", 0), 0u) << joined << "\n" << run.err;
+  }
+}
+
+TEST(Usage, HelpAndVersion) {
+  const CliRun help = run_cli({"--help"});
+  EXPECT_EQ(help.code, 0);
+  EXPECT_NE(help.out.find("convert"), std::string::npos) << help.out;
+  const CliRun convert_help = run_cli({"convert", "--help"});
+  EXPECT_EQ(convert_help.code, 0);
+  EXPECT_NE(convert_help.out.find("--max-rays"), std::string::npos) << convert_help.out;
+  EXPECT_NE(convert_help.out.find("1000000"), std::string::npos) << convert_help.out;
+  EXPECT_NE(convert_help.out.find("--benchmark"), std::string::npos) << convert_help.out;
+  const CliRun version = run_cli({"--version"});
+  EXPECT_EQ(version.code, 0);
+  EXPECT_EQ(version.out, std::string("polycone ") + POLYCONE_VERSION + "\n");
+}
+
+}  // namespace
+}  // namespace polycone

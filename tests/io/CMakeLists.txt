@@ -1,0 +1,1 @@
+polycone_add_test(test_cdd_format test_cdd_format.cpp)
