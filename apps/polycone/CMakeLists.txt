@@ -5,6 +5,7 @@ find_package(CLI11 CONFIG REQUIRED)
 add_executable(polycone_cli
   main.cpp
   convert_command.cpp
+  analyze_command.cpp
   benchmark.cpp
 )
 target_link_libraries(polycone_cli PRIVATE polycone::polycone CLI11::CLI11)

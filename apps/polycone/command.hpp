@@ -23,4 +23,7 @@ class OutputError : public std::runtime_error {
 /// `polycone convert FILE [--float] [-o OUT] [--max-rays N] [--benchmark]`.
 Command add_convert_command(CLI::App& parent);
 
+/// `polycone analyze SCENE [--json] [-o OUT] [--max-pieces N]`.
+Command add_analyze_command(CLI::App& parent);
+
 }  // namespace polycone::cli

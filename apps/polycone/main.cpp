@@ -50,7 +50,7 @@ int run(int argc, char** argv) {
   app.failure_message([](const CLI::App* failed, const CLI::Error& e) {
     return "polycone: " + CLI::FailureMessage::simple(failed, e);
   });
-  const std::vector<Command> commands = {add_convert_command(app)};
+  const std::vector<Command> commands = {add_convert_command(app), add_analyze_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -56,11 +56,15 @@ void write_face(std::ostream& out, const FaceForm& f, const std::vector<std::str
   for (const auto& e : f.equalities) out << indent << linear_form(e, axes) << " = 0\n";
 }
 
+// "+-(fy), +-(m)". Built with append: GCC 12 warns falsely (-Wrestrict) on chains of
+// operator+ that start from a literal.
 std::string basis_names(const Matrix& m, const std::vector<std::string>& axes, const char* sign) {
-  if (m.empty()) return "none";
   std::string s;
-  for (const auto& v : m) s += (s.empty() ? "" : ", ") + std::string(sign) + "(" + linear_form(v, axes) + ")";
-  return s;
+  for (const auto& v : m) {
+    if (!s.empty()) s.append(", ");
+    s.append(sign).append("(").append(linear_form(v, axes)).append(")");
+  }
+  return s.empty() ? "none" : s;
 }
 
 }  // namespace
@@ -78,9 +82,9 @@ void write_report_text(std::ostream& out, const Scene& scene, const Analysis& a)
   out << "\naccessible         " << yes_no(a.accessible) << "   (and detachable: the same test, eq. 9)\n";
   out << "force closure      " << yes_no(a.force_closure.closed)
       << (a.has_friction ? "   (with friction)" : "   (frictionless)") << "\n";
-  out << "pieces examined    " << a.displacement_set.pieces_examined << " tree nodes for "
-      << a.displacement_set.pieces_total << " piece(s); " << a.displacement_set.pieces.size()
-      << " nonzero after simplification\n\n";
+  out << "pieces             " << a.displacement_set.pieces_total << " in all, "
+      << a.displacement_set.pieces_examined << " examined (partial pieces that are {0} are cut), "
+      << a.displacement_set.pieces.size() << " nonzero after simplification\n\n";
 
   out << "Admissible displacements A (" << dq.front();
   for (std::size_t i = 1; i < dq.size(); ++i) out << " " << dq[i];
@@ -103,10 +107,9 @@ void write_report_text(std::ostream& out, const Scene& scene, const Analysis& a)
 
   out << "\nHybrid position/force control:\n";
   out << "  position, both senses: " << basis_names(a.hybrid.position_bidirectional, dq, "+-") << "\n";
-  std::string uni;
-  for (const auto& m : a.hybrid.position_unidirectional)
-    for (const auto& r : m) uni += (uni.empty() ? "" : ", ") + std::string("+(") + linear_form(r, dq) + ")";
-  out << "  position, one sense:   " << (uni.empty() ? "none" : uni) << "\n";
+  Matrix one_sense;
+  for (const auto& m : a.hybrid.position_unidirectional) one_sense.insert(one_sense.end(), m.begin(), m.end());
+  out << "  position, one sense:   " << basis_names(one_sense, dq, "+") << "\n";
   out << "  force, both senses:    " << basis_names(a.hybrid.force_bidirectional, fp, "+-") << "\n";
   out << "  force, one sense:      " << basis_names(a.hybrid.force_unidirectional, fp, "+") << "\n";
 }

@@ -135,6 +135,8 @@ Contact read_contact(const Reader& r, const JsonValue& v, const std::string& pat
 Scene parse_scene(const std::string& text, const std::string& source) {
   if (text.find('\0') != std::string::npos)
     throw ParseError(source, 0, "binary file: not a JSON scene");
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw ParseError(source, 0, "empty file: expected a JSON scene");
   JsonValue root;
   std::string error;
   if (!detail::parse_json(text, root, error)) throw InputError(source + ": invalid JSON: " + error);

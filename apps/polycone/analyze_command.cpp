@@ -1,0 +1,73 @@
+// `polycone analyze SCENE [--json]`: the paper's analyses of a scene file (CONVENTIONS.md 3-4).
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "command.hpp"
+#include "exit_codes.hpp"
+#include "polycone/analysis/analyze.hpp"
+#include "polycone/io/report.hpp"
+#include "polycone/io/scene_json.hpp"
+
+namespace polycone::cli {
+namespace {
+
+struct AnalyzeArgs {
+  std::string file;
+  std::string output;  // empty: stdout
+  bool json = false;
+  std::size_t max_pieces = AnalysisOptions{}.max_pieces;
+};
+
+void write_out(const std::string& path, const std::string& text) {
+  if (path.empty()) {
+    std::cout << text << std::flush;
+    if (!std::cout) throw OutputError("cannot write to the standard output");
+    return;
+  }
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw OutputError(path + ": cannot open for writing: " + std::strerror(errno));
+  out << text;
+  out.close();
+  if (!out) throw OutputError(path + ": cannot write");
+}
+
+int run_analyze(const AnalyzeArgs& args) {
+  const Scene scene = read_scene_file(args.file);
+  AnalysisOptions options;
+  options.max_pieces = args.max_pieces;
+  const Analysis a = analyze(scene, options);
+  std::ostringstream report;
+  if (args.json)
+    write_report_json(report, scene, a);
+  else
+    write_report_text(report, scene, a);
+  write_out(args.output, report.str());
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_analyze_command(CLI::App& parent) {
+  auto args = std::make_shared<AnalyzeArgs>();
+  CLI::App* app = parent.add_subcommand(
+      "analyze",
+      "Analyze a scene file (JSON): form closure, accessibility, the admissible displacement "
+      "and force sets, hybrid control spaces and force closure.");
+  app->add_option("SCENE", args->file, "Scene file (JSON, \"polycone\": 1)")->required();
+  app->add_flag("--json", args->json, "Write the JSON report instead of the text one");
+  app->add_option("-o,--output", args->output, "Write the report to OUT instead of stdout")
+      ->option_text("OUT");
+  app->add_option("--max-pieces", args->max_pieces,
+                  "Largest number of partial pieces examined for the union of cones; past "
+                  "it, stop with exit code 3")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t(1), std::size_t(1) << 40));
+  return {app, [args] { return run_analyze(*args); }};
+}
+
+}  // namespace polycone::cli
