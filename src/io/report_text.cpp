@@ -34,7 +34,7 @@ namespace {
 
 const char* yes_no(bool b) { return b ? "yes" : "no"; }
 
-std::string bracket(const Vector& v) { return "[" + to_string(v) + "]"; }
+std::string bracket(const Vector& v) { return std::string("[").append(to_string(v)).append("]"); }
 
 void write_span(std::ostream& out, const SpanForm& s, const std::vector<std::string>& axes,
                 const std::string& indent) {
