@@ -29,6 +29,12 @@
 
 namespace polycone::detail {
 
+/// common = a & b over `words` words; returns the number of set bits. Compiled twice and
+/// chosen at load time (GCC function multiversioning): with the POPCNT instruction where
+/// the CPU has it, portable code elsewhere. It is the innermost loop of the method.
+long and_popcount(const std::uint64_t* a, const std::uint64_t* b, std::uint64_t* common,
+                  std::size_t words);
+
 template <class T>
 struct DDResult {
   std::vector<std::vector<T>> rays;
@@ -132,6 +138,7 @@ class DoubleDescription {
     if (plus.empty() && (!equality || minus.empty())) return;
 
     // Adjacent pairs across the hyperplane give the new rays.
+    index_columns(bit, n);
     std::vector<T> nx;
     std::vector<std::uint64_t> nz;
     const long pointed_dim = static_cast<long>(d_) - static_cast<long>(lines_.size());
@@ -143,13 +150,8 @@ class DoubleDescription {
       const std::uint64_t* zp = zset(p);
       for (auto m : minus) {
         const std::uint64_t* zm = zset(m);
-        long pop = 0;
-        for (std::size_t w = 0; w < words_; ++w) {
-          common[w] = zp[w] & zm[w];
-          pop += std::popcount(common[w]);
-        }
-        if (pop < need) continue;
-        if (!adjacent(common.data(), p, m, n)) continue;
+        if (and_popcount(zp, zm, common.data(), words_) < need) continue;
+        if (!adjacent(common.data(), p, m)) continue;
         if (base + ++made > max_rays_) throw_limit(base + made);
         const std::size_t off = nx.size();
         nx.resize(off + d_);
@@ -184,8 +186,39 @@ class DoubleDescription {
     note_peak();
   }
 
-  bool adjacent(const std::uint64_t* common, std::size_t p, std::size_t m, std::size_t n) const {
+  // For each processed row b, the rays tight on it. A ray r that could block the pair
+  // (p, m) has Z(r) containing Z(p) & Z(m), so it is in the column of every bit of the
+  // common zero set: checking the shortest such column is enough.
+  void index_columns(std::size_t rows, std::size_t n) {
+    columns_.assign(rows, {});
     for (std::size_t r = 0; r < n; ++r) {
+      const std::uint64_t* z = zset(r);
+      for (std::size_t w = 0; w < words_; ++w) {
+        std::uint64_t bits = z[w];
+        while (bits) {
+          const std::size_t b = w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+          bits &= bits - 1;
+          if (b < rows) columns_[b].push_back(static_cast<std::uint32_t>(r));
+        }
+      }
+    }
+  }
+
+  bool adjacent(const std::uint64_t* common, std::size_t p, std::size_t m) const {
+    const std::vector<std::uint32_t>* shortest = nullptr;
+    for (std::size_t w = 0; w < words_; ++w) {
+      std::uint64_t bits = common[w];
+      while (bits) {
+        const std::size_t b = w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+        bits &= bits - 1;
+        if (b < columns_.size() && (!shortest || columns_[b].size() < shortest->size()))
+          shortest = &columns_[b];
+      }
+    }
+    // No common tight row: every other ray "contains" the empty set, so p and m are
+    // adjacent only when they are the only two rays.
+    if (!shortest) return count() <= 2;
+    for (std::uint32_t r : *shortest) {
       if (r == p || r == m) continue;
       const std::uint64_t* zr = zset(r);
       bool contains = true;
@@ -218,6 +251,7 @@ class DoubleDescription {
   std::size_t step_ = 0;
   std::size_t peak_ = 0;
   std::vector<std::vector<T>> lines_;
+  std::vector<std::vector<std::uint32_t>> columns_;  // see index_columns
   std::vector<T> x_;               // rays, row-major, count() x d_
   std::vector<std::uint64_t> z_;   // zero sets, count() x words_
 };

@@ -1,0 +1,31 @@
+# bench_convert: polycone against cddlib (double and GMP), in-process, same inputs, same run.
+#
+# cddlib is GPL: it is linked into the tests and benchmarks only, never into the library.
+# Only libcddgmp is linked: it exports both the GMP-rational dd_* API (used with
+# GMPRATIONAL defined) and the double ddf_* API; libcdd as well would clash on dd_*.
+find_library(POLYCONE_BENCH_CDDGMP_LIBRARY cddgmp)
+find_path(POLYCONE_BENCH_CDD_INCLUDE_DIR cdd.h PATH_SUFFIXES cdd cddlib)
+if(NOT POLYCONE_BENCH_CDDGMP_LIBRARY OR NOT POLYCONE_BENCH_CDD_INCLUDE_DIR)
+  message(STATUS "polycone: cddlib (Debian libcdd-dev) not found, bench/ is skipped")
+  return()
+endif()
+
+add_executable(bench_convert
+  bench_convert.cpp
+  cdd_float_runner.cpp
+  cdd_gmp_runner.cpp
+  instances.cpp
+  polycone_runner.cpp
+  py_random.cpp
+  report.cpp
+  timing.cpp
+)
+# GMPRATIONAL selects cddlib's mpq_t build of the dd_* API; the ddf_* header ignores it.
+set_source_files_properties(cdd_gmp_runner.cpp PROPERTIES COMPILE_DEFINITIONS GMPRATIONAL)
+# tests/support/families.hpp: the closed-form polytope families shared with the tests.
+target_include_directories(bench_convert PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# cddlib's headers are C and not warning-clean: SYSTEM keeps our warnings about our code.
+target_include_directories(bench_convert SYSTEM PRIVATE ${POLYCONE_BENCH_CDD_INCLUDE_DIR})
+target_link_libraries(bench_convert PRIVATE polycone::polycone
+                      ${POLYCONE_BENCH_CDDGMP_LIBRARY} polycone_gmp::gmpxx)
+target_compile_options(bench_convert PRIVATE ${POLYCONE_WARNINGS})
