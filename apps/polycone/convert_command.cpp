@@ -68,26 +68,54 @@ void write_result(const ConvertArgs& args, const CddMatrix& result) {
   if (!out) throw OutputError(args.output + ": cannot write");
 }
 
-// Times the conversion alone: reading the file and destroying the result are outside
-// the timed region, as in the bench drivers.
+// Times the conversion alone, as the bench drivers do: reading the file, building the
+// input cone, writing the output matrix and destroying the result are outside the timed
+// region. Exact mode times to_span_form / to_face_form on the prebuilt cone; --float times
+// convert_float whole (its conversion to doubles included).
 void print_benchmark(const ConvertArgs& args, const CddMatrix& input) {
-  const auto timed_conversion = [&](CddMatrix* keep) {
+  const bool h = input.representation == Representation::H;
+  const bool hom = is_homogeneous(input);
+  ConversionOptions options;
+  options.max_rays = args.max_rays;
+  FaceForm face;
+  SpanForm span;
+  if (!args.use_float) {
+    try {
+      if (h) face = face_form_of(input);
+      else span = span_form_of(input);
+    } catch (const ParseError&) {
+      throw;
+    } catch (const InputError& e) {
+      throw InputError(args.file + ": " + e.what());
+    }
+  }
+  CddMatrix last;
+  const auto timed_conversion = [&](bool keep) {
     const auto start = std::chrono::steady_clock::now();
-    CddMatrix result = convert_once(args, input);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (keep != nullptr) *keep = std::move(result);
+    double seconds = 0;
+    if (args.use_float) {
+      CddMatrix result = convert_once(args, input);
+      seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (keep) last = std::move(result);
+    } else if (h) {
+      SpanForm result = to_span_form(face, options);
+      seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (keep) last = cdd_matrix_of(result, hom);
+    } else {
+      FaceForm result = to_face_form(span, options);
+      seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (keep) last = cdd_matrix_of(result, hom);
+    }
     return seconds;
   };
-  CddMatrix first_result;
-  const double first = timed_conversion(&first_result);
-  const OutputCounts counts = count_output(first_result);
+  const double first = timed_conversion(true);
+  const OutputCounts counts = count_output(last);
   if (counts.n_vertices != 0) {
     std::cerr << "polycone: note: " << counts.n_vertices << " vertex rows in output\n";
   }
-  const BenchmarkTimes times = run_benchmark([&] { return timed_conversion(nullptr); }, first,
+  const BenchmarkTimes times = run_benchmark([&] { return timed_conversion(false); }, first,
                                              BenchmarkSettings::from_environment());
-  const char* direction = input.representation == Representation::H ? "HtoV" : "VtoH";
+  const char* direction = h ? "HtoV" : "VtoH";
   std::cout << benchmark_line(args.file, direction, counts, times) << std::flush;
   if (!std::cout) throw OutputError("cannot write to the standard output");
 }

@@ -184,10 +184,9 @@ struct Arith<double> {
     double m = 0;
     for (std::size_t i = 0; i < n; ++i) m = std::fmax(m, std::fabs(x[i]));
     if (m == 0) return;
-    for (std::size_t i = 0; i < n; ++i) {
-      x[i] /= m;
-      if (std::fabs(x[i]) <= eps) x[i] = 0;  // snap noise, so zero tests stay consistent
-    }
+    // No snapping of small entries to zero: a row like a cyclic polytope's facet holds
+    // entries 1e-15 of its largest that are exact, not noise.
+    for (std::size_t i = 0; i < n; ++i) x[i] /= m;
   }
 };
 

@@ -163,7 +163,8 @@ std::vector<std::vector<double>> to_double(const Matrix& m) {
 
 CddMatrix float_matrix(Representation rep, std::size_t cols, bool homogeneous,
                        const std::vector<std::vector<double>>& rows,
-                       const std::vector<std::vector<double>>& lin, bool negate_rows) {
+                       const std::vector<std::vector<double>>& lin, bool negate_rows,
+                       double eps) {
   CddMatrix m;
   m.representation = rep;
   m.number_type = NumberType::real;
@@ -173,18 +174,20 @@ CddMatrix float_matrix(Representation rep, std::size_t cols, bool homogeneous,
     if (homogeneous) row.emplace_back(0);
     const double t = as_point ? v[0] : 1.0;
     for (double x : v) row.push_back(rational_from_double((negate ? -x : x) / t));
+    if (!homogeneous && rep == Representation::V && !as_point) row[0] = 0;  // within eps of 0
     m.rows.push_back(std::move(row));
   };
   if (rep == Representation::V && !homogeneous) {
+    // rays are scaled to max-abs 1: a first entry within eps of 0 is a ray, not a far point
     bool any_point = false;
     for (const auto& v : rows)
-      if (v[0] > 0) {
+      if (v[0] > eps) {
         add(v, false, true);
         any_point = true;
       }
     if (!any_point) return m;
     for (const auto& v : rows)
-      if (v[0] <= 0) add(v, false, false);
+      if (v[0] <= eps) add(v, false, false);
   } else {
     for (const auto& v : rows) add(v, negate_rows, false);
   }
@@ -209,12 +212,13 @@ CddMatrix convert_float(const CddMatrix& in, const FloatOptions& options) {
     const FloatSpanForm s =
         to_span_form_float(FloatFaceForm{f.dim, to_double(f.inequalities), to_double(f.equalities)},
                            options);
-    return float_matrix(Representation::V, in.cols, hom, s.rays, s.lines, false);
+    return float_matrix(Representation::V, in.cols, hom, s.rays, s.lines, false, options.eps);
   }
   const SpanForm s = span_form_of(in);
   const FloatFaceForm f =
       to_face_form_float(FloatSpanForm{s.dim, to_double(s.rays), to_double(s.lines)}, options);
-  return float_matrix(Representation::H, in.cols, hom, f.inequalities, f.equalities, true);
+  return float_matrix(Representation::H, in.cols, hom, f.inequalities, f.equalities, true,
+                      options.eps);
 }
 
 }  // namespace polycone
