@@ -21,6 +21,9 @@ add_library(polycone
   io/scene_json.cpp
   io/report_json.cpp
   io/report_text.cpp
+  io/svg_writer.cpp
+  io/svg_scene.cpp
+  io/svg_cone.cpp
 )
 add_library(polycone::polycone ALIAS polycone)
 target_include_directories(polycone PUBLIC

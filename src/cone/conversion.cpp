@@ -34,13 +34,14 @@ Matrix to_exact(const std::vector<std::vector<T>>& m) {
   return out;
 }
 
-// Row order for the double description method (cddlib's lexmin by default).
+// Row order for the double description method. lex_min is cddlib's default: its rows are
+// the cdd rows c = -a, so ascending c is descending face vectors a.
 std::vector<std::size_t> insertion_order(const Matrix& rows, RowOrder order) {
   std::vector<std::size_t> idx(rows.size());
   std::iota(idx.begin(), idx.end(), 0);
   if (order == RowOrder::lex_min) {
     std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
-      return detail::lex_less(rows[a], rows[b]);
+      return detail::lex_less(rows[b], rows[a]);
     });
   }
   return idx;
@@ -130,7 +131,7 @@ FloatSpanForm to_span_form_float(const FloatFaceForm& face, const FloatOptions& 
   std::vector<std::size_t> order(ineq.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return ineq[a] < ineq[b]; });
+                   [&](std::size_t a, std::size_t b) { return ineq[b] < ineq[a]; });
   auto r = detail::double_description<double>(face.dim, eq, ineq, order, ar, options.max_rays);
   FloatSpanForm s{face.dim, std::move(r.rays), std::move(r.lines)};
   for (auto& l : s.lines) ar.normalize(l.data(), s.dim);

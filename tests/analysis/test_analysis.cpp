@@ -220,7 +220,7 @@ Scene antipodal(const Rational& a, const Rational& mu) {
 
 TEST(Classical, NguyenAntipodalGraspBothSidesOfTheBoundary) {
   const Rational mu(1, 2);
-  for (const Rational eps : {Rational(1, 100), Rational(1, 1000000)}) {
+  for (const Rational& eps : {Rational(1, 100), Rational(1, 1000000)}) {
     EXPECT_TRUE(force_closure(antipodal(mu - eps, mu)).closed);
     EXPECT_FALSE(force_closure(antipodal(mu + eps, mu)).closed);
   }

@@ -104,7 +104,9 @@ TEST(Decisions, SubsetAndEqualityLpAgreeWithConversion) {
     EXPECT_EQ(eq.equal, equals(a, b, Method::conversion).equal);
     // canonical minimal forms decide equality independently
     EXPECT_EQ(eq.equal, a.span().rays == b.span().rays && a.span().lines == b.span().lines);
-    if (k % 3 == 2) EXPECT_TRUE(eq.equal);
+    if (k % 3 == 2) {
+      EXPECT_TRUE(eq.equal);
+    }
   }
   EXPECT_GT(subsets, 150);
 }

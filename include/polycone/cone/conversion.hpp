@@ -24,7 +24,7 @@ namespace polycone {
 
 /// Order in which the double description method inserts the rows.
 enum class RowOrder {
-  lex_min,    ///< lexicographically smallest row first (cddlib's default)
+  lex_min,    ///< cddlib's default: its row c = -a lexicographically smallest first
   max_index,  ///< rows in the order given, from the first
 };
 

@@ -1,0 +1,105 @@
+#pragma once
+// A tiny SVG writer shared by the scene and cone pictures: escaped attributes, finite
+// numbers, and the few shapes the pictures use (arrows, arcs, sectors, clipped lines).
+//
+// Everything here works in SVG user units (pixels, y down). Arrowheads are drawn as
+// polygons rather than <marker>s: markers scale with stroke widths and render differently
+// from one viewer to the next, while a polygon looks the same everywhere.
+#include <cstddef>
+#include <iosfwd>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "polycone/numeric/integer.hpp"
+
+namespace polycone::svg {
+
+struct Pt {
+  double x = 0;
+  double y = 0;
+};
+
+inline Pt operator+(Pt a, Pt b) { return {a.x + b.x, a.y + b.y}; }
+inline Pt operator-(Pt a, Pt b) { return {a.x - b.x, a.y - b.y}; }
+inline Pt operator*(double s, Pt a) { return {s * a.x, s * a.y}; }
+double dot(Pt a, Pt b);
+double cross(Pt a, Pt b);
+double norm(Pt a);
+/// a / |a|, or (0, 0) for a (near) zero vector: callers test for it instead of dividing.
+Pt unit(Pt a);
+
+/// A number for an attribute: fixed with `digits` decimals, trailing zeros and "-0"
+/// dropped. A non-finite value (a bug upstream) is written as 0 so the file stays valid.
+std::string num(double x, int digits = 2);
+/// Escapes & < > " ' for text and attribute values.
+std::string escape(const std::string& s);
+
+using Attrs = std::vector<std::pair<std::string, std::string>>;
+
+/// Writes elements with indentation. Attribute values are escaped here.
+class Writer {
+ public:
+  explicit Writer(std::ostream& out) : out_(out) {}
+  void open(const std::string& tag, const Attrs& attrs = {});
+  void close();
+  void leaf(const std::string& tag, const Attrs& attrs);
+  void text(const std::string& tag, const Attrs& attrs, const std::string& content);
+  /// Closes every element still open (the root last).
+  void finish();
+
+ private:
+  void indent();
+  std::ostream& out_;
+  std::vector<std::string> stack_;
+};
+
+/// A stroke style: width, dash pattern ("" = solid), colour.
+struct Stroke {
+  std::string color = "#000";
+  double width = 1.5;
+  std::string dash;
+};
+
+/// Attributes of a stroke without fill.
+Attrs stroke_attrs(const Stroke& s);
+
+/// An arrow from `from` to `to`: a shaft and a filled head at `to` (and at `from` when
+/// `both`). A zero-length arrow is skipped.
+void arrow(Writer& w, Pt from, Pt to, const Stroke& s, bool both = false, double head = 9);
+
+/// An arc of radius r around c from angle a0 to a1 (radians, counterclockwise as seen,
+/// i.e. y up), as a polyline, with an arrowhead at the a1 end (and at a0 when `both`).
+void arc_arrow(Writer& w, Pt c, double r, double a0, double a1, const Stroke& s, bool both,
+               double head = 8);
+
+/// The path data of a sector of radius r from angle a0 to a1 counterclockwise (y up), the
+/// apex at c; a sweep of 2 pi or more is the whole disc.
+std::string sector_path(Pt c, double r, double a0, double a1);
+
+/// "M x y L x y ... [Z]".
+std::string polyline_path(const std::vector<Pt>& pts, bool closed);
+
+/// The part of the line through p with direction d inside the rectangle [lo, hi] (any
+/// orientation), or false when it misses it or d is zero.
+bool clip_line(Pt p, Pt d, Pt lo, Pt hi, Pt& a, Pt& b);
+
+/// Hatching pattern definitions (<pattern id=...>) used by both pictures; call inside
+/// <defs>.
+void hatch_pattern(Writer& w, const std::string& id, const std::string& color, double angle);
+
+/// The entries of v divided by its largest absolute entry, as doubles: a direction that
+/// stays finite however large the integers are. The zero vector gives zeros.
+std::vector<double> direction(const Vector& v);
+
+/// Draws a cone of R^2 given by its minimal span form (directions with y up) as a sector
+/// of radius r at c: two rays give a wedge, a line and a ray a half disc, two lines the
+/// whole disc; a single ray or line is drawn as a segment. Draws nothing for {0} and
+/// returns false then.
+bool cone_sector(Writer& w, Pt c, double r, const std::vector<Pt>& rays,
+                 const std::vector<Pt>& lines, const Attrs& fill, const Stroke& edge);
+
+/// Approximate width of a text in pixels, for layout (0.6 em per character).
+double text_width(const std::string& s, double font_size);
+
+}  // namespace polycone::svg
