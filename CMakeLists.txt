@@ -18,6 +18,11 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(polyconeGMP)
 
 set(POLYCONE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+# GCC 12 reports -Wrestrict on ordinary std::string concatenation inlined from libstdc++
+# (GCC bug 105329, fixed in GCC 13): a false positive that -Werror would turn into a failure.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND POLYCONE_WARNINGS -Wno-restrict)
+endif()
 if(POLYCONE_WERROR)
   list(APPEND POLYCONE_WARNINGS -Werror)
 endif()
