@@ -13,6 +13,7 @@ packages=(
   libbenchmark-dev                  # benchmarks
   libcdd-dev libcdd-tools           # cddlib: test and benchmark oracle only (GPL, never linked into the library)
   python3
+  librsvg2-bin                      # rsvg-convert: tests render the SVG pictures to PNG
 )
 
 missing=()

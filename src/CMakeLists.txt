@@ -23,6 +23,7 @@ add_library(polycone
   io/report_text.cpp
   io/svg_writer.cpp
   io/svg_scene.cpp
+  io/svg_scene_panel.cpp
   io/svg_cone.cpp
 )
 add_library(polycone::polycone ALIAS polycone)

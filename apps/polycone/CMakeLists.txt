@@ -7,8 +7,15 @@ add_executable(polycone_cli
   convert_command.cpp
   analyze_command.cpp
   benchmark.cpp
+  cone_io.cpp
+  cone_commands.cpp
+  test_command.cpp
+  plot_command.cpp
 )
-target_link_libraries(polycone_cli PRIVATE polycone::polycone CLI11::CLI11)
+# JSON output of `info` and `test` (Debian nlohmann-json3-dev, header-only).
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+target_link_libraries(polycone_cli PRIVATE polycone::polycone CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
 target_compile_definitions(polycone_cli PRIVATE POLYCONE_VERSION="${PROJECT_VERSION}")
 target_compile_options(polycone_cli PRIVATE ${POLYCONE_WARNINGS})
 # The binary is build/polycone, the path the benchmark README points POLYCONE at.

@@ -10,8 +10,10 @@
 #include "command.hpp"
 #include "exit_codes.hpp"
 #include "polycone/analysis/analyze.hpp"
+#include "polycone/errors.hpp"
 #include "polycone/io/report.hpp"
 #include "polycone/io/scene_json.hpp"
+#include "polycone/io/svg.hpp"
 
 namespace polycone::cli {
 namespace {
@@ -19,6 +21,7 @@ namespace {
 struct AnalyzeArgs {
   std::string file;
   std::string output;  // empty: stdout
+  std::string svg;     // empty: no picture
   bool json = false;
   std::size_t max_pieces = AnalysisOptions{}.max_pieces;
 };
@@ -38,6 +41,8 @@ void write_out(const std::string& path, const std::string& text) {
 
 int run_analyze(const AnalyzeArgs& args) {
   const Scene scene = read_scene_file(args.file);
+  if (!args.svg.empty() && scene.space != Space::planar)
+    throw InputError(args.file + ": --svg draws planar scenes only; this scene is spatial");
   AnalysisOptions options;
   options.max_pieces = args.max_pieces;
   const Analysis a = analyze(scene, options);
@@ -47,6 +52,11 @@ int run_analyze(const AnalyzeArgs& args) {
   else
     write_report_text(report, scene, a);
   write_out(args.output, report.str());
+  if (!args.svg.empty()) {
+    std::ostringstream picture;
+    write_scene_svg(picture, scene, a);
+    write_out(args.svg, picture.str());
+  }
   return kExitOk;
 }
 
@@ -61,6 +71,8 @@ Command add_analyze_command(CLI::App& parent) {
   app->add_option("SCENE", args->file, "Scene file (JSON, \"polycone\": 1)")->required();
   app->add_flag("--json", args->json, "Write the JSON report instead of the text one");
   app->add_option("-o,--output", args->output, "Write the report to OUT instead of stdout")
+      ->option_text("OUT");
+  app->add_option("--svg", args->svg, "Also draw the scene and its analysis (planar scenes) to OUT")
       ->option_text("OUT");
   app->add_option("--max-pieces", args->max_pieces,
                   "Largest number of partial pieces examined for the union of cones; past "

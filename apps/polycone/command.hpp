@@ -23,7 +23,27 @@ class OutputError : public std::runtime_error {
 /// `polycone convert FILE [--float] [-o OUT] [--max-rays N] [--benchmark]`.
 Command add_convert_command(CLI::App& parent);
 
-/// `polycone analyze SCENE [--json] [-o OUT] [--max-pieces N]`.
+/// The cone commands (cone_commands.cpp); inputs are homogeneous cdd files.
+/// `polycone dual FILE [--minimal] [-o OUT]`: the polar cone, the other representation.
+Command add_dual_command(CLI::App& parent);
+/// `polycone intersect A B [--minimal] [-o OUT]`: A n B as an H file (eq. 21).
+Command add_intersect_command(CLI::App& parent);
+/// `polycone sum A B [--minimal] [-o OUT]`: A + B as a V file (eq. 22).
+Command add_sum_command(CLI::App& parent);
+/// `polycone project FILE --coords "0 2" [--face] [--minimal] [-o OUT]`: elimination.
+Command add_project_command(CLI::App& parent);
+/// `polycone info FILE [--json]`: dimensions, pointedness, counts, an interior point.
+Command add_info_command(CLI::App& parent);
+
+/// `polycone test nonzero|contains|subset|equal ... [--method M] [--json]` (test_command.cpp):
+/// the answer and its certificate; exit code 0 for yes, 1 for no.
+Command add_test_command(CLI::App& parent);
+
+/// `polycone analyze SCENE [--json] [-o OUT] [--max-pieces N] [--svg OUT]`.
 Command add_analyze_command(CLI::App& parent);
+
+/// `polycone plot FILE --svg OUT [--title T]` (plot_command.cpp): a cone of R^2 or R^3 and
+/// its polar, drawn in SVG.
+Command add_plot_command(CLI::App& parent);
 
 }  // namespace polycone::cli

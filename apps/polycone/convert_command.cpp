@@ -81,8 +81,10 @@ void print_benchmark(const ConvertArgs& args, const CddMatrix& input) {
   SpanForm span;
   if (!args.use_float) {
     try {
-      if (h) face = face_form_of(input);
-      else span = span_form_of(input);
+      if (h)
+        face = face_form_of(input);
+      else
+        span = span_form_of(input);
     } catch (const ParseError&) {
       throw;
     } catch (const InputError& e) {

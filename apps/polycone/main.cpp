@@ -50,7 +50,10 @@ int run(int argc, char** argv) {
   app.failure_message([](const CLI::App* failed, const CLI::Error& e) {
     return "polycone: " + CLI::FailureMessage::simple(failed, e);
   });
-  const std::vector<Command> commands = {add_convert_command(app), add_analyze_command(app)};
+  const std::vector<Command> commands = {
+      add_convert_command(app),   add_analyze_command(app), add_dual_command(app),
+      add_intersect_command(app), add_sum_command(app),     add_project_command(app),
+      add_info_command(app),      add_test_command(app),    add_plot_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -19,7 +19,6 @@ using svg::Stroke;
 using svg::Writer;
 using V3 = std::array<double, 3>;
 
-const char* const kFont = "DejaVu Sans, Helvetica, Arial, sans-serif";
 const Stroke kConeEdge{"#1f4e96", 2.2, ""};
 const Stroke kPolarEdge{"#9c2f1c", 2.2, "7 4"};
 const Stroke kClipped{"#999", 1.2, "3 3"};
@@ -62,14 +61,6 @@ struct PanelData {
   std::string fill;
 };
 
-void text(Writer& w, Pt at, const std::string& s, double size, const std::string& anchor = "start",
-          const std::string& weight = "normal", const std::string& color = "#000") {
-  w.text("text", {{"x", num(at.x)}, {"y", num(at.y)}, {"font-size", num(size)},
-                  {"font-family", kFont}, {"font-weight", weight}, {"text-anchor", anchor},
-                  {"fill", color}},
-         s);
-}
-
 void begin_svg(Writer& w, double width, double height, const std::string& title) {
   w.open("svg", {{"xmlns", "http://www.w3.org/2000/svg"},
                  {"version", "1.1"},
@@ -92,29 +83,51 @@ double list_vectors(Writer& w, double x, double y, double fs, const PanelData& p
     for (std::size_t i = 0; i < g->m->size(); ++i) {
       if (n++ >= max_lines) continue;
       const std::string kind = g == &p.rays ? "ray " : "line ";
-      text(w, {x, y}, kind + g->prefix + std::to_string(i + 1) + " = " + tuple((*g->m)[i]), fs);
+      svg::label(w, {x, y}, kind + g->prefix + std::to_string(i + 1) + " = " + tuple((*g->m)[i]),
+                 fs);
       y += 1.3 * fs;
     }
   if (n > max_lines) {
-    text(w, {x, y}, "... " + std::to_string(n) + " vectors in all", fs);
+    svg::label(w, {x, y}, "... " + std::to_string(n) + " vectors in all", fs);
     y += 1.3 * fs;
   }
   return y;
 }
 
-std::string span_name(const PanelData& p) {
-  const std::size_t k = p.rays.m->size(), l = p.lines.m->size();
-  if (k == 0 && l == 0) return "{0}";
+// "u1, u2, u3" or "u1..u7".
+std::string names(const Named& g) {
+  const std::size_t n = g.m->size();
+  if (n > 3) return g.prefix + "1.." + g.prefix + std::to_string(n);
   std::string s;
-  if (k) s += "span{" + p.rays.prefix + "1.." + p.rays.prefix + std::to_string(k) + "}";
-  if (l) s += (k ? " + " : "") + ("lin{" + p.lines.prefix + "1.." + p.lines.prefix + std::to_string(l) + "}");
+  for (std::size_t i = 0; i < n; ++i)
+    s.append(i ? ", " : "").append(g.prefix + std::to_string(i + 1));
+  return s;
+}
+
+// "span{u1, u2} + lin{l1}", "{0}" for no generators.
+std::string span_name(const PanelData& p) {
+  const bool k = !p.rays.m->empty(), l = !p.lines.m->empty();
+  if (!k && !l) return "{0}";
+  std::string s;
+  if (k) s.append("span{").append(names(p.rays)).append("}");
+  if (l) s.append(k ? " + " : "").append("lin{").append(names(p.lines)).append("}");
+  return s;
+}
+
+// "A = span{u1, u2} = face{a1, a2}", with "e1.x = 0" for equalities (Theorem 1's pairing).
+std::string heading(const PanelData& p) {
+  std::string s = p.title + " = " + span_name(p) + " = ";
+  if (p.faces.m->empty() && p.eqs.m->empty()) return s + "the whole space";
+  if (!p.faces.m->empty()) s.append("face{").append(names(p.faces)).append("}");
+  if (!p.eqs.m->empty())
+    s.append(p.faces.m->empty() ? "" : ", ").append(names(p.eqs)).append(" · x = 0");
   return s;
 }
 
 // ---- R^2: the wedge and its polar around the origin, in one panel -------------------
 
-void draw_plane(Writer& w, const PanelData& a, const PanelData& polar, double width,
-                double height, double fs) {
+void draw_plane(Writer& w, const PanelData& a, const PanelData& polar, double width, double height,
+                double fs) {
   const double side = std::min(width - 340, height - 80);
   const Pt c{20 + side / 2, 60 + side / 2};
   const double r = 0.42 * side;
@@ -123,14 +136,15 @@ void draw_plane(Writer& w, const PanelData& a, const PanelData& polar, double wi
     Attrs l = {{"d", svg::polyline_path({c - (r + 30) * d, c + (r + 30) * d}, false)}};
     for (auto& kv : svg::stroke_attrs({"#aaa", 1, ""})) l.push_back(kv);
     w.leaf("path", l);
-    text(w, c + (r + 36) * d + Pt{0, 0.35 * fs}, name, fs, "middle", "normal", "#555");
+    svg::label(w, c + (r + 36) * d + Pt{0, 0.35 * fs}, name, fs, "middle", "normal", "#555");
   }
   w.close();
   auto panel = [&](const PanelData& p) {
     w.open("g", {{"class", "panel"}, {"data-cone", p.cone}});
     std::vector<Pt> rays, lines;
     for (const Vector& v : *p.rays.m) rays.push_back({svg::direction(v)[0], svg::direction(v)[1]});
-    for (const Vector& v : *p.lines.m) lines.push_back({svg::direction(v)[0], svg::direction(v)[1]});
+    for (const Vector& v : *p.lines.m)
+      lines.push_back({svg::direction(v)[0], svg::direction(v)[1]});
     Stroke thin = p.edge;
     thin.width = 1.2;
     svg::cone_sector(w, c, r, rays, lines, {{"fill", p.fill}, {"fill-opacity", "0.85"}}, thin);
@@ -147,10 +161,12 @@ void draw_plane(Writer& w, const PanelData& a, const PanelData& polar, double wi
       w.open("g", {{"class", cls}, {"data-v", to_string((*g.m)[i])}, {"data-cone", p.cone}});
       Stroke s = p.edge;
       s.dash = "";
-      svg::arrow(w, line ? c - 0.8 * r * u : c, c + 0.8 * r * u, s, line, 12);
-      const std::string anchor = u.x > 0.3 ? "start" : u.x < -0.3 ? "end" : "middle";
-      text(w, c + (0.8 * r + 10) * u + Pt{0, u.y > 0.3 ? fs : u.y < -0.3 ? -0.2 * fs : 0.35 * fs},
-           g.prefix + std::to_string(i + 1), fs * 1.1, anchor, "bold", p.edge.color);
+      svg::arrow(w, line ? c - r * u : c, c + r * u, s, line, 12);
+      svg::label_beside(w, c + r * u, u, 8, g.prefix + std::to_string(i + 1), fs * 1.1, "bold",
+                        p.edge.color);
+      if (line)
+        svg::label_beside(w, c - r * u, -1.0 * u, 8, "-" + g.prefix + std::to_string(i + 1),
+                          fs * 1.1, "bold", p.edge.color);
       w.close();
     }
   };
@@ -161,12 +177,12 @@ void draw_plane(Writer& w, const PanelData& a, const PanelData& polar, double wi
   w.leaf("circle", {{"cx", num(c.x)}, {"cy", num(c.y)}, {"r", "3"}, {"fill", "#000"}});
   double x = 20 + side + 30, y = 90;
   for (const PanelData* p : {&a, &polar}) {
-    text(w, {x, y}, p->title + " = " + span_name(*p), fs * 1.08, "start", "bold", p->edge.color);
+    svg::label(w, {x, y}, heading(*p), fs * 1.08, "start", "bold", p->edge.color);
     y = list_vectors(w, x, y + 1.4 * fs, fs, *p, 8) + 0.8 * fs;
   }
-  text(w, {x, y}, "A: shaded, solid edges", fs);
-  text(w, {x, y + 1.3 * fs}, "A*: hatched, dashed edges", fs);
-  text(w, {x, y + 2.6 * fs}, "A* = span{a} = face{u} (Theorem 1)", fs);
+  svg::label(w, {x, y}, "A: shaded, solid edges", fs);
+  svg::label(w, {x, y + 1.3 * fs}, "A*: hatched, dashed edges", fs);
+  svg::label(w, {x, y + 2.6 * fs}, "A* = span{a} = face{u} (Theorem 1)", fs);
 }
 
 // ---- R^3: a plane section of each cone ------------------------------------------------
@@ -200,16 +216,19 @@ std::vector<Vert> clip(const std::vector<Vert>& poly, double gs, double gt, doub
 void draw_section(Writer& w, const PanelData& p, Pt lo, Pt hi, double fs) {
   w.open("g", {{"class", "panel"}, {"data-cone", p.cone}});
   const Pt mid = 0.5 * (lo + hi);
-  text(w, {mid.x, lo.y + 1.2 * fs}, p.title, fs * 1.25, "middle", "bold", p.edge.color);
+  svg::label(w, {mid.x, lo.y + 1.2 * fs}, p.title, fs * 1.25, "middle", "bold", p.edge.color);
   const Matrix& rays = *p.rays.m;
   const Matrix& lines = *p.lines.m;
   if (rays.empty() && lines.empty()) {
     w.leaf("circle", {{"cx", num(mid.x)}, {"cy", num(mid.y)}, {"r", "4"}, {"fill", "#000"}});
-    text(w, mid + Pt{0, 2 * fs}, "{0}: the origin alone", fs, "middle");
+    svg::label(w, mid + Pt{0, 2 * fs}, "{0}: the origin alone", fs, "middle");
     return w.close();
   }
-  // w: inside the cone. Pointed: -sum of unit face rows, positive on every nonzero element.
-  // With lines: the sum of the rays made orthogonal to the lines (Gram-Schmidt).
+  // w: inside the cone. Pointed: -sum of unit face rows, positive on every nonzero element,
+  // so the section is a bounded polygon with the rays as vertices. With lines: the rays
+  // made orthogonal to the lines (Gram-Schmidt), tilted toward the lines; a plane parallel
+  // to the lines would show the whole plane, a tilted one shows the faces meeting at the
+  // images of the lines.
   std::vector<V3> basis;
   for (const Vector& l : lines) {
     V3 v = to_v3(l);
@@ -225,6 +244,8 @@ void draw_section(Writer& w, const PanelData& p, Pt lo, Pt hi, double fs) {
       for (const V3& b : basis) v = plus(v, scaled(b, -dot3(v, b)));
       wv = plus(wv, unit3(v));
     }
+    wv = unit3(wv);
+    for (const V3& b : basis) wv = plus(wv, scaled(b, 0.6));
   }
   if (len3(wv) < 1e-12) wv = lines.empty() ? V3{0, 0, 1} : unit3(to_v3(lines[0]));
   wv = unit3(wv);
@@ -246,8 +267,10 @@ void draw_section(Writer& w, const PanelData& p, Pt lo, Pt hi, double fs) {
     marks.push_back({dot3(v, e1), dot3(v, e2), (line ? "±" : "") + name, to_string(x)});
     extent = std::max({extent, std::abs(marks.back().s), std::abs(marks.back().t)});
   };
-  for (std::size_t i = 0; i < rays.size(); ++i) image(rays[i], p.rays.prefix + std::to_string(i + 1), false);
-  for (std::size_t i = 0; i < lines.size(); ++i) image(lines[i], p.lines.prefix + std::to_string(i + 1), true);
+  for (std::size_t i = 0; i < rays.size(); ++i)
+    image(rays[i], p.rays.prefix + std::to_string(i + 1), false);
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    image(lines[i], p.lines.prefix + std::to_string(i + 1), true);
   const bool bounded = lines.empty();
   const double big = std::max(extent, 0.5) * (bounded ? 1.5 : 2.0);
   std::vector<Vert> poly = {{-big, -big, -1}, {big, -big, -1}, {big, big, -1}, {-big, big, -1}};
@@ -257,24 +280,38 @@ void draw_section(Writer& w, const PanelData& p, Pt lo, Pt hi, double fs) {
     // g . (w + s e1 + t e2) <= 0, with w . x = 1 at the point w itself (|w| = 1).
     poly = clip(poly, dot3(g, e1), dot3(g, e2), -dot3(g, wv), tag);
   };
-  for (std::size_t i = 0; i < nf && !poly.empty(); ++i) constrain((*p.faces.m)[i], static_cast<int>(i), 1);
+  for (std::size_t i = 0; i < nf && !poly.empty(); ++i)
+    constrain((*p.faces.m)[i], static_cast<int>(i), 1);
   for (std::size_t j = 0; j < p.eqs.m->size() && !poly.empty(); ++j) {
     constrain((*p.eqs.m)[j], static_cast<int>(nf + j), 1);
     constrain((*p.eqs.m)[j], static_cast<int>(nf + j), -1);
   }
-  // Fit the section (bounded) or the square (unbounded) into the panel.
-  double r = bounded ? 0 : big;
-  for (const Vert& v : poly) r = std::max({r, std::abs(v.s), std::abs(v.t)});
-  if (!(r > 0)) r = 1;
-  const double scale = 0.5 * std::min(hi.x - lo.x - 110, hi.y - lo.y - 3.5 * fs - 70) / r;
-  const Pt centre = mid + Pt{0, 0.9 * fs};
-  auto at = [&](double s, double t) { return centre + Pt{scale * s, -scale * t}; };
+  // Fit the section and the marks into the panel, centred.
+  Pt blo{1e300, 1e300}, bhi{-1e300, -1e300};
+  auto widen = [&](double s, double t) {
+    blo = {std::min(blo.x, s), std::min(blo.y, t)};
+    bhi = {std::max(bhi.x, s), std::max(bhi.y, t)};
+  };
+  for (const Vert& v : poly) widen(v.s, v.t);
+  for (const Mark& m : marks) widen(m.s, m.t);
+  if (blo.x > bhi.x) widen(0, 0);
+  const double span = std::max({bhi.x - blo.x, bhi.y - blo.y, 1e-9});
+  const double bw = std::max(bhi.x - blo.x, 0.3 * span), bh = std::max(bhi.y - blo.y, 0.3 * span);
+  // Between the panel's title and its caption, with room for the labels around.
+  const double top = lo.y + 2 * fs, bottom = hi.y - 1.6 * fs;
+  const double scale = std::min((hi.x - lo.x - 120) / bw, (bottom - top - 80) / bh);
+  const Pt centre{mid.x, 0.5 * (top + bottom)};
+  const Pt bc = 0.5 * (blo + bhi);
+  auto at = [&](double s, double t) {
+    return centre + Pt{scale * (s - bc.x), -scale * (t - bc.y)};
+  };
   std::vector<Pt> pts;
   Pt mean{0, 0};
   for (const Vert& v : poly) pts.push_back(at(v.s, v.t)), mean = mean + at(v.s, v.t);
   if (!pts.empty()) mean = (1.0 / static_cast<double>(pts.size())) * mean;
   if (pts.size() >= 2) {
     w.leaf("path", {{"d", svg::polyline_path(pts, true)}, {"fill", p.fill}, {"stroke", "none"}});
+    std::vector<int> labelled;
     for (std::size_t i = 0; i < poly.size(); ++i) {
       const Pt a = pts[i], b = pts[(i + 1) % pts.size()];
       if (svg::norm(b - a) < 0.5) continue;
@@ -288,12 +325,19 @@ void draw_section(Writer& w, const PanelData& p, Pt lo, Pt hi, double fs) {
       const bool eq = static_cast<std::size_t>(e) >= nf;
       const Named& g = eq ? p.eqs : p.faces;
       const std::size_t k = eq ? static_cast<std::size_t>(e) - nf : static_cast<std::size_t>(e);
+      // A section that lies in an equality's plane is flat: its "edges" there are the
+      // section itself, and the listing below names the equalities.
+      if (eq || std::find(labelled.begin(), labelled.end(), e) != labelled.end()) {
+        w.leaf("path", path);
+        continue;
+      }
+      labelled.push_back(e);
       w.open("g", {{"class", "face"}, {"data-v", to_string((*g.m)[k])}});
       w.leaf("path", path);
       Pt out = svg::unit(0.5 * (a + b) - mean);
       if (svg::norm(out) == 0) out = svg::unit(Pt{-(b - a).y, (b - a).x});
-      text(w, 0.5 * (a + b) + 14.0 * out + Pt{0, 0.35 * fs}, g.prefix + std::to_string(k + 1), fs,
-           "middle", "bold", p.edge.color);
+      svg::label(w, 0.5 * (a + b) + 14.0 * out + Pt{0, 0.35 * fs}, g.prefix + std::to_string(k + 1),
+                 fs, "middle", "bold", p.edge.color);
       w.close();
     }
   }
@@ -303,16 +347,18 @@ void draw_section(Writer& w, const PanelData& p, Pt lo, Pt hi, double fs) {
     w.leaf("circle", {{"cx", num(q.x)}, {"cy", num(q.y)}, {"r", "4"}, {"fill", "#000"}});
     Pt out = svg::unit(q - mean);
     if (svg::norm(out) == 0) out = {0.7, -0.7};
-    const std::string anchor = out.x > 0.3 ? "start" : out.x < -0.3 ? "end" : "middle";
-    text(w, q + 12.0 * out + Pt{0, out.y > 0.3 ? fs : out.y < -0.3 ? -0.2 * fs : 0.35 * fs}, m.name,
-         fs, anchor, "bold");
+    svg::label_beside(w, q, out, 10, m.name, fs, "bold");
     w.close();
   }
   const std::string where = "cut by w·x = 1, w ≈ (" + num(wv[0]) + ", " + num(wv[1]) + ", " +
                             num(wv[2]) + ")" + (bounded ? "" : "; unbounded, clipped");
-  text(w, {mid.x, hi.y - 0.6 * fs}, where, fs * 0.9, "middle", "normal", "#333");
-  w.leaf("rect", {{"x", num(lo.x)}, {"y", num(lo.y)}, {"width", num(hi.x - lo.x)},
-                  {"height", num(hi.y - lo.y)}, {"fill", "none"}, {"stroke", "#bbb"}});
+  svg::label(w, {mid.x, hi.y - 0.6 * fs}, where, fs * 0.9, "middle", "normal", "#333");
+  w.leaf("rect", {{"x", num(lo.x)},
+                  {"y", num(lo.y)},
+                  {"width", num(hi.x - lo.x)},
+                  {"height", num(hi.y - lo.y)},
+                  {"fill", "none"},
+                  {"stroke", "#bbb"}});
   w.close();
 }
 
@@ -324,21 +370,35 @@ void write_cone_svg(std::ostream& out, const Cone& cone, const std::string& labe
   if (d != 2 && d != 3)
     throw InputError("plot draws cones of R^2 and R^3; this cone lives in R^" + std::to_string(d));
   const double fs = std::max(12.0, options.font_size);
-  const double width = std::max(options.width, 640.0), height = std::max(options.height, 480.0);
+  // At least 640 x 480, the room the two panels and the lists need (NaN also gives that).
+  const double width = std::isfinite(options.width) ? std::max(options.width, 640.0) : 640;
+  const double height = std::isfinite(options.height) ? std::max(options.height, 480.0) : 480;
   const SpanForm& span = cone.span();
   const FaceForm& face = cone.face();
   // A* = span{a} + lin{e} = face{u} with equalities l (Theorem 1): the same vectors.
-  const PanelData a{"A", "A", {&span.rays, "u"}, {&span.lines, "l"}, {&face.inequalities, "a"},
-                    {&face.equalities, "e"}, kConeEdge, kConeFill};
-  const PanelData polar{"polar", "A*", {&face.inequalities, "a"}, {&face.equalities, "e"},
-                        {&span.rays, "u"}, {&span.lines, "l"}, kPolarEdge, kPolarFill};
+  const PanelData a{"A",
+                    "A",
+                    {&span.rays, "u"},
+                    {&span.lines, "l"},
+                    {&face.inequalities, "a"},
+                    {&face.equalities, "e"},
+                    kConeEdge,
+                    kConeFill};
+  const PanelData polar{"polar",
+                        "A*",
+                        {&face.inequalities, "a"},
+                        {&face.equalities, "e"},
+                        {&span.rays, "u"},
+                        {&span.lines, "l"},
+                        kPolarEdge,
+                        kPolarFill};
   const std::string title = !options.title.empty() ? options.title
-                            : label.empty()        ? "a cone of R^" + std::to_string(d) + " and its polar"
-                                                   : label + ": a cone and its polar";
+                            : label.empty() ? "a cone of R^" + std::to_string(d) + " and its polar"
+                                            : label + ": a cone and its polar";
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   Writer w(out);
   begin_svg(w, width, height, title);
-  text(w, {16, 34}, title, 1.4 * fs, "start", "bold");
+  svg::label(w, {16, 34}, title, 1.4 * fs, "start", "bold");
   if (d == 2) {
     draw_plane(w, a, polar, width, height, fs);
   } else {
@@ -349,7 +409,7 @@ void write_cone_svg(std::ostream& out, const Cone& cone, const std::string& labe
     double y = bottom + 1.6 * fs;
     for (const PanelData* p : {&a, &polar}) {
       const double x = p == &a ? 20 : 36 + pw;
-      text(w, {x, y}, p->title + " = " + span_name(*p), fs, "start", "bold", p->edge.color);
+      svg::label(w, {x, y}, heading(*p), fs, "start", "bold", p->edge.color);
       list_vectors(w, x, y + 1.35 * fs, fs, *p, 6);
     }
   }

@@ -36,11 +36,21 @@ std::string escape(const std::string& s) {
   out.reserve(s.size());
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
       default:
         // Control characters other than tab and newline are not allowed in XML 1.0.
         if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n') out += c;
@@ -95,7 +105,7 @@ void Writer::finish() {
 
 Attrs stroke_attrs(const Stroke& s) {
   Attrs a = {{"fill", "none"}, {"stroke", s.color}, {"stroke-width", num(s.width)}};
-  if (!s.dash.empty()) a.emplace_back("stroke-dasharray", s.dash);
+  if (*s.dash) a.emplace_back("stroke-dasharray", s.dash);
   return a;
 }
 
@@ -147,9 +157,7 @@ void arc_arrow(Writer& w, Pt c, double r, double a0, double a1, const Stroke& s,
   for (auto& kv : stroke_attrs(s)) attrs.push_back(kv);
   w.leaf("path", attrs);
   // The head points along the tangent in the direction of travel (y down in pixels).
-  auto tangent = [&](double a, double sgn) {
-    return Pt{-std::sin(a) * sgn, -std::cos(a) * sgn};
-  };
+  auto tangent = [&](double a, double sgn) { return Pt{-std::sin(a) * sgn, -std::cos(a) * sgn}; };
   head_at(w, on_circle(c, r, a1), tangent(a1 - sense * trim * 0.5, sense), s, head);
   if (both) head_at(w, on_circle(c, r, a0), tangent(a0 + sense * trim * 0.5, -sense), s, head);
 }
@@ -166,7 +174,7 @@ std::string polyline_path(const std::vector<Pt>& pts, bool closed) {
   std::string d;
   for (std::size_t i = 0; i < pts.size(); ++i) {
     d += (i == 0 ? "M" : " L");
-    d += num(pts[i].x) + " " + num(pts[i].y);
+    d.append(num(pts[i].x)).append(" ").append(num(pts[i].y));
   }
   if (closed && !pts.empty()) d += " Z";
   return d;
@@ -198,7 +206,11 @@ void hatch_pattern(Writer& w, const std::string& id, const std::string& color, d
                      {"width", "8"},
                      {"height", "8"},
                      {"patternTransform", "rotate(" + num(angle) + ")"}});
-  w.leaf("line", {{"x1", "0"}, {"y1", "0"}, {"x2", "0"}, {"y2", "8"}, {"stroke", color},
+  w.leaf("line", {{"x1", "0"},
+                  {"y1", "0"},
+                  {"x2", "0"},
+                  {"y2", "8"},
+                  {"stroke", color},
                   {"stroke-width", "2.5"}});
   w.close();
 }
@@ -208,7 +220,11 @@ std::vector<double> direction(const Vector& v) {
   for (const Integer& x : v) big = std::max(big, Integer(abs(x)));
   std::vector<double> out(v.size(), 0.0);
   if (big == 0) return out;
-  for (std::size_t i = 0; i < v.size(); ++i) out[i] = Rational(v[i], big).get_d();
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    Rational q(v[i], big);
+    q.canonicalize();
+    out[i] = q.get_d();
+  }
   return out;
 }
 
@@ -247,9 +263,94 @@ bool cone_sector(Writer& w, Pt c, double r, const std::vector<Pt>& rays,
   for (const auto& kv : fill) attrs.push_back(kv);
   attrs.emplace_back("stroke", edge.color);
   attrs.emplace_back("stroke-width", num(edge.width));
-  if (!edge.dash.empty()) attrs.emplace_back("stroke-dasharray", edge.dash);
+  if (*edge.dash) attrs.emplace_back("stroke-dasharray", edge.dash);
   w.leaf("path", attrs);
   return true;
+}
+
+void label(Writer& w, Pt at, const std::string& s, double size, const std::string& anchor,
+           const std::string& weight, const std::string& color, const Attrs& extra) {
+  Attrs attrs = extra;
+  for (auto kv : Attrs{{"x", num(at.x)},
+                       {"y", num(at.y)},
+                       {"font-size", num(size)},
+                       {"font-family", kFont},
+                       {"font-weight", weight},
+                       {"text-anchor", anchor},
+                       {"fill", color}})
+    attrs.push_back(std::move(kv));
+  w.text("text", attrs, s);
+}
+
+void label_beside(Writer& w, Pt p, Pt u, double gap, const std::string& s, double size,
+                  const std::string& weight, const std::string& color, Pt lo, Pt hi) {
+  u = unit(u);
+  const double tw = text_width(s, size);
+  auto place = [&](Pt v, std::string& anchor, double& left) {
+    anchor = v.x > 0.35 ? "start" : v.x < -0.35 ? "end" : "middle";
+    // The baseline: below p the text hangs from its top, above p it stands on it.
+    const double dy = v.y > 0.35 ? 0.8 * size : v.y < -0.35 ? -0.1 * size : 0.35 * size;
+    const Pt at = p + gap * v + Pt{0, dy};
+    left = anchor == "start" ? at.x : anchor == "end" ? at.x - tw : at.x - tw / 2;
+    return at;
+  };
+  auto fits = [&](double left) {
+    return !(lo.x < hi.x) || (left >= lo.x + 4 && left + tw <= hi.x - 4);
+  };
+  std::string anchor;
+  double left = 0;
+  Pt at = place(u, anchor, left);
+  if (!fits(left)) {
+    // Mirrored to the other side first; shifted inside the bounds if that fails too.
+    std::string anchor2;
+    double left2 = 0;
+    const Pt at2 = place({-u.x, u.y}, anchor2, left2);
+    if (fits(left2)) {
+      at = at2, anchor = anchor2;
+    } else if (left + tw > hi.x - 4) {
+      at.x -= left + tw - (hi.x - 4);
+    } else {
+      at.x += lo.x + 4 - left;
+    }
+  }
+  if (lo.y < hi.y) at.y = std::clamp(at.y, lo.y + size, hi.y - 4);
+  label(w, at, s, size, anchor, weight, color);
+}
+
+std::vector<std::string> wrap(const std::string& s, double max_w, double size) {
+  std::vector<std::string> pieces;  // split after ", " and, for long pieces, at spaces
+  std::size_t start = 0;
+  while (start < s.size()) {
+    std::size_t end = s.find(", ", start);
+    end = end == std::string::npos ? s.size() : end + 2;
+    const std::string piece = s.substr(start, end - start);
+    if (text_width(piece, size) <= max_w) {
+      pieces.push_back(piece);
+    } else {
+      for (std::size_t a = 0; a < piece.size();) {
+        std::size_t b = piece.find(' ', a);
+        b = b == std::string::npos ? piece.size() : b + 1;
+        pieces.push_back(piece.substr(a, b - a));
+        a = b;
+      }
+    }
+    start = end;
+  }
+  std::vector<std::string> lines;
+  std::string line;
+  bool content = false;  // the line holds more than its indentation
+  for (const std::string& piece : pieces) {
+    if (content && text_width(line + piece, size) > max_w) {
+      while (!line.empty() && line.back() == ' ') line.pop_back();
+      lines.push_back(line);
+      line = "    ";
+    }
+    line += piece;
+    content = true;
+  }
+  while (!line.empty() && line.back() == ' ') line.pop_back();
+  if (!line.empty()) lines.push_back(line);
+  return lines;
 }
 
 double text_width(const std::string& s, double font_size) {

@@ -54,11 +54,12 @@ class Writer {
   std::vector<std::string> stack_;
 };
 
-/// A stroke style: width, dash pattern ("" = solid), colour.
+/// A stroke style: colour, width, dash pattern ("" = solid). Plain pointers so that styles
+/// can be constants.
 struct Stroke {
-  std::string color = "#000";
+  const char* color = "#000";
   double width = 1.5;
-  std::string dash;
+  const char* dash = "";
 };
 
 /// Attributes of a stroke without fill.
@@ -98,6 +99,25 @@ std::vector<double> direction(const Vector& v);
 /// returns false then.
 bool cone_sector(Writer& w, Pt c, double r, const std::vector<Pt>& rays,
                  const std::vector<Pt>& lines, const Attrs& fill, const Stroke& edge);
+
+/// The pictures' font: common sans-serif families, so no font has to be fetched.
+inline constexpr const char* kFont = "DejaVu Sans, Helvetica, Arial, sans-serif";
+
+/// A <text> element at `at` (its baseline) in the pictures' font; `extra` attributes first.
+void label(Writer& w, Pt at, const std::string& s, double size, const std::string& anchor = "start",
+           const std::string& weight = "normal", const std::string& color = "#000",
+           const Attrs& extra = {});
+
+/// A label `gap` pixels from p in the direction u (pixels, y down), anchored and shifted
+/// so that the text grows away from p whatever the direction. When lo < hi, the label is
+/// moved to stay within the box [lo, hi] (mirrored sideways first).
+void label_beside(Writer& w, Pt p, Pt u, double gap, const std::string& s, double size,
+                  const std::string& weight = "normal", const std::string& color = "#000",
+                  Pt lo = {}, Pt hi = {});
+
+/// Greedy line breaking to max_w pixels: after commas first, at spaces when a piece
+/// between commas is too long by itself. Continuation lines are indented.
+std::vector<std::string> wrap(const std::string& s, double max_w, double size);
 
 /// Approximate width of a text in pixels, for layout (0.6 em per character).
 double text_width(const std::string& s, double font_size);

@@ -7,3 +7,12 @@ target_compile_definitions(test_cli PRIVATE
   POLYCONE_CLI_PATH="$<TARGET_FILE:polycone_cli>"
   POLYCONE_CLI_DATA="${CMAKE_CURRENT_SOURCE_DIR}"
   POLYCONE_VERSION="${PROJECT_VERSION}")
+
+# test_cli_ops: the cone subcommands (dual, intersect, sum, project, info, test) on the
+# cones in cones/, with their JSON certificates checked exactly.
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+polycone_add_test(test_cli_ops test_cli_ops.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_ops polycone_cli)
+target_compile_definitions(test_cli_ops PRIVATE
+  POLYCONE_CLI_PATH="$<TARGET_FILE:polycone_cli>"
+  POLYCONE_CLI_DATA="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -11,23 +11,31 @@
 //     maps a scene point (x, y) to user coordinates (s x + tx, -s y + ty) (y up becomes y
 //     down). Shapes are written in user coordinates, so strokes, arrowheads and text keep
 //     their size; data-x / data-y carry exact scene coordinates where they matter.
-//   <g class="part" data-source="outline|hull|none">  the body.
+//   <g class="part" data-source="outline|hull|none">  the body (its outline, else the
+//     convex hull of the contact points); <g class="centroid" data-x data-y>, its area
+//     centroid, exact, where translations and forces are drawn from.
+//   <g class="friction-cone" data-mu>  at each contact with friction.
 //   <g class="contact" id="contact-K" data-name data-kind="single|all|any" data-x data-y>
 //     one per contact, in file order; inside it <circle class="contact-point" cx cy> sits
 //     exactly on the contact point, and one <g class="normal"> per normal.
 //   <g class="displacement-ray" data-kind="translation|rotation" data-dq data-piece>
 //     one per drawn admissible ray: the rays of the translational directions (arrows from
-//     the centroid), and the extreme rays of the pieces of A that rotate (dtheta != 0:
-//     instantaneous centre c = (-dy/dtheta, dx/dtheta) with a curved arrow giving the
-//     sense; data-cx / data-cy). A piece's rays with dtheta = 0 lie in the translational
-//     directions and are drawn there once.
+//     the centroid), and the extreme rays of the pieces of A that rotate (dtheta != 0):
+//     their instantaneous centre c = (-dy/dtheta, dx/dtheta) (data-cx, data-cy, exact) with
+//     a curved arrow giving the sense, tagged R1, R2, .. and keyed in the side panel. A
+//     piece's rays with dtheta = 0 lie in the translational directions and are drawn there
+//     once. A centre far from the part is pinned to the border (data-offscreen="true").
 //   <g class="displacement-line" ...>  the same for lines (both senses, two heads).
 //   <g class="force-wedge">  the forces through the centroid that the contacts balance,
-//     { f | (f, c x f) in F }, shaded at the centroid, when that cone is not {0}.
-//   <g class="force-ray" data-wrench> / <g class="force-line" data-wrench>  each generator
-//     of F's minimal span form: its line of action p x f = m, or a couple when f = 0.
+//     { f | (f, c x f) in F }, hatched at the centroid, when that cone is not {0}.
+//   <g class="force-couple" data-sense="+|-|both">  the pure couples in F, if any.
+//   <g class="force-ray|force-line" data-wrench>  the line of action p x f = m of each
+//     generator of F's minimal span form with f != 0 (one head: its sense; two: both).
+//     Left out when F holds both couples: every balanced force may then move to any
+//     parallel line, and the wedge at the centroid already shows them all.
 //   <g class="verdicts"> with <text class="verdict" data-test="form-closure|accessible|
-//     force-closure" data-value="yes|no">, a <g class="legend">, and <text class="title">.
+//     force-closure" data-value="yes|no">, <g class="sets">, <g class="legend"> (only the
+//     glyphs drawn), and <text class="title">.
 #include <iosfwd>
 #include <string>
 
@@ -39,7 +47,7 @@ namespace polycone {
 
 struct SvgOptions {
   /// Size of the picture in pixels (the viewBox is the same). The default fits a laptop
-  /// screen and an A4 page.
+  /// screen and an A4 page; sizes below 640 x 480 are raised to it.
   double width = 980;
   double height = 660;
   /// Body text size in pixels; titles are larger. 14 keeps text readable on screen and in

@@ -1,0 +1,211 @@
+#include "cone_io.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <utility>
+
+#include "command.hpp"
+#include "polycone/errors.hpp"
+#include "polycone/io/cdd_cone.hpp"
+
+namespace polycone::cli {
+namespace {
+
+bool is_zero_after_first(const std::vector<Rational>& row) {
+  return std::all_of(row.begin() + 1, row.end(), [](const Rational& x) { return sgn(x) == 0; });
+}
+
+bool in_linearity(const CddMatrix& m, std::size_t i) {
+  return std::binary_search(m.linearity.begin(), m.linearity.end(), i);
+}
+
+// A row with a nonzero first entry that only restates the origin (see read_cone_file).
+bool is_origin_row(const CddMatrix& m, std::size_t i) {
+  const std::vector<Rational>& row = m.rows[i];
+  return sgn(row.front()) > 0 && !in_linearity(m, i) && is_zero_after_first(row);
+}
+
+// The matrix without its origin rows, the linearity renumbered. Throws for a polyhedron.
+CddMatrix homogeneous_part(const CddMatrix& m, const std::string& path) {
+  CddMatrix out = m;
+  out.rows.clear();
+  out.linearity.clear();
+  for (std::size_t i = 0; i < m.rows.size(); ++i) {
+    const std::vector<Rational>& row = m.rows[i];
+    if (row.empty() || sgn(row.front()) == 0) {
+      if (in_linearity(m, i)) out.linearity.push_back(out.rows.size());
+      out.rows.push_back(row);
+    } else if (!is_origin_row(m, i)) {
+      throw InputError(path +
+                       ": expected a cone (homogeneous cdd file: first column all zero); "
+                       "polytopes and polyhedra are for `polycone convert` (row " +
+                       std::to_string(i + 1) + " begins with " + row.front().get_str() + ")");
+    }
+  }
+  return out;
+}
+
+template <class Form>
+void write_form(const Form& form, const std::string& output) {
+  const CddMatrix m = cdd_matrix_of(form, /*homogeneous=*/true);
+  if (output.empty()) {
+    write_cdd(std::cout, m);
+    std::cout.flush();
+    if (!std::cout) throw OutputError("cannot write to the standard output");
+    return;
+  }
+  std::ofstream out(output, std::ios::binary | std::ios::trunc);
+  if (!out) throw OutputError(output + ": cannot open for writing: " + std::strerror(errno));
+  write_cdd(out, m);
+  out.close();
+  if (!out) throw OutputError(output + ": cannot write");
+}
+
+// Indented like dump(2), but an array of numbers stays on one line, as in the reports of
+// `polycone analyze` (src/io/report_json.cpp): one number per line would bury the vectors.
+void pretty(std::ostream& out, const Json& j, int indent) {
+  const std::string pad(static_cast<std::size_t>(indent), ' ');
+  const std::string inner(static_cast<std::size_t>(indent + 2), ' ');
+  if (j.is_object() && !j.empty()) {
+    out << "{\n";
+    bool first = true;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      out << (first ? "" : ",\n") << inner << Json(it.key()).dump() << ": ";
+      pretty(out, it.value(), indent + 2);
+      first = false;
+    }
+    out << '\n' << pad << '}';
+  } else if (j.is_array() &&
+             !std::all_of(j.begin(), j.end(), [](const Json& x) { return x.is_primitive(); })) {
+    out << "[\n";
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      out << (i == 0 ? "" : ",\n") << inner;
+      pretty(out, j[i], indent + 2);
+    }
+    out << '\n' << pad << ']';
+  } else {
+    out << j.dump();
+  }
+}
+
+}  // namespace
+
+ConeFile read_cone_file(const std::string& path) {
+  const CddMatrix m = homogeneous_part(read_cdd_file(path), path);
+  try {
+    if (m.representation == Representation::H) {
+      return ConeFile{path, Representation::H, Cone::from_face(face_form_of(m))};
+    }
+    return ConeFile{path, Representation::V, Cone::from_span(span_form_of(m))};
+  } catch (const ParseError&) {
+    throw;
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
+  }
+}
+
+void require_same_dimension(const ConeFile& a, const ConeFile& b) {
+  const std::size_t da = a.cone.ambient_dim(), db = b.cone.ambient_dim();
+  if (da == db) return;
+  throw InputError(a.path + " is a cone in R^" + std::to_string(da) + " but " + b.path +
+                   " is a cone in R^" + std::to_string(db) +
+                   ": the two cones must live in the same space");
+}
+
+void write_cone_form(const FaceForm& face, const std::string& output) { write_form(face, output); }
+
+void write_cone_form(const SpanForm& span, const std::string& output) { write_form(span, output); }
+
+std::vector<Rational> parse_vector(const std::string& text, std::size_t dim,
+                                   const std::string& option, const std::string& file) {
+  std::vector<Rational> v;
+  std::string item;
+  const auto flush = [&] {
+    if (item.empty()) return;
+    Rational x;
+    if (!parse_rational(item, x)) {
+      throw InputError(option + ": '" + item + "' is not a number (entry " +
+                       std::to_string(v.size() + 1) + "; expected integers, p/q or decimals)");
+    }
+    v.push_back(x);
+    item.clear();
+  };
+  for (const char c : text) {
+    if (c == ' ' || c == '\t' || c == '\n' || c == ',') {
+      flush();
+    } else {
+      item += c;
+    }
+  }
+  flush();
+  if (v.size() != dim) {
+    throw InputError(option + " has " + std::to_string(v.size()) + " number" +
+                     (v.size() == 1 ? "" : "s") + " but " + file + " is a cone in R^" +
+                     std::to_string(dim) + ": expected " + std::to_string(dim));
+  }
+  return v;
+}
+
+Method method_of(const std::string& name) {
+  if (name == "lp") return Method::lp;
+  if (name == "conversion") return Method::conversion;
+  return Method::automatic;
+}
+
+void print_json(const Json& json) {
+  pretty(std::cout, json, 0);
+  std::cout << '\n' << std::flush;
+  if (!std::cout) throw OutputError("cannot write to the standard output");
+}
+
+void print_text(const std::string& text) {
+  std::cout << text << std::flush;
+  if (!std::cout) throw OutputError("cannot write to the standard output");
+}
+
+std::string to_text(const std::vector<Rational>& v) {
+  if (v.empty()) return "(empty)";
+  std::string s;
+  for (const Rational& x : v) {
+    if (!s.empty()) s += ' ';
+    s += x.get_str();
+  }
+  return s;
+}
+
+std::string to_text_vector(const Vector& v) {
+  return to_text(std::vector<Rational>(v.begin(), v.end()));
+}
+
+Json json_number(const Integer& x) {
+  if (x.fits_slong_p()) return Json(x.get_si());
+  return Json(x.get_str());
+}
+
+Json json_number(const Rational& x) {
+  if (x.get_den() == 1) return json_number(Integer(x.get_num()));
+  return Json(x.get_str());
+}
+
+Json json_vector(const Vector& v) {
+  Json a = Json::array();
+  for (const Integer& x : v) a.push_back(json_number(x));
+  return a;
+}
+
+Json json_vector(const std::vector<Rational>& v) {
+  Json a = Json::array();
+  for (const Rational& x : v) a.push_back(json_number(x));
+  return a;
+}
+
+Json json_matrix(const Matrix& m) {
+  Json a = Json::array();
+  for (const Vector& v : m) a.push_back(json_vector(v));
+  return a;
+}
+
+}  // namespace polycone::cli

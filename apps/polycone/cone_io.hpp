@@ -1,0 +1,67 @@
+#pragma once
+// What the cone subcommands (dual, intersect, sum, project, info, test) share: reading a
+// cone file, writing a cdd result, parsing vectors and methods, and rendering numbers as
+// text or JSON.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "polycone/cone/cone.hpp"
+#include "polycone/cone/decisions.hpp"
+#include "polycone/io/cdd_format.hpp"
+
+namespace polycone::cli {
+
+using Json = nlohmann::ordered_json;
+
+/// A cone read from a cdd file, in the form the file gives (H: face form, V: span form).
+struct ConeFile {
+  std::string path;
+  Representation representation = Representation::H;
+  Cone cone;
+};
+
+/// Reads a homogeneous cdd file (first column all zero) as a cone.
+///
+/// Two kinds of rows with a nonzero first entry describe no more than the origin and are
+/// dropped, so that every cone polycone writes can be read back: the V point `t 0 .. 0`
+/// (t > 0), which is how cddlib and polycone write the cone {0}, and the H row `b 0 .. 0`
+/// with b > 0, the always-true `b >= 0` that `convert` writes for it.
+/// @throws InputError "PATH: expected a cone (...)" for any other inhomogeneous file (a
+///   polytope or polyhedron), and the reader's ParseError for a malformed file.
+ConeFile read_cone_file(const std::string& path);
+
+/// @throws InputError naming both files and their dimensions when the cones live in
+///   different spaces.
+void require_same_dimension(const ConeFile& a, const ConeFile& b);
+
+/// Writes a face form as a homogeneous H file, or a span form as a homogeneous V file, to
+/// `output` (stdout when empty). @throws OutputError when the output cannot be written.
+void write_cone_form(const FaceForm& face, const std::string& output);
+void write_cone_form(const SpanForm& span, const std::string& output);
+
+/// Parses the numbers of `text` (integers, p/q or decimals, separated by blanks or
+/// commas) into a vector of R^dim. `option` names the option in messages, `file` the cone.
+/// @throws InputError on a non-number or a wrong count.
+std::vector<Rational> parse_vector(const std::string& text, std::size_t dim,
+                                   const std::string& option, const std::string& file);
+
+/// "auto", "lp" or "conversion" (the values the --method option accepts).
+Method method_of(const std::string& name);
+
+/// Writes `json` (indented) or `text` to stdout. @throws OutputError if stdout fails.
+void print_json(const Json& json);
+void print_text(const std::string& text);
+
+/// "1 -2 3/4"; "(empty)" for no entries.
+std::string to_text(const std::vector<Rational>& v);
+std::string to_text_vector(const Vector& v);
+
+/// Integers as JSON numbers (decimal strings past 64 bits), other rationals as "p/q".
+Json json_number(const Integer& x);
+Json json_number(const Rational& x);
+Json json_vector(const Vector& v);
+Json json_vector(const std::vector<Rational>& v);
+Json json_matrix(const Matrix& m);
+
+}  // namespace polycone::cli

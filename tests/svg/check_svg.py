@@ -1,0 +1,371 @@
+#!/usr/bin/env python3
+"""Checks the SVG pictures of `polycone analyze --svg` and `polycone plot --svg`.
+
+  structure  well-formed XML (xml.etree), one group per contact at its scene coordinates,
+             displacement arrows and lines of action counted against the JSON report,
+             verdicts, readable fonts, text inside the picture, bad inputs give exit code 2.
+  render     rsvg-convert (Debian librsvg2-bin) renders every picture to PNG; a small PNG
+             decoder (zlib only) counts the pixels that are not white: none may be blank.
+  docs       docs/fig5.svg is what `polycone analyze examples/scenes/fig5.json --svg` writes.
+
+Only the Python standard library is used.
+"""
+import argparse
+import json
+import os
+import re
+import struct
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+import zlib
+from fractions import Fraction
+
+SVG = "{http://www.w3.org/2000/svg}"
+FAILURES = []
+
+
+def check(cond, what):
+    if not cond:
+        FAILURES.append(what)
+    return cond
+
+
+def run(cmd, expect=0):
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    check(p.returncode == expect,
+          f"{' '.join(cmd)}: exit {p.returncode}, expected {expect}; stderr: {p.stderr.strip()}")
+    return p
+
+
+def frac(x):
+    return Fraction(str(x))
+
+
+def classes(e):
+    return e.get("class", "").split()
+
+
+def groups(root, cls):
+    return [e for e in root.iter(SVG + "g") if cls in classes(e)]
+
+
+def planar_scenes(source):
+    d = os.path.join(source, "examples", "scenes")
+    out = []
+    for f in sorted(os.listdir(d)):
+        if f.endswith(".json"):
+            with open(os.path.join(d, f)) as fh:
+                if json.load(fh).get("space") == "planar":
+                    out.append(os.path.join(d, f))
+    data = os.path.join(source, "tests", "svg", "data")
+    for f in ("no_contacts.json", "one_point.json", "far_centre.json"):
+        out.append(os.path.join(data, f))
+    return out
+
+
+def cone_files(source):
+    return [os.path.join(source, "tests", "svg", "data", "wedge2.ine"),
+            os.path.join(source, "tests", "svg", "data", "pyramid3.ext"),
+            os.path.join(source, "examples", "data", "fig5_A1.ine"),
+            os.path.join(source, "examples", "data", "fig5_force_set.ext"),
+            os.path.join(source, "examples", "data", "halfplane_strip.ine")]
+
+
+def draw_scene(args, scene, out):
+    p = run([args.polycone, "analyze", scene, "--json", "--svg", out])
+    return json.loads(p.stdout) if p.returncode == 0 else None
+
+
+NUMERIC = {"x", "y", "cx", "cy", "r", "width", "height", "font-size", "stroke-width",
+           "data-scale", "data-tx", "data-ty"}
+
+
+def check_numbers(root, name):
+    """Every number in the picture is finite: no NaN or inf anywhere in the geometry."""
+    for e in root.iter():
+        for k, v in e.attrib.items():
+            if k in NUMERIC:
+                check(re.fullmatch(r"-?\d+(\.\d+)?", v) is not None, f"{name}: {k}={v!r}")
+            if k in ("d", "data-transform", "viewBox") and re.search(r"nan|inf", v, re.I):
+                check(False, f"{name}: {k} holds a non-finite number: {v[:60]}")
+
+
+def check_text(root, name):
+    width, height = float(root.get("width")), float(root.get("height"))
+    for t in root.iter(SVG + "text"):
+        check(float(t.get("font-size")) >= 12, f"{name}: font-size {t.get('font-size')} < 12")
+        x, y = float(t.get("x")), float(t.get("y"))
+        check(0 <= x <= width and 0 <= y <= height,
+              f"{name}: text {t.text!r} at ({x}, {y}) outside the picture")
+
+
+def transform_of(root, name):
+    scene = groups(root, "scene")
+    if not check(len(scene) == 1, f"{name}: expected one <g class='scene'>"):
+        return None
+    m = re.fullmatch(r"matrix\(([^)]*)\)", scene[0].get("data-transform", ""))
+    if not check(m is not None, f"{name}: no data-transform"):
+        return None
+    a, b, c, d, e, f = (float(v) for v in m.group(1).split())
+    return lambda x, y: (a * x + c * y + e, b * x + d * y + f)
+
+
+def distinct(vectors):
+    out = []
+    for v in vectors:
+        if v not in out:
+            out.append(v)
+    return out
+
+
+def check_scene(scene_path, report, svg_path):
+    name = os.path.basename(svg_path)
+    root = ET.parse(svg_path).getroot()  # raises on malformed XML
+    check(root.tag == SVG + "svg", f"{name}: root is {root.tag}")
+    check_numbers(root, name)
+    check_text(root, name)
+    with open(scene_path) as fh:
+        scene = json.load(fh)
+    to_user = transform_of(root, name)
+    # One group per contact, in file order, at the contact's point.
+    contacts = groups(root, "contact")
+    check(len(contacts) == len(scene["contacts"]),
+          f"{name}: {len(contacts)} contact groups for {len(scene['contacts'])} contacts")
+    for i, (g, c) in enumerate(zip(contacts, scene["contacts"])):
+        check(g.get("id") == f"contact-{i}", f"{name}: contact {i} has id {g.get('id')}")
+        kind = "single" if "normal" in c else ("any" if c.get("combine") == "any" else "all")
+        if "normals" in c and len(c["normals"]) == 1:
+            kind = "single"
+        check(g.get("data-kind") == kind, f"{name}: contact {i} kind {g.get('data-kind')}")
+        x, y = (frac(v) for v in c["point"])
+        check(frac(g.get("data-x")) == x and frac(g.get("data-y")) == y,
+              f"{name}: contact {i} data-x/y {g.get('data-x')}, {g.get('data-y')}")
+        dots = [e for e in g.iter(SVG + "circle") if "contact-point" in classes(e)]
+        if check(len(dots) == 1, f"{name}: contact {i} has no contact-point") and to_user:
+            ux, uy = to_user(float(x), float(y))
+            cx, cy = float(dots[0].get("cx")), float(dots[0].get("cy"))
+            check(abs(cx - ux) < 0.01 and abs(cy - uy) < 0.01,
+                  f"{name}: contact {i} drawn at ({cx}, {cy}), its point maps to ({ux}, {uy})")
+        check(len(groups(g, "normal")) == len(c.get("normals", [c.get("normal")])),
+              f"{name}: contact {i}: one <g class='normal'> per normal")
+    # Displacements: the translational rays and lines, and the rotating rays and lines.
+    def drawn(cls, kind):
+        return sorted(g.get("data-dq") for g in groups(root, cls) if g.get("data-kind") == kind)
+
+    def dq(v):
+        return " ".join(str(x) for x in v)
+
+    trans = report["translational_directions"]
+    t_rays = distinct([r for c in trans for r in c["rays"]])
+    t_lines = distinct([r for c in trans for r in c["lines"]])
+    pieces = report["displacement_set"]
+    r_rays = distinct([r for c in pieces for r in c["rays"] if r[2] != 0])
+    r_lines = distinct([r for c in pieces for r in c["lines"] if r[2] != 0])
+    for cls, kind, want in (("displacement-ray", "translation", [v + [0] for v in t_rays]),
+                            ("displacement-line", "translation", [v + [0] for v in t_lines]),
+                            ("displacement-ray", "rotation", r_rays),
+                            ("displacement-line", "rotation", r_lines)):
+        got = drawn(cls, kind)
+        check(got == sorted(dq(v) for v in want), f"{name}: {cls} {kind}: drawn {got}, "
+                                                  f"report {want}")
+    for g in groups(root, "displacement-ray") + groups(root, "displacement-line"):
+        if g.get("data-kind") == "rotation":
+            dx, dy, dth = (Fraction(int(v)) for v in g.get("data-dq").split())
+            check(frac(g.get("data-cx")) == -dy / dth and frac(g.get("data-cy")) == dx / dth,
+                  f"{name}: instantaneous centre of {g.get('data-dq')}")
+    # Verdicts.
+    verdicts = {t.get("data-test"): t.get("data-value") for t in root.iter(SVG + "text")
+                if "verdict" in classes(t)}
+    for test, key in (("form-closure", "form_closure"), ("accessible", "accessible"),
+                      ("force-closure", "force_closure")):
+        check(verdicts.get(test) == ("yes" if report[key] else "no"),
+              f"{name}: verdict {test} = {verdicts.get(test)}, report says {report[key]}")
+    titles = [t for t in root.iter(SVG + "text") if "title" in classes(t)]
+    if scene.get("name"):
+        check(len(titles) == 1 and titles[0].text == scene["name"], f"{name}: title")
+    return root
+
+
+def specific(name, root):
+    """The answers the issue names, and a few more, checked literally."""
+    rays = groups(root, "displacement-ray")
+    lines = groups(root, "displacement-line")
+    if name == "fig5.svg":
+        check(len(groups(root, "contact")) == 4, "fig5: 4 contact groups")
+        check(groups(root, "contact")[1].get("data-kind") == "any", "fig5: P2 is 'any'")
+        check(len(rays) == 1 and rays[0].get("data-kind") == "translation"
+              and rays[0].get("data-dq") == "1 0 0", "fig5: exactly one arrow, +x")
+        check(not lines, "fig5: no displacement line")
+        check(len(groups(root, "force-wedge")) == 1, "fig5: the wedge fx <= 0 at the centroid")
+        check([g.get("data-sense") for g in groups(root, "force-couple")] == ["both"],
+              "fig5: couples of both senses are balanced")
+    if name == "square_4_contacts.svg":
+        check(not rays and not lines, "square_4_contacts: form-closed, no displacement arrow")
+    if name == "block_in_corner.svg":
+        centres = sorted((g.get("data-cx"), g.get("data-cy")) for g in rays
+                         if g.get("data-kind") == "rotation")
+        check(centres == [("0", "0"), ("2", "0")], f"block_in_corner: centres {centres}")
+        wrenches = sorted(g.get("data-wrench") for g in groups(root, "force-ray"))
+        check(wrenches == ["-1 0 0", "0 -1 -2", "0 -1 0"], f"block_in_corner: {wrenches}")
+    if name == "no_contacts.svg":
+        check(groups(root, "part")[0].get("data-source") == "none", "no_contacts: no part")
+    if name == "far_centre.svg":
+        off = [g for g in lines if g.get("data-offscreen") == "true"]
+        check(len(off) == 1 and off[0].get("data-cy") == "1000", "far_centre: pinned centre")
+
+
+def check_cone(path, svg_path):
+    name = os.path.basename(svg_path)
+    root = ET.parse(svg_path).getroot()
+    check_numbers(root, name)
+    check_text(root, name)
+    panels = {g.get("data-cone"): g for g in groups(root, "panel")}
+    check(sorted(panels) == ["A", "polar"], f"{name}: panels {sorted(panels)}")
+    want = {"wedge2.ine": None, "pyramid3.ext": ((4, 4), (4, 4)),
+            "fig5_A1.ine": ((1, 0), (3, 1))}.get(os.path.basename(path))
+    if want and sorted(panels) == ["A", "polar"]:
+        for cone, (n_rays, n_faces) in zip(("A", "polar"), want):
+            got = (len(groups(panels[cone], "ray")), len(groups(panels[cone], "face")))
+            check(got == (n_rays, n_faces), f"{name}: panel {cone}: (rays, faces) {got}")
+    if os.path.basename(path) == "wedge2.ine":
+        # In R^2 the generators are drawn over both wedges: u1, u2 of A, a1, a2 of A*.
+        v = sorted((g.get("data-cone"), g.get("data-v")) for g in root.iter(SVG + "g")
+                   if classes(g) and classes(g)[0] in ("ray", "face"))
+        check(v == [("A", "1 3"), ("A", "2 1"), ("polar", "-3 1"), ("polar", "1 -2")],
+              f"{name}: generators {v}")
+
+
+def structure(args):
+    os.makedirs(args.out, exist_ok=True)
+    for scene in planar_scenes(args.source):
+        out = os.path.join(args.out, os.path.basename(scene).replace(".json", ".svg"))
+        report = draw_scene(args, scene, out)
+        if report is not None:
+            specific(os.path.basename(out), check_scene(scene, report, out))
+    for cone in cone_files(args.source):
+        out = os.path.join(args.out, os.path.basename(cone) + ".svg")
+        if run([args.polycone, "plot", cone, "--svg", out]).returncode == 0:
+            check_cone(cone, out)
+    # Bad inputs: exit code 2 with a message that says what is wrong, and no file left.
+    data = os.path.join(args.source, "tests", "svg", "data")
+    bad = [([args.polycone, "analyze", os.path.join(data, "spatial.json"), "--svg"], "planar"),
+           ([args.polycone, "plot", os.path.join(data, "cone5.ine"), "--svg"], "R\\^5"),
+           ([args.polycone, "plot", os.path.join(args.source, "examples", "data", "cube3.ine"),
+             "--svg"], "expected a cone")]
+    for i, (cmd, message) in enumerate(bad):
+        out = os.path.join(args.out, f"bad{i}.svg")
+        if os.path.exists(out):
+            os.remove(out)
+        p = run(cmd + [out], expect=2)
+        check(re.search(message, p.stderr) is not None, f"{cmd}: message {p.stderr.strip()!r}")
+        check(not os.path.exists(out), f"{cmd}: left {out} behind")
+
+
+def read_png(path):
+    """(width, height, rows of RGBA tuples) of an 8-bit RGB or RGBA non-interlaced PNG."""
+    with open(path, "rb") as fh:
+        data = fh.read()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+    pos, idat, header = 8, b"", None
+    while pos < len(data):
+        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + n]
+        if kind == b"IHDR":
+            header = struct.unpack(">IIBBBBB", body)
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + n
+    w, h, depth, color, _, _, interlace = header
+    assert depth == 8 and color in (2, 6) and interlace == 0, f"unsupported PNG {header}"
+    bpp = 4 if color == 6 else 3
+    raw, stride, rows, prev = zlib.decompress(idat), w * bpp, [], bytearray(w * bpp)
+    for y in range(h):
+        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b, c = prev[i], prev[i - bpp] if i >= bpp else 0
+            if f == 1:
+                line[i] = (line[i] + a) & 255
+            elif f == 2:
+                line[i] = (line[i] + b) & 255
+            elif f == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append([tuple(line[i:i + bpp]) + ((255,) if bpp == 3 else ())
+                     for i in range(0, stride, bpp)])
+        prev = line
+    return w, h, rows
+
+
+def render(args):
+    if not check(args.rsvg and os.path.exists(args.rsvg),
+                 f"rsvg-convert not found ({args.rsvg!r}): install librsvg2-bin "
+                 "(scripts/bootstrap.sh)"):
+        return
+    os.makedirs(args.out, exist_ok=True)
+    pictures = []
+    for scene in planar_scenes(args.source):
+        out = os.path.join(args.out, os.path.basename(scene).replace(".json", ".svg"))
+        if draw_scene(args, scene, out) is not None:
+            pictures.append(out)
+    for cone in cone_files(args.source):
+        out = os.path.join(args.out, os.path.basename(cone) + ".svg")
+        if run([args.polycone, "plot", cone, "--svg", out]).returncode == 0:
+            pictures.append(out)
+    for svg in pictures:
+        png = svg[:-4] + ".png"
+        if run([args.rsvg, "--background-color=white", "-o", png, svg]).returncode != 0:
+            continue
+        w, h, rows = read_png(png)
+        name = os.path.basename(png)
+        check((w, h) == (980, 660), f"{name}: rendered {w}x{h}")
+        ink = sum(1 for row in rows for r, g, b, a in row if a > 0 and min(r, g, b) < 230)
+        share = ink / (w * h)
+        check(0.01 < share < 0.6, f"{name}: {share:.1%} of the pixels are not white")
+        if name == "fig5.png":
+            # The +x arrow (dark blue) and the force wedge and couple (dark red) are there.
+            blue = sum(1 for row in rows for r, g, b, a in row if b > r + 60 and b > 90)
+            red = sum(1 for row in rows for r, g, b, a in row if r > b + 60 and r > 90)
+            check(blue > 200, f"fig5.png: {blue} blue pixels (the displacement arrow)")
+            check(red > 200, f"fig5.png: {red} red pixels (the forces)")
+        print(f"{name}: {w}x{h}, {share:.1%} ink")
+
+
+def docs(args):
+    """docs/NAME.svg is the picture of examples/scenes/NAME.json; docs/fig5.svg must exist."""
+    os.makedirs(args.out, exist_ok=True)
+    check(os.path.exists(os.path.join(args.source, "docs", "fig5.svg")), "docs/fig5.svg missing")
+    scenes = os.path.join(args.source, "examples", "scenes")
+    for f in sorted(os.listdir(os.path.join(args.source, "docs"))):
+        scene = os.path.join(scenes, f.replace(".svg", ".json"))
+        if not f.endswith(".svg") or not os.path.exists(scene):
+            continue
+        out = os.path.join(args.out, f)
+        draw_scene(args, scene, out)
+        with open(out) as a, open(os.path.join(args.source, "docs", f)) as b:
+            check(a.read() == b.read(),
+                  f"docs/{f} is stale: run `polycone analyze examples/scenes/"
+                  f"{f.replace('.svg', '.json')} --svg docs/{f}`")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--polycone", required=True)
+    ap.add_argument("--source", required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--rsvg", default="")
+    ap.add_argument("mode", choices=["structure", "render", "docs"])
+    args = ap.parse_args()
+    {"structure": structure, "render": render, "docs": docs}[args.mode](args)
+    for f in FAILURES:
+        print("FAIL:", f)
+    print(f"{args.mode}: {len(FAILURES)} failure(s)")
+    return 1 if FAILURES else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
