@@ -6,6 +6,7 @@ add_executable(polycone_cli
   main.cpp
   convert_command.cpp
   analyze_command.cpp
+  cwc_command.cpp
   benchmark.cpp
   cone_io.cpp
   cone_commands.cpp

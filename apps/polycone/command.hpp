@@ -46,4 +46,7 @@ Command add_analyze_command(CLI::App& parent);
 /// its polar, drawn in SVG.
 Command add_plot_command(CLI::App& parent);
 
+/// `polycone cwc SCENE [--span] [-o OUT]`: the contact wrench cone in face form.
+Command add_cwc_command(CLI::App& parent);
+
 }  // namespace polycone::cli

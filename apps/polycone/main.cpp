@@ -53,7 +53,8 @@ int run(int argc, char** argv) {
   const std::vector<Command> commands = {
       add_convert_command(app),   add_analyze_command(app), add_dual_command(app),
       add_intersect_command(app), add_sum_command(app),     add_project_command(app),
-      add_info_command(app),      add_test_command(app),    add_plot_command(app)};
+      add_info_command(app),      add_test_command(app),    add_plot_command(app),
+      add_cwc_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

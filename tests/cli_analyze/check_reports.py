@@ -86,6 +86,31 @@ r = subprocess.run([polycone, "analyze", os.path.join(scenes, "fig5.json"), "--m
                    capture_output=True, text=True)
 expect("limit", r.returncode == 3 and "--max-pieces" in r.stderr, f"exit 3 past --max-pieces, got {r.returncode}")
 
+# the contact wrench cone: its face form holds every generating wrench, and is tight
+def cdd_rows(text):
+    lines = [l.split() for l in text.splitlines()]
+    start = next(i for i, l in enumerate(lines) if l == ["begin"])
+    m = int(lines[start + 1][0])
+    return [[int(x) for x in l] for l in lines[start + 2:start + 2 + m]]
+
+
+for name in ("fig5.json", "peg_in_hole.json", "antipodal_friction.json"):
+    path = os.path.join(scenes, name)
+    h = subprocess.run([polycone, "cwc", path], capture_output=True, text=True)
+    v = subprocess.run([polycone, "cwc", path, "--span"], capture_output=True, text=True)
+    expect("cwc " + name, h.returncode == 0 and v.returncode == 0, "cwc exits 0")
+    if h.returncode == 0 and v.returncode == 0:
+        faces = [[-x for x in row[1:]] for row in cdd_rows(h.stdout)]  # row 0 -a -> a
+        wrenches = [row[1:] for row in cdd_rows(v.stdout)]
+        ok = all(sum(a * w for a, w in zip(f, wr)) <= 0 for f in faces for wr in wrenches)
+        tight = all(sum(1 for wr in wrenches if sum(a * w for a, w in zip(f, wr)) == 0) >= len(wrenches[0]) - 1
+                    for f in faces)
+        expect("cwc " + name, ok and tight, "each facet holds every wrench and is tight on dim-1 of them")
+grasp_cwc = subprocess.run([polycone, "cwc", os.path.join(scenes, "antipodal_friction.json")],
+                           capture_output=True, text=True)
+expect("cwc antipodal", grasp_cwc.returncode == 0 and cdd_rows(grasp_cwc.stdout) == [],
+       "a force-closed grasp's CWC is the whole space: no facet")
+
 for f in failures:
     print("FAIL", f)
 print(f"{checks - len(failures)} passed, {len(failures)} failed")

@@ -1,0 +1,46 @@
+// `polycone cwc SCENE`: the contact wrench cone of a scene, span -> face (the H-form used
+// for multi-contact balance), written as a cdd H file.
+#include <memory>
+#include <string>
+
+#include "command.hpp"
+#include "cone_io.hpp"
+#include "exit_codes.hpp"
+#include "polycone/analysis/forces.hpp"
+#include "polycone/io/scene_json.hpp"
+
+namespace polycone::cli {
+namespace {
+
+struct CwcArgs {
+  std::string file;
+  std::string output;
+  bool span = false;
+};
+
+int run_cwc(const CwcArgs& args) {
+  const Scene scene = read_scene_file(args.file);
+  const Cone cwc = contact_wrench_cone(scene);
+  if (args.span)
+    write_cone_form(*cwc.stored_span(), args.output);
+  else
+    write_cone_form(cwc.face(), args.output);
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_cwc_command(CLI::App& parent) {
+  auto args = std::make_shared<CwcArgs>();
+  CLI::App* app = parent.add_subcommand(
+      "cwc",
+      "The contact wrench cone of a scene: the wrenches [f; x cross f] of every contact's "
+      "friction-cone edges, converted to face form (H-representation, minimal).");
+  app->add_option("SCENE", args->file, "Scene file (JSON, \"polycone\": 1)")->required();
+  app->add_option("-o,--output", args->output, "Write to OUT instead of stdout")->option_text("OUT");
+  app->add_flag("--span", args->span,
+                "Write the generating wrenches (V-representation) instead of the face form");
+  return {app, [args] { return run_cwc(*args); }};
+}
+
+}  // namespace polycone::cli
