@@ -18,6 +18,7 @@ add_library(polycone
   io/cdd_format.cpp
   io/cdd_cone.cpp
   io/json_value.cpp
+  io/json_text.cpp
   io/scene_json.cpp
   io/report_json.cpp
   io/report_text.cpp

@@ -1,5 +1,7 @@
 #include "cone_io.hpp"
 
+#include "polycone/io/json_text.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
@@ -62,33 +64,6 @@ void write_form(const Form& form, const std::string& output) {
   write_cdd(out, m);
   out.close();
   if (!out) throw OutputError(output + ": cannot write");
-}
-
-// Indented like dump(2), but an array of numbers stays on one line, as in the reports of
-// `polycone analyze` (src/io/report_json.cpp): one number per line would bury the vectors.
-void pretty(std::ostream& out, const Json& j, int indent) {
-  const std::string pad(static_cast<std::size_t>(indent), ' ');
-  const std::string inner(static_cast<std::size_t>(indent + 2), ' ');
-  if (j.is_object() && !j.empty()) {
-    out << "{\n";
-    bool first = true;
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      out << (first ? "" : ",\n") << inner << Json(it.key()).dump() << ": ";
-      pretty(out, it.value(), indent + 2);
-      first = false;
-    }
-    out << '\n' << pad << '}';
-  } else if (j.is_array() &&
-             !std::all_of(j.begin(), j.end(), [](const Json& x) { return x.is_primitive(); })) {
-    out << "[\n";
-    for (std::size_t i = 0; i < j.size(); ++i) {
-      out << (i == 0 ? "" : ",\n") << inner;
-      pretty(out, j[i], indent + 2);
-    }
-    out << '\n' << pad << ']';
-  } else {
-    out << j.dump();
-  }
 }
 
 }  // namespace
@@ -156,8 +131,7 @@ Method method_of(const std::string& name) {
 }
 
 void print_json(const Json& json) {
-  pretty(std::cout, json, 0);
-  std::cout << '\n' << std::flush;
+  std::cout << pretty_json(json.dump()) << '\n' << std::flush;
   if (!std::cout) throw OutputError("cannot write to the standard output");
 }
 

@@ -1,7 +1,7 @@
-#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
+#include "json_text.hpp"
 #include "polycone/io/report.hpp"
 
 namespace polycone {
@@ -43,41 +43,6 @@ json names(const std::vector<std::string>& v) {
   json a = json::array();
   for (const auto& x : v) a.push_back(x);
   return a;
-}
-
-// Indented like dump(2), but an array of numbers stays on one line: a report is mostly
-// vectors, and one number per line would bury them.
-void pretty(std::ostream& out, const json& j, int indent) {
-  const std::string pad(static_cast<std::size_t>(indent), ' ');
-  const std::string inner(static_cast<std::size_t>(indent + 2), ' ');
-  if (j.is_object()) {
-    if (j.empty()) {
-      out << "{}";
-      return;
-    }
-    out << "{\n";
-    bool first = true;
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      out << (first ? "" : ",\n") << inner << json(it.key()).dump() << ": ";
-      pretty(out, it.value(), indent + 2);
-      first = false;
-    }
-    out << "\n" << pad << "}";
-  } else if (j.is_array()) {
-    const bool flat = std::all_of(j.begin(), j.end(), [](const json& x) { return x.is_primitive(); });
-    if (flat) {
-      out << j.dump();
-      return;
-    }
-    out << "[\n";
-    for (std::size_t i = 0; i < j.size(); ++i) {
-      out << (i ? ",\n" : "") << inner;
-      pretty(out, j[i], indent + 2);
-    }
-    out << "\n" << pad << "]";
-  } else {
-    out << j.dump();
-  }
 }
 
 }  // namespace
@@ -130,7 +95,7 @@ void write_report_json(std::ostream& out, const Scene& scene, const Analysis& a)
     j["force_closure_certificate"] = json{{"multipliers", vec(a.force_closure.certificate.inequality_multipliers)}};
   else
     j["force_closure_certificate"] = json{{"unbalanced_wrench", vec(a.force_closure.unbalanced_wrench)}};
-  pretty(out, j, 0);
+  detail::write_pretty_json(out, j);
   out << '\n';
 }
 
