@@ -29,3 +29,20 @@ target_include_directories(bench_convert SYSTEM PRIVATE ${POLYCONE_BENCH_CDD_INC
 target_link_libraries(bench_convert PRIVATE polycone::polycone
                       ${POLYCONE_BENCH_CDDGMP_LIBRARY} polycone_gmp::gmpxx)
 target_compile_options(bench_convert PRIVATE ${POLYCONE_WARNINGS})
+
+# bench_decisions and bench_analysis: decisions and scene analyses, polycone against cddlib's
+# LP and conversion (cdd_questions_*.cpp), in one process.
+set(POLYCONE_BENCH_COMMON bench_util.cpp cdd_questions_float.cpp cdd_questions_gmp.cpp
+    instances.cpp py_random.cpp report.cpp timing.cpp)
+add_executable(bench_decisions bench_decisions.cpp decision_instances.cpp ${POLYCONE_BENCH_COMMON})
+add_executable(bench_analysis bench_analysis.cpp analysis_any.cpp analysis_closure_cwc.cpp
+               cdd_float_runner.cpp cdd_gmp_runner.cpp scene_instances.cpp
+               ${POLYCONE_BENCH_COMMON})
+set_source_files_properties(cdd_questions_gmp.cpp PROPERTIES COMPILE_DEFINITIONS GMPRATIONAL)
+foreach(target bench_decisions bench_analysis)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_include_directories(${target} SYSTEM PRIVATE ${POLYCONE_BENCH_CDD_INCLUDE_DIR})
+  target_link_libraries(${target} PRIVATE polycone::polycone
+                        ${POLYCONE_BENCH_CDDGMP_LIBRARY} polycone_gmp::gmpxx)
+  target_compile_options(${target} PRIVATE ${POLYCONE_WARNINGS})
+endforeach()
