@@ -44,8 +44,7 @@ std::size_t walk(const Tree& t, const AnalysisOptions& options, Visit visit, Pru
                        std::to_string(options.max_pieces) +
                        " pieces examined; raise the limit (--max-pieces) to go on");
     const Cone partial = Cone::from_face(FaceForm{t.dof, rows, {}});
-    NonzeroResult nz = is_nonzero(partial, options.method == Method::conversion
-                                               ? Method::conversion : Method::lp);
+    NonzeroResult nz = is_nonzero(partial, options.method);
     if (!nz.nonzero) {
       prune(choice, std::move(nz));
       return;

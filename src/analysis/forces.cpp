@@ -43,9 +43,9 @@ Cone contact_wrench_cone(const Scene& scene) {
 
 ForceClosure force_closure(const Scene& scene) {
   ForceClosure out;
-  // span{W} = R^n iff its polar face{W} = {0}: NONZERO by LP, with Gordan's certificate
+  // span{W} = R^n iff its polar face{W} = {0}: NONZERO, with Gordan's certificate
   const Cone polar = Cone::from_face(FaceForm{dof(scene.space), contact_wrenches(scene), {}});
-  NonzeroResult nz = is_nonzero(polar, Method::lp);
+  NonzeroResult nz = is_nonzero(polar);
   out.closed = !nz.nonzero;
   if (nz.nonzero) out.unbalanced_wrench = nz.element;
   out.certificate = std::move(nz);

@@ -185,19 +185,34 @@ Matrix generators(const SpanForm& s) {
 
 }  // namespace
 
-NonzeroResult is_nonzero(const Cone& c, Method method) {
-  if (method == Method::conversion) {
-    // section 4 [1]: convert to span form; A != {0} iff it has span vectors
-    const SpanForm& s = c.span();
-    NonzeroResult r;
-    if (!s.lines.empty() || !s.rays.empty()) {
-      r.nonzero = true;
-      r.element = s.lines.empty() ? s.rays.front() : s.lines.front();
-      return r;
-    }
-    return nonzero_of_face(c.face());
+namespace {
+
+// Method::automatic: where the stored form does not answer directly, convert in low
+// dimension and solve an LP above it. In R^3 and R^6 with up to 50 rows one exact
+// conversion costs about a tenth of one exact LP (bench/RESULTS.md, bench_decisions), while
+// in high dimension a conversion can blow up and an LP cannot.
+constexpr std::size_t kConvertUpToDimension = 8;
+
+Method resolve(Method m, std::size_t dim) {
+  if (m != Method::automatic) return m;
+  return dim <= kConvertUpToDimension ? Method::conversion : Method::lp;
+}
+
+// {0} given as a span form of zero vectors: certified by the equalities x_i = 0.
+NonzeroResult zero_by_unit_equalities(std::size_t n) {
+  FaceForm f{n, {}, {}};
+  for (std::size_t i = 0; i < n; ++i) {
+    Vector e(n, Integer(0));
+    e[i] = 1;
+    f.equalities.push_back(e);
   }
-  if (const SpanForm* s = c.stored_span()) {
+  return nonzero_of_face(f);
+}
+
+}  // namespace
+
+NonzeroResult is_nonzero(const Cone& c, Method method) {
+  if (const SpanForm* s = c.stored_span()) {  // a nonzero span vector answers at once
     for (const auto* m : {&s->rays, &s->lines})
       for (const auto& v : *m)
         if (!is_zero_vector(v)) {
@@ -207,24 +222,29 @@ NonzeroResult is_nonzero(const Cone& c, Method method) {
           make_primitive(r.element);
           return r;
         }
-    if (!c.stored_face()) {
-      // every vector is 0: the cone is {0}, certified by the equalities x_i = 0
-      FaceForm f{c.ambient_dim(), {}, {}};
-      for (std::size_t i = 0; i < f.dim; ++i) {
-        Vector e(f.dim, Integer(0));
-        e[i] = 1;
-        f.equalities.push_back(e);
-      }
-      return nonzero_of_face(f);
-    }
+    if (!c.stored_face()) return zero_by_unit_equalities(c.ambient_dim());
   }
-  return nonzero_of_face(*c.stored_face());
+  const FaceForm& rows = *c.stored_face();
+  if (resolve(method, c.ambient_dim()) == Method::conversion) {
+    // section 4 [1]: convert to span form; A != {0} iff it has span vectors
+    const SpanForm& s = c.span();
+    if (!s.lines.empty() || !s.rays.empty()) {
+      NonzeroResult r;
+      r.nonzero = true;
+      r.element = s.lines.empty() ? s.rays.front() : s.lines.front();
+      return r;
+    }
+    // A = {0}: Gordan's certificate on the given rows (one LP, only in this case)
+  }
+  return nonzero_of_face(rows);
 }
 
 ElementResult contains(const Cone& c, const Vector& r, Method method) {
   check_length(c, r);
-  if (method == Method::conversion) return element_of_face(c.face(), r);
   if (const FaceForm* f = c.stored_face()) return element_of_face(*f, r);
+  // section 4 [2] converts to face form and evaluates; automatic takes the LP on the span
+  // form instead, because its "yes" comes with the coefficients on the generators.
+  if (method == Method::conversion) return element_of_face(c.face(), r);
   return element_of_span(*c.stored_span(), r);
 }
 
@@ -232,11 +252,13 @@ SubsetResult is_subset(const Cone& a, const Cone& b, Method method) {
   if (a.ambient_dim() != b.ambient_dim())
     throw InputError("subset: the cones live in R^" + std::to_string(a.ambient_dim()) +
                      " and R^" + std::to_string(b.ambient_dim()));
+  const Method m = resolve(method, a.ambient_dim());
   SubsetResult out;
-  const SpanForm* sa = method == Method::conversion ? &a.span() : a.stored_span();
+  const SpanForm* sa = a.stored_span();
+  if (!sa && m == Method::conversion) sa = &a.span();
   if (sa) {  // section 4 [3]: every span vector of A is in B
     for (const auto& g : generators(*sa)) {
-      const ElementResult e = contains(b, g, method);
+      const ElementResult e = contains(b, g, m);
       if (!e.contains) {
         out.witness = g;
         out.separating = e.separating;

@@ -1,8 +1,8 @@
 #pragma once
 // The paper's decision procedures (section 4) with certificates: NONZERO, ELEMENT, SUBSET
-// and equality. Where the cone's stored form does not answer directly they solve a small
-// exact LP (polycone/lp) instead of converting; Method::conversion forces the paper's own
-// route through CONVERT, for comparison. Every answer is exact.
+// and equality. Where the cone's stored form does not answer directly they either convert
+// (the paper's route through CONVERT) or solve a small exact LP (polycone/lp); see Method.
+// A "no" from NONZERO always runs one LP, for Gordan's certificate. Every answer is exact.
 #include <vector>
 
 #include "polycone/cone/cone.hpp"
@@ -10,7 +10,9 @@
 namespace polycone {
 
 enum class Method {
-  automatic,   ///< direct evaluation where a stored form answers, otherwise LP
+  /// Direct evaluation where a stored form answers; otherwise conversion up to dimension 8
+  /// (where one exact conversion is measured cheaper than one exact LP) and LP above.
+  automatic,
   lp,          ///< LP whenever the answer is not immediate from the stored form
   conversion,  ///< the paper's route: convert to the needed form, then read the answer
 };
@@ -43,7 +45,8 @@ struct ElementResult {
   Vector separating;
 };
 
-/// ELEMENT(r, A): is r in the cone? @throws InputError if r has the wrong length.
+/// ELEMENT(r, A): is r in the cone? On a cone held in span form only, automatic solves the
+/// LP, so that "yes" carries the coefficients. @throws InputError if r has the wrong length.
 ElementResult contains(const Cone& c, const Vector& r, Method method = Method::automatic);
 
 struct SubsetResult {
