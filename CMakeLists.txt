@@ -16,6 +16,8 @@ option(POLYCONE_SANITIZE "Build with ASan and UBSan" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(polyconeGMP)
+# Before the targets: src/ uses CMAKE_INSTALL_INCLUDEDIR in its install interface.
+include(GNUInstallDirs)
 
 set(POLYCONE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 # GCC 12 reports -Wrestrict on ordinary std::string concatenation inlined from libstdc++
@@ -49,7 +51,6 @@ if(POLYCONE_BUILD_BENCH)
 endif()
 
 # ---- install / export: find_package(polycone) gives polycone::polycone ----
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/polycone DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS polycone EXPORT polyconeTargets
