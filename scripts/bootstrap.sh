@@ -3,6 +3,8 @@
 # they are missing. Safe to run again: it installs nothing when all are present.
 #
 #   scripts/bootstrap.sh          # as root, or with sudo available
+#   scripts/bootstrap.sh --peers  # also the other cone tools, for the shared yardstick
+#                                 # (../shared/bench): PPL, Normaliz, lrs, hyperfine
 set -euo pipefail
 
 packages=(
@@ -15,6 +17,10 @@ packages=(
   python3
   librsvg2-bin                      # rsvg-convert: tests render the SVG pictures to PNG
 )
+if [ "${1:-}" = "--peers" ]; then
+  # GPL peers, used by the yardstick's drivers only; polycone never links them
+  packages+=(libppl-dev libnormaliz-dev libeantic-dev liblrs-dev lrslib hyperfine)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
