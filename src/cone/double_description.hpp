@@ -137,8 +137,16 @@ class DoubleDescription {
     for (auto i : zero) set_bit(zset(i), bit);
     if (plus.empty() && (!equality || minus.empty())) return;
 
-    // Adjacent pairs across the hyperplane give the new rays.
-    index_columns(bit, n);
+    // Adjacent pairs across the hyperplane give the new rays. The column index costs one
+    // pass over every set bit of every zero set; it pays off only when the pairs' brute
+    // force scans (each over all n rays) would cost more.
+    std::size_t set_bits = 0;
+    for (std::size_t r = 0; r < n; ++r)
+      for (std::size_t w = 0; w < words_; ++w) set_bits += static_cast<std::size_t>(std::popcount(zset(r)[w]));
+    const double brute = static_cast<double>(plus.size()) * static_cast<double>(minus.size()) *
+                         static_cast<double>(n);
+    columns_.clear();
+    if (brute > 4.0 * static_cast<double>(set_bits)) index_columns(bit, n);
     std::vector<T> nx;
     std::vector<std::uint64_t> nz;
     const long pointed_dim = static_cast<long>(d_) - static_cast<long>(lines_.size());
@@ -205,6 +213,7 @@ class DoubleDescription {
   }
 
   bool adjacent(const std::uint64_t* common, std::size_t p, std::size_t m) const {
+    if (columns_.empty()) return adjacent_by_scan(common, p, m);
     const std::vector<std::uint32_t>* shortest = nullptr;
     for (std::size_t w = 0; w < words_; ++w) {
       std::uint64_t bits = common[w];
@@ -219,6 +228,23 @@ class DoubleDescription {
     // adjacent only when they are the only two rays.
     if (!shortest) return count() <= 2;
     for (std::uint32_t r : *shortest) {
+      if (r == p || r == m) continue;
+      const std::uint64_t* zr = zset(r);
+      bool contains = true;
+      for (std::size_t w = 0; w < words_; ++w) {
+        if (common[w] & ~zr[w]) {
+          contains = false;
+          break;
+        }
+      }
+      if (contains) return false;
+    }
+    return true;
+  }
+
+  // The plain test: no other ray's zero set contains the common one.
+  bool adjacent_by_scan(const std::uint64_t* common, std::size_t p, std::size_t m) const {
+    for (std::size_t r = 0; r < count(); ++r) {
       if (r == p || r == m) continue;
       const std::uint64_t* zr = zset(r);
       bool contains = true;
