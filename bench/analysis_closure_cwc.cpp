@@ -232,7 +232,8 @@ SectionOutput run_closure_section(const SectionContext& ctx) {
   out.geomeans = g.str();
   out.notes =
       "Per (space, k): the cases' form-closure tests, time per test. `pc`: form_closure(scene) "
-      "(default options: the LP path), `pc_conv`: the same with Method::conversion, "
+      "(default options, Method::automatic: conversion in R^3 and R^6), `pc_conv`: the same "
+      "with Method::conversion, "
       "`cdd_gmp_dd`: dd_DDMatrix2Poly of the contact rows (closed iff no generator but the "
       "apex), `cdd_gmp_lp` / `cdd_f_lp`: NONZERO's LP with dd_LPSolve / ddf_LPSolve. Ratios "
       "are tool / pc (> 1: polycone is faster); `!` marks a wrong answer.\n";
