@@ -29,10 +29,13 @@ Tree build_tree(const Scene& scene) {
   return t;
 }
 
-// Depth-first walk; visit(choice, rows) is called on every nonzero leaf, prune(choice,
-// certificate) on every cut branch. visit returns false to stop the walk.
+// Depth-first walk; visit(choice, piece, nonzero) is called on every nonzero leaf, with the
+// piece's cone (its span form already computed when the walk converted), and
+// prune(choice, certificate) on every cut branch. visit returns false to stop the walk.
+// Without `certify` a cut branch gets no Gordan certificate, which saves its LP.
 template <class Visit, class Prune>
-std::size_t walk(const Tree& t, const AnalysisOptions& options, Visit visit, Prune prune) {
+std::size_t walk(const Tree& t, const AnalysisOptions& options, bool certify, Visit visit,
+                 Prune prune) {
   std::size_t examined = 0;
   std::vector<std::size_t> choice;
   Matrix rows = t.common;
@@ -44,13 +47,19 @@ std::size_t walk(const Tree& t, const AnalysisOptions& options, Visit visit, Pru
                        std::to_string(options.max_pieces) +
                        " pieces examined; raise the limit (--max-pieces) to go on");
     const Cone partial = Cone::from_face(FaceForm{t.dof, rows, {}});
-    NonzeroResult nz = is_nonzero(partial, options.method);
+    NonzeroResult nz;
+    if (certify || options.method == Method::lp) {
+      nz = is_nonzero(partial, options.method);
+    } else {  // the span form alone decides (section 4 [1])
+      const SpanForm& s = partial.span();
+      nz.nonzero = !s.rays.empty() || !s.lines.empty();
+    }
     if (!nz.nonzero) {
       prune(choice, std::move(nz));
       return;
     }
     if (level == t.levels.size()) {
-      if (!visit(choice, rows, nz)) stop = true;
+      if (!visit(choice, partial, nz)) stop = true;
       return;
     }
     for (std::size_t k = 0; k < t.levels[level].size() && !stop; ++k) {
@@ -84,9 +93,9 @@ DisplacementSet admissible_displacements(const Scene& scene, const AnalysisOptio
   }
   std::vector<Piece> leaves;
   out.pieces_examined = walk(
-      t, options,
-      [&](const std::vector<std::size_t>& choice, const Matrix& rows, const NonzeroResult&) {
-        leaves.push_back(Piece{choice, Cone::from_face(FaceForm{t.dof, rows, {}})});
+      t, options, /*certify=*/false,
+      [&](const std::vector<std::size_t>& choice, const Cone& piece, const NonzeroResult&) {
+        leaves.push_back(Piece{choice, piece});
         return true;
       },
       [](const std::vector<std::size_t>&, NonzeroResult&&) {});
@@ -108,8 +117,8 @@ FormClosure form_closure(const Scene& scene, const AnalysisOptions& options) {
   FormClosure out;
   out.closed = true;
   out.pieces_examined = walk(
-      t, options,
-      [&](const std::vector<std::size_t>& choice, const Matrix&, const NonzeroResult& nz) {
+      t, options, /*certify=*/true,
+      [&](const std::vector<std::size_t>& choice, const Cone&, const NonzeroResult& nz) {
         out.closed = false;
         out.escape = nz.element;
         out.escape_choice = choice;
