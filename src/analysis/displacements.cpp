@@ -99,16 +99,14 @@ DisplacementSet admissible_displacements(const Scene& scene, const AnalysisOptio
         return true;
       },
       [](const std::vector<std::size_t>&, NonzeroResult&&) {});
+  if (!options.simplify) {
+    out.pieces = std::move(leaves);
+    return out;
+  }
   // drop pieces contained in others (of equal pieces, the first is kept)
-  std::vector<bool> keep(leaves.size(), true);
-  for (std::size_t a = 0; a < leaves.size() && options.simplify; ++a)
-    for (std::size_t b = 0; b < leaves.size() && keep[a]; ++b) {
-      if (a == b || !keep[b]) continue;
-      if (!is_subset(leaves[a].cone, leaves[b].cone, options.method).subset) continue;
-      if (b < a || !is_subset(leaves[b].cone, leaves[a].cone, options.method).subset) keep[a] = false;
-    }
-  for (std::size_t a = 0; a < leaves.size(); ++a)
-    if (keep[a]) out.pieces.push_back(std::move(leaves[a]));
+  ConeUnion u(t.dof);
+  for (const auto& p : leaves) u.add(p.cone);
+  for (auto i : u.essential_pieces(options.method)) out.pieces.push_back(std::move(leaves[i]));
   return out;
 }
 

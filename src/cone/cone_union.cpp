@@ -66,23 +66,29 @@ Cone ConeUnion::convex_hull() const {
 
 Cone ConeUnion::polar() const { return convex_hull().polar(); }  // eq. (30)-(31)
 
-ConeUnion ConeUnion::simplified(Method method) const {
-  std::vector<std::size_t> kept;
+std::vector<std::size_t> ConeUnion::essential_pieces(Method method) const {
+  std::vector<std::size_t> nonzero;
   for (std::size_t i = 0; i < pieces_.size(); ++i)
-    if (is_nonzero(pieces_[i], method).nonzero) kept.push_back(i);
-  ConeUnion u(dim_);
-  for (std::size_t a = 0; a < kept.size(); ++a) {
+    if (is_nonzero(pieces_[i], method).nonzero) nonzero.push_back(i);
+  std::vector<std::size_t> kept;
+  for (std::size_t a = 0; a < nonzero.size(); ++a) {
     bool redundant = false;
-    for (std::size_t b = 0; b < kept.size() && !redundant; ++b) {
+    for (std::size_t b = 0; b < nonzero.size() && !redundant; ++b) {
       if (a == b) continue;
-      const Cone& pa = pieces_[kept[a]];
-      const Cone& pb = pieces_[kept[b]];
+      const Cone& pa = pieces_[nonzero[a]];
+      const Cone& pb = pieces_[nonzero[b]];
       if (!is_subset(pa, pb, method).subset) continue;
       // pa is in pb: drop pa, unless they are equal and pa comes first
       redundant = !(b > a && is_subset(pb, pa, method).subset);
     }
-    if (!redundant) u.add(pieces_[kept[a]]);
+    if (!redundant) kept.push_back(nonzero[a]);
   }
+  return kept;
+}
+
+ConeUnion ConeUnion::simplified(Method method) const {
+  ConeUnion u(dim_);
+  for (auto i : essential_pieces(method)) u.add(pieces_[i]);
   return u;
 }
 

@@ -48,6 +48,8 @@ class ConeUnion {
   /// The same union with the {0} pieces dropped, and each piece contained in another
   /// dropped (of equal pieces the first is kept).
   ConeUnion simplified(Method method = Method::automatic) const;
+  /// The indices of the pieces that simplified() keeps, in order.
+  std::vector<std::size_t> essential_pieces(Method method = Method::automatic) const;
 
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
