@@ -43,6 +43,23 @@ void scale_to_integers(std::vector<Rational>& a, std::vector<Rational>& b, Vecto
 
 Vector primitive(const RVector& x) { return primitive_integer_vector(x); }
 
+// The rows of a face form as LP constraints: a_i . x <= 0, e_j . x = 0, x free.
+lp::Problem lp_of_cone(const FaceForm& f) {
+  lp::Problem p;
+  p.num_vars = f.dim;
+  for (const auto& a : f.inequalities) {
+    p.A.push_back(to_rational(a));
+    p.b.emplace_back(0);
+    p.equality.push_back(false);
+  }
+  for (const auto& e : f.equalities) {
+    p.A.push_back(to_rational(e));
+    p.b.emplace_back(0);
+    p.equality.push_back(true);
+  }
+  return p;
+}
+
 // NONZERO on a face form by LP (section 4 [1] without conversion). If the rows have rank
 // < n, a kernel vector is a nonzero element. Otherwise the cone is pointed, and it is not
 // {0} iff some x in it has -(sum a_i).x > 0; maximize that with the bound <= 1. The dual of
@@ -58,21 +75,10 @@ NonzeroResult nonzero_of_face(const FaceForm& f) {
     r.element = kernel.front();
     return r;
   }
-  lp::Problem p;
-  p.num_vars = n;
   RVector c(n, Rational(0));
   for (const auto& a : f.inequalities)
     for (std::size_t j = 0; j < n; ++j) c[j] -= a[j];
-  for (const auto& a : f.inequalities) {
-    p.A.push_back(to_rational(a));
-    p.b.emplace_back(0);
-    p.equality.push_back(false);
-  }
-  for (const auto& e : f.equalities) {
-    p.A.push_back(to_rational(e));
-    p.b.emplace_back(0);
-    p.equality.push_back(true);
-  }
+  lp::Problem p = lp_of_cone(f);
   p.A.push_back(c);
   p.b.emplace_back(1);
   p.equality.push_back(false);
@@ -149,18 +155,7 @@ void check_length(const Cone& c, const Vector& r) {
 // max b.x over the face form f with b.x <= 1: a positive optimum is an element of f
 // outside {b.x <= 0}.
 bool exceeds(const FaceForm& f, const Vector& b, Vector& witness) {
-  lp::Problem p;
-  p.num_vars = f.dim;
-  for (const auto& a : f.inequalities) {
-    p.A.push_back(to_rational(a));
-    p.b.emplace_back(0);
-    p.equality.push_back(false);
-  }
-  for (const auto& e : f.equalities) {
-    p.A.push_back(to_rational(e));
-    p.b.emplace_back(0);
-    p.equality.push_back(true);
-  }
+  lp::Problem p = lp_of_cone(f);
   p.A.push_back(to_rational(b));
   p.b.emplace_back(1);
   p.equality.push_back(false);

@@ -229,16 +229,16 @@ class DoubleDescription {
     if (!shortest) return count() <= 2;
     for (std::uint32_t r : *shortest) {
       if (r == p || r == m) continue;
-      const std::uint64_t* zr = zset(r);
-      bool contains = true;
-      for (std::size_t w = 0; w < words_; ++w) {
-        if (common[w] & ~zr[w]) {
-          contains = false;
-          break;
-        }
-      }
-      if (contains) return false;
+      if (zero_set_contains(r, common)) return false;
     }
+    return true;
+  }
+
+  // Does ray r's zero set contain `common`? Then r blocks the pair (p, m).
+  bool zero_set_contains(std::size_t r, const std::uint64_t* common) const {
+    const std::uint64_t* zr = zset(r);
+    for (std::size_t w = 0; w < words_; ++w)
+      if (common[w] & ~zr[w]) return false;
     return true;
   }
 
@@ -246,15 +246,7 @@ class DoubleDescription {
   bool adjacent_by_scan(const std::uint64_t* common, std::size_t p, std::size_t m) const {
     for (std::size_t r = 0; r < count(); ++r) {
       if (r == p || r == m) continue;
-      const std::uint64_t* zr = zset(r);
-      bool contains = true;
-      for (std::size_t w = 0; w < words_; ++w) {
-        if (common[w] & ~zr[w]) {
-          contains = false;
-          break;
-        }
-      }
-      if (contains) return false;
+      if (zero_set_contains(r, common)) return false;
     }
     return true;
   }
