@@ -8,6 +8,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "cone_io.hpp"
 #include "exit_codes.hpp"
 #include "polycone/analysis/analyze.hpp"
 #include "polycone/errors.hpp"
@@ -26,19 +27,6 @@ struct AnalyzeArgs {
   std::size_t max_pieces = AnalysisOptions{}.max_pieces;
 };
 
-void write_out(const std::string& path, const std::string& text) {
-  if (path.empty()) {
-    std::cout << text << std::flush;
-    if (!std::cout) throw OutputError("cannot write to the standard output");
-    return;
-  }
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw OutputError(path + ": cannot open for writing: " + std::strerror(errno));
-  out << text;
-  out.close();
-  if (!out) throw OutputError(path + ": cannot write");
-}
-
 int run_analyze(const AnalyzeArgs& args) {
   const Scene scene = read_scene_file(args.file);
   if (!args.svg.empty() && scene.space != Space::planar)
@@ -51,11 +39,11 @@ int run_analyze(const AnalyzeArgs& args) {
     write_report_json(report, scene, a);
   else
     write_report_text(report, scene, a);
-  write_out(args.output, report.str());
+  write_output(args.output, report.str());
   if (!args.svg.empty()) {
     std::ostringstream picture;
     write_scene_svg(picture, scene, a);
-    write_out(args.svg, picture.str());
+    write_output(args.svg, picture.str());
   }
   return kExitOk;
 }

@@ -52,18 +52,7 @@ CddMatrix homogeneous_part(const CddMatrix& m, const std::string& path) {
 
 template <class Form>
 void write_form(const Form& form, const std::string& output) {
-  const CddMatrix m = cdd_matrix_of(form, /*homogeneous=*/true);
-  if (output.empty()) {
-    write_cdd(std::cout, m);
-    std::cout.flush();
-    if (!std::cout) throw OutputError("cannot write to the standard output");
-    return;
-  }
-  std::ofstream out(output, std::ios::binary | std::ios::trunc);
-  if (!out) throw OutputError(output + ": cannot open for writing: " + std::strerror(errno));
-  write_cdd(out, m);
-  out.close();
-  if (!out) throw OutputError(output + ": cannot write");
+  write_output(output, to_cdd_string(cdd_matrix_of(form, /*homogeneous=*/true)));
 }
 
 }  // namespace
@@ -180,6 +169,19 @@ Json json_matrix(const Matrix& m) {
   Json a = Json::array();
   for (const Vector& v : m) a.push_back(json_vector(v));
   return a;
+}
+
+void write_output(const std::string& path, const std::string& text) {
+  if (path.empty()) {
+    std::cout << text << std::flush;
+    if (!std::cout) throw OutputError("cannot write to the standard output");
+    return;
+  }
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw OutputError(path + ": cannot open for writing: " + std::strerror(errno));
+  out << text;
+  out.close();
+  if (!out) throw OutputError(path + ": cannot write");
 }
 
 }  // namespace polycone::cli

@@ -38,6 +38,11 @@ void require_same_dimension(const ConeFile& a, const ConeFile& b);
 /// Writes a face form as a homogeneous H file, or a span form as a homogeneous V file, to
 /// `output` (stdout when empty). @throws OutputError when the output cannot be written.
 void write_cone_form(const FaceForm& face, const std::string& output);
+
+/// Writes text to the file `path`, or to stdout when path is empty; the commands render
+/// their output in memory first, so a failed run writes nothing.
+/// @throws OutputError when the output cannot be opened or written.
+void write_output(const std::string& path, const std::string& text);
 void write_cone_form(const SpanForm& span, const std::string& output);
 
 /// Parses the numbers of `text` (integers, p/q or decimals, separated by blanks or

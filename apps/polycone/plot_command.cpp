@@ -34,11 +34,7 @@ int run_plot(const PlotArgs& args) {
   // Draw into memory first, so that a failure leaves no half-written file behind.
   std::ostringstream picture;
   write_cone_svg(picture, in.cone, std::filesystem::path(args.file).filename().string(), options);
-  std::ofstream out(args.svg, std::ios::binary | std::ios::trunc);
-  if (!out) throw OutputError(args.svg + ": cannot open for writing: " + std::strerror(errno));
-  out << picture.str();
-  out.close();
-  if (!out) throw OutputError(args.svg + ": cannot write");
+  write_output(args.svg, picture.str());
   return kExitOk;
 }
 
