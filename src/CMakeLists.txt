@@ -5,7 +5,6 @@ add_library(polycone
   lp/simplex.cpp
   cone/forms.cpp
   cone/double_description.cpp
-  cone/canonical.cpp
   cone/conversion.cpp
   cone/cone.cpp
   cone/operations.cpp

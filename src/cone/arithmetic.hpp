@@ -2,13 +2,19 @@
 // Scalar kernels for the double description method, one per arithmetic:
 // checked int64 and int128 (throw Overflow, so the caller restarts wider), GMP, double.
 // The method only needs: sign, dot product, the fraction-free combination
-// w = a * x - b * y, and normalization of a vector (gcd for integers, max-abs for double).
+// w = a * x - b * y made primitive, and normalization of a vector (gcd for integers, max-abs for double).
 #include <gmpxx.h>
 
 #include <cmath>
 #include <cstddef>
+#include <bit>
+#include <climits>
 #include <cstdint>
+#include <limits>
 #include <numeric>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "polycone/numeric/integer.hpp"
 
@@ -25,8 +31,50 @@ template <class T>
 struct Arith;
 
 // ---- checked machine integers ------------------------------------------------------
+
+/// Binary (Stein) gcd of unsigned machine integers: shifts and subtractions, no division,
+/// which for 128 bits would be a slow library call.
+inline std::uint64_t gcd_u64(std::uint64_t a, std::uint64_t b) {
+  if (a == 0) return b;
+  if (b == 0) return a;
+  const int shift = std::countr_zero(a | b);
+  a >>= std::countr_zero(a);
+  do {
+    b >>= std::countr_zero(b);
+    if (a > b) std::swap(a, b);
+    b -= a;
+  } while (b != 0);
+  return a << shift;
+}
+
+inline int ctz_u128(UInt128 x) {
+  const auto lo = static_cast<std::uint64_t>(x);
+  return lo != 0 ? std::countr_zero(lo)
+                 : 64 + std::countr_zero(static_cast<std::uint64_t>(x >> 64));
+}
+
+inline UInt128 gcd_u128(UInt128 a, UInt128 b) {
+  if (a == 0) return b;
+  if (b == 0) return a;
+  if ((a >> 64) == 0 && (b >> 64) == 0)
+    return gcd_u64(static_cast<std::uint64_t>(a), static_cast<std::uint64_t>(b));
+  const int shift = ctz_u128(a | b);
+  a >>= ctz_u128(a);
+  do {
+    b >>= ctz_u128(b);
+    if (a > b) std::swap(a, b);
+    b -= a;
+    if ((a >> 64) == 0 && (b >> 64) == 0)
+      return static_cast<UInt128>(
+                 gcd_u64(static_cast<std::uint64_t>(a), static_cast<std::uint64_t>(b)))
+             << shift;
+  } while (b != 0);
+  return a << shift;
+}
+
 template <class T>
 struct CheckedArith {
+  using U = std::conditional_t<sizeof(T) == 8, std::uint64_t, UInt128>;
   static T mul(T a, T b) {
     T r;
     if (__builtin_mul_overflow(a, b, &r)) throw Overflow{};
@@ -44,49 +92,100 @@ struct CheckedArith {
   }
   static T neg(T a) { return sub(T(0), a); }
   int sign(const T& a) const { return (a > 0) - (a < 0); }
-  bool lex_less(const T& a, const T& b) const { return a < b; }
   T dot(const T* a, const T* b, std::size_t n) const {
     T s = 0;
     for (std::size_t i = 0; i < n; ++i) s = add(s, mul(a[i], b[i]));
     return s;
   }
-  // out = a * x - b * y
-  void combine(T* out, const T& a, const T* x, const T& b, const T* y, std::size_t n) const {
+  // out = a * x - b * y, made primitive (out may be x)
+  void combine_normalized(T* out, const T& a, const T* x, const T& b, const T* y,
+                          std::size_t n) const {
     for (std::size_t i = 0; i < n; ++i) out[i] = sub(mul(a, x[i]), mul(b, y[i]));
-  }
-  // x = a * x - b * y, in place
-  void combine_into(T* x, const T& a, const T& b, const T* y, std::size_t n) const {
-    combine(x, a, x, b, y, n);
+    normalize(out, n);
   }
   void negate(T* x, std::size_t n) const {
     for (std::size_t i = 0; i < n; ++i) x[i] = neg(x[i]);
   }
+  static U uabs(T a) { return a < 0 ? U(0) - static_cast<U>(a) : static_cast<U>(a); }
   static T abs(T a) { return a < 0 ? neg(a) : a; }
-  void normalize(T* x, std::size_t n) const {
-    T g = 0;
+  static U gcd_u(U a, U b) {
+    if constexpr (sizeof(T) == 8)
+      return gcd_u64(a, b);
+    else
+      return gcd_u128(a, b);
+  }
+  /// Divides x by the gcd of its entries.
+  static void normalize(T* x, std::size_t n) {
+    U g = 0;
     for (std::size_t i = 0; i < n; ++i) {
       if (x[i] != 0) {
-        g = gcd(g, abs(x[i]));
+        g = gcd_u(g, uabs(x[i]));
         if (g == 1) return;
       }
     }
-    if (g > 1)
-      for (std::size_t i = 0; i < n; ++i) x[i] /= g;
-  }
-  static T gcd(T a, T b) {
-    while (b != 0) {
-      T t = a % b;
-      a = b;
-      b = t;
+    if (g > 1) {
+      // g = 2^(bits-1) only for entries T's minimum, whose negation overflows
+      if (g > (~U(0) >> 1)) throw Overflow{};
+      if constexpr (sizeof(T) > 8) {
+        if ((g >> 64) == 0) {
+          // most entries fit in 64 bits: divide those in 64 bits
+          const auto g64 = static_cast<std::uint64_t>(g);
+          for (std::size_t i = 0; i < n; ++i) {
+            const U u = uabs(x[i]);
+            const U q = (u >> 64) == 0 ? U(static_cast<std::uint64_t>(u) / g64) : u / g;
+            x[i] = x[i] < 0 ? -static_cast<T>(q) : static_cast<T>(q);
+          }
+          return;
+        }
+      }
+      for (std::size_t i = 0; i < n; ++i) x[i] /= static_cast<T>(g);
     }
-    return a;
   }
 };
 
+/// 64-bit arithmetic whose products and combinations are formed in 128 bits and made
+/// primitive before they are narrowed: a combination overflows only if its primitive form
+/// does not fit in 64 bits (the plain checked kernel would also give up on the larger
+/// unreduced intermediate).
 template <>
 struct Arith<std::int64_t> : CheckedArith<std::int64_t> {
+  using T = std::int64_t;
+  static T narrow(Int128 v) {
+    if (v > INT64_MAX || v < -INT64_MAX) throw Overflow{};  // symmetric range: -v fits
+    return static_cast<T>(v);
+  }
+  T dot(const T* a, const T* b, std::size_t n) const {
+    Int128 s = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (__builtin_add_overflow(s, static_cast<Int128>(a[i]) * b[i], &s)) throw Overflow{};
+    return narrow(s);
+  }
+  void combine_normalized(T* out, const T& a, const T* x, const T& b, const T* y,
+                          std::size_t n) const {
+    constexpr std::size_t stack = 64;
+    Int128 buf[stack];
+    std::vector<Int128> heap;
+    Int128* w = buf;
+    if (n > stack) {
+      heap.resize(n);
+      w = heap.data();
+    }
+    bool wide = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      // |a x|, |b y| <= 2^126: the difference fits in 128 bits
+      w[i] = static_cast<Int128>(a) * x[i] - static_cast<Int128>(b) * y[i];
+      wide |= w[i] > INT64_MAX || w[i] < -INT64_MAX;
+    }
+    if (!wide) {
+      for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<T>(w[i]);
+      normalize(out, n);
+      return;
+    }
+    CheckedArith<Int128>::normalize(w, n);
+    for (std::size_t i = 0; i < n; ++i) out[i] = narrow(w[i]);
+  }
   static std::int64_t from_integer(const Integer& x) {
-    if (!x.fits_slong_p()) throw Overflow{};
+    if (!x.fits_slong_p() || x.get_si() == LONG_MIN) throw Overflow{};
     return x.get_si();
   }
   static Integer to_integer(std::int64_t v) { return Integer(static_cast<long>(v)); }
@@ -96,6 +195,7 @@ template <>
 struct Arith<Int128> : CheckedArith<Int128> {
   static Int128 from_integer(const Integer& x) {
     if (mpz_sizeinbase(x.get_mpz_t(), 2) > 120) throw Overflow{};
+    if (x.fits_slong_p()) return x.get_si();
     Integer a = x < 0 ? Integer(-x) : x;
     Integer hi = a >> 64;
     Integer lo = a - (hi << 64);
@@ -105,6 +205,7 @@ struct Arith<Int128> : CheckedArith<Int128> {
     return x < 0 ? -r : r;
   }
   static Integer to_integer(Int128 v) {
+    if (v >= LONG_MIN && v <= LONG_MAX) return Integer(static_cast<long>(v));
     const bool negative = v < 0;
     UInt128 u = negative ? -static_cast<UInt128>(v)
                                    : static_cast<UInt128>(v);
@@ -123,23 +224,19 @@ struct Arith<mpz_class> {
   static Integer to_integer(const T& v) { return v; }
   T neg(const T& a) const { return -a; }
   int sign(const T& a) const { return sgn(a); }
-  bool lex_less(const T& a, const T& b) const { return a < b; }
   T dot(const T* a, const T* b, std::size_t n) const {
     T s = 0;
     for (std::size_t i = 0; i < n; ++i) mpz_addmul(s.get_mpz_t(), a[i].get_mpz_t(), b[i].get_mpz_t());
     return s;
   }
-  void combine(T* out, const T& a, const T* x, const T& b, const T* y, std::size_t n) const {
+  // out = a * x - b * y, made primitive (out may be x)
+  void combine_normalized(T* out, const T& a, const T* x, const T& b, const T* y,
+                          std::size_t n) const {
     for (std::size_t i = 0; i < n; ++i) {
       mpz_mul(out[i].get_mpz_t(), a.get_mpz_t(), x[i].get_mpz_t());
       mpz_submul(out[i].get_mpz_t(), b.get_mpz_t(), y[i].get_mpz_t());
     }
-  }
-  void combine_into(T* x, const T& a, const T& b, const T* y, std::size_t n) const {
-    for (std::size_t i = 0; i < n; ++i) {
-      mpz_mul(x[i].get_mpz_t(), a.get_mpz_t(), x[i].get_mpz_t());
-      mpz_submul(x[i].get_mpz_t(), b.get_mpz_t(), y[i].get_mpz_t());
-    }
+    normalize(out, n);
   }
   void negate(T* x, std::size_t n) const {
     for (std::size_t i = 0; i < n; ++i) mpz_neg(x[i].get_mpz_t(), x[i].get_mpz_t());
@@ -164,18 +261,16 @@ struct Arith<double> {
   double eps = 1e-9;  // zero test on values of vectors scaled to max-abs 1
   double neg(double a) const { return -a; }
   int sign(double a) const { return a > eps ? 1 : (a < -eps ? -1 : 0); }
-  bool lex_less(double a, double b) const { return a < b - eps; }
   double dot(const double* a, const double* b, std::size_t n) const {
     double s = 0;
     for (std::size_t i = 0; i < n; ++i) s += a[i] * b[i];
     return s;
   }
-  void combine(double* out, double a, const double* x, double b, const double* y,
-               std::size_t n) const {
+  // out = a * x - b * y, scaled to max-abs 1 (out may be x)
+  void combine_normalized(double* out, double a, const double* x, double b, const double* y,
+                          std::size_t n) const {
     for (std::size_t i = 0; i < n; ++i) out[i] = a * x[i] - b * y[i];
-  }
-  void combine_into(double* x, double a, double b, const double* y, std::size_t n) const {
-    combine(x, a, x, b, y, n);
+    normalize(out, n);
   }
   void negate(double* x, std::size_t n) const {
     for (std::size_t i = 0; i < n; ++i) x[i] = -x[i];

@@ -14,6 +14,13 @@ __attribute__((target_clones("popcnt", "default"))) long and_popcount(
   return pop;
 }
 
+__attribute__((target_clones("popcnt", "default"))) long popcount_words(const std::uint64_t* a,
+                                                                         std::size_t words) {
+  long pop = 0;
+  for (std::size_t w = 0; w < words; ++w) pop += __builtin_popcountll(a[w]);
+  return pop;
+}
+
 template class DoubleDescription<std::int64_t>;
 template class DoubleDescription<Int128>;
 template class DoubleDescription<mpz_class>;

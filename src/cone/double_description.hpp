@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <numeric>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "arithmetic.hpp"
@@ -34,12 +35,33 @@ namespace polycone::detail {
 /// the CPU has it, portable code elsewhere. It is the innermost loop of the method.
 long and_popcount(const std::uint64_t* a, const std::uint64_t* b, std::uint64_t* common,
                   std::size_t words);
+/// The number of set bits in `words` words (multiversioned as and_popcount).
+long popcount_words(const std::uint64_t* a, std::size_t words);
+
+/// The cone at the end: `rays` (count x dim) and `lines` (a basis of the lineality space,
+/// line_count x dim), row-major.
+/// v in the wider arithmetic W (exact: machine integers to wider ones or to GMP).
+template <class W, class T>
+std::vector<W> widened(const std::vector<T>& v) {
+  std::vector<W> out;
+  out.reserve(v.size());
+  for (const T& x : v) {
+    if constexpr (std::is_same_v<W, mpz_class>)
+      out.push_back(Arith<T>::to_integer(x));
+    else
+      out.push_back(static_cast<W>(x));
+  }
+  return out;
+}
 
 template <class T>
 struct DDResult {
-  std::vector<std::vector<T>> rays;
-  std::vector<std::vector<T>> lines;
+  std::size_t dim = 0;
+  std::vector<T> rays;
+  std::vector<T> lines;
   std::size_t peak_rays = 0;
+  std::size_t ray_count() const { return dim == 0 ? 0 : rays.size() / dim; }
+  std::size_t line_count() const { return dim == 0 ? 0 : lines.size() / dim; }
 };
 
 template <class T>
@@ -47,75 +69,100 @@ class DoubleDescription {
  public:
   DoubleDescription(std::size_t dim, std::size_t rows, const Arith<T>& ar, std::size_t max_rays)
       : d_(dim), words_((rows + 63) / 64 + 1), ar_(ar), max_rays_(max_rays) {
-    lines_.assign(d_, std::vector<T>(d_, T(0)));
-    for (std::size_t i = 0; i < d_; ++i) lines_[i][i] = T(1);
+    lines_.assign(d_ * d_, T(0));
+    for (std::size_t i = 0; i < d_; ++i) lines_[i * d_ + i] = T(1);
+    nl_ = d_;
+    common_.resize(words_);
+    lbuf_.resize(d_);
   }
 
-  /// Adds the row a.x <= 0 (equality: a.x = 0).
-  void add_row(const std::vector<T>& a, bool equality) {
-    const std::size_t bit = step_++;
-    if (absorb_by_line(a, bit, equality)) return;
-    cut(a, bit, equality);
+  /// The state of a run in a narrower arithmetic S, continued in T (after an Overflow in
+  /// S: every step is all-or-nothing, so the state is that before the failed row).
+  template <class S>
+  DoubleDescription(DoubleDescription<S>&& from, const Arith<T>& ar)
+      : d_(from.d_), words_(from.words_), ar_(ar), max_rays_(from.max_rays_),
+        step_(from.step_), peak_(from.peak_), nl_(from.nl_), z_(std::move(from.z_)) {
+    lines_ = widened<T>(from.lines_);
+    lines_.resize(d_ * d_);
+    x_ = widened<T>(from.x_);
+    common_.resize(words_);
+    lbuf_.resize(d_);
+  }
+
+  /// Adds the row a.x <= 0 (equality: a.x = 0); `a` holds dim entries. Throws Overflow
+  /// (machine integers) with the cone as it was before the row.
+  void add_row(const T* a, bool equality) {
+    const std::size_t bit = step_;
+    if (!absorb_by_line(a, bit, equality)) cut(a, bit, equality);
+    ++step_;
   }
 
   DDResult<T> result() && {
     DDResult<T> r;
+    r.dim = d_;
+    lines_.resize(nl_ * d_);
     r.lines = std::move(lines_);
-    r.rays.reserve(count());
-    for (std::size_t i = 0; i < count(); ++i)
-      r.rays.emplace_back(x_.begin() + i * d_, x_.begin() + (i + 1) * d_);
+    r.rays = std::move(x_);
     r.peak_rays = peak_;
     return r;
   }
 
  private:
+  template <class S>
+  friend class DoubleDescription;
+
   std::size_t count() const { return d_ == 0 ? 0 : x_.size() / d_; }
   T* ray(std::size_t i) { return x_.data() + i * d_; }
+  T* line(std::size_t i) { return lines_.data() + i * d_; }
   const std::uint64_t* zset(std::size_t i) const { return z_.data() + i * words_; }
   std::uint64_t* zset(std::size_t i) { return z_.data() + i * words_; }
   static void set_bit(std::uint64_t* z, std::size_t b) { z[b / 64] |= std::uint64_t(1) << (b % 64); }
 
-  // Pivot on a line with a.l != 0, if there is one.
-  bool absorb_by_line(const std::vector<T>& a, std::size_t bit, bool equality) {
-    std::size_t best = lines_.size();
-    std::vector<T> vals(lines_.size());
-    for (std::size_t i = 0; i < lines_.size(); ++i) {
-      vals[i] = ar_.dot(a.data(), lines_[i].data(), d_);
-      if (best == lines_.size() && ar_.sign(vals[i]) != 0) best = i;
+  // Pivot on a line with a.l != 0, if there is one. All-or-nothing: the new lines and rays
+  // are formed in scratch and committed at the end.
+  bool absorb_by_line(const T* a, std::size_t bit, bool equality) {
+    std::size_t best = nl_;
+    vals_.resize(nl_);
+    for (std::size_t i = 0; i < nl_; ++i) {
+      vals_[i] = ar_.dot(a, line(i), d_);
+      if (best == nl_ && ar_.sign(vals_[i]) != 0) best = i;
     }
-    if (best == lines_.size()) return false;
-    std::vector<T> l = std::move(lines_[best]);
-    T t = vals[best];
+    if (best == nl_) return false;
+    const std::size_t n = count();
+    val_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) val_[i] = ar_.dot(a, ray(i), d_);
+    T* l = lbuf_.data();
+    for (std::size_t j = 0; j < d_; ++j) l[j] = line(best)[j];
+    T t = vals_[best];
     if (ar_.sign(t) > 0) {  // orient so that a.l < 0: l becomes the new ray
-      ar_.negate(l.data(), d_);
+      ar_.negate(l, d_);
       t = ar_.neg(t);
     }
     const T minus_t = ar_.neg(t);  // > 0
-    std::vector<std::vector<T>> kept;
-    kept.reserve(lines_.size() - 1);
-    for (std::size_t i = 0; i < lines_.size(); ++i) {
+    // The other lines, in their order: li := (-t) li + (a.li) l, so a.li = 0.
+    nx_.resize(nl_ * d_);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < nl_; ++i) {
       if (i == best) continue;
-      std::vector<T> li = std::move(lines_[i]);
-      if (ar_.sign(vals[i]) != 0) {
-        // li := (-t) li + (a.li) l, so a.li = 0
-        ar_.combine_into(li.data(), minus_t, ar_.neg(vals[i]), l.data(), d_);
-        ar_.normalize(li.data(), d_);
-      }
-      kept.push_back(std::move(li));
+      T* li = nx_.data() + kept * d_;
+      std::copy(line(i), line(i) + d_, li);
+      if (ar_.sign(vals_[i]) != 0) ar_.combine_normalized(li, minus_t, li, ar_.neg(vals_[i]), l, d_);
+      ++kept;
     }
-    lines_ = std::move(kept);
-    for (std::size_t i = 0; i < count(); ++i) {
-      T v = ar_.dot(a.data(), ray(i), d_);
-      if (ar_.sign(v) != 0) {
-        // r := (-t) r + (a.r) l, a positive multiple of r plus a line: still in the cone
-        ar_.combine_into(ray(i), minus_t, ar_.neg(v), l.data(), d_);
-        ar_.normalize(ray(i), d_);
-      }
-      set_bit(zset(i), bit);
+    // r := (-t) r + (a.r) l, a positive multiple of r plus a line: still in the cone
+    kx_.assign(x_.begin(), x_.end());
+    for (std::size_t i = 0; i < n; ++i) {
+      T* r = kx_.data() + i * d_;
+      if (ar_.sign(val_[i]) != 0) ar_.combine_normalized(r, minus_t, r, ar_.neg(val_[i]), l, d_);
     }
+    // commit
+    std::copy(nx_.begin(), nx_.begin() + static_cast<std::ptrdiff_t>(kept * d_), lines_.begin());
+    nl_ = kept;
+    std::swap(x_, kx_);
+    for (std::size_t i = 0; i < n; ++i) set_bit(zset(i), bit);
     if (!equality) {
       // l itself is the new extreme ray; it is tight on every earlier row but this one.
-      x_.insert(x_.end(), l.begin(), l.end());
+      x_.insert(x_.end(), l, l + d_);
       z_.insert(z_.end(), words_, 0);
       std::uint64_t* z = zset(count() - 1);
       for (std::size_t b = 0; b < bit; ++b) set_bit(z, b);
@@ -124,73 +171,68 @@ class DoubleDescription {
     return true;
   }
 
-  // The classical step: C_k = C_{k-1} n {a.x <= 0} (or = 0).
-  void cut(const std::vector<T>& a, std::size_t bit, bool equality) {
+  // The classical step: C_k = C_{k-1} n {a.x <= 0} (or = 0). All-or-nothing but for the
+  // zero rays' bit of this row, which a retry sets again.
+  void cut(const T* a, std::size_t bit, bool equality) {
     const std::size_t n = count();
-    std::vector<T> val(n);
-    std::vector<std::size_t> plus, minus, zero;
+    val_.resize(n);
+    plus_.clear();
+    minus_.clear();
+    zero_.clear();
     for (std::size_t i = 0; i < n; ++i) {
-      val[i] = ar_.dot(a.data(), ray(i), d_);
-      const int s = ar_.sign(val[i]);
-      (s > 0 ? plus : s < 0 ? minus : zero).push_back(i);
+      val_[i] = ar_.dot(a, ray(i), d_);
+      const int s = ar_.sign(val_[i]);
+      (s > 0 ? plus_ : s < 0 ? minus_ : zero_).push_back(i);
     }
-    for (auto i : zero) set_bit(zset(i), bit);
-    if (plus.empty() && (!equality || minus.empty())) return;
+    for (auto i : zero_) set_bit(zset(i), bit);
+    if (plus_.empty() && (!equality || minus_.empty())) return;
 
     // Adjacent pairs across the hyperplane give the new rays. The column index costs one
     // pass over every set bit of every zero set; it pays off only when the pairs' brute
     // force scans (each over all n rays) would cost more.
-    std::size_t set_bits = 0;
-    for (std::size_t r = 0; r < n; ++r)
-      for (std::size_t w = 0; w < words_; ++w) set_bits += static_cast<std::size_t>(std::popcount(zset(r)[w]));
-    const double brute = static_cast<double>(plus.size()) * static_cast<double>(minus.size()) *
+    const double brute = static_cast<double>(plus_.size()) * static_cast<double>(minus_.size()) *
                          static_cast<double>(n);
     columns_.clear();
-    if (brute > 4.0 * static_cast<double>(set_bits)) index_columns(bit, n);
-    std::vector<T> nx;
-    std::vector<std::uint64_t> nz;
-    const long pointed_dim = static_cast<long>(d_) - static_cast<long>(lines_.size());
+    if (brute > 4.0 * static_cast<double>(popcount_words(z_.data(), n * words_)))
+      index_columns(bit, n);
+    nx_.clear();
+    nz_.clear();
+    const long pointed_dim = static_cast<long>(d_) - static_cast<long>(nl_);
     const long need = pointed_dim - 2;
-    std::vector<std::uint64_t> common(words_);
+    std::uint64_t* common = common_.data();
     std::size_t made = 0;
-    const std::size_t base = zero.size() + (equality ? 0 : minus.size());
-    for (auto p : plus) {
+    const std::size_t base = zero_.size() + (equality ? 0 : minus_.size());
+    for (auto p : plus_) {
       const std::uint64_t* zp = zset(p);
-      for (auto m : minus) {
+      for (auto m : minus_) {
         const std::uint64_t* zm = zset(m);
-        if (and_popcount(zp, zm, common.data(), words_) < need) continue;
-        if (!adjacent(common.data(), p, m)) continue;
+        if (and_popcount(zp, zm, common, words_) < need) continue;
+        if (!adjacent(common, p, m)) continue;
         if (base + ++made > max_rays_) throw_limit(base + made);
-        const std::size_t off = nx.size();
-        nx.resize(off + d_);
+        const std::size_t off = nx_.size();
+        nx_.resize(off + d_);
         // w = (a.p) m - (a.m) p with a.p > 0 > a.m: a positive combination on a.w = 0
-        ar_.combine(nx.data() + off, val[p], ray(m), val[m], ray(p), d_);
-        ar_.normalize(nx.data() + off, d_);
-        nz.insert(nz.end(), common.begin(), common.end());
-        set_bit(nz.data() + nz.size() - words_, bit);
+        ar_.combine_normalized(nx_.data() + off, val_[p], ray(m), val_[m], ray(p), d_);
+        nz_.insert(nz_.end(), common, common + words_);
+        set_bit(nz_.data() + nz_.size() - words_, bit);
       }
     }
-    // Keep zero rays, the minus side (for an inequality), and the new rays.
-    std::vector<T> kx;
-    std::vector<std::uint64_t> kz;
-    kx.reserve((base + made) * d_);
-    kz.reserve((base + made) * words_);
-    auto keep = [&](std::size_t i) {
-      for (std::size_t j = 0; j < d_; ++j) kx.push_back(std::move(x_[i * d_ + j]));
-      kz.insert(kz.end(), zset(i), zset(i) + words_);
-    };
-    // keep the original relative order of old rays
-    std::size_t zi = 0, mi = 0;
-    while (zi < zero.size() || (!equality && mi < minus.size())) {
-      if (equality || mi >= minus.size() || (zi < zero.size() && zero[zi] < minus[mi]))
-        keep(zero[zi++]);
-      else
-        keep(minus[mi++]);
+    // Keep zero rays and the minus side (for an inequality), in their original order, then
+    // the new rays.
+    kx_.clear();
+    kz_.clear();
+    kx_.reserve((base + made) * d_);
+    kz_.reserve((base + made) * words_);
+    for (std::size_t i = 0; i < n; ++i) {
+      const int s = ar_.sign(val_[i]);
+      if (s > 0 || (s < 0 && equality)) continue;
+      for (std::size_t j = 0; j < d_; ++j) kx_.push_back(std::move(x_[i * d_ + j]));
+      kz_.insert(kz_.end(), zset(i), zset(i) + words_);
     }
-    for (auto& v : nx) kx.push_back(std::move(v));
-    kz.insert(kz.end(), nz.begin(), nz.end());
-    x_ = std::move(kx);
-    z_ = std::move(kz);
+    for (auto& v : nx_) kx_.push_back(std::move(v));
+    kz_.insert(kz_.end(), nz_.begin(), nz_.end());
+    std::swap(x_, kx_);
+    std::swap(z_, kz_);
     note_peak();
   }
 
@@ -244,7 +286,15 @@ class DoubleDescription {
 
   // The plain test: no other ray's zero set contains the common one.
   bool adjacent_by_scan(const std::uint64_t* common, std::size_t p, std::size_t m) const {
-    for (std::size_t r = 0; r < count(); ++r) {
+    const std::size_t n = count();
+    if (words_ == 2) {  // up to 64 rows: the common case, unrolled
+      const std::uint64_t c0 = common[0], c1 = common[1];
+      const std::uint64_t* z = z_.data();
+      for (std::size_t r = 0; r < n; ++r, z += 2)
+        if ((c0 & ~z[0]) == 0 && (c1 & ~z[1]) == 0 && r != p && r != m) return false;
+      return true;
+    }
+    for (std::size_t r = 0; r < n; ++r) {
       if (r == p || r == m) continue;
       if (zero_set_contains(r, common)) return false;
     }
@@ -259,7 +309,7 @@ class DoubleDescription {
   [[noreturn]] void throw_limit(std::size_t n) const {
     throw LimitError("conversion needs more than " + std::to_string(max_rays_) +
                      " rays (reached " + std::to_string(n) + " at row " +
-                     std::to_string(step_) + "); raise the limit (--max-rays) if memory allows");
+                     std::to_string(step_ + 1) + "); raise the limit (--max-rays) if memory allows");
   }
 
   std::size_t d_;
@@ -268,21 +318,30 @@ class DoubleDescription {
   std::size_t max_rays_;
   std::size_t step_ = 0;
   std::size_t peak_ = 0;
-  std::vector<std::vector<T>> lines_;
+  std::vector<T> lines_;           // nl_ x d_ (capacity d_ x d_)
+  std::size_t nl_ = 0;
   std::vector<std::vector<std::uint32_t>> columns_;  // see index_columns
   std::vector<T> x_;               // rays, row-major, count() x d_
   std::vector<std::uint64_t> z_;   // zero sets, count() x words_
+  // Scratch reused from row to row (no allocation per row once grown).
+  std::vector<T> vals_, val_, lbuf_, nx_, kx_;
+  std::vector<std::uint64_t> common_, nz_, kz_;
+  std::vector<std::size_t> plus_, minus_, zero_;
 };
 
-/// Runs the method on equalities (first) and inequalities in the given order.
+/// Runs the method on the rows of `equalities` (first) and of `inequalities` in the given
+/// order; both are row-major with `dim` entries per row. (One arithmetic, no widening: the
+/// double-precision path and tests.)
 template <class T>
-DDResult<T> double_description(std::size_t dim, const std::vector<std::vector<T>>& equalities,
-                               const std::vector<std::vector<T>>& inequalities,
+DDResult<T> double_description(std::size_t dim, const std::vector<T>& equalities,
+                               const std::vector<T>& inequalities,
                                const std::vector<std::size_t>& order, const Arith<T>& ar,
                                std::size_t max_rays) {
-  DoubleDescription<T> dd(dim, equalities.size() + inequalities.size(), ar, max_rays);
-  for (const auto& e : equalities) dd.add_row(e, true);
-  for (auto i : order) dd.add_row(inequalities[i], false);
+  const std::size_t neq = dim == 0 ? 0 : equalities.size() / dim;
+  const std::size_t nin = dim == 0 ? 0 : inequalities.size() / dim;
+  DoubleDescription<T> dd(dim, neq + nin, ar, max_rays);
+  for (std::size_t i = 0; i < neq; ++i) dd.add_row(equalities.data() + i * dim, true);
+  for (auto i : order) dd.add_row(inequalities.data() + i * dim, false);
   return std::move(dd).result();
 }
 

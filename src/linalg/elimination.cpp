@@ -19,7 +19,9 @@ QMatrix to_rational(const Matrix& rows, std::size_t dim) {
   return q;
 }
 
-// Reduced row echelon form in place; returns the pivot columns. Zero rows are removed.
+// Reduced row echelon form in place, with pivots sought in the first `dim` columns and
+// the row operations applied to whole rows (an augmented [G | I] is reduced with dim = k,
+// its right block going along); returns the pivot columns. Zero rows are removed.
 std::vector<std::size_t> rref(QMatrix& a, std::size_t dim) {
   std::vector<std::size_t> pivots;
   std::size_t row = 0;
@@ -33,7 +35,7 @@ std::vector<std::size_t> rref(QMatrix& a, std::size_t dim) {
     for (std::size_t i = 0; i < a.size(); ++i) {
       if (i == row || a[i][col] == 0) continue;
       const Rational f = a[i][col];
-      for (std::size_t j = col; j < dim; ++j) a[i][j] -= f * a[row][j];
+      for (std::size_t j = col; j < a[i].size(); ++j) a[i][j] -= f * a[row][j];
     }
     pivots.push_back(col);
     ++row;

@@ -9,3 +9,6 @@ polycone_add_test(test_cone test_cone.cpp)
 polycone_add_test(test_decisions test_decisions.cpp)
 polycone_add_test(test_operations test_operations.cpp)
 polycone_add_test(test_cone_union test_cone_union.cpp)
+polycone_add_test(test_arithmetic_kernels test_arithmetic_kernels.cpp)
+# white-box: the library's internal kernels
+target_include_directories(test_arithmetic_kernels PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -1,6 +1,7 @@
 // Seeded property tests on random cones in dimensions 2 to 8, degenerate ones included.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "polycone/cone/cone.hpp"
@@ -37,6 +38,18 @@ void check_span_form(const FaceForm& f, const SpanForm& s) {
   Matrix all = f.inequalities;
   all.insert(all.end(), f.equalities.begin(), f.equalities.end());
   EXPECT_EQ(s.lines.size(), f.dim - rank(all, f.dim));
+  // canonical: the lines are their own RREF basis, the rays are orthogonal to every line,
+  // primitive, sorted and distinct (the reduction was wrong for two or more lines once)
+  EXPECT_EQ(canonical_basis(s.lines, s.dim), s.lines);
+  for (const auto& r : s.rays) {
+    for (const auto& l : s.lines) EXPECT_EQ(dot(r, l), 0) << to_string(r);
+    Vector p = r;
+    make_primitive(p);
+    EXPECT_EQ(p, r);
+  }
+  for (std::size_t i = 1; i < s.rays.size(); ++i)
+    EXPECT_TRUE(std::lexicographical_compare(s.rays[i - 1].begin(), s.rays[i - 1].end(),
+                                             s.rays[i].begin(), s.rays[i].end()));
 }
 
 TEST(ConversionProperties, FaceSpanFaceIsTheSameCone) {
@@ -96,6 +109,32 @@ TEST(ConversionProperties, MachineIntegerAndGmpPathsAgree) {
     const SpanForm slow = to_span_form(f, gmp);
     EXPECT_EQ(fast.rays, slow.rays) << "case " << k;
     EXPECT_EQ(fast.lines, slow.lines) << "case " << k;
+  }
+}
+
+TEST(ConversionProperties, WideLinealitySpacesAreReducedOrthogonally) {
+  // few rows in a big space: lineality of dimension 2..5, entries large enough that the
+  // canonical reduction leaves 64 bits (and sometimes 128), as in the yardstick's
+  // randsph_d6_m004; every tier must give the same canonical form as GMP alone
+  std::mt19937_64 rng(61);
+  ConversionOptions gmp;
+  gmp.gmp_only = true;
+  for (int k = 0; k < 120; ++k) {
+    RandomConeSpec spec;
+    spec.dim = 4 + static_cast<std::size_t>(k % 5);
+    spec.rows = 1 + rng() % (spec.dim - 2);
+    spec.max_abs = k % 2 == 0 ? 100 : 100000;
+    const FaceForm f = testing::random_face_form(rng, spec);
+    SCOPED_TRACE(::testing::Message() << "case " << k << " dim " << spec.dim);
+    const SpanForm s = to_span_form(f);
+    ASSERT_GE(s.lines.size(), 2u);
+    check_span_form(f, s);
+    const SpanForm slow = to_span_form(f, gmp);
+    EXPECT_EQ(s.rays, slow.rays);
+    EXPECT_EQ(s.lines, slow.lines);
+    // the same rays reduced by the library's rational projector (linalg)
+    for (std::size_t i = 0; i < s.rays.size(); ++i)
+      EXPECT_EQ(reduce_orthogonal(s.rays[i], s.lines), s.rays[i]);
   }
 }
 

@@ -29,5 +29,21 @@ TEST(Elimination, OrthogonalReduction) {
   EXPECT_EQ(reduce_orthogonal(Vector{2, 4, 6}, {}), (Vector{1, 2, 3}));
 }
 
+TEST(Elimination, OrthogonalReductionOnSeveralLines) {
+  // the projection off a plane in R^4: orthogonal to both basis rows, and v minus a
+  // positive multiple of it lies in the plane
+  const Matrix basis{{1, 0, 2, -1}, {0, 1, 1, 3}};
+  const Vector v{3, -2, 5, 7};
+  const Vector r = reduce_orthogonal(v, basis);
+  for (const auto& b : basis) EXPECT_EQ(dot(r, b), 0);
+  Matrix with_v = basis;
+  with_v.push_back(v);
+  with_v.push_back(r);
+  EXPECT_EQ(rank(with_v, 4), 3u);
+  // by hand: G = [[6,-1],[-1,11]], Bv = [6, 24], c = G^-1 Bv = [18, 30]/13,
+  // v - B^T c = [21, -56, -1, 19]/13
+  EXPECT_EQ(r, (Vector{21, -56, -1, 19}));
+}
+
 }  // namespace
 }  // namespace polycone
