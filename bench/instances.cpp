@@ -1,5 +1,6 @@
 #include "instances.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -7,6 +8,7 @@
 #include <set>
 #include <utility>
 
+#include "polycone/cone/conversion.hpp"
 #include "py_random.hpp"
 #include "support/families.hpp"
 
@@ -128,7 +130,7 @@ FaceForm cyclic_face(long d, long n) {
   return f;
 }
 
-// ---- random cones near a circular cone, gen.py's rand_face(kind='sph') ---------------
+// ---- random face-form cones, gen.py's rand_face(kind='sph' / 'hs') ---------------------
 
 double python_round(double x) { return std::nearbyint(x); }  // round half to even
 
@@ -146,16 +148,20 @@ std::vector<double> unit_sphere(PyRandom& rng, long d) {
   }
 }
 
-// m distinct primitive vectors a with a.e_d < 0. d = 3: exactly on x^2 + y^2 = z^2
-// (Pythagorean parametrisation, q = 300), so all are extreme; d > 3: (round(100 w), -100)
-// with w uniform on S^{d-2}, near that cone, so almost all are.
-Matrix near_circular_cone(long d, long m, std::uint32_t seed) {
+enum class RandomKind { sph, hs };
+
+// m distinct primitive vectors a with a.e_d < 0, interior direction e_d.
+// sph, d = 3: exactly on x^2 + y^2 = z^2 (Pythagorean parametrisation, q = 300), so all
+// are extreme; sph, d > 3: (round(100 w), -100) with w uniform on S^{d-2}, near that cone,
+// so almost all are. hs: u uniform on S^{d-1} with |u_d| >= 0.05, flipped to u_d < 0,
+// rounded to 1000 (d = 3) / 100 (d > 3): typical random rows, many of them redundant.
+Matrix random_rows(long d, long m, RandomKind kind, std::uint32_t seed) {
   PyRandom rng(seed);
   Matrix out;
   std::set<Vector> seen;
   while (static_cast<long>(out.size()) < m) {
     std::vector<long> a;
-    if (d == 3) {
+    if (kind == RandomKind::sph && d == 3) {
       const long q = 300;
       double th = rng.uniform(-std::numbers::pi, std::numbers::pi);
       long sx = 1;
@@ -165,10 +171,18 @@ Matrix near_circular_cone(long d, long m, std::uint32_t seed) {
       }
       const long p = static_cast<long>(python_round(q * std::tan(th / 2)));
       a = {sx * (q * q - p * p), 2 * p * q, -(q * q + p * p)};
-    } else {
+    } else if (kind == RandomKind::sph) {
       for (double x : unit_sphere(rng, d - 1))
         a.push_back(static_cast<long>(python_round(100 * x)));
       a.push_back(-100);
+    } else {
+      std::vector<double> u = unit_sphere(rng, d);
+      if (std::abs(u.back()) < 0.05) continue;
+      if (u.back() > 0)
+        for (auto& x : u) x = -x;
+      const double sc = d == 3 ? 1000 : 100;
+      for (double x : u) a.push_back(static_cast<long>(python_round(sc * x)));
+      if (a.back() >= 0) continue;
     }
     Vector v = primitive_of(a);
     if (!seen.insert(v).second) continue;
@@ -177,21 +191,84 @@ Matrix near_circular_cone(long d, long m, std::uint32_t seed) {
   return out;
 }
 
-// gen.py's seed for randsph_d<d>_m<m>; the rays of the VtoH instances use seed + 2, which
-// gen.py does not use, so that they are not the polar of the HtoV instance.
-std::uint32_t random_seed(long d, long m) {
-  return static_cast<std::uint32_t>(1000003 * d + 1009 * m + 1);
+// gen.py's seed for rand<kind>_d<d>_m<m>: + 1 for sph, + 2 for hs. The rays of the randray
+// instances use the sph seed + 2 (+ 3 in all), which gen.py does not use, so that they are
+// not the polar of a yardstick instance.
+std::uint32_t random_seed(long d, long m, RandomKind kind = RandomKind::sph) {
+  return static_cast<std::uint32_t>(1000003 * d + 1009 * m + (kind == RandomKind::sph ? 1 : 2));
 }
 
-FaceForm random_face(long d, long m) {
-  return FaceForm{static_cast<std::size_t>(d), near_circular_cone(d, m, random_seed(d, m)), {}};
+FaceForm random_face(long d, long m, RandomKind kind) {
+  return FaceForm{
+      static_cast<std::size_t>(d), random_rows(d, m, kind, random_seed(d, m, kind)), {}};
 }
 
 SpanForm random_span(long d, long m) {
-  Matrix rays = near_circular_cone(d, m, random_seed(d, m) + 2);
+  Matrix rays = random_rows(d, m, RandomKind::sph, random_seed(d, m) + 2);
   for (auto& r : rays)
     for (auto& x : r) x = -x;  // rays around +e_d
   return SpanForm{static_cast<std::size_t>(d), std::move(rays), {}};
+}
+
+// The yardstick's "back direction" of a cone without a closed form: gen.py converts its
+// file with scdd_gmp and benchmarks the result in the other direction. Here polycone's
+// exact conversion derives it, before timing: the same cone and the same primitive rows,
+// in another order (sorted here, so the instance does not depend on the converter's
+// order).
+//
+// With a lineality space (or implicit equalities) the rows are not unique. polycone
+// reduces the other rows orthogonally modulo it, which gives entries of 14 digits on
+// randsph_d6_m004; scdd_gmp's rows instead are zero on the last coordinates, where its
+// basis of the lines has its pivots. reduce_on_last_coordinates does the same: the basis
+// becomes one primitive row per pivot column, chosen from the last column down, with a
+// positive pivot and zeros on the other pivot columns; every other row gets zeros on the
+// pivot columns by adding multiples of the basis (which keeps the cone), then is made
+// primitive. On the yardstick's two instances with lines (randsph_d6_m004,
+// randhs_d6_m004) this gives scdd_gmp's very rows.
+void reduce_on_last_coordinates(Matrix& basis, Matrix& rows) {
+  if (basis.empty()) return;
+  const std::size_t n = basis.front().size();
+  // eliminate col from v with the pivot row p (p[col] > 0), keeping v's direction
+  const auto eliminate = [](Vector& v, const Vector& p, std::size_t col) {
+    if (v[col] == 0) return;
+    const Integer f = v[col];
+    for (std::size_t j = 0; j < v.size(); ++j) v[j] = p[col] * v[j] - f * p[j];
+    make_primitive(v);
+  };
+  std::vector<std::pair<std::size_t, Vector>> pivots;  // (column, row)
+  Matrix rest = basis;
+  for (std::size_t col = n; col-- > 0 && !rest.empty();) {
+    auto it = std::find_if(rest.begin(), rest.end(), [&](const Vector& v) { return v[col] != 0; });
+    if (it == rest.end()) continue;
+    Vector p = std::move(*it);
+    rest.erase(it);
+    if (p[col] < 0)
+      for (auto& x : p) x = -x;  // a line's sign is free
+    make_primitive(p);
+    for (auto& v : rest) eliminate(v, p, col);
+    for (auto& [c, q] : pivots) eliminate(q, p, col);
+    pivots.emplace_back(col, std::move(p));
+  }
+  for (auto& v : rows)
+    for (const auto& [c, q] : pivots) eliminate(v, q, c);
+  std::sort(pivots.begin(), pivots.end(),
+            [](const auto& x, const auto& y) { return x.first < y.first; });
+  basis.clear();
+  for (auto& [c, q] : pivots) basis.push_back(std::move(q));
+}
+
+Instance derived_span(const FaceForm& f) {
+  SpanForm s = to_span_form(f);
+  reduce_on_last_coordinates(s.lines, s.rays);
+  std::sort(s.rays.begin(), s.rays.end());
+  return from_span(std::move(s));
+}
+
+Instance derived_face(const SpanForm& s) {
+  FaceForm f = to_face_form(s);
+  reduce_on_last_coordinates(f.equalities, f.inequalities);
+  std::sort(f.inequalities.begin(), f.inequalities.end());
+  return from_face(std::move(f));
 }
 
 // ---- contact wrench cones, gen.py's cwc_box + cwc_rays ---------------------------------
@@ -233,19 +310,32 @@ std::vector<Contact> box_contacts(long k, std::uint32_t seed) {
   return cs;
 }
 
-// One wrench generator (f, p x f) per pyramid edge f = ns*n + ts*(a t1 + b t2).
-// 4 edges: (a, b) = (+-1, +-1), ns = 5, ts = 2: mu = 2/5 along each tangent.
-// 8 edges: an octagon of integer points on the circle of radius 29, ns = 73, ts = 1:
-// mu = 29/73. gen.py picks these mu so that every edge has f.(1,1,1) > 0 and the cone is
-// pointed (with mu = 1/2 square pyramids it degenerates to a half-space for k >= 12).
-SpanForm wrench_cone(long k, int edges) {
+// gen.py's cwc_foot: a rectangular foot, 4 corner contacts on z = 0, normal +z (Caron
+// 2015); cwc_2feet: two such feet, coplanar, centred at +-(25, 12).
+std::vector<Contact> feet_contacts(bool two) {
+  std::vector<Contact> cs;
+  const std::vector<std::array<long, 2>> centres =
+      two ? std::vector<std::array<long, 2>>{{25, 12}, {-25, -12}}
+          : std::vector<std::array<long, 2>>{{0, 0}};
+  for (const auto& [cx, cy] : centres)
+    for (long sx : {1L, -1L})
+      for (long sy : {1L, -1L})
+        cs.push_back({{cx + sx * 10, cy + sy * 6, 0}, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}});
+  return cs;
+}
+
+// gen.py's cwc_rays: one wrench generator (f, p x f) per pyramid edge
+// f = ns*n + ts*(a t1 + b t2).
+// 4 edges: (a, b) = (+-1, +-1): mu = ts/ns along each tangent.
+// 8 edges: an octagon of integer points on the circle of radius 29, ts = 1: mu = 29/ns.
+SpanForm wrench_cone(const std::vector<Contact>& contacts, int edges, long ns, long ts) {
   static const long kEdges4[4][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
   static const long kEdges8[8][2] = {{29, 0},  {20, 21},   {0, 29},  {-21, 20},
                                      {-29, 0}, {-20, -21}, {0, -29}, {21, -20}};
-  const long ns = edges == 4 ? 5 : 73, ts = edges == 4 ? 2 : 1;
+  if (edges != 4) ts = 1;
   SpanForm s;
   s.dim = 6;
-  for (const Contact& c : box_contacts(k, static_cast<std::uint32_t>(77 + k))) {
+  for (const Contact& c : contacts) {
     for (int e = 0; e < edges; ++e) {
       const long a = edges == 4 ? kEdges4[e][0] : kEdges8[e][0];
       const long b = edges == 4 ? kEdges4[e][1] : kEdges8[e][1];
@@ -259,12 +349,35 @@ SpanForm wrench_cone(long k, int edges) {
   return s;
 }
 
+// k contacts on the box, seed 77 + k. 4 edges: ns = 5, ts = 2, mu = 2/5; 8 edges: ns = 73,
+// mu = 29/73. gen.py picks these mu so that every edge has f.(1,1,1) > 0 and the cone is
+// pointed (with mu = 1/2 square pyramids it degenerates to a half-space for k >= 12).
+SpanForm box_wrench_cone(long k, int edges) {
+  return wrench_cone(box_contacts(k, static_cast<std::uint32_t>(77 + k)), edges,
+                     edges == 4 ? 5 : 73, 2);
+}
+
+// One or two feet, mu = 1/2: 4 edges ns = 2, ts = 1; 8 edges ns = 58.
+SpanForm feet_wrench_cone(bool two, int edges) {
+  return wrench_cone(feet_contacts(two), edges, edges == 4 ? 2 : 58, 1);
+}
+
 // ---- the list ------------------------------------------------------------------------
 
 struct Sizes {
   std::vector<long> cube_h, cube_v, cross_h, cross_v, simplex;
   std::vector<std::pair<long, long>> cyclic_h, cyclic_v, prodsimp;  // (d, n), (a, b)
   std::vector<long> random_m, cwc_k;
+};
+
+// gen.py's other instances of the families without a closed form.
+struct MoreSizes {
+  std::vector<std::pair<long, long>> randhs;        // (d, m): HtoV of randhs_d<d>_m<m>
+  std::vector<std::pair<long, long>> randsph_back;  // (d, m): VtoH of randsph's rays
+  std::vector<std::pair<long, long>> randhs_back;   // (d, m): VtoH of randhs's rays
+  std::vector<std::pair<bool, int>> feet;           // (two feet, edges): VtoH cwc_feet
+  std::vector<std::pair<bool, int>> feet_back;      // (two feet, edges): HtoV of its facets
+  std::vector<std::pair<long, int>> box_back;       // (k, edges): HtoV of cwc_box's facets
 };
 
 // Full sizes reach about 10 s of cddlib GMP at the top of each family (the shared
@@ -304,6 +417,32 @@ Sizes sizes(bool quick) {
       {3, 6, 12, 24, 48}};
 }
 
+// Full: as gen.py, on the sizes of Sizes; quick: one small instance of each kind.
+MoreSizes more_sizes(bool quick, const Sizes& base) {
+  MoreSizes s;
+  if (quick) {
+    s.randhs = {{6, 16}};
+    s.randsph_back = {{6, 4}};  // with lines
+    s.randhs_back = {{6, 16}};
+    s.feet = {{false, 4}};
+    s.box_back = {{3, 4}};
+    return s;
+  }
+  for (long d : {3L, 6L})
+    for (long m : base.random_m) {
+      s.randhs.emplace_back(d, m);
+      s.randhs_back.emplace_back(d, m);
+      // gen.py's rand_back_max_m_sph_d6: in R^6 m = 64 already has 1100 rays
+      if (d == 3 || m <= 32) s.randsph_back.emplace_back(d, m);
+    }
+  for (int e : {4, 8}) {
+    for (bool two : {false, true}) s.feet.emplace_back(two, e);
+    for (long k : base.cwc_k) s.box_back.emplace_back(k, e);
+  }
+  s.feet_back = s.feet;
+  return s;
+}
+
 std::size_t to_size(const Integer& x) { return static_cast<std::size_t>(x.get_ui()); }
 
 }  // namespace
@@ -311,6 +450,7 @@ std::size_t to_size(const Integer& x) { return static_cast<std::size_t>(x.get_ui
 std::vector<InstanceSpec> all_instances(bool quick) {
   namespace fam = polycone::families;
   const Sizes s = sizes(quick);
+  const MoreSizes more = more_sizes(quick, s);
   std::vector<InstanceSpec> out;
   auto add = [&](std::string name, std::string family, Direction dir,
                  std::optional<std::size_t> expected, std::function<Instance()> build) {
@@ -359,18 +499,53 @@ std::vector<InstanceSpec> all_instances(bool quick) {
     for (long m : s.random_m) {
       const auto exp = d == 3 ? std::optional<std::size_t>(ud(m)) : std::nullopt;
       add(format_name("randsph_d%ld_m%03ld", d, m), format_name("randsph_d%ld", d), h, exp,
-          [=] { return from_face(random_face(d, m)); });
+          [=] { return from_face(random_face(d, m, RandomKind::sph)); });
     }
+  for (auto [d, m] : more.randhs)
+    add(format_name("randhs_d%ld_m%03ld", d, m), format_name("randhs_d%ld", d), h, std::nullopt,
+        [=] { return from_face(random_face(d, m, RandomKind::hs)); });
   for (long d : {3L, 6L})
     for (long m : s.random_m) {
       const auto exp = d == 3 ? std::optional<std::size_t>(ud(m)) : std::nullopt;
       add(format_name("randray_d%ld_m%03ld", d, m), format_name("randray_d%ld", d), v, exp,
           [=] { return from_span(random_span(d, m)); });
     }
-  for (int e : {4, 8})
+  // gen.py's back direction: VtoH of the rays of the HtoV instance, which gives back its
+  // irredundant rows (all m of them for randsph in R^3).
+  for (auto [d, m] : more.randsph_back) {
+    const auto exp = d == 3 ? std::optional<std::size_t>(ud(m)) : std::nullopt;
+    add(format_name("randsph_d%ld_m%03ld", d, m), format_name("randsph_d%ld", d), v, exp,
+        [=] { return derived_span(random_face(d, m, RandomKind::sph)); });
+  }
+  for (auto [d, m] : more.randhs_back)
+    add(format_name("randhs_d%ld_m%03ld", d, m), format_name("randhs_d%ld", d), v, std::nullopt,
+        [=] { return derived_span(random_face(d, m, RandomKind::hs)); });
+  // Contact wrench cones, VtoH. A rectangular foot with square pyramids has 16 facets
+  // (Caron et al. 2015).
+  const auto feet_name = [](bool two, int e) {
+    return format_name(two ? "cwc_2feet_e%ld" : "cwc_foot_e%ld", e);
+  };
+  for (int e : {4, 8}) {
+    for (auto [two, edges] : more.feet)
+      if (edges == e)
+        add(feet_name(two, e), "cwc_feet", v,
+            !two && e == 4 ? std::optional<std::size_t>(16) : std::nullopt,
+            [=] { return from_span(feet_wrench_cone(two, e)); });
     for (long k : s.cwc_k)
       add(format_name("cwc_box_k%02ld_e%ld", k, e), format_name("cwc_box_e%ld", e), v, std::nullopt,
-          [=] { return from_span(wrench_cone(k, e)); });
+          [=] { return from_span(box_wrench_cone(k, e)); });
+  }
+  // Their back direction: HtoV of their facets.
+  for (int e : {4, 8}) {
+    for (auto [two, edges] : more.feet_back)
+      if (edges == e)
+        add(feet_name(two, e), "cwc_feet", h, std::nullopt,
+            [=] { return derived_face(feet_wrench_cone(two, e)); });
+    for (auto [k, edges] : more.box_back)
+      if (edges == e)
+        add(format_name("cwc_box_k%02ld_e%ld", k, e), format_name("cwc_box_e%ld", e), h,
+            std::nullopt, [=] { return derived_face(box_wrench_cone(k, e)); });
+  }
   return out;
 }
 

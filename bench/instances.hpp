@@ -5,11 +5,16 @@
 //    simplices, simplex), homogenized, in both directions, up to the sizes where cddlib's
 //    GMP build takes about 10 s;
 //  - random cones in R^3 and R^6 with 4..200 rows (robotics size): face -> span of rows
-//    near a circular cone, and span -> face of rays drawn the same way;
-//  - contact wrench cones in R^6 of k contacts on a box with 4- or 8-edge friction
-//    pyramids, span -> face.
+//    near a circular cone (randsph) and of uniform random rows (randhs), and span -> face
+//    of rays drawn near the circular cone with another seed (randray);
+//  - contact wrench cones in R^6 of k contacts on a box (cwc_box) and of one or two
+//    rectangular feet (cwc_feet) with 4- or 8-edge friction pyramids, span -> face;
+//  - the yardstick's back directions: span -> face of the extreme rays of randsph /
+//    randhs, face -> span of the facets of every wrench cone, derived here with polycone's
+//    exact conversion (gen.py derives them with scdd_gmp: the same rows, another order).
 // The random and wrench cones are generated exactly as /work/shared/bench/gen.py does
-// (same seeds, same Python RNG stream), so they are the yardstick's own instances.
+// (same seeds, same Python RNG stream), so they are the yardstick's own instances, with
+// its names, families and directions.
 #include <cstddef>
 #include <functional>
 #include <optional>
