@@ -5,6 +5,8 @@
 #   scripts/bootstrap.sh          # as root, or with sudo available
 #   scripts/bootstrap.sh --peers  # also the other cone tools, for the shared yardstick
 #                                 # (../shared/bench): PPL, Normaliz, lrs, hyperfine
+#   scripts/bootstrap.sh --callgrind  # also valgrind, for bench/callgrind/guard.sh
+#                                     # (the flags combine: --peers --callgrind)
 set -euo pipefail
 
 packages=(
@@ -17,10 +19,16 @@ packages=(
   python3
   librsvg2-bin                      # rsvg-convert: tests render the SVG pictures to PNG
 )
-if [ "${1:-}" = "--peers" ]; then
-  # GPL peers, used by the yardstick's drivers only; polycone never links them
-  packages+=(libppl-dev libnormaliz-dev libeantic-dev liblrs-dev lrslib hyperfine)
-fi
+for arg in "$@"; do
+  if [ "$arg" = "--peers" ]; then
+    # GPL peers, used by the yardstick's drivers only; polycone never links them
+    packages+=(libppl-dev libnormaliz-dev libeantic-dev liblrs-dev lrslib hyperfine)
+  fi
+  if [ "$arg" = "--callgrind" ]; then
+    # the instruction-count regression guard (bench/callgrind/guard.sh), a separate step
+    packages+=(valgrind)
+  fi
+done
 
 missing=()
 for p in "${packages[@]}"; do
