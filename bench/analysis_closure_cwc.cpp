@@ -12,6 +12,7 @@
 #include "cdd_runner.hpp"
 #include "polycone/analysis/displacements.hpp"
 #include "polycone/analysis/forces.hpp"
+#include "polycone/analysis/form_closure_test.hpp"
 #include "report.hpp"
 #include "scene_instances.hpp"
 
@@ -20,11 +21,13 @@ namespace {
 
 // ---- form closure -------------------------------------------------------------------------
 
-enum class CTool { pc, pc_conversion, cdd_dd, cdd_lp, cdd_f_lp };
-constexpr std::array<CTool, 5> kCTools{CTool::pc, CTool::pc_conversion, CTool::cdd_dd,
-                                       CTool::cdd_lp, CTool::cdd_f_lp};
+enum class CTool { pc, pc_conversion, pc_test, pc_rows, cdd_dd, cdd_lp, cdd_f_lp };
+constexpr std::array<CTool, 7> kCTools{CTool::pc,     CTool::pc_conversion, CTool::pc_test,
+                                       CTool::pc_rows, CTool::cdd_dd,       CTool::cdd_lp,
+                                       CTool::cdd_f_lp};
 const char* ctool_name(CTool t) {
-  constexpr const char* names[] = {"pc", "pc_conv", "cdd_gmp_dd", "cdd_gmp_lp", "cdd_f_lp"};
+  constexpr const char* names[] = {"pc",         "pc_conv",    "pc_test", "pc_rows",
+                                   "cdd_gmp_dd", "cdd_gmp_lp", "cdd_f_lp"};
   return names[static_cast<int>(t)];
 }
 
@@ -39,8 +42,8 @@ FaceForm contact_rows(const Scene& scene) {
 
 struct ClosureResult {
   const ClosureSet* set = nullptr;
-  std::array<ToolRun, 5> runs;
-  std::array<bool, 5> wrong{};
+  std::array<ToolRun, 7> runs;
+  std::array<bool, 7> wrong{};
   std::size_t closed = 0, open = 0;
   const ToolRun& of(CTool t) const { return runs[static_cast<std::size_t>(t)]; }
 };
@@ -72,6 +75,18 @@ ToolRun run_closure_tool(CTool t, const ClosureSet& set, const std::vector<FaceF
         },
         ctx.config);
   }
+  if (t == CTool::pc_test || t == CTool::pc_rows)
+    return run_cases(
+        n,
+        [&](std::size_t i, double* s) {
+          CddAnswer a;
+          const double t0 = now_seconds();
+          a.yes = t == CTool::pc_test ? is_form_closed(set.cases[i].scene)
+                                      : is_form_closed(rows[i].inequalities, rows[i].dim);
+          *s += now_seconds() - t0;
+          return a;
+        },
+        ctx.config);
   if (t == CTool::cdd_dd)
     return run_cases(
         n,
@@ -96,10 +111,11 @@ ToolRun run_closure_tool(CTool t, const ClosureSet& set, const std::vector<FaceF
       ctx.config);
 }
 
-double closure_ratio(const ClosureResult& r, CTool num) {
+double closure_ratio(const ClosureResult& r, CTool num, CTool den = CTool::pc) {
   const ToolRun& a = r.of(num);
-  const ToolRun& b = r.of(CTool::pc);
-  if (!a.ran || !b.ran || r.wrong[static_cast<std::size_t>(num)] || r.wrong[0] ||
+  const ToolRun& b = r.of(den);
+  if (!a.ran || !b.ran || r.wrong[static_cast<std::size_t>(num)] ||
+      r.wrong[static_cast<std::size_t>(den)] ||
       b.per_question() <= 0)
     return 0;
   return a.per_question() / b.per_question();
@@ -119,7 +135,8 @@ std::string closure_row(const ClosureResult& r) {
   }
   for (CTool t : {CTool::pc_conversion, CTool::cdd_dd, CTool::cdd_lp, CTool::cdd_f_lp})
     s << " | " << format_ratio(closure_ratio(r, t));
-  s << " |\n";
+  s << " | " << format_ratio(closure_ratio(r, CTool::pc_rows, CTool::pc)) << " | "
+    << format_ratio(closure_ratio(r, CTool::cdd_f_lp, CTool::pc_rows)) << " |\n";
   return s.str();
 }
 
@@ -180,11 +197,12 @@ SectionOutput run_closure_section(const SectionContext& ctx) {
   SectionOutput out;
   out.title = "Form closure";
   const std::string header =
-      "| space | k | closed/open | pc | pc_conv | cdd_gmp_dd | cdd_gmp_lp | cdd_f_lp | conv/pc | "
-      "dd/pc | lp/pc | f/pc |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "| space | k | closed/open | pc | pc_conv | pc_test | pc_rows | cdd_gmp_dd | cdd_gmp_lp | "
+      "cdd_f_lp | conv/pc | dd/pc | lp/pc | f/pc | pc/rows | f/rows |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::cout << "\n" << header << std::flush;
   out.table = header;
-  std::map<std::string, GeoMean> means[4];  // by space and "all"
+  std::map<std::string, GeoMean> means[6];  // by space and "all"
   std::set<std::pair<CTool, Space>> over_limit;
   for (const ClosureSet& set : closure_sets(ctx.quick)) {
     if (!std::regex_search(closure_label(set), ctx.filter)) continue;
@@ -223,20 +241,29 @@ SectionOutput run_closure_section(const SectionContext& ctx) {
       means[k][space_name(set.space)].add(closure_ratio(r, t));
       means[k++]["all"].add(closure_ratio(r, t));
     }
+    for (double v : {closure_ratio(r, CTool::pc_rows), closure_ratio(r, CTool::cdd_f_lp, CTool::pc_rows)}) {
+      means[k][space_name(set.space)].add(v);
+      means[k++]["all"].add(v);
+    }
   }
   std::ostringstream g;
-  g << "| space | conv/pc (n) | dd/pc (n) | lp/pc (n) | f/pc (n) |\n|---|---|---|---|---|\n";
+  g << "| space | conv/pc (n) | dd/pc (n) | lp/pc (n) | f/pc (n) | pc/rows (n) | f/rows (n) "
+       "|\n|---|---|---|---|---|---|---|\n";
   for (const char* s : {"planar", "spatial", "all"})
     g << "| " << s << " | " << means[0][s].cell() << " | " << means[1][s].cell() << " | "
-      << means[2][s].cell() << " | " << means[3][s].cell() << " |\n";
+      << means[2][s].cell() << " | " << means[3][s].cell() << " | " << means[4][s].cell()
+      << " | " << means[5][s].cell() << " |\n";
   out.geomeans = g.str();
   out.notes =
       "Per (space, k): the cases' form-closure tests, time per test. `pc`: form_closure(scene) "
       "(default options, Method::automatic: conversion in R^3 and R^6), `pc_conv`: the same "
-      "with Method::conversion, "
+      "with Method::conversion, `pc_test`: is_form_closed(scene) (the certificate-free yes/no, "
+      "building the contact rows from the scene), `pc_rows`: is_form_closed(rows, dof) on the "
+      "prebuilt contact rows (what cddlib's columns get), "
       "`cdd_gmp_dd`: dd_DDMatrix2Poly of the contact rows (closed iff no generator but the "
       "apex), `cdd_gmp_lp` / `cdd_f_lp`: NONZERO's LP with dd_LPSolve / ddf_LPSolve. Ratios "
-      "are tool / pc (> 1: polycone is faster); `!` marks a wrong answer.\n";
+      "are tool / pc (> 1: polycone is faster), `pc/rows` = pc / pc_rows, `f/rows` = cdd_f_lp / "
+      "pc_rows; `!` marks a wrong answer.\n";
   return out;
 }
 

@@ -14,6 +14,7 @@ add_library(polycone
   analysis/displacements.cpp
   analysis/forces.cpp
   analysis/analyze.cpp
+  analysis/form_closure_test.cpp
   io/cdd_format.cpp
   io/cdd_cone.cpp
   io/json_value.cpp

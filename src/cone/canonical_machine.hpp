@@ -41,24 +41,33 @@ class MachineCanonical {
  public:
   explicit MachineCanonical(std::size_t dim) : d_(dim) {}
 
-  SpanForm operator()(const DDResult<T>& r) {
+  /// Leaves r a valid result (its rays may be made primitive), so that a wider arithmetic
+  /// can start over from it after an Overflow.
+  SpanForm operator()(DDResult<T>& r) {
     SpanForm s;
     s.dim = d_;
     basis_ = r.lines;
     k_ = r.line_count();
     row_echelon();
     const std::size_t n = r.ray_count();
-    rays_.assign(r.rays.begin(), r.rays.end());
+    // without lines the rays are only made primitive, in place; with lines they are
+    // projected, which an Overflow could leave half done: on a copy
+    if (r.line_count() > 0) {
+      copy_ = r.rays;
+      rays_ = &copy_;
+    } else {
+      rays_ = &r.rays;
+    }
     if (k_ > 0) {
       gram();
-      for (std::size_t i = 0; i < n; ++i) reduce(rays_.data() + i * d_);
+      for (std::size_t i = 0; i < n; ++i) reduce(rays_->data() + i * d_);
     } else {
-      for (std::size_t i = 0; i < n; ++i) A::normalize(rays_.data() + i * d_, d_);
+      for (std::size_t i = 0; i < n; ++i) A::normalize(rays_->data() + i * d_, d_);
     }
     // sort, drop zero rows and duplicates
     order_.clear();
     for (std::size_t i = 0; i < n; ++i) {
-      const T* v = rays_.data() + i * d_;
+      const T* v = rays_->data() + i * d_;
       if (std::any_of(v, v + d_, [](const T& x) { return x != 0; })) order_.push_back(i);
     }
     std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
@@ -76,7 +85,7 @@ class MachineCanonical {
   }
 
  private:
-  const T* row(std::size_t i) const { return rays_.data() + i * d_; }
+  const T* row(std::size_t i) const { return rays_->data() + i * d_; }
   T* brow(std::size_t i) { return basis_.data() + i * d_; }
 
   // x := a x - b y (checked), made primitive
@@ -184,7 +193,8 @@ class MachineCanonical {
 
   std::size_t d_;
   std::size_t k_ = 0;
-  std::vector<T> basis_, rays_, gram_, aug_;
+  std::vector<T> basis_, copy_, gram_, aug_;
+  std::vector<T>* rays_ = nullptr;
   std::vector<std::size_t> pivots_, order_;
 };
 

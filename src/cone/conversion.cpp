@@ -94,7 +94,7 @@ Rows<T> prepare(const FaceForm& f, RowOrder row_order) {
 // Without lines it needs no arithmetic but gcds; with lines, 64-bit numbers go to 128 bits
 // at once (the projections multiply them by squared norms).
 template <class T>
-SpanForm canonical(std::size_t dim, const detail::DDResult<T>& r) {
+SpanForm canonical(std::size_t dim, detail::DDResult<T>& r) {
   if constexpr (std::is_same_v<T, mpz_class>) {
     return detail::MachineCanonical<T>(dim)(r);
   } else {

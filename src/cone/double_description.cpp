@@ -21,6 +21,14 @@ __attribute__((target_clones("popcnt", "default"))) long popcount_words(const st
   return pop;
 }
 
+bool cpu_has_popcnt() {
+  static const bool has = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("popcnt") != 0;
+  }();
+  return has;
+}
+
 template class DoubleDescription<std::int64_t>;
 template class DoubleDescription<Int128>;
 template class DoubleDescription<mpz_class>;

@@ -23,6 +23,7 @@
 #include <numeric>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "arithmetic.hpp"
@@ -37,6 +38,8 @@ long and_popcount(const std::uint64_t* a, const std::uint64_t* b, std::uint64_t*
                   std::size_t words);
 /// The number of set bits in `words` words (multiversioned as and_popcount).
 long popcount_words(const std::uint64_t* a, std::size_t words);
+/// Whether the CPU has the POPCNT instruction (asked once).
+bool cpu_has_popcnt();
 
 /// The cone at the end: `rays` (count x dim) and `lines` (a basis of the lineality space,
 /// line_count x dim), row-major.
@@ -68,7 +71,7 @@ template <class T>
 class DoubleDescription {
  public:
   DoubleDescription(std::size_t dim, std::size_t rows, const Arith<T>& ar, std::size_t max_rays)
-      : d_(dim), words_((rows + 63) / 64 + 1), ar_(ar), max_rays_(max_rays) {
+      : d_(dim), words_(std::max<std::size_t>(1, (rows + 63) / 64)), ar_(ar), max_rays_(max_rays) {
     lines_.assign(d_ * d_, T(0));
     for (std::size_t i = 0; i < d_; ++i) lines_[i * d_ + i] = T(1);
     nl_ = d_;
@@ -199,42 +202,93 @@ class DoubleDescription {
     nz_.clear();
     const long pointed_dim = static_cast<long>(d_) - static_cast<long>(nl_);
     const long need = pointed_dim - 2;
-    std::uint64_t* common = common_.data();
-    std::size_t made = 0;
     const std::size_t base = zero_.size() + (equality ? 0 : minus_.size());
-    for (auto p : plus_) {
-      const std::uint64_t* zp = zset(p);
-      for (auto m : minus_) {
-        const std::uint64_t* zm = zset(m);
-        if (and_popcount(zp, zm, common, words_) < need) continue;
-        if (!adjacent(common, p, m)) continue;
-        if (base + ++made > max_rays_) throw_limit(base + made);
-        const std::size_t off = nx_.size();
-        nx_.resize(off + d_);
-        // w = (a.p) m - (a.m) p with a.p > 0 > a.m: a positive combination on a.w = 0
-        ar_.combine_normalized(nx_.data() + off, val_[p], ray(m), val_[m], ray(p), d_);
-        nz_.insert(nz_.end(), common, common + words_);
-        set_bit(nz_.data() + nz_.size() - words_, bit);
-      }
+    pairs_.clear();
+    commons_.clear();
+    if (words_ == 1) {
+      if (cpu_has_popcnt())
+        find_pairs_1w_popcnt(need, base);
+      else
+        find_pairs_1w(need, base);
+    } else {
+      find_pairs(need, base);
     }
-    // Keep zero rays and the minus side (for an inequality), in their original order, then
-    // the new rays.
-    kx_.clear();
-    kz_.clear();
-    kx_.reserve((base + made) * d_);
-    kz_.reserve((base + made) * words_);
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+      const std::size_t p = pairs_[k].first, m = pairs_[k].second;
+      const std::size_t off = nx_.size();
+      nx_.resize(off + d_);
+      // w = (a.p) m - (a.m) p with a.p > 0 > a.m: a positive combination on a.w = 0
+      ar_.combine_normalized(nx_.data() + off, val_[p], ray(m), val_[m], ray(p), d_);
+      nz_.insert(nz_.end(), commons_.begin() + static_cast<std::ptrdiff_t>(k * words_),
+                 commons_.begin() + static_cast<std::ptrdiff_t>((k + 1) * words_));
+      set_bit(nz_.data() + nz_.size() - words_, bit);
+    }
+    // Keep zero rays and the minus side (for an inequality), in their original order
+    // (compacted in place), then the new rays.
+    std::size_t kept = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const int s = ar_.sign(val_[i]);
       if (s > 0 || (s < 0 && equality)) continue;
-      for (std::size_t j = 0; j < d_; ++j) kx_.push_back(std::move(x_[i * d_ + j]));
-      kz_.insert(kz_.end(), zset(i), zset(i) + words_);
+      if (kept != i) {
+        for (std::size_t j = 0; j < d_; ++j) x_[kept * d_ + j] = std::move(x_[i * d_ + j]);
+        std::copy(zset(i), zset(i) + words_, zset(kept));
+      }
+      ++kept;
     }
-    for (auto& v : nx_) kx_.push_back(std::move(v));
-    kz_.insert(kz_.end(), nz_.begin(), nz_.end());
-    std::swap(x_, kx_);
-    std::swap(z_, kz_);
+    x_.resize(kept * d_);
+    z_.resize(kept * words_);
+    x_.insert(x_.end(), std::make_move_iterator(nx_.begin()), std::make_move_iterator(nx_.end()));
+    z_.insert(z_.end(), nz_.begin(), nz_.end());
     note_peak();
   }
+
+  // The adjacent pairs (p, m) across the row, with their common zero sets, into pairs_ and
+  // commons_: the count test |Z(p) & Z(m)| >= need, then the combinatorial test.
+  void note_pair(std::size_t p, std::size_t m, const std::uint64_t* common, std::size_t base) {
+    pairs_.emplace_back(static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(m));
+    commons_.insert(commons_.end(), common, common + words_);
+    if (base + pairs_.size() > max_rays_) throw_limit(base + pairs_.size());
+  }
+
+  void find_pairs(long need, std::size_t base) {
+    std::uint64_t* common = common_.data();
+    for (auto p : plus_) {
+      const std::uint64_t* zp = zset(p);
+      for (auto m : minus_) {
+        if (and_popcount(zp, zset(m), common, words_) < need) continue;
+        if (adjacent(common, p, m)) note_pair(p, m, common, base);
+      }
+    }
+  }
+
+  // Up to 64 rows (one word per zero set), the common case: inlined, and compiled twice,
+  // with and without the POPCNT instruction, chosen by the CPU at run time.
+  [[gnu::always_inline]] inline void find_pairs_1w_body(long need, std::size_t base) {
+    const std::uint64_t* z = z_.data();
+    const std::size_t n = count();
+    for (auto p : plus_) {
+      const std::uint64_t zp = z[p];
+      for (auto m : minus_) {
+        const std::uint64_t c = zp & z[m];
+        if (__builtin_popcountll(c) < need) continue;
+        bool adjacent = true;
+        if (columns_.empty()) {
+          for (std::size_t r = 0; r < n; ++r)
+            if ((c & ~z[r]) == 0 && r != p && r != m) {
+              adjacent = false;
+              break;
+            }
+        } else {
+          adjacent = this->adjacent(&c, p, m);
+        }
+        if (adjacent) note_pair(p, m, &c, base);
+      }
+    }
+  }
+  __attribute__((target("popcnt"))) void find_pairs_1w_popcnt(long need, std::size_t base) {
+    find_pairs_1w_body(need, base);
+  }
+  void find_pairs_1w(long need, std::size_t base) { find_pairs_1w_body(need, base); }
 
   // For each processed row b, the rays tight on it. A ray r that could block the pair
   // (p, m) has Z(r) containing Z(p) & Z(m), so it is in the column of every bit of the
@@ -325,8 +379,10 @@ class DoubleDescription {
   std::vector<std::uint64_t> z_;   // zero sets, count() x words_
   // Scratch reused from row to row (no allocation per row once grown).
   std::vector<T> vals_, val_, lbuf_, nx_, kx_;
-  std::vector<std::uint64_t> common_, nz_, kz_;
+  std::vector<std::uint64_t> common_, nz_;
   std::vector<std::size_t> plus_, minus_, zero_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;
+  std::vector<std::uint64_t> commons_;
 };
 
 /// Runs the method on the rows of `equalities` (first) and of `inequalities` in the given

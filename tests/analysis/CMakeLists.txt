@@ -1,3 +1,5 @@
 polycone_add_test(test_analysis test_analysis.cpp)
 target_compile_definitions(test_analysis PRIVATE POLYCONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 polycone_add_test(test_analysis_cddlib test_analysis_cddlib.cpp LIBS polycone_test_support)
+polycone_add_test(test_form_closure_test test_form_closure_test.cpp)
+target_compile_definitions(test_form_closure_test PRIVATE POLYCONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
