@@ -190,14 +190,7 @@ class DoubleDescription {
     for (auto i : zero_) set_bit(zset(i), bit);
     if (plus_.empty() && (!equality || minus_.empty())) return;
 
-    // Adjacent pairs across the hyperplane give the new rays. The column index costs one
-    // pass over every set bit of every zero set; it pays off only when the pairs' brute
-    // force scans (each over all n rays) would cost more.
-    const double brute = static_cast<double>(plus_.size()) * static_cast<double>(minus_.size()) *
-                         static_cast<double>(n);
-    columns_.clear();
-    if (brute > 4.0 * static_cast<double>(popcount_words(z_.data(), n * words_)))
-      index_columns(bit, n);
+    // Adjacent pairs across the hyperplane give the new rays.
     nx_.clear();
     nz_.clear();
     const long pointed_dim = static_cast<long>(d_) - static_cast<long>(nl_);
@@ -205,13 +198,29 @@ class DoubleDescription {
     const std::size_t base = zero_.size() + (equality ? 0 : minus_.size());
     pairs_.clear();
     commons_.clear();
-    if (words_ == 1) {
+    const double np = static_cast<double>(plus_.size()), nm = static_cast<double>(minus_.size());
+    columns_.clear();
+    index_wanted_ = false;
+    if (words_ == 1 && np * nm > 16.0 * (np + nm) && need >= 1) {
       if (cpu_has_popcnt())
-        find_pairs_1w_popcnt(need, base);
+        find_pairs_by_subsets_popcnt(need, base, bit, n);
       else
-        find_pairs_1w(need, base);
+        find_pairs_by_subsets(need, base, bit, n);
     } else {
-      find_pairs(need, base);
+      // The column index costs one pass over every set bit of every zero set; it pays off
+      // only when the pairs' brute force scans (each over all n rays) would cost more.
+      // Built on first use: pairs with a simple ray need no test at all.
+      index_wanted_ = np * nm * static_cast<double>(n) >
+                      4.0 * static_cast<double>(popcount_words(z_.data(), n * words_));
+      index_rows_ = bit;
+      if (words_ == 1) {
+        if (cpu_has_popcnt())
+          find_pairs_1w_popcnt(need, base);
+        else
+          find_pairs_1w(need, base);
+      } else {
+        find_pairs(need, base);
+      }
     }
     for (std::size_t k = 0; k < pairs_.size(); ++k) {
       const std::size_t p = pairs_[k].first, m = pairs_[k].second;
@@ -244,6 +253,14 @@ class DoubleDescription {
 
   // The adjacent pairs (p, m) across the row, with their common zero sets, into pairs_ and
   // commons_: the count test |Z(p) & Z(m)| >= need, then the combinatorial test.
+  //
+  // simple_pair_is_adjacent: the rows tight at an extreme ray r of C_k have rank
+  // pointed_dim - 1 (pointed_dim = d - dim lin C_k). When there are exactly that many
+  // (|Z(r)| = need + 1, a "simple" ray) they are independent. If p is simple and
+  // |Z(p) & Z(m)| >= need, the common rows are need independent rows of Z(p) (all of Z(p)
+  // would make m = p), so the face they cut out is 2-dimensional modulo the lineality
+  // space: it has exactly two extreme rays, p and m, which are therefore adjacent. The
+  // combinatorial test is needed only when neither ray is simple (degenerate cones).
   void note_pair(std::size_t p, std::size_t m, const std::uint64_t* common, std::size_t base) {
     pairs_.emplace_back(static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(m));
     commons_.insert(commons_.end(), common, common + words_);
@@ -254,9 +271,12 @@ class DoubleDescription {
     std::uint64_t* common = common_.data();
     for (auto p : plus_) {
       const std::uint64_t* zp = zset(p);
+      const bool p_simple = popcount_words(zp, words_) == need + 1;
       for (auto m : minus_) {
         if (and_popcount(zp, zset(m), common, words_) < need) continue;
-        if (adjacent(common, p, m)) note_pair(p, m, common, base);
+        if (p_simple || popcount_words(zset(m), words_) == need + 1 ||
+            (use_index(), adjacent(common, p, m)))
+          note_pair(p, m, common, base);
       }
     }
   }
@@ -268,11 +288,14 @@ class DoubleDescription {
     const std::size_t n = count();
     for (auto p : plus_) {
       const std::uint64_t zp = z[p];
+      const bool p_simple = __builtin_popcountll(zp) == need + 1;
       for (auto m : minus_) {
         const std::uint64_t c = zp & z[m];
         if (__builtin_popcountll(c) < need) continue;
         bool adjacent = true;
-        if (columns_.empty()) {
+        if (p_simple || __builtin_popcountll(z[m]) == need + 1) {
+          // a simple ray: adjacent without a test (see simple_pair_is_adjacent)
+        } else if (!use_index()) {
           for (std::size_t r = 0; r < n; ++r)
             if ((c & ~z[r]) == 0 && r != p && r != m) {
               adjacent = false;
@@ -289,6 +312,90 @@ class DoubleDescription {
     find_pairs_1w_body(need, base);
   }
   void find_pairs_1w(long need, std::size_t base) { find_pairs_1w_body(need, base); }
+
+  // The pairs by their common zero sets, for one-word zero sets and many pairs. A ray whose
+  // zero set has the least possible size s = need + 1 (a "simple" ray, every ray of a
+  // cone in general position) can only pair with another simple ray on a common set of
+  // exactly s - 1 rows: its own zero set less one row. So every simple minus ray is listed
+  // under each of its s subsets of size s - 1, and every simple plus ray looks its own up:
+  // (|plus| + |minus|) s lookups instead of |plus| |minus| tests. Pairs with a ray of a
+  // larger zero set are tested one by one. The candidates are then tested for adjacency in
+  // the brute-force order.
+  [[gnu::always_inline]] inline void find_pairs_by_subsets_body(long need, std::size_t base,
+                                                                std::size_t bit, std::size_t n) {
+    const std::uint64_t* z = z_.data();
+    const long simple = need + 1;
+    keys_.clear();
+    wide_minus_.clear();
+    for (auto m : minus_) {
+      const std::uint64_t zm = z[m];
+      if (__builtin_popcountll(zm) != simple) {
+        wide_minus_.push_back(m);
+        continue;
+      }
+      for (std::uint64_t bits = zm; bits; bits &= bits - 1)
+        keys_.emplace_back(zm & ~(bits & (~bits + 1)), static_cast<std::uint32_t>(m));
+    }
+    std::sort(keys_.begin(), keys_.end());
+    candidates_.clear();
+    for (auto p : plus_) {
+      const std::uint64_t zp = z[p];
+      const bool p_simple = __builtin_popcountll(zp) == simple;
+      if (p_simple) {
+        for (std::uint64_t bits = zp; bits; bits &= bits - 1) {
+          const std::uint64_t key = zp & ~(bits & (~bits + 1));
+          auto it = std::lower_bound(keys_.begin(), keys_.end(),
+                                     std::pair<std::uint64_t, std::uint32_t>(key, 0));
+          for (; it != keys_.end() && it->first == key; ++it)
+            candidates_.push_back({static_cast<std::uint32_t>(p), it->second, key});
+        }
+      }
+      for (auto m : (p_simple ? wide_minus_ : minus_)) {
+        const std::uint64_t c = zp & z[m];
+        if (__builtin_popcountll(c) >= need)
+          candidates_.push_back({static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(m), c});
+      }
+    }
+    std::sort(candidates_.begin(), candidates_.end(), [](const Candidate& a, const Candidate& b) {
+      return a.p != b.p ? a.p < b.p : a.m < b.m;
+    });
+    std::size_t tested = 0;  // candidates that need the combinatorial test
+    for (const Candidate& c : candidates_)
+      tested += __builtin_popcountll(z[c.p]) != simple && __builtin_popcountll(z[c.m]) != simple;
+    if (static_cast<double>(tested) * static_cast<double>(n) >
+        4.0 * static_cast<double>(popcount_words(z, n)))
+      index_columns(bit, n);
+    for (const Candidate& c : candidates_) {
+      bool adjacent = true;
+      if (__builtin_popcountll(z[c.p]) == simple || __builtin_popcountll(z[c.m]) == simple) {
+        // a simple ray: adjacent without a test (see simple_pair_is_adjacent)
+      } else if (columns_.empty()) {
+        for (std::size_t r = 0; r < n; ++r)
+          if ((c.common & ~z[r]) == 0 && r != c.p && r != c.m) {
+            adjacent = false;
+            break;
+          }
+      } else {
+        adjacent = this->adjacent(&c.common, c.p, c.m);
+      }
+      if (adjacent) note_pair(c.p, c.m, &c.common, base);
+    }
+  }
+  __attribute__((target("popcnt"))) void find_pairs_by_subsets_popcnt(long need, std::size_t base,
+                                                                      std::size_t bit,
+                                                                      std::size_t n) {
+    find_pairs_by_subsets_body(need, base, bit, n);
+  }
+  void find_pairs_by_subsets(long need, std::size_t base, std::size_t bit, std::size_t n) {
+    find_pairs_by_subsets_body(need, base, bit, n);
+  }
+
+  // Builds the column index if this step wants one and it is not built yet; true when
+  // there is one.
+  bool use_index() {
+    if (index_wanted_ && columns_.empty()) index_columns(index_rows_, count());
+    return !columns_.empty();
+  }
 
   // For each processed row b, the rays tight on it. A ray r that could block the pair
   // (p, m) has Z(r) containing Z(p) & Z(m), so it is in the column of every bit of the
@@ -375,6 +482,8 @@ class DoubleDescription {
   std::vector<T> lines_;           // nl_ x d_ (capacity d_ x d_)
   std::size_t nl_ = 0;
   std::vector<std::vector<std::uint32_t>> columns_;  // see index_columns
+  bool index_wanted_ = false;
+  std::size_t index_rows_ = 0;
   std::vector<T> x_;               // rays, row-major, count() x d_
   std::vector<std::uint64_t> z_;   // zero sets, count() x words_
   // Scratch reused from row to row (no allocation per row once grown).
@@ -383,6 +492,13 @@ class DoubleDescription {
   std::vector<std::size_t> plus_, minus_, zero_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;
   std::vector<std::uint64_t> commons_;
+  struct Candidate {
+    std::uint32_t p, m;
+    std::uint64_t common;
+  };
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keys_;  // see find_pairs_by_subsets
+  std::vector<std::size_t> wide_minus_;
+  std::vector<Candidate> candidates_;
 };
 
 /// Runs the method on the rows of `equalities` (first) and of `inequalities` in the given
