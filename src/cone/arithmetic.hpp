@@ -115,15 +115,29 @@ struct CheckedArith {
       return gcd_u128(a, b);
   }
   /// Divides x by the gcd of its entries.
+  // u mod g, in 64 bits when both fit
+  static U mod_u(U u, U g) {
+    if constexpr (sizeof(T) > 8) {
+      if ((u >> 64) == 0 && (g >> 64) == 0)
+        return static_cast<std::uint64_t>(u) % static_cast<std::uint64_t>(g);
+    }
+    return u % g;
+  }
   static void normalize(T* x, std::size_t n) {
+    // Start from the smallest entry and reduce every other one modulo the running gcd
+    // before the binary gcd: the gcd runs on numbers no larger than the smallest entry.
     U g = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      if (x[i] != 0) {
-        g = gcd_u(g, uabs(x[i]));
-        if (g == 1) return;
-      }
+      const U u = uabs(x[i]);
+      if (u != 0 && (g == 0 || u < g)) g = u;
     }
-    if (g > 1) {
+    if (g <= 1) return;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (x[i] == 0) continue;
+      g = gcd_u(g, mod_u(uabs(x[i]), g));
+      if (g == 1) return;
+    }
+    {
       // g = 2^(bits-1) only for entries T's minimum, whose negation overflows
       if (g > (~U(0) >> 1)) throw Overflow{};
       if constexpr (sizeof(T) > 8) {

@@ -4,16 +4,6 @@
 
 namespace polycone::detail {
 
-__attribute__((target_clones("popcnt", "default"))) long and_popcount(
-    const std::uint64_t* a, const std::uint64_t* b, std::uint64_t* common, std::size_t words) {
-  long pop = 0;
-  for (std::size_t w = 0; w < words; ++w) {
-    common[w] = a[w] & b[w];
-    pop += __builtin_popcountll(common[w]);
-  }
-  return pop;
-}
-
 __attribute__((target_clones("popcnt", "default"))) long popcount_words(const std::uint64_t* a,
                                                                          std::size_t words) {
   long pop = 0;

@@ -31,12 +31,8 @@
 
 namespace polycone::detail {
 
-/// common = a & b over `words` words; returns the number of set bits. Compiled twice and
-/// chosen at load time (GCC function multiversioning): with the POPCNT instruction where
-/// the CPU has it, portable code elsewhere. It is the innermost loop of the method.
-long and_popcount(const std::uint64_t* a, const std::uint64_t* b, std::uint64_t* common,
-                  std::size_t words);
-/// The number of set bits in `words` words (multiversioned as and_popcount).
+/// The number of set bits in `words` words. Compiled twice and chosen at load time (GCC
+/// function multiversioning): with the POPCNT instruction where the CPU has it.
 long popcount_words(const std::uint64_t* a, std::size_t words);
 /// Whether the CPU has the POPCNT instruction (asked once).
 bool cpu_has_popcnt();
@@ -213,13 +209,18 @@ class DoubleDescription {
       index_wanted_ = np * nm * static_cast<double>(n) >
                       4.0 * static_cast<double>(popcount_words(z_.data(), n * words_));
       index_rows_ = bit;
-      if (words_ == 1) {
+      if (inverted_lists_pay(bit)) {
+        find_pairs_inverted(need, base, bit);
+      } else if (words_ == 1) {
         if (cpu_has_popcnt())
           find_pairs_1w_popcnt(need, base);
         else
           find_pairs_1w(need, base);
       } else {
-        find_pairs(need, base);
+        if (cpu_has_popcnt())
+          find_pairs_popcnt(need, base);
+        else
+          find_pairs(need, base);
       }
     }
     for (std::size_t k = 0; k < pairs_.size(); ++k) {
@@ -267,19 +268,37 @@ class DoubleDescription {
     if (base + pairs_.size() > max_rays_) throw_limit(base + pairs_.size());
   }
 
-  void find_pairs(long need, std::size_t base) {
+  // Several words per zero set: the same with the words' loop inlined (compiled twice too).
+  [[gnu::always_inline]] inline void find_pairs_body(long need, std::size_t base) {
     std::uint64_t* common = common_.data();
+    const std::size_t words = words_;
     for (auto p : plus_) {
       const std::uint64_t* zp = zset(p);
-      const bool p_simple = popcount_words(zp, words_) == need + 1;
+      long pop_p = 0;
+      for (std::size_t w = 0; w < words; ++w) pop_p += __builtin_popcountll(zp[w]);
+      const bool p_simple = pop_p == need + 1;
       for (auto m : minus_) {
-        if (and_popcount(zp, zset(m), common, words_) < need) continue;
-        if (p_simple || popcount_words(zset(m), words_) == need + 1 ||
-            (use_index(), adjacent(common, p, m)))
-          note_pair(p, m, common, base);
+        const std::uint64_t* zm = zset(m);
+        long pop = 0;
+        for (std::size_t w = 0; w < words; ++w) {
+          common[w] = zp[w] & zm[w];
+          pop += __builtin_popcountll(common[w]);
+        }
+        if (pop < need) continue;
+        bool simple = p_simple;
+        if (!simple) {
+          long pop_m = 0;
+          for (std::size_t w = 0; w < words; ++w) pop_m += __builtin_popcountll(zm[w]);
+          simple = pop_m == need + 1;
+        }
+        if (simple || (use_index(), adjacent(common, p, m))) note_pair(p, m, common, base);
       }
     }
   }
+  __attribute__((target("popcnt"))) void find_pairs_popcnt(long need, std::size_t base) {
+    find_pairs_body(need, base);
+  }
+  void find_pairs(long need, std::size_t base) { find_pairs_body(need, base); }
 
   // Up to 64 rows (one word per zero set), the common case: inlined, and compiled twice,
   // with and without the POPCNT instruction, chosen by the CPU at run time.
@@ -388,6 +407,65 @@ class DoubleDescription {
   }
   void find_pairs_by_subsets(long need, std::size_t base, std::size_t bit, std::size_t n) {
     find_pairs_by_subsets_body(need, base, bit, n);
+  }
+
+  // The pairs through inverted lists, for sparse zero sets (many rows, few tight on each
+  // ray): the minus rays tight on each row; a plus ray p counts, for every m, the rows of
+  // Z(p) in m's zero set by walking the lists of its rows, so only the m sharing a row are
+  // touched. Chosen when that walk is much shorter than |plus| |minus| word tests.
+  bool inverted_lists_pay(std::size_t rows) {
+    const double brute = static_cast<double>(plus_.size()) * static_cast<double>(minus_.size()) *
+                         static_cast<double>(words_);
+    // one word per zero set is tested faster than any list walk; and the estimate itself
+    // costs a pass over the rows and the zero sets
+    if (words_ < 2 || brute < 64.0 * static_cast<double>(rows + count() * words_)) return false;
+    minus_col_size_.assign(rows, 0);
+    for (auto m : minus_) for_each_bit(zset(m), [&](std::size_t b) { ++minus_col_size_[b]; });
+    double walk = 0;
+    for (auto p : plus_)
+      for_each_bit(zset(p), [&](std::size_t b) { walk += static_cast<double>(minus_col_size_[b]); });
+    return 32.0 * walk < brute;
+  }
+
+  template <class F>
+  void for_each_bit(const std::uint64_t* z, F&& f) const {
+    for (std::size_t w = 0; w < words_; ++w)
+      for (std::uint64_t bits = z[w]; bits; bits &= bits - 1)
+        f(w * 64 + static_cast<std::size_t>(std::countr_zero(bits)));
+  }
+
+  void find_pairs_inverted(long need, std::size_t base, std::size_t rows) {
+    // minus rays by row, in CSR form (minus_col_size_ holds the counts)
+    col_start_.assign(rows + 1, 0);
+    for (std::size_t b = 0; b < rows; ++b) col_start_[b + 1] = col_start_[b] + minus_col_size_[b];
+    col_fill_.assign(col_start_.begin(), col_start_.end() - 1);
+    col_rays_.resize(col_start_[rows]);
+    for (auto m : minus_)
+      for_each_bit(zset(m), [&](std::size_t b) { col_rays_[col_fill_[b]++] = static_cast<std::uint32_t>(m); });
+    hits_.assign(count(), 0);
+    std::uint64_t* common = common_.data();
+    for (auto p : plus_) {
+      const std::uint64_t* zp = zset(p);
+      touched_.clear();
+      for_each_bit(zp, [&](std::size_t b) {
+        for (std::size_t k = col_start_[b]; k < col_start_[b + 1]; ++k) {
+          const std::uint32_t m = col_rays_[k];
+          if (hits_[m]++ == 0) touched_.push_back(m);
+        }
+      });
+      std::sort(touched_.begin(), touched_.end());  // the brute-force order
+      const bool p_simple = popcount_words(zp, words_) == need + 1;
+      for (std::uint32_t m : touched_) {
+        const long shared = hits_[m];
+        hits_[m] = 0;
+        if (shared < need) continue;
+        const std::uint64_t* zm = zset(m);
+        for (std::size_t w = 0; w < words_; ++w) common[w] = zp[w] & zm[w];
+        if (p_simple || popcount_words(zm, words_) == need + 1 ||
+            (use_index(), adjacent(common, p, m)))
+          note_pair(p, m, common, base);
+      }
+    }
   }
 
   // Builds the column index if this step wants one and it is not built yet; true when
@@ -499,6 +577,9 @@ class DoubleDescription {
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keys_;  // see find_pairs_by_subsets
   std::vector<std::size_t> wide_minus_;
   std::vector<Candidate> candidates_;
+  // see find_pairs_inverted
+  std::vector<std::size_t> minus_col_size_, col_start_, col_fill_;
+  std::vector<std::uint32_t> col_rays_, hits_, touched_;
 };
 
 /// Runs the method on the rows of `equalities` (first) and of `inequalities` in the given
