@@ -39,7 +39,8 @@ class MachineCanonical {
   using A = CanonicalOps<T>;
 
  public:
-  explicit MachineCanonical(std::size_t dim) : d_(dim) {}
+  explicit MachineCanonical(std::size_t dim = 0) : d_(dim) {}
+  void set_dim(std::size_t dim) { d_ = dim; }
 
   /// Leaves r a valid result (its rays may be made primitive), so that a wider arithmetic
   /// can start over from it after an Overflow.
@@ -81,6 +82,9 @@ class MachineCanonical {
     s.lines = to_matrix(basis_.data(), k_);
     s.rays.reserve(order_.size());
     for (std::size_t i : order_) s.rays.push_back(to_vector(row(i)));
+    if (copy_.capacity() * sizeof(T) > (std::size_t(1) << 20)) std::vector<T>().swap(copy_);
+    if (order_.capacity() * sizeof(std::size_t) > (std::size_t(1) << 20))
+      std::vector<std::size_t>().swap(order_);
     return s;
   }
 

@@ -98,10 +98,12 @@ SpanForm canonical(std::size_t dim, detail::DDResult<T>& r) {
   if constexpr (std::is_same_v<T, mpz_class>) {
     return detail::MachineCanonical<T>(dim)(r);
   } else {
+    thread_local detail::MachineCanonical<T> canon;  // its buffers reused, as the DD's
     using W = typename Wider<T>::type;
     if (!std::is_same_v<T, std::int64_t> || r.line_count() == 0) {
       try {
-        return detail::MachineCanonical<T>(dim)(r);
+        canon.set_dim(dim);
+        return canon(r);
       } catch (const Overflow&) {
       }
     }
@@ -141,8 +143,20 @@ SpanForm run(detail::DoubleDescription<T>& dd, const Rows<T>& rows, std::size_t 
 template <class T>
 SpanForm run_from_start(const Rows<T>& rows, const FaceForm& f, const ConversionOptions& options,
                         ConversionStats& st) {
-  detail::DoubleDescription<T> dd(f.dim, rows.count, Arith<T>{}, options.max_rays);
-  return run<T>(dd, rows, f.dim, 0, st);
+  if constexpr (std::is_same_v<T, std::int64_t>) {
+    // Most conversions finish in 64 bits; one object per thread serves them all, so that a
+    // small conversion allocates (almost) nothing but its answer.
+    thread_local detail::DoubleDescription<T> dd;
+    dd.reset(f.dim, rows.count, Arith<T>{}, options.max_rays);
+    struct Trim {
+      detail::DoubleDescription<T>& dd;
+      ~Trim() { dd.trim(std::size_t(1) << 20); }
+    } trim{dd};
+    return run<T>(dd, rows, f.dim, 0, st);
+  } else {
+    detail::DoubleDescription<T> dd(f.dim, rows.count, Arith<T>{}, options.max_rays);
+    return run<T>(dd, rows, f.dim, 0, st);
+  }
 }
 
 }  // namespace

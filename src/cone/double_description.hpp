@@ -66,13 +66,42 @@ struct DDResult {
 template <class T>
 class DoubleDescription {
  public:
-  DoubleDescription(std::size_t dim, std::size_t rows, const Arith<T>& ar, std::size_t max_rays)
-      : d_(dim), words_(std::max<std::size_t>(1, (rows + 63) / 64)), ar_(ar), max_rays_(max_rays) {
+  DoubleDescription(std::size_t dim, std::size_t rows, const Arith<T>& ar, std::size_t max_rays) {
+    reset(dim, rows, ar, max_rays);
+  }
+  DoubleDescription() = default;
+
+  /// A new run (the object's buffers keep their capacity: a thread can reuse one object for
+  /// many small conversions without allocating).
+  void reset(std::size_t dim, std::size_t rows, const Arith<T>& ar, std::size_t max_rays) {
+    d_ = dim;
+    words_ = std::max<std::size_t>(1, (rows + 63) / 64);
+    ar_ = ar;
+    max_rays_ = max_rays;
+    step_ = 0;
+    peak_ = 0;
     lines_.assign(d_ * d_, T(0));
     for (std::size_t i = 0; i < d_; ++i) lines_[i * d_ + i] = T(1);
     nl_ = d_;
+    x_.clear();
+    z_.clear();
+    columns_.clear();
+    index_wanted_ = false;
     common_.resize(words_);
     lbuf_.resize(d_);
+  }
+
+  /// Drops buffers grown past `bytes` (after a large run, so that a reused object does not
+  /// hold on to its memory).
+  void trim(std::size_t bytes) {
+    auto trim_one = [&](auto& v) {
+      if (v.capacity() * sizeof(v[0]) > bytes) std::decay_t<decltype(v)>().swap(v);
+    };
+    trim_one(x_), trim_one(z_), trim_one(nx_), trim_one(kx_), trim_one(nz_), trim_one(val_);
+    trim_one(plus_), trim_one(minus_), trim_one(zero_), trim_one(pairs_), trim_one(commons_);
+    trim_one(candidates_), trim_one(keys_), trim_one(col_rays_), trim_one(hits_);
+    columns_.clear();
+    columns_.shrink_to_fit();
   }
 
   /// The state of a run in a narrower arithmetic S, continued in T (after an Overflow in
@@ -99,9 +128,13 @@ class DoubleDescription {
   DDResult<T> result() && {
     DDResult<T> r;
     r.dim = d_;
-    lines_.resize(nl_ * d_);
-    r.lines = std::move(lines_);
-    r.rays = std::move(x_);
+    r.lines.assign(lines_.begin(), lines_.begin() + static_cast<std::ptrdiff_t>(nl_ * d_));
+    if (x_.size() < 4096) {
+      r.rays.assign(x_.begin(), x_.end());  // small: copied, the buffer stays for reuse
+    } else {
+      r.rays = std::move(x_);
+      x_ = {};
+    }
     r.peak_rays = peak_;
     return r;
   }
@@ -551,10 +584,10 @@ class DoubleDescription {
                      std::to_string(step_ + 1) + "); raise the limit (--max-rays) if memory allows");
   }
 
-  std::size_t d_;
-  std::size_t words_;
+  std::size_t d_ = 0;
+  std::size_t words_ = 1;
   Arith<T> ar_;
-  std::size_t max_rays_;
+  std::size_t max_rays_ = 0;
   std::size_t step_ = 0;
   std::size_t peak_ = 0;
   std::vector<T> lines_;           // nl_ x d_ (capacity d_ x d_)
