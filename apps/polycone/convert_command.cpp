@@ -72,7 +72,9 @@ void write_result(const ConvertArgs& args, const CddMatrix& result) {
 // input cone, writing the output matrix and destroying the result are outside the timed
 // region. Exact mode times to_span_form / to_face_form on the prebuilt cone; --float times
 // convert_float whole (its conversion to doubles included).
-void print_benchmark(const ConvertArgs& args, const CddMatrix& input) {
+// The input matrix is taken over: once the exact forms are built from it, it is released,
+// so that the process holds what the drivers of the yardstick hold (input object, answer).
+void print_benchmark(const ConvertArgs& args, CddMatrix input) {
   const bool h = input.representation == Representation::H;
   const bool hom = is_homogeneous(input);
   ConversionOptions options;
@@ -90,8 +92,9 @@ void print_benchmark(const ConvertArgs& args, const CddMatrix& input) {
     } catch (const InputError& e) {
       throw InputError(args.file + ": " + e.what());
     }
+    input.rows = {};
   }
-  CddMatrix last;
+  CddMatrix last;  // the first answer, for its counts
   const auto timed_conversion = [&](bool keep) {
     const auto start = std::chrono::steady_clock::now();
     double seconds = 0;
@@ -112,6 +115,7 @@ void print_benchmark(const ConvertArgs& args, const CddMatrix& input) {
   };
   const double first = timed_conversion(true);
   const OutputCounts counts = count_output(last);
+  last = {};
   if (counts.n_vertices != 0) {
     std::cerr << "polycone: note: " << counts.n_vertices << " vertex rows in output\n";
   }
@@ -137,9 +141,9 @@ CLI::Validator positive_count() {
 }
 
 int run_convert(const ConvertArgs& args) {
-  const CddMatrix input = read_cdd_file(args.file);
+  CddMatrix input = read_cdd_file(args.file);
   if (args.benchmark) {
-    print_benchmark(args, input);
+    print_benchmark(args, std::move(input));
   } else {
     write_result(args, convert_once(args, input));
   }

@@ -76,8 +76,16 @@ struct Rows {
   std::size_t count = 0;
 };
 
+/// The rows of a face form, by reference: {x | a.x <= 0 for a in ineq, e.x = 0 for e in eq}
+/// (a span form's rays and lines are read as such rows for its polar).
+struct RowsRef {
+  std::size_t dim;
+  const Matrix& inequalities;
+  const Matrix& equalities;
+};
+
 template <class T>
-Rows<T> prepare(const FaceForm& f, RowOrder row_order) {
+Rows<T> prepare(const RowsRef& f, RowOrder row_order) {
   const std::size_t dim = f.dim;
   Rows<T> rows;
   rows.data = primitive_rows<T>(f.equalities, dim);
@@ -141,7 +149,7 @@ SpanForm run(detail::DoubleDescription<T>& dd, const Rows<T>& rows, std::size_t 
 }
 
 template <class T>
-SpanForm run_from_start(const Rows<T>& rows, const FaceForm& f, const ConversionOptions& options,
+SpanForm run_from_start(const Rows<T>& rows, const RowsRef& f, const ConversionOptions& options,
                         ConversionStats& st) {
   if constexpr (std::is_same_v<T, std::int64_t>) {
     // Most conversions finish in 64 bits; one object per thread serves them all, so that a
@@ -161,9 +169,10 @@ SpanForm run_from_start(const Rows<T>& rows, const FaceForm& f, const Conversion
 
 }  // namespace
 
-SpanForm to_span_form(const FaceForm& face, const ConversionOptions& options,
+namespace {
+
+SpanForm convert_rows(const RowsRef& face, const ConversionOptions& options,
                       ConversionStats* stats) {
-  validate(face);
   ConversionStats local;
   ConversionStats& st = stats ? *stats : local;
   // Start in the narrowest arithmetic the input fits in.
@@ -180,13 +189,20 @@ SpanForm to_span_form(const FaceForm& face, const ConversionOptions& options,
   return run_from_start(prepare<mpz_class>(face, options.order), face, options, st);
 }
 
+}  // namespace
+
+SpanForm to_span_form(const FaceForm& face, const ConversionOptions& options,
+                      ConversionStats* stats) {
+  validate(face);
+  return convert_rows(RowsRef{face.dim, face.inequalities, face.equalities}, options, stats);
+}
+
 FaceForm to_face_form(const SpanForm& span, const ConversionOptions& options,
                       ConversionStats* stats) {
   validate(span);
   // span{U} + lin{L} is the polar of face{U} with equalities L; the polar of its span form
-  // span{W} + lin{M} is face{W} with equalities M.
-  FaceForm polar{span.dim, span.rays, span.lines};
-  SpanForm p = to_span_form(polar, options, stats);
+  // span{W} + lin{M} is face{W} with equalities M. (The rows are read in place.)
+  SpanForm p = convert_rows(RowsRef{span.dim, span.rays, span.lines}, options, stats);
   return FaceForm{p.dim, std::move(p.rays), std::move(p.lines)};
 }
 
