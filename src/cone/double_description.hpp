@@ -230,7 +230,10 @@ class DoubleDescription {
     const double np = static_cast<double>(plus_.size()), nm = static_cast<double>(minus_.size());
     columns_.clear();
     index_wanted_ = false;
-    if (words_ == 1 && np * nm > 16.0 * (np + nm) && need >= 1) {
+    // The shortcut of simple_pair_is_adjacent needs exact zero sets: in double precision
+    // (tolerance) every pair is tested, as the method always did.
+    simple_ = std::is_same_v<T, double> ? -1 : need + 1;
+    if (!std::is_same_v<T, double> && words_ == 1 && np * nm > 16.0 * (np + nm) && need >= 1) {
       if (cpu_has_popcnt())
         find_pairs_by_subsets_popcnt(need, base, bit, n);
       else
@@ -309,7 +312,7 @@ class DoubleDescription {
       const std::uint64_t* zp = zset(p);
       long pop_p = 0;
       for (std::size_t w = 0; w < words; ++w) pop_p += __builtin_popcountll(zp[w]);
-      const bool p_simple = pop_p == need + 1;
+      const bool p_simple = pop_p == simple_;
       for (auto m : minus_) {
         const std::uint64_t* zm = zset(m);
         long pop = 0;
@@ -322,7 +325,7 @@ class DoubleDescription {
         if (!simple) {
           long pop_m = 0;
           for (std::size_t w = 0; w < words; ++w) pop_m += __builtin_popcountll(zm[w]);
-          simple = pop_m == need + 1;
+          simple = pop_m == simple_;
         }
         if (simple || (use_index(), adjacent(common, p, m))) note_pair(p, m, common, base);
       }
@@ -340,12 +343,12 @@ class DoubleDescription {
     const std::size_t n = count();
     for (auto p : plus_) {
       const std::uint64_t zp = z[p];
-      const bool p_simple = __builtin_popcountll(zp) == need + 1;
+      const bool p_simple = __builtin_popcountll(zp) == simple_;
       for (auto m : minus_) {
         const std::uint64_t c = zp & z[m];
         if (__builtin_popcountll(c) < need) continue;
         bool adjacent = true;
-        if (p_simple || __builtin_popcountll(z[m]) == need + 1) {
+        if (p_simple || __builtin_popcountll(z[m]) == simple_) {
           // a simple ray: adjacent without a test (see simple_pair_is_adjacent)
         } else if (!use_index()) {
           for (std::size_t r = 0; r < n; ++r)
@@ -376,7 +379,7 @@ class DoubleDescription {
   [[gnu::always_inline]] inline void find_pairs_by_subsets_body(long need, std::size_t base,
                                                                 std::size_t bit, std::size_t n) {
     const std::uint64_t* z = z_.data();
-    const long simple = need + 1;
+    const long simple = simple_;
     keys_.clear();
     wide_minus_.clear();
     for (auto m : minus_) {
@@ -487,14 +490,14 @@ class DoubleDescription {
         }
       });
       std::sort(touched_.begin(), touched_.end());  // the brute-force order
-      const bool p_simple = popcount_words(zp, words_) == need + 1;
+      const bool p_simple = popcount_words(zp, words_) == simple_;
       for (std::uint32_t m : touched_) {
         const long shared = hits_[m];
         hits_[m] = 0;
         if (shared < need) continue;
         const std::uint64_t* zm = zset(m);
         for (std::size_t w = 0; w < words_; ++w) common[w] = zp[w] & zm[w];
-        if (p_simple || popcount_words(zm, words_) == need + 1 ||
+        if (p_simple || popcount_words(zm, words_) == simple_ ||
             (use_index(), adjacent(common, p, m)))
           note_pair(p, m, common, base);
       }
@@ -595,6 +598,7 @@ class DoubleDescription {
   std::vector<std::vector<std::uint32_t>> columns_;  // see index_columns
   bool index_wanted_ = false;
   std::size_t index_rows_ = 0;
+  long simple_ = -1;  // |Z| of a simple ray in this step (-1: no shortcut)
   std::vector<T> x_;               // rays, row-major, count() x d_
   std::vector<std::uint64_t> z_;   // zero sets, count() x words_
   // Scratch reused from row to row (no allocation per row once grown).

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <random>
+#include <thread>
+#include <vector>
 
 #include "polycone/cone/cone.hpp"
 #include "polycone/cone/conversion.hpp"
@@ -149,6 +151,31 @@ TEST(ConversionProperties, OverflowEscalatesToWiderIntegers) {
   ConversionOptions gmp;
   gmp.gmp_only = true;
   EXPECT_EQ(to_span_form(f, gmp).rays, s.rays);
+}
+
+TEST(ConversionProperties, ThreadsGiveTheSerialAnswers) {
+  // each thread reuses its own double-description buffers: two threads converting at once
+  // give exactly the answers of one thread converting in turn
+  std::mt19937_64 rng(404);
+  std::vector<FaceForm> cones;
+  for (int k = 0; k < 160; ++k) cones.push_back(testing::random_face_form(rng, spec_for(rng, k)));
+  std::vector<SpanForm> serial;
+  for (const auto& f : cones) serial.push_back(to_span_form(f));
+  std::vector<SpanForm> a(cones.size()), b(cones.size());
+  std::thread t1([&] {
+    for (std::size_t i = 0; i < cones.size(); ++i) a[i] = to_span_form(cones[i]);
+  });
+  std::thread t2([&] {
+    for (std::size_t i = cones.size(); i-- > 0;) b[i] = to_span_form(cones[i]);
+  });
+  t1.join();
+  t2.join();
+  for (std::size_t i = 0; i < cones.size(); ++i) {
+    EXPECT_EQ(a[i].rays, serial[i].rays) << i;
+    EXPECT_EQ(b[i].rays, serial[i].rays) << i;
+    EXPECT_EQ(a[i].lines, serial[i].lines) << i;
+    EXPECT_EQ(b[i].lines, serial[i].lines) << i;
+  }
 }
 
 TEST(ConversionProperties, RowOrderDoesNotChangeTheAnswer) {
