@@ -114,8 +114,10 @@ void print_benchmark(const ConvertArgs& args, CddMatrix input) {
     return seconds;
   };
   const double first = timed_conversion(true);
+  // `last` stays alive through the timing, as before: freeing it leaves a large free block
+  // at the top of the heap, which malloc then returns to the system and maps again on
+  // every repetition (page faults), a cost of the harness, not of the conversion.
   const OutputCounts counts = count_output(last);
-  last = {};
   if (counts.n_vertices != 0) {
     std::cerr << "polycone: note: " << counts.n_vertices << " vertex rows in output\n";
   }

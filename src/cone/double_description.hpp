@@ -15,7 +15,16 @@
 // Otherwise the classical step keeps the rays with a.r <= 0 and adds the combination of
 // every adjacent pair (r+, r-) across a = 0. Adjacency is decided combinatorially: r+ and
 // r- are adjacent iff no third ray's zero set contains Z(r+) & Z(r-), after the necessary
-// count test |Z(r+) & Z(r-)| >= dim(C_k / lin) - 2.
+// count test |Z(r+) & Z(r-)| >= dim(C_k / lin) - 2; a pair with a "simple" ray (exactly
+// dim(C_k / lin) - 1 tight rows) needs no test (see simple_pair_is_adjacent).
+//
+// The pairs passing the count test are found, by cost: one-word zero sets (<= 64 rows)
+// tested inline, or looked up by their common subsets when both sides are large; several
+// words tested inline, or through inverted row lists when the zero sets are sparse.
+//
+// Every step is all-or-nothing (but for the zero rays' bit of the row, which a retry sets
+// again), so that an Overflow in checked machine arithmetic leaves the cone before the row:
+// the caller carries it over to a wider arithmetic and goes on from that row.
 #include <algorithm>
 #include <bit>
 #include <cstddef>
