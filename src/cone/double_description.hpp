@@ -349,26 +349,16 @@ class DoubleDescription {
   // with and without the POPCNT instruction, chosen by the CPU at run time.
   [[gnu::always_inline]] inline void find_pairs_1w_body(long need, std::size_t base) {
     const std::uint64_t* z = z_.data();
-    const std::size_t n = count();
     for (auto p : plus_) {
       const std::uint64_t zp = z[p];
       const bool p_simple = __builtin_popcountll(zp) == simple_;
       for (auto m : minus_) {
         const std::uint64_t c = zp & z[m];
         if (__builtin_popcountll(c) < need) continue;
-        bool adjacent = true;
-        if (p_simple || __builtin_popcountll(z[m]) == simple_) {
-          // a simple ray: adjacent without a test (see simple_pair_is_adjacent)
-        } else if (!use_index()) {
-          for (std::size_t r = 0; r < n; ++r)
-            if ((c & ~z[r]) == 0 && r != p && r != m) {
-              adjacent = false;
-              break;
-            }
-        } else {
-          adjacent = this->adjacent(&c, p, m);
-        }
-        if (adjacent) note_pair(p, m, &c, base);
+        // a simple ray: adjacent without a test (see simple_pair_is_adjacent)
+        if (p_simple || __builtin_popcountll(z[m]) == simple_ ||
+            (use_index(), this->adjacent(&c, p, m)))
+          note_pair(p, m, &c, base);
       }
     }
   }
@@ -430,19 +420,10 @@ class DoubleDescription {
         4.0 * static_cast<double>(popcount_words(z, n)))
       index_columns(bit, n);
     for (const Candidate& c : candidates_) {
-      bool adjacent = true;
-      if (__builtin_popcountll(z[c.p]) == simple || __builtin_popcountll(z[c.m]) == simple) {
-        // a simple ray: adjacent without a test (see simple_pair_is_adjacent)
-      } else if (columns_.empty()) {
-        for (std::size_t r = 0; r < n; ++r)
-          if ((c.common & ~z[r]) == 0 && r != c.p && r != c.m) {
-            adjacent = false;
-            break;
-          }
-      } else {
-        adjacent = this->adjacent(&c.common, c.p, c.m);
-      }
-      if (adjacent) note_pair(c.p, c.m, &c.common, base);
+      // a simple ray: adjacent without a test (see simple_pair_is_adjacent)
+      if (__builtin_popcountll(z[c.p]) == simple || __builtin_popcountll(z[c.m]) == simple ||
+          adjacent(&c.common, c.p, c.m))
+        note_pair(c.p, c.m, &c.common, base);
     }
   }
   __attribute__((target("popcnt"))) void find_pairs_by_subsets_popcnt(long need, std::size_t base,
@@ -571,11 +552,11 @@ class DoubleDescription {
   // The plain test: no other ray's zero set contains the common one.
   bool adjacent_by_scan(const std::uint64_t* common, std::size_t p, std::size_t m) const {
     const std::size_t n = count();
-    if (words_ == 2) {  // up to 64 rows: the common case, unrolled
-      const std::uint64_t c0 = common[0], c1 = common[1];
+    if (words_ == 1) {  // up to 64 rows: the common case
+      const std::uint64_t c = common[0];
       const std::uint64_t* z = z_.data();
-      for (std::size_t r = 0; r < n; ++r, z += 2)
-        if ((c0 & ~z[0]) == 0 && (c1 & ~z[1]) == 0 && r != p && r != m) return false;
+      for (std::size_t r = 0; r < n; ++r)
+        if ((c & ~z[r]) == 0 && r != p && r != m) return false;
       return true;
     }
     for (std::size_t r = 0; r < n; ++r) {
