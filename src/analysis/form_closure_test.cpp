@@ -1,11 +1,10 @@
 #include "polycone/analysis/form_closure_test.hpp"
 
 #include <cmath>
-#include <string>
 
 #include "polycone/analysis/displacements.hpp"
 #include "polycone/cone/conversion.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/cone/forms.hpp"
 
 namespace polycone {
 namespace {
@@ -100,15 +99,8 @@ class DependencySigns {
   std::size_t free_col_ = 0;
 };
 
-void check_rows(const Matrix& rows, std::size_t n) {
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    if (rows[i].size() != n)
-      throw InputError("form closure: row " + std::to_string(i) + " has " +
-                       std::to_string(rows[i].size()) + " entries, expected " + std::to_string(n));
-}
-
 bool decide(DependencySigns& signs, const Matrix& rows, std::size_t n) {
-  check_rows(rows, n);
+  validate_rows(rows, n, "form closure: rows");
   if (rows.size() < n + 1) return false;  // fewer than n + 1 vectors never span R^n positively
   if (rows.size() == n + 1) {
     const int answer = signs.decide(rows, n);

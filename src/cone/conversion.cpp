@@ -167,10 +167,6 @@ SpanForm run_from_start(const Rows<T>& rows, const RowsRef& f, const ConversionO
   }
 }
 
-}  // namespace
-
-namespace {
-
 SpanForm convert_rows(const RowsRef& face, const ConversionOptions& options,
                       ConversionStats* stats) {
   ConversionStats local;
@@ -244,13 +240,7 @@ FloatSpanForm to_span_form_float(const FloatFaceForm& face, const FloatOptions& 
   const std::size_t dim = face.dim;
   const auto eq = scaled(face.equalities, dim, ar, "face form: equalities");
   const auto ineq = scaled(face.inequalities, dim, ar, "face form: inequalities");
-  std::vector<std::size_t> order(face.inequalities.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const double* ra = ineq.data() + a * dim;
-    const double* rb = ineq.data() + b * dim;
-    return std::lexicographical_compare(rb, rb + dim, ra, ra + dim);
-  });
+  const std::vector<std::size_t> order = insertion_order(ineq, dim, RowOrder::lex_min);
   auto r = detail::double_description<double>(dim, eq, ineq, order, ar, options.max_rays);
   FloatSpanForm s{dim, unflatten(r.rays, dim), unflatten(r.lines, dim)};
   for (auto& l : s.lines) ar.normalize(l.data(), s.dim);

@@ -5,9 +5,8 @@
 #include "polycone/errors.hpp"
 
 namespace polycone {
-namespace {
 
-void check_rows(const Matrix& rows, std::size_t dim, const char* what) {
+void validate_rows(const Matrix& rows, std::size_t dim, const char* what) {
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (rows[i].size() != dim)
       throw InputError(std::string(what) + "[" + std::to_string(i) + "]: expected " +
@@ -15,16 +14,14 @@ void check_rows(const Matrix& rows, std::size_t dim, const char* what) {
   }
 }
 
-}  // namespace
-
 void validate(const FaceForm& f) {
-  check_rows(f.inequalities, f.dim, "face form: inequalities");
-  check_rows(f.equalities, f.dim, "face form: equalities");
+  validate_rows(f.inequalities, f.dim, "face form: inequalities");
+  validate_rows(f.equalities, f.dim, "face form: equalities");
 }
 
 void validate(const SpanForm& s) {
-  check_rows(s.rays, s.dim, "span form: rays");
-  check_rows(s.lines, s.dim, "span form: lines");
+  validate_rows(s.rays, s.dim, "span form: rays");
+  validate_rows(s.lines, s.dim, "span form: lines");
 }
 
 }  // namespace polycone

@@ -25,5 +25,7 @@ struct SpanForm {
 /// @throws InputError naming the first offending row.
 void validate(const FaceForm& f);
 void validate(const SpanForm& s);
+/// Checks that every row has `dim` entries. @throws InputError "what[i]: expected ..."
+void validate_rows(const Matrix& rows, std::size_t dim, const char* what);
 
 }  // namespace polycone
