@@ -611,7 +611,7 @@ class DoubleDescription {
 
 /// Runs the method on the rows of `equalities` (first) and of `inequalities` in the given
 /// order; both are row-major with `dim` entries per row. (One arithmetic, no widening: the
-/// double-precision path and tests.)
+/// double-precision path.)
 template <class T>
 DDResult<T> double_description(std::size_t dim, const std::vector<T>& equalities,
                                const std::vector<T>& inequalities,
