@@ -1,5 +1,6 @@
 add_library(polycone
   errors.cpp
+  time_limit.cpp
   numeric/integer.cpp
   linalg/elimination.cpp
   lp/simplex.cpp

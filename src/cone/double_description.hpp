@@ -37,6 +37,7 @@
 
 #include "arithmetic.hpp"
 #include "polycone/errors.hpp"
+#include "polycone/time_limit.hpp"
 
 namespace polycone::detail {
 
@@ -129,6 +130,7 @@ class DoubleDescription {
   /// Adds the row a.x <= 0 (equality: a.x = 0); `a` holds dim entries. Throws Overflow
   /// (machine integers) with the cone as it was before the row.
   void add_row(const T* a, bool equality) {
+    check_time_limit("the conversion");
     const std::size_t bit = step_;
     if (!absorb_by_line(a, bit, equality)) cut(a, bit, equality);
     ++step_;

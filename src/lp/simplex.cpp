@@ -3,6 +3,7 @@
 #include <string>
 
 #include "polycone/errors.hpp"
+#include "polycone/time_limit.hpp"
 
 namespace polycone::lp {
 namespace {
@@ -113,6 +114,7 @@ class Tableau {
   }
 
   void pivot(std::size_t row, std::size_t col) {
+    check_time_limit("the linear program");
     const Rational inv = 1 / t_[row][col];
     for (auto& v : t_[row]) v *= inv;
     for (std::size_t i = 0; i < n_; ++i) {
