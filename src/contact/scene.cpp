@@ -53,6 +53,8 @@ void validate(const Scene& scene) {
     }
     if (c.friction && *c.friction < 0)
       throw InputError(where(i, "friction") + ": must be >= 0, got " + c.friction->get_str());
+    if (c.friction_edges && (*c.friction_edges < 3 || *c.friction_edges > 1000))
+      throw InputError(where(i, "friction_edges") + ": expected an integer from 3 to 1000");
   }
   if (scene.space == Space::spatial && scene.friction_edges < 3)
     throw InputError("friction_edges: a spatial friction pyramid needs at least 3 edges");

@@ -30,6 +30,8 @@ struct Contact {
   Combine combine = Combine::all;
   /// Coulomb friction coefficient mu >= 0 (no value: frictionless).
   std::optional<Rational> friction;
+  /// Edges of this contact's spatial friction pyramid (no value: the scene's friction_edges).
+  std::optional<std::size_t> friction_edges;
 };
 
 struct Scene {
@@ -39,6 +41,8 @@ struct Scene {
   /// Edges of the inscribed friction pyramid of a spatial contact (planar cones are exact
   /// with 2 edges). 8 by default: at mu = 0.5 the pyramid keeps 92% of the cone's radius.
   std::size_t friction_edges = 8;
+  /// The edges a contact uses: its own friction_edges, else the scene's.
+  std::size_t edges_of(const Contact& c) const { return c.friction_edges ? *c.friction_edges : friction_edges; }
   /// The body's outline for pictures (planar: polygon vertices in order); may be empty.
   std::vector<std::vector<Rational>> outline;
 };
