@@ -24,6 +24,7 @@ struct AnalyzeArgs {
   std::string output;  // empty: stdout
   std::string svg;     // empty: no picture
   bool json = false;
+  bool exact = false;
   std::size_t max_pieces = AnalysisOptions{}.max_pieces;
 };
 
@@ -38,7 +39,7 @@ int run_analyze(const AnalyzeArgs& args) {
   if (args.json)
     write_report_json(report, scene, a);
   else
-    write_report_text(report, scene, a);
+    write_report_text(report, scene, a, TextReportOptions{args.exact});
   write_output(args.output, report.str());
   if (!args.svg.empty()) {
     std::ostringstream picture;
@@ -58,6 +59,9 @@ Command add_analyze_command(CLI::App& parent) {
       "and force sets, hybrid control spaces and force closure.");
   app->add_option("SCENE", args->file, "Scene file (JSON, \"polycone\": 1)")->required();
   app->add_flag("--json", args->json, "Write the JSON report instead of the text one");
+  app->add_flag("--exact", args->exact,
+                "Text report: show every vector as exact integers (by default a vector with an "
+                "integer of more than 12 digits is shown as scaled decimals, ~[...])");
   app->add_option("-o,--output", args->output, "Write the report to OUT instead of stdout")
       ->option_text("OUT");
   app->add_option("--svg", args->svg, "Also draw the scene and its analysis (planar scenes) to OUT")

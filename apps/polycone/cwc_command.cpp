@@ -21,8 +21,8 @@ struct CwcArgs {
 int run_cwc(const CwcArgs& args) {
   const Scene scene = read_scene_file(args.file);
   const Cone cwc = contact_wrench_cone(scene);
-  if (args.span)
-    write_cone_form(*cwc.stored_span(), args.output);
+  if (args.span)  // the generating wrenches as given, or the minimal span of an intersection
+    write_cone_form(cwc.stored_span() ? *cwc.stored_span() : cwc.span(), args.output);
   else
     write_cone_form(cwc.face(), args.output);
   return kExitOk;

@@ -7,6 +7,11 @@
 namespace polycone {
 
 ConeUnion translational_directions(const DisplacementSet& a) {
+  std::vector<std::size_t> source;
+  return translational_directions(a, source);
+}
+
+ConeUnion translational_directions(const DisplacementSet& a, std::vector<std::size_t>& source) {
   const std::size_t t = a.dof == 3 ? 2 : 3;  // translations come first (CONVENTIONS.md 2)
   FaceForm no_rotation{a.dof, {}, {}};
   for (std::size_t k = t; k < a.dof; ++k) {
@@ -19,7 +24,10 @@ ConeUnion translational_directions(const DisplacementSet& a) {
   std::iota(coords.begin(), coords.end(), 0);
   ConeUnion u(t);
   for (const auto& p : a.pieces) u.add(projection(intersection(p.cone, fixed_orientation), coords));
-  return u.simplified();
+  source = u.essential_pieces();
+  ConeUnion kept(t);
+  for (auto i : source) kept.add(u.pieces()[i]);
+  return kept;
 }
 
 Analysis analyze(const Scene& scene, const AnalysisOptions& options) {
@@ -28,11 +36,11 @@ Analysis analyze(const Scene& scene, const AnalysisOptions& options) {
   r.form_closure = form_closure(scene, options);
   r.accessible = !r.form_closure.closed;
   r.displacement_set = admissible_displacements(scene, options);
-  r.translational = translational_directions(r.displacement_set);
+  r.translational = translational_directions(r.displacement_set, r.translational_source);
   r.force_set = admissible_forces(r.displacement_set);
-  r.hybrid = hybrid_control(r.displacement_set, r.force_set);
+  r.hybrid = hybrid_control(r.displacement_set, r.force_set, options);
   for (const auto& c : scene.contacts) r.has_friction = r.has_friction || (c.friction && *c.friction > 0);
-  r.force_closure = force_closure(scene);
+  r.force_closure = force_closure(scene, options);
   return r;
 }
 

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "polycone/errors.hpp"
+#include "polycone/time_limit.hpp"
 
 namespace polycone {
 namespace {
@@ -42,6 +43,7 @@ std::size_t walk(const Tree& t, const AnalysisOptions& options, bool certify, Vi
   bool stop = false;
   auto rec = [&](auto&& self, std::size_t level) -> void {
     if (stop) return;
+    check_time_limit("the admissible displacement set");
     if (++examined > options.max_pieces)
       throw LimitError("the admissible displacement set needs more than " +
                        std::to_string(options.max_pieces) +
@@ -86,11 +88,7 @@ DisplacementSet admissible_displacements(const Scene& scene, const AnalysisOptio
   const Tree t = build_tree(scene);
   DisplacementSet out;
   out.dof = t.dof;
-  for (const auto& level : t.levels) {
-    const std::size_t k = level.size();
-    out.pieces_total = out.pieces_total > static_cast<std::size_t>(-1) / k
-                           ? static_cast<std::size_t>(-1) : out.pieces_total * k;
-  }
+  for (const auto& level : t.levels) out.pieces_total *= static_cast<unsigned long>(level.size());
   std::vector<Piece> leaves;
   out.pieces_examined = walk(
       t, options, /*certify=*/false,

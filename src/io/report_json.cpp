@@ -62,7 +62,7 @@ void write_report_json(std::ostream& out, const Scene& scene, const Analysis& a)
   for (const auto& p : a.displacement_set.pieces) pieces.push_back(cone(p.cone));
   j["displacement_set"] = pieces;
   j["force_set"] = cone(a.force_set);
-  j["pieces"] = json{{"total", a.displacement_set.pieces_total},
+  j["pieces"] = json{{"total", number(a.displacement_set.pieces_total)},
                      {"examined", a.displacement_set.pieces_examined},
                      {"nonzero", a.displacement_set.pieces.size()},
                      {"form_closure_examined", a.form_closure.pieces_examined}};
@@ -83,18 +83,37 @@ void write_report_json(std::ostream& out, const Scene& scene, const Analysis& a)
   json t = json::array();
   for (const auto& p : a.translational.pieces()) t.push_back(cone(p));
   j["translational_directions"] = t;
+  j["translational_source"] = indices(a.translational_source);
   json uni = json::array();
   for (const auto& m : a.hybrid.position_unidirectional) uni.push_back(mat(m));
-  j["hybrid_control"] = json{{"position_bidirectional", mat(a.hybrid.position_bidirectional)},
+  json lin = json::array();
+  for (const auto& m : a.hybrid.piece_lineality) lin.push_back(mat(m));
+  json both = json::array();
+  for (const auto& c : a.hybrid.position_both_senses.pieces())
+    both.push_back(json{{"rays", mat(c.span().rays)}, {"lines", mat(c.span().lines)}});
+  j["hybrid_control"] = json{{"position_both_senses", both},
+                             {"position_bidirectional", mat(a.hybrid.position_bidirectional)},
                              {"position_unidirectional", uni},
+                             {"piece_lineality", lin},
                              {"force_bidirectional", mat(a.hybrid.force_bidirectional)},
                              {"force_unidirectional", mat(a.hybrid.force_unidirectional)}};
   j["friction"] = a.has_friction;
   j["force_closure"] = a.force_closure.closed;
-  if (a.force_closure.closed)
-    j["force_closure_certificate"] = json{{"multipliers", vec(a.force_closure.certificate.inequality_multipliers)}};
-  else
-    j["force_closure_certificate"] = json{{"unbalanced_wrench", vec(a.force_closure.unbalanced_wrench)}};
+  if (a.force_closure.closed) {
+    json g = json::array();
+    for (const auto& c : a.force_closure.certificates)
+      g.push_back(json{{"choice", indices(c.choice)},
+                       {"rows", mat(c.certificate.rows.inequalities)},
+                       {"multipliers", vec(c.certificate.inequality_multipliers)}});
+    json cert = json::object();
+    if (a.force_closure.certificates.size() == 1)
+      cert["multipliers"] = vec(a.force_closure.certificates[0].certificate.inequality_multipliers);
+    cert["gordan"] = g;
+    j["force_closure_certificate"] = cert;
+  } else {
+    j["force_closure_certificate"] = json{{"unbalanced_wrench", vec(a.force_closure.unbalanced_wrench)},
+                                          {"choice", indices(a.force_closure.unbalanced_choice)}};
+  }
   detail::write_pretty_json(out, j);
   out << '\n';
 }

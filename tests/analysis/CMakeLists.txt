@@ -3,3 +3,5 @@ target_compile_definitions(test_analysis PRIVATE POLYCONE_SOURCE_DIR="${PROJECT_
 polycone_add_test(test_analysis_cddlib test_analysis_cddlib.cpp LIBS polycone_test_support)
 polycone_add_test(test_form_closure_test test_form_closure_test.cpp)
 target_compile_definitions(test_form_closure_test PRIVATE POLYCONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+polycone_add_test(test_any_contacts test_any_contacts.cpp LIBS polycone_test_support)
+target_compile_definitions(test_any_contacts PRIVATE POLYCONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -228,8 +228,10 @@ TEST(Classical, NguyenAntipodalGraspBothSidesOfTheBoundary) {
   EXPECT_FALSE(force_closure(antipodal(Rational(0), Rational(0))).closed);  // frictionless
   const ForceClosure fc = force_closure(antipodal(Rational(1, 4), mu));
   ASSERT_TRUE(fc.closed);
-  const Cone polar = Cone::from_face(fc.certificate.rows);
-  EXPECT_TRUE(testing::check(polar, fc.certificate));
+  ASSERT_EQ(fc.certificates.size(), 1u);
+  EXPECT_TRUE(fc.certificates[0].choice.empty());
+  const Cone polar = Cone::from_face(fc.certificates[0].certificate.rows);
+  EXPECT_TRUE(testing::check(polar, fc.certificates[0].certificate));
   EXPECT_TRUE(force_closure(from_example("antipodal_friction.json")).closed);
 }
 

@@ -38,8 +38,9 @@ struct DisplacementSet {
   std::vector<Piece> pieces;
   /// Nodes of the tree examined (each a partial intersection tested for {0}).
   std::size_t pieces_examined = 0;
-  /// The number of pieces without pruning: the product of the "any" contacts' normal counts.
-  std::size_t pieces_total = 1;
+  /// The number of pieces without pruning: the product of the "any" contacts' normal counts
+  /// (a big integer: 70 "any" contacts give 2^70).
+  Integer pieces_total = 1;
   /// The union of the pieces.
   ConeUnion as_union() const;
 };

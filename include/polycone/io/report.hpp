@@ -11,10 +11,14 @@
 //       {"gordan": [{"choice": [..], "rows": [[..]], "multipliers": [..],
 //                    "equality_rows": [[..]], "equality_multipliers": [..]}]},
 //   translational_directions: array of cones in (dx, dy[, dz]),
-//   hybrid_control {position_bidirectional, position_unidirectional (one list per piece),
+//   hybrid_control {position_both_senses (array of cones {rays, lines}: B = A n -A),
+//                   position_bidirectional (the pieces' common lineality, a basis),
+//                   position_unidirectional (one list per piece: rays r with -r not in A),
+//                   piece_lineality (one basis per piece),
 //                   force_bidirectional, force_unidirectional},
 //   friction (bool), force_closure (bool),
-//   force_closure_certificate: {"multipliers": [..]} or {"unbalanced_wrench": [..]}.
+//   force_closure_certificate: {"multipliers": [..] (one branch only), "gordan": [{"choice",
+//       "rows", "multipliers"}]} when closed, or {"unbalanced_wrench": [..], "choice": [..]}.
 // A cone is {"rays", "lines", "faces", "equalities"} (minimal forms). Integers that do not
 // fit in 64 bits are written as decimal strings.
 #include <iosfwd>
@@ -26,7 +30,14 @@
 namespace polycone {
 
 void write_report_json(std::ostream& out, const Scene& scene, const Analysis& a);
-void write_report_text(std::ostream& out, const Scene& scene, const Analysis& a);
+
+struct TextReportOptions {
+  /// Exact integers everywhere. Off (the default): a vector with an integer of more than 12
+  /// digits is shown as decimals scaled to max-abs 1, 6 significant digits, marked "~[...]".
+  bool exact = false;
+};
+void write_report_text(std::ostream& out, const Scene& scene, const Analysis& a,
+                       const TextReportOptions& options = {});
 
 /// Axis names: dx dy dtheta / fx fy m (planar), dx dy dz dthx dthy dthz / fx fy fz mx my mz.
 std::vector<std::string> displacement_axes(Space space);
