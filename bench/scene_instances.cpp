@@ -260,6 +260,25 @@ std::vector<SceneCase> any_scenes(bool quick) {
         out.push_back(std::move(c));
       }
     }
+  // k "any" vertices resting on a floor (the faults issue's shape): every piece is nonzero,
+  // so the work is the union's simplification, 2^k leaves
+  for (std::size_t k : {8u, 10u, 12u, 13u}) {
+    if (quick && k > 8) continue;
+    SceneCase c;
+    c.scene.space = Space::planar;
+    for (std::size_t i = 0; i < k; ++i) {
+      Contact v;
+      v.point = {Rational(static_cast<long>(i)), Rational(0)};
+      v.normals = {{Rational(0), Rational(-1)}, {Rational(-1), Rational(-1 - static_cast<long>(i))}};
+      v.combine = Combine::any;
+      c.scene.contacts.push_back(std::move(v));
+    }
+    c.size = k;
+    c.kind = "floor";
+    c.name = "planar_floor_any" + std::to_string(k);
+    c.family = "planar_floor";
+    out.push_back(std::move(c));
+  }
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 #include <ostream>
+#include <sstream>
 
 #include "polycone/errors.hpp"
 #include "polycone/io/report.hpp"
@@ -495,6 +496,19 @@ void ScenePicture::draw_contacts() {
 
 void ScenePicture::draw() {
   collect();
+  // The side panel grows with the analysis: measure it (with every legend entry it may
+  // need) and make the picture tall enough to hold it.
+  {
+    std::ostringstream scratch;
+    Writer dry(scratch);
+    PanelInput in{scene_, a_, moves_, move_lines_, twists_};
+    in.part_drawn = in.wedge_drawn = in.line_of_action_drawn = true;
+    in.x = width_ - kSideW + 4;
+    in.width = kSideW - 20;
+    in.top = 76;
+    in.font_size = fs_;
+    height_ = std::max(height_, std::ceil(draw_scene_panel(dry, in) + 2 * fs_));
+  }
   fit();
   w_.open("svg", {{"xmlns", "http://www.w3.org/2000/svg"},
                   {"version", "1.1"},

@@ -61,6 +61,7 @@ struct PanelInput {
 
 /// The verdicts, the sets in words and the legend, as <g class="verdicts">, <g class="sets">
 /// and <g class="legend">.
-void draw_scene_panel(Writer& w, const PanelInput& in);
+/// Returns the baseline of the panel's last line, in pixels.
+double draw_scene_panel(Writer& w, const PanelInput& in);
 
 }  // namespace polycone::svg

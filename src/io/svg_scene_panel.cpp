@@ -38,10 +38,10 @@ class ScenePanel {
         moves_(in.moves),
         move_lines_(in.move_lines),
         twists_(in.twists) {}
-  void draw_side_panel();
+  double draw_side_panel();
 
  private:
-  void draw_legend(double x, double y);
+  double draw_legend(double x, double y);
   double paragraph(double x, double y, const std::string& s, double max_w);
 
   Writer& w_;
@@ -63,7 +63,7 @@ double ScenePanel::paragraph(double x, double y, const std::string& s, double ma
   return y;
 }
 
-void ScenePanel::draw_side_panel() {
+double ScenePanel::draw_side_panel() {
   const double x = in_.x, max_w = in_.width;
   double y = in_.top;
   auto heading = [&](const std::string& s) {
@@ -134,10 +134,10 @@ void ScenePanel::draw_side_panel() {
   if (a_.has_friction)
     y = paragraph(x, y, "(F is frictionless; force closure counts friction)", max_w);
   w_.close();
-  draw_legend(x, y + 0.6 * fs_);
+  return draw_legend(x, y + 0.6 * fs_);
 }
 
-void ScenePanel::draw_legend(double x, double y) {
+double ScenePanel::draw_legend(double x, double y) {
   w_.open("g", {{"class", "legend"}});
   label(w_, {x, y}, "Legend", fs_ * 1.08, "start", "bold");
   y += 1.1 * fs_;
@@ -220,10 +220,11 @@ void ScenePanel::draw_legend(double x, double y) {
   });
   label(w_, {x, y + 0.2 * fs_}, "two heads: both senses", fs_, "start", "normal", "#333");
   w_.close();
+  return y + 0.2 * fs_;
 }
 
 }  // namespace
 
-void draw_scene_panel(Writer& w, const PanelInput& in) { ScenePanel(w, in).draw_side_panel(); }
+double draw_scene_panel(Writer& w, const PanelInput& in) { return ScenePanel(w, in).draw_side_panel(); }
 
 }  // namespace polycone::svg

@@ -322,7 +322,10 @@ def render(args):
             continue
         w, h, rows = read_png(png)
         name = os.path.basename(png)
-        check((w, h) == (980, 660), f"{name}: rendered {w}x{h}")
+        declared = re.search(r'<svg[^>]*\bheight="([0-9.]+)"', open(svg, encoding="utf-8").read())
+        want_h = round(float(declared.group(1))) if declared else -1
+        check(w == 980 and h == want_h and h >= 660,
+              f"{name}: rendered {w}x{h}, declared height {want_h} (the panel may only make it taller)")
         ink = sum(1 for row in rows for r, g, b, a in row if a > 0 and min(r, g, b) < 230)
         share = ink / (w * h)
         check(0.01 < share < 0.6, f"{name}: {share:.1%} of the pixels are not white")
