@@ -12,6 +12,7 @@ add_library(polycone
   cone/decisions.cpp
   cone/cone_union.cpp
   contact/scene.cpp
+  contact/friction.cpp
   analysis/displacements.cpp
   analysis/forces.cpp
   analysis/analyze.cpp

@@ -25,6 +25,8 @@ struct AnalyzeArgs {
   std::string svg;     // empty: no picture
   bool json = false;
   bool exact = false;
+  std::string friction_model = "coulomb";
+  std::size_t max_friction_edges = AnalysisOptions{}.max_friction_edges;
   std::size_t max_pieces = AnalysisOptions{}.max_pieces;
 };
 
@@ -34,6 +36,9 @@ int run_analyze(const AnalyzeArgs& args) {
     throw InputError(args.file + ": --svg draws planar scenes only; this scene is spatial");
   AnalysisOptions options;
   options.max_pieces = args.max_pieces;
+  options.friction_model = args.friction_model == "pyramid" ? AnalysisOptions::FrictionModel::pyramid
+                                                            : AnalysisOptions::FrictionModel::coulomb;
+  options.max_friction_edges = args.max_friction_edges;
   const Analysis a = analyze(scene, options);
   std::ostringstream report;
   if (args.json)
@@ -59,6 +64,16 @@ Command add_analyze_command(CLI::App& parent) {
       "and force sets, hybrid control spaces and force closure.");
   app->add_option("SCENE", args->file, "Scene file (JSON, \"polycone\": 1)")->required();
   app->add_flag("--json", args->json, "Write the JSON report instead of the text one");
+  app->add_option("--friction-model", args->friction_model,
+                  "Spatial friction in force closure: coulomb (the true cones, certified by "
+                  "inscribed and circumscribed pyramids) or pyramid (the inscribed pyramids alone)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"coulomb", "pyramid"}));
+  app->add_option("--max-friction-edges", args->max_friction_edges,
+                  "Coulomb model: the most pyramid edges per contact the refinement may use; "
+                  "past it the verdict is undetermined")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t(3), std::size_t(1) << 16));
   app->add_flag("--exact", args->exact,
                 "Text report: show every vector as exact integers (by default a vector with an "
                 "integer of more than 12 digits is shown as scaled decimals, ~[...])");

@@ -16,11 +16,13 @@ struct CwcArgs {
   std::string file;
   std::string output;
   bool span = false;
+  bool circumscribed = false;
 };
 
 int run_cwc(const CwcArgs& args) {
   const Scene scene = read_scene_file(args.file);
-  const Cone cwc = contact_wrench_cone(scene);
+  const Cone cwc = contact_wrench_cone(
+      scene, {}, args.circumscribed ? FrictionPyramid::circumscribed : FrictionPyramid::inscribed);
   if (args.span)  // the generating wrenches as given, or the minimal span of an intersection
     write_cone_form(cwc.stored_span() ? *cwc.stored_span() : cwc.span(), args.output);
   else
@@ -40,6 +42,9 @@ Command add_cwc_command(CLI::App& parent) {
   app->add_option("-o,--output", args->output, "Write to OUT instead of stdout")->option_text("OUT");
   app->add_flag("--span", args->span,
                 "Write the generating wrenches (V-representation) instead of the face form");
+  app->add_flag("--circumscribed", args->circumscribed,
+                "Spatial friction: circumscribed pyramids (every face tangent to or outside the "
+                "Coulomb cone: a cone that holds the true CWC) instead of inscribed ones (inside it)");
   return {app, [args] { return run_cwc(*args); }};
 }
 

@@ -1,8 +1,11 @@
 #include "polycone/analysis/forces.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 #include <string>
 
+#include "polycone/contact/friction.hpp"
 #include "polycone/cone/decisions.hpp"
 #include "polycone/cone/operations.hpp"
 #include "polycone/errors.hpp"
@@ -93,17 +96,29 @@ HybridControl hybrid_control(const DisplacementSet& a, const Cone& force_set,
   return h;
 }
 
-ContactWrenches contact_wrench_tree(const Scene& scene) {
+ContactWrenches contact_wrench_tree(const Scene& scene, FrictionPyramid pyramid,
+                                    const std::vector<std::size_t>& edges) {
   validate(scene);
+  if (!edges.empty() && edges.size() != scene.contacts.size())
+    throw InputError("contact_wrench_tree: " + std::to_string(edges.size()) + " edge counts for " +
+                     std::to_string(scene.contacts.size()) + " contacts");
   ContactWrenches t;
   t.dof = dof(scene.space);
-  for (const auto& c : scene.contacts) {
+  for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
+    const Contact& c = scene.contacts[i];
     const Rational mu = c.friction ? *c.friction : Rational(0);
+    const std::size_t k = edges.empty() ? scene.edges_of(c) : edges[i];
     std::vector<Matrix> per_normal;
     for (const auto& n : c.normals) {
       Matrix w;
-      for (const auto& f : friction_edges(scene.space, n, mu, scene.edges_of(c)))
-        w.push_back(wrench(scene.space, c.point, f));
+      if (pyramid == FrictionPyramid::circumscribed && scene.space == Space::spatial && mu > 0) {
+        for (const auto& f : circumscribed_friction_edges(n, mu, k)) {
+          std::vector<Rational> fq(f.begin(), f.end());
+          w.push_back(wrench(scene.space, c.point, fq));
+        }
+      } else {
+        for (const auto& f : friction_edges(scene.space, n, mu, k)) w.push_back(wrench(scene.space, c.point, f));
+      }
       per_normal.push_back(std::move(w));
     }
     if (c.combine == Combine::all || per_normal.size() == 1) {
@@ -176,8 +191,9 @@ std::size_t walk_choices(const ContactWrenches& t, const AnalysisOptions& option
 
 }  // namespace
 
-Cone contact_wrench_cone(const Scene& scene, const AnalysisOptions& options) {
-  const ContactWrenches t = contact_wrench_tree(scene);
+Cone contact_wrench_cone(const Scene& scene, const AnalysisOptions& options,
+                         FrictionPyramid pyramid) {
+  const ContactWrenches t = contact_wrench_tree(scene, pyramid);
   if (t.levels.empty()) return Cone::from_span(SpanForm{t.dof, t.common, {}});
   // the intersection of the choices' cones: their face rows together (each row once)
   std::set<Vector> rows;
@@ -196,8 +212,10 @@ Cone contact_wrench_cone(const Scene& scene, const AnalysisOptions& options) {
   return Cone::from_face(FaceForm{t.dof, Matrix(rows.begin(), rows.end()), {}});
 }
 
-ForceClosure force_closure(const Scene& scene, const AnalysisOptions& options) {
-  const ContactWrenches t = contact_wrench_tree(scene);
+namespace {
+
+// Force closure on one tree of wrenches (one kind of pyramid): the walk over the choices.
+ForceClosure closure_on(const ContactWrenches& t, const AnalysisOptions& options) {
   ForceClosure out;
   out.closed = true;
   out.choices_examined = walk_choices(
@@ -213,6 +231,207 @@ ForceClosure force_closure(const Scene& scene, const AnalysisOptions& options) {
       });
   if (!out.closed) out.certificates.clear();
   return out;
+}
+
+bool has_spatial_friction(const Scene& s) {
+  if (s.space != Space::spatial) return false;
+  for (const auto& c : s.contacts)
+    if (c.friction && *c.friction > 0) return true;
+  return false;
+}
+
+std::vector<Rational> cross_q(const std::vector<Rational>& a, const std::vector<Rational>& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+// The normals that a choice of the "any" contacts puts in play at contact i (every normal of
+// an "all" contact, the chosen one of an "any" contact).
+std::vector<const std::vector<Rational>*> normals_in_play(const Scene& s, std::size_t i,
+                                                          const std::vector<std::size_t>& choice,
+                                                          std::size_t& level) {
+  const Contact& c = s.contacts[i];
+  std::vector<const std::vector<Rational>*> out;
+  if (c.combine == Combine::any && c.normals.size() > 1) {
+    out.push_back(&c.normals[choice.at(level++)]);
+  } else {
+    for (const auto& n : c.normals) out.push_back(&n);
+  }
+  return out;
+}
+
+// For each contact, does u . [f; x cross f] <= 0 hold on its whole Coulomb cone under the
+// choice? (g = u_f + u_m x x; u . w = g . f.) Fills `fails` with the contacts where not.
+bool separates_true_cones(const Scene& s, const Vector& u, const std::vector<std::size_t>& choice,
+                          std::vector<bool>& fails) {
+  const std::vector<Rational> uf{Rational(u[0]), Rational(u[1]), Rational(u[2])};
+  const std::vector<Rational> um{Rational(u[3]), Rational(u[4]), Rational(u[5])};
+  fails.assign(s.contacts.size(), false);
+  bool all = true;
+  std::size_t level = 0;
+  for (std::size_t i = 0; i < s.contacts.size(); ++i) {
+    const Contact& c = s.contacts[i];
+    const Rational mu = c.friction ? *c.friction : Rational(0);
+    std::vector<Rational> g = cross_q(um, c.point);
+    for (std::size_t j = 0; j < 3; ++j) g[j] += uf[j];
+    for (const auto* n : normals_in_play(s, i, choice, level))
+      if (!halfspace_holds_coulomb_cone(g, *n, mu)) {
+        fails[i] = true;
+        all = false;
+      }
+  }
+  return all;
+}
+
+// All contact points on one line (or one point): u = [x_1 x l; l] with l along the line
+// gives u . [f; x_i x f] = f . (l x (x_i - x_1)) = 0 for every force at every contact: a
+// torque about the line that nothing resists. Returns u, or an empty vector.
+Vector collinear_certificate(const Scene& s) {
+  const auto& x1 = s.contacts.front().point;
+  std::vector<Rational> l;
+  for (const auto& c : s.contacts) {
+    std::vector<Rational> d{c.point[0] - x1[0], c.point[1] - x1[1], c.point[2] - x1[2]};
+    if (d[0] == 0 && d[1] == 0 && d[2] == 0) continue;
+    if (l.empty()) {
+      l = d;
+      continue;
+    }
+    const auto x = cross_q(l, d);
+    if (x[0] != 0 || x[1] != 0 || x[2] != 0) return {};
+  }
+  if (l.empty()) l = {Rational(1), Rational(0), Rational(0)};  // one point: any axis through it
+  const auto m = cross_q(x1, l);
+  return primitive_integer_vector({m[0], m[1], m[2], l[0], l[1], l[2]});
+}
+
+// Exact candidates for the boundary (Nguyen's antipodal pair at tan a = mu, where no pyramid
+// decides): for two frictional contacts whose normals and connecting line lie in one plane
+// with normal p, the torques u = +-[x_i x p; p] about the axis through x_i along p (for the
+// pair at the boundary, u . w <= 0 on both whole cones). A candidate that separates every
+// true cone is an exact "no".
+Vector coplanar_pair_certificate(const Scene& s, const std::vector<std::size_t>& choice) {
+  std::vector<std::size_t> frictional;
+  for (std::size_t i = 0; i < s.contacts.size(); ++i)
+    if (s.contacts[i].friction && *s.contacts[i].friction > 0) frictional.push_back(i);
+  std::vector<bool> fails;
+  for (std::size_t a = 0; a < frictional.size(); ++a)
+    for (std::size_t b = a + 1; b < frictional.size(); ++b) {
+      const Contact& ci = s.contacts[frictional[a]];
+      const Contact& cj = s.contacts[frictional[b]];
+      const std::vector<Rational> line{cj.point[0] - ci.point[0], cj.point[1] - ci.point[1],
+                                       cj.point[2] - ci.point[2]};
+      if (line[0] == 0 && line[1] == 0 && line[2] == 0) continue;
+      // p: the line crossed with a normal that is not along it; every normal must be in the plane
+      std::vector<Rational> p;
+      bool coplanar = true;
+      for (const Contact* c : {&ci, &cj})
+        for (const auto& n : c->normals) {
+          const auto x = cross_q(line, n);
+          if (x[0] == 0 && x[1] == 0 && x[2] == 0) continue;
+          if (p.empty()) {
+            p = x;
+          } else {
+            const auto y = cross_q(p, x);
+            coplanar = coplanar && y[0] == 0 && y[1] == 0 && y[2] == 0;
+          }
+        }
+      if (p.empty() || !coplanar) continue;
+      for (int sign : {1, -1}) {
+        std::vector<Rational> q{p[0] * sign, p[1] * sign, p[2] * sign};
+        const auto m = cross_q(ci.point, q);
+        Vector u = primitive_integer_vector({m[0], m[1], m[2], q[0], q[1], q[2]});
+        if (separates_true_cones(s, u, choice, fails)) return u;
+      }
+    }
+  return {};
+}
+
+std::size_t largest_friction_edges(const Scene& s, const std::vector<std::size_t>& edges) {
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < s.contacts.size(); ++i)
+    if (s.contacts[i].friction && *s.contacts[i].friction > 0) k = std::max(k, edges[i]);
+  return k;
+}
+
+}  // namespace
+
+ForceClosure force_closure(const Scene& scene, const AnalysisOptions& options) {
+  using Model = AnalysisOptions::FrictionModel;
+  if (!has_spatial_friction(scene) || options.friction_model == Model::pyramid) {
+    ForceClosure out = closure_on(contact_wrench_tree(scene), options);
+    out.model = options.friction_model;
+    out.rounds = 1;
+    bool friction = false;
+    for (const auto& c : scene.contacts) friction = friction || (c.friction && *c.friction > 0);
+    if (!friction) {
+      out.decided_by = "frictionless";
+    } else if (scene.space == Space::planar) {
+      out.decided_by = "planar friction cones (exact)";
+    } else {
+      out.decided_by = "inscribed pyramids";
+      std::vector<std::size_t> edges;
+      for (const auto& c : scene.contacts) edges.push_back(scene.edges_of(c));
+      out.friction_edges = largest_friction_edges(scene, edges);
+    }
+    return out;
+  }
+  validate(scene);
+  std::vector<std::size_t> edges;
+  for (const auto& c : scene.contacts) edges.push_back(scene.edges_of(c));
+  if (Vector u = collinear_certificate(scene); !u.empty()) {
+    ForceClosure out;
+    out.closed = false;
+    out.unbalanced_wrench = std::move(u);
+    out.decided_by = "collinear contacts (exact)";
+    out.friction_edges = largest_friction_edges(scene, edges);
+    return out;
+  }
+  for (std::size_t round = 1;; ++round) {
+    check_time_limit("force closure");
+    ForceClosure in = closure_on(contact_wrench_tree(scene, FrictionPyramid::inscribed, edges), options);
+    in.rounds = round;
+    in.friction_edges = largest_friction_edges(scene, edges);
+    if (in.closed) {
+      in.decided_by = "inscribed pyramids";
+      return in;
+    }
+    std::vector<bool> fails;
+    if (separates_true_cones(scene, in.unbalanced_wrench, in.unbalanced_choice, fails)) {
+      in.decided_by = "the Coulomb cones (exact separating wrench)";
+      return in;
+    }
+    if (Vector u = coplanar_pair_certificate(scene, in.unbalanced_choice); !u.empty()) {
+      in.unbalanced_wrench = std::move(u);
+      in.decided_by = "the Coulomb cones (exact separating wrench of a coplanar pair)";
+      return in;
+    }
+    // the circumscribed pyramids of the same choice: if they do not close, neither do the cones
+    const ContactWrenches out_tree = contact_wrench_tree(scene, FrictionPyramid::circumscribed, edges);
+    Matrix w = out_tree.common;
+    for (std::size_t l = 0; l < out_tree.levels.size(); ++l) {
+      const Matrix& alt = out_tree.levels[l][in.unbalanced_choice.at(l)];
+      w.insert(w.end(), alt.begin(), alt.end());
+    }
+    NonzeroResult nz = is_nonzero(Cone::from_face(FaceForm{out_tree.dof, w, {}}), options.method);
+    if (nz.nonzero) {
+      in.unbalanced_wrench = nz.element;
+      in.decided_by = "circumscribed pyramids";
+      return in;
+    }
+    // refine where the inscribed pyramids' wrench fails on the true cones
+    bool refined = false;
+    for (std::size_t i = 0; i < edges.size(); ++i)
+      if (fails[i] && edges[i] * 2 <= options.max_friction_edges) {
+        edges[i] *= 2;
+        refined = true;
+      }
+    if (!refined) {
+      in.determined = false;
+      in.decided_by = "undetermined";
+      in.unbalanced_wrench.clear();
+      in.margin = 1 - std::cos(M_PI / static_cast<double>(in.friction_edges));
+      return in;
+    }
+  }
 }
 
 }  // namespace polycone

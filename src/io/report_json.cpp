@@ -98,8 +98,15 @@ void write_report_json(std::ostream& out, const Scene& scene, const Analysis& a)
                              {"force_bidirectional", mat(a.hybrid.force_bidirectional)},
                              {"force_unidirectional", mat(a.hybrid.force_unidirectional)}};
   j["friction"] = a.has_friction;
-  j["force_closure"] = a.force_closure.closed;
-  if (a.force_closure.closed) {
+  const ForceClosure& fc = a.force_closure;
+  j["force_closure"] = fc.determined ? json(fc.closed) : json(nullptr);
+  j["friction_model"] = fc.model == AnalysisOptions::FrictionModel::coulomb ? "coulomb" : "pyramid";
+  j["force_closure_decided_by"] = fc.decided_by;
+  j["friction_edges"] = fc.friction_edges;
+  if (!fc.determined) j["force_closure_margin"] = fc.margin;
+  if (!fc.determined) {
+    j["force_closure_certificate"] = json::object();
+  } else if (a.force_closure.closed) {
     json g = json::array();
     for (const auto& c : a.force_closure.certificates)
       g.push_back(json{{"choice", indices(c.choice)},

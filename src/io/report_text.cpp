@@ -76,6 +76,32 @@ namespace {
 
 const char* yes_no(bool b) { return b ? "yes" : "no"; }
 
+// "yes   (with friction: Coulomb cones, decided by inscribed pyramids of 16 edges)"
+std::string force_closure_verdict(const ForceClosure& fc, bool friction) {
+  if (!friction) return std::string(yes_no(fc.closed)) + "   (frictionless)";
+  std::ostringstream o;
+  if (!fc.determined) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", fc.margin);
+    o << "undetermined   (Coulomb cones: the inscribed pyramids do not close and the "
+         "circumscribed ones do at "
+      << fc.friction_edges << " edges; the grasp is within a relative change of mu of " << buf
+      << " of the boundary)";
+    return o.str();
+  }
+  o << yes_no(fc.closed) << "   (with friction: ";
+  if (fc.friction_edges == 0) {
+    o << fc.decided_by << ")";
+  } else if (fc.model == AnalysisOptions::FrictionModel::pyramid) {
+    o << "pyramid model, inscribed pyramids of " << fc.friction_edges << " edges)";
+  } else {
+    o << "Coulomb cones, decided by " << fc.decided_by;
+    if (fc.decided_by.find("pyramids") != std::string::npos) o << " of " << fc.friction_edges << " edges";
+    o << ")";
+  }
+  return o.str();
+}
+
 // How numbers are shown: exact integers, or decimals for long vectors.
 struct Style {
   bool exact = false;
@@ -173,8 +199,7 @@ void write_report_text(std::ostream& out, const Scene& scene, const Analysis& a,
     out << "\naccessible         yes   (and detachable: the same test, eq. 9)\n";
   else
     out << "\naccessible         no    (nor detachable: the same test, eq. 9)\n";
-  out << "force closure      " << yes_no(a.force_closure.closed)
-      << (a.has_friction ? "   (with friction)" : "   (frictionless)") << "\n";
+  out << "force closure      " << force_closure_verdict(a.force_closure, a.has_friction) << "\n";
   out << "pieces             " << a.displacement_set.pieces_total.get_str() << " in all, "
       << a.displacement_set.pieces_examined << " examined (partial pieces that are {0} are cut), "
       << a.displacement_set.pieces.size() << " nonzero after simplification\n\n";
@@ -203,7 +228,9 @@ void write_report_text(std::ostream& out, const Scene& scene, const Analysis& a,
   write_span(out, a.force_set.span(), fp, "    ", st);
 
   out << "\nForce closure certificate:\n";
-  if (a.force_closure.closed) {
+  if (!a.force_closure.determined) {
+    out << "  none: the verdict is undetermined (raise --max-friction-edges)\n";
+  } else if (a.force_closure.closed) {
     for (const auto& c : a.force_closure.certificates) {
       out << "  the contact wrenches positively span R^" << a.dof << choice_text(c.choice)
           << ": these positive multiples sum to 0\n";

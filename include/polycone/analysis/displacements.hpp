@@ -23,6 +23,13 @@ struct AnalysisOptions {
   /// Drop pieces contained in others (of equal pieces the first is kept). Off: every
   /// nonzero piece of the tree, as eq. (7) lists them.
   bool simplify = true;
+  /// Spatial friction in force closure: `coulomb` (the default) gives the verdict of the true
+  /// Coulomb cones, certified by inscribed and circumscribed pyramids refined where they
+  /// matter; `pyramid` decides on the inscribed pyramids alone (a "no" may then be wrong).
+  enum class FrictionModel { coulomb, pyramid } friction_model = FrictionModel::coulomb;
+  /// The refinement doubles a contact's pyramid edges up to this many; past it the Coulomb
+  /// verdict is reported as undetermined.
+  std::size_t max_friction_edges = 256;
 };
 
 /// The constraint rows of every piece are the "all" rows plus one row from each "any"

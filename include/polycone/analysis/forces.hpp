@@ -2,6 +2,7 @@
 // Statics: the admissible force set F = (A_1 + ... + A_N)* (Table 2, eq. 29-31), the
 // spaces of hybrid position/force control, and, beyond the paper, force closure with
 // Coulomb friction and the contact wrench cone.
+#include <string>
 #include <vector>
 
 #include "polycone/analysis/displacements.hpp"
@@ -61,7 +62,17 @@ struct ContactWrenches {
   Integer choices_total = 1;
 };
 
-ContactWrenches contact_wrench_tree(const Scene& scene);
+/// Which polyhedral cone stands for a spatial Coulomb cone.
+enum class FrictionPyramid {
+  inscribed,      ///< friction_edges(): every edge exactly inside the cone
+  circumscribed,  ///< circumscribed_friction_edges(): every face tangent to or outside it
+};
+
+/// The tree of contact wrenches. `edges` gives each contact's pyramid edges (or faces), in
+/// contact order; empty: scene.edges_of(contact).
+ContactWrenches contact_wrench_tree(const Scene& scene,
+                                    FrictionPyramid pyramid = FrictionPyramid::inscribed,
+                                    const std::vector<std::size_t>& edges = {});
 
 /// Every wrench that some contact can apply, with every normal of every contact (common and
 /// all levels together): the CWC of a scene without "any" contacts, and a superset of the
@@ -75,7 +86,8 @@ Matrix contact_wrenches(const Scene& scene);
 /// in span form); otherwise it is held in face form. A subtree whose partial span is already
 /// the whole space is cut (it adds nothing to the intersection).
 /// @throws LimitError past options.max_pieces nodes of the choice tree.
-Cone contact_wrench_cone(const Scene& scene, const AnalysisOptions& options = {});
+Cone contact_wrench_cone(const Scene& scene, const AnalysisOptions& options = {},
+                         FrictionPyramid pyramid = FrictionPyramid::inscribed);
 
 struct ForceClosure {
   bool closed = false;
@@ -89,13 +101,42 @@ struct ForceClosure {
   /// outside it).
   Vector unbalanced_wrench;
   std::vector<std::size_t> unbalanced_choice;
-  /// Nodes of the choice tree examined.
+  /// Nodes of the choice tree examined (in the last round of refinement).
   std::size_t choices_examined = 0;
+
+  /// The friction model of the verdict (AnalysisOptions::friction_model). Planar friction
+  /// cones are exact, so both models agree there.
+  AnalysisOptions::FrictionModel model = AnalysisOptions::FrictionModel::coulomb;
+  /// false: the Coulomb verdict is undetermined (closed is then false): the inscribed
+  /// pyramids do not close and the circumscribed ones do, at max_friction_edges edges.
+  bool determined = true;
+  /// What decided: "frictionless", "planar friction cones (exact)", "inscribed pyramids",
+  /// "circumscribed pyramids", "the Coulomb cones (exact separating wrench)", "collinear
+  /// contacts (exact)", or "undetermined".
+  std::string decided_by;
+  /// The largest number of pyramid edges of a frictional contact in the last round (0
+  /// without spatial friction).
+  std::size_t friction_edges = 0;
+  /// undetermined: the verdict changes within this relative change of the friction
+  /// coefficients, 1 - cos(pi / edges) (the grasp lies that close to the boundary).
+  double margin = 0;
+  /// Rounds of refinement (1: the first pyramids decided).
+  std::size_t rounds = 0;
 };
 
 /// Force closure: for every choice of the "any" contacts' normals, the contact wrenches
 /// positively span the wrench space (the CWC is R^dof). Without friction this is the same
 /// verdict as form_closure (a piece is {0} iff its rows positively span R^dof).
+///
+/// Spatial friction, Coulomb model: "yes" when the inscribed pyramids close (their cones lie
+/// in the true ones); "no" when the inscribed pyramids' unbalanced wrench u also separates
+/// the true cones (checked exactly: for every contact, g = u_f + u_m x point satisfies
+/// g . f <= 0 on the whole Coulomb cone), or when the circumscribed pyramids (which hold the
+/// true cones) do not close, whose unbalanced wrench then separates the true cones too;
+/// contacts all on one line are never force-closed (no torque about that line is resisted).
+/// Otherwise the edges of the contacts where u fails are doubled and the test repeats, up to
+/// max_friction_edges; then the verdict is undetermined. So a "no" always comes with a
+/// wrench u that the true friction cones cannot balance.
 /// @throws LimitError past options.max_pieces nodes of the choice tree.
 ForceClosure force_closure(const Scene& scene, const AnalysisOptions& options = {});
 
