@@ -21,7 +21,7 @@ struct FormArgs {
 };
 
 void add_output_options(CLI::App* app, FormArgs& args) {
-  app->add_option("-o,--output", args.output, "Write the result to OUT instead of stdout")
+  app->add_option("-o,--output", args.output, "Write the result to OUT instead of stdout (-: stdout)")
       ->option_text("OUT");
   app->add_flag("--minimal", args.minimal,
                 "Write the minimal form (one vector per extreme ray or facet, plus a basis of "
@@ -43,6 +43,7 @@ void write_result(const Cone& c, bool face, const FormArgs& args) {
 // ---- dual ----
 
 int run_dual(const FormArgs& args) {
+  check_outputs({{"-o", args.output}});
   const ConeFile in = read_cone_file(args.files.front());
   // DUAL: face{a}* = span{a} and span{u}* = face{u}, the same vectors (eq. 18-19).
   write_result(in.cone.polar(), in.representation == Representation::V, args);
@@ -52,6 +53,8 @@ int run_dual(const FormArgs& args) {
 // ---- intersect, sum ----
 
 int run_binary(const FormArgs& args, bool intersect) {
+  require_stdin_once(args.files);
+  check_outputs({{"-o", args.output}});
   const ConeFile a = read_cone_file(args.files[0]);
   const ConeFile b = read_cone_file(args.files[1]);
   require_same_dimension(a, b);
@@ -73,7 +76,8 @@ Command add_binary_command(CLI::App& parent, bool intersect) {
           : parent.add_subcommand("sum",
                                   "The convex sum A + B of two cones (eq. 22), written as a V "
                                   "file (span form): the vectors of both.");
-  app->add_option("A B", args->files, "The two cones, homogeneous cdd files of one dimension")
+  app->add_option("A B", args->files, "The two cones, homogeneous cdd files of one dimension (one may be -, the "
+                  "standard input)")
       ->required()
       ->expected(2);
   add_output_options(app, *args);
@@ -125,6 +129,7 @@ std::vector<std::size_t> parse_coordinates(const std::string& text, const ConeFi
 }
 
 int run_project(const ProjectArgs& args) {
+  check_outputs({{"-o", args.form.output}});
   const ConeFile in = read_cone_file(args.form.files.front());
   const Cone image = projection(in.cone, parse_coordinates(args.coordinates, in));
   write_result(image, args.face, args.form);
@@ -184,7 +189,9 @@ Command add_dual_command(CLI::App& parent) {
       "dual",
       "The polar cone (DUAL): an H file face{a_i} becomes the V file span{a_i} and a V file "
       "becomes an H file, the same vectors, with no conversion.");
-  app->add_option("FILE", args->files, "The cone, a homogeneous cdd file")->required()->expected(1);
+  app->add_option("FILE", args->files, "The cone, a homogeneous cdd file (-: the standard input)")
+      ->required()
+      ->expected(1);
   add_output_options(app, *args);
   return {app, [args] { return run_dual(*args); }};
 }
@@ -199,7 +206,7 @@ Command add_project_command(CLI::App& parent) {
       "project",
       "The image of a cone under x -> (x_k for k in --coords): elimination of the other "
       "variables, written as a V file (span form), or an H file with --face.");
-  app->add_option("FILE", args->form.files, "The cone, a homogeneous cdd file")
+  app->add_option("FILE", args->form.files, "The cone, a homogeneous cdd file (-: the standard input)")
       ->required()
       ->expected(1);
   app->add_option("--coords", args->coordinates,
@@ -217,7 +224,8 @@ Command add_info_command(CLI::App& parent) {
       "info",
       "Dimension, lineality dimension, pointedness, numbers of extreme rays and facets, and a "
       "relative-interior point of a cone.");
-  app->add_option("FILE", args->file, "The cone, a homogeneous cdd file")->required();
+  app->add_option("FILE", args->file, "The cone, a homogeneous cdd file (-: the standard input)")
+      ->required();
   app->add_flag("--json", args->json, "Print a JSON object instead of text");
   return {app, [args] { return run_info(*args); }};
 }

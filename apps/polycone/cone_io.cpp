@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <utility>
@@ -12,6 +13,7 @@
 #include "command.hpp"
 #include "polycone/errors.hpp"
 #include "polycone/io/cdd_cone.hpp"
+#include "polycone/io/scene_json.hpp"
 
 namespace polycone::cli {
 namespace {
@@ -55,19 +57,101 @@ void write_form(const Form& form, const std::string& output) {
   write_output(output, to_cdd_string(cdd_matrix_of(form, /*homogeneous=*/true)));
 }
 
+namespace fs = std::filesystem;
+
+bool is_stdout(const std::string& path) { return path.empty() || path == "-"; }
+
+// Two spellings of one file: "out.svg" and "./out.svg", a symbolic link and its target.
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec)) return true;
+  const fs::path ca = fs::weakly_canonical(fs::absolute(a, ec), ec);
+  const fs::path cb = fs::weakly_canonical(fs::absolute(b, ec), ec);
+  return !ca.empty() && ca == cb;
+}
+
+[[noreturn]] void cannot_write(const std::string& path, const std::string& reason) {
+  throw OutputError(path + ": cannot open for writing: " + reason);
+}
+
+void check_writable(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (fs::is_directory(status)) cannot_write(path, "is a directory");
+  if (fs::exists(status)) {
+    // A FIFO or a device may block or act on open: only regular files are tried.
+    if (!fs::is_regular_file(status)) return;
+    errno = 0;
+    std::ofstream probe(path, std::ios::binary | std::ios::app);  // does not truncate
+    if (!probe) cannot_write(path, errno != 0 ? std::strerror(errno) : "permission denied");
+    return;
+  }
+  // A dangling symbolic link: creating and removing a probe would delete the link itself.
+  if (fs::is_symlink(fs::symlink_status(path, ec))) return;
+  errno = 0;
+  bool created = false;
+  {
+    std::ofstream probe(path, std::ios::binary);
+    created = static_cast<bool>(probe);
+  }
+  if (!created) cannot_write(path, errno != 0 ? std::strerror(errno) : "cannot create it");
+  fs::remove(path, ec);
+}
+
 }  // namespace
 
+std::string input_name(const std::string& path) { return path == "-" ? kStdinName : path; }
+
+CddMatrix read_cdd_input(const std::string& path) {
+  if (path == "-") return read_cdd(std::cin, kStdinName);
+  return read_cdd_file(path);
+}
+
+Scene read_scene_input(const std::string& path) {
+  if (path == "-") return read_scene(std::cin, kStdinName);
+  return read_scene_file(path);
+}
+
+void require_stdin_once(const std::vector<std::string>& files) {
+  if (std::count(files.begin(), files.end(), "-") > 1) {
+    throw InputError(
+        "'-' (the standard input) is given twice: it can be read once; give the second cone "
+        "as a file");
+  }
+}
+
+void check_outputs(const std::vector<OutputPath>& outputs) {
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const OutputPath& out = outputs[i];
+    if (!is_stdout(out.path)) check_writable(out.path);
+    for (std::size_t j = 0; j < i; ++j) {
+      const OutputPath& other = outputs[j];
+      const bool both_stdout = is_stdout(out.path) && is_stdout(other.path);
+      if (both_stdout) {
+        throw InputError(other.option + " and " + out.option +
+                         " both write to the standard output: give " + out.option + " a file");
+      }
+      if (!is_stdout(out.path) && !is_stdout(other.path) && same_file(other.path, out.path)) {
+        throw InputError(other.option + " " + other.path + " and " + out.option + " " + out.path +
+                         " are the same file: the second output would overwrite the first; "
+                         "give two paths");
+      }
+    }
+  }
+}
+
 ConeFile read_cone_file(const std::string& path) {
-  const CddMatrix m = homogeneous_part(read_cdd_file(path), path);
+  const std::string name = input_name(path);
+  const CddMatrix m = homogeneous_part(read_cdd_input(path), name);
   try {
     if (m.representation == Representation::H) {
-      return ConeFile{path, Representation::H, Cone::from_face(face_form_of(m))};
+      return ConeFile{name, Representation::H, Cone::from_face(face_form_of(m))};
     }
-    return ConeFile{path, Representation::V, Cone::from_span(span_form_of(m))};
+    return ConeFile{name, Representation::V, Cone::from_span(span_form_of(m))};
   } catch (const ParseError&) {
     throw;
   } catch (const InputError& e) {
-    throw InputError(path + ": " + e.what());
+    throw InputError(name + ": " + e.what());
   }
 }
 
@@ -172,7 +256,7 @@ Json json_matrix(const Matrix& m) {
 }
 
 void write_output(const std::string& path, const std::string& text) {
-  if (path.empty()) {
+  if (is_stdout(path)) {
     std::cout << text << std::flush;
     if (!std::cout) throw OutputError("cannot write to the standard output");
     return;

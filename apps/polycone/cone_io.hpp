@@ -8,11 +8,45 @@
 
 #include "polycone/cone/cone.hpp"
 #include "polycone/cone/decisions.hpp"
+#include "polycone/contact/scene.hpp"
 #include "polycone/io/cdd_format.hpp"
 
 namespace polycone::cli {
 
 using Json = nlohmann::ordered_json;
+
+// ---- inputs: a FILE of "-" is the standard input ----
+
+/// How messages name the standard input.
+inline constexpr const char* kStdinName = "<stdin>";
+
+/// The name of an input FILE in messages: "<stdin>" for "-", else the path as given.
+std::string input_name(const std::string& path);
+
+/// read_cdd_file, or read_cdd on the standard input for "-".
+CddMatrix read_cdd_input(const std::string& path);
+/// read_scene_file, or read_scene on the standard input for "-".
+Scene read_scene_input(const std::string& path);
+
+/// The standard input can be read once: @throws InputError when "-" is given twice.
+void require_stdin_once(const std::vector<std::string>& files);
+
+// ---- outputs: an OUT of "-" (or none) is the standard output ----
+
+/// An output option and its value ("" or "-": the standard output).
+struct OutputPath {
+  std::string option;  ///< "-o", "--svg"
+  std::string path;
+};
+
+/// Checks the outputs before any work, so that a run never computes (and prints a report)
+/// only to fail on its last file: each file can be created or opened for writing (a file
+/// that does not exist yet is created and removed again, so a failed run leaves nothing
+/// behind; an existing one is opened without truncating it), and no two outputs are the
+/// same file (by path, or by identity when both exist) or both the standard output.
+/// @throws OutputError "OUT: cannot open for writing: reason", and InputError naming both
+///   options when two outputs are the same.
+void check_outputs(const std::vector<OutputPath>& outputs);
 
 /// A cone read from a cdd file, in the form the file gives (H: face form, V: span form).
 struct ConeFile {
@@ -39,7 +73,7 @@ void require_same_dimension(const ConeFile& a, const ConeFile& b);
 /// `output` (stdout when empty). @throws OutputError when the output cannot be written.
 void write_cone_form(const FaceForm& face, const std::string& output);
 
-/// Writes text to the file `path`, or to stdout when path is empty; the commands render
+/// Writes text to the file `path`, or to stdout when path is empty or "-"; the commands render
 /// their output in memory first, so a failed run writes nothing.
 /// @throws OutputError when the output cannot be opened or written.
 void write_output(const std::string& path, const std::string& text);

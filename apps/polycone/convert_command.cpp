@@ -10,6 +10,7 @@
 
 #include "benchmark.hpp"
 #include "command.hpp"
+#include "cone_io.hpp"
 #include "exit_codes.hpp"
 #include "polycone/cone/conversion.hpp"
 #include "polycone/errors.hpp"
@@ -46,14 +47,14 @@ CddMatrix convert_once(const ConvertArgs& args, const CddMatrix& input) {
   } catch (const ParseError&) {
     throw;
   } catch (const InputError& e) {
-    throw InputError(args.file + ": " + e.what());
+    throw InputError(input_name(args.file) + ": " + e.what());
   }
 }
 
 // The output is written only once the conversion succeeded, so that a failed run leaves
 // an existing OUT untouched.
 void write_result(const ConvertArgs& args, const CddMatrix& result) {
-  if (args.output.empty()) {
+  if (args.output.empty() || args.output == "-") {
     write_cdd(std::cout, result);
     std::cout.flush();
     if (!std::cout) throw OutputError("cannot write to the standard output");
@@ -90,7 +91,7 @@ void print_benchmark(const ConvertArgs& args, CddMatrix input) {
     } catch (const ParseError&) {
       throw;
     } catch (const InputError& e) {
-      throw InputError(args.file + ": " + e.what());
+      throw InputError(input_name(args.file) + ": " + e.what());
     }
     input.rows = {};
   }
@@ -143,7 +144,8 @@ CLI::Validator positive_count() {
 }
 
 int run_convert(const ConvertArgs& args) {
-  CddMatrix input = read_cdd_file(args.file);
+  check_outputs({{"-o", args.output}});
+  CddMatrix input = read_cdd_input(args.file);
   if (args.benchmark) {
     print_benchmark(args, std::move(input));
   } else {
@@ -160,11 +162,11 @@ Command add_convert_command(CLI::App& parent) {
       "convert",
       "Convert a cdd file between face form (H-representation, .ine) and span form "
       "(V-representation, .ext); the result is minimal and written in cdd format.");
-  app->add_option("FILE", args->file, "Input file in cddlib's .ine / .ext format")->required();
+  app->add_option("FILE", args->file, "Input file in cddlib's .ine / .ext format; - reads the standard input")->required();
   app->add_flag("--float", args->use_float,
                 "Compute in double precision (output number type real) instead of exactly");
   CLI::Option* output =
-      app->add_option("-o,--output", args->output, "Write the result to OUT instead of stdout")
+      app->add_option("-o,--output", args->output, "Write the result to OUT instead of stdout (-: stdout)")
           ->option_text("OUT");
   app->add_option("--max-rays", args->max_rays,
                   "Largest number of rays held at any step of the conversion; past it, stop "

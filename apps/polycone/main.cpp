@@ -2,7 +2,9 @@
 // the exit codes of CONVENTIONS.md 4; it never lets an exception escape (no abort, no
 // stack trace). Every message goes to stderr, prefixed "polycone: ".
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <exception>
+#include <functional>
 #include <iostream>
 #include <new>
 #include <string>
@@ -11,6 +13,7 @@
 #include "command.hpp"
 #include "exit_codes.hpp"
 #include "polycone/errors.hpp"
+#include "polycone/time_limit.hpp"
 
 #ifndef POLYCONE_VERSION
 #error "POLYCONE_VERSION must be defined by the build (the CMake project version)"
@@ -25,9 +28,9 @@ int report(const std::string& message, int code) {
 }
 
 // Drake's rule: throw for errors, catch only at the boundary. This is the boundary.
-int run_guarded(const Command& command) {
+int run_guarded(const std::function<int()>& run) {
   try {
-    return command.run();
+    return run();
   } catch (const LimitError& e) {
     return report(e.what(), kExitLimit);
   } catch (const InputError& e) {  // ParseError included
@@ -43,6 +46,71 @@ int run_guarded(const Command& command) {
   }
 }
 
+std::vector<CLI::App*> subcommands_of(CLI::App& app) {
+  return app.get_subcommands([](const CLI::App*) { return true; });
+}
+
+// `--time-limit SECONDS` on the top-level app and on every subcommand, all bound to one
+// value, so that it goes anywhere on the line and each command's --help lists it.
+void add_time_limit_option(CLI::App& app, std::string& seconds) {
+  app.add_option("--time-limit", seconds,
+                 "Stop with exit code 3 once the computation has run SECONDS of wall-clock "
+                 "time (default: no limit)")
+      ->option_text("SECONDS");
+  for (CLI::App* sub : subcommands_of(app)) add_time_limit_option(*sub, seconds);
+}
+
+void start_time_limit(const std::string& seconds) {
+  if (seconds.empty()) return;
+  char* end = nullptr;
+  const double value = std::strtod(seconds.c_str(), &end);
+  if (end == seconds.c_str() || *end != '\0') {
+    throw InputError("--time-limit: expected a positive number of seconds, found '" + seconds + "'");
+  }
+  set_time_limit(value);  // throws InputError for 0, negative, inf, nan, > 1e9
+}
+
+std::string joined_names(const std::vector<CLI::App*>& apps) {
+  std::string names;
+  for (std::size_t i = 0; i < apps.size(); ++i) {
+    names += i == 0 ? "" : i + 1 == apps.size() ? " or " : ", ";
+    names += apps[i]->get_name();
+  }
+  return names;
+}
+
+// CLI11 says "A subcommand is required" both when none is given and when the word given is
+// not one: name the word, and list the valid ones. Empty when `e` is another error.
+std::string missing_subcommand_message(CLI::App& app, const CLI::ParseError& e) {
+  if (dynamic_cast<const CLI::RequiredError*>(&e) == nullptr) return {};
+  CLI::App* deepest = &app;
+  for (bool descended = true; descended;) {
+    descended = false;
+    for (CLI::App* sub : subcommands_of(*deepest)) {
+      if (sub->parsed()) {
+        deepest = sub;
+        descended = true;
+        break;
+      }
+    }
+  }
+  const std::vector<CLI::App*> subs = subcommands_of(*deepest);
+  if (subs.empty() || deepest->get_require_subcommand_min() == 0) return {};
+  for (const CLI::App* sub : subs) {
+    if (sub->parsed()) return {};
+  }
+  const bool top = deepest == &app;
+  const std::string what = top ? "command" : deepest->get_name();
+  const std::string usage = top ? "polycone --help" : "polycone " + deepest->get_name() + " --help";
+  for (const std::string& word : deepest->remaining()) {
+    if (!word.empty() && word.front() == '-') continue;
+    return "unknown " + what + " '" + word + "': expected " + joined_names(subs) + " (" + usage +
+           ")";
+  }
+  return (top ? "a command is required: " : "`polycone " + deepest->get_name() + "` needs a " + what + ": ") +
+         joined_names(subs) + " (" + usage + ")";
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"polycone: polyhedral convex cones, face form and span form.", "polycone"};
   app.set_version_flag("--version", std::string("polycone ") + POLYCONE_VERSION);
@@ -55,14 +123,23 @@ int run(int argc, char** argv) {
       add_intersect_command(app), add_sum_command(app),     add_project_command(app),
       add_info_command(app),      add_test_command(app),    add_plot_command(app),
       add_cwc_command(app)};
+  std::string time_limit;
+  add_time_limit_option(app, time_limit);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    const std::string missing = missing_subcommand_message(app, e);
+    if (!missing.empty()) return report(missing, kExitBadInput);
     // --help and --version arrive here too, with exit code 0.
     return app.exit(e) == 0 ? kExitOk : kExitBadInput;
   }
   for (const Command& command : commands) {
-    if (command.app->parsed()) return run_guarded(command);
+    if (command.app->parsed()) {
+      return run_guarded([&] {
+        start_time_limit(time_limit);
+        return command.run();
+      });
+    }
   }
   return report("no subcommand given; run with --help", kExitBadInput);
 }

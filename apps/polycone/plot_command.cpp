@@ -24,16 +24,17 @@ struct PlotArgs {
 };
 
 int run_plot(const PlotArgs& args) {
+  check_outputs({{"--svg", args.svg}});
   const ConeFile in = read_cone_file(args.file);
   const std::size_t d = in.cone.ambient_dim();
   if (d != 2 && d != 3)
-    throw InputError(args.file + ": plot draws cones of R^2 and R^3; this cone lives in R^" +
+    throw InputError(in.path + ": plot draws cones of R^2 and R^3; this cone lives in R^" +
                      std::to_string(d));
   SvgOptions options;
   options.title = args.title;
   // Draw into memory first, so that a failure leaves no half-written file behind.
   std::ostringstream picture;
-  write_cone_svg(picture, in.cone, std::filesystem::path(args.file).filename().string(), options);
+  write_cone_svg(picture, in.cone, std::filesystem::path(in.path).filename().string(), options);
   write_output(args.svg, picture.str());
   return kExitOk;
 }
@@ -46,7 +47,7 @@ Command add_plot_command(CLI::App& parent) {
       "plot",
       "Draw a cone of R^2 or R^3 (homogeneous cdd .ine/.ext file) and its polar as an SVG "
       "picture: the wedges in R^2, plane sections in R^3.");
-  app->add_option("FILE", args->file, "Cone file (cdd format, first column all zero)")->required();
+  app->add_option("FILE", args->file, "Cone file (cdd format, first column all zero); - reads the standard input")->required();
   app->add_option("--svg", args->svg, "Write the picture to OUT (SVG)")
       ->option_text("OUT")
       ->required();

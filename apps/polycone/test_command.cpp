@@ -234,8 +234,9 @@ CLI::App* add_test(CLI::App* parent, Test test, const std::string& description,
   CLI::App* app = parent->add_subcommand(test_name(test), description);
   const bool two = test == Test::subset || test == Test::equal;
   app->add_option(two ? "A B" : "FILE", args->files,
-                  two ? "The two cones, homogeneous cdd files of one dimension"
-                      : "The cone, a homogeneous cdd file")
+                  two ? "The two cones, homogeneous cdd files of one dimension (one may be "
+                        "-, the standard input)"
+                      : "The cone, a homogeneous cdd file (-: the standard input)")
       ->required()
       ->expected(two ? 2 : 1);
   app->add_option("--method", args->method,

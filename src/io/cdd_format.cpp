@@ -6,8 +6,8 @@
 // length is blamed on its own line rather than on the "end" that arrived too early.
 //
 // Limits, so that a hostile size line cannot make us allocate gigabytes: at most
-// kMaxCols columns and kMaxEntries numbers, and an exponent of at most kMaxExponentDigits
-// digits in a decimal. Memory is otherwise proportional to the file's size.
+// kMaxCols columns and kMaxEntries numbers; each number within parse_rational's limits
+// (kMaxDecimalExponent, kMaxNumberDigits). Memory is otherwise proportional to the file's size.
 #include "polycone/io/cdd_format.hpp"
 
 #include <algorithm>
@@ -40,9 +40,6 @@ constexpr std::size_t kMaxCols = 100'000;
 constexpr std::uint64_t kMaxEntries = 100'000'000;
 // Rows reserved up front; the rest grow with the file, whatever the size line claims.
 constexpr std::size_t kMaxReservedRows = 4096;
-// 10^9999 already has 33,000 bits, and a double stops at 1e308: a longer exponent is a typo
-// or an attack.
-constexpr std::size_t kMaxExponentDigits = 4;
 // Longer tokens are shortened in messages.
 constexpr std::size_t kMaxQuotedChars = 40;
 
@@ -110,39 +107,6 @@ bool parse_count(std::string_view text, std::uint64_t& out) {
   }
   out = value;
   return true;
-}
-
-enum class NumberParse { ok, not_a_number, not_finite, zero_denominator, exponent_out_of_range };
-
-// parse_rational, with the reason when it fails, and guarded against exponents so large
-// that the exact value would not fit in memory ("1e999999999").
-NumberParse parse_number(std::string_view text, Rational& out) {
-  std::string_view body = text;
-  if (!body.empty() && (body.front() == '+' || body.front() == '-')) body.remove_prefix(1);
-  std::string head(body.substr(0, 3));
-  std::transform(head.begin(), head.end(), head.begin(),
-                 [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-  if (head == "nan" || head == "inf") return NumberParse::not_finite;
-  const std::size_t e = text.find_first_of("eE");
-  if (e != std::string_view::npos) {
-    std::string_view exponent = text.substr(e + 1);
-    if (!exponent.empty() && (exponent.front() == '+' || exponent.front() == '-')) {
-      exponent.remove_prefix(1);
-    }
-    while (exponent.size() > 1 && exponent.front() == '0') exponent.remove_prefix(1);
-    if (exponent.size() > kMaxExponentDigits &&
-        std::all_of(exponent.begin(), exponent.end(),
-                    [](char ch) { return ch >= '0' && ch <= '9'; })) {
-      return NumberParse::exponent_out_of_range;
-    }
-  }
-  if (parse_rational(std::string(text), out)) return NumberParse::ok;
-  const std::size_t slash = text.find('/');
-  if (slash != std::string_view::npos && slash + 1 < text.size() &&
-      text.find_first_not_of('0', slash + 1) == std::string_view::npos) {
-    return NumberParse::zero_denominator;
-  }
-  return NumberParse::not_a_number;
 }
 
 struct Token {
@@ -314,7 +278,7 @@ class Reader {
       matrix_.number_type = NumberType::real;
     } else {
       Rational ignored;
-      if (parse_number(type_token.text, ignored) == NumberParse::ok) {
+      if (parse_rational_status(type_token.text, ignored) == NumberStatus::ok) {
         fail(type_token.line, std::string(usage) + ", found the number " + quoted(type_token.text) +
                                   " where the number type belongs");
       }
@@ -390,18 +354,8 @@ class Reader {
     const std::string where =
         " (row " + std::to_string(r + 1) + ", column " + std::to_string(c + 1) + ")";
     Rational value;
-    switch (parse_number(token.text, value)) {
-      case NumberParse::ok:
-        break;
-      case NumberParse::not_finite:
-        fail(token.line, quoted(token.text) + " is not a finite number" + where);
-      case NumberParse::zero_denominator:
-        fail(token.line, quoted(token.text) + " has a zero denominator" + where);
-      case NumberParse::exponent_out_of_range:
-        fail(token.line, quoted(token.text) + " has an exponent out of range" + where);
-      case NumberParse::not_a_number:
-        fail(token.line, quoted(token.text) + " is not a number" + where);
-    }
+    const NumberStatus status = parse_rational_status(token.text, value);
+    if (status != NumberStatus::ok) fail(token.line, number_fault(status, token.text) + where);
     if (matrix_.number_type == NumberType::integer && value.get_den() != 1) {
       fail(token.line,
            quoted(token.text) + " is not an integer" + where + ", but the number type is integer");

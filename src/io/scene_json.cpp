@@ -1,8 +1,13 @@
 #include "polycone/io/scene_json.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <iterator>
+#include <optional>
+#include <system_error>
 
 #include "json_value.hpp"
 #include "polycone/errors.hpp"
@@ -32,9 +37,33 @@ class Reader {
     if (v.kind != Kind::number && v.kind != Kind::string)
       fail(path, std::string("expected a number, got ") + v.kind_name());
     Rational r;
-    if (!parse_rational(v.text, r))
-      fail(path, "'" + v.text + "' is not a finite number (use an integer, a decimal or \"p/q\")");
+    const NumberStatus status = parse_rational_status(v.text, r);
+    if (status == NumberStatus::not_a_number || status == NumberStatus::not_finite)
+      fail(path, number_fault(NumberStatus::not_finite, v.text) +
+                     " (use an integer, a decimal or \"p/q\")");
+    if (status != NumberStatus::ok) fail(path, number_fault(status, v.text));
     return r;
+  }
+
+  // The edges of a spatial friction pyramid: an integer from 3 to 1000.
+  std::size_t edge_count(const JsonValue& v, const std::string& path) const {
+    const Rational k = number(v, path);
+    if (k.get_den() != 1 || k < 3 || k > 1000)
+      fail(path, "expected an integer from 3 to 1000, got " + shown(v));
+    return k.get_num().get_ui();
+  }
+
+  // A coefficient of friction mu >= 0.
+  Rational friction(const JsonValue& v, const std::string& path) const {
+    const Rational mu = number(v, path);
+    if (mu < 0) fail(path, "must be >= 0, got " + shown(v));
+    return mu;
+  }
+
+  // A scalar as written, shortened for messages.
+  static std::string shown(const JsonValue& v) {
+    const std::string text = v.kind == Kind::string ? detail::json_quoted(v.text) : v.text;
+    return text.size() > 40 ? text.substr(0, 40) + "..." : text;
   }
 
   std::vector<Rational> numbers(const JsonValue& v, const std::string& path, std::size_t k,
@@ -91,9 +120,12 @@ class Reader {
   std::string source_;
 };
 
-Contact read_contact(const Reader& r, const JsonValue& v, const std::string& path, Space space) {
+// `default_friction`: the scene's "friction", for a contact that gives none.
+Contact read_contact(const Reader& r, const JsonValue& v, const std::string& path, Space space,
+                     const std::optional<Rational>& default_friction) {
   r.expect(v, Kind::object, path, "an object");
-  r.check_keys(v, {"name", "point", "normal", "normals", "combine", "friction"}, path);
+  r.check_keys(v, {"name", "point", "normal", "normals", "combine", "friction", "friction_edges"},
+               path);
   const std::size_t k = point_dim(space);
   const char* sname = space == Space::planar ? "planar" : "spatial";
   Contact c;
@@ -123,10 +155,12 @@ Contact read_contact(const Reader& r, const JsonValue& v, const std::string& pat
     else if (s == "any") c.combine = Combine::any;
     else r.fail(path + ".combine", "expected \"all\" or \"any\", got \"" + s + "\"");
   }
-  if (const JsonValue* f = Reader::find(v, "friction")) {
-    c.friction = r.number(*f, path + ".friction");
-    if (*c.friction < 0) r.fail(path + ".friction", "must be >= 0, got " + f->text);
-  }
+  if (const JsonValue* f = Reader::find(v, "friction"))
+    c.friction = r.friction(*f, path + ".friction");
+  else
+    c.friction = default_friction;
+  if (const JsonValue* e = Reader::find(v, "friction_edges"))
+    c.friction_edges = r.edge_count(*e, path + ".friction_edges");
   return c;
 }
 
@@ -138,15 +172,27 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw ParseError(source, 0, "empty file: expected a JSON scene");
   JsonValue root;
-  std::string error;
-  if (!detail::parse_json(text, root, error)) throw InputError(source + ": invalid JSON: " + error);
+  detail::JsonError error;
+  if (!detail::parse_json(text, root, error)) {
+    throw InputError(source + (error.syntax ? ": invalid JSON: " : ": ") + error.located());
+  }
   const Reader r(source);
   r.expect(root, Kind::object, "", "a JSON object");
-  r.check_keys(root, {"polycone", "name", "space", "contacts", "friction_edges", "outline"}, "");
+  r.check_keys(root,
+               {"polycone", "name", "space", "contacts", "friction", "friction_edges", "outline"},
+               "");
   const JsonValue* version = Reader::find(root, "polycone");
   if (!version) r.fail("", "missing key 'polycone' (the format version, 1)");
-  if (version->kind != Kind::number || version->text != "1")
-    r.fail("polycone", "unsupported format version " + version->text + " (this polycone reads 1)");
+  if (version->kind == Kind::string)
+    r.fail("polycone", "the format version must be the number 1, not the string " +
+                           Reader::shown(*version));
+  if (version->kind != Kind::number)
+    r.fail("polycone", std::string("the format version must be the number 1, got ") +
+                           version->kind_name());
+  Rational version_number;
+  if (!parse_rational(version->text, version_number) || version_number != 1)
+    r.fail("polycone", "unsupported format version " + Reader::shown(*version) +
+                           " (this polycone reads 1)");
   Scene s;
   if (const JsonValue* n = Reader::find(root, "name")) s.name = r.expect(*n, Kind::string, "name", "a string").text;
   const JsonValue* space = Reader::find(root, "space");
@@ -155,17 +201,16 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   if (sp == "planar") s.space = Space::planar;
   else if (sp == "spatial") s.space = Space::spatial;
   else r.fail("space", "expected \"planar\" or \"spatial\", got \"" + sp + "\"");
-  if (const JsonValue* e = Reader::find(root, "friction_edges")) {
-    const Rational k = r.number(*e, "friction_edges");
-    if (k.get_den() != 1 || k < 3 || k > 1000)
-      r.fail("friction_edges", "expected an integer from 3 to 1000, got " + e->text);
-    s.friction_edges = k.get_num().get_ui();
-  }
+  if (const JsonValue* e = Reader::find(root, "friction_edges"))
+    s.friction_edges = r.edge_count(*e, "friction_edges");
+  std::optional<Rational> default_friction;
+  if (const JsonValue* f = Reader::find(root, "friction")) default_friction = r.friction(*f, "friction");
   const JsonValue* contacts = Reader::find(root, "contacts");
   if (!contacts) r.fail("", "missing key 'contacts'");
   r.expect(*contacts, Kind::array, "contacts", "an array");
   for (std::size_t i = 0; i < contacts->items.size(); ++i)
-    s.contacts.push_back(read_contact(r, contacts->items[i], "contacts[" + std::to_string(i) + "]", s.space));
+    s.contacts.push_back(read_contact(r, contacts->items[i], "contacts[" + std::to_string(i) + "]",
+                                      s.space, default_friction));
   if (const JsonValue* o = Reader::find(root, "outline")) {
     r.expect(*o, Kind::array, "outline", "an array of points");
     const char* sname = s.space == Space::planar ? "planar" : "spatial";
@@ -176,14 +221,20 @@ Scene parse_scene(const std::string& text, const std::string& source) {
 }
 
 Scene read_scene(std::istream& in, const std::string& source) {
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_scene(ss.str(), source);
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) throw ParseError(source, 0, "read error");
+  return parse_scene(text, source);
 }
 
 Scene read_scene_file(const std::string& path) {
+  std::error_code ec;
+  // An ifstream opens a directory on Linux and reads nothing from it: say what it is.
+  if (std::filesystem::is_directory(path, ec)) throw ParseError(path, 0, "cannot read: is a directory");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path, 0, "cannot open the file");
+  if (!in) {
+    const int error = errno;
+    throw ParseError(path, 0, std::string("cannot open: ") + std::strerror(error));
+  }
   return read_scene(in, path);
 }
 

@@ -1,5 +1,6 @@
 #include "polycone/numeric/integer.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <sstream>
@@ -17,82 +18,119 @@ Rational rational_from_double(double x) {
 
 namespace {
 
-// Largest decimal exponent accepted: 10^4000 already has 13000 bits, far beyond any
-// meaningful coefficient, and an unbounded exponent would let "1e999999999" exhaust memory.
-constexpr long kMaxExponent = 4000;
+bool all_digits(std::string_view s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
 
-bool all_digits(const std::string& s, std::size_t b, std::size_t e) {
-  if (b >= e) return false;
-  for (std::size_t i = b; i < e; ++i)
-    if (!std::isdigit(static_cast<unsigned char>(s[i]))) return false;
-  return true;
+bool is_not_finite_word(std::string_view body) {
+  std::string lower(body.substr(0, 9));
+  if (body.size() > 8) return false;
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return lower == "nan" || lower == "inf" || lower == "infinity";
+}
+
+// Digits of a nonnegative decimal, as an integer (leading zeros are decimal, never octal).
+Integer integer_of(std::string_view digits) {
+  Integer x;
+  mpz_set_str(x.get_mpz_t(), std::string(digits).c_str(), 10);
+  return x;
 }
 
 }  // namespace
 
-bool parse_rational(const std::string& t, Rational& out) {
-  if (t.empty()) return false;
-  std::size_t i = 0;
+NumberStatus parse_rational_status(std::string_view t, Rational& out) {
+  std::string_view body = t;
   bool negative = false;
-  if (t[i] == '+' || t[i] == '-') {
-    negative = t[i] == '-';
-    ++i;
+  if (!body.empty() && (body.front() == '+' || body.front() == '-')) {
+    negative = body.front() == '-';
+    body.remove_prefix(1);
   }
-  const std::size_t slash = t.find('/');
-  if (slash != std::string::npos) {  // p/q
-    std::size_t j = slash + 1;
+  if (is_not_finite_word(body)) return NumberStatus::not_finite;
+  const std::size_t slash = body.find('/');
+  if (slash != std::string_view::npos) {  // p/q
+    const std::string_view num_text = body.substr(0, slash);
+    std::string_view den_text = body.substr(slash + 1);
     bool den_negative = false;
-    if (j < t.size() && (t[j] == '+' || t[j] == '-')) {
-      den_negative = t[j] == '-';
-      ++j;
+    if (!den_text.empty() && (den_text.front() == '+' || den_text.front() == '-')) {
+      den_negative = den_text.front() == '-';
+      den_text.remove_prefix(1);
     }
-    if (!all_digits(t, i, slash) || !all_digits(t, j, t.size())) return false;
-    Integer num(t.substr(i, slash - i), 10), den(t.substr(j), 10);
-    if (den == 0) return false;
-    if (negative != den_negative) num = -num;
-    Rational r(num, den);
+    if (!all_digits(num_text) || !all_digits(den_text)) return NumberStatus::not_a_number;
+    if (num_text.size() + den_text.size() > kMaxNumberDigits) return NumberStatus::too_many_digits;
+    if (den_text.find_first_not_of('0') == std::string_view::npos) {
+      return NumberStatus::zero_denominator;
+    }
+    Rational r(integer_of(num_text), integer_of(den_text));
     r.canonicalize();
+    if (negative != den_negative) r = -r;
     out = r;
-    return true;
+    return NumberStatus::ok;
   }
-  // decimal: digits [. digits] [e [+-] digits]
-  std::size_t e = t.find_first_of("eE", i);
-  const std::size_t mant_end = e == std::string::npos ? t.size() : e;
-  const std::size_t dot = t.find('.', i);
-  std::string int_part, frac_part;
-  if (dot != std::string::npos && dot < mant_end) {
-    int_part = t.substr(i, dot - i);
-    frac_part = t.substr(dot + 1, mant_end - dot - 1);
-    if (int_part.empty() && frac_part.empty()) return false;
-    if (!int_part.empty() && !all_digits(int_part, 0, int_part.size())) return false;
-    if (!frac_part.empty() && !all_digits(frac_part, 0, frac_part.size())) return false;
-  } else {
-    int_part = t.substr(i, mant_end - i);
-    if (!all_digits(int_part, 0, int_part.size())) return false;
-  }
+  // decimal: digits [. digits] [e [+-] digits], with digits on at least one side of the point
+  const std::size_t e = body.find_first_of("eE");
+  const std::string_view mantissa = body.substr(0, e);
+  const std::size_t point = mantissa.find('.');
+  const std::string_view int_part = mantissa.substr(0, point);
+  const std::string_view frac_part =
+      point == std::string_view::npos ? std::string_view() : mantissa.substr(point + 1);
+  if (int_part.empty() && frac_part.empty()) return NumberStatus::not_a_number;
+  if (!int_part.empty() && !all_digits(int_part)) return NumberStatus::not_a_number;
+  if (!frac_part.empty() && !all_digits(frac_part)) return NumberStatus::not_a_number;
   long exponent = 0;
-  if (e != std::string::npos) {
-    std::size_t k = e + 1;
+  if (e != std::string_view::npos) {
+    std::string_view exp_text = body.substr(e + 1);
     bool exp_negative = false;
-    if (k < t.size() && (t[k] == '+' || t[k] == '-')) {
-      exp_negative = t[k] == '-';
-      ++k;
+    if (!exp_text.empty() && (exp_text.front() == '+' || exp_text.front() == '-')) {
+      exp_negative = exp_text.front() == '-';
+      exp_text.remove_prefix(1);
     }
-    if (!all_digits(t, k, t.size()) || t.size() - k > 6) return false;
-    exponent = std::stol(t.substr(k));
+    if (!all_digits(exp_text)) return NumberStatus::not_a_number;
+    for (const char c : exp_text) {  // saturates just past the limit
+      exponent = exponent * 10 + (c - '0');
+      if (exponent > kMaxDecimalExponent) return NumberStatus::exponent_out_of_range;
+    }
     if (exp_negative) exponent = -exponent;
   }
+  if (int_part.size() + frac_part.size() > kMaxNumberDigits) return NumberStatus::too_many_digits;
+  // value = (int_part frac_part) * 10^(exponent - |frac_part|)
   exponent -= static_cast<long>(frac_part.size());
-  if (exponent > kMaxExponent || exponent < -kMaxExponent - 1000) return false;
-  Integer mant(int_part.empty() ? std::string("0") : int_part, 10);
-  if (!frac_part.empty()) mant = Integer(int_part + frac_part, 10);
+  std::string digits(int_part);
+  digits += frac_part;
+  const Integer mant = integer_of(digits);
   Integer p10;
   mpz_ui_pow_ui(p10.get_mpz_t(), 10, static_cast<unsigned long>(exponent < 0 ? -exponent : exponent));
   Rational r = exponent >= 0 ? Rational(mant * p10) : Rational(mant, p10);
   r.canonicalize();
   if (negative) r = -r;
   out = r;
-  return true;
+  return NumberStatus::ok;
+}
+
+bool parse_rational(const std::string& text, Rational& out) {
+  return parse_rational_status(text, out) == NumberStatus::ok;
+}
+
+std::string number_fault(NumberStatus status, std::string_view text) {
+  constexpr std::size_t kShown = 40;
+  std::string quoted = "'" + std::string(text.substr(0, kShown)) + (text.size() > kShown ? "...'" : "'");
+  switch (status) {
+    case NumberStatus::ok:
+      return quoted + " is a number";
+    case NumberStatus::not_a_number:
+      return quoted + " is not a number";
+    case NumberStatus::not_finite:
+      return quoted + " is not a finite number";
+    case NumberStatus::zero_denominator:
+      return quoted + " has a zero denominator";
+    case NumberStatus::exponent_out_of_range:
+      return quoted + " has an exponent out of range, beyond polycone's limit of " +
+             std::to_string(kMaxDecimalExponent) + " in magnitude";
+    case NumberStatus::too_many_digits:
+      return quoted + " has more digits than polycone's limit of " +
+             std::to_string(kMaxNumberDigits) + " for one number";
+  }
+  return quoted;
 }
 
 void make_primitive(Vector& v) {

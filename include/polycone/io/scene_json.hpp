@@ -4,13 +4,16 @@
 //   {"polycone": 1, "name": "...", "space": "planar" | "spatial",
 //    "contacts": [{"name": "P1", "point": [1, 1], "normal": [0, 1]},
 //                 {"point": [..], "normals": [[..], [..]], "combine": "all" | "any",
-//                  "friction": 0.5}],
-//    "friction_edges": 8,            optional, spatial friction pyramids
+//                  "friction": 0.5, "friction_edges": 12}],
+//    "friction": 0.3,                optional, mu of the contacts that give no "friction"
+//    "friction_edges": 8,            optional, spatial friction pyramids (per contact too)
 //    "outline": [[x, y], ...]}       optional, the body's polygon for pictures
 //
 // Numbers are exact: JSON integers, JSON decimals read as the exact decimal they spell
-// (0.1 is 1/10), or strings such as "3/2". Unknown keys are errors (a typo must not be
-// silently ignored), and every error names the JSON path.
+// (0.1 is 1/10, 1e400 is 10^400), or strings such as "3/2" or "1e-400", within the limits
+// of parse_rational (kMaxDecimalExponent, kMaxNumberDigits). Unknown keys are errors (a
+// typo must not be silently ignored), and every error names the JSON path. The JSON itself
+// is read strictly (RFC 8259), nested at most 1000 deep.
 #include <iosfwd>
 #include <string>
 
@@ -18,10 +21,15 @@
 
 namespace polycone {
 
-/// @throws ParseError "source:line:col: invalid JSON ..." for malformed JSON, and
-/// InputError "source: contacts[3].normal: expected 2 numbers for a planar scene" for a
-/// well-formed file that is not a valid scene.
+/// @throws InputError "source: invalid JSON: line L, column C: what" for malformed JSON,
+///   "source: line L, column C: duplicate key ..." and "source: line L, column C: arrays and
+///   objects nested more than 1000 deep ..." for JSON refused all the same, and
+///   "source: contacts[3].normal: expected 2 numbers for a planar scene, got 3" for a
+///   well-formed file that is not a valid scene; ParseError "source: empty file ...",
+///   "source: binary file ...".
 Scene read_scene(std::istream& in, const std::string& source);
+/// read_scene on a file. @throws ParseError "path: cannot open: <reason>" and
+///   "path: cannot read: is a directory" too.
 Scene read_scene_file(const std::string& path);
 Scene parse_scene(const std::string& text, const std::string& source);
 
