@@ -128,7 +128,10 @@ void check_outputs(const std::vector<OutputPath>& outputs) {
       const OutputPath& other = outputs[j];
       const bool both_stdout = is_stdout(out.path) && is_stdout(other.path);
       if (both_stdout) {
-        throw InputError(other.option + " and " + out.option +
+        const auto named = [](const OutputPath& o) {
+          return o.path.empty() ? "the output (no " + o.option + ")" : o.option + " " + o.path;
+        };
+        throw InputError(named(other) + " and " + named(out) +
                          " both write to the standard output: give " + out.option + " a file");
       }
       if (!is_stdout(out.path) && !is_stdout(other.path) && same_file(other.path, out.path)) {

@@ -210,6 +210,7 @@ Answer equal_answer(const ConeFile& a, const ConeFile& b, Method method) {
 
 int run_test(const TestArgs& args) {
   const Method method = method_of(args.method);
+  require_stdin_once(args.files);
   const ConeFile first = read_cone_file(args.files.front());
   switch (args.test) {
     case Test::nonzero:

@@ -294,7 +294,7 @@ class Parser {
     if (s_[pos_] == '0') {
       ++pos_;
       if (pos_ < s_.size() && is_digit(s_[pos_])) {
-        throw Fault{start, "a JSON number has no leading zero (write 12, not 012; or a string)"};
+        throw Fault{start, "a JSON number has no leading zero (write 12, not 012)"};
       }
     } else {
       while (pos_ < s_.size() && is_digit(s_[pos_])) ++pos_;

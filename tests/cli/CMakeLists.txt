@@ -16,3 +16,11 @@ add_dependencies(test_cli_ops polycone_cli)
 target_compile_definitions(test_cli_ops PRIVATE
   POLYCONE_CLI_PATH="$<TARGET_FILE:polycone_cli>"
   POLYCONE_CLI_DATA="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# test_cli_io: what every command shares ('-' as stdin, output paths, --time-limit, usage
+# messages); it reads the example scenes and tests/cli_analyze/bad too.
+polycone_add_test(test_cli_io test_cli_io.cpp)
+add_dependencies(test_cli_io polycone_cli)
+target_compile_definitions(test_cli_io PRIVATE
+  POLYCONE_CLI_PATH="$<TARGET_FILE:polycone_cli>"
+  POLYCONE_CLI_DATA="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -43,9 +43,10 @@ struct CliRun {
   std::string out, err;
 };
 
-// Runs `polycone ARGS` in directory `cwd` with extra environment assignments `env`.
+// Runs `polycone ARGS` in directory `cwd` with extra environment assignments `env`, and the
+// file `input` as its standard input (none: the test's own, untouched).
 inline CliRun run_cli(const std::vector<std::string>& args, const fs::path& cwd = kData / "good",
-                      const std::string& env = "") {
+                      const std::string& env = "", const fs::path& input = {}) {
   static int counter = 0;
   const fs::path base =
       fs::temp_directory_path() /
@@ -61,6 +62,10 @@ inline CliRun run_cli(const std::vector<std::string>& args, const fs::path& cwd 
   for (const std::string& a : args) {
     command += ' ';
     command += shell_quoted(a);
+  }
+  if (!input.empty()) {
+    command += " <";
+    command += shell_quoted(input.string());
   }
   command += " >";
   command += shell_quoted(out.string());

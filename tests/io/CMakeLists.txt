@@ -1,1 +1,6 @@
 polycone_add_test(test_cdd_format test_cdd_format.cpp)
+polycone_add_test(test_scene_json test_scene_json.cpp)
+# white-box: the library's JSON reader, against nlohmann's as an oracle
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+polycone_add_test(test_json_value test_json_value.cpp LIBS nlohmann_json::nlohmann_json)
+target_include_directories(test_json_value PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -1,0 +1,201 @@
+// Scene files (polycone/io/scene_json.hpp): exact numbers past a double's range, the friction
+// keys, and the messages for bad files (each names the source and the JSON path or the line
+// and column).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "polycone/errors.hpp"
+#include "polycone/io/scene_json.hpp"
+
+namespace polycone {
+namespace {
+
+namespace fs = std::filesystem;
+
+Integer power_of_ten(unsigned long k) {
+  Integer p;
+  mpz_ui_pow_ui(p.get_mpz_t(), 10, k);
+  return p;
+}
+
+// A planar scene with the given contacts and extra top-level members.
+std::string planar(const std::string& contacts, const std::string& extra = "") {
+  return "{\"polycone\": 1, \"space\": \"planar\"" + extra + ", \"contacts\": [" + contacts + "]}";
+}
+
+std::string spatial(const std::string& contacts, const std::string& extra = "") {
+  return "{\"polycone\": 1, \"space\": \"spatial\"" + extra + ", \"contacts\": [" + contacts +
+         "]}";
+}
+
+// The message of the InputError that parsing `text` as "s.json" throws ("" if none).
+std::string error_of(const std::string& text) {
+  try {
+    parse_scene(text, "s.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "accepted: " << text.substr(0, 200);
+  return "";
+}
+
+TEST(SceneNumbers, ExactBeyondADouble) {
+  const Scene s = parse_scene(
+      planar("{\"point\": [1e400, \"1e-400\"], \"normal\": [\"-2.5E+400\", 1e-400]}"), "s.json");
+  ASSERT_EQ(s.contacts.size(), 1u);
+  EXPECT_EQ(s.contacts[0].point[0], Rational(power_of_ten(400)));
+  EXPECT_EQ(s.contacts[0].point[1], Rational(Integer(1), power_of_ten(400)));
+  EXPECT_EQ(s.contacts[0].normals[0][0], Rational(-25 * power_of_ten(399)));
+  EXPECT_EQ(s.contacts[0].normals[0][1], Rational(Integer(1), power_of_ten(400)));
+}
+
+TEST(SceneNumbers, LongDecimalIsRead) {
+  // 5,001 digits: finite, and read exactly
+  const std::string digits = "1." + std::string(4999, '0') + "1";
+  const Scene s =
+      parse_scene(planar("{\"point\": [" + digits + ", 0], \"normal\": [0, 1]}"), "s.json");
+  EXPECT_EQ(s.contacts[0].point[0], 1 + Rational(Integer(1), power_of_ten(5000)));
+}
+
+TEST(SceneNumbers, LimitsAreNamed) {
+  EXPECT_EQ(error_of(planar("{\"point\": [1e100001, 0], \"normal\": [0, 1]}")),
+            "s.json: contacts[0].point[0]: '1e100001' has an exponent out of range, beyond "
+            "polycone's limit of 100000 in magnitude");
+  EXPECT_EQ(error_of(planar("{\"point\": [0, 0], \"normal\": [0, \"1e-100001\"]}")),
+            "s.json: contacts[0].normal[1]: '1e-100001' has an exponent out of range, beyond "
+            "polycone's limit of 100000 in magnitude");
+  const std::string many(kMaxNumberDigits + 1, '3');
+  EXPECT_EQ(error_of(planar("{\"point\": [" + many + ", 0], \"normal\": [0, 1]}")),
+            "s.json: contacts[0].point[0]: '" + std::string(40, '3') +
+                "...' has more digits than polycone's limit of 1000000 for one number");
+  EXPECT_EQ(error_of(planar("{\"point\": [\"abc\", 0], \"normal\": [0, 1]}")),
+            "s.json: contacts[0].point[0]: 'abc' is not a finite number (use an integer, a "
+            "decimal or \"p/q\")");
+}
+
+TEST(SceneVersion, MustBeTheNumberOne) {
+  EXPECT_EQ(error_of("{\"polycone\": \"1\", \"space\": \"planar\", \"contacts\": []}"),
+            "s.json: polycone: the format version must be the number 1, not the string \"1\"");
+  EXPECT_EQ(error_of("{\"polycone\": true, \"space\": \"planar\", \"contacts\": []}"),
+            "s.json: polycone: the format version must be the number 1, got a boolean");
+  EXPECT_EQ(error_of("{\"polycone\": 2, \"space\": \"planar\", \"contacts\": []}"),
+            "s.json: polycone: unsupported format version 2 (this polycone reads 1)");
+  EXPECT_EQ(parse_scene("{\"polycone\": 1.0, \"space\": \"planar\", \"contacts\": []}", "s.json")
+                .contacts.size(),
+            0u);  // the number 1, however spelled
+}
+
+TEST(SceneFriction, SceneDefaultAndContactOverrides) {
+  const Scene s = parse_scene(
+      spatial("{\"point\": [0, 0, 0], \"normal\": [0, 0, 1]},"
+              "{\"point\": [1, 0, 0], \"normal\": [0, 0, 1], \"friction\": 0.25},"
+              "{\"point\": [0, 1, 0], \"normal\": [0, 0, 1], \"friction\": 0},"
+              "{\"point\": [0, 0, 1], \"normal\": [1, 0, 0], \"friction_edges\": 12}",
+              ", \"friction\": \"1/2\", \"friction_edges\": 6"),
+      "s.json");
+  ASSERT_EQ(s.contacts.size(), 4u);
+  EXPECT_EQ(s.contacts[0].friction, Rational(1, 2));  // the scene's
+  EXPECT_EQ(s.contacts[1].friction, Rational(1, 4));  // its own
+  EXPECT_EQ(s.contacts[2].friction, Rational(0));     // its own: frictionless
+  EXPECT_EQ(s.contacts[3].friction, Rational(1, 2));
+  EXPECT_EQ(s.friction_edges, 6u);
+  EXPECT_EQ(s.edges_of(s.contacts[0]), 6u);
+  EXPECT_FALSE(s.contacts[0].friction_edges.has_value());
+  EXPECT_EQ(s.contacts[3].friction_edges, std::optional<std::size_t>(12));
+  EXPECT_EQ(s.edges_of(s.contacts[3]), 12u);
+  EXPECT_NO_THROW(validate(s));
+}
+
+TEST(SceneFriction, NoFrictionAnywhere) {
+  const Scene s = parse_scene(planar("{\"point\": [0, 0], \"normal\": [0, 1]}"), "s.json");
+  EXPECT_FALSE(s.contacts[0].friction.has_value());
+}
+
+TEST(SceneFriction, ErrorsNameThePath) {
+  EXPECT_EQ(error_of(planar("{\"point\": [0, 0], \"normal\": [0, 1]}", ", \"friction\": -1")),
+            "s.json: friction: must be >= 0, got -1");
+  EXPECT_EQ(error_of(planar("{\"point\": [0, 0], \"normal\": [0, 1]}", ", \"friction\": [1]")),
+            "s.json: friction: expected a number, got an array");
+  EXPECT_EQ(error_of(spatial("{\"point\": [0, 0, 0], \"normal\": [0, 0, 1]},"
+                             "{\"point\": [0, 0, 0], \"normal\": [0, 0, 1], \"friction_edges\": 2}")),
+            "s.json: contacts[1].friction_edges: expected an integer from 3 to 1000, got 2");
+  EXPECT_EQ(error_of(spatial("{\"point\": [0, 0, 0], \"normal\": [0, 0, 1], "
+                             "\"friction_edges\": 4.5}")),
+            "s.json: contacts[0].friction_edges: expected an integer from 3 to 1000, got 4.5");
+  EXPECT_EQ(error_of(spatial("{\"point\": [0, 0, 0], \"normal\": [0, 0, 1], "
+                             "\"friction_edges\": \"8\"}", ", \"friction_edges\": 1001")),
+            "s.json: friction_edges: expected an integer from 3 to 1000, got 1001");
+  EXPECT_EQ(error_of(spatial("{\"point\": [0, 0, 0], \"normal\": [0, 0, 1], \"fricton\": 1}")),
+            "s.json: contacts[0].fricton: unknown key 'fricton'; did you mean 'friction'?");
+}
+
+TEST(SceneJson, SyntaxFaultsHaveLineAndColumn) {
+  EXPECT_EQ(error_of("{\"polycone\": 1,\n \"space\": \"planar\",\n \"space\": \"planar\"}"),
+            "s.json: line 3, column 2: duplicate key \"space\" (first at line 2, column 2)");
+  EXPECT_EQ(error_of("{\"polycone\": 1, \"space\": \"planar\", \"contacts\": [1e400,]}"),
+            "s.json: invalid JSON: line 1, column 55: expected a value after ',', found ']' "
+            "(JSON allows no trailing comma)");
+  EXPECT_EQ(error_of(planar("", ", \"name\": \"a\\qb\"")),
+            "s.json: invalid JSON: line 1, column 46: invalid escape '\\q' in a string (valid: "
+            "\\\" \\\\ \\/ \\b \\f \\n \\r \\t \\uXXXX)");
+}
+
+TEST(SceneJson, NamesKeepEscapedCharacters) {
+  const Scene s = parse_scene(planar("", ", \"name\": \"caf\\u00e9 \\ud83e\\udd16\""), "s.json");
+  EXPECT_EQ(s.name, "caf\xC3\xA9 \xF0\x9F\xA4\x96");
+}
+
+TEST(SceneJson, DeepNestingIsRefusedNotACrash) {
+  const std::size_t n = 1000000;
+  const std::string point = std::string(n, '[') + std::string(n, ']');
+  const std::string deep_point = error_of(planar("{\"point\": " + point + ", \"normal\": [0, 1]}"));
+  // the scene's object, "contacts" and the contact are 3 levels: the 998th '[' is the 1001st
+  EXPECT_EQ(deep_point,
+            "s.json: line 1, column 1056: arrays and objects nested more than 1000 deep, beyond "
+            "the limit of polycone's JSON reader");
+  std::string name;
+  for (std::size_t i = 0; i < n; ++i) name += "{\"a\": ";
+  name += "1" + std::string(n, '}');
+  const std::string deep_name = error_of(planar("", ", \"name\": " + name));
+  EXPECT_NE(deep_name.find("nested more than 1000 deep"), std::string::npos) << deep_name;
+}
+
+class SceneFile : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("polycone_test_scene_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(SceneFile, DirectoryAndMissingFile) {
+  const fs::path folder = dir_ / "scene.json";
+  fs::create_directory(folder);
+  try {
+    read_scene_file(folder.string());
+    FAIL() << "read a directory";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.fault(), "cannot read: is a directory");
+  }
+  try {
+    read_scene_file((dir_ / "none.json").string());
+    FAIL() << "read a missing file";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.fault(), "cannot open: No such file or directory");
+  }
+}
+
+TEST_F(SceneFile, ReadsAFile) {
+  const fs::path file = dir_ / "ok.json";
+  std::ofstream(file) << planar("{\"point\": [0, 0], \"normal\": [0, 1]}");
+  EXPECT_EQ(read_scene_file(file.string()).contacts.size(), 1u);
+}
+
+}  // namespace
+}  // namespace polycone
