@@ -34,7 +34,8 @@ int run_analyze(const AnalyzeArgs& args) {
   check_outputs(outputs);
   const Scene scene = read_scene_input(args.file);
   if (!args.svg.empty() && scene.space != Space::planar)
-    throw InputError(input_name(args.file) + ": --svg draws planar scenes only; this scene is spatial");
+    throw InputError(input_name(args.file) +
+                     ": --svg draws planar scenes only; this scene is spatial");
   AnalysisOptions options;
   options.max_pieces = args.max_pieces;
   const Analysis a = analyze(scene, options);
@@ -60,9 +61,12 @@ Command add_analyze_command(CLI::App& parent) {
       "analyze",
       "Analyze a scene file (JSON): form closure, accessibility, the admissible displacement "
       "and force sets, hybrid control spaces and force closure.");
-  app->add_option("SCENE", args->file, "Scene file (JSON, \"polycone\": 1); - reads the standard input")->required();
+  app->add_option("SCENE", args->file,
+                  "Scene file (JSON, \"polycone\": 1); - reads the standard input")
+      ->required();
   app->add_flag("--json", args->json, "Write the JSON report instead of the text one");
-  app->add_option("-o,--output", args->output, "Write the report to OUT instead of stdout (-: stdout)")
+  app->add_option("-o,--output", args->output,
+                  "Write the report to OUT instead of stdout (-: stdout)")
       ->option_text("OUT");
   app->add_option("--svg", args->svg, "Also draw the scene and its analysis (planar scenes) to OUT")
       ->option_text("OUT");

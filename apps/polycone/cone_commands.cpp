@@ -21,7 +21,8 @@ struct FormArgs {
 };
 
 void add_output_options(CLI::App* app, FormArgs& args) {
-  app->add_option("-o,--output", args.output, "Write the result to OUT instead of stdout (-: stdout)")
+  app->add_option("-o,--output", args.output,
+                  "Write the result to OUT instead of stdout (-: stdout)")
       ->option_text("OUT");
   app->add_flag("--minimal", args.minimal,
                 "Write the minimal form (one vector per extreme ray or facet, plus a basis of "
@@ -76,7 +77,8 @@ Command add_binary_command(CLI::App& parent, bool intersect) {
           : parent.add_subcommand("sum",
                                   "The convex sum A + B of two cones (eq. 22), written as a V "
                                   "file (span form): the vectors of both.");
-  app->add_option("A B", args->files, "The two cones, homogeneous cdd files of one dimension (one may be -, the "
+  app->add_option("A B", args->files,
+                  "The two cones, homogeneous cdd files of one dimension (one may be -, the "
                   "standard input)")
       ->required()
       ->expected(2);
@@ -206,7 +208,8 @@ Command add_project_command(CLI::App& parent) {
       "project",
       "The image of a cone under x -> (x_k for k in --coords): elimination of the other "
       "variables, written as a V file (span form), or an H file with --face.");
-  app->add_option("FILE", args->form.files, "The cone, a homogeneous cdd file (-: the standard input)")
+  app->add_option("FILE", args->form.files,
+                  "The cone, a homogeneous cdd file (-: the standard input)")
       ->required()
       ->expected(1);
   app->add_option("--coords", args->coordinates,

@@ -1,7 +1,5 @@
 #include "cone_io.hpp"
 
-#include "polycone/io/json_text.hpp"
-
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
@@ -13,6 +11,7 @@
 #include "command.hpp"
 #include "polycone/errors.hpp"
 #include "polycone/io/cdd_cone.hpp"
+#include "polycone/io/json_text.hpp"
 #include "polycone/io/scene_json.hpp"
 
 namespace polycone::cli {

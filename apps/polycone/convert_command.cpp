@@ -162,12 +162,14 @@ Command add_convert_command(CLI::App& parent) {
       "convert",
       "Convert a cdd file between face form (H-representation, .ine) and span form "
       "(V-representation, .ext); the result is minimal and written in cdd format.");
-  app->add_option("FILE", args->file, "Input file in cddlib's .ine / .ext format; - reads the standard input")->required();
+  app->add_option("FILE", args->file,
+                  "Input file in cddlib's .ine / .ext format; - reads the standard input")
+      ->required();
   app->add_flag("--float", args->use_float,
                 "Compute in double precision (output number type real) instead of exactly");
-  CLI::Option* output =
-      app->add_option("-o,--output", args->output, "Write the result to OUT instead of stdout (-: stdout)")
-          ->option_text("OUT");
+  CLI::Option* output = app->add_option("-o,--output", args->output,
+                                        "Write the result to OUT instead of stdout (-: stdout)")
+                            ->option_text("OUT");
   app->add_option("--max-rays", args->max_rays,
                   "Largest number of rays held at any step of the conversion; past it, stop "
                   "with exit code 3")

@@ -37,8 +37,11 @@ Command add_cwc_command(CLI::App& parent) {
       "cwc",
       "The contact wrench cone of a scene: the wrenches [f; x cross f] of every contact's "
       "friction-cone edges, converted to face form (H-representation, minimal).");
-  app->add_option("SCENE", args->file, "Scene file (JSON, \"polycone\": 1); - reads the standard input")->required();
-  app->add_option("-o,--output", args->output, "Write to OUT instead of stdout (-: stdout)")->option_text("OUT");
+  app->add_option("SCENE", args->file,
+                  "Scene file (JSON, \"polycone\": 1); - reads the standard input")
+      ->required();
+  app->add_option("-o,--output", args->output, "Write to OUT instead of stdout (-: stdout)")
+      ->option_text("OUT");
   app->add_flag("--span", args->span,
                 "Write the generating wrenches (V-representation) instead of the face form");
   return {app, [args] { return run_cwc(*args); }};

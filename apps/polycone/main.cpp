@@ -65,7 +65,8 @@ void start_time_limit(const std::string& seconds) {
   char* end = nullptr;
   const double value = std::strtod(seconds.c_str(), &end);
   if (end == seconds.c_str() || *end != '\0') {
-    throw InputError("--time-limit: expected a positive number of seconds, found '" + seconds + "'");
+    throw InputError("--time-limit: expected a positive number of seconds, found '" + seconds +
+                     "'");
   }
   set_time_limit(value);  // throws InputError for 0, negative, inf, nan, > 1e9
 }
@@ -107,7 +108,8 @@ std::string missing_subcommand_message(CLI::App& app, const CLI::ParseError& e) 
     return "unknown " + what + " '" + word + "': expected " + joined_names(subs) + " (" + usage +
            ")";
   }
-  return (top ? "a command is required: " : "`polycone " + deepest->get_name() + "` needs a " + what + ": ") +
+  return (top ? "a command is required: "
+              : "`polycone " + deepest->get_name() + "` needs a " + what + ": ") +
          joined_names(subs) + " (" + usage + ")";
 }
 

@@ -47,7 +47,9 @@ Command add_plot_command(CLI::App& parent) {
       "plot",
       "Draw a cone of R^2 or R^3 (homogeneous cdd .ine/.ext file) and its polar as an SVG "
       "picture: the wedges in R^2, plane sections in R^3.");
-  app->add_option("FILE", args->file, "Cone file (cdd format, first column all zero); - reads the standard input")->required();
+  app->add_option("FILE", args->file,
+                  "Cone file (cdd format, first column all zero); - reads the standard input")
+      ->required();
   app->add_option("--svg", args->svg, "Write the picture to OUT (SVG)")
       ->option_text("OUT")
       ->required();

@@ -14,7 +14,8 @@ namespace detail {
 // out by the JsonValue writer (json_value.cpp), as pretty_json does. Invalid UTF-8 in a
 // string (a file name in Latin-1, say) is written as U+FFFD instead of making nlohmann throw.
 void write_pretty_json(std::ostream& out, const nlohmann::ordered_json& j, int indent) {
-  const std::string compact = j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+  const std::string compact =
+      j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
   JsonValue value;
   JsonError error;
   if (!parse_json(compact, value, error)) {

@@ -138,8 +138,8 @@ class Parser {
         if (stack.empty()) {
           skip_space();
           if (pos_ < s_.size()) {
-            throw Fault{pos_, "unexpected " + found() + " after the JSON value (a file holds "
-                                                        "one value)"};
+            throw Fault{pos_,
+                        "unexpected " + found() + " after the JSON value (a file holds one value)"};
           }
           return value;
         }
@@ -223,9 +223,9 @@ class Parser {
     const auto [it, inserted] = object.key_offsets.emplace(key, offset);
     if (!inserted) {
       const JsonError first = locate(it->second, "");
-      throw Fault{offset, "duplicate key " + json_quoted(key) + " (first at line " +
-                              std::to_string(first.line) + ", column " +
-                              std::to_string(first.column) + ")",
+      throw Fault{offset,
+                  "duplicate key " + json_quoted(key) + " (first at line " +
+                      std::to_string(first.line) + ", column " + std::to_string(first.column) + ")",
                   false};
     }
     skip_space();
@@ -359,8 +359,9 @@ class Parser {
       if (byte == '\\') {
         read_escape(out);
       } else if (byte == '\n' || byte == '\r') {
-        throw Fault{open, "unterminated string: the line ends before its closing '\"' (write "
-                          "\\n for a line break inside a string)"};
+        throw Fault{open,
+                    "unterminated string: the line ends before its closing '\"' (write "
+                    "\\n for a line break inside a string)"};
       } else if (byte < 0x20) {
         throw Fault{pos_, "the control character U+" + hex4(byte) +
                               " must be escaped in a string (\\u" + hex4(byte) + ")"};
@@ -382,15 +383,32 @@ class Parser {
     const char e = pos_ < s_.size() ? s_[pos_] : '\0';
     ++pos_;
     switch (e) {
-      case '"': out += '"'; return;
-      case '\\': out += '\\'; return;
-      case '/': out += '/'; return;
-      case 'b': out += '\b'; return;
-      case 'f': out += '\f'; return;
-      case 'n': out += '\n'; return;
-      case 'r': out += '\r'; return;
-      case 't': out += '\t'; return;
-      case 'u': break;
+      case '"':
+        out += '"';
+        return;
+      case '\\':
+        out += '\\';
+        return;
+      case '/':
+        out += '/';
+        return;
+      case 'b':
+        out += '\b';
+        return;
+      case 'f':
+        out += '\f';
+        return;
+      case 'n':
+        out += '\n';
+        return;
+      case 'r':
+        out += '\r';
+        return;
+      case 't':
+        out += '\t';
+        return;
+      case 'u':
+        break;
       default: {
         const char* const valid = " (valid: \\\" \\\\ \\/ \\b \\f \\n \\r \\t \\uXXXX)";
         if (e > ' ' && e < 0x7F) {
@@ -433,11 +451,9 @@ class Parser {
     e.line = 1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
     const std::size_t newline = before.rfind('\n');
     const std::size_t line_start = newline == std::string_view::npos ? 0 : newline + 1;
-    e.column = 1 + static_cast<std::size_t>(
-                       std::count_if(before.begin() + static_cast<std::ptrdiff_t>(line_start),
-                                     before.end(), [](char ch) {
-                                       return (static_cast<unsigned char>(ch) & 0xC0) != 0x80;
-                                     }));
+    e.column = 1 + static_cast<std::size_t>(std::count_if(
+                       before.begin() + static_cast<std::ptrdiff_t>(line_start), before.end(),
+                       [](char ch) { return (static_cast<unsigned char>(ch) & 0xC0) != 0x80; }));
     e.what = std::move(what);
     return e;
   }
@@ -449,12 +465,21 @@ class Parser {
 
 void write_scalar(std::string& out, const JsonValue& v) {
   switch (v.kind) {
-    case JsonValue::Kind::null: out += "null"; return;
-    case JsonValue::Kind::boolean: out += v.boolean ? "true" : "false"; return;
-    case JsonValue::Kind::number: out += v.text; return;
-    case JsonValue::Kind::string: out += json_quoted(v.text); return;
+    case JsonValue::Kind::null:
+      out += "null";
+      return;
+    case JsonValue::Kind::boolean:
+      out += v.boolean ? "true" : "false";
+      return;
+    case JsonValue::Kind::number:
+      out += v.text;
+      return;
+    case JsonValue::Kind::string:
+      out += json_quoted(v.text);
+      return;
     case JsonValue::Kind::array:
-    case JsonValue::Kind::object: break;
+    case JsonValue::Kind::object:
+      break;
   }
 }
 
@@ -482,13 +507,27 @@ std::string json_quoted(std::string_view s) {
   for (const char c : s) {
     const auto byte = static_cast<unsigned char>(c);
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\b': out += "\\b"; break;
-      case '\f': out += "\\f"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (byte < 0x20) {
           char buffer[8];

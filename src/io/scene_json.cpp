@@ -178,21 +178,20 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   }
   const Reader r(source);
   r.expect(root, Kind::object, "", "a JSON object");
-  r.check_keys(root,
-               {"polycone", "name", "space", "contacts", "friction", "friction_edges", "outline"},
-               "");
+  r.check_keys(
+      root, {"polycone", "name", "space", "contacts", "friction", "friction_edges", "outline"}, "");
   const JsonValue* version = Reader::find(root, "polycone");
   if (!version) r.fail("", "missing key 'polycone' (the format version, 1)");
   if (version->kind == Kind::string)
-    r.fail("polycone", "the format version must be the number 1, not the string " +
-                           Reader::shown(*version));
+    r.fail("polycone",
+           "the format version must be the number 1, not the string " + Reader::shown(*version));
   if (version->kind != Kind::number)
-    r.fail("polycone", std::string("the format version must be the number 1, got ") +
-                           version->kind_name());
+    r.fail("polycone",
+           std::string("the format version must be the number 1, got ") + version->kind_name());
   Rational version_number;
   if (!parse_rational(version->text, version_number) || version_number != 1)
-    r.fail("polycone", "unsupported format version " + Reader::shown(*version) +
-                           " (this polycone reads 1)");
+    r.fail("polycone",
+           "unsupported format version " + Reader::shown(*version) + " (this polycone reads 1)");
   Scene s;
   if (const JsonValue* n = Reader::find(root, "name")) s.name = r.expect(*n, Kind::string, "name", "a string").text;
   const JsonValue* space = Reader::find(root, "space");
@@ -204,7 +203,8 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   if (const JsonValue* e = Reader::find(root, "friction_edges"))
     s.friction_edges = r.edge_count(*e, "friction_edges");
   std::optional<Rational> default_friction;
-  if (const JsonValue* f = Reader::find(root, "friction")) default_friction = r.friction(*f, "friction");
+  if (const JsonValue* f = Reader::find(root, "friction"))
+    default_friction = r.friction(*f, "friction");
   const JsonValue* contacts = Reader::find(root, "contacts");
   if (!contacts) r.fail("", "missing key 'contacts'");
   r.expect(*contacts, Kind::array, "contacts", "an array");
@@ -229,7 +229,8 @@ Scene read_scene(std::istream& in, const std::string& source) {
 Scene read_scene_file(const std::string& path) {
   std::error_code ec;
   // An ifstream opens a directory on Linux and reads nothing from it: say what it is.
-  if (std::filesystem::is_directory(path, ec)) throw ParseError(path, 0, "cannot read: is a directory");
+  if (std::filesystem::is_directory(path, ec))
+    throw ParseError(path, 0, "cannot read: is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const int error = errno;

@@ -113,7 +113,8 @@ bool parse_rational(const std::string& text, Rational& out) {
 
 std::string number_fault(NumberStatus status, std::string_view text) {
   constexpr std::size_t kShown = 40;
-  std::string quoted = "'" + std::string(text.substr(0, kShown)) + (text.size() > kShown ? "...'" : "'");
+  std::string quoted =
+      "'" + std::string(text.substr(0, kShown)) + (text.size() > kShown ? "...'" : "'");
   switch (status) {
     case NumberStatus::ok:
       return quoted + " is a number";

@@ -36,7 +36,8 @@ void expect_error(const CliRun& run, int code, const std::string& pattern) {
 }
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+  for (std::size_t at = text.find(from); at != std::string::npos;
+       at = text.find(from, at + to.size()))
     text.replace(at, from.size(), to);
   return text;
 }
@@ -99,7 +100,8 @@ TEST(Stdin, EveryCommandReadsIt) {
 
 TEST_F(CliIo, PlotReadsStandardInput) {
   const fs::path svg = dir_ / "cone.svg";
-  const CliRun run = run_cli({"plot", "-", "--svg", svg.string()}, kCones, "", kCones / "orthant.ine");
+  const CliRun run =
+      run_cli({"plot", "-", "--svg", svg.string()}, kCones, "", kCones / "orthant.ine");
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_NE(slurp(svg).find("<svg"), std::string::npos);
 }
@@ -109,8 +111,9 @@ TEST(Stdin, MessagesNameIt) {
                "^polycone: <stdin>:7: truncated file: row 3 has 2 numbers, expected 3\n$");
   expect_error(run_cli({"info", "-"}, kCones, "", kCones / "polytope.ine"), 2,
                "^polycone: <stdin>: expected a cone \\(homogeneous cdd file");
-  expect_error(run_cli({"test", "subset", "-", "quadrant2.ine"}, kCones, "", kCones / "orthant.ine"),
-               2, "^polycone: <stdin> is a cone in R\\^3 but quadrant2\\.ine is a cone in R\\^2");
+  expect_error(
+      run_cli({"test", "subset", "-", "quadrant2.ine"}, kCones, "", kCones / "orthant.ine"), 2,
+      "^polycone: <stdin> is a cone in R\\^3 but quadrant2\\.ine is a cone in R\\^2");
   expect_error(run_cli({"analyze", "-"}, kBadScenes, "", kBadScenes / "duplicate_key.json"), 2,
                "^polycone: <stdin>: line 3, column 16: duplicate key \"point\" \\(first at line 2, "
                "column 16\\)\n$");
@@ -148,10 +151,10 @@ void write_cyclic(const fs::path& path, bool homogeneous) {
   out << "end\n";
 }
 
-
 TEST_F(CliIo, UnwritableSvgFailsBeforeTheReport) {
   // the report used to be printed first, then the run failed on the picture
-  const CliRun run = run_cli({"analyze", "fig5.json", "--svg", "/nonexistent/dir/fig5.svg"}, kScenes);
+  const CliRun run =
+      run_cli({"analyze", "fig5.json", "--svg", "/nonexistent/dir/fig5.svg"}, kScenes);
   expect_error(run, 2,
                "^polycone: /nonexistent/dir/fig5\\.svg: cannot open for writing: No such file or "
                "directory\n$");
@@ -191,9 +194,10 @@ TEST_F(CliIo, OutputCheckComesBeforeALongConversion) {
   // with the check after the conversion, the time limit would stop the run first (exit 3)
   const fs::path input = dir_ / "cyclic.ext";
   write_cyclic(input, false);
-  expect_error(run_cli({"convert", input.string(), "-o", "/nonexistent/dir/out", "--time-limit", "0.5"},
-                       dir_),
-               2, "cannot open for writing");
+  expect_error(
+      run_cli({"convert", input.string(), "-o", "/nonexistent/dir/out", "--time-limit", "0.5"},
+              dir_),
+      2, "cannot open for writing");
 }
 
 TEST_F(CliIo, SameFileTwiceIsRefused) {
@@ -211,9 +215,9 @@ TEST_F(CliIo, SameFileTwiceIsRefused) {
   // a symbolic link to an existing report
   std::ofstream(out) << "keep";
   fs::create_symlink(out, dir_ / "link.svg");
-  expect_error(run_cli({"analyze", "fig5.json", "-o", out, "--svg", (dir_ / "link.svg").string()},
-                       kScenes),
-               2, "are the same file");
+  expect_error(
+      run_cli({"analyze", "fig5.json", "-o", out, "--svg", (dir_ / "link.svg").string()}, kScenes),
+      2, "are the same file");
   EXPECT_EQ(slurp(out), "keep");
   // the report goes to the standard output, and so would the picture
   expect_error(run_cli({"analyze", "fig5.json", "--svg", "-"}, kScenes), 2,
@@ -225,8 +229,8 @@ TEST_F(CliIo, SameFileTwiceIsRefused) {
 
 TEST_F(CliIo, TwoDifferentOutputsAreWritten) {
   const fs::path report = dir_ / "report.txt", svg = dir_ / "fig5.svg";
-  const CliRun run = run_cli({"analyze", "fig5.json", "-o", report.string(), "--svg", svg.string()},
-                             kScenes);
+  const CliRun run =
+      run_cli({"analyze", "fig5.json", "-o", report.string(), "--svg", svg.string()}, kScenes);
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_EQ(slurp(report), run_cli({"analyze", "fig5.json"}, kScenes).out);
   EXPECT_NE(slurp(svg).find("<svg"), std::string::npos);
@@ -234,10 +238,10 @@ TEST_F(CliIo, TwoDifferentOutputsAreWritten) {
 
 TEST_F(CliIo, FailedRunsLeaveNoFileAndKeepOldOnes) {
   const fs::path fresh = dir_ / "fresh.txt", fresh_svg = dir_ / "fresh.svg";
-  expect_error(run_cli({"analyze", "zero_normal.json", "-o", fresh.string(), "--svg",
-                        fresh_svg.string()},
-                       kBadScenes),
-               2, "the normal is zero");
+  expect_error(
+      run_cli({"analyze", "zero_normal.json", "-o", fresh.string(), "--svg", fresh_svg.string()},
+              kBadScenes),
+      2, "the normal is zero");
   EXPECT_FALSE(fs::exists(fresh));  // the probe that checked it was removed
   EXPECT_FALSE(fs::exists(fresh_svg));
   const fs::path old = dir_ / "old.ext";

@@ -46,8 +46,8 @@ void expect_fault(const std::string& text, std::size_t line, std::size_t column,
 TEST(JsonValue, NumbersKeepTheirText) {
   const JsonValue v = parsed("[1e400, -0.0, 1E-400, 123456789012345678901234567890, 0, -7.25e+3]");
   ASSERT_EQ(v.kind, Kind::array);
-  const std::vector<std::string> texts = {"1e400", "-0.0", "1E-400", "123456789012345678901234567890",
-                                          "0", "-7.25e+3"};
+  const std::vector<std::string> texts = {
+      "1e400", "-0.0", "1E-400", "123456789012345678901234567890", "0", "-7.25e+3"};
   ASSERT_EQ(v.items.size(), texts.size());
   for (std::size_t i = 0; i < texts.size(); ++i) {
     EXPECT_EQ(v.items[i].kind, Kind::number);
@@ -66,7 +66,7 @@ TEST(JsonValue, ScalarsObjectsAndOrder) {
   EXPECT_FALSE(v.members[1].second.items[1].boolean);
   EXPECT_EQ(v.members[1].second.items[2].kind, Kind::object);
   EXPECT_EQ(v.members[2].second.kind, Kind::array);
-  EXPECT_EQ(parsed("42").text, "42");  // any value at the top (RFC 8259)
+  EXPECT_EQ(parsed("42").text, "42");                // any value at the top (RFC 8259)
   EXPECT_EQ(parsed("\xEF\xBB\xBF\"x\"").text, "x");  // a byte order mark is skipped
 }
 
@@ -187,8 +187,9 @@ TEST(PrettyJson, NotJsonIsAnInputErrorWithoutLibraryText) {
     pretty_json("[1,");
     FAIL() << "accepted";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "pretty_json: not JSON: line 1, column 4: unexpected end of "
-                                     "the file: expected a value");
+    EXPECT_EQ(std::string(e.what()),
+              "pretty_json: not JSON: line 1, column 4: unexpected end of "
+              "the file: expected a value");
   }
   EXPECT_THROW(pretty_json(nested_arrays(5000)), InputError);
 }
@@ -209,10 +210,37 @@ bool nlohmann_overflows(const std::string& text) {
 // (but for duplicate keys, which only this reader refuses, and numbers beyond a double, which
 // only nlohmann refuses), and read to the same value.
 TEST(JsonValueFuzz, AgreesWithNlohmann) {
-  const std::vector<std::string> words = {
-      "[", "]", "{", "}", ",", ":", "\"a\"", "\"b\"", "\"\\u00e9\"", "\"\\ud83d\\ude00\"",
-      "\"\\ud800\"", "\"\\q\"", "\"\xC3\xA9\"", "\"\xff\"", "1", "-0", "2.5e3", "01", "1.",
-      "-", "true", "false", "null", "nul", " ", "\n", "\t", "\"", "\\", "1e5", "0.25"};
+  const std::vector<std::string> words = {"[",
+                                          "]",
+                                          "{",
+                                          "}",
+                                          ",",
+                                          ":",
+                                          "\"a\"",
+                                          "\"b\"",
+                                          "\"\\u00e9\"",
+                                          "\"\\ud83d\\ude00\"",
+                                          "\"\\ud800\"",
+                                          "\"\\q\"",
+                                          "\"\xC3\xA9\"",
+                                          "\"\xff\"",
+                                          "1",
+                                          "-0",
+                                          "2.5e3",
+                                          "01",
+                                          "1.",
+                                          "-",
+                                          "true",
+                                          "false",
+                                          "null",
+                                          "nul",
+                                          " ",
+                                          "\n",
+                                          "\t",
+                                          "\"",
+                                          "\\",
+                                          "1e5",
+                                          "0.25"};
   std::mt19937 rng(12345);
   int accepted = 0;
   for (int trial = 0; trial < 20000; ++trial) {

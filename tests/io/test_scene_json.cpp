@@ -28,8 +28,7 @@ std::string planar(const std::string& contacts, const std::string& extra = "") {
 }
 
 std::string spatial(const std::string& contacts, const std::string& extra = "") {
-  return "{\"polycone\": 1, \"space\": \"spatial\"" + extra + ", \"contacts\": [" + contacts +
-         "]}";
+  return "{\"polycone\": 1, \"space\": \"spatial\"" + extra + ", \"contacts\": [" + contacts + "]}";
 }
 
 // The message of the InputError that parsing `text` as "s.json" throws ("" if none).
@@ -90,13 +89,13 @@ TEST(SceneVersion, MustBeTheNumberOne) {
 }
 
 TEST(SceneFriction, SceneDefaultAndContactOverrides) {
-  const Scene s = parse_scene(
-      spatial("{\"point\": [0, 0, 0], \"normal\": [0, 0, 1]},"
-              "{\"point\": [1, 0, 0], \"normal\": [0, 0, 1], \"friction\": 0.25},"
-              "{\"point\": [0, 1, 0], \"normal\": [0, 0, 1], \"friction\": 0},"
-              "{\"point\": [0, 0, 1], \"normal\": [1, 0, 0], \"friction_edges\": 12}",
-              ", \"friction\": \"1/2\", \"friction_edges\": 6"),
-      "s.json");
+  const Scene s =
+      parse_scene(spatial("{\"point\": [0, 0, 0], \"normal\": [0, 0, 1]},"
+                          "{\"point\": [1, 0, 0], \"normal\": [0, 0, 1], \"friction\": 0.25},"
+                          "{\"point\": [0, 1, 0], \"normal\": [0, 0, 1], \"friction\": 0},"
+                          "{\"point\": [0, 0, 1], \"normal\": [1, 0, 0], \"friction_edges\": 12}",
+                          ", \"friction\": \"1/2\", \"friction_edges\": 6"),
+                  "s.json");
   ASSERT_EQ(s.contacts.size(), 4u);
   EXPECT_EQ(s.contacts[0].friction, Rational(1, 2));  // the scene's
   EXPECT_EQ(s.contacts[1].friction, Rational(1, 4));  // its own
@@ -120,14 +119,16 @@ TEST(SceneFriction, ErrorsNameThePath) {
             "s.json: friction: must be >= 0, got -1");
   EXPECT_EQ(error_of(planar("{\"point\": [0, 0], \"normal\": [0, 1]}", ", \"friction\": [1]")),
             "s.json: friction: expected a number, got an array");
-  EXPECT_EQ(error_of(spatial("{\"point\": [0, 0, 0], \"normal\": [0, 0, 1]},"
-                             "{\"point\": [0, 0, 0], \"normal\": [0, 0, 1], \"friction_edges\": 2}")),
-            "s.json: contacts[1].friction_edges: expected an integer from 3 to 1000, got 2");
+  EXPECT_EQ(
+      error_of(spatial("{\"point\": [0, 0, 0], \"normal\": [0, 0, 1]},"
+                       "{\"point\": [0, 0, 0], \"normal\": [0, 0, 1], \"friction_edges\": 2}")),
+      "s.json: contacts[1].friction_edges: expected an integer from 3 to 1000, got 2");
   EXPECT_EQ(error_of(spatial("{\"point\": [0, 0, 0], \"normal\": [0, 0, 1], "
                              "\"friction_edges\": 4.5}")),
             "s.json: contacts[0].friction_edges: expected an integer from 3 to 1000, got 4.5");
   EXPECT_EQ(error_of(spatial("{\"point\": [0, 0, 0], \"normal\": [0, 0, 1], "
-                             "\"friction_edges\": \"8\"}", ", \"friction_edges\": 1001")),
+                             "\"friction_edges\": \"8\"}",
+                             ", \"friction_edges\": 1001")),
             "s.json: friction_edges: expected an integer from 3 to 1000, got 1001");
   EXPECT_EQ(error_of(spatial("{\"point\": [0, 0, 0], \"normal\": [0, 0, 1], \"fricton\": 1}")),
             "s.json: contacts[0].fricton: unknown key 'fricton'; did you mean 'friction'?");
