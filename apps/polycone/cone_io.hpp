@@ -55,7 +55,8 @@ struct ConeFile {
   Cone cone;
 };
 
-/// Reads a homogeneous cdd file (first column all zero) as a cone.
+/// Reads a homogeneous cdd file (first column all zero), or the standard input for "-", as a
+/// cone; the result's path is input_name(path), for messages.
 ///
 /// Two kinds of rows with a nonzero first entry describe no more than the origin and are
 /// dropped, so that every cone polycone writes can be read back: the V point `t 0 .. 0`

@@ -375,6 +375,27 @@ TEST_F(CliIo, DirectoriesAreNamedAsSuch) {
   }
 }
 
+// ---- numbers past a double ----
+
+TEST_F(CliIo, HugeAndTinyNumbersAreReadExactly) {
+  // d = [n; x cross n] with n = (0, 1): [0, 1, x_x], made a primitive integer vector
+  const std::string tiny = "0." + std::string(5000, '0') + "1";  // 10^-5001, 5,003 characters
+  std::ofstream(dir_ / "huge.json")
+      << "{\"polycone\": 1, \"space\": \"planar\", \"contacts\": [{\"point\": [1e400, 0], "
+         "\"normal\": [0, 1]}]}";
+  std::ofstream(dir_ / "tiny.json") << "{\"polycone\": 1, \"space\": \"planar\", \"contacts\": "
+                                       "[{\"point\": [\""
+                                    << tiny << "\", 0], \"normal\": [0, 1]}]}";
+  const CliRun huge = run_cli({"cwc", "huge.json", "--span"}, dir_);
+  ASSERT_EQ(huge.code, 0) << huge.err;
+  EXPECT_NE(huge.out.find(" 0 0 1 1" + std::string(400, '0') + "\n"), std::string::npos)
+      << huge.out;
+  const CliRun small = run_cli({"cwc", "tiny.json", "--span"}, dir_);
+  ASSERT_EQ(small.code, 0) << small.err;
+  EXPECT_NE(small.out.find(" 0 0 1" + std::string(5001, '0') + " 1\n"), std::string::npos)
+      << small.out.substr(0, 200);
+}
+
 // ---- "friction" for the whole scene ----
 
 TEST_F(CliIo, SceneFrictionIsEachContactsDefault) {
