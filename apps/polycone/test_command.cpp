@@ -210,6 +210,7 @@ Answer equal_answer(const ConeFile& a, const ConeFile& b, Method method) {
 
 int run_test(const TestArgs& args) {
   const Method method = method_of(args.method);
+  require_stdin_once(args.files);
   const ConeFile first = read_cone_file(args.files.front());
   switch (args.test) {
     case Test::nonzero:
@@ -234,8 +235,9 @@ CLI::App* add_test(CLI::App* parent, Test test, const std::string& description,
   CLI::App* app = parent->add_subcommand(test_name(test), description);
   const bool two = test == Test::subset || test == Test::equal;
   app->add_option(two ? "A B" : "FILE", args->files,
-                  two ? "The two cones, homogeneous cdd files of one dimension"
-                      : "The cone, a homogeneous cdd file")
+                  two ? "The two cones, homogeneous cdd files of one dimension (one may be "
+                        "-, the standard input)"
+                      : "The cone, a homogeneous cdd file (-: the standard input)")
       ->required()
       ->expected(two ? 2 : 1);
   app->add_option("--method", args->method,
