@@ -37,3 +37,9 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME analyze_example_reports
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_reports.py
           $<TARGET_FILE:polycone_cli> ${PROJECT_SOURCE_DIR}/examples/scenes)
+
+add_test(NAME analyze_unions
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_unions.py
+          $<TARGET_FILE:polycone_cli> ${PROJECT_SOURCE_DIR}/examples/scenes
+          ${CMAKE_CURRENT_BINARY_DIR}/unions)
+set_tests_properties(analyze_unions PROPERTIES TIMEOUT 600)
