@@ -46,3 +46,11 @@ foreach(target bench_decisions bench_analysis)
                         ${POLYCONE_BENCH_CDDGMP_LIBRARY} polycone_gmp::gmpxx)
   target_compile_options(${target} PRIVATE ${POLYCONE_WARNINGS})
 endforeach()
+
+# bench_friction: the Coulomb verdict against the pyramid model and cddlib (same grasps).
+add_executable(bench_friction bench_friction.cpp cdd_gmp_runner.cpp instances.cpp py_random.cpp timing.cpp)
+target_include_directories(bench_friction PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_include_directories(bench_friction SYSTEM PRIVATE ${POLYCONE_BENCH_CDD_INCLUDE_DIR})
+target_link_libraries(bench_friction PRIVATE polycone::polycone ${POLYCONE_BENCH_CDDGMP_LIBRARY}
+                      polycone_gmp::gmpxx)
+target_compile_options(bench_friction PRIVATE ${POLYCONE_WARNINGS})

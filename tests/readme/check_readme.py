@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Runs every `polycone ...` command of the README's ```sh blocks, as written, from a
 scratch folder that holds the repository's examples/ (so that relative paths work and
-outputs land in the scratch folder). A command must exit 0, or 1 for `polycone test`
+outputs land in the scratch folder; `< FILE` feeds a file to the standard input). A command must exit 0, or 1 for `polycone test`
 (a "no"). Also checks that the report the README quotes for Fig. 5 is what polycone prints.
 
 usage: check_readme.py POLYCONE REPO_ROOT
@@ -30,8 +30,13 @@ with tempfile.TemporaryDirectory() as scratch:
     os.symlink(os.path.join(root, "examples"), os.path.join(scratch, "examples"))
     for line in commands:  # in order: a later command may read an earlier one's output
         args = shlex.split(line)
+        stdin = None
+        if "<" in args:  # `polycone ... < FILE`: the file on standard input
+            i = args.index("<")
+            stdin = open(os.path.join(scratch, args[i + 1]), encoding="utf-8").read()
+            args = args[:i] + args[i + 2:]
         r = subprocess.run([polycone] + args[1:], cwd=scratch, capture_output=True, text=True,
-                           timeout=120)
+                           input=stdin, timeout=120)
         allowed = (0, 1) if args[1] == "test" else (0,)
         if r.returncode not in allowed:
             failures.append(f"`{line}`: exit {r.returncode}: {r.stderr.strip()}")
