@@ -104,6 +104,29 @@ expect("corner finger", any([1, 0, 0] in p["lines"] or [-1, 0, 0] in p["lines"] 
 ones = [r for piece in rep["hybrid_control"]["position_unidirectional"] for r in piece]
 expect("corner finger", [-1, 0, 0] not in ones and [1, 0, 0] not in ones, "dx is not one-sense")
 
+# the text report's wording: a closed part is neither accessible nor detachable; the force
+# set says it ignores friction; long integers are shown as scaled decimals unless --exact
+def text(path, *extra):
+    return subprocess.run([polycone, "analyze", path, *extra], capture_output=True, text=True).stdout
+
+
+t = text(os.path.join(scenes, "square_4_contacts.json"))
+expect("text square", "accessible         no    (nor detachable: the same test, eq. 9)" in t, t[:400])
+expect("text square", "Force closure certificate:" in t and "positively span R^3" in t, "certificate shown")
+t = text(os.path.join(scenes, "antipodal_friction.json"))
+expect("text antipodal", "frictionless (eq. 31 ignores friction" in t, "F says it ignores friction")
+long_scene = {"polycone": 1, "space": "planar", "contacts": [
+    {"point": ["0.1234567890123456789", 0], "normal": [1, "0.98765432109876543210"]},
+    {"point": [1, 1], "normal": [0, 1]}]}
+path = write("long_numbers.json", long_scene)
+t, te = text(path), text(path, "--exact")
+expect("text decimals", "~[" in t, "long vectors as scaled decimals")
+expect("text --exact", "~[" not in te and any(len(w) > 12 and w.strip("[]-").isdigit() for w in te.split()),
+       "--exact prints the long integers")
+rep = json.loads(analyze(path).stdout)
+big = [x for piece in rep["displacement_set"] for r in piece["rays"] for x in r]
+expect("json long integers", any(isinstance(x, str) for x in big), "integers past 64 bits are strings")
+
 for f in failures:
     print("FAIL", f)
 print(f"{len(failures)} failures")
