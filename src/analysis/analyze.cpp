@@ -40,7 +40,23 @@ Analysis analyze(const Scene& scene, const AnalysisOptions& options) {
   r.force_set = admissible_forces(r.displacement_set);
   r.hybrid = hybrid_control(r.displacement_set, r.force_set, options);
   for (const auto& c : scene.contacts) r.has_friction = r.has_friction || (c.friction && *c.friction > 0);
-  r.force_closure = force_closure(scene, options);
+  if (r.has_friction) {
+    r.force_closure = force_closure(scene, options);
+  } else {
+    // Frictionless, the wrenches are the contact vectors d_i and the walk over the choices
+    // is form closure's (the same rows, the same cuts): its answer, read as statics. An
+    // escape dq (d . dq <= 0 for every d of its choice) is a wrench that no contact force
+    // balances.
+    ForceClosure& f = r.force_closure;
+    f.closed = r.form_closure.closed;
+    f.certificates = r.form_closure.certificates;
+    f.unbalanced_wrench = r.form_closure.escape;
+    f.unbalanced_choice = r.form_closure.escape_choice;
+    f.choices_examined = r.form_closure.pieces_examined;
+    f.model = options.friction_model;
+    f.decided_by = "frictionless";
+    f.rounds = 1;
+  }
   return r;
 }
 
