@@ -380,6 +380,22 @@ struct MoreSizes {
   std::vector<std::pair<long, int>> box_back;       // (k, edges): HtoV of cwc_box's facets
 };
 
+// ---- cones with a large lineality space (issue 10): m random rows in R^d, m << d ------
+// Entries random.Random(1000 d + m).randint(-9, 9), row by row: face{rows} has a
+// lineality space of dimension d - m and m extreme rays modulo it; span{rows} has m facets
+// and d - m implicit equalities.
+
+Matrix lineality_rows(long d, long m) {
+  PyRandom rng(static_cast<std::uint32_t>(1000 * d + m));
+  Matrix rows;
+  for (long i = 0; i < m; ++i) {
+    Vector r;
+    for (long j = 0; j < d; ++j) r.emplace_back(rng.randint(-9, 9));
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
 // Full sizes reach about 10 s of cddlib GMP at the top of each family (the shared
 // BASELINE.md gives the times); quick ones stay in milliseconds.
 Sizes sizes(bool quick) {
@@ -546,6 +562,27 @@ std::vector<InstanceSpec> all_instances(bool quick) {
         add(format_name("cwc_box_k%02ld_e%ld", k, e), format_name("cwc_box_e%ld", e), h,
             std::nullopt, [=] { return derived_face(box_wrench_cone(k, e)); });
   }
+  // Large lineality spaces: HtoV of m rows in R^d (m extreme rays modulo d - m lines),
+  // VtoH of m rays (m facets, d - m equalities), and VtoH of the span form of one
+  // half-space in R^1999 (one ray and 1998 lines: `polycone info` converts it back).
+  const std::vector<std::pair<long, long>> lineality_h =
+      quick ? std::vector<std::pair<long, long>>{{100, 5}}
+            : std::vector<std::pair<long, long>>{{100, 5}, {200, 10}, {500, 20}, {1000, 10}, {1999, 1}};
+  for (auto [d, m] : lineality_h)
+    add(format_name("lin_d%04ld_m%03ld", d, m), "lineality", h, ud(m), [=] {
+      return from_face(FaceForm{ud(d), lineality_rows(d, m), {}});
+    });
+  const std::vector<std::pair<long, long>> lineality_v =
+      quick ? std::vector<std::pair<long, long>>{{100, 5}}
+            : std::vector<std::pair<long, long>>{{100, 5}, {200, 10}, {500, 20}};
+  for (auto [d, m] : lineality_v)
+    add(format_name("lin_d%04ld_m%03ld", d, m), "lineality", v, ud(m), [=] {
+      return from_span(SpanForm{ud(d), lineality_rows(d, m), {}});
+    });
+  if (!quick)
+    add("halfspace_d1999", "lineality", v, 1, [=] {
+      return from_span(to_span_form(FaceForm{1999, lineality_rows(1999, 1), {}}));
+    });
   return out;
 }
 

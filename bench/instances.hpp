@@ -9,6 +9,9 @@
 //    of rays drawn near the circular cone with another seed (randray);
 //  - contact wrench cones in R^6 of k contacts on a box (cwc_box) and of one or two
 //    rectangular feet (cwc_feet) with 4- or 8-edge friction pyramids, span -> face;
+//  - cones with a large lineality space (lineality): m random rows in R^d with m << d
+//    (10 in R^200, one half-space in R^1999), both directions, and the span form of that
+//    half-space (what `polycone info` converts back);
 //  - the yardstick's back directions: span -> face of the extreme rays of randsph /
 //    randhs, face -> span of the facets of every wrench cone, derived here with polycone's
 //    exact conversion (gen.py derives them with scdd_gmp: the same rows, another order).

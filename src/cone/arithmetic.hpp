@@ -97,6 +97,12 @@ struct CheckedArith {
     for (std::size_t i = 0; i < n; ++i) s = add(s, mul(a[i], b[i]));
     return s;
   }
+  // the dot product over the entries at[0..n) only (the others of a are zero)
+  T dot_at(const T* a, const T* b, const std::uint32_t* at, std::size_t n) const {
+    T s = 0;
+    for (std::size_t i = 0; i < n; ++i) s = add(s, mul(a[at[i]], b[at[i]]));
+    return s;
+  }
   // out = a * x - b * y, made primitive (out may be x)
   void combine_normalized(T* out, const T& a, const T* x, const T& b, const T* y,
                           std::size_t n) const {
@@ -174,6 +180,12 @@ struct Arith<std::int64_t> : CheckedArith<std::int64_t> {
       if (__builtin_add_overflow(s, static_cast<Int128>(a[i]) * b[i], &s)) throw Overflow{};
     return narrow(s);
   }
+  T dot_at(const T* a, const T* b, const std::uint32_t* at, std::size_t n) const {
+    Int128 s = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (__builtin_add_overflow(s, static_cast<Int128>(a[at[i]]) * b[at[i]], &s)) throw Overflow{};
+    return narrow(s);
+  }
   void combine_normalized(T* out, const T& a, const T* x, const T& b, const T* y,
                           std::size_t n) const {
     constexpr std::size_t stack = 64;
@@ -243,6 +255,12 @@ struct Arith<mpz_class> {
     for (std::size_t i = 0; i < n; ++i) mpz_addmul(s.get_mpz_t(), a[i].get_mpz_t(), b[i].get_mpz_t());
     return s;
   }
+  T dot_at(const T* a, const T* b, const std::uint32_t* at, std::size_t n) const {
+    T s = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      mpz_addmul(s.get_mpz_t(), a[at[i]].get_mpz_t(), b[at[i]].get_mpz_t());
+    return s;
+  }
   // out = a * x - b * y, made primitive (out may be x)
   void combine_normalized(T* out, const T& a, const T* x, const T& b, const T* y,
                           std::size_t n) const {
@@ -278,6 +296,11 @@ struct Arith<double> {
   double dot(const double* a, const double* b, std::size_t n) const {
     double s = 0;
     for (std::size_t i = 0; i < n; ++i) s += a[i] * b[i];
+    return s;
+  }
+  double dot_at(const double* a, const double* b, const std::uint32_t* at, std::size_t n) const {
+    double s = 0;
+    for (std::size_t i = 0; i < n; ++i) s += a[at[i]] * b[at[i]];
     return s;
   }
   // out = a * x - b * y, scaled to max-abs 1 (out may be x)

@@ -1,10 +1,19 @@
 #pragma once
 // The canonical span form of a double description result, computed in the arithmetic of
-// the run (internal): checked machine integers, or GMP integers. It gives exactly what canonical_span (canonical.hpp)
-// gives on the same rays and lines, without a GMP number per entry along the way: the RREF
-// of the lines by fraction-free Gauss-Jordan, the orthogonal reduction of each ray by a
-// fraction-free solve of its Gram system, and the sort, all in T. Throws Overflow when a number does
-// not fit; the caller then falls back to canonical_span.
+// the run (internal): checked machine integers, or GMP integers. The lineality basis is
+// the reduced row echelon form of the lineality space L (each row primitive, pivot > 0);
+// each ray is its orthogonal projection off L, primitive; the rays are sorted. Throws
+// Overflow when a number does not fit; the caller then goes on in a wider arithmetic.
+//
+// Two routes give these same vectors; the caller takes the cheaper (canonical_from_rows):
+//  - from the lines (k of them): their RREF by fraction-free Gauss-Jordan, and for each
+//    ray v - B^T c with G c = B v, G = B B^T (k x k), solved per ray. O(k^2 d + rays k^3).
+//  - from the rows whose kernel L is (the conversion's input rows, of rank r = d - k):
+//    the orthogonal projection off L is the projection onto the row space R = L^perp,
+//    B_R^T c with G_R c = B_R v (r x r); and the RREF of L is read off the rows' echelon
+//    form taken from the right (see kernel_basis_from_rows). O(m r d + k d + rays r^3).
+// With a lineality space of dimension close to d (10 rows in R^200: k = 190, r = 10) the
+// first route is cubic in k and the second costs little more than writing L's basis.
 #include <algorithm>
 #include <cstddef>
 #include <numeric>
@@ -34,6 +43,26 @@ struct CanonicalOps<mpz_class> {
   static void normalize(T* x, std::size_t n) { Arith<mpz_class>{}.normalize(x, n); }
 };
 
+/// Which route MachineCanonical takes with k lines in R^d: the rows' when the lines
+/// outnumber the rows' rank d - k.
+inline bool canonical_from_rows(std::size_t lines, std::size_t dim) { return 2 * lines > dim; }
+
+/// A basis of the row space of some rows in reduced echelon form taken from the right:
+/// row i has a positive pivot at column pivots[i], is zero past it (at every column >
+/// pivots[i]) and at the other rows' pivots, and is primitive.
+template <class T>
+struct RowEchelon {
+  std::size_t dim = 0;
+  std::vector<T> basis;  // rank() x dim, row-major
+  std::vector<std::size_t> pivots;
+  std::size_t rank() const { return pivots.size(); }
+};
+
+template <class W, class T>
+RowEchelon<W> widened(const RowEchelon<T>& e) {
+  return RowEchelon<W>{e.dim, widened<W>(e.basis), e.pivots};
+}
+
 template <class T>
 class MachineCanonical {
   using A = CanonicalOps<T>;
@@ -42,26 +71,56 @@ class MachineCanonical {
   explicit MachineCanonical(std::size_t dim = 0) : d_(dim) {}
   void set_dim(std::size_t dim) { d_ = dim; }
 
-  /// Leaves r a valid result (its rays may be made primitive), so that a wider arithmetic
-  /// can start over from it after an Overflow.
+  /// From the lines of r. Leaves r a valid result (its rays may be made primitive), so
+  /// that a wider arithmetic can start over from it after an Overflow.
   SpanForm operator()(DDResult<T>& r) {
-    SpanForm s;
-    s.dim = d_;
     basis_ = r.lines;
     k_ = r.line_count();
     row_echelon();
+    return finish(r, basis_.data(), k_, false);
+  }
+
+  /// The same from the rows whose kernel the lineality space is, given by their echelon
+  /// form (see row_echelon_from_right); r may have no lines (its rays then lie in any
+  /// complement of the lineality space: they are projected onto the row space).
+  SpanForm operator()(DDResult<T>& r, const RowEchelon<T>& rows) {
+    kernel_basis_from_rows(rows);
+    return finish(r, rows.basis.data(), rows.rank(), true);
+  }
+
+  /// The echelon form of the count x dim rows at m (row-major), by fraction-free
+  /// Gauss-Jordan from the last column to the first. O(count rank dim).
+  static RowEchelon<T> row_echelon_from_right(const T* m, std::size_t count, std::size_t dim) {
+    RowEchelon<T> e;
+    e.dim = dim;
+    e.basis.assign(m, m + count * dim);
+    const std::size_t rank = gauss_jordan(e.basis.data(), count, dim, dim, e.pivots, true);
+    e.basis.resize(rank * dim);
+    primitive_with_positive_pivots(e.basis.data(), rank, dim, e.pivots);
+    return e;
+  }
+
+ private:
+  const T* row(std::size_t i) const { return rays_->data() + i * d_; }
+  T* brow(std::size_t i) { return basis_.data() + i * d_; }
+
+  // The rays projected (off span(basis) or, with onto, onto it), sorted and unique, and
+  // the lineality basis basis_ (k_ rows).
+  SpanForm finish(DDResult<T>& r, const T* projector, std::size_t rank, bool onto) {
+    SpanForm s;
+    s.dim = d_;
     const std::size_t n = r.ray_count();
     // without lines the rays are only made primitive, in place; with lines they are
     // projected, which an Overflow could leave half done: on a copy
-    if (r.line_count() > 0) {
+    if (k_ > 0) {
       copy_ = r.rays;
       rays_ = &copy_;
     } else {
       rays_ = &r.rays;
     }
     if (k_ > 0) {
-      gram();
-      for (std::size_t i = 0; i < n; ++i) reduce(rays_->data() + i * d_);
+      gram(projector, rank);
+      for (std::size_t i = 0; i < n; ++i) project(rays_->data() + i * d_, projector, rank, onto);
     } else {
       for (std::size_t i = 0; i < n; ++i) A::normalize(rays_->data() + i * d_, d_);
     }
@@ -82,15 +141,12 @@ class MachineCanonical {
     s.lines = to_matrix(basis_.data(), k_);
     s.rays.reserve(order_.size());
     for (std::size_t i : order_) s.rays.push_back(to_vector(row(i)));
-    if (copy_.capacity() * sizeof(T) > (std::size_t(1) << 20)) std::vector<T>().swap(copy_);
-    if (order_.capacity() * sizeof(std::size_t) > (std::size_t(1) << 20))
-      std::vector<std::size_t>().swap(order_);
+    const auto release = [](auto& v) {
+      if (v.capacity() * sizeof(v[0]) > (std::size_t(1) << 20)) std::decay_t<decltype(v)>().swap(v);
+    };
+    release(copy_), release(order_), release(basis_);
     return s;
   }
-
- private:
-  const T* row(std::size_t i) const { return rays_->data() + i * d_; }
-  T* brow(std::size_t i) { return basis_.data() + i * d_; }
 
   // x := a x - b y (checked), made primitive
   static void combine(T* x, T a, const T* y, T b, std::size_t n) {
@@ -99,12 +155,14 @@ class MachineCanonical {
   }
 
   // Fraction-free Gauss-Jordan on the k x n rows at m: every pivot column is zero but in
-  // its row. Returns the rank (the rows past it are zero) and the pivot columns.
+  // its row. Returns the rank (the rows past it are zero) and the pivot columns. The first
+  // `cols` columns are taken from the left, or with from_right from column cols - 1 down.
   static std::size_t gauss_jordan(T* m, std::size_t k, std::size_t n, std::size_t cols,
-                                  std::vector<std::size_t>& pivots) {
+                                  std::vector<std::size_t>& pivots, bool from_right = false) {
     pivots.clear();
     std::size_t rank = 0;
-    for (std::size_t c = 0; c < cols && rank < k; ++c) {
+    for (std::size_t step = 0; step < cols && rank < k; ++step) {
+      const std::size_t c = from_right ? cols - 1 - step : step;
       std::size_t p = rank;
       while (p < k && m[p * n + c] == 0) ++p;
       if (p == k) continue;
@@ -122,23 +180,64 @@ class MachineCanonical {
     return rank;
   }
 
+  // Each of the first k rows at m (of n entries) primitive, with a positive entry in its
+  // pivot column.
+  static void primitive_with_positive_pivots(T* m, std::size_t k, std::size_t n,
+                                             const std::vector<std::size_t>& pivots) {
+    for (std::size_t i = 0; i < k; ++i) {
+      T* b = m + i * n;
+      A::normalize(b, n);
+      if (b[pivots[i]] < 0)
+        for (std::size_t j = 0; j < n; ++j) b[j] = A::neg(b[j]);
+    }
+  }
+
   // The lines' RREF, each row primitive with a positive pivot.
   void row_echelon() {
     k_ = gauss_jordan(basis_.data(), k_, d_, d_, pivots_);
-    for (std::size_t i = 0; i < k_; ++i) {
-      T* b = brow(i);
-      A::normalize(b, d_);
-      if (b[pivots_[i]] < 0)
-        for (std::size_t j = 0; j < d_; ++j) b[j] = A::neg(b[j]);
-    }
+    primitive_with_positive_pivots(basis_.data(), k_, d_, pivots_);
     basis_.resize(k_ * d_);
   }
 
-  // The Gram matrix G = B B^T of the lines.
-  void gram() {
-    gram_.assign(k_ * k_, T(0));
-    for (std::size_t i = 0; i < k_; ++i)
-      for (std::size_t j = 0; j < k_; ++j) gram_[i * k_ + j] = dot(brow(i), brow(j));
+  // basis_ := the RREF of the kernel L of the rows. With the rows b_i of their echelon form
+  // (pivot p_i > 0 at column P_i), the kernel vector of a free column f,
+  // v_f = e_f - sum_i (b_i[f] / p_i) e_{P_i}, is nonzero only at f and at the P_i > f (b_i is
+  // zero past P_i), and zero at every other free column: so the v_f, in the order of f, are
+  // the RREF of L with pivots the free columns, up to the positive factor that makes each
+  // an integer vector.
+  void kernel_basis_from_rows(const RowEchelon<T>& rows) {
+    const std::size_t rank = rows.rank();
+    std::vector<bool> is_pivot(d_, false);
+    for (std::size_t i = 0; i < rank; ++i) is_pivot[rows.pivots[i]] = true;
+    k_ = d_ - rank;
+    basis_.assign(k_ * d_, T(0));
+    std::size_t next = 0;
+    for (std::size_t f = 0; f < d_; ++f) {
+      if (is_pivot[f]) continue;
+      T* v = brow(next++);
+      T lcm = 1;  // of the pivots p_i with b_i[f] != 0
+      for (std::size_t i = 0; i < rank; ++i) {
+        const T* b = rows.basis.data() + i * d_;
+        if (b[f] == 0) continue;
+        const T& p = b[rows.pivots[i]];
+        const T common = static_cast<T>(A::gcd_u(A::uabs(lcm), A::uabs(p)));
+        lcm = A::mul(T(lcm / common), p);
+      }
+      v[f] = lcm;
+      for (std::size_t i = 0; i < rank; ++i) {
+        const T* b = rows.basis.data() + i * d_;
+        if (b[f] == 0) continue;
+        v[rows.pivots[i]] = A::neg(A::mul(T(lcm / b[rows.pivots[i]]), b[f]));
+      }
+      A::normalize(v, d_);
+    }
+  }
+
+  // The Gram matrix G = B B^T of the k rows at b.
+  void gram(const T* b, std::size_t k) {
+    gram_.assign(k * k, T(0));
+    for (std::size_t i = 0; i < k; ++i)
+      for (std::size_t j = 0; j < k; ++j) gram_[i * k + j] = dot(b + i * d_, b + j * d_);
   }
 
   T dot(const T* a, const T* b) const {
@@ -147,44 +246,59 @@ class MachineCanonical {
     return s;
   }
 
-  // v := its orthogonal projection off span(B), primitive: v - B^T c with G c = B v. The
-  // system is solved per ray, fraction-free with the rows kept primitive, so c's common
-  // denominator L is as small as this ray allows (not det G): w = L v - B^T (L c).
-  void reduce(T* v) {
-    const std::size_t w = k_ + 1;
-    aug_.assign(k_ * w, T(0));
-    for (std::size_t i = 0; i < k_; ++i) {
-      std::copy(gram_.begin() + static_cast<std::ptrdiff_t>(i * k_),
-                gram_.begin() + static_cast<std::ptrdiff_t>((i + 1) * k_), aug_.begin() + static_cast<std::ptrdiff_t>(i * w));
-      aug_[i * w + k_] = dot(brow(i), v);
+  // v := its orthogonal projection off span(B) (onto it, with onto), primitive: v - B^T c
+  // (B^T c) with G c = B v, for the k independent rows B at b. The system is solved per
+  // ray, fraction-free with the rows kept primitive, so c's common denominator L is as
+  // small as this ray allows (not det G): w = L v - B^T (L c), or B^T (L c).
+  void project(T* v, const T* b, std::size_t k, bool onto) {
+    const std::size_t w = k + 1;
+    aug_.assign(k * w, T(0));
+    for (std::size_t i = 0; i < k; ++i) {
+      std::copy(gram_.begin() + static_cast<std::ptrdiff_t>(i * k),
+                gram_.begin() + static_cast<std::ptrdiff_t>((i + 1) * k),
+                aug_.begin() + static_cast<std::ptrdiff_t>(i * w));
+      aug_[i * w + k] = dot(b + i * d_, v);
     }
-    if (gauss_jordan(aug_.data(), k_, w, k_, pivots_) != k_) throw Overflow{};  // G is invertible
+    if (gauss_jordan(aug_.data(), k, w, k, solve_pivots_) != k) throw Overflow{};  // G is invertible
     // row i is [g_i e_i | g_i c_i]
     T lcm = 1;
-    for (std::size_t i = 0; i < k_; ++i) {
+    for (std::size_t i = 0; i < k; ++i) {
       T* a = aug_.data() + i * w;
       if (a[i] < 0) {
         a[i] = A::neg(a[i]);
-        a[k_] = A::neg(a[k_]);
+        a[k] = A::neg(a[k]);
       }
       const T common = static_cast<T>(A::gcd_u(A::uabs(lcm), A::uabs(a[i])));
       lcm = A::mul(T(lcm / common), a[i]);
     }
-    for (std::size_t c = 0; c < d_; ++c) v[c] = A::mul(lcm, v[c]);
-    for (std::size_t i = 0; i < k_; ++i) {
-      const T* a = aug_.data() + i * w;
-      if (a[k_] == 0) continue;
-      const T f = A::mul(T(lcm / a[i]), a[k_]);  // L c_i
-      const T* b = brow(i);
-      for (std::size_t c = 0; c < d_; ++c) v[c] = A::sub(v[c], A::mul(f, b[c]));
+    if (onto) {
+      std::fill(v, v + d_, T(0));
+      for (std::size_t i = 0; i < k; ++i) {
+        const T* a = aug_.data() + i * w;
+        if (a[k] == 0) continue;
+        const T f = A::mul(T(lcm / a[i]), a[k]);  // L c_i
+        const T* bi = b + i * d_;
+        for (std::size_t c = 0; c < d_; ++c) v[c] = A::add(v[c], A::mul(f, bi[c]));
+      }
+    } else {
+      for (std::size_t c = 0; c < d_; ++c) v[c] = A::mul(lcm, v[c]);
+      for (std::size_t i = 0; i < k; ++i) {
+        const T* a = aug_.data() + i * w;
+        if (a[k] == 0) continue;
+        const T f = A::mul(T(lcm / a[i]), a[k]);  // L c_i
+        const T* bi = b + i * d_;
+        for (std::size_t c = 0; c < d_; ++c) v[c] = A::sub(v[c], A::mul(f, bi[c]));
+      }
     }
     A::normalize(v, d_);
   }
 
+  // (A zero is default-constructed: GMP allocates nothing for it, and a lineality basis
+  // of dimension close to d is mostly zeros.)
   Vector to_vector(const T* v) const {
-    Vector out;
-    out.reserve(d_);
-    for (std::size_t j = 0; j < d_; ++j) out.push_back(Arith<T>::to_integer(v[j]));
+    Vector out(d_);
+    for (std::size_t j = 0; j < d_; ++j)
+      if (v[j] != 0) out[j] = Arith<T>::to_integer(v[j]);
     return out;
   }
 
@@ -196,10 +310,11 @@ class MachineCanonical {
   }
 
   std::size_t d_;
-  std::size_t k_ = 0;
-  std::vector<T> basis_, copy_, gram_, aug_;
+  std::size_t k_ = 0;              // lines in basis_
+  std::vector<T> basis_;  // the lineality space's RREF, k_ x d_
+  std::vector<T> copy_, gram_, aug_;
   std::vector<T>* rays_ = nullptr;
-  std::vector<std::size_t> pivots_, order_;
+  std::vector<std::size_t> pivots_, solve_pivots_, order_;
 };
 
 }  // namespace polycone::detail

@@ -2,11 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <type_traits>
 
-#include "canonical_machine.hpp"
-#include "double_description.hpp"
+#include "exact_rows.hpp"
 #include "polycone/errors.hpp"
 
 namespace polycone {
@@ -14,48 +12,13 @@ namespace {
 
 using detail::Arith;
 using detail::Overflow;
-
-// The rows in arithmetic T, row-major, each divided by the gcd of its entries (smaller
-// numbers, same cone). Throws Overflow when an entry does not fit.
-template <class T>
-std::vector<T> primitive_rows(const Matrix& m, std::size_t dim) {
-  std::vector<T> out;
-  out.reserve(m.size() * dim);
-  for (const auto& row : m)
-    for (const auto& x : row) out.push_back(Arith<T>::from_integer(x));
-  const Arith<T> ar{};
-  for (std::size_t i = 0; i < m.size(); ++i) ar.normalize(out.data() + i * dim, dim);
-  return out;
-}
-
-// Row order for the double description method. lex_min is cddlib's default: its rows are
-// the cdd rows c = -a, so ascending c is descending face vectors a.
-template <class T>
-std::vector<std::size_t> insertion_order(const std::vector<T>& rows, std::size_t dim,
-                                         RowOrder order) {
-  std::vector<std::size_t> idx(dim == 0 ? 0 : rows.size() / dim);
-  std::iota(idx.begin(), idx.end(), 0);
-  if (order == RowOrder::lex_min) {
-    std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
-      const T* ra = rows.data() + a * dim;
-      const T* rb = rows.data() + b * dim;
-      return std::lexicographical_compare(rb, rb + dim, ra, ra + dim);
-    });
-  }
-  return idx;
-}
-
-// The next wider arithmetic, and what ConversionStats calls each.
-template <class T>
-struct Wider;
-template <>
-struct Wider<std::int64_t> {
-  using type = detail::Int128;
-};
-template <>
-struct Wider<detail::Int128> {
-  using type = mpz_class;
-};
+using detail::Rows;
+using detail::RowsRef;
+using detail::Wider;
+using detail::canonical;
+using detail::insertion_order;
+using detail::prepare;
+using detail::widened_rows;
 
 template <class T>
 constexpr ArithmeticUsed arithmetic_name() {
@@ -67,62 +30,6 @@ constexpr ArithmeticUsed arithmetic_name() {
     return ArithmeticUsed::gmp;
 }
 
-/// The input rows in processing order (equalities, then the inequalities in insertion
-/// order), primitive, row-major, in arithmetic T.
-template <class T>
-struct Rows {
-  std::vector<T> data;
-  std::size_t equalities = 0;
-  std::size_t count = 0;
-};
-
-/// The rows of a face form, by reference: {x | a.x <= 0 for a in ineq, e.x = 0 for e in eq}
-/// (a span form's rays and lines are read as such rows for its polar).
-struct RowsRef {
-  std::size_t dim;
-  const Matrix& inequalities;
-  const Matrix& equalities;
-};
-
-template <class T>
-Rows<T> prepare(const RowsRef& f, RowOrder row_order) {
-  const std::size_t dim = f.dim;
-  Rows<T> rows;
-  rows.data = primitive_rows<T>(f.equalities, dim);
-  const std::vector<T> ineq = primitive_rows<T>(f.inequalities, dim);
-  rows.equalities = f.equalities.size();
-  rows.count = f.equalities.size() + f.inequalities.size();
-  for (std::size_t i : insertion_order(ineq, dim, row_order))
-    rows.data.insert(rows.data.end(), ineq.begin() + static_cast<std::ptrdiff_t>(i * dim),
-                     ineq.begin() + static_cast<std::ptrdiff_t>((i + 1) * dim));
-  return rows;
-}
-
-// The canonical form in T, or in the next wider arithmetic when a number does not fit.
-// Without lines it needs no arithmetic but gcds; with lines, 64-bit numbers go to 128 bits
-// at once (the projections multiply them by squared norms).
-template <class T>
-SpanForm canonical(std::size_t dim, detail::DDResult<T>& r) {
-  if constexpr (std::is_same_v<T, mpz_class>) {
-    return detail::MachineCanonical<T>(dim)(r);
-  } else {
-    thread_local detail::MachineCanonical<T> canon;  // its buffers reused, as the DD's
-    using W = typename Wider<T>::type;
-    if (!std::is_same_v<T, std::int64_t> || r.line_count() == 0) {
-      try {
-        canon.set_dim(dim);
-        return canon(r);
-      } catch (const Overflow&) {
-      }
-    }
-    detail::DDResult<W> wide;
-    wide.dim = r.dim;
-    wide.rays = detail::widened<W>(r.rays);
-    wide.lines = detail::widened<W>(r.lines);
-    return canonical<W>(dim, wide);
-  }
-}
-
 // Processes rows[from..] in T. On an Overflow the state (that before the failed row) is
 // carried over to the next wider arithmetic, which goes on from that row: no work is
 // repeated.
@@ -131,21 +38,22 @@ SpanForm run(detail::DoubleDescription<T>& dd, const Rows<T>& rows, std::size_t 
              std::size_t from, ConversionStats& st) {
   std::size_t i = from;
   try {
-    for (; i < rows.count; ++i) dd.add_row(rows.data.data() + i * dim, i < rows.equalities);
+    for (; i < rows.count; ++i)
+      dd.add_row(rows.data.data() + i * rows.dd_dim, i < rows.equalities);
   } catch (const Overflow&) {
     if constexpr (std::is_same_v<T, mpz_class>) {
       throw;  // not thrown by GMP arithmetic
     } else {
       using W = typename Wider<T>::type;
       detail::DoubleDescription<W> wide(std::move(dd), Arith<W>{});
-      Rows<W> wider_rows{detail::widened<W>(rows.data), rows.equalities, rows.count};
-      return run<W>(wide, wider_rows, dim, i, st);
+      return run<W>(wide, widened_rows<W>(rows), dim, i, st);
     }
   }
   st.arithmetic = arithmetic_name<T>();
+  st.double_description_dim = rows.dd_dim;
   detail::DDResult<T> result = std::move(dd).result();
   st.max_intermediate_rays = result.peak_rays;
-  return canonical<T>(dim, result);
+  return canonical<T>(dim, result, rows);
 }
 
 template <class T>
@@ -155,14 +63,14 @@ SpanForm run_from_start(const Rows<T>& rows, const RowsRef& f, const ConversionO
     // Most conversions finish in 64 bits; one object per thread serves them all, so that a
     // small conversion allocates (almost) nothing but its answer.
     thread_local detail::DoubleDescription<T> dd;
-    dd.reset(f.dim, rows.count, Arith<T>{}, options.max_rays);
+    dd.reset(rows.dd_dim, rows.count, Arith<T>{}, options.max_rays);
     struct Trim {
       detail::DoubleDescription<T>& dd;
       ~Trim() { dd.trim(std::size_t(1) << 20); }
     } trim{dd};
     return run<T>(dd, rows, f.dim, 0, st);
   } else {
-    detail::DoubleDescription<T> dd(f.dim, rows.count, Arith<T>{}, options.max_rays);
+    detail::DoubleDescription<T> dd(rows.dd_dim, rows.count, Arith<T>{}, options.max_rays);
     return run<T>(dd, rows, f.dim, 0, st);
   }
 }

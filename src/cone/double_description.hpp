@@ -92,6 +92,8 @@ class DoubleDescription {
     peak_ = 0;
     lines_.assign(d_ * d_, T(0));
     for (std::size_t i = 0; i < d_; ++i) lines_[i * d_ + i] = T(1);
+    line_slot_.resize(d_);
+    std::iota(line_slot_.begin(), line_slot_.end(), std::size_t(0));
     nl_ = d_;
     x_.clear();
     z_.clear();
@@ -110,6 +112,7 @@ class DoubleDescription {
     trim_one(x_), trim_one(z_), trim_one(nx_), trim_one(kx_), trim_one(nz_), trim_one(val_);
     trim_one(plus_), trim_one(minus_), trim_one(zero_), trim_one(pairs_), trim_one(commons_);
     trim_one(candidates_), trim_one(keys_), trim_one(col_rays_), trim_one(hits_);
+    trim_one(lines_), trim_one(line_slot_);
     columns_.clear();
     columns_.shrink_to_fit();
   }
@@ -119,9 +122,9 @@ class DoubleDescription {
   template <class S>
   DoubleDescription(DoubleDescription<S>&& from, const Arith<T>& ar)
       : d_(from.d_), words_(from.words_), ar_(ar), max_rays_(from.max_rays_),
-        step_(from.step_), peak_(from.peak_), nl_(from.nl_), z_(std::move(from.z_)) {
+        step_(from.step_), peak_(from.peak_), nl_(from.nl_),
+        line_slot_(std::move(from.line_slot_)), z_(std::move(from.z_)) {
     lines_ = widened<T>(from.lines_);
-    lines_.resize(d_ * d_);
     x_ = widened<T>(from.x_);
     common_.resize(words_);
     lbuf_.resize(d_);
@@ -139,7 +142,8 @@ class DoubleDescription {
   DDResult<T> result() && {
     DDResult<T> r;
     r.dim = d_;
-    r.lines.assign(lines_.begin(), lines_.begin() + static_cast<std::ptrdiff_t>(nl_ * d_));
+    r.lines.reserve(nl_ * d_);
+    for (std::size_t i = 0; i < nl_; ++i) r.lines.insert(r.lines.end(), line(i), line(i) + d_);
     if (x_.size() < 4096) {
       r.rays.assign(x_.begin(), x_.end());  // small: copied, the buffer stays for reuse
     } else {
@@ -156,24 +160,28 @@ class DoubleDescription {
 
   std::size_t count() const { return d_ == 0 ? 0 : x_.size() / d_; }
   T* ray(std::size_t i) { return x_.data() + i * d_; }
-  T* line(std::size_t i) { return lines_.data() + i * d_; }
+  T* line(std::size_t i) { return lines_.data() + line_slot_[i] * d_; }
   const std::uint64_t* zset(std::size_t i) const { return z_.data() + i * words_; }
   std::uint64_t* zset(std::size_t i) { return z_.data() + i * words_; }
   static void set_bit(std::uint64_t* z, std::size_t b) { z[b / 64] |= std::uint64_t(1) << (b % 64); }
 
-  // Pivot on a line with a.l != 0, if there is one. All-or-nothing: the new lines and rays
-  // are formed in scratch and committed at the end.
+  // Pivot on a line with a.l != 0, if there is one. All-or-nothing: the changed lines and
+  // rays are formed in scratch and committed at the end. Only the lines and rays with
+  // a.v != 0 change, and the pivot line leaves the order without moving any other: with a
+  // large lineality space (d lines at the start) a sparse row costs O(lines * nonzeros),
+  // not O(lines * d).
   bool absorb_by_line(const T* a, std::size_t bit, bool equality) {
+    find_support(a);
     std::size_t best = nl_;
     vals_.resize(nl_);
     for (std::size_t i = 0; i < nl_; ++i) {
-      vals_[i] = ar_.dot(a, line(i), d_);
+      vals_[i] = row_dot(a, line(i));
       if (best == nl_ && ar_.sign(vals_[i]) != 0) best = i;
     }
     if (best == nl_) return false;
     const std::size_t n = count();
     val_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) val_[i] = ar_.dot(a, ray(i), d_);
+    for (std::size_t i = 0; i < n; ++i) val_[i] = row_dot(a, ray(i));
     T* l = lbuf_.data();
     for (std::size_t j = 0; j < d_; ++j) l[j] = line(best)[j];
     T t = vals_[best];
@@ -182,26 +190,33 @@ class DoubleDescription {
       t = ar_.neg(t);
     }
     const T minus_t = ar_.neg(t);  // > 0
-    // The other lines, in their order: li := (-t) li + (a.li) l, so a.li = 0.
-    nx_.resize(nl_ * d_);
-    std::size_t kept = 0;
-    for (std::size_t i = 0; i < nl_; ++i) {
-      if (i == best) continue;
-      T* li = nx_.data() + kept * d_;
-      std::copy(line(i), line(i) + d_, li);
-      if (ar_.sign(vals_[i]) != 0) ar_.combine_normalized(li, minus_t, li, ar_.neg(vals_[i]), l, d_);
-      ++kept;
+    // The other lines: li := (-t) li + (a.li) l, so a.li = 0.
+    changed_lines_.clear();
+    for (std::size_t i = 0; i < nl_; ++i)
+      if (i != best && ar_.sign(vals_[i]) != 0) changed_lines_.push_back(i);
+    nx_.resize(changed_lines_.size() * d_);
+    for (std::size_t k = 0; k < changed_lines_.size(); ++k) {
+      const std::size_t i = changed_lines_[k];
+      ar_.combine_normalized(nx_.data() + k * d_, minus_t, line(i), ar_.neg(vals_[i]), l, d_);
     }
     // r := (-t) r + (a.r) l, a positive multiple of r plus a line: still in the cone
-    kx_.assign(x_.begin(), x_.end());
-    for (std::size_t i = 0; i < n; ++i) {
-      T* r = kx_.data() + i * d_;
-      if (ar_.sign(val_[i]) != 0) ar_.combine_normalized(r, minus_t, r, ar_.neg(val_[i]), l, d_);
+    changed_rays_.clear();
+    for (std::size_t i = 0; i < n; ++i)
+      if (ar_.sign(val_[i]) != 0) changed_rays_.push_back(i);
+    kx_.resize(changed_rays_.size() * d_);
+    for (std::size_t k = 0; k < changed_rays_.size(); ++k) {
+      const std::size_t i = changed_rays_[k];
+      ar_.combine_normalized(kx_.data() + k * d_, minus_t, ray(i), ar_.neg(val_[i]), l, d_);
     }
     // commit
-    std::copy(nx_.begin(), nx_.begin() + static_cast<std::ptrdiff_t>(kept * d_), lines_.begin());
-    nl_ = kept;
-    std::swap(x_, kx_);
+    for (std::size_t k = 0; k < changed_lines_.size(); ++k)
+      std::swap_ranges(nx_.begin() + static_cast<std::ptrdiff_t>(k * d_),
+                       nx_.begin() + static_cast<std::ptrdiff_t>((k + 1) * d_), line(changed_lines_[k]));
+    for (std::size_t k = 0; k < changed_rays_.size(); ++k)
+      std::swap_ranges(kx_.begin() + static_cast<std::ptrdiff_t>(k * d_),
+                       kx_.begin() + static_cast<std::ptrdiff_t>((k + 1) * d_), ray(changed_rays_[k]));
+    line_slot_.erase(line_slot_.begin() + static_cast<std::ptrdiff_t>(best));
+    --nl_;
     for (std::size_t i = 0; i < n; ++i) set_bit(zset(i), bit);
     if (!equality) {
       // l itself is the new extreme ray; it is tight on every earlier row but this one.
@@ -212,6 +227,27 @@ class DoubleDescription {
       note_peak();
     }
     return true;
+  }
+
+  // The nonzero columns of a row, kept when they are few (at most half the entries): the
+  // products with the lines and rays then skip the zeros (in the same order, so that a
+  // double-precision sum is the same to the bit).
+  void find_support(const T* a) {
+    support_.clear();
+    for (std::size_t j = 0; j < d_; ++j)
+      if (a[j] != 0) {
+        if (2 * (support_.size() + 1) > d_) {
+          support_.clear();
+          sparse_row_ = false;
+          return;
+        }
+        support_.push_back(static_cast<std::uint32_t>(j));
+      }
+    sparse_row_ = true;
+  }
+
+  T row_dot(const T* a, const T* v) const {
+    return sparse_row_ ? ar_.dot_at(a, v, support_.data(), support_.size()) : ar_.dot(a, v, d_);
   }
 
   // The classical step: C_k = C_{k-1} n {a.x <= 0} (or = 0). All-or-nothing but for the
@@ -585,8 +621,9 @@ class DoubleDescription {
   std::size_t max_rays_ = 0;
   std::size_t step_ = 0;
   std::size_t peak_ = 0;
-  std::vector<T> lines_;           // nl_ x d_ (capacity d_ x d_)
+  std::vector<T> lines_;           // d_ slots of d_ entries
   std::size_t nl_ = 0;
+  std::vector<std::size_t> line_slot_;  // the lines in their order: line i is slot line_slot_[i]
   std::vector<std::vector<std::uint32_t>> columns_;  // see index_columns
   bool index_wanted_ = false;
   std::size_t index_rows_ = 0;
@@ -596,7 +633,9 @@ class DoubleDescription {
   // Scratch reused from row to row (no allocation per row once grown).
   std::vector<T> vals_, val_, lbuf_, nx_, kx_;
   std::vector<std::uint64_t> common_, nz_;
-  std::vector<std::size_t> plus_, minus_, zero_;
+  std::vector<std::size_t> plus_, minus_, zero_, changed_lines_, changed_rays_;
+  std::vector<std::uint32_t> support_;  // see find_support
+  bool sparse_row_ = false;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;
   std::vector<std::uint64_t> commons_;
   struct Candidate {

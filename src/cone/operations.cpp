@@ -51,7 +51,7 @@ std::size_t dimension(const Cone& c) {
   const SpanForm& s = some_span(c);
   Matrix all = s.rays;
   append(all, s.lines);
-  return rank(all, c.ambient_dim());
+  return rank(std::move(all), c.ambient_dim());
 }
 
 Matrix lineality_space(const Cone& c) {

@@ -12,3 +12,4 @@ polycone_add_test(test_cone_union test_cone_union.cpp)
 polycone_add_test(test_arithmetic_kernels test_arithmetic_kernels.cpp)
 # white-box: the library's internal kernels
 target_include_directories(test_arithmetic_kernels PRIVATE ${PROJECT_SOURCE_DIR}/src)
+polycone_add_test(test_conversion_lineality test_conversion_lineality.cpp LIBS polycone_test_support)

@@ -8,6 +8,7 @@
 
 #include "cone/arithmetic.hpp"
 #include "cone/canonical_machine.hpp"
+#include "polycone/linalg/elimination.hpp"
 
 namespace polycone::detail {
 namespace {
@@ -113,6 +114,64 @@ TEST(ArithmeticKernels, MachineCanonicalFormEqualsGmps) {
     }
   }
   EXPECT_GT(fitted, 200);
+}
+
+TEST(ArithmeticKernels, CanonicalFormFromTheRowsEqualsTheOneFromTheLines) {
+  // the two routes of MachineCanonical on the same cone: its lineality space L given by a
+  // basis of lines (scrambled, as a double description leaves them), or as the kernel of
+  // rows through their echelon form; random rays. Both must give the same bytes.
+  std::mt19937_64 rng(31);
+  int fitted = 0;
+  for (int k = 0; k < 400; ++k) {
+    const std::size_t dim = 2 + rng() % 9, m = 1 + rng() % (dim + 2);
+    Matrix rows(m, Vector(dim));
+    for (auto& r : rows)
+      for (auto& x : r) x = static_cast<long>(rng() % 13) - 6;
+    if (k % 3 == 0) rows.push_back(rows[0]);  // dependent rows
+    const Matrix kernel = nullspace(rows, dim);
+    DDResult<mpz_class> from_lines;
+    from_lines.dim = dim;
+    for (std::size_t i = 0; i < kernel.size(); ++i) {
+      // line i: kernel[i] plus a multiple of the next one (the same span)
+      const long c = i + 1 < kernel.size() ? static_cast<long>(rng() % 5) : 0;
+      for (std::size_t j = 0; j < dim; ++j) {
+        Integer x = kernel[i][j];
+        if (c != 0) x += c * kernel[i + 1][j];
+        from_lines.lines.push_back(x);
+      }
+    }
+    const std::size_t rays = rng() % 5;
+    for (std::size_t i = 0; i < rays * dim; ++i)
+      from_lines.rays.push_back(static_cast<long>(rng() % 41) - 20);
+    DDResult<mpz_class> from_rows;
+    from_rows.dim = dim;
+    from_rows.rays = from_lines.rays;
+    std::vector<mpz_class> flat;
+    for (const auto& r : rows) flat.insert(flat.end(), r.begin(), r.end());
+    const RowEchelon<mpz_class> e =
+        MachineCanonical<mpz_class>::row_echelon_from_right(flat.data(), rows.size(), dim);
+    ASSERT_EQ(e.rank() + kernel.size(), dim) << k;
+    const SpanForm a = MachineCanonical<mpz_class>(dim)(from_lines);
+    const SpanForm b = MachineCanonical<mpz_class>(dim)(from_rows, e);
+    ASSERT_EQ(a.lines, kernel) << k;
+    ASSERT_EQ(a.lines, b.lines) << k;
+    ASSERT_EQ(a.rays, b.rays) << k;
+    // and in 64-bit integers, where they fit
+    try {
+      std::vector<std::int64_t> flat64;
+      for (const auto& x : flat) flat64.push_back(x.get_si());
+      DDResult<std::int64_t> r64;
+      r64.dim = dim;
+      for (const auto& x : from_rows.rays) r64.rays.push_back(x.get_si());
+      const auto e64 = MachineCanonical<std::int64_t>::row_echelon_from_right(flat64.data(), rows.size(), dim);
+      const SpanForm c = MachineCanonical<std::int64_t>(dim)(r64, e64);
+      ASSERT_EQ(c.lines, b.lines) << k;
+      ASSERT_EQ(c.rays, b.rays) << k;
+      ++fitted;
+    } catch (const Overflow&) {
+    }
+  }
+  EXPECT_GT(fitted, 100);
 }
 
 }  // namespace

@@ -7,6 +7,14 @@
 // 128-bit integers if an operation overflows, then in GMP; the answer is the same in
 // every case, only the speed differs.
 //
+// Lineality: with fewer rows than half the dimension d, the lineality space (the kernel
+// of the rows, of dimension d - r) is projected out before the method runs, in R^r on the
+// rows restricted to r independent columns; and whenever it is larger than half the
+// dimension its canonical basis and the rays' projections are computed from the rows'
+// echelon form (O(m r d + (d - r) d) for m rows), never from d - r lines by elimination
+// (cubic in d - r). So 10 rows in R^200 or one half-space in R^1999 cost about what their
+// answer takes to write.
+//
 // Results are minimal and canonical:
 //  - span form: one primitive integer ray per extreme ray, reduced orthogonally modulo
 //    the lineality space, plus the reduced-row-echelon integer basis of the lineality
@@ -44,6 +52,10 @@ struct ConversionOptions {
 struct ConversionStats {
   std::size_t max_intermediate_rays = 0;  ///< the peak number of rays held
   ArithmeticUsed arithmetic = ArithmeticUsed::int64;
+  /// The dimension the double description ran in: the ambient one, or the rank r of the
+  /// rows when the lineality space was projected out first (fewer rows than half the
+  /// dimension: the method then never holds the d - r lines).
+  std::size_t double_description_dim = 0;
 };
 
 /// Face form -> minimal span form.

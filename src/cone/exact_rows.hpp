@@ -1,0 +1,199 @@
+#pragma once
+// The rows of an exact conversion in the integers of one arithmetic tier, the lineality
+// space projected out when it is large, and the canonical form of an answer (internal:
+// shared by the conversion and its double-precision check, float_verification.cpp).
+#include <algorithm>
+#include <cstddef>
+#include <numeric>
+#include <optional>
+#include <stdexcept>
+#include <type_traits>
+#include <vector>
+
+#include "arithmetic.hpp"
+#include "canonical_machine.hpp"
+#include "double_description.hpp"
+#include "polycone/cone/conversion.hpp"
+
+namespace polycone::detail {
+
+// The rows in arithmetic T, row-major, each divided by the gcd of its entries (smaller
+// numbers, same cone). Throws Overflow when an entry does not fit.
+template <class T>
+std::vector<T> primitive_rows(const Matrix& m, std::size_t dim) {
+  std::vector<T> out;
+  out.reserve(m.size() * dim);
+  for (const auto& row : m)
+    for (const auto& x : row) out.push_back(Arith<T>::from_integer(x));
+  const Arith<T> ar{};
+  for (std::size_t i = 0; i < m.size(); ++i) ar.normalize(out.data() + i * dim, dim);
+  return out;
+}
+
+// Row order for the double description method. lex_min is cddlib's default: its rows are
+// the cdd rows c = -a, so ascending c is descending face vectors a.
+template <class T>
+std::vector<std::size_t> insertion_order(const std::vector<T>& rows, std::size_t dim,
+                                         RowOrder order) {
+  std::vector<std::size_t> idx(dim == 0 ? 0 : rows.size() / dim);
+  std::iota(idx.begin(), idx.end(), 0);
+  if (order == RowOrder::lex_min) {
+    std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
+      const T* ra = rows.data() + a * dim;
+      const T* rb = rows.data() + b * dim;
+      return std::lexicographical_compare(rb, rb + dim, ra, ra + dim);
+    });
+  }
+  return idx;
+}
+
+// The next wider arithmetic, and what ConversionStats calls each.
+template <class T>
+struct Wider;
+template <>
+struct Wider<std::int64_t> {
+  using type = Int128;
+};
+template <>
+struct Wider<Int128> {
+  using type = mpz_class;
+};
+
+/// The input rows in processing order (equalities, then the inequalities in insertion
+/// order), primitive, row-major, in arithmetic T: `data` holds what the double description
+/// processes, count rows of dd_dim entries.
+///
+/// With fewer rows than half the dimension d, the lineality space L = ker(rows) has
+/// dimension k > d/2, and the double description would carry k lines of d entries through
+/// every row (and the canonical form would reduce them, cubic in k). So L is projected out
+/// first (project_out_lineality): with the rows' echelon form (rank r, pivot columns P),
+/// x = embed(y), the vector with y at the columns P and zeros elsewhere, satisfies
+/// a . x = a[P] . y for every row a, and embed is an isomorphism of R^r onto R^d / L (its
+/// image meets L only at 0: the rows restricted to P have rank r). So the cone is
+/// embed(C') + L with C' = {y | a[P] . y <= 0 (= 0 for equalities)}, a pointed cone in R^r
+/// that the double description converts with the same rays at every step; its extreme rays,
+/// embedded, are those of the cone modulo L, and the canonical form takes L from the
+/// echelon form (MachineCanonical). Then `columns` holds P, ascending, `echelon` the
+/// echelon form of the whole rows, and dd_dim = r.
+template <class T>
+struct Rows {
+  std::vector<T> data;
+  std::size_t equalities = 0;
+  std::size_t count = 0;
+  std::size_t dd_dim = 0;
+  std::vector<std::size_t> columns;
+  std::optional<RowEchelon<T>> echelon;
+};
+
+template <class W, class T>
+Rows<W> widened_rows(const Rows<T>& rows) {
+  Rows<W> w{widened<W>(rows.data), rows.equalities, rows.count, rows.dd_dim,
+            rows.columns, std::nullopt};
+  if (rows.echelon) w.echelon = widened<W>(*rows.echelon);
+  return w;
+}
+
+/// The rows of a face form, by reference: {x | a.x <= 0 for a in ineq, e.x = 0 for e in eq}
+/// (a span form's rays and lines are read as such rows for its polar).
+struct RowsRef {
+  std::size_t dim;
+  const Matrix& inequalities;
+  const Matrix& equalities;
+};
+
+// See Rows: with fewer rows than half the dimension, or always (then also when no row is
+// nonzero, dd_dim = 0). Throws Overflow when the echelon form does not fit in T.
+template <class T>
+void project_out_lineality(Rows<T>& rows, std::size_t dim, bool always = false) {
+  if (!always && (rows.count == 0 || 2 * rows.count >= dim)) return;
+  RowEchelon<T> e =
+      MachineCanonical<T>::row_echelon_from_right(rows.data.data(), rows.count, dim);
+  const std::size_t r = e.rank();
+  if (r == 0 && !always) return;  // every row is zero: nothing to project out
+  rows.columns = e.pivots;
+  std::sort(rows.columns.begin(), rows.columns.end());
+  std::vector<T> restricted(rows.count * r);
+  const Arith<T> ar{};
+  for (std::size_t i = 0; i < rows.count; ++i) {
+    for (std::size_t j = 0; j < r; ++j) restricted[i * r + j] = rows.data[i * dim + rows.columns[j]];
+    ar.normalize(restricted.data() + i * r, r);
+  }
+  rows.data = std::move(restricted);
+  rows.dd_dim = r;
+  rows.echelon = std::move(e);
+}
+
+// The rows of f in T, in processing order, with the lineality space projected out when
+// it is large (or always). Throws Overflow when a number does not fit in T.
+template <class T>
+Rows<T> prepare(const RowsRef& f, RowOrder row_order, bool project_always = false) {
+  const std::size_t dim = f.dim;
+  Rows<T> rows;
+  rows.data = primitive_rows<T>(f.equalities, dim);
+  const std::vector<T> ineq = primitive_rows<T>(f.inequalities, dim);
+  rows.equalities = f.equalities.size();
+  rows.count = f.equalities.size() + f.inequalities.size();
+  rows.dd_dim = dim;
+  for (std::size_t i : insertion_order(ineq, dim, row_order))
+    rows.data.insert(rows.data.end(), ineq.begin() + static_cast<std::ptrdiff_t>(i * dim),
+                     ineq.begin() + static_cast<std::ptrdiff_t>((i + 1) * dim));
+  project_out_lineality(rows, dim, project_always);
+  return rows;
+}
+
+// The rays of a run on rows projected as in Rows, embedded in R^dim.
+template <class T>
+DDResult<T> embedded(const DDResult<T>& r, const std::vector<std::size_t>& columns,
+                             std::size_t dim) {
+  DDResult<T> out;
+  out.dim = dim;
+  const std::size_t n = r.ray_count();
+  out.rays.assign(n * dim, T(0));
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < columns.size(); ++j)
+      out.rays[i * dim + columns[j]] = r.rays[i * columns.size() + j];
+  return out;
+}
+
+// The canonical form in T, or in the next wider arithmetic when a number does not fit.
+// With many lines (canonical_from_rows) or the lineality space projected out, it comes
+// from the rows' echelon form, else from the lines. Without lines it needs no arithmetic
+// but gcds; with lines projected off through their Gram matrix, 64-bit numbers go to 128
+// bits at once (the projections multiply them by squared norms).
+template <class T>
+SpanForm canonical(std::size_t dim, DDResult<T>& r, const Rows<T>& rows) {
+  using Canonical = MachineCanonical<T>;
+  const bool from_rows = rows.echelon || canonical_from_rows(r.line_count(), dim);
+  const auto attempt = [&](Canonical& canon) {
+    canon.set_dim(dim);
+    if (rows.echelon) {
+      DDResult<T> rays = embedded(r, rows.columns, dim);
+      return canon(rays, *rows.echelon);
+    }
+    if (!from_rows) return canon(r);
+    const RowEchelon<T> e = Canonical::row_echelon_from_right(rows.data.data(), rows.count, dim);
+    if (e.rank() + r.line_count() != dim)
+      throw std::logic_error("conversion: the rows' kernel is not the lineality space");
+    return canon(r, e);
+  };
+  if constexpr (std::is_same_v<T, mpz_class>) {
+    Canonical canon;
+    return attempt(canon);
+  } else {
+    thread_local Canonical canon;  // its buffers reused, as the DD's
+    using W = typename Wider<T>::type;
+    if (!std::is_same_v<T, std::int64_t> || r.line_count() == 0 || from_rows) {
+      try {
+        return attempt(canon);
+      } catch (const Overflow&) {
+      }
+    }
+    DDResult<W> wide;
+    wide.dim = r.dim;
+    wide.rays = widened<W>(r.rays);
+    wide.lines = widened<W>(r.lines);
+    return canonical<W>(dim, wide, widened_rows<W>(rows));
+  }
+}
+
+}  // namespace polycone::detail
