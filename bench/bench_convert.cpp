@@ -2,9 +2,12 @@
 // double and GMP, on the same inputs in the same run, and prints the ratios.
 //
 // Benchmarks record; they never fail on time. The exit code is nonzero only for a usage
-// error or an unwritable --markdown file.
+// error, an unwritable --markdown file, or (--float-check) a verified answer that differs
+// from the exact one.
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <map>
 #include <regex>
@@ -17,6 +20,7 @@
 
 #include "cdd_runner.hpp"
 #include "instances.hpp"
+#include "polycone/cone/float_verification.hpp"
 #include "polycone/io/cdd_cone.hpp"
 #include "polycone/io/cdd_format.hpp"
 #include "polycone_runner.hpp"
@@ -37,6 +41,9 @@ constexpr const char* kUsage =
     "  --markdown FILE      also write the table, geometric means and disagreements\n"
     "  --write-instances DIR  write the selected inputs as cdd .ine/.ext files and exit\n"
     "  --list               list the selected instances and exit\n"
+    "  --float-check        instead: the exact conversion, the double path, and the double\n"
+    "                       path verified exactly (float_verification.hpp) on each instance:\n"
+    "                       times, and whether the double answer was certified or why not\n"
     "env: BENCH_TARGET (seconds of timed batches, 0.3), BENCH_LONG (single sample above,\n"
     "     1.0), CDD_ROWSCALE=0 (no row scaling for cdd_f), as in /work/shared/bench.\n";
 
@@ -48,6 +55,7 @@ struct Options {
   std::string markdown;
   std::string write_dir;
   bool list = false;
+  bool float_check = false;
   std::string command_line;
 };
 
@@ -77,6 +85,8 @@ Options parse(int argc, char** argv) {
       o.write_dir = value(i);
     } else if (a == "--list") {
       o.list = true;
+    } else if (a == "--float-check") {
+      o.float_check = true;
     } else if (a == "--tools") {
       o.tools.clear();
       std::stringstream ss(value(i));
@@ -130,6 +140,116 @@ void write_instance(const std::string& dir, const InstanceSpec& spec, const Inst
   if (!out) usage_error("cannot write " + path);
 }
 
+// ---- --float-check ----------------------------------------------------------------
+
+std::vector<std::vector<double>> as_double(const Matrix& m) {
+  std::vector<std::vector<double>> out(m.size());
+  for (std::size_t i = 0; i < m.size(); ++i)
+    for (const auto& x : m[i]) out[i].push_back(x.get_d());
+  return out;
+}
+
+// The kind of a failure message of the verification, for the summary.
+std::string failure_kind(const std::string& failure) {
+  for (const char* kind : {"degenerate", "not in the cone", "incomplete", "rank", "lineality",
+                           "stopped", "found no", "cannot take"})
+    if (failure.find(kind) != std::string::npos) return kind;
+  return failure;
+}
+
+// The cost of the double path verified exactly against the exact conversion, and how often
+// the verification declines (then the answer is the exact conversion's, after the double
+// path and the check).
+int run_float_check(const Options& opt, const std::vector<InstanceSpec>& specs,
+                    const TimingConfig& config) {
+  std::ostringstream out;
+  out << "Command: `" << opt.command_line << "`\n\n"
+      << "| instance | dir | D | m_in | n_out | exact | float | verified | verified/exact | "
+         "verification |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  std::cout << out.str() << std::flush;
+  std::map<std::string, int> outcomes;
+  double log_all = 0, log_certified = 0;
+  int n_all = 0, n_certified = 0, wrong = 0;
+  for (std::size_t k = 0; k < specs.size(); ++k) {
+    const InstanceSpec& spec = specs[k];
+    std::cerr << "[" << k + 1 << "/" << specs.size() << "] " << spec.name << " "
+              << direction_name(spec.direction) << std::endl;
+    const Instance in = spec.build();
+    const bool h = in.direction == Direction::h_to_v;
+    const FloatFaceForm float_face{in.face.dim, as_double(in.face.inequalities),
+                                   as_double(in.face.equalities)};
+    const FloatSpanForm float_span{in.span.dim, as_double(in.span.rays), as_double(in.span.lines)};
+    SpanForm exact_span, verified_span;
+    FaceForm exact_face, verified_face;
+    FloatVerification report;
+    std::size_t n_out = 0;
+    const auto timed = [](auto&& f) {
+      const double start = now_seconds();
+      f();
+      return now_seconds() - start;
+    };
+    const auto exact = [&] {
+      return timed([&] {
+        if (h) exact_span = to_span_form(in.face);
+        else exact_face = to_face_form(in.span);
+      });
+    };
+    const auto floating = [&] {
+      return timed([&] {
+        if (h) n_out = to_span_form_float(float_face).rays.size();
+        else n_out = to_face_form_float(float_span).inequalities.size();
+      });
+    };
+    const auto verified = [&] {
+      return timed([&] {
+        if (h) verified_span = to_span_form_verified_float(in.face, {}, {}, &report);
+        else verified_face = to_face_form_verified_float(in.span, {}, {}, &report);
+      });
+    };
+    const Timing te = measure(exact, exact(), config);
+    const Timing tf = measure(floating, floating(), config);
+    const Timing tv = measure(verified, verified(), config);
+    const bool same = h ? verified_span.rays == exact_span.rays && verified_span.lines == exact_span.lines
+                        : verified_face.inequalities == exact_face.inequalities &&
+                              verified_face.equalities == exact_face.equalities;
+    wrong += !same;
+    const std::string outcome = report.certified ? "certified" : failure_kind(report.failure);
+    ++outcomes[outcome];
+    const double ratio = tv.median_seconds / te.median_seconds;
+    log_all += std::log(ratio);
+    ++n_all;
+    if (report.certified) log_certified += std::log(ratio), ++n_certified;
+    std::ostringstream row;
+    row << "| " << spec.name << " | " << direction_name(in.direction) << " | " << in.dim() << " | "
+        << in.input_rows() << " | " << (h ? exact_span.rays.size() : exact_face.inequalities.size())
+        << " | " << format_time(te.median_seconds) << " | " << format_time(tf.median_seconds)
+        << " | " << format_time(tv.median_seconds) << " | " << std::setprecision(3) << ratio
+        << " | " << (same ? "" : "ANSWER DIFFERS! ")
+        << (report.certified ? "certified" : "declined: " + report.failure) << " |\n";
+    std::cout << row.str() << std::flush;
+    out << row.str();
+  }
+  std::ostringstream tail;
+  tail << "\nOutcomes over " << n_all << " instances:";
+  for (const auto& [what, count] : outcomes) tail << " " << what << " " << count << ";";
+  tail << "\nGeometric mean of verified / exact: " << std::setprecision(3)
+       << std::exp(log_all / std::max(n_all, 1)) << " over all, "
+       << (n_certified ? std::exp(log_certified / n_certified) : 0.0) << " over the "
+       << n_certified << " certified.\n"
+       << "Answers different from the exact conversion's: " << wrong << "\n";
+  std::cout << tail.str();
+  out << tail.str();
+  if (!opt.markdown.empty()) {
+    std::ofstream md(opt.markdown);
+    md << out.str();
+    if (!md) {
+      std::cerr << "bench_convert: cannot write " << opt.markdown << "\n";
+      return 1;
+    }
+  }
+  return wrong == 0 ? 0 : 1;
+}
+
 int run(const Options& opt) {
   const TimingConfig config = TimingConfig::from_environment();
   const std::regex filter(opt.filter);
@@ -147,6 +267,8 @@ int run(const Options& opt) {
     std::cout << "wrote " << specs.size() << " files to " << opt.write_dir << "\n";
     return 0;
   }
+
+  if (opt.float_check) return run_float_check(opt, specs, config);
 
   std::ostringstream head;
   head << "Command: `" << opt.command_line << "`\n\n"

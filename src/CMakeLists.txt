@@ -7,6 +7,7 @@ add_library(polycone
   cone/forms.cpp
   cone/double_description.cpp
   cone/conversion.cpp
+  cone/float_verification.cpp
   cone/cone.cpp
   cone/operations.cpp
   cone/decisions.cpp

@@ -1,4 +1,5 @@
 // `polycone convert`: face form <-> span form of a cdd file (CONVENTIONS.md 4).
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -12,6 +13,7 @@
 #include "command.hpp"
 #include "exit_codes.hpp"
 #include "polycone/cone/conversion.hpp"
+#include "polycone/cone/float_verification.hpp"
 #include "polycone/errors.hpp"
 #include "polycone/io/cdd_cone.hpp"
 #include "polycone/io/cdd_format.hpp"
@@ -27,12 +29,33 @@ struct ConvertArgs {
   bool benchmark = false;
 };
 
+// --float prints the double-precision answer only once it is verified exactly, in exact
+// numbers (number type real unless a polytope's vertex is a fraction); when it cannot be,
+// it says why on stderr and prints the exact answer (float_verification.hpp).
+CddMatrix convert_float_verified(const ConvertArgs& args, const CddMatrix& input) {
+  FloatOptions options;
+  options.max_rays = args.max_rays;
+  ConversionOptions exact;
+  exact.max_rays = args.max_rays;
+  FloatVerification check;
+  const bool hom = is_homogeneous(input);
+  CddMatrix out =
+      input.representation == Representation::H
+          ? cdd_matrix_of(to_span_form_verified_float(face_form_of(input), options, exact, &check), hom)
+          : cdd_matrix_of(to_face_form_verified_float(span_form_of(input), options, exact, &check), hom);
+  if (!check.certified && !args.benchmark)
+    std::cerr << "polycone: note: --float: printing the exact answer, the double-precision one "
+                 "was not verified: "
+              << check.failure << "\n";
+  const bool integral = std::all_of(out.rows.begin(), out.rows.end(), [](const auto& row) {
+    return std::all_of(row.begin(), row.end(), [](const Rational& x) { return x.get_den() == 1; });
+  });
+  if (integral) out.number_type = NumberType::real;
+  return out;
+}
+
 CddMatrix convert_unnamed(const ConvertArgs& args, const CddMatrix& input) {
-  if (args.use_float) {
-    FloatOptions options;
-    options.max_rays = args.max_rays;
-    return convert_float(input, options);
-  }
+  if (args.use_float) return convert_float_verified(args, input);
   ConversionOptions options;
   options.max_rays = args.max_rays;
   return convert(input, options);
@@ -162,7 +185,8 @@ Command add_convert_command(CLI::App& parent) {
       "(V-representation, .ext); the result is minimal and written in cdd format.");
   app->add_option("FILE", args->file, "Input file in cddlib's .ine / .ext format")->required();
   app->add_flag("--float", args->use_float,
-                "Compute in double precision (output number type real) instead of exactly");
+                "Compute in double precision, and print the answer once verified exactly (else "
+                "say why on stderr and print the exact answer)");
   CLI::Option* output =
       app->add_option("-o,--output", args->output, "Write the result to OUT instead of stdout")
           ->option_text("OUT");

@@ -12,4 +12,5 @@ polycone_add_test(test_cone_union test_cone_union.cpp)
 polycone_add_test(test_arithmetic_kernels test_arithmetic_kernels.cpp)
 # white-box: the library's internal kernels
 target_include_directories(test_arithmetic_kernels PRIVATE ${PROJECT_SOURCE_DIR}/src)
+polycone_add_test(test_float_verification test_float_verification.cpp)
 polycone_add_test(test_conversion_lineality test_conversion_lineality.cpp LIBS polycone_test_support)
