@@ -30,8 +30,8 @@ struct ConvertArgs {
 };
 
 // --float prints the double-precision answer only once it is verified exactly, in exact
-// numbers (number type real unless a polytope's vertex is a fraction); when it cannot be,
-// it says why on stderr and prints the exact answer (float_verification.hpp).
+// numbers (number type real when a double holds each exactly); when it cannot be, it says
+// why on stderr and prints the exact answer (float_verification.hpp).
 CddMatrix convert_float_verified(const ConvertArgs& args, const CddMatrix& input) {
   FloatOptions options;
   options.max_rays = args.max_rays;
@@ -47,10 +47,14 @@ CddMatrix convert_float_verified(const ConvertArgs& args, const CddMatrix& input
     std::cerr << "polycone: note: --float: printing the exact answer, the double-precision one "
                  "was not verified: "
               << check.failure << "\n";
-  const bool integral = std::all_of(out.rows.begin(), out.rows.end(), [](const auto& row) {
-    return std::all_of(row.begin(), row.end(), [](const Rational& x) { return x.get_den() == 1; });
+  // real prints a number as the nearest double: exact for integers up to 2^53 only
+  const Integer exact_in_double = Integer(1) << 53;
+  const bool doubles = std::all_of(out.rows.begin(), out.rows.end(), [&](const auto& row) {
+    return std::all_of(row.begin(), row.end(), [&](const Rational& x) {
+      return x.get_den() == 1 && abs(x.get_num()) <= exact_in_double;
+    });
   });
-  if (integral) out.number_type = NumberType::real;
+  if (doubles) out.number_type = NumberType::real;
   return out;
 }
 
