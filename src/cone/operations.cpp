@@ -48,6 +48,8 @@ Cone convex_sum(const Cone& a, const Cone& b) {
 }
 
 std::size_t dimension(const Cone& c) {
+  // the minimal span form's rays are orthogonal to its lines: the ranks add up
+  if (c.has_minimal_span()) return c.span().lines.size() + rank(c.span().rays, c.ambient_dim());
   const SpanForm& s = some_span(c);
   Matrix all = s.rays;
   append(all, s.lines);
@@ -55,6 +57,9 @@ std::size_t dimension(const Cone& c) {
 }
 
 Matrix lineality_space(const Cone& c) {
+  // the minimal span form's lines are the canonical basis already; else the kernel of the
+  // face form's rows costs no conversion
+  if (c.has_minimal_span()) return c.span().lines;
   if (const FaceForm* f = c.stored_face()) {
     Matrix rows = f->inequalities;
     append(rows, f->equalities);

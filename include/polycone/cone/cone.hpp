@@ -42,6 +42,8 @@ class Cone {
   /// when the cone holds only the other form. Decisions use these to avoid conversions.
   const FaceForm* stored_face() const noexcept { return face_ ? &*face_ : nullptr; }
   const SpanForm* stored_span() const noexcept { return span_ ? &*span_ : nullptr; }
+  /// Is the span form held now the minimal one (computed, or given as minimal)?
+  bool has_minimal_span() const noexcept { return span_ && span_minimal_; }
 
   /// Invariant check for tests: every stored vector has length ambient_dim(), and when
   /// both forms are stored, every ray and line satisfies every row.

@@ -19,8 +19,9 @@ Cone convex_sum(const Cone& a, const Cone& b);
 /// The dimension of the linear hull of the cone (the rank of its span form).
 std::size_t dimension(const Cone& c);
 
-/// A canonical basis of the lineality space, the largest subspace in the cone. From a
-/// face form it is the kernel of the rows, with no conversion.
+/// A canonical basis of the lineality space, the largest subspace in the cone: the minimal
+/// span form's lines when the cone holds it, else from a face form the kernel of the rows,
+/// with no conversion.
 Matrix lineality_space(const Cone& c);
 
 /// Does the cone contain no line?
