@@ -190,28 +190,35 @@ int run_float_check(const Options& opt, const std::vector<InstanceSpec>& specs,
     };
     const auto exact = [&] {
       return timed([&] {
-        if (h) exact_span = to_span_form(in.face);
-        else exact_face = to_face_form(in.span);
+        if (h)
+          exact_span = to_span_form(in.face);
+        else
+          exact_face = to_face_form(in.span);
       });
     };
     const auto floating = [&] {
       return timed([&] {
-        if (h) n_out = to_span_form_float(float_face).rays.size();
-        else n_out = to_face_form_float(float_span).inequalities.size();
+        if (h)
+          n_out = to_span_form_float(float_face).rays.size();
+        else
+          n_out = to_face_form_float(float_span).inequalities.size();
       });
     };
     const auto verified = [&] {
       return timed([&] {
-        if (h) verified_span = to_span_form_verified_float(in.face, {}, {}, &report);
-        else verified_face = to_face_form_verified_float(in.span, {}, {}, &report);
+        if (h)
+          verified_span = to_span_form_verified_float(in.face, {}, {}, &report);
+        else
+          verified_face = to_face_form_verified_float(in.span, {}, {}, &report);
       });
     };
     const Timing te = measure(exact, exact(), config);
     const Timing tf = measure(floating, floating(), config);
     const Timing tv = measure(verified, verified(), config);
-    const bool same = h ? verified_span.rays == exact_span.rays && verified_span.lines == exact_span.lines
-                        : verified_face.inequalities == exact_face.inequalities &&
-                              verified_face.equalities == exact_face.equalities;
+    const bool same =
+        h ? verified_span.rays == exact_span.rays && verified_span.lines == exact_span.lines
+          : verified_face.inequalities == exact_face.inequalities &&
+                verified_face.equalities == exact_face.equalities;
     wrong += !same;
     const std::string outcome = report.certified ? "certified" : failure_kind(report.failure);
     ++outcomes[outcome];
@@ -234,8 +241,8 @@ int run_float_check(const Options& opt, const std::vector<InstanceSpec>& specs,
   for (const auto& [what, count] : outcomes) tail << " " << what << " " << count << ";";
   tail << "\nGeometric mean of verified / exact: " << std::setprecision(3)
        << std::exp(log_all / std::max(n_all, 1)) << " over all, "
-       << (n_certified ? std::exp(log_certified / n_certified) : 0.0) << " over the "
-       << n_certified << " certified.\n"
+       << (n_certified ? std::exp(log_certified / n_certified) : 0.0) << " over the " << n_certified
+       << " certified.\n"
        << "Answers different from the exact conversion's: " << wrong << "\n";
   std::cout << tail.str();
   out << tail.str();

@@ -567,7 +567,8 @@ std::vector<InstanceSpec> all_instances(bool quick) {
   // half-space in R^1999 (one ray and 1998 lines: `polycone info` converts it back).
   const std::vector<std::pair<long, long>> lineality_h =
       quick ? std::vector<std::pair<long, long>>{{100, 5}}
-            : std::vector<std::pair<long, long>>{{100, 5}, {200, 10}, {500, 20}, {1000, 10}, {1999, 1}};
+            : std::vector<std::pair<long, long>>{
+                  {100, 5}, {200, 10}, {500, 20}, {1000, 10}, {1999, 1}};
   for (auto [d, m] : lineality_h)
     add(format_name("lin_d%04ld_m%03ld", d, m), "lineality", h, ud(m), [=] {
       return from_face(FaceForm{ud(d), lineality_rows(d, m), {}});

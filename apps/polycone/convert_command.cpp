@@ -38,11 +38,14 @@ CddMatrix convert_float_verified(const ConvertArgs& args, const CddMatrix& input
   ConversionOptions exact;
   exact.max_rays = args.max_rays;
   FloatVerification check;
-  const bool hom = is_homogeneous(input);
-  CddMatrix out =
-      input.representation == Representation::H
-          ? cdd_matrix_of(to_span_form_verified_float(face_form_of(input), options, exact, &check), hom)
-          : cdd_matrix_of(to_face_form_verified_float(span_form_of(input), options, exact, &check), hom);
+  CddMatrix out;
+  if (input.representation == Representation::H) {
+    const SpanForm s = to_span_form_verified_float(face_form_of(input), options, exact, &check);
+    out = cdd_matrix_of(s, is_homogeneous(input));
+  } else {
+    const FaceForm f = to_face_form_verified_float(span_form_of(input), options, exact, &check);
+    out = cdd_matrix_of(f, is_homogeneous(input));
+  }
   if (!check.certified && !args.benchmark)
     std::cerr << "polycone: note: --float: printing the exact answer, the double-precision one "
                  "was not verified: "

@@ -259,7 +259,8 @@ class MachineCanonical {
                 aug_.begin() + static_cast<std::ptrdiff_t>(i * w));
       aug_[i * w + k] = dot(b + i * d_, v);
     }
-    if (gauss_jordan(aug_.data(), k, w, k, solve_pivots_) != k) throw Overflow{};  // G is invertible
+    if (gauss_jordan(aug_.data(), k, w, k, solve_pivots_) != k)
+      throw Overflow{};  // G is invertible
     // row i is [g_i e_i | g_i c_i]
     T lcm = 1;
     for (std::size_t i = 0; i < k; ++i) {
@@ -310,7 +311,7 @@ class MachineCanonical {
   }
 
   std::size_t d_;
-  std::size_t k_ = 0;              // lines in basis_
+  std::size_t k_ = 0;     // lines in basis_
   std::vector<T> basis_;  // the lineality space's RREF, k_ x d_
   std::vector<T> copy_, gram_, aug_;
   std::vector<T>* rays_ = nullptr;

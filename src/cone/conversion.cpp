@@ -11,14 +11,14 @@ namespace polycone {
 namespace {
 
 using detail::Arith;
-using detail::Overflow;
-using detail::Rows;
-using detail::RowsRef;
-using detail::Wider;
 using detail::canonical;
 using detail::insertion_order;
+using detail::Overflow;
 using detail::prepare;
+using detail::Rows;
+using detail::RowsRef;
 using detail::widened_rows;
+using detail::Wider;
 
 template <class T>
 constexpr ArithmeticUsed arithmetic_name() {
@@ -38,8 +38,7 @@ SpanForm run(detail::DoubleDescription<T>& dd, const Rows<T>& rows, std::size_t 
              std::size_t from, ConversionStats& st) {
   std::size_t i = from;
   try {
-    for (; i < rows.count; ++i)
-      dd.add_row(rows.data.data() + i * rows.dd_dim, i < rows.equalities);
+    for (; i < rows.count; ++i) dd.add_row(rows.data.data() + i * rows.dd_dim, i < rows.equalities);
   } catch (const Overflow&) {
     if constexpr (std::is_same_v<T, mpz_class>) {
       throw;  // not thrown by GMP arithmetic

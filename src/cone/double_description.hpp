@@ -121,9 +121,15 @@ class DoubleDescription {
   /// S: every step is all-or-nothing, so the state is that before the failed row).
   template <class S>
   DoubleDescription(DoubleDescription<S>&& from, const Arith<T>& ar)
-      : d_(from.d_), words_(from.words_), ar_(ar), max_rays_(from.max_rays_),
-        step_(from.step_), peak_(from.peak_), nl_(from.nl_),
-        line_slot_(std::move(from.line_slot_)), z_(std::move(from.z_)) {
+      : d_(from.d_),
+        words_(from.words_),
+        ar_(ar),
+        max_rays_(from.max_rays_),
+        step_(from.step_),
+        peak_(from.peak_),
+        nl_(from.nl_),
+        line_slot_(std::move(from.line_slot_)),
+        z_(std::move(from.z_)) {
     lines_ = widened<T>(from.lines_);
     x_ = widened<T>(from.x_);
     common_.resize(words_);
@@ -211,10 +217,12 @@ class DoubleDescription {
     // commit
     for (std::size_t k = 0; k < changed_lines_.size(); ++k)
       std::swap_ranges(nx_.begin() + static_cast<std::ptrdiff_t>(k * d_),
-                       nx_.begin() + static_cast<std::ptrdiff_t>((k + 1) * d_), line(changed_lines_[k]));
+                       nx_.begin() + static_cast<std::ptrdiff_t>((k + 1) * d_),
+                       line(changed_lines_[k]));
     for (std::size_t k = 0; k < changed_rays_.size(); ++k)
       std::swap_ranges(kx_.begin() + static_cast<std::ptrdiff_t>(k * d_),
-                       kx_.begin() + static_cast<std::ptrdiff_t>((k + 1) * d_), ray(changed_rays_[k]));
+                       kx_.begin() + static_cast<std::ptrdiff_t>((k + 1) * d_),
+                       ray(changed_rays_[k]));
     line_slot_.erase(line_slot_.begin() + static_cast<std::ptrdiff_t>(best));
     --nl_;
     for (std::size_t i = 0; i < n; ++i) set_bit(zset(i), bit);
@@ -621,7 +629,7 @@ class DoubleDescription {
   std::size_t max_rays_ = 0;
   std::size_t step_ = 0;
   std::size_t peak_ = 0;
-  std::vector<T> lines_;           // d_ slots of d_ entries
+  std::vector<T> lines_;  // d_ slots of d_ entries
   std::size_t nl_ = 0;
   std::vector<std::size_t> line_slot_;  // the lines in their order: line i is slot line_slot_[i]
   std::vector<std::vector<std::uint32_t>> columns_;  // see index_columns

@@ -87,8 +87,8 @@ struct Rows {
 
 template <class W, class T>
 Rows<W> widened_rows(const Rows<T>& rows) {
-  Rows<W> w{widened<W>(rows.data), rows.equalities, rows.count, rows.dd_dim,
-            rows.columns, std::nullopt};
+  Rows<W> w{widened<W>(rows.data), rows.equalities, rows.count,
+            rows.dd_dim,           rows.columns,    std::nullopt};
   if (rows.echelon) w.echelon = widened<W>(*rows.echelon);
   return w;
 }
@@ -106,8 +106,7 @@ struct RowsRef {
 template <class T>
 void project_out_lineality(Rows<T>& rows, std::size_t dim, bool always = false) {
   if (!always && (rows.count == 0 || 2 * rows.count >= dim)) return;
-  RowEchelon<T> e =
-      MachineCanonical<T>::row_echelon_from_right(rows.data.data(), rows.count, dim);
+  RowEchelon<T> e = MachineCanonical<T>::row_echelon_from_right(rows.data.data(), rows.count, dim);
   const std::size_t r = e.rank();
   if (r == 0 && !always) return;  // every row is zero: nothing to project out
   rows.columns = e.pivots;
@@ -115,7 +114,8 @@ void project_out_lineality(Rows<T>& rows, std::size_t dim, bool always = false) 
   std::vector<T> restricted(rows.count * r);
   const Arith<T> ar{};
   for (std::size_t i = 0; i < rows.count; ++i) {
-    for (std::size_t j = 0; j < r; ++j) restricted[i * r + j] = rows.data[i * dim + rows.columns[j]];
+    for (std::size_t j = 0; j < r; ++j)
+      restricted[i * r + j] = rows.data[i * dim + rows.columns[j]];
     ar.normalize(restricted.data() + i * r, r);
   }
   rows.data = std::move(restricted);
@@ -144,7 +144,7 @@ Rows<T> prepare(const RowsRef& f, RowOrder row_order, bool project_always = fals
 // The rays of a run on rows projected as in Rows, embedded in R^dim.
 template <class T>
 DDResult<T> embedded(const DDResult<T>& r, const std::vector<std::size_t>& columns,
-                             std::size_t dim) {
+                     std::size_t dim) {
   DDResult<T> out;
   out.dim = dim;
   const std::size_t n = r.ray_count();

@@ -98,7 +98,8 @@ class Certifier {
     detail::DDResult<T> unique;
     unique.dim = r;
     for (std::size_t i : kept)
-      unique.rays.insert(unique.rays.end(), result.rays.begin() + static_cast<std::ptrdiff_t>(i * r),
+      unique.rays.insert(unique.rays.end(),
+                         result.rays.begin() + static_cast<std::ptrdiff_t>(i * r),
                          result.rays.begin() + static_cast<std::ptrdiff_t>((i + 1) * r));
     return detail::canonical<T>(d, unique, rows_);
   }
@@ -298,7 +299,8 @@ SpanForm verified(const RowsRef& f, const FloatOptions& options, const char* nou
   try {
     const FloatSpanForm answer = to_span_form_float(
         FloatFaceForm{f.dim, to_double(f.inequalities), to_double(f.equalities)}, options);
-    if (std::optional<SpanForm> s = verify(f, answer, options.eps, noun, report)) return *std::move(s);
+    if (std::optional<SpanForm> s = verify(f, answer, options.eps, noun, report))
+      return *std::move(s);
   } catch (const LimitError& e) {
     report = {false, std::string("the double path stopped: ") + e.what()};
   } catch (const InputError& e) {  // a number too large for a double
@@ -310,8 +312,7 @@ SpanForm verified(const RowsRef& f, const FloatOptions& options, const char* nou
 }  // namespace
 
 SpanForm to_span_form_verified_float(const FaceForm& face, const FloatOptions& options,
-                                     const ConversionOptions& exact,
-                                     FloatVerification* report) {
+                                     const ConversionOptions& exact, FloatVerification* report) {
   validate(face);
   FloatVerification local;
   return verified(RowsRef{face.dim, face.inequalities, face.equalities}, options, "ray",
@@ -319,16 +320,15 @@ SpanForm to_span_form_verified_float(const FaceForm& face, const FloatOptions& o
 }
 
 FaceForm to_face_form_verified_float(const SpanForm& span, const FloatOptions& options,
-                                     const ConversionOptions& exact,
-                                     FloatVerification* report) {
+                                     const ConversionOptions& exact, FloatVerification* report) {
   validate(span);
   FloatVerification local;
   // the polar: the generators are the rows, the lines its equalities (as to_face_form)
-  SpanForm polar = verified(RowsRef{span.dim, span.rays, span.lines}, options, "facet",
-                            report ? *report : local, [&] {
-                              FaceForm f = to_face_form(span, exact);
-                              return SpanForm{f.dim, std::move(f.inequalities), std::move(f.equalities)};
-                            });
+  SpanForm polar = verified(
+      RowsRef{span.dim, span.rays, span.lines}, options, "facet", report ? *report : local, [&] {
+        FaceForm f = to_face_form(span, exact);
+        return SpanForm{f.dim, std::move(f.inequalities), std::move(f.equalities)};
+      });
   return FaceForm{polar.dim, std::move(polar.rays), std::move(polar.lines)};
 }
 

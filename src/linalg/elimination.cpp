@@ -113,7 +113,8 @@ Matrix nullspace(const Matrix& rows, std::size_t dim) {
     if (is_pivot[f]) continue;
     Integer lcm = 1;
     for (std::size_t i = 0; i < e.rows.size(); ++i)
-      if (sgn(e.rows[i][f]) != 0) mpz_lcm(lcm.get_mpz_t(), lcm.get_mpz_t(), e.rows[i][e.pivots[i]].get_mpz_t());
+      if (sgn(e.rows[i][f]) != 0)
+        mpz_lcm(lcm.get_mpz_t(), lcm.get_mpz_t(), e.rows[i][e.pivots[i]].get_mpz_t());
     Vector v(dim);  // zeros, allocating nothing
     v[f] = lcm;
     for (std::size_t i = 0; i < e.rows.size(); ++i) {

@@ -163,7 +163,8 @@ TEST(ArithmeticKernels, CanonicalFormFromTheRowsEqualsTheOneFromTheLines) {
       DDResult<std::int64_t> r64;
       r64.dim = dim;
       for (const auto& x : from_rows.rays) r64.rays.push_back(x.get_si());
-      const auto e64 = MachineCanonical<std::int64_t>::row_echelon_from_right(flat64.data(), rows.size(), dim);
+      const auto e64 =
+          MachineCanonical<std::int64_t>::row_echelon_from_right(flat64.data(), rows.size(), dim);
       const SpanForm c = MachineCanonical<std::int64_t>(dim)(r64, e64);
       ASSERT_EQ(c.lines, b.lines) << k;
       ASSERT_EQ(c.rays, b.rays) << k;

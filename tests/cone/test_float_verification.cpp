@@ -1,13 +1,12 @@
 // The double-precision conversion checked exactly (float_verification.hpp): what it returns
 // is always the exact conversion's answer; it is the double path's answer only when that
 // was certified. The oracle is the exact conversion, itself tested against cddlib.
-#include "polycone/cone/float_verification.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "polycone/cone/conversion.hpp"
+#include "polycone/cone/float_verification.hpp"
 #include "polycone/errors.hpp"
 #include "support/families.hpp"
 #include "support/random_cones.hpp"
@@ -26,7 +25,8 @@ FloatSpanForm float_answer(const FaceForm& f) {
     }
     return out;
   };
-  return to_span_form_float(FloatFaceForm{f.dim, to_double(f.inequalities), to_double(f.equalities)});
+  return to_span_form_float(
+      FloatFaceForm{f.dim, to_double(f.inequalities), to_double(f.equalities)});
 }
 
 TEST(FloatVerification, CyclicPolytopeIsRecomputedExactly) {
@@ -77,7 +77,8 @@ TEST(FloatVerification, SimpleConesAreCertified) {
 TEST(FloatVerification, CertifiedModuloTheLinealitySpace) {
   // a simplicial cone in 3 of 7 dimensions plus an equality: 3 extreme rays modulo a
   // lineality space of dimension 3
-  const FaceForm f{7, {{1, 0, 2, 0, 0, 1, 0}, {0, -1, 1, 0, 3, 0, 0}, {-2, 1, 0, 1, 0, 0, 0}},
+  const FaceForm f{7,
+                   {{1, 0, 2, 0, 0, 1, 0}, {0, -1, 1, 0, 3, 0, 0}, {-2, 1, 0, 1, 0, 0, 0}},
                    {{0, 0, 0, 1, 1, 1, 1}}};
   FloatVerification report;
   const SpanForm s = to_span_form_verified_float(f, {}, {}, &report);
@@ -133,7 +134,8 @@ TEST(FloatVerification, DegenerateRaysAreNotCertified) {
   EXPECT_EQ(s.rays, to_span_form(square).rays);
   // the cone over a square pyramid in R^4: its base facet holds 4 vertices (a simple facet
   // 3), so it is not certified, and the exact answer is returned
-  const SpanForm pyramid{4, {{1, 1, 0, 1}, {1, -1, 0, 1}, {-1, 1, 0, 1}, {-1, -1, 0, 1}, {0, 0, 1, 1}}, {}};
+  const SpanForm pyramid{
+      4, {{1, 1, 0, 1}, {1, -1, 0, 1}, {-1, 1, 0, 1}, {-1, -1, 0, 1}, {0, 0, 1, 1}}, {}};
   const FaceForm f = to_face_form_verified_float(pyramid, {}, {}, &report);
   EXPECT_FALSE(report.certified);
   EXPECT_NE(report.failure.find("degenerate"), std::string::npos) << report.failure;

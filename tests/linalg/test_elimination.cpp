@@ -1,9 +1,9 @@
-#include "polycone/linalg/elimination.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
+
+#include "polycone/linalg/elimination.hpp"
 
 namespace polycone {
 namespace {
