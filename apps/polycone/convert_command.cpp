@@ -1,4 +1,5 @@
 // `polycone convert`: face form <-> span form of a cdd file (CONVENTIONS.md 4).
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -13,6 +14,7 @@
 #include "cone_io.hpp"
 #include "exit_codes.hpp"
 #include "polycone/cone/conversion.hpp"
+#include "polycone/cone/float_verification.hpp"
 #include "polycone/errors.hpp"
 #include "polycone/io/cdd_cone.hpp"
 #include "polycone/io/cdd_format.hpp"
@@ -28,12 +30,40 @@ struct ConvertArgs {
   bool benchmark = false;
 };
 
-CddMatrix convert_unnamed(const ConvertArgs& args, const CddMatrix& input) {
-  if (args.use_float) {
-    FloatOptions options;
-    options.max_rays = args.max_rays;
-    return convert_float(input, options);
+// --float prints the double-precision answer only once it is verified exactly, in exact
+// numbers (number type real when a double holds each exactly); when it cannot be, it says
+// why on stderr and prints the exact answer (float_verification.hpp).
+CddMatrix convert_float_verified(const ConvertArgs& args, const CddMatrix& input) {
+  FloatOptions options;
+  options.max_rays = args.max_rays;
+  ConversionOptions exact;
+  exact.max_rays = args.max_rays;
+  FloatVerification check;
+  CddMatrix out;
+  if (input.representation == Representation::H) {
+    const SpanForm s = to_span_form_verified_float(face_form_of(input), options, exact, &check);
+    out = cdd_matrix_of(s, is_homogeneous(input));
+  } else {
+    const FaceForm f = to_face_form_verified_float(span_form_of(input), options, exact, &check);
+    out = cdd_matrix_of(f, is_homogeneous(input));
   }
+  if (!check.certified && !args.benchmark)
+    std::cerr << "polycone: note: --float: printing the exact answer, the double-precision one "
+                 "was not verified: "
+              << check.failure << "\n";
+  // real prints a number as the nearest double: exact for integers up to 2^53 only
+  const Integer exact_in_double = Integer(1) << 53;
+  const bool doubles = std::all_of(out.rows.begin(), out.rows.end(), [&](const auto& row) {
+    return std::all_of(row.begin(), row.end(), [&](const Rational& x) {
+      return x.get_den() == 1 && abs(x.get_num()) <= exact_in_double;
+    });
+  });
+  if (doubles) out.number_type = NumberType::real;
+  return out;
+}
+
+CddMatrix convert_unnamed(const ConvertArgs& args, const CddMatrix& input) {
+  if (args.use_float) return convert_float_verified(args, input);
   ConversionOptions options;
   options.max_rays = args.max_rays;
   return convert(input, options);
@@ -166,7 +196,8 @@ Command add_convert_command(CLI::App& parent) {
                   "Input file in cddlib's .ine / .ext format; - reads the standard input")
       ->required();
   app->add_flag("--float", args->use_float,
-                "Compute in double precision (output number type real) instead of exactly");
+                "Compute in double precision, and print the answer once verified exactly (else "
+                "say why on stderr and print the exact answer)");
   CLI::Option* output = app->add_option("-o,--output", args->output,
                                         "Write the result to OUT instead of stdout (-: stdout)")
                             ->option_text("OUT");
