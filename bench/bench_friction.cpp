@@ -21,46 +21,10 @@
 
 #include "cdd_runner.hpp"
 #include "polycone/analysis/forces.hpp"
+#include "support/random_grasps.hpp"
 
 namespace polycone::bench {
 namespace {
-
-using Q = std::vector<Rational>;
-
-Rational dec3(double v) {
-  Rational q(static_cast<long>(std::llround(v * 1000)), 1000);
-  q.canonicalize();
-  return q;
-}
-
-Scene random_grasp(std::mt19937_64& rng, bool box, std::size_t k) {
-  std::normal_distribution<double> g;
-  Scene s;
-  s.space = Space::spatial;
-  const Rational mu(static_cast<long>(1 + rng() % 8), 10);
-  for (std::size_t i = 0; i < k; ++i) {
-    double x = g(rng), y = g(rng), z = g(rng);
-    const double r = std::sqrt(x * x + y * y + z * z);
-    Q p{dec3(x / r), dec3(y / r), dec3(z / r)};
-    Contact c;
-    if (box) {
-      std::size_t a = 0;
-      for (std::size_t j = 1; j < 3; ++j)
-        if (abs(p[j]) > abs(p[a])) a = j;
-      const Rational side = p[a] > 0 ? 1 : -1;
-      for (std::size_t j = 0; j < 3; ++j) p[j] = j == a ? side : p[j] / abs(p[a]) * Rational(9, 10);
-      Q n{0, 0, 0};
-      n[a] = side;
-      c.normals = {n};
-    } else {
-      c.normals = {p};
-    }
-    c.point = p;
-    c.friction = mu;
-    s.contacts.push_back(c);
-  }
-  return s;
-}
 
 template <class F>
 double seconds_per_call(F f) {
@@ -106,8 +70,8 @@ int main(int argc, char** argv) {
   AnalysisOptions pyramid;
   pyramid.friction_model = AnalysisOptions::FrictionModel::pyramid;
   for (int t = 0; t < grasps; ++t) {
-    const Scene s = spheres3 ? random_grasp(rng, false, 3)
-                             : random_grasp(rng, t % 2 == 1, 3 + static_cast<std::size_t>(t % 4 >= 2));
+    const Scene s = spheres3 ? testing::random_grasp(rng, false, 3)
+                             : testing::random_grasp(rng, t % 2 == 1, 3 + static_cast<std::size_t>(t % 4 >= 2));
     const ForceClosure fc = force_closure(s);
     const ForceClosure fp = force_closure(s, pyramid);
     if (!fc.determined) ++undetermined;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "polycone/contact/friction.hpp"
+#include "choice_walk.hpp"
 #include "polycone/cone/decisions.hpp"
 #include "polycone/cone/operations.hpp"
 #include "polycone/errors.hpp"
@@ -141,53 +142,7 @@ Matrix contact_wrenches(const Scene& scene) {
 
 namespace {
 
-// Depth-first walk over the choices of the "any" contacts' normals. At each node the
-// wrenches so far are tested: if they positively span R^dof (face{W} = {0}), every choice
-// below does too, and the branch is cut with Gordan's certificate (cut(choice, nz)); a leaf
-// that does not is given to open_leaf(choice, wrenches, nz), which returns false to stop.
-template <class Cut, class OpenLeaf>
-std::size_t walk_choices(const ContactWrenches& t, const AnalysisOptions& options, bool certify,
-                         Cut cut, OpenLeaf open_leaf) {
-  std::size_t examined = 0;
-  std::vector<std::size_t> choice;
-  Matrix wrenches = t.common;
-  bool stop = false;
-  auto rec = [&](auto&& self, std::size_t level) -> void {
-    if (stop) return;
-    if (++examined > options.max_pieces)
-      throw LimitError("the contact wrench cone needs more than " +
-                       std::to_string(options.max_pieces) +
-                       " choices of the \"any\" contacts' normals examined; raise the limit "
-                       "(--max-pieces) to go on");
-    check_time_limit("the contact wrench cone");
-    const Cone polar = Cone::from_face(FaceForm{t.dof, wrenches, {}});
-    NonzeroResult nz;
-    if (certify || options.method == Method::lp) {
-      nz = is_nonzero(polar, options.method);
-    } else {
-      const SpanForm& s = polar.span();
-      nz.nonzero = !s.rays.empty() || !s.lines.empty();
-    }
-    if (!nz.nonzero) {
-      cut(choice, std::move(nz));
-      return;
-    }
-    if (level == t.levels.size()) {
-      if (!open_leaf(choice, wrenches, nz)) stop = true;
-      return;
-    }
-    for (std::size_t k = 0; k < t.levels[level].size() && !stop; ++k) {
-      choice.push_back(k);
-      const Matrix& alt = t.levels[level][k];
-      wrenches.insert(wrenches.end(), alt.begin(), alt.end());
-      self(self, level + 1);
-      wrenches.resize(wrenches.size() - alt.size());
-      choice.pop_back();
-    }
-  };
-  rec(rec, 0);
-  return examined;
-}
+constexpr const char* kWhat = "the contact wrench cone";
 
 }  // namespace
 
@@ -197,9 +152,9 @@ Cone contact_wrench_cone(const Scene& scene, const AnalysisOptions& options,
   if (t.levels.empty()) return Cone::from_span(SpanForm{t.dof, t.common, {}});
   // the intersection of the choices' cones: their face rows together (each row once)
   std::set<Vector> rows;
-  walk_choices(
-      t, options, /*certify=*/false, [](const std::vector<std::size_t>&, NonzeroResult&&) {},
-      [&](const std::vector<std::size_t>&, const Matrix& wrenches, const NonzeroResult&) {
+  detail::walk_choices(
+      t, options, /*certify=*/false, kWhat,
+      [&](const std::vector<std::size_t>&, const Cone&, const Matrix& wrenches, const NonzeroResult&) {
         const Cone piece = Cone::from_span(SpanForm{t.dof, wrenches, {}});
         const FaceForm& f = piece.face();
         rows.insert(f.inequalities.begin(), f.inequalities.end());
@@ -208,7 +163,8 @@ Cone contact_wrench_cone(const Scene& scene, const AnalysisOptions& options,
           rows.insert(negated(e));
         }
         return true;
-      });
+      },
+      [](const std::vector<std::size_t>&, NonzeroResult&&) {});
   return Cone::from_face(FaceForm{t.dof, Matrix(rows.begin(), rows.end()), {}});
 }
 
@@ -218,16 +174,16 @@ namespace {
 ForceClosure closure_on(const ContactWrenches& t, const AnalysisOptions& options) {
   ForceClosure out;
   out.closed = true;
-  out.choices_examined = walk_choices(
-      t, options, /*certify=*/true,
-      [&](const std::vector<std::size_t>& choice, NonzeroResult&& nz) {
-        out.certificates.push_back(ClosureCertificate{choice, std::move(nz)});
-      },
-      [&](const std::vector<std::size_t>& choice, const Matrix&, const NonzeroResult& nz) {
+  out.choices_examined = detail::walk_choices(
+      t, options, /*certify=*/true, "force closure",
+      [&](const std::vector<std::size_t>& choice, const Cone&, const Matrix&, const NonzeroResult& nz) {
         out.closed = false;
         out.unbalanced_wrench = nz.element;
         out.unbalanced_choice = choice;
         return false;
+      },
+      [&](const std::vector<std::size_t>& choice, NonzeroResult&& nz) {
+        out.certificates.push_back(ClosureCertificate{choice, std::move(nz)});
       });
   if (!out.closed) out.certificates.clear();
   return out;

@@ -12,6 +12,7 @@
 #include "polycone/linalg/elimination.hpp"
 #include "support/cdd_oracle.hpp"
 #include "support/certificates.hpp"
+#include "support/random_grasps.hpp"
 
 namespace polycone {
 namespace {
@@ -95,6 +96,17 @@ Vector wrench_of(const Q& x, const Q& f) {
   return primitive_integer_vector({f[0], f[1], f[2], m[0], m[1], m[2]});
 }
 
+// Gordan's certificate checked here: positive multipliers sum the rows to 0, rank 6.
+void expect_gordan(const NonzeroResult& r) {
+  EXPECT_EQ(rank(r.rows.inequalities, 6), 6u);
+  Vector sum(6, Integer(0));
+  for (std::size_t i = 0; i < r.rows.inequalities.size(); ++i) {
+    EXPECT_GT(r.inequality_multipliers[i], 0);
+    for (std::size_t j = 0; j < 6; ++j) sum[j] += r.inequality_multipliers[i] * r.rows.inequalities[i][j];
+  }
+  EXPECT_TRUE(testing::is_zero(sum));
+}
+
 // Do the wrenches positively span R^6? face{W} = {0}, by the exact simplex (the verdicts
 // under test decide by conversion: a different code path), its answer checked.
 bool spans(const Matrix& w) {
@@ -103,14 +115,8 @@ bool spans(const Matrix& w) {
   if (r.nonzero) {  // u != 0 with w . u <= 0 for every wrench
     EXPECT_FALSE(testing::is_zero(r.element));
     for (const auto& x : w) EXPECT_LE(dot(x, r.element), 0);
-  } else {  // Gordan: positive multipliers summing the rows to 0, the rows of rank 6
-    EXPECT_EQ(rank(r.rows.inequalities, 6), 6u);
-    Vector sum(6, Integer(0));
-    for (std::size_t i = 0; i < r.rows.inequalities.size(); ++i) {
-      EXPECT_GT(r.inequality_multipliers[i], 0);
-      for (std::size_t j = 0; j < 6; ++j) sum[j] += r.inequality_multipliers[i] * r.rows.inequalities[i][j];
-    }
-    EXPECT_TRUE(testing::is_zero(sum));
+  } else {
+    expect_gordan(r);
   }
   return !r.nonzero;
 }
@@ -134,42 +140,6 @@ int sandwich(const Scene& s) {
   return -1;
 }
 
-Q unit_ish(std::mt19937_64& rng) {  // a random direction, rounded to 3 decimals
-  std::normal_distribution<double> g;
-  double x = g(rng), y = g(rng), z = g(rng);
-  const double r = std::sqrt(x * x + y * y + z * z);
-  auto d3 = [](double v) { Rational q(static_cast<long>(std::llround(v * 1000)), 1000); q.canonicalize(); return q; };
-  return {d3(x / r), d3(y / r), d3(z / r)};
-}
-
-// A sphere (normal = the point) or a box [-1, 1]^3 (normal = the face's) by k fingers.
-Scene random_grasp(std::mt19937_64& rng, bool box, std::size_t k) {
-  Scene s;
-  s.space = Space::spatial;
-  std::uniform_int_distribution<int> mu10(1, 8);
-  const Rational mu(mu10(rng), 10);
-  for (std::size_t i = 0; i < k; ++i) {
-    Contact c;
-    Q p = unit_ish(rng);
-    if (box) {
-      std::size_t a = 0;
-      for (std::size_t j = 1; j < 3; ++j)
-        if (abs(p[j]) > abs(p[a])) a = j;
-      const Rational side = p[a] > 0 ? 1 : -1;
-      for (std::size_t j = 0; j < 3; ++j) p[j] = j == a ? side : p[j] / abs(p[a]) * Rational(9, 10);
-      Q n{0, 0, 0};
-      n[a] = side;
-      c.normals = {n};
-    } else {
-      c.normals = {p};
-    }
-    c.point = p;
-    c.friction = mu;
-    s.contacts.push_back(c);
-  }
-  return s;
-}
-
 void check_certificate(const Scene& s, const ForceClosure& fc) {
   ASSERT_TRUE(fc.determined);
   if (fc.closed) {
@@ -178,16 +148,7 @@ void check_certificate(const Scene& s, const ForceClosure& fc) {
       for (const auto& f : friction_edges(s.space, c.normals[0], *c.friction, fc.friction_edges))
         EXPECT_TRUE(inside(f, c.normals[0], *c.friction));
     ASSERT_FALSE(fc.certificates.empty());
-    for (const auto& cert : fc.certificates) {
-      const NonzeroResult& r = cert.certificate;
-      EXPECT_EQ(rank(r.rows.inequalities, 6), 6u);
-      Vector sum(6, Integer(0));
-      for (std::size_t i = 0; i < r.rows.inequalities.size(); ++i) {
-        EXPECT_GT(r.inequality_multipliers[i], 0);
-        for (std::size_t j = 0; j < 6; ++j) sum[j] += r.inequality_multipliers[i] * r.rows.inequalities[i][j];
-      }
-      EXPECT_TRUE(testing::is_zero(sum));
-    }
+    for (const auto& cert : fc.certificates) expect_gordan(cert.certificate);
   } else {
     // the unbalanced wrench separates every true cone: u . [f; x cross f] = g . f <= 0
     const Vector& u = fc.unbalanced_wrench;
@@ -208,7 +169,7 @@ TEST(CoulombForceClosure, RandomGraspsAgreeWithAFineSandwich) {
   std::mt19937_64 rng(1818);
   int yes = 0, no = 0, pyramid_wrong = 0;
   for (int t = 0; t < 32; ++t) {
-    const Scene s = random_grasp(rng, t % 2 == 1, 3 + static_cast<std::size_t>(t % 4 >= 2));
+    const Scene s = testing::random_grasp(rng, t % 2 == 1, 3 + static_cast<std::size_t>(t % 4 >= 2));
     const ForceClosure fc = force_closure(s);
     check_certificate(s, fc);
     // a disagreement with the sandwich where it decides: "yes" while the circumscribed

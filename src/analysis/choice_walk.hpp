@@ -1,0 +1,69 @@
+#pragma once
+// The tree over the choices of the "any" contacts' normals, walked depth first: one level
+// per "any" contact with several normals, the rows every choice shares at the root. The
+// displacement set walks it with contact vectors as rows (a piece is face{rows}); the
+// statics walk it with contact wrenches (a choice's CWC is span{rows}, so face{rows} is its
+// polar). Either way a branch is cut when face{rows} = {0}: adding rows keeps it {0}.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "polycone/analysis/displacements.hpp"
+#include "polycone/cone/decisions.hpp"
+#include "polycone/errors.hpp"
+#include "polycone/time_limit.hpp"
+
+namespace polycone::detail {
+
+/// Walks `tree` (members dof, common: Matrix, levels: vector of alternatives, each a
+/// Matrix of rows). visit(choice, partial, rows, nz) is called on every leaf where
+/// face{rows} is not {0}, with that cone (its span form computed when the walk converted)
+/// and returns false to stop; prune(choice, nz) on every cut branch, with Gordan's
+/// certificate when `certify` (without it a cut costs no LP). `what` names the work in the
+/// limit's message. Returns the nodes examined.
+/// @throws LimitError past options.max_pieces nodes or the time limit.
+template <class Tree, class Visit, class Prune>
+std::size_t walk_choices(const Tree& tree, const AnalysisOptions& options, bool certify,
+                         const char* what, Visit visit, Prune prune) {
+  std::size_t examined = 0;
+  std::vector<std::size_t> choice;
+  Matrix rows = tree.common;
+  bool stop = false;
+  auto rec = [&](auto&& self, std::size_t level) -> void {
+    if (stop) return;
+    check_time_limit(what);
+    if (++examined > options.max_pieces)
+      throw LimitError(std::string(what) + " needs more than " +
+                       std::to_string(options.max_pieces) +
+                       " nodes of the tree over the \"any\" contacts' choices; raise the limit "
+                       "(--max-pieces) to go on");
+    const Cone partial = Cone::from_face(FaceForm{tree.dof, rows, {}});
+    NonzeroResult nz;
+    if (certify || options.method == Method::lp) {
+      nz = is_nonzero(partial, options.method);
+    } else {  // the span form alone decides (section 4 [1])
+      const SpanForm& s = partial.span();
+      nz.nonzero = !s.rays.empty() || !s.lines.empty();
+    }
+    if (!nz.nonzero) {
+      prune(choice, std::move(nz));
+      return;
+    }
+    if (level == tree.levels.size()) {
+      if (!visit(choice, partial, rows, nz)) stop = true;
+      return;
+    }
+    for (std::size_t k = 0; k < tree.levels[level].size() && !stop; ++k) {
+      const Matrix& alt = tree.levels[level][k];
+      choice.push_back(k);
+      rows.insert(rows.end(), alt.begin(), alt.end());
+      self(self, level + 1);
+      rows.resize(rows.size() - alt.size());
+      choice.pop_back();
+    }
+  };
+  rec(rec, 0);
+  return examined;
+}
+
+}  // namespace polycone::detail
