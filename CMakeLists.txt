@@ -14,6 +14,23 @@ option(POLYCONE_BUILD_EXAMPLES "Build the examples" ON)
 option(POLYCONE_WERROR "Treat warnings as errors" OFF)
 option(POLYCONE_SANITIZE "Build with ASan and UBSan" OFF)
 
+# The Python module (python/): on by default where pybind11 and Python's headers are found
+# (Debian: pybind11-dev, python3-dev), and not in a sanitizer build (the interpreter is not
+# instrumented). Debian's /usr/bin/python3 is preferred to an interpreter earlier on PATH
+# (pyenv, conda), whose headers and packages may not match; -DPython3_EXECUTABLE=... picks
+# another. Found here, before any folder looks for Python, so that every test runs it.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter (module and tests)")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+find_package(pybind11 2.6 CONFIG QUIET)
+if(Python3_Development.Module_FOUND AND pybind11_FOUND AND NOT POLYCONE_SANITIZE)
+  set(python_default ON)
+else()
+  set(python_default OFF)
+endif()
+option(POLYCONE_BUILD_PYTHON "Build the Python module (needs pybind11 and Python's headers)" ${python_default})
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(polyconeGMP)
 # Before the targets: src/ uses CMAKE_INSTALL_INCLUDEDIR in its install interface.
@@ -45,6 +62,9 @@ if(POLYCONE_BUILD_EXAMPLES)
 endif()
 if(POLYCONE_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(POLYCONE_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(POLYCONE_BUILD_BENCH)
   add_subdirectory(bench)

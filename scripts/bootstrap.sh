@@ -17,6 +17,8 @@ packages=(
   libbenchmark-dev                  # benchmarks
   libcdd-dev libcdd-tools           # cddlib: test and benchmark oracle only (GPL, never linked into the library)
   python3
+  python3-dev pybind11-dev          # the Python module (POLYCONE_BUILD_PYTHON)
+  python3-numpy python3-pytest      # its numpy inputs and its tests
   librsvg2-bin                      # rsvg-convert: tests render the SVG pictures to PNG
 )
 for arg in "$@"; do

@@ -1,0 +1,218 @@
+"""polycone: exact polyhedral convex cones for the kinematics and statics of manipulation.
+
+Cones (face form face{a} = {x | a . x <= 0}, span form span{u} + lin{l}), their polar,
+intersection, convex sum and projection, and the decisions NONZERO, ELEMENT, SUBSET and
+equality with certificates; cdd files; scenes of contacts and their analyses (form and
+force closure, the admissible displacement and force sets, hybrid control, the contact
+wrench cone). Every answer is exact: vectors come out as lists of Python ints, rationals
+as fractions.Fraction. See help(polycone.Cone), help(polycone.analyze).
+
+A pycddlib-like interface is in polycone.cdd.
+"""
+from __future__ import annotations
+
+import contextlib
+import json as _json
+import os as _os
+import re as _re
+from fractions import Fraction
+from typing import Any, Dict, Iterator, Union
+
+from ._results import (
+    CddMatrix,
+    ClosureCertificate,
+    DisplacementSet,
+    ElementResult,
+    EqualResult,
+    FormClosure,
+    ForceClosure,
+    NonzeroResult,
+    Piece,
+    Rows,
+    SubsetResult,
+)
+from . import _polycone
+
+_polycone._register_types(
+    Fraction=Fraction,
+    Rows=Rows,
+    NonzeroResult=NonzeroResult,
+    ElementResult=ElementResult,
+    SubsetResult=SubsetResult,
+    EqualResult=EqualResult,
+    ClosureCertificate=ClosureCertificate,
+    FormClosure=FormClosure,
+    ForceClosure=ForceClosure,
+    Piece=Piece,
+    DisplacementSet=DisplacementSet,
+    CddMatrix=CddMatrix,
+)
+
+from ._polycone import (  # noqa: E402
+    Cone,
+    InputError,
+    LimitError,
+    ParseError,
+    Scene,
+    admissible_displacements,
+    admissible_forces,
+    clear_time_limit,
+    contact_vector,
+    contact_wrench_cone,
+    force_closure,
+    form_closed_batch,
+    form_closure,
+    is_form_closed,
+    read_cdd,
+    scene_svg,
+    set_time_limit,
+    time_limit_seconds,
+    write_cdd,
+)
+from ._union import ConeUnion  # noqa: E402
+
+__version__: str = _polycone.__version__
+
+#: The contact wrench cone (polycone cwc); the same function as contact_wrench_cone.
+cwc = contact_wrench_cone
+
+_INTEGER = _re.compile(r"-?[0-9]+\Z")
+
+
+def _exact_ints(x: Any) -> Any:
+    # The JSON report writes integers past 64 bits as decimal strings, so that no JSON
+    # reader rounds them; in Python they are ints again. Such strings only occur inside
+    # vectors and as pieces.total; names (the only other strings) are never inside a list.
+    if isinstance(x, list):
+        return [int(v) if isinstance(v, str) and _INTEGER.match(v) else _exact_ints(v) for v in x]
+    if isinstance(x, dict):
+        out = {k: _exact_ints(v) for k, v in x.items()}
+        pieces = out.get("pieces")
+        if isinstance(pieces, dict) and isinstance(pieces.get("total"), str) and _INTEGER.match(pieces["total"]):
+            pieces["total"] = int(pieces["total"])
+        return out
+    return x
+
+
+def analyze(
+    scene: Union[Scene, Dict[str, Any], str, "_os.PathLike[str]"],
+    *,
+    max_pieces: int = 100000,
+    friction_model: str = "coulomb",
+    max_friction_edges: int = 256,
+) -> Dict[str, Any]:
+    """Everything the paper asks of a scene: the report of ``polycone analyze --json`` as a dict.
+
+    scene: a Scene, a dict in the scene file format (docs/FORMATS.md section 2), or a path.
+    The keys are those of docs/FORMATS.md section 3: ``dof``, ``form_closure``,
+    ``accessible``, ``displacement_set`` (a list of cones), ``force_set`` (a cone),
+    ``detachable``, ``pieces``, ``form_closure_certificate``, ``translational_directions``,
+    ``hybrid_control``, ``force_closure`` and its certificate. A cone is the dict
+    {"rays", "lines", "faces", "equalities"} of its minimal forms (Cone.from_dict reads it
+    back). Every integer is a Python int, however large. The report is the CLI's: the same
+    scene gives the same dict as json.loads of ``polycone analyze SCENE --json``, but with
+    ints where the JSON holds integers past 64 bits as strings.
+
+    Raises InputError for a bad scene, LimitError past max_pieces tree nodes (or the time
+    limit). Runs without the GIL: analyses in several threads run in parallel.
+    """
+    text = _polycone._analyze_json(scene, max_pieces, friction_model, max_friction_edges)
+    return _exact_ints(_json.loads(text))
+
+
+def read_cdd_matrix(path: Union[str, "_os.PathLike[str]"]) -> CddMatrix:
+    """Reads a cdd file (.ine or .ext) as it is: a CddMatrix of exact numbers."""
+    return _polycone._read_cdd_matrix(path)
+
+
+def parse_cdd(text: str, source: str = "<string>") -> CddMatrix:
+    """Reads cdd text as a CddMatrix; `source` names it in messages."""
+    return _polycone._parse_cdd(text, source)
+
+
+def convert(
+    matrix: Union[CddMatrix, str, "_os.PathLike[str]"],
+    *,
+    float: bool = False,
+    max_rays: int = 1_000_000,
+    rationalize: Any = None,
+) -> CddMatrix:
+    """The other representation of a cdd matrix (H -> V or V -> H), minimal and canonical:
+    what ``polycone convert`` writes (``convert(path).to_string()`` is the CLI's output).
+
+    matrix: a CddMatrix or the path of a cdd file. Polytopes and polyhedra are converted
+    through homogenization, as cddlib does. float=True computes in doubles (the CLI's
+    --float), exact otherwise. Raises LimitError past max_rays rays at a step.
+    """
+    if not isinstance(matrix, CddMatrix):
+        matrix = read_cdd_matrix(matrix)
+    return _polycone._convert(matrix, float, max_rays, rationalize)
+
+
+@contextlib.contextmanager
+def time_limit(seconds: float) -> Iterator[None]:
+    """Within the block, computations past `seconds` raise LimitError; the deadline is
+    removed on leaving it. The deadline is process-wide (all threads share it)."""
+    set_time_limit(seconds)
+    try:
+        yield
+    finally:
+        clear_time_limit()
+
+
+def as_array(vectors: Any, dtype: Any = float) -> Any:
+    """Exact vectors (lists of ints or Fractions, Rows, a vector) as a numpy float array,
+    each entry correctly rounded."""
+    import numpy
+
+    def conv(v: Any) -> Any:
+        return [conv(x) for x in v] if isinstance(v, (list, tuple)) else v.__float__()
+
+    if isinstance(vectors, Rows):
+        return vectors.as_array(dtype)
+    return numpy.array(conv(vectors), dtype=dtype)
+
+
+from . import cdd  # noqa: E402  (the pycddlib-like shim; needs the names above)
+
+__all__ = [
+    "CddMatrix",
+    "ClosureCertificate",
+    "Cone",
+    "ConeUnion",
+    "DisplacementSet",
+    "ElementResult",
+    "EqualResult",
+    "FormClosure",
+    "ForceClosure",
+    "InputError",
+    "LimitError",
+    "NonzeroResult",
+    "ParseError",
+    "Piece",
+    "Rows",
+    "Scene",
+    "SubsetResult",
+    "admissible_displacements",
+    "admissible_forces",
+    "analyze",
+    "as_array",
+    "cdd",
+    "clear_time_limit",
+    "contact_vector",
+    "contact_wrench_cone",
+    "convert",
+    "cwc",
+    "force_closure",
+    "form_closed_batch",
+    "form_closure",
+    "is_form_closed",
+    "parse_cdd",
+    "read_cdd",
+    "read_cdd_matrix",
+    "scene_svg",
+    "set_time_limit",
+    "time_limit",
+    "time_limit_seconds",
+    "write_cdd",
+]

@@ -1,0 +1,27 @@
+#pragma once
+// The parts of the module, one per topic (module.cpp calls them in order), and the helpers
+// they share.
+#include <pybind11/pybind11.h>
+
+#include <string>
+
+#include "polycone/cone/decisions.hpp"
+
+namespace polycone::python {
+
+namespace py = pybind11;
+
+void bind_errors(py::module_& m);
+void bind_cones(py::module_& m);
+void bind_cdd(py::module_& m);
+void bind_scenes(py::module_& m);
+void bind_analyses(py::module_& m);
+void bind_bench_hooks(py::module_& m);
+
+/// "auto" (or "automatic"), "lp", "conversion". @throws InputError otherwise.
+Method method_of(const std::string& name);
+
+/// The Python result of NONZERO (polycone.NonzeroResult) for a cone of R^dim.
+py::object to_python(const NonzeroResult& r, std::size_t dim);
+
+}  // namespace polycone::python

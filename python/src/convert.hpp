@@ -1,0 +1,91 @@
+#pragma once
+// Numbers and vectors between Python and polycone: Python ints <-> GMP integers of any size,
+// Fractions <-> GMP rationals, and the inputs the module accepts (lists, tuples and numpy
+// arrays of ints, floats, Fractions, Decimals and strings), each read exactly unless the
+// caller asks for `rationalize`.
+//
+// Every function here needs the GIL. A fault in the input throws InputError naming its
+// position ("rows[2][1]: nan is not a finite number"), which the module turns into
+// polycone.InputError.
+#include <pybind11/pybind11.h>
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "polycone/numeric/integer.hpp"
+
+namespace polycone::python {
+
+namespace py = pybind11;
+
+/// What a binary float (a Python float or a numpy floating scalar) stands for. Ints,
+/// Fractions, Decimals and strings are always exact; `rationalize` changes floats only.
+struct NumberPolicy {
+  enum class Kind {
+    exact,            ///< the double's exact value (0.1 -> 3602879701896397/2^55)
+    max_denominator,  ///< the closest fraction with denominator <= max_denominator
+    decimal,          ///< the shortest decimal that reads back as the same float (0.1 -> 1/10)
+  };
+  Kind kind = Kind::exact;
+  Integer max_denominator;
+
+  /// From the `rationalize=` argument: None, a positive int, or "decimal".
+  /// @throws InputError for anything else.
+  static NumberPolicy from(py::handle rationalize);
+};
+
+/// The position of a number in an argument, built only when a message needs it: the name,
+/// then up to two indices ("rows", 2, 1 -> "rows[2][1]").
+struct Where {
+  std::string name;
+  long i = -1;
+  long j = -1;
+  Where at(std::size_t index) const;
+  std::string str() const;
+};
+
+/// The closest fraction to x with denominator at most max_den (>= 1); of two equally close,
+/// the one with the smaller denominator (Python's Fraction.limit_denominator agrees).
+Rational limit_denominator(const Rational& x, const Integer& max_den);
+
+/// One number. @throws InputError (a bool, NaN, inf, a non-number, a malformed string).
+Rational to_rational(py::handle obj, const NumberPolicy& policy, const Where& where);
+/// A Python int (or an object with __index__) as an Integer; for the scene writer and the
+/// sizes. @throws InputError if it is not an integer.
+Integer to_integer(py::handle obj, const Where& where);
+
+/// A vector: a sequence of numbers or a 1-D numpy array. When dim is set, the length must
+/// match. @throws InputError naming the position.
+std::vector<Rational> to_rational_vector(py::handle obj, const NumberPolicy& policy,
+                                         const Where& where,
+                                         std::optional<std::size_t> dim = std::nullopt);
+
+/// A list of vectors (a sequence of sequences, or a 2-D numpy array), each row scaled by the
+/// least common multiple of its denominators into integers (a positive factor, which
+/// changes neither a face nor a span vector). `dim` is the length every row must have; when
+/// unset it is taken from the first row, or the array's second dimension, and set.
+/// @throws InputError naming the row (or entry) at fault.
+Matrix to_integer_matrix(py::handle obj, const NumberPolicy& policy, const std::string& name,
+                         std::optional<std::size_t>& dim);
+
+/// The lcm L of the denominators and L * v, an integer vector.
+Vector scale_to_integers(const std::vector<Rational>& v, Integer* factor = nullptr);
+
+// ---- out ----
+py::object to_python(const Integer& x);
+/// A Fraction (even when the denominator is 1: a rational result stays a Fraction).
+py::object to_fraction(const Rational& x);
+/// An int when the denominator is 1, else a Fraction.
+py::object to_python_number(const Rational& x);
+py::list to_python(const Vector& v);
+py::list to_python(const std::vector<Rational>& v);
+py::list to_python(const std::vector<std::size_t>& v);
+/// A polycone.Rows (a list of integer vectors that knows its dimension and has as_array()).
+py::object to_rows(const Matrix& m, std::size_t dim);
+
+/// Is obj a numpy array? (false when numpy was never imported: nothing can be one then).
+bool is_numpy_array(py::handle obj);
+
+}  // namespace polycone::python

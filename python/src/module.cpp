@@ -1,0 +1,120 @@
+// polycone._polycone: the compiled part of `import polycone` (pybind11). The package
+// polycone/__init__.py re-exports it with the pure-Python parts (results, Rows, the
+// report as a dict, the pycddlib-like shim).
+#include <pybind11/pybind11.h>
+
+#include <exception>
+
+#include "bindings.hpp"
+#include "polycone/errors.hpp"
+#include "polycone/time_limit.hpp"
+#include "types.hpp"
+
+#ifndef POLYCONE_VERSION
+#define POLYCONE_VERSION "unknown"
+#endif
+
+namespace polycone::python {
+
+namespace {
+
+// The exception classes live as long as the process (the translator may run at teardown).
+PyObject* input_error = nullptr;
+PyObject* parse_error = nullptr;
+PyObject* limit_error = nullptr;
+
+}  // namespace
+
+Method method_of(const std::string& name) {
+  if (name == "auto" || name == "automatic") return Method::automatic;
+  if (name == "lp") return Method::lp;
+  if (name == "conversion") return Method::conversion;
+  throw InputError("method: expected \"auto\", \"lp\" or \"conversion\", got \"" + name + "\"");
+}
+
+void bind_errors(py::module_& m) {
+  input_error = PyErr_NewExceptionWithDoc(
+      "polycone.InputError",
+      "Bad input: a wrong dimension, a non-finite number, a malformed file or scene. The "
+      "message names the argument and position (\"rows[2][1]: ...\"), or the file and line, or "
+      "the JSON path. A ValueError; the CLI's exit code 2.",
+      PyExc_ValueError, nullptr);
+  parse_error = PyErr_NewExceptionWithDoc(
+      "polycone.ParseError",
+      "A malformed file (an InputError): the message reads \"FILE:LINE: fault\"; the attributes "
+      "file, line (0 when unknown) and fault hold its parts.",
+      input_error, nullptr);
+  limit_error = PyErr_NewExceptionWithDoc(
+      "polycone.LimitError",
+      "A documented limit was reached on a correct input (max_rays, max_pieces, the time "
+      "limit): the answer is too big or too slow to compute within it. A RuntimeError; the "
+      "CLI's exit code 3.",
+      PyExc_RuntimeError, nullptr);
+  if (!input_error || !parse_error || !limit_error) throw py::error_already_set();
+  m.add_object("InputError", py::handle(input_error));
+  m.add_object("ParseError", py::handle(parse_error));
+  m.add_object("LimitError", py::handle(limit_error));
+
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const ParseError& e) {
+      py::object exc = py::reinterpret_steal<py::object>(PyObject_CallOneArg(parse_error, py::str(e.what()).ptr()));
+      if (!exc) return;  // the call set a Python error already
+      exc.attr("file") = e.file();
+      exc.attr("line") = e.line();
+      exc.attr("fault") = e.fault();
+      PyErr_SetObject(parse_error, exc.ptr());
+    } catch (const InputError& e) {
+      PyErr_SetString(input_error, e.what());
+    } catch (const LimitError& e) {
+      PyErr_SetString(limit_error, e.what());
+    }
+  });
+}
+
+}  // namespace polycone::python
+
+namespace py = pybind11;
+
+PYBIND11_MODULE(_polycone, m) {
+  namespace pp = polycone::python;
+  m.doc() = "The compiled core of polycone; use it through `import polycone`.";
+  m.attr("__version__") = POLYCONE_VERSION;
+  pp::bind_errors(m);
+
+  m.def(
+      "_register_types",
+      [](py::kwargs k) {
+        pp::PythonTypes& t = pp::types();
+        t.fraction = k["Fraction"];
+        t.rows = k["Rows"];
+        t.nonzero_result = k["NonzeroResult"];
+        t.element_result = k["ElementResult"];
+        t.subset_result = k["SubsetResult"];
+        t.equal_result = k["EqualResult"];
+        t.closure_certificate = k["ClosureCertificate"];
+        t.form_closure = k["FormClosure"];
+        t.force_closure = k["ForceClosure"];
+        t.piece = k["Piece"];
+        t.displacement_set = k["DisplacementSet"];
+        t.cdd_matrix = k["CddMatrix"];
+      },
+      "Internal: the result classes of polycone/_results.py, handed over at import.");
+
+  m.def("set_time_limit", &polycone::set_time_limit, py::arg("seconds"),
+        "Sets a wall-clock deadline `seconds` from now for every computation of the process "
+        "(all threads share it, as the CLI's --time-limit): a long conversion, analysis or "
+        "decision past it raises LimitError. Replaces an earlier deadline. Raises InputError "
+        "unless seconds is a positive finite number. See also the context manager "
+        "polycone.time_limit.");
+  m.def("clear_time_limit", &polycone::clear_time_limit, "Removes the deadline.");
+  m.def("time_limit_seconds", &polycone::time_limit_seconds,
+        "The limit last given to set_time_limit, in seconds (0: none).");
+
+  pp::bind_cones(m);
+  pp::bind_cdd(m);
+  pp::bind_scenes(m);
+  pp::bind_analyses(m);
+  pp::bind_bench_hooks(m);
+}
