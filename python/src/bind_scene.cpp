@@ -332,7 +332,15 @@ json.load(f, parse_float=fractions.Fraction) (or pass the path itself).)doc");
   scene.def_static(
       "from_file", [](py::handle path) { return SceneObject{scene_from_file(path)}; }, py::arg("path"),
       "Reads a scene file (JSON, \"polycone\": 1). Raises InputError (ParseError) naming the file.");
-  scene.def_static("from_arrays", &scene_from_arrays, py::arg("points"), py::arg("normals"), py::kw_only(),
+  scene.def_static(
+      "from_arrays",
+      [](py::handle points, py::handle normals, py::handle space, py::handle combine, py::handle friction,
+         py::handle friction_edges, py::handle names, const std::string& name, py::handle outline,
+         py::handle rationalize) {
+        return SceneObject{scene_from_arrays(points, normals, space, combine, friction, friction_edges, names, name,
+                                             outline, rationalize)};
+      },
+      py::arg("points"), py::arg("normals"), py::kw_only(),
                    py::arg("space") = py::none(), py::arg("combine") = "all", py::arg("friction") = py::none(),
                    py::arg("friction_edges") = py::none(), py::arg("names") = py::none(), py::arg("name") = "",
                    py::arg("outline") = py::none(), py::arg("rationalize") = py::none(),
@@ -355,7 +363,7 @@ pictures. Numbers as in Cone.from_face. Raises InputError naming the position.)d
                               "\"planar\" or \"spatial\".");
   scene.def_property_readonly("dof", [](const SceneObject& s) { return dof(s.scene.space); }, "3 or 6.");
   scene.def_property_readonly("friction_edges", [](const SceneObject& s) { return s.scene.friction_edges; });
-  scene.def_property_readonly("contacts", [](const SceneObject& s) { return to_dict(s.scene)["contacts"]; },
+  scene.def_property_readonly("contacts", [](const SceneObject& s) { return py::object(to_dict(s.scene)["contacts"]); },
                               "The contacts as dicts (the file format's keys).");
   scene.def(
       "contact_vectors",

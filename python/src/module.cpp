@@ -3,7 +3,10 @@
 // report as a dict, the pycddlib-like shim).
 #include <pybind11/pybind11.h>
 
+#include <cstring>
 #include <exception>
+#include <string>
+#include <utility>
 
 #include "bindings.hpp"
 #include "polycone/errors.hpp"
@@ -22,6 +25,20 @@ namespace {
 PyObject* input_error = nullptr;
 PyObject* parse_error = nullptr;
 PyObject* limit_error = nullptr;
+
+// The library's limit messages name the CLI's options; in Python they are arguments.
+std::string python_spelling(std::string message) {
+  static const std::pair<const char*, const char*> options[] = {
+      {"(--max-rays)", "(max_rays=)"},
+      {"(--max-pieces)", "(max_pieces=)"},
+      {"(--time-limit SECONDS)", "(polycone.set_time_limit, polycone.time_limit)"},
+  };
+  for (const auto& [cli, python] : options) {
+    const std::size_t at = message.find(cli);
+    if (at != std::string::npos) message.replace(at, std::strlen(cli), python);
+  }
+  return message;
+}
 
 }  // namespace
 
@@ -68,7 +85,7 @@ void bind_errors(py::module_& m) {
     } catch (const InputError& e) {
       PyErr_SetString(input_error, e.what());
     } catch (const LimitError& e) {
-      PyErr_SetString(limit_error, e.what());
+      PyErr_SetString(limit_error, python_spelling(e.what()).c_str());
     }
   });
 }
