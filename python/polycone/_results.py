@@ -41,8 +41,7 @@ class Rows(list):
             return out
         return numpy.array([[float(x) for x in row] for row in self], dtype=dtype).reshape(len(self), self.dim)
 
-    def __repr__(self) -> str:
-        return f"Rows({list.__repr__(self)}, dim={self.dim})"
+    # repr is the plain list's: print(cone.rays) shows [[1, 0, 0]]
 
     def __reduce__(self):
         return (Rows, (list(self), self.dim))
