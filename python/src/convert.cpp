@@ -1,5 +1,6 @@
 #include "convert.hpp"
 
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -127,34 +128,62 @@ bool ratio_protocol(py::handle obj, const NumberPolicy& policy, const Where& whe
 
 // ---- numpy arrays ----
 
+// A numpy array's memory, read through the buffer protocol (one C call, no numpy API).
 struct ArrayView {
-  py::object array;  // keeps the buffer alive
-  char kind = 0;     // 'i', 'u', 'f', 'b', 'O', ...
+  Py_buffer buffer{};
+  bool has_buffer = false;
+  char kind = 0;  // as numpy's dtype.kind: 'i', 'u', 'f', 'b', 'c', 'O', 'M', ...
   std::size_t itemsize = 0;
+  bool native = false;  // the host's byte order, so that the bytes can be read as they are
   std::vector<std::size_t> shape;
   std::vector<std::ptrdiff_t> strides;
   const char* data = nullptr;
+
+  ArrayView() = default;
+  ArrayView(const ArrayView&) = delete;
+  ArrayView& operator=(const ArrayView&) = delete;
+  ~ArrayView() {
+    if (has_buffer) PyBuffer_Release(&buffer);
+  }
 };
 
-ArrayView view_of(py::handle obj) {
-  ArrayView v;
-  v.array = py::reinterpret_borrow<py::object>(obj);
-  const py::object dtype = obj.attr("dtype");
-  v.kind = dtype.attr("kind").cast<std::string>()[0];
-  v.itemsize = dtype.attr("itemsize").cast<std::size_t>();
+char kind_of_format(char c) {
+  if (std::strchr("bhilqn", c)) return 'i';
+  if (std::strchr("BHILQN", c)) return 'u';
+  if (std::strchr("efdg", c)) return 'f';
+  if (c == '?') return 'b';
+  if (c == 'Z') return 'c';
+  if (c == 'O') return 'O';
+  return 'V';  // strings, records: read element by element
+}
+
+void view_of(py::handle obj, ArrayView& v) {
+  if (PyObject_GetBuffer(obj.ptr(), &v.buffer, PyBUF_RECORDS_RO) == 0) {
+    v.has_buffer = true;
+    const char* f = v.buffer.format ? v.buffer.format : "B";
+    const bool little = std::endian::native == std::endian::little;
+    v.native = true;
+    if (*f == '<' || *f == '>' || *f == '!') v.native = (*f == '<') == little;
+    if (std::strchr("@=<>!", *f)) ++f;
+    v.kind = kind_of_format(*f);
+    v.itemsize = static_cast<std::size_t>(v.buffer.itemsize);
+    for (int k = 0; k < v.buffer.ndim; ++k) {
+      v.shape.push_back(static_cast<std::size_t>(v.buffer.shape[k]));
+      v.strides.push_back(v.buffer.strides[k]);
+    }
+    v.data = static_cast<const char*>(v.buffer.buf);
+    return;
+  }
+  // numpy exports no buffer for dates and times: their kind and shape are enough to refuse them
+  PyErr_Clear();
+  v.kind = obj.attr("dtype").attr("kind").cast<std::string>()[0];
   for (auto s : obj.attr("shape").cast<py::tuple>()) v.shape.push_back(s.cast<std::size_t>());
-  for (auto s : obj.attr("strides").cast<py::tuple>()) v.strides.push_back(s.cast<std::ptrdiff_t>());
-  // the buffer's address from the array interface: no numpy C API needed
-  const py::tuple data = obj.attr("__array_interface__")["data"].cast<py::tuple>();
-  v.data = reinterpret_cast<const char*>(data[0].cast<std::uintptr_t>());
-  return v;
 }
 
 // Is this dtype read directly from the buffer? Native byte order only (a '>' array goes
 // through the element path).
-bool direct_kind(const ArrayView& v, py::handle obj) {
-  const std::string order = obj.attr("dtype").attr("byteorder").cast<std::string>();
-  if (order == ">") return false;
+bool direct_kind(const ArrayView& v) {
+  if (!v.native) return false;
   if (v.kind == 'i' || v.kind == 'u') return v.itemsize == 1 || v.itemsize == 2 || v.itemsize == 4 || v.itemsize == 8;
   if (v.kind == 'f') return v.itemsize == 4 || v.itemsize == 8;
   return false;
@@ -343,13 +372,14 @@ std::vector<Rational> to_rational_vector(py::handle obj, const NumberPolicy& pol
                                          const Where& where, std::optional<std::size_t> dim) {
   std::vector<Rational> out;
   if (is_numpy_array(obj)) {
-    const ArrayView v = view_of(obj);
+    ArrayView v;
+    view_of(obj, v);
     check_array_kind(v, where);
     if (v.shape.size() != 1) fail(where, "expected a vector (a 1-D array), got an array of shape " + shape_text(v));
     if (dim && v.shape[0] != *dim)
       fail(where, "expected " + std::to_string(*dim) + " numbers, got " + std::to_string(v.shape[0]));
     out.reserve(v.shape[0]);
-    if (direct_kind(v, obj)) {
+    if (direct_kind(v)) {
       for (std::size_t k = 0; k < v.shape[0]; ++k)
         out.push_back(element(v, v.data + static_cast<std::ptrdiff_t>(k) * v.strides[0], policy, where.at(k)));
       return out;
@@ -381,19 +411,83 @@ Vector scale_to_integers(const std::vector<Rational>& v, Integer* factor) {
   return out;
 }
 
+namespace {
+
+// The common case, a row of Python ints that fit in a machine word: straight to integers.
+// Returns false (out untouched) when some entry is anything else.
+bool small_int_row(py::handle row, std::optional<std::size_t> dim, Vector& out) {
+  if (!PyList_Check(row.ptr()) && !PyTuple_Check(row.ptr())) return false;
+  const Py_ssize_t n = PySequence_Fast_GET_SIZE(row.ptr());
+  if (dim && static_cast<std::size_t>(n) != *dim) return false;
+  PyObject** items = PySequence_Fast_ITEMS(row.ptr());
+  Vector v(static_cast<std::size_t>(n));
+  for (Py_ssize_t k = 0; k < n; ++k) {
+    PyObject* item = items[k];
+    if (!PyLong_CheckExact(item)) return false;
+    int overflow = 0;
+    const long x = PyLong_AsLongAndOverflow(item, &overflow);
+    if (overflow != 0 || (x == -1 && PyErr_Occurred())) {
+      PyErr_Clear();
+      return false;
+    }
+    mpz_set_si(v[static_cast<std::size_t>(k)].get_mpz_t(), x);
+  }
+  out = std::move(v);
+  return true;
+}
+
+// A numpy integer element, straight to an integer.
+Integer integer_element(const ArrayView& v, const char* p) {
+  Integer r;
+  if (v.kind == 'i') {
+    std::int64_t x = 0;
+    switch (v.itemsize) {
+      case 1: x = *reinterpret_cast<const std::int8_t*>(p); break;
+      case 2: x = *reinterpret_cast<const std::int16_t*>(p); break;
+      case 4: x = *reinterpret_cast<const std::int32_t*>(p); break;
+      default: std::memcpy(&x, p, 8); break;
+    }
+    mpz_set_si(r.get_mpz_t(), static_cast<long>(x));
+  } else {
+    std::uint64_t x = 0;
+    switch (v.itemsize) {
+      case 1: x = *reinterpret_cast<const std::uint8_t*>(p); break;
+      case 2: x = *reinterpret_cast<const std::uint16_t*>(p); break;
+      case 4: x = *reinterpret_cast<const std::uint32_t*>(p); break;
+      default: std::memcpy(&x, p, 8); break;
+    }
+    mpz_set_ui(r.get_mpz_t(), static_cast<unsigned long>(x));
+  }
+  return r;
+}
+
+}  // namespace
+
 Matrix to_integer_matrix(py::handle obj, const NumberPolicy& policy, const std::string& name,
                          std::optional<std::size_t>& dim) {
   const Where where{name};
   Matrix out;
   if (is_numpy_array(obj)) {
-    const ArrayView v = view_of(obj);
+    ArrayView v;
+    view_of(obj, v);
     check_array_kind(v, where);
     if (v.shape.size() != 2)
       fail(where, "expected a list of vectors (a 2-D array), got an array of shape " + shape_text(v));
     if (dim && v.shape[1] != *dim)
       fail(where, "expected vectors of " + std::to_string(*dim) + " numbers, got an array of shape " + shape_text(v));
     dim = v.shape[1];
-    if (direct_kind(v, obj)) {
+    if (direct_kind(v) && v.kind != 'f') {
+      out.reserve(v.shape[0]);
+      for (std::size_t r = 0; r < v.shape[0]; ++r) {
+        const char* p = v.data + static_cast<std::ptrdiff_t>(r) * v.strides[0];
+        Vector row(v.shape[1]);
+        for (std::size_t c = 0; c < v.shape[1]; ++c)
+          row[c] = integer_element(v, p + static_cast<std::ptrdiff_t>(c) * v.strides[1]);
+        out.push_back(std::move(row));
+      }
+      return out;
+    }
+    if (direct_kind(v)) {
       out.reserve(v.shape[0]);
       std::vector<Rational> row(v.shape[1]);
       for (std::size_t r = 0; r < v.shape[0]; ++r) {
@@ -415,6 +509,12 @@ Matrix to_integer_matrix(py::handle obj, const NumberPolicy& policy, const std::
     if (PyLong_Check(item.ptr()) || PyFloat_Check(item.ptr()) || PyUnicode_Check(item.ptr()))
       fail(row_where, "expected a vector (a list of numbers), got the number " + shown(item) +
                           " (a single vector must be given as a list of one vector)");
+    Vector ints;
+    if (small_int_row(item, dim, ints)) {
+      if (!dim) dim = ints.size();
+      out.push_back(std::move(ints));
+      continue;
+    }
     std::vector<Rational> row = to_rational_vector(item, policy, row_where, dim);
     if (!dim) dim = row.size();
     out.push_back(scale_to_integers(row));
@@ -461,7 +561,11 @@ py::list to_python(const std::vector<std::size_t>& v) {
 }
 
 py::object to_rows(const Matrix& m, std::size_t dim) {
-  py::object rows = registered_types().rows();
+  // list's own tp_new makes an empty Rows without running Rows.__init__ (a Python call)
+  PyTypeObject* type = reinterpret_cast<PyTypeObject*>(registered_types().rows.ptr());
+  const py::tuple no_args;
+  py::object rows = py::reinterpret_steal<py::object>(type->tp_new(type, no_args.ptr(), nullptr));
+  if (!rows) throw py::error_already_set();
   for (const auto& v : m)
     if (PyList_Append(rows.ptr(), to_python(v).ptr()) != 0) throw py::error_already_set();
   rows.attr("dim") = dim;

@@ -167,6 +167,10 @@ def test_bad_numpy_arrays():
         Cone.from_face([[1, np.bool_(True)]])
     with pytest.raises(InputError, match=r"rows\[0\]\[0\]: inf"):
         Cone.from_face(np.array([[np.inf, 1]], dtype=np.float32))
+    with pytest.raises(InputError, match="dates or times"):
+        Cone.from_face(np.array([["2024-01-01", "2024-01-02"]], dtype="datetime64[D]"))
+    # an array of strings is read entry by entry, exactly
+    assert Cone.from_span(np.array([["1/2", "0.25"]])).rays == [[2, 1]]
 
 
 def test_object_arrays_and_mixed():
