@@ -122,10 +122,13 @@ def overhead():
         t, _ = measure(lambda: Cone.from_face(rows).rays)
         print(f"| {label} | {t * 1e6:.2f} |")
     batch = [rows7] * 10000
-    t, _ = measure(lambda: polycone.form_closed_batch(batch, threads=1))
-    t2, _ = measure(lambda: polycone.form_closed_batch(batch, threads=2))
-    print(f"\nform_closed_batch of 10000 sets of 7 contacts: {t / 1e4 * 1e6:.2f} us per set (1 thread), "
-          f"{t2 / 1e4 * 1e6:.2f} us (2 threads)")
+    stack = np.array(batch, dtype=np.int64)
+    print("\n| form_closed_batch, 10000 sets of the 7 contacts | 1 thread us/set | 2 threads us/set |")
+    print("|---|---:|---:|")
+    for label, sets in (("list of lists of ints", batch), ("numpy int64 array (10000, 7, 6)", stack)):
+        t1, _ = measure(lambda: polycone.form_closed_batch(sets, threads=1))
+        t2, _ = measure(lambda: polycone.form_closed_batch(sets, threads=2))
+        print(f"| {label} | {t1 / 1e4 * 1e6:.2f} | {t2 / 1e4 * 1e6:.2f} |")
 
 
 # ---- part 2: against cddlib through ctypes ----

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <iterator>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -79,21 +80,21 @@ auto without_gil(F&& f) {
   return f();
 }
 
-std::vector<bool> batch(std::vector<Matrix> sets, std::size_t n, std::size_t threads) {
+// Runs decide(first, last) -> answers over [0, count) in `threads` contiguous shares, without
+// the GIL; below 64 sets a thread costs more than it saves.
+template <class Decide>
+std::vector<bool> in_threads(std::size_t count, std::size_t threads, Decide&& decide) {
   py::gil_scoped_release release;
-  // Each thread takes a contiguous share; below 64 sets a thread costs more than it saves.
-  threads = std::max<std::size_t>(1, std::min(threads, sets.size() / 64));
-  if (threads == 1) return form_closed_batch(sets, n);
-  std::vector<std::vector<Matrix>> shares(threads);
-  const std::size_t per = (sets.size() + threads - 1) / threads;
-  for (std::size_t k = 0; k < sets.size(); ++k) shares[k / per].push_back(std::move(sets[k]));
+  threads = std::max<std::size_t>(1, std::min(threads, count / 64));
+  if (threads == 1) return decide(0, count);
+  const std::size_t per = (count + threads - 1) / threads;
   std::vector<std::vector<bool>> answers(threads);
   std::vector<std::exception_ptr> errors(threads);
   std::vector<std::thread> pool;
   for (std::size_t t = 0; t < threads; ++t)
     pool.emplace_back([&, t] {
       try {
-        answers[t] = form_closed_batch(shares[t], n);
+        answers[t] = decide(std::min(count, t * per), std::min(count, (t + 1) * per));
       } catch (...) {
         errors[t] = std::current_exception();
       }
@@ -245,18 +246,44 @@ takes a scene (then it is form_closure(scene).closed, by the fastest route).)doc
         const NumberPolicy policy = NumberPolicy::from(rationalize);
         std::optional<std::size_t> dim;
         if (!n.is_none()) dim = n.cast<std::size_t>();
-        std::vector<Matrix> all;
-        std::size_t k = 0;
-        for (auto s : sets) all.push_back(to_integer_matrix(s, policy, "sets[" + std::to_string(k++) + "]", dim));
-        if (all.empty()) return std::vector<bool>();
-        if (!dim) throw InputError("sets: no rows, so the dimension is unknown: give n=");
         std::size_t t = std::max(1u, std::thread::hardware_concurrency());
         if (!threads.is_none()) {
           const long want = threads.cast<long>();
           if (want < 1) throw InputError("threads: expected a positive number, got " + std::to_string(want));
           t = static_cast<std::size_t>(want);
         }
-        return batch(std::move(all), *dim, t);
+        // A (k, m, n) integer array is read without the GIL (so other Python threads run).
+        // It is read in this thread: reading it in the workers too was 3x slower here, the
+        // allocation of its many small GMP integers contending across threads.
+        IntegerStack stack;
+        if (stack.open(sets)) {
+          if (dim && stack.cols() != *dim)
+            throw InputError("sets: expected rows of " + std::to_string(*dim) + " numbers, got " +
+                             std::to_string(stack.cols()));
+          const std::size_t cols = stack.cols();
+          std::vector<Matrix> all;
+          {
+            py::gil_scoped_release release;
+            all.reserve(stack.sets());
+            for (std::size_t k = 0; k < stack.sets(); ++k) all.push_back(stack.at(k));
+          }
+          return in_threads(all.size(), t, [&](std::size_t first, std::size_t last) {
+            std::vector<Matrix> share(std::make_move_iterator(all.begin() + static_cast<std::ptrdiff_t>(first)),
+                                      std::make_move_iterator(all.begin() + static_cast<std::ptrdiff_t>(last)));
+            return form_closed_batch(share, cols);
+          });
+        }
+        std::vector<Matrix> all;
+        std::size_t k = 0;
+        for (auto s : sets) all.push_back(to_integer_matrix(s, policy, "sets[" + std::to_string(k++) + "]", dim));
+        if (all.empty()) return std::vector<bool>();
+        if (!dim) throw InputError("sets: no rows, so the dimension is unknown: give n=");
+        return in_threads(all.size(), t, [&](std::size_t first, std::size_t last) {
+          // each thread takes its own range of `all` over
+          std::vector<Matrix> share(std::make_move_iterator(all.begin() + static_cast<std::ptrdiff_t>(first)),
+                                    std::make_move_iterator(all.begin() + static_cast<std::ptrdiff_t>(last)));
+          return form_closed_batch(share, *dim);
+        });
       },
       py::arg("sets"), py::arg("n") = py::none(), py::kw_only(), py::arg("threads") = py::none(),
       py::arg("rationalize") = py::none(),

@@ -436,9 +436,8 @@ bool small_int_row(py::handle row, std::optional<std::size_t> dim, Vector& out) 
   return true;
 }
 
-// A numpy integer element, straight to an integer.
-Integer integer_element(const ArrayView& v, const char* p) {
-  Integer r;
+// A numpy integer element, straight into an integer (set in place: no temporary).
+void set_integer_element(const ArrayView& v, const char* p, Integer& out) {
   if (v.kind == 'i') {
     std::int64_t x = 0;
     switch (v.itemsize) {
@@ -447,7 +446,7 @@ Integer integer_element(const ArrayView& v, const char* p) {
       case 4: x = *reinterpret_cast<const std::int32_t*>(p); break;
       default: std::memcpy(&x, p, 8); break;
     }
-    mpz_set_si(r.get_mpz_t(), static_cast<long>(x));
+    mpz_set_si(out.get_mpz_t(), static_cast<long>(x));
   } else {
     std::uint64_t x = 0;
     switch (v.itemsize) {
@@ -456,9 +455,19 @@ Integer integer_element(const ArrayView& v, const char* p) {
       case 4: x = *reinterpret_cast<const std::uint32_t*>(p); break;
       default: std::memcpy(&x, p, 8); break;
     }
-    mpz_set_ui(r.get_mpz_t(), static_cast<unsigned long>(x));
+    mpz_set_ui(out.get_mpz_t(), static_cast<unsigned long>(x));
   }
-  return r;
+}
+
+// Rows [first, last) of a 2-D integer view at `base` (strides s0, s1), each built in place.
+void integer_rows(const ArrayView& v, const char* base, std::ptrdiff_t s0, std::ptrdiff_t s1, std::size_t count,
+                  std::size_t cols, Matrix& out) {
+  out.reserve(out.size() + count);
+  for (std::size_t r = 0; r < count; ++r) {
+    Vector& row = out.emplace_back(cols);
+    const char* p = base + static_cast<std::ptrdiff_t>(r) * s0;
+    for (std::size_t c = 0; c < cols; ++c) set_integer_element(v, p + static_cast<std::ptrdiff_t>(c) * s1, row[c]);
+  }
 }
 
 }  // namespace
@@ -477,14 +486,7 @@ Matrix to_integer_matrix(py::handle obj, const NumberPolicy& policy, const std::
       fail(where, "expected vectors of " + std::to_string(*dim) + " numbers, got an array of shape " + shape_text(v));
     dim = v.shape[1];
     if (direct_kind(v) && v.kind != 'f') {
-      out.reserve(v.shape[0]);
-      for (std::size_t r = 0; r < v.shape[0]; ++r) {
-        const char* p = v.data + static_cast<std::ptrdiff_t>(r) * v.strides[0];
-        Vector row(v.shape[1]);
-        for (std::size_t c = 0; c < v.shape[1]; ++c)
-          row[c] = integer_element(v, p + static_cast<std::ptrdiff_t>(c) * v.strides[1]);
-        out.push_back(std::move(row));
-      }
+      integer_rows(v, v.data, v.strides[0], v.strides[1], v.shape[0], v.shape[1], out);
       return out;
     }
     if (direct_kind(v)) {
@@ -519,6 +521,37 @@ Matrix to_integer_matrix(py::handle obj, const NumberPolicy& policy, const std::
     if (!dim) dim = row.size();
     out.push_back(scale_to_integers(row));
   }
+  return out;
+}
+
+// ---- stacks of sets, read without the GIL ----
+
+struct IntegerStack::View {
+  ArrayView array;
+};
+
+IntegerStack::IntegerStack() = default;
+IntegerStack::~IntegerStack() = default;
+
+bool IntegerStack::open(py::handle obj) {
+  if (!is_numpy_array(obj)) return false;
+  auto v = std::make_unique<View>();
+  view_of(obj, v->array);
+  const ArrayView& a = v->array;
+  if (a.shape.size() != 3 || !direct_kind(a) || a.kind == 'f') return false;
+  view_ = std::move(v);
+  return true;
+}
+
+std::size_t IntegerStack::sets() const { return view_->array.shape[0]; }
+std::size_t IntegerStack::rows() const { return view_->array.shape[1]; }
+std::size_t IntegerStack::cols() const { return view_->array.shape[2]; }
+
+Matrix IntegerStack::at(std::size_t k) const {
+  const ArrayView& a = view_->array;
+  Matrix out;
+  integer_rows(a, a.data + static_cast<std::ptrdiff_t>(k) * a.strides[0], a.strides[1], a.strides[2], a.shape[1],
+               a.shape[2], out);
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include <pybind11/pybind11.h>
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -69,6 +70,27 @@ std::vector<Rational> to_rational_vector(py::handle obj, const NumberPolicy& pol
 /// @throws InputError naming the row (or entry) at fault.
 Matrix to_integer_matrix(py::handle obj, const NumberPolicy& policy, const std::string& name,
                          std::optional<std::size_t>& dim);
+
+/// A 3-D numpy array of integers in native byte order (k sets of m rows of n numbers), held
+/// open so that its sets can be read without the GIL, in any thread (batches).
+class IntegerStack {
+ public:
+  IntegerStack();
+  ~IntegerStack();  // needs the GIL (it releases the buffer)
+  IntegerStack(const IntegerStack&) = delete;
+  IntegerStack& operator=(const IntegerStack&) = delete;
+  /// Opens obj; false (and nothing held) when it is not such an array. Needs the GIL.
+  bool open(py::handle obj);
+  std::size_t sets() const;
+  std::size_t rows() const;
+  std::size_t cols() const;
+  /// Set k as integer rows. Touches no Python object: safe without the GIL.
+  Matrix at(std::size_t k) const;
+
+ private:
+  struct View;
+  std::unique_ptr<View> view_;
+};
 
 /// The lcm L of the denominators and L * v, an integer vector.
 Vector scale_to_integers(const std::vector<Rational>& v, Integer* factor = nullptr);

@@ -87,6 +87,34 @@ def test_batch_threads_agree():
     assert True in one and False in one
 
 
+def test_batch_from_numpy_stacks():
+    # a (k, m, n) integer array is read by the threads themselves: the same answers in every
+    # dtype, layout and thread count as the list of lists
+    import random
+
+    import numpy as np
+
+    rng = random.Random(9)
+    sets = [[[rng.randint(-3, 3) for _ in range(3)] for _ in range(5)] for _ in range(1500)]
+    want = polycone.form_closed_batch(sets, threads=1)
+    for dtype in (np.int8, np.int16, np.int32, np.int64, np.uint8):
+        stack = np.array(sets).astype(dtype) if dtype != np.uint8 else None
+        if stack is None:  # unsigned: shift to nonnegative entries and compare with the shifted lists
+            shifted = [[[x + 3 for x in r] for r in s] for s in sets]
+            stack = np.array(shifted, dtype=dtype)
+            assert polycone.form_closed_batch(stack, threads=4) == polycone.form_closed_batch(shifted, threads=1)
+            continue
+        for threads in (1, 2, 4):
+            assert polycone.form_closed_batch(stack, threads=threads) == want
+    big = np.zeros((3000, 5, 3), dtype=np.int64)
+    big[::2] = np.array(sets)
+    assert polycone.form_closed_batch(big[::2], threads=4) == want  # a strided view
+    assert polycone.form_closed_batch(np.array(sets, dtype=np.float64)) == want  # floats: the element path
+    assert polycone.form_closed_batch(np.zeros((0, 4, 3), dtype=np.int64)) == []
+    with pytest.raises(polycone.InputError, match="rows of 4 numbers"):
+        polycone.form_closed_batch(np.array(sets), 4)
+
+
 def test_gil_is_released_during_a_conversion():
     # while another thread converts a large cone, this one keeps running Python code: it could
     # not if the conversion held the GIL (the main thread would stall until it returned)
