@@ -22,7 +22,8 @@ void bind_bench_hooks(py::module_& m) {
         if (!dim) throw InputError("rows: empty");
         const FaceForm face{*dim, m_rows, {}};
         Vector v;
-        if (!vector.is_none()) v = scale_to_integers(to_rational_vector(vector, NumberPolicy{}, Where{"vector"}, *dim));
+        if (!vector.is_none())
+          v = scale_to_integers(to_rational_vector(vector, NumberPolicy{}, Where{"vector"}, *dim));
         std::size_t sink = 0;  // keeps the results alive to the compiler
         double seconds = 0;
         {

@@ -26,8 +26,8 @@ namespace polycone::python {
 
 namespace {
 
-AnalysisOptions options_of(std::size_t max_pieces, const std::string& friction_model, std::size_t max_friction_edges,
-                           const std::string& method = "auto") {
+AnalysisOptions options_of(std::size_t max_pieces, const std::string& friction_model,
+                           std::size_t max_friction_edges, const std::string& method = "auto") {
   AnalysisOptions o;
   if (max_pieces == 0) throw InputError("max_pieces: expected a positive number, got 0");
   o.max_pieces = max_pieces;
@@ -36,9 +36,11 @@ AnalysisOptions options_of(std::size_t max_pieces, const std::string& friction_m
   else if (friction_model == "pyramid")
     o.friction_model = AnalysisOptions::FrictionModel::pyramid;
   else
-    throw InputError("friction_model: expected \"coulomb\" or \"pyramid\", got \"" + friction_model + "\"");
+    throw InputError("friction_model: expected \"coulomb\" or \"pyramid\", got \"" +
+                     friction_model + "\"");
   if (max_friction_edges < 3 || max_friction_edges > (std::size_t(1) << 16))
-    throw InputError("max_friction_edges: expected 3 to 65536, got " + std::to_string(max_friction_edges));
+    throw InputError("max_friction_edges: expected 3 to 65536, got " +
+                     std::to_string(max_friction_edges));
   o.max_friction_edges = max_friction_edges;
   o.method = method_of(method);
   return o;
@@ -48,7 +50,8 @@ py::object certificates(const std::vector<ClosureCertificate>& certs, std::size_
   const PythonTypes& t = registered_types();
   py::list out;
   for (const ClosureCertificate& c : certs) {
-    out.append(t.closure_certificate(to_python(c.choice), to_rows(c.certificate.rows.inequalities, dim),
+    out.append(t.closure_certificate(to_python(c.choice),
+                                     to_rows(c.certificate.rows.inequalities, dim),
                                      to_python(c.certificate.inequality_multipliers),
                                      to_rows(c.certificate.rows.equalities, dim),
                                      to_python(c.certificate.equality_multipliers)));
@@ -57,10 +60,11 @@ py::object certificates(const std::vector<ClosureCertificate>& certs, std::size_
 }
 
 py::object to_python(const FormClosure& f, std::size_t dim) {
-  return registered_types().form_closure(f.closed, certificates(f.certificates, dim),
-                                         f.closed ? py::object(py::none()) : py::object(python::to_python(f.escape)),
-                                         f.closed ? py::object(py::none()) : py::object(python::to_python(f.escape_choice)),
-                                         f.pieces_examined);
+  return registered_types().form_closure(
+      f.closed, certificates(f.certificates, dim),
+      f.closed ? py::object(py::none()) : py::object(python::to_python(f.escape)),
+      f.closed ? py::object(py::none()) : py::object(python::to_python(f.escape_choice)),
+      f.pieces_examined);
 }
 
 py::object to_python(const ForceClosure& f, std::size_t dim) {
@@ -69,9 +73,10 @@ py::object to_python(const ForceClosure& f, std::size_t dim) {
   return registered_types().force_closure(
       closed, f.determined, certificates(f.certificates, dim),
       unbalanced ? py::object(python::to_python(f.unbalanced_wrench)) : py::object(py::none()),
-      unbalanced ? py::object(python::to_python(f.unbalanced_choice)) : py::object(py::none()), f.choices_examined,
-      f.model == AnalysisOptions::FrictionModel::coulomb ? "coulomb" : "pyramid", f.decided_by, f.friction_edges,
-      f.margin, f.rounds);
+      unbalanced ? py::object(python::to_python(f.unbalanced_choice)) : py::object(py::none()),
+      f.choices_examined,
+      f.model == AnalysisOptions::FrictionModel::coulomb ? "coulomb" : "pyramid", f.decided_by,
+      f.friction_edges, f.margin, f.rounds);
 }
 
 template <class F>
@@ -108,8 +113,8 @@ std::vector<bool> in_threads(std::size_t count, std::size_t threads, Decide&& de
 }
 
 bool is_scene_like(py::handle obj) {
-  return py::isinstance<SceneObject>(obj) || PyDict_Check(obj.ptr()) || PyUnicode_Check(obj.ptr()) ||
-         PyObject_HasAttrString(obj.ptr(), "__fspath__");
+  return py::isinstance<SceneObject>(obj) || PyDict_Check(obj.ptr()) ||
+         PyUnicode_Check(obj.ptr()) || PyObject_HasAttrString(obj.ptr(), "__fspath__");
 }
 
 }  // namespace
@@ -130,17 +135,21 @@ void bind_analyses(py::module_& m) {
           return out.str();
         });
       },
-      py::arg("scene"), py::arg("max_pieces"), py::arg("friction_model"), py::arg("max_friction_edges"));
+      py::arg("scene"), py::arg("max_pieces"), py::arg("friction_model"),
+      py::arg("max_friction_edges"));
 
   m.def(
       "form_closure",
       [](py::handle scene_obj, std::size_t max_pieces, const std::string& method) {
         Scene storage;
         const Scene& scene = scene_arg(scene_obj, storage);
-        const AnalysisOptions o = options_of(max_pieces, "coulomb", AnalysisOptions{}.max_friction_edges, method);
-        return to_python(without_gil([&] { return polycone::form_closure(scene, o); }), dof(scene.space));
+        const AnalysisOptions o =
+            options_of(max_pieces, "coulomb", AnalysisOptions{}.max_friction_edges, method);
+        return to_python(without_gil([&] { return polycone::form_closure(scene, o); }),
+                         dof(scene.space));
       },
-      py::arg("scene"), py::kw_only(), py::arg("max_pieces") = defaults.max_pieces, py::arg("method") = "auto",
+      py::arg("scene"), py::kw_only(), py::arg("max_pieces") = defaults.max_pieces,
+      py::arg("method") = "auto",
       R"doc(Form closure (Table 1): is A = {0}, so that the body cannot move at all?
 
 scene: a Scene, a dict in the scene file format, or a path. Returns a FormClosure (true in
@@ -157,10 +166,12 @@ kinematic). Raises LimitError past max_pieces tree nodes.)doc");
         Scene storage;
         const Scene& scene = scene_arg(scene_obj, storage);
         const AnalysisOptions o = options_of(max_pieces, friction_model, max_friction_edges);
-        return to_python(without_gil([&] { return polycone::force_closure(scene, o); }), dof(scene.space));
+        return to_python(without_gil([&] { return polycone::force_closure(scene, o); }),
+                         dof(scene.space));
       },
       py::arg("scene"), py::kw_only(), py::arg("max_pieces") = defaults.max_pieces,
-      py::arg("friction_model") = "coulomb", py::arg("max_friction_edges") = defaults.max_friction_edges,
+      py::arg("friction_model") = "coulomb",
+      py::arg("max_friction_edges") = defaults.max_friction_edges,
       R"doc(Force closure with Coulomb friction: for every choice of the "any" contacts' normals, do
 the contact wrenches (friction-cone edges included) positively span the wrench space?
 
@@ -175,11 +186,15 @@ inscribed and circumscribed pyramids) or "pyramid" (the inscribed pyramids alone
       [](py::handle scene_obj, bool circumscribed, std::size_t max_pieces) {
         Scene storage;
         const Scene& scene = scene_arg(scene_obj, storage);
-        const AnalysisOptions o = options_of(max_pieces, "coulomb", AnalysisOptions{}.max_friction_edges);
-        const FrictionPyramid p = circumscribed ? FrictionPyramid::circumscribed : FrictionPyramid::inscribed;
-        return std::make_unique<ConeObject>(without_gil([&] { return polycone::contact_wrench_cone(scene, o, p); }));
+        const AnalysisOptions o =
+            options_of(max_pieces, "coulomb", AnalysisOptions{}.max_friction_edges);
+        const FrictionPyramid p =
+            circumscribed ? FrictionPyramid::circumscribed : FrictionPyramid::inscribed;
+        return std::make_unique<ConeObject>(
+            without_gil([&] { return polycone::contact_wrench_cone(scene, o, p); }));
       },
-      py::arg("scene"), py::kw_only(), py::arg("circumscribed") = false, py::arg("max_pieces") = defaults.max_pieces,
+      py::arg("scene"), py::kw_only(), py::arg("circumscribed") = false,
+      py::arg("max_pieces") = defaults.max_pieces,
       R"doc(The contact wrench cone (what `polycone cwc` writes): the wrenches [f; m] that the contacts
 balance, whichever normal each "any" contact presses along; spatial friction cones as
 inscribed pyramids (or circumscribed ones). With mu = 0 it is the force set F. A Cone:
@@ -190,17 +205,20 @@ inscribed pyramids (or circumscribed ones). With mu = 0 it is the force set F. A
       [](py::handle scene_obj, std::size_t max_pieces, bool simplify, const std::string& method) {
         Scene storage;
         const Scene& scene = scene_arg(scene_obj, storage);
-        AnalysisOptions o = options_of(max_pieces, "coulomb", AnalysisOptions{}.max_friction_edges, method);
+        AnalysisOptions o =
+            options_of(max_pieces, "coulomb", AnalysisOptions{}.max_friction_edges, method);
         o.simplify = simplify;
-        DisplacementSet a = without_gil([&] { return polycone::admissible_displacements(scene, o); });
+        DisplacementSet a =
+            without_gil([&] { return polycone::admissible_displacements(scene, o); });
         const PythonTypes& t = registered_types();
         py::list pieces;
         for (Piece& p : a.pieces)
-          pieces.append(t.piece(to_python(p.choice), py::cast(std::make_unique<ConeObject>(std::move(p.cone)))));
+          pieces.append(t.piece(to_python(p.choice),
+                                py::cast(std::make_unique<ConeObject>(std::move(p.cone)))));
         return t.displacement_set(a.dof, pieces, a.pieces_examined, to_python(a.pieces_total));
       },
-      py::arg("scene"), py::kw_only(), py::arg("max_pieces") = defaults.max_pieces, py::arg("simplify") = true,
-      py::arg("method") = "auto",
+      py::arg("scene"), py::kw_only(), py::arg("max_pieces") = defaults.max_pieces,
+      py::arg("simplify") = true, py::arg("method") = "auto",
       R"doc(The admissible displacement set A = A_1 u ... u A_N (eq. 7-8): a DisplacementSet whose
 `pieces` are Piece(choice, cone), the nonzero pieces (simplified: none inside another,
 unless simplify=False), `choice` giving the normal each "any" contact uses. Its
@@ -211,7 +229,8 @@ as_union() is a ConeUnion.)doc");
       [](py::handle scene_obj, std::size_t max_pieces) {
         Scene storage;
         const Scene& scene = scene_arg(scene_obj, storage);
-        const AnalysisOptions o = options_of(max_pieces, "coulomb", AnalysisOptions{}.max_friction_edges);
+        const AnalysisOptions o =
+            options_of(max_pieces, "coulomb", AnalysisOptions{}.max_friction_edges);
         return std::make_unique<ConeObject>(without_gil([&] {
           return polycone::admissible_forces(polycone::admissible_displacements(scene, o));
         }));
@@ -235,7 +254,8 @@ as_union() is a ConeUnion.)doc");
         if (!dim) throw InputError("rows: no rows, so the dimension is unknown: give n=");
         return without_gil([&] { return polycone::is_form_closed(rows, *dim); });
       },
-      py::arg("rows"), py::arg("n") = py::none(), py::kw_only(), py::arg("rationalize") = py::none(),
+      py::arg("rows"), py::arg("n") = py::none(), py::kw_only(),
+      py::arg("rationalize") = py::none(),
       R"doc(Form closure, yes or no, fast and exact: do the contact vectors d_i (the rows, each of n
 numbers) positively span R^n, so that d_i . dq <= 0 for all i allows only dq = 0? Also
 takes a scene (then it is form_closure(scene).closed, by the fastest route).)doc");
@@ -249,7 +269,8 @@ takes a scene (then it is form_closure(scene).closed, by the fastest route).)doc
         std::size_t t = std::max(1u, std::thread::hardware_concurrency());
         if (!threads.is_none()) {
           const long want = threads.cast<long>();
-          if (want < 1) throw InputError("threads: expected a positive number, got " + std::to_string(want));
+          if (want < 1)
+            throw InputError("threads: expected a positive number, got " + std::to_string(want));
           t = static_cast<std::size_t>(want);
         }
         // A (k, m, n) integer array is read without the GIL (so other Python threads run).
@@ -268,20 +289,23 @@ takes a scene (then it is form_closure(scene).closed, by the fastest route).)doc
             for (std::size_t k = 0; k < stack.sets(); ++k) all.push_back(stack.at(k));
           }
           return in_threads(all.size(), t, [&](std::size_t first, std::size_t last) {
-            std::vector<Matrix> share(std::make_move_iterator(all.begin() + static_cast<std::ptrdiff_t>(first)),
-                                      std::make_move_iterator(all.begin() + static_cast<std::ptrdiff_t>(last)));
+            std::vector<Matrix> share(
+                std::make_move_iterator(all.begin() + static_cast<std::ptrdiff_t>(first)),
+                std::make_move_iterator(all.begin() + static_cast<std::ptrdiff_t>(last)));
             return form_closed_batch(share, cols);
           });
         }
         std::vector<Matrix> all;
         std::size_t k = 0;
-        for (auto s : sets) all.push_back(to_integer_matrix(s, policy, "sets[" + std::to_string(k++) + "]", dim));
+        for (auto s : sets)
+          all.push_back(to_integer_matrix(s, policy, "sets[" + std::to_string(k++) + "]", dim));
         if (all.empty()) return std::vector<bool>();
         if (!dim) throw InputError("sets: no rows, so the dimension is unknown: give n=");
         return in_threads(all.size(), t, [&](std::size_t first, std::size_t last) {
           // each thread takes its own range of `all` over
-          std::vector<Matrix> share(std::make_move_iterator(all.begin() + static_cast<std::ptrdiff_t>(first)),
-                                    std::make_move_iterator(all.begin() + static_cast<std::ptrdiff_t>(last)));
+          std::vector<Matrix> share(
+              std::make_move_iterator(all.begin() + static_cast<std::ptrdiff_t>(first)),
+              std::make_move_iterator(all.begin() + static_cast<std::ptrdiff_t>(last)));
           return form_closed_batch(share, *dim);
         });
       },
@@ -293,11 +317,12 @@ shape (k, m, n)), in order, as a list of bools. The sets are shared among `threa
 
   m.def(
       "scene_svg",
-      [](py::handle scene_obj, double width, double height, double font_size, const std::string& title,
-         std::size_t max_pieces) {
+      [](py::handle scene_obj, double width, double height, double font_size,
+         const std::string& title, std::size_t max_pieces) {
         Scene storage;
         const Scene& scene = scene_arg(scene_obj, storage);
-        const AnalysisOptions o = options_of(max_pieces, "coulomb", AnalysisOptions{}.max_friction_edges);
+        const AnalysisOptions o =
+            options_of(max_pieces, "coulomb", AnalysisOptions{}.max_friction_edges);
         SvgOptions svg;
         svg.width = width, svg.height = height, svg.font_size = font_size, svg.title = title;
         return without_gil([&] {
@@ -306,9 +331,11 @@ shape (k, m, n)), in order, as a list of bools. The sets are shared among `threa
           return out.str();
         });
       },
-      py::arg("scene"), py::kw_only(), py::arg("width") = SvgOptions{}.width, py::arg("height") = SvgOptions{}.height,
-      py::arg("font_size") = SvgOptions{}.font_size, py::arg("title") = "", py::arg("max_pieces") = defaults.max_pieces,
-      "The picture `polycone analyze --svg` draws of a planar scene and its analysis, as SVG text.");
+      py::arg("scene"), py::kw_only(), py::arg("width") = SvgOptions{}.width,
+      py::arg("height") = SvgOptions{}.height, py::arg("font_size") = SvgOptions{}.font_size,
+      py::arg("title") = "", py::arg("max_pieces") = defaults.max_pieces,
+      "The picture `polycone analyze --svg` draws of a planar scene and its analysis, as SVG "
+      "text.");
 
   m.def(
       "contact_vector",
@@ -323,7 +350,8 @@ shape (k, m, n)), in order, as a list of bools. The sets are shared among `threa
           throw InputError("normal: the normal is zero");
         return python::to_python(polycone::contact_vector(s, x, nn));
       },
-      py::arg("space"), py::arg("point"), py::arg("normal"), py::kw_only(), py::arg("rationalize") = py::none(),
+      py::arg("space"), py::arg("point"), py::arg("normal"), py::kw_only(),
+      py::arg("rationalize") = py::none(),
       "d = [n; x cross n] as a primitive integer vector (planar: x cross n = x_x n_y - x_y n_x).");
 }
 

@@ -20,13 +20,18 @@ namespace polycone::python {
 
 namespace {
 
-std::string fspath(py::handle path) { return py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>(); }
+std::string fspath(py::handle path) {
+  return py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
+}
 
 const char* number_type_name(NumberType t) {
   switch (t) {
-    case NumberType::integer: return "integer";
-    case NumberType::rational: return "rational";
-    case NumberType::real: return "real";
+    case NumberType::integer:
+      return "integer";
+    case NumberType::rational:
+      return "rational";
+    case NumberType::real:
+      return "real";
   }
   return "rational";
 }
@@ -39,13 +44,15 @@ py::object to_python(const CddMatrix& m) {
     rows.append(row);
   }
   return registered_types().cdd_matrix(m.representation == Representation::H ? "H" : "V", rows,
-                                       python::to_python(m.linearity), number_type_name(m.number_type), m.cols);
+                                       python::to_python(m.linearity),
+                                       number_type_name(m.number_type), m.cols);
 }
 
 CddMatrix from_python(py::handle obj, const NumberPolicy& policy) {
   CddMatrix m;
   const std::string rep = obj.attr("representation").cast<std::string>();
-  if (rep != "H" && rep != "V") throw InputError("representation: expected \"H\" or \"V\", got \"" + rep + "\"");
+  if (rep != "H" && rep != "V")
+    throw InputError("representation: expected \"H\" or \"V\", got \"" + rep + "\"");
   m.representation = rep == "H" ? Representation::H : Representation::V;
   const std::string type = obj.attr("number_type").cast<std::string>();
   if (type == "integer")
@@ -55,7 +62,8 @@ CddMatrix from_python(py::handle obj, const NumberPolicy& policy) {
   else if (type == "real")
     m.number_type = NumberType::real;
   else
-    throw InputError("number_type: expected \"integer\", \"rational\" or \"real\", got \"" + type + "\"");
+    throw InputError("number_type: expected \"integer\", \"rational\" or \"real\", got \"" + type +
+                     "\"");
   const py::object cols = obj.attr("cols");
   std::optional<std::size_t> n;
   if (!cols.is_none()) n = cols.cast<std::size_t>();
@@ -64,7 +72,9 @@ CddMatrix from_python(py::handle obj, const NumberPolicy& policy) {
     m.rows.push_back(to_rational_vector(row, policy, where.at(m.rows.size()), n));
     if (!n) n = m.rows.back().size();
   }
-  if (!n || *n == 0) throw InputError("cols: a cdd matrix needs at least one column (give cols= when there are no rows)");
+  if (!n || *n == 0)
+    throw InputError(
+        "cols: a cdd matrix needs at least one column (give cols= when there are no rows)");
   m.cols = *n;
   for (auto i : obj.attr("linearity")) {
     const Integer k = to_integer(i, Where{"linearity"});
@@ -96,12 +106,15 @@ CddMatrix homogeneous_part(const CddMatrix& m, const std::string& name) {
       out.rows.push_back(row);
       continue;
     }
-    const bool origin = sgn(row.front()) > 0 && !in_linearity(m, i) &&
-                        std::all_of(row.begin() + 1, row.end(), [](const Rational& x) { return sgn(x) == 0; });
+    const bool origin =
+        sgn(row.front()) > 0 && !in_linearity(m, i) &&
+        std::all_of(row.begin() + 1, row.end(), [](const Rational& x) { return sgn(x) == 0; });
     if (!origin)
-      throw InputError(name + ": expected a cone (homogeneous cdd file: first column all zero); polytopes and "
-                              "polyhedra are for polycone.convert, or read_cdd(..., homogenize=True) (row " +
-                       std::to_string(i + 1) + " begins with " + row.front().get_str() + ")");
+      throw InputError(
+          name +
+          ": expected a cone (homogeneous cdd file: first column all zero); polytopes and "
+          "polyhedra are for polycone.convert, or read_cdd(..., homogenize=True) (row " +
+          std::to_string(i + 1) + " begins with " + row.front().get_str() + ")");
   }
   return out;
 }
@@ -109,7 +122,8 @@ CddMatrix homogeneous_part(const CddMatrix& m, const std::string& name) {
 std::unique_ptr<ConeObject> cone_of(const CddMatrix& in, const std::string& name, bool homogenize) {
   const CddMatrix m = homogenize ? in : homogeneous_part(in, name);
   try {
-    if (m.representation == Representation::H) return std::make_unique<ConeObject>(Cone::from_face(face_form_of(m)));
+    if (m.representation == Representation::H)
+      return std::make_unique<ConeObject>(Cone::from_face(face_form_of(m)));
     return std::make_unique<ConeObject>(Cone::from_span(span_form_of(m)));
   } catch (const ParseError&) {
     throw;
@@ -153,7 +167,8 @@ void bind_cdd(py::module_& m) {
       },
       py::arg("text"), py::arg("source"));
   m.def(
-      "_cdd_to_string", [](py::handle obj) { return to_cdd_string(from_python(obj, NumberPolicy{})); },
+      "_cdd_to_string",
+      [](py::handle obj) { return to_cdd_string(from_python(obj, NumberPolicy{})); },
       py::arg("matrix"));
   m.def(
       "_convert",
@@ -210,7 +225,8 @@ itself use read_cdd_matrix. Raises ParseError (an InputError) "FILE:LINE: fault"
         } else {
           which = form.cast<std::string>();
           if (which != "face" && which != "span")
-            throw InputError("form: expected \"face\" (an H file) or \"span\" (a V file), got \"" + which + "\"");
+            throw InputError("form: expected \"face\" (an H file) or \"span\" (a V file), got \"" +
+                             which + "\"");
         }
         const std::string text = which == "face" ? to_cdd_string(cdd_matrix_of(c.face(), true))
                                                  : to_cdd_string(cdd_matrix_of(c.span(), true));

@@ -34,7 +34,8 @@ ConversionOptions conversion_options(std::size_t max_rays) {
 std::optional<std::size_t> dim_arg(py::handle dim) {
   if (dim.is_none()) return std::nullopt;
   const Integer d = to_integer(dim, Where{"dim"});
-  if (d < 0 || d > 1000000) throw InputError("dim: expected a dimension from 0 to 1000000, got " + d.get_str());
+  if (d < 0 || d > 1000000)
+    throw InputError("dim: expected a dimension from 0 to 1000000, got " + d.get_str());
   return d.get_ui();
 }
 
@@ -82,7 +83,8 @@ ConePtr from_dict(const py::dict& d, py::handle dim, py::handle rationalize) {
                        "\" (expected \"rays\", \"lines\", \"faces\", \"equalities\")");
   }
   const py::object rays = dict_get(d, "rays"), lines = dict_get(d, "lines");
-  if (py::len(rays) > 0 || py::len(lines) > 0 || (!d.contains("faces") && !d.contains("equalities")))
+  if (py::len(rays) > 0 || py::len(lines) > 0 ||
+      (!d.contains("faces") && !d.contains("equalities")))
     return from_span(rays, lines, dim, rationalize, ConversionOptions{}.max_rays);
   return from_face(dict_get(d, "faces"), dict_get(d, "equalities"), dim, rationalize,
                    ConversionOptions{}.max_rays);
@@ -96,18 +98,21 @@ std::string repr(ConeObject& c) {
   const auto [face, span] = c.stored();
   std::ostringstream s;
   s << "<polycone.Cone in R^" << c.dim();
-  if (span) s << ": span form, " << plural(span->rays.size(), "ray", "rays") << ", " << plural(span->lines.size(), "line", "lines");
+  if (span)
+    s << ": span form, " << plural(span->rays.size(), "ray", "rays") << ", "
+      << plural(span->lines.size(), "line", "lines");
   if (face)
-    s << (span ? "; " : ": ") << "face form, " << plural(face->inequalities.size(), "inequality", "inequalities")
-      << ", " << plural(face->equalities.size(), "equality", "equalities");
+    s << (span ? "; " : ": ") << "face form, "
+      << plural(face->inequalities.size(), "inequality", "inequalities") << ", "
+      << plural(face->equalities.size(), "equality", "equalities");
   s << ">";
   return s.str();
 }
 
 void require_same_dim(const ConeObject& a, const ConeObject& b, const char* what) {
   if (a.dim() != b.dim())
-    throw InputError(std::string(what) + ": the cones live in R^" + std::to_string(a.dim()) + " and R^" +
-                     std::to_string(b.dim()));
+    throw InputError(std::string(what) + ": the cones live in R^" + std::to_string(a.dim()) +
+                     " and R^" + std::to_string(b.dim()));
 }
 
 // ---- results ----
@@ -118,8 +123,9 @@ py::object element_result(const ElementResult& r, const Integer& scale, std::siz
   for (auto& x : rays) x /= scale;
   for (auto& x : lines) x /= scale;
   const PythonTypes& t = registered_types();
-  return t.element_result(r.contains, to_rows(r.generators.rays, dim), to_rows(r.generators.lines, dim),
-                          to_python(rays), to_python(lines), to_python(r.separating));
+  return t.element_result(r.contains, to_rows(r.generators.rays, dim),
+                          to_rows(r.generators.lines, dim), to_python(rays), to_python(lines),
+                          to_python(r.separating));
 }
 
 py::object subset_result(const SubsetResult& r) {
@@ -127,8 +133,8 @@ py::object subset_result(const SubsetResult& r) {
 }
 
 py::object equal_result(const EqualResult& r) {
-  return registered_types().equal_result(r.equal, r.a_not_in_b,
-                                         r.equal ? py::object(py::none()) : subset_result(r.counterexample));
+  return registered_types().equal_result(
+      r.equal, r.a_not_in_b, r.equal ? py::object(py::none()) : subset_result(r.counterexample));
 }
 
 // ---- unions: the pieces are copied (each under its own lock), then the union computes
@@ -140,8 +146,8 @@ ConeUnion union_of(const py::sequence& pieces, std::size_t dim) {
   for (auto p : pieces) {
     ConeObject& c = p.cast<ConeObject&>();
     if (c.dim() != dim)
-      throw InputError("ConeUnion: a piece lives in R^" + std::to_string(c.dim()) + ", the union in R^" +
-                       std::to_string(dim));
+      throw InputError("ConeUnion: a piece lives in R^" + std::to_string(c.dim()) +
+                       ", the union in R^" + std::to_string(dim));
     cones.push_back(c.copy());
   }
   return ConeUnion(dim, std::move(cones));
@@ -156,9 +162,10 @@ auto without_gil(F&& f) {
 }  // namespace
 
 py::object to_python(const NonzeroResult& r, std::size_t dim) {
-  return registered_types().nonzero_result(r.nonzero, to_python(r.element), to_rows(r.rows.inequalities, dim),
-                                           to_python(r.inequality_multipliers), to_rows(r.rows.equalities, dim),
-                                           to_python(r.equality_multipliers));
+  return registered_types().nonzero_result(
+      r.nonzero, to_python(r.element), to_rows(r.rows.inequalities, dim),
+      to_python(r.inequality_multipliers), to_rows(r.rows.equalities, dim),
+      to_python(r.equality_multipliers));
 }
 
 void bind_cones(py::module_& m) {
@@ -175,8 +182,8 @@ kept; the properties rays/lines/faces/equalities give the minimal, canonical for
 polycone.Rows of Python ints (primitive integer vectors: equal cones give equal lists).
 A Cone is immutable and safe to share between threads; long computations release the GIL.)doc");
 
-  cone.def_static("from_face", &from_face, py::arg("rows"), py::arg("equalities") = py::tuple(), py::kw_only(),
-                  py::arg("dim") = py::none(), py::arg("rationalize") = py::none(),
+  cone.def_static("from_face", &from_face, py::arg("rows"), py::arg("equalities") = py::tuple(),
+                  py::kw_only(), py::arg("dim") = py::none(), py::arg("rationalize") = py::none(),
                   py::arg("max_rays") = default_max_rays,
                   R"doc(face{rows} = {x | a . x <= 0 for each row a, e . x = 0 for each equality e}.
 
@@ -188,21 +195,26 @@ fraction with denominator <= N), or "decimal" (each float read as its shortest d
 so 0.1 is 1/10).
 max_rays: the conversions this cone performs stop with LimitError past that many rays.
 Raises InputError naming the position of a bad entry ("rows[2][1]: nan is not a finite number").)doc");
-  cone.def_static("from_span", &from_span, py::arg("rays"), py::arg("lines") = py::tuple(), py::kw_only(),
-                  py::arg("dim") = py::none(), py::arg("rationalize") = py::none(),
-                  py::arg("max_rays") = default_max_rays,
-                  R"doc(span{rays} + lin{lines}: nonnegative combinations of the rays plus any combination
+  cone.def_static(
+      "from_span", &from_span, py::arg("rays"), py::arg("lines") = py::tuple(), py::kw_only(),
+      py::arg("dim") = py::none(), py::arg("rationalize") = py::none(),
+      py::arg("max_rays") = default_max_rays,
+      R"doc(span{rays} + lin{lines}: nonnegative combinations of the rays plus any combination
 of the lines. No vectors at all is the cone {0} (give dim=). Inputs as for from_face.)doc");
-  cone.def_static("zero", [](std::size_t dim) { return make(Cone::zero(dim)); }, py::arg("dim"),
-                  "The cone {0} of R^dim.");
-  cone.def_static("whole_space", [](std::size_t dim) { return make(Cone::whole_space(dim)); }, py::arg("dim"),
-                  "The whole space R^dim.");
-  cone.def_static("from_dict", &from_dict, py::arg("d"), py::kw_only(), py::arg("dim") = py::none(),
-                  py::arg("rationalize") = py::none(),
-                  R"doc(A cone from the report's object {"rays", "lines", "faces", "equalities"} (any of the
+  cone.def_static(
+      "zero", [](std::size_t dim) { return make(Cone::zero(dim)); }, py::arg("dim"),
+      "The cone {0} of R^dim.");
+  cone.def_static(
+      "whole_space", [](std::size_t dim) { return make(Cone::whole_space(dim)); }, py::arg("dim"),
+      "The whole space R^dim.");
+  cone.def_static(
+      "from_dict", &from_dict, py::arg("d"), py::kw_only(), py::arg("dim") = py::none(),
+      py::arg("rationalize") = py::none(),
+      R"doc(A cone from the report's object {"rays", "lines", "faces", "equalities"} (any of the
 keys; the span form is used when it has a vector, else the face form).)doc");
 
-  cone.def_property_readonly("dim", &ConeObject::dim, "The ambient dimension n (the cone lies in R^n).");
+  cone.def_property_readonly("dim", &ConeObject::dim,
+                             "The ambient dimension n (the cone lies in R^n).");
   cone.def_property_readonly(
       "rays", [](ConeObject& c) { return to_rows(c.span().rays, c.dim()); },
       "The extreme rays of the minimal span form (modulo the lineality space), canonical.");
@@ -226,43 +238,51 @@ keys; the span form is used when it has a vector, else the face form).)doc");
       [](ConeObject& c) {
         const auto [face, span] = c.stored();
         py::dict d;
-        if (face) d["faces"] = to_rows(face->inequalities, c.dim()), d["equalities"] = to_rows(face->equalities, c.dim());
-        if (span) d["rays"] = to_rows(span->rays, c.dim()), d["lines"] = to_rows(span->lines, c.dim());
+        if (face)
+          d["faces"] = to_rows(face->inequalities, c.dim()),
+          d["equalities"] = to_rows(face->equalities, c.dim());
+        if (span)
+          d["rays"] = to_rows(span->rays, c.dim()), d["lines"] = to_rows(span->lines, c.dim());
         return d;
       },
       "The forms held now, as given or computed, minimal or not (a dict with the keys of the "
       "forms held). Computes nothing.");
 
   cone.def(
-      "polar", [](ConeObject& c) { return make(c.compute([](const Cone& x) { return x.polar(); })); },
+      "polar",
+      [](ConeObject& c) { return make(c.compute([](const Cone& x) { return x.polar(); })); },
       "The polar X* = {y | x . y <= 0 for all x in X} (eq. 18-19): the same vectors in the other "
       "form, no computation (face{a}* = span{a}).");
   cone.def(
       "intersection",
       [](ConeObject& a, ConeObject& b) {
         require_same_dim(a, b, "intersection");
-        return make(ConeObject::compute(a, b, [](const Cone& x, const Cone& y) { return polycone::intersection(x, y); }));
+        return make(ConeObject::compute(
+            a, b, [](const Cone& x, const Cone& y) { return polycone::intersection(x, y); }));
       },
       py::arg("other"), "A n B = face{rows of A, rows of B} (eq. 21). Also `a & b`.");
   cone.def(
       "__and__",
       [](ConeObject& a, ConeObject& b) {
         require_same_dim(a, b, "intersection");
-        return make(ConeObject::compute(a, b, [](const Cone& x, const Cone& y) { return polycone::intersection(x, y); }));
+        return make(ConeObject::compute(
+            a, b, [](const Cone& x, const Cone& y) { return polycone::intersection(x, y); }));
       },
       py::is_operator());
   cone.def(
       "convex_sum",
       [](ConeObject& a, ConeObject& b) {
         require_same_dim(a, b, "convex_sum");
-        return make(ConeObject::compute(a, b, [](const Cone& x, const Cone& y) { return polycone::convex_sum(x, y); }));
+        return make(ConeObject::compute(
+            a, b, [](const Cone& x, const Cone& y) { return polycone::convex_sum(x, y); }));
       },
       py::arg("other"), "A + B = span{vectors of A, vectors of B} (eq. 22). Also `a + b`.");
   cone.def(
       "__add__",
       [](ConeObject& a, ConeObject& b) {
         require_same_dim(a, b, "convex_sum");
-        return make(ConeObject::compute(a, b, [](const Cone& x, const Cone& y) { return polycone::convex_sum(x, y); }));
+        return make(ConeObject::compute(
+            a, b, [](const Cone& x, const Cone& y) { return polycone::convex_sum(x, y); }));
       },
       py::is_operator());
   cone.def(
@@ -275,25 +295,36 @@ keys; the span form is used when it has a vector, else the face form).)doc");
       "coordinates. Raises InputError on an index out of range or repeated.");
 
   cone.def_property_readonly(
-      "dimension", [](ConeObject& c) { return c.compute([](const Cone& x) { return polycone::dimension(x); }); },
+      "dimension",
+      [](ConeObject& c) { return c.compute([](const Cone& x) { return polycone::dimension(x); }); },
       "The dimension of the cone's linear hull.");
   cone.def_property_readonly(
       "lineality_space",
-      [](ConeObject& c) { return to_rows(c.compute([](const Cone& x) { return polycone::lineality_space(x); }), c.dim()); },
+      [](ConeObject& c) {
+        return to_rows(c.compute([](const Cone& x) { return polycone::lineality_space(x); }),
+                       c.dim());
+      },
       "A canonical basis of the largest linear subspace in the cone.");
   cone.def_property_readonly(
-      "is_pointed", [](ConeObject& c) { return c.compute([](const Cone& x) { return polycone::is_pointed(x); }); },
+      "is_pointed",
+      [](ConeObject& c) {
+        return c.compute([](const Cone& x) { return polycone::is_pointed(x); });
+      },
       "Does the cone contain no line?");
   cone.def_property_readonly(
       "relative_interior_point",
-      [](ConeObject& c) { return to_python(c.compute([](const Cone& x) { return polycone::relative_interior_point(x); })); },
+      [](ConeObject& c) {
+        return to_python(
+            c.compute([](const Cone& x) { return polycone::relative_interior_point(x); }));
+      },
       "A point of the relative interior (the sum of the rays, primitive); 0 for a subspace.");
 
   cone.def(
       "is_nonzero",
       [](ConeObject& c, const std::string& method) {
         const Method mth = method_of(method);
-        return to_python(c.compute([&](const Cone& x) { return polycone::is_nonzero(x, mth); }), c.dim());
+        return to_python(c.compute([&](const Cone& x) { return polycone::is_nonzero(x, mth); }),
+                         c.dim());
       },
       py::arg("method") = "auto", R"doc(NONZERO: does the cone hold an element other than 0?
 
@@ -305,13 +336,16 @@ rank n. method: "auto", "lp" or "conversion".)doc");
       "contains",
       [](ConeObject& c, py::handle vector, const std::string& method, py::handle rationalize) {
         const Method mth = method_of(method);
-        const std::vector<Rational> r = to_rational_vector(vector, NumberPolicy::from(rationalize), Where{"vector"}, c.dim());
+        const std::vector<Rational> r =
+            to_rational_vector(vector, NumberPolicy::from(rationalize), Where{"vector"}, c.dim());
         Integer scale;
         const Vector v = scale_to_integers(r, &scale);
-        const ElementResult res = c.compute([&](const Cone& x) { return polycone::contains(x, v, mth); });
+        const ElementResult res =
+            c.compute([&](const Cone& x) { return polycone::contains(x, v, mth); });
         return element_result(res, scale, c.dim());
       },
-      py::arg("vector"), py::arg("method") = "auto", py::kw_only(), py::arg("rationalize") = py::none(),
+      py::arg("vector"), py::arg("method") = "auto", py::kw_only(),
+      py::arg("rationalize") = py::none(),
       R"doc(ELEMENT: is the vector in the cone?
 
 Returns an ElementResult (true in a boolean context when contained): when decided on a span
@@ -323,8 +357,10 @@ contained: `separating`, a face vector a of the cone with a . vector > 0.
   cone.def(
       "__contains__",
       [](ConeObject& c, py::handle vector) {
-        const Vector v = scale_to_integers(to_rational_vector(vector, NumberPolicy{}, Where{"vector"}, c.dim()));
-        return c.compute([&](const Cone& x) { return polycone::contains(x, v, Method::automatic).contains; });
+        const Vector v =
+            scale_to_integers(to_rational_vector(vector, NumberPolicy{}, Where{"vector"}, c.dim()));
+        return c.compute(
+            [&](const Cone& x) { return polycone::contains(x, v, Method::automatic).contains; });
       },
       py::arg("vector"));
   cone.def(
@@ -332,7 +368,8 @@ contained: `separating`, a face vector a of the cone with a . vector > 0.
       [](ConeObject& a, ConeObject& b, const std::string& method) {
         require_same_dim(a, b, "is_subset");
         const Method mth = method_of(method);
-        return subset_result(ConeObject::compute(a, b, [&](const Cone& x, const Cone& y) { return polycone::is_subset(x, y, mth); }));
+        return subset_result(ConeObject::compute(
+            a, b, [&](const Cone& x, const Cone& y) { return polycone::is_subset(x, y, mth); }));
       },
       py::arg("other"), py::arg("method") = "auto",
       "SUBSET: is this cone contained in `other`? A SubsetResult; when not, `witness`, an element "
@@ -342,7 +379,8 @@ contained: `separating`, a face vector a of the cone with a . vector > 0.
       [](ConeObject& a, ConeObject& b, const std::string& method) {
         require_same_dim(a, b, "equals");
         const Method mth = method_of(method);
-        return equal_result(ConeObject::compute(a, b, [&](const Cone& x, const Cone& y) { return polycone::equals(x, y, mth); }));
+        return equal_result(ConeObject::compute(
+            a, b, [&](const Cone& x, const Cone& y) { return polycone::equals(x, y, mth); }));
       },
       py::arg("other"), py::arg("method") = "auto",
       "A = B as two inclusions: an EqualResult; when not equal, `a_not_in_b` says which "
@@ -350,10 +388,12 @@ contained: `separating`, a face vector a of the cone with a . vector > 0.
   cone.def(
       "__eq__",
       [](ConeObject& a, py::object other) -> py::object {
-        if (!py::isinstance<ConeObject>(other)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+        if (!py::isinstance<ConeObject>(other))
+          return py::reinterpret_borrow<py::object>(Py_NotImplemented);
         ConeObject& b = other.cast<ConeObject&>();
         if (a.dim() != b.dim()) return py::bool_(false);
-        return py::bool_(ConeObject::compute(a, b, [](const Cone& x, const Cone& y) { return polycone::equals(x, y).equal; }));
+        return py::bool_(ConeObject::compute(
+            a, b, [](const Cone& x, const Cone& y) { return polycone::equals(x, y).equal; }));
       },
       py::is_operator());
   cone.def("__hash__", [](ConeObject& c) {
@@ -384,12 +424,16 @@ contained: `separating`, a face vector a of the cone with a . vector > 0.
   cone.def(py::pickle(
       [](ConeObject& c) {
         const auto [face, span] = c.stored();
-        if (span) return py::make_tuple(c.dim(), "span", to_rows(span->rays, c.dim()), to_rows(span->lines, c.dim()));
-        return py::make_tuple(c.dim(), "face", to_rows(face->inequalities, c.dim()), to_rows(face->equalities, c.dim()));
+        if (span)
+          return py::make_tuple(c.dim(), "span", to_rows(span->rays, c.dim()),
+                                to_rows(span->lines, c.dim()));
+        return py::make_tuple(c.dim(), "face", to_rows(face->inequalities, c.dim()),
+                              to_rows(face->equalities, c.dim()));
       },
       [](const py::tuple& t) {
         const py::object dim = t[0];
-        if (t[1].cast<std::string>() == "span") return from_span(t[2], t[3], dim, py::none(), ConversionOptions{}.max_rays);
+        if (t[1].cast<std::string>() == "span")
+          return from_span(t[2], t[3], dim, py::none(), ConversionOptions{}.max_rays);
         return from_face(t[2], t[3], dim, py::none(), ConversionOptions{}.max_rays);
       }));
 
@@ -400,8 +444,9 @@ contained: `separating`, a face vector a of the cone with a . vector > 0.
         const Method mth = method_of(method);
         const ConeUnion u = union_of(pieces, dim);
         const ConeUnion::ZeroResult r = without_gil([&] { return u.is_zero(mth); });
-        return py::make_tuple(r.zero, r.zero ? py::object(py::none()) : py::object(py::int_(r.nonzero_piece)),
-                              r.zero ? py::object(py::none()) : to_python(r.certificate, dim));
+        return py::make_tuple(
+            r.zero, r.zero ? py::object(py::none()) : py::object(py::int_(r.nonzero_piece)),
+            r.zero ? py::object(py::none()) : to_python(r.certificate, dim));
       },
       py::arg("pieces"), py::arg("dim"), py::arg("method"));
   m.def(
@@ -409,14 +454,15 @@ contained: `separating`, a face vector a of the cone with a . vector > 0.
       [](const py::sequence& pieces, std::size_t dim, py::handle vector, const std::string& method,
          py::handle rationalize) -> py::object {
         const Method mth = method_of(method);
-        const Vector v =
-            scale_to_integers(to_rational_vector(vector, NumberPolicy::from(rationalize), Where{"vector"}, dim));
+        const Vector v = scale_to_integers(
+            to_rational_vector(vector, NumberPolicy::from(rationalize), Where{"vector"}, dim));
         const ConeUnion u = union_of(pieces, dim);
         const std::size_t k = without_gil([&] { return u.find_piece_containing(v, mth); });
         if (k == ConeUnion::npos) return py::none();
         return py::int_(k);
       },
-      py::arg("pieces"), py::arg("dim"), py::arg("vector"), py::arg("method"), py::arg("rationalize"));
+      py::arg("pieces"), py::arg("dim"), py::arg("vector"), py::arg("method"),
+      py::arg("rationalize"));
   m.def(
       "_union_polar",
       [](const py::sequence& pieces, std::size_t dim) {

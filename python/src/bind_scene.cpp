@@ -26,11 +26,21 @@ void write_json_string(std::string& out, const std::string& s) {
   out += '"';
   for (const unsigned char ch : s) {
     switch (ch) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (ch < 0x20) {
           char buf[8];
@@ -76,11 +86,17 @@ void write_json_number(std::string& out, const Rational& x) {
   out.append(digits, digits.size() - k, k);
 }
 
-std::string child(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
-std::string item(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+std::string child(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+std::string item(const std::string& path, std::size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
 
-void write_json(std::string& out, py::handle obj, const NumberPolicy& policy, const std::string& path, int depth) {
-  if (depth > 1000) throw InputError((path.empty() ? "scene" : path) + ": nested more than 1000 deep");
+void write_json(std::string& out, py::handle obj, const NumberPolicy& policy,
+                const std::string& path, int depth) {
+  if (depth > 1000)
+    throw InputError((path.empty() ? "scene" : path) + ": nested more than 1000 deep");
   PyObject* o = obj.ptr();
   if (o == Py_None) {
     out += "null";
@@ -122,13 +138,16 @@ void write_json(std::string& out, py::handle obj, const NumberPolicy& policy, co
 }
 
 Scene scene_from_dict(py::handle d, py::handle rationalize) {
-  if (!PyDict_Check(d.ptr())) throw InputError("scene: expected a dict, got " + py::repr(d).cast<std::string>());
+  if (!PyDict_Check(d.ptr()))
+    throw InputError("scene: expected a dict, got " + py::repr(d).cast<std::string>());
   std::string text;
   write_json(text, d, NumberPolicy::from(rationalize), "", 0);
   return parse_scene(text, "<dict>");
 }
 
-std::string fspath(py::handle path) { return py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>(); }
+std::string fspath(py::handle path) {
+  return py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
+}
 
 Scene scene_from_file(py::handle path) {
   const std::string p = fspath(path);
@@ -203,23 +222,24 @@ std::vector<T> per_contact(py::handle value, std::size_t m, const char* name, F&
     return out;
   }
   if (py::len(value) != m)
-    throw InputError(std::string(name) + ": expected one value per contact (" + std::to_string(m) + "), got " +
-                     std::to_string(py::len(value)));
+    throw InputError(std::string(name) + ": expected one value per contact (" + std::to_string(m) +
+                     "), got " + std::to_string(py::len(value)));
   std::size_t i = 0;
   for (auto v : value) out.push_back(one(v, Where{name}.at(i++)));
   return out;
 }
 
 Scene scene_from_arrays(py::handle points, py::handle normals, py::handle space, py::handle combine,
-                        py::handle friction, py::handle friction_edges, py::handle names, const std::string& name,
-                        py::handle outline, py::handle rationalize) {
+                        py::handle friction, py::handle friction_edges, py::handle names,
+                        const std::string& name, py::handle outline, py::handle rationalize) {
   const NumberPolicy policy = NumberPolicy::from(rationalize);
   Scene s;
   s.name = name;
   std::optional<std::size_t> k;
   if (!space.is_none()) {
     const std::string sp = space.cast<std::string>();
-    if (sp != "planar" && sp != "spatial") throw InputError("space: expected \"planar\" or \"spatial\", got \"" + sp + "\"");
+    if (sp != "planar" && sp != "spatial")
+      throw InputError("space: expected \"planar\" or \"spatial\", got \"" + sp + "\"");
     s.space = sp == "planar" ? Space::planar : Space::spatial;
     k = point_dim(s.space);
   }
@@ -234,27 +254,35 @@ Scene scene_from_arrays(py::handle points, py::handle normals, py::handle space,
     }
   }
   if (!k) throw InputError("points: no points, so the space is unknown: give space=");
-  if (*k != 2 && *k != 3) throw InputError("points: expected points of 2 (planar) or 3 (spatial) numbers, got " + std::to_string(*k));
+  if (*k != 2 && *k != 3)
+    throw InputError("points: expected points of 2 (planar) or 3 (spatial) numbers, got " +
+                     std::to_string(*k));
   s.space = *k == 2 ? Space::planar : Space::spatial;
   const std::size_t m = pts.size();
   if (!is_vector_like(normals) || py::len(normals) != m)
-    throw InputError("normals: expected one normal (or one list of normals) per point (" + std::to_string(m) + ")");
-  const std::vector<Combine> combines = per_contact<Combine>(combine, m, "combine", [](py::handle v, const Where& w) {
-    const std::string c = v.is_none() ? "all" : py::str(v).cast<std::string>();
-    if (c != "all" && c != "any") throw InputError(w.str() + ": expected \"all\" or \"any\", got \"" + c + "\"");
-    return c == "all" ? Combine::all : Combine::any;
-  });
-  const std::vector<std::optional<Rational>> mus =
-      per_contact<std::optional<Rational>>(friction, m, "friction", [&](py::handle v, const Where& w) {
-        return v.is_none() ? std::optional<Rational>() : std::optional<Rational>(to_rational(v, policy, w));
+    throw InputError("normals: expected one normal (or one list of normals) per point (" +
+                     std::to_string(m) + ")");
+  const std::vector<Combine> combines =
+      per_contact<Combine>(combine, m, "combine", [](py::handle v, const Where& w) {
+        const std::string c = v.is_none() ? "all" : py::str(v).cast<std::string>();
+        if (c != "all" && c != "any")
+          throw InputError(w.str() + ": expected \"all\" or \"any\", got \"" + c + "\"");
+        return c == "all" ? Combine::all : Combine::any;
       });
-  const std::vector<std::string> labels = per_contact<std::string>(names, m, "names", [](py::handle v, const Where& w) {
-    if (v.is_none()) return std::string();
-    if (!PyUnicode_Check(v.ptr())) throw InputError(w.str() + ": expected a string");
-    return v.cast<std::string>();
-  });
+  const std::vector<std::optional<Rational>> mus = per_contact<std::optional<Rational>>(
+      friction, m, "friction", [&](py::handle v, const Where& w) {
+        return v.is_none() ? std::optional<Rational>()
+                           : std::optional<Rational>(to_rational(v, policy, w));
+      });
+  const std::vector<std::string> labels =
+      per_contact<std::string>(names, m, "names", [](py::handle v, const Where& w) {
+        if (v.is_none()) return std::string();
+        if (!PyUnicode_Check(v.ptr())) throw InputError(w.str() + ": expected a string");
+        return v.cast<std::string>();
+      });
   if (!names.is_none() && PyUnicode_Check(names.ptr()))
-    throw InputError("names: expected one name per contact, got the string " + py::repr(names).cast<std::string>());
+    throw InputError("names: expected one name per contact, got the string " +
+                     py::repr(names).cast<std::string>());
   std::size_t i = 0;
   for (auto entry : normals) {
     Contact c;
@@ -274,12 +302,14 @@ Scene scene_from_arrays(py::handle points, py::handle normals, py::handle space,
   }
   if (!friction_edges.is_none()) {
     const Integer e = to_integer(friction_edges, Where{"friction_edges"});
-    if (e < 3 || e > 1000) throw InputError("friction_edges: expected an integer from 3 to 1000, got " + e.get_str());
+    if (e < 3 || e > 1000)
+      throw InputError("friction_edges: expected an integer from 3 to 1000, got " + e.get_str());
     s.friction_edges = e.get_ui();
   }
   if (!outline.is_none()) {
     std::size_t j = 0;
-    for (auto p : outline) s.outline.push_back(to_rational_vector(p, policy, Where{"outline"}.at(j++), k));
+    for (auto p : outline)
+      s.outline.push_back(to_rational_vector(p, policy, Where{"outline"}.at(j++), k));
   }
   validate(s);
   return s;
@@ -297,8 +327,9 @@ const Scene& scene_arg(py::handle obj, Scene& storage) {
     storage = scene_from_file(obj);
     return storage;
   }
-  throw py::type_error("scene: expected a polycone.Scene, a dict in the scene file format, or a path; got " +
-                       py::repr(obj).cast<std::string>());
+  throw py::type_error(
+      "scene: expected a polycone.Scene, a dict in the scene file format, or a path; got " +
+      py::repr(obj).cast<std::string>());
 }
 
 void bind_scenes(py::module_& m) {
@@ -312,7 +343,10 @@ to the analyses directly), from JSON text, from a file, or from arrays of points
 normals (Scene.from_arrays). Numbers are exact. Immutable.)doc");
 
   scene.def_static(
-      "from_dict", [](py::handle d, py::handle rationalize) { return SceneObject{scene_from_dict(d, rationalize)}; },
+      "from_dict",
+      [](py::handle d, py::handle rationalize) {
+        return SceneObject{scene_from_dict(d, rationalize)};
+      },
       py::arg("d"), py::kw_only(), py::arg("rationalize") = py::none(),
       R"doc(A scene from a dict with the keys of a scene file ({"polycone": 1, "space": ..., "contacts": [...]},
 docs/FORMATS.md section 2), checked as a file is: unknown keys, wrong sizes, zero normals
@@ -325,26 +359,30 @@ A dict read with json.load keeps a file's decimals exact with
 json.load(f, parse_float=fractions.Fraction) (or pass the path itself).)doc");
   scene.def_static(
       "from_json",
-      [](const std::string& text, const std::string& source) { return SceneObject{parse_scene(text, source)}; },
+      [](const std::string& text, const std::string& source) {
+        return SceneObject{parse_scene(text, source)};
+      },
       py::arg("text"), py::kw_only(), py::arg("source") = "<json>",
       "A scene from JSON text, read exactly as `polycone analyze` reads a file (0.1 is 1/10); "
       "`source` names it in messages.");
   scene.def_static(
-      "from_file", [](py::handle path) { return SceneObject{scene_from_file(path)}; }, py::arg("path"),
-      "Reads a scene file (JSON, \"polycone\": 1). Raises InputError (ParseError) naming the file.");
+      "from_file", [](py::handle path) { return SceneObject{scene_from_file(path)}; },
+      py::arg("path"),
+      "Reads a scene file (JSON, \"polycone\": 1). Raises InputError (ParseError) naming the "
+      "file.");
   scene.def_static(
       "from_arrays",
-      [](py::handle points, py::handle normals, py::handle space, py::handle combine, py::handle friction,
-         py::handle friction_edges, py::handle names, const std::string& name, py::handle outline,
-         py::handle rationalize) {
-        return SceneObject{scene_from_arrays(points, normals, space, combine, friction, friction_edges, names, name,
-                                             outline, rationalize)};
+      [](py::handle points, py::handle normals, py::handle space, py::handle combine,
+         py::handle friction, py::handle friction_edges, py::handle names, const std::string& name,
+         py::handle outline, py::handle rationalize) {
+        return SceneObject{scene_from_arrays(points, normals, space, combine, friction,
+                                             friction_edges, names, name, outline, rationalize)};
       },
-      py::arg("points"), py::arg("normals"), py::kw_only(),
-                   py::arg("space") = py::none(), py::arg("combine") = "all", py::arg("friction") = py::none(),
-                   py::arg("friction_edges") = py::none(), py::arg("names") = py::none(), py::arg("name") = "",
-                   py::arg("outline") = py::none(), py::arg("rationalize") = py::none(),
-                   R"doc(A scene with one contact per point.
+      py::arg("points"), py::arg("normals"), py::kw_only(), py::arg("space") = py::none(),
+      py::arg("combine") = "all", py::arg("friction") = py::none(),
+      py::arg("friction_edges") = py::none(), py::arg("names") = py::none(), py::arg("name") = "",
+      py::arg("outline") = py::none(), py::arg("rationalize") = py::none(),
+      R"doc(A scene with one contact per point.
 
 points: m points of 2 (planar) or 3 (spatial) numbers (a list or an (m, 2|3) numpy array;
 the space follows from it, or give space=). normals: one normal per point (an (m, k)
@@ -353,18 +391,25 @@ intersection; "any": a convex vertex, the union). combine, friction (Coulomb's m
 frictionless) and names: one value for all, or one per contact. friction_edges: the
 spatial friction pyramids' edges (3..1000, default 8). outline: the body's polygon, for
 pictures. Numbers as in Cone.from_face. Raises InputError naming the position.)doc");
-  scene.def("to_dict", [](const SceneObject& s) { return to_dict(s.scene); },
-            "The scene as a dict in the file format (numbers exact: int or Fraction); "
-            "Scene.from_dict(s.to_dict()) is the same scene.");
-  scene.def("to_json", [](const SceneObject& s) { return to_json(s.scene); },
-            "The scene as JSON text that `polycone analyze` reads (fractions as \"p/q\").");
+  scene.def(
+      "to_dict", [](const SceneObject& s) { return to_dict(s.scene); },
+      "The scene as a dict in the file format (numbers exact: int or Fraction); "
+      "Scene.from_dict(s.to_dict()) is the same scene.");
+  scene.def(
+      "to_json", [](const SceneObject& s) { return to_json(s.scene); },
+      "The scene as JSON text that `polycone analyze` reads (fractions as \"p/q\").");
   scene.def_property_readonly("name", [](const SceneObject& s) { return s.scene.name; });
-  scene.def_property_readonly("space", [](const SceneObject& s) { return s.scene.space == Space::planar ? "planar" : "spatial"; },
-                              "\"planar\" or \"spatial\".");
-  scene.def_property_readonly("dof", [](const SceneObject& s) { return dof(s.scene.space); }, "3 or 6.");
-  scene.def_property_readonly("friction_edges", [](const SceneObject& s) { return s.scene.friction_edges; });
-  scene.def_property_readonly("contacts", [](const SceneObject& s) { return py::object(to_dict(s.scene)["contacts"]); },
-                              "The contacts as dicts (the file format's keys).");
+  scene.def_property_readonly(
+      "space",
+      [](const SceneObject& s) { return s.scene.space == Space::planar ? "planar" : "spatial"; },
+      "\"planar\" or \"spatial\".");
+  scene.def_property_readonly(
+      "dof", [](const SceneObject& s) { return dof(s.scene.space); }, "3 or 6.");
+  scene.def_property_readonly("friction_edges",
+                              [](const SceneObject& s) { return s.scene.friction_edges; });
+  scene.def_property_readonly(
+      "contacts", [](const SceneObject& s) { return py::object(to_dict(s.scene)["contacts"]); },
+      "The contacts as dicts (the file format's keys).");
   scene.def(
       "contact_vectors",
       [](const SceneObject& s) {
@@ -389,13 +434,15 @@ pictures. Numbers as in Cone.from_face. Raises InputError naming the position.)d
   scene.def(
       "__eq__",
       [](const SceneObject& a, py::object b) -> py::object {
-        if (!py::isinstance<SceneObject>(b)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+        if (!py::isinstance<SceneObject>(b))
+          return py::reinterpret_borrow<py::object>(Py_NotImplemented);
         return py::bool_(to_json(a.scene) == to_json(b.cast<SceneObject&>().scene));
       },
       py::is_operator());
   scene.attr("__hash__") = py::none();
-  scene.def(py::pickle([](const SceneObject& s) { return to_json(s.scene); },
-                       [](const std::string& text) { return SceneObject{parse_scene(text, "<pickle>")}; }));
+  scene.def(py::pickle(
+      [](const SceneObject& s) { return to_json(s.scene); },
+      [](const std::string& text) { return SceneObject{parse_scene(text, "<pickle>")}; }));
 }
 
 }  // namespace polycone::python

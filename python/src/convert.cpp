@@ -53,7 +53,9 @@ Integer integer_from_pylong(PyObject* o) {
   return r;
 }
 
-bool is_numpy_bool(py::handle obj) { return std::strcmp(Py_TYPE(obj.ptr())->tp_name, "numpy.bool_") == 0; }
+bool is_numpy_bool(py::handle obj) {
+  return std::strcmp(Py_TYPE(obj.ptr())->tp_name, "numpy.bool_") == 0;
+}
 
 Rational parse_text(std::string_view text, const Where& where) {
   Rational out;
@@ -80,7 +82,8 @@ Rational from_binary_float(const Rational& exact, const NumberPolicy& policy, co
 
 template <class Float>
 Rational from_float(Float x, const NumberPolicy& policy, const Where& where) {
-  if (!std::isfinite(x)) fail(where, std::string(std::isnan(x) ? "nan" : "inf") + " is not a finite number");
+  if (!std::isfinite(x))
+    fail(where, std::string(std::isnan(x) ? "nan" : "inf") + " is not a finite number");
   Rational exact;
   mpq_set_d(exact.get_mpq_t(), static_cast<double>(x));  // exact: every double is a rational
   return from_binary_float(exact, policy, where, [&] {
@@ -92,7 +95,8 @@ Rational from_float(Float x, const NumberPolicy& policy, const Where& where) {
 
 // numbers.Rational (Fraction, and third-party rationals): numerator / denominator.
 bool rational_protocol(py::handle obj, Rational& out, const Where& where) {
-  if (!PyObject_HasAttrString(obj.ptr(), "numerator") || !PyObject_HasAttrString(obj.ptr(), "denominator"))
+  if (!PyObject_HasAttrString(obj.ptr(), "numerator") ||
+      !PyObject_HasAttrString(obj.ptr(), "denominator"))
     return false;
   const Integer num = to_integer(obj.attr("numerator"), where);
   const Integer den = to_integer(obj.attr("denominator"), where);
@@ -102,7 +106,9 @@ bool rational_protocol(py::handle obj, Rational& out, const Where& where) {
   return true;
 }
 
-bool is_decimal(py::handle obj) { return std::strcmp(Py_TYPE(obj.ptr())->tp_name, "decimal.Decimal") == 0; }
+bool is_decimal(py::handle obj) {
+  return std::strcmp(Py_TYPE(obj.ptr())->tp_name, "decimal.Decimal") == 0;
+}
 
 // Other floats (numpy float16/float32/longdouble) and decimal.Decimal: as_integer_ratio().
 bool ratio_protocol(py::handle obj, const NumberPolicy& policy, const Where& where, Rational& out) {
@@ -184,7 +190,8 @@ void view_of(py::handle obj, ArrayView& v) {
 // through the element path).
 bool direct_kind(const ArrayView& v) {
   if (!v.native) return false;
-  if (v.kind == 'i' || v.kind == 'u') return v.itemsize == 1 || v.itemsize == 2 || v.itemsize == 4 || v.itemsize == 8;
+  if (v.kind == 'i' || v.kind == 'u')
+    return v.itemsize == 1 || v.itemsize == 2 || v.itemsize == 4 || v.itemsize == 8;
   if (v.kind == 'f') return v.itemsize == 4 || v.itemsize == 8;
   return false;
 }
@@ -192,17 +199,27 @@ bool direct_kind(const ArrayView& v) {
 void check_array_kind(const ArrayView& v, const Where& where) {
   if (v.kind == 'b') fail(where, "a boolean array is not an array of numbers");
   if (v.kind == 'c') fail(where, "a complex array is not an array of real numbers");
-  if (v.kind == 'M' || v.kind == 'm') fail(where, "an array of dates or times is not an array of numbers");
+  if (v.kind == 'M' || v.kind == 'm')
+    fail(where, "an array of dates or times is not an array of numbers");
 }
 
-Rational element(const ArrayView& v, const char* p, const NumberPolicy& policy, const Where& where) {
+Rational element(const ArrayView& v, const char* p, const NumberPolicy& policy,
+                 const Where& where) {
   if (v.kind == 'i') {
     std::int64_t x = 0;
     switch (v.itemsize) {
-      case 1: x = *reinterpret_cast<const std::int8_t*>(p); break;
-      case 2: x = *reinterpret_cast<const std::int16_t*>(p); break;
-      case 4: x = *reinterpret_cast<const std::int32_t*>(p); break;
-      default: std::memcpy(&x, p, 8); break;
+      case 1:
+        x = *reinterpret_cast<const std::int8_t*>(p);
+        break;
+      case 2:
+        x = *reinterpret_cast<const std::int16_t*>(p);
+        break;
+      case 4:
+        x = *reinterpret_cast<const std::int32_t*>(p);
+        break;
+      default:
+        std::memcpy(&x, p, 8);
+        break;
     }
     Rational r;
     mpq_set_si(r.get_mpq_t(), static_cast<long>(x), 1);
@@ -211,10 +228,18 @@ Rational element(const ArrayView& v, const char* p, const NumberPolicy& policy, 
   if (v.kind == 'u') {
     std::uint64_t x = 0;
     switch (v.itemsize) {
-      case 1: x = *reinterpret_cast<const std::uint8_t*>(p); break;
-      case 2: x = *reinterpret_cast<const std::uint16_t*>(p); break;
-      case 4: x = *reinterpret_cast<const std::uint32_t*>(p); break;
-      default: std::memcpy(&x, p, 8); break;
+      case 1:
+        x = *reinterpret_cast<const std::uint8_t*>(p);
+        break;
+      case 2:
+        x = *reinterpret_cast<const std::uint16_t*>(p);
+        break;
+      case 4:
+        x = *reinterpret_cast<const std::uint32_t*>(p);
+        break;
+      default:
+        std::memcpy(&x, p, 8);
+        break;
     }
     Rational r;
     mpq_set_ui(r.get_mpq_t(), static_cast<unsigned long>(x), 1);
@@ -232,14 +257,16 @@ Rational element(const ArrayView& v, const char* p, const NumberPolicy& policy, 
 
 std::string shape_text(const ArrayView& v) {
   std::string s = "(";
-  for (std::size_t k = 0; k < v.shape.size(); ++k) s += (k ? ", " : "") + std::to_string(v.shape[k]);
+  for (std::size_t k = 0; k < v.shape.size(); ++k)
+    s += (k ? ", " : "") + std::to_string(v.shape[k]);
   return s + (v.shape.size() == 1 ? ",)" : ")");
 }
 
 // A sequence for the element path: list, tuple, or any iterable that is not text, a mapping
 // or a set (whose order means nothing).
 py::object as_sequence(py::handle obj, const Where& where, const char* expected) {
-  if (PyList_Check(obj.ptr()) || PyTuple_Check(obj.ptr())) return py::reinterpret_borrow<py::object>(obj);
+  if (PyList_Check(obj.ptr()) || PyTuple_Check(obj.ptr()))
+    return py::reinterpret_borrow<py::object>(obj);
   if (PyUnicode_Check(obj.ptr()) || PyBytes_Check(obj.ptr()) || PyDict_Check(obj.ptr()) ||
       PyAnySet_Check(obj.ptr()) || !PyObject_HasAttrString(obj.ptr(), "__iter__"))
     fail(where, std::string("expected ") + expected + ", got " + shown(obj));
@@ -268,8 +295,10 @@ NumberPolicy NumberPolicy::from(py::handle rationalize) {
       return p;
     }
   }
-  throw InputError("rationalize: expected None (floats exact), a positive integer (the largest "
-                   "denominator) or \"decimal\" (the shortest decimal), got " + shown(rationalize));
+  throw InputError(
+      "rationalize: expected None (floats exact), a positive integer (the largest "
+      "denominator) or \"decimal\" (the shortest decimal), got " +
+      shown(rationalize));
 }
 
 Where Where::at(std::size_t index) const {
@@ -336,7 +365,8 @@ Rational to_rational(py::handle obj, const NumberPolicy& policy, const Where& wh
     mpq_set_z(r.get_mpq_t(), integer_from_pylong(o).get_mpz_t());
     return r;
   }
-  if (PyFloat_Check(o)) return from_float(PyFloat_AS_DOUBLE(o), policy, where);  // numpy float64 too
+  if (PyFloat_Check(o))
+    return from_float(PyFloat_AS_DOUBLE(o), policy, where);  // numpy float64 too
   if (PyUnicode_Check(o)) {
     Py_ssize_t size = 0;
     const char* text = PyUnicode_AsUTF8AndSize(o, &size);
@@ -351,10 +381,11 @@ Rational to_rational(py::handle obj, const NumberPolicy& policy, const Where& wh
     return r;
   }
   Rational r;
-  if (rational_protocol(obj, r, where)) return r;  // Fraction
+  if (rational_protocol(obj, r, where)) return r;       // Fraction
   if (ratio_protocol(obj, policy, where, r)) return r;  // numpy float32/16/longdouble, Decimal
   if (obj.is_none()) fail(where, "expected a number, got None");
-  fail(where, "expected a number (int, float, Fraction or a string such as \"3/2\"), got " + shown(obj));
+  fail(where,
+       "expected a number (int, float, Fraction or a string such as \"3/2\"), got " + shown(obj));
 }
 
 bool is_numpy_array(py::handle obj) {
@@ -375,13 +406,16 @@ std::vector<Rational> to_rational_vector(py::handle obj, const NumberPolicy& pol
     ArrayView v;
     view_of(obj, v);
     check_array_kind(v, where);
-    if (v.shape.size() != 1) fail(where, "expected a vector (a 1-D array), got an array of shape " + shape_text(v));
+    if (v.shape.size() != 1)
+      fail(where, "expected a vector (a 1-D array), got an array of shape " + shape_text(v));
     if (dim && v.shape[0] != *dim)
-      fail(where, "expected " + std::to_string(*dim) + " numbers, got " + std::to_string(v.shape[0]));
+      fail(where,
+           "expected " + std::to_string(*dim) + " numbers, got " + std::to_string(v.shape[0]));
     out.reserve(v.shape[0]);
     if (direct_kind(v)) {
       for (std::size_t k = 0; k < v.shape[0]; ++k)
-        out.push_back(element(v, v.data + static_cast<std::ptrdiff_t>(k) * v.strides[0], policy, where.at(k)));
+        out.push_back(element(v, v.data + static_cast<std::ptrdiff_t>(k) * v.strides[0], policy,
+                              where.at(k)));
       return out;
     }
   }
@@ -394,7 +428,8 @@ std::vector<Rational> to_rational_vector(py::handle obj, const NumberPolicy& pol
   for (Py_ssize_t k = 0; k < n; ++k) {
     PyObject* item = items[k];
     if (PyList_Check(item) || PyTuple_Check(item) || is_numpy_array(item))
-      fail(where.at(static_cast<std::size_t>(k)), "expected a number, got a sequence " + shown(item));
+      fail(where.at(static_cast<std::size_t>(k)),
+           "expected a number, got a sequence " + shown(item));
     out.push_back(to_rational(item, policy, where.at(static_cast<std::size_t>(k))));
   }
   return out;
@@ -406,7 +441,8 @@ Vector scale_to_integers(const std::vector<Rational>& v, Integer* factor) {
     if (x.get_den() != 1) mpz_lcm(lcm.get_mpz_t(), lcm.get_mpz_t(), x.get_den().get_mpz_t());
   Vector out;
   out.reserve(v.size());
-  for (const auto& x : v) out.push_back(lcm == 1 ? Integer(x.get_num()) : Integer(x.get_num() * (lcm / x.get_den())));
+  for (const auto& x : v)
+    out.push_back(lcm == 1 ? Integer(x.get_num()) : Integer(x.get_num() * (lcm / x.get_den())));
   if (factor) *factor = lcm;
   return out;
 }
@@ -441,32 +477,49 @@ void set_integer_element(const ArrayView& v, const char* p, Integer& out) {
   if (v.kind == 'i') {
     std::int64_t x = 0;
     switch (v.itemsize) {
-      case 1: x = *reinterpret_cast<const std::int8_t*>(p); break;
-      case 2: x = *reinterpret_cast<const std::int16_t*>(p); break;
-      case 4: x = *reinterpret_cast<const std::int32_t*>(p); break;
-      default: std::memcpy(&x, p, 8); break;
+      case 1:
+        x = *reinterpret_cast<const std::int8_t*>(p);
+        break;
+      case 2:
+        x = *reinterpret_cast<const std::int16_t*>(p);
+        break;
+      case 4:
+        x = *reinterpret_cast<const std::int32_t*>(p);
+        break;
+      default:
+        std::memcpy(&x, p, 8);
+        break;
     }
     mpz_set_si(out.get_mpz_t(), static_cast<long>(x));
   } else {
     std::uint64_t x = 0;
     switch (v.itemsize) {
-      case 1: x = *reinterpret_cast<const std::uint8_t*>(p); break;
-      case 2: x = *reinterpret_cast<const std::uint16_t*>(p); break;
-      case 4: x = *reinterpret_cast<const std::uint32_t*>(p); break;
-      default: std::memcpy(&x, p, 8); break;
+      case 1:
+        x = *reinterpret_cast<const std::uint8_t*>(p);
+        break;
+      case 2:
+        x = *reinterpret_cast<const std::uint16_t*>(p);
+        break;
+      case 4:
+        x = *reinterpret_cast<const std::uint32_t*>(p);
+        break;
+      default:
+        std::memcpy(&x, p, 8);
+        break;
     }
     mpz_set_ui(out.get_mpz_t(), static_cast<unsigned long>(x));
   }
 }
 
 // Rows [first, last) of a 2-D integer view at `base` (strides s0, s1), each built in place.
-void integer_rows(const ArrayView& v, const char* base, std::ptrdiff_t s0, std::ptrdiff_t s1, std::size_t count,
-                  std::size_t cols, Matrix& out) {
+void integer_rows(const ArrayView& v, const char* base, std::ptrdiff_t s0, std::ptrdiff_t s1,
+                  std::size_t count, std::size_t cols, Matrix& out) {
   out.reserve(out.size() + count);
   for (std::size_t r = 0; r < count; ++r) {
     Vector& row = out.emplace_back(cols);
     const char* p = base + static_cast<std::ptrdiff_t>(r) * s0;
-    for (std::size_t c = 0; c < cols; ++c) set_integer_element(v, p + static_cast<std::ptrdiff_t>(c) * s1, row[c]);
+    for (std::size_t c = 0; c < cols; ++c)
+      set_integer_element(v, p + static_cast<std::ptrdiff_t>(c) * s1, row[c]);
   }
 }
 
@@ -481,9 +534,11 @@ Matrix to_integer_matrix(py::handle obj, const NumberPolicy& policy, const std::
     view_of(obj, v);
     check_array_kind(v, where);
     if (v.shape.size() != 2)
-      fail(where, "expected a list of vectors (a 2-D array), got an array of shape " + shape_text(v));
+      fail(where,
+           "expected a list of vectors (a 2-D array), got an array of shape " + shape_text(v));
     if (dim && v.shape[1] != *dim)
-      fail(where, "expected vectors of " + std::to_string(*dim) + " numbers, got an array of shape " + shape_text(v));
+      fail(where, "expected vectors of " + std::to_string(*dim) +
+                      " numbers, got an array of shape " + shape_text(v));
     dim = v.shape[1];
     if (direct_kind(v) && v.kind != 'f') {
       integer_rows(v, v.data, v.strides[0], v.strides[1], v.shape[0], v.shape[1], out);
@@ -495,7 +550,8 @@ Matrix to_integer_matrix(py::handle obj, const NumberPolicy& policy, const std::
       for (std::size_t r = 0; r < v.shape[0]; ++r) {
         const char* p = v.data + static_cast<std::ptrdiff_t>(r) * v.strides[0];
         for (std::size_t c = 0; c < v.shape[1]; ++c)
-          row[c] = element(v, p + static_cast<std::ptrdiff_t>(c) * v.strides[1], policy, where.at(r).at(c));
+          row[c] = element(v, p + static_cast<std::ptrdiff_t>(c) * v.strides[1], policy,
+                           where.at(r).at(c));
         out.push_back(scale_to_integers(row));
       }
       return out;
@@ -550,15 +606,16 @@ std::size_t IntegerStack::cols() const { return view_->array.shape[2]; }
 Matrix IntegerStack::at(std::size_t k) const {
   const ArrayView& a = view_->array;
   Matrix out;
-  integer_rows(a, a.data + static_cast<std::ptrdiff_t>(k) * a.strides[0], a.strides[1], a.strides[2], a.shape[1],
-               a.shape[2], out);
+  integer_rows(a, a.data + static_cast<std::ptrdiff_t>(k) * a.strides[0], a.strides[1],
+               a.strides[2], a.shape[1], a.shape[2], out);
   return out;
 }
 
 // ---- out ----
 
 py::object to_python(const Integer& x) {
-  if (mpz_fits_slong_p(x.get_mpz_t())) return py::reinterpret_steal<py::object>(PyLong_FromLong(mpz_get_si(x.get_mpz_t())));
+  if (mpz_fits_slong_p(x.get_mpz_t()))
+    return py::reinterpret_steal<py::object>(PyLong_FromLong(mpz_get_si(x.get_mpz_t())));
   const std::string hex = x.get_str(16);
   PyObject* r = PyLong_FromString(hex.c_str(), nullptr, 16);
   if (r == nullptr) throw py::error_already_set();
@@ -575,7 +632,8 @@ py::object to_python_number(const Rational& x) {
 
 py::list to_python(const Vector& v) {
   py::list out(v.size());
-  for (std::size_t k = 0; k < v.size(); ++k) PyList_SET_ITEM(out.ptr(), static_cast<Py_ssize_t>(k), to_python(v[k]).release().ptr());
+  for (std::size_t k = 0; k < v.size(); ++k)
+    PyList_SET_ITEM(out.ptr(), static_cast<Py_ssize_t>(k), to_python(v[k]).release().ptr());
   return out;
 }
 

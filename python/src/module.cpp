@@ -76,7 +76,8 @@ void bind_errors(py::module_& m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const ParseError& e) {
-      py::object exc = py::reinterpret_steal<py::object>(PyObject_CallOneArg(parse_error, py::str(e.what()).ptr()));
+      py::object exc = py::reinterpret_steal<py::object>(
+          PyObject_CallOneArg(parse_error, py::str(e.what()).ptr()));
       if (!exc) return;  // the call set a Python error already
       exc.attr("file") = e.file();
       exc.attr("line") = e.line();

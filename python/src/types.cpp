@@ -9,7 +9,8 @@ PythonTypes& types() {
 
 const PythonTypes& registered_types() {
   const PythonTypes& t = types();
-  if (!t.rows) throw std::runtime_error("polycone._polycone is used through `import polycone` only");
+  if (!t.rows)
+    throw std::runtime_error("polycone._polycone is used through `import polycone` only");
   return t;
 }
 
