@@ -17,6 +17,7 @@ pybind11_add_module(_polycone MODULE NO_EXTRAS
   src/module.cpp
   src/types.cpp
   src/convert.cpp
+  src/array_view.cpp
   src/bind_cone.cpp
   src/bind_cdd.cpp
   src/bind_scene.cpp
