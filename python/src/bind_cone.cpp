@@ -182,6 +182,7 @@ kept; the properties rays/lines/faces/equalities give the minimal, canonical for
 polycone.Rows of Python ints (primitive integer vectors: equal cones give equal lists).
 A Cone is immutable and safe to share between threads; long computations release the GIL.)doc");
 
+  cone.attr("__module__") = "polycone";  // shown as polycone.Cone (and pickled under that name)
   cone.def_static("from_face", &from_face, py::arg("rows"), py::arg("equalities") = py::tuple(),
                   py::kw_only(), py::arg("dim") = py::none(), py::arg("rationalize") = py::none(),
                   py::arg("max_rays") = default_max_rays,

@@ -342,6 +342,7 @@ Build one from a dict in the scene file's JSON format (Scene.from_dict, or pass 
 to the analyses directly), from JSON text, from a file, or from arrays of points and
 normals (Scene.from_arrays). Numbers are exact. Immutable.)doc");
 
+  scene.attr("__module__") = "polycone";
   scene.def_static(
       "from_dict",
       [](py::handle d, py::handle rationalize) {

@@ -43,3 +43,16 @@ def test_error_classes():
     assert issubclass(polycone.ParseError, polycone.InputError)
     assert issubclass(polycone.LimitError, RuntimeError)
     assert polycone.InputError.__module__ == "polycone" and polycone.InputError.__name__ == "InputError"
+
+
+def test_numpy_is_optional():
+    # the module neither imports nor needs numpy: lists work without it
+    import subprocess
+    import sys
+
+    code = ("import sys, polycone; assert 'numpy' not in sys.modules, 'numpy imported';"
+            "assert polycone.Cone.from_face([[1, 0], [0, 1]]).rays == [[-1, 0], [0, -1]];"
+            "assert polycone.analyze({'polycone': 1, 'space': 'planar', 'contacts': []})['dof'] == 3;"
+            "assert 'numpy' not in sys.modules")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
