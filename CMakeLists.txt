@@ -28,6 +28,12 @@ if(Python3_Development.Module_FOUND AND pybind11_FOUND AND NOT POLYCONE_SANITIZE
   set(python_default ON)
 else()
   set(python_default OFF)
+  if(NOT DEFINED POLYCONE_BUILD_PYTHON AND POLYCONE_SANITIZE)
+    message(STATUS "polycone: no Python module in a sanitizer build")
+  elseif(NOT DEFINED POLYCONE_BUILD_PYTHON)
+    message(STATUS "polycone: no Python module: it needs pybind11-dev and python3-dev "
+                   "(scripts/bootstrap.sh installs them)")
+  endif()
 endif()
 option(POLYCONE_BUILD_PYTHON "Build the Python module (needs pybind11 and Python's headers)" ${python_default})
 
