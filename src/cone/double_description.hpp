@@ -364,6 +364,7 @@ class DoubleDescription {
     std::uint64_t* common = common_.data();
     const std::size_t words = words_;
     for (auto p : plus_) {
+      check_time_limit("the conversion");  // one step can be long: check per ray
       const std::uint64_t* zp = zset(p);
       long pop_p = 0;
       for (std::size_t w = 0; w < words; ++w) pop_p += __builtin_popcountll(zp[w]);
@@ -396,6 +397,7 @@ class DoubleDescription {
   [[gnu::always_inline]] inline void find_pairs_1w_body(long need, std::size_t base) {
     const std::uint64_t* z = z_.data();
     for (auto p : plus_) {
+      check_time_limit("the conversion");  // one step can be long: check per ray
       const std::uint64_t zp = z[p];
       const bool p_simple = __builtin_popcountll(zp) == simple_;
       for (auto m : minus_) {
@@ -439,6 +441,7 @@ class DoubleDescription {
     std::sort(keys_.begin(), keys_.end());
     candidates_.clear();
     for (auto p : plus_) {
+      check_time_limit("the conversion");  // one step can be long: check per ray
       const std::uint64_t zp = z[p];
       const bool p_simple = __builtin_popcountll(zp) == simple;
       if (p_simple) {
@@ -517,6 +520,7 @@ class DoubleDescription {
     hits_.assign(count(), 0);
     std::uint64_t* common = common_.data();
     for (auto p : plus_) {
+      check_time_limit("the conversion");  // one step can be long: check per ray
       const std::uint64_t* zp = zset(p);
       touched_.clear();
       for_each_bit(zp, [&](std::size_t b) {

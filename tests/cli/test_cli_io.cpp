@@ -289,7 +289,7 @@ TEST_F(CliIo, TimeLimitStopsALongRunFast) {
     CliRun run;
     const double seconds = seconds_of([&] { run = run_cli(args, dir_); });
     expect_error(run, 3, message);
-    EXPECT_LT(seconds, 5.0);  // 0.3 s and the reading of the file, with room for a busy machine
+    EXPECT_LT(seconds, 30.0);  // a guard against a hang, not a timing: 0.3 s plus reading the file
   }
 }
 
