@@ -39,26 +39,11 @@ CddMatrix convert_float_verified(const ConvertArgs& args, const CddMatrix& input
   ConversionOptions exact;
   exact.max_rays = args.max_rays;
   FloatVerification check;
-  CddMatrix out;
-  if (input.representation == Representation::H) {
-    const SpanForm s = to_span_form_verified_float(face_form_of(input), options, exact, &check);
-    out = cdd_matrix_of(s, is_homogeneous(input));
-  } else {
-    const FaceForm f = to_face_form_verified_float(span_form_of(input), options, exact, &check);
-    out = cdd_matrix_of(f, is_homogeneous(input));
-  }
+  CddMatrix out = polycone::convert_float_verified(input, options, exact, &check);
   if (!check.certified && !args.benchmark)
     std::cerr << "polycone: note: --float: printing the exact answer, the double-precision one "
                  "was not verified: "
               << check.failure << "\n";
-  // real prints a number as the nearest double: exact for integers up to 2^53 only
-  const Integer exact_in_double = Integer(1) << 53;
-  const bool doubles = std::all_of(out.rows.begin(), out.rows.end(), [&](const auto& row) {
-    return std::all_of(row.begin(), row.end(), [&](const Rational& x) {
-      return x.get_den() == 1 && abs(x.get_num()) <= exact_in_double;
-    });
-  });
-  if (doubles) out.number_type = NumberType::real;
   return out;
 }
 

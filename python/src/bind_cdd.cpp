@@ -179,9 +179,12 @@ void bind_cdd(py::module_& m) {
         {
           py::gil_scoped_release release;
           if (use_float) {
+            // as `polycone convert --float`: the double answer once verified, else the exact one
             FloatOptions o;
             o.max_rays = max_rays;
-            out = convert_float(in, o);
+            ConversionOptions exact;
+            exact.max_rays = max_rays;
+            out = convert_float_verified(in, o, exact, nullptr);
           } else {
             ConversionOptions o;
             o.max_rays = max_rays;

@@ -1,5 +1,6 @@
 #include "polycone/io/cdd_cone.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "polycone/errors.hpp"
@@ -219,6 +220,30 @@ CddMatrix convert_float(const CddMatrix& in, const FloatOptions& options) {
       to_face_form_float(FloatSpanForm{s.dim, to_double(s.rays), to_double(s.lines)}, options);
   return float_matrix(Representation::H, in.cols, hom, f.inequalities, f.equalities, true,
                       options.eps);
+}
+
+}  // namespace polycone
+
+namespace polycone {
+
+CddMatrix convert_float_verified(const CddMatrix& in, const FloatOptions& options,
+                                 const ConversionOptions& exact, FloatVerification* report) {
+  CddMatrix out;
+  if (in.representation == Representation::H)
+    out = cdd_matrix_of(to_span_form_verified_float(face_form_of(in), options, exact, report),
+                        is_homogeneous(in));
+  else
+    out = cdd_matrix_of(to_face_form_verified_float(span_form_of(in), options, exact, report),
+                        is_homogeneous(in));
+  // real prints a number as the nearest double: exact for integers up to 2^53 only
+  const Integer exact_in_double = Integer(1) << 53;
+  const bool doubles = std::all_of(out.rows.begin(), out.rows.end(), [&](const auto& row) {
+    return std::all_of(row.begin(), row.end(), [&](const Rational& x) {
+      return x.get_den() == 1 && abs(x.get_num()) <= exact_in_double;
+    });
+  });
+  if (doubles) out.number_type = NumberType::real;
+  return out;
 }
 
 }  // namespace polycone

@@ -9,6 +9,7 @@
 // R^cols of the homogenized rows, with y0 >= 0 added on the H side; a ray (t, v) of that
 // cone with t > 0 is the point v / t, one with t = 0 a ray.
 #include "polycone/cone/conversion.hpp"
+#include "polycone/cone/float_verification.hpp"
 #include "polycone/cone/forms.hpp"
 #include "polycone/io/cdd_format.hpp"
 
@@ -39,5 +40,10 @@ CddMatrix convert(const CddMatrix& in, const ConversionOptions& options = {},
 /// The same in double precision (`polycone convert --float`); the output's number type
 /// is real.
 CddMatrix convert_float(const CddMatrix& in, const FloatOptions& options = {});
+/// `polycone convert --float`: the double-precision answer once verified exactly
+/// (float_verification.hpp), else the exact answer; `report` says which, and why. The rows
+/// are exact; the number type is real when a double holds every number exactly.
+CddMatrix convert_float_verified(const CddMatrix& in, const FloatOptions& options,
+                                 const ConversionOptions& exact, FloatVerification* report);
 
 }  // namespace polycone
