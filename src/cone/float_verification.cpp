@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "exact_rows.hpp"
+#include "polycone/cone/cone.hpp"
+#include "polycone/cone/decisions.hpp"
 #include "polycone/errors.hpp"
 
 namespace polycone {
@@ -87,7 +89,10 @@ class Certifier {
              "s of a cone that has none");
       return detail::canonical<T>(d, result, rows_);
     }
-    if (answer_.rays.empty()) fail(std::string("the double path found no ") + noun_);
+    if (answer_.rays.empty()) {
+      certify_no_rays();
+      return detail::canonical<T>(d, result, rows_);
+    }
     simple_ = r - 1 - rank_e;
     inequalities_ = rows_.count - equalities;
     zeros_.words = std::max<std::size_t>(1, (inequalities_ + 63) / 64);
@@ -108,6 +113,35 @@ class Certifier {
   [[noreturn]] static void fail(std::string what) { throw NotCertified{std::move(what)}; }
 
   const T* row(std::size_t j) const { return rows_.data.data() + j * rows_.dd_dim; }
+
+  // 4. for an answer with no ray: the cone modulo L, C' in R^r, must be {0}. Gordan's
+  // certificate, positive multipliers y on the inequality rows and any z on the equalities
+  // with sum y_i a_i + sum z_j e_j = 0, shows it: on C' every a_i . x <= 0 and their positive
+  // combination is 0, so every a_i . x = 0, and the rows have rank r, so x = 0. The
+  // multipliers come from an exact LP (decisions.hpp) and are checked here.
+  void certify_no_rays() const {
+    const std::size_t r = rows_.dd_dim;
+    FaceForm reduced{r, {}, {}};
+    for (std::size_t j = 0; j < rows_.count; ++j) {
+      Vector v(r);
+      for (std::size_t c = 0; c < r; ++c) v[c] = Arith<T>::to_integer(row(j)[c]);
+      (j < rows_.equalities ? reduced.equalities : reduced.inequalities).push_back(std::move(v));
+    }
+    const NonzeroResult zero = is_nonzero(Cone::from_face(reduced), Method::lp);
+    bool certified = !zero.nonzero && zero.rows.inequalities == reduced.inequalities &&
+                     zero.rows.equalities == reduced.equalities;
+    for (std::size_t c = 0; certified && c < r; ++c) {
+      Integer sum = 0;
+      for (std::size_t i = 0; i < reduced.inequalities.size(); ++i)
+        sum += zero.inequality_multipliers[i] * reduced.inequalities[i][c];
+      for (std::size_t i = 0; i < reduced.equalities.size(); ++i)
+        sum += zero.equality_multipliers[i] * reduced.equalities[i][c];
+      certified = sum == 0;
+    }
+    for (const auto& y : zero.inequality_multipliers) certified = certified && y > 0;
+    if (!certified)
+      fail(std::string("the double path found no ") + noun_ + "s, but the cone has some");
+  }
 
   // 2. and 3.: the exact ray of the double ray i's tight rows, appended to result (in R^r)
   // with its zero set.

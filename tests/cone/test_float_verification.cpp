@@ -144,6 +144,27 @@ TEST(FloatVerification, DegenerateRaysAreNotCertified) {
   EXPECT_EQ(f.inequalities, exact.inequalities);
 }
 
+TEST(FloatVerification, NoRayIsCertifiedByGordansCertificate) {
+  // {0} (the rows positively span R^3), and a cone that is its lineality space (a and -a):
+  // the double path finds no ray, and an exact LP certifies it
+  const FaceForm zero{3, {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, -1, -1}}, {}};
+  const FaceForm plane{3, {{1, 2, 3}, {-1, -2, -3}}, {}};
+  for (const FaceForm& f : {zero, plane}) {
+    FloatVerification report;
+    const SpanForm s = to_span_form_verified_float(f, {}, {}, &report);
+    EXPECT_TRUE(report.certified) << report.failure;
+    const SpanForm exact = to_span_form(f);
+    EXPECT_TRUE(exact.rays.empty());
+    EXPECT_EQ(s.rays, exact.rays);
+    EXPECT_EQ(s.lines, exact.lines);
+  }
+  // and its polar: the whole space has no facet
+  FloatVerification report;
+  const FaceForm whole = to_face_form_verified_float(SpanForm{3, zero.inequalities, {}}, {}, {}, &report);
+  EXPECT_TRUE(report.certified) << report.failure;
+  EXPECT_TRUE(whole.inequalities.empty() && whole.equalities.empty());
+}
+
 TEST(FloatVerification, SeededRandomConesAlwaysGiveTheExactAnswer) {
   // degenerate, lower-dimensional and non-pointed cones, with equalities and large
   // entries: whatever the double path does, the answer is the exact one
@@ -176,7 +197,7 @@ TEST(FloatVerification, SeededRandomConesAlwaysGiveTheExactAnswer) {
     (report.certified ? certified : declined) += 1;
   }
   // both outcomes occur: random cones in general position are simple, degenerate ones not
-  EXPECT_GT(certified, 100);
+  EXPECT_GT(certified, 200);
   EXPECT_GT(declined, 20);
 }
 

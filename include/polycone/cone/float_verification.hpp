@@ -22,8 +22,10 @@
 //     that edge; it is in the answer exactly when another ray's zero set contains
 //     Z(x) minus that row. Every edge of every ray must lead to a ray of the answer. The
 //     graph of a pointed cone's extreme rays is connected, so a nonempty set of extreme
-//     rays closed under adjacency is all of them. (No ray at all is right only when the
-//     cone is its lineality space, i.e. rank(E) = r.)
+//     rays closed under adjacency is all of them. No ray at all is right only when the
+//     cone is its lineality space: when rank(E) = r, or by Gordan's certificate (positive
+//     multipliers on the inequalities that, with the equalities, sum the rows to zero),
+//     found by an exact LP and checked.
 // The rays are deduplicated by zero set. Once certified, the exact rays are put in the
 // canonical form of the exact conversion: the answer is then the same, byte for byte, as
 // to_span_form's. When any step fails (or the double path stops: a number too large for a
