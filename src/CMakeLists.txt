@@ -4,6 +4,8 @@ add_library(polycone
   numeric/integer.cpp
   linalg/elimination.cpp
   lp/simplex.cpp
+  lp/float_simplex.cpp
+  lp/verified.cpp
   cone/forms.cpp
   cone/double_description.cpp
   cone/conversion.cpp

@@ -1,5 +1,7 @@
 #include "polycone/lp/simplex.hpp"
 
+#include "inequality_form.hpp"
+
 #include <string>
 
 #include "polycone/errors.hpp"
@@ -305,11 +307,11 @@ StandardProblem dual_of(const Problem& p, const RVector& c) {
 
 }  // namespace
 
-Solution solve(const Problem& p) {
+Solution detail::solve_inequality_form(const Problem& p, const StandardSolver& standard) {
   check_sizes(p);
   const RVector c = p.c.empty() ? RVector(p.num_vars, Rational(0)) : p.c;
   Solution s;
-  const StandardSolution d = solve(dual_of(p, c));
+  const StandardSolution d = standard(dual_of(p, c));
   if (d.status == Status::optimal) {  // strong duality
     s.status = Status::optimal;
     s.x = d.x;
@@ -324,7 +326,7 @@ Solution solve(const Problem& p) {
   }
   // The dual is infeasible: d.x is a ray (A ray <= 0, c.ray > 0). The primal is unbounded
   // if it is feasible at all, which the dual with c = 0 decides.
-  const StandardSolution f = solve(dual_of(p, RVector(p.num_vars, Rational(0))));
+  const StandardSolution f = standard(dual_of(p, RVector(p.num_vars, Rational(0))));
   if (f.status == Status::optimal) {
     s.status = Status::unbounded;
     s.x = f.x;
@@ -334,6 +336,11 @@ Solution solve(const Problem& p) {
   s.status = Status::infeasible;
   s.y = f.direction;
   return s;
+}
+
+Solution solve(const Problem& p) {
+  return detail::solve_inequality_form(
+      p, [](const StandardProblem& d) { return solve(d); });
 }
 
 bool verify(const Problem& p, const Solution& s) {

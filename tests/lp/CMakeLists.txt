@@ -1,1 +1,2 @@
 polycone_add_test(test_simplex test_simplex.cpp)
+polycone_add_test(test_verified_lp test_verified_lp.cpp)

@@ -1,0 +1,171 @@
+// The verified float LP (lp/verified.hpp) against the exact simplex: the same status and
+// optimal value on random problems of every status, degenerate and cycling-prone ones, and
+// certificates that verify exactly; and find_feasible's "yes" is always a true point.
+#include "polycone/lp/verified.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "polycone/errors.hpp"
+
+namespace polycone::lp {
+namespace {
+
+RVector rv(std::initializer_list<long> xs) {
+  RVector v;
+  for (long x : xs) v.emplace_back(x);
+  return v;
+}
+
+// Same status and value as the exact simplex; the verified certificate checks exactly.
+void expect_agrees(const Problem& p, const std::string& what, int* certified = nullptr) {
+  const Solution exact = solve(p);
+  VerifiedStats st;
+  const Solution fast = solve_verified(p, &st);
+  ASSERT_EQ(fast.status, exact.status) << what;
+  if (exact.status == Status::optimal) {
+    ASSERT_EQ(fast.value, exact.value) << what;
+  }
+  ASSERT_TRUE(verify(p, fast)) << what;
+  if (certified && st.float_basis_certified && !st.fell_back) ++*certified;
+}
+
+Problem random_problem(std::mt19937_64& rng, int k, int range, std::size_t max_vars,
+                       std::size_t max_rows) {
+  const std::size_t n = 1 + rng() % max_vars, m = rng() % max_rows;
+  std::uniform_int_distribution<int> u(-range, range);
+  Problem p;
+  p.num_vars = n;
+  for (std::size_t i = 0; i < m; ++i) {
+    RVector a(n);
+    for (auto& x : a) x = u(rng);
+    p.A.push_back(a);
+    p.b.emplace_back(k % 3 == 0 ? 0 : u(rng));  // every third: b = 0, fully degenerate
+    p.equality.push_back(rng() % 5 == 0);
+  }
+  if (m == 0) p.equality.clear();
+  p.c.resize(n);
+  for (auto& x : p.c) x = u(rng);
+  return p;
+}
+
+TEST(VerifiedLp, RandomProblemsOfEveryStatusAgreeWithTheExactSimplex) {
+  std::mt19937_64 rng(2026);
+  int counts[3] = {0, 0, 0}, certified = 0;
+  for (int k = 0; k < 1500; ++k) {
+    const Problem p = random_problem(rng, k, 3, 6, 12);
+    ++counts[static_cast<int>(solve(p).status)];
+    expect_agrees(p, "case " + std::to_string(k), &certified);
+  }
+  EXPECT_GT(counts[0], 50);
+  EXPECT_GT(counts[1], 50);
+  EXPECT_GT(counts[2], 50);
+  // the float basis answers most problems by itself (else the fast path is no path)
+  EXPECT_GT(certified, 1200);
+}
+
+TEST(VerifiedLp, LargerProblemsAgree) {
+  std::mt19937_64 rng(7);
+  for (int k = 0; k < 200; ++k)
+    expect_agrees(random_problem(rng, k, 50, 12, 40), "case " + std::to_string(k));
+}
+
+TEST(VerifiedLp, BealeCyclingExample) {
+  // Beale's example (1955), on which Dantzig's rule with the textbook tie-break cycles:
+  // minimize -3/4 x4 + 20 x5 - 1/2 x6 + 6 x7 subject to
+  //   1/4 x4 - 8 x5 - x6 + 9 x7 <= 0,  1/2 x4 - 12 x5 - 1/2 x6 + 3 x7 <= 0,  x6 <= 1, x >= 0.
+  // Its optimum is -5/4 (x4 = 1, x6 = 1).
+  StandardProblem p;
+  const Rational q(1, 4), h(1, 2);
+  p.M = {{q, -8, -1, 9, 1, 0, 0}, {h, -12, -h, 3, 0, 1, 0}, {0, 0, 1, 0, 0, 0, 1}};
+  p.c = rv({0, 0, 1});
+  p.w = {-Rational(3, 4), 20, -h, 6, 0, 0, 0};
+  const StandardSolution s = solve_verified(p);
+  ASSERT_EQ(s.status, Status::optimal);
+  EXPECT_EQ(s.value, Rational(-5, 4));
+  EXPECT_TRUE(verify(p, s));
+}
+
+TEST(VerifiedLp, HighlyDegenerateConeProblems) {
+  // maximize a random c over {A x <= 0, sum-bound <= 1}: every vertex but one sits at 0.
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<int> u(-5, 5);
+  for (int k = 0; k < 300; ++k) {
+    Problem p;
+    p.num_vars = 2 + rng() % 6;
+    const std::size_t m = 3 + rng() % 30;
+    for (std::size_t i = 0; i <= m; ++i) {
+      RVector a(p.num_vars);
+      for (auto& x : a) x = u(rng);
+      p.A.push_back(a);
+      p.b.emplace_back(i == m ? 1 : 0);
+    }
+    p.c = p.A.back();
+    // many duplicate and opposite rows: ties everywhere
+    for (std::size_t i = 0; i < m / 3; ++i) p.A.push_back(p.A[i]), p.b.emplace_back(0);
+    expect_agrees(p, "case " + std::to_string(k));
+  }
+}
+
+TEST(VerifiedLp, IllConditionedNumbersStillExact) {
+  // Rows whose float images are (nearly) equal: the float run may pick a wrong basis; the
+  // exact check must then catch it and the exact simplex answer.
+  const Integer big("1000000000000000000000");
+  Problem p;
+  p.num_vars = 2;
+  p.A = {{Rational(big + 1), Rational(big)}, {Rational(big), Rational(big - 1)}, {-1, 0}, {0, -1}};
+  p.b = {Rational(big), Rational(big), 0, 0};
+  p.c = rv({1, 1});
+  expect_agrees(p, "near-parallel rows");
+  p.c = rv({1, -1});
+  expect_agrees(p, "near-parallel rows, other objective");
+}
+
+TEST(VerifiedLp, FindFeasibleIsATruePoint) {
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<int> u(-4, 4);
+  int yes = 0, no_but_feasible = 0;
+  for (int k = 0; k < 800; ++k) {
+    StandardProblem p;
+    const std::size_t n = 1 + rng() % 6, N = 1 + rng() % 14;
+    p.M.assign(n, RVector(N));
+    for (auto& row : p.M)
+      for (auto& x : row) x = u(rng);
+    p.c.resize(n);
+    for (auto& x : p.c) x = u(rng);
+    if (rng() % 3 == 0) {
+      p.free.assign(N, false);
+      p.free[rng() % N] = true;
+    }
+    const bool feasible = solve(p).status == Status::optimal;
+    const auto y = find_feasible(p);
+    if (y) {
+      ++yes;
+      ASSERT_TRUE(feasible) << "case " << k;
+      for (std::size_t j = 0; j < N; ++j)
+        if (p.free.empty() || !p.free[j]) {
+          ASSERT_GE((*y)[j], 0) << "case " << k;
+        }
+      for (std::size_t i = 0; i < n; ++i) {
+        Rational s = 0;
+        for (std::size_t j = 0; j < N; ++j) s += p.M[i][j] * (*y)[j];
+        ASSERT_EQ(s, p.c[i]) << "case " << k;
+      }
+    } else if (feasible) {
+      ++no_but_feasible;
+    }
+  }
+  EXPECT_GT(yes, 200);
+  EXPECT_LT(no_but_feasible, 10);  // the float phase 1 misses (almost) nothing
+}
+
+TEST(VerifiedLp, SizeMismatchIsAnInputError) {
+  Problem p{2, {rv({1, 2, 3})}, rv({0}), {}, {}};
+  EXPECT_THROW(solve_verified(p), InputError);
+  StandardProblem q{{rv({1, 0})}, rv({1, 2}), {}, {}};
+  EXPECT_THROW(solve_verified(q), InputError);
+}
+
+}  // namespace
+}  // namespace polycone::lp
