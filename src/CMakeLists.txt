@@ -6,9 +6,11 @@ add_library(polycone
   lp/simplex.cpp
   lp/float_simplex.cpp
   lp/verified.cpp
+  lp/cone_membership.cpp
   cone/forms.cpp
   cone/double_description.cpp
   cone/conversion.cpp
+  cone/preprocess.cpp
   cone/float_verification.cpp
   cone/cone.cpp
   cone/operations.cpp

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -28,6 +29,7 @@ struct ConvertArgs {
   bool use_float = false;
   std::size_t max_rays = ConversionOptions{}.max_rays;
   bool benchmark = false;
+  ConversionMethod method = ConversionMethod::automatic;
 };
 
 // --float prints the double-precision answer only once it is verified exactly, in exact
@@ -38,6 +40,7 @@ CddMatrix convert_float_verified(const ConvertArgs& args, const CddMatrix& input
   options.max_rays = args.max_rays;
   ConversionOptions exact;
   exact.max_rays = args.max_rays;
+  exact.method = args.method;
   FloatVerification check;
   CddMatrix out = polycone::convert_float_verified(input, options, exact, &check);
   if (!check.certified && !args.benchmark)
@@ -51,6 +54,7 @@ CddMatrix convert_unnamed(const ConvertArgs& args, const CddMatrix& input) {
   if (args.use_float) return convert_float_verified(args, input);
   ConversionOptions options;
   options.max_rays = args.max_rays;
+  options.method = args.method;
   return convert(input, options);
 }
 
@@ -84,6 +88,15 @@ void write_result(const ConvertArgs& args, const CddMatrix& result) {
   if (!out) throw OutputError(args.output + ": cannot write");
 }
 
+// What the conversion did, for --benchmark's note (the method chosen per instance).
+std::string describe(const ConversionStats& st) {
+  if (st.zero_by_lp) return "lp (the answer is {0} or the whole space, by Gordan's certificate)";
+  std::string s = "dd";
+  if (st.redundant_rows_removed > 0)
+    s = "redundancy removal (" + std::to_string(st.redundant_rows_removed) + " rows) + dd";
+  return s + ", peak " + std::to_string(st.max_intermediate_rays) + " rays";
+}
+
 // Times the conversion alone, as the bench drivers do: reading the file, building the
 // input cone, writing the output matrix and destroying the result are outside the timed
 // region. Exact mode times to_span_form / to_face_form on the prebuilt cone; --float times
@@ -95,6 +108,8 @@ void print_benchmark(const ConvertArgs& args, CddMatrix input) {
   const bool hom = is_homogeneous(input);
   ConversionOptions options;
   options.max_rays = args.max_rays;
+  options.method = args.method;
+  ConversionStats stats;
   FaceForm face;
   SpanForm span;
   if (!args.use_float) {
@@ -119,11 +134,11 @@ void print_benchmark(const ConvertArgs& args, CddMatrix input) {
       seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (keep) last = std::move(result);
     } else if (h) {
-      SpanForm result = to_span_form(face, options);
+      SpanForm result = to_span_form(face, options, keep ? &stats : nullptr);
       seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (keep) last = cdd_matrix_of(result, hom);
     } else {
-      FaceForm result = to_face_form(span, options);
+      FaceForm result = to_face_form(span, options, keep ? &stats : nullptr);
       seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (keep) last = cdd_matrix_of(result, hom);
     }
@@ -137,6 +152,7 @@ void print_benchmark(const ConvertArgs& args, CddMatrix input) {
   if (counts.n_vertices != 0) {
     std::cerr << "polycone: note: " << counts.n_vertices << " vertex rows in output\n";
   }
+  if (!args.use_float) std::cerr << "polycone: note: method: " << describe(stats) << "\n";
   const BenchmarkTimes times = run_benchmark([&] { return timed_conversion(false); }, first,
                                              BenchmarkSettings::from_environment());
   const char* direction = h ? "HtoV" : "VtoH";
@@ -191,6 +207,15 @@ Command add_convert_command(CLI::App& parent) {
                   "with exit code 3")
       ->capture_default_str()
       ->check(positive_count());
+  app->add_option("--method", args->method,
+                  "auto: exact LPs first where they pay (the cone {0} or the whole space at LP "
+                  "cost, rows proved redundant dropped), then the double description; dd: the "
+                  "double description alone. Both give the same answer")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, ConversionMethod>{{"auto", ConversionMethod::automatic},
+                                                  {"dd", ConversionMethod::double_description}},
+          CLI::ignore_case))
+      ->option_text("auto|dd (default auto)");
   app->add_flag("--benchmark", args->benchmark,
                 "Time the conversion (env BENCH_TARGET, BENCH_LONG) and print one line "
                 "'polycone FILE DIR N_OUT N_LIN MEDIAN_US MIN_US REPS' instead of the result")

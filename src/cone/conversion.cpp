@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include "exact_rows.hpp"
+#include "preprocess.hpp"
 #include "polycone/errors.hpp"
 
 namespace polycone {
@@ -74,10 +75,8 @@ SpanForm run_from_start(const Rows<T>& rows, const RowsRef& f, const ConversionO
   }
 }
 
-SpanForm convert_rows(const RowsRef& face, const ConversionOptions& options,
-                      ConversionStats* stats) {
-  ConversionStats local;
-  ConversionStats& st = stats ? *stats : local;
+SpanForm convert_exact(const RowsRef& face, const ConversionOptions& options,
+                       ConversionStats& st) {
   // Start in the narrowest arithmetic the input fits in.
   if (!options.gmp_only) {
     try {
@@ -90,6 +89,32 @@ SpanForm convert_rows(const RowsRef& face, const ConversionOptions& options,
     }
   }
   return run_from_start(prepare<mpz_class>(face, options.order), face, options, st);
+}
+
+// The LP steps of preprocess.hpp where the signals say they pay, then the double
+// description on what is left.
+SpanForm convert_rows(const RowsRef& face, const ConversionOptions& options,
+                      ConversionStats* stats) {
+  ConversionStats local;
+  ConversionStats& st = stats ? *stats : local;
+  if (options.method == ConversionMethod::automatic) {
+    if (detail::zero_test_pays(face) && detail::certified_zero_cone(face)) {
+      st.zero_by_lp = true;
+      st.double_description_dim = 0;
+      return SpanForm{face.dim, {}, {}};
+    }
+    if (detail::redundancy_removal_pays(face)) {
+      const std::vector<std::size_t> kept = detail::irredundant_inequalities(face);
+      if (kept.size() < face.inequalities.size()) {
+        st.redundant_rows_removed = face.inequalities.size() - kept.size();
+        Matrix rows;
+        rows.reserve(kept.size());
+        for (std::size_t i : kept) rows.push_back(face.inequalities[i]);
+        return convert_exact(RowsRef{face.dim, rows, face.equalities}, options, st);
+      }
+    }
+  }
+  return convert_exact(face, options, st);
 }
 
 }  // namespace

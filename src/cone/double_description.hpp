@@ -73,6 +73,9 @@ struct DDResult {
   std::size_t line_count() const { return dim == 0 ? 0 : lines.size() / dim; }
 };
 
+/// Two words of zero set as one key (the subsets search of up to 128 rows).
+__extension__ typedef unsigned __int128 Wide128;
+
 template <class T>
 class DoubleDescription {
  public:
@@ -111,7 +114,7 @@ class DoubleDescription {
     };
     trim_one(x_), trim_one(z_), trim_one(nx_), trim_one(kx_), trim_one(nz_), trim_one(val_);
     trim_one(plus_), trim_one(minus_), trim_one(zero_), trim_one(pairs_), trim_one(commons_);
-    trim_one(candidates_), trim_one(keys_), trim_one(col_rays_), trim_one(hits_);
+    trim_one(candidates_), trim_one(keys_), trim_one(candidates2_), trim_one(keys2_), trim_one(col_rays_), trim_one(hits_);
     trim_one(lines_), trim_one(line_slot_);
     columns_.clear();
     columns_.shrink_to_fit();
@@ -288,7 +291,7 @@ class DoubleDescription {
     // The shortcut of simple_pair_is_adjacent needs exact zero sets: in double precision
     // (tolerance) every pair is tested, as the method always did.
     simple_ = std::is_same_v<T, double> ? -1 : need + 1;
-    if (!std::is_same_v<T, double> && words_ == 1 && np * nm > 16.0 * (np + nm) && need >= 1) {
+    if (!std::is_same_v<T, double> && words_ <= 2 && np * nm > 16.0 * (np + nm) && need >= 1) {
       if (cpu_has_popcnt())
         find_pairs_by_subsets_popcnt(need, base, bit, n);
       else
@@ -423,65 +426,120 @@ class DoubleDescription {
   // (|plus| + |minus|) s lookups instead of |plus| |minus| tests. Pairs with a ray of a
   // larger zero set are tested one by one. The candidates are then tested for adjacency in
   // the brute-force order.
+  // Zero sets of one or two words as one integer key (K = uint64_t or Wide128), so that the
+  // subsets search below serves up to 128 rows.
+  template <class K>
+  K key_of(std::size_t i) const {
+    if constexpr (std::is_same_v<K, std::uint64_t>) {
+      return z_[i];
+    } else {
+      return static_cast<K>(z_[2 * i]) | (static_cast<K>(z_[2 * i + 1]) << 64);
+    }
+  }
+  template <class K>
+  static long popcount_key(K k) {
+    if constexpr (std::is_same_v<K, std::uint64_t>) {
+      return __builtin_popcountll(k);
+    } else {
+      return __builtin_popcountll(static_cast<std::uint64_t>(k)) +
+             __builtin_popcountll(static_cast<std::uint64_t>(k >> 64));
+    }
+  }
+  template <class K>
+  static void words_of(K k, std::uint64_t* w) {
+    w[0] = static_cast<std::uint64_t>(k);
+    if constexpr (!std::is_same_v<K, std::uint64_t>) w[1] = static_cast<std::uint64_t>(k >> 64);
+  }
+
+  template <class K>
+  struct KeyedCandidate {
+    std::uint32_t p, m;
+    K common;
+  };
+
+  template <class K>
   [[gnu::always_inline]] inline void find_pairs_by_subsets_body(long need, std::size_t base,
                                                                 std::size_t bit, std::size_t n) {
-    const std::uint64_t* z = z_.data();
     const long simple = simple_;
-    keys_.clear();
+    std::vector<std::pair<K, std::uint32_t>>& keys = subset_keys<K>();
+    std::vector<KeyedCandidate<K>>& candidates = subset_candidates<K>();
+    keys.clear();
     wide_minus_.clear();
     for (auto m : minus_) {
-      const std::uint64_t zm = z[m];
-      if (__builtin_popcountll(zm) != simple) {
+      const K zm = key_of<K>(m);
+      if (popcount_key(zm) != simple) {
         wide_minus_.push_back(m);
         continue;
       }
-      for (std::uint64_t bits = zm; bits; bits &= bits - 1)
-        keys_.emplace_back(zm & ~(bits & (~bits + 1)), static_cast<std::uint32_t>(m));
+      for (K bits = zm; bits; bits &= bits - 1)
+        keys.emplace_back(zm & ~(bits & (~bits + 1)), static_cast<std::uint32_t>(m));
     }
-    std::sort(keys_.begin(), keys_.end());
-    candidates_.clear();
+    std::sort(keys.begin(), keys.end());
+    candidates.clear();
     for (auto p : plus_) {
       check_time_limit("the conversion");  // one step can be long: check per ray
-      const std::uint64_t zp = z[p];
-      const bool p_simple = __builtin_popcountll(zp) == simple;
+      const K zp = key_of<K>(p);
+      const bool p_simple = popcount_key(zp) == simple;
       if (p_simple) {
-        for (std::uint64_t bits = zp; bits; bits &= bits - 1) {
-          const std::uint64_t key = zp & ~(bits & (~bits + 1));
-          auto it = std::lower_bound(keys_.begin(), keys_.end(),
-                                     std::pair<std::uint64_t, std::uint32_t>(key, 0));
-          for (; it != keys_.end() && it->first == key; ++it)
-            candidates_.push_back({static_cast<std::uint32_t>(p), it->second, key});
+        for (K bits = zp; bits; bits &= bits - 1) {
+          const K key = zp & ~(bits & (~bits + 1));
+          auto it = std::lower_bound(keys.begin(), keys.end(), std::pair<K, std::uint32_t>(key, 0));
+          for (; it != keys.end() && it->first == key; ++it)
+            candidates.push_back({static_cast<std::uint32_t>(p), it->second, key});
         }
       }
       for (auto m : (p_simple ? wide_minus_ : minus_)) {
-        const std::uint64_t c = zp & z[m];
-        if (__builtin_popcountll(c) >= need)
-          candidates_.push_back({static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(m), c});
+        const K c = zp & key_of<K>(m);
+        if (popcount_key(c) >= need)
+          candidates.push_back({static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(m), c});
       }
     }
-    std::sort(candidates_.begin(), candidates_.end(), [](const Candidate& a, const Candidate& b) {
-      return a.p != b.p ? a.p < b.p : a.m < b.m;
-    });
+    std::sort(candidates.begin(), candidates.end(),
+              [](const KeyedCandidate<K>& a, const KeyedCandidate<K>& b) {
+                return a.p != b.p ? a.p < b.p : a.m < b.m;
+              });
     std::size_t tested = 0;  // candidates that need the combinatorial test
-    for (const Candidate& c : candidates_)
-      tested += __builtin_popcountll(z[c.p]) != simple && __builtin_popcountll(z[c.m]) != simple;
+    for (const auto& c : candidates)
+      tested += popcount_key(key_of<K>(c.p)) != simple && popcount_key(key_of<K>(c.m)) != simple;
     if (static_cast<double>(tested) * static_cast<double>(n) >
-        4.0 * static_cast<double>(popcount_words(z, n)))
+        4.0 * static_cast<double>(popcount_words(z_.data(), n * words_)))
       index_columns(bit, n);
-    for (const Candidate& c : candidates_) {
+    std::uint64_t common[2];
+    for (const auto& c : candidates) {
+      words_of(c.common, common);
       // a simple ray: adjacent without a test (see simple_pair_is_adjacent)
-      if (__builtin_popcountll(z[c.p]) == simple || __builtin_popcountll(z[c.m]) == simple ||
-          adjacent(&c.common, c.p, c.m))
-        note_pair(c.p, c.m, &c.common, base);
+      if (popcount_key(key_of<K>(c.p)) == simple || popcount_key(key_of<K>(c.m)) == simple ||
+          adjacent(common, c.p, c.m))
+        note_pair(c.p, c.m, common, base);
     }
+  }
+  template <class K>
+  std::vector<std::pair<K, std::uint32_t>>& subset_keys() {
+    if constexpr (std::is_same_v<K, std::uint64_t>)
+      return keys_;
+    else
+      return keys2_;
+  }
+  template <class K>
+  std::vector<KeyedCandidate<K>>& subset_candidates() {
+    if constexpr (std::is_same_v<K, std::uint64_t>)
+      return candidates_;
+    else
+      return candidates2_;
   }
   __attribute__((target("popcnt"))) void find_pairs_by_subsets_popcnt(long need, std::size_t base,
                                                                       std::size_t bit,
                                                                       std::size_t n) {
-    find_pairs_by_subsets_body(need, base, bit, n);
+    if (words_ == 1)
+      find_pairs_by_subsets_body<std::uint64_t>(need, base, bit, n);
+    else
+      find_pairs_by_subsets_body<Wide128>(need, base, bit, n);
   }
   void find_pairs_by_subsets(long need, std::size_t base, std::size_t bit, std::size_t n) {
-    find_pairs_by_subsets_body(need, base, bit, n);
+    if (words_ == 1)
+      find_pairs_by_subsets_body<std::uint64_t>(need, base, bit, n);
+    else
+      find_pairs_by_subsets_body<Wide128>(need, base, bit, n);
   }
 
   // The pairs through inverted lists, for sparse zero sets (many rows, few tight on each
@@ -650,13 +708,11 @@ class DoubleDescription {
   bool sparse_row_ = false;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;
   std::vector<std::uint64_t> commons_;
-  struct Candidate {
-    std::uint32_t p, m;
-    std::uint64_t common;
-  };
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keys_;  // see find_pairs_by_subsets
+  std::vector<std::pair<Wide128, std::uint32_t>> keys2_;
   std::vector<std::size_t> wide_minus_;
-  std::vector<Candidate> candidates_;
+  std::vector<KeyedCandidate<std::uint64_t>> candidates_;
+  std::vector<KeyedCandidate<Wide128>> candidates2_;
   // see find_pairs_inverted
   std::vector<std::size_t> minus_col_size_, col_start_, col_fill_;
   std::vector<std::uint32_t> col_rays_, hits_, touched_;

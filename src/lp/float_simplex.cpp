@@ -30,18 +30,18 @@ constexpr int kDegenerateRun = 50;  // degenerate pivots in a row before Bland's
 
 class FloatTableau {
  public:
-  FloatTableau(const StandardProblem& p, const ExpandedColumns& cols)
-      : n_(p.c.size()), cols_(cols.count()), width_(cols_ + n_ + 1) {
+  explicit FloatTableau(const FloatProblem& p)
+      : n_(p.rows), cols_(p.columns), width_(cols_ + n_ + 1) {
     t_.assign(n_ * width_, 0.0);
     obj_.assign(width_, 0.0);
     for (std::size_t i = 0; i < n_; ++i) {
       double* row = &t_[i * width_];
-      double scale = std::fabs(p.c[i].get_d());
+      double scale = std::fabs(p.c[i]);
       for (std::size_t k = 0; k < cols_; ++k) {
-        row[k] = cols.row_sign[i] * cols.sense[k] * p.M[i][cols.variable[k]].get_d();
+        row[k] = p.m[i * cols_ + k];
         scale = std::max(scale, std::fabs(row[k]));
       }
-      row[cols_ + n_] = cols.row_sign[i] * p.c[i].get_d();
+      row[cols_ + n_] = p.c[i];
       if (scale > 0)
         for (std::size_t k = 0; k < width_; ++k) row[k] /= scale;
       row[cols_ + i] = 1.0;
@@ -64,10 +64,10 @@ class FloatTableau {
 
   enum class Run { optimal, unbounded, failed };
 
-  Run phase2(const StandardProblem& p, const ExpandedColumns& cols, std::size_t& entering) {
+  Run phase2(const FloatProblem& p, std::size_t& entering) {
     drive_out_artificials();
     std::fill(obj_.begin(), obj_.end(), 0.0);
-    for (std::size_t k = 0; k < cols_; ++k) obj_[k] = cols.sense[k] * p.w[cols.variable[k]].get_d();
+    for (std::size_t k = 0; k < cols_; ++k) obj_[k] = p.cost[k];
     for (std::size_t i = 0; i < n_; ++i) {
       const std::size_t b = basis_[i];
       const double cb = b < cols_ ? obj_[b] : 0.0;
@@ -156,10 +156,25 @@ class FloatTableau {
 
 }  // namespace
 
-FloatBasis float_simplex(const StandardProblem& p, const ExpandedColumns& cols,
-                         bool feasibility_only) {
+FloatProblem float_problem(const StandardProblem& p, const ExpandedColumns& cols) {
+  FloatProblem f;
+  f.rows = p.c.size();
+  f.columns = cols.count();
+  f.m.resize(f.rows * f.columns);
+  f.c.resize(f.rows);
+  for (std::size_t i = 0; i < f.rows; ++i) {
+    for (std::size_t k = 0; k < f.columns; ++k)
+      f.m[i * f.columns + k] = cols.row_sign[i] * cols.sense[k] * p.M[i][cols.variable[k]].get_d();
+    f.c[i] = cols.row_sign[i] * p.c[i].get_d();
+  }
+  f.cost.resize(f.columns);
+  for (std::size_t k = 0; k < f.columns; ++k) f.cost[k] = cols.sense[k] * p.w[cols.variable[k]].get_d();
+  return f;
+}
+
+FloatBasis float_simplex(const FloatProblem& p) {
   FloatBasis out;
-  FloatTableau t(p, cols);
+  FloatTableau t(p);
   double v = 0;
   if (!t.phase1(v)) return out;
   if (v > kFeasible) {
@@ -167,13 +182,13 @@ FloatBasis float_simplex(const StandardProblem& p, const ExpandedColumns& cols,
     out.basis = t.basis();
     return out;
   }
-  if (feasibility_only) {
+  if (p.cost.empty()) {
     out.outcome = FloatBasis::Outcome::optimal;
     out.basis = t.basis();
     return out;
   }
   std::size_t e = 0;
-  switch (t.phase2(p, cols, e)) {
+  switch (t.phase2(p, e)) {
     case FloatTableau::Run::optimal: out.outcome = FloatBasis::Outcome::optimal; break;
     case FloatTableau::Run::unbounded:
       out.outcome = FloatBasis::Outcome::unbounded;

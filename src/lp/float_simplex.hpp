@@ -35,8 +35,17 @@ struct ExpandedColumns {
 
 ExpandedColumns expand(const StandardProblem& p);
 
-/// Runs the float simplex on p (sizes already checked, w of full length).
-FloatBasis float_simplex(const StandardProblem& p, const ExpandedColumns& cols,
-                         bool feasibility_only);
+/// The expanded problem in doubles: M' (rows x columns, row-major), c' >= 0 and the
+/// expanded columns' costs (empty: a feasibility question).
+struct FloatProblem {
+  std::size_t rows = 0, columns = 0;
+  std::vector<double> m, c, cost;
+};
+
+/// The float image of p's expanded problem (sizes already checked, w of full length).
+FloatProblem float_problem(const StandardProblem& p, const ExpandedColumns& cols);
+
+/// Runs the float simplex: phase 1, then (with costs) phase 2.
+FloatBasis float_simplex(const FloatProblem& p);
 
 }  // namespace polycone::lp::detail

@@ -186,7 +186,7 @@ StandardSolution solve_verified(const StandardProblem& in, VerifiedStats* stats)
   if (sizes_ok) {
     check_time_limit("the linear program");
     const ExpandedColumns cols = detail::expand(p);
-    const FloatBasis fb = detail::float_simplex(p, cols, false);
+    const FloatBasis fb = detail::float_simplex(detail::float_problem(p, cols));
     if (fb.outcome != FloatBasis::Outcome::failed) {
       if (auto s = rebuild(p, cols, fb); s && verify(p, *s)) {
         if (stats) stats->float_basis_certified = true;
@@ -216,7 +216,9 @@ std::optional<RVector> find_feasible(const StandardProblem& in) {
   for (const auto& row : p.M)
     if (row.size() != p.w.size()) return std::nullopt;
   const ExpandedColumns cols = detail::expand(p);
-  const FloatBasis fb = detail::float_simplex(p, cols, true);
+  detail::FloatProblem fp = detail::float_problem(p, cols);
+  fp.cost.clear();  // phase 1 only
+  const FloatBasis fb = detail::float_simplex(fp);
   if (fb.outcome != FloatBasis::Outcome::optimal) return std::nullopt;
   const BasisSystem sys(p, cols, fb.basis);
   auto z = sys.solve(sys.rhs());

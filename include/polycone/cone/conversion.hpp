@@ -36,6 +36,12 @@ enum class RowOrder {
   max_index,  ///< rows in the order given, from the first
 };
 
+/// How a conversion is computed (every method gives the same canonical answer).
+enum class ConversionMethod {
+  automatic,           ///< LP steps where they pay (see ConversionOptions), then the DD
+  double_description,  ///< the double description method alone
+};
+
 /// Which integer width the conversion finished in (all give the same answer).
 enum class ArithmeticUsed { int64, int128, gmp };
 
@@ -47,6 +53,10 @@ struct ConversionOptions {
   std::size_t max_rays = 1'000'000;
   /// Force GMP from the start (for tests of the fast paths).
   bool gmp_only = false;
+  /// automatic: before the double description, answer {0} at LP cost and drop rows proved
+  /// redundant by exact LP certificates, where cheap signals say it pays (many rows against
+  /// the dimension). double_description: the method alone. Both give the same answer.
+  ConversionMethod method = ConversionMethod::automatic;
 };
 
 struct ConversionStats {
@@ -56,6 +66,11 @@ struct ConversionStats {
   /// rows when the lineality space was projected out first (fewer rows than half the
   /// dimension: the method then never holds the d - r lines).
   std::size_t double_description_dim = 0;
+  /// The cone {0} (face -> span) or the whole space (span -> face) was proved by one LP
+  /// with Gordan's certificate, and the double description did not run.
+  bool zero_by_lp = false;
+  /// Rows dropped before the double description, each proved redundant by an LP.
+  std::size_t redundant_rows_removed = 0;
 };
 
 /// Face form -> minimal span form.

@@ -1,0 +1,243 @@
+// Every conversion method gives the same canonical answer (ConversionMethod): the automatic
+// one, whose exact LPs answer {0} and drop redundant rows first, against the double
+// description alone, on inputs made for the LP steps (many rows, hidden facets among
+// redundant rows, positive spanning sets of full and of lower rank, equalities); and the
+// counts against cddlib (GMP), a test-only oracle. The tests also check that the LP steps
+// ran, so that they cannot pass by never firing.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "polycone/cone/conversion.hpp"
+#include "polycone/linalg/elimination.hpp"
+#include "polycone/lp/cone_membership.hpp"
+#include "polycone/lp/simplex.hpp"
+#include "support/cdd_oracle.hpp"
+#include "support/cone_checks.hpp"
+#include "support/random_cones.hpp"
+
+namespace polycone {
+namespace {
+
+using testing::RandomConeSpec;
+
+// k random rows and r positive combinations of two or three of them (redundant rows).
+FaceForm hidden_facets(std::mt19937_64& rng, std::size_t dim, std::size_t k, std::size_t r,
+                       int max_abs, std::size_t equalities, bool in_subspace) {
+  RandomConeSpec s;
+  s.dim = dim;
+  s.rows = k;
+  s.max_abs = max_abs;
+  s.equalities = equalities;
+  s.in_subspace = in_subspace;
+  FaceForm f = testing::random_face_form(rng, s);
+  std::uniform_int_distribution<int> w(0, 4);
+  for (std::size_t i = 0; i < r; ++i) {
+    Vector v(dim, Integer(0));
+    for (int t = 0; t < 3; ++t) {
+      const Vector& a = f.inequalities[rng() % k];
+      const int c = w(rng);
+      for (std::size_t j = 0; j < dim; ++j) v[j] += c * a[j];
+    }
+    f.inequalities.insert(f.inequalities.begin() + static_cast<long>(rng() % (f.inequalities.size() + 1)), v);
+  }
+  return f;
+}
+
+FaceForm many_rows(std::mt19937_64& rng, std::size_t dim, std::size_t m, bool in_subspace,
+                   std::size_t equalities) {
+  RandomConeSpec s;
+  s.dim = dim;
+  s.rows = m;
+  s.max_abs = 4;
+  s.in_subspace = in_subspace;
+  s.equalities = equalities;
+  return testing::random_face_form(rng, s);
+}
+
+ConversionOptions with(ConversionMethod m) {
+  ConversionOptions o;
+  o.method = m;
+  return o;
+}
+
+struct Fired {
+  int zero = 0, removed = 0, cases = 0;
+};
+
+// Both methods, both directions (the rows read as generators too): identical answers.
+void expect_methods_agree(const FaceForm& f, Fired& fired) {
+  ConversionStats st;
+  const SpanForm a = to_span_form(f, with(ConversionMethod::automatic), &st);
+  const SpanForm d = to_span_form(f, with(ConversionMethod::double_description));
+  ASSERT_EQ(a.rays, d.rays);
+  ASSERT_EQ(a.lines, d.lines);
+  fired.zero += st.zero_by_lp;
+  fired.removed += st.redundant_rows_removed > 0;
+  ++fired.cases;
+  const SpanForm gens{f.dim, f.inequalities, f.equalities};
+  ConversionStats st2;
+  const FaceForm fa = to_face_form(gens, with(ConversionMethod::automatic), &st2);
+  const FaceForm fd = to_face_form(gens, with(ConversionMethod::double_description));
+  ASSERT_EQ(fa.inequalities, fd.inequalities);
+  ASSERT_EQ(fa.equalities, fd.equalities);
+  fired.zero += st2.zero_by_lp;
+  fired.removed += st2.redundant_rows_removed > 0;
+}
+
+TEST(ConversionMethods, HiddenFacetsAmongRedundantRows) {
+  std::mt19937_64 rng(1101);
+  Fired fired;
+  for (int c = 0; c < 120; ++c) {
+    const std::size_t dim = 5 + c % 4, k = dim + rng() % 6, r = 4 * dim + rng() % (6 * dim);
+    const FaceForm f = hidden_facets(rng, dim, k, r, 1 + static_cast<int>(rng() % 5),
+                                     c % 7 == 3 ? 1 : 0, c % 5 == 2);
+    SCOPED_TRACE(::testing::Message() << "case " << c << " dim " << dim);
+    expect_methods_agree(f, fired);
+  }
+  EXPECT_GT(fired.removed, 60);  // the redundancy removal ran
+}
+
+TEST(ConversionMethods, ManyRowsZeroConesAndSubspaces) {
+  std::mt19937_64 rng(2202);
+  Fired fired;
+  for (int c = 0; c < 200; ++c) {
+    const std::size_t dim = 2 + c % 8, m = 2 * dim + 3 + rng() % (10 * dim);
+    // c % 4 == 1: rows in a proper subspace, so they may span it positively while the cone
+    // is a linear space, not {0} (the rank check of the LP step)
+    const FaceForm f = many_rows(rng, dim, m, c % 4 == 1, c % 6 == 5 ? 1 : 0);
+    SCOPED_TRACE(::testing::Message() << "case " << c << " dim " << dim);
+    expect_methods_agree(f, fired);
+  }
+  EXPECT_GT(fired.zero, 60);  // {0} by LP ran
+}
+
+TEST(ConversionMethods, ClosedFormCountsWithRedundantRows) {
+  // The cone over the cube [-1,1]^d: rows t >= x_i and t >= -x_i, i.e. (x_i - t) <= 0 and
+  // (-x_i - t) <= 0 in R^(d+1), and 2^d extreme rays (1, +-1, ..., +-1). Add sums of pairs
+  // of rows (redundant): the rays stay the 2^d, and every added row is dropped.
+  for (std::size_t d = 4; d <= 8; ++d) {
+    FaceForm f{d + 1, {}, {}};
+    for (std::size_t i = 0; i < d; ++i)
+      for (int s : {1, -1}) {
+        Vector a(d + 1, Integer(0));
+        a[0] = -1;
+        a[1 + i] = s;
+        f.inequalities.push_back(a);
+      }
+    const std::size_t facets = f.inequalities.size();
+    for (std::size_t i = 0; i < facets; ++i)
+      for (std::size_t j = i + 1; j < facets; ++j) {
+        Vector v(d + 1);
+        for (std::size_t k = 0; k <= d; ++k) v[k] = f.inequalities[i][k] + f.inequalities[j][k];
+        f.inequalities.push_back(v);
+      }
+    ConversionStats st;
+    const SpanForm s = to_span_form(f, {}, &st);
+    EXPECT_EQ(s.rays.size(), std::size_t(1) << d) << "d = " << d;
+    EXPECT_TRUE(s.lines.empty());
+    EXPECT_EQ(st.redundant_rows_removed, f.inequalities.size() - facets) << "d = " << d;
+  }
+}
+
+TEST(ConversionMethods, PositiveSpanningRowsGiveZeroOrTheirOrthogonalSpace) {
+  // rows +-e_1..+-e_k (and sums of them) in R^d: the cone is {0} when k = d, and the
+  // span of e_(k+1)..e_d (d - k lines) when k < d: the LP step must not call it {0}.
+  for (std::size_t d = 3; d <= 9; ++d)
+    for (std::size_t k = d - 2; k <= d; ++k) {
+      FaceForm f{d, {}, {}};
+      for (std::size_t i = 0; i < k; ++i)
+        for (int s : {1, -1}) {
+          Vector a(d, Integer(0));
+          a[i] = s;
+          f.inequalities.push_back(a);
+        }
+      for (std::size_t i = 0; i + 1 < k; ++i) {
+        Vector a(d, Integer(0));
+        a[i] = 1;
+        a[i + 1] = 1;
+        f.inequalities.push_back(a);
+        f.inequalities.push_back(a);
+      }
+      ConversionStats st;
+      const SpanForm s = to_span_form(f, {}, &st);
+      EXPECT_TRUE(s.rays.empty());
+      EXPECT_EQ(s.lines.size(), d - k) << "d " << d << " k " << k;
+      if (k < d) {
+        EXPECT_FALSE(st.zero_by_lp);
+      } else if (f.inequalities.size() > 2 * d + 2) {
+        EXPECT_TRUE(st.zero_by_lp);
+      }
+    }
+}
+
+TEST(ConversionMethods, CountsAgreeWithCddlib) {
+  std::mt19937_64 rng(3303);
+  for (int c = 0; c < 60; ++c) {
+    const std::size_t dim = 5 + c % 3;
+    const FaceForm f = c % 2 ? hidden_facets(rng, dim, dim + 3, 5 * dim, 3, 0, false)
+                             : many_rows(rng, dim, 3 * dim, false, 0);
+    SCOPED_TRACE(::testing::Message() << "case " << c);
+    const SpanForm ours = to_span_form(f);
+    const SpanForm cdd = testing::cdd_span_form(f);
+    EXPECT_EQ(ours.rays.size(), cdd.rays.size());
+    EXPECT_EQ(ours.lines.size(), rank(cdd.lines, f.dim));
+  }
+}
+
+TEST(ConversionMethods, TwoWordZeroSetsAgreeWithCddlib) {
+  // 65 to 128 rows: the double description's zero sets take two words, and the pairs are
+  // found through their common subsets (double_description.hpp); the method alone here.
+  std::mt19937_64 rng(5505);
+  for (int c = 0; c < 24; ++c) {
+    RandomConeSpec s;
+    s.dim = 4 + c % 3;
+    s.rows = 65 + rng() % 60;
+    s.max_abs = 2 + c % 4;
+    s.degenerate = c % 2 == 0;
+    SCOPED_TRACE(::testing::Message() << "case " << c);
+    const FaceForm f = testing::random_face_form(rng, s);
+    const SpanForm g{f.dim, f.inequalities, f.equalities};
+    const FaceForm ours = to_face_form(g, with(ConversionMethod::double_description));
+    const FaceForm cdd = testing::cdd_face_form(g);
+    EXPECT_EQ(ours.inequalities.size(), cdd.inequalities.size());
+    EXPECT_EQ(ours.equalities.size(), rank(cdd.equalities, f.dim));
+    // the same cone: the generators satisfy ours, and our face form's extreme rays
+    // satisfy cddlib's
+    EXPECT_TRUE(testing::span_in_face(g, ours));
+    EXPECT_TRUE(testing::span_in_face(to_span_form(ours, with(ConversionMethod::double_description)), cdd));
+  }
+}
+
+TEST(ConeMembership, AYesIsAlwaysTrue) {
+  // certify_member's "yes" against the exact simplex on the same question
+  std::mt19937_64 rng(4404);
+  std::uniform_int_distribution<int> u(-3, 3);
+  int yes = 0;
+  for (int c = 0; c < 400; ++c) {
+    const std::size_t dim = 2 + c % 6, m = 1 + rng() % (3 * dim);
+    Matrix gens(m, Vector(dim)), lines(c % 3 == 0 ? 1 : 0, Vector(dim));
+    for (auto* mat : {&gens, &lines})
+      for (auto& g : *mat)
+        for (auto& x : g) x = u(rng);
+    Vector v(dim);
+    for (auto& x : v) x = u(rng);
+    lp::ConeMembership cone(dim, gens, lines);
+    if (!cone.certify_member(v)) continue;
+    ++yes;
+    lp::StandardProblem p;
+    p.M.assign(dim, lp::RVector());
+    for (std::size_t i = 0; i < dim; ++i) {
+      for (const auto& g : gens) p.M[i].emplace_back(g[i]);
+      for (const auto& l : lines) p.M[i].emplace_back(l[i]);
+    }
+    p.c.assign(v.begin(), v.end());
+    p.free.assign(m, false);
+    p.free.resize(m + lines.size(), true);
+    ASSERT_EQ(lp::solve(p).status, lp::Status::optimal) << "case " << c;
+  }
+  EXPECT_GT(yes, 100);
+}
+
+}  // namespace
+}  // namespace polycone
