@@ -41,6 +41,9 @@ target_include_directories(polycone PUBLIC
 target_compile_features(polycone PUBLIC cxx_std_20)
 target_compile_options(polycone PRIVATE ${POLYCONE_WARNINGS})
 target_link_libraries(polycone PUBLIC polycone_gmp::gmpxx)
+# std::thread: ConversionOptions::threads splits a conversion's adjacency tests
+find_package(Threads REQUIRED)
+target_link_libraries(polycone PUBLIC Threads::Threads)
 # nlohmann-json is header-only and used inside the library only, to write JSON (reports);
 # scene files are read by our own parser (io/json_value.cpp, which says why).
 find_package(nlohmann_json 3 CONFIG REQUIRED)

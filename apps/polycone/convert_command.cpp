@@ -30,6 +30,7 @@ struct ConvertArgs {
   std::size_t max_rays = ConversionOptions{}.max_rays;
   bool benchmark = false;
   ConversionMethod method = ConversionMethod::automatic;
+  unsigned threads = 1;
 };
 
 // --float prints the double-precision answer only once it is verified exactly, in exact
@@ -41,6 +42,7 @@ CddMatrix convert_float_verified(const ConvertArgs& args, const CddMatrix& input
   ConversionOptions exact;
   exact.max_rays = args.max_rays;
   exact.method = args.method;
+  exact.threads = args.threads;
   FloatVerification check;
   CddMatrix out = polycone::convert_float_verified(input, options, exact, &check);
   if (!check.certified && !args.benchmark)
@@ -55,6 +57,7 @@ CddMatrix convert_unnamed(const ConvertArgs& args, const CddMatrix& input) {
   ConversionOptions options;
   options.max_rays = args.max_rays;
   options.method = args.method;
+  options.threads = args.threads;
   return convert(input, options);
 }
 
@@ -109,6 +112,7 @@ void print_benchmark(const ConvertArgs& args, CddMatrix input) {
   ConversionOptions options;
   options.max_rays = args.max_rays;
   options.method = args.method;
+  options.threads = args.threads;
   ConversionStats stats;
   FaceForm face;
   SpanForm span;
@@ -216,6 +220,11 @@ Command add_convert_command(CLI::App& parent) {
                                                   {"dd", ConversionMethod::double_description}},
           CLI::ignore_case))
       ->option_text("auto|dd (default auto)");
+  app->add_option("--threads", args->threads,
+                  "Threads for the conversion's adjacency tests (large steps only); the answer "
+                  "is the same for every count")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 256u));
   app->add_flag("--benchmark", args->benchmark,
                 "Time the conversion (env BENCH_TARGET, BENCH_LONG) and print one line "
                 "'polycone FILE DIR N_OUT N_LIN MEDIAN_US MIN_US REPS' instead of the result")

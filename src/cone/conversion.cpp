@@ -63,14 +63,15 @@ SpanForm run_from_start(const Rows<T>& rows, const RowsRef& f, const ConversionO
     // Most conversions finish in 64 bits; one object per thread serves them all, so that a
     // small conversion allocates (almost) nothing but its answer.
     thread_local detail::DoubleDescription<T> dd;
-    dd.reset(rows.dd_dim, rows.count, Arith<T>{}, options.max_rays);
+    dd.reset(rows.dd_dim, rows.count, Arith<T>{}, options.max_rays, options.threads);
     struct Trim {
       detail::DoubleDescription<T>& dd;
       ~Trim() { dd.trim(std::size_t(1) << 20); }
     } trim{dd};
     return run<T>(dd, rows, f.dim, 0, st);
   } else {
-    detail::DoubleDescription<T> dd(rows.dd_dim, rows.count, Arith<T>{}, options.max_rays);
+    detail::DoubleDescription<T> dd(rows.dd_dim, rows.count, Arith<T>{}, options.max_rays,
+                                    options.threads);
     return run<T>(dd, rows, f.dim, 0, st);
   }
 }

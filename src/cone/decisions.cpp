@@ -6,6 +6,7 @@
 #include "polycone/errors.hpp"
 #include "polycone/linalg/elimination.hpp"
 #include "polycone/lp/simplex.hpp"
+#include "polycone/lp/verified.hpp"
 
 namespace polycone {
 namespace {
@@ -83,7 +84,7 @@ NonzeroResult nonzero_of_face(const FaceForm& f) {
   p.b.emplace_back(1);
   p.equality.push_back(false);
   p.c = c;
-  const lp::Solution s = lp::solve(p);
+  const lp::Solution s = lp::solve_verified(p);
   if (s.status != lp::Status::optimal)
     throw std::logic_error("NONZERO LP: a bounded feasible problem was not solved to optimality");
   if (s.value > 0) {
@@ -116,7 +117,7 @@ ElementResult element_of_span(const SpanForm& s, const Vector& r) {
   p.w.assign(s.rays.size() + s.lines.size(), Rational(0));
   p.free.assign(s.rays.size(), false);
   p.free.resize(s.rays.size() + s.lines.size(), true);
-  const lp::StandardSolution sol = lp::solve(p);
+  const lp::StandardSolution sol = lp::solve_verified(p);
   if (sol.status == lp::Status::infeasible) {
     out.separating = primitive(sol.x);
     return out;
@@ -160,7 +161,7 @@ bool exceeds(const FaceForm& f, const Vector& b, Vector& witness) {
   p.b.emplace_back(1);
   p.equality.push_back(false);
   p.c = to_rational(b);
-  const lp::Solution s = lp::solve(p);
+  const lp::Solution s = lp::solve_verified(p);
   if (s.status == lp::Status::optimal && s.value > 0) {
     witness = primitive(s.x);
     return true;

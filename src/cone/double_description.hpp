@@ -29,8 +29,10 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <exception>
 #include <numeric>
 #include <string>
+#include <thread>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -79,14 +81,17 @@ __extension__ typedef unsigned __int128 Wide128;
 template <class T>
 class DoubleDescription {
  public:
-  DoubleDescription(std::size_t dim, std::size_t rows, const Arith<T>& ar, std::size_t max_rays) {
-    reset(dim, rows, ar, max_rays);
+  DoubleDescription(std::size_t dim, std::size_t rows, const Arith<T>& ar, std::size_t max_rays,
+                    unsigned threads = 1) {
+    reset(dim, rows, ar, max_rays, threads);
   }
   DoubleDescription() = default;
 
   /// A new run (the object's buffers keep their capacity: a thread can reuse one object for
   /// many small conversions without allocating).
-  void reset(std::size_t dim, std::size_t rows, const Arith<T>& ar, std::size_t max_rays) {
+  void reset(std::size_t dim, std::size_t rows, const Arith<T>& ar, std::size_t max_rays,
+             unsigned threads = 1) {
+    threads_ = std::max(1u, threads);
     d_ = dim;
     words_ = std::max<std::size_t>(1, (rows + 63) / 64);
     ar_ = ar;
@@ -128,6 +133,7 @@ class DoubleDescription {
         words_(from.words_),
         ar_(ar),
         max_rays_(from.max_rays_),
+        threads_(from.threads_),
         step_(from.step_),
         peak_(from.peak_),
         nl_(from.nl_),
@@ -305,6 +311,9 @@ class DoubleDescription {
       index_rows_ = bit;
       if (inverted_lists_pay(bit)) {
         find_pairs_inverted(need, base, bit);
+      } else if (threads_ > 1 && np * nm * static_cast<double>(words_) >= kParallelPairs &&
+                 !std::is_same_v<T, double>) {
+        find_pairs_parallel(need, base);
       } else if (words_ == 1) {
         if (cpu_has_popcnt())
           find_pairs_1w_popcnt(need, base);
@@ -394,6 +403,87 @@ class DoubleDescription {
     find_pairs_body(need, base);
   }
   void find_pairs(long need, std::size_t base) { find_pairs_body(need, base); }
+
+  // The brute-force search split over threads (ConversionOptions::threads): the plus rays
+  // in contiguous chunks, one per thread, each into its own pairs; the chunks' pairs are
+  // then joined in order, so the answer is that of one thread, to the byte. The column
+  // index, when this step wants one, is built before the threads only read it.
+  static constexpr double kParallelPairs = 2e5;  // word tests (~0.2 ms): below, a thread costs more
+
+  struct PairChunk {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    std::vector<std::uint64_t> commons;
+    std::exception_ptr error;
+  };
+
+  [[gnu::always_inline]] inline void scan_chunk_body(std::size_t begin, std::size_t end, long need,
+                                                     PairChunk& out) const {
+    const std::size_t words = words_;
+    std::vector<std::uint64_t> common(words);
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::size_t p = plus_[k];
+      check_time_limit("the conversion");
+      const std::uint64_t* zp = zset(p);
+      long pop_p = 0;
+      for (std::size_t w = 0; w < words; ++w) pop_p += __builtin_popcountll(zp[w]);
+      const bool p_simple = pop_p == simple_;
+      for (auto m : minus_) {
+        const std::uint64_t* zm = zset(m);
+        long pop = 0;
+        for (std::size_t w = 0; w < words; ++w) {
+          common[w] = zp[w] & zm[w];
+          pop += __builtin_popcountll(common[w]);
+        }
+        if (pop < need) continue;
+        bool simple = p_simple;
+        if (!simple) {
+          long pop_m = 0;
+          for (std::size_t w = 0; w < words; ++w) pop_m += __builtin_popcountll(zm[w]);
+          simple = pop_m == simple_;
+        }
+        if (simple || adjacent(common.data(), p, m)) {
+          out.pairs.emplace_back(static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(m));
+          out.commons.insert(out.commons.end(), common.begin(), common.end());
+        }
+      }
+    }
+  }
+  __attribute__((target("popcnt"))) void scan_chunk_popcnt(std::size_t begin, std::size_t end,
+                                                           long need, PairChunk& out) const {
+    scan_chunk_body(begin, end, need, out);
+  }
+  void scan_chunk(std::size_t begin, std::size_t end, long need, PairChunk& out) const {
+    scan_chunk_body(begin, end, need, out);
+  }
+
+  void find_pairs_parallel(long need, std::size_t base) {
+    if (index_wanted_) use_index();
+    const std::size_t t = std::min<std::size_t>(threads_, plus_.size());
+    std::vector<PairChunk> chunks(t);
+    const bool popcnt = cpu_has_popcnt();
+    auto work = [&](std::size_t c) {
+      try {
+        const std::size_t begin = c * plus_.size() / t, end = (c + 1) * plus_.size() / t;
+        if (popcnt)
+          scan_chunk_popcnt(begin, end, need, chunks[c]);
+        else
+          scan_chunk(begin, end, need, chunks[c]);
+      } catch (...) {
+        chunks[c].error = std::current_exception();
+      }
+    };
+    std::vector<std::thread> pool;
+    for (std::size_t c = 1; c < t; ++c) pool.emplace_back(work, c);
+    work(0);
+    for (auto& th : pool) th.join();
+    for (auto& c : chunks)
+      if (c.error) std::rethrow_exception(c.error);
+    for (auto& c : chunks) {
+      pairs_.insert(pairs_.end(), c.pairs.begin(), c.pairs.end());
+      commons_.insert(commons_.end(), c.commons.begin(), c.commons.end());
+      if (base + pairs_.size() > max_rays_) throw_limit(base + pairs_.size());
+    }
+  }
 
   // Up to 64 rows (one word per zero set), the common case: inlined, and compiled twice,
   // with and without the POPCNT instruction, chosen by the CPU at run time.
@@ -689,6 +779,7 @@ class DoubleDescription {
   std::size_t words_ = 1;
   Arith<T> ar_;
   std::size_t max_rays_ = 0;
+  unsigned threads_ = 1;
   std::size_t step_ = 0;
   std::size_t peak_ = 0;
   std::vector<T> lines_;  // d_ slots of d_ entries

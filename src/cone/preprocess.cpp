@@ -5,6 +5,9 @@
 
 namespace polycone::detail {
 
+// the time limit's message: these LPs are part of the conversion
+constexpr const char* kTask = "the conversion";
+
 bool certified_zero_cone(const RowsRef& f) {
   const std::size_t d = f.dim;
   if (d == 0) return true;
@@ -12,7 +15,7 @@ bool certified_zero_cone(const RowsRef& f) {
   Vector target(d, Integer(0));
   for (const auto& a : f.inequalities)
     for (std::size_t j = 0; j < d; ++j) target[j] -= a[j];
-  lp::ConeMembership cone(d, f.inequalities, f.equalities);
+  lp::ConeMembership cone(d, f.inequalities, f.equalities, kTask);
   bool spans = false;
   if (!cone.certify_member(target, &spans)) return false;
   if (spans) return true;
@@ -22,7 +25,7 @@ bool certified_zero_cone(const RowsRef& f) {
 }
 
 std::vector<std::size_t> irredundant_inequalities(const RowsRef& f) {
-  lp::ConeMembership cone(f.dim, f.inequalities, f.equalities);
+  lp::ConeMembership cone(f.dim, f.inequalities, f.equalities, kTask);
   std::vector<std::size_t> kept;
   for (std::size_t i = 0; i < f.inequalities.size(); ++i) {
     cone.set_active(i, false);
@@ -44,7 +47,7 @@ bool redundancy_removal_pays(const RowsRef& f) {
   const std::size_t m = f.inequalities.size();
   if (f.dim < 5 || m <= 4 * f.dim) return false;
   constexpr std::size_t kSample = 16, kEnough = 4;
-  lp::ConeMembership cone(f.dim, f.inequalities, f.equalities);
+  lp::ConeMembership cone(f.dim, f.inequalities, f.equalities, kTask);
   std::size_t redundant = 0;
   for (std::size_t k = 0; k < kSample; ++k) {
     const std::size_t i = k * m / kSample;

@@ -119,15 +119,16 @@ std::optional<std::vector<int>> solution_signs(const std::vector<const Vector*>&
 
 }  // namespace
 
-ConeMembership::ConeMembership(std::size_t dim, const Matrix& generators, const Matrix& lines)
-    : dim_(dim), generators_(generators), lines_(lines), active_(generators.size(), true) {
+ConeMembership::ConeMembership(std::size_t dim, const Matrix& generators, const Matrix& lines,
+                               const char* task)
+    : dim_(dim), task_(task), generators_(generators), lines_(lines), active_(generators.size(), true) {
   for (const auto& g : generators) append_scaled(gen_, g);
   for (const auto& l : lines) append_scaled(line_, l);
 }
 
 detail::FloatBasis ConeMembership::float_basis(const Vector& v,
                                                std::vector<std::size_t>& source) const {
-  check_time_limit("a redundancy test");
+  check_time_limit(task_);
   const std::size_t n = dim_;
   // the expanded columns: active generators, then each line in both senses
   source.clear();

@@ -209,6 +209,38 @@ TEST(ConversionMethods, TwoWordZeroSetsAgreeWithCddlib) {
   }
 }
 
+TEST(ConversionThreads, IdenticalBytesForEveryThreadCount) {
+  // large enough that the steps' pair searches split over the threads (more than 64 rows,
+  // thousands of rays), and small ones (which stay on one thread)
+  std::mt19937_64 rng(6606);
+  for (int c = 0; c < 12; ++c) {
+    RandomConeSpec s;
+    s.dim = 5 + c % 2;
+    s.rows = c < 8 ? 90 + rng() % 80 : 10 + rng() % 10;
+    s.max_abs = c % 3 == 0 ? 2 : 50;  // small entries: degenerate, many ties
+    s.degenerate = c % 2 == 0;
+    FaceForm f = testing::random_face_form(rng, s);
+    // the cone over a polytope {y | r.y <= 100}: a first entry of -100 on every row, so
+    // that there are many rays (random rows alone mostly give {0})
+    for (auto& a : f.inequalities) a[0] = -100;
+    SCOPED_TRACE(::testing::Message() << "case " << c << " rows " << f.inequalities.size());
+    ConversionOptions one;
+    one.method = ConversionMethod::double_description;
+    const SpanForm serial = to_span_form(f, one);
+    const FaceForm serial_back = to_face_form(SpanForm{f.dim, f.inequalities, {}}, one);
+    for (unsigned t : {2u, 3u}) {
+      ConversionOptions many = one;
+      many.threads = t;
+      const SpanForm par = to_span_form(f, many);
+      EXPECT_EQ(par.rays, serial.rays);
+      EXPECT_EQ(par.lines, serial.lines);
+      const FaceForm back = to_face_form(SpanForm{f.dim, f.inequalities, {}}, many);
+      EXPECT_EQ(back.inequalities, serial_back.inequalities);
+      EXPECT_EQ(back.equalities, serial_back.equalities);
+    }
+  }
+}
+
 TEST(ConeMembership, AYesIsAlwaysTrue) {
   // certify_member's "yes" against the exact simplex on the same question
   std::mt19937_64 rng(4404);

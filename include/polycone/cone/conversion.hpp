@@ -57,6 +57,9 @@ struct ConversionOptions {
   /// redundant by exact LP certificates, where cheap signals say it pays (many rows against
   /// the dimension). double_description: the method alone. Both give the same answer.
   ConversionMethod method = ConversionMethod::automatic;
+  /// Threads for one conversion: the adjacency tests of a large step are split among
+  /// them. The answer is the same, to the byte, for every count.
+  unsigned threads = 1;
 };
 
 struct ConversionStats {

@@ -15,8 +15,10 @@ struct FloatBasis;
 
 class ConeMembership {
  public:
-  /// The cone of `generators` plus the linear span of `lines`, all of length dim.
-  ConeMembership(std::size_t dim, const Matrix& generators, const Matrix& lines);
+  /// The cone of `generators` plus the linear span of `lines`, all of length dim. `task`
+  /// names the work in the time limit's message ("the conversion ran past the time limit").
+  ConeMembership(std::size_t dim, const Matrix& generators, const Matrix& lines,
+                 const char* task = "the linear program");
 
   /// Leaves generator i out of later questions (or puts it back).
   void set_active(std::size_t i, bool active) { active_[i] = active; }
@@ -36,6 +38,7 @@ class ConeMembership {
   detail::FloatBasis float_basis(const Vector& v, std::vector<std::size_t>& source) const;
 
   std::size_t dim_;
+  const char* task_;
   const Matrix& generators_;
   const Matrix& lines_;
   std::vector<double> gen_, line_;  // scaled to max-abs 1, row-major

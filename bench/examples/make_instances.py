@@ -1,0 +1,55 @@
+#!/usr/bin/env python3
+"""The cdd example files as yardstick instances: each .ine / .ext of the given folders,
+homogenized (homogenize.py) into OUT, with the manifest.tsv the shared yardstick's runner
+reads (expected counts '-': none is known in closed form; the runner's consensus column
+compares the tools).
+
+usage: make_instances.py OUT DIR...   (e.g. a cddlib snapshot's examples-ine, examples-ext)
+"""
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import homogenize  # noqa: E402
+
+
+def rows_and_cols(path):
+    lines = open(path).read().splitlines()
+    for i, s in enumerate(lines):
+        if s.strip() == 'begin':
+            m, n = lines[i + 1].split()[:2]
+            return int(m), int(n)
+    raise ValueError(path + ': no begin line')
+
+
+def main(out, dirs):
+    os.makedirs(out, exist_ok=True)
+    rows = []
+    for d in dirs:
+        for name in sorted(os.listdir(d)):
+            if not name.endswith(('.ine', '.ext')):
+                continue
+            src = os.path.join(d, name)
+            base = 'cdd_' + name.replace('.', '_')
+            if any(r[0] == base for r in rows):  # the same name in another folder
+                base += '_' + os.path.basename(os.path.normpath(d)).replace('-', '_')
+            dst = os.path.join(out, base + name[-4:])
+            try:
+                homogenize.main(src, dst)
+                m, n = rows_and_cols(dst)
+            except (ValueError, IndexError) as e:
+                print('skipped', src, e, file=sys.stderr)
+                continue
+            direction = 'HtoV' if name.endswith('.ine') else 'VtoH'
+            rows.append((base, os.path.basename(dst), 'cddex', direction, n - 1, m, '-', '-'))
+    with open(os.path.join(out, 'manifest.tsv'), 'w') as f:
+        f.write('name\tfile\tfamily\tdir\tD\tm_in\texpected_out\texpected_lin\n')
+        for r in sorted(rows, key=lambda r: (r[4], r[5])):
+            f.write('\t'.join(map(str, r)) + '\n')
+    print('wrote %d instances to %s' % (len(rows), out))
+
+
+if __name__ == '__main__':
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    main(sys.argv[1], sys.argv[2:])
