@@ -5,7 +5,6 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -29,7 +28,8 @@ struct ConvertArgs {
   bool use_float = false;
   std::size_t max_rays = ConversionOptions{}.max_rays;
   bool benchmark = false;
-  ConversionMethod method = ConversionMethod::automatic;
+  std::string method_name = "auto";
+  ConversionMethod method = ConversionMethod::automatic;  // from method_name
   unsigned threads = 1;
 };
 
@@ -178,7 +178,9 @@ CLI::Validator positive_count() {
       "POSITIVE");
 }
 
-int run_convert(const ConvertArgs& args) {
+int run_convert(ConvertArgs& args) {
+  args.method = args.method_name == "dd" ? ConversionMethod::double_description
+                                         : ConversionMethod::automatic;
   check_outputs({{"-o", args.output}});
   CddMatrix input = read_cdd_input(args.file);
   if (args.benchmark) {
@@ -211,14 +213,11 @@ Command add_convert_command(CLI::App& parent) {
                   "with exit code 3")
       ->capture_default_str()
       ->check(positive_count());
-  app->add_option("--method", args->method,
+  app->add_option("--method", args->method_name,
                   "auto: exact LPs first where they pay (the cone {0} or the whole space at LP "
                   "cost, rows proved redundant dropped), then the double description; dd: the "
                   "double description alone. Both give the same answer")
-      ->transform(CLI::CheckedTransformer(
-          std::map<std::string, ConversionMethod>{{"auto", ConversionMethod::automatic},
-                                                  {"dd", ConversionMethod::double_description}},
-          CLI::ignore_case))
+      ->check(CLI::IsMember({"auto", "dd"}))
       ->option_text("auto|dd (default auto)");
   app->add_option("--threads", args->threads,
                   "Threads for the conversion's adjacency tests (large steps only); the answer "

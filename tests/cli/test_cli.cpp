@@ -157,6 +157,20 @@ TEST(Convert, UnwritableOutputIsExitCode2) {
       << run.err;
 }
 
+TEST(Convert, EveryMethodAndThreadCountPrintsTheSameBytes) {
+  const CliRun base = run_cli({"convert", "cube.ine"});
+  ASSERT_EQ(base.code, 0) << base.err;
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{"--method", "dd"}, {"--method", "auto"}, {"--threads", "2"},
+        {"--method", "dd", "--threads", "3"}}) {
+    std::vector<std::string> args = {"convert", "cube.ine"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliRun run = run_cli(args);
+    EXPECT_EQ(run.code, 0) << run.err;
+    EXPECT_EQ(run.out, base.out) << extra.front();
+  }
+}
+
 TEST(Convert, MaxRaysLimitIsExitCode3) {
   // The cube has 8 vertices: no conversion can hold only 1 ray.
   expect_one_line_error(run_cli({"convert", "cube.ine", "--max-rays", "1"}), 3);
@@ -224,6 +238,9 @@ TEST(Usage, ErrorsAreExitCode2) {
       {"convert", "square.ine", "--max-rays", "many"},
       {"convert", "square.ine", "--benchmark", "-o", "x.ext"},
       {"convert", "square.ine", "cube.ine"},
+      {"convert", "square.ine", "--method", "rs2"},
+      {"convert", "square.ine", "--threads", "0"},
+      {"convert", "square.ine", "--threads", "two"},
   };
   for (const std::vector<std::string>& args : bad_usages) {
     const CliRun run = run_cli(args);
