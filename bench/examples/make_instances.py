@@ -4,7 +4,8 @@ homogenized (homogenize.py) into OUT, with the manifest.tsv the shared yardstick
 reads (expected counts '-': none is known in closed form; the runner's consensus column
 compares the tools).
 
-usage: make_instances.py OUT DIR...   (e.g. a cddlib snapshot's examples-ine, examples-ext)
+usage: make_instances.py [--prefix P] OUT DIR...   (e.g. a cddlib snapshot's examples-ine,
+       examples-ext; the instances are named P + the file name, P = cdd_ by default)
 """
 import os
 import sys
@@ -22,7 +23,7 @@ def rows_and_cols(path):
     raise ValueError(path + ': no begin line')
 
 
-def main(out, dirs):
+def main(out, dirs, prefix='cdd_'):
     os.makedirs(out, exist_ok=True)
     rows = []
     for d in dirs:
@@ -30,7 +31,7 @@ def main(out, dirs):
             if not name.endswith(('.ine', '.ext')):
                 continue
             src = os.path.join(d, name)
-            base = 'cdd_' + name.replace('.', '_')
+            base = prefix + name.replace('.', '_')
             if any(r[0] == base for r in rows):  # the same name in another folder
                 base += '_' + os.path.basename(os.path.normpath(d)).replace('-', '_')
             dst = os.path.join(out, base + name[-4:])
@@ -41,7 +42,7 @@ def main(out, dirs):
                 print('skipped', src, e, file=sys.stderr)
                 continue
             direction = 'HtoV' if name.endswith('.ine') else 'VtoH'
-            rows.append((base, os.path.basename(dst), 'cddex', direction, n - 1, m, '-', '-'))
+            rows.append((base, os.path.basename(dst), prefix.rstrip('_') + 'ex', direction, n - 1, m, '-', '-'))
     with open(os.path.join(out, 'manifest.tsv'), 'w') as f:
         f.write('name\tfile\tfamily\tdir\tD\tm_in\texpected_out\texpected_lin\n')
         for r in sorted(rows, key=lambda r: (r[4], r[5])):
@@ -50,6 +51,10 @@ def main(out, dirs):
 
 
 if __name__ == '__main__':
-    if len(sys.argv) < 3:
+    args = sys.argv[1:]
+    prefix = 'cdd_'
+    if args[:1] == ['--prefix'] and len(args) > 1:
+        prefix, args = args[1], args[2:]
+    if len(args) < 2:
         sys.exit(__doc__)
-    main(sys.argv[1], sys.argv[2:])
+    main(args[0], args[1:], prefix)

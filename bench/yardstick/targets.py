@@ -11,7 +11,8 @@ runs are also reported one by one. Per instance, both directions:
   best exact peer / polycone >= 1   (fastest of lrs (hybrid), ppl, normaliz, cdd_gmp with
                                      the consensus count)
   cdd_f / polycone >= 1             (where cdd_f's count is right)
-  geometric mean of best exact peer / polycone >= 1.5
+  geometric mean of best exact peer / polycone >= 1.5 (the performance issue: >= 3)
+  no instance where an exact peer takes < 1 s and polycone > 2 s (or does not finish)
   robotics sizes (D = 3 or 6, m_in <= 16): lrs / polycone >= 2
 
 Counts: polycone's must equal the exact tools' consensus (and the closed form). Records;
@@ -82,11 +83,19 @@ def main():
     out = []
     logs = []
     misses, fmisses, rob, wrong = [], [], [], []
+    slow, methods = [], []
     rows = []
     for key, r in info.items():
         per = best[key]
         cons = consensus(per, r['expected'])
         pc = per.get('polycone')
+        quick = [(t, per[t][0]) for t in EXACT_PEERS if per.get(t) and per[t][0] < 1e6]
+        if quick and (not pc or pc[0] > 2e6):
+            q = min(quick, key=lambda x: x[1])
+            slow.append('%s %s: %s %s, polycone %s' % (r['instance'], r['dir'], q[0], fmt(q[1]),
+                                                       fmt(pc[0]) if pc else 'did not finish'))
+        if pc and 'method:' in pc[2] and 'method: dd,' not in pc[2]:
+            methods.append('%s %s: %s' % (r['instance'], r['dir'], pc[2].split('method: ')[1].split(', peak')[0]))
         if not pc:
             wrong.append('%s %s: polycone did not finish' % (r['instance'], r['dir']))
             continue
@@ -121,6 +130,10 @@ def main():
     rob_ok = sum(1 for x in rob if x[0] >= 2)
     out.append('| robotics sizes (D = 3, 6; m_in <= 16): lrs / polycone >= 2 | %d of %d (geometric mean %.2f) |'
                % (rob_ok, len(rob), math.exp(sum(math.log(x[0]) for x in rob) / len(rob)) if rob else 0))
+    worst = min(misses, key=lambda x: x[0]) if misses else None
+    out.append('| worst ratio | %s |' % ('%.2f (%s %s)' % (worst[0], worst[1]['instance'], worst[1]['dir'])
+                                          if worst else 'none below 1'))
+    out.append('| exact peer < 1 s, polycone > 2 s | %d instances |' % len(slow))
     out.append('| polycone counts = exact consensus | %s |' % ('all %d' % len(rows) if not wrong else
                                                                '%d wrong' % len(wrong)))
     for d in ('HtoV', 'VtoH'):
@@ -147,6 +160,13 @@ def main():
         if q < 2:
             out.append('| %s | %s | %s | %s | %s [%s] | %.2f |' % (r['instance'], r['dir'], r['m_in'], fmt(p),
                                                                   fmt(l), arith, q))
+    if slow:
+        out.append('\nAn exact peer under 1 s, polycone over 2 s:\n')
+        out.extend('- ' + x for x in slow)
+    if methods:
+        out.append('\nInstances where exact LPs ran before (or instead of) the double description '
+                   '(`--method auto`; every other instance: the double description alone):\n')
+        out.extend('- ' + x for x in methods)
     if wrong:
         out.append('\nCount problems:\n')
         out.extend('- ' + w for w in wrong)
