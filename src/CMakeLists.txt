@@ -14,6 +14,14 @@ add_library(polycone
   cone/cone_union.cpp
   contact/scene.cpp
   contact/friction.cpp
+  geometry/polygon.cpp
+  geometry/polyhedron.cpp
+  geometry/pose.cpp
+  geometry/locate.cpp
+  geometry/contacts.cpp
+  geometry/planar_touch.cpp
+  geometry/spatial_touch.cpp
+  geometry/factories.cpp
   analysis/displacements.cpp
   analysis/forces.cpp
   analysis/analyze.cpp
@@ -23,6 +31,12 @@ add_library(polycone
   io/json_value.cpp
   io/json_text.cpp
   io/scene_json.cpp
+  io/scene_geometry_json.cpp
+  io/scene_json_write.cpp
+  io/mesh_file.cpp
+  io/mesh_obj.cpp
+  io/mesh_text.cpp
+  io/mesh_stl.cpp
   io/report_json.cpp
   io/report_text.cpp
   io/svg_writer.cpp
@@ -42,3 +56,8 @@ target_link_libraries(polycone PUBLIC polycone_gmp::gmpxx)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 target_link_libraries(polycone PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 set_target_properties(polycone PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# OBJ meshes (io/mesh_obj.cpp): tinyobjloader, Debian libtinyobjloader-dev, its double
+# precision build (TINYOBJLOADER_USE_DOUBLE comes with the target). STL and OFF are read by
+# our own small readers. polyconeConfig.cmake finds it again for consumers of the static library.
+find_package(tinyobjloader CONFIG REQUIRED)
+target_link_libraries(polycone PRIVATE tinyobjloader::tinyobjloader_double)

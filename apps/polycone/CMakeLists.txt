@@ -7,6 +7,7 @@ add_executable(polycone_cli
   convert_command.cpp
   analyze_command.cpp
   cwc_command.cpp
+  contacts_command.cpp
   benchmark.cpp
   cone_io.cpp
   cone_commands.cpp

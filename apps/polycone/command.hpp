@@ -49,4 +49,8 @@ Command add_plot_command(CLI::App& parent);
 /// `polycone cwc SCENE [--span] [-o OUT]`: the contact wrench cone in face form.
 Command add_cwc_command(CLI::App& parent);
 
+/// `polycone contacts SCENE [--json] [-o OUT]` (contacts_command.cpp): the contacts derived
+/// from the scene's geometry, as a plain scene file.
+Command add_contacts_command(CLI::App& parent);
+
 }  // namespace polycone::cli

@@ -10,121 +10,24 @@
 #include <system_error>
 
 #include "json_value.hpp"
+#include "polycone/geometry/contacts.hpp"
+#include "scene_geometry.hpp"
+#include "scene_reader.hpp"
 #include "polycone/errors.hpp"
 
 namespace polycone {
 namespace {
 
 using detail::JsonValue;
+using detail::Reader;
 using Kind = JsonValue::Kind;
-
-// Errors name the file and the JSON path: "scene.json: contacts[3].normal: ...".
-class Reader {
- public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    throw InputError(source_ + ": " + (path.empty() ? "" : path + ": ") + what);
-  }
-
-  const JsonValue& expect(const JsonValue& v, Kind kind, const std::string& path,
-                          const char* wanted) const {
-    if (v.kind != kind) fail(path, std::string("expected ") + wanted + ", got " + v.kind_name());
-    return v;
-  }
-
-  Rational number(const JsonValue& v, const std::string& path) const {
-    if (v.kind != Kind::number && v.kind != Kind::string)
-      fail(path, std::string("expected a number, got ") + v.kind_name());
-    Rational r;
-    const NumberStatus status = parse_rational_status(v.text, r);
-    if (status == NumberStatus::not_a_number || status == NumberStatus::not_finite)
-      fail(path, number_fault(NumberStatus::not_finite, v.text) +
-                     " (use an integer, a decimal or \"p/q\")");
-    if (status != NumberStatus::ok) fail(path, number_fault(status, v.text));
-    return r;
-  }
-
-  // The edges of a spatial friction pyramid: an integer from 3 to 1000.
-  std::size_t edge_count(const JsonValue& v, const std::string& path) const {
-    const Rational k = number(v, path);
-    if (k.get_den() != 1 || k < 3 || k > 1000)
-      fail(path, "expected an integer from 3 to 1000, got " + shown(v));
-    return k.get_num().get_ui();
-  }
-
-  // A coefficient of friction mu >= 0.
-  Rational friction(const JsonValue& v, const std::string& path) const {
-    const Rational mu = number(v, path);
-    if (mu < 0) fail(path, "must be >= 0, got " + shown(v));
-    return mu;
-  }
-
-  // A scalar as written, shortened for messages.
-  static std::string shown(const JsonValue& v) {
-    const std::string text = v.kind == Kind::string ? detail::json_quoted(v.text) : v.text;
-    return text.size() > 40 ? text.substr(0, 40) + "..." : text;
-  }
-
-  std::vector<Rational> numbers(const JsonValue& v, const std::string& path, std::size_t k,
-                                const char* space) const {
-    if (v.kind != Kind::array)
-      fail(path, "expected " + std::to_string(k) + " numbers for a " + space + " scene, got " +
-                     v.kind_name());
-    if (v.items.size() != k)
-      fail(path, "expected " + std::to_string(k) + " numbers for a " + space + " scene, got " +
-                     std::to_string(v.items.size()));
-    std::vector<Rational> out;
-    for (std::size_t i = 0; i < k; ++i) out.push_back(number(v.items[i], path + "[" + std::to_string(i) + "]"));
-    return out;
-  }
-
-  // Rejects keys outside `allowed`, suggesting the closest one.
-  void check_keys(const JsonValue& obj, const std::vector<std::string>& allowed,
-                  const std::string& path) const {
-    for (const auto& [key, value] : obj.members) {
-      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-      std::string best;
-      std::size_t best_d = 3;  // suggest only close matches
-      for (const auto& a : allowed) {
-        const std::size_t d = distance(key, a);
-        if (d < best_d) {
-          best_d = d;
-          best = a;
-        }
-      }
-      fail(path.empty() ? key : path + "." + key,
-           "unknown key '" + key + "'" + (best.empty() ? "" : "; did you mean '" + best + "'?"));
-    }
-  }
-
-  static const JsonValue* find(const JsonValue& obj, const std::string& key) {
-    for (const auto& [k, v] : obj.members)
-      if (k == key) return &v;
-    return nullptr;
-  }
-
- private:
-  static std::size_t distance(const std::string& a, const std::string& b) {
-    std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-      cur[0] = i;
-      for (std::size_t j = 1; j <= b.size(); ++j)
-        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
-      std::swap(prev, cur);
-    }
-    return prev[b.size()];
-  }
-
-  std::string source_;
-};
 
 // `default_friction`: the scene's "friction", for a contact that gives none.
 Contact read_contact(const Reader& r, const JsonValue& v, const std::string& path, Space space,
                      const std::optional<Rational>& default_friction) {
   r.expect(v, Kind::object, path, "an object");
-  r.check_keys(v, {"name", "point", "normal", "normals", "combine", "friction", "friction_edges"},
+  r.check_keys(v, {"name", "point", "normal", "normals", "combine", "friction", "friction_edges",
+                   "kind", "with"},
                path);
   const std::size_t k = point_dim(space);
   const char* sname = space == Space::planar ? "planar" : "spatial";
@@ -161,6 +64,18 @@ Contact read_contact(const Reader& r, const JsonValue& v, const std::string& pat
     c.friction = default_friction;
   if (const JsonValue* e = Reader::find(v, "friction_edges"))
     c.friction_edges = r.edge_count(*e, path + ".friction_edges");
+  if (const JsonValue* kind = Reader::find(v, "kind")) {
+    c.kind = r.expect(*kind, Kind::string, path + ".kind", "a string").text;
+    if (std::find_if(std::begin(kContactKinds), std::end(kContactKinds),
+                     [&](const char* known) { return c.kind == known; }) == std::end(kContactKinds)) {
+      std::string list;
+      for (const char* known : kContactKinds)
+        list += std::string(list.empty() ? "" : ", ") + "\"" + known + "\"";
+      r.fail(path + ".kind", "unknown kind \"" + c.kind + "\" (expected one of " + list + ")");
+    }
+  }
+  if (const JsonValue* with = Reader::find(v, "with"))
+    c.with = r.expect(*with, Kind::string, path + ".with", "a string").text;
   return c;
 }
 
@@ -178,8 +93,10 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   }
   const Reader r(source);
   r.expect(root, Kind::object, "", "a JSON object");
-  r.check_keys(
-      root, {"polycone", "name", "space", "contacts", "friction", "friction_edges", "outline"}, "");
+  r.check_keys(root,
+               {"polycone", "name", "space", "contacts", "friction", "friction_edges", "outline",
+                "object", "fingers", "environment", "tolerance"},
+               "");
   const JsonValue* version = Reader::find(root, "polycone");
   if (!version) r.fail("", "missing key 'polycone' (the format version, 1)");
   if (version->kind == Kind::string)
@@ -206,9 +123,12 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   if (const JsonValue* f = Reader::find(root, "friction"))
     default_friction = r.friction(*f, "friction");
   const JsonValue* contacts = Reader::find(root, "contacts");
-  if (!contacts) r.fail("", "missing key 'contacts'");
-  r.expect(*contacts, Kind::array, "contacts", "an array");
-  for (std::size_t i = 0; i < contacts->items.size(); ++i)
+  const bool has_geometry = Reader::find(root, "object") || Reader::find(root, "fingers") ||
+                            Reader::find(root, "environment");
+  if (!contacts && !has_geometry)
+    r.fail("", "missing key 'contacts' (or geometry: 'object' with 'fingers' or 'environment')");
+  if (contacts) r.expect(*contacts, Kind::array, "contacts", "an array");
+  for (std::size_t i = 0; contacts && i < contacts->items.size(); ++i)
     s.contacts.push_back(read_contact(r, contacts->items[i], "contacts[" + std::to_string(i) + "]",
                                       s.space, default_friction));
   if (const JsonValue* o = Reader::find(root, "outline")) {
@@ -216,6 +136,24 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     const char* sname = s.space == Space::planar ? "planar" : "spatial";
     for (std::size_t i = 0; i < o->items.size(); ++i)
       s.outline.push_back(r.numbers(o->items[i], "outline[" + std::to_string(i) + "]", point_dim(s.space), sname));
+  }
+  if (has_geometry || Reader::find(root, "tolerance")) {
+    // Mesh paths are relative to the scene file's folder (the working folder for stdin).
+    const std::string base = source.empty() || source == "-" || source.front() == '<'
+                                 ? std::string(".")
+                                 : std::filesystem::path(source).parent_path().string();
+    const geometry::Geometry g = detail::read_geometry(r, root, s.space, base.empty() ? "." : base);
+    std::optional<Rational> default_friction_for_derived = default_friction;
+    const std::size_t first = s.contacts.size();
+    try {
+      s = geometry::with_derived_contacts(std::move(s), g);
+    } catch (const ParseError&) {
+      throw;
+    } catch (const InputError& e) {
+      throw InputError(source + ": " + e.what());
+    }
+    for (std::size_t i = first; i < s.contacts.size(); ++i)
+      s.contacts[i].friction = default_friction_for_derived;
   }
   return s;
 }

@@ -130,6 +130,7 @@ class ScenePicture {
   void collect();
   void fit();
   void draw_part();
+  void draw_environment();
   void draw_friction();
   void draw_forces();
   void draw_line_of_action(const Vector& p, bool line);
@@ -248,6 +249,27 @@ void ScenePicture::draw_part() {
     for (auto& kv : stroke_attrs(kBodyEdge)) attrs.push_back(kv);
     if (pts.size() >= 3) attrs[1] = {"fill", kBodyFill};
     w_.leaf("path", attrs);
+  }
+  w_.close();
+}
+
+// The fixed bodies of a scene with geometry, hatched, clipped to the scene's frame (a table
+// may reach far past the part).
+void ScenePicture::draw_environment() {
+  if (scene_.environment_outlines.empty()) return;
+  w_.open("g", {{"class", "environment"}, {"clip-path", "url(#scene-clip)"}});
+  for (std::size_t i = 0; i < scene_.environment_outlines.size(); ++i) {
+    std::vector<Pt> pts;
+    for (const auto& v : scene_.environment_outlines[i])
+      if (v.size() == 2) pts.push_back(px(v[0].get_d(), v[1].get_d()));
+    if (pts.size() < 3) continue;
+    const std::string name = i < scene_.environment_names.size() ? scene_.environment_names[i] : "";
+    w_.leaf("path", {{"class", "environment-shape"},
+                     {"data-name", name},
+                     {"d", polyline_path(pts, true)},
+                     {"fill", "url(#environment-hatch)"},
+                     {"stroke", "#555"},
+                     {"stroke-width", "1.2"}});
   }
   w_.close();
 }
@@ -524,6 +546,13 @@ void ScenePicture::draw() {
           "and the forces the contacts balance");
   w_.open("defs");
   hatch_pattern(w_, "force-hatch", "#c98c80", 45);
+  hatch_pattern(w_, "environment-hatch", "#8a8a8a", -45);
+  w_.open("clipPath", {{"id", "scene-clip"}});
+  w_.leaf("rect", {{"x", num(lo_.x)},
+                   {"y", num(lo_.y)},
+                   {"width", num(hi_.x - lo_.x)},
+                   {"height", num(hi_.y - lo_.y)}});
+  w_.close();
   w_.close();
   w_.leaf("rect", {{"width", num(width_)}, {"height", num(height_)}, {"fill", "#fff"}});
   label(w_, {16, 34}, title, 1.4 * fs_, "start", "bold", "#000", {{"class", "title"}});
@@ -542,6 +571,7 @@ void ScenePicture::draw() {
                 {"data-scale", num(s_, 6)},
                 {"data-tx", num(tx_, 6)},
                 {"data-ty", num(ty_, 6)}});
+  draw_environment();
   draw_part();
   draw_friction();
   draw_forces();

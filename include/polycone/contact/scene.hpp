@@ -32,7 +32,17 @@ struct Contact {
   std::optional<Rational> friction;
   /// Edges of this contact's spatial friction pyramid (no value: the scene's friction_edges).
   std::optional<std::size_t> friction_edges;
+  /// For a contact derived from geometry (CONVENTIONS.md 5): how it touches ("face",
+  /// "convex-vertex", "patch-corner", ...), and the finger's or environment shape's name.
+  /// Empty for a hand-written contact; neither changes the analysis.
+  std::string kind;
+  std::string with;
 };
+
+/// The kinds a derived contact may have (CONVENTIONS.md 5), in that order.
+inline constexpr const char* kContactKinds[] = {
+    "face",        "convex-vertex", "concave-vertex", "convex-edge",  "concave-edge",
+    "vertex-face", "patch-corner",  "edge-edge",      "vertex-vertex"};
 
 struct Scene {
   std::string name;
@@ -45,6 +55,10 @@ struct Scene {
   std::size_t edges_of(const Contact& c) const { return c.friction_edges ? *c.friction_edges : friction_edges; }
   /// The body's outline for pictures (planar: polygon vertices in order); may be empty.
   std::vector<std::vector<Rational>> outline;
+  /// The fixed bodies' outlines for pictures (planar polygons, from a scene's geometry);
+  /// `environment_names` holds their names, one per outline. May be empty.
+  std::vector<std::vector<std::vector<Rational>>> environment_outlines;
+  std::vector<std::string> environment_names;
 };
 
 /// Checks sizes and values: points and normals of point_dim numbers, nonzero normals,

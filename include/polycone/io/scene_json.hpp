@@ -34,3 +34,14 @@ Scene read_scene_file(const std::string& path);
 Scene parse_scene(const std::string& text, const std::string& source);
 
 }  // namespace polycone
+
+namespace polycone {
+
+/// Writes a scene as a plain scene file (CONVENTIONS.md 3): "polycone", "name", "space",
+/// the contacts (with "kind" and "with" when they have them, and each contact's friction),
+/// "friction_edges" when it is not the default, and the outline. No geometry keys: read
+/// back, the file gives the same contacts, hence the same analysis. Numbers are JSON
+/// integers, or exact strings "p/q".
+void write_scene_json(std::ostream& out, const Scene& scene);
+
+}  // namespace polycone

@@ -1,0 +1,40 @@
+#pragma once
+// Contacts from geometry (CONVENTIONS.md 5; Hirai & Asada, section 2): the object's
+// contacts with the fingers and the environment, each with its kind and its "with".
+//
+// Exact for exact input. At a point where the object and a fixed body touch, the contact
+// is read from the two tangent cones: the body's convex pieces P (from the object) and Q
+// (from the fixed body) give, for each pair, the normals that separate them, the extreme
+// rays of cone(normals of P) n cone(-normals of Q); one ray is one inequality, several are
+// their union ("any"). So:
+// - a finger on a face: that face's outward normal; on a convex edge or vertex, "any" of
+//   the incident faces' normals; on a concave one, "all" of them;
+// - an object vertex on a fixed face: minus that face's outward normal; a fixed corner on
+//   an object face: the face's normal;
+// - face-face and edge-face patches: a contact at each corner of the patch. Points of a
+//   patch share one normal n, and n . (dx + dtheta x p) is affine in p, so the corners of
+//   the patch's convex hull give the whole patch's constraint: those are the ones written;
+// - edge-edge and vertex-vertex: the separating normals (crossing edges in space: the one
+//   normal e1 x e2).
+#include <vector>
+
+#include "polycone/contact/scene.hpp"
+#include "polycone/geometry/shape.hpp"
+
+namespace polycone::geometry {
+
+/// The contacts of the geometry: one per finger (in order), then each environment shape's
+/// (in order), named after the finger, or "<shape> <k>". Complexity: O(F T) for F fingers
+/// and T triangles, plus O(T_A T_B) per environment shape.
+/// @throws InputError "fingers[1] ('F2') is inside the object, 0.25 deep",
+///   "fingers[1] ('F2') at (3, 1) does not touch the object (0.5 away)",
+///   "the object and environment[0] ('table') overlap: ... 0.1 deep", and for a finger
+///   on a saddle vertex (neither convex nor concave), which no single contact describes.
+std::vector<Contact> derive_contacts(const Geometry& geometry);
+
+/// The scene with the derived contacts added after its own (hand-written contacts are kept
+/// as they are), and, for planar geometry, the object's polygon as the outline (unless the
+/// scene has one) and the environment's polygons for pictures.
+Scene with_derived_contacts(Scene scene, const Geometry& geometry);
+
+}  // namespace polycone::geometry

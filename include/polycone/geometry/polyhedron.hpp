@@ -1,0 +1,33 @@
+#pragma once
+// Closed polyhedral surfaces (spatial shapes): validation, orientation and face merging.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "polycone/geometry/shape.hpp"
+
+namespace polycone::geometry {
+
+/// Builds a polyhedron from vertices and faces (0-based vertex indices, each face a planar
+/// convex polygon of 3 or more vertices, all faces turning the same way; either way is
+/// accepted). Faces are fanned into triangles; the surface is checked closed (every edge
+/// in exactly two faces), manifold and consistently oriented, and turned outward (positive
+/// volume); coplanar triangles that share an edge are merged into one face, so a point on
+/// the diagonal of a triangulated square is inside a face. Vertices that no face uses are
+/// ignored. Time: O(F log F) for F triangles.
+/// @throws InputError "where: face 4: ..." for a bad index, a repeated vertex, a
+///   degenerate, non-planar or non-convex face; "where: edge 2-5 belongs to face 3 only:
+///   the surface is not closed"; "where: edge 2-5 is shared by 3 faces (1, 4, 7): the
+///   surface is not manifold"; "where: faces 1 and 4 run edge 2-5 the same way: the
+///   surface is not consistently oriented"; "where: the surface encloses no volume".
+Polyhedron make_polyhedron(const std::vector<Point>& vertices,
+                           const std::vector<std::vector<std::size_t>>& faces,
+                           const std::string& where);
+
+/// The axis-aligned box [lo, hi]. @throws InputError unless lo < hi in every coordinate.
+Polyhedron box_polyhedron(const Point& lo, const Point& hi, const std::string& where);
+
+/// The indices of the vertices that some triangle uses, ascending.
+std::vector<std::size_t> used_vertices(const Polyhedron& p);
+
+}  // namespace polycone::geometry

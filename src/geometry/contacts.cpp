@@ -1,0 +1,247 @@
+#include "polycone/geometry/contacts.hpp"
+
+#include <algorithm>
+
+#include "polycone/cone/cone.hpp"
+#include "polycone/cone/operations.hpp"
+#include "polycone/errors.hpp"
+#include "polycone/geometry/locate.hpp"
+#include "touch.hpp"
+#include "vec.hpp"
+
+namespace polycone::geometry {
+
+namespace detail {
+
+namespace {
+
+Rational qcross(const Point& o, const Point& a, const Point& b) { return orient2(o, a, b); }
+
+// The corners of the convex hull of points on one plane (3-D) or line (2-D) of normal n,
+// in a fixed order; the other points give only redundant constraints.
+std::vector<std::size_t> hull_corners(const std::vector<Point>& pts, const Point& n) {
+  std::vector<std::size_t> idx(pts.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  std::vector<Point> q;  // 2-D coordinates in the plane, or 1-D along the line
+  if (n.size() == 2) {
+    for (const Point& p : pts) q.push_back({n[1] * p[0] - n[0] * p[1], Rational(0)});
+  } else {
+    std::size_t k = 0;
+    for (std::size_t i = 1; i < 3; ++i)
+      if (abs(n[i]) > abs(n[k])) k = i;
+    for (const Point& p : pts) {
+      Point r;
+      for (std::size_t i = 0; i < 3; ++i)
+        if (i != k) r.push_back(p[i]);
+      q.push_back(r);
+    }
+  }
+  std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return q[a] < q[b]; });
+  if (idx.size() <= 2) return idx;
+  // Andrew's monotone chain, collinear points dropped.
+  std::vector<std::size_t> h(2 * idx.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < idx.size(); ++i) {
+    while (k >= 2 && sgn(qcross(q[h[k - 2]], q[h[k - 1]], q[idx[i]])) <= 0) --k;
+    h[k++] = idx[i];
+  }
+  for (std::size_t i = idx.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && sgn(qcross(q[h[k - 2]], q[h[k - 1]], q[idx[i]])) <= 0) --k;
+    h[k++] = idx[i];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+Vector integer_vector(const Point& p) { return primitive_integer_vector(p); }
+
+}  // namespace
+
+void Collector::add_single(const Point& x, const Point& normal, const std::string& kind) {
+  const Point n = primitive(normal);
+  const Rational offset = dot(n, x);
+  auto it = std::find_if(groups_.begin(), groups_.end(),
+                         [&](const Group& g) { return g.normal == n && g.offset == offset; });
+  if (it == groups_.end()) {
+    groups_.push_back({n, offset, {}, {}});
+    it = groups_.end() - 1;
+  }
+  const auto at = std::find(it->points.begin(), it->points.end(), x);
+  if (at == it->points.end()) {
+    it->points.push_back(x);
+    it->kinds.push_back(kind);
+  } else if (kind == "patch-corner") {
+    it->kinds[static_cast<std::size_t>(at - it->points.begin())] = kind;
+  }
+}
+
+void Collector::add_any(const Point& x, const std::vector<Point>& normals, const std::string& kind) {
+  Contact c;
+  c.point = x;
+  for (const Point& n : normals) c.normals.push_back(primitive(n));
+  std::sort(c.normals.begin(), c.normals.end());
+  c.combine = Combine::any;
+  c.kind = kind;
+  for (const Contact& u : unions_)
+    if (u.point == c.point && u.normals == c.normals) return;
+  unions_.push_back(c);
+}
+
+std::vector<Contact> Collector::contacts(const std::string& with) const {
+  std::vector<Contact> out;
+  for (const Group& g : groups_)
+    for (std::size_t i : hull_corners(g.points, g.normal)) {
+      Contact c;
+      c.point = g.points[i];
+      c.normals = {g.normal};
+      c.kind = g.kinds[i];
+      out.push_back(c);
+    }
+  out.insert(out.end(), unions_.begin(), unions_.end());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].with = with;
+    out[i].name = with + " " + std::to_string(i + 1);
+  }
+  (void)space_;
+  return out;
+}
+
+void overlap(const Labels& labels, const std::string& how) {
+  throw InputError(labels.object + " and " + labels.other + " overlap: " + how);
+}
+
+void resolve(Collector& out, const Point& x, const Local& a, const Local& b, const Labels& labels) {
+  if (a.saddle || b.saddle)
+    throw InputError((a.saddle ? labels.object : labels.other) + " has a saddle vertex at " +
+                     shown(x) + " (neither convex nor concave), where it touches " +
+                     (a.saddle ? labels.other : labels.object) + ": not supported");
+  if (a.where == Local::Where::face) return out.add_single(x, a.pieces[0][0], "face");
+  if (b.where == Local::Where::face) return out.add_single(x, negated(b.pieces[0][0]), "vertex-face");
+  const bool edges = a.where == Local::Where::edge && b.where == Local::Where::edge;
+  const std::string kind = edges ? "edge-edge" : "vertex-vertex";
+  const std::size_t dim = x.size();
+  for (const auto& p : a.pieces)
+    for (const auto& q : b.pieces) {
+      SpanForm sp{dim, {}, {}}, sq{dim, {}, {}};
+      for (const Point& n : p) sp.rays.push_back(integer_vector(n));
+      for (const Point& n : q) sq.rays.push_back(integer_vector(negated(n)));
+      const Cone separating = intersection(Cone::from_span(sp), Cone::from_span(sq));
+      const SpanForm& s = separating.span();
+      if (s.rays.empty() || !s.lines.empty())
+        overlap(labels, "their interiors meet at " + shown(x) + " (no plane separates them there)");
+      std::vector<Point> normals;
+      for (const Vector& r : s.rays) {
+        Point n;
+        for (const Integer& v : r) n.emplace_back(v);
+        normals.push_back(n);
+      }
+      if (normals.size() == 1)
+        out.add_single(x, normals[0], a.concave ? finger_kind(a) : kind);
+      else
+        out.add_any(x, normals, kind);
+    }
+}
+
+}  // namespace detail
+
+using namespace detail;
+
+namespace {
+
+std::string finger_label(const Finger& f, std::size_t i) {
+  return "fingers[" + std::to_string(i) + "]" + (f.name.empty() ? "" : " ('" + f.name + "')");
+}
+
+std::string shape_label(const Shape& s, std::size_t i) {
+  return "environment[" + std::to_string(i) + "]" + (s.name.empty() ? "" : " ('" + s.name + "')");
+}
+
+// Moves a point within the tolerance of the boundary onto it: to a vertex when one is that
+// close, else to the nearest boundary point (exact projections).
+Point snapped(const Shape& object, const Point& x, const Rational& tolerance) {
+  if (tolerance <= 0) return x;
+  const Rational t2 = tolerance * tolerance;
+  const std::vector<Point>* vertices = nullptr;
+  if (const auto* poly = std::get_if<Polygon>(&object.body)) vertices = &poly->vertices;
+  else vertices = &std::get<Polyhedron>(object.body).vertices;
+  const Point* best = nullptr;
+  Rational best_d;
+  for (const Point& v : *vertices) {
+    const Rational d = dot(sub(v, x), sub(v, x));
+    if (d <= t2 && (!best || d < best_d)) best = &v, best_d = d;
+  }
+  if (best) return *best;
+  const Point q = nearest_boundary_point(object, x);
+  return dot(sub(q, x), sub(q, x)) <= t2 ? q : x;
+}
+
+Contact finger_contact(const Shape& object, const Finger& f, std::size_t i, const Rational& tol) {
+  const std::string label = finger_label(f, i);
+  const Point x = snapped(object, f.point, tol);
+  const Local l = locate(object, x);
+  if (l.where == Local::Where::inside)
+    throw InputError(label + " at " + shown(f.point) + " is inside the object, " +
+                     shown_distance(squared_boundary_distance(object, x)) + " deep");
+  if (l.where == Local::Where::outside)
+    throw InputError(label + " at " + shown(f.point) + " does not touch the object (" +
+                     shown_distance(squared_boundary_distance(object, x)) + " away)");
+  if (l.saddle)
+    throw InputError(label + " at " + shown(f.point) +
+                     " is on a saddle vertex of the object (neither convex nor concave): "
+                     "no single contact describes it; not supported");
+  Contact c;
+  c.name = f.name.empty() ? "finger " + std::to_string(i + 1) : f.name;
+  c.with = c.name;
+  c.point = x;
+  c.kind = finger_kind(l);
+  if (l.pieces.size() == 1) {
+    c.normals = l.pieces[0];
+    c.combine = Combine::any;  // one normal, or a convex edge or vertex: the union
+  } else {
+    for (const auto& piece : l.pieces) c.normals.push_back(piece[0]);
+    c.combine = Combine::all;  // concave: the intersection
+  }
+  if (c.normals.size() == 1) c.combine = Combine::all;
+  return c;
+}
+
+}  // namespace
+
+std::vector<Contact> derive_contacts(const Geometry& g) {
+  std::vector<Contact> out;
+  if (!g.object) {
+    if (!g.fingers.empty() || !g.environment.empty())
+      throw InputError("fingers and environment need an \"object\" to touch");
+    return out;
+  }
+  for (std::size_t i = 0; i < g.fingers.size(); ++i)
+    out.push_back(finger_contact(*g.object, g.fingers[i], i, g.tolerance));
+  for (std::size_t i = 0; i < g.environment.size(); ++i) {
+    const Shape& env = g.environment[i];
+    Collector collect(g.space);
+    const Labels labels{"the object", shape_label(env, i)};
+    if (const auto* a = std::get_if<Polygon>(&g.object->body))
+      planar_touch(*a, std::get<Polygon>(env.body), collect, labels);
+    else
+      spatial_touch(std::get<Polyhedron>(g.object->body), std::get<Polyhedron>(env.body), collect,
+                    labels);
+    const std::string with = env.name.empty() ? "environment " + std::to_string(i + 1) : env.name;
+    for (Contact& c : collect.contacts(with)) out.push_back(std::move(c));
+  }
+  return out;
+}
+
+Scene with_derived_contacts(Scene scene, const Geometry& g) {
+  for (Contact& c : derive_contacts(g)) scene.contacts.push_back(std::move(c));
+  if (g.space == Space::planar) {
+    if (scene.outline.empty() && g.object)
+      scene.outline = std::get<Polygon>(g.object->body).vertices;
+    for (const Shape& s : g.environment) {
+      scene.environment_outlines.push_back(std::get<Polygon>(s.body).vertices);
+      scene.environment_names.push_back(s.name);
+    }
+  }
+  return scene;
+}
+
+}  // namespace polycone::geometry

@@ -1,0 +1,102 @@
+#include "polycone/geometry/polygon.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "polycone/errors.hpp"
+#include "vec.hpp"
+
+namespace polycone::geometry {
+
+namespace detail {
+
+std::string shown_distance(const Rational& squared) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", std::sqrt(squared.get_d()));
+  return buf;
+}
+
+}  // namespace detail
+
+using namespace detail;
+
+namespace {
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+  throw InputError(where + ": " + what);
+}
+
+// The closed segments [a, b] and [c, d] meet; sets `at` to a common point.
+bool segments_meet(const Point& a, const Point& b, const Point& c, const Point& d, Point& at) {
+  const Rational d1 = orient2(a, b, c), d2 = orient2(a, b, d);
+  const Rational d3 = orient2(c, d, a), d4 = orient2(c, d, b);
+  if (sgn(d1) * sgn(d2) < 0 && sgn(d3) * sgn(d4) < 0) {
+    at = add(c, scaled(sub(d, c), d1 / (d1 - d2)));
+    return true;
+  }
+  for (const Point* p : {&c, &d})
+    if (on_segment(*p, a, b)) return at = *p, true;
+  for (const Point* p : {&a, &b})
+    if (on_segment(*p, c, d)) return at = *p, true;
+  return false;
+}
+
+}  // namespace
+
+Rational twice_signed_area(const std::vector<Point>& v) {
+  Rational s = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) s += cross2(v[i], v[(i + 1) % v.size()]);
+  return s;
+}
+
+Polygon make_polygon(std::vector<Point> v, const std::string& where) {
+  const std::size_t n = v.size();
+  if (n < 3) fail(where, "a polygon needs at least 3 vertices, got " + std::to_string(n));
+  for (std::size_t i = 0; i < n; ++i)
+    if (v[i].size() != 2)
+      fail(where + "[" + std::to_string(i) + "]",
+           "expected 2 numbers, got " + std::to_string(v[i].size()));
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (v[i] == v[j])
+        fail(where, "vertices " + std::to_string(i) + " and " + std::to_string(j) +
+                        " are the same point " + shown(v[i]));
+  // Edge i runs from v[i] to v[i+1]. Adjacent edges may only share their common vertex;
+  // other edges may not meet at all.
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point& a = v[i];
+    const Point& b = v[(i + 1) % n];
+    const Point& c = v[(i + 2) % n];
+    if (orient2(a, b, c) == 0 && dot(sub(b, a), sub(c, b)) < 0)
+      fail(where, "edges " + std::to_string(i) + " and " + std::to_string((i + 1) % n) +
+                      " fold back on each other at " + shown(b) + " (the polygon is not simple)");
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // adjacent through vertex 0
+      Point at;
+      if (segments_meet(a, b, v[j], v[(j + 1) % n], at))
+        fail(where, "edges " + std::to_string(i) + " and " + std::to_string(j) + " meet at " +
+                        shown(at) + " (the polygon is not simple)");
+    }
+  }
+  if (twice_signed_area(v) < 0) std::reverse(v.begin(), v.end());
+  Polygon p;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point& prev = v[(i + n - 1) % n];
+    const Point& next = v[(i + 1) % n];
+    if (orient2(prev, v[i], next) != 0) p.vertices.push_back(v[i]);
+  }
+  return p;
+}
+
+Polygon box_polygon(const Point& lo, const Point& hi, const std::string& where) {
+  if (lo.size() != 2 || hi.size() != 2)
+    fail(where, "a planar box is [[xmin, ymin], [xmax, ymax]]");
+  for (std::size_t i = 0; i < 2; ++i)
+    if (!(lo[i] < hi[i]))
+      fail(where, "the box's min " + shown(lo) + " must be below its max " + shown(hi) +
+                      " in every coordinate");
+  return Polygon{{lo, {hi[0], lo[1]}, hi, {lo[0], hi[1]}}};
+}
+
+}  // namespace polycone::geometry

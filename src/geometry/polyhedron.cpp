@@ -1,0 +1,156 @@
+#include "polycone/geometry/polyhedron.hpp"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <utility>
+
+#include "polycone/errors.hpp"
+#include "vec.hpp"
+
+namespace polycone::geometry {
+
+using namespace detail;
+
+namespace {
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+  throw InputError(where + ": " + what);
+}
+
+std::string edge_name(std::size_t a, std::size_t b) {
+  return std::to_string(std::min(a, b)) + "-" + std::to_string(std::max(a, b));
+}
+
+// Fans face k into triangles after checking it: indices in range and distinct, the polygon
+// planar and convex (every turn the same way about its normal).
+void fan(const std::vector<Point>& v, const std::vector<std::size_t>& f, std::size_t k,
+         const std::string& where, Polyhedron& out) {
+  const std::string at = where + ": face " + std::to_string(k);
+  if (f.size() < 3) fail(at, "a face needs at least 3 vertices, got " + std::to_string(f.size()));
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (f[i] >= v.size())
+      fail(at, "vertex index " + std::to_string(f[i]) + " is out of range (there are " +
+                   std::to_string(v.size()) + " vertices)");
+    for (std::size_t j = 0; j < i; ++j)
+      if (f[i] == f[j]) fail(at, "vertex " + std::to_string(f[i]) + " appears twice");
+  }
+  Point normal(3, Rational(0));  // Newell's normal: exact for a planar polygon
+  for (std::size_t i = 0; i < f.size(); ++i)
+    normal = add(normal, cross(v[f[i]], v[f[(i + 1) % f.size()]]));
+  if (is_zero(normal)) fail(at, "the face is degenerate (its vertices are collinear)");
+  const std::size_t n = f.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point& a = v[f[i]];
+    const Point& b = v[f[(i + 1) % n]];
+    const Point& c = v[f[(i + 2) % n]];
+    if (dot(normal, sub(a, v[f[0]])) != 0)
+      fail(at, "the face is not planar (vertex " + std::to_string(f[i]) + " is off its plane)");
+    if (dot(cross(sub(b, a), sub(c, b)), normal) <= 0)
+      fail(at, "the face is not convex, or has three collinear vertices, at vertex " +
+                   std::to_string(f[(i + 1) % n]) + " (split it into convex faces)");
+  }
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    out.triangles.push_back({f[0], f[i], f[i + 1]});
+    out.source_face.push_back(k);
+  }
+}
+
+std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+}  // namespace
+
+Polyhedron make_polyhedron(const std::vector<Point>& vertices,
+                           const std::vector<std::vector<std::size_t>>& faces,
+                           const std::string& where) {
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    if (vertices[i].size() != 3)
+      fail(where + ": vertex " + std::to_string(i),
+           "expected 3 numbers, got " + std::to_string(vertices[i].size()));
+  if (faces.size() < 4) fail(where, "a closed surface needs at least 4 faces, got " + std::to_string(faces.size()));
+  Polyhedron p;
+  p.vertices = vertices;
+  for (std::size_t k = 0; k < faces.size(); ++k) fan(vertices, faces[k], k, where, p);
+  // Each undirected edge must be used by exactly two triangles, once in each direction.
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> uses;  // by (lo, hi)
+  for (std::size_t t = 0; t < p.triangles.size(); ++t)
+    for (std::size_t e = 0; e < 3; ++e) {
+      const std::size_t a = p.triangles[t][e], b = p.triangles[t][(e + 1) % 3];
+      uses[{std::min(a, b), std::max(a, b)}].push_back(t);
+    }
+  auto runs = [&](std::size_t t, std::size_t a, std::size_t b) {  // triangle t runs a -> b
+    for (std::size_t e = 0; e < 3; ++e)
+      if (p.triangles[t][e] == a && p.triangles[t][(e + 1) % 3] == b) return true;
+    return false;
+  };
+  for (const auto& [edge, ts] : uses) {
+    const auto [a, b] = edge;
+    std::vector<std::size_t> src;
+    for (std::size_t t : ts) src.push_back(p.source_face[t]);
+    if (ts.size() == 1)
+      fail(where, "edge " + edge_name(a, b) + " belongs to face " + std::to_string(src[0]) +
+                      " only: the surface is not closed");
+    if (ts.size() > 2) {
+      std::string list;
+      for (std::size_t i = 0; i < src.size(); ++i) list += (i ? ", " : "") + std::to_string(src[i]);
+      fail(where, "edge " + edge_name(a, b) + " is shared by " + std::to_string(ts.size()) +
+                      " faces (" + list + "): the surface is not manifold");
+    }
+    if (runs(ts[0], a, b) == runs(ts[1], a, b))
+      fail(where, "faces " + std::to_string(src[0]) + " and " + std::to_string(src[1]) +
+                      " run edge " + edge_name(a, b) +
+                      " the same way: the surface is not consistently oriented");
+  }
+  // Six times the signed volume; turn the surface outward.
+  Rational volume = 0;
+  for (const auto& t : p.triangles)
+    volume += dot(vertices[t[0]], cross(vertices[t[1]], vertices[t[2]]));
+  if (volume == 0) fail(where, "the surface encloses no volume");
+  if (volume < 0)
+    for (auto& t : p.triangles) std::swap(t[1], t[2]);
+  // Merge coplanar triangles across shared edges (union-find over the edges).
+  std::vector<Point> normal;
+  for (const auto& t : p.triangles)
+    normal.push_back(primitive(cross(sub(vertices[t[1]], vertices[t[0]]), sub(vertices[t[2]], vertices[t[0]]))));
+  std::vector<std::size_t> parent(p.triangles.size());
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  for (const auto& [edge, ts] : uses)
+    if (normal[ts[0]] == normal[ts[1]]) parent[find_root(parent, ts[0])] = find_root(parent, ts[1]);
+  std::map<std::size_t, std::size_t> face_of_root;
+  for (std::size_t t = 0; t < p.triangles.size(); ++t) {
+    const std::size_t r = find_root(parent, t);
+    auto [it, fresh] = face_of_root.emplace(r, p.face_normals.size());
+    if (fresh) p.face_normals.push_back(normal[t]);
+    p.face_of.push_back(it->second);
+  }
+  return p;
+}
+
+Polyhedron box_polyhedron(const Point& lo, const Point& hi, const std::string& where) {
+  if (lo.size() != 3 || hi.size() != 3)
+    fail(where, "a spatial box is [[xmin, ymin, zmin], [xmax, ymax, zmax]]");
+  for (std::size_t i = 0; i < 3; ++i)
+    if (!(lo[i] < hi[i]))
+      fail(where, "the box's min " + shown(lo) + " must be below its max " + shown(hi) +
+                      " in every coordinate");
+  std::vector<Point> v;
+  for (std::size_t i = 0; i < 8; ++i)
+    v.push_back({(i & 1) ? hi[0] : lo[0], (i & 2) ? hi[1] : lo[1], (i & 4) ? hi[2] : lo[2]});
+  // Outward, counter-clockwise seen from outside.
+  const std::vector<std::vector<std::size_t>> faces = {
+      {0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  return make_polyhedron(v, faces, where);
+}
+
+std::vector<std::size_t> used_vertices(const Polyhedron& p) {
+  std::vector<std::size_t> out;
+  for (const auto& t : p.triangles) out.insert(out.end(), t.begin(), t.end());
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+}  // namespace polycone::geometry

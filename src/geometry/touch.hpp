@@ -1,0 +1,53 @@
+#pragma once
+// Internal: collecting the contacts of the object with one fixed body.
+#include <string>
+#include <vector>
+
+#include "polycone/contact/scene.hpp"
+#include "polycone/geometry/locate.hpp"
+#include "polycone/geometry/shape.hpp"
+
+namespace polycone::geometry::detail {
+
+/// Names for messages: "the object", "environment[0] ('table')".
+struct Labels {
+  std::string object = "the object";
+  std::string other;
+};
+
+/// Gathers contact constraints at points. Single-normal constraints are grouped by their
+/// normal and plane (n, n . x) and reduced to the corners of their convex hull, which give
+/// the same constraints (see contacts.hpp); unions are kept one by one.
+class Collector {
+ public:
+  explicit Collector(Space space) : space_(space) {}
+  void add_single(const Point& x, const Point& normal, const std::string& kind);
+  void add_any(const Point& x, const std::vector<Point>& normals, const std::string& kind);
+  /// The contacts, named "<with> 1", "<with> 2", ...
+  std::vector<Contact> contacts(const std::string& with) const;
+
+ private:
+  struct Group {
+    Point normal;
+    Rational offset;
+    std::vector<Point> points;
+    std::vector<std::string> kinds;
+  };
+  Space space_;
+  std::vector<Group> groups_;
+  std::vector<Contact> unions_;
+};
+
+/// The constraint where the object (local form `a`) touches a fixed body (local form `b`)
+/// at x, into the collector. @throws InputError when the two overlap there.
+void resolve(Collector& out, const Point& x, const Local& a, const Local& b, const Labels& labels);
+
+[[noreturn]] void overlap(const Labels& labels, const std::string& how);
+
+/// The contacts of a planar object polygon with a fixed polygon.
+void planar_touch(const Polygon& object, const Polygon& fixed, Collector& out, const Labels& labels);
+/// The contacts of a spatial object polyhedron with a fixed polyhedron.
+void spatial_touch(const Polyhedron& object, const Polyhedron& fixed, Collector& out,
+                   const Labels& labels);
+
+}  // namespace polycone::geometry::detail

@@ -1,0 +1,81 @@
+#include "polycone/io/mesh_file.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "mesh_readers.hpp"
+#include "polycone/errors.hpp"
+
+namespace polycone {
+
+MeshData read_mesh_file(const std::string& path, const std::string& shown) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw ParseError(shown, 0, "cannot read: is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    const int error = errno;
+    throw ParseError(shown, 0, std::string("cannot open: ") + std::strerror(error));
+  }
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  MeshData mesh;
+  if (ext == ".obj") mesh = detail::read_obj(path, shown);
+  else if (ext == ".stl") mesh = detail::read_stl(in, shown);
+  else if (ext == ".off") mesh = detail::read_off(in, shown);
+  else
+    throw ParseError(shown, 0, "unknown mesh format '" + ext + "': expected .obj, .stl or .off");
+  if (mesh.faces.empty()) throw ParseError(shown, 0, "the mesh has no faces");
+  return mesh;
+}
+
+Rational snap_step(const Rational& tolerance) {
+  Rational step = 1;
+  while (step > tolerance) step /= 10;
+  while (step * 10 <= tolerance) step *= 10;
+  return step;
+}
+
+Rational default_mesh_tolerance(const MeshData& mesh) {
+  if (mesh.vertices.empty()) return Rational(1, 1000000000);
+  double d2 = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    Rational lo = mesh.vertices[0][i], hi = lo;
+    for (const auto& v : mesh.vertices) lo = std::min(lo, v[i]), hi = std::max(hi, v[i]);
+    const double w = Rational(hi - lo).get_d();
+    d2 += w * w;
+  }
+  const double diagonal = std::sqrt(d2);
+  Rational t = rational_from_double(diagonal > 0 ? diagonal : 1.0);
+  return t / 1000000000;
+}
+
+void snap_to_grid(MeshData& mesh, const Rational& step) {
+  for (auto& v : mesh.vertices)
+    for (Rational& x : v) {
+      if (step == 0) break;
+      const Rational q = x / step;
+      mpz_class r;
+      if (q >= 0) mpz_fdiv_q(r.get_mpz_t(), Rational(q + Rational(1, 2)).get_num_mpz_t(), Rational(q + Rational(1, 2)).get_den_mpz_t());
+      else mpz_cdiv_q(r.get_mpz_t(), Rational(q - Rational(1, 2)).get_num_mpz_t(), Rational(q - Rational(1, 2)).get_den_mpz_t());
+      x = Rational(r) * step;
+    }
+  std::map<geometry::Point, std::size_t> index;
+  std::vector<geometry::Point> welded;
+  std::vector<std::size_t> renumber(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    auto [it, fresh] = index.emplace(mesh.vertices[i], welded.size());
+    if (fresh) welded.push_back(mesh.vertices[i]);
+    renumber[i] = it->second;
+  }
+  for (auto& f : mesh.faces)
+    for (auto& i : f) i = renumber.at(i);
+  mesh.vertices = std::move(welded);
+}
+
+}  // namespace polycone

@@ -1,0 +1,61 @@
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+#include "json_text.hpp"
+#include "polycone/io/scene_json.hpp"
+
+namespace polycone {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json number(const Rational& x) {
+  if (x.get_den() == 1 && x.get_num().fits_slong_p()) return json(x.get_num().get_si());
+  return json(x.get_str());
+}
+
+json point(const std::vector<Rational>& p) {
+  json a = json::array();
+  for (const Rational& x : p) a.push_back(number(x));
+  return a;
+}
+
+}  // namespace
+
+void write_scene_json(std::ostream& out, const Scene& scene) {
+  json j;
+  j["polycone"] = 1;
+  if (!scene.name.empty()) j["name"] = scene.name;
+  j["space"] = scene.space == Space::planar ? "planar" : "spatial";
+  if (scene.friction_edges != Scene{}.friction_edges) j["friction_edges"] = scene.friction_edges;
+  json contacts = json::array();
+  for (const Contact& c : scene.contacts) {
+    json o;
+    if (!c.name.empty()) o["name"] = c.name;
+    o["point"] = point(c.point);
+    if (c.normals.size() == 1) {
+      o["normal"] = point(c.normals[0]);
+    } else {
+      json ns = json::array();
+      for (const auto& n : c.normals) ns.push_back(point(n));
+      o["normals"] = ns;
+      o["combine"] = c.combine == Combine::all ? "all" : "any";
+    }
+    if (c.friction) o["friction"] = number(*c.friction);
+    if (c.friction_edges) o["friction_edges"] = *c.friction_edges;
+    if (!c.kind.empty()) o["kind"] = c.kind;
+    if (!c.with.empty()) o["with"] = c.with;
+    contacts.push_back(o);
+  }
+  j["contacts"] = contacts;
+  if (!scene.outline.empty()) {
+    json o = json::array();
+    for (const auto& p : scene.outline) o.push_back(point(p));
+    j["outline"] = o;
+  }
+  detail::write_pretty_json(out, j);
+  out << '\n';
+}
+
+}  // namespace polycone

@@ -1,0 +1,121 @@
+#pragma once
+// Internal: reading a scene's JSON values with errors that name the file and the JSON path
+// (scene_json.cpp, scene_geometry_json.cpp).
+#include <algorithm>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "json_value.hpp"
+#include "polycone/errors.hpp"
+#include "polycone/numeric/integer.hpp"
+
+namespace polycone::detail {
+
+using Kind = JsonValue::Kind;
+
+// Errors name the file and the JSON path: "scene.json: contacts[3].normal: ...".
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+  const std::string& source() const { return source_; }
+
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+    throw InputError(source_ + ": " + (path.empty() ? "" : path + ": ") + what);
+  }
+
+  const JsonValue& expect(const JsonValue& v, Kind kind, const std::string& path,
+                          const char* wanted) const {
+    if (v.kind != kind) fail(path, std::string("expected ") + wanted + ", got " + v.kind_name());
+    return v;
+  }
+
+  Rational number(const JsonValue& v, const std::string& path) const {
+    if (v.kind != Kind::number && v.kind != Kind::string)
+      fail(path, std::string("expected a number, got ") + v.kind_name());
+    Rational r;
+    const NumberStatus status = parse_rational_status(v.text, r);
+    if (status == NumberStatus::not_a_number || status == NumberStatus::not_finite)
+      fail(path, number_fault(NumberStatus::not_finite, v.text) +
+                     " (use an integer, a decimal or \"p/q\")");
+    if (status != NumberStatus::ok) fail(path, number_fault(status, v.text));
+    return r;
+  }
+
+  // The edges of a spatial friction pyramid: an integer from 3 to 1000.
+  std::size_t edge_count(const JsonValue& v, const std::string& path) const {
+    const Rational k = number(v, path);
+    if (k.get_den() != 1 || k < 3 || k > 1000)
+      fail(path, "expected an integer from 3 to 1000, got " + shown(v));
+    return k.get_num().get_ui();
+  }
+
+  // A coefficient of friction mu >= 0.
+  Rational friction(const JsonValue& v, const std::string& path) const {
+    const Rational mu = number(v, path);
+    if (mu < 0) fail(path, "must be >= 0, got " + shown(v));
+    return mu;
+  }
+
+  // A scalar as written, shortened for messages.
+  static std::string shown(const JsonValue& v) {
+    const std::string text = v.kind == Kind::string ? json_quoted(v.text) : v.text;
+    return text.size() > 40 ? text.substr(0, 40) + "..." : text;
+  }
+
+  std::vector<Rational> numbers(const JsonValue& v, const std::string& path, std::size_t k,
+                                const char* space) const {
+    if (v.kind != Kind::array)
+      fail(path, "expected " + std::to_string(k) + " numbers for a " + space + " scene, got " +
+                     v.kind_name());
+    if (v.items.size() != k)
+      fail(path, "expected " + std::to_string(k) + " numbers for a " + space + " scene, got " +
+                     std::to_string(v.items.size()));
+    std::vector<Rational> out;
+    for (std::size_t i = 0; i < k; ++i) out.push_back(number(v.items[i], path + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+
+  // Rejects keys outside `allowed`, suggesting the closest one.
+  void check_keys(const JsonValue& obj, const std::vector<std::string>& allowed,
+                  const std::string& path) const {
+    for (const auto& [key, value] : obj.members) {
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      std::string best;
+      std::size_t best_d = 3;  // suggest only close matches
+      for (const auto& a : allowed) {
+        const std::size_t d = distance(key, a);
+        if (d < best_d) {
+          best_d = d;
+          best = a;
+        }
+      }
+      fail(path.empty() ? key : path + "." + key,
+           "unknown key '" + key + "'" + (best.empty() ? "" : "; did you mean '" + best + "'?"));
+    }
+  }
+
+  static const JsonValue* find(const JsonValue& obj, const std::string& key) {
+    for (const auto& [k, v] : obj.members)
+      if (k == key) return &v;
+    return nullptr;
+  }
+
+ private:
+  static std::size_t distance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      cur[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j)
+        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
+      std::swap(prev, cur);
+    }
+    return prev[b.size()];
+  }
+
+  std::string source_;
+};
+
+
+}  // namespace polycone::detail
