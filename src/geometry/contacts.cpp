@@ -175,7 +175,8 @@ Point snapped(const Shape& object, const Point& x, const Rational& tolerance) {
   return dot(sub(q, x), sub(q, x)) <= t2 ? q : x;
 }
 
-Contact finger_contact(const Shape& object, const Finger& f, std::size_t i, const Rational& tol) {
+std::vector<Contact> finger_contacts(const Shape& object, const Finger& f, std::size_t i,
+                                     const Rational& tol) {
   const std::string label = finger_label(f, i);
   const Point x = snapped(object, f.point, tol);
   const Local l = locate(object, x);
@@ -194,6 +195,17 @@ Contact finger_contact(const Shape& object, const Finger& f, std::size_t i, cons
   c.with = c.name;
   c.point = x;
   c.kind = finger_kind(l);
+  if (l.mixed) {  // a saddle: one contact per convex piece, all of them holding
+    std::vector<Contact> out;
+    for (const auto& piece : l.pieces) {
+      Contact p = c;
+      p.normals = piece;
+      p.combine = piece.size() == 1 ? Combine::all : Combine::any;
+      p.kind = piece.size() == 1 ? "concave-vertex" : "convex-vertex";
+      out.push_back(p);
+    }
+    return out;
+  }
   if (l.pieces.size() == 1) {
     c.normals = l.pieces[0];
     c.combine = Combine::any;  // one normal, or a convex edge or vertex: the union
@@ -202,7 +214,7 @@ Contact finger_contact(const Shape& object, const Finger& f, std::size_t i, cons
     c.combine = Combine::all;  // concave: the intersection
   }
   if (c.normals.size() == 1) c.combine = Combine::all;
-  return c;
+  return {c};
 }
 
 }  // namespace
@@ -215,7 +227,8 @@ std::vector<Contact> derive_contacts(const Geometry& g) {
     return out;
   }
   for (std::size_t i = 0; i < g.fingers.size(); ++i)
-    out.push_back(finger_contact(*g.object, g.fingers[i], i, g.tolerance));
+    for (Contact& c : finger_contacts(*g.object, g.fingers[i], i, g.tolerance))
+      out.push_back(std::move(c));
   for (std::size_t i = 0; i < g.environment.size(); ++i) {
     const Shape& env = g.environment[i];
     Collector collect(g.space);

@@ -161,6 +161,11 @@ Local locate(const Polyhedron& p, const Point& x) {
   // The dihedral sign of every mesh edge through x between two faces: (n1 x n2) . (b - a)
   // with a -> b run by the first triangle is > 0 at a convex edge.
   const EdgeMap edges = directed_edges(p);
+  std::vector<std::size_t> face_list(faces.begin(), faces.end());
+  auto slot = [&](std::size_t f) {
+    return static_cast<std::size_t>(std::find(face_list.begin(), face_list.end(), f) - face_list.begin());
+  };
+  std::map<std::pair<std::size_t, std::size_t>, int> pair_sign;  // by slots (i < j)
   int convex = 0, concave = 0;
   for (std::size_t t : holding)
     for (std::size_t e = 0; e < 3; ++e) {
@@ -171,6 +176,8 @@ Local locate(const Polyhedron& p, const Point& x) {
       if (p.face_of[u] == p.face_of[t]) continue;
       const int s = sgn(dot(cross(p.face_normals[p.face_of[t]], p.face_normals[p.face_of[u]]), sub(b, a)));
       (s > 0 ? convex : concave) += 1;
+      const std::size_t i = slot(p.face_of[t]), j = slot(p.face_of[u]);
+      pair_sign[{std::min(i, j), std::max(i, j)}] = s;
     }
   if (!rank3) {
     if (normals.size() != 2)
@@ -181,7 +188,21 @@ Local locate(const Polyhedron& p, const Point& x) {
     out.where = Local::Where::vertex;
   }
   if (convex > 0 && concave > 0) {
+    // A saddle vertex of three faces is exactly the union of the wedges of its convex edges
+    // and the half-spaces of the faces whose edges are both concave (H1 n (H2 u H3), or
+    // (H1 n H2) u H3): those are its convex pieces. Other saddles are left unsupported.
     out.saddle = true;
+    if (normals.size() != 3 || pair_sign.size() != 3) return out;
+    for (const auto& [ij, sign] : pair_sign)
+      if (sign > 0) out.pieces.push_back({normals[ij.first], normals[ij.second]});
+    for (std::size_t f = 0; f < 3; ++f) {
+      bool all_concave = true;
+      for (const auto& [ij, sign] : pair_sign)
+        if ((ij.first == f || ij.second == f) && sign > 0) all_concave = false;
+      if (all_concave) out.pieces.push_back({normals[f]});
+    }
+    out.saddle = false;
+    out.mixed = true;
     return out;
   }
   out.concave = concave > 0;
@@ -242,7 +263,7 @@ const char* finger_kind(const Local& l) {
   switch (l.where) {
     case Local::Where::face: return "face";
     case Local::Where::edge: return l.concave ? "concave-edge" : "convex-edge";
-    case Local::Where::vertex: return l.concave ? "concave-vertex" : "convex-vertex";
+    case Local::Where::vertex: return l.concave ? "concave-vertex" : "convex-vertex";  // mixed: per piece
     default: return "";
   }
 }

@@ -146,6 +146,9 @@ void edge_patches(const Polyhedron& e, const std::vector<Edge>& edges, const Pol
       const std::size_t k = drop_axis(n);
       Rational lo, hi;
       if (!clip_segment(project(p, k), project(q, k), projected_ccw(f, t, k), lo, hi)) continue;
+      // Along the face's rim (a real edge of f) it is an edge-edge contact, which the
+      // vertices at its ends give; only a segment through the face's interior is a patch.
+      if (locate(f, add(p, scaled(sub(q, p), (lo + hi) / 2))).where != Local::Where::face) continue;
       const Point normal = sign > 0 ? n : negated(n);
       out.add_single(add(p, scaled(sub(q, p), lo)), normal, "patch-corner");
       out.add_single(add(p, scaled(sub(q, p), hi)), normal, "patch-corner");

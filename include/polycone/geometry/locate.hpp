@@ -6,7 +6,8 @@
 // A convex edge or vertex is one piece with all its faces' normals (the body is locally
 // their intersection); a concave one is one piece per face (locally the union of the
 // faces' half-spaces). A saddle vertex (some incident edges convex, some concave) is
-// neither: it is reported as such, with no pieces.
+// neither: a saddle of three faces (a hole's rim corner) is split exactly into its convex
+// pieces (`mixed`); another saddle is reported as such, with no pieces.
 #include <cstddef>
 #include <vector>
 
@@ -18,7 +19,8 @@ struct Local {
   enum class Where { outside, inside, face, edge, vertex };
   Where where = Where::outside;
   bool concave = false;  ///< edge or vertex: concave (reflex); false: convex
-  bool saddle = false;   ///< vertex: neither convex nor concave
+  bool saddle = false;   ///< vertex: neither convex nor concave, and not split into pieces
+  bool mixed = false;    ///< vertex: a saddle of three faces, split into its convex pieces
   /// Convex pieces of the tangent cone, each a list of outward face normals (primitive).
   std::vector<std::vector<Point>> pieces;
 
