@@ -44,15 +44,15 @@ Point rotate(const Pose& pose, const Point& v) {
   return out;
 }
 
-Point apply(const Pose& pose, const Point& x) { return add(rotate(pose, x), pose.translation); }
+Point apply_pose(const Pose& pose, const Point& x) { return add(rotate(pose, x), pose.translation); }
 
 Shape posed(const Shape& shape, const Pose& pose) {
   Shape out = shape;
   if (auto* poly = std::get_if<Polygon>(&out.body)) {
-    for (Point& v : poly->vertices) v = apply(pose, v);
+    for (Point& v : poly->vertices) v = apply_pose(pose, v);
   } else {
     auto& p = std::get<Polyhedron>(out.body);
-    for (Point& v : p.vertices) v = apply(pose, v);
+    for (Point& v : p.vertices) v = apply_pose(pose, v);
     for (Point& n : p.face_normals) n = primitive(rotate(pose, n));
   }
   return out;

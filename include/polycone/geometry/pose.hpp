@@ -18,7 +18,7 @@ struct Pose {
 void check_pose(const Pose& pose, std::size_t dim, const std::string& where);
 
 /// R x + t.
-Point apply(const Pose& pose, const Point& x);
+Point apply_pose(const Pose& pose, const Point& x);
 /// R v (a direction).
 Point rotate(const Pose& pose, const Point& v);
 
