@@ -177,6 +177,10 @@ if a:
     expect("bracket", translations(a) == [([[0, 0, 1], [0, 1, 0], [1, 0, 0]], [])],
            "lifts off the three locating planes")
 
+# cwc takes geometry too: the same contact wrench cone as the hand-written Fig. 5.
+expect("cwc", run("cwc", os.path.join(geo, "fig5_polygon.json")) ==
+       run("cwc", os.path.join(root, "scenes", "fig5.json")), "the same wrench cone as scenes/fig5.json")
+
 # The picture draws the object's polygon and the environment.
 svg = os.path.join(work, "peg_in_slot.svg")
 if run("analyze", os.path.join(geo, "peg_in_slot.json"), "--svg", svg) is not None:
