@@ -1,6 +1,7 @@
 #include "polycone/geometry/contacts.hpp"
 
 #include <algorithm>
+#include <variant>
 
 #include "polycone/cone/cone.hpp"
 #include "polycone/cone/operations.hpp"
@@ -102,7 +103,6 @@ std::vector<Contact> Collector::contacts(const std::string& with) const {
     out[i].with = with;
     out[i].name = with + " " + std::to_string(i + 1);
   }
-  (void)space_;
   return out;
 }
 
@@ -226,12 +226,23 @@ std::vector<Contact> derive_contacts(const Geometry& g) {
       throw InputError("fingers and environment need an \"object\" to touch");
     return out;
   }
+  const bool planar = g.space == Space::planar;
+  const auto fits = [&](const Shape& s) { return std::holds_alternative<Polygon>(s.body) == planar; };
+  const char* wanted = planar ? "a polygon (planar scene)" : "a polyhedron (spatial scene)";
+  if (!fits(*g.object)) throw InputError(std::string("the object must be ") + wanted);
+  for (std::size_t i = 0; i < g.environment.size(); ++i)
+    if (!fits(g.environment[i]))
+      throw InputError(shape_label(g.environment[i], i) + " must be " + wanted);
+  for (std::size_t i = 0; i < g.fingers.size(); ++i)
+    if (g.fingers[i].point.size() != point_dim(g.space))
+      throw InputError(finger_label(g.fingers[i], i) + ": expected " +
+                       std::to_string(point_dim(g.space)) + " coordinates");
   for (std::size_t i = 0; i < g.fingers.size(); ++i)
     for (Contact& c : finger_contacts(*g.object, g.fingers[i], i, g.tolerance))
       out.push_back(std::move(c));
   for (std::size_t i = 0; i < g.environment.size(); ++i) {
     const Shape& env = g.environment[i];
-    Collector collect(g.space);
+    Collector collect;
     const Labels labels{"the object", shape_label(env, i)};
     if (const auto* a = std::get_if<Polygon>(&g.object->body))
       planar_touch(*a, std::get<Polygon>(env.body), collect, labels);

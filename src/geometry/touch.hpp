@@ -20,7 +20,7 @@ struct Labels {
 /// the same constraints (see contacts.hpp); unions are kept one by one.
 class Collector {
  public:
-  explicit Collector(Space space) : space_(space) {}
+  Collector() = default;
   void add_single(const Point& x, const Point& normal, const std::string& kind);
   void add_any(const Point& x, const std::vector<Point>& normals, const std::string& kind);
   /// The contacts, named "<with> 1", "<with> 2", ...
@@ -33,7 +33,6 @@ class Collector {
     std::vector<Point> points;
     std::vector<std::string> kinds;
   };
-  Space space_;
   std::vector<Group> groups_;
   std::vector<Contact> unions_;
 };

@@ -55,16 +55,23 @@ Rational default_mesh_tolerance(const MeshData& mesh) {
   return t / 1000000000;
 }
 
+namespace {
+
+// The integer nearest to q, halves away from zero.
+Integer round_half_away(const Rational& q) {
+  const Rational shifted = q >= 0 ? Rational(q + Rational(1, 2)) : Rational(q - Rational(1, 2));
+  Integer r;
+  if (q >= 0) mpz_fdiv_q(r.get_mpz_t(), shifted.get_num_mpz_t(), shifted.get_den_mpz_t());
+  else mpz_cdiv_q(r.get_mpz_t(), shifted.get_num_mpz_t(), shifted.get_den_mpz_t());
+  return r;
+}
+
+}  // namespace
+
 void snap_to_grid(MeshData& mesh, const Rational& step) {
-  for (auto& v : mesh.vertices)
-    for (Rational& x : v) {
-      if (step == 0) break;
-      const Rational q = x / step;
-      mpz_class r;
-      if (q >= 0) mpz_fdiv_q(r.get_mpz_t(), Rational(q + Rational(1, 2)).get_num_mpz_t(), Rational(q + Rational(1, 2)).get_den_mpz_t());
-      else mpz_cdiv_q(r.get_mpz_t(), Rational(q - Rational(1, 2)).get_num_mpz_t(), Rational(q - Rational(1, 2)).get_den_mpz_t());
-      x = Rational(r) * step;
-    }
+  if (step > 0)
+    for (auto& v : mesh.vertices)
+      for (Rational& x : v) x = Rational(round_half_away(x / step)) * step;
   std::map<geometry::Point, std::size_t> index;
   std::vector<geometry::Point> welded;
   std::vector<std::size_t> renumber(mesh.vertices.size());

@@ -546,13 +546,15 @@ void ScenePicture::draw() {
           "and the forces the contacts balance");
   w_.open("defs");
   hatch_pattern(w_, "force-hatch", "#c98c80", 45);
-  hatch_pattern(w_, "environment-hatch", "#8a8a8a", -45);
-  w_.open("clipPath", {{"id", "scene-clip"}});
-  w_.leaf("rect", {{"x", num(lo_.x)},
-                   {"y", num(lo_.y)},
-                   {"width", num(hi_.x - lo_.x)},
-                   {"height", num(hi_.y - lo_.y)}});
-  w_.close();
+  if (!scene_.environment_outlines.empty()) {  // scenes with geometry only
+    hatch_pattern(w_, "environment-hatch", "#8a8a8a", -45);
+    w_.open("clipPath", {{"id", "scene-clip"}});
+    w_.leaf("rect", {{"x", num(lo_.x)},
+                     {"y", num(lo_.y)},
+                     {"width", num(hi_.x - lo_.x)},
+                     {"height", num(hi_.y - lo_.y)}});
+    w_.close();
+  }
   w_.close();
   w_.leaf("rect", {{"width", num(width_)}, {"height", num(height_)}, {"fill", "#fff"}});
   label(w_, {16, 34}, title, 1.4 * fs_, "start", "bold", "#000", {{"class", "title"}});
