@@ -198,5 +198,69 @@ TEST_F(SceneFile, ReadsAFile) {
   EXPECT_EQ(read_scene_file(file.string()).contacts.size(), 1u);
 }
 
+// Geometry keys (CONVENTIONS.md 5): hand-written contacts are kept, derived ones follow.
+TEST(SceneGeometry, HandWrittenContactsAreKeptAndDerivedOnesFollow) {
+  const Scene s = parse_scene(
+      planar(R"({"name": "mine", "point": [4, 1], "normal": [1, 0]})",
+             R"(, "object": {"name": "part", "box": [[0, 0], [4, 2]]},
+                "fingers": [{"name": "F", "point": [0, 0]}],
+                "environment": [{"name": "table", "box": [[-9, -1], [9, 0]]}])"),
+      "s.json");
+  ASSERT_EQ(s.contacts.size(), 4u);  // mine, the finger, the table's two patch corners
+  EXPECT_EQ(s.contacts[0].name, "mine");
+  EXPECT_EQ(s.contacts[0].kind, "");
+  EXPECT_EQ(s.contacts[1].kind, "convex-vertex");
+  EXPECT_EQ(s.contacts[1].combine, Combine::any);
+  EXPECT_EQ(s.contacts[2].kind, "patch-corner");
+  EXPECT_EQ(s.contacts[2].with, "table");
+  EXPECT_EQ(s.outline.size(), 4u);
+  ASSERT_EQ(s.environment_outlines.size(), 1u);
+  EXPECT_EQ(s.environment_names[0], "table");
+}
+
+TEST(SceneGeometry, KindAndWithAreReadAndCheckedAndAPoseMovesTheShape) {
+  const Scene s = parse_scene(
+      planar(R"({"point": [0, 0], "normal": [0, -1], "kind": "vertex-face", "with": "table"})"),
+      "s.json");
+  EXPECT_EQ(s.contacts[0].kind, "vertex-face");
+  EXPECT_EQ(s.contacts[0].with, "table");
+  EXPECT_EQ(error_of(planar(R"({"point": [0, 0], "normal": [0, -1], "kind": "corner"})")).substr(0, 55),
+            "s.json: contacts[0].kind: unknown kind \"corner\" (expect");
+  // the box [0, 1]^2 turned a quarter about the origin, then moved by (5, 0): (5, 0) is a vertex
+  const Scene turned = parse_scene(
+      R"({"polycone": 1, "space": "planar",
+          "object": {"box": [[0, 0], [1, 1]], "pose": {"translation": [5, 0], "rotation": [[0, -1], [1, 0]]}},
+          "fingers": [{"point": [5, 0]}, {"point": [4, "1/2"]}]})",
+      "s.json");
+  ASSERT_EQ(turned.contacts.size(), 2u);
+  EXPECT_EQ(turned.contacts[0].kind, "convex-vertex");
+  EXPECT_EQ(turned.contacts[1].kind, "face");
+  EXPECT_EQ(turned.contacts[1].normals[0], (std::vector<Rational>{Rational(-1), Rational(0)}));
+}
+
+TEST(SceneGeometry, ContactsMayBeLeftOutOnlyWithGeometry) {
+  EXPECT_EQ(error_of(R"({"polycone": 1, "space": "planar"})"),
+            "s.json: missing key 'contacts' (or geometry: 'object' with 'fingers' or 'environment')");
+  EXPECT_EQ(error_of(R"({"polycone": 1, "space": "planar", "fingers": [{"point": [0, 0]}]})"),
+            "s.json: fingers and environment need an \"object\" to touch");
+  EXPECT_EQ(error_of(R"({"polycone": 1, "space": "spatial", "object": {"polygon": [[0, 0], [1, 0], [0, 1]]}})"),
+            "s.json: object.polygon: 'polygon' is a planar shape; a spatial scene takes 'box', "
+            "'polyhedron' or 'mesh'");
+  EXPECT_EQ(error_of(R"({"polycone": 1, "space": "planar", "object": {"box": [[0, 0], [1, 1]], "colour": 1}})"),
+            "s.json: object.colour: unknown key 'colour'");
+}
+
+TEST(SceneGeometry, InlinePolyhedronFaultsNameTheFace) {
+  EXPECT_EQ(error_of(R"({"polycone": 1, "space": "spatial", "object": {"polyhedron": {
+                "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]],
+                "faces": [[0, 2, 1], [0, 1, 3], [0, 3, 2]]}}})"),
+            "s.json: object.polyhedron: a closed surface needs at least 4 faces, got 3");
+  EXPECT_EQ(error_of(R"({"polycone": 1, "space": "spatial", "object": {"polyhedron": {
+                "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1]],
+                "faces": [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3], [0, 1, 4]]}}})"),
+            "s.json: object.polyhedron: edge 0-1 is shared by 3 faces (0, 1, 4): the surface is "
+            "not manifold");
+}
+
 }  // namespace
 }  // namespace polycone
