@@ -160,6 +160,16 @@ double ScenePanel::draw_legend(double x, double y) {
                        {"stroke", kBodyEdge.color},
                        {"stroke-width", "1.4"}});
     });
+  if (!scene_.environment_outlines.empty())
+    entry("fixed body (environment)", [&](Pt p) {
+      w_.leaf("rect", {{"x", num(p.x - 14)},
+                       {"y", num(p.y - 8)},
+                       {"width", "28"},
+                       {"height", "16"},
+                       {"fill", "url(#environment-hatch)"},
+                       {"stroke", "#555"},
+                       {"stroke-width", "1.2"}});
+    });
   if (has([](const Contact& c) { return c.normals.size() == 1; }))
     entry("contact and its normal n", [&](Pt p) {
       arrow(w_, p - Pt{12, 0}, p + Pt{16, 0}, kNormal, false, 8);

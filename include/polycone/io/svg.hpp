@@ -11,6 +11,8 @@
 //     maps a scene point (x, y) to user coordinates (s x + tx, -s y + ty) (y up becomes y
 //     down). Shapes are written in user coordinates, so strokes, arrowheads and text keep
 //     their size; data-x / data-y carry exact scene coordinates where they matter.
+//   <g class="environment" clip-path>  a scene with geometry: one <path class=
+//     "environment-shape" data-name> per fixed body, hatched, clipped to the scene's frame.
 //   <g class="part" data-source="outline|hull|none">  the body (its outline, else the
 //     convex hull of the contact points); <g class="centroid" data-x data-y>, its area
 //     centroid, exact, where translations and forces are drawn from.
