@@ -16,8 +16,6 @@ namespace detail {
 
 namespace {
 
-Rational qcross(const Point& o, const Point& a, const Point& b) { return orient2(o, a, b); }
-
 // The corners of the convex hull of points on one plane (3-D) or line (2-D) of normal n,
 // in a fixed order; the other points give only redundant constraints.
 std::vector<std::size_t> hull_corners(const std::vector<Point>& pts, const Point& n) {
@@ -43,11 +41,11 @@ std::vector<std::size_t> hull_corners(const std::vector<Point>& pts, const Point
   std::vector<std::size_t> h(2 * idx.size());
   std::size_t k = 0;
   for (std::size_t i = 0; i < idx.size(); ++i) {
-    while (k >= 2 && sgn(qcross(q[h[k - 2]], q[h[k - 1]], q[idx[i]])) <= 0) --k;
+    while (k >= 2 && sgn(orient2(q[h[k - 2]], q[h[k - 1]], q[idx[i]])) <= 0) --k;
     h[k++] = idx[i];
   }
   for (std::size_t i = idx.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && sgn(qcross(q[h[k - 2]], q[h[k - 1]], q[idx[i]])) <= 0) --k;
+    while (k >= t && sgn(orient2(q[h[k - 2]], q[h[k - 1]], q[idx[i]])) <= 0) --k;
     h[k++] = idx[i];
   }
   h.resize(k - 1);

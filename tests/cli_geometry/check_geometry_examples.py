@@ -135,6 +135,12 @@ for name in ["peg_in_hole_obj.json", "peg_in_hole_stl.json"]:
         expect(name, translations(a) == [([[0, 0, 1]], [])], "detachable along +z only")
         if hand:
             same_analysis(name + " vs scenes/peg_in_hole.json", a, hand)
+# Both turned by one rotation R (and moved): A is mapped by the adjoint, here R e_z.
+a = roundtrip("peg_in_hole_rotated.json")
+if a:
+    expect("rotated peg", translations(a) == [([[2, 2, 1]], [])], "detachable along R e_z only")
+    expect("rotated peg", [c["rays"] for c in a["displacement_set"]] == [[[2, 2, 1, 0, 0, 0]]],
+           "A = span{(R e_z; 0)}: a translation stays a translation")
 expect("peg", contacts("peg_in_hole_obj.json") == contacts("peg_in_hole_stl.json"),
        "OBJ and STL give the same contacts")
 cs = contacts("peg_in_hole_obj.json")
