@@ -74,7 +74,8 @@ void Collector::add_single(const Point& x, const Point& normal, const std::strin
   }
 }
 
-void Collector::add_any(const Point& x, const std::vector<Point>& normals, const std::string& kind) {
+void Collector::add_any(const Point& x, const std::vector<Point>& normals,
+                        const std::string& kind) {
   Contact c;
   c.point = x;
   for (const Point& n : normals) c.normals.push_back(primitive(n));
@@ -114,7 +115,8 @@ void resolve(Collector& out, const Point& x, const Local& a, const Local& b, con
                      shown(x) + " (neither convex nor concave), where it touches " +
                      (a.saddle ? labels.other : labels.object) + ": not supported");
   if (a.where == Local::Where::face) return out.add_single(x, a.pieces[0][0], "face");
-  if (b.where == Local::Where::face) return out.add_single(x, negated(b.pieces[0][0]), "vertex-face");
+  if (b.where == Local::Where::face)
+    return out.add_single(x, negated(b.pieces[0][0]), "vertex-face");
   const bool edges = a.where == Local::Where::edge && b.where == Local::Where::edge;
   const std::string kind = edges ? "edge-edge" : "vertex-vertex";
   const std::size_t dim = x.size();
@@ -160,8 +162,10 @@ Point snapped(const Shape& object, const Point& x, const Rational& tolerance) {
   if (tolerance <= 0) return x;
   const Rational t2 = tolerance * tolerance;
   const std::vector<Point>* vertices = nullptr;
-  if (const auto* poly = std::get_if<Polygon>(&object.body)) vertices = &poly->vertices;
-  else vertices = &std::get<Polyhedron>(object.body).vertices;
+  if (const auto* poly = std::get_if<Polygon>(&object.body))
+    vertices = &poly->vertices;
+  else
+    vertices = &std::get<Polyhedron>(object.body).vertices;
   const Point* best = nullptr;
   Rational best_d;
   for (const Point& v : *vertices) {
@@ -225,7 +229,9 @@ std::vector<Contact> derive_contacts(const Geometry& g) {
     return out;
   }
   const bool planar = g.space == Space::planar;
-  const auto fits = [&](const Shape& s) { return std::holds_alternative<Polygon>(s.body) == planar; };
+  const auto fits = [&](const Shape& s) {
+    return std::holds_alternative<Polygon>(s.body) == planar;
+  };
   const char* wanted = planar ? "a polygon (planar scene)" : "a polyhedron (spatial scene)";
   if (!fits(*g.object)) throw InputError(std::string("the object must be ") + wanted);
   for (std::size_t i = 0; i < g.environment.size(); ++i)

@@ -16,8 +16,9 @@ Point exact_point(const std::array<double, N>& p) {
 }
 
 template <std::size_t N>
-Contact make_contact(const std::array<double, N>& point, const std::vector<std::array<double, N>>& normals,
-                     Combine combine, const std::string& name) {
+Contact make_contact(const std::array<double, N>& point,
+                     const std::vector<std::array<double, N>>& normals, Combine combine,
+                     const std::string& name) {
   Contact c;
   c.name = name;
   c.point = exact_point(point);
@@ -26,7 +27,9 @@ Contact make_contact(const std::array<double, N>& point, const std::vector<std::
   return c;
 }
 
-std::string named(const std::string& name) { return name.empty() ? "shape" : "shape '" + name + "'"; }
+std::string named(const std::string& name) {
+  return name.empty() ? "shape" : "shape '" + name + "'";
+}
 
 }  // namespace
 
@@ -60,7 +63,8 @@ Shape box_shape(const Point3& lo, const Point3& hi, const std::string& name) {
   return Shape{name, box_polyhedron(exact(lo), exact(hi), named(name))};
 }
 Shape polyhedron_shape(const std::vector<Point3>& vertices,
-                       const std::vector<std::vector<std::size_t>>& faces, const std::string& name) {
+                       const std::vector<std::vector<std::size_t>>& faces,
+                       const std::string& name) {
   std::vector<Point> v;
   for (const auto& p : vertices) v.push_back(exact(p));
   return Shape{name, make_polyhedron(v, faces, named(name))};

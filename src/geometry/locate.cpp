@@ -65,8 +65,8 @@ Point tri_normal(const Polyhedron& p, std::size_t t) {
 // Ray casting with exact arithmetic; a ray that grazes an edge or lies in a plane is
 // replaced by the next one of a fixed list, so the answer is deterministic.
 bool inside_polyhedron(const Polyhedron& p, const Point& x) {
-  static const int dirs[][3] = {{1, 3, 7}, {5, 1, 11}, {13, 17, 1}, {-7, 2, 19}, {3, -23, 5},
-                                {29, 31, -2}, {-37, -1, 41}, {43, -47, 53}};
+  static const int dirs[][3] = {{1, 3, 7},   {5, 1, 11},   {13, 17, 1},   {-7, 2, 19},
+                                {3, -23, 5}, {29, 31, -2}, {-37, -1, 41}, {43, -47, 53}};
   for (const auto& d : dirs) {
     const Point r = {Rational(d[0]), Rational(d[1]), Rational(d[2])};
     bool degenerate = false, inside = false;
@@ -85,8 +85,10 @@ bool inside_polyhedron(const Polyhedron& p, const Point& x) {
       const Point& c = p.vertices[p.triangles[t][2]];
       if (!in_triangle(h, a, b, c, n)) continue;
       // on an edge of the triangle: try another ray
-      if (collinear(a, b, h) || collinear(b, c, h) || collinear(c, a, h)) degenerate = true;
-      else inside = !inside;
+      if (collinear(a, b, h) || collinear(b, c, h) || collinear(c, a, h))
+        degenerate = true;
+      else
+        inside = !inside;
     }
     if (!degenerate) return inside;
   }
@@ -115,8 +117,10 @@ Local locate(const Polygon& poly, const Point& x) {
     out.where = Local::Where::vertex;
     const Point n1 = edge_normal(prev, v[i]), n2 = edge_normal(v[i], next);
     out.concave = orient2(prev, v[i], next) < 0;
-    if (out.concave) out.pieces = {{n1}, {n2}};
-    else out.pieces = {{n1, n2}};
+    if (out.concave)
+      out.pieces = {{n1}, {n2}};
+    else
+      out.pieces = {{n1, n2}};
     return out;
   }
   for (std::size_t i = 0; i < n; ++i)
@@ -163,7 +167,8 @@ Local locate(const Polyhedron& p, const Point& x) {
   const EdgeMap edges = directed_edges(p);
   std::vector<std::size_t> face_list(faces.begin(), faces.end());
   auto slot = [&](std::size_t f) {
-    return static_cast<std::size_t>(std::find(face_list.begin(), face_list.end(), f) - face_list.begin());
+    return static_cast<std::size_t>(std::find(face_list.begin(), face_list.end(), f) -
+                                    face_list.begin());
   };
   std::map<std::pair<std::size_t, std::size_t>, int> pair_sign;  // by slots (i < j)
   int convex = 0, concave = 0;
@@ -174,7 +179,8 @@ Local locate(const Polyhedron& p, const Point& x) {
       if (!on_segment(x, a, b)) continue;
       const std::size_t u = edges.at({ib, ia});
       if (p.face_of[u] == p.face_of[t]) continue;
-      const int s = sgn(dot(cross(p.face_normals[p.face_of[t]], p.face_normals[p.face_of[u]]), sub(b, a)));
+      const int s =
+          sgn(dot(cross(p.face_normals[p.face_of[t]], p.face_normals[p.face_of[u]]), sub(b, a)));
       (s > 0 ? convex : concave) += 1;
       const std::size_t i = slot(p.face_of[t]), j = slot(p.face_of[u]);
       pair_sign[{std::min(i, j), std::max(i, j)}] = s;
@@ -243,7 +249,8 @@ Point nearest_boundary_point(const Shape& shape, const Point& x) {
   } else {
     const auto& p = std::get<Polyhedron>(shape.body);
     for (const auto& t : p.triangles)
-      candidates.push_back(closest_on_triangle(x, p.vertices[t[0]], p.vertices[t[1]], p.vertices[t[2]]));
+      candidates.push_back(
+          closest_on_triangle(x, p.vertices[t[0]], p.vertices[t[1]], p.vertices[t[2]]));
   }
   Point best = candidates.at(0);
   Rational best_d = dot(sub(best, x), sub(best, x));
@@ -261,10 +268,14 @@ Rational squared_boundary_distance(const Shape& shape, const Point& x) {
 
 const char* finger_kind(const Local& l) {
   switch (l.where) {
-    case Local::Where::face: return "face";
-    case Local::Where::edge: return l.concave ? "concave-edge" : "convex-edge";
-    case Local::Where::vertex: return l.concave ? "concave-vertex" : "convex-vertex";  // mixed: per piece
-    default: return "";
+    case Local::Where::face:
+      return "face";
+    case Local::Where::edge:
+      return l.concave ? "concave-edge" : "convex-edge";
+    case Local::Where::vertex:
+      return l.concave ? "concave-vertex" : "convex-vertex";  // mixed: per piece
+    default:
+      return "";
   }
 }
 

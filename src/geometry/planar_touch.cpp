@@ -55,8 +55,8 @@ void planar_touch(const Polygon& a, const Polygon& b, Collector& out, const Labe
       }
       const Rational d2 = orient2(b0, b1, a0), d3 = orient2(b0, b1, a1);
       if (sgn(d0) * sgn(d1) < 0 && sgn(d2) * sgn(d3) < 0)
-        overlap(labels, "their edges cross at " +
-                            shown(add(b0, scaled(sub(b1, b0), d2 / (d2 - d3)))));
+        overlap(labels,
+                "their edges cross at " + shown(add(b0, scaled(sub(b1, b0), d2 / (d2 - d3)))));
     }
   }
   // Each vertex on the other's boundary: a vertex-face, face or vertex-vertex contact.

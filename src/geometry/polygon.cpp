@@ -90,8 +90,7 @@ Polygon make_polygon(std::vector<Point> v, const std::string& where) {
 }
 
 Polygon box_polygon(const Point& lo, const Point& hi, const std::string& where) {
-  if (lo.size() != 2 || hi.size() != 2)
-    fail(where, "a planar box is [[xmin, ymin], [xmax, ymax]]");
+  if (lo.size() != 2 || hi.size() != 2) fail(where, "a planar box is [[xmin, ymin], [xmax, ymax]]");
   for (std::size_t i = 0; i < 2; ++i)
     if (!(lo[i] < hi[i]))
       fail(where, "the box's min " + shown(lo) + " must be below its max " + shown(hi) +

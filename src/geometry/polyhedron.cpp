@@ -70,7 +70,8 @@ Polyhedron make_polyhedron(const std::vector<Point>& vertices,
     if (vertices[i].size() != 3)
       fail(where + ": vertex " + std::to_string(i),
            "expected 3 numbers, got " + std::to_string(vertices[i].size()));
-  if (faces.size() < 4) fail(where, "a closed surface needs at least 4 faces, got " + std::to_string(faces.size()));
+  if (faces.size() < 4)
+    fail(where, "a closed surface needs at least 4 faces, got " + std::to_string(faces.size()));
   Polyhedron p;
   p.vertices = vertices;
   for (std::size_t k = 0; k < faces.size(); ++k) fan(vertices, faces[k], k, where, p);
@@ -114,7 +115,8 @@ Polyhedron make_polyhedron(const std::vector<Point>& vertices,
   // Merge coplanar triangles across shared edges (union-find over the edges).
   std::vector<Point> normal;
   for (const auto& t : p.triangles)
-    normal.push_back(primitive(cross(sub(vertices[t[1]], vertices[t[0]]), sub(vertices[t[2]], vertices[t[0]]))));
+    normal.push_back(
+        primitive(cross(sub(vertices[t[1]], vertices[t[0]]), sub(vertices[t[2]], vertices[t[0]]))));
   std::vector<std::size_t> parent(p.triangles.size());
   std::iota(parent.begin(), parent.end(), std::size_t(0));
   for (const auto& [edge, ts] : uses)
@@ -140,8 +142,8 @@ Polyhedron box_polyhedron(const Point& lo, const Point& hi, const std::string& w
   for (std::size_t i = 0; i < 8; ++i)
     v.push_back({(i & 1) ? hi[0] : lo[0], (i & 2) ? hi[1] : lo[1], (i & 4) ? hi[2] : lo[2]});
   // Outward, counter-clockwise seen from outside.
-  const std::vector<std::vector<std::size_t>> faces = {
-      {0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  const std::vector<std::vector<std::size_t>> faces = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                                       {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   return make_polyhedron(v, faces, where);
 }
 

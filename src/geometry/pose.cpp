@@ -25,13 +25,13 @@ void check_pose(const Pose& pose, std::size_t dim, const std::string& where) {
     for (std::size_t j = i; j < dim; ++j) {
       const Rational d = dot(pose.rotation[i], pose.rotation[j]);
       if (d != (i == j ? 1 : 0))
-        throw InputError(where + ".rotation: not a rotation: row " + std::to_string(i) +
-                         " . row " + std::to_string(j) + " = " + d.get_str() + ", not " +
-                         (i == j ? "1" : "0") + " (the matrix must be exactly orthogonal)");
+        throw InputError(where + ".rotation: not a rotation: row " + std::to_string(i) + " . row " +
+                         std::to_string(j) + " = " + d.get_str() + ", not " + (i == j ? "1" : "0") +
+                         " (the matrix must be exactly orthogonal)");
     }
   const auto& r = pose.rotation;
-  const Rational det = dim == 2 ? r[0][0] * r[1][1] - r[0][1] * r[1][0]
-                                : dot(r[0], cross(r[1], r[2]));
+  const Rational det =
+      dim == 2 ? r[0][0] * r[1][1] - r[0][1] * r[1][0] : dot(r[0], cross(r[1], r[2]));
   if (det != 1)
     throw InputError(where + ".rotation: determinant " + det.get_str() +
                      ", not 1: a reflection is not a rigid motion");
@@ -44,7 +44,9 @@ Point rotate(const Pose& pose, const Point& v) {
   return out;
 }
 
-Point apply_pose(const Pose& pose, const Point& x) { return add(rotate(pose, x), pose.translation); }
+Point apply_pose(const Pose& pose, const Point& x) {
+  return add(rotate(pose, x), pose.translation);
+}
 
 Shape posed(const Shape& shape, const Pose& pose) {
   Shape out = shape;

@@ -70,7 +70,8 @@ std::vector<Point> clip(std::vector<Point> poly, const std::vector<Point>& tri) 
       const Point &p = poly[i], &q = poly[(i + 1) % poly.size()];
       const Rational sp = orient2(c, d, p), sq = orient2(c, d, q);
       if (sp >= 0) next.push_back(p);
-      if ((sp > 0 && sq < 0) || (sp < 0 && sq > 0)) next.push_back(add(p, scaled(sub(q, p), sp / (sp - sq))));
+      if ((sp > 0 && sq < 0) || (sp < 0 && sq > 0))
+        next.push_back(add(p, scaled(sub(q, p), sp / (sp - sq))));
     }
     poly.swap(next);
   }
@@ -177,8 +178,8 @@ void check_piercing(const Polyhedron& e, const std::vector<Edge>& edges, const P
       if (locate(f, h).where != Local::Where::face) continue;  // on an edge: edge-edge
       const Rational depth2 = std::min(sp * sp, sq * sq) / dot(n, n);
       overlap(labels, whose + " edge " + std::to_string(ed.a) + "-" + std::to_string(ed.b) +
-                          " passes through a face at " + shown(h) + ", " +
-                          shown_distance(depth2) + " deep");
+                          " passes through a face at " + shown(h) + ", " + shown_distance(depth2) +
+                          " deep");
     }
   }
 }

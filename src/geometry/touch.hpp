@@ -44,7 +44,8 @@ void resolve(Collector& out, const Point& x, const Local& a, const Local& b, con
 [[noreturn]] void overlap(const Labels& labels, const std::string& how);
 
 /// The contacts of a planar object polygon with a fixed polygon.
-void planar_touch(const Polygon& object, const Polygon& fixed, Collector& out, const Labels& labels);
+void planar_touch(const Polygon& object, const Polygon& fixed, Collector& out,
+                  const Labels& labels);
 /// The contacts of a spatial object polyhedron with a fixed polyhedron.
 void spatial_touch(const Polyhedron& object, const Polyhedron& fixed, Collector& out,
                    const Labels& labels);

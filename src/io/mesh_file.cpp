@@ -16,18 +16,23 @@ namespace polycone {
 
 MeshData read_mesh_file(const std::string& path, const std::string& shown) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw ParseError(shown, 0, "cannot read: is a directory");
+  if (std::filesystem::is_directory(path, ec))
+    throw ParseError(shown, 0, "cannot read: is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const int error = errno;
     throw ParseError(shown, 0, std::string("cannot open: ") + std::strerror(error));
   }
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   MeshData mesh;
-  if (ext == ".obj") mesh = detail::read_obj(path, shown);
-  else if (ext == ".stl") mesh = detail::read_stl(in, shown);
-  else if (ext == ".off") mesh = detail::read_off(in, shown);
+  if (ext == ".obj")
+    mesh = detail::read_obj(path, shown);
+  else if (ext == ".stl")
+    mesh = detail::read_stl(in, shown);
+  else if (ext == ".off")
+    mesh = detail::read_off(in, shown);
   else
     throw ParseError(shown, 0, "unknown mesh format '" + ext + "': expected .obj, .stl or .off");
   if (mesh.faces.empty()) throw ParseError(shown, 0, "the mesh has no faces");
@@ -61,8 +66,10 @@ namespace {
 Integer round_half_away(const Rational& q) {
   const Rational shifted = q >= 0 ? Rational(q + Rational(1, 2)) : Rational(q - Rational(1, 2));
   Integer r;
-  if (q >= 0) mpz_fdiv_q(r.get_mpz_t(), shifted.get_num_mpz_t(), shifted.get_den_mpz_t());
-  else mpz_cdiv_q(r.get_mpz_t(), shifted.get_num_mpz_t(), shifted.get_den_mpz_t());
+  if (q >= 0)
+    mpz_fdiv_q(r.get_mpz_t(), shifted.get_num_mpz_t(), shifted.get_den_mpz_t());
+  else
+    mpz_cdiv_q(r.get_mpz_t(), shifted.get_num_mpz_t(), shifted.get_den_mpz_t());
   return r;
 }
 

@@ -35,8 +35,9 @@ MeshData read_obj(const std::string& path, const std::string& shown) {
       for (std::size_t j = 0; j < static_cast<std::size_t>(count); ++j) {
         const int v = shape.mesh.indices[at + j].vertex_index;
         if (v < 0 || static_cast<std::size_t>(v) >= n)
-          throw ParseError(shown, 0, "face " + std::to_string(mesh.faces.size()) +
-                                         ": vertex index out of range");
+          throw ParseError(
+              shown, 0,
+              "face " + std::to_string(mesh.faces.size()) + ": vertex index out of range");
         face.push_back(static_cast<std::size_t>(v));
       }
       at += static_cast<std::size_t>(count);

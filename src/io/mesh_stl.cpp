@@ -70,7 +70,8 @@ MeshData read_ascii(const std::string& data, const std::string& shown) {
       mesh.vertices.push_back(p);
     } else if (word == "endloop") {
       if (loop.size() < 3)
-        throw ParseError(shown, line, "a facet needs 3 vertices, got " + std::to_string(loop.size()));
+        throw ParseError(shown, line,
+                         "a facet needs 3 vertices, got " + std::to_string(loop.size()));
       mesh.faces.push_back(loop);
       in_loop = false;
     } else if (word != "solid" && word != "facet" && word != "endfacet" && word != "endsolid") {
@@ -92,8 +93,9 @@ MeshData read_stl(std::istream& in, const std::string& shown) {
     if (data.size() == 84 + 50 * n) return read_binary(data, shown);
   }
   if (data.compare(0, 5, "solid") == 0) return read_ascii(data, shown);
-  throw ParseError(shown, 0, "not an STL file: neither ASCII ('solid ...') nor binary (" +
-                                 std::to_string(data.size()) + " bytes, not 84 + 50 per triangle)");
+  throw ParseError(shown, 0,
+                   "not an STL file: neither ASCII ('solid ...') nor binary (" +
+                       std::to_string(data.size()) + " bytes, not 84 + 50 per triangle)");
 }
 
 }  // namespace polycone::detail

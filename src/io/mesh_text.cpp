@@ -60,38 +60,46 @@ MeshData read_off(std::istream& in, const std::string& shown) {
   if (!next_words(in, line, w) || w[0] != "OFF")
     throw ParseError(shown, line, "an OFF file starts with the word OFF");
   w.erase(w.begin());
-  if (w.empty() && !next_words(in, line, w)) throw ParseError(shown, line, "missing the counts line");
+  if (w.empty() && !next_words(in, line, w))
+    throw ParseError(shown, line, "missing the counts line");
   if (w.size() < 2) throw ParseError(shown, line, "expected the counts 'vertices faces [edges]'");
   const std::size_t nv = count(w[0], shown, line, "the number of vertices");
   const std::size_t nf = count(w[1], shown, line, "the number of faces");
   MeshData mesh;
   for (std::size_t i = 0; i < nv; ++i) {
     if (!next_words(in, line, w))
-      throw ParseError(shown, line, "the file ends after " + std::to_string(i) + " of " +
-                                        std::to_string(nv) + " vertices");
-    if (w.size() < 3) throw ParseError(shown, line, "vertex " + std::to_string(i) + ": expected 3 numbers");
+      throw ParseError(
+          shown, line,
+          "the file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
+    if (w.size() < 3)
+      throw ParseError(shown, line, "vertex " + std::to_string(i) + ": expected 3 numbers");
     geometry::Point p;
     for (std::size_t k = 0; k < 3; ++k) {
       Rational q;
       const NumberStatus s = parse_rational_status(w[k], q);
-      if (s != NumberStatus::ok) throw ParseError(shown, line, "vertex " + std::to_string(i) + ": " + number_fault(s, w[k]));
+      if (s != NumberStatus::ok)
+        throw ParseError(shown, line, "vertex " + std::to_string(i) + ": " + number_fault(s, w[k]));
       p.push_back(q);
     }
     mesh.vertices.push_back(p);
   }
   for (std::size_t f = 0; f < nf; ++f) {
     if (!next_words(in, line, w))
-      throw ParseError(shown, line, "the file ends after " + std::to_string(f) + " of " +
-                                        std::to_string(nf) + " faces");
+      throw ParseError(
+          shown, line,
+          "the file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
     const std::size_t k = count(w[0], shown, line, "a face's vertex count");
-    if (w.size() < k + 1) throw ParseError(shown, line, "face " + std::to_string(f) + ": expected " + std::to_string(k) + " vertex indices");
+    if (w.size() < k + 1)
+      throw ParseError(
+          shown, line,
+          "face " + std::to_string(f) + ": expected " + std::to_string(k) + " vertex indices");
     std::vector<std::size_t> face;
     for (std::size_t j = 0; j < k; ++j) {
       const std::size_t v = count(w[j + 1], shown, line, "a vertex index");
       if (v >= nv)
-        throw ParseError(shown, line, "face " + std::to_string(f) + ": vertex index " +
-                                          std::to_string(v) + " is out of range (there are " +
-                                          std::to_string(nv) + " vertices)");
+        throw ParseError(shown, line,
+                         "face " + std::to_string(f) + ": vertex index " + std::to_string(v) +
+                             " is out of range (there are " + std::to_string(nv) + " vertices)");
       face.push_back(v);
     }
     mesh.faces.push_back(face);

@@ -42,8 +42,8 @@ geometry::Pose read_pose(const Reader& r, const JsonValue& v, const std::string&
   if (const JsonValue* m = Reader::find(v, "rotation")) {
     r.expect(*m, Kind::array, path + ".rotation", "an array of rows");
     if (m->items.size() != k)
-      r.fail(path + ".rotation", "expected " + std::to_string(k) + " rows, got " +
-                                     std::to_string(m->items.size()));
+      r.fail(path + ".rotation",
+             "expected " + std::to_string(k) + " rows, got " + std::to_string(m->items.size()));
     pose.rotation = points(r, *m, path + ".rotation", k, space);
   }
   try {
@@ -57,16 +57,17 @@ geometry::Pose read_pose(const Reader& r, const JsonValue& v, const std::string&
 geometry::Shape read_shape(const Reader& r, const JsonValue& v, const std::string& path,
                            Space space, const std::string& base_dir, Rational& mesh_tolerance,
                            const std::optional<Rational>& tolerance) {
-  r.expect(v, Kind::object, path, "a shape (an object with \"polygon\", \"box\", \"polyhedron\" or \"mesh\")");
+  r.expect(v, Kind::object, path,
+           "a shape (an object with \"polygon\", \"box\", \"polyhedron\" or \"mesh\")");
   r.check_keys(v, {"name", "polygon", "box", "polyhedron", "mesh", "pose"}, path);
   std::vector<std::string> given;
   for (const char* key : kShapeKeys)
     if (Reader::find(v, key)) given.push_back(key);
-  if (given.empty())
-    r.fail(path, "a shape needs one of 'polygon', 'box', 'polyhedron' or 'mesh'");
+  if (given.empty()) r.fail(path, "a shape needs one of 'polygon', 'box', 'polyhedron' or 'mesh'");
   if (given.size() > 1)
-    r.fail(path, "a shape has exactly one of 'polygon', 'box', 'polyhedron' or 'mesh'; this one has '" +
-                     given[0] + "' and '" + given[1] + "'");
+    r.fail(path,
+           "a shape has exactly one of 'polygon', 'box', 'polyhedron' or 'mesh'; this one has '" +
+               given[0] + "' and '" + given[1] + "'");
   const std::string key = given[0];
   const std::string at = path + "." + key;
   const JsonValue& body = *Reader::find(v, key);
@@ -85,10 +86,14 @@ geometry::Shape read_shape(const Reader& r, const JsonValue& v, const std::strin
     shape.body = geometry::make_polygon(points(r, body, at, k, sname), where);
   } else if (key == "box") {
     r.expect(body, Kind::array, at, "[[min...], [max...]]");
-    if (body.items.size() != 2) r.fail(at, "expected [[min...], [max...]], 2 points, got " + std::to_string(body.items.size()));
+    if (body.items.size() != 2)
+      r.fail(at,
+             "expected [[min...], [max...]], 2 points, got " + std::to_string(body.items.size()));
     const std::vector<Point> corners = points(r, body, at, k, sname);
-    if (planar) shape.body = geometry::box_polygon(corners[0], corners[1], where);
-    else shape.body = geometry::box_polyhedron(corners[0], corners[1], where);
+    if (planar)
+      shape.body = geometry::box_polygon(corners[0], corners[1], where);
+    else
+      shape.body = geometry::box_polyhedron(corners[0], corners[1], where);
   } else if (key == "polyhedron") {
     r.expect(body, Kind::object, at, "an object with \"vertices\" and \"faces\"");
     r.check_keys(body, {"vertices", "faces"}, at);

@@ -72,7 +72,8 @@ class Reader {
       fail(path, "expected " + std::to_string(k) + " numbers for a " + space + " scene, got " +
                      std::to_string(v.items.size()));
     std::vector<Rational> out;
-    for (std::size_t i = 0; i < k; ++i) out.push_back(number(v.items[i], path + "[" + std::to_string(i) + "]"));
+    for (std::size_t i = 0; i < k; ++i)
+      out.push_back(number(v.items[i], path + "[" + std::to_string(i) + "]"));
     return out;
   }
 
@@ -116,6 +117,5 @@ class Reader {
 
   std::string source_;
 };
-
 
 }  // namespace polycone::detail

@@ -66,10 +66,28 @@ TEST(FingerPlanar, FaceConvexVertexConcaveVertex) {
 // The L-bracket of examples/geometry/l_bracket_321.json: its inner edge y in [0, 2] at
 // x = 1, z = 1 is concave.
 Shape bracket() {
-  return polyhedron_shape({{0, 0, 0}, {4, 0, 0}, {4, 0, 1}, {1, 0, 1}, {1, 0, 3}, {0, 0, 3},
-                           {0, 2, 0}, {4, 2, 0}, {4, 2, 1}, {1, 2, 1}, {1, 2, 3}, {0, 2, 3}},
-                          {{0, 1, 2, 3}, {0, 3, 4, 5}, {6, 9, 8, 7}, {6, 11, 10, 9}, {0, 6, 7, 1},
-                           {1, 7, 8, 2}, {2, 8, 9, 3}, {3, 9, 10, 4}, {4, 10, 11, 5}, {5, 11, 6, 0}},
+  return polyhedron_shape({{0, 0, 0},
+                           {4, 0, 0},
+                           {4, 0, 1},
+                           {1, 0, 1},
+                           {1, 0, 3},
+                           {0, 0, 3},
+                           {0, 2, 0},
+                           {4, 2, 0},
+                           {4, 2, 1},
+                           {1, 2, 1},
+                           {1, 2, 3},
+                           {0, 2, 3}},
+                          {{0, 1, 2, 3},
+                           {0, 3, 4, 5},
+                           {6, 9, 8, 7},
+                           {6, 11, 10, 9},
+                           {0, 6, 7, 1},
+                           {1, 7, 8, 2},
+                           {2, 8, 9, 3},
+                           {3, 9, 10, 4},
+                           {4, 10, 11, 5},
+                           {5, 11, 6, 0}},
                           "bracket");
 }
 
@@ -92,7 +110,8 @@ TEST(FingerSpatial, FaceOnTheDiagonalConvexAndConcaveEdgesAndVertices) {
 }
 
 Shape hole_block() {
-  MeshData m = read_mesh_file(std::string(POLYCONE_EXAMPLES_DIR) + "/geometry/hole.obj", "hole.obj");
+  MeshData m =
+      read_mesh_file(std::string(POLYCONE_EXAMPLES_DIR) + "/geometry/hole.obj", "hole.obj");
   snap_to_grid(m, Rational(0));
   return Shape{"block", make_polyhedron(m.vertices, m.faces, "hole.obj")};
 }
@@ -171,21 +190,21 @@ TEST(EnvironmentSpatial, VertexFaceEdgeEdgeAndPatches) {
   EXPECT_EQ(cs[0].normals, std::vector<Point>{P({0, 0, -1})});
   // an inverted roof (ridge along x at the bottom) across a roof (ridge along y at the top):
   // the edges cross at the origin, and the one separating normal is e_x x e_y, into the roof
-  const Shape inverted = polyhedron_shape({{-1, 0, 0}, {1, 0, 0}, {-1, -1, 1}, {1, -1, 1}, {-1, 1, 1}, {1, 1, 1}},
-                                          {{0, 1, 3, 2}, {0, 4, 5, 1}, {2, 3, 5, 4}, {0, 2, 4}, {1, 5, 3}},
-                                          "inverted roof");
-  const Shape roof = polyhedron_shape({{0, -1, 0}, {0, 1, 0}, {-1, -1, -1}, {-1, 1, -1}, {1, -1, -1}, {1, 1, -1}},
-                                      {{0, 2, 3, 1}, {0, 1, 5, 4}, {2, 4, 5, 3}, {0, 4, 2}, {1, 3, 5}},
-                                      "roof");
+  const Shape inverted = polyhedron_shape(
+      {{-1, 0, 0}, {1, 0, 0}, {-1, -1, 1}, {1, -1, 1}, {-1, 1, 1}, {1, 1, 1}},
+      {{0, 1, 3, 2}, {0, 4, 5, 1}, {2, 3, 5, 4}, {0, 2, 4}, {1, 5, 3}}, "inverted roof");
+  const Shape roof =
+      polyhedron_shape({{0, -1, 0}, {0, 1, 0}, {-1, -1, -1}, {-1, 1, -1}, {1, -1, -1}, {1, 1, -1}},
+                       {{0, 2, 3, 1}, {0, 1, 5, 4}, {2, 4, 5, 3}, {0, 4, 2}, {1, 3, 5}}, "roof");
   cs = with_env(spatial(inverted), roof);
   ASSERT_EQ(cs.size(), 1u);
   EXPECT_EQ(cs[0].kind, "edge-edge");
   EXPECT_EQ(cs[0].point, P({0, 0, 0}));
   EXPECT_EQ(cs[0].normals, std::vector<Point>{P({0, 0, -1})});
   // an edge of a prism lying on the table: the edge-face patch's two ends
-  const Shape prism = polyhedron_shape({{-1, 0, 0}, {1, 0, 0}, {-1, -1, 1}, {1, -1, 1}, {-1, 1, 1}, {1, 1, 1}},
-                                       {{0, 1, 3, 2}, {0, 4, 5, 1}, {2, 3, 5, 4}, {0, 2, 4}, {1, 5, 3}},
-                                       "prism");
+  const Shape prism =
+      polyhedron_shape({{-1, 0, 0}, {1, 0, 0}, {-1, -1, 1}, {1, -1, 1}, {-1, 1, 1}, {1, 1, 1}},
+                       {{0, 1, 3, 2}, {0, 4, 5, 1}, {2, 3, 5, 4}, {0, 2, 4}, {1, 5, 3}}, "prism");
   cs = with_env(spatial(prism), table);
   ASSERT_EQ(cs.size(), 2u);
   EXPECT_EQ(sorted({cs[0].point, cs[1].point}), sorted({P({-1, 0, 0}), P({1, 0, 0})}));
@@ -234,7 +253,8 @@ TEST(DerivedEqualsHandWritten, Fig5AsItsPolygonAndFourPoints) {
   hand.space = Space::planar;
   hand.contacts = {point_contact(Point2{1, 1}, Point2{0, 1}),
                    edge_contact(Point2{-2, 0}, {{-1, 1}, {-1, -1}}, Combine::any),
-                   point_contact(Point2{0, -1}, Point2{0, -1}), point_contact(Point2{2, -1}, Point2{0, -1})};
+                   point_contact(Point2{0, -1}, Point2{0, -1}),
+                   point_contact(Point2{2, -1}, Point2{0, -1})};
   const Scene derived = scene_of(planar_fingers({{-2, 0}, {-1, 1}, {3, 1}, {3, -1}, {-1, -1}},
                                                 {{1, 1}, {-2, 0}, {0, -1}, {2, -1}}));
   expect_same_cones(derived, hand);
@@ -250,7 +270,8 @@ TEST(DerivedEqualsHandWritten, BlockInAConcaveCornerAndABoxOnATable) {
   Scene hand;
   hand.space = Space::planar;
   hand.contacts = {edge_contact(Point2{0, 0}, {{-1, 0}, {0, -1}}, Combine::all),
-                   point_contact(Point2{2, 0}, Point2{0, -1}), point_contact(Point2{0, 1}, Point2{-1, 0})};
+                   point_contact(Point2{2, 0}, Point2{0, -1}),
+                   point_contact(Point2{0, 1}, Point2{-1, 0})};
   Geometry g = planar(box_shape(Point2{0, 0}, Point2{2, 1}, "block"));
   g.environment = {polygon_shape({{-2, -1}, {4, -1}, {4, 0}, {0, 0}, {0, 2}, {-2, 2}}, "step")};
   expect_same_cones(scene_of(g), hand);

@@ -30,9 +30,10 @@ Pose spatial_motion() {
   const Rational s(1, a * a + b * b + c * c + d * d);
   Pose p;
   p.translation = {Rational(1, 2), Rational(-3), Rational(5, 7)};
-  p.rotation = {Point{s * (a * a + b * b - c * c - d * d), s * 2 * (b * c - a * d), s * 2 * (b * d + a * c)},
-                Point{s * 2 * (b * c + a * d), s * (a * a - b * b + c * c - d * d), s * 2 * (c * d - a * b)},
-                Point{s * 2 * (b * d - a * c), s * 2 * (c * d + a * b), s * (a * a - b * b - c * c + d * d)}};
+  p.rotation = {
+      Point{s * (a * a + b * b - c * c - d * d), s * 2 * (b * c - a * d), s * 2 * (b * d + a * c)},
+      Point{s * 2 * (b * c + a * d), s * (a * a - b * b + c * c - d * d), s * 2 * (c * d - a * b)},
+      Point{s * 2 * (b * d - a * c), s * 2 * (c * d + a * b), s * (a * a - b * b - c * c + d * d)}};
   return p;
 }
 
@@ -56,7 +57,8 @@ Vector adjoint(const Pose& pose, const Vector& dq) {
     const Point v = rotate(pose, {q[0], q[1], q[2]});
     const Point w = rotate(pose, {q[3], q[4], q[5]});
     const Point& t = pose.translation;
-    const Point txw = {t[1] * w[2] - t[2] * w[1], t[2] * w[0] - t[0] * w[2], t[0] * w[1] - t[1] * w[0]};
+    const Point txw = {t[1] * w[2] - t[2] * w[1], t[2] * w[0] - t[0] * w[2],
+                       t[0] * w[1] - t[1] * w[0]};
     out = {v[0] + txw[0], v[1] + txw[1], v[2] + txw[2], w[0], w[1], w[2]};
   }
   return primitive_integer_vector(out);
@@ -76,8 +78,10 @@ void expect_invariant(const Geometry& g, const Pose& pose) {
     for (const Vector& l : piece.cone.span().lines) mapped.lines.push_back(adjoint(pose, l));
     const Cone image = Cone::from_span(mapped);
     bool found = false;
-    for (const auto& other : b.displacement_set.pieces) found = found || equals(image, other.cone).equal;
-    EXPECT_TRUE(found) << "a piece of A, moved by the adjoint, is not a piece of the moved scene's A";
+    for (const auto& other : b.displacement_set.pieces)
+      found = found || equals(image, other.cone).equal;
+    EXPECT_TRUE(found)
+        << "a piece of A, moved by the adjoint, is not a piece of the moved scene's A";
   }
 }
 
@@ -93,13 +97,19 @@ TEST(Invariance, PlanarScenes) {
   Geometry peg;
   peg.space = Space::planar;
   peg.object = box_shape(Point2{-1, 0}, Point2{1, 3}, "peg");
-  expect_invariant(with_env(peg, {polygon_shape({{-3, -1}, {3, -1}, {3, 2}, {1, 2}, {1, 0}, {-1, 0}, {-1, 2}, {-3, 2}}, "slot")}),
-                   planar_motion());
+  expect_invariant(
+      with_env(peg, {polygon_shape(
+                        {{-3, -1}, {3, -1}, {3, 2}, {1, 2}, {1, 0}, {-1, 0}, {-1, 2}, {-3, 2}},
+                        "slot")}),
+      planar_motion());
   Geometry dovetail;
   dovetail.space = Space::planar;
   dovetail.object = polygon_shape({{-2, 0}, {2, 0}, {1, 2}, {-1, 2}}, "dovetail");
-  expect_invariant(with_env(dovetail, {polygon_shape({{-4, -1}, {4, -1}, {4, 2}, {1, 2}, {2, 0}, {-2, 0}, {-1, 2}, {-4, 2}}, "slot")}),
-                   planar_motion());
+  expect_invariant(
+      with_env(dovetail, {polygon_shape(
+                             {{-4, -1}, {4, -1}, {4, 2}, {1, 2}, {2, 0}, {-2, 0}, {-1, 2}, {-4, 2}},
+                             "slot")}),
+      planar_motion());
 }
 
 TEST(Invariance, SpatialScenes) {
@@ -120,8 +130,10 @@ TEST(Invariance, SpatialScenes) {
   peg.object = mesh("peg.obj");
   expect_invariant(with_env(peg, {mesh("hole.obj")}), spatial_motion());
   const Shape cube = box_shape(Point3{0, 0, 0}, Point3{2, 2, 2}, "cube");
-  expect_invariant(spatial_fingers(cube, {{1, 1, 0}, {2, 1, 1}, {1, 2, 2}, {0, 0, 1}, {2, 2, 2}, {1, 0, 1}, {0, 1, 2}}),
-                   spatial_motion());
+  expect_invariant(
+      spatial_fingers(
+          cube, {{1, 1, 0}, {2, 1, 1}, {1, 2, 2}, {0, 0, 1}, {2, 2, 2}, {1, 0, 1}, {0, 1, 2}}),
+      spatial_motion());
 }
 
 }  // namespace

@@ -37,7 +37,8 @@ std::vector<Contact> peg_contacts(const std::string& peg_file) {
 bool same(const std::vector<Contact>& a, const std::vector<Contact>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i)
-    if (a[i].point != b[i].point || a[i].normals != b[i].normals || a[i].kind != b[i].kind) return false;
+    if (a[i].point != b[i].point || a[i].normals != b[i].normals || a[i].kind != b[i].kind)
+      return false;
   return true;
 }
 

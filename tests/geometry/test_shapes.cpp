@@ -40,15 +40,22 @@ TEST(Polygon, ClockwiseInputIsTurnedCounterClockwiseAndStraightVerticesDropped) 
 }
 
 TEST(Polygon, FaultsNameTheVertices) {
-  EXPECT_EQ(error_of([] { make_polygon({P({0, 0}), P({1, 1})}, "obj"); }),
+  EXPECT_EQ(error_of([] {
+              make_polygon({P({0, 0}), P({1, 1})}, "obj");
+            }),
             "obj: a polygon needs at least 3 vertices, got 2");
-  EXPECT_EQ(error_of([] { make_polygon({P({0, 0}), P({1, 0}), P({0, 0}), P({0, 1})}, "obj"); }),
+  EXPECT_EQ(error_of([] {
+              make_polygon({P({0, 0}), P({1, 0}), P({0, 0}), P({0, 1})}, "obj");
+            }),
             "obj: vertices 0 and 2 are the same point (0, 0)");
-  EXPECT_EQ(error_of([] { make_polygon({P({0, 0}), P({2, 2}), P({2, 0}), P({0, 2})}, "obj"); }),
+  EXPECT_EQ(error_of([] {
+              make_polygon({P({0, 0}), P({2, 2}), P({2, 0}), P({0, 2})}, "obj");
+            }),
             "obj: edges 0 and 2 meet at (1, 1) (the polygon is not simple)");
   // a spike that folds back along itself
-  EXPECT_NE(error_of([] { make_polygon({P({0, 0}), P({2, 0}), P({1, 0}), P({0, 1})}, "obj"); })
-                .find("not simple"),
+  EXPECT_NE(error_of([] {
+              make_polygon({P({0, 0}), P({2, 0}), P({1, 0}), P({0, 1})}, "obj");
+            }).find("not simple"),
             std::string::npos);
 }
 
@@ -60,7 +67,8 @@ TEST(Polyhedron, TriangulatedBoxMergesIntoSixOutwardFaces) {
   for (std::size_t t = 0; t < b.triangles.size(); ++t) {
     const Point& n = b.face_normals[b.face_of[t]];
     const Point& v = b.vertices[b.triangles[t][0]];
-    const Rational s = n[0] * (v[0] - 1) + n[1] * (v[1] - Rational(1, 2)) + n[2] * (v[2] - Rational(1, 2));
+    const Rational s =
+        n[0] * (v[0] - 1) + n[1] * (v[1] - Rational(1, 2)) + n[2] * (v[2] - Rational(1, 2));
     EXPECT_GT(s, 0);
   }
 }
@@ -85,13 +93,21 @@ TEST(Polyhedron, InwardTetrahedronIsTurnedOutward) {
 
 TEST(Polyhedron, FaultsNameFaceAndEdge) {
   const std::vector<Point> v = {P({0, 0, 0}), P({1, 0, 0}), P({0, 1, 0}), P({0, 0, 1})};
-  EXPECT_EQ(error_of([&] { make_polyhedron(v, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}, {0, 1, 2}}, "m"); }),
+  EXPECT_EQ(error_of([&] {
+              make_polyhedron(v, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}, {0, 1, 2}}, "m");
+            }),
             "m: edge 0-1 is shared by 3 faces (0, 1, 4): the surface is not manifold");
-  EXPECT_EQ(error_of([&] { make_polyhedron(v, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 3, 2}}, "m"); }),
+  EXPECT_EQ(error_of([&] {
+              make_polyhedron(v, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 3, 2}}, "m");
+            }),
             "m: faces 0 and 3 run edge 1-2 the same way: the surface is not consistently oriented");
-  EXPECT_EQ(error_of([&] { make_polyhedron(v, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 0}}, "m"); }).substr(0, 30),
+  EXPECT_EQ(error_of([&] {
+              make_polyhedron(v, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 0}}, "m");
+            }).substr(0, 30),
             "m: edge 0-1 is shared by 3 fac");
-  EXPECT_EQ(error_of([&] { make_polyhedron(v, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 7}}, "m"); }),
+  EXPECT_EQ(error_of([&] {
+              make_polyhedron(v, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 7}}, "m");
+            }),
             "m: face 3: vertex index 7 is out of range (there are 4 vertices)");
 }
 
@@ -102,20 +118,24 @@ TEST(Pose, RationalRotationIsAcceptedAndReflectionRefused) {
     p.rotation = {std::move(r0), std::move(r1)};
     return p;
   };
-  const Pose pose = pose_of(P({1, 2}), {Rational(3, 5), Rational(-4, 5)}, {Rational(4, 5), Rational(3, 5)});
+  const Pose pose =
+      pose_of(P({1, 2}), {Rational(3, 5), Rational(-4, 5)}, {Rational(4, 5), Rational(3, 5)});
   EXPECT_NO_THROW(check_pose(pose, 2, "pose"));
   EXPECT_EQ(apply_pose(pose, P({5, 0})), P({4, 6}));
-  const Pose mirror = pose_of(P({0, 0}), {Rational(3, 5), Rational(4, 5)}, {Rational(4, 5), Rational(-3, 5)});
+  const Pose mirror =
+      pose_of(P({0, 0}), {Rational(3, 5), Rational(4, 5)}, {Rational(4, 5), Rational(-3, 5)});
   EXPECT_EQ(error_of([&] { check_pose(mirror, 2, "pose"); }),
             "pose.rotation: determinant -1, not 1: a reflection is not a rigid motion");
   const Pose shear = pose_of(P({0, 0}), {Rational(1), Rational(1)}, {Rational(0), Rational(1)});
   EXPECT_EQ(error_of([&] { check_pose(shear, 2, "pose"); }),
-            "pose.rotation: not a rotation: row 0 . row 0 = 2, not 1 (the matrix must be exactly orthogonal)");
+            "pose.rotation: not a rotation: row 0 . row 0 = 2, not 1 (the matrix must be exactly "
+            "orthogonal)");
 }
 
 TEST(Locate, PolygonConvexAndReflexVertices) {
   // an L: reflex vertex at (1, 1)
-  const Polygon l = make_polygon({P({0, 0}), P({2, 0}), P({2, 1}), P({1, 1}), P({1, 2}), P({0, 2})}, "L");
+  const Polygon l =
+      make_polygon({P({0, 0}), P({2, 0}), P({2, 1}), P({1, 1}), P({1, 2}), P({0, 2})}, "L");
   const Local reflex = locate(l, P({1, 1}));
   EXPECT_EQ(reflex.where, Local::Where::vertex);
   EXPECT_TRUE(reflex.concave);

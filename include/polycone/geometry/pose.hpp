@@ -8,8 +8,8 @@
 namespace polycone::geometry {
 
 struct Pose {
-  Point translation;             ///< t: 2 or 3 numbers
-  std::vector<Point> rotation;   ///< R, rows; empty: the identity
+  Point translation;            ///< t: 2 or 3 numbers
+  std::vector<Point> rotation;  ///< R, rows; empty: the identity
 };
 
 /// Checks sizes (dim = 2 or 3) and that R^T R = I and det R = 1, exactly.
