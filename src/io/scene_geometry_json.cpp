@@ -1,5 +1,6 @@
 #include <filesystem>
 #include <optional>
+#include <variant>
 
 #include "polycone/geometry/polygon.hpp"
 #include "polycone/geometry/polyhedron.hpp"
@@ -54,9 +55,21 @@ geometry::Pose read_pose(const Reader& r, const JsonValue& v, const std::string&
   return pose;
 }
 
+// 1e-9 of the shape's bounding-box diagonal (CONVENTIONS.md 5's default for meshes).
+Rational default_tolerance_of(const geometry::Shape& shape) {
+  MeshData box;
+  if (const auto* poly = std::get_if<geometry::Polygon>(&shape.body)) {
+    for (const auto& v : poly->vertices) box.vertices.push_back({v[0], v[1], Rational(0)});
+  } else {
+    box.vertices = std::get<geometry::Polyhedron>(shape.body).vertices;
+  }
+  return default_mesh_tolerance(box);
+}
+
 geometry::Shape read_shape(const Reader& r, const JsonValue& v, const std::string& path,
                            Space space, const std::string& base_dir, Rational& mesh_tolerance,
-                           const std::optional<Rational>& tolerance) {
+                           const std::optional<Rational>& tolerance,
+                           const std::optional<Rational>& object_default) {
   r.expect(v, Kind::object, path,
            "a shape (an object with \"polygon\", \"box\", \"polyhedron\" or \"mesh\")");
   r.check_keys(v, {"name", "polygon", "box", "polyhedron", "mesh", "pose"}, path);
@@ -123,7 +136,11 @@ geometry::Shape read_shape(const Reader& r, const JsonValue& v, const std::strin
     } catch (const InputError& e) {
       r.fail(at, e.what());
     }
-    const Rational t = tolerance ? *tolerance : default_mesh_tolerance(mesh);
+    // The default: 1e-9 of the object's bounding-box diagonal (of this mesh's, for the
+    // object itself, or when the object is not read yet).
+    const Rational t = tolerance         ? *tolerance
+                       : object_default ? *object_default
+                                        : default_mesh_tolerance(mesh);
     snap_to_grid(mesh, t > 0 ? snap_step(t) : Rational(0));
     if (t > mesh_tolerance) mesh_tolerance = t;
     shape.body = geometry::make_polyhedron(mesh.vertices, mesh.faces, where + ": " + shown);
@@ -146,12 +163,15 @@ geometry::Geometry read_geometry(const Reader& r, const JsonValue& root, Space s
   }
   Rational mesh_tolerance = 0;
   if (const JsonValue* o = Reader::find(root, "object"))
-    g.object = read_shape(r, *o, "object", space, base_dir, mesh_tolerance, tolerance);
+    g.object = read_shape(r, *o, "object", space, base_dir, mesh_tolerance, tolerance, {});
+  // The environment's meshes snap to the grid the object's size sets.
+  std::optional<Rational> object_default;
+  if (g.object) object_default = default_tolerance_of(*g.object);
   if (const JsonValue* env = Reader::find(root, "environment")) {
     r.expect(*env, Kind::array, "environment", "an array of shapes");
     for (std::size_t i = 0; i < env->items.size(); ++i)
       g.environment.push_back(read_shape(r, env->items[i], "environment[" + std::to_string(i) + "]",
-                                         space, base_dir, mesh_tolerance, tolerance));
+                                         space, base_dir, mesh_tolerance, tolerance, object_default));
   }
   if (const JsonValue* fs = Reader::find(root, "fingers")) {
     r.expect(*fs, Kind::array, "fingers", "an array of fingers");
