@@ -105,6 +105,28 @@ Polyhedron make_polyhedron(const std::vector<Point>& vertices,
                       " run edge " + edge_name(a, b) +
                       " the same way: the surface is not consistently oriented");
   }
+  // Each vertex's triangles form one fan: walking across edges around it reaches them all
+  // (two sheets that share only a vertex are not a manifold surface).
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> run_by;  // (a, b) -> triangle
+  std::map<std::size_t, std::vector<std::size_t>> around;              // vertex -> triangles
+  for (std::size_t t = 0; t < p.triangles.size(); ++t)
+    for (std::size_t e = 0; e < 3; ++e) {
+      run_by[{p.triangles[t][e], p.triangles[t][(e + 1) % 3]}] = t;
+      around[p.triangles[t][e]].push_back(t);
+    }
+  for (const auto& [v, ts] : around) {
+    std::size_t t = ts[0], seen = 0;
+    do {
+      const auto& tr = p.triangles[t];
+      const std::size_t at = tr[0] == v ? 0 : tr[1] == v ? 1 : 2;
+      const std::size_t before = tr[(at + 2) % 3];  // t runs before -> v
+      t = run_by.at({v, before});
+      ++seen;
+    } while (t != ts[0] && seen <= ts.size());
+    if (seen != ts.size())
+      fail(where, "vertex " + std::to_string(v) +
+                      " joins separate sheets of the surface: the surface is not manifold");
+  }
   // Six times the signed volume; turn the surface outward.
   Rational volume = 0;
   for (const auto& t : p.triangles)

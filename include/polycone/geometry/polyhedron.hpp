@@ -19,7 +19,8 @@ namespace polycone::geometry {
 ///   degenerate, non-planar or non-convex face; "where: edge 2-5 belongs to face 3 only:
 ///   the surface is not closed"; "where: edge 2-5 is shared by 3 faces (1, 4, 7): the
 ///   surface is not manifold"; "where: faces 1 and 4 run edge 2-5 the same way: the
-///   surface is not consistently oriented"; "where: the surface encloses no volume".
+///   surface is not consistently oriented"; "where: vertex 0 joins separate sheets of the
+///   surface: the surface is not manifold"; "where: the surface encloses no volume".
 Polyhedron make_polyhedron(const std::vector<Point>& vertices,
                            const std::vector<std::vector<std::size_t>>& faces,
                            const std::string& where);
