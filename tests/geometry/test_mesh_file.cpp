@@ -1,11 +1,13 @@
 // Mesh files: OBJ, binary and ASCII STL and OFF of one part give the same contacts; floats
 // are read as their shortest decimals and snapped to the tolerance's grid.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "polycone/errors.hpp"
 #include "polycone/geometry/contacts.hpp"
@@ -53,7 +55,10 @@ TEST(MeshFile, EveryFormatGivesTheSameContacts) {
 }
 
 TEST(MeshFile, BinaryStlFloatsAreTheirShortestDecimals) {
-  const std::string path = (std::filesystem::temp_directory_path() / "polycone_tri.stl").string();
+  // unique per process: another build may run the same test at the same time
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("polycone_tri_" + std::to_string(::getpid()) + ".stl"))
+                               .string();
   {
     std::ofstream out(path, std::ios::binary);
     out << std::string(80, ' ');
