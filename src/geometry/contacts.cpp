@@ -114,19 +114,18 @@ void resolve(Collector& out, const Point& x, const Local& a, const Local& b, con
     throw InputError((a.saddle ? labels.object : labels.other) + " has a saddle vertex at " +
                      shown(x) + " (neither convex nor concave), where it touches " +
                      (a.saddle ? labels.other : labels.object) + ": not supported");
-  if (a.where == Local::Where::face) return out.add_single(x, a.pieces[0][0], "face");
-  if (b.where == Local::Where::face)
-    return out.add_single(x, negated(b.pieces[0][0]), "vertex-face");
-  const bool edges = a.where == Local::Where::edge && b.where == Local::Where::edge;
-  const std::string kind = edges ? "edge-edge" : "vertex-vertex";
+  // Each pair of convex pieces must be separated by a plane: the normals that separate
+  // them are the extreme rays of cone(P's normals) n cone(-Q's normals); none means the
+  // interiors meet here (a vertex on a face, say, with the body's edges going into it).
   const std::size_t dim = x.size();
+  std::vector<std::vector<Point>> separating;
   for (const auto& p : a.pieces)
     for (const auto& q : b.pieces) {
       SpanForm sp{dim, {}, {}}, sq{dim, {}, {}};
       for (const Point& n : p) sp.rays.push_back(integer_vector(n));
       for (const Point& n : q) sq.rays.push_back(integer_vector(negated(n)));
-      const Cone separating = intersection(Cone::from_span(sp), Cone::from_span(sq));
-      const SpanForm& s = separating.span();
+      const Cone cone = intersection(Cone::from_span(sp), Cone::from_span(sq));
+      const SpanForm& s = cone.span();
       if (s.rays.empty() || !s.lines.empty())
         overlap(labels, "their interiors meet at " + shown(x) + " (no plane separates them there)");
       std::vector<Point> normals;
@@ -135,11 +134,20 @@ void resolve(Collector& out, const Point& x, const Local& a, const Local& b, con
         for (const Integer& v : r) n.emplace_back(v);
         normals.push_back(n);
       }
-      if (normals.size() == 1)
-        out.add_single(x, normals[0], a.concave ? finger_kind(a) : kind);
-      else
-        out.add_any(x, normals, kind);
+      separating.push_back(normals);
     }
+  // On a face of either body, that face's plane separates them: one inequality.
+  if (a.where == Local::Where::face) return out.add_single(x, a.pieces[0][0], "face");
+  if (b.where == Local::Where::face)
+    return out.add_single(x, negated(b.pieces[0][0]), "vertex-face");
+  const bool edges = a.where == Local::Where::edge && b.where == Local::Where::edge;
+  const std::string kind = edges ? "edge-edge" : "vertex-vertex";
+  for (const auto& normals : separating) {
+    if (normals.size() == 1)
+      out.add_single(x, normals[0], a.concave ? finger_kind(a) : kind);
+    else
+      out.add_any(x, normals, kind);
+  }
 }
 
 }  // namespace detail

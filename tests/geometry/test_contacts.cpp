@@ -234,6 +234,14 @@ TEST(Environment, OverlapIsAnErrorNamingTheShapeAndTheDepth) {
   }
 }
 
+TEST(Environment, CornersOnTheEdgesOfABodyAroundThemOverlap) {
+  // the square's corners lie on the diamond's edges, and its interior inside the diamond:
+  // no vertex is strictly inside and no edges cross, but no plane separates them at a corner
+  Geometry g = planar(box_shape(Point2{0, 0}, Point2{2, 2}, "square"));
+  g.environment = {polygon_shape({{1, -1}, {3, 1}, {1, 3}, {-1, 1}}, "diamond")};
+  EXPECT_THROW(derive_contacts(g), InputError);
+}
+
 // The analysis' displacement set of each scene, compared piece by piece as cones.
 void expect_same_cones(const Scene& a, const Scene& b) {
   const Analysis x = analyze(a), y = analyze(b);
