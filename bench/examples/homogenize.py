@@ -24,7 +24,15 @@ def main(src, dst):
         i += 1
     m, n, kind = lines[i + 1].split()[:3]
     m, n = int(m), int(n)
-    rows = [lines[i + 2 + k].split() for k in range(m)]
+    # a row may span several lines (cddlib's kkd examples): read numbers up to 'end'
+    tokens = []
+    for s in lines[i + 2:]:
+        if s.strip() == 'end':
+            break
+        tokens.extend(s.split())
+    if len(tokens) < m * n:
+        raise ValueError('%s: %d numbers for %d rows of %d' % (src, len(tokens), m, n))
+    rows = [tokens[k * n:(k + 1) * n] for k in range(m)]
     out = []
     for r in rows:
         if rep == 'H':

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The cdd example files as yardstick instances: each .ine / .ext of the given folders,
-homogenized (homogenize.py) into OUT, with the manifest.tsv the shared yardstick's runner
+homogenized (homogenize.py) into OUT (integer files only:
+the peers' drivers read integers), with the manifest.tsv the shared yardstick's runner
 reads (expected counts '-': none is known in closed form; the runner's consensus column
 compares the tools).
 
@@ -23,6 +24,15 @@ def rows_and_cols(path):
     raise ValueError(path + ': no begin line')
 
 
+def number_type(path):
+    lines = open(path).read().splitlines()
+    for i, s in enumerate(lines):
+        if s.strip() == 'begin':
+            t = lines[i + 1].split()
+            return t[2] if len(t) > 2 else '?'
+    return '?'
+
+
 def main(out, dirs, prefix='cdd_'):
     os.makedirs(out, exist_ok=True)
     rows = []
@@ -35,6 +45,9 @@ def main(out, dirs, prefix='cdd_'):
             if any(r[0] == base for r in rows):  # the same name in another folder
                 base += '_' + os.path.basename(os.path.normpath(d)).replace('-', '_')
             dst = os.path.join(out, base + name[-4:])
+            if number_type(src) != 'integer':  # the peers' readers take integers only
+                print('skipped', src, '(not integer)', file=sys.stderr)
+                continue
             try:
                 homogenize.main(src, dst)
                 m, n = rows_and_cols(dst)
