@@ -371,11 +371,18 @@ class DoubleDescription {
     if (base + pairs_.size() > max_rays_) throw_limit(base + pairs_.size());
   }
 
-  // Several words per zero set: the same with the words' loop inlined (compiled twice too).
-  [[gnu::always_inline]] inline void find_pairs_body(long need, std::size_t base) {
-    std::uint64_t* common = common_.data();
+  // Several words per zero set: the same with the words' loop inlined (compiled twice too),
+  // over the plus rays plus_[begin..end), into `pairs` and `commons`. Serial: into the
+  // step's own pairs, building the column index on first use (use_index); else a chunk of
+  // find_pairs_parallel, whose index is built before the threads only read it.
+  template <bool Serial>
+  [[gnu::always_inline]] inline void scan_plus_body(
+      std::size_t begin, std::size_t end, long need, std::size_t base,
+      std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs,
+      std::vector<std::uint64_t>& commons, std::uint64_t* common) {
     const std::size_t words = words_;
-    for (auto p : plus_) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::size_t p = plus_[k];
       check_time_limit("the conversion");  // one step can be long: check per ray
       const std::uint64_t* zp = zset(p);
       long pop_p = 0;
@@ -395,14 +402,23 @@ class DoubleDescription {
           for (std::size_t w = 0; w < words; ++w) pop_m += __builtin_popcountll(zm[w]);
           simple = pop_m == simple_;
         }
-        if (simple || (use_index(), adjacent(common, p, m))) note_pair(p, m, common, base);
+        if constexpr (Serial) {
+          if (!simple) use_index();
+        }
+        if (simple || adjacent(common, p, m)) {
+          pairs.emplace_back(static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(m));
+          commons.insert(commons.end(), common, common + words);
+          if (base + pairs.size() > max_rays_) throw_limit(base + pairs.size());
+        }
       }
     }
   }
   __attribute__((target("popcnt"))) void find_pairs_popcnt(long need, std::size_t base) {
-    find_pairs_body(need, base);
+    scan_plus_body<true>(0, plus_.size(), need, base, pairs_, commons_, common_.data());
   }
-  void find_pairs(long need, std::size_t base) { find_pairs_body(need, base); }
+  void find_pairs(long need, std::size_t base) {
+    scan_plus_body<true>(0, plus_.size(), need, base, pairs_, commons_, common_.data());
+  }
 
   // The brute-force search split over threads (ConversionOptions::threads): the plus rays
   // in contiguous chunks, one per thread, each into its own pairs; the chunks' pairs are
@@ -416,44 +432,16 @@ class DoubleDescription {
     std::exception_ptr error;
   };
 
-  [[gnu::always_inline]] inline void scan_chunk_body(std::size_t begin, std::size_t end, long need,
-                                                     PairChunk& out) const {
-    const std::size_t words = words_;
-    std::vector<std::uint64_t> common(words);
-    for (std::size_t k = begin; k < end; ++k) {
-      const std::size_t p = plus_[k];
-      check_time_limit("the conversion");
-      const std::uint64_t* zp = zset(p);
-      long pop_p = 0;
-      for (std::size_t w = 0; w < words; ++w) pop_p += __builtin_popcountll(zp[w]);
-      const bool p_simple = pop_p == simple_;
-      for (auto m : minus_) {
-        const std::uint64_t* zm = zset(m);
-        long pop = 0;
-        for (std::size_t w = 0; w < words; ++w) {
-          common[w] = zp[w] & zm[w];
-          pop += __builtin_popcountll(common[w]);
-        }
-        if (pop < need) continue;
-        bool simple = p_simple;
-        if (!simple) {
-          long pop_m = 0;
-          for (std::size_t w = 0; w < words; ++w) pop_m += __builtin_popcountll(zm[w]);
-          simple = pop_m == simple_;
-        }
-        if (simple || adjacent(common.data(), p, m)) {
-          out.pairs.emplace_back(static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(m));
-          out.commons.insert(out.commons.end(), common.begin(), common.end());
-        }
-      }
-    }
-  }
   __attribute__((target("popcnt"))) void scan_chunk_popcnt(std::size_t begin, std::size_t end,
-                                                           long need, PairChunk& out) const {
-    scan_chunk_body(begin, end, need, out);
+                                                           long need, std::size_t base,
+                                                           PairChunk& out) {
+    std::vector<std::uint64_t> common(words_);
+    scan_plus_body<false>(begin, end, need, base, out.pairs, out.commons, common.data());
   }
-  void scan_chunk(std::size_t begin, std::size_t end, long need, PairChunk& out) const {
-    scan_chunk_body(begin, end, need, out);
+  void scan_chunk(std::size_t begin, std::size_t end, long need, std::size_t base,
+                  PairChunk& out) {
+    std::vector<std::uint64_t> common(words_);
+    scan_plus_body<false>(begin, end, need, base, out.pairs, out.commons, common.data());
   }
 
   void find_pairs_parallel(long need, std::size_t base) {
@@ -465,9 +453,9 @@ class DoubleDescription {
       try {
         const std::size_t begin = c * plus_.size() / t, end = (c + 1) * plus_.size() / t;
         if (popcnt)
-          scan_chunk_popcnt(begin, end, need, chunks[c]);
+          scan_chunk_popcnt(begin, end, need, base, chunks[c]);
         else
-          scan_chunk(begin, end, need, chunks[c]);
+          scan_chunk(begin, end, need, base, chunks[c]);
       } catch (...) {
         chunks[c].error = std::current_exception();
       }
