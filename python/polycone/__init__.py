@@ -136,6 +136,8 @@ def convert(
     float: bool = False,
     max_rays: int = 1_000_000,
     rationalize: Any = None,
+    method: str = "auto",
+    threads: int = 1,
 ) -> CddMatrix:
     """The other representation of a cdd matrix (H -> V or V -> H), minimal and canonical:
     what ``polycone convert`` writes (``convert(path).to_string()`` is the CLI's output).
@@ -143,10 +145,15 @@ def convert(
     matrix: a CddMatrix or the path of a cdd file. Polytopes and polyhedra are converted
     through homogenization, as cddlib does. float=True computes in doubles (the CLI's
     --float), exact otherwise. Raises LimitError past max_rays rays at a step.
+    method="auto" lets exact LPs answer first where they pay (the cone {0}, rows proved
+    redundant), "dd" runs the double description alone; threads splits a large step's
+    adjacency tests. The CLI's --method and --threads: the answer is the same for each.
     """
     if not isinstance(matrix, CddMatrix):
         matrix = read_cdd_matrix(matrix)
-    return _polycone._convert(matrix, float, max_rays, rationalize)
+    if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
+        raise InputError("threads: expected a positive int, got %r" % (threads,))
+    return _polycone._convert(matrix, float, max_rays, rationalize, method, threads)
 
 
 @contextlib.contextmanager

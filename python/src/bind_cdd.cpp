@@ -172,9 +172,16 @@ void bind_cdd(py::module_& m) {
       py::arg("matrix"));
   m.def(
       "_convert",
-      [](py::handle obj, bool use_float, std::size_t max_rays, py::handle rationalize) {
+      [](py::handle obj, bool use_float, std::size_t max_rays, py::handle rationalize,
+         const std::string& method, unsigned threads) {
         const CddMatrix in = from_python(obj, NumberPolicy::from(rationalize));
         if (max_rays == 0) throw InputError("max_rays: expected a positive number of rays, got 0");
+        if (method != "auto" && method != "dd")
+          throw InputError("method: expected 'auto' or 'dd', got '" + method + "'");
+        if (threads == 0 || threads > 256)
+          throw InputError("threads: expected 1 to 256, got " + std::to_string(threads));
+        const ConversionMethod how =
+            method == "dd" ? ConversionMethod::double_description : ConversionMethod::automatic;
         CddMatrix out;
         {
           py::gil_scoped_release release;
@@ -184,16 +191,21 @@ void bind_cdd(py::module_& m) {
             o.max_rays = max_rays;
             ConversionOptions exact;
             exact.max_rays = max_rays;
+            exact.method = how;
+            exact.threads = threads;
             out = convert_float_verified(in, o, exact, nullptr);
           } else {
             ConversionOptions o;
             o.max_rays = max_rays;
+            o.method = how;
+            o.threads = threads;
             out = convert(in, o);
           }
         }
         return to_python(out);
       },
-      py::arg("matrix"), py::arg("use_float"), py::arg("max_rays"), py::arg("rationalize"));
+      py::arg("matrix"), py::arg("use_float"), py::arg("max_rays"), py::arg("rationalize"),
+      py::arg("method") = "auto", py::arg("threads") = 1u);
   m.def(
       "_cone_of_matrix",
       [](py::handle obj, bool homogenize, py::handle rationalize) {

@@ -73,6 +73,18 @@ def test_convert_agrees_with_cli(path, cli):
     # the matrix as read, written back, converts the same
     m = polycone.read_cdd_matrix(path)
     assert polycone.convert(polycone.parse_cdd(m.to_string())).to_string() == cli("convert", path)
+    # every method and thread count: the same answer, as the CLI's
+    assert polycone.convert(path, method="dd", threads=2).to_string() == cli(
+        "convert", path, "--method", "dd", "--threads", "2")
+    assert polycone.convert(path, method="dd").to_string() == cli("convert", path)
+
+
+def test_convert_rejects_bad_method_and_threads():
+    path = CONE_FILES[0]
+    with pytest.raises(polycone.InputError, match="method"):
+        polycone.convert(path, method="rs2")
+    with pytest.raises(polycone.InputError, match="threads"):
+        polycone.convert(path, threads=0)
 
 
 @pytest.mark.parametrize("path", CONE_FILES, ids=lambda p: p.name)
