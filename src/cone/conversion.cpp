@@ -99,20 +99,18 @@ SpanForm convert_rows(const RowsRef& face, const ConversionOptions& options,
   ConversionStats local;
   ConversionStats& st = stats ? *stats : local;
   if (options.method == ConversionMethod::automatic) {
-    if (detail::zero_test_pays(face) && detail::certified_zero_cone(face)) {
+    const detail::Preprocessed pre = detail::preprocess(face);
+    if (pre.zero) {
       st.zero_by_lp = true;
       st.double_description_dim = 0;
       return SpanForm{face.dim, {}, {}};
     }
-    if (detail::redundancy_removal_pays(face)) {
-      const std::vector<std::size_t> kept = detail::irredundant_inequalities(face);
-      if (kept.size() < face.inequalities.size()) {
-        st.redundant_rows_removed = face.inequalities.size() - kept.size();
-        Matrix rows;
-        rows.reserve(kept.size());
-        for (std::size_t i : kept) rows.push_back(face.inequalities[i]);
-        return convert_exact(RowsRef{face.dim, rows, face.equalities}, options, st);
-      }
+    if (pre.kept) {
+      st.redundant_rows_removed = face.inequalities.size() - pre.kept->size();
+      Matrix rows;
+      rows.reserve(pre.kept->size());
+      for (std::size_t i : *pre.kept) rows.push_back(face.inequalities[i]);
+      return convert_exact(RowsRef{face.dim, rows, face.equalities}, options, st);
     }
   }
   return convert_exact(face, options, st);

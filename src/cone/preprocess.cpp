@@ -4,18 +4,17 @@
 #include "polycone/lp/cone_membership.hpp"
 
 namespace polycone::detail {
+namespace {
 
 // the time limit's message: these LPs are part of the conversion
 constexpr const char* kTask = "the conversion";
 
-bool certified_zero_cone(const RowsRef& f) {
+bool certified_zero_cone(const RowsRef& f, const lp::ConeMembership& cone) {
   const std::size_t d = f.dim;
   if (d == 0) return true;
-  if (f.inequalities.empty()) return false;  // then the cone is a linear space: the DD is quick
   Vector target(d, Integer(0));
   for (const auto& a : f.inequalities)
     for (std::size_t j = 0; j < d; ++j) target[j] -= a[j];
-  lp::ConeMembership cone(d, f.inequalities, f.equalities, kTask);
   bool spans = false;
   if (!cone.certify_member(target, &spans)) return false;
   if (spans) return true;
@@ -24,8 +23,24 @@ bool certified_zero_cone(const RowsRef& f) {
   return rank(std::move(all), d) == d;
 }
 
-std::vector<std::size_t> irredundant_inequalities(const RowsRef& f) {
-  lp::ConeMembership cone(f.dim, f.inequalities, f.equalities, kTask);
+// A sample of 16 rows, evenly spaced, of which at least 4 look redundant (an estimate
+// only: what is dropped is proved). On cones whose rows are all facets (cyclic_d6_n020:
+// 800 rows in R^7) the sample costs about 1% of the conversion, where testing every row
+// would cost 30%.
+bool sample_looks_redundant(const RowsRef& f, lp::ConeMembership& cone) {
+  constexpr std::size_t kSample = 16, kEnough = 4;
+  const std::size_t m = f.inequalities.size();
+  std::size_t redundant = 0;
+  for (std::size_t k = 0; k < kSample; ++k) {
+    const std::size_t i = k * m / kSample;
+    cone.set_active(i, false);
+    redundant += cone.looks_member(f.inequalities[i]);
+    cone.set_active(i, true);
+  }
+  return redundant >= kEnough;
+}
+
+std::vector<std::size_t> irredundant_inequalities(const RowsRef& f, lp::ConeMembership& cone) {
   std::vector<std::size_t> kept;
   for (std::size_t i = 0; i < f.inequalities.size(); ++i) {
     cone.set_active(i, false);
@@ -37,25 +52,25 @@ std::vector<std::size_t> irredundant_inequalities(const RowsRef& f) {
   return kept;
 }
 
-bool zero_test_pays(const RowsRef& f) { return f.inequalities.size() > 2 * f.dim + 2; }
+}  // namespace
 
-// Many rows against the dimension, and a sample of 16 rows, evenly spaced, of which at
-// least 4 look redundant to the float LP (an estimate only: what is dropped is proved).
-// On cones whose rows are all facets (cyclic_d6_n020: 800 rows in R^7) the sample costs
-// about 1% of the conversion, where testing every row would cost 30%.
-bool redundancy_removal_pays(const RowsRef& f) {
-  const std::size_t m = f.inequalities.size();
-  if (f.dim < 5 || m <= 4 * f.dim) return false;
-  constexpr std::size_t kSample = 16, kEnough = 4;
-  lp::ConeMembership cone(f.dim, f.inequalities, f.equalities, kTask);
-  std::size_t redundant = 0;
-  for (std::size_t k = 0; k < kSample; ++k) {
-    const std::size_t i = k * m / kSample;
-    cone.set_active(i, false);
-    redundant += cone.looks_member(f.inequalities[i]);
-    cone.set_active(i, true);
+Preprocessed preprocess(const RowsRef& f) {
+  Preprocessed out;
+  const std::size_t m = f.inequalities.size(), d = f.dim;
+  // (no inequality: the cone is a linear space, which the double description finds quickly)
+  const bool zero_test = m > 2 * d + 2;
+  const bool redundancy = d >= 5 && m > 4 * d;
+  if (!zero_test && !redundancy) return out;
+  lp::ConeMembership cone(d, f.inequalities, f.equalities, kTask);
+  if (zero_test && certified_zero_cone(f, cone)) {
+    out.zero = true;
+    return out;
   }
-  return redundant >= kEnough;
+  if (redundancy && sample_looks_redundant(f, cone)) {
+    std::vector<std::size_t> kept = irredundant_inequalities(f, cone);
+    if (kept.size() < m) out.kept = std::move(kept);
+  }
+  return out;
 }
 
 }  // namespace polycone::detail

@@ -1,20 +1,22 @@
 #include "polycone/lp/simplex.hpp"
 
-#include "inequality_form.hpp"
-
 #include <string>
 
 #include "polycone/errors.hpp"
 #include "polycone/time_limit.hpp"
+#include "standard_form.hpp"
 
 namespace polycone::lp {
-namespace {
 
-Rational dot(const RVector& a, const RVector& b) {
+Rational detail::dot(const RVector& a, const RVector& b) {
   Rational s = 0;
   for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
   return s;
 }
+
+namespace {
+
+using detail::dot;
 
 // The two-phase simplex on a dense tableau [B^-1 M' | B^-1 | B^-1 c'], where M' and c' are
 // M and c with rows negated so that c' >= 0, and the identity block is the artificials'.
@@ -184,7 +186,13 @@ class Tableau {
   RVector cost_;
 };
 
-void check_sizes(const StandardProblem& p) {
+std::size_t num_columns(const StandardProblem& p) {
+  return p.M.empty() ? p.w.size() : p.M[0].size();
+}
+
+}  // namespace
+
+void detail::check_sizes(const StandardProblem& p) {
   const std::size_t n = p.c.size();
   if (p.M.size() != n)
     throw InputError("lp: M has " + std::to_string(p.M.size()) + " rows but c has " +
@@ -196,17 +204,15 @@ void check_sizes(const StandardProblem& p) {
   if (!p.free.empty() && p.free.size() != N) throw InputError("lp: free has the wrong length");
 }
 
-std::size_t num_columns(const StandardProblem& p) {
-  return p.M.empty() ? p.w.size() : p.M[0].size();
-}
-
-}  // namespace
-
-StandardSolution solve(const StandardProblem& in) {
+StandardProblem detail::with_full_costs(const StandardProblem& in) {
   check_sizes(in);
   StandardProblem p = in;
-  const std::size_t N = num_columns(p);
-  if (p.w.empty()) p.w.assign(N, Rational(0));
+  if (p.w.empty()) p.w.assign(num_columns(p), Rational(0));
+  return p;
+}
+
+StandardSolution solve(const StandardProblem& in) {
+  const StandardProblem p = detail::with_full_costs(in);
   Tableau t(p);
   StandardSolution s;
   if (t.phase1() > 0) {
@@ -282,7 +288,7 @@ bool verify(const StandardProblem& p, const StandardSolution& s) {
 // ---- inequality form through its dual ------------------------------------------------------
 namespace {
 
-void check_sizes(const Problem& p) {
+void check_inequality_sizes(const Problem& p) {
   if (p.b.size() != p.A.size()) throw InputError("lp: b and A have different numbers of rows");
   for (std::size_t i = 0; i < p.A.size(); ++i)
     if (p.A[i].size() != p.num_vars)
@@ -308,7 +314,7 @@ StandardProblem dual_of(const Problem& p, const RVector& c) {
 }  // namespace
 
 Solution detail::solve_inequality_form(const Problem& p, const StandardSolver& standard) {
-  check_sizes(p);
+  check_inequality_sizes(p);
   const RVector c = p.c.empty() ? RVector(p.num_vars, Rational(0)) : p.c;
   Solution s;
   const StandardSolution d = standard(dual_of(p, c));

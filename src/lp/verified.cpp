@@ -1,10 +1,11 @@
 #include "polycone/lp/verified.hpp"
 
+#include <optional>
 #include <utility>
 
 #include "float_simplex.hpp"
-#include "inequality_form.hpp"
 #include "polycone/time_limit.hpp"
+#include "standard_form.hpp"
 
 namespace polycone::lp {
 namespace {
@@ -127,13 +128,6 @@ class BasisSystem {
   RMatrix b_;
 };
 
-Rational dot(const RVector& a, const RVector& b) {
-  Rational s = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (a[i] != 0 && b[i] != 0) s += a[i] * b[i];
-  return s;
-}
-
 // The answer the float basis claims, rebuilt exactly; nothing when the basis is singular.
 std::optional<StandardSolution> rebuild(const StandardProblem& p, const ExpandedColumns& cols,
                                         const FloatBasis& fb) {
@@ -165,37 +159,25 @@ std::optional<StandardSolution> rebuild(const StandardProblem& p, const Expanded
   if (!x) return std::nullopt;
   s.status = Status::optimal;
   s.x = std::move(*x);
-  s.value = dot(p.w, s.y);
+  s.value = detail::dot(p.w, s.y);
   return s;
-}
-
-StandardProblem with_full_costs(const StandardProblem& in) {
-  StandardProblem p = in;
-  const std::size_t N = p.M.empty() ? p.w.size() : p.M[0].size();
-  if (p.w.empty()) p.w.assign(N, Rational(0));
-  return p;
 }
 
 }  // namespace
 
 StandardSolution solve_verified(const StandardProblem& in, VerifiedStats* stats) {
-  const StandardProblem p = with_full_costs(in);
-  // sizes: the exact solver checks them (and throws) before anything else is read
-  bool sizes_ok = p.M.size() == p.c.size() && (p.free.empty() || p.free.size() == p.w.size());
-  for (const auto& row : p.M) sizes_ok = sizes_ok && row.size() == p.w.size();
-  if (sizes_ok) {
-    check_time_limit("the linear program");
-    const ExpandedColumns cols = detail::expand(p);
-    const FloatBasis fb = detail::float_simplex(detail::float_problem(p, cols));
-    if (fb.outcome != FloatBasis::Outcome::failed) {
-      if (auto s = rebuild(p, cols, fb); s && verify(p, *s)) {
-        if (stats) stats->float_basis_certified = true;
-        return std::move(*s);
-      }
+  const StandardProblem p = detail::with_full_costs(in);  // throws on bad sizes
+  check_time_limit("the linear program");
+  const ExpandedColumns cols = detail::expand(p);
+  const FloatBasis fb = detail::float_simplex(detail::float_problem(p, cols));
+  if (fb.outcome != FloatBasis::Outcome::failed) {
+    if (auto s = rebuild(p, cols, fb); s && verify(p, *s)) {
+      if (stats) stats->float_basis_certified = true;
+      return std::move(*s);
     }
   }
   if (stats) stats->fell_back = true;
-  return solve(in);
+  return solve(p);
 }
 
 Solution solve_verified(const Problem& p, VerifiedStats* stats) {
@@ -208,32 +190,6 @@ Solution solve_verified(const Problem& p, VerifiedStats* stats) {
     }
     return s;
   });
-}
-
-std::optional<RVector> find_feasible(const StandardProblem& in) {
-  const StandardProblem p = with_full_costs(in);
-  if (p.M.size() != p.c.size()) return std::nullopt;
-  for (const auto& row : p.M)
-    if (row.size() != p.w.size()) return std::nullopt;
-  const ExpandedColumns cols = detail::expand(p);
-  detail::FloatProblem fp = detail::float_problem(p, cols);
-  fp.cost.clear();  // phase 1 only
-  const FloatBasis fb = detail::float_simplex(fp);
-  if (fb.outcome != FloatBasis::Outcome::optimal) return std::nullopt;
-  const BasisSystem sys(p, cols, fb.basis);
-  auto z = sys.solve(sys.rhs());
-  if (!z || !sys.artificials_zero(*z)) return std::nullopt;
-  RVector y = sys.primal(*z);
-  for (std::size_t j = 0; j < y.size(); ++j)
-    if (y[j] < 0 && (p.free.empty() || !p.free[j])) return std::nullopt;
-  // M y = c, over the basis' (few) nonzero entries
-  for (std::size_t i = 0; i < p.c.size(); ++i) {
-    Rational s = 0;
-    for (std::size_t j = 0; j < y.size(); ++j)
-      if (y[j] != 0 && p.M[i][j] != 0) s += p.M[i][j] * y[j];
-    if (s != p.c[i]) return std::nullopt;
-  }
-  return y;
 }
 
 }  // namespace polycone::lp

@@ -7,30 +7,27 @@
 #include <random>
 
 #include "polycone/errors.hpp"
+#include "support/families.hpp"
 
 namespace polycone::lp {
 namespace {
 
-RVector rv(std::initializer_list<long> xs) {
-  RVector v;
-  for (long x : xs) v.emplace_back(x);
-  return v;
-}
+using families::row;  // a vector of Rationals from integers
 
 TEST(Simplex, KnownOptimum) {
   // maximize x + y s.t. x <= 2, y <= 3, x + 2y <= 6: the vertices are (0,0), (2,0),
   // (2,2), (0,3); x + y is largest, 4, at (2, 2).
-  Problem p{2, {rv({1, 0}), rv({0, 1}), rv({1, 2})}, rv({2, 3, 6}), {}, rv({1, 1})};
+  Problem p{2, {row({1, 0}), row({0, 1}), row({1, 2})}, row({2, 3, 6}), {}, row({1, 1})};
   const Solution s = solve(p);
   ASSERT_EQ(s.status, Status::optimal);
   EXPECT_EQ(s.value, Rational(4));
-  EXPECT_EQ(s.x, rv({2, 2}));
+  EXPECT_EQ(s.x, row({2, 2}));
   EXPECT_TRUE(verify(p, s));
 }
 
 TEST(Simplex, FractionalOptimumIsExact) {
   // maximize y s.t. 3x + y <= 1, -3x + y <= 0: at x = 1/6, y = 1/2
-  Problem p{2, {rv({3, 1}), rv({-3, 1})}, rv({1, 0}), {}, rv({0, 1})};
+  Problem p{2, {row({3, 1}), row({-3, 1})}, row({1, 0}), {}, row({0, 1})};
   const Solution s = solve(p);
   ASSERT_EQ(s.status, Status::optimal);
   EXPECT_EQ(s.value, Rational(1, 2));
@@ -39,14 +36,14 @@ TEST(Simplex, FractionalOptimumIsExact) {
 }
 
 TEST(Simplex, InfeasibleHasFarkasCertificate) {
-  Problem p{1, {rv({1}), rv({-1})}, rv({-1, -1}), {}, rv({1})};  // x <= -1 and x >= 1
+  Problem p{1, {row({1}), row({-1})}, row({-1, -1}), {}, row({1})};  // x <= -1 and x >= 1
   const Solution s = solve(p);
   ASSERT_EQ(s.status, Status::infeasible);
   EXPECT_TRUE(verify(p, s));
 }
 
 TEST(Simplex, UnboundedHasRay) {
-  Problem p{2, {rv({-1, 0}), rv({0, -1})}, rv({0, 0}), {}, rv({1, 1})};
+  Problem p{2, {row({-1, 0}), row({0, -1})}, row({0, 0}), {}, row({1, 1})};
   const Solution s = solve(p);
   ASSERT_EQ(s.status, Status::unbounded);
   EXPECT_TRUE(verify(p, s));
@@ -54,7 +51,7 @@ TEST(Simplex, UnboundedHasRay) {
 
 TEST(Simplex, EqualityRowsAndFreeVariables) {
   // maximize x s.t. x + y = 1, y >= -2 (as -y <= 2): x = 3
-  Problem p{2, {rv({1, 1}), rv({0, -1})}, rv({1, 2}), {true, false}, rv({1, 0})};
+  Problem p{2, {row({1, 1}), row({0, -1})}, row({1, 2}), {true, false}, row({1, 0})};
   const Solution s = solve(p);
   ASSERT_EQ(s.status, Status::optimal);
   EXPECT_EQ(s.value, Rational(3));
@@ -66,7 +63,7 @@ TEST(Simplex, NoConstraintsAndZeroObjective) {
   const Solution s = solve(p);
   ASSERT_EQ(s.status, Status::optimal);
   EXPECT_EQ(s.value, Rational(0));
-  Problem q{2, {}, {}, {}, rv({1, 0})};
+  Problem q{2, {}, {}, {}, row({1, 0})};
   EXPECT_EQ(solve(q).status, Status::unbounded);
   EXPECT_TRUE(verify(q, solve(q)));
 }
@@ -101,19 +98,19 @@ TEST(Simplex, RandomProblemsCertificatesVerify) {
 
 TEST(Simplex, StandardFormFeasibility) {
   // y1 (1,0) + y2 (0,1) = (2,3), y >= 0
-  StandardProblem p{{rv({1, 0}), rv({0, 1})}, rv({2, 3}), {}, {}};
+  StandardProblem p{{row({1, 0}), row({0, 1})}, row({2, 3}), {}, {}};
   StandardSolution s = solve(p);
   ASSERT_EQ(s.status, Status::optimal);
-  EXPECT_EQ(s.y, rv({2, 3}));
+  EXPECT_EQ(s.y, row({2, 3}));
   EXPECT_TRUE(verify(p, s));
-  p.c = rv({-1, 3});  // not a nonnegative combination: Farkas x with x.M_j <= 0, c.x > 0
+  p.c = row({-1, 3});  // not a nonnegative combination: Farkas x with x.M_j <= 0, c.x > 0
   s = solve(p);
   ASSERT_EQ(s.status, Status::infeasible);
   EXPECT_TRUE(verify(p, s));
 }
 
 TEST(Simplex, SizeMismatchIsAnInputError) {
-  Problem p{2, {rv({1, 2, 3})}, rv({0}), {}, {}};
+  Problem p{2, {row({1, 2, 3})}, row({0}), {}, {}};
   EXPECT_THROW(solve(p), InputError);
 }
 

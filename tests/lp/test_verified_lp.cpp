@@ -1,6 +1,7 @@
 // The verified float LP (lp/verified.hpp) against the exact simplex: the same status and
 // optimal value on random problems of every status, degenerate and cycling-prone ones, and
-// certificates that verify exactly; and find_feasible's "yes" is always a true point.
+// certificates that verify exactly. (The feasibility certificate that the conversion's LP
+// steps use is tested in tests/cone/test_conversion_methods.cpp, ConeMembership.)
 #include "polycone/lp/verified.hpp"
 
 #include <gtest/gtest.h>
@@ -8,15 +9,12 @@
 #include <random>
 
 #include "polycone/errors.hpp"
+#include "support/families.hpp"
 
 namespace polycone::lp {
 namespace {
 
-RVector rv(std::initializer_list<long> xs) {
-  RVector v;
-  for (long x : xs) v.emplace_back(x);
-  return v;
-}
+using families::row;  // a vector of Rationals from integers
 
 // Same status and value as the exact simplex; the verified certificate checks exactly.
 void expect_agrees(const Problem& p, const std::string& what, int* certified = nullptr) {
@@ -79,7 +77,7 @@ TEST(VerifiedLp, BealeCyclingExample) {
   StandardProblem p;
   const Rational q(1, 4), h(1, 2);
   p.M = {{q, -8, -1, 9, 1, 0, 0}, {h, -12, -h, 3, 0, 1, 0}, {0, 0, 1, 0, 0, 0, 1}};
-  p.c = rv({0, 0, 1});
+  p.c = row({0, 0, 1});
   p.w = {-Rational(3, 4), 20, -h, 6, 0, 0, 0};
   const StandardSolution s = solve_verified(p);
   ASSERT_EQ(s.status, Status::optimal);
@@ -116,54 +114,16 @@ TEST(VerifiedLp, IllConditionedNumbersStillExact) {
   p.num_vars = 2;
   p.A = {{Rational(big + 1), Rational(big)}, {Rational(big), Rational(big - 1)}, {-1, 0}, {0, -1}};
   p.b = {Rational(big), Rational(big), 0, 0};
-  p.c = rv({1, 1});
+  p.c = row({1, 1});
   expect_agrees(p, "near-parallel rows");
-  p.c = rv({1, -1});
+  p.c = row({1, -1});
   expect_agrees(p, "near-parallel rows, other objective");
 }
 
-TEST(VerifiedLp, FindFeasibleIsATruePoint) {
-  std::mt19937_64 rng(5);
-  std::uniform_int_distribution<int> u(-4, 4);
-  int yes = 0, no_but_feasible = 0;
-  for (int k = 0; k < 800; ++k) {
-    StandardProblem p;
-    const std::size_t n = 1 + rng() % 6, N = 1 + rng() % 14;
-    p.M.assign(n, RVector(N));
-    for (auto& row : p.M)
-      for (auto& x : row) x = u(rng);
-    p.c.resize(n);
-    for (auto& x : p.c) x = u(rng);
-    if (rng() % 3 == 0) {
-      p.free.assign(N, false);
-      p.free[rng() % N] = true;
-    }
-    const bool feasible = solve(p).status == Status::optimal;
-    const auto y = find_feasible(p);
-    if (y) {
-      ++yes;
-      ASSERT_TRUE(feasible) << "case " << k;
-      for (std::size_t j = 0; j < N; ++j)
-        if (p.free.empty() || !p.free[j]) {
-          ASSERT_GE((*y)[j], 0) << "case " << k;
-        }
-      for (std::size_t i = 0; i < n; ++i) {
-        Rational s = 0;
-        for (std::size_t j = 0; j < N; ++j) s += p.M[i][j] * (*y)[j];
-        ASSERT_EQ(s, p.c[i]) << "case " << k;
-      }
-    } else if (feasible) {
-      ++no_but_feasible;
-    }
-  }
-  EXPECT_GT(yes, 200);
-  EXPECT_LT(no_but_feasible, 10);  // the float phase 1 misses (almost) nothing
-}
-
 TEST(VerifiedLp, SizeMismatchIsAnInputError) {
-  Problem p{2, {rv({1, 2, 3})}, rv({0}), {}, {}};
+  Problem p{2, {row({1, 2, 3})}, row({0}), {}, {}};
   EXPECT_THROW(solve_verified(p), InputError);
-  StandardProblem q{{rv({1, 0})}, rv({1, 2}), {}, {}};
+  StandardProblem q{{row({1, 0})}, row({1, 2}), {}, {}};
   EXPECT_THROW(solve_verified(q), InputError);
 }
 

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "polycone/cone/forms.hpp"
 #include "polycone/io/cdd_format.hpp"
 
 namespace polycone::families {

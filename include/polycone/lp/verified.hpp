@@ -9,7 +9,6 @@
 // This is the approach of cddlib's GMP LP and SoPlex's exact mode (solve in floats, then
 // verify and repair the basis exactly), in its simplest form: the repair is a restart.
 #include <cstddef>
-#include <optional>
 
 #include "polycone/lp/simplex.hpp"
 
@@ -25,11 +24,5 @@ StandardSolution solve_verified(const StandardProblem& p, VerifiedStats* stats =
 
 /// Same contract as solve(Problem), through the dual standard form.
 Solution solve_verified(const Problem& p, VerifiedStats* stats = nullptr);
-
-/// A certified feasible point of M y = c, y >= 0 (free entries any sign), found from the
-/// float phase 1's basis; nothing when the float run finds none or the check fails. A
-/// "yes" is exact; a "nothing" proves nothing (the caller then answers another way). Costs
-/// one float phase 1 and one exact solve of the basis' square system.
-std::optional<RVector> find_feasible(const StandardProblem& p);
 
 }  // namespace polycone::lp
