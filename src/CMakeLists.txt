@@ -11,6 +11,7 @@ add_library(polycone
   cone/double_description.cpp
   cone/conversion.cpp
   cone/preprocess.cpp
+  cone/reverse_search.cpp
   cone/float_verification.cpp
   cone/cone.cpp
   cone/operations.cpp

@@ -94,6 +94,13 @@ void write_result(const ConvertArgs& args, const CddMatrix& result) {
 // What the conversion did, for --benchmark's note (the method chosen per instance).
 std::string describe(const ConversionStats& st) {
   if (st.zero_by_lp) return "lp (the answer is {0} or the whole space, by Gordan's certificate)";
+  if (st.reverse_search) {
+    std::string s = "rs, " + std::to_string(st.bases) + " bases";
+    if (st.redundant_rows_removed > 0)
+      s = "redundancy removal (" + std::to_string(st.redundant_rows_removed) + " rows) + " + s;
+    if (st.after_rays_limit) s += " (the dd's intermediate cones outgrew --max-rays)";
+    return s;
+  }
   std::string s = "dd";
   if (st.redundant_rows_removed > 0)
     s = "redundancy removal (" + std::to_string(st.redundant_rows_removed) + " rows) + dd";
@@ -179,8 +186,9 @@ CLI::Validator positive_count() {
 }
 
 int run_convert(ConvertArgs& args) {
-  args.method = args.method_name == "dd" ? ConversionMethod::double_description
-                                         : ConversionMethod::automatic;
+  args.method = args.method_name == "dd"   ? ConversionMethod::double_description
+                : args.method_name == "rs" ? ConversionMethod::reverse_search
+                                           : ConversionMethod::automatic;
   check_outputs({{"-o", args.output}});
   CddMatrix input = read_cdd_input(args.file);
   if (args.benchmark) {
@@ -215,10 +223,12 @@ Command add_convert_command(CLI::App& parent) {
       ->check(positive_count());
   app->add_option("--method", args->method_name,
                   "auto: exact LPs first where they pay (the cone {0} or the whole space at LP "
-                  "cost, rows proved redundant dropped), then the double description; dd: the "
-                  "double description alone. Both give the same answer")
-      ->check(CLI::IsMember({"auto", "dd"}))
-      ->option_text("auto|dd (default auto)");
+                  "cost, rows proved redundant dropped), then the double description, and "
+                  "reverse search if its intermediate cones outgrow --max-rays; dd: the double "
+                  "description alone; rs: reverse search alone (lrs's method: memory for the "
+                  "answer only). All give the same answer")
+      ->check(CLI::IsMember({"auto", "dd", "rs"}))
+      ->option_text("auto|dd|rs (default auto)");
   app->add_option("--threads", args->threads,
                   "Threads for the conversion's adjacency tests (large steps only); the answer "
                   "is the same for every count")

@@ -176,12 +176,13 @@ void bind_cdd(py::module_& m) {
          const std::string& method, unsigned threads) {
         const CddMatrix in = from_python(obj, NumberPolicy::from(rationalize));
         if (max_rays == 0) throw InputError("max_rays: expected a positive number of rays, got 0");
-        if (method != "auto" && method != "dd")
-          throw InputError("method: expected 'auto' or 'dd', got '" + method + "'");
+        if (method != "auto" && method != "dd" && method != "rs")
+          throw InputError("method: expected 'auto', 'dd' or 'rs', got '" + method + "'");
         if (threads == 0 || threads > 256)
           throw InputError("threads: expected 1 to 256, got " + std::to_string(threads));
-        const ConversionMethod how =
-            method == "dd" ? ConversionMethod::double_description : ConversionMethod::automatic;
+        const ConversionMethod how = method == "dd"   ? ConversionMethod::double_description
+                                     : method == "rs" ? ConversionMethod::reverse_search
+                                                      : ConversionMethod::automatic;
         CddMatrix out;
         {
           py::gil_scoped_release release;

@@ -77,6 +77,9 @@ def test_convert_agrees_with_cli(path, cli):
     assert polycone.convert(path, method="dd", threads=2).to_string() == cli(
         "convert", path, "--method", "dd", "--threads", "2")
     assert polycone.convert(path, method="dd").to_string() == cli("convert", path)
+    assert polycone.convert(path, method="rs").to_string() == cli(
+        "convert", path, "--method", "rs")
+    assert polycone.convert(path, method="rs").to_string() == cli("convert", path)
 
 
 def test_convert_rejects_bad_method_and_threads():

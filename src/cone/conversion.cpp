@@ -6,12 +6,14 @@
 
 #include "exact_rows.hpp"
 #include "preprocess.hpp"
+#include "reverse_search.hpp"
 #include "polycone/errors.hpp"
 
 namespace polycone {
 namespace {
 
 using detail::Arith;
+using detail::DDResult;
 using detail::canonical;
 using detail::insertion_order;
 using detail::Overflow;
@@ -40,6 +42,9 @@ SpanForm run(detail::DoubleDescription<T>& dd, const Rows<T>& rows, std::size_t 
   std::size_t i = from;
   try {
     for (; i < rows.count; ++i) dd.add_row(rows.data.data() + i * rows.dd_dim, i < rows.equalities);
+  } catch (detail::RaysLimit& e) {
+    e.at_last_row = i + 1 == rows.count;
+    throw;
   } catch (const Overflow&) {
     if constexpr (std::is_same_v<T, mpz_class>) {
       throw;  // not thrown by GMP arithmetic
@@ -92,12 +97,61 @@ SpanForm convert_exact(const RowsRef& face, const ConversionOptions& options,
   return run_from_start(prepare<mpz_class>(face, options.order), face, options, st);
 }
 
+// Reverse search in T, on the rows with the lineality space always projected out (it
+// needs a pointed cone); an Overflow restarts it in the next wider arithmetic.
+template <class T>
+SpanForm reverse_search_in(const RowsRef& face, const ConversionOptions& options,
+                           ConversionStats& st) {
+  try {
+    Rows<T> rows = prepare<T>(face, options.order, /*project_always=*/true);
+    detail::ReverseSearchStats rs;
+    DDResult<T> r = detail::reverse_search<T>(rows, options.max_rays, &rs);
+    st.reverse_search = true;
+    st.bases = rs.bases;
+    st.arithmetic = arithmetic_name<T>();
+    st.double_description_dim = rows.dd_dim;
+    st.max_intermediate_rays = r.ray_count();
+    return canonical<T>(face.dim, r, rows);
+  } catch (const Overflow&) {
+    if constexpr (std::is_same_v<T, mpz_class>)
+      throw;  // not thrown by GMP arithmetic
+    else
+      return reverse_search_in<typename Wider<T>::type>(face, options, st);
+  }
+}
+
+SpanForm convert_reverse_search(const RowsRef& face, const ConversionOptions& options,
+                                ConversionStats& st) {
+  if (options.gmp_only) return reverse_search_in<mpz_class>(face, options, st);
+  return reverse_search_in<std::int64_t>(face, options, st);
+}
+
+// automatic's choice between the two methods: the double description, bounded by
+// max_rays; if its intermediate cones outgrow that bound before the last row, reverse
+// search, which holds the answer only (bench/RESULTS.md section 13 measured no cheaper
+// signal: on every benchmark input with a small answer the double description was faster).
+SpanForm exact_or_reverse_search(const RowsRef& face, const ConversionOptions& options,
+                                 ConversionStats& st) {
+  try {
+    return convert_exact(face, options, st);
+  } catch (const detail::RaysLimit& e) {
+    if (e.at_last_row) throw;
+  }
+  const std::size_t removed = st.redundant_rows_removed;
+  st = ConversionStats{};
+  st.redundant_rows_removed = removed;
+  st.after_rays_limit = true;
+  return convert_reverse_search(face, options, st);
+}
+
 // The LP steps of preprocess.hpp where the signals say they pay, then the double
-// description on what is left.
+// description on what is left (or reverse search, above).
 SpanForm convert_rows(const RowsRef& face, const ConversionOptions& options,
                       ConversionStats* stats) {
   ConversionStats local;
   ConversionStats& st = stats ? *stats : local;
+  if (options.method == ConversionMethod::reverse_search)
+    return convert_reverse_search(face, options, st);
   if (options.method == ConversionMethod::automatic) {
     const detail::Preprocessed pre = detail::preprocess(face);
     if (pre.zero) {
@@ -110,8 +164,9 @@ SpanForm convert_rows(const RowsRef& face, const ConversionOptions& options,
       Matrix rows;
       rows.reserve(pre.kept->size());
       for (std::size_t i : *pre.kept) rows.push_back(face.inequalities[i]);
-      return convert_exact(RowsRef{face.dim, rows, face.equalities}, options, st);
+      return exact_or_reverse_search(RowsRef{face.dim, rows, face.equalities}, options, st);
     }
+    return exact_or_reverse_search(face, options, st);
   }
   return convert_exact(face, options, st);
 }

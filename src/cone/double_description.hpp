@@ -49,6 +49,14 @@ long popcount_words(const std::uint64_t* a, std::size_t words);
 /// Whether the CPU has the POPCNT instruction (asked once).
 bool cpu_has_popcnt();
 
+/// The method's own limit: more than max_rays rays held at some step (a LimitError, as
+/// every limit). `at_last_row` says whether it was reached at the last row (then the answer
+/// itself is about that large), which the driver fills in (conversion.cpp).
+struct RaysLimit : LimitError {
+  using LimitError::LimitError;
+  bool at_last_row = false;
+};
+
 /// The cone at the end: `rays` (count x dim) and `lines` (a basis of the lineality space,
 /// line_count x dim), row-major.
 /// v in the wider arithmetic W (exact: machine integers to wider ones or to GMP).
@@ -758,7 +766,7 @@ class DoubleDescription {
   }
 
   [[noreturn]] void throw_limit(std::size_t n) const {
-    throw LimitError("conversion needs more than " + std::to_string(max_rays_) +
+    throw RaysLimit("conversion needs more than " + std::to_string(max_rays_) +
                      " rays (reached " + std::to_string(n) + " at row " +
                      std::to_string(step_ + 1) + "); raise the limit (--max-rays) if memory allows");
   }

@@ -162,7 +162,7 @@ TEST(Convert, EveryMethodAndThreadCountPrintsTheSameBytes) {
   ASSERT_EQ(base.code, 0) << base.err;
   for (const std::vector<std::string>& extra :
        {std::vector<std::string>{"--method", "dd"}, {"--method", "auto"}, {"--threads", "2"},
-        {"--method", "dd", "--threads", "3"}}) {
+        {"--method", "dd", "--threads", "3"}, {"--method", "rs"}}) {
     std::vector<std::string> args = {"convert", "cube.ine"};
     args.insert(args.end(), extra.begin(), extra.end());
     const CliRun run = run_cli(args);
@@ -174,6 +174,7 @@ TEST(Convert, EveryMethodAndThreadCountPrintsTheSameBytes) {
 TEST(Convert, MaxRaysLimitIsExitCode3) {
   // The cube has 8 vertices: no conversion can hold only 1 ray.
   expect_one_line_error(run_cli({"convert", "cube.ine", "--max-rays", "1"}), 3);
+  expect_one_line_error(run_cli({"convert", "cube.ine", "--max-rays", "7", "--method", "rs"}), 3);
   expect_one_line_error(run_cli({"convert", "cube.ine", "--max-rays", "1", "--float"}), 3);
 }
 

@@ -5,6 +5,14 @@ target_include_directories(polycone_test_support PUBLIC ${PROJECT_SOURCE_DIR}/te
 polycone_add_test(test_conversion_families test_conversion_families.cpp)
 polycone_add_test(test_conversion_properties test_conversion_properties.cpp)
 polycone_add_test(test_conversion_cddlib test_conversion_cddlib.cpp LIBS polycone_test_support)
+# the same two suites with each other method (support/method_under_test.hpp)
+foreach(method double_description reverse_search)
+  polycone_add_test(test_conversion_properties_${method} test_conversion_properties.cpp
+                    DEFINES POLYCONE_TEST_METHOD=${method} PREFIX "${method}.")
+  polycone_add_test(test_conversion_cddlib_${method} test_conversion_cddlib.cpp
+                    LIBS polycone_test_support DEFINES POLYCONE_TEST_METHOD=${method}
+                    PREFIX "${method}.")
+endforeach()
 polycone_add_test(test_cone test_cone.cpp)
 polycone_add_test(test_decisions test_decisions.cpp)
 polycone_add_test(test_operations test_operations.cpp)

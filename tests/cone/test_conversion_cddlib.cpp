@@ -9,6 +9,7 @@
 #include "polycone/linalg/elimination.hpp"
 #include "support/cdd_oracle.hpp"
 #include "support/cone_checks.hpp"
+#include "support/method_under_test.hpp"
 #include "support/families.hpp"
 #include "support/random_cones.hpp"
 
@@ -33,13 +34,13 @@ TEST(CddlibDifferential, FaceToSpan) {
   for (int k = 0; k < 300; ++k) {
     const FaceForm f = testing::random_face_form(rng, spec_for(rng, k));
     SCOPED_TRACE(::testing::Message() << "case " << k << " dim " << f.dim);
-    const SpanForm ours = to_span_form(f);
+    const SpanForm ours = to_span_form(f, suite_options());
     const SpanForm cdd = testing::cdd_span_form(f);
     EXPECT_EQ(ours.rays.size(), cdd.rays.size());
     EXPECT_EQ(ours.lines.size(), rank(cdd.lines, f.dim));
     // the same cone: cddlib's generators lie in ours (checked against our facets), and ours
     // satisfy the input rows
-    const FaceForm our_facets = to_face_form(ours);
+    const FaceForm our_facets = to_face_form(ours, suite_options());
     EXPECT_TRUE(testing::span_in_face(cdd, our_facets));
     EXPECT_TRUE(testing::span_in_face(ours, f));
   }
@@ -51,7 +52,7 @@ TEST(CddlibDifferential, SpanToFace) {
     const SpanForm s = testing::random_span_form(rng, spec_for(rng, k));
     if (s.rays.empty() && s.lines.empty()) continue;  // cddlib reads no rows as empty
     SCOPED_TRACE(::testing::Message() << "case " << k << " dim " << s.dim);
-    const FaceForm ours = to_face_form(s);
+    const FaceForm ours = to_face_form(s, suite_options());
     const FaceForm cdd = testing::cdd_face_form(s);
     EXPECT_EQ(ours.inequalities.size(), cdd.inequalities.size());
     EXPECT_EQ(ours.equalities.size(), rank(cdd.equalities, s.dim));
@@ -59,7 +60,7 @@ TEST(CddlibDifferential, SpanToFace) {
     // satisfy cddlib's
     EXPECT_TRUE(testing::span_in_face(s, ours));
     EXPECT_TRUE(testing::span_in_face(s, cdd));
-    EXPECT_TRUE(testing::span_in_face(to_span_form(ours), cdd));
+    EXPECT_TRUE(testing::span_in_face(to_span_form(ours, suite_options()), cdd));
   }
 }
 
@@ -68,10 +69,10 @@ TEST(CddlibDifferential, FamiliesAsCones) {
   const CddMatrix hs[] = {cube_h(5), cross_h(5), simplex_h(6), product_of_simplices_h(3, 4)};
   for (const auto& h : hs) {
     const FaceForm f = homogenized_face(h);
-    EXPECT_EQ(to_span_form(f).rays.size(), testing::cdd_span_form(f).rays.size());
+    EXPECT_EQ(to_span_form(f, suite_options()).rays.size(), testing::cdd_span_form(f).rays.size());
   }
   const SpanForm cyc = homogenized_span(cyclic_v(12, 5));
-  EXPECT_EQ(to_face_form(cyc).inequalities.size(), testing::cdd_face_form(cyc).inequalities.size());
+  EXPECT_EQ(to_face_form(cyc, suite_options()).inequalities.size(), testing::cdd_face_form(cyc).inequalities.size());
 }
 
 }  // namespace

@@ -9,11 +9,13 @@
 #include <random>
 
 #include "polycone/cone/conversion.hpp"
+#include "polycone/errors.hpp"
 #include "polycone/linalg/elimination.hpp"
 #include "polycone/lp/cone_membership.hpp"
 #include "polycone/lp/simplex.hpp"
 #include "support/cdd_oracle.hpp"
 #include "support/cone_checks.hpp"
+#include "support/families.hpp"
 #include "support/random_cones.hpp"
 
 namespace polycone {
@@ -239,6 +241,134 @@ TEST(ConversionThreads, IdenticalBytesForEveryThreadCount) {
       EXPECT_EQ(back.equalities, serial_back.equalities);
     }
   }
+}
+
+// ---- reverse search (src/cone/reverse_search.hpp) -------------------------------------
+
+// Reverse search and the double description, both directions: identical bytes, and the
+// stats say reverse search ran (so the test cannot pass by running the DD twice).
+void expect_reverse_search_agrees(const FaceForm& f) {
+  ConversionStats st;
+  const SpanForm r = to_span_form(f, with(ConversionMethod::reverse_search), &st);
+  const SpanForm d = to_span_form(f, with(ConversionMethod::double_description));
+  ASSERT_TRUE(st.reverse_search);
+  // each extreme ray is output at one basis of its own
+  EXPECT_GE(st.bases, r.rays.size());
+  ASSERT_EQ(r.rays, d.rays);
+  ASSERT_EQ(r.lines, d.lines);
+  const SpanForm gens{f.dim, f.inequalities, f.equalities};
+  const FaceForm fr = to_face_form(gens, with(ConversionMethod::reverse_search));
+  const FaceForm fd = to_face_form(gens, with(ConversionMethod::double_description));
+  ASSERT_EQ(fr.inequalities, fd.inequalities);
+  ASSERT_EQ(fr.equalities, fd.equalities);
+}
+
+TEST(ReverseSearch, ClosedFormCountsOnDegenerateFamilies) {
+  using namespace families;
+  // cube [-1,1]^d: 2^d vertices, simple (one basis per vertex); cross polytope: 2d
+  // vertices, each in 2^(d-1) facets (highly degenerate); simplex: d+1; the product of
+  // simplices Delta_a x Delta_b: (a+1)(b+1) vertices, each in a+b of a+b+2 facets.
+  for (std::size_t d = 2; d <= 6; ++d) {
+    ConversionStats st;
+    const FaceForm cube = homogenized_face(cube_h(d));
+    EXPECT_EQ(to_span_form(cube, with(ConversionMethod::reverse_search), &st).rays.size(),
+              std::size_t(1) << d);
+    EXPECT_EQ(st.bases, std::size_t(1) << d) << "a simple polytope: one basis per vertex";
+    const FaceForm cross = homogenized_face(cross_h(d));
+    EXPECT_EQ(to_span_form(cross, with(ConversionMethod::reverse_search)).rays.size(), 2 * d);
+    EXPECT_EQ(to_span_form(homogenized_face(simplex_h(d)), with(ConversionMethod::reverse_search))
+                  .rays.size(),
+              d + 1);
+    expect_reverse_search_agrees(cross);
+  }
+  for (auto [a, b] : {std::pair<std::size_t, std::size_t>{2, 3}, {3, 3}, {2, 5}}) {
+    const FaceForm p = homogenized_face(product_of_simplices_h(a, b));
+    EXPECT_EQ(to_span_form(p, with(ConversionMethod::reverse_search)).rays.size(), (a + 1) * (b + 1));
+    expect_reverse_search_agrees(p);
+  }
+  // the cyclic polytope C(n, d) has cyclic_facets(n, d) facets (Gale's evenness condition)
+  const SpanForm cyc = homogenized_span(cyclic_v(10, 4));
+  const FaceForm facets = to_face_form(cyc, with(ConversionMethod::reverse_search));
+  EXPECT_EQ(Integer(static_cast<long>(facets.inequalities.size())), cyclic_facets(10, 4));
+  expect_reverse_search_agrees(facets);
+}
+
+TEST(ReverseSearch, AgreesWithTheDoubleDescriptionOnRandomCones) {
+  // lineality spaces, equalities (some dependent), degenerate rows, {0} and whole spaces
+  std::mt19937_64 rng(7707);
+  for (int c = 0; c < 240; ++c) {
+    RandomConeSpec s;
+    s.dim = 2 + c % 7;
+    s.rows = 1 + rng() % (3 * s.dim + 2);
+    s.max_abs = 1 + c % 5;
+    s.degenerate = c % 3 == 0;
+    s.in_subspace = c % 5 == 1;
+    s.equalities = c % 4 == 2 ? 1 + rng() % 3 : 0;
+    SCOPED_TRACE(::testing::Message() << "case " << c);
+    FaceForm f = testing::random_face_form(rng, s);
+    if (c % 2 == 1)  // the cone over a polytope: many rays
+      for (auto& a : f.inequalities) a[0] = -1 - static_cast<long>(rng() % 20);
+    expect_reverse_search_agrees(f);
+  }
+}
+
+TEST(ReverseSearch, LargeEntriesEscalateToWiderIntegers) {
+  // entries near 2^40: the dictionary's minors leave 64 bits, then 128; each tier gives
+  // the GMP answer
+  std::mt19937_64 rng(8808);
+  int wide = 0;
+  for (int c = 0; c < 30; ++c) {
+    RandomConeSpec s;
+    s.dim = 4 + c % 3;
+    s.rows = 8 + rng() % 8;
+    s.max_abs = 1 << 20;
+    FaceForm f = testing::random_face_form(rng, s);
+    for (auto& a : f.inequalities) a[0] = -(Integer(1) << 40) - static_cast<long>(rng() % 1000);
+    ConversionOptions o = with(ConversionMethod::reverse_search);
+    ConversionStats st;
+    const SpanForm fast = to_span_form(f, o, &st);
+    wide += st.arithmetic != ArithmeticUsed::int64;
+    o.gmp_only = true;
+    const SpanForm slow = to_span_form(f, o);
+    EXPECT_EQ(fast.rays, slow.rays) << "case " << c;
+    EXPECT_EQ(fast.rays, to_span_form(f, with(ConversionMethod::double_description)).rays);
+  }
+  EXPECT_GT(wide, 0);  // the escalation ran
+}
+
+TEST(ReverseSearch, TheLimitIsOnTheAnswer) {
+  // the 6-cube's 64 vertices with a limit of 63 rays: a LimitError, not a partial answer
+  ConversionOptions o = with(ConversionMethod::reverse_search);
+  o.max_rays = 63;
+  const FaceForm cube = families::homogenized_face(families::cube_h(6));
+  EXPECT_THROW(to_span_form(cube, o), LimitError);
+  o.max_rays = 64;
+  EXPECT_EQ(to_span_form(cube, o).rays.size(), 64u);
+}
+
+TEST(ReverseSearch, AutomaticFallsBackWhenTheIntermediateConesOutgrowTheLimit) {
+  // The 54 facets of the cyclic polytope C(12, 4) back to its 12 vertices: the double
+  // description holds more rays than that on the way (checked below), so with max_rays
+  // = 20 it stops; automatic then answers by reverse search, which holds the 12 only. The
+  // double description alone reports the limit.
+  const FaceForm facets = to_face_form(families::homogenized_span(families::cyclic_v(12, 4)));
+  ConversionOptions dd = with(ConversionMethod::double_description);
+  ConversionStats peak;
+  const SpanForm unlimited = to_span_form(facets, dd, &peak);
+  ASSERT_EQ(unlimited.rays.size(), 12u);
+  ASSERT_GT(peak.max_intermediate_rays, 20u);
+  ConversionOptions o;
+  o.max_rays = 20;
+  ConversionStats st;
+  const SpanForm s = to_span_form(facets, o, &st);
+  EXPECT_TRUE(st.reverse_search);
+  EXPECT_TRUE(st.after_rays_limit);
+  EXPECT_EQ(s.rays, unlimited.rays);
+  dd.max_rays = 20;
+  EXPECT_THROW(to_span_form(facets, dd), LimitError);
+  // an answer above the limit is a LimitError for every method
+  o.max_rays = 11;
+  EXPECT_THROW(to_span_form(facets, o), LimitError);
 }
 
 TEST(ConeMembership, AYesIsAlwaysTrue) {

@@ -10,6 +10,7 @@
 #include "polycone/cone/conversion.hpp"
 #include "polycone/linalg/elimination.hpp"
 #include "support/cone_checks.hpp"
+#include "support/method_under_test.hpp"
 #include "support/random_cones.hpp"
 
 namespace polycone {
@@ -60,12 +61,12 @@ TEST(ConversionProperties, FaceSpanFaceIsTheSameCone) {
     const RandomConeSpec spec = spec_for(rng, k);
     const FaceForm f = testing::random_face_form(rng, spec);
     SCOPED_TRACE(::testing::Message() << "case " << k << " dim " << spec.dim);
-    const SpanForm s = to_span_form(f);
+    const SpanForm s = to_span_form(f, suite_options());
     check_span_form(f, s);
-    const FaceForm g = to_face_form(s);
+    const FaceForm g = to_face_form(s, suite_options());
     // span(s) is in face(g), and face(g)'s span is in face(f): mutual containment
     ASSERT_TRUE(testing::span_in_face(s, g));
-    const SpanForm s2 = to_span_form(g);
+    const SpanForm s2 = to_span_form(g, suite_options());
     ASSERT_TRUE(testing::span_in_face(s2, f));
     // canonical forms: the same cone gives the same vectors
     EXPECT_EQ(s2.rays, s.rays);
@@ -100,14 +101,14 @@ TEST(ConversionProperties, PolarOfPolarIsTheCone) {
 
 TEST(ConversionProperties, MachineIntegerAndGmpPathsAgree) {
   std::mt19937_64 rng(99);
-  ConversionOptions gmp;
+  ConversionOptions gmp = suite_options();
   gmp.gmp_only = true;
   for (int k = 0; k < 200; ++k) {
     RandomConeSpec spec = spec_for(rng, k);
     spec.max_abs = k % 3 == 0 ? 1000000 : spec.max_abs;  // large entries force escalation
     const FaceForm f = testing::random_face_form(rng, spec);
     ConversionStats st;
-    const SpanForm fast = to_span_form(f, {}, &st);
+    const SpanForm fast = to_span_form(f, suite_options(), &st);
     const SpanForm slow = to_span_form(f, gmp);
     EXPECT_EQ(fast.rays, slow.rays) << "case " << k;
     EXPECT_EQ(fast.lines, slow.lines) << "case " << k;
@@ -119,7 +120,7 @@ TEST(ConversionProperties, WideLinealitySpacesAreReducedOrthogonally) {
   // canonical reduction leaves 64 bits (and sometimes 128), as in the yardstick's
   // randsph_d6_m004; every tier must give the same canonical form as GMP alone
   std::mt19937_64 rng(61);
-  ConversionOptions gmp;
+  ConversionOptions gmp = suite_options();
   gmp.gmp_only = true;
   for (int k = 0; k < 120; ++k) {
     RandomConeSpec spec;
@@ -128,7 +129,7 @@ TEST(ConversionProperties, WideLinealitySpacesAreReducedOrthogonally) {
     spec.max_abs = k % 2 == 0 ? 100 : 100000;
     const FaceForm f = testing::random_face_form(rng, spec);
     SCOPED_TRACE(::testing::Message() << "case " << k << " dim " << spec.dim);
-    const SpanForm s = to_span_form(f);
+    const SpanForm s = to_span_form(f, suite_options());
     ASSERT_GE(s.lines.size(), 2u);
     check_span_form(f, s);
     const SpanForm slow = to_span_form(f, gmp);
@@ -145,10 +146,10 @@ TEST(ConversionProperties, OverflowEscalatesToWiderIntegers) {
   const Integer big = Integer(1) << 62;
   FaceForm f{3, {{big, 1, 0}, {-1, big, 1}, {0, -1, big}, {1, 1, 1}}, {}};
   ConversionStats st;
-  const SpanForm s = to_span_form(f, {}, &st);
+  const SpanForm s = to_span_form(f, suite_options(), &st);
   EXPECT_NE(st.arithmetic, ArithmeticUsed::int64);
   check_span_form(f, s);
-  ConversionOptions gmp;
+  ConversionOptions gmp = suite_options();
   gmp.gmp_only = true;
   EXPECT_EQ(to_span_form(f, gmp).rays, s.rays);
 }
@@ -160,13 +161,13 @@ TEST(ConversionProperties, ThreadsGiveTheSerialAnswers) {
   std::vector<FaceForm> cones;
   for (int k = 0; k < 160; ++k) cones.push_back(testing::random_face_form(rng, spec_for(rng, k)));
   std::vector<SpanForm> serial;
-  for (const auto& f : cones) serial.push_back(to_span_form(f));
+  for (const auto& f : cones) serial.push_back(to_span_form(f, suite_options()));
   std::vector<SpanForm> a(cones.size()), b(cones.size());
   std::thread t1([&] {
-    for (std::size_t i = 0; i < cones.size(); ++i) a[i] = to_span_form(cones[i]);
+    for (std::size_t i = 0; i < cones.size(); ++i) a[i] = to_span_form(cones[i], suite_options());
   });
   std::thread t2([&] {
-    for (std::size_t i = cones.size(); i-- > 0;) b[i] = to_span_form(cones[i]);
+    for (std::size_t i = cones.size(); i-- > 0;) b[i] = to_span_form(cones[i], suite_options());
   });
   t1.join();
   t2.join();
@@ -180,11 +181,11 @@ TEST(ConversionProperties, ThreadsGiveTheSerialAnswers) {
 
 TEST(ConversionProperties, RowOrderDoesNotChangeTheAnswer) {
   std::mt19937_64 rng(3);
-  ConversionOptions given;
+  ConversionOptions given = suite_options();
   given.order = RowOrder::max_index;
   for (int k = 0; k < 150; ++k) {
     const FaceForm f = testing::random_face_form(rng, spec_for(rng, k));
-    const SpanForm a = to_span_form(f);
+    const SpanForm a = to_span_form(f, suite_options());
     const SpanForm b = to_span_form(f, given);
     EXPECT_EQ(a.rays, b.rays);
     EXPECT_EQ(a.lines, b.lines);
@@ -197,7 +198,7 @@ TEST(ConversionProperties, FloatModeAgreesOnWellConditionedInput) {
     RandomConeSpec spec = spec_for(rng, k);
     spec.degenerate = false;
     const FaceForm f = testing::random_face_form(rng, spec);
-    const SpanForm s = to_span_form(f);
+    const SpanForm s = to_span_form(f, suite_options());
     FloatFaceForm ff{f.dim, {}, {}};
     for (const auto& r : f.inequalities) {
       ff.inequalities.emplace_back();

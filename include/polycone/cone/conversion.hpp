@@ -1,6 +1,7 @@
 #pragma once
 // Exact conversion between face and span form by the double description method
-// (Motzkin et al.; Fukuda & Prodon), with combinatorial adjacency tests on zero sets.
+// (Motzkin et al.; Fukuda & Prodon), with combinatorial adjacency tests on zero sets, or by
+// reverse search (Avis & Fukuda; ConversionMethod::reverse_search, src/cone/reverse_search.hpp).
 //
 // Arithmetic: integers throughout (fraction-free combination of rays, then division by
 // the gcd). The computation first runs in checked 64-bit integers, then in checked
@@ -38,8 +39,9 @@ enum class RowOrder {
 
 /// How a conversion is computed (every method gives the same canonical answer).
 enum class ConversionMethod {
-  automatic,           ///< LP steps where they pay (see ConversionOptions), then the DD
+  automatic,           ///< LP steps where they pay, then the DD or reverse search (below)
   double_description,  ///< the double description method alone
+  reverse_search,      ///< Avis and Fukuda's reverse search alone (lrs's method)
 };
 
 /// Which integer width the conversion finished in (all give the same answer).
@@ -74,6 +76,13 @@ struct ConversionStats {
   bool zero_by_lp = false;
   /// Rows dropped before the double description, each proved redundant by an LP.
   std::size_t redundant_rows_removed = 0;
+  /// The answer came from reverse search (method reverse_search, or automatic's choice),
+  /// which visited this many bases; max_intermediate_rays is then the answer's size.
+  bool reverse_search = false;
+  std::size_t bases = 0;
+  /// automatic chose reverse search because the double description's intermediate cones
+  /// outgrew max_rays before its last row.
+  bool after_rays_limit = false;
 };
 
 /// Face form -> minimal span form.

@@ -1,0 +1,24 @@
+#pragma once
+// The conversion method a suite runs with. tests/cone/CMakeLists.txt builds the property
+// and cddlib differential suites once per method, defining POLYCONE_TEST_METHOD to the
+// ConversionMethod's name (automatic when it is not defined), so each method must pass the
+// same checks.
+#include "polycone/cone/conversion.hpp"
+
+#ifndef POLYCONE_TEST_METHOD
+#define POLYCONE_TEST_METHOD automatic
+#endif
+
+namespace polycone::testing {
+
+inline ConversionOptions suite_options() {
+  ConversionOptions o;
+  o.method = ConversionMethod::POLYCONE_TEST_METHOD;
+  return o;
+}
+
+}  // namespace polycone::testing
+
+namespace polycone {
+using testing::suite_options;
+}  // namespace polycone
