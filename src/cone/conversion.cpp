@@ -153,18 +153,36 @@ SpanForm convert_rows(const RowsRef& face, const ConversionOptions& options,
   if (options.method == ConversionMethod::reverse_search)
     return convert_reverse_search(face, options, st);
   if (options.method == ConversionMethod::automatic) {
-    const detail::Preprocessed pre = detail::preprocess(face);
-    if (pre.zero) {
+    detail::Preprocessor pre(face);
+    if (pre.zero()) {
       st.zero_by_lp = true;
       st.double_description_dim = 0;
       return SpanForm{face.dim, {}, {}};
     }
-    if (pre.kept) {
-      st.redundant_rows_removed = face.inequalities.size() - pre.kept->size();
-      Matrix rows;
-      rows.reserve(pre.kept->size());
-      for (std::size_t i : *pre.kept) rows.push_back(face.inequalities[i]);
-      return exact_or_reverse_search(RowsRef{face.dim, rows, face.equalities}, options, st);
+    if (pre.removal_pays()) {
+      // First the double description alone, on a short leash (2 (m + d) rays): when its
+      // intermediate cones stay that small it beats the LPs (lrslib's metric80_16: 16
+      // facets among 81 rows in R^16, 59 us alone, 1.1 ms with the LPs); when they grow
+      // (sampleh8, Mit.ext) it stops within milliseconds.
+      ConversionOptions trial = options;
+      const std::size_t budget =
+          options.trial_rays > 0
+              ? options.trial_rays
+              : 2 * (face.inequalities.size() + face.equalities.size() + face.dim);
+      trial.max_rays = std::min(options.max_rays, budget);
+      try {
+        return convert_exact(face, trial, st);
+      } catch (const detail::RaysLimit&) {
+      }
+      st = ConversionStats{};
+      const std::vector<std::size_t> kept = pre.irredundant();
+      if (kept.size() < face.inequalities.size()) {
+        st.redundant_rows_removed = face.inequalities.size() - kept.size();
+        Matrix rows;
+        rows.reserve(kept.size());
+        for (std::size_t i : kept) rows.push_back(face.inequalities[i]);
+        return exact_or_reverse_search(RowsRef{face.dim, rows, face.equalities}, options, st);
+      }
     }
     return exact_or_reverse_search(face, options, st);
   }

@@ -1,7 +1,6 @@
 #include "preprocess.hpp"
 
 #include "polycone/linalg/elimination.hpp"
-#include "polycone/lp/cone_membership.hpp"
 
 namespace polycone::detail {
 namespace {
@@ -54,23 +53,22 @@ std::vector<std::size_t> irredundant_inequalities(const RowsRef& f, lp::ConeMemb
 
 }  // namespace
 
-Preprocessed preprocess(const RowsRef& f) {
-  Preprocessed out;
-  const std::size_t m = f.inequalities.size(), d = f.dim;
-  // (no inequality: the cone is a linear space, which the double description finds quickly)
-  const bool zero_test = m > 2 * d + 2;
-  const bool redundancy = d >= 5 && m > 4 * d;
-  if (!zero_test && !redundancy) return out;
-  lp::ConeMembership cone(d, f.inequalities, f.equalities, kTask);
-  if (zero_test && certified_zero_cone(f, cone)) {
-    out.zero = true;
-    return out;
-  }
-  if (redundancy && sample_looks_redundant(f, cone)) {
-    std::vector<std::size_t> kept = irredundant_inequalities(f, cone);
-    if (kept.size() < m) out.kept = std::move(kept);
-  }
-  return out;
+Preprocessor::Preprocessor(const RowsRef& f) : f_(f) {}
+
+lp::ConeMembership& Preprocessor::cone() {
+  if (!cone_) cone_.emplace(f_.dim, f_.inequalities, f_.equalities, kTask);
+  return *cone_;
 }
+
+bool Preprocessor::zero() {
+  // (no inequality: the cone is a linear space, which the double description finds quickly)
+  return f_.inequalities.size() > 2 * f_.dim + 2 && certified_zero_cone(f_, cone());
+}
+
+bool Preprocessor::removal_pays() {
+  return f_.dim >= 5 && f_.inequalities.size() > 4 * f_.dim && sample_looks_redundant(f_, cone());
+}
+
+std::vector<std::size_t> Preprocessor::irredundant() { return irredundant_inequalities(f_, cone()); }
 
 }  // namespace polycone::detail

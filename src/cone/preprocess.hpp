@@ -10,24 +10,32 @@
 #include <vector>
 
 #include "exact_rows.hpp"
+#include "polycone/lp/cone_membership.hpp"
 
 namespace polycone::detail {
 
-struct Preprocessed {
-  /// The cone is {0}: the rows have rank dim and -(sum of the inequality rows) is a
-  /// nonnegative combination of them plus a combination of the equalities, so a strictly
-  /// positive combination of the inequalities lies in the equalities' span (Gordan).
-  bool zero = false;
-  /// The indices of the inequality rows kept, when some were dropped: each dropped row was
-  /// certified, one by one, to be a nonnegative combination of the rows still kept plus
-  /// the equalities (so it is implied by them and the cone is the same). Nothing: none.
-  std::optional<std::vector<std::size_t>> kept;
-};
+/// The LP steps on the rows of f, where cheap signals say they pay (bench/RESULTS.md
+/// sections 12 and 13). One float copy of the rows serves every LP.
+class Preprocessor {
+ public:
+  explicit Preprocessor(const RowsRef& f);
+  /// With more than 2 dim + 2 inequality rows: whether the cone is {0}, proved: the rows
+  /// have rank dim and -(sum of the inequality rows) is a nonnegative combination of them
+  /// plus a combination of the equalities, so a strictly positive combination of the
+  /// inequalities lies in the equalities' span (Gordan). False when not proved.
+  bool zero();
+  /// With more than 4 dim rows (dim >= 5): whether at least 4 of 16 evenly spaced rows
+  /// look redundant to the float LP (an estimate: what is dropped is proved).
+  bool removal_pays();
+  /// The indices of the inequality rows kept: each row dropped was certified, one by one,
+  /// to be a nonnegative combination of the rows still kept plus the equalities (so it is
+  /// implied by them and the cone is the same).
+  std::vector<std::size_t> irredundant();
 
-/// The LP steps, where cheap signals say they pay (bench/RESULTS.md section 12): the test
-/// for {0} with more than 2 dim + 2 inequality rows; the redundancy removal with more than
-/// 4 dim rows (dim >= 5) when at least 4 of 16 evenly spaced rows look redundant to the
-/// float LP. One float copy of the rows serves every LP.
-Preprocessed preprocess(const RowsRef& f);
+ private:
+  const RowsRef& f_;
+  std::optional<lp::ConeMembership> cone_;  // built on first use
+  lp::ConeMembership& cone();
+};
 
 }  // namespace polycone::detail

@@ -57,9 +57,12 @@ FaceForm many_rows(std::mt19937_64& rng, std::size_t dim, std::size_t m, bool in
   return testing::random_face_form(rng, s);
 }
 
+// automatic with its LP steps wherever their signals fire (no trial run of the double
+// description first), so that the tests exercise them
 ConversionOptions with(ConversionMethod m) {
   ConversionOptions o;
   o.method = m;
+  o.trial_rays = 1;
   return o;
 }
 
@@ -135,10 +138,16 @@ TEST(ConversionMethods, ClosedFormCountsWithRedundantRows) {
         f.inequalities.push_back(v);
       }
     ConversionStats st;
-    const SpanForm s = to_span_form(f, {}, &st);
+    const SpanForm s = to_span_form(f, with(ConversionMethod::automatic), &st);
     EXPECT_EQ(s.rays.size(), std::size_t(1) << d) << "d = " << d;
     EXPECT_TRUE(s.lines.empty());
     EXPECT_EQ(st.redundant_rows_removed, f.inequalities.size() - facets) << "d = " << d;
+    // by default the double description first runs alone on a short leash (2 (m + d)
+    // rays); on the cube with its few facets it finishes there, and no LP runs
+    ConversionStats trial;
+    EXPECT_EQ(to_span_form(f, {}, &trial).rays, s.rays);
+    EXPECT_EQ(trial.redundant_rows_removed, 0u) << "d = " << d;
+    EXPECT_LE(trial.max_intermediate_rays, 2 * (f.inequalities.size() + f.dim));
   }
 }
 
@@ -214,11 +223,13 @@ TEST(ConversionMethods, TwoWordZeroSetsAgreeWithCddlib) {
 TEST(ConversionThreads, IdenticalBytesForEveryThreadCount) {
   // large enough that the steps' pair searches split over the threads (more than 64 rows,
   // thousands of rays), and small ones (which stay on one thread)
+  // (and the split dot products, combinations, subset and inverted-list searches: more
+  // than 128 rows for the lists, GMP for the heavier arithmetic)
   std::mt19937_64 rng(6606);
-  for (int c = 0; c < 12; ++c) {
+  for (int c = 0; c < 16; ++c) {
     RandomConeSpec s;
     s.dim = 5 + c % 2;
-    s.rows = c < 8 ? 90 + rng() % 80 : 10 + rng() % 10;
+    s.rows = c < 8 ? 90 + rng() % 80 : c < 12 ? 10 + rng() % 10 : 150 + rng() % 100;
     s.max_abs = c % 3 == 0 ? 2 : 50;  // small entries: degenerate, many ties
     s.degenerate = c % 2 == 0;
     FaceForm f = testing::random_face_form(rng, s);
@@ -228,6 +239,7 @@ TEST(ConversionThreads, IdenticalBytesForEveryThreadCount) {
     SCOPED_TRACE(::testing::Message() << "case " << c << " rows " << f.inequalities.size());
     ConversionOptions one;
     one.method = ConversionMethod::double_description;
+    one.gmp_only = c % 4 == 3;
     const SpanForm serial = to_span_form(f, one);
     const FaceForm serial_back = to_face_form(SpanForm{f.dim, f.inequalities, {}}, one);
     for (unsigned t : {2u, 3u}) {
@@ -369,6 +381,25 @@ TEST(ReverseSearch, AutomaticFallsBackWhenTheIntermediateConesOutgrowTheLimit) {
   // an answer above the limit is a LimitError for every method
   o.max_rays = 11;
   EXPECT_THROW(to_span_form(facets, o), LimitError);
+}
+
+TEST(ConversionThreads, CyclicPolytopesFacetsBackToVertices) {
+  // hundreds of rows with sparse zero sets (the inverted-list search) and, span -> face,
+  // many pairs to combine: the vertices and facets of C(n, 6) for every thread count
+  using namespace families;
+  for (std::size_t n : {14u, 16u}) {
+    const SpanForm cyc = homogenized_span(cyclic_v(n, 6));
+    ConversionOptions one;
+    one.method = ConversionMethod::double_description;
+    const FaceForm facets = to_face_form(cyc, one);
+    ASSERT_EQ(Integer(static_cast<long>(facets.inequalities.size())), cyclic_facets(n, 6));
+    const SpanForm vertices = to_span_form(facets, one);
+    ASSERT_EQ(vertices.rays.size(), n);
+    ConversionOptions two = one;
+    two.threads = 2;
+    EXPECT_EQ(to_face_form(cyc, two).inequalities, facets.inequalities);
+    EXPECT_EQ(to_span_form(facets, two).rays, vertices.rays);
+  }
 }
 
 TEST(ConeMembership, AYesIsAlwaysTrue) {
