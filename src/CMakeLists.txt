@@ -30,6 +30,8 @@ add_library(polycone
   analysis/forces.cpp
   analysis/analyze.cpp
   analysis/form_closure_test.cpp
+  analysis/modes.cpp
+  analysis/sliding.cpp
   io/cdd_format.cpp
   io/cdd_cone.cpp
   io/json_value.cpp
@@ -43,6 +45,7 @@ add_library(polycone
   io/mesh_stl.cpp
   io/report_json.cpp
   io/report_text.cpp
+  io/modes_report.cpp
   io/svg_writer.cpp
   io/svg_scene.cpp
   io/svg_scene_panel.cpp

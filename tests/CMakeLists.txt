@@ -35,6 +35,7 @@ if(NOT POLYCONE_SANITIZE)  # the consumer project is built without the sanitizer
 endif()
 add_subdirectory(scdd)
 add_subdirectory(analysis)
+add_subdirectory(modes)
 add_subdirectory(cli_analyze)
 add_subdirectory(cli_geometry)
 add_subdirectory(geometry)

@@ -8,6 +8,7 @@ add_executable(polycone_cli
   analyze_command.cpp
   cwc_command.cpp
   contacts_command.cpp
+  modes_command.cpp
   benchmark.cpp
   cone_io.cpp
   cone_commands.cpp

@@ -53,4 +53,8 @@ Command add_cwc_command(CLI::App& parent);
 /// from the scene's geometry, as a plain scene file.
 Command add_contacts_command(CLI::App& parent);
 
+/// `polycone modes SCENE [--friction] [--json] [-o OUT] [--max-modes N]` (modes_command.cpp):
+/// the contact modes, each with a witness twist.
+Command add_modes_command(CLI::App& parent);
+
 }  // namespace polycone::cli

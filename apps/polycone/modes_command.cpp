@@ -1,0 +1,75 @@
+// `polycone modes SCENE [--friction] [--json]`: the scene's contact modes, each with an exact
+// witness twist (CONVENTIONS.md 8).
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "command.hpp"
+#include "cone_io.hpp"
+#include "exit_codes.hpp"
+#include "polycone/analysis/modes.hpp"
+#include "polycone/io/modes_report.hpp"
+#include "polycone/io/scene_json.hpp"
+
+namespace polycone::cli {
+namespace {
+
+struct ModesArgs {
+  std::string file;
+  std::string output;  // empty: stdout
+  bool json = false;
+  bool friction = false;
+  std::size_t max_modes = ModesOptions{}.max_modes;
+  std::size_t max_pieces = AnalysisOptions{}.max_pieces;
+};
+
+int run_modes(const ModesArgs& args) {
+  check_outputs({{"-o", args.output}});
+  const Scene scene = read_scene_input(args.file);
+  ModesOptions options;
+  options.friction = args.friction;
+  options.max_modes = args.max_modes;
+  options.analysis.max_pieces = args.max_pieces;
+  const ContactModes modes = contact_modes(scene, options);
+  std::ostringstream report;
+  if (args.json)
+    write_modes_json(report, scene, modes);
+  else
+    write_modes_text(report, scene, modes);
+  write_output(args.output, report.str());
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_modes_command(CLI::App& parent) {
+  auto args = std::make_shared<ModesArgs>();
+  CLI::App* app = parent.add_subcommand(
+      "modes",
+      "The contact modes of a scene (JSON): which contacts stay in contact and which separate "
+      "(the faces of the admissible displacement cone), and with --friction which stick or "
+      "slide; each with an exact witness displacement.");
+  app->add_option("SCENE", args->file,
+                  "Scene file (JSON, \"polycone\": 1); - reads the standard input")
+      ->required();
+  app->add_flag("--friction", args->friction,
+                "Split each contacting mode into sticking/sliding modes (planar: left or right; "
+                "spatial: the signs along two tangent axes)");
+  app->add_flag("--json", args->json, "Write the JSON report instead of the text one");
+  app->add_option("-o,--output", args->output,
+                  "Write the report to OUT instead of stdout (-: stdout)")
+      ->option_text("OUT");
+  app->add_option("--max-modes", args->max_modes,
+                  "Largest number of modes (with --friction: sticking/sliding modes, and faces "
+                  "of one piece) computed; past it, stop with exit code 3")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t(1), std::size_t(1) << 40));
+  app->add_option("--max-pieces", args->max_pieces,
+                  "Largest number of partial pieces examined for the \"any\" contacts; past "
+                  "it, stop with exit code 3")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t(1), std::size_t(1) << 40));
+  return {app, [args] { return run_modes(*args); }};
+}
+
+}  // namespace polycone::cli
