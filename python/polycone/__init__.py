@@ -120,6 +120,30 @@ def analyze(
     return _exact_ints(_json.loads(text))
 
 
+def modes(
+    scene: Union[Scene, Dict[str, Any], str, "_os.PathLike[str]"],
+    *,
+    friction: bool = False,
+    max_modes: int = 100000,
+    max_pieces: int = 100000,
+) -> Dict[str, Any]:
+    """The contact modes of a scene: the report of ``polycone modes SCENE --json`` as a dict.
+
+    scene: a Scene, a dict in the scene file format, or a path. ``report["modes"]`` lists
+    every contacting/separating mode (a face of the admissible displacement cone), or with
+    ``friction=True`` every sticking/sliding mode, each as {"contacting": [indices],
+    "separating": [...], "sliding": {"i": "sticking" | "left" | "right" | [s1, s2]},
+    "twist": [ints]}: the twist is an exact displacement that realizes the mode.
+    ``report["counts"]`` has "contacting" (and "sliding" with friction). docs/FORMATS.md,
+    "Contact modes", defines the keys, the tangent directions and the merge of "any" pieces.
+
+    Raises InputError for a bad scene, LimitError past max_modes modes, max_pieces tree
+    nodes, or the time limit. Runs without the GIL.
+    """
+    text = _polycone._modes_json(scene, friction, max_modes, max_pieces)
+    return _exact_ints(_json.loads(text))
+
+
 def read_cdd_matrix(path: Union[str, "_os.PathLike[str]"]) -> CddMatrix:
     """Reads a cdd file (.ine or .ext) as it is: a CddMatrix of exact numbers."""
     return _polycone._read_cdd_matrix(path)
@@ -214,6 +238,7 @@ __all__ = [
     "form_closed_batch",
     "form_closure",
     "is_form_closed",
+    "modes",
     "parse_cdd",
     "read_cdd",
     "read_cdd_matrix",

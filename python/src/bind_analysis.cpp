@@ -16,7 +16,9 @@
 #include "convert.hpp"
 #include "polycone/analysis/analyze.hpp"
 #include "polycone/analysis/form_closure_test.hpp"
+#include "polycone/analysis/modes.hpp"
 #include "polycone/errors.hpp"
+#include "polycone/io/modes_report.hpp"
 #include "polycone/io/report.hpp"
 #include "polycone/io/svg.hpp"
 #include "scene_object.hpp"
@@ -137,6 +139,25 @@ void bind_analyses(py::module_& m) {
       },
       py::arg("scene"), py::arg("max_pieces"), py::arg("friction_model"),
       py::arg("max_friction_edges"));
+
+  m.def(
+      "_modes_json",
+      [](py::handle scene_obj, bool friction, std::size_t max_modes, std::size_t max_pieces) {
+        Scene storage;
+        const Scene& scene = scene_arg(scene_obj, storage);
+        if (max_modes == 0) throw InputError("max_modes: expected a positive number, got 0");
+        ModesOptions o;
+        o.friction = friction;
+        o.max_modes = max_modes;
+        o.analysis = options_of(max_pieces, "coulomb", AnalysisOptions{}.max_friction_edges);
+        return without_gil([&] {
+          const ContactModes modes = contact_modes(scene, o);
+          std::ostringstream out;
+          write_modes_json(out, scene, modes);
+          return out.str();
+        });
+      },
+      py::arg("scene"), py::arg("friction"), py::arg("max_modes"), py::arg("max_pieces"));
 
   m.def(
       "form_closure",
