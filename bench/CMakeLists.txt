@@ -54,3 +54,13 @@ target_include_directories(bench_friction SYSTEM PRIVATE ${POLYCONE_BENCH_CDD_IN
 target_link_libraries(bench_friction PRIVATE polycone::polycone ${POLYCONE_BENCH_CDDGMP_LIBRARY}
                       polycone_gmp::gmpxx)
 target_compile_options(bench_friction PRIVATE ${POLYCONE_WARNINGS})
+
+# bench_modes: contact modes per second, polycone's face lattice against a brute force over
+# every subset of contacts with cddlib's exact LP.
+add_executable(bench_modes bench_modes.cpp)
+set_source_files_properties(bench_modes.cpp PROPERTIES COMPILE_DEFINITIONS GMPRATIONAL)
+target_include_directories(bench_modes PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_include_directories(bench_modes SYSTEM PRIVATE ${POLYCONE_BENCH_CDD_INCLUDE_DIR})
+target_link_libraries(bench_modes PRIVATE polycone::polycone ${POLYCONE_BENCH_CDDGMP_LIBRARY}
+                      polycone_gmp::gmpxx)
+target_compile_options(bench_modes PRIVATE ${POLYCONE_WARNINGS})

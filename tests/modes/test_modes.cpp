@@ -11,6 +11,7 @@
 #include "polycone/analysis/modes.hpp"
 #include "polycone/errors.hpp"
 #include "polycone/io/scene_json.hpp"
+#include "support/random_contact_scenes.hpp"
 
 namespace polycone {
 namespace {
@@ -251,44 +252,14 @@ Rational q(long num, long den) {
   return r;
 }
 
-Rational small(std::mt19937_64& rng, int lo, int hi) {
-  return Rational(lo + static_cast<long>(rng() % static_cast<unsigned long>(hi - lo + 1)));
-}
-
-// Contacts on the faces of the box [-2, 2]^n (face normals: many degeneracies) or anywhere
-// with normals into a lower half space (a body resting on bumps: nonzero cones).
-Scene random_scene(std::mt19937_64& rng, Space space, std::size_t k) {
-  Scene s;
-  s.space = space;
-  const std::size_t n = point_dim(space);
-  const bool box = rng() % 2 == 0;
-  for (std::size_t i = 0; i < k; ++i) {
-    Contact c;
-    c.point.resize(n);
-    std::vector<Rational> normal(n, Rational(0));
-    if (box) {
-      const std::size_t axis = rng() % n;
-      const Rational side = rng() % 2 ? 1 : -1;
-      for (std::size_t j = 0; j < n; ++j) c.point[j] = j == axis ? 2 * side : small(rng, -2, 2);
-      normal[axis] = side;
-    } else {
-      for (std::size_t j = 0; j < n; ++j) {
-        c.point[j] = small(rng, -3, 3);
-        normal[j] = small(rng, -2, 2);
-      }
-      normal[n - 1] = small(rng, -3, -1);
-    }
-    c.normals = {normal};
-    s.contacts.push_back(c);
-  }
-  return s;
-}
+using testing::random_contact_scene;
+using testing::small_integer;
 
 TEST(Modes, RandomPlanarScenesAgreeWithBruteForce) {
   std::mt19937_64 rng(17);
   std::size_t rich = 0;  // scenes with more than the two trivial modes
   for (int trial = 0; trial < 40; ++trial) {
-    const Scene s = random_scene(rng, Space::planar, 2 + static_cast<std::size_t>(trial) % 9);
+    const Scene s = random_contact_scene(rng, Space::planar, 2 + static_cast<std::size_t>(trial) % 9);
     const ContactModes m = modes_of(s);
     EXPECT_EQ(contacting_sets(m), testing::brute_contacting_sets(s)) << "trial " << trial;
     EXPECT_EQ(m.modes.size(), m.contacting_modes);
@@ -302,7 +273,7 @@ TEST(Modes, RandomSpatialScenesAgreeWithBruteForce) {
   std::mt19937_64 rng(1717);
   std::size_t rich = 0;  // scenes with more than the two trivial modes
   for (int trial = 0; trial < 24; ++trial) {
-    const Scene s = random_scene(rng, Space::spatial, 3 + static_cast<std::size_t>(trial) % 8);
+    const Scene s = random_contact_scene(rng, Space::spatial, 3 + static_cast<std::size_t>(trial) % 8);
     const ContactModes m = modes_of(s);
     EXPECT_EQ(contacting_sets(m), testing::brute_contacting_sets(s)) << "trial " << trial;
     rich += m.modes.size() > 2;
@@ -315,7 +286,7 @@ TEST(Modes, RandomAnyContactsAgreeWithBruteForce) {
   std::mt19937_64 rng(99);
   std::size_t rich = 0;  // scenes with more than the two trivial modes
   for (int trial = 0; trial < 20; ++trial) {
-    Scene s = random_scene(rng, Space::planar, 3 + static_cast<std::size_t>(trial) % 4);
+    Scene s = random_contact_scene(rng, Space::planar, 3 + static_cast<std::size_t>(trial) % 4);
     // one or two contacts become convex vertices: "any" of their normal and the normal
     // turned by 45 degrees either way (an adjacent face of the vertex)
     for (std::size_t i = 0; i < 1 + static_cast<std::size_t>(trial) % 2; ++i) {
@@ -337,7 +308,7 @@ TEST(Modes, RandomAnyContactsAgreeWithBruteForce) {
 TEST(Modes, RandomPlanarSlidingAgreesWithBruteForce) {
   std::mt19937_64 rng(4242);
   for (int trial = 0; trial < 24; ++trial) {
-    const Scene s = random_scene(rng, Space::planar, 2 + static_cast<std::size_t>(trial) % 4);
+    const Scene s = random_contact_scene(rng, Space::planar, 2 + static_cast<std::size_t>(trial) % 4);
     const ContactModes f = modes_of(s, true);
     std::set<std::pair<std::vector<std::size_t>, std::vector<int>>> got;
     for (const auto& mode : f.modes) {
@@ -397,7 +368,7 @@ TEST(Modes, InvariantUnderRigidMotions) {
   for (int trial = 0; trial < 12; ++trial) {
     const bool planar = trial % 2 == 0;
     const Scene s = trial < 4 ? example(planar ? "modes/box_in_corner.json" : "modes/cube_on_plane.json")
-                              : random_scene(rng, planar ? Space::planar : Space::spatial, 5);
+                              : random_contact_scene(rng, planar ? Space::planar : Space::spatial, 5);
     const Scene t = planar ? moved(s, planar_rotation, {q(7, 3), -5})
                            : moved(s, spatial_rotation, {1, q(-2, 7), 4});
     const ContactModes a = modes_of(s, true), b = modes_of(t, true);
