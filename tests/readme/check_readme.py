@@ -56,6 +56,19 @@ with tempfile.TemporaryDirectory() as scratch:
             if quoted.rstrip() not in [o.rstrip() for o in out]:
                 failures.append(f"quoted line not in the report: {quoted!r}")
 
+    # the quoted `polycone modes` report, likewise
+    m = re.search(r"the first command prints\n\n```\n(.*?)```", readme, re.S)
+    if not m:
+        failures.append("the README's quoted modes report was not found")
+    else:
+        out = subprocess.run([polycone, "modes", "examples/modes/box_on_table.json", "--friction"],
+                             cwd=scratch, capture_output=True, text=True).stdout.splitlines()
+        for quoted in m.group(1).splitlines():
+            if quoted.strip() in ("", "..."):
+                continue
+            if quoted.rstrip() not in [o.rstrip() for o in out]:
+                failures.append(f"quoted modes line not in the report: {quoted!r}")
+
 for f in failures:
     print("FAIL:", f)
 print(f"{len(commands)} README commands run, {len(failures)} failures")
