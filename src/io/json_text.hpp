@@ -3,8 +3,23 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
+#include "polycone/numeric/integer.hpp"
+
 namespace polycone::detail {
 
 void write_pretty_json(std::ostream& out, const nlohmann::ordered_json& j, int indent = 0);
+
+/// An integer as a JSON number, or as a decimal string past 64 bits (so no reader rounds it).
+inline nlohmann::ordered_json json_integer(const Integer& x) {
+  if (x.fits_slong_p()) return nlohmann::ordered_json(x.get_si());
+  return nlohmann::ordered_json(x.get_str());
+}
+
+/// A vector of integers as a JSON array of json_integer.
+inline nlohmann::ordered_json json_integers(const Vector& v) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (const auto& x : v) a.push_back(json_integer(x));
+  return a;
+}
 
 }  // namespace polycone::detail

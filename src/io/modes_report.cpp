@@ -11,11 +11,6 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-json number(const Integer& x) {
-  if (x.fits_slong_p()) return json(x.get_si());
-  return json(x.get_str());
-}
-
 std::vector<std::size_t> separating_of(const ContactMode& m, std::size_t contacts) {
   std::vector<std::size_t> out;
   std::size_t a = 0;
@@ -79,9 +74,7 @@ void write_modes_json(std::ostream& out, const Scene& scene, const ContactModes&
     }
     e["sliding"] = sliding;
     if (!tangent_normals.empty()) e["tangent_normals"] = tangent_normals;
-    json twist = json::array();
-    for (const Integer& x : m.twist) twist.push_back(number(x));
-    e["twist"] = twist;
+    e["twist"] = detail::json_integers(m.twist);
     list.push_back(std::move(e));
   }
   j["modes"] = list;

@@ -9,16 +9,9 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-json number(const Integer& x) {
-  if (x.fits_slong_p()) return json(x.get_si());
-  return json(x.get_str());
-}
+json number(const Integer& x) { return detail::json_integer(x); }
 
-json vec(const Vector& v) {
-  json a = json::array();
-  for (const auto& x : v) a.push_back(number(x));
-  return a;
-}
+json vec(const Vector& v) { return detail::json_integers(v); }
 
 json mat(const Matrix& m) {
   json a = json::array();
