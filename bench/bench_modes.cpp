@@ -34,17 +34,21 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 // The number of subsets of the contacts that are modes, one cddlib LP each.
 std::size_t cdd_brute_force_modes(const Scene& scene) {
   const std::size_t m = scene.contacts.size(), d = dof(scene.space);
   Matrix rows;
-  for (const Contact& c : scene.contacts) rows.push_back(contact_vector(scene.space, c.point, c.normals[0]));
+  for (const Contact& c : scene.contacts)
+    rows.push_back(contact_vector(scene.space, c.point, c.normals[0]));
   std::size_t modes = 0;
   for (std::size_t mask = 0; mask < (std::size_t(1) << m); ++mask) {
     // cddlib's H rows [b, -a] mean a . x <= b, over x = (dq, s)
-    dd_MatrixPtr h = dd_CreateMatrix(static_cast<dd_rowrange>(m + 1), static_cast<dd_colrange>(d + 2));
+    dd_MatrixPtr h =
+        dd_CreateMatrix(static_cast<dd_rowrange>(m + 1), static_cast<dd_colrange>(d + 2));
     for (std::size_t i = 0; i < m; ++i) {
       const bool tight = (mask >> i) & 1;
       for (std::size_t j = 0; j < d; ++j) {
@@ -54,11 +58,11 @@ std::size_t cdd_brute_force_modes(const Scene& scene) {
       dd_set_si(h->matrix[i][d + 1], tight ? 0 : -1);
       if (tight) set_addelem(h->linset, static_cast<long>(i) + 1);
     }
-    dd_set_si(h->matrix[m][0], 1);       // s <= 1
+    dd_set_si(h->matrix[m][0], 1);  // s <= 1
     dd_set_si(h->matrix[m][d + 1], -1);
     h->representation = dd_Inequality;
     h->objective = dd_LPmax;
-    dd_set_si(h->rowvec[d + 1], 1);      // maximize s
+    dd_set_si(h->rowvec[d + 1], 1);  // maximize s
     dd_ErrorType err = dd_NoError;
     dd_LPPtr lp = dd_Matrix2LP(h, &err);
     if (err == dd_NoError) dd_LPSolve(lp, dd_DualSimplex, &err);
@@ -83,17 +87,21 @@ int main(int argc, char** argv) {
   unsigned long seed = 2026;
   std::size_t max_brute = 16;
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (std::strcmp(argv[i], "--scenes") == 0) scenes = std::atoi(argv[i + 1]);
-    else if (std::strcmp(argv[i], "--seed") == 0) seed = std::strtoul(argv[i + 1], nullptr, 10);
-    else if (std::strcmp(argv[i], "--max-brute") == 0) max_brute = std::strtoul(argv[i + 1], nullptr, 10);
+    if (std::strcmp(argv[i], "--scenes") == 0)
+      scenes = std::atoi(argv[i + 1]);
+    else if (std::strcmp(argv[i], "--seed") == 0)
+      seed = std::strtoul(argv[i + 1], nullptr, 10);
+    else if (std::strcmp(argv[i], "--max-brute") == 0)
+      max_brute = std::strtoul(argv[i + 1], nullptr, 10);
     else {
       std::fprintf(stderr, "usage: bench_modes [--scenes N] [--seed S] [--max-brute K]\n");
       return 2;
     }
   }
   dd_set_global_constants();
-  std::printf("| space | contacts | scenes | modes (mean) | polycone modes/s | cddlib brute-force "
-              "modes/s | ratio | sticking/sliding modes (mean) | polycone friction modes/s |\n");
+  std::printf(
+      "| space | contacts | scenes | modes (mean) | polycone modes/s | cddlib brute-force "
+      "modes/s | ratio | sticking/sliding modes (mean) | polycone friction modes/s |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (Space space : {Space::planar, Space::spatial}) {
     for (std::size_t k = 4; k <= 16; k += 2) {
@@ -111,7 +119,8 @@ int main(int argc, char** argv) {
           const std::size_t brute = cdd_brute_force_modes(s);
           t_cdd += since(t0);
           if (brute != m.contacting_modes) {
-            std::fprintf(stderr, "bench_modes: polycone %zu modes, cddlib %zu\n", m.contacting_modes, brute);
+            std::fprintf(stderr, "bench_modes: polycone %zu modes, cddlib %zu\n",
+                         m.contacting_modes, brute);
             return 1;
           }
         }
@@ -128,8 +137,8 @@ int main(int argc, char** argv) {
         }
       }
       const double per_poly = static_cast<double>(modes) / t_poly;
-      std::printf("| %s | %zu | %d | %.1f | %.0f | ", space == Space::planar ? "planar" : "spatial", k,
-                  scenes, static_cast<double>(modes) / scenes, per_poly);
+      std::printf("| %s | %zu | %d | %.1f | %.0f | ", space == Space::planar ? "planar" : "spatial",
+                  k, scenes, static_cast<double>(modes) / scenes, per_poly);
       if (k <= max_brute) {
         const double per_cdd = static_cast<double>(modes) / t_cdd;
         std::printf("%.0f | %.1f | ", per_cdd, per_poly / per_cdd);

@@ -1,5 +1,6 @@
 # Numbered examples; each is built and run as a test, so CI keeps them working.
-foreach(example 01_fig5_piece 02_polytope_vertices 03_form_closure 04_contacts_from_geometry)
+foreach(example 01_fig5_piece 02_polytope_vertices 03_form_closure 04_contacts_from_geometry
+                05_contact_modes)
   add_executable(example_${example} ${example}.cpp)
   target_link_libraries(example_${example} PRIVATE polycone::polycone)
   target_compile_options(example_${example} PRIVATE ${POLYCONE_WARNINGS})
@@ -8,6 +9,7 @@ if(POLYCONE_BUILD_TESTS)
   add_test(NAME example_01_fig5_piece COMMAND example_01_fig5_piece)
   add_test(NAME example_03_form_closure COMMAND example_03_form_closure)
   add_test(NAME example_04_contacts_from_geometry COMMAND example_04_contacts_from_geometry)
+  add_test(NAME example_05_contact_modes COMMAND example_05_contact_modes)
   add_test(NAME example_02_polytope_vertices
            COMMAND example_02_polytope_vertices ${CMAKE_CURRENT_SOURCE_DIR}/data/cube3.ine)
 endif()

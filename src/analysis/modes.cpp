@@ -32,7 +32,7 @@ struct Tree {
   std::vector<RowLabel> common_labels;
   std::vector<std::vector<Matrix>> levels;  // one per "any" contact with several normals
   std::vector<std::size_t> level_contact;
-  std::vector<bool> any;                    // per contact: "any" with several normals
+  std::vector<bool> any;  // per contact: "any" with several normals
 };
 
 Tree build_tree(const Scene& scene) {
@@ -45,7 +45,8 @@ Tree build_tree(const Scene& scene) {
     t.any.push_back(any);
     if (any) {
       std::vector<Matrix> alternatives;
-      for (const auto& n : c.normals) alternatives.push_back({contact_vector(scene.space, c.point, n)});
+      for (const auto& n : c.normals)
+        alternatives.push_back({contact_vector(scene.space, c.point, n)});
       t.levels.push_back(std::move(alternatives));
       t.level_contact.push_back(i);
       continue;
@@ -106,8 +107,10 @@ std::vector<Bits> faces_of(const Matrix& rows, const SpanForm& span, std::size_t
       if (!seen.insert(closed).second) continue;
       faces.push_back(std::move(closed));
       if (faces.size() > max_faces)
-        throw LimitError(std::string(kWhat) + ": a piece of the admissible displacement set has "
-                         "more than " + std::to_string(max_faces) +
+        throw LimitError(std::string(kWhat) +
+                         ": a piece of the admissible displacement set has "
+                         "more than " +
+                         std::to_string(max_faces) +
                          " faces; raise the limit (--max-modes) to go on");
     }
   }
@@ -120,7 +123,8 @@ void piece_modes(const Scene& scene, const Tree& t, const std::vector<std::size_
                  const Matrix& rows, const SpanForm& span, std::size_t max_faces,
                  std::vector<Realization>& out, std::size_t& faces_seen) {
   std::vector<RowLabel> labels = t.common_labels;
-  for (std::size_t l = 0; l < t.levels.size(); ++l) labels.push_back({t.level_contact[l], choice[l]});
+  for (std::size_t l = 0; l < t.levels.size(); ++l)
+    labels.push_back({t.level_contact[l], choice[l]});
   const std::vector<Bits> faces = faces_of(rows, span, max_faces);
   faces_seen += faces.size();
   for (const Bits& face : faces) {
@@ -207,8 +211,8 @@ std::vector<ContactMode> cells_of(const Scene& scene, const Realization& real,
   std::vector<std::size_t> first_row;
   for (std::size_t a = 0; a < real.mode.contacting.size(); ++a) {
     first_row.push_back(rows.size());
-    const Matrix t =
-        tangential_rows(scene.space, scene.contacts[real.mode.contacting[a]], real.tangent_normal[a]);
+    const Matrix t = tangential_rows(scene.space, scene.contacts[real.mode.contacting[a]],
+                                     real.tangent_normal[a]);
     rows.insert(rows.end(), t.begin(), t.end());
   }
   first_row.push_back(rows.size());

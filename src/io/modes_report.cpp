@@ -59,7 +59,8 @@ void write_modes_json(std::ostream& out, const Scene& scene, const ContactModes&
     e["separating"] = separating_of(m, scene.contacts.size());
     json normals = json::object();
     for (std::size_t a = 0; a < m.contacting.size(); ++a)
-      if (!m.tight_normals[a].empty()) normals[std::to_string(m.contacting[a])] = m.tight_normals[a];
+      if (!m.tight_normals[a].empty())
+        normals[std::to_string(m.contacting[a])] = m.tight_normals[a];
     if (!normals.empty()) e["normals"] = normals;
     json sliding = json::object();
     json tangent_normals = json::object();
@@ -91,7 +92,8 @@ void write_modes_text(std::ostream& out, const Scene& scene, const ContactModes&
   if (modes.friction) out << "sticking/sliding modes       " << modes.modes.size() << '\n';
   out << "\ncontacts:";
   for (std::size_t i = 0; i < scene.contacts.size(); ++i)
-    out << (i ? ", " : " ") << i << (scene.contacts[i].name.empty() ? "" : " " + scene.contacts[i].name);
+    out << (i ? ", " : " ") << i
+        << (scene.contacts[i].name.empty() ? "" : " " + scene.contacts[i].name);
   out << "\n\n";
   auto set_text = [](const std::vector<std::size_t>& v) {
     std::string s = "{";
@@ -104,8 +106,8 @@ void write_modes_text(std::ostream& out, const Scene& scene, const ContactModes&
         << set_text(separating_of(m, scene.contacts.size())) << '\n';
     for (std::size_t a = 0; a < m.contacting.size(); ++a)
       if (!m.tight_normals[a].empty())
-        out << "  contact " << m.contacting[a] << " tight at normals " << set_text(m.tight_normals[a])
-            << '\n';
+        out << "  contact " << m.contacting[a] << " tight at normals "
+            << set_text(m.tight_normals[a]) << '\n';
     if (!m.sliding.empty()) {
       out << "  sliding:";
       for (std::size_t a = 0; a < m.sliding.size(); ++a) {

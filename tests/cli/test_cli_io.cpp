@@ -341,7 +341,8 @@ TEST(Usage, UnknownSubcommandsAreNamed) {
                "\\(polycone test --help\\)\n$");
   expect_error(run_cli({"frobnicate", "x.ine"}), 2,
                "^polycone: unknown command 'frobnicate': expected convert, analyze, dual, "
-               "intersect, sum, project, info, test, plot, cwc or contacts \\(polycone --help\\)\n$");
+               "intersect, sum, project, info, test, plot, cwc, contacts or modes "
+               "\\(polycone --help\\)\n$");
   expect_error(run_cli({"test"}), 2,
                "^polycone: `polycone test` needs a test: nonzero, contains, subset or equal");
   expect_error(run_cli({}), 2, "^polycone: a command is required: convert, analyze, ");

@@ -158,8 +158,8 @@ TEST(Modes, PlanarBoxInACorner) {
   const Scene s = example("modes/box_in_corner.json");
   const ContactModes m = modes_of(s);
   EXPECT_EQ(m.contacting_modes, 10u);
-  const std::set<std::vector<std::size_t>> expected = {
-      {0, 1, 2, 3}, {0, 1}, {0, 3}, {1, 2}, {2, 3}, {0}, {1}, {2}, {3}, {}};
+  const std::set<std::vector<std::size_t>> expected = {{0, 1, 2, 3}, {0, 1}, {0, 3}, {1, 2}, {2, 3},
+                                                       {0},          {1},    {2},    {3},    {}};
   EXPECT_EQ(contacting_sets(m), expected);
   expect_witnesses(s, m);
   const ContactModes f = modes_of(s, true);
@@ -259,7 +259,8 @@ TEST(Modes, RandomPlanarScenesAgreeWithBruteForce) {
   std::mt19937_64 rng(17);
   std::size_t rich = 0;  // scenes with more than the two trivial modes
   for (int trial = 0; trial < 40; ++trial) {
-    const Scene s = random_contact_scene(rng, Space::planar, 2 + static_cast<std::size_t>(trial) % 9);
+    const Scene s =
+        random_contact_scene(rng, Space::planar, 2 + static_cast<std::size_t>(trial) % 9);
     const ContactModes m = modes_of(s);
     EXPECT_EQ(contacting_sets(m), testing::brute_contacting_sets(s)) << "trial " << trial;
     EXPECT_EQ(m.modes.size(), m.contacting_modes);
@@ -273,7 +274,8 @@ TEST(Modes, RandomSpatialScenesAgreeWithBruteForce) {
   std::mt19937_64 rng(1717);
   std::size_t rich = 0;  // scenes with more than the two trivial modes
   for (int trial = 0; trial < 24; ++trial) {
-    const Scene s = random_contact_scene(rng, Space::spatial, 3 + static_cast<std::size_t>(trial) % 8);
+    const Scene s =
+        random_contact_scene(rng, Space::spatial, 3 + static_cast<std::size_t>(trial) % 8);
     const ContactModes m = modes_of(s);
     EXPECT_EQ(contacting_sets(m), testing::brute_contacting_sets(s)) << "trial " << trial;
     rich += m.modes.size() > 2;
@@ -308,7 +310,8 @@ TEST(Modes, RandomAnyContactsAgreeWithBruteForce) {
 TEST(Modes, RandomPlanarSlidingAgreesWithBruteForce) {
   std::mt19937_64 rng(4242);
   for (int trial = 0; trial < 24; ++trial) {
-    const Scene s = random_contact_scene(rng, Space::planar, 2 + static_cast<std::size_t>(trial) % 4);
+    const Scene s =
+        random_contact_scene(rng, Space::planar, 2 + static_cast<std::size_t>(trial) % 4);
     const ContactModes f = modes_of(s, true);
     std::set<std::pair<std::vector<std::size_t>, std::vector<int>>> got;
     for (const auto& mode : f.modes) {
@@ -357,18 +360,17 @@ std::set<std::string> signature(const ContactModes& m, bool planar) {
 }
 
 TEST(Modes, InvariantUnderRigidMotions) {
-  const std::vector<RVec> planar_rotation = {{q(3, 5), q(-4, 5)},
-                                             {q(4, 5), q(3, 5)}};
+  const std::vector<RVec> planar_rotation = {{q(3, 5), q(-4, 5)}, {q(4, 5), q(3, 5)}};
   // the rotation of the quaternion (1, 1, 2, 3), |q|^2 = 15
-  const std::vector<RVec> spatial_rotation = {
-      {q(-11, 15), q(-2, 15), q(10, 15)},
-      {q(10, 15), q(-5, 15), q(10, 15)},
-      {q(2, 15), q(14, 15), q(5, 15)}};
+  const std::vector<RVec> spatial_rotation = {{q(-11, 15), q(-2, 15), q(10, 15)},
+                                              {q(10, 15), q(-5, 15), q(10, 15)},
+                                              {q(2, 15), q(14, 15), q(5, 15)}};
   std::mt19937_64 rng(7);
   for (int trial = 0; trial < 12; ++trial) {
     const bool planar = trial % 2 == 0;
-    const Scene s = trial < 4 ? example(planar ? "modes/box_in_corner.json" : "modes/cube_on_plane.json")
-                              : random_contact_scene(rng, planar ? Space::planar : Space::spatial, 5);
+    const Scene s = trial < 4
+                        ? example(planar ? "modes/box_in_corner.json" : "modes/cube_on_plane.json")
+                        : random_contact_scene(rng, planar ? Space::planar : Space::spatial, 5);
     const Scene t = planar ? moved(s, planar_rotation, {q(7, 3), -5})
                            : moved(s, spatial_rotation, {1, q(-2, 7), 4});
     const ContactModes a = modes_of(s, true), b = modes_of(t, true);
