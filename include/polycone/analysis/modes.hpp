@@ -36,8 +36,8 @@
 // inside it, incrementally (each cell split by the next hyperplane, each side kept when an
 // exact LP finds a point strictly on it); each cell's witness is that LP's point.
 //
-// Cost: one conversion per piece, O(faces * rays * rows) for the lattice; with friction, up to
-// three small exact LPs per cell per tangential row.
+// Cost: one conversion per piece, O(faces * rays^2 * rows) for the lattice; with friction, up to
+// two small exact LPs per cell per tangential row (the parent cell's witness decides one side).
 #include <cstddef>
 #include <vector>
 
