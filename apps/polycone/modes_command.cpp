@@ -60,8 +60,9 @@ Command add_modes_command(CLI::App& parent) {
                   "Write the report to OUT instead of stdout (-: stdout)")
       ->option_text("OUT");
   app->add_option("--max-modes", args->max_modes,
-                  "Largest number of modes (with --friction: sticking/sliding modes, and faces "
-                  "of one piece) computed; past it, stop with exit code 3")
+                  "Largest number of modes reported (with --friction: sticking/sliding modes), "
+                  "of faces of one piece and of cells of one contacting mode; past it, stop "
+                  "with exit code 3")
       ->capture_default_str()
       ->check(CLI::Range(std::size_t(1), std::size_t(1) << 40));
   app->add_option("--max-pieces", args->max_pieces,
