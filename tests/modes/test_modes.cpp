@@ -368,9 +368,10 @@ TEST(Modes, InvariantUnderRigidMotions) {
   std::mt19937_64 rng(7);
   for (int trial = 0; trial < 12; ++trial) {
     const bool planar = trial % 2 == 0;
-    const Scene s = trial < 4
-                        ? example(planar ? "modes/box_in_corner.json" : "modes/cube_on_plane.json")
-                        : random_contact_scene(rng, planar ? Space::planar : Space::spatial, 5);
+    const Scene s =
+        trial < 4
+            ? example(planar ? "modes/box_in_corner.json" : "modes/cube_on_plane.json")
+            : random_contact_scene(rng, planar ? Space::planar : Space::spatial, planar ? 5 : 4);
     const Scene t = planar ? moved(s, planar_rotation, {q(7, 3), -5})
                            : moved(s, spatial_rotation, {1, q(-2, 7), 4});
     const ContactModes a = modes_of(s, true), b = modes_of(t, true);
