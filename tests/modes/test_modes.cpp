@@ -89,6 +89,25 @@ std::string sliding_text(const ContactMode& m) {
   return out;
 }
 
+// A scene whose admissible set is one ray: two modes, every contact in contact (dq = 0, all
+// sticking), and the ray's, with its contacting set and (when given) its slidings.
+ContactModes expect_two_modes(const Scene& s, const std::vector<std::size_t>& moving,
+                              const std::string& sliding) {
+  const ContactModes m = modes_of(s, true);
+  EXPECT_EQ(m.contacting_modes, 2u);
+  if (m.modes.size() != 2u) {
+    ADD_FAILURE() << m.modes.size() << " modes";
+    return m;
+  }
+  EXPECT_EQ(m.modes[0].contacting.size(), s.contacts.size());
+  EXPECT_EQ(m.modes[1].contacting, moving);
+  if (!sliding.empty()) {
+    EXPECT_EQ(sliding_text(m.modes[1]), sliding);
+  }
+  expect_witnesses(s, m);
+  return m;
+}
+
 // ---- known answers ------------------------------------------------------------------------
 
 // A planar block on a line at (-1, 0) and (1, 0), normals (0, -1): d = (0, -1, +-1), so
@@ -172,21 +191,13 @@ TEST(Modes, PlanarBoxInACorner) {
 // (lifting out). With friction the lift slides the left wall's contacts right (tangent
 // (0, -1)) and the right wall's left (tangent (0, 1)): still 2.
 TEST(Modes, PegInHole) {
-  const Scene s = example("modes/peg_in_hole.json");
-  const ContactModes m = modes_of(s, true);
-  EXPECT_EQ(m.contacting_modes, 2u);
-  ASSERT_EQ(m.modes.size(), 2u);
-  EXPECT_EQ(m.modes[1].contacting, (std::vector<std::size_t>{2, 3, 4, 5}));
-  EXPECT_EQ(sliding_text(m.modes[1]), "2:- 3:- 4:+ 5:+ ");
-  expect_witnesses(s, m);
+  expect_two_modes(example("modes/peg_in_hole.json"), {2, 3, 4, 5}, "2:- 3:- 4:+ 5:+ ");
   // the spatial peg of examples/scenes: the same two modes, 16 wall contacts sliding up
-  const Scene p = example("scenes/peg_in_hole.json");
-  const ContactModes q = modes_of(p, true);
-  EXPECT_EQ(q.contacting_modes, 2u);
-  ASSERT_EQ(q.modes.size(), 2u);
-  EXPECT_EQ(q.modes[1].contacting.size(), 16u);
+  // (every wall's t2 is +z: (1,0,0) x (0,1,0), (-1,0,0) x (0,-1,0), ...)
+  const ContactModes q =
+      expect_two_modes(example("scenes/peg_in_hole.json"),
+                       {4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19}, "");
   for (const auto& sl : q.modes[1].sliding) EXPECT_EQ(sl.signs, (std::vector<int>{0, 1}));
-  expect_witnesses(p, q);
 }
 
 // Fig. 5: d1 = (0,1,1), d3 = (0,-1,0), d4 = (0,-1,-2) and P2 "any" of (-1,1,-2), (-1,-1,2).
@@ -195,15 +206,8 @@ TEST(Modes, PegInHole) {
 // contact (dq = 0), and P1, P3, P4 sliding to +x while P2 separates. With friction, P1 (normal
 // up, tangent (-1,0)) slides right, P3 and P4 (normal down, tangent (1,0)) left.
 TEST(Modes, PaperFig5) {
-  const Scene s = example("scenes/fig5.json");
-  const ContactModes m = modes_of(s, true);
-  EXPECT_EQ(m.contacting_modes, 2u);
-  ASSERT_EQ(m.modes.size(), 2u);
-  EXPECT_EQ(m.modes[0].contacting, (std::vector<std::size_t>{0, 1, 2, 3}));
-  EXPECT_EQ(m.modes[1].contacting, (std::vector<std::size_t>{0, 2, 3}));
-  EXPECT_EQ(sliding_text(m.modes[1]), "0:- 2:+ 3:+ ");
+  const ContactModes m = expect_two_modes(example("scenes/fig5.json"), {0, 2, 3}, "0:- 2:+ 3:+ ");
   EXPECT_EQ(m.pieces, 2u);
-  expect_witnesses(s, m);
 }
 
 // A finger in a concave corner ("all") with the floor: the modes keep which of the corner's
