@@ -259,17 +259,22 @@ Rational q(long num, long den) {
 using testing::random_contact_scene;
 using testing::small_integer;
 
+// The modes against the brute force over subsets, and their witnesses; returns the count.
+std::size_t agrees_with_brute_force(const Scene& s, int trial) {
+  const ContactModes m = modes_of(s);
+  EXPECT_EQ(contacting_sets(m), testing::brute_contacting_sets(s)) << "trial " << trial;
+  EXPECT_EQ(m.modes.size(), m.contacting_modes);
+  expect_witnesses(s, m);
+  return m.modes.size();
+}
+
 TEST(Modes, RandomPlanarScenesAgreeWithBruteForce) {
   std::mt19937_64 rng(17);
   std::size_t rich = 0;  // scenes with more than the two trivial modes
   for (int trial = 0; trial < 40; ++trial) {
     const Scene s =
         random_contact_scene(rng, Space::planar, 2 + static_cast<std::size_t>(trial) % 9);
-    const ContactModes m = modes_of(s);
-    EXPECT_EQ(contacting_sets(m), testing::brute_contacting_sets(s)) << "trial " << trial;
-    EXPECT_EQ(m.modes.size(), m.contacting_modes);
-    rich += m.modes.size() > 2;
-    expect_witnesses(s, m);
+    rich += agrees_with_brute_force(s, trial) > 2;
   }
   EXPECT_GE(rich, 5u);
 }
@@ -280,10 +285,7 @@ TEST(Modes, RandomSpatialScenesAgreeWithBruteForce) {
   for (int trial = 0; trial < 24; ++trial) {
     const Scene s =
         random_contact_scene(rng, Space::spatial, 3 + static_cast<std::size_t>(trial) % 8);
-    const ContactModes m = modes_of(s);
-    EXPECT_EQ(contacting_sets(m), testing::brute_contacting_sets(s)) << "trial " << trial;
-    rich += m.modes.size() > 2;
-    expect_witnesses(s, m);
+    rich += agrees_with_brute_force(s, trial) > 2;
   }
   EXPECT_GE(rich, 5u);
 }
@@ -302,11 +304,7 @@ TEST(Modes, RandomAnyContactsAgreeWithBruteForce) {
       c.normals.push_back({n[0] - turn * n[1], n[1] + turn * n[0]});
       c.combine = Combine::any;
     }
-    const ContactModes m = modes_of(s);
-    EXPECT_EQ(contacting_sets(m), testing::brute_contacting_sets(s)) << "trial " << trial;
-    EXPECT_EQ(m.modes.size(), m.contacting_modes);
-    rich += m.modes.size() > 2;
-    expect_witnesses(s, m);
+    rich += agrees_with_brute_force(s, trial) > 2;
   }
   EXPECT_GE(rich, 5u);
 }
