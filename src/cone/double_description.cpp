@@ -4,19 +4,25 @@
 
 namespace polycone::detail {
 
-__attribute__((target_clones("popcnt", "default"))) long popcount_words(const std::uint64_t* a,
-                                                                         std::size_t words) {
+#if defined(__x86_64__) || defined(__i386__)
+__attribute__((target_clones("popcnt", "default")))
+#endif
+long popcount_words(const std::uint64_t* a, std::size_t words) {
   long pop = 0;
   for (std::size_t w = 0; w < words; ++w) pop += __builtin_popcountll(a[w]);
   return pop;
 }
 
 bool cpu_has_popcnt() {
+#if defined(__x86_64__) || defined(__i386__)
   static const bool has = [] {
     __builtin_cpu_init();
     return __builtin_cpu_supports("popcnt") != 0;
   }();
   return has;
+#else
+  return true;  // the *_popcnt copies are the same code, without a target attribute
+#endif
 }
 
 template class DoubleDescription<std::int64_t>;

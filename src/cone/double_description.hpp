@@ -43,10 +43,20 @@
 
 namespace polycone::detail {
 
-/// The number of set bits in `words` words. Compiled twice and chosen at load time (GCC
-/// function multiversioning): with the POPCNT instruction where the CPU has it.
+// x86: the bit counts are compiled twice, with and without the POPCNT instruction, and
+// chosen by the CPU at run time (GCC's target attributes). Other CPUs (aarch64: Jetson,
+// Apple silicon, Graviton) count bits with an instruction of their base set: one copy.
+#if defined(__x86_64__) || defined(__i386__)
+#define POLYCONE_POPCNT_TARGET __attribute__((target("popcnt")))
+#else
+#define POLYCONE_POPCNT_TARGET
+#endif
+
+/// The number of set bits in `words` words (x86: with the POPCNT instruction where the CPU
+/// has it, chosen at load time by function multiversioning).
 long popcount_words(const std::uint64_t* a, std::size_t words);
-/// Whether the CPU has the POPCNT instruction (asked once).
+/// Whether the CPU has the POPCNT instruction (asked once; true off x86, where the base
+/// instruction set counts bits).
 bool cpu_has_popcnt();
 
 /// The method's own limit: more than max_rays rays held at some step (a LimitError, as
@@ -421,7 +431,7 @@ class DoubleDescription {
       }
     }
   }
-  __attribute__((target("popcnt"))) void find_pairs_popcnt(long need, std::size_t base) {
+  POLYCONE_POPCNT_TARGET void find_pairs_popcnt(long need, std::size_t base) {
     scan_plus_body<true>(0, plus_.size(), need, base, pairs_, commons_, common_.data());
   }
   void find_pairs(long need, std::size_t base) {
@@ -440,7 +450,7 @@ class DoubleDescription {
     std::exception_ptr error;
   };
 
-  __attribute__((target("popcnt"))) void scan_chunk_popcnt(std::size_t begin, std::size_t end,
+  POLYCONE_POPCNT_TARGET void scan_chunk_popcnt(std::size_t begin, std::size_t end,
                                                            long need, std::size_t base,
                                                            PairChunk& out) {
     std::vector<std::uint64_t> common(words_);
@@ -499,7 +509,7 @@ class DoubleDescription {
       }
     }
   }
-  __attribute__((target("popcnt"))) void find_pairs_1w_popcnt(long need, std::size_t base) {
+  POLYCONE_POPCNT_TARGET void find_pairs_1w_popcnt(long need, std::size_t base) {
     find_pairs_1w_body(need, base);
   }
   void find_pairs_1w(long need, std::size_t base) { find_pairs_1w_body(need, base); }
@@ -613,7 +623,7 @@ class DoubleDescription {
     else
       return candidates2_;
   }
-  __attribute__((target("popcnt"))) void find_pairs_by_subsets_popcnt(long need, std::size_t base,
+  POLYCONE_POPCNT_TARGET void find_pairs_by_subsets_popcnt(long need, std::size_t base,
                                                                       std::size_t bit,
                                                                       std::size_t n) {
     if (words_ == 1)

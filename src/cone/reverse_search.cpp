@@ -2,7 +2,6 @@
 #include "reverse_search.hpp"
 
 #include <algorithm>
-#include <climits>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -18,29 +17,30 @@ namespace {
 template <class T>
 struct PivotOps;
 
-template <>
-struct PivotOps<std::int64_t> {
-  using T = std::int64_t;
-  static Int128 diff(T a, T b, T c, T d) {
-    Int128 x;
-    if (__builtin_sub_overflow(static_cast<Int128>(a) * b, static_cast<Int128>(c) * d, &x))
+// Machine integers: the products in W (int128 for both widths), every step checked.
+template <class T, class W>
+struct CheckedPivotOps {
+  static W diff(T a, T b, T c, T d) {
+    W ab, cd, x;
+    if (__builtin_mul_overflow(static_cast<W>(a), static_cast<W>(b), &ab) ||
+        __builtin_mul_overflow(static_cast<W>(c), static_cast<W>(d), &cd) ||
+        __builtin_sub_overflow(ab, cd, &x))
       throw Overflow{};
     return x;
   }
   static void cross_div(T& x, T p, T c, T d, T den) {
-    const Int128 v = diff(x, p, c, d);
-    const Int128 q = v / den;
+    const W v = diff(x, p, c, d);
+    const W q = v / den;
     if (q * den != v) throw std::logic_error("reverse search: a pivot's division is not exact");
-    if (q > std::numeric_limits<T>::max() || q < std::numeric_limits<T>::min()) throw Overflow{};
+    if (q != static_cast<W>(static_cast<T>(q))) throw Overflow{};  // does not fit in T
     x = static_cast<T>(q);
   }
   static int cross_sign(T a, T b, T c, T d) {
-    const Int128 v = diff(a, b, c, d);
+    const W v = diff(a, b, c, d);
     return (v > 0) - (v < 0);
   }
   static void negate(T& x) {
-    if (x == std::numeric_limits<T>::min()) throw Overflow{};
-    x = -x;
+    if (__builtin_sub_overflow(T(0), x, &x)) throw Overflow{};
   }
   static int sign(T x) { return (x > 0) - (x < 0); }
   static void add(T& x, T a) {
@@ -49,34 +49,9 @@ struct PivotOps<std::int64_t> {
 };
 
 template <>
-struct PivotOps<Int128> {
-  using T = Int128;
-  static T diff(T a, T b, T c, T d) {
-    T ab, cd, x;
-    if (__builtin_mul_overflow(a, b, &ab) || __builtin_mul_overflow(c, d, &cd) ||
-        __builtin_sub_overflow(ab, cd, &x))
-      throw Overflow{};
-    return x;
-  }
-  static void cross_div(T& x, T p, T c, T d, T den) {
-    const T v = diff(x, p, c, d);
-    const T q = v / den;
-    if (q * den != v) throw std::logic_error("reverse search: a pivot's division is not exact");
-    x = q;
-  }
-  static int cross_sign(T a, T b, T c, T d) {
-    const T v = diff(a, b, c, d);
-    return (v > 0) - (v < 0);
-  }
-  static void negate(T& x) {
-    if (x == static_cast<T>(UInt128(1) << 127)) throw Overflow{};  // the least Int128
-    x = -x;
-  }
-  static int sign(T x) { return (x > 0) - (x < 0); }
-  static void add(T& x, T a) {
-    if (__builtin_add_overflow(x, a, &x)) throw Overflow{};
-  }
-};
+struct PivotOps<std::int64_t> : CheckedPivotOps<std::int64_t, Int128> {};
+template <>
+struct PivotOps<Int128> : CheckedPivotOps<Int128, Int128> {};
 
 template <>
 struct PivotOps<mpz_class> {
@@ -143,7 +118,6 @@ class Dictionary {
   std::vector<T> run(ReverseSearchStats& st) {
     std::vector<T> out;
     if (!set_up()) return out;
-    pivots_at_root_ = pivots_;
     const auto emit = [&] {
       ++st.bases;
       if (lexmin()) {
@@ -400,7 +374,7 @@ class Dictionary {
   }
 
   std::size_t n_, m_, max_rays_;
-  std::size_t cols_ = 0, linearities_ = 0, pivots_ = 0, pivots_at_root_ = 0;
+  std::size_t cols_ = 0, linearities_ = 0, pivots_ = 0;
   std::vector<T> A_;
   T delta_;
   std::vector<std::size_t> row_var_, col_var_;
