@@ -170,8 +170,10 @@ def convert(
     through homogenization, as cddlib does. float=True computes in doubles (the CLI's
     --float), exact otherwise. Raises LimitError past max_rays rays at a step.
     method="auto" lets exact LPs answer first where they pay (the cone {0}, rows proved
-    redundant), "dd" runs the double description alone; threads splits a large step's
-    adjacency tests. The CLI's --method and --threads: the answer is the same for each.
+    redundant) and falls back to reverse search when the double description's intermediate
+    cones outgrow max_rays; "dd" runs the double description alone, "rs" reverse search
+    alone (memory for the answer only); threads splits a large step's adjacency tests.
+    The CLI's --method and --threads: the answer is the same for each.
     """
     if not isinstance(matrix, CddMatrix):
         matrix = read_cdd_matrix(matrix)

@@ -128,8 +128,8 @@ SpanForm convert_reverse_search(const RowsRef& face, const ConversionOptions& op
 
 // automatic's choice between the two methods: the double description, bounded by
 // max_rays; if its intermediate cones outgrow that bound before the last row, reverse
-// search, which holds the answer only (bench/RESULTS.md section 13 measured no cheaper
-// signal: on every benchmark input with a small answer the double description was faster).
+// search, which holds the answer only (bench/RESULTS.md section 14 found no cheaper
+// signal: on every benchmark input both finished, the double description was faster).
 SpanForm exact_or_reverse_search(const RowsRef& face, const ConversionOptions& options,
                                  ConversionStats& st) {
   try {

@@ -15,7 +15,7 @@
 namespace polycone::detail {
 
 /// The LP steps on the rows of f, where cheap signals say they pay (bench/RESULTS.md
-/// sections 12 and 13). One float copy of the rows serves every LP.
+/// sections 12 and 14). One float copy of the rows serves every LP.
 class Preprocessor {
  public:
   explicit Preprocessor(const RowsRef& f);

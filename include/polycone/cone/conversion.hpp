@@ -61,7 +61,7 @@ struct ConversionOptions {
   ConversionMethod method = ConversionMethod::automatic;
   /// automatic: where the redundancy removal's signals fire, the double description first
   /// runs alone, holding at most this many rays, and the LPs run only if it stops there
-  /// (0: 2 (m + d) for m rows in R^d, bench/RESULTS.md section 13). 1 makes the LPs run
+  /// (0: 2 (m + d) for m rows in R^d, bench/RESULTS.md section 14). 1 makes the LPs run
   /// whenever their signals fire (for tests of the LP steps).
   std::size_t trial_rays = 0;
   /// Threads for one conversion: the adjacency tests of a large step are split among
