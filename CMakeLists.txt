@@ -1,16 +1,21 @@
-cmake_minimum_required(VERSION 3.20)
+cmake_minimum_required(VERSION 3.21)
 project(polycone VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# A build of its own defaults to Release; inside another project (add_subdirectory,
+# FetchContent, colcon) the parent's build type stands.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(POLYCONE_BUILD_TESTS "Build the tests" ON)
-option(POLYCONE_BUILD_BENCH "Build the benchmarks (need cddlib)" ON)
-option(POLYCONE_BUILD_EXAMPLES "Build the examples" ON)
+# Tests, benchmarks and examples (which need cddlib, GoogleTest, Google Benchmark) are built
+# by default only when polycone is the top-level project; a parent project gets the
+# library and the CLI unless it asks for more.
+option(POLYCONE_BUILD_TESTS "Build the tests (need cddlib and GoogleTest)" ${PROJECT_IS_TOP_LEVEL})
+option(POLYCONE_BUILD_BENCH "Build the benchmarks (need cddlib)" ${PROJECT_IS_TOP_LEVEL})
+option(POLYCONE_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(POLYCONE_WERROR "Treat warnings as errors" OFF)
 option(POLYCONE_SANITIZE "Build with ASan and UBSan" OFF)
 
@@ -24,13 +29,13 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
 find_package(pybind11 2.6 CONFIG QUIET)
-if(Python3_Development.Module_FOUND AND pybind11_FOUND AND NOT POLYCONE_SANITIZE)
+if(PROJECT_IS_TOP_LEVEL AND Python3_Development.Module_FOUND AND pybind11_FOUND AND NOT POLYCONE_SANITIZE)
   set(python_default ON)
 else()
   set(python_default OFF)
   if(NOT DEFINED POLYCONE_BUILD_PYTHON AND POLYCONE_SANITIZE)
     message(STATUS "polycone: no Python module in a sanitizer build")
-  elseif(NOT DEFINED POLYCONE_BUILD_PYTHON)
+  elseif(NOT DEFINED POLYCONE_BUILD_PYTHON AND PROJECT_IS_TOP_LEVEL)
     message(STATUS "polycone: no Python module: it needs pybind11-dev and python3-dev "
                    "(scripts/bootstrap.sh installs them)")
   endif()
