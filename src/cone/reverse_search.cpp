@@ -65,7 +65,8 @@ struct PivotOps<mpz_class> {
     thread_local T ab, cd;
     mpz_mul(ab.get_mpz_t(), a.get_mpz_t(), b.get_mpz_t());
     mpz_mul(cd.get_mpz_t(), c.get_mpz_t(), d.get_mpz_t());
-    return mpz_cmp(ab.get_mpz_t(), cd.get_mpz_t()) > 0 ? 1 : (ab == cd ? 0 : -1);
+    const int cmp = mpz_cmp(ab.get_mpz_t(), cd.get_mpz_t());
+    return (cmp > 0) - (cmp < 0);
   }
   static void negate(T& x) { mpz_neg(x.get_mpz_t(), x.get_mpz_t()); }
   static int sign(const T& x) { return sgn(x); }

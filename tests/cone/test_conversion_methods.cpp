@@ -70,22 +70,29 @@ struct Fired {
   int zero = 0, removed = 0, cases = 0;
 };
 
-// Both methods, both directions (the rows read as generators too): identical answers.
-void expect_methods_agree(const FaceForm& f, Fired& fired) {
-  ConversionStats st;
-  const SpanForm a = to_span_form(f, with(ConversionMethod::automatic), &st);
+// Method m against the double description alone, both directions (the rows read as
+// generators too): identical answers. m's stats for each direction, and its span form.
+void expect_agrees_with_dd(const FaceForm& f, ConversionMethod m, ConversionStats& span_st,
+                           ConversionStats& face_st, SpanForm& span) {
+  span = to_span_form(f, with(m), &span_st);
   const SpanForm d = to_span_form(f, with(ConversionMethod::double_description));
-  ASSERT_EQ(a.rays, d.rays);
-  ASSERT_EQ(a.lines, d.lines);
+  ASSERT_EQ(span.rays, d.rays);
+  ASSERT_EQ(span.lines, d.lines);
+  const SpanForm gens{f.dim, f.inequalities, f.equalities};
+  const FaceForm fm = to_face_form(gens, with(m), &face_st);
+  const FaceForm fd = to_face_form(gens, with(ConversionMethod::double_description));
+  ASSERT_EQ(fm.inequalities, fd.inequalities);
+  ASSERT_EQ(fm.equalities, fd.equalities);
+}
+
+// automatic against the double description, counting the cases where its LP steps ran
+void expect_methods_agree(const FaceForm& f, Fired& fired) {
+  ConversionStats st, st2;
+  SpanForm a;
+  expect_agrees_with_dd(f, ConversionMethod::automatic, st, st2, a);
   fired.zero += st.zero_by_lp;
   fired.removed += st.redundant_rows_removed > 0;
   ++fired.cases;
-  const SpanForm gens{f.dim, f.inequalities, f.equalities};
-  ConversionStats st2;
-  const FaceForm fa = to_face_form(gens, with(ConversionMethod::automatic), &st2);
-  const FaceForm fd = to_face_form(gens, with(ConversionMethod::double_description));
-  ASSERT_EQ(fa.inequalities, fd.inequalities);
-  ASSERT_EQ(fa.equalities, fd.equalities);
   fired.zero += st2.zero_by_lp;
   fired.removed += st2.redundant_rows_removed > 0;
 }
@@ -260,19 +267,13 @@ TEST(ConversionThreads, IdenticalBytesForEveryThreadCount) {
 // Reverse search and the double description, both directions: identical bytes, and the
 // stats say reverse search ran (so the test cannot pass by running the DD twice).
 void expect_reverse_search_agrees(const FaceForm& f) {
-  ConversionStats st;
-  const SpanForm r = to_span_form(f, with(ConversionMethod::reverse_search), &st);
-  const SpanForm d = to_span_form(f, with(ConversionMethod::double_description));
+  ConversionStats st, face_st;
+  SpanForm r;
+  expect_agrees_with_dd(f, ConversionMethod::reverse_search, st, face_st, r);
   ASSERT_TRUE(st.reverse_search);
+  ASSERT_TRUE(face_st.reverse_search);
   // each extreme ray is output at one basis of its own
   EXPECT_GE(st.bases, r.rays.size());
-  ASSERT_EQ(r.rays, d.rays);
-  ASSERT_EQ(r.lines, d.lines);
-  const SpanForm gens{f.dim, f.inequalities, f.equalities};
-  const FaceForm fr = to_face_form(gens, with(ConversionMethod::reverse_search));
-  const FaceForm fd = to_face_form(gens, with(ConversionMethod::double_description));
-  ASSERT_EQ(fr.inequalities, fd.inequalities);
-  ASSERT_EQ(fr.equalities, fd.equalities);
 }
 
 TEST(ReverseSearch, ClosedFormCountsOnDegenerateFamilies) {

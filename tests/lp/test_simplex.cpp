@@ -8,6 +8,7 @@
 
 #include "polycone/errors.hpp"
 #include "support/families.hpp"
+#include "support/random_lps.hpp"
 
 namespace polycone::lp {
 namespace {
@@ -72,20 +73,7 @@ TEST(Simplex, RandomProblemsCertificatesVerify) {
   std::mt19937_64 rng(2026);
   int counts[3] = {0, 0, 0};
   for (int k = 0; k < 1500; ++k) {
-    const std::size_t n = 1 + rng() % 6, m = rng() % 12;
-    std::uniform_int_distribution<int> u(-3, 3);
-    Problem p;
-    p.num_vars = n;
-    for (std::size_t i = 0; i < m; ++i) {
-      RVector a(n);
-      for (auto& x : a) x = u(rng);
-      p.A.push_back(a);
-      p.b.emplace_back(k % 3 == 0 ? 0 : u(rng));
-      p.equality.push_back(rng() % 5 == 0);
-    }
-    if (m == 0) p.equality.clear();
-    p.c.resize(n);
-    for (auto& x : p.c) x = u(rng);
+    const Problem p = testing::random_problem(rng, k, 3, 6, 12);
     const Solution s = solve(p);
     ++counts[static_cast<int>(s.status)];
     ASSERT_TRUE(verify(p, s)) << "case " << k;

@@ -10,6 +10,7 @@
 
 #include "polycone/errors.hpp"
 #include "support/families.hpp"
+#include "support/random_lps.hpp"
 
 namespace polycone::lp {
 namespace {
@@ -29,24 +30,7 @@ void expect_agrees(const Problem& p, const std::string& what, int* certified = n
   if (certified && st.float_basis_certified && !st.fell_back) ++*certified;
 }
 
-Problem random_problem(std::mt19937_64& rng, int k, int range, std::size_t max_vars,
-                       std::size_t max_rows) {
-  const std::size_t n = 1 + rng() % max_vars, m = rng() % max_rows;
-  std::uniform_int_distribution<int> u(-range, range);
-  Problem p;
-  p.num_vars = n;
-  for (std::size_t i = 0; i < m; ++i) {
-    RVector a(n);
-    for (auto& x : a) x = u(rng);
-    p.A.push_back(a);
-    p.b.emplace_back(k % 3 == 0 ? 0 : u(rng));  // every third: b = 0, fully degenerate
-    p.equality.push_back(rng() % 5 == 0);
-  }
-  if (m == 0) p.equality.clear();
-  p.c.resize(n);
-  for (auto& x : p.c) x = u(rng);
-  return p;
-}
+using testing::random_problem;
 
 TEST(VerifiedLp, RandomProblemsOfEveryStatusAgreeWithTheExactSimplex) {
   std::mt19937_64 rng(2026);
