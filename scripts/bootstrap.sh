@@ -6,7 +6,10 @@
 #   scripts/bootstrap.sh --peers  # also the other cone tools, for the shared yardstick
 #                                 # (../shared/bench): PPL, Normaliz, lrs, hyperfine
 #   scripts/bootstrap.sh --callgrind  # also valgrind, for bench/callgrind/guard.sh
-#                                     # (the flags combine: --peers --callgrind)
+#   scripts/bootstrap.sh --clang  # also Clang 14 with its sanitizer and libFuzzer runtimes,
+#                                 # clang-format and clang-tidy: the reliability checks
+#                                 # (scripts/fuzz.sh, scripts/check-*.sh, .ci/run)
+#                                 # (the flags combine: --peers --callgrind --clang)
 set -euo pipefail
 
 packages=(
@@ -26,6 +29,10 @@ for arg in "$@"; do
   if [ "$arg" = "--peers" ]; then
     # GPL peers, used by the yardstick's drivers only; polycone never links them
     packages+=(libppl-dev libnormaliz-dev libeantic-dev liblrs-dev lrslib hyperfine)
+  fi
+  if [ "$arg" = "--clang" ]; then
+    packages+=(clang-14 libclang-rt-14-dev clang-format-14 clang-tidy-14
+               libc6-dev-arm64-cross libstdc++-12-dev-arm64-cross)  # check-portable.sh
   fi
   if [ "$arg" = "--callgrind" ]; then
     # the instruction-count regression guard (bench/callgrind/guard.sh), a separate step

@@ -2,19 +2,27 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # polycone_add_test(NAME SOURCE... [LIBS lib...]): one GoogleTest binary, registered with CTest.
-# polycone_add_test(name sources... [LIBS libs...] [DEFINES defs...] [PREFIX prefix]):
-# PREFIX names the CTest tests "prefix<Suite.Test>" (a suite built twice, other DEFINES).
+# polycone_add_test(name sources... [LIBS libs...] [DEFINES defs...] [PREFIX prefix]
+#                   [LABELS labels...]):
+# PREFIX names the CTest tests "prefix<Suite.Test>" (a suite built twice, other DEFINES);
+# LABELS label them (`ctest -L threads`: the ThreadSanitizer preset runs those).
 function(polycone_add_test name)
-  cmake_parse_arguments(T "" "PREFIX" "LIBS;DEFINES" ${ARGN})
+  cmake_parse_arguments(T "" "PREFIX" "LIBS;DEFINES;LABELS" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE polycone::polycone GTest::gtest_main ${T_LIBS})
   target_compile_definitions(${name} PRIVATE ${T_DEFINES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
   target_compile_options(${name} PRIVATE ${POLYCONE_WARNINGS})
+  set(props)
+  if(T_LABELS)
+    list(APPEND props LABELS "${T_LABELS}")
+  endif()
   if("polycone_test_support" IN_LIST T_LIBS)
     # only the cddlib-linked tests get LeakSanitizer suppressions (cddlib leaks)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${T_PREFIX}" PROPERTIES ENVIRONMENT
-      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_FUNCTION_LIST_DIR}/lsan.supp")
+    list(APPEND props ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_FUNCTION_LIST_DIR}/lsan.supp")
+  endif()
+  if(props)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${T_PREFIX}" PROPERTIES ${props})
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${T_PREFIX}")
   endif()
@@ -33,7 +41,7 @@ add_subdirectory(lp)
 add_subdirectory(cone)
 add_subdirectory(io)
 add_subdirectory(cli)
-if(NOT POLYCONE_SANITIZE)  # the consumer project is built without the sanitizers
+if(NOT POLYCONE_SANITIZE AND NOT POLYCONE_TSAN)  # the consumer project: no sanitizers
   add_subdirectory(consumer)
 endif()
 add_subdirectory(scdd)
@@ -44,3 +52,5 @@ add_subdirectory(cli_geometry)
 add_subdirectory(geometry)
 add_subdirectory(svg)
 add_subdirectory(readme)
+add_subdirectory(threads)
+add_subdirectory(stress)

@@ -17,13 +17,21 @@ struct CwcArgs {
   std::string output;
   bool span = false;
   bool circumscribed = false;
+  std::size_t max_pieces = AnalysisOptions{}.max_pieces;
+  std::size_t max_rays = ConversionOptions{}.max_rays;
 };
 
 int run_cwc(const CwcArgs& args) {
   check_outputs({{"-o", args.output}});
   const Scene scene = read_scene_input(args.file);
-  const Cone cwc = contact_wrench_cone(
-      scene, {}, args.circumscribed ? FrictionPyramid::circumscribed : FrictionPyramid::inscribed);
+  AnalysisOptions options;
+  options.max_pieces = args.max_pieces;
+  Cone cwc = contact_wrench_cone(
+      scene, options,
+      args.circumscribed ? FrictionPyramid::circumscribed : FrictionPyramid::inscribed);
+  ConversionOptions conversion;
+  conversion.max_rays = args.max_rays;
+  cwc.set_conversion_options(conversion);
   if (args.span)  // the generating wrenches as given, or the minimal span of an intersection
     write_cone_form(cwc.stored_span() ? *cwc.stored_span() : cwc.span(), args.output);
   else
@@ -49,6 +57,16 @@ Command add_cwc_command(CLI::App& parent) {
   app->add_flag("--circumscribed", args->circumscribed,
                 "Spatial friction: circumscribed pyramids (every face tangent to or outside the "
                 "Coulomb cone: a cone that holds the true CWC) instead of inscribed ones (inside it)");
+  app->add_option("--max-pieces", args->max_pieces,
+                  "Largest number of nodes of the tree over the \"any\" contacts' choices; "
+                  "past it, stop with exit code 3")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t(1), std::size_t(1) << 40));
+  app->add_option("--max-rays", args->max_rays,
+                  "Largest number of rays held at any step of the conversion to face form; "
+                  "past it, stop with exit code 3")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t(1), std::size_t(1) << 40));
   return {app, [args] { return run_cwc(*args); }};
 }
 

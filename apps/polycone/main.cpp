@@ -2,6 +2,9 @@
 // the exit codes of CONVENTIONS.md 4; it never lets an exception escape (no abort, no
 // stack trace). Every message goes to stderr, prefixed "polycone: ".
 #include <CLI/CLI.hpp>
+#include <signal.h>
+
+#include <csignal>
 #include <cstdlib>
 #include <exception>
 #include <functional>
@@ -27,10 +30,34 @@ int report(const std::string& message, int code) {
   return code;
 }
 
+// Ctrl-C (SIGINT) and SIGTERM ask the computation to stop at its next check (the same
+// check as --time-limit, every few hundred iterations of every long loop); it then unwinds,
+// frees what it holds, writes nothing, and the run exits with 128 + the signal's number.
+// SA_RESETHAND: a second Ctrl-C kills at once, for a user who will not wait.
+void on_stop_signal(int signal) { request_stop(signal); }
+
+void install_stop_handlers() {
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESETHAND;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+int interrupted(const Interrupted& e) {
+  const int signal = stop_signal();
+  const std::string name = signal == SIGTERM ? "SIGTERM" : "Ctrl-C (SIGINT)";
+  report(std::string("interrupted by ") + name + ": " + e.what(), 0);
+  return 128 + (signal != 0 ? signal : SIGINT);
+}
+
 // Drake's rule: throw for errors, catch only at the boundary. This is the boundary.
 int run_guarded(const std::function<int()>& run) {
   try {
     return run();
+  } catch (const Interrupted& e) {
+    return interrupted(e);
   } catch (const LimitError& e) {
     return report(e.what(), kExitLimit);
   } catch (const InputError& e) {  // ParseError included
@@ -135,6 +162,7 @@ int run(int argc, char** argv) {
     // --help and --version arrive here too, with exit code 0.
     return app.exit(e) == 0 ? kExitOk : kExitBadInput;
   }
+  install_stop_handlers();
   for (const Command& command : commands) {
     if (command.app->parsed()) {
       return run_guarded([&] {

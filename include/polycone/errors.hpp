@@ -39,4 +39,12 @@ class LimitError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The computation was asked to stop (request_stop(), time_limit.hpp: the CLI's Ctrl-C).
+/// Nothing about the input is wrong and no answer was found. The CLI exits with 128 + the
+/// signal's number (130 for Ctrl-C), as shells do.
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace polycone

@@ -7,7 +7,8 @@
 // simplification) call check_time_limit(), which throws LimitError once the deadline has
 // passed; the CLI maps that to exit code 3. With no limit set the check is one relaxed
 // atomic load; with one, it also reads the steady clock (tens of nanoseconds), so a
-// tight loop calls it every few hundred iterations.
+// tight loop calls it every few hundred iterations. A stop request (Ctrl-C) rides on the
+// same check: it moves the deadline to the past, so the common path costs nothing more.
 #include <string>
 
 namespace polycone {
@@ -20,7 +21,17 @@ void clear_time_limit();
 /// The limit given to set_time_limit, in seconds (0: none).
 double time_limit_seconds();
 /// @throws LimitError naming the limit and `what` ("the conversion", ...) once the deadline
-/// has passed.
+/// has passed; Interrupted once request_stop() was called.
 void check_time_limit(const char* what = "the computation");
+
+/// Asks every running computation to stop at its next check_time_limit() with Interrupted
+/// (the CLI calls it on Ctrl-C, SIGINT, and on SIGTERM). Async-signal-safe: it only stores
+/// two lock-free atomics, so a signal handler may call it. `signal` is kept for the message.
+void request_stop(int signal = 0) noexcept;
+/// Whether request_stop() was called (and not cleared since), and with which signal.
+bool stop_requested() noexcept;
+int stop_signal() noexcept;
+/// Forgets a request_stop() (the time limit, if any, stands again).
+void clear_stop_request() noexcept;
 
 }  // namespace polycone

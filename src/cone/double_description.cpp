@@ -4,7 +4,7 @@
 
 namespace polycone::detail {
 
-#if defined(__x86_64__) || defined(__i386__)
+#ifdef POLYCONE_X86_FAST_PATHS
 __attribute__((target_clones("popcnt", "default")))
 #endif
 long popcount_words(const std::uint64_t* a, std::size_t words) {
@@ -14,7 +14,7 @@ long popcount_words(const std::uint64_t* a, std::size_t words) {
 }
 
 bool cpu_has_popcnt() {
-#if defined(__x86_64__) || defined(__i386__)
+#ifdef POLYCONE_X86_FAST_PATHS
   static const bool has = [] {
     __builtin_cpu_init();
     return __builtin_cpu_supports("popcnt") != 0;

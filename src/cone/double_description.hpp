@@ -46,7 +46,10 @@ namespace polycone::detail {
 // x86: the bit counts are compiled twice, with and without the POPCNT instruction, and
 // chosen by the CPU at run time (GCC's target attributes). Other CPUs (aarch64: Jetson,
 // Apple silicon, Graviton) count bits with an instruction of their base set: one copy.
-#if defined(__x86_64__) || defined(__i386__)
+// POLYCONE_PORTABLE (CMake -DPOLYCONE_PORTABLE=ON) builds that one copy on x86 too, so
+// that the portable path is tested where CI runs.
+#if (defined(__x86_64__) || defined(__i386__)) && !defined(POLYCONE_PORTABLE)
+#define POLYCONE_X86_FAST_PATHS 1
 #define POLYCONE_POPCNT_TARGET __attribute__((target("popcnt")))
 #else
 #define POLYCONE_POPCNT_TARGET

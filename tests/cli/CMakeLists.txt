@@ -24,3 +24,11 @@ add_dependencies(test_cli_io polycone_cli)
 target_compile_definitions(test_cli_io PRIVATE
   POLYCONE_CLI_PATH="$<TARGET_FILE:polycone_cli>"
   POLYCONE_CLI_DATA="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# test_cli_limits: every limit hit through the CLI and the C++ API, and Ctrl-C / SIGTERM
+polycone_add_test(test_cli_limits test_cli_limits.cpp)
+add_dependencies(test_cli_limits polycone_cli)
+target_compile_definitions(test_cli_limits PRIVATE
+  POLYCONE_CLI_PATH="$<TARGET_FILE:polycone_cli>"
+  POLYCONE_CLI_DATA="${CMAKE_CURRENT_SOURCE_DIR}"
+  POLYCONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,102 @@
+// Fuzz target: the JSON scene reader (io/scene_json, io/scene_geometry_json) and the
+// contacts it derives from geometry. Any bytes either give a scene or throw InputError
+// naming the source, never crash. A scene that parses is written as a plain scene and read
+// back to the same file. A small one is analysed, and answers that must agree are compared:
+// form closure by the tree and by the direct test; frictionless force closure and form
+// closure; the displacement set is empty exactly when the body is held; an escape motion
+// satisfies the rows of its choice.
+#include <cstddef>
+#include <cstdint>
+#include <sstream>
+#include <string>
+
+#include "fuzz_common.hpp"
+#include "polycone/analysis/displacements.hpp"
+#include "polycone/analysis/forces.hpp"
+#include "polycone/analysis/form_closure_test.hpp"
+#include "polycone/errors.hpp"
+#include "polycone/io/scene_json.hpp"
+
+using namespace polycone;
+
+namespace {
+
+std::string plain(const Scene& s) {
+  std::ostringstream out;
+  write_scene_json(out, s);
+  return out.str();
+}
+
+bool small_scene(const Scene& s) {
+  if (s.contacts.size() > 8) return false;
+  std::size_t any = 0;
+  for (const Contact& c : s.contacts) {
+    if (c.normals.size() > 3) return false;
+    if (c.combine == Combine::any) ++any;
+    if (!fuzz::small_numbers(c.normals, 48) || !fuzz::small_numbers(std::vector<std::vector<Rational>>{c.point}, 48))
+      return false;
+  }
+  return any <= 4;
+}
+
+void compare_answers(const Scene& scene) {
+  AnalysisOptions options;
+  options.max_pieces = 500;
+  const FormClosure fc = form_closure(scene, options);
+  fuzz::check(is_form_closed(scene) == fc.closed, "form closure: the tree and the direct test");
+  const DisplacementSet ds = admissible_displacements(scene, options);
+  fuzz::check(ds.pieces.empty() == fc.closed, "held exactly when no displacement but 0 is left");
+  if (!fc.closed) {
+    bool nonzero = false;
+    for (const Integer& x : fc.escape) nonzero = nonzero || x != 0;
+    fuzz::check(nonzero && fc.escape_choice.size() <= scene.contacts.size(),
+                "an escape motion is given");
+    std::size_t k = 0;  // the choice counts the "any" contacts, in order
+    for (const Contact& c : scene.contacts) {
+      std::vector<std::size_t> used;
+      if (c.combine == Combine::any) {
+        fuzz::check(k < fc.escape_choice.size(), "a choice for each any contact");
+        used.push_back(fc.escape_choice[k++]);
+      } else {
+        for (std::size_t j = 0; j < c.normals.size(); ++j) used.push_back(j);
+      }
+      for (std::size_t j : used) {
+        const Vector d = contact_vector(scene.space, c.point, c.normals.at(j));
+        Integer dot = 0;
+        for (std::size_t i = 0; i < d.size(); ++i) dot += d[i] * fc.escape[i];
+        fuzz::check(dot <= 0, "the escape motion keeps every contact of its choice");
+      }
+    }
+  }
+  bool frictionless = true;
+  for (const Contact& c : scene.contacts) frictionless = frictionless && !(c.friction && *c.friction > 0);
+  if (frictionless) {
+    fuzz::check(force_closure(scene, options).closed == fc.closed,
+                "without friction, force closure is form closure");
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  Scene scene;
+  try {
+    scene = parse_scene(text, "fuzz.json");
+  } catch (const InputError& e) {
+    fuzz::check(std::string(e.what()).rfind("fuzz.json", 0) == 0, "message names the file",
+                e.what());
+    return 0;
+  } catch (const LimitError&) {
+    return 0;  // e.g. a mesh or polygon past a documented size limit
+  }
+  const std::string written = plain(scene);
+  const std::string again = plain(parse_scene(written, "written.json"));
+  fuzz::check(again == written, "a written scene reads back the same", written + "\n" + again);
+  if (!small_scene(scene)) return 0;
+  try {
+    compare_answers(scene);
+  } catch (const LimitError&) {
+  }
+  return 0;
+}

@@ -1,0 +1,232 @@
+// Every limit, hit on purpose (FORMATS.md section 6): through the CLI, exit code 3 and one
+// line naming the limit and how to raise it; through the C++ API, a LimitError saying the
+// same. And Ctrl-C: the run stops at its next check, says so in one line, writes nothing,
+// and exits with 130 (128 + SIGINT); request_stop() does the same inside a program.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "polycone/analysis/displacements.hpp"
+#include "polycone/analysis/modes.hpp"
+#include "polycone/cone/conversion.hpp"
+#include "polycone/errors.hpp"
+#include "polycone/io/scene_json.hpp"
+#include "polycone/time_limit.hpp"
+#include "run_cli.hpp"
+
+namespace polycone {
+namespace {
+
+const fs::path kExamples = fs::path(POLYCONE_SOURCE_DIR) / "examples";
+
+// The cyclic polytope C(n, d) as a V file: n points on the moment curve, a long conversion.
+fs::path write_cyclic(const fs::path& dir, int n, int d) {
+  const fs::path path = dir / ("cyclic_" + std::to_string(n) + "_" + std::to_string(d) + ".ext");
+  std::ofstream out(path);
+  out << "V-representation\nbegin\n" << n << ' ' << d + 1 << " integer\n";
+  for (int t = 1; t <= n; ++t) {
+    Integer p = 1;
+    out << 1;
+    for (int k = 1; k <= d; ++k) out << ' ' << (p *= t);
+    out << '\n';
+  }
+  out << "end\n";
+  return path;
+}
+
+void expect_limit(const CliRun& run, const std::string& option) {
+  EXPECT_EQ(run.code, 3) << run.err;
+  EXPECT_TRUE(run.out.empty()) << run.out;
+  EXPECT_TRUE(std::regex_search(run.err, std::regex("^polycone: [^\n]*\\(" + option +
+                                                    "[^\n]*\\) (to go on|if memory allows)\n$")))
+      << "the message names " << option << " and how to raise it: " << run.err;
+  EXPECT_NE(run.err.find("raise"), std::string::npos) << run.err;
+}
+
+TEST(Limits, EveryCliLimitStopsWithExitThreeAndSaysHowToRaiseIt) {
+  const fs::path tmp = fs::temp_directory_path() / ("polycone_limits_" + std::to_string(getpid()));
+  fs::create_directories(tmp);
+  const fs::path cyclic = write_cyclic(tmp, 16, 6);
+  struct Case {
+    std::vector<std::string> args;
+    std::string option;
+  };
+  const std::string fig5 = (kExamples / "scenes" / "fig5.json").string();
+  const std::string corner = (kExamples / "scenes" / "square_convex_corner.json").string();
+  const std::vector<Case> cases = {
+      {{"convert", cyclic.string(), "--max-rays", "10"}, "--max-rays"},
+      {{"convert", cyclic.string(), "--max-rays", "10", "--method", "dd"}, "--max-rays"},
+      {{"convert", cyclic.string(), "--max-rays", "10", "--method", "rs"}, "--max-rays"},
+      {{"analyze", fig5, "--max-pieces", "1"}, "--max-pieces"},
+      {{"analyze", corner, "--max-pieces", "1"}, "--max-pieces"},
+      {{"cwc", fig5, "--max-pieces", "1"}, "--max-pieces"},
+      {{"cwc", (kExamples / "scenes" / "sphere_3_fingers.json").string(), "--max-rays", "2"},
+       "--max-rays"},
+      {{"modes", fig5, "--max-pieces", "1"}, "--max-pieces"},
+      {{"modes", (kExamples / "modes" / "box_on_table.json").string(), "--max-modes", "1"},
+       "--max-modes"},
+      {{"modes", (kExamples / "modes" / "box_on_table.json").string(), "--friction",
+        "--max-modes", "2"},
+       "--max-modes"},
+      {{"convert", write_cyclic(tmp, 40, 8).string(), "--time-limit", "0.2"}, "--time-limit"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.args[0] + " " + c.option);
+    expect_limit(run_cli(c.args, tmp), c.option);
+  }
+  fs::remove_all(tmp);
+}
+
+TEST(Limits, EveryApiLimitThrowsLimitError) {
+  // rays: ConversionOptions::max_rays, both methods
+  SpanForm cyclic{7, {}, {}};
+  for (long t = 1; t <= 16; ++t) {
+    Vector v{1};
+    Integer p = 1;
+    for (int k = 1; k <= 6; ++k) v.push_back(p *= t);
+    cyclic.rays.push_back(v);
+  }
+  for (ConversionMethod m : {ConversionMethod::automatic, ConversionMethod::double_description,
+                             ConversionMethod::reverse_search}) {
+    ConversionOptions options;
+    options.max_rays = 10;
+    options.method = m;
+    try {
+      to_face_form(cyclic, options);
+      ADD_FAILURE() << "no LimitError at max_rays = 10";
+    } catch (const LimitError& e) {
+      EXPECT_NE(std::string(e.what()).find("max-rays"), std::string::npos) << e.what();
+    }
+  }
+  // pieces: AnalysisOptions::max_pieces
+  const Scene fig5 = read_scene_file((kExamples / "scenes" / "fig5.json").string());
+  AnalysisOptions few;
+  few.max_pieces = 1;
+  EXPECT_THROW(admissible_displacements(fig5, few), LimitError);
+  EXPECT_THROW(form_closure(fig5, few), LimitError);
+  // modes: ModesOptions::max_modes
+  ModesOptions modes;
+  modes.max_modes = 1;
+  EXPECT_THROW(contact_modes(read_scene_file((kExamples / "modes" / "box_on_table.json").string()),
+                             modes),
+               LimitError);
+  // time: set_time_limit
+  set_time_limit(0.05);
+  try {
+    ConversionOptions options;
+    SpanForm big{9, {}, {}};
+    for (long t = 1; t <= 40; ++t) {
+      Vector v{1};
+      Integer p = 1;
+      for (int k = 1; k <= 8; ++k) v.push_back(p *= t);
+      big.rays.push_back(v);
+    }
+    to_face_form(big, options);
+    ADD_FAILURE() << "C(40, 8) converted within 0.05 s";
+  } catch (const LimitError& e) {
+    EXPECT_NE(std::string(e.what()).find("--time-limit"), std::string::npos) << e.what();
+  }
+  clear_time_limit();
+}
+
+TEST(Interrupt, RequestStopEndsAConversionWithInterrupted) {
+  SpanForm big{9, {}, {}};
+  for (long t = 1; t <= 40; ++t) {
+    Vector v{1};
+    Integer p = 1;
+    for (int k = 1; k <= 8; ++k) v.push_back(p *= t);
+    big.rays.push_back(v);
+  }
+  std::thread stopper([] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    request_stop();
+  });
+  EXPECT_THROW(to_face_form(big), Interrupted);
+  stopper.join();
+  EXPECT_TRUE(stop_requested());
+  clear_stop_request();
+  EXPECT_FALSE(stop_requested());
+  // afterwards the library works again
+  EXPECT_EQ(to_face_form(SpanForm{2, {{1, 0}, {0, 1}}, {}}).inequalities.size(), 2u);
+}
+
+// Runs polycone with ARGS, sends `signal` after `delay`, and waits at most 60 s.
+CliRun interrupted_run(const std::vector<std::string>& args, int signal,
+                       std::chrono::milliseconds delay, double* seconds_after_signal) {
+  const fs::path base = fs::temp_directory_path() / ("polycone_sigint_" + std::to_string(getpid()));
+  const std::string out = base.string() + ".out", err = base.string() + ".err";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    const int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    dup2(o, 1);
+    dup2(e, 2);
+    std::vector<char*> argv{const_cast<char*>(kCli.c_str())};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(kCli.c_str(), argv.data());
+    _exit(127);
+  }
+  std::this_thread::sleep_for(delay);
+  kill(pid, signal);
+  const auto sent = std::chrono::steady_clock::now();
+  int status = 0;
+  CliRun run;
+  for (;;) {
+    const pid_t done = waitpid(pid, &status, WNOHANG);
+    if (done == pid) break;
+    if (std::chrono::steady_clock::now() - sent > std::chrono::seconds(60)) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      ADD_FAILURE() << "no exit within 60 s of the signal";
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  *seconds_after_signal =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.out = slurp(out);
+  run.err = slurp(err);
+  fs::remove(out);
+  fs::remove(err);
+  return run;
+}
+
+TEST(Interrupt, CtrlCStopsTheCliCleanly) {
+  const fs::path tmp = fs::temp_directory_path() / ("polycone_ctrlc_" + std::to_string(getpid()));
+  fs::create_directories(tmp);
+  const std::string cyclic = write_cyclic(tmp, 60, 8).string();  // minutes of work
+  for (int signal : {SIGINT, SIGTERM}) {
+    for (const char* method : {"dd", "rs"}) {
+      SCOPED_TRACE(std::string(method) + (signal == SIGINT ? " SIGINT" : " SIGTERM"));
+      double after = 0;
+      const CliRun run =
+          interrupted_run({"convert", cyclic, "--method", method, "-o", (tmp / "out.ine").string()},
+                          signal, std::chrono::milliseconds(300), &after);
+      EXPECT_EQ(run.code, 128 + signal) << run.err;
+      const std::string name = signal == SIGINT ? "Ctrl-C \\(SIGINT\\)" : "SIGTERM";
+      EXPECT_TRUE(std::regex_match(
+          run.err, std::regex("polycone: interrupted by " + name +
+                              ": the conversion was interrupted before it finished; no answer\n")))
+          << run.err;
+      EXPECT_TRUE(run.out.empty()) << run.out;
+      EXPECT_FALSE(fs::exists(tmp / "out.ine")) << "nothing is written";
+      EXPECT_LT(after, 30.0) << "a guard against a hang, not a timing";
+    }
+  }
+  fs::remove_all(tmp);
+}
+
+}  // namespace
+}  // namespace polycone
