@@ -139,3 +139,19 @@ def test_gil_is_released_during_a_conversion():
         pytest.skip(f"the conversion took {elapsed:.3f} s, too short to tell")
     # with the GIL held, the loop could not tick between the first sleep and the end
     assert ticks >= 20, (ticks, elapsed)
+
+
+def test_request_stop_from_another_thread_raises_keyboard_interrupt():
+    # the cyclic polytope C(40, 8): its facets take many seconds; another thread stops it
+    points = [[1] + [t**k for k in range(1, 9)] for t in range(1, 41)]
+    cone = Cone.from_span(points)
+    stopper = threading.Timer(0.2, polycone.request_stop)
+    stopper.start()
+    try:
+        with pytest.raises(KeyboardInterrupt, match="interrupted"):
+            cone.faces
+    finally:
+        stopper.join()
+        polycone.clear_stop_request()
+    # afterwards computations run again
+    assert len(Cone.from_span(cross_polytope(3)).faces) == 8

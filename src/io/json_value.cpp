@@ -148,7 +148,7 @@ class Parser {
         if (array) {
           top.value.items.push_back(std::move(value));
         } else {
-          top.value.members.emplace_back(std::move(key), std::move(value));
+          top.value.members.push_back(JsonMember{std::move(key), std::move(value)});
         }
         skip_space();
         const char close = array ? ']' : '}';

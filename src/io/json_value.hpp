@@ -24,15 +24,25 @@ namespace polycone::detail {
 /// while keeping recursion over the tree shallow.
 inline constexpr std::size_t kMaxJsonDepth = 1000;
 
+struct JsonMember;
+
 struct JsonValue {
   enum class Kind { null, boolean, number, string, array, object };
   Kind kind = Kind::null;
   bool boolean = false;
   std::string text;  ///< a number's spelling, exactly as in the file, or a string's value (UTF-8)
   std::vector<JsonValue> items;
-  std::vector<std::pair<std::string, JsonValue>> members;  ///< in the file's order, keys unique
+  /// In the file's order, keys unique. (Not std::pair: a pair of an incomplete type inside
+  /// its own definition does not compile with Clang and libstdc++ in C++20.)
+  std::vector<JsonMember> members;
 
   const char* kind_name() const;
+};
+
+/// One key of an object and its value.
+struct JsonMember {
+  std::string first;  ///< the key
+  JsonValue second;
 };
 
 /// Where and why a text is not JSON (or is beyond kMaxJsonDepth).
