@@ -466,8 +466,11 @@ double nearest_double(const Rational& x) {
 }
 
 // The shortest decimal that reads back as the same double, without the '+' of exponents
-// (so that exact-decimal readers need not accept it). Values a double cannot hold (beyond
-// its range, or nonzero but rounding to zero) are written exactly instead.
+// (so that exact-decimal readers need not accept it), when that decimal is x exactly (the
+// answers of --float, and the decimals of a file read as real: "0.1" is written "0.1").
+// Any other value (a decimal of more digits than a double holds, 1/3, a value beyond a
+// double's range or rounding to zero) is written exactly instead, so that writing never
+// changes a number: what is written reads back the same (found by fuzz/fuzz_cdd_reader).
 std::string real_string(const Rational& x) {
   const double d = nearest_double(x);
   if (!std::isfinite(d) || (d == 0 && sgn(x) != 0)) return exact_string(x);
@@ -477,6 +480,8 @@ std::string real_string(const Rational& x) {
   if (text == "-0") return "0";
   const std::size_t plus = text.find('+');
   if (plus != std::string::npos) text.erase(plus, 1);
+  Rational back;
+  if (!parse_rational(text, back) || back != x) return exact_string(x);
   return text;
 }
 

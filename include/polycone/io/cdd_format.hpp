@@ -40,7 +40,9 @@ CddMatrix read_cdd(std::istream& in, const std::string& source);
 CddMatrix read_cdd_file(const std::string& path);
 
 /// Writes in cdd format. Integers are printed as integers, fractions as p/q; a
-/// NumberType::real matrix is printed in decimal with up to 17 significant digits.
+/// NumberType::real matrix is printed in decimal with up to 17 significant digits where
+/// that decimal is the number exactly, and exactly (p/q) otherwise: what is written reads
+/// back as the same matrix.
 void write_cdd(std::ostream& out, const CddMatrix& m);
 std::string to_cdd_string(const CddMatrix& m);
 
