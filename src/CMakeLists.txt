@@ -47,10 +47,10 @@ add_library(polycone
   io/report_json.cpp
   io/report_text.cpp
   io/modes_report.cpp
-  io/svg_writer.cpp
-  io/svg_scene.cpp
-  io/svg_scene_panel.cpp
-  io/svg_cone.cpp
+  picture/svg_writer.cpp
+  picture/scene_picture.cpp
+  picture/scene_panel.cpp
+  picture/cone_picture.cpp
 )
 add_library(polycone::polycone ALIAS polycone)
 target_include_directories(polycone PUBLIC

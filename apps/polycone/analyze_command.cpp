@@ -15,7 +15,7 @@
 #include "polycone/errors.hpp"
 #include "polycone/io/report.hpp"
 #include "polycone/io/scene_json.hpp"
-#include "polycone/io/svg.hpp"
+#include "polycone/picture/svg.hpp"
 
 namespace polycone::cli {
 namespace {

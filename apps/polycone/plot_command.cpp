@@ -12,7 +12,7 @@
 #include "cone_io.hpp"
 #include "exit_codes.hpp"
 #include "polycone/errors.hpp"
-#include "polycone/io/svg.hpp"
+#include "polycone/picture/svg.hpp"
 
 namespace polycone::cli {
 namespace {

@@ -20,7 +20,7 @@
 #include "polycone/errors.hpp"
 #include "polycone/io/modes_report.hpp"
 #include "polycone/io/report.hpp"
-#include "polycone/io/svg.hpp"
+#include "polycone/picture/svg.hpp"
 #include "scene_object.hpp"
 #include "types.hpp"
 

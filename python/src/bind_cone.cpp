@@ -13,7 +13,7 @@
 #include "polycone/cone/decisions.hpp"
 #include "polycone/cone/operations.hpp"
 #include "polycone/errors.hpp"
-#include "polycone/io/svg.hpp"
+#include "polycone/picture/svg.hpp"
 #include "types.hpp"
 
 namespace polycone::python {

@@ -1,4 +1,4 @@
-# SVG pictures (issue 5): the writers of polycone/io/svg.hpp (test_svg.cpp), and the pictures
+# SVG pictures (issue 5): the writers of polycone/picture/svg.hpp (test_svg.cpp), and the pictures
 # of the CLI checked by check_svg.py: as XML (well-formed, one group per contact, arrows
 # counted against the JSON report, contacts at their scene coordinates), rendered to PNG by
 # rsvg-convert (Debian librsvg2-bin, see scripts/bootstrap.sh) and found not blank, and

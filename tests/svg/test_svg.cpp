@@ -1,4 +1,4 @@
-// The SVG writers of polycone/io/svg.hpp: contracts (what throws), structure, and the
+// The SVG writers of polycone/picture/svg.hpp: contracts (what throws), structure, and the
 // degenerate inputs that must still give a finite picture (no NaN or inf in any number).
 // Well-formedness, counts against the analysis and rendering are checked on the CLI's
 // output by check_svg.py.
@@ -8,7 +8,7 @@
 #include <string>
 
 #include "polycone/errors.hpp"
-#include "polycone/io/svg.hpp"
+#include "polycone/picture/svg.hpp"
 
 namespace polycone {
 namespace {

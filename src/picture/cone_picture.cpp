@@ -1,12 +1,12 @@
 // Pictures of a cone and its polar (the paper's Fig. 4): a wedge in R^2, plane sections
-// in R^3 (polycone/io/svg.hpp documents the choices).
+// in R^3 (polycone/picture/svg.hpp documents the choices).
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <ostream>
 
 #include "polycone/errors.hpp"
-#include "polycone/io/svg.hpp"
+#include "polycone/picture/svg.hpp"
 #include "svg_writer.hpp"
 
 namespace polycone {

@@ -1,5 +1,5 @@
 #pragma once
-// Internal to the scene picture: svg_scene.cpp draws the scene, svg_scene_panel.cpp the
+// Internal to the scene picture: scene_picture.cpp draws the scene, scene_panel.cpp the
 // side panel beside it. Both share the styles, told apart in grey scale: motion is heavy
 // and solid, force dashed and hatched, normals thin and black, friction dotted and light.
 #include <array>

@@ -1,7 +1,7 @@
-// The picture of a planar scene and its analysis (polycone/io/svg.hpp documents the
+// The picture of a planar scene and its analysis (polycone/picture/svg.hpp documents the
 // structure). Exact where it is cheap and matters (the part's centroid, the cone of
 // forces through it), doubles for drawing.
-#include "svg_scene.hpp"
+#include "scene_picture.hpp"
 
 #include <algorithm>
 #include <array>
@@ -12,7 +12,7 @@
 
 #include "polycone/errors.hpp"
 #include "polycone/io/report.hpp"
-#include "polycone/io/svg.hpp"
+#include "polycone/picture/svg.hpp"
 
 namespace polycone::svg {
 namespace {

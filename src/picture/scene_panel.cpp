@@ -5,7 +5,7 @@
 #include <ostream>
 
 #include "polycone/io/report.hpp"
-#include "svg_scene.hpp"
+#include "scene_picture.hpp"
 
 namespace polycone::svg {
 

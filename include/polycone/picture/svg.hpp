@@ -1,0 +1,85 @@
+#pragma once
+// Pictures in SVG: a planar scene with its analysis (`polycone analyze SCENE --svg OUT`),
+// and a 2-D or 3-D cone with its polar (`polycone plot FILE --svg OUT`, the paper's Fig. 4).
+//
+// The output is plain SVG 1.1 written with streams: no scripts, no CSS files, no fonts to
+// fetch, so any browser or rsvg-convert shows it. Styles are told apart by dash pattern,
+// line width, hatching and lightness, not by hue alone, so a grey-scale print keeps them.
+//
+// Structure of a scene picture (a contract: tests and scripts select on it):
+//   <g class="scene" data-transform="matrix(s 0 0 -s tx ty)" data-scale data-tx data-ty>
+//     maps a scene point (x, y) to user coordinates (s x + tx, -s y + ty) (y up becomes y
+//     down). Shapes are written in user coordinates, so strokes, arrowheads and text keep
+//     their size; data-x / data-y carry exact scene coordinates where they matter.
+//   <g class="environment" clip-path>  a scene with geometry: one <path class=
+//     "environment-shape" data-name> per fixed body, hatched, clipped to the scene's frame.
+//   <g class="part" data-source="outline|hull|none">  the body (its outline, else the
+//     convex hull of the contact points); <g class="centroid" data-x data-y>, its area
+//     centroid, exact, where translations and forces are drawn from.
+//   <g class="friction-cone" data-mu>  at each contact with friction.
+//   <g class="contact" id="contact-K" data-name data-kind="single|all|any" data-x data-y>
+//     one per contact, in file order; inside it <circle class="contact-point" cx cy> sits
+//     exactly on the contact point, and one <g class="normal"> per normal.
+//   <g class="displacement-ray" data-kind="translation|rotation" data-dq data-piece>
+//     one per drawn admissible ray: the rays of the translational directions (arrows from
+//     the centroid), and the extreme rays of the pieces of A that rotate (dtheta != 0):
+//     their instantaneous centre c = (-dy/dtheta, dx/dtheta) (data-cx, data-cy, exact) with
+//     a curved arrow giving the sense, tagged R1, R2, .. and keyed in the side panel. A
+//     piece's rays with dtheta = 0 lie in the translational directions and are drawn there
+//     once. A centre far from the part is pinned to the border (data-offscreen="true").
+//   <g class="displacement-line" ...>  the same for lines (both senses, two heads).
+//   <g class="force-wedge">  the forces through the centroid that the contacts balance,
+//     { f | (f, c x f) in F }, hatched at the centroid, when that cone is not {0}.
+//   <g class="force-couple" data-sense="+|-|both">  the pure couples in F, if any.
+//   <g class="force-ray|force-line" data-wrench>  the line of action p x f = m of each
+//     generator of F's minimal span form with f != 0 (one head: its sense; two: both).
+//     Left out when F holds both couples: every balanced force may then move to any
+//     parallel line, and the wedge at the centroid already shows them all.
+//   <g class="verdicts"> with <text class="verdict" data-test="form-closure|accessible|
+//     force-closure" data-value="yes|no">, <g class="sets">, <g class="legend"> (only the
+//     glyphs drawn), and <text class="title">.
+#include <iosfwd>
+#include <string>
+
+#include "polycone/analysis/analyze.hpp"
+#include "polycone/cone/cone.hpp"
+#include "polycone/contact/scene.hpp"
+
+namespace polycone {
+
+struct SvgOptions {
+  /// Size of the picture in pixels (the viewBox is the same). The default fits a laptop
+  /// screen and an A4 page; sizes below 640 x 480 are raised to it.
+  double width = 980;
+  double height = 660;
+  /// Body text size in pixels; titles are larger. 14 keeps text readable on screen and in
+  /// print; values below 12 are raised to 12.
+  double font_size = 14;
+  /// The picture's title; empty: the scene's name, or the cone file's name.
+  std::string title;
+};
+
+/// Draws a planar scene and its analysis (see the structure above): the part, the contacts
+/// with their normals and kinds, the admissible displacements, the admissible forces, the
+/// verdicts and a legend. Scales to the scene: the part, the contacts, the centroid and
+/// the nearby instantaneous centres fill the drawing area; far centres and lines of action
+/// are pinned to its border with their coordinates written out.
+/// @throws InputError for a spatial scene, or an analysis of another scene's size.
+void write_scene_svg(std::ostream& out, const Scene& scene, const Analysis& analysis,
+                     const SvgOptions& options = {});
+
+/// Draws a cone of R^2 or R^3 and its polar, as the paper's Fig. 4 does.
+/// - R^2: the wedge A (shaded) and its polar A* (hatched) around the origin, with the span
+///   vectors u_j of A and its face vectors a_i, which span A*.
+/// - R^3: two panels, A and A*, each cut by a plane w . x = 1 with w inside the cone
+///   (w = -sum of the unit face vectors when the cone is pointed; the section is then a
+///   bounded polygon whose vertices are the rays). A cone with a line meets such a plane in
+///   an unbounded region, clipped to a square and said so. The vertices of A's section are
+///   its rays u_j and its edges lie on its faces a_i; in A*'s panel, the other way around.
+/// Groups: <g class="panel" data-cone="A|polar">, <g class="ray" data-v>, <g class="face"
+/// data-v>. `label` names the cone in the title when options.title is empty.
+/// @throws InputError for a cone of another dimension.
+void write_cone_svg(std::ostream& out, const Cone& cone, const std::string& label = "",
+                    const SvgOptions& options = {});
+
+}  // namespace polycone
