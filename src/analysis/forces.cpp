@@ -115,10 +115,11 @@ ContactWrenches contact_wrench_tree(const Scene& scene, FrictionPyramid pyramid,
       if (pyramid == FrictionPyramid::circumscribed && scene.space == Space::spatial && mu > 0) {
         for (const auto& f : circumscribed_friction_edges(n, mu, k)) {
           std::vector<Rational> fq(f.begin(), f.end());
-          w.push_back(wrench(scene.space, c.point, fq));
+          w.push_back(wrench_direction(scene.space, c.point, fq));
         }
       } else {
-        for (const auto& f : friction_edges(scene.space, n, mu, k)) w.push_back(wrench(scene.space, c.point, f));
+        for (const auto& f : friction_edges(scene.space, n, mu, k))
+          w.push_back(wrench_direction(scene.space, c.point, f));
       }
       per_normal.push_back(std::move(w));
     }

@@ -63,7 +63,8 @@ void validate(const Scene& scene) {
       throw InputError("outline[" + std::to_string(i) + "]: expected " + std::to_string(k) + " numbers");
 }
 
-Vector wrench(Space space, const std::vector<Rational>& x, const std::vector<Rational>& f) {
+Vector wrench_direction(Space space, const std::vector<Rational>& x,
+                        const std::vector<Rational>& f) {
   std::vector<Rational> d(f);
   if (space == Space::planar) {
     d.push_back(x[0] * f[1] - x[1] * f[0]);
@@ -76,7 +77,7 @@ Vector wrench(Space space, const std::vector<Rational>& x, const std::vector<Rat
 
 Vector contact_vector(Space space, const std::vector<Rational>& point,
                       const std::vector<Rational>& normal) {
-  return wrench(space, point, normal);
+  return wrench_direction(space, point, normal);
 }
 
 namespace {

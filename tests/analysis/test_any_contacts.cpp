@@ -64,7 +64,7 @@ std::vector<Matrix> every_choice(const Scene& s, bool wrenches) {
       if (wrenches) {
         const Rational mu = c.friction ? *c.friction : Rational(0);
         for (const auto& f : friction_edges(s.space, n, mu, s.edges_of(c)))
-          rows.push_back(wrench(s.space, c.point, f));
+          rows.push_back(wrench_direction(s.space, c.point, f));
       } else {
         rows.push_back(contact_vector(s.space, c.point, n));
       }

@@ -71,8 +71,19 @@ void validate(const Scene& scene);
 Vector contact_vector(Space space, const std::vector<Rational>& point,
                       const std::vector<Rational>& normal);
 
-/// The wrench [f; x cross f] of a force f applied at x (the same map as contact_vector).
-Vector wrench(Space space, const std::vector<Rational>& point, const std::vector<Rational>& force);
+/// The direction of the wrench [f; x cross f] of a force f applied at x: that wrench
+/// scaled to a primitive integer vector (a positive multiple, so the same ray of a cone, not
+/// the wrench's magnitude). contact_vector() is the same map applied to a normal.
+Vector wrench_direction(Space space, const std::vector<Rational>& point,
+                        const std::vector<Rational>& force);
+
+/// Deprecated: the old name of wrench_direction(), which it returns (a primitive integer
+/// multiple of [f; x cross f], not the wrench itself).
+[[deprecated("use wrench_direction()")]] inline Vector wrench(Space space,
+                                                              const std::vector<Rational>& point,
+                                                              const std::vector<Rational>& force) {
+  return wrench_direction(space, point, force);
+}
 
 /// The edges of the contact's friction cone around normal n: planar, exactly n +- mu n_perp;
 /// spatial, `edges` rational vectors inside the Coulomb cone {f | |f_t| <= mu f_n} (inscribed:
