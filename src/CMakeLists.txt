@@ -33,6 +33,7 @@ add_library(polycone
   analysis/form_closure_test.cpp
   analysis/modes.cpp
   analysis/sliding.cpp
+  analysis/planar.cpp
   io/cdd_format.cpp
   io/cdd_cone.cpp
   io/json_value.cpp

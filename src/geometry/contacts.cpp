@@ -7,6 +7,7 @@
 #include "polycone/cone/operations.hpp"
 #include "polycone/errors.hpp"
 #include "polycone/geometry/locate.hpp"
+#include "polycone/geometry/polygon.hpp"
 #include "touch.hpp"
 #include "vec.hpp"
 
@@ -19,8 +20,6 @@ namespace {
 // The corners of the convex hull of points on one plane (3-D) or line (2-D) of normal n,
 // in a fixed order; the other points give only redundant constraints.
 std::vector<std::size_t> hull_corners(const std::vector<Point>& pts, const Point& n) {
-  std::vector<std::size_t> idx(pts.size());
-  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
   std::vector<Point> q;  // 2-D coordinates in the plane, or 1-D along the line
   if (n.size() == 2) {
     for (const Point& p : pts) q.push_back({n[1] * p[0] - n[0] * p[1], Rational(0)});
@@ -35,21 +34,7 @@ std::vector<std::size_t> hull_corners(const std::vector<Point>& pts, const Point
       q.push_back(r);
     }
   }
-  std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return q[a] < q[b]; });
-  if (idx.size() <= 2) return idx;
-  // Andrew's monotone chain, collinear points dropped.
-  std::vector<std::size_t> h(2 * idx.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < idx.size(); ++i) {
-    while (k >= 2 && sgn(orient2(q[h[k - 2]], q[h[k - 1]], q[idx[i]])) <= 0) --k;
-    h[k++] = idx[i];
-  }
-  for (std::size_t i = idx.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && sgn(orient2(q[h[k - 2]], q[h[k - 1]], q[idx[i]])) <= 0) --k;
-    h[k++] = idx[i];
-  }
-  h.resize(k - 1);
-  return h;
+  return convex_hull_corners(q);  // q[i] are distinct: the points are, on one plane
 }
 
 Vector integer_vector(const Point& p) { return primitive_integer_vector(p); }

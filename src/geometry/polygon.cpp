@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "polycone/errors.hpp"
 #include "vec.hpp"
@@ -48,6 +49,68 @@ Rational twice_signed_area(const std::vector<Point>& v) {
   Rational s = 0;
   for (std::size_t i = 0; i < v.size(); ++i) s += cross2(v[i], v[(i + 1) % v.size()]);
   return s;
+}
+
+std::vector<std::size_t> convex_hull_corners(const std::vector<Point>& points) {
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (points[i].size() != 2)
+      throw InputError("convex_hull: point " + std::to_string(i) + " has " +
+                       std::to_string(points[i].size()) + " coordinates, expected 2");
+  std::vector<std::size_t> idx(points.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
+    return points[a] < points[b] || (points[a] == points[b] && a < b);
+  });
+  idx.erase(std::unique(idx.begin(), idx.end(),
+                        [&](std::size_t a, std::size_t b) { return points[a] == points[b]; }),
+            idx.end());
+  if (idx.size() < 3) return idx;
+  // Andrew's monotone chain: the lower hull left to right, then the upper hull back; a
+  // point that does not turn left (orient2 <= 0) is not a corner.
+  auto turn = [&](std::size_t o, std::size_t a, std::size_t b) {
+    return sgn(orient2(points[o], points[a], points[b]));
+  };
+  std::vector<std::size_t> h(2 * idx.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < idx.size(); ++i) {
+    while (k >= 2 && turn(h[k - 2], h[k - 1], idx[i]) <= 0) --k;
+    h[k++] = idx[i];
+  }
+  for (std::size_t i = idx.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && turn(h[k - 2], h[k - 1], idx[i]) <= 0) --k;
+    h[k++] = idx[i];
+  }
+  h.resize(k - 1);  // the last point is the first again
+  return h;
+}
+
+std::vector<Point> convex_hull(const std::vector<Point>& points) {
+  std::vector<Point> out;
+  for (std::size_t i : convex_hull_corners(points)) out.push_back(points[i]);
+  return out;
+}
+
+Point area_centroid(const std::vector<Point>& v) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (v[i].size() != 2)
+      throw InputError("area_centroid: vertex " + std::to_string(i) + " has " +
+                       std::to_string(v[i].size()) + " coordinates, expected 2");
+  if (v.empty()) return {Rational(0), Rational(0)};
+  // The triangles (0, a, b) over the edges: twice their signed areas c, their centroids
+  // (a + b) / 3, weighted by c.
+  Rational area2 = 0, cx = 0, cy = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Point& a = v[i];
+    const Point& b = v[(i + 1) % v.size()];
+    const Rational c = cross2(a, b);
+    area2 += c;
+    cx += (a[0] + b[0]) * c;
+    cy += (a[1] + b[1]) * c;
+  }
+  if (sgn(area2) != 0) return {cx / (3 * area2), cy / (3 * area2)};
+  Rational sx = 0, sy = 0;
+  for (const Point& p : v) sx += p[0], sy += p[1];
+  return {sx / Rational(v.size()), sy / Rational(v.size())};
 }
 
 Polygon make_polygon(std::vector<Point> v, const std::string& where) {

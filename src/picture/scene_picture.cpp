@@ -1,6 +1,7 @@
 // The picture of a planar scene and its analysis (polycone/picture/svg.hpp documents the
-// structure). Exact where it is cheap and matters (the part's centroid, the cone of
-// forces through it), doubles for drawing.
+// structure). What it shows is computed exactly elsewhere: the part's hull and centroid by
+// geometry/polygon.hpp, the forces through the centroid, the couples and the instantaneous
+// centres by analysis/planar.hpp; this file only draws them, with doubles.
 #include "scene_picture.hpp"
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <sstream>
 
 #include "polycone/errors.hpp"
+#include "polycone/geometry/polygon.hpp"
 #include "polycone/io/report.hpp"
 #include "polycone/picture/svg.hpp"
 
@@ -22,77 +24,13 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kNormalLen = 42, kMoveLen = 104, kWedgeR = 66, kCoupleR = 20;
 constexpr double kSideW = 318, kMargin = 70;
 
-Rational qcross(const QPoint& o, const QPoint& a, const QPoint& b) {
-  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-}
-
-// Andrew's monotone chain, exact; collinear points dropped.
-std::vector<QPoint> convex_hull(std::vector<QPoint> p) {
-  std::sort(p.begin(), p.end());
-  p.erase(std::unique(p.begin(), p.end()), p.end());
-  if (p.size() < 3) return p;
-  std::vector<QPoint> h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && sgn(qcross(h[k - 2], h[k - 1], p[i])) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && sgn(qcross(h[k - 2], h[k - 1], p[i])) <= 0) --k;
-    h[k++] = p[i];
-  }
-  h.resize(k - 1);
-  return h;
-}
-
-// The area centroid of a polygon; the mean of its vertices when its area is 0.
-QPoint centroid(const std::vector<QPoint>& poly) {
-  if (poly.empty()) return {Rational(0), Rational(0)};
-  Rational area2 = 0, cx = 0, cy = 0;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const QPoint& a = poly[i];
-    const QPoint& b = poly[(i + 1) % poly.size()];
-    const Rational c = a[0] * b[1] - b[0] * a[1];
-    area2 += c;
-    cx += (a[0] + b[0]) * c;
-    cy += (a[1] + b[1]) * c;
-  }
-  if (sgn(area2) != 0) return {cx / (3 * area2), cy / (3 * area2)};
-  Rational sx = 0, sy = 0;
-  for (const QPoint& p : poly) sx += p[0], sy += p[1];
-  return {sx / Rational(poly.size()), sy / Rational(poly.size())};
-}
+geometry::Point point_of(const QPoint& p) { return {p[0], p[1]}; }
+QPoint qpoint_of(const geometry::Point& p) { return {p[0], p[1]}; }
 
 // A size from the options, or the smallest that leaves room for the panels.
 double at_least(double v, double lo) { return std::isfinite(v) && v > lo ? v : lo; }
 
 std::string vec_attr(const Vector& v) { return to_string(v); }
-
-// {f | (f, c x f) in F}: the forces through c that the contacts balance. A face row
-// (a_f, a_m) of F becomes a_f . f + a_m (c_x f_y - c_y f_x) <= 0.
-Cone forces_through(const Cone& f, const QPoint& c) {
-  auto restrict = [&](const Matrix& rows) {
-    Matrix out;
-    for (const Vector& a : rows) {
-      const Rational gx = Rational(a[0]) - Rational(a[2]) * c[1];
-      const Rational gy = Rational(a[1]) + Rational(a[2]) * c[0];
-      Vector g = primitive_integer_vector({gx, gy});
-      if (g[0] != 0 || g[1] != 0) out.push_back(std::move(g));
-    }
-    return out;
-  };
-  FaceForm face{2, restrict(f.face().inequalities), restrict(f.face().equalities)};
-  return Cone::from_face(std::move(face));
-}
-
-// Is the pure couple (0, 0, sense) in F? Every face row must allow it.
-bool holds_couple(const Cone& f, int sense) {
-  for (const Vector& a : f.face().inequalities)
-    if (sgn(a[2]) * sense > 0) return false;
-  for (const Vector& e : f.face().equalities)
-    if (sgn(e[2]) != 0) return false;
-  return true;
-}
 
 std::string bracket(const Vector& v) {
   std::string s = "[";
@@ -163,12 +101,14 @@ void ScenePicture::collect() {
   if (!part_.empty()) {
     part_source_ = "outline";
   } else if (!scene_.contacts.empty()) {
-    std::vector<QPoint> pts;
+    std::vector<geometry::Point> pts;
     for (const Contact& c : scene_.contacts) pts.push_back({c.point[0], c.point[1]});
-    part_ = convex_hull(pts);
+    for (const geometry::Point& p : geometry::convex_hull(pts)) part_.push_back(qpoint_of(p));
     part_source_ = "hull";
   }
-  centroid_ = centroid(part_);
+  std::vector<geometry::Point> part;
+  for (const QPoint& p : part_) part.push_back(point_of(p));
+  centroid_ = qpoint_of(geometry::area_centroid(part));
   // Translational directions, each drawn once however many pieces hold it.
   auto add_unique = [](std::vector<Vector>& list, const Vector& v) {
     if (std::find(list.begin(), list.end(), v) == list.end()) list.push_back(v);
@@ -603,13 +543,6 @@ void ScenePicture::draw() {
 }
 
 }  // namespace
-
-QPoint centre_of(const Vector& dq) {
-  QPoint c = {Rational(-dq[1], dq[2]), Rational(dq[0], dq[2])};
-  c[0].canonicalize();  // mpq_class(num, den) leaves a negative denominator as it is
-  c[1].canonicalize();
-  return c;
-}
 
 }  // namespace polycone::svg
 

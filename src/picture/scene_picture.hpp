@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "polycone/analysis/analyze.hpp"
+#include "polycone/analysis/planar.hpp"
 #include "polycone/contact/scene.hpp"
 #include "svg_writer.hpp"
 
@@ -23,7 +24,7 @@ inline constexpr Stroke kFriction{"#666", 1.2, "2 3"};
 inline constexpr const char* kBodyFill = "#e4e4e4";
 inline constexpr const char* kMotionFill = "#c8d6ee";
 
-using QPoint = std::array<Rational, 2>;
+using QPoint = PlanarPoint;
 
 /// A rotating extreme ray or line of the pieces of A (dtheta != 0), drawn as its
 /// instantaneous centre, and the pieces (0-based) that hold it.
@@ -36,9 +37,8 @@ struct Twist {
 /// The twist's axes for labels, with the Greek letter the paper uses: dx dy dθ.
 const std::vector<std::string>& dq_axes();
 
-/// The instantaneous centre of a twist with dtheta != 0: the velocity of p is
-/// (dx - dth p_y, dy + dth p_x), zero at p = (-dy/dth, dx/dth).
-QPoint centre_of(const Vector& dq);
+/// The instantaneous centre of a twist with dtheta != 0 (analysis/planar.hpp).
+inline QPoint centre_of(const Vector& dq) { return *instantaneous_centre(dq); }
 
 /// What the side panel shows besides the analysis: the directions drawn (in the order of
 /// the tags R1, R2, ..), which glyphs the picture holds (the legend lists only those), and

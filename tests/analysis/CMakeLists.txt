@@ -6,3 +6,4 @@ target_compile_definitions(test_form_closure_test PRIVATE POLYCONE_SOURCE_DIR="$
 polycone_add_test(test_any_contacts test_any_contacts.cpp LIBS polycone_test_support)
 target_compile_definitions(test_any_contacts PRIVATE POLYCONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 polycone_add_test(test_coulomb test_coulomb.cpp LIBS polycone_test_support)
+polycone_add_test(test_planar test_planar.cpp)

@@ -1,5 +1,7 @@
 #pragma once
-// Simple polygons (planar shapes): validation and canonical form.
+// Simple polygons (planar shapes): validation and canonical form; the convex hull of planar
+// points and the area centroid of a polygon, exact.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -20,5 +22,22 @@ Polygon box_polygon(const Point& lo, const Point& hi, const std::string& where);
 
 /// Twice the signed area (positive when counter-clockwise).
 Rational twice_signed_area(const std::vector<Point>& vertices);
+
+/// The corners of the convex hull of planar points, as indices into `points`: counter-
+/// clockwise, starting from the least point (least x, then least y), with points on an edge
+/// and repeated points dropped (of equal points, the first is kept). Fewer than 3 corners:
+/// the distinct points (none, one, or the two ends of the segment they lie on), least first.
+/// Andrew's monotone chain, exact.
+/// @throws InputError for a point that does not have 2 coordinates.
+std::vector<std::size_t> convex_hull_corners(const std::vector<Point>& points);
+
+/// The same corners, as points.
+std::vector<Point> convex_hull(const std::vector<Point>& points);
+
+/// The area centroid of a polygon (its vertices in order, either orientation): the centroid
+/// of the region it bounds. A polygon of area 0 (a segment or a point, or a polygon whose
+/// signed areas cancel) gives the mean of its vertices; no vertices give (0, 0).
+/// @throws InputError for a vertex that does not have 2 coordinates.
+Point area_centroid(const std::vector<Point>& vertices);
 
 }  // namespace polycone::geometry
