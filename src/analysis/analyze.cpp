@@ -1,7 +1,9 @@
 #include "polycone/analysis/analyze.hpp"
 
 #include <numeric>
+#include <utility>
 
+#include "displacement_walk.hpp"
 #include "polycone/cone/operations.hpp"
 
 namespace polycone {
@@ -33,9 +35,12 @@ ConeUnion translational_directions(const DisplacementSet& a, std::vector<std::si
 Analysis analyze(const Scene& scene, const AnalysisOptions& options) {
   Analysis r;
   r.dof = dof(scene.space);
-  r.form_closure = form_closure(scene, options);
+  // One walk over the tree of contact rows answers form closure and the displacement set.
+  detail::DisplacementAnswers walk =
+      detail::walk_displacements(scene, options, detail::DisplacementQuestions::both);
+  r.form_closure = std::move(walk.form_closure);
   r.accessible = !r.form_closure.closed;
-  r.displacement_set = admissible_displacements(scene, options);
+  r.displacement_set = std::move(walk.displacement_set);
   r.translational = translational_directions(r.displacement_set, r.translational_source);
   r.force_set = admissible_forces(r.displacement_set);
   r.hybrid = hybrid_control(r.displacement_set, r.force_set, options);

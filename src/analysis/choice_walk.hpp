@@ -6,6 +6,7 @@
 // polar). Either way a branch is cut when face{rows} = {0}: adding rows keeps it {0}.
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "polycone/analysis/displacements.hpp"
@@ -19,13 +20,15 @@ namespace polycone::detail {
 /// Matrix of rows). visit(choice, partial, rows, nz) is called on every leaf where
 /// face{rows} is not {0}, with that cone (its span form computed when the walk converted)
 /// and returns false to stop; prune(choice, nz) on every cut branch, with Gordan's
-/// certificate when `certify` (without it a cut costs no LP). `what` names the work in the
-/// limit's message. Returns the nodes examined.
+/// certificate when `certify` (without it a cut costs no LP). `certify` is read at every
+/// node, so a caller may turn it off during the walk (analyze certifies until form closure
+/// has its escape, then walks on for the displacement set). `examined` counts the nodes
+/// examined so far (visit may read it). `what` names the work in the limit's message.
 /// @throws LimitError past options.max_pieces nodes or the time limit.
 template <class Tree, class Visit, class Prune>
-std::size_t walk_choices(const Tree& tree, const AnalysisOptions& options, bool certify,
-                         const char* what, Visit visit, Prune prune) {
-  std::size_t examined = 0;
+void walk_choices(const Tree& tree, const AnalysisOptions& options, const bool& certify,
+                  std::size_t& examined, const char* what, Visit visit, Prune prune) {
+  examined = 0;
   std::vector<std::size_t> choice;
   Matrix rows = tree.common;
   bool stop = false;
@@ -63,6 +66,14 @@ std::size_t walk_choices(const Tree& tree, const AnalysisOptions& options, bool 
     }
   };
   rec(rec, 0);
+}
+
+/// The same walk with `certify` fixed; returns the nodes examined.
+template <class Tree, class Visit, class Prune>
+std::size_t walk_choices(const Tree& tree, const AnalysisOptions& options, bool certify,
+                         const char* what, Visit visit, Prune prune) {
+  std::size_t examined = 0;
+  walk_choices(tree, options, certify, examined, what, std::move(visit), std::move(prune));
   return examined;
 }
 

@@ -1,8 +1,10 @@
 #include "polycone/analysis/displacements.hpp"
 
 #include <string>
+#include <utility>
 
 #include "choice_walk.hpp"
+#include "displacement_walk.hpp"
 
 namespace polycone {
 namespace {
@@ -43,47 +45,69 @@ ConeUnion DisplacementSet::as_union() const {
   return u;
 }
 
-DisplacementSet admissible_displacements(const Scene& scene, const AnalysisOptions& options) {
+namespace detail {
+
+DisplacementAnswers walk_displacements(const Scene& scene, const AnalysisOptions& options,
+                                       DisplacementQuestions questions) {
+  const bool want_closure = questions != DisplacementQuestions::displacement_set;
+  const bool want_set = questions != DisplacementQuestions::form_closure;
   const Tree t = build_tree(scene);
-  DisplacementSet out;
-  out.dof = t.dof;
-  for (const auto& level : t.levels) out.pieces_total *= static_cast<unsigned long>(level.size());
+  DisplacementAnswers out;
+  FormClosure& closure = out.form_closure;
+  closure.closed = true;
+  bool certify = want_closure;  // until form closure has its escape
+  std::size_t examined = 0;
   std::vector<Piece> leaves;
-  out.pieces_examined = detail::walk_choices(
-      t, options, /*certify=*/false, kWhat,
-      [&](const std::vector<std::size_t>& choice, const Cone& piece, const Matrix&, const NonzeroResult&) {
+  walk_choices(
+      t, options, certify, examined, kWhat,
+      [&](const std::vector<std::size_t>& choice, const Cone& piece, const Matrix&,
+          const NonzeroResult& nz) {
+        if (certify) {  // the first nonzero leaf: form closure's escape
+          closure.closed = false;
+          closure.escape = nz.element;
+          closure.escape_choice = choice;
+          closure.pieces_examined = examined;
+          certify = false;
+        }
+        if (!want_set) return false;
         leaves.push_back(Piece{choice, piece});
         return true;
       },
-      [](const std::vector<std::size_t>&, NonzeroResult&&) {});
+      [&](const std::vector<std::size_t>& choice, NonzeroResult&& nz) {
+        if (certify) closure.certificates.push_back(ClosureCertificate{choice, std::move(nz)});
+      });
+  if (want_closure) {
+    if (closure.closed)
+      closure.pieces_examined = examined;
+    else
+      closure.certificates.clear();
+  }
+  if (!want_set) return out;
+  DisplacementSet& set = out.displacement_set;
+  set.dof = t.dof;
+  for (const auto& level : t.levels) set.pieces_total *= static_cast<unsigned long>(level.size());
+  set.pieces_examined = examined;
   if (!options.simplify) {
-    out.pieces = std::move(leaves);
+    set.pieces = std::move(leaves);
     return out;
   }
   // drop pieces contained in others (of equal pieces, the first is kept)
   ConeUnion u(t.dof);
   for (const auto& p : leaves) u.add(p.cone);
-  for (auto i : u.essential_pieces(options.method)) out.pieces.push_back(std::move(leaves[i]));
+  for (auto i : u.essential_pieces(options.method)) set.pieces.push_back(std::move(leaves[i]));
   return out;
 }
 
+}  // namespace detail
+
+DisplacementSet admissible_displacements(const Scene& scene, const AnalysisOptions& options) {
+  return detail::walk_displacements(scene, options, detail::DisplacementQuestions::displacement_set)
+      .displacement_set;
+}
+
 FormClosure form_closure(const Scene& scene, const AnalysisOptions& options) {
-  const Tree t = build_tree(scene);
-  FormClosure out;
-  out.closed = true;
-  out.pieces_examined = detail::walk_choices(
-      t, options, /*certify=*/true, kWhat,
-      [&](const std::vector<std::size_t>& choice, const Cone&, const Matrix&, const NonzeroResult& nz) {
-        out.closed = false;
-        out.escape = nz.element;
-        out.escape_choice = choice;
-        return false;
-      },
-      [&](const std::vector<std::size_t>& choice, NonzeroResult&& nz) {
-        out.certificates.push_back(ClosureCertificate{choice, std::move(nz)});
-      });
-  if (!out.closed) out.certificates.clear();
-  return out;
+  return detail::walk_displacements(scene, options, detail::DisplacementQuestions::form_closure)
+      .form_closure;
 }
 
 }  // namespace polycone

@@ -7,3 +7,5 @@ polycone_add_test(test_any_contacts test_any_contacts.cpp LIBS polycone_test_sup
 target_compile_definitions(test_any_contacts PRIVATE POLYCONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 polycone_add_test(test_coulomb test_coulomb.cpp LIBS polycone_test_support)
 polycone_add_test(test_planar test_planar.cpp)
+polycone_add_test(test_analyze_one_pass test_analyze_one_pass.cpp)
+target_compile_definitions(test_analyze_one_pass PRIVATE POLYCONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
