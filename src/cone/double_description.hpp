@@ -16,7 +16,7 @@
 // every adjacent pair (r+, r-) across a = 0. Adjacency is decided combinatorially: r+ and
 // r- are adjacent iff no third ray's zero set contains Z(r+) & Z(r-), after the necessary
 // count test |Z(r+) & Z(r-)| >= dim(C_k / lin) - 2; a pair with a "simple" ray (exactly
-// dim(C_k / lin) - 1 tight rows) needs no test (see simple_pair_is_adjacent).
+// dim(C_k / lin) - 1 tight rows) needs no test (see find_adjacent_pairs).
 //
 // The pairs passing the count test are found, by cost: one-word zero sets (<= 64 rows)
 // tested inline, or looked up by their common subsets when both sides are large; several
@@ -67,8 +67,6 @@ struct RaysLimit : LimitError {
   bool at_last_row = false;
 };
 
-/// The cone at the end: `rays` (count x dim) and `lines` (a basis of the lineality space,
-/// line_count x dim), row-major.
 /// v in the wider arithmetic W (exact: machine integers to wider ones or to GMP).
 template <class W, class T>
 std::vector<W> widened(const std::vector<T>& v) {
@@ -83,6 +81,8 @@ std::vector<W> widened(const std::vector<T>& v) {
   return out;
 }
 
+/// The cone at the end: `rays` (count x dim) and `lines` (a basis of the lineality space,
+/// line_count x dim), row-major.
 template <class T>
 struct DDResult {
   std::size_t dim = 0;
@@ -110,23 +110,23 @@ class DoubleDescription {
   void reset(std::size_t dim, std::size_t rows, const Arith<T>& ar, std::size_t max_rays,
              unsigned threads = 1) {
     threads_ = std::max(1u, threads);
-    d_ = dim;
-    words_ = std::max<std::size_t>(1, (rows + 63) / 64);
-    ar_ = ar;
+    dim_ = dim;
+    zero_set_words_ = std::max<std::size_t>(1, (rows + 63) / 64);
+    arith_ = ar;
     max_rays_ = max_rays;
-    step_ = 0;
-    peak_ = 0;
-    lines_.assign(d_ * d_, T(0));
-    for (std::size_t i = 0; i < d_; ++i) lines_[i * d_ + i] = T(1);
-    line_slot_.resize(d_);
+    rows_added_ = 0;
+    peak_rays_ = 0;
+    line_storage_.assign(dim_ * dim_, T(0));
+    for (std::size_t i = 0; i < dim_; ++i) line_storage_[i * dim_ + i] = T(1);
+    line_slot_.resize(dim_);
     std::iota(line_slot_.begin(), line_slot_.end(), std::size_t(0));
-    nl_ = d_;
-    x_.clear();
-    z_.clear();
-    columns_.clear();
+    lineality_dim_ = dim_;
+    ray_coords_.clear();
+    zero_sets_.clear();
+    tight_rays_by_row_.clear();
     index_wanted_ = false;
-    common_.resize(words_);
-    lbuf_.resize(d_);
+    common_zero_set_.resize(zero_set_words_);
+    pivot_line_.resize(dim_);
   }
 
   /// Drops buffers grown past `bytes` (after a large run, so that a reused object does not
@@ -135,55 +135,60 @@ class DoubleDescription {
     auto trim_one = [&](auto& v) {
       if (v.capacity() * sizeof(v[0]) > bytes) std::decay_t<decltype(v)>().swap(v);
     };
-    trim_one(x_), trim_one(z_), trim_one(nx_), trim_one(kx_), trim_one(nz_), trim_one(val_);
-    trim_one(plus_), trim_one(minus_), trim_one(zero_), trim_one(pairs_), trim_one(commons_);
-    trim_one(candidates_), trim_one(keys_), trim_one(candidates2_), trim_one(keys2_), trim_one(col_rays_), trim_one(hits_);
-    trim_one(lines_), trim_one(line_slot_);
-    columns_.clear();
-    columns_.shrink_to_fit();
+    trim_one(ray_coords_), trim_one(zero_sets_), trim_one(new_coords_),
+        trim_one(changed_ray_coords_), trim_one(new_zero_sets_), trim_one(ray_values_);
+    trim_one(plus_rays_), trim_one(minus_rays_), trim_one(zero_rays_), trim_one(adjacent_pairs_),
+        trim_one(pair_common_zero_sets_);
+    trim_one(subset_candidates64_), trim_one(subset_keys64_), trim_one(subset_candidates128_),
+        trim_one(subset_keys128_), trim_one(minus_rays_by_row_), trim_one(shared_row_count_);
+    trim_one(line_storage_), trim_one(line_slot_);
+    tight_rays_by_row_.clear();
+    tight_rays_by_row_.shrink_to_fit();
   }
 
   /// The state of a run in a narrower arithmetic S, continued in T (after an Overflow in
   /// S: every step is all-or-nothing, so the state is that before the failed row).
   template <class S>
   DoubleDescription(DoubleDescription<S>&& from, const Arith<T>& ar)
-      : d_(from.d_),
-        words_(from.words_),
-        ar_(ar),
+      : dim_(from.dim_),
+        zero_set_words_(from.zero_set_words_),
+        arith_(ar),
         max_rays_(from.max_rays_),
         threads_(from.threads_),
-        step_(from.step_),
-        peak_(from.peak_),
-        nl_(from.nl_),
+        rows_added_(from.rows_added_),
+        peak_rays_(from.peak_rays_),
+        lineality_dim_(from.lineality_dim_),
         line_slot_(std::move(from.line_slot_)),
-        z_(std::move(from.z_)) {
-    lines_ = widened<T>(from.lines_);
-    x_ = widened<T>(from.x_);
-    common_.resize(words_);
-    lbuf_.resize(d_);
+        zero_sets_(std::move(from.zero_sets_)) {
+    line_storage_ = widened<T>(from.line_storage_);
+    ray_coords_ = widened<T>(from.ray_coords_);
+    common_zero_set_.resize(zero_set_words_);
+    pivot_line_.resize(dim_);
   }
 
   /// Adds the row a.x <= 0 (equality: a.x = 0); `a` holds dim entries. Throws Overflow
   /// (machine integers) with the cone as it was before the row.
   void add_row(const T* a, bool equality) {
     check_time_limit("the conversion");
-    const std::size_t bit = step_;
+    const std::size_t bit = rows_added_;
     if (!absorb_by_line(a, bit, equality)) cut(a, bit, equality);
-    ++step_;
+    ++rows_added_;
   }
 
   DDResult<T> result() && {
     DDResult<T> r;
-    r.dim = d_;
-    r.lines.reserve(nl_ * d_);
-    for (std::size_t i = 0; i < nl_; ++i) r.lines.insert(r.lines.end(), line(i), line(i) + d_);
-    if (x_.size() < 4096) {
-      r.rays.assign(x_.begin(), x_.end());  // small: copied, the buffer stays for reuse
+    r.dim = dim_;
+    r.lines.reserve(lineality_dim_ * dim_);
+    for (std::size_t i = 0; i < lineality_dim_; ++i)
+      r.lines.insert(r.lines.end(), line(i), line(i) + dim_);
+    if (ray_coords_.size() < 4096) {
+      // small: copied, the buffer stays for reuse
+      r.rays.assign(ray_coords_.begin(), ray_coords_.end());
     } else {
-      r.rays = std::move(x_);
-      x_ = {};
+      r.rays = std::move(ray_coords_);
+      ray_coords_ = {};
     }
-    r.peak_rays = peak_;
+    r.peak_rays = peak_rays_;
     return r;
   }
 
@@ -191,12 +196,16 @@ class DoubleDescription {
   template <class S>
   friend class DoubleDescription;
 
-  std::size_t count() const { return d_ == 0 ? 0 : x_.size() / d_; }
-  T* ray(std::size_t i) { return x_.data() + i * d_; }
-  T* line(std::size_t i) { return lines_.data() + line_slot_[i] * d_; }
-  const std::uint64_t* zset(std::size_t i) const { return z_.data() + i * words_; }
-  std::uint64_t* zset(std::size_t i) { return z_.data() + i * words_; }
-  static void set_bit(std::uint64_t* z, std::size_t b) { z[b / 64] |= std::uint64_t(1) << (b % 64); }
+  std::size_t ray_count() const { return dim_ == 0 ? 0 : ray_coords_.size() / dim_; }
+  T* ray(std::size_t i) { return ray_coords_.data() + i * dim_; }
+  T* line(std::size_t i) { return line_storage_.data() + line_slot_[i] * dim_; }
+  const std::uint64_t* zero_set(std::size_t i) const {
+    return zero_sets_.data() + i * zero_set_words_;
+  }
+  std::uint64_t* zero_set(std::size_t i) { return zero_sets_.data() + i * zero_set_words_; }
+  static void set_bit(std::uint64_t* z, std::size_t b) {
+    z[b / 64] |= std::uint64_t(1) << (b % 64);
+  }
 
   // Pivot on a line with a.l != 0, if there is one. All-or-nothing: the changed lines and
   // rays are formed in scratch and committed at the end. Only the lines and rays with
@@ -205,59 +214,61 @@ class DoubleDescription {
   // not O(lines * d).
   bool absorb_by_line(const T* a, std::size_t bit, bool equality) {
     find_support(a);
-    std::size_t best = nl_;
-    vals_.resize(nl_);
-    for (std::size_t i = 0; i < nl_; ++i) {
-      vals_[i] = row_dot(a, line(i));
-      if (best == nl_ && ar_.sign(vals_[i]) != 0) best = i;
+    std::size_t best = lineality_dim_;
+    line_values_.resize(lineality_dim_);
+    for (std::size_t i = 0; i < lineality_dim_; ++i) {
+      line_values_[i] = row_dot(a, line(i));
+      if (best == lineality_dim_ && arith_.sign(line_values_[i]) != 0) best = i;
     }
-    if (best == nl_) return false;
-    const std::size_t n = count();
-    val_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) val_[i] = row_dot(a, ray(i));
-    T* l = lbuf_.data();
-    for (std::size_t j = 0; j < d_; ++j) l[j] = line(best)[j];
-    T t = vals_[best];
-    if (ar_.sign(t) > 0) {  // orient so that a.l < 0: l becomes the new ray
-      ar_.negate(l, d_);
-      t = ar_.neg(t);
+    if (best == lineality_dim_) return false;
+    const std::size_t n = ray_count();
+    ray_values_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) ray_values_[i] = row_dot(a, ray(i));
+    T* l = pivot_line_.data();
+    for (std::size_t j = 0; j < dim_; ++j) l[j] = line(best)[j];
+    T t = line_values_[best];
+    if (arith_.sign(t) > 0) {  // orient so that a.l < 0: l becomes the new ray
+      arith_.negate(l, dim_);
+      t = arith_.neg(t);
     }
-    const T minus_t = ar_.neg(t);  // > 0
+    const T minus_t = arith_.neg(t);  // > 0
     // The other lines: li := (-t) li + (a.li) l, so a.li = 0.
     changed_lines_.clear();
-    for (std::size_t i = 0; i < nl_; ++i)
-      if (i != best && ar_.sign(vals_[i]) != 0) changed_lines_.push_back(i);
-    nx_.resize(changed_lines_.size() * d_);
+    for (std::size_t i = 0; i < lineality_dim_; ++i)
+      if (i != best && arith_.sign(line_values_[i]) != 0) changed_lines_.push_back(i);
+    new_coords_.resize(changed_lines_.size() * dim_);
     for (std::size_t k = 0; k < changed_lines_.size(); ++k) {
       const std::size_t i = changed_lines_[k];
-      ar_.combine_normalized(nx_.data() + k * d_, minus_t, line(i), ar_.neg(vals_[i]), l, d_);
+      arith_.combine_normalized(new_coords_.data() + k * dim_, minus_t, line(i),
+                                arith_.neg(line_values_[i]), l, dim_);
     }
     // r := (-t) r + (a.r) l, a positive multiple of r plus a line: still in the cone
     changed_rays_.clear();
     for (std::size_t i = 0; i < n; ++i)
-      if (ar_.sign(val_[i]) != 0) changed_rays_.push_back(i);
-    kx_.resize(changed_rays_.size() * d_);
+      if (arith_.sign(ray_values_[i]) != 0) changed_rays_.push_back(i);
+    changed_ray_coords_.resize(changed_rays_.size() * dim_);
     for (std::size_t k = 0; k < changed_rays_.size(); ++k) {
       const std::size_t i = changed_rays_[k];
-      ar_.combine_normalized(kx_.data() + k * d_, minus_t, ray(i), ar_.neg(val_[i]), l, d_);
+      arith_.combine_normalized(changed_ray_coords_.data() + k * dim_, minus_t, ray(i),
+                                arith_.neg(ray_values_[i]), l, dim_);
     }
     // commit
     for (std::size_t k = 0; k < changed_lines_.size(); ++k)
-      std::swap_ranges(nx_.begin() + static_cast<std::ptrdiff_t>(k * d_),
-                       nx_.begin() + static_cast<std::ptrdiff_t>((k + 1) * d_),
+      std::swap_ranges(new_coords_.begin() + static_cast<std::ptrdiff_t>(k * dim_),
+                       new_coords_.begin() + static_cast<std::ptrdiff_t>((k + 1) * dim_),
                        line(changed_lines_[k]));
     for (std::size_t k = 0; k < changed_rays_.size(); ++k)
-      std::swap_ranges(kx_.begin() + static_cast<std::ptrdiff_t>(k * d_),
-                       kx_.begin() + static_cast<std::ptrdiff_t>((k + 1) * d_),
+      std::swap_ranges(changed_ray_coords_.begin() + static_cast<std::ptrdiff_t>(k * dim_),
+                       changed_ray_coords_.begin() + static_cast<std::ptrdiff_t>((k + 1) * dim_),
                        ray(changed_rays_[k]));
     line_slot_.erase(line_slot_.begin() + static_cast<std::ptrdiff_t>(best));
-    --nl_;
-    for (std::size_t i = 0; i < n; ++i) set_bit(zset(i), bit);
+    --lineality_dim_;
+    for (std::size_t i = 0; i < n; ++i) set_bit(zero_set(i), bit);
     if (!equality) {
       // l itself is the new extreme ray; it is tight on every earlier row but this one.
-      x_.insert(x_.end(), l, l + d_);
-      z_.insert(z_.end(), words_, 0);
-      std::uint64_t* z = zset(count() - 1);
+      ray_coords_.insert(ray_coords_.end(), l, l + dim_);
+      zero_sets_.insert(zero_sets_.end(), zero_set_words_, 0);
+      std::uint64_t* z = zero_set(ray_count() - 1);
       for (std::size_t b = 0; b < bit; ++b) set_bit(z, b);
       note_peak();
     }
@@ -269,9 +280,9 @@ class DoubleDescription {
   // double-precision sum is the same to the bit).
   void find_support(const T* a) {
     support_.clear();
-    for (std::size_t j = 0; j < d_; ++j)
+    for (std::size_t j = 0; j < dim_; ++j)
       if (a[j] != 0) {
-        if (2 * (support_.size() + 1) > d_) {
+        if (2 * (support_.size() + 1) > dim_) {
           support_.clear();
           sparse_row_ = false;
           return;
@@ -282,143 +293,182 @@ class DoubleDescription {
   }
 
   T row_dot(const T* a, const T* v) const {
-    return sparse_row_ ? ar_.dot_at(a, v, support_.data(), support_.size()) : ar_.dot(a, v, d_);
+    return sparse_row_ ? arith_.dot_at(a, v, support_.data(), support_.size())
+                       : arith_.dot(a, v, dim_);
   }
 
   // The classical step: C_k = C_{k-1} n {a.x <= 0} (or = 0). All-or-nothing but for the
-  // zero rays' bit of this row, which a retry sets again.
+  // zero rays' bit of this row, which a retry sets again: the new rays are formed in
+  // scratch (new_coords_, new_zero_sets_), and the rays change only in the last step.
   void cut(const T* a, std::size_t bit, bool equality) {
-    const std::size_t n = count();
-    val_.resize(n);
-    plus_.clear();
-    minus_.clear();
-    zero_.clear();
-    for (std::size_t i = 0; i < n; ++i) {
-      val_[i] = ar_.dot(a, ray(i), d_);
-      const int s = ar_.sign(val_[i]);
-      (s > 0 ? plus_ : s < 0 ? minus_ : zero_).push_back(i);
-    }
-    for (auto i : zero_) set_bit(zset(i), bit);
-    if (plus_.empty() && (!equality || minus_.empty())) return;
+    classify_rays_by_sign(a, bit);
+    if (plus_rays_.empty() && (!equality || minus_rays_.empty())) return;  // a redundant row
+    // the rays that stay: those on the row, and for an inequality those with a.r < 0
+    const std::size_t kept = zero_rays_.size() + (equality ? 0 : minus_rays_.size());
+    find_adjacent_pairs(bit, kept);
+    form_new_rays(bit);
+    replace_cut_rays(equality);
+  }
 
-    // Adjacent pairs across the hyperplane give the new rays.
-    nx_.clear();
-    nz_.clear();
-    const long pointed_dim = static_cast<long>(d_) - static_cast<long>(nl_);
-    const long need = pointed_dim - 2;
-    const std::size_t base = zero_.size() + (equality ? 0 : minus_.size());
-    pairs_.clear();
-    commons_.clear();
-    const double np = static_cast<double>(plus_.size()), nm = static_cast<double>(minus_.size());
-    columns_.clear();
+  // Step 1 of cut: the values a.r into ray_values_, the rays by the sign of a.r into
+  // plus_rays_, minus_rays_ and zero_rays_ (each in the rays' order), and the row's bit set
+  // in the zero rays' zero sets.
+  void classify_rays_by_sign(const T* a, std::size_t bit) {
+    const std::size_t n = ray_count();
+    ray_values_.resize(n);
+    plus_rays_.clear();
+    minus_rays_.clear();
+    zero_rays_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      ray_values_[i] = arith_.dot(a, ray(i), dim_);
+      const int s = arith_.sign(ray_values_[i]);
+      (s > 0 ? plus_rays_ : s < 0 ? minus_rays_ : zero_rays_).push_back(i);
+    }
+    for (auto i : zero_rays_) set_bit(zero_set(i), bit);
+  }
+
+  // Step 2 of cut: the adjacent pairs (p, m), p a plus ray and m a minus ray, with their
+  // common zero sets, into adjacent_pairs_ and pair_common_zero_sets_ (in the brute-force
+  // order: by p, then by m), by the search that costs least here (see the comment at the
+  // top of the file). `kept` rays stay besides the new ones: the ray limit counts both.
+  //
+  // Every search first applies the count test |Z(p) & Z(m)| >= min_common = pointed_dim - 2
+  // (pointed_dim = d - dim lin C_k), then the combinatorial test (adjacent: by a scan, or
+  // through the column index), except when p or m is simple. The simple-ray shortcut: the
+  // rows tight at an extreme ray r of C_k have rank pointed_dim - 1. When there are exactly
+  // that many (|Z(r)| = simple_zero_count_ = min_common + 1, a "simple" ray) they are
+  // independent. If p is simple and |Z(p) & Z(m)| >= min_common, the common rows are
+  // min_common independent rows of Z(p) (all of Z(p) would make m = p), so the face they
+  // cut out is 2-dimensional modulo the lineality space: it has exactly two extreme rays, p
+  // and m, which are therefore adjacent. The combinatorial test is needed only when neither
+  // ray is simple (degenerate cones).
+  void find_adjacent_pairs(std::size_t bit, std::size_t kept) {
+    const std::size_t n = ray_count();
+    const long pointed_dim = static_cast<long>(dim_) - static_cast<long>(lineality_dim_);
+    const long min_common = pointed_dim - 2;
+    adjacent_pairs_.clear();
+    pair_common_zero_sets_.clear();
+    const double np = static_cast<double>(plus_rays_.size());
+    const double nm = static_cast<double>(minus_rays_.size());
+    tight_rays_by_row_.clear();
     index_wanted_ = false;
-    // The shortcut of simple_pair_is_adjacent needs exact zero sets: in double precision
-    // (tolerance) every pair is tested, as the method always did.
-    simple_ = std::is_same_v<T, double> ? -1 : need + 1;
-    if (!std::is_same_v<T, double> && words_ <= 2 && np * nm > 16.0 * (np + nm) && need >= 1) {
+    // The simple-ray shortcut needs exact zero sets: in double precision (tolerance) every
+    // pair is tested, as the method always did.
+    simple_zero_count_ = std::is_same_v<T, double> ? -1 : min_common + 1;
+    if (!std::is_same_v<T, double> && zero_set_words_ <= 2 && np * nm > 16.0 * (np + nm) &&
+        min_common >= 1) {
       if (cpu_has_popcnt())
-        find_pairs_by_subsets_popcnt(need, base, bit, n);
+        find_pairs_by_subsets_popcnt(min_common, kept, bit, n);
       else
-        find_pairs_by_subsets(need, base, bit, n);
+        find_pairs_by_subsets(min_common, kept, bit, n);
+      return;
+    }
+    // The column index costs one pass over every set bit of every zero set; it pays off
+    // only when the pairs' brute force scans (each over all n rays) would cost more.
+    // Built on first use: pairs with a simple ray need no test at all.
+    index_wanted_ =
+        np * nm * static_cast<double>(n) >
+        4.0 * static_cast<double>(popcount_words(zero_sets_.data(), n * zero_set_words_));
+    index_rows_ = bit;
+    if (inverted_lists_pay(bit)) {
+      find_pairs_inverted(min_common, kept, bit);
+    } else if (threads_ > 1 && np * nm * static_cast<double>(zero_set_words_) >= kParallelPairs &&
+               !std::is_same_v<T, double>) {
+      find_pairs_parallel(min_common, kept);
+    } else if (zero_set_words_ == 1) {
+      if (cpu_has_popcnt())
+        find_pairs_1w_popcnt(min_common, kept);
+      else
+        find_pairs_1w(min_common, kept);
     } else {
-      // The column index costs one pass over every set bit of every zero set; it pays off
-      // only when the pairs' brute force scans (each over all n rays) would cost more.
-      // Built on first use: pairs with a simple ray need no test at all.
-      index_wanted_ = np * nm * static_cast<double>(n) >
-                      4.0 * static_cast<double>(popcount_words(z_.data(), n * words_));
-      index_rows_ = bit;
-      if (inverted_lists_pay(bit)) {
-        find_pairs_inverted(need, base, bit);
-      } else if (threads_ > 1 && np * nm * static_cast<double>(words_) >= kParallelPairs &&
-                 !std::is_same_v<T, double>) {
-        find_pairs_parallel(need, base);
-      } else if (words_ == 1) {
-        if (cpu_has_popcnt())
-          find_pairs_1w_popcnt(need, base);
-        else
-          find_pairs_1w(need, base);
-      } else {
-        if (cpu_has_popcnt())
-          find_pairs_popcnt(need, base);
-        else
-          find_pairs(need, base);
-      }
+      if (cpu_has_popcnt())
+        find_pairs_popcnt(min_common, kept);
+      else
+        find_pairs(min_common, kept);
     }
-    for (std::size_t k = 0; k < pairs_.size(); ++k) {
-      const std::size_t p = pairs_[k].first, m = pairs_[k].second;
-      const std::size_t off = nx_.size();
-      nx_.resize(off + d_);
+  }
+
+  // Step 3 of cut: one new ray per adjacent pair, on the row, into new_coords_ and
+  // new_zero_sets_ (its zero set: the pair's common one and this row).
+  void form_new_rays(std::size_t bit) {
+    new_coords_.clear();
+    new_zero_sets_.clear();
+    const std::size_t words = zero_set_words_;
+    for (std::size_t k = 0; k < adjacent_pairs_.size(); ++k) {
+      const std::size_t p = adjacent_pairs_[k].first, m = adjacent_pairs_[k].second;
+      const std::size_t off = new_coords_.size();
+      new_coords_.resize(off + dim_);
       // w = (a.p) m - (a.m) p with a.p > 0 > a.m: a positive combination on a.w = 0
-      ar_.combine_normalized(nx_.data() + off, val_[p], ray(m), val_[m], ray(p), d_);
-      nz_.insert(nz_.end(), commons_.begin() + static_cast<std::ptrdiff_t>(k * words_),
-                 commons_.begin() + static_cast<std::ptrdiff_t>((k + 1) * words_));
-      set_bit(nz_.data() + nz_.size() - words_, bit);
+      arith_.combine_normalized(new_coords_.data() + off, ray_values_[p], ray(m), ray_values_[m],
+                                ray(p), dim_);
+      const auto common = pair_common_zero_sets_.begin() + static_cast<std::ptrdiff_t>(k * words);
+      new_zero_sets_.insert(new_zero_sets_.end(), common,
+                            common + static_cast<std::ptrdiff_t>(words));
+      set_bit(new_zero_sets_.data() + new_zero_sets_.size() - words, bit);
     }
-    // Keep zero rays and the minus side (for an inequality), in their original order
-    // (compacted in place), then the new rays.
+  }
+
+  // Step 4 of cut, the commit: drops the plus rays (and for an equality the minus rays),
+  // keeps the others in their order (compacted in place), then appends the new rays.
+  void replace_cut_rays(bool equality) {
+    const std::size_t n = ray_count();
     std::size_t kept = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const int s = ar_.sign(val_[i]);
+      const int s = arith_.sign(ray_values_[i]);
       if (s > 0 || (s < 0 && equality)) continue;
       if (kept != i) {
-        for (std::size_t j = 0; j < d_; ++j) x_[kept * d_ + j] = std::move(x_[i * d_ + j]);
-        std::copy(zset(i), zset(i) + words_, zset(kept));
+        for (std::size_t j = 0; j < dim_; ++j)
+          ray_coords_[kept * dim_ + j] = std::move(ray_coords_[i * dim_ + j]);
+        std::copy(zero_set(i), zero_set(i) + zero_set_words_, zero_set(kept));
       }
       ++kept;
     }
-    x_.resize(kept * d_);
-    z_.resize(kept * words_);
-    x_.insert(x_.end(), std::make_move_iterator(nx_.begin()), std::make_move_iterator(nx_.end()));
-    z_.insert(z_.end(), nz_.begin(), nz_.end());
+    ray_coords_.resize(kept * dim_);
+    zero_sets_.resize(kept * zero_set_words_);
+    ray_coords_.insert(ray_coords_.end(), std::make_move_iterator(new_coords_.begin()),
+                       std::make_move_iterator(new_coords_.end()));
+    zero_sets_.insert(zero_sets_.end(), new_zero_sets_.begin(), new_zero_sets_.end());
     note_peak();
   }
 
-  // The adjacent pairs (p, m) across the row, with their common zero sets, into pairs_ and
-  // commons_: the count test |Z(p) & Z(m)| >= need, then the combinatorial test.
-  //
-  // simple_pair_is_adjacent: the rows tight at an extreme ray r of C_k have rank
-  // pointed_dim - 1 (pointed_dim = d - dim lin C_k). When there are exactly that many
-  // (|Z(r)| = need + 1, a "simple" ray) they are independent. If p is simple and
-  // |Z(p) & Z(m)| >= need, the common rows are need independent rows of Z(p) (all of Z(p)
-  // would make m = p), so the face they cut out is 2-dimensional modulo the lineality
-  // space: it has exactly two extreme rays, p and m, which are therefore adjacent. The
-  // combinatorial test is needed only when neither ray is simple (degenerate cones).
-  void note_pair(std::size_t p, std::size_t m, const std::uint64_t* common, std::size_t base) {
-    pairs_.emplace_back(static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(m));
-    commons_.insert(commons_.end(), common, common + words_);
-    if (base + pairs_.size() > max_rays_) throw_limit(base + pairs_.size());
+  // Records the adjacent pair (p, m) with its common zero set; the ray limit counts the
+  // `kept` rays that stay and the new ones.
+  void note_pair(std::size_t p, std::size_t m, const std::uint64_t* common, std::size_t kept) {
+    adjacent_pairs_.emplace_back(static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(m));
+    pair_common_zero_sets_.insert(pair_common_zero_sets_.end(), common, common + zero_set_words_);
+    if (kept + adjacent_pairs_.size() > max_rays_) throw_limit(kept + adjacent_pairs_.size());
   }
 
   // Several words per zero set: the same with the words' loop inlined (compiled twice too),
-  // over the plus rays plus_[begin..end), into `pairs` and `commons`. Serial: into the
+  // over the plus rays plus_rays_[begin..end), into `pairs` and `commons`. Serial: into the
   // step's own pairs, building the column index on first use (use_index); else a chunk of
   // find_pairs_parallel, whose index is built before the threads only read it.
   template <bool Serial>
   [[gnu::always_inline]] inline void scan_plus_body(
-      std::size_t begin, std::size_t end, long need, std::size_t base,
+      std::size_t begin, std::size_t end, long min_common, std::size_t kept,
       std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs,
       std::vector<std::uint64_t>& commons, std::uint64_t* common) {
-    const std::size_t words = words_;
+    const std::size_t words = zero_set_words_;
     for (std::size_t k = begin; k < end; ++k) {
-      const std::size_t p = plus_[k];
+      const std::size_t p = plus_rays_[k];
       check_time_limit("the conversion");  // one step can be long: check per ray
-      const std::uint64_t* zp = zset(p);
+      const std::uint64_t* zp = zero_set(p);
       long pop_p = 0;
       for (std::size_t w = 0; w < words; ++w) pop_p += __builtin_popcountll(zp[w]);
-      const bool p_simple = pop_p == simple_;
-      for (auto m : minus_) {
-        const std::uint64_t* zm = zset(m);
+      const bool p_simple = pop_p == simple_zero_count_;
+      for (auto m : minus_rays_) {
+        const std::uint64_t* zm = zero_set(m);
         long pop = 0;
         for (std::size_t w = 0; w < words; ++w) {
           common[w] = zp[w] & zm[w];
           pop += __builtin_popcountll(common[w]);
         }
-        if (pop < need) continue;
+        if (pop < min_common) continue;
         bool simple = p_simple;
         if (!simple) {
           long pop_m = 0;
           for (std::size_t w = 0; w < words; ++w) pop_m += __builtin_popcountll(zm[w]);
-          simple = pop_m == simple_;
+          simple = pop_m == simple_zero_count_;
         }
         if constexpr (Serial) {
           if (!simple) use_index();
@@ -426,16 +476,18 @@ class DoubleDescription {
         if (simple || adjacent(common, p, m)) {
           pairs.emplace_back(static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(m));
           commons.insert(commons.end(), common, common + words);
-          if (base + pairs.size() > max_rays_) throw_limit(base + pairs.size());
+          if (kept + pairs.size() > max_rays_) throw_limit(kept + pairs.size());
         }
       }
     }
   }
-  POLYCONE_POPCNT_TARGET void find_pairs_popcnt(long need, std::size_t base) {
-    scan_plus_body<true>(0, plus_.size(), need, base, pairs_, commons_, common_.data());
+  POLYCONE_POPCNT_TARGET void find_pairs_popcnt(long min_common, std::size_t kept) {
+    scan_plus_body<true>(0, plus_rays_.size(), min_common, kept, adjacent_pairs_,
+                         pair_common_zero_sets_, common_zero_set_.data());
   }
-  void find_pairs(long need, std::size_t base) {
-    scan_plus_body<true>(0, plus_.size(), need, base, pairs_, commons_, common_.data());
+  void find_pairs(long min_common, std::size_t kept) {
+    scan_plus_body<true>(0, plus_rays_.size(), min_common, kept, adjacent_pairs_,
+                         pair_common_zero_sets_, common_zero_set_.data());
   }
 
   // The brute-force search split over threads (ConversionOptions::threads): the plus rays
@@ -450,30 +502,29 @@ class DoubleDescription {
     std::exception_ptr error;
   };
 
-  POLYCONE_POPCNT_TARGET void scan_chunk_popcnt(std::size_t begin, std::size_t end,
-                                                           long need, std::size_t base,
-                                                           PairChunk& out) {
-    std::vector<std::uint64_t> common(words_);
-    scan_plus_body<false>(begin, end, need, base, out.pairs, out.commons, common.data());
+  POLYCONE_POPCNT_TARGET void scan_chunk_popcnt(std::size_t begin, std::size_t end, long min_common,
+                                                std::size_t kept, PairChunk& out) {
+    std::vector<std::uint64_t> common(zero_set_words_);
+    scan_plus_body<false>(begin, end, min_common, kept, out.pairs, out.commons, common.data());
   }
-  void scan_chunk(std::size_t begin, std::size_t end, long need, std::size_t base,
+  void scan_chunk(std::size_t begin, std::size_t end, long min_common, std::size_t kept,
                   PairChunk& out) {
-    std::vector<std::uint64_t> common(words_);
-    scan_plus_body<false>(begin, end, need, base, out.pairs, out.commons, common.data());
+    std::vector<std::uint64_t> common(zero_set_words_);
+    scan_plus_body<false>(begin, end, min_common, kept, out.pairs, out.commons, common.data());
   }
 
-  void find_pairs_parallel(long need, std::size_t base) {
+  void find_pairs_parallel(long min_common, std::size_t kept) {
     if (index_wanted_) use_index();
-    const std::size_t t = std::min<std::size_t>(threads_, plus_.size());
+    const std::size_t t = std::min<std::size_t>(threads_, plus_rays_.size());
     std::vector<PairChunk> chunks(t);
     const bool popcnt = cpu_has_popcnt();
     auto work = [&](std::size_t c) {
       try {
-        const std::size_t begin = c * plus_.size() / t, end = (c + 1) * plus_.size() / t;
+        const std::size_t begin = c * plus_rays_.size() / t, end = (c + 1) * plus_rays_.size() / t;
         if (popcnt)
-          scan_chunk_popcnt(begin, end, need, base, chunks[c]);
+          scan_chunk_popcnt(begin, end, min_common, kept, chunks[c]);
         else
-          scan_chunk(begin, end, need, base, chunks[c]);
+          scan_chunk(begin, end, min_common, kept, chunks[c]);
       } catch (...) {
         chunks[c].error = std::current_exception();
       }
@@ -485,37 +536,38 @@ class DoubleDescription {
     for (auto& c : chunks)
       if (c.error) std::rethrow_exception(c.error);
     for (auto& c : chunks) {
-      pairs_.insert(pairs_.end(), c.pairs.begin(), c.pairs.end());
-      commons_.insert(commons_.end(), c.commons.begin(), c.commons.end());
-      if (base + pairs_.size() > max_rays_) throw_limit(base + pairs_.size());
+      adjacent_pairs_.insert(adjacent_pairs_.end(), c.pairs.begin(), c.pairs.end());
+      pair_common_zero_sets_.insert(pair_common_zero_sets_.end(), c.commons.begin(),
+                                    c.commons.end());
+      if (kept + adjacent_pairs_.size() > max_rays_) throw_limit(kept + adjacent_pairs_.size());
     }
   }
 
   // Up to 64 rows (one word per zero set), the common case: inlined, and compiled twice,
   // with and without the POPCNT instruction, chosen by the CPU at run time.
-  [[gnu::always_inline]] inline void find_pairs_1w_body(long need, std::size_t base) {
-    const std::uint64_t* z = z_.data();
-    for (auto p : plus_) {
+  [[gnu::always_inline]] inline void find_pairs_1w_body(long min_common, std::size_t kept) {
+    const std::uint64_t* z = zero_sets_.data();
+    for (auto p : plus_rays_) {
       check_time_limit("the conversion");  // one step can be long: check per ray
       const std::uint64_t zp = z[p];
-      const bool p_simple = __builtin_popcountll(zp) == simple_;
-      for (auto m : minus_) {
+      const bool p_simple = __builtin_popcountll(zp) == simple_zero_count_;
+      for (auto m : minus_rays_) {
         const std::uint64_t c = zp & z[m];
-        if (__builtin_popcountll(c) < need) continue;
-        // a simple ray: adjacent without a test (see simple_pair_is_adjacent)
-        if (p_simple || __builtin_popcountll(z[m]) == simple_ ||
+        if (__builtin_popcountll(c) < min_common) continue;
+        // a simple ray: adjacent without a test (see find_adjacent_pairs)
+        if (p_simple || __builtin_popcountll(z[m]) == simple_zero_count_ ||
             (use_index(), this->adjacent(&c, p, m)))
-          note_pair(p, m, &c, base);
+          note_pair(p, m, &c, kept);
       }
     }
   }
-  POLYCONE_POPCNT_TARGET void find_pairs_1w_popcnt(long need, std::size_t base) {
-    find_pairs_1w_body(need, base);
+  POLYCONE_POPCNT_TARGET void find_pairs_1w_popcnt(long min_common, std::size_t kept) {
+    find_pairs_1w_body(min_common, kept);
   }
-  void find_pairs_1w(long need, std::size_t base) { find_pairs_1w_body(need, base); }
+  void find_pairs_1w(long min_common, std::size_t kept) { find_pairs_1w_body(min_common, kept); }
 
   // The pairs by their common zero sets, for one-word zero sets and many pairs. A ray whose
-  // zero set has the least possible size s = need + 1 (a "simple" ray, every ray of a
+  // zero set has the least possible size s = min_common + 1 (a "simple" ray, every ray of a
   // cone in general position) can only pair with another simple ray on a common set of
   // exactly s - 1 rows: its own zero set less one row. So every simple minus ray is listed
   // under each of its s subsets of size s - 1, and every simple plus ray looks its own up:
@@ -527,9 +579,9 @@ class DoubleDescription {
   template <class K>
   K key_of(std::size_t i) const {
     if constexpr (std::is_same_v<K, std::uint64_t>) {
-      return z_[i];
+      return zero_sets_[i];
     } else {
-      return static_cast<K>(z_[2 * i]) | (static_cast<K>(z_[2 * i + 1]) << 64);
+      return static_cast<K>(zero_sets_[2 * i]) | (static_cast<K>(zero_sets_[2 * i + 1]) << 64);
     }
   }
   template <class K>
@@ -554,17 +606,17 @@ class DoubleDescription {
   };
 
   template <class K>
-  [[gnu::always_inline]] inline void find_pairs_by_subsets_body(long need, std::size_t base,
+  [[gnu::always_inline]] inline void find_pairs_by_subsets_body(long min_common, std::size_t kept,
                                                                 std::size_t bit, std::size_t n) {
-    const long simple = simple_;
+    const long simple = simple_zero_count_;
     std::vector<std::pair<K, std::uint32_t>>& keys = subset_keys<K>();
     std::vector<KeyedCandidate<K>>& candidates = subset_candidates<K>();
     keys.clear();
-    wide_minus_.clear();
-    for (auto m : minus_) {
+    nonsimple_minus_rays_.clear();
+    for (auto m : minus_rays_) {
       const K zm = key_of<K>(m);
       if (popcount_key(zm) != simple) {
-        wide_minus_.push_back(m);
+        nonsimple_minus_rays_.push_back(m);
         continue;
       }
       for (K bits = zm; bits; bits &= bits - 1)
@@ -572,7 +624,7 @@ class DoubleDescription {
     }
     std::sort(keys.begin(), keys.end());
     candidates.clear();
-    for (auto p : plus_) {
+    for (auto p : plus_rays_) {
       check_time_limit("the conversion");  // one step can be long: check per ray
       const K zp = key_of<K>(p);
       const bool p_simple = popcount_key(zp) == simple;
@@ -584,9 +636,9 @@ class DoubleDescription {
             candidates.push_back({static_cast<std::uint32_t>(p), it->second, key});
         }
       }
-      for (auto m : (p_simple ? wide_minus_ : minus_)) {
+      for (auto m : (p_simple ? nonsimple_minus_rays_ : minus_rays_)) {
         const K c = zp & key_of<K>(m);
-        if (popcount_key(c) >= need)
+        if (popcount_key(c) >= min_common)
           candidates.push_back({static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(m), c});
       }
     }
@@ -598,44 +650,43 @@ class DoubleDescription {
     for (const auto& c : candidates)
       tested += popcount_key(key_of<K>(c.p)) != simple && popcount_key(key_of<K>(c.m)) != simple;
     if (static_cast<double>(tested) * static_cast<double>(n) >
-        4.0 * static_cast<double>(popcount_words(z_.data(), n * words_)))
+        4.0 * static_cast<double>(popcount_words(zero_sets_.data(), n * zero_set_words_)))
       index_columns(bit, n);
     std::uint64_t common[2];
     for (const auto& c : candidates) {
       words_of(c.common, common);
-      // a simple ray: adjacent without a test (see simple_pair_is_adjacent)
+      // a simple ray: adjacent without a test (see find_adjacent_pairs)
       if (popcount_key(key_of<K>(c.p)) == simple || popcount_key(key_of<K>(c.m)) == simple ||
           adjacent(common, c.p, c.m))
-        note_pair(c.p, c.m, common, base);
+        note_pair(c.p, c.m, common, kept);
     }
   }
   template <class K>
   std::vector<std::pair<K, std::uint32_t>>& subset_keys() {
     if constexpr (std::is_same_v<K, std::uint64_t>)
-      return keys_;
+      return subset_keys64_;
     else
-      return keys2_;
+      return subset_keys128_;
   }
   template <class K>
   std::vector<KeyedCandidate<K>>& subset_candidates() {
     if constexpr (std::is_same_v<K, std::uint64_t>)
-      return candidates_;
+      return subset_candidates64_;
     else
-      return candidates2_;
+      return subset_candidates128_;
   }
-  POLYCONE_POPCNT_TARGET void find_pairs_by_subsets_popcnt(long need, std::size_t base,
-                                                                      std::size_t bit,
-                                                                      std::size_t n) {
-    if (words_ == 1)
-      find_pairs_by_subsets_body<std::uint64_t>(need, base, bit, n);
+  POLYCONE_POPCNT_TARGET void find_pairs_by_subsets_popcnt(long min_common, std::size_t kept,
+                                                           std::size_t bit, std::size_t n) {
+    if (zero_set_words_ == 1)
+      find_pairs_by_subsets_body<std::uint64_t>(min_common, kept, bit, n);
     else
-      find_pairs_by_subsets_body<Wide128>(need, base, bit, n);
+      find_pairs_by_subsets_body<Wide128>(min_common, kept, bit, n);
   }
-  void find_pairs_by_subsets(long need, std::size_t base, std::size_t bit, std::size_t n) {
-    if (words_ == 1)
-      find_pairs_by_subsets_body<std::uint64_t>(need, base, bit, n);
+  void find_pairs_by_subsets(long min_common, std::size_t kept, std::size_t bit, std::size_t n) {
+    if (zero_set_words_ == 1)
+      find_pairs_by_subsets_body<std::uint64_t>(min_common, kept, bit, n);
     else
-      find_pairs_by_subsets_body<Wide128>(need, base, bit, n);
+      find_pairs_by_subsets_body<Wide128>(min_common, kept, bit, n);
   }
 
   // The pairs through inverted lists, for sparse zero sets (many rows, few tight on each
@@ -643,57 +694,65 @@ class DoubleDescription {
   // Z(p) in m's zero set by walking the lists of its rows, so only the m sharing a row are
   // touched. Chosen when that walk is much shorter than |plus| |minus| word tests.
   bool inverted_lists_pay(std::size_t rows) {
-    const double brute = static_cast<double>(plus_.size()) * static_cast<double>(minus_.size()) *
-                         static_cast<double>(words_);
+    const double brute = static_cast<double>(plus_rays_.size()) *
+                         static_cast<double>(minus_rays_.size()) *
+                         static_cast<double>(zero_set_words_);
     // one word per zero set is tested faster than any list walk; and the estimate itself
     // costs a pass over the rows and the zero sets
-    if (words_ < 2 || brute < 64.0 * static_cast<double>(rows + count() * words_)) return false;
-    minus_col_size_.assign(rows, 0);
-    for (auto m : minus_) for_each_bit(zset(m), [&](std::size_t b) { ++minus_col_size_[b]; });
+    if (zero_set_words_ < 2 ||
+        brute < 64.0 * static_cast<double>(rows + ray_count() * zero_set_words_))
+      return false;
+    minus_count_by_row_.assign(rows, 0);
+    for (auto m : minus_rays_)
+      for_each_bit(zero_set(m), [&](std::size_t b) { ++minus_count_by_row_[b]; });
     double walk = 0;
-    for (auto p : plus_)
-      for_each_bit(zset(p), [&](std::size_t b) { walk += static_cast<double>(minus_col_size_[b]); });
+    for (auto p : plus_rays_)
+      for_each_bit(zero_set(p),
+                   [&](std::size_t b) { walk += static_cast<double>(minus_count_by_row_[b]); });
     return 32.0 * walk < brute;
   }
 
   template <class F>
   void for_each_bit(const std::uint64_t* z, F&& f) const {
-    for (std::size_t w = 0; w < words_; ++w)
+    for (std::size_t w = 0; w < zero_set_words_; ++w)
       for (std::uint64_t bits = z[w]; bits; bits &= bits - 1)
         f(w * 64 + static_cast<std::size_t>(std::countr_zero(bits)));
   }
 
-  void find_pairs_inverted(long need, std::size_t base, std::size_t rows) {
-    // minus rays by row, in CSR form (minus_col_size_ holds the counts)
-    col_start_.assign(rows + 1, 0);
-    for (std::size_t b = 0; b < rows; ++b) col_start_[b + 1] = col_start_[b] + minus_col_size_[b];
-    col_fill_.assign(col_start_.begin(), col_start_.end() - 1);
-    col_rays_.resize(col_start_[rows]);
-    for (auto m : minus_)
-      for_each_bit(zset(m), [&](std::size_t b) { col_rays_[col_fill_[b]++] = static_cast<std::uint32_t>(m); });
-    hits_.assign(count(), 0);
-    std::uint64_t* common = common_.data();
-    for (auto p : plus_) {
+  void find_pairs_inverted(long min_common, std::size_t kept, std::size_t rows) {
+    // minus rays by row, in CSR form (minus_count_by_row_ holds the counts)
+    minus_row_start_.assign(rows + 1, 0);
+    for (std::size_t b = 0; b < rows; ++b)
+      minus_row_start_[b + 1] = minus_row_start_[b] + minus_count_by_row_[b];
+    minus_row_fill_.assign(minus_row_start_.begin(), minus_row_start_.end() - 1);
+    minus_rays_by_row_.resize(minus_row_start_[rows]);
+    for (auto m : minus_rays_)
+      for_each_bit(zero_set(m), [&](std::size_t b) {
+        minus_rays_by_row_[minus_row_fill_[b]++] = static_cast<std::uint32_t>(m);
+      });
+    shared_row_count_.assign(ray_count(), 0);
+    std::uint64_t* common = common_zero_set_.data();
+    for (auto p : plus_rays_) {
       check_time_limit("the conversion");  // one step can be long: check per ray
-      const std::uint64_t* zp = zset(p);
-      touched_.clear();
+      const std::uint64_t* zp = zero_set(p);
+      touched_minus_rays_.clear();
       for_each_bit(zp, [&](std::size_t b) {
-        for (std::size_t k = col_start_[b]; k < col_start_[b + 1]; ++k) {
-          const std::uint32_t m = col_rays_[k];
-          if (hits_[m]++ == 0) touched_.push_back(m);
+        for (std::size_t k = minus_row_start_[b]; k < minus_row_start_[b + 1]; ++k) {
+          const std::uint32_t m = minus_rays_by_row_[k];
+          if (shared_row_count_[m]++ == 0) touched_minus_rays_.push_back(m);
         }
       });
-      std::sort(touched_.begin(), touched_.end());  // the brute-force order
-      const bool p_simple = popcount_words(zp, words_) == simple_;
-      for (std::uint32_t m : touched_) {
-        const long shared = hits_[m];
-        hits_[m] = 0;
-        if (shared < need) continue;
-        const std::uint64_t* zm = zset(m);
-        for (std::size_t w = 0; w < words_; ++w) common[w] = zp[w] & zm[w];
-        if (p_simple || popcount_words(zm, words_) == simple_ ||
+      std::sort(touched_minus_rays_.begin(), touched_minus_rays_.end());  // the brute-force order
+      const bool p_simple = popcount_words(zp, zero_set_words_) == simple_zero_count_;
+      for (std::uint32_t m : touched_minus_rays_) {
+        const long shared = shared_row_count_[m];
+        shared_row_count_[m] = 0;
+        if (shared < min_common) continue;
+        const std::uint64_t* zm = zero_set(m);
+        for (std::size_t w = 0; w < zero_set_words_; ++w) common[w] = zp[w] & zm[w];
+        if (p_simple || popcount_words(zm, zero_set_words_) == simple_zero_count_ ||
             (use_index(), adjacent(common, p, m)))
-          note_pair(p, m, common, base);
+          note_pair(p, m, common, kept);
       }
     }
   }
@@ -701,43 +760,44 @@ class DoubleDescription {
   // Builds the column index if this step wants one and it is not built yet; true when
   // there is one.
   bool use_index() {
-    if (index_wanted_ && columns_.empty()) index_columns(index_rows_, count());
-    return !columns_.empty();
+    if (index_wanted_ && tight_rays_by_row_.empty()) index_columns(index_rows_, ray_count());
+    return !tight_rays_by_row_.empty();
   }
 
   // For each processed row b, the rays tight on it. A ray r that could block the pair
   // (p, m) has Z(r) containing Z(p) & Z(m), so it is in the column of every bit of the
   // common zero set: checking the shortest such column is enough.
   void index_columns(std::size_t rows, std::size_t n) {
-    columns_.assign(rows, {});
+    tight_rays_by_row_.assign(rows, {});
     for (std::size_t r = 0; r < n; ++r) {
-      const std::uint64_t* z = zset(r);
-      for (std::size_t w = 0; w < words_; ++w) {
+      const std::uint64_t* z = zero_set(r);
+      for (std::size_t w = 0; w < zero_set_words_; ++w) {
         std::uint64_t bits = z[w];
         while (bits) {
           const std::size_t b = w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
           bits &= bits - 1;
-          if (b < rows) columns_[b].push_back(static_cast<std::uint32_t>(r));
+          if (b < rows) tight_rays_by_row_[b].push_back(static_cast<std::uint32_t>(r));
         }
       }
     }
   }
 
   bool adjacent(const std::uint64_t* common, std::size_t p, std::size_t m) const {
-    if (columns_.empty()) return adjacent_by_scan(common, p, m);
+    if (tight_rays_by_row_.empty()) return adjacent_by_scan(common, p, m);
     const std::vector<std::uint32_t>* shortest = nullptr;
-    for (std::size_t w = 0; w < words_; ++w) {
+    for (std::size_t w = 0; w < zero_set_words_; ++w) {
       std::uint64_t bits = common[w];
       while (bits) {
         const std::size_t b = w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
         bits &= bits - 1;
-        if (b < columns_.size() && (!shortest || columns_[b].size() < shortest->size()))
-          shortest = &columns_[b];
+        if (b < tight_rays_by_row_.size() &&
+            (!shortest || tight_rays_by_row_[b].size() < shortest->size()))
+          shortest = &tight_rays_by_row_[b];
       }
     }
     // No common tight row: every other ray "contains" the empty set, so p and m are
     // adjacent only when they are the only two rays.
-    if (!shortest) return count() <= 2;
+    if (!shortest) return ray_count() <= 2;
     for (std::uint32_t r : *shortest) {
       if (r == p || r == m) continue;
       if (zero_set_contains(r, common)) return false;
@@ -747,18 +807,18 @@ class DoubleDescription {
 
   // Does ray r's zero set contain `common`? Then r blocks the pair (p, m).
   bool zero_set_contains(std::size_t r, const std::uint64_t* common) const {
-    const std::uint64_t* zr = zset(r);
-    for (std::size_t w = 0; w < words_; ++w)
+    const std::uint64_t* zr = zero_set(r);
+    for (std::size_t w = 0; w < zero_set_words_; ++w)
       if (common[w] & ~zr[w]) return false;
     return true;
   }
 
   // The plain test: no other ray's zero set contains the common one.
   bool adjacent_by_scan(const std::uint64_t* common, std::size_t p, std::size_t m) const {
-    const std::size_t n = count();
-    if (words_ == 1) {  // up to 64 rows: the common case
+    const std::size_t n = ray_count();
+    if (zero_set_words_ == 1) {  // up to 64 rows: the common case
       const std::uint64_t c = common[0];
-      const std::uint64_t* z = z_.data();
+      const std::uint64_t* z = zero_sets_.data();
       for (std::size_t r = 0; r < n; ++r)
         if ((c & ~z[r]) == 0 && r != p && r != m) return false;
       return true;
@@ -771,48 +831,61 @@ class DoubleDescription {
   }
 
   void note_peak() {
-    peak_ = std::max(peak_, count());
-    if (count() > max_rays_) throw_limit(count());
+    peak_rays_ = std::max(peak_rays_, ray_count());
+    if (ray_count() > max_rays_) throw_limit(ray_count());
   }
 
   [[noreturn]] void throw_limit(std::size_t n) const {
-    throw RaysLimit("conversion needs more than " + std::to_string(max_rays_) +
-                     " rays (reached " + std::to_string(n) + " at row " +
-                     std::to_string(step_ + 1) + "); raise the limit (--max-rays) if memory allows");
+    throw RaysLimit("conversion needs more than " + std::to_string(max_rays_) + " rays (reached " +
+                    std::to_string(n) + " at row " + std::to_string(rows_added_ + 1) +
+                    "); raise the limit (--max-rays) if memory allows");
   }
 
-  std::size_t d_ = 0;
-  std::size_t words_ = 1;
-  Arith<T> ar_;
-  std::size_t max_rays_ = 0;
-  unsigned threads_ = 1;
-  std::size_t step_ = 0;
-  std::size_t peak_ = 0;
-  std::vector<T> lines_;  // d_ slots of d_ entries
-  std::size_t nl_ = 0;
+  // The run's parameters.
+  std::size_t dim_ = 0;             // the ambient dimension d: entries per row, ray and line
+  std::size_t zero_set_words_ = 1;  // 64-bit words per zero set (one bit per row of the run)
+  Arith<T> arith_;                  // the arithmetic (exact, or double with its tolerance)
+  std::size_t max_rays_ = 0;        // the ray limit (RaysLimit past it)
+  unsigned threads_ = 1;            // threads for the brute-force pair search (>= 1)
+  std::size_t rows_added_ = 0;      // rows processed so far: also the next row's bit
+  std::size_t peak_rays_ = 0;       // the most rays held after any row
+  // The current cone C_k: lin(lines) + cone(rays).
+  std::vector<T> line_storage_;         // dim_ slots of dim_ entries; see line_slot_
+  std::size_t lineality_dim_ = 0;       // the number of lines: dim lin C_k
   std::vector<std::size_t> line_slot_;  // the lines in their order: line i is slot line_slot_[i]
-  std::vector<std::vector<std::uint32_t>> columns_;  // see index_columns
-  bool index_wanted_ = false;
-  std::size_t index_rows_ = 0;
-  long simple_ = -1;  // |Z| of a simple ray in this step (-1: no shortcut)
-  std::vector<T> x_;               // rays, row-major, count() x d_
-  std::vector<std::uint64_t> z_;   // zero sets, count() x words_
+  // the column index (see index_columns): the rays tight on each row; empty when not built
+  std::vector<std::vector<std::uint32_t>> tight_rays_by_row_;
+  bool index_wanted_ = false;             // this step would rather test adjacency by the index
+  std::size_t index_rows_ = 0;            // the rows the index covers (those before this one)
+  long simple_zero_count_ = -1;           // |Z| of a simple ray in this step (-1: no shortcut)
+  std::vector<T> ray_coords_;             // the rays, row-major: ray_count() x dim_
+  std::vector<std::uint64_t> zero_sets_;  // their zero sets: ray_count() x zero_set_words_
   // Scratch reused from row to row (no allocation per row once grown).
-  std::vector<T> vals_, val_, lbuf_, nx_, kx_;
-  std::vector<std::uint64_t> common_, nz_;
-  std::vector<std::size_t> plus_, minus_, zero_, changed_lines_, changed_rays_;
-  std::vector<std::uint32_t> support_;  // see find_support
-  bool sparse_row_ = false;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;
-  std::vector<std::uint64_t> commons_;
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keys_;  // see find_pairs_by_subsets
-  std::vector<std::pair<Wide128, std::uint32_t>> keys2_;
-  std::vector<std::size_t> wide_minus_;
-  std::vector<KeyedCandidate<std::uint64_t>> candidates_;
-  std::vector<KeyedCandidate<Wide128>> candidates2_;
-  // see find_pairs_inverted
-  std::vector<std::size_t> minus_col_size_, col_start_, col_fill_;
-  std::vector<std::uint32_t> col_rays_, hits_, touched_;
+  std::vector<T> line_values_;         // absorb_by_line: a.l for each line
+  std::vector<T> ray_values_;          // a.r for each ray (both steps)
+  std::vector<T> pivot_line_;          // absorb_by_line: the pivot line, oriented a.l < 0
+  std::vector<T> new_coords_;          // the vectors a step forms, dim_ entries each: the
+                                       // changed lines (absorb_by_line), the new rays (cut)
+  std::vector<T> changed_ray_coords_;  // absorb_by_line: the changed rays
+  std::vector<std::uint64_t> common_zero_set_;  // one zero set: Z(p) & Z(m) of a pair
+  std::vector<std::uint64_t> new_zero_sets_;    // cut: the new rays' zero sets
+  std::vector<std::size_t> plus_rays_, minus_rays_, zero_rays_;  // cut: rays by sign of a.r
+  std::vector<std::size_t> changed_lines_, changed_rays_;        // absorb_by_line: those a.v != 0
+  std::vector<std::uint32_t> support_;                           // see find_support
+  bool sparse_row_ = false;                                      // see find_support
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> adjacent_pairs_;  // cut: (plus, minus)
+  std::vector<std::uint64_t> pair_common_zero_sets_;  // their common zero sets, in order
+  // see find_pairs_by_subsets: the keys (a zero set less one row) of one and two words, the
+  // minus rays that are not simple, and the candidate pairs
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> subset_keys64_;
+  std::vector<std::pair<Wide128, std::uint32_t>> subset_keys128_;
+  std::vector<std::size_t> nonsimple_minus_rays_;
+  std::vector<KeyedCandidate<std::uint64_t>> subset_candidates64_;
+  std::vector<KeyedCandidate<Wide128>> subset_candidates128_;
+  // see find_pairs_inverted: the minus rays tight on each row (counts, CSR starts, fill
+  // positions, the lists), and per plus ray the rows shared with each minus ray it touches
+  std::vector<std::size_t> minus_count_by_row_, minus_row_start_, minus_row_fill_;
+  std::vector<std::uint32_t> minus_rays_by_row_, shared_row_count_, touched_minus_rays_;
 };
 
 /// Runs the method on the rows of `equalities` (first) and of `inequalities` in the given
