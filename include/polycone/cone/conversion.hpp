@@ -103,10 +103,14 @@ FaceForm to_face_form(const SpanForm& span, const ConversionOptions& options = {
 
 /// The same conversions in double precision, for `--float`.
 ///
-/// Tolerance: a value v of a dot product a . r is treated as zero when
-/// |v| <= eps * (|a|_inf * |r|_inf * dim), with eps = 1e-9 by default; rays are scaled to
-/// max-abs 1 after each combination. Like any float code this may give a wrong answer on
-/// near-degenerate input; the exact default never does.
+/// Tolerance: every input row is scaled to max-abs 1, and every ray and line to max-abs 1
+/// when it is formed (each combination is rescaled); a dot product a . r of such scaled
+/// vectors is treated as zero when |a . r| <= eps, an absolute bound (eps = 1e-9 by
+/// default). For the unscaled vectors that is |a . r| <= eps * |a|_inf * |r|_inf, with no
+/// factor of the dimension. The adjacency of two rays is then always tested
+/// combinatorially (the exact paths' shortcut for simple rays needs exact zero sets). Like
+/// any float code this may give a wrong answer on near-degenerate input; the exact default
+/// never does.
 struct FloatFaceForm {
   std::size_t dim = 0;
   std::vector<std::vector<double>> inequalities, equalities;
