@@ -10,6 +10,7 @@
 #include "polycone/cone/conversion.hpp"
 #include "polycone/linalg/elimination.hpp"
 #include "support/cone_checks.hpp"
+#include "support/extreme_rays.hpp"
 #include "support/method_under_test.hpp"
 #include "support/random_cones.hpp"
 
@@ -75,6 +76,57 @@ TEST(ConversionProperties, FaceSpanFaceIsTheSameCone) {
     const FaceForm sf{s.dim, s.rays, s.lines};  // the polar, whose extreme rays are g's rows
     for (const auto& a : g.inequalities) EXPECT_TRUE(testing::is_extreme(sf, a, g.equalities.size()));
   }
+}
+
+// Completeness, independently of the conversion: the brute force over row subsets of
+// support/extreme_rays.hpp finds every extreme ray of a small cone, and the answer must hold
+// exactly those (a dropped or an extra ray fails, which no round trip would show: the round
+// trip of a smaller cone is that smaller cone). Larger cases, past the brute force's budget,
+// still have each answer vector's extremality checked by an independent rank.
+constexpr std::size_t kBruteForceSubsets = 2000;
+
+TEST(ConversionProperties, FaceToSpanFindsEveryExtremeRay) {
+  std::mt19937_64 rng(5150);
+  int brute_forced = 0, cases = 0;
+  for (int k = 0; k < 400; ++k, ++cases) {
+    const RandomConeSpec spec = spec_for(rng, k);
+    const FaceForm f = testing::random_face_form(rng, spec);
+    SCOPED_TRACE(::testing::Message() << "case " << k << " dim " << spec.dim);
+    const SpanForm s = to_span_form(f, suite_options());
+    for (const auto& r : s.rays)
+      EXPECT_TRUE(testing::is_extreme_by_elimination(f, r)) << to_string(r);
+    const auto expected = testing::extreme_rays_by_brute_force(f, kBruteForceSubsets);
+    if (!expected) continue;
+    ++brute_forced;
+    EXPECT_TRUE(testing::has_exactly_the_extreme_rays(f, s, *expected));
+  }
+  // most cases must have been within the brute force's reach, or this would prove little
+  RecordProperty("brute_forced", brute_forced);
+  EXPECT_GE(2 * brute_forced, cases);
+}
+
+TEST(ConversionProperties, SpanToFaceFindsEveryFacet) {
+  // The facets of span(s) + lin(lines) are the extreme rays of its polar, face{s.rays}
+  // with equalities s.lines (modulo the polar's lineality space, which the face form's
+  // equalities span): the same brute force, on the polar.
+  std::mt19937_64 rng(8128);
+  int brute_forced = 0, cases = 0;
+  for (int k = 0; k < 400; ++k, ++cases) {
+    const RandomConeSpec spec = spec_for(rng, k);
+    const SpanForm s = testing::random_span_form(rng, spec);
+    SCOPED_TRACE(::testing::Message() << "case " << k << " dim " << spec.dim);
+    const FaceForm g = to_face_form(s, suite_options());
+    const FaceForm polar{s.dim, s.rays, s.lines};
+    for (const auto& a : g.inequalities)
+      EXPECT_TRUE(testing::is_extreme_by_elimination(polar, a)) << to_string(a);
+    const auto expected = testing::extreme_rays_by_brute_force(polar, kBruteForceSubsets);
+    if (!expected) continue;
+    ++brute_forced;
+    EXPECT_TRUE(testing::has_exactly_the_extreme_rays(
+        polar, SpanForm{g.dim, g.inequalities, g.equalities}, *expected));
+  }
+  RecordProperty("brute_forced", brute_forced);
+  EXPECT_GE(2 * brute_forced, cases);
 }
 
 TEST(ConversionProperties, PolarOfPolarIsTheCone) {
