@@ -1,15 +1,19 @@
-// The paper's identities (eq. 19, 23, 24, 30) on seeded random cones, checked exactly, and
-// the derived operations.
+// The paper's identities (eq. 19, 23, 24, 30) on seeded random cones, checked exactly (the
+// polars element-wise on lattice points, decided without the conversion that computed them),
+// and the derived operations.
 #include "polycone/cone/operations.hpp"
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <random>
+#include <vector>
 
 #include "polycone/cone/cone_union.hpp"
 #include "polycone/cone/decisions.hpp"
 #include "polycone/errors.hpp"
 #include "polycone/linalg/elimination.hpp"
+#include "support/certificates.hpp"
 #include "support/cone_checks.hpp"
 #include "support/random_cones.hpp"
 
@@ -45,35 +49,159 @@ TEST(Identities, PolarOfPolar) {
   }
 }
 
+// Membership in the polar X* of a cone, decided on the form the cone was given in (copied
+// before anything converted it) and never through the conversion that computed the side
+// under test: for given generators, z.u <= 0 and z.l = 0 exactly; for given rows, X* =
+// cone(inequalities) + lin(equalities), decided by an LP whose answer is certified exactly
+// both ways (testing::certified_member).
+struct PolarMembership {
+  std::optional<SpanForm> span;
+  std::optional<FaceForm> face;
+  explicit PolarMembership(const Cone& c) {
+    if (c.stored_span())
+      span = *c.stored_span();
+    else
+      face = *c.stored_face();
+  }
+  bool operator()(const Vector& z) const {
+    if (span) return testing::satisfies(FaceForm{span->dim, span->rays, span->lines}, z);
+    const std::optional<bool> in =
+        testing::certified_member(SpanForm{face->dim, face->inequalities, face->equalities}, z);
+    EXPECT_TRUE(in.has_value()) << "the LP's certificate does not check";
+    return in.value_or(false);
+  }
+  // the given vectors: generators of X (then normals of X*'s facets) or rows (X*'s generators)
+  Matrix vectors() const {
+    Matrix m = span ? span->rays : face->inequalities;
+    const Matrix& more = span ? span->lines : face->equalities;
+    m.insert(m.end(), more.begin(), more.end());
+    return m;
+  }
+};
+
+// Test points for comparing two descriptions of a cone: random small lattice points, and
+// points near (3v + a small perturbation) some of the given vectors, of the computed
+// answer's generators and of the sums of two of each, so that both sides of the cones'
+// boundaries are sampled.
+std::vector<Vector> test_points(std::mt19937_64& rng, std::size_t d, const Matrix& given,
+                                const Matrix& answer) {
+  std::uniform_int_distribution<int> small(-2, 2), tiny(-1, 1);
+  std::vector<Vector> points;
+  for (int i = 0; i < 12; ++i) {
+    Vector z(d);
+    for (auto& x : z) x = small(rng);
+    points.push_back(z);
+  }
+  auto perturbed = [&](const Vector& v) {
+    Vector z(d);
+    for (std::size_t j = 0; j < d; ++j) z[j] = 3 * v[j] + tiny(rng);
+    return z;
+  };
+  for (const Matrix* near : {&given, &answer})
+    for (std::size_t i = 0; i < near->size() && i < 16; ++i) {
+      points.push_back(perturbed((*near)[i]));
+      Vector sum = (*near)[i];
+      const Vector& other = (*near)[rng() % near->size()];
+      for (std::size_t j = 0; j < d; ++j) sum[j] += other[j];
+      points.push_back(perturbed(sum));
+    }
+  return points;
+}
+
+Matrix joined(Matrix a, const Matrix& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+// The same cone given in the other form than it was given in (m: its given form): its
+// minimal form, computed.
+Cone in_other_form(const Cone& c, const PolarMembership& m) {
+  return m.span ? Cone::from_face(c.face()) : Cone::from_span(c.span());
+}
+
 TEST(Identities, PolarOfIntersectionIsSumOfPolars) {
   std::mt19937_64 rng(11);
+  int inside = 0, outside = 0;
   for (int k = 0; k < 200; ++k) {
     const std::size_t d = 2 + k % 6;
     const Cone a = random_cone(rng, d, k), b = random_cone(rng, d, k + 1);
-    expect_same(intersection(a, b).polar(), convex_sum(a.polar(), b.polar()), k);  // eq. (23)
+    const PolarMembership in_a(a), in_b(b);
+    const Cone lhs = intersection(a, b).polar();
+    // eq. (23) with the right side through the other forms: other rows, the same cone
+    expect_same(lhs, convex_sum(in_other_form(a, in_a).polar(), in_other_form(b, in_b).polar()), k);
+    // and element-wise: z is in A* + B* iff it is a nonnegative combination of generators
+    // of A* and of B* (A's rows, or the rows computed for A alone, likewise B), by a
+    // certified LP; lhs by its face form (the conversion of the intersection's rows)
+    const FaceForm& fa = a.stored_face() ? *a.stored_face() : a.face();
+    const FaceForm& fb = b.stored_face() ? *b.stored_face() : b.face();
+    const SpanForm sum_of_polars{d, joined(fa.inequalities, fb.inequalities),
+                                 joined(fa.equalities, fb.equalities)};
+    const Matrix given = joined(in_a.vectors(), in_b.vectors());
+    const Matrix answer = joined(lhs.span().rays, lhs.span().lines);
+    for (const Vector& z : test_points(rng, d, given, answer)) {
+      const std::optional<bool> in_sum = testing::certified_member(sum_of_polars, z);
+      ASSERT_TRUE(in_sum.has_value()) << "case " << k;
+      EXPECT_EQ(testing::satisfies(lhs.face(), z), *in_sum) << "case " << k << " " << to_string(z);
+      (*in_sum ? inside : outside) += 1;
+    }
   }
+  // the points fell on both sides, each on at least a twentieth of them
+  RecordProperty("inside", inside);
+  RecordProperty("outside", outside);
+  EXPECT_GT(20 * inside, inside + outside);
+  EXPECT_GT(20 * outside, inside + outside);
 }
 
 TEST(Identities, PolarOfSumIsIntersectionOfPolars) {
   std::mt19937_64 rng(12);
+  int inside = 0, outside = 0;
   for (int k = 0; k < 200; ++k) {
     const std::size_t d = 2 + k % 6;
     const Cone a = random_cone(rng, d, k), b = random_cone(rng, d, k + 2);
-    expect_same(convex_sum(a, b).polar(), intersection(a.polar(), b.polar()), k);  // eq. (24)
+    const PolarMembership in_a(a), in_b(b);
+    const Cone lhs = convex_sum(a, b).polar();
+    // eq. (24) with the right side through the other forms
+    expect_same(lhs, intersection(in_other_form(a, in_a).polar(), in_other_form(b, in_b).polar()),
+                k);
+    // element-wise: z in A* n B* iff in A* and in B*, each decided on its given form
+    const Matrix given = joined(in_a.vectors(), in_b.vectors());
+    const Matrix answer = joined(lhs.span().rays, lhs.span().lines);
+    for (const Vector& z : test_points(rng, d, given, answer)) {
+      const bool in_both = in_a(z) && in_b(z);
+      EXPECT_EQ(testing::satisfies(lhs.face(), z), in_both) << "case " << k << " " << to_string(z);
+      (in_both ? inside : outside) += 1;
+    }
   }
+  RecordProperty("inside", inside);
+  RecordProperty("outside", outside);
+  EXPECT_GT(20 * inside, inside + outside);
+  EXPECT_GT(20 * outside, inside + outside);
 }
 
-TEST(Identities, PolarOfUnionIsPolarOfSum) {
+TEST(Identities, PolarOfUnionIsIntersectionOfPolars) {
   std::mt19937_64 rng(13);
+  int inside = 0, outside = 0;
   for (int k = 0; k < 200; ++k) {
     const std::size_t d = 2 + k % 6;
     const Cone x = random_cone(rng, d, k), y = random_cone(rng, d, k + 3);
+    const PolarMembership in_x(x), in_y(y);
     const ConeUnion u(d, {x, y});
     const Cone polar_union = u.polar();  // eq. (30)
-    expect_same(polar_union, convex_sum(x, y).polar(), k);
-    // independently: a vector is in (X u Y)* iff it is in X* and in Y*
-    expect_same(polar_union, intersection(x.polar(), y.polar()), k);
+    // a vector is in (X u Y)* iff it is in X* and in Y*: decided on the given forms, not
+    // through the convex hull that u.polar() converts
+    const Matrix given = joined(in_x.vectors(), in_y.vectors());
+    const Matrix answer = joined(polar_union.span().rays, polar_union.span().lines);
+    for (const Vector& z : test_points(rng, d, given, answer)) {
+      const bool in_both = in_x(z) && in_y(z);
+      EXPECT_EQ(testing::satisfies(polar_union.face(), z), in_both)
+          << "case " << k << " " << to_string(z);
+      (in_both ? inside : outside) += 1;
+    }
   }
+  RecordProperty("inside", inside);
+  RecordProperty("outside", outside);
+  EXPECT_GT(20 * inside, inside + outside);
+  EXPECT_GT(20 * outside, inside + outside);
 }
 
 TEST(Operations, DimensionLinealityPointedInterior) {
