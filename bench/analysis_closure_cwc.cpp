@@ -22,8 +22,8 @@ namespace {
 // ---- form closure -------------------------------------------------------------------------
 
 enum class CTool { pc, pc_conversion, pc_test, pc_rows, cdd_dd, cdd_lp, cdd_f_lp };
-constexpr std::array<CTool, 7> kCTools{CTool::pc,     CTool::pc_conversion, CTool::pc_test,
-                                       CTool::pc_rows, CTool::cdd_dd,       CTool::cdd_lp,
+constexpr std::array<CTool, 7> kCTools{CTool::pc,      CTool::pc_conversion, CTool::pc_test,
+                                       CTool::pc_rows, CTool::cdd_dd,        CTool::cdd_lp,
                                        CTool::cdd_f_lp};
 const char* ctool_name(CTool t) {
   constexpr const char* names[] = {"pc",         "pc_conv",    "pc_test", "pc_rows",
@@ -115,8 +115,7 @@ double closure_ratio(const ClosureResult& r, CTool num, CTool den = CTool::pc) {
   const ToolRun& a = r.of(num);
   const ToolRun& b = r.of(den);
   if (!a.ran || !b.ran || r.wrong[static_cast<std::size_t>(num)] ||
-      r.wrong[static_cast<std::size_t>(den)] ||
-      b.per_question() <= 0)
+      r.wrong[static_cast<std::size_t>(den)] || b.per_question() <= 0)
     return 0;
   return a.per_question() / b.per_question();
 }
@@ -241,7 +240,8 @@ SectionOutput run_closure_section(const SectionContext& ctx) {
       means[k][space_name(set.space)].add(closure_ratio(r, t));
       means[k++]["all"].add(closure_ratio(r, t));
     }
-    for (double v : {closure_ratio(r, CTool::pc_rows), closure_ratio(r, CTool::cdd_f_lp, CTool::pc_rows)}) {
+    for (double v :
+         {closure_ratio(r, CTool::pc_rows), closure_ratio(r, CTool::cdd_f_lp, CTool::pc_rows)}) {
       means[k][space_name(set.space)].add(v);
       means[k++]["all"].add(v);
     }
@@ -251,8 +251,8 @@ SectionOutput run_closure_section(const SectionContext& ctx) {
        "|\n|---|---|---|---|---|---|---|\n";
   for (const char* s : {"planar", "spatial", "all"})
     g << "| " << s << " | " << means[0][s].cell() << " | " << means[1][s].cell() << " | "
-      << means[2][s].cell() << " | " << means[3][s].cell() << " | " << means[4][s].cell()
-      << " | " << means[5][s].cell() << " |\n";
+      << means[2][s].cell() << " | " << means[3][s].cell() << " | " << means[4][s].cell() << " | "
+      << means[5][s].cell() << " |\n";
   out.geomeans = g.str();
   out.notes =
       "Per (space, k): the cases' form-closure tests, time per test. `pc`: form_closure(scene) "

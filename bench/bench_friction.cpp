@@ -54,8 +54,10 @@ int main(int argc, char** argv) {
     } else if (i + 1 >= argc) {
       std::fprintf(stderr, "usage: bench_friction [--grasps N] [--seed S] [--spheres3]\n");
       return 2;
-    } else if (std::strcmp(argv[i], "--grasps") == 0) grasps = std::atoi(argv[i + 1]);
-    else if (std::strcmp(argv[i], "--seed") == 0) seed = std::strtoul(argv[i + 1], nullptr, 10);
+    } else if (std::strcmp(argv[i], "--grasps") == 0)
+      grasps = std::atoi(argv[i + 1]);
+    else if (std::strcmp(argv[i], "--seed") == 0)
+      seed = std::strtoul(argv[i + 1], nullptr, 10);
     else {
       std::fprintf(stderr, "usage: bench_friction [--grasps N] [--seed S] [--spheres3]\n");
       return 2;
@@ -70,12 +72,15 @@ int main(int argc, char** argv) {
   AnalysisOptions pyramid;
   pyramid.friction_model = AnalysisOptions::FrictionModel::pyramid;
   for (int t = 0; t < grasps; ++t) {
-    const Scene s = spheres3 ? testing::random_grasp(rng, false, 3)
-                             : testing::random_grasp(rng, t % 2 == 1, 3 + static_cast<std::size_t>(t % 4 >= 2));
+    const Scene s =
+        spheres3 ? testing::random_grasp(rng, false, 3)
+                 : testing::random_grasp(rng, t % 2 == 1, 3 + static_cast<std::size_t>(t % 4 >= 2));
     const ForceClosure fc = force_closure(s);
     const ForceClosure fp = force_closure(s, pyramid);
-    if (!fc.determined) ++undetermined;
-    else (fc.closed ? yes : no)++;
+    if (!fc.determined)
+      ++undetermined;
+    else
+      (fc.closed ? yes : no)++;
     decided_by[fc.decided_by]++;
     if (fc.rounds > 1) ++refined;
     if (fc.determined && fp.closed != fc.closed) ++pyramid_wrong;
@@ -90,13 +95,20 @@ int main(int argc, char** argv) {
     t_cdd += cdd.timing.median_seconds;
   }
   const double n = grasps;
-  std::printf("grasps %d (seed %lu): yes %d, no %d, undetermined %d\n", grasps, seed, yes, no, undetermined);
+  std::printf("grasps %d (seed %lu): yes %d, no %d, undetermined %d\n", grasps, seed, yes, no,
+              undetermined);
   std::printf("refined (the 8-edge tests disagree): %d (%.1f%%)\n", refined, 100.0 * refined / n);
-  std::printf("8-edge pyramid model wrong for the true cones: %d (%.1f%%)\n", pyramid_wrong, 100.0 * pyramid_wrong / n);
+  std::printf("8-edge pyramid model wrong for the true cones: %d (%.1f%%)\n", pyramid_wrong,
+              100.0 * pyramid_wrong / n);
   for (const auto& [k, v] : decided_by) std::printf("  decided by %s: %d\n", k.c_str(), v);
-  std::printf("per decision: coulomb %.1f us, pyramid %.1f us, cddlib GMP (8-edge pyramid, no certificate) %.1f us\n",
-              1e6 * t_coulomb / n, 1e6 * t_pyramid / n, 1e6 * t_cdd / n);
-  std::printf("ratios: cdd_gmp / coulomb %.2f, cdd_gmp / pyramid %.2f\n", t_cdd / t_coulomb, t_cdd / t_pyramid);
-  if (refined) std::printf("coulomb on the refined grasps only: %.1f us each\n", 1e6 * t_coulomb_refined / refined);
+  std::printf(
+      "per decision: coulomb %.1f us, pyramid %.1f us, cddlib GMP (8-edge pyramid, no certificate) "
+      "%.1f us\n",
+      1e6 * t_coulomb / n, 1e6 * t_pyramid / n, 1e6 * t_cdd / n);
+  std::printf("ratios: cdd_gmp / coulomb %.2f, cdd_gmp / pyramid %.2f\n", t_cdd / t_coulomb,
+              t_cdd / t_pyramid);
+  if (refined)
+    std::printf("coulomb on the refined grasps only: %.1f us each\n",
+                1e6 * t_coulomb_refined / refined);
   return 0;
 }

@@ -269,7 +269,8 @@ std::vector<SceneCase> any_scenes(bool quick) {
     for (std::size_t i = 0; i < k; ++i) {
       Contact v;
       v.point = {Rational(static_cast<long>(i)), Rational(0)};
-      v.normals = {{Rational(0), Rational(-1)}, {Rational(-1), Rational(-1 - static_cast<long>(i))}};
+      v.normals = {{Rational(0), Rational(-1)},
+                   {Rational(-1), Rational(-1 - static_cast<long>(i))}};
       v.combine = Combine::any;
       c.scene.contacts.push_back(std::move(v));
     }

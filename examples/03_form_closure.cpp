@@ -16,10 +16,10 @@ int main() {
     square.contacts.push_back(c);
   };
   const Rational half(1, 2);
-  add(1, half, 1, 0);    // right side
-  add(half, 1, 0, 1);    // top
-  add(-1, -half, -1, 0); // left
-  add(-half, -1, 0, -1); // bottom
+  add(1, half, 1, 0);     // right side
+  add(half, 1, 0, 1);     // top
+  add(-1, -half, -1, 0);  // left
+  add(-half, -1, 0, -1);  // bottom
 
   const polycone::FormClosure fc = polycone::form_closure(square);
   std::cout << "form closure: " << (fc.closed ? "yes" : "no") << "\n";

@@ -54,7 +54,9 @@ FaceForm read_cone(Bytes& b) {
   f.dim = 1 + b.next() % 6;
   const std::size_t m = b.next() % 11, e = b.next() % 3;
   const std::uint8_t mode = b.next();
-  const Integer big = (mode & 3) == 2 ? Integer(1) << 40 : (mode & 3) == 3 ? Integer("100000000000000000000") : Integer(1);
+  const Integer big = (mode & 3) == 2   ? Integer(1) << 40
+                      : (mode & 3) == 3 ? Integer("100000000000000000000")
+                                        : Integer(1);
   auto row = [&](const Matrix& earlier) {
     Vector r(f.dim);
     const std::uint8_t how = b.next();

@@ -33,7 +33,8 @@ bool small_scene(const Scene& s) {
   for (const Contact& c : s.contacts) {
     if (c.normals.size() > 3) return false;
     if (c.combine == Combine::any) ++any;
-    if (!fuzz::small_numbers(c.normals, 48) || !fuzz::small_numbers(std::vector<std::vector<Rational>>{c.point}, 48))
+    if (!fuzz::small_numbers(c.normals, 48) ||
+        !fuzz::small_numbers(std::vector<std::vector<Rational>>{c.point}, 48))
       return false;
   }
   return any <= 4;
@@ -69,7 +70,8 @@ void compare_answers(const Scene& scene) {
     }
   }
   bool frictionless = true;
-  for (const Contact& c : scene.contacts) frictionless = frictionless && !(c.friction && *c.friction > 0);
+  for (const Contact& c : scene.contacts)
+    frictionless = frictionless && !(c.friction && *c.friction > 0);
   if (frictionless) {
     fuzz::check(force_closure(scene, options).closed == fc.closed,
                 "without friction, force closure is form closure");

@@ -19,7 +19,8 @@ std::atomic<std::int64_t> deadline_ns{0};
 std::atomic<double> limit_seconds{0};
 // 0: no stop requested; else the signal's number, or -1 for a request without one.
 std::atomic<int> stop_request{0};
-static_assert(std::atomic<std::int64_t>::is_always_lock_free && std::atomic<int>::is_always_lock_free,
+static_assert(std::atomic<std::int64_t>::is_always_lock_free &&
+                  std::atomic<int>::is_always_lock_free,
               "request_stop must be async-signal-safe");
 
 std::int64_t now_ns() {

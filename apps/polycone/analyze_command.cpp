@@ -41,8 +41,9 @@ int run_analyze(const AnalyzeArgs& args) {
                      ": --svg draws planar scenes only; this scene is spatial");
   AnalysisOptions options;
   options.max_pieces = args.max_pieces;
-  options.friction_model = args.friction_model == "pyramid" ? AnalysisOptions::FrictionModel::pyramid
-                                                            : AnalysisOptions::FrictionModel::coulomb;
+  options.friction_model = args.friction_model == "pyramid"
+                               ? AnalysisOptions::FrictionModel::pyramid
+                               : AnalysisOptions::FrictionModel::coulomb;
   options.max_friction_edges = args.max_friction_edges;
   const Analysis a = analyze(scene, options);
   std::ostringstream report;

@@ -54,9 +54,10 @@ Command add_cwc_command(CLI::App& parent) {
       ->option_text("OUT");
   app->add_flag("--span", args->span,
                 "Write the generating wrenches (V-representation) instead of the face form");
-  app->add_flag("--circumscribed", args->circumscribed,
-                "Spatial friction: circumscribed pyramids (every face tangent to or outside the "
-                "Coulomb cone: a cone that holds the true CWC) instead of inscribed ones (inside it)");
+  app->add_flag(
+      "--circumscribed", args->circumscribed,
+      "Spatial friction: circumscribed pyramids (every face tangent to or outside the "
+      "Coulomb cone: a cone that holds the true CWC) instead of inscribed ones (inside it)");
   app->add_option("--max-pieces", args->max_pieces,
                   "Largest number of nodes of the tree over the \"any\" contacts' choices; "
                   "past it, stop with exit code 3")

@@ -1,9 +1,9 @@
 // polycone: command-line interface. Dispatches to one subcommand and maps exceptions to
 // the exit codes of CONVENTIONS.md 4; it never lets an exception escape (no abort, no
 // stack trace). Every message goes to stderr, prefixed "polycone: ".
-#include <CLI/CLI.hpp>
 #include <signal.h>
 
+#include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdlib>
 #include <exception>
@@ -148,10 +148,10 @@ int run(int argc, char** argv) {
     return "polycone: " + CLI::FailureMessage::simple(failed, e);
   });
   const std::vector<Command> commands = {
-      add_convert_command(app),   add_analyze_command(app), add_dual_command(app),
-      add_intersect_command(app), add_sum_command(app),     add_project_command(app),
-      add_info_command(app),      add_test_command(app),    add_plot_command(app),
-      add_cwc_command(app),       add_contacts_command(app),  add_modes_command(app)};
+      add_convert_command(app),   add_analyze_command(app),  add_dual_command(app),
+      add_intersect_command(app), add_sum_command(app),      add_project_command(app),
+      add_info_command(app),      add_test_command(app),     add_plot_command(app),
+      add_cwc_command(app),       add_contacts_command(app), add_modes_command(app)};
   std::string time_limit;
   add_time_limit_option(app, time_limit);
   try {

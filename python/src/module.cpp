@@ -131,11 +131,12 @@ PYBIND11_MODULE(_polycone, m) {
   m.def("clear_time_limit", &polycone::clear_time_limit, "Removes the deadline.");
   m.def("time_limit_seconds", &polycone::time_limit_seconds,
         "The limit last given to set_time_limit, in seconds (0: none).");
-  m.def("request_stop", [] { polycone::request_stop(); },
-        "Asks every running computation of the process to stop at its next check (every "
-        "step of a conversion, every node of a tree): it then raises KeyboardInterrupt. For "
-        "another thread to stop a long call (the calls release the GIL). Stays in force "
-        "until clear_stop_request().");
+  m.def(
+      "request_stop", [] { polycone::request_stop(); },
+      "Asks every running computation of the process to stop at its next check (every "
+      "step of a conversion, every node of a tree): it then raises KeyboardInterrupt. For "
+      "another thread to stop a long call (the calls release the GIL). Stays in force "
+      "until clear_stop_request().");
   m.def("clear_stop_request", &polycone::clear_stop_request,
         "Forgets request_stop(): computations run again.");
 

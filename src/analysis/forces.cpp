@@ -5,10 +5,10 @@
 #include <set>
 #include <string>
 
-#include "polycone/contact/friction.hpp"
 #include "choice_walk.hpp"
 #include "polycone/cone/decisions.hpp"
 #include "polycone/cone/operations.hpp"
+#include "polycone/contact/friction.hpp"
 #include "polycone/errors.hpp"
 #include "polycone/linalg/elimination.hpp"
 #include "polycone/time_limit.hpp"
@@ -155,7 +155,8 @@ Cone contact_wrench_cone(const Scene& scene, const AnalysisOptions& options,
   std::set<Vector> rows;
   detail::walk_choices(
       t, options, /*certify=*/false, kWhat,
-      [&](const std::vector<std::size_t>&, const Cone&, const Matrix& wrenches, const NonzeroResult&) {
+      [&](const std::vector<std::size_t>&, const Cone&, const Matrix& wrenches,
+          const NonzeroResult&) {
         const Cone piece = Cone::from_span(SpanForm{t.dof, wrenches, {}});
         const FaceForm& f = piece.face();
         rows.insert(f.inequalities.begin(), f.inequalities.end());
@@ -177,7 +178,8 @@ ForceClosure closure_on(const ContactWrenches& t, const AnalysisOptions& options
   out.closed = true;
   out.choices_examined = detail::walk_choices(
       t, options, /*certify=*/true, "force closure",
-      [&](const std::vector<std::size_t>& choice, const Cone&, const Matrix&, const NonzeroResult& nz) {
+      [&](const std::vector<std::size_t>& choice, const Cone&, const Matrix&,
+          const NonzeroResult& nz) {
         out.closed = false;
         out.unbalanced_wrench = nz.element;
         out.unbalanced_choice = choice;
@@ -344,7 +346,8 @@ ForceClosure force_closure(const Scene& scene, const AnalysisOptions& options) {
   }
   for (std::size_t round = 1;; ++round) {
     check_time_limit("force closure");
-    ForceClosure in = closure_on(contact_wrench_tree(scene, FrictionPyramid::inscribed, edges), options);
+    ForceClosure in =
+        closure_on(contact_wrench_tree(scene, FrictionPyramid::inscribed, edges), options);
     in.rounds = round;
     in.friction_edges = largest_friction_edges(scene, edges);
     if (in.closed) {
@@ -362,7 +365,8 @@ ForceClosure force_closure(const Scene& scene, const AnalysisOptions& options) {
       return in;
     }
     // the circumscribed pyramids of the same choice: if they do not close, neither do the cones
-    const ContactWrenches out_tree = contact_wrench_tree(scene, FrictionPyramid::circumscribed, edges);
+    const ContactWrenches out_tree =
+        contact_wrench_tree(scene, FrictionPyramid::circumscribed, edges);
     Matrix w = out_tree.common;
     for (std::size_t l = 0; l < out_tree.levels.size(); ++l) {
       const Matrix& alt = out_tree.levels[l][in.unbalanced_choice.at(l)];

@@ -33,7 +33,7 @@ class DependencySigns {
     std::size_t r = 0;
     free_col_ = m;
     for (std::size_t c = 0; c < m; ++c) {
-      if (r == n) {  // every row has a pivot: the remaining column is free
+      if (r == n) {                    // every row has a pivot: the remaining column is free
         if (free_col_ != m) return 0;  // two free columns: rank < n
         free_col_ = c;
         continue;
@@ -57,7 +57,8 @@ class DependencySigns {
     lambda_.assign(m, 0);
     const double delta = a_[(n - 1) * m + pivot_col_[n - 1]];
     lambda_[free_col_] = static_cast<long>(delta);
-    for (std::size_t i = 0; i < n; ++i) lambda_[pivot_col_[i]] = -static_cast<long>(a_[i * m + free_col_]);
+    for (std::size_t i = 0; i < n; ++i)
+      lambda_[pivot_col_[i]] = -static_cast<long>(a_[i * m + free_col_]);
     // verify sum lambda_i d_i = 0 on the integers (128-bit sums of 64-bit products)
     for (std::size_t j = 0; j < n; ++j) {
       // |lambda_i|, |d_ij| <= 2^26 and m <= 64 terms: the sum fits in 64 bits
@@ -130,7 +131,8 @@ bool is_form_closed(const Scene& scene) {
   Matrix rows;
   for (const Contact& c : scene.contacts) {
     if (c.combine == Combine::any && c.normals.size() > 1) return form_closure(scene).closed;
-    for (const auto& normal : c.normals) rows.push_back(contact_vector(scene.space, c.point, normal));
+    for (const auto& normal : c.normals)
+      rows.push_back(contact_vector(scene.space, c.point, normal));
   }
   return is_form_closed(rows, dof(scene.space));
 }

@@ -2,13 +2,14 @@
 // Scalar kernels for the double description method, one per arithmetic:
 // checked int64 and int128 (throw Overflow, so the caller restarts wider), GMP, double.
 // The method only needs: sign, dot product, the fraction-free combination
-// w = a * x - b * y made primitive, and normalization of a vector (gcd for integers, max-abs for double).
+// w = a * x - b * y made primitive, and normalization of a vector (gcd for integers, max-abs for
+// double).
 #include <gmpxx.h>
 
-#include <cmath>
-#include <cstddef>
 #include <bit>
 #include <climits>
+#include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <numeric>
@@ -225,16 +226,15 @@ struct Arith<Int128> : CheckedArith<Int128> {
     Integer a = x < 0 ? Integer(-x) : x;
     Integer hi = a >> 64;
     Integer lo = a - (hi << 64);
-    UInt128 v = (static_cast<UInt128>(mpz_get_ui(hi.get_mpz_t())) << 64) |
-                          mpz_get_ui(lo.get_mpz_t());
+    UInt128 v =
+        (static_cast<UInt128>(mpz_get_ui(hi.get_mpz_t())) << 64) | mpz_get_ui(lo.get_mpz_t());
     Int128 r = static_cast<Int128>(v);
     return x < 0 ? -r : r;
   }
   static Integer to_integer(Int128 v) {
     if (v >= LONG_MIN && v <= LONG_MAX) return Integer(static_cast<long>(v));
     const bool negative = v < 0;
-    UInt128 u = negative ? -static_cast<UInt128>(v)
-                                   : static_cast<UInt128>(v);
+    UInt128 u = negative ? -static_cast<UInt128>(v) : static_cast<UInt128>(v);
     Integer hi(static_cast<unsigned long>(u >> 64));
     Integer lo(static_cast<unsigned long>(u & ~std::uint64_t(0)));
     Integer r = (hi << 64) + lo;
@@ -252,7 +252,8 @@ struct Arith<mpz_class> {
   int sign(const T& a) const { return sgn(a); }
   T dot(const T* a, const T* b, std::size_t n) const {
     T s = 0;
-    for (std::size_t i = 0; i < n; ++i) mpz_addmul(s.get_mpz_t(), a[i].get_mpz_t(), b[i].get_mpz_t());
+    for (std::size_t i = 0; i < n; ++i)
+      mpz_addmul(s.get_mpz_t(), a[i].get_mpz_t(), b[i].get_mpz_t());
     return s;
   }
   T dot_at(const T* a, const T* b, const std::uint32_t* at, std::size_t n) const {
@@ -282,7 +283,8 @@ struct Arith<mpz_class> {
       }
     }
     if (g > 1)
-      for (std::size_t i = 0; i < n; ++i) mpz_divexact(x[i].get_mpz_t(), x[i].get_mpz_t(), g.get_mpz_t());
+      for (std::size_t i = 0; i < n; ++i)
+        mpz_divexact(x[i].get_mpz_t(), x[i].get_mpz_t(), g.get_mpz_t());
   }
 };
 

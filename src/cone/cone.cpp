@@ -73,8 +73,7 @@ bool Cone::ok() const {
       if (r.size() != dim_) return false;
     return true;
   };
-  if (face_ && (face_->dim != dim_ || !rows_ok(face_->inequalities) ||
-                !rows_ok(face_->equalities)))
+  if (face_ && (face_->dim != dim_ || !rows_ok(face_->inequalities) || !rows_ok(face_->equalities)))
     return false;
   if (span_ && (span_->dim != dim_ || !rows_ok(span_->rays) || !rows_ok(span_->lines)))
     return false;

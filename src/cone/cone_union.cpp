@@ -82,9 +82,9 @@ struct Prepared {
   Matrix equalities;  // e.x = 0
   std::size_t dim = 0;
   bool small = false;
-  std::vector<long> small_gens;   // rays then lines, row-major
+  std::vector<long> small_gens;  // rays then lines, row-major
   std::size_t n_rays = 0, n_lines = 0;
-  std::vector<long> small_rows;   // inequalities then equalities, row-major
+  std::vector<long> small_rows;  // inequalities then equalities, row-major
   std::size_t n_ineq = 0, n_eq = 0;
 };
 
@@ -177,7 +177,9 @@ struct SpanHash {
     std::size_t h = s->rays.size() * 1000003u + s->lines.size();
     auto mix = [&](const Matrix& m) {
       for (const auto& v : m)
-        for (const auto& x : v) h = h * 0x9E3779B97F4A7C15ull + static_cast<std::size_t>(x.get_si()) + mpz_size(x.get_mpz_t());
+        for (const auto& x : v)
+          h = h * 0x9E3779B97F4A7C15ull + static_cast<std::size_t>(x.get_si()) +
+              mpz_size(x.get_mpz_t());
     };
     mix(s->rays);
     mix(s->lines);

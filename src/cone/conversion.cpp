@@ -5,16 +5,16 @@
 #include <type_traits>
 
 #include "exact_rows.hpp"
+#include "polycone/errors.hpp"
 #include "preprocess.hpp"
 #include "reverse_search.hpp"
-#include "polycone/errors.hpp"
 
 namespace polycone {
 namespace {
 
 using detail::Arith;
-using detail::DDResult;
 using detail::canonical;
+using detail::DDResult;
 using detail::insertion_order;
 using detail::Overflow;
 using detail::prepare;
@@ -81,8 +81,7 @@ SpanForm run_from_start(const Rows<T>& rows, const RowsRef& f, const ConversionO
   }
 }
 
-SpanForm convert_exact(const RowsRef& face, const ConversionOptions& options,
-                       ConversionStats& st) {
+SpanForm convert_exact(const RowsRef& face, const ConversionOptions& options, ConversionStats& st) {
   // Start in the narrowest arithmetic the input fits in.
   if (!options.gmp_only) {
     try {

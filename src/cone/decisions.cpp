@@ -246,8 +246,8 @@ ElementResult contains(const Cone& c, const Vector& r, Method method) {
 
 SubsetResult is_subset(const Cone& a, const Cone& b, Method method) {
   if (a.ambient_dim() != b.ambient_dim())
-    throw InputError("subset: the cones live in R^" + std::to_string(a.ambient_dim()) +
-                     " and R^" + std::to_string(b.ambient_dim()));
+    throw InputError("subset: the cones live in R^" + std::to_string(a.ambient_dim()) + " and R^" +
+                     std::to_string(b.ambient_dim()));
   const Method m = resolve(method, a.ambient_dim());
   SubsetResult out;
   const SpanForm* sa = a.stored_span();

@@ -11,17 +11,12 @@ namespace {
 void same_dimension(const Cone& a, const Cone& b, const char* what) {
   if (a.ambient_dim() != b.ambient_dim())
     throw InputError(std::string(what) + ": the cones live in R^" +
-                     std::to_string(a.ambient_dim()) + " and R^" +
-                     std::to_string(b.ambient_dim()));
+                     std::to_string(a.ambient_dim()) + " and R^" + std::to_string(b.ambient_dim()));
 }
 
 // A face form of the cone: the stored one if any, else the minimal one (computed).
-const FaceForm& some_face(const Cone& c) {
-  return c.stored_face() ? *c.stored_face() : c.face();
-}
-const SpanForm& some_span(const Cone& c) {
-  return c.stored_span() ? *c.stored_span() : c.span();
-}
+const FaceForm& some_face(const Cone& c) { return c.stored_face() ? *c.stored_face() : c.face(); }
+const SpanForm& some_span(const Cone& c) { return c.stored_span() ? *c.stored_span() : c.span(); }
 
 void append(Matrix& to, const Matrix& from) { to.insert(to.end(), from.begin(), from.end()); }
 

@@ -69,6 +69,8 @@ bool Preprocessor::removal_pays() {
   return f_.dim >= 5 && f_.inequalities.size() > 4 * f_.dim && sample_looks_redundant(f_, cone());
 }
 
-std::vector<std::size_t> Preprocessor::irredundant() { return irredundant_inequalities(f_, cone()); }
+std::vector<std::size_t> Preprocessor::irredundant() {
+  return irredundant_inequalities(f_, cone());
+}
 
 }  // namespace polycone::detail

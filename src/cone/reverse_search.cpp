@@ -223,7 +223,7 @@ class Dictionary {
         if (Ops::sign(at(r, j)) != 0) s = j;
       if (s == kNone) {
         if (Ops::sign(at(r, 0)) != 0) return false;  // 0 = -1: P is empty
-        delete_row(r);                                // a dependent equality
+        delete_row(r);                               // a dependent equality
         continue;
       }
       pivot(r, s);

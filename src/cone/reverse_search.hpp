@@ -34,8 +34,8 @@
 namespace polycone::detail {
 
 struct ReverseSearchStats {
-  std::size_t bases = 0;    ///< lexicographically positive bases visited
-  std::size_t pivots = 0;   ///< all pivots, the set-up's included
+  std::size_t bases = 0;   ///< lexicographically positive bases visited
+  std::size_t pivots = 0;  ///< all pivots, the set-up's included
 };
 
 /// The extreme rays of the pointed cone of `rows` (see above), primitive, in R^rows.dd_dim

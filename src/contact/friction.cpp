@@ -35,7 +35,8 @@ Rational to_q(double x) {
 
 }  // namespace
 
-bool in_coulomb_cone(const std::vector<Rational>& f, const std::vector<Rational>& n, const Rational& mu) {
+bool in_coulomb_cone(const std::vector<Rational>& f, const std::vector<Rational>& n,
+                     const Rational& mu) {
   return in_cone(f, n, mu);
 }
 
@@ -68,7 +69,8 @@ Matrix circumscribed_friction_edges(const std::vector<Rational>& n, const Ration
   double ux = ny * ez - nz * ey, uy = nz * ex - nx * ez, uz = nx * ey - ny * ex;
   const double un = std::sqrt(ux * ux + uy * uy + uz * uz);
   ux /= un, uy /= un, uz /= un;
-  const double vx = (ny * uz - nz * uy) / nn, vy = (nz * ux - nx * uz) / nn, vz = (nx * uy - ny * ux) / nn;
+  const double vx = (ny * uz - nz * uy) / nn, vy = (nz * ux - nx * uz) / nn,
+               vz = (nx * uy - ny * ux) / nn;
   const double m = mu.get_d();
   FaceForm face{3, {}, {}};
   for (std::size_t j = 0; j < faces; ++j) {
@@ -77,7 +79,8 @@ Matrix circumscribed_friction_edges(const std::vector<Rational>& n, const Ration
     // the ideal tangent plane's outward normal t - mu n / |n|, pushed out until proved
     for (double push = 1e-9;; push *= 4) {
       const double lam = m * (1 + push) / nn;
-      const std::vector<Rational> a{to_q(c * ux + s * vx - lam * nx), to_q(c * uy + s * vy - lam * ny),
+      const std::vector<Rational> a{to_q(c * ux + s * vx - lam * nx),
+                                    to_q(c * uy + s * vy - lam * ny),
                                     to_q(c * uz + s * vz - lam * nz)};
       if (halfspace_holds_coulomb_cone(a, n, mu)) {
         face.inequalities.push_back(primitive_integer_vector(a));

@@ -44,7 +44,8 @@ void validate(const Scene& scene) {
                        std::to_string(c.point.size()));
     if (c.normals.empty()) throw InputError(where(i, "normal") + ": a contact needs a normal");
     for (std::size_t j = 0; j < c.normals.size(); ++j) {
-      const std::string key = c.normals.size() == 1 ? "normal" : "normals[" + std::to_string(j) + "]";
+      const std::string key =
+          c.normals.size() == 1 ? "normal" : "normals[" + std::to_string(j) + "]";
       if (c.normals[j].size() != k)
         throw InputError(where(i, key) + ": expected " + std::to_string(k) + " numbers for a " +
                          (scene.space == Space::planar ? "planar" : "spatial") + " scene, got " +
@@ -60,7 +61,8 @@ void validate(const Scene& scene) {
     throw InputError("friction_edges: a spatial friction pyramid needs at least 3 edges");
   for (std::size_t i = 0; i < scene.outline.size(); ++i)
     if (scene.outline[i].size() != k)
-      throw InputError("outline[" + std::to_string(i) + "]: expected " + std::to_string(k) + " numbers");
+      throw InputError("outline[" + std::to_string(i) + "]: expected " + std::to_string(k) +
+                       " numbers");
 }
 
 Vector wrench_direction(Space space, const std::vector<Rational>& x,
@@ -93,7 +95,10 @@ Rational approximate(double x, long max_den) {
     if (v.get_num() < 0 && a * v.get_den() != v.get_num()) a -= 1;  // floor
     Integer p2 = a * p1 + p0, q2 = a * q1 + q0;
     if (q2 > max_den) break;
-    p0 = p1; q0 = q1; p1 = p2; q1 = q2;
+    p0 = p1;
+    q0 = q1;
+    p1 = p2;
+    q1 = q2;
     Rational frac = v - Rational(a);
     if (frac == 0) break;
     v = 1 / frac;
@@ -121,8 +126,11 @@ std::vector<std::vector<Rational>> friction_edges(Space space, const std::vector
   const double ax = k == 0, ay = k == 1, az = k == 2;
   double ux = ny * az - nz * ay, uy = nz * ax - nx * az, uz = nx * ay - ny * ax;
   const double un = std::sqrt(ux * ux + uy * uy + uz * uz);
-  ux *= nn / un; uy *= nn / un; uz *= nn / un;
-  const double vx = (ny * uz - nz * uy) / nn, vy = (nz * ux - nx * uz) / nn, vz = (nx * uy - ny * ux) / nn;
+  ux *= nn / un;
+  uy *= nn / un;
+  uz *= nn / un;
+  const double vx = (ny * uz - nz * uy) / nn, vy = (nz * ux - nx * uz) / nn,
+               vz = (nx * uy - ny * ux) / nn;
   const double m = mu.get_d();
   const Rational n2 = dot(n, n);
   std::vector<std::vector<Rational>> out;

@@ -108,7 +108,7 @@ Polyhedron make_polyhedron(const std::vector<Point>& vertices,
   // Each vertex's triangles form one fan: walking across edges around it reaches them all
   // (two sheets that share only a vertex are not a manifold surface).
   std::map<std::pair<std::size_t, std::size_t>, std::size_t> run_by;  // (a, b) -> triangle
-  std::map<std::size_t, std::vector<std::size_t>> around;              // vertex -> triangles
+  std::map<std::size_t, std::vector<std::size_t>> around;             // vertex -> triangles
   for (std::size_t t = 0; t < p.triangles.size(); ++t)
     for (std::size_t e = 0; e < 3; ++e) {
       run_by[{p.triangles[t][e], p.triangles[t][(e + 1) % 3]}] = t;

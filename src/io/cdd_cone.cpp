@@ -25,7 +25,9 @@ bool is_linearity(const CddMatrix& m, std::size_t i) {
   return false;
 }
 
-std::vector<Rational> as_rational(const Vector& v) { return std::vector<Rational>(v.begin(), v.end()); }
+std::vector<Rational> as_rational(const Vector& v) {
+  return std::vector<Rational>(v.begin(), v.end());
+}
 
 }  // namespace
 
@@ -144,8 +146,7 @@ CddMatrix cdd_matrix_of(const SpanForm& s, bool homogeneous) {
   return m;
 }
 
-CddMatrix convert(const CddMatrix& in, const ConversionOptions& options,
-                  ConversionStats* stats) {
+CddMatrix convert(const CddMatrix& in, const ConversionOptions& options, ConversionStats* stats) {
   const bool hom = is_homogeneous(in);
   if (in.representation == Representation::H)
     return cdd_matrix_of(to_span_form(face_form_of(in), options, stats), hom);
@@ -161,11 +162,9 @@ std::vector<std::vector<double>> to_double(const Matrix& m) {
   return out;
 }
 
-
 CddMatrix float_matrix(Representation rep, std::size_t cols, bool homogeneous,
                        const std::vector<std::vector<double>>& rows,
-                       const std::vector<std::vector<double>>& lin, bool negate_rows,
-                       double eps) {
+                       const std::vector<std::vector<double>>& lin, bool negate_rows, double eps) {
   CddMatrix m;
   m.representation = rep;
   m.number_type = NumberType::real;
@@ -210,9 +209,8 @@ CddMatrix convert_float(const CddMatrix& in, const FloatOptions& options) {
   const bool hom = is_homogeneous(in);
   if (in.representation == Representation::H) {
     const FaceForm f = face_form_of(in);
-    const FloatSpanForm s =
-        to_span_form_float(FloatFaceForm{f.dim, to_double(f.inequalities), to_double(f.equalities)},
-                           options);
+    const FloatSpanForm s = to_span_form_float(
+        FloatFaceForm{f.dim, to_double(f.inequalities), to_double(f.equalities)}, options);
     return float_matrix(Representation::V, in.cols, hom, s.rays, s.lines, false, options.eps);
   }
   const SpanForm s = span_form_of(in);

@@ -70,8 +70,8 @@ void write_report_json(std::ostream& out, const Scene& scene, const Analysis& a)
     }
     j["form_closure_certificate"] = json{{"gordan", g}};
   } else {
-    j["form_closure_certificate"] =
-        json{{"escape", vec(a.form_closure.escape)}, {"choice", indices(a.form_closure.escape_choice)}};
+    j["form_closure_certificate"] = json{{"escape", vec(a.form_closure.escape)},
+                                         {"choice", indices(a.form_closure.escape_choice)}};
   }
   json t = json::array();
   for (const auto& p : a.translational.pieces()) t.push_back(cone(p));
@@ -111,8 +111,9 @@ void write_report_json(std::ostream& out, const Scene& scene, const Analysis& a)
     cert["gordan"] = g;
     j["force_closure_certificate"] = cert;
   } else {
-    j["force_closure_certificate"] = json{{"unbalanced_wrench", vec(a.force_closure.unbalanced_wrench)},
-                                          {"choice", indices(a.force_closure.unbalanced_choice)}};
+    j["force_closure_certificate"] =
+        json{{"unbalanced_wrench", vec(a.force_closure.unbalanced_wrench)},
+             {"choice", indices(a.force_closure.unbalanced_choice)}};
   }
   detail::write_pretty_json(out, j);
   out << '\n';

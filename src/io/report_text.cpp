@@ -51,8 +51,10 @@ std::string form_of(const std::vector<std::string>& coef, const std::vector<int>
     if (signs[i] == 0) continue;
     std::string m = coef[i];
     if (!m.empty() && m[0] == '-') m.erase(0, 1);
-    if (first) o << (signs[i] < 0 ? "-" : "");
-    else o << (signs[i] < 0 ? " - " : " + ");
+    if (first)
+      o << (signs[i] < 0 ? "-" : "");
+    else
+      o << (signs[i] < 0 ? " - " : " + ");
     if (m != "1") o << m << " ";
     o << axes[i];
     first = false;
@@ -96,7 +98,8 @@ std::string force_closure_verdict(const ForceClosure& fc, bool friction) {
     o << "pyramid model, inscribed pyramids of " << fc.friction_edges << " edges)";
   } else {
     o << "Coulomb cones, decided by " << fc.decided_by;
-    if (fc.decided_by.find("pyramids") != std::string::npos) o << " of " << fc.friction_edges << " edges";
+    if (fc.decided_by.find("pyramids") != std::string::npos)
+      o << " of " << fc.friction_edges << " edges";
     o << ")";
   }
   return o.str();
@@ -166,7 +169,8 @@ std::string basis_names(const Matrix& m, const std::vector<std::string>& axes, c
 std::string choice_text(const std::vector<std::size_t>& choice) {
   if (choice.empty()) return "";
   std::string s = " (\"any\" choices ";
-  for (std::size_t i = 0; i < choice.size(); ++i) s.append(i ? "," : "").append(std::to_string(choice[i]));
+  for (std::size_t i = 0; i < choice.size(); ++i)
+    s.append(i ? "," : "").append(std::to_string(choice[i]));
   return s.append(")");
 }
 
@@ -215,13 +219,16 @@ void write_report_text(std::ostream& out, const Scene& scene, const Analysis& a,
   out << "Translational directions (no rotation):\n";
   if (a.translational.pieces().empty()) out << "  none\n";
   for (std::size_t i = 0; i < a.translational.pieces().size(); ++i) {
-    if (i < a.translational_source.size()) out << "  in A" << a.translational_source[i] + 1 << ":\n";
+    if (i < a.translational_source.size())
+      out << "  in A" << a.translational_source[i] + 1 << ":\n";
     write_span(out, a.translational.pieces()[i].span(), tq, "    ", st);
   }
 
   out << "\nAdmissible force set F = (A1 + ... + AN)* (" << fp.front();
   for (std::size_t i = 1; i < fp.size(); ++i) out << " " << fp[i];
-  out << ")" << (a.has_friction ? ", frictionless (eq. 31 ignores friction; force closure above uses it)" : "")
+  out << ")"
+      << (a.has_friction ? ", frictionless (eq. 31 ignores friction; force closure above uses it)"
+                         : "")
       << ":\n  face form:\n";
   write_face(out, a.force_set.face(), fp, "    ", st);
   out << "  span form:\n";
@@ -238,14 +245,16 @@ void write_report_text(std::ostream& out, const Scene& scene, const Analysis& a,
     }
   } else {
     out << "  unbalanced wrench " << st.bracket(a.force_closure.unbalanced_wrench) << " = "
-        << st.form(a.force_closure.unbalanced_wrench, fp) << choice_text(a.force_closure.unbalanced_choice)
-        << ": no contact force balances it\n";
+        << st.form(a.force_closure.unbalanced_wrench, fp)
+        << choice_text(a.force_closure.unbalanced_choice) << ": no contact force balances it\n";
   }
 
   out << "\nHybrid position/force control:\n";
   out << "  position, both senses (B = A n -A):";
-  if (a.hybrid.position_both_senses.pieces().empty()) out << " none\n";
-  else out << "\n";
+  if (a.hybrid.position_both_senses.pieces().empty())
+    out << " none\n";
+  else
+    out << "\n";
   for (std::size_t i = 0; i < a.hybrid.position_both_senses.pieces().size(); ++i) {
     out << "    B" << i + 1 << ":\n";
     write_span(out, a.hybrid.position_both_senses.pieces()[i].span(), dq, "      ", st);
@@ -257,14 +266,18 @@ void write_report_text(std::ostream& out, const Scene& scene, const Analysis& a,
   out << "\n";
   for (std::size_t i = 0; i < a.hybrid.position_unidirectional.size(); ++i)
     if (!a.hybrid.position_unidirectional[i].empty())
-      out << "    in A" << i + 1 << ": " << basis_names(a.hybrid.position_unidirectional[i], dq, "+", st) << "\n";
+      out << "    in A" << i + 1 << ": "
+          << basis_names(a.hybrid.position_unidirectional[i], dq, "+", st) << "\n";
   out << "  largest linear subspace of each piece:";
   if (a.hybrid.piece_lineality.empty()) out << " none";
   out << "\n";
   for (std::size_t i = 0; i < a.hybrid.piece_lineality.size(); ++i)
-    out << "    A" << i + 1 << ": " << basis_names(a.hybrid.piece_lineality[i], dq, "+-", st) << "\n";
-  out << "  force, both senses:    " << basis_names(a.hybrid.force_bidirectional, fp, "+-", st) << "\n";
-  out << "  force, one sense:      " << basis_names(a.hybrid.force_unidirectional, fp, "+", st) << "\n";
+    out << "    A" << i + 1 << ": " << basis_names(a.hybrid.piece_lineality[i], dq, "+-", st)
+        << "\n";
+  out << "  force, both senses:    " << basis_names(a.hybrid.force_bidirectional, fp, "+-", st)
+      << "\n";
+  out << "  force, one sense:      " << basis_names(a.hybrid.force_unidirectional, fp, "+", st)
+      << "\n";
 }
 
 }  // namespace polycone

@@ -138,7 +138,7 @@ geometry::Shape read_shape(const Reader& r, const JsonValue& v, const std::strin
     }
     // The default: 1e-9 of the object's bounding-box diagonal (of this mesh's, for the
     // object itself, or when the object is not read yet).
-    const Rational t = tolerance         ? *tolerance
+    const Rational t = tolerance        ? *tolerance
                        : object_default ? *object_default
                                         : default_mesh_tolerance(mesh);
     snap_to_grid(mesh, t > 0 ? snap_step(t) : Rational(0));
@@ -171,7 +171,8 @@ geometry::Geometry read_geometry(const Reader& r, const JsonValue& root, Space s
     r.expect(*env, Kind::array, "environment", "an array of shapes");
     for (std::size_t i = 0; i < env->items.size(); ++i)
       g.environment.push_back(read_shape(r, env->items[i], "environment[" + std::to_string(i) + "]",
-                                         space, base_dir, mesh_tolerance, tolerance, object_default));
+                                         space, base_dir, mesh_tolerance, tolerance,
+                                         object_default));
   }
   if (const JsonValue* fs = Reader::find(root, "fingers")) {
     r.expect(*fs, Kind::array, "fingers", "an array of fingers");

@@ -10,10 +10,10 @@
 #include <system_error>
 
 #include "json_value.hpp"
+#include "polycone/errors.hpp"
 #include "polycone/geometry/contacts.hpp"
 #include "scene_geometry.hpp"
 #include "scene_reader.hpp"
-#include "polycone/errors.hpp"
 
 namespace polycone {
 namespace {
@@ -26,13 +26,15 @@ using Kind = JsonValue::Kind;
 Contact read_contact(const Reader& r, const JsonValue& v, const std::string& path, Space space,
                      const std::optional<Rational>& default_friction) {
   r.expect(v, Kind::object, path, "an object");
-  r.check_keys(v, {"name", "point", "normal", "normals", "combine", "friction", "friction_edges",
-                   "kind", "with"},
+  r.check_keys(v,
+               {"name", "point", "normal", "normals", "combine", "friction", "friction_edges",
+                "kind", "with"},
                path);
   const std::size_t k = point_dim(space);
   const char* sname = space == Space::planar ? "planar" : "spatial";
   Contact c;
-  if (const JsonValue* n = Reader::find(v, "name")) c.name = r.expect(*n, Kind::string, path + ".name", "a string").text;
+  if (const JsonValue* n = Reader::find(v, "name"))
+    c.name = r.expect(*n, Kind::string, path + ".name", "a string").text;
   const JsonValue* point = Reader::find(v, "point");
   if (!point) r.fail(path, "missing key 'point'");
   c.point = r.numbers(*point, path + ".point", k, sname);
@@ -46,17 +48,24 @@ Contact read_contact(const Reader& r, const JsonValue& v, const std::string& pat
     r.expect(*normals, Kind::array, path + ".normals", "an array of normals");
     if (normals->items.empty()) r.fail(path + ".normals", "a contact needs at least one normal");
     for (std::size_t j = 0; j < normals->items.size(); ++j)
-      c.normals.push_back(r.numbers(normals->items[j], path + ".normals[" + std::to_string(j) + "]", k, sname));
+      c.normals.push_back(
+          r.numbers(normals->items[j], path + ".normals[" + std::to_string(j) + "]", k, sname));
   }
   for (std::size_t j = 0; j < c.normals.size(); ++j) {
-    if (std::all_of(c.normals[j].begin(), c.normals[j].end(), [](const Rational& x) { return x == 0; }))
-      r.fail(path + (normal ? ".normal" : ".normals[" + std::to_string(j) + "]"), "the normal is zero");
+    if (std::all_of(c.normals[j].begin(), c.normals[j].end(),
+                    [](const Rational& x) { return x == 0; }))
+      r.fail(path + (normal ? ".normal" : ".normals[" + std::to_string(j) + "]"),
+             "the normal is zero");
   }
   if (const JsonValue* comb = Reader::find(v, "combine")) {
-    const std::string s = r.expect(*comb, Kind::string, path + ".combine", "\"all\" or \"any\"").text;
-    if (s == "all") c.combine = Combine::all;
-    else if (s == "any") c.combine = Combine::any;
-    else r.fail(path + ".combine", "expected \"all\" or \"any\", got \"" + s + "\"");
+    const std::string s =
+        r.expect(*comb, Kind::string, path + ".combine", "\"all\" or \"any\"").text;
+    if (s == "all")
+      c.combine = Combine::all;
+    else if (s == "any")
+      c.combine = Combine::any;
+    else
+      r.fail(path + ".combine", "expected \"all\" or \"any\", got \"" + s + "\"");
   }
   if (const JsonValue* f = Reader::find(v, "friction"))
     c.friction = r.friction(*f, path + ".friction");
@@ -66,8 +75,9 @@ Contact read_contact(const Reader& r, const JsonValue& v, const std::string& pat
     c.friction_edges = r.edge_count(*e, path + ".friction_edges");
   if (const JsonValue* kind = Reader::find(v, "kind")) {
     c.kind = r.expect(*kind, Kind::string, path + ".kind", "a string").text;
-    if (std::find_if(std::begin(kContactKinds), std::end(kContactKinds),
-                     [&](const char* known) { return c.kind == known; }) == std::end(kContactKinds)) {
+    if (std::find_if(std::begin(kContactKinds), std::end(kContactKinds), [&](const char* known) {
+          return c.kind == known;
+        }) == std::end(kContactKinds)) {
       std::string list;
       for (const char* known : kContactKinds)
         list += std::string(list.empty() ? "" : ", ") + "\"" + known + "\"";
@@ -110,13 +120,17 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     r.fail("polycone",
            "unsupported format version " + Reader::shown(*version) + " (this polycone reads 1)");
   Scene s;
-  if (const JsonValue* n = Reader::find(root, "name")) s.name = r.expect(*n, Kind::string, "name", "a string").text;
+  if (const JsonValue* n = Reader::find(root, "name"))
+    s.name = r.expect(*n, Kind::string, "name", "a string").text;
   const JsonValue* space = Reader::find(root, "space");
   if (!space) r.fail("", "missing key 'space' (\"planar\" or \"spatial\")");
   const std::string sp = r.expect(*space, Kind::string, "space", "\"planar\" or \"spatial\"").text;
-  if (sp == "planar") s.space = Space::planar;
-  else if (sp == "spatial") s.space = Space::spatial;
-  else r.fail("space", "expected \"planar\" or \"spatial\", got \"" + sp + "\"");
+  if (sp == "planar")
+    s.space = Space::planar;
+  else if (sp == "spatial")
+    s.space = Space::spatial;
+  else
+    r.fail("space", "expected \"planar\" or \"spatial\", got \"" + sp + "\"");
   if (const JsonValue* e = Reader::find(root, "friction_edges"))
     s.friction_edges = r.edge_count(*e, "friction_edges");
   std::optional<Rational> default_friction;
@@ -135,7 +149,8 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     r.expect(*o, Kind::array, "outline", "an array of points");
     const char* sname = s.space == Space::planar ? "planar" : "spatial";
     for (std::size_t i = 0; i < o->items.size(); ++i)
-      s.outline.push_back(r.numbers(o->items[i], "outline[" + std::to_string(i) + "]", point_dim(s.space), sname));
+      s.outline.push_back(
+          r.numbers(o->items[i], "outline[" + std::to_string(i) + "]", point_dim(s.space), sname));
   }
   if (has_geometry || Reader::find(root, "tolerance")) {
     // Mesh paths are relative to the scene file's folder (the working folder for stdin).

@@ -34,8 +34,14 @@ __extension__ typedef __int128 Int128;
 
 bool mul(Int128 a, Int128 b, Int128& r) { return !__builtin_mul_overflow(a, b, &r); }
 bool sub(Int128 a, Int128 b, Int128& r) { return !__builtin_sub_overflow(a, b, &r); }
-bool mul(const Integer& a, const Integer& b, Integer& r) { r = a * b; return true; }
-bool sub(const Integer& a, const Integer& b, Integer& r) { r = a - b; return true; }
+bool mul(const Integer& a, const Integer& b, Integer& r) {
+  r = a * b;
+  return true;
+}
+bool sub(const Integer& a, const Integer& b, Integer& r) {
+  r = a - b;
+  return true;
+}
 int sign_of(Int128 a) { return a > 0 ? 1 : a < 0 ? -1 : 0; }
 int sign_of(const Integer& a) { return sgn(a); }
 
@@ -121,7 +127,11 @@ std::optional<std::vector<int>> solution_signs(const std::vector<const Vector*>&
 
 ConeMembership::ConeMembership(std::size_t dim, const Matrix& generators, const Matrix& lines,
                                const char* task)
-    : dim_(dim), task_(task), generators_(generators), lines_(lines), active_(generators.size(), true) {
+    : dim_(dim),
+      task_(task),
+      generators_(generators),
+      lines_(lines),
+      active_(generators.size(), true) {
   for (const auto& g : generators) append_scaled(gen_, g);
   for (const auto& l : lines) append_scaled(line_, l);
 }

@@ -168,7 +168,8 @@ FloatProblem float_problem(const StandardProblem& p, const ExpandedColumns& cols
     f.c[i] = cols.row_sign[i] * p.c[i].get_d();
   }
   f.cost.resize(f.columns);
-  for (std::size_t k = 0; k < f.columns; ++k) f.cost[k] = cols.sense[k] * p.w[cols.variable[k]].get_d();
+  for (std::size_t k = 0; k < f.columns; ++k)
+    f.cost[k] = cols.sense[k] * p.w[cols.variable[k]].get_d();
   return f;
 }
 
@@ -189,12 +190,15 @@ FloatBasis float_simplex(const FloatProblem& p) {
   }
   std::size_t e = 0;
   switch (t.phase2(p, e)) {
-    case FloatTableau::Run::optimal: out.outcome = FloatBasis::Outcome::optimal; break;
+    case FloatTableau::Run::optimal:
+      out.outcome = FloatBasis::Outcome::optimal;
+      break;
     case FloatTableau::Run::unbounded:
       out.outcome = FloatBasis::Outcome::unbounded;
       out.entering = e;
       break;
-    case FloatTableau::Run::failed: return out;
+    case FloatTableau::Run::failed:
+      return out;
   }
   out.basis = t.basis();
   return out;

@@ -199,7 +199,8 @@ void detail::check_sizes(const StandardProblem& p) {
                      std::to_string(n) + " entries");
   const std::size_t N = n == 0 ? p.w.size() : p.M[0].size();
   for (std::size_t i = 0; i < n; ++i)
-    if (p.M[i].size() != N) throw InputError("lp: row " + std::to_string(i) + " of M has the wrong length");
+    if (p.M[i].size() != N)
+      throw InputError("lp: row " + std::to_string(i) + " of M has the wrong length");
   if (!p.w.empty() && p.w.size() != N) throw InputError("lp: w has the wrong length");
   if (!p.free.empty() && p.free.size() != N) throw InputError("lp: free has the wrong length");
 }
@@ -345,8 +346,7 @@ Solution detail::solve_inequality_form(const Problem& p, const StandardSolver& s
 }
 
 Solution solve(const Problem& p) {
-  return detail::solve_inequality_form(
-      p, [](const StandardProblem& d) { return solve(d); });
+  return detail::solve_inequality_form(p, [](const StandardProblem& d) { return solve(d); });
 }
 
 bool verify(const Problem& p, const Solution& s) {
@@ -376,8 +376,7 @@ bool verify(const Problem& p, const Solution& s) {
       return feasible(s.x) && combination(s.y, aty) && aty == c && dot(c, s.x) == s.value &&
              dot(p.b, s.y) == s.value;
     case Status::infeasible:
-      return combination(s.y, aty) && aty == RVector(p.num_vars, Rational(0)) &&
-             dot(p.b, s.y) < 0;
+      return combination(s.y, aty) && aty == RVector(p.num_vars, Rational(0)) && dot(p.b, s.y) < 0;
     case Status::unbounded: {
       if (!feasible(s.x) || s.ray.size() != p.num_vars) return false;
       for (std::size_t i = 0; i < m; ++i) {

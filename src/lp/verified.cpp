@@ -86,8 +86,7 @@ class BasisSystem {
   RVector primal(const RVector& z) const {
     RVector y(p_.w.size(), Rational(0));
     for (std::size_t r = 0; r < n_; ++r)
-      if (basis_[r] < cols_.count())
-        y[cols_.variable[basis_[r]]] += cols_.sense[basis_[r]] * z[r];
+      if (basis_[r] < cols_.count()) y[cols_.variable[basis_[r]]] += cols_.sense[basis_[r]] * z[r];
     return y;
   }
 
@@ -107,7 +106,8 @@ class BasisSystem {
   RVector phase2_costs() const {
     RVector cb(n_, Rational(0));
     for (std::size_t r = 0; r < n_; ++r)
-      if (basis_[r] < cols_.count()) cb[r] = cols_.sense[basis_[r]] * p_.w[cols_.variable[basis_[r]]];
+      if (basis_[r] < cols_.count())
+        cb[r] = cols_.sense[basis_[r]] * p_.w[cols_.variable[basis_[r]]];
     return cb;
   }
 

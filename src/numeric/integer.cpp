@@ -99,7 +99,8 @@ NumberStatus parse_rational_status(std::string_view t, Rational& out) {
   digits += frac_part;
   const Integer mant = integer_of(digits);
   Integer p10;
-  mpz_ui_pow_ui(p10.get_mpz_t(), 10, static_cast<unsigned long>(exponent < 0 ? -exponent : exponent));
+  mpz_ui_pow_ui(p10.get_mpz_t(), 10,
+                static_cast<unsigned long>(exponent < 0 ? -exponent : exponent));
   Rational r = exponent >= 0 ? Rational(mant * p10) : Rational(mant, p10);
   r.canonicalize();
   if (negative) r = -r;

@@ -235,6 +235,8 @@ double ScenePanel::draw_legend(double x, double y) {
 
 }  // namespace
 
-double draw_scene_panel(Writer& w, const PanelInput& in) { return ScenePanel(w, in).draw_side_panel(); }
+double draw_scene_panel(Writer& w, const PanelInput& in) {
+  return ScenePanel(w, in).draw_side_panel();
+}
 
 }  // namespace polycone::svg

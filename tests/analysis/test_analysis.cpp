@@ -1,10 +1,9 @@
 // The paper's Fig. 5 example reproduced exactly, and classical results of grasping theory.
-#include "polycone/analysis/analyze.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
 
+#include "polycone/analysis/analyze.hpp"
 #include "polycone/cone/decisions.hpp"
 #include "polycone/cone/operations.hpp"
 #include "polycone/errors.hpp"
@@ -46,11 +45,16 @@ const Cone x_axis = Cone::from_span(SpanForm{3, {{1, 0, 0}}, {}});
 
 TEST(PaperFig5, ContactVectorsAreTheFiguresOnes) {
   const Scene s = fig5();
-  EXPECT_EQ(contact_vector(s.space, s.contacts[0].point, s.contacts[0].normals[0]), (Vector{0, 1, 1}));
-  EXPECT_EQ(contact_vector(s.space, s.contacts[1].point, s.contacts[1].normals[0]), (Vector{-1, 1, -2}));
-  EXPECT_EQ(contact_vector(s.space, s.contacts[1].point, s.contacts[1].normals[1]), (Vector{-1, -1, 2}));
-  EXPECT_EQ(contact_vector(s.space, s.contacts[2].point, s.contacts[2].normals[0]), (Vector{0, -1, 0}));
-  EXPECT_EQ(contact_vector(s.space, s.contacts[3].point, s.contacts[3].normals[0]), (Vector{0, -1, -2}));
+  EXPECT_EQ(contact_vector(s.space, s.contacts[0].point, s.contacts[0].normals[0]),
+            (Vector{0, 1, 1}));
+  EXPECT_EQ(contact_vector(s.space, s.contacts[1].point, s.contacts[1].normals[0]),
+            (Vector{-1, 1, -2}));
+  EXPECT_EQ(contact_vector(s.space, s.contacts[1].point, s.contacts[1].normals[1]),
+            (Vector{-1, -1, 2}));
+  EXPECT_EQ(contact_vector(s.space, s.contacts[2].point, s.contacts[2].normals[0]),
+            (Vector{0, -1, 0}));
+  EXPECT_EQ(contact_vector(s.space, s.contacts[3].point, s.contacts[3].normals[0]),
+            (Vector{0, -1, -2}));
 }
 
 TEST(PaperFig5, BothPiecesAreTheXAxisRay) {
@@ -117,7 +121,8 @@ TEST(Classical, TooFewFrictionlessContactsNeverFormClose) {
 
 TEST(Classical, DiskAndSphereAreNeverFormClosed) {
   // rational points on the unit circle (Pythagorean triples) with radial normals
-  const std::vector<std::pair<int, int>> t = {{1, 2}, {2, 3}, {1, 4}, {3, 4}, {2, 5}, {1, 6}, {5, 6}};
+  const std::vector<std::pair<int, int>> t = {{1, 2}, {2, 3}, {1, 4}, {3, 4},
+                                              {2, 5}, {1, 6}, {5, 6}};
   std::mt19937_64 rng(6);
   for (int trial = 0; trial < 50; ++trial) {
     Scene disk, ball;
@@ -132,7 +137,8 @@ TEST(Classical, DiskAndSphereAreNeverFormClosed) {
       if (rng() % 2) cy = -cy;
       disk.contacts.push_back(point_contact(q({cx, cy}), q({cx, cy})));
       // on the sphere: (cx, cy, 0) rotated into a random coordinate plane
-      std::vector<Rational> p = rng() % 2 ? q({cx, cy, 0}) : (rng() % 2 ? q({0, cx, cy}) : q({cy, 0, cx}));
+      std::vector<Rational> p =
+          rng() % 2 ? q({cx, cy, 0}) : (rng() % 2 ? q({0, cx, cy}) : q({cy, 0, cx}));
       ball.contacts.push_back(point_contact(p, p));
     }
     const FormClosure d = form_closure(disk);
@@ -187,7 +193,8 @@ TEST(Classical, ConcaveCornerIntersectsConvexCornerUnites) {
   c.normals = {n1, n2};
   s.contacts = {c};
   const Vector d1 = contact_vector(s.space, x, n1), d2 = contact_vector(s.space, x, n2);
-  const Cone f1 = Cone::from_face(FaceForm{3, {d1}, {}}), f2 = Cone::from_face(FaceForm{3, {d2}, {}});
+  const Cone f1 = Cone::from_face(FaceForm{3, {d1}, {}}),
+             f2 = Cone::from_face(FaceForm{3, {d2}, {}});
   // concave ("all"): one piece, the intersection
   const DisplacementSet all = admissible_displacements(s);
   ASSERT_EQ(all.pieces.size(), 1u);
@@ -254,7 +261,7 @@ TEST(Friction, PlanarConeIsExactAndSpatialPyramidInscribed) {
           ff += f[j] * f[j];
         }
         EXPECT_GT(fn, 0);
-        EXPECT_LE(ff * nn - fn * fn, mu * mu * fn * fn);              // inside the cone
+        EXPECT_LE(ff * nn - fn * fn, mu * mu * fn * fn);                      // inside the cone
         EXPECT_GE(ff * nn - fn * fn, Rational(99, 100) * mu * mu * fn * fn);  // near its edge
       }
     }

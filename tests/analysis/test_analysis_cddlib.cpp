@@ -92,7 +92,8 @@ TEST(AnalysisCddlib, ForceSetFormClosureAndPieces) {
     // and each of our pieces is one of the plain pieces' cones (inside the union)
     for (const auto& ours : a.displacement_set.pieces) {
       bool found = false;
-      for (const auto& p : all_pieces(s)) found = found || testing::span_in_face(ours.cone.span(), p);
+      for (const auto& p : all_pieces(s))
+        found = found || testing::span_in_face(ours.cone.span(), p);
       EXPECT_TRUE(found);
     }
   }

@@ -46,8 +46,8 @@ Scene random_any_scene(std::mt19937_64& rng, Space space, std::size_t contacts) 
     const std::size_t normals = 1 + rng() % 3;
     std::vector<std::vector<Rational>> ns;
     for (std::size_t j = 0; j < normals; ++j) ns.push_back(random_vector(rng, k, true));
-    s.contacts.push_back(contact(random_vector(rng, k, false), ns,
-                                 rng() % 3 == 0 ? Combine::all : Combine::any));
+    s.contacts.push_back(
+        contact(random_vector(rng, k, false), ns, rng() % 3 == 0 ? Combine::all : Combine::any));
   }
   return s;
 }
@@ -118,7 +118,8 @@ Vector negated(Vector v) {
 
 std::vector<std::filesystem::path> example_scenes() {
   std::vector<std::filesystem::path> out;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(POLYCONE_SOURCE_DIR) + "/examples/scenes"))
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(POLYCONE_SOURCE_DIR) + "/examples/scenes"))
     if (e.path().extension() == ".json") out.push_back(e.path());
   std::sort(out.begin(), out.end());
   return out;
@@ -190,7 +191,8 @@ TEST(AnyContacts, FrictionalCwcIsTheIntersectionOfThePiecesCones) {
 TEST(AnyContacts, TwoConvexVerticesAreNotForceClosed) {
   Scene s;
   s.space = Space::planar;
-  s.contacts.push_back(contact(q({0, 0}), {q({1, 0}), q({-1, 0}), q({0, 1}), q({0, -1})}, Combine::any));
+  s.contacts.push_back(
+      contact(q({0, 0}), {q({1, 0}), q({-1, 0}), q({0, 1}), q({0, -1})}, Combine::any));
   s.contacts.push_back(contact(q({1, 0}), {q({0, 1}), q({0, -1})}, Combine::any));
   const Analysis a = analyze(s);
   EXPECT_FALSE(a.form_closure.closed);
@@ -240,7 +242,8 @@ TEST(HybridBothSenses, BlockUnderACornerFingerSlidesBothWays) {
   EXPECT_TRUE(b.contains({-1, 0, 0}));
   EXPECT_FALSE(b.contains({0, 1, 0}));
   for (const auto& one : a.hybrid.position_unidirectional)
-    for (const auto& r : one) EXPECT_FALSE(b.contains(r)) << "a both-senses direction listed as one sense";
+    for (const auto& r : one)
+      EXPECT_FALSE(b.contains(r)) << "a both-senses direction listed as one sense";
   // no force along x is balanced
   EXPECT_FALSE(contains(a.force_set, {1, 0, 0}).contains);
   EXPECT_FALSE(contains(a.force_set, {-1, 0, 0}).contains);
@@ -305,7 +308,9 @@ TEST(HybridBothSenses, BidirectionalScenesGiveASubspace) {
     const Analysis a = analyze(s);
     ASSERT_LE(a.displacement_set.pieces.size(), 1u);
     const std::size_t n = a.dof;
-    const Matrix lines = a.displacement_set.pieces.empty() ? Matrix{} : a.displacement_set.pieces[0].cone.span().lines;
+    const Matrix lines = a.displacement_set.pieces.empty()
+                             ? Matrix{}
+                             : a.displacement_set.pieces[0].cone.span().lines;
     if (!a.displacement_set.pieces.empty()) {
       EXPECT_TRUE(a.displacement_set.pieces[0].cone.span().rays.empty());
     }
@@ -400,8 +405,10 @@ TEST(UnionSimplification, ThirteenAnyVerticesOnAFloor) {
 
 TEST(UnionSimplification, HugePieceCountsAreExact) {
   // a closed common part (the square held by four points), so the tree is cut at the root
-  Scene s = read_scene_file(std::string(POLYCONE_SOURCE_DIR) + "/examples/scenes/square_4_contacts.json");
-  for (int i = 0; i < 70; ++i) s.contacts.push_back(contact(q({1, 1}), {q({1, 0}), q({0, 1})}, Combine::any));
+  Scene s =
+      read_scene_file(std::string(POLYCONE_SOURCE_DIR) + "/examples/scenes/square_4_contacts.json");
+  for (int i = 0; i < 70; ++i)
+    s.contacts.push_back(contact(q({1, 1}), {q({1, 0}), q({0, 1})}, Combine::any));
   const DisplacementSet a = admissible_displacements(s);
   Integer two70 = 1;
   for (int i = 0; i < 70; ++i) two70 *= 2;

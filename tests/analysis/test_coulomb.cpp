@@ -1,7 +1,7 @@
 // Spatial force closure with the true Coulomb cones (the Coulomb friction model): verdicts
 // against an independent sandwich of 64-edge inscribed and circumscribed pyramids built
-// here and decided by the exact simplex, Nguyen's antipodal grasps on both sides of the boundary, and
-// every certificate checked exactly.
+// here and decided by the exact simplex, Nguyen's antipodal grasps on both sides of the boundary,
+// and every certificate checked exactly.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,7 +56,8 @@ std::vector<Q> ring(const Q& n, double r, std::size_t k, double phase) {
   }
   const double un = std::sqrt(ux * ux + uy * uy + uz * uz);
   ux *= nn / un, uy *= nn / un, uz *= nn / un;
-  const double vx = (ny * uz - nz * uy) / nn, vy = (nz * ux - nx * uz) / nn, vz = (nx * uy - ny * ux) / nn;
+  const double vx = (ny * uz - nz * uy) / nn, vy = (nz * ux - nx * uz) / nn,
+               vz = (nx * uy - ny * ux) / nn;
   std::vector<Q> out;
   for (std::size_t j = 0; j < k; ++j) {
     const double t = phase + 2 * M_PI * static_cast<double>(j) / static_cast<double>(k);
@@ -102,7 +103,8 @@ void expect_gordan(const NonzeroResult& r) {
   Vector sum(6, Integer(0));
   for (std::size_t i = 0; i < r.rows.inequalities.size(); ++i) {
     EXPECT_GT(r.inequality_multipliers[i], 0);
-    for (std::size_t j = 0; j < 6; ++j) sum[j] += r.inequality_multipliers[i] * r.rows.inequalities[i][j];
+    for (std::size_t j = 0; j < 6; ++j)
+      sum[j] += r.inequality_multipliers[i] * r.rows.inequalities[i][j];
   }
   EXPECT_TRUE(testing::is_zero(sum));
 }
@@ -127,7 +129,8 @@ Matrix sandwich_wrenches(const Scene& s, bool inscribed) {
   Matrix w;
   for (const auto& c : s.contacts) {
     const Rational mu = *c.friction;
-    for (const auto& f : inscribed ? inscribed64(c.normals[0], mu) : circumscribed64(c.normals[0], mu))
+    for (const auto& f :
+         inscribed ? inscribed64(c.normals[0], mu) : circumscribed64(c.normals[0], mu))
       w.push_back(wrench_of(c.point, f));
   }
   return w;
@@ -169,15 +172,18 @@ TEST(CoulombForceClosure, RandomGraspsAgreeWithAFineSandwich) {
   std::mt19937_64 rng(1818);
   int yes = 0, no = 0, pyramid_wrong = 0;
   for (int t = 0; t < 32; ++t) {
-    const Scene s = testing::random_grasp(rng, t % 2 == 1, 3 + static_cast<std::size_t>(t % 4 >= 2));
+    const Scene s =
+        testing::random_grasp(rng, t % 2 == 1, 3 + static_cast<std::size_t>(t % 4 >= 2));
     const ForceClosure fc = force_closure(s);
     check_certificate(s, fc);
     // a disagreement with the sandwich where it decides: "yes" while the circumscribed
     // pyramids do not close, or "no" while the inscribed ones do
     if (fc.closed) {
-      EXPECT_TRUE(spans(sandwich_wrenches(s, false))) << "grasp " << t << " (" << fc.decided_by << ")";
+      EXPECT_TRUE(spans(sandwich_wrenches(s, false)))
+          << "grasp " << t << " (" << fc.decided_by << ")";
     } else {
-      EXPECT_FALSE(spans(sandwich_wrenches(s, true))) << "grasp " << t << " (" << fc.decided_by << ")";
+      EXPECT_FALSE(spans(sandwich_wrenches(s, true)))
+          << "grasp " << t << " (" << fc.decided_by << ")";
     }
     (fc.closed ? yes : no)++;
     AnalysisOptions old;
@@ -186,8 +192,8 @@ TEST(CoulombForceClosure, RandomGraspsAgreeWithAFineSandwich) {
   }
   EXPECT_GE(yes, 8);
   EXPECT_GE(no, 8);
-  std::cout << "yes " << yes << ", no " << no
-            << ", the 8-edge pyramid model wrong on " << pyramid_wrong << "\n";
+  std::cout << "yes " << yes << ", no " << no << ", the 8-edge pyramid model wrong on "
+            << pyramid_wrong << "\n";
 }
 
 // The grasp: 3 fingers on a sphere, mu = 0.16. Inscribed 8-edge pyramids say no;
@@ -219,8 +225,10 @@ TEST(CoulombForceClosure, TheGraspThePyramidModelGotWrong) {
 // between the fingers lies strictly inside both cones: tan a < mu. Rotated by an exact
 // rational rotation, so that no pyramid edge is aligned with the tilt.
 Scene antipodal(const Rational& a, const Rational& mu) {
-  const std::vector<Q> rz{{Rational(3, 5), Rational(-4, 5), 0}, {Rational(4, 5), Rational(3, 5), 0}, {0, 0, 1}};
-  const std::vector<Q> rx{{1, 0, 0}, {0, Rational(5, 13), Rational(-12, 13)}, {0, Rational(12, 13), Rational(5, 13)}};
+  const std::vector<Q> rz{
+      {Rational(3, 5), Rational(-4, 5), 0}, {Rational(4, 5), Rational(3, 5), 0}, {0, 0, 1}};
+  const std::vector<Q> rx{
+      {1, 0, 0}, {0, Rational(5, 13), Rational(-12, 13)}, {0, Rational(12, 13), Rational(5, 13)}};
   auto rot = [&](const Q& v) {
     Q w(3, 0), out(3, 0);
     for (int i = 0; i < 3; ++i)
@@ -258,7 +266,8 @@ TEST(CoulombForceClosure, NguyenAntipodalBothSidesOfTheBoundary) {
   const ForceClosure on = force_closure(antipodal(mu, mu));
   EXPECT_TRUE(on.determined);
   EXPECT_FALSE(on.closed);
-  for (const Rational& a : std::vector<Rational>{mu * Rational(999, 1000), mu * Rational(1001, 1000), mu}) {
+  for (const Rational& a :
+       std::vector<Rational>{mu * Rational(999, 1000), mu * Rational(1001, 1000), mu}) {
     const Scene s = antipodal(a, mu);
     const ForceClosure fc = force_closure(s);
     if (!fc.closed) {
@@ -267,7 +276,8 @@ TEST(CoulombForceClosure, NguyenAntipodalBothSidesOfTheBoundary) {
       for (const auto& c : s.contacts) {
         Q g = crossq(Q{Rational(u[3]), Rational(u[4]), Rational(u[5])}, c.point);
         for (std::size_t j = 0; j < 3; ++j) g[j] += Rational(u[j]);
-        for (const auto& n : c.normals) EXPECT_TRUE(holds(g, n, c.friction ? *c.friction : Rational(0)));
+        for (const auto& n : c.normals)
+          EXPECT_TRUE(holds(g, n, c.friction ? *c.friction : Rational(0)));
       }
     }
   }
@@ -300,7 +310,8 @@ TEST(CoulombFriction, CircumscribedPyramidsHoldTheCone) {
       const Rational mu(7, 10);
       const Matrix edges = circumscribed_friction_edges(n, mu, k);
       ASSERT_EQ(edges.size(), k);
-      for (const auto& e : edges) EXPECT_FALSE(inside(Q(e.begin(), e.end()), n, mu * Rational(999, 1000)));
+      for (const auto& e : edges)
+        EXPECT_FALSE(inside(Q(e.begin(), e.end()), n, mu * Rational(999, 1000)));
       // every inscribed edge lies in the circumscribed cone (a sandwich)
       const FaceForm faces = testing::cdd_face_form(SpanForm{3, edges, {}});
       for (const auto& f : friction_edges(Space::spatial, n, mu, 16))

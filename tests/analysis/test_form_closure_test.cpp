@@ -1,13 +1,12 @@
 // is_form_closed / form_closed_batch (the fast yes/no) against the exact conversion and
 // against form_closure's classical answers.
-#include "polycone/analysis/form_closure_test.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 
 #include "polycone/analysis/displacements.hpp"
+#include "polycone/analysis/form_closure_test.hpp"
 #include "polycone/cone/conversion.hpp"
 #include "polycone/errors.hpp"
 #include "polycone/io/scene_json.hpp"

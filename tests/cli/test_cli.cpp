@@ -160,9 +160,11 @@ TEST(Convert, UnwritableOutputIsExitCode2) {
 TEST(Convert, EveryMethodAndThreadCountPrintsTheSameBytes) {
   const CliRun base = run_cli({"convert", "cube.ine"});
   ASSERT_EQ(base.code, 0) << base.err;
-  for (const std::vector<std::string>& extra :
-       {std::vector<std::string>{"--method", "dd"}, {"--method", "auto"}, {"--threads", "2"},
-        {"--method", "dd", "--threads", "3"}, {"--method", "rs"}}) {
+  for (const std::vector<std::string>& extra : {std::vector<std::string>{"--method", "dd"},
+                                                {"--method", "auto"},
+                                                {"--threads", "2"},
+                                                {"--method", "dd", "--threads", "3"},
+                                                {"--method", "rs"}}) {
     std::vector<std::string> args = {"convert", "cube.ine"};
     args.insert(args.end(), extra.begin(), extra.end());
     const CliRun run = run_cli(args);

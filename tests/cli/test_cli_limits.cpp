@@ -2,13 +2,13 @@
 // line naming the limit and how to raise it; through the C++ API, a LimitError saying the
 // same. And Ctrl-C: the run stops at its next check, says so in one line, writes nothing,
 // and exits with 130 (128 + SIGINT); request_stop() does the same inside a program.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
-#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -75,8 +75,8 @@ TEST(Limits, EveryCliLimitStopsWithExitThreeAndSaysHowToRaiseIt) {
       {{"modes", fig5, "--max-pieces", "1"}, "--max-pieces"},
       {{"modes", (kExamples / "modes" / "box_on_table.json").string(), "--max-modes", "1"},
        "--max-modes"},
-      {{"modes", (kExamples / "modes" / "box_on_table.json").string(), "--friction",
-        "--max-modes", "2"},
+      {{"modes", (kExamples / "modes" / "box_on_table.json").string(), "--friction", "--max-modes",
+        "2"},
        "--max-modes"},
       {{"convert", write_cyclic(tmp, 40, 8).string(), "--time-limit", "0.2"}, "--time-limit"},
   };
@@ -117,9 +117,9 @@ TEST(Limits, EveryApiLimitThrowsLimitError) {
   // modes: ModesOptions::max_modes
   ModesOptions modes;
   modes.max_modes = 1;
-  EXPECT_THROW(contact_modes(read_scene_file((kExamples / "modes" / "box_on_table.json").string()),
-                             modes),
-               LimitError);
+  EXPECT_THROW(
+      contact_modes(read_scene_file((kExamples / "modes" / "box_on_table.json").string()), modes),
+      LimitError);
   // time: set_time_limit
   set_time_limit(0.05);
   try {

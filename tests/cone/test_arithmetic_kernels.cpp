@@ -56,9 +56,12 @@ TEST(ArithmeticKernels, CombinationsAgreeWithGmpOrOverflow) {
   for (int k = 0; k < 20000; ++k) {
     const int bits = 2 + static_cast<int>(rng() % 61);
     const std::int64_t mask = (std::int64_t(1) << bits) - 1;
-    auto draw = [&] { return static_cast<std::int64_t>(rng() & static_cast<std::uint64_t>(mask)) - mask / 2; };
+    auto draw = [&] {
+      return static_cast<std::int64_t>(rng() & static_cast<std::uint64_t>(mask)) - mask / 2;
+    };
     std::int64_t a = draw(), b = draw(), x[6], y[6];
-    for (int j = 0; j < 6; ++j) x[j] = draw() * (k % 3 == 0 ? 6 : 1), y[j] = draw() * (k % 3 == 0 ? 6 : 1);
+    for (int j = 0; j < 6; ++j)
+      x[j] = draw() * (k % 3 == 0 ? 6 : 1), y[j] = draw() * (k % 3 == 0 ? 6 : 1);
     mpz_class ga = a, gb = b, gx[6], gy[6], gw[6];
     for (int j = 0; j < 6; ++j) gx[j] = static_cast<long>(x[j]), gy[j] = static_cast<long>(y[j]);
     gmp.combine_normalized(gw, ga, gx, gb, gy, 6);

@@ -1,8 +1,7 @@
 // The Cone value type: lazy minimal forms, the polar as a swap, and the special cones.
-#include "polycone/cone/cone.hpp"
-
 #include <gtest/gtest.h>
 
+#include "polycone/cone/cone.hpp"
 #include "polycone/errors.hpp"
 #include "support/cone_checks.hpp"
 
@@ -27,8 +26,8 @@ TEST(Cone, ZeroConeAndWholeSpace) {
 
 TEST(Cone, FaceFormWithAllSignsIsZero) {
   // x <= 0 and x >= 0 in every coordinate: {0}
-  const Cone c = Cone::from_face(FaceForm{3, {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0},
-                                              {0, 0, 1}, {0, 0, -1}}, {}});
+  const Cone c = Cone::from_face(
+      FaceForm{3, {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}, {}});
   EXPECT_TRUE(c.span().rays.empty());
   EXPECT_TRUE(c.span().lines.empty());
   EXPECT_EQ(c.face().equalities.size(), 3u);
@@ -45,8 +44,10 @@ TEST(Cone, HalfSpaceHasLinesAndOneRay) {
 
 TEST(Cone, RedundantSpanFormIsMinimized) {
   // a square cone given with redundant and duplicate generators
-  const Cone c = Cone::from_span(SpanForm{3, {{1, 0, 1}, {0, 1, 1}, {1, 1, 3}, {2, 2, 6},
-                                              {-1, 0, 1}, {0, -1, 1}, {1, 0, 1}, {0, 0, 1}}, {}});
+  const Cone c = Cone::from_span(SpanForm{
+      3,
+      {{1, 0, 1}, {0, 1, 1}, {1, 1, 3}, {2, 2, 6}, {-1, 0, 1}, {0, -1, 1}, {1, 0, 1}, {0, 0, 1}},
+      {}});
   EXPECT_EQ(c.span().rays.size(), 4u);
   EXPECT_EQ(c.face().inequalities.size(), 4u);
   EXPECT_TRUE(c.ok());

@@ -1,7 +1,6 @@
-#include "polycone/cone/cone_union.hpp"
-
 #include <gtest/gtest.h>
 
+#include "polycone/cone/cone_union.hpp"
 #include "polycone/cone/operations.hpp"
 
 namespace polycone {
@@ -17,7 +16,8 @@ TEST(ConeUnion, ContainsAndZero) {
   EXPECT_TRUE(convex_sum(u.pieces()[0], u.pieces()[1]).has_span_form());
   EXPECT_FALSE(u.is_zero().zero);
   EXPECT_EQ(u.is_zero().nonzero_piece, 0u);
-  const ConeUnion z(2, {Cone::zero(2), Cone::from_face(FaceForm{2, {{1, 0}, {-1, 0}, {0, 1}, {0, -1}}, {}})});
+  const ConeUnion z(
+      2, {Cone::zero(2), Cone::from_face(FaceForm{2, {{1, 0}, {-1, 0}, {0, 1}, {0, -1}}, {}})});
   EXPECT_TRUE(z.is_zero().zero);
   EXPECT_TRUE(ConeUnion(3).is_zero().zero);
 }

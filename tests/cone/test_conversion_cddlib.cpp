@@ -9,8 +9,8 @@
 #include "polycone/linalg/elimination.hpp"
 #include "support/cdd_oracle.hpp"
 #include "support/cone_checks.hpp"
-#include "support/method_under_test.hpp"
 #include "support/families.hpp"
+#include "support/method_under_test.hpp"
 #include "support/random_cones.hpp"
 
 namespace polycone {
@@ -72,7 +72,8 @@ TEST(CddlibDifferential, FamiliesAsCones) {
     EXPECT_EQ(to_span_form(f, suite_options()).rays.size(), testing::cdd_span_form(f).rays.size());
   }
   const SpanForm cyc = homogenized_span(cyclic_v(12, 5));
-  EXPECT_EQ(to_face_form(cyc, suite_options()).inequalities.size(), testing::cdd_face_form(cyc).inequalities.size());
+  EXPECT_EQ(to_face_form(cyc, suite_options()).inequalities.size(),
+            testing::cdd_face_form(cyc).inequalities.size());
 }
 
 }  // namespace

@@ -84,8 +84,8 @@ TEST(Families, ProductOfSimplices) {
   for (std::size_t a = 1; a <= 5; ++a)
     for (std::size_t b = 1; b <= 5; ++b) {
       SCOPED_TRACE(::testing::Message() << a << "x" << b);
-      expect_counts(product_of_simplices_h(a, b), product_of_simplices_v(a, b),
-                    (a + 1) * (b + 1), a + b + 2);
+      expect_counts(product_of_simplices_h(a, b), product_of_simplices_v(a, b), (a + 1) * (b + 1),
+                    a + b + 2);
     }
 }
 

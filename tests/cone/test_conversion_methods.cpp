@@ -41,7 +41,8 @@ FaceForm hidden_facets(std::mt19937_64& rng, std::size_t dim, std::size_t k, std
       const int c = w(rng);
       for (std::size_t j = 0; j < dim; ++j) v[j] += c * a[j];
     }
-    f.inequalities.insert(f.inequalities.begin() + static_cast<long>(rng() % (f.inequalities.size() + 1)), v);
+    f.inequalities.insert(
+        f.inequalities.begin() + static_cast<long>(rng() % (f.inequalities.size() + 1)), v);
   }
   return f;
 }
@@ -223,7 +224,8 @@ TEST(ConversionMethods, TwoWordZeroSetsAgreeWithCddlib) {
     // the same cone: the generators satisfy ours, and our face form's extreme rays
     // satisfy cddlib's
     EXPECT_TRUE(testing::span_in_face(g, ours));
-    EXPECT_TRUE(testing::span_in_face(to_span_form(ours, with(ConversionMethod::double_description)), cdd));
+    EXPECT_TRUE(
+        testing::span_in_face(to_span_form(ours, with(ConversionMethod::double_description)), cdd));
   }
 }
 
@@ -296,7 +298,8 @@ TEST(ReverseSearch, ClosedFormCountsOnDegenerateFamilies) {
   }
   for (auto [a, b] : {std::pair<std::size_t, std::size_t>{2, 3}, {3, 3}, {2, 5}}) {
     const FaceForm p = homogenized_face(product_of_simplices_h(a, b));
-    EXPECT_EQ(to_span_form(p, with(ConversionMethod::reverse_search)).rays.size(), (a + 1) * (b + 1));
+    EXPECT_EQ(to_span_form(p, with(ConversionMethod::reverse_search)).rays.size(),
+              (a + 1) * (b + 1));
     expect_reverse_search_agrees(p);
   }
   // the cyclic polytope C(n, d) has cyclic_facets(n, d) facets (Gale's evenness condition)

@@ -36,7 +36,8 @@ void check_span_form(const FaceForm& f, const SpanForm& s) {
   // every output ray satisfies every input row; every line satisfies them with equality
   ASSERT_TRUE(testing::span_in_face(s, f));
   // every output ray is extreme (rank test), and the lines are independent
-  for (const auto& r : s.rays) EXPECT_TRUE(testing::is_extreme(f, r, s.lines.size())) << to_string(r);
+  for (const auto& r : s.rays)
+    EXPECT_TRUE(testing::is_extreme(f, r, s.lines.size())) << to_string(r);
   EXPECT_EQ(rank(s.lines, s.dim), s.lines.size());
   // the lines span the whole lineality space of f
   Matrix all = f.inequalities;
@@ -74,7 +75,8 @@ TEST(ConversionProperties, FaceSpanFaceIsTheSameCone) {
     EXPECT_EQ(s2.lines, s.lines);
     // g is minimal: each row is a facet of span(s) (tight on a ray set of full rank - 1)
     const FaceForm sf{s.dim, s.rays, s.lines};  // the polar, whose extreme rays are g's rows
-    for (const auto& a : g.inequalities) EXPECT_TRUE(testing::is_extreme(sf, a, g.equalities.size()));
+    for (const auto& a : g.inequalities)
+      EXPECT_TRUE(testing::is_extreme(sf, a, g.equalities.size()));
   }
 }
 

@@ -1,11 +1,10 @@
 // NONZERO, ELEMENT, SUBSET and equality: the LP route agrees with the paper's conversion
 // route on random cones, degenerate ones included, and every certificate verifies.
-#include "polycone/cone/decisions.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
 
+#include "polycone/cone/decisions.hpp"
 #include "polycone/errors.hpp"
 #include "support/certificates.hpp"
 #include "support/random_cones.hpp"
@@ -66,8 +65,8 @@ TEST(Decisions, ElementLpAgreesWithConversion) {
     for (int t = 0; t < 3; ++t) {
       Vector x = random_vector(rng, c.ambient_dim());
       if (t == 0 && !c.span().rays.empty()) x = c.span().rays[rng() % c.span().rays.size()];
-      const Cone fresh = c.has_span_form() ? Cone::from_span(*c.stored_span())
-                                           : Cone::from_face(*c.stored_face());
+      const Cone fresh =
+          c.has_span_form() ? Cone::from_span(*c.stored_span()) : Cone::from_face(*c.stored_face());
       const ElementResult lp = contains(fresh, x, Method::lp);
       const ElementResult conv = contains(c, x, Method::conversion);
       ASSERT_EQ(lp.contains, conv.contains) << "case " << k;

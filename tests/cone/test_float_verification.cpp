@@ -160,7 +160,8 @@ TEST(FloatVerification, NoRayIsCertifiedByGordansCertificate) {
   }
   // and its polar: the whole space has no facet
   FloatVerification report;
-  const FaceForm whole = to_face_form_verified_float(SpanForm{3, zero.inequalities, {}}, {}, {}, &report);
+  const FaceForm whole =
+      to_face_form_verified_float(SpanForm{3, zero.inequalities, {}}, {}, {}, &report);
   EXPECT_TRUE(report.certified) << report.failure;
   EXPECT_TRUE(whole.inequalities.empty() && whole.equalities.empty());
 }

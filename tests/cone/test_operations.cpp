@@ -1,8 +1,6 @@
 // The paper's identities (eq. 19, 23, 24, 30) on seeded random cones, checked exactly (the
 // polars element-wise on lattice points, decided without the conversion that computed them),
 // and the derived operations.
-#include "polycone/cone/operations.hpp"
-
 #include <gtest/gtest.h>
 
 #include <optional>
@@ -11,6 +9,7 @@
 
 #include "polycone/cone/cone_union.hpp"
 #include "polycone/cone/decisions.hpp"
+#include "polycone/cone/operations.hpp"
 #include "polycone/errors.hpp"
 #include "polycone/linalg/elimination.hpp"
 #include "support/certificates.hpp"

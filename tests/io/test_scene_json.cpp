@@ -200,12 +200,11 @@ TEST_F(SceneFile, ReadsAFile) {
 
 // Geometry keys (CONVENTIONS.md 5): hand-written contacts are kept, derived ones follow.
 TEST(SceneGeometry, HandWrittenContactsAreKeptAndDerivedOnesFollow) {
-  const Scene s = parse_scene(
-      planar(R"({"name": "mine", "point": [4, 1], "normal": [1, 0]})",
-             R"(, "object": {"name": "part", "box": [[0, 0], [4, 2]]},
+  const Scene s = parse_scene(planar(R"({"name": "mine", "point": [4, 1], "normal": [1, 0]})",
+                                     R"(, "object": {"name": "part", "box": [[0, 0], [4, 2]]},
                 "fingers": [{"name": "F", "point": [0, 0]}],
                 "environment": [{"name": "table", "box": [[-9, -1], [9, 0]]}])"),
-      "s.json");
+                              "s.json");
   ASSERT_EQ(s.contacts.size(), 4u);  // mine, the finger, the table's two patch corners
   EXPECT_EQ(s.contacts[0].name, "mine");
   EXPECT_EQ(s.contacts[0].kind, "");
@@ -224,8 +223,9 @@ TEST(SceneGeometry, KindAndWithAreReadAndCheckedAndAPoseMovesTheShape) {
       "s.json");
   EXPECT_EQ(s.contacts[0].kind, "vertex-face");
   EXPECT_EQ(s.contacts[0].with, "table");
-  EXPECT_EQ(error_of(planar(R"({"point": [0, 0], "normal": [0, -1], "kind": "corner"})")).substr(0, 55),
-            "s.json: contacts[0].kind: unknown kind \"corner\" (expect");
+  EXPECT_EQ(
+      error_of(planar(R"({"point": [0, 0], "normal": [0, -1], "kind": "corner"})")).substr(0, 55),
+      "s.json: contacts[0].kind: unknown kind \"corner\" (expect");
   // the box [0, 1]^2 turned a quarter about the origin, then moved by (5, 0): (5, 0) is a vertex
   const Scene turned = parse_scene(
       R"({"polycone": 1, "space": "planar",
@@ -239,15 +239,20 @@ TEST(SceneGeometry, KindAndWithAreReadAndCheckedAndAPoseMovesTheShape) {
 }
 
 TEST(SceneGeometry, ContactsMayBeLeftOutOnlyWithGeometry) {
-  EXPECT_EQ(error_of(R"({"polycone": 1, "space": "planar"})"),
-            "s.json: missing key 'contacts' (or geometry: 'object' with 'fingers' or 'environment')");
+  EXPECT_EQ(
+      error_of(R"({"polycone": 1, "space": "planar"})"),
+      "s.json: missing key 'contacts' (or geometry: 'object' with 'fingers' or 'environment')");
   EXPECT_EQ(error_of(R"({"polycone": 1, "space": "planar", "fingers": [{"point": [0, 0]}]})"),
             "s.json: fingers and environment need an \"object\" to touch");
-  EXPECT_EQ(error_of(R"({"polycone": 1, "space": "spatial", "object": {"polygon": [[0, 0], [1, 0], [0, 1]]}})"),
-            "s.json: object.polygon: 'polygon' is a planar shape; a spatial scene takes 'box', "
-            "'polyhedron' or 'mesh'");
-  EXPECT_EQ(error_of(R"({"polycone": 1, "space": "planar", "object": {"box": [[0, 0], [1, 1]], "colour": 1}})"),
-            "s.json: object.colour: unknown key 'colour'");
+  EXPECT_EQ(
+      error_of(
+          R"({"polycone": 1, "space": "spatial", "object": {"polygon": [[0, 0], [1, 0], [0, 1]]}})"),
+      "s.json: object.polygon: 'polygon' is a planar shape; a spatial scene takes 'box', "
+      "'polyhedron' or 'mesh'");
+  EXPECT_EQ(
+      error_of(
+          R"({"polycone": 1, "space": "planar", "object": {"box": [[0, 0], [1, 1]], "colour": 1}})"),
+      "s.json: object.colour: unknown key 'colour'");
 }
 
 TEST(SceneGeometry, InlinePolyhedronFaultsNameTheFace) {

@@ -1,12 +1,11 @@
 // The exact LP: known answers, and certificates that verify on random problems of every
 // status.
-#include "polycone/lp/simplex.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "polycone/errors.hpp"
+#include "polycone/lp/simplex.hpp"
 #include "support/families.hpp"
 #include "support/random_lps.hpp"
 

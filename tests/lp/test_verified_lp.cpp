@@ -2,13 +2,12 @@
 // optimal value on random problems of every status, degenerate and cycling-prone ones, and
 // certificates that verify exactly. (The feasibility certificate that the conversion's LP
 // steps use is tested in tests/cone/test_conversion_methods.cpp, ConeMembership.)
-#include "polycone/lp/verified.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "polycone/errors.hpp"
+#include "polycone/lp/verified.hpp"
 #include "support/families.hpp"
 #include "support/random_lps.hpp"
 

@@ -1,10 +1,9 @@
-#include "polycone/numeric/integer.hpp"
-
 #include <gtest/gtest.h>
 
 #include <limits>
 
 #include "polycone/errors.hpp"
+#include "polycone/numeric/integer.hpp"
 
 namespace polycone {
 namespace {
@@ -36,8 +35,8 @@ TEST(ParseRational, IntegersFractionsDecimals) {
 
 TEST(ParseRational, RejectsNonNumbers) {
   Rational r(5);
-  for (const char* bad : {"", "abc", "nan", "NaN", "inf", "-inf", "1/0", "1/", "/2", "1.2.3",
-                          "1e", "e5", "--1", "1e99999999", "0x10", "1,5", "."}) {
+  for (const char* bad : {"", "abc", "nan", "NaN", "inf", "-inf", "1/0", "1/", "/2", "1.2.3", "1e",
+                          "e5", "--1", "1e99999999", "0x10", "1,5", "."}) {
     EXPECT_FALSE(parse_rational(bad, r)) << bad;
   }
   EXPECT_EQ(r, Rational(5));  // untouched

@@ -85,9 +85,9 @@ FaceForm scaled(const FaceForm& f, const Integer& k) {
 // for which cddlib's float mode reports two facets. A cone spanned by four rays of which
 // none is in the cone of the others has four facets.
 TEST(CddlibFloatFailures, Issue44FourGeneratorsGiveFourFacets) {
-  const SpanForm s = span_form_of(cdd(
-      "V-representation\nbegin\n4 4 real\n0 0.5 1 -0.4561\n0 -0.5 1 -0.51431\n"
-      "0 0.47213 0.94423 0.48569\n0 -0.47213 0.94423 0.43067\nend\n"));
+  const SpanForm s =
+      span_form_of(cdd("V-representation\nbegin\n4 4 real\n0 0.5 1 -0.4561\n0 -0.5 1 -0.51431\n"
+                       "0 0.47213 0.94423 0.48569\n0 -0.47213 0.94423 0.43067\nend\n"));
   const FaceForm exact = to_face_form(s);
   EXPECT_EQ(exact.inequalities.size(), 4u);
   EXPECT_TRUE(exact.equalities.empty());
@@ -99,12 +99,12 @@ TEST(CddlibFloatFailures, Issue44FourGeneratorsGiveFourFacets) {
 // coefficients (0.058287363499403 and -0.0582873672246933), where cddlib's float mode
 // reports 3 of the vertices; the reporter counts 5 in a plot.
 TEST(CddlibFloatFailures, Issue67NearlyEqualCoefficients) {
-  const FaceForm f = face_form_of(cdd(
-      "H-representation\nbegin\n6 3 real\n"
-      "-0.5367662906646729 0.9292178750038147 0.36953237652778625\n"
-      "0.39611172676086426 0.058287363499403 -0.9982998371124268\n"
-      "-0.17240175604820251 -0.0582873672246933 0.9982998371124268\n"
-      "-0.45 1. 0.\n0.45 -0. -1.\n-0.35 0. 1.\nend\n"));
+  const FaceForm f =
+      face_form_of(cdd("H-representation\nbegin\n6 3 real\n"
+                       "-0.5367662906646729 0.9292178750038147 0.36953237652778625\n"
+                       "0.39611172676086426 0.058287363499403 -0.9982998371124268\n"
+                       "-0.17240175604820251 -0.0582873672246933 0.9982998371124268\n"
+                       "-0.45 1. 0.\n0.45 -0. -1.\n-0.35 0. 1.\nend\n"));
   const SpanForm exact = to_span_form(f);
   std::size_t points = 0;  // the homogenizing coordinate is first: t > 0 is a vertex
   for (const Vector& r : exact.rays) points += r[0] > 0;
@@ -115,12 +115,12 @@ TEST(CddlibFloatFailures, Issue67NearlyEqualCoefficients) {
 // cddlib issue 34 / CDDLib.jl issue 47 ("Numerically inconsistent"): ten points in R^3,
 // two of them not vertices.
 TEST(CddlibFloatFailures, Issue34NumericallyInconsistent) {
-  const SpanForm s = span_form_of(cdd(
-      "V-representation\nbegin\n10 4 real\n"
-      "1 -8.02 -2.955 -2.412\n1 -7.942 -2.622 -2.362\n1 -7.956 -1.271 -2.403\n"
-      "1 -7.878 -0.937 -2.353\n1 -7.763 1.284 -2.392\n1 -7.685 1.617 -2.342\n"
-      "1 -7.699 2.968 -2.383\n1 -7.621 3.301 -2.333\n1 -6.495 3.278 -1.779\n"
-      "1 0.773 3.13 -2.645\nend\n"));
+  const SpanForm s =
+      span_form_of(cdd("V-representation\nbegin\n10 4 real\n"
+                       "1 -8.02 -2.955 -2.412\n1 -7.942 -2.622 -2.362\n1 -7.956 -1.271 -2.403\n"
+                       "1 -7.878 -0.937 -2.353\n1 -7.763 1.284 -2.392\n1 -7.685 1.617 -2.342\n"
+                       "1 -7.699 2.968 -2.383\n1 -7.621 3.301 -2.333\n1 -6.495 3.278 -1.779\n"
+                       "1 0.773 3.13 -2.645\nend\n"));
   check_span_to_face(s, "cddlib issue 34");
   const FaceForm facets = to_face_form(s);
   const SpanForm back = to_span_form(facets);
@@ -156,7 +156,8 @@ TEST(NumericalStress, PerturbedOctahedronAt1eMinus12) {
   EXPECT_EQ(vertices, 6u) << "the octahedron has 6 vertices";
   std::mt19937_64 rng(12);
   for (int trial = 0; trial < 10; ++trial) {
-    check_face_to_span(octahedron_facets(&rng, 12), "perturbed octahedron " + std::to_string(trial));
+    check_face_to_span(octahedron_facets(&rng, 12),
+                       "perturbed octahedron " + std::to_string(trial));
   }
 }
 
@@ -259,8 +260,7 @@ TEST(NumericalStress, HowOftenFloatDeclines) {
   }
   std::cout << table.str() << "[ stress ] in all: the verified float path declined " << declined
             << " of " << total << " conversions and returned the exact answer every time; "
-            << "double precision alone was wrong on " << float_wrong << " of " << total / 2
-            << "\n";
+            << "double precision alone was wrong on " << float_wrong << " of " << total / 2 << "\n";
   ::testing::Test::RecordProperty("float_declined", declined);
   ::testing::Test::RecordProperty("float_conversions", total);
   ::testing::Test::RecordProperty("float_alone_wrong", float_wrong);

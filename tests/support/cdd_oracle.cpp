@@ -3,8 +3,8 @@
 #include <stdexcept>
 
 extern "C" {
-#include <setoper.h>
 #include <cdd.h>
+#include <setoper.h>
 }
 
 namespace polycone::testing {

@@ -37,10 +37,12 @@ inline bool check(const Cone& c, const NonzeroResult& r) {
   Vector sum(f.dim, Integer(0));
   for (std::size_t i = 0; i < f.inequalities.size(); ++i) {
     if (r.inequality_multipliers[i] <= 0) return false;
-    for (std::size_t j = 0; j < f.dim; ++j) sum[j] += r.inequality_multipliers[i] * f.inequalities[i][j];
+    for (std::size_t j = 0; j < f.dim; ++j)
+      sum[j] += r.inequality_multipliers[i] * f.inequalities[i][j];
   }
   for (std::size_t i = 0; i < f.equalities.size(); ++i)
-    for (std::size_t j = 0; j < f.dim; ++j) sum[j] += r.equality_multipliers[i] * f.equalities[i][j];
+    for (std::size_t j = 0; j < f.dim; ++j)
+      sum[j] += r.equality_multipliers[i] * f.equalities[i][j];
   Matrix all = f.inequalities;
   all.insert(all.end(), f.equalities.begin(), f.equalities.end());
   // the rows hold for every vector of c, so face(rows) = {0} proves c = {0}
@@ -127,7 +129,8 @@ inline bool check_subset(const Cone& a, const Cone& b) {
 
 inline bool check(const Cone& a, const Cone& b, const SubsetResult& r) {
   if (r.subset) return check_subset(a, b);
-  return in_cone(a, r.witness) && dot(r.separating, r.witness) > 0 && is_face_vector(b, r.separating);
+  return in_cone(a, r.witness) && dot(r.separating, r.witness) > 0 &&
+         is_face_vector(b, r.separating);
 }
 
 }  // namespace polycone::testing

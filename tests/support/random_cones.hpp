@@ -11,10 +11,10 @@ namespace polycone::testing {
 struct RandomConeSpec {
   std::size_t dim = 3;
   std::size_t rows = 6;
-  int max_abs = 3;          ///< entries in [-max_abs, max_abs]: small, so ties are common
+  int max_abs = 3;  ///< entries in [-max_abs, max_abs]: small, so ties are common
   std::size_t equalities = 0;
-  bool degenerate = false;  ///< add duplicates, zero rows, positive multiples
-  bool in_subspace = false; ///< rows drawn from a random proper subspace (non-pointed cone)
+  bool degenerate = false;   ///< add duplicates, zero rows, positive multiples
+  bool in_subspace = false;  ///< rows drawn from a random proper subspace (non-pointed cone)
 };
 
 inline Matrix random_rows(std::mt19937_64& rng, const RandomConeSpec& s, std::size_t count) {
@@ -51,12 +51,12 @@ inline FaceForm random_face_form(std::mt19937_64& rng, const RandomConeSpec& s) 
   f.equalities = random_rows(rng, es, s.equalities);
   if (s.degenerate && !f.inequalities.empty()) {
     const std::size_t m = f.inequalities.size();
-    f.inequalities.push_back(f.inequalities[rng() % m]);           // duplicate
-    f.inequalities.push_back(Vector(s.dim, Integer(0)));           // zero row
-    Vector scaled = f.inequalities[rng() % m];                     // parallel
+    f.inequalities.push_back(f.inequalities[rng() % m]);  // duplicate
+    f.inequalities.push_back(Vector(s.dim, Integer(0)));  // zero row
+    Vector scaled = f.inequalities[rng() % m];            // parallel
     for (auto& x : scaled) x *= 3;
     f.inequalities.push_back(scaled);
-    Vector sum = f.inequalities[rng() % m];                        // redundant
+    Vector sum = f.inequalities[rng() % m];  // redundant
     const Vector& other = f.inequalities[rng() % m];
     for (std::size_t j = 0; j < s.dim; ++j) sum[j] += other[j];
     f.inequalities.push_back(sum);

@@ -12,7 +12,8 @@
 namespace polycone {
 
 /// Is f in the Coulomb cone about n? |f|^2 |n|^2 - (f.n)^2 <= mu^2 (f.n)^2 and f.n >= 0.
-bool in_coulomb_cone(const std::vector<Rational>& f, const std::vector<Rational>& n, const Rational& mu);
+bool in_coulomb_cone(const std::vector<Rational>& f, const std::vector<Rational>& n,
+                     const Rational& mu);
 /// The same for an integer vector.
 bool in_coulomb_cone(const Vector& f, const std::vector<Rational>& n, const Rational& mu);
 

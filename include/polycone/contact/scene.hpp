@@ -24,8 +24,8 @@ enum class Combine {
 };
 
 struct Contact {
-  std::string name;                          ///< optional, for reports
-  std::vector<Rational> point;               ///< x, in the scene's frame
+  std::string name;                            ///< optional, for reports
+  std::vector<Rational> point;                 ///< x, in the scene's frame
   std::vector<std::vector<Rational>> normals;  ///< n, from the body toward what it touches
   Combine combine = Combine::all;
   /// Coulomb friction coefficient mu >= 0 (no value: frictionless).
@@ -40,9 +40,9 @@ struct Contact {
 };
 
 /// The kinds a derived contact may have (CONVENTIONS.md 5), in that order.
-inline constexpr const char* kContactKinds[] = {
-    "face",        "convex-vertex", "concave-vertex", "convex-edge",  "concave-edge",
-    "vertex-face", "patch-corner",  "edge-edge",      "vertex-vertex"};
+inline constexpr const char* kContactKinds[] = {"face",         "convex-vertex", "concave-vertex",
+                                                "convex-edge",  "concave-edge",  "vertex-face",
+                                                "patch-corner", "edge-edge",     "vertex-vertex"};
 
 struct Scene {
   std::string name;
@@ -52,7 +52,9 @@ struct Scene {
   /// with 2 edges). 8 by default: at mu = 0.5 the pyramid keeps 92% of the cone's radius.
   std::size_t friction_edges = 8;
   /// The edges a contact uses: its own friction_edges, else the scene's.
-  std::size_t edges_of(const Contact& c) const { return c.friction_edges ? *c.friction_edges : friction_edges; }
+  std::size_t edges_of(const Contact& c) const {
+    return c.friction_edges ? *c.friction_edges : friction_edges;
+  }
   /// The body's outline for pictures (planar: polygon vertices in order); may be empty.
   std::vector<std::vector<Rational>> outline;
   /// The fixed bodies' outlines for pictures (planar polygons, from a scene's geometry);

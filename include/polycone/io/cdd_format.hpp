@@ -26,9 +26,9 @@ enum class NumberType { integer, rational, real };
 struct CddMatrix {
   Representation representation = Representation::H;
   NumberType number_type = NumberType::rational;
-  std::size_t cols = 0;                   ///< n: 1 + the dimension d
+  std::size_t cols = 0;                     ///< n: 1 + the dimension d
   std::vector<std::vector<Rational>> rows;  ///< m rows of n numbers
-  std::vector<std::size_t> linearity;     ///< 0-based row indices, sorted, no duplicates
+  std::vector<std::size_t> linearity;       ///< 0-based row indices, sorted, no duplicates
 };
 
 /// Reads a cdd file from a stream. `source` names it in error messages.

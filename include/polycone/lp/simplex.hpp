@@ -61,7 +61,7 @@ struct Solution {
   /// optimal: dual multipliers y (>= 0 on inequalities) with A^T y = c and b.y = value.
   /// infeasible: y (>= 0 on inequalities) with A^T y = 0 and b.y < 0 (Farkas).
   RVector y;
-  RVector ray;     ///< unbounded: a_i . ray <= 0 (= 0 on equalities) and c.ray > 0
+  RVector ray;  ///< unbounded: a_i . ray <= 0 (= 0 on equalities) and c.ray > 0
 };
 
 /// Solves maximize c.x subject to A x <= b (equality rows: = b), x free, through the
