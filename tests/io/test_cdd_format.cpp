@@ -307,7 +307,8 @@ TEST(WriteCdd, RationalAndRealTypes) {
                                   " 1/1" + std::string(400, '0') + " 0\nend\n");
   // Within a double's range but with more digits than a double holds (found by the fuzzer,
   // fuzz/regressions/cdd_reader): written exactly, never rounded, so it reads back the same.
-  m.rows = {row_of({"1/3", "12345678901234567891", "0.1000000000000000000001"})};
+  m.rows = {
+      row_of({"1/3", "12345678901234567891", "1000000000000000000001/10000000000000000000000"})};
   EXPECT_EQ(to_cdd_string(m),
             "V-representation\nbegin\n 1 3 real\n 1/3 12345678901234567891 "
             "1000000000000000000001/10000000000000000000000\nend\n");

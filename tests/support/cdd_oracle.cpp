@@ -3,8 +3,10 @@
 #include <stdexcept>
 
 extern "C" {
-#include <cdd.h>
 #include <setoper.h>
+
+// after setoper.h, whose set_type it uses
+#include <cdd.h>
 }
 
 namespace polycone::testing {
