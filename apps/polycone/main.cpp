@@ -132,8 +132,16 @@ std::string missing_subcommand_message(CLI::App& app, const CLI::ParseError& e) 
   const std::string usage = top ? "polycone --help" : "polycone " + deepest->get_name() + " --help";
   for (const std::string& word : deepest->remaining()) {
     if (!word.empty() && word.front() == '-') continue;
-    return "unknown " + what + " '" + word + "': expected " + joined_names(subs) + " (" + usage +
-           ")";
+    std::string message = "unknown ";
+    message += what;
+    message += " '";
+    message += word;
+    message += "': expected ";
+    message += joined_names(subs);
+    message += " (";
+    message += usage;
+    message += ")";
+    return message;
   }
   return (top ? "a command is required: "
               : "`polycone " + deepest->get_name() + "` needs a " + what + ": ") +

@@ -53,6 +53,7 @@ Contact edge_contact(const Point3& point, const std::vector<Point3>& normals, Co
 
 Shape polygon_shape(const std::vector<Point2>& vertices, const std::string& name) {
   std::vector<Point> v;
+  v.reserve(vertices.size());
   for (const auto& p : vertices) v.push_back(exact(p));
   return Shape{name, make_polygon(v, named(name))};
 }
@@ -66,6 +67,7 @@ Shape polyhedron_shape(const std::vector<Point3>& vertices,
                        const std::vector<std::vector<std::size_t>>& faces,
                        const std::string& name) {
   std::vector<Point> v;
+  v.reserve(vertices.size());
   for (const auto& p : vertices) v.push_back(exact(p));
   return Shape{name, make_polyhedron(v, faces, named(name))};
 }

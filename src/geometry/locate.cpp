@@ -150,6 +150,7 @@ Local locate(const Polyhedron& p, const Point& x) {
     return out;
   }
   std::vector<Point> normals;
+  normals.reserve(faces.size());
   for (std::size_t f : faces) normals.push_back(p.face_normals[f]);
   if (normals.size() == 1) {
     out.where = Local::Where::face;
@@ -228,7 +229,7 @@ namespace {
 // The closest point of the closed triangle a, b, c to x (exact).
 Point closest_on_triangle(const Point& x, const Point& a, const Point& b, const Point& c) {
   const Point n = cross(sub(b, a), sub(c, a));
-  const Point q = sub(x, scaled(n, dot(n, sub(x, a)) / dot(n, n)));
+  Point q = sub(x, scaled(n, dot(n, sub(x, a)) / dot(n, n)));
   if (in_triangle(q, a, b, c, n)) return q;
   Point best = closest_on_segment(x, a, b);
   for (const Point& cand : {closest_on_segment(x, b, c), closest_on_segment(x, c, a)}) {

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <string>
 #include <unordered_map>
+#include <utility>
 
 namespace polycone::detail {
 
@@ -124,7 +125,7 @@ class Parser {
         ++pos_;
         Frame frame;
         frame.value.kind = c == '[' ? JsonValue::Kind::array : JsonValue::Kind::object;
-        frame.key = std::move(key);
+        frame.key = std::exchange(key, {});  // the container's own key; its members read theirs
         stack.push_back(std::move(frame));
         skip_space();
         const char close = c == '[' ? ']' : '}';
@@ -154,7 +155,7 @@ class Parser {
         if (array) {
           top.value.items.push_back(std::move(value));
         } else {
-          top.value.members.push_back(JsonMember{std::move(key), std::move(value)});
+          top.value.members.push_back(JsonMember{std::exchange(key, {}), std::move(value)});
         }
         skip_space();
         const char close = array ? ']' : '}';

@@ -158,7 +158,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
                                  ? std::string(".")
                                  : std::filesystem::path(source).parent_path().string();
     const geometry::Geometry g = detail::read_geometry(r, root, s.space, base.empty() ? "." : base);
-    std::optional<Rational> default_friction_for_derived = default_friction;
+    const std::optional<Rational>& default_friction_for_derived = default_friction;
     const std::size_t first = s.contacts.size();
     try {
       s = geometry::with_derived_contacts(std::move(s), g);
