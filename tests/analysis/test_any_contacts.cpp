@@ -46,8 +46,11 @@ Scene random_any_scene(std::mt19937_64& rng, Space space, std::size_t contacts) 
     const std::size_t normals = 1 + rng() % 3;
     std::vector<std::vector<Rational>> ns;
     for (std::size_t j = 0; j < normals; ++j) ns.push_back(random_vector(rng, k, true));
-    s.contacts.push_back(
-        contact(random_vector(rng, k, false), ns, rng() % 3 == 0 ? Combine::all : Combine::any));
+    // one draw per statement: the order of a call's arguments is the compiler's (GCC and
+    // Clang differ), and the scenes must be the same with both
+    const Combine combine = rng() % 3 == 0 ? Combine::all : Combine::any;
+    std::vector<Rational> point = random_vector(rng, k, false);
+    s.contacts.push_back(contact(std::move(point), ns, combine));
   }
   return s;
 }

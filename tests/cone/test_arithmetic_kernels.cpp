@@ -61,7 +61,9 @@ TEST(ArithmeticKernels, CombinationsAgreeWithGmpOrOverflow) {
     };
     std::int64_t a = draw(), b = draw(), x[6], y[6];
     for (int j = 0; j < 6; ++j)
-      x[j] = draw() * (k % 3 == 0 ? 6 : 1), y[j] = draw() * (k % 3 == 0 ? 6 : 1);
+      // times 6 (common factors) only where that cannot overflow the test's own int64
+      x[j] = draw() * (k % 3 == 0 && bits <= 60 ? 6 : 1),
+      y[j] = draw() * (k % 3 == 0 && bits <= 60 ? 6 : 1);
     mpz_class ga = a, gb = b, gx[6], gy[6], gw[6];
     for (int j = 0; j < 6; ++j) gx[j] = static_cast<long>(x[j]), gy[j] = static_cast<long>(y[j]);
     gmp.combine_normalized(gw, ga, gx, gb, gy, 6);
