@@ -56,7 +56,7 @@ namespace polycone::detail {
 #endif
 
 /// The number of set bits in `words` words (x86: with the POPCNT instruction where the CPU
-/// has it, chosen at load time by function multiversioning).
+/// has it, chosen at run time by cpu_has_popcnt()).
 long popcount_words(const std::uint64_t* a, std::size_t words);
 /// Whether the CPU has the POPCNT instruction (asked once; true off x86, where the base
 /// instruction set counts bits).
