@@ -20,9 +20,11 @@
 #include "polycone/analysis/modes.hpp"
 #include "polycone/cone/conversion.hpp"
 #include "polycone/errors.hpp"
+#include "polycone/io/cdd_format.hpp"
 #include "polycone/io/scene_json.hpp"
 #include "polycone/time_limit.hpp"
 #include "run_cli.hpp"
+#include "support/families.hpp"
 
 namespace polycone {
 namespace {
@@ -32,17 +34,12 @@ const fs::path kExamples = fs::path(POLYCONE_SOURCE_DIR) / "examples";
 // The cyclic polytope C(n, d) as a V file: n points on the moment curve, a long conversion.
 fs::path write_cyclic(const fs::path& dir, int n, int d) {
   const fs::path path = dir / ("cyclic_" + std::to_string(n) + "_" + std::to_string(d) + ".ext");
-  std::ofstream out(path);
-  out << "V-representation\nbegin\n" << n << ' ' << d + 1 << " integer\n";
-  for (int t = 1; t <= n; ++t) {
-    Integer p = 1;
-    out << 1;
-    for (int k = 1; k <= d; ++k) out << ' ' << (p *= t);
-    out << '\n';
-  }
-  out << "end\n";
+  std::ofstream(path) << to_cdd_string(families::cyclic_v(n, d));
   return path;
 }
+
+// C(n, d) as a cone: its points as rays (1, t, .., t^d).
+SpanForm cyclic(int n, int d) { return families::homogenized_span(families::cyclic_v(n, d)); }
 
 void expect_limit(const CliRun& run, const std::string& option) {
   EXPECT_EQ(run.code, 3) << run.err;
@@ -88,21 +85,15 @@ TEST(Limits, EveryCliLimitStopsWithExitThreeAndSaysHowToRaiseIt) {
 }
 
 TEST(Limits, EveryApiLimitThrowsLimitError) {
-  // rays: ConversionOptions::max_rays, both methods
-  SpanForm cyclic{7, {}, {}};
-  for (long t = 1; t <= 16; ++t) {
-    Vector v{1};
-    Integer p = 1;
-    for (int k = 1; k <= 6; ++k) v.push_back(p *= t);
-    cyclic.rays.push_back(v);
-  }
+  // rays: ConversionOptions::max_rays, every method
+  const SpanForm c16 = cyclic(16, 6);
   for (ConversionMethod m : {ConversionMethod::automatic, ConversionMethod::double_description,
                              ConversionMethod::reverse_search}) {
     ConversionOptions options;
     options.max_rays = 10;
     options.method = m;
     try {
-      to_face_form(cyclic, options);
+      to_face_form(c16, options);
       ADD_FAILURE() << "no LimitError at max_rays = 10";
     } catch (const LimitError& e) {
       EXPECT_NE(std::string(e.what()).find("max-rays"), std::string::npos) << e.what();
@@ -124,13 +115,7 @@ TEST(Limits, EveryApiLimitThrowsLimitError) {
   set_time_limit(0.05);
   try {
     ConversionOptions options;
-    SpanForm big{9, {}, {}};
-    for (long t = 1; t <= 40; ++t) {
-      Vector v{1};
-      Integer p = 1;
-      for (int k = 1; k <= 8; ++k) v.push_back(p *= t);
-      big.rays.push_back(v);
-    }
+    const SpanForm big = cyclic(40, 8);
     to_face_form(big, options);
     ADD_FAILURE() << "C(40, 8) converted within 0.05 s";
   } catch (const LimitError& e) {
@@ -140,13 +125,7 @@ TEST(Limits, EveryApiLimitThrowsLimitError) {
 }
 
 TEST(Interrupt, RequestStopEndsAConversionWithInterrupted) {
-  SpanForm big{9, {}, {}};
-  for (long t = 1; t <= 40; ++t) {
-    Vector v{1};
-    Integer p = 1;
-    for (int k = 1; k <= 8; ++k) v.push_back(p *= t);
-    big.rays.push_back(v);
-  }
+  const SpanForm big = cyclic(40, 8);
   std::thread stopper([] {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     request_stop();

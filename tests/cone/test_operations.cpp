@@ -118,9 +118,34 @@ Cone in_other_form(const Cone& c, const PolarMembership& m) {
   return m.span ? Cone::from_face(c.face()) : Cone::from_span(c.span());
 }
 
+// How many test points fell inside and outside; both sides must get at least a twentieth.
+struct Sides {
+  int inside = 0, outside = 0;
+  void check_both_sides() const {
+    ::testing::Test::RecordProperty("inside", inside);
+    ::testing::Test::RecordProperty("outside", outside);
+    EXPECT_GT(20 * inside, inside + outside);
+    EXPECT_GT(20 * outside, inside + outside);
+  }
+};
+
+// `answer` (a computed polar) holds z exactly when z is in both A* and B*, decided on the
+// forms A and B were given in, at points near both sides of every boundary.
+void expect_intersection_of_polars(const Cone& answer, const PolarMembership& in_a,
+                                   const PolarMembership& in_b, std::mt19937_64& rng, std::size_t d,
+                                   int k, Sides& sides) {
+  const Matrix given = joined(in_a.vectors(), in_b.vectors());
+  const Matrix vectors = joined(answer.span().rays, answer.span().lines);
+  for (const Vector& z : test_points(rng, d, given, vectors)) {
+    const bool in_both = in_a(z) && in_b(z);
+    EXPECT_EQ(testing::satisfies(answer.face(), z), in_both) << "case " << k << " " << to_string(z);
+    (in_both ? sides.inside : sides.outside) += 1;
+  }
+}
+
 TEST(Identities, PolarOfIntersectionIsSumOfPolars) {
   std::mt19937_64 rng(11);
-  int inside = 0, outside = 0;
+  Sides sides;
   for (int k = 0; k < 200; ++k) {
     const std::size_t d = 2 + k % 6;
     const Cone a = random_cone(rng, d, k), b = random_cone(rng, d, k + 1);
@@ -141,19 +166,15 @@ TEST(Identities, PolarOfIntersectionIsSumOfPolars) {
       const std::optional<bool> in_sum = testing::certified_member(sum_of_polars, z);
       ASSERT_TRUE(in_sum.has_value()) << "case " << k;
       EXPECT_EQ(testing::satisfies(lhs.face(), z), *in_sum) << "case " << k << " " << to_string(z);
-      (*in_sum ? inside : outside) += 1;
+      (*in_sum ? sides.inside : sides.outside) += 1;
     }
   }
-  // the points fell on both sides, each on at least a twentieth of them
-  RecordProperty("inside", inside);
-  RecordProperty("outside", outside);
-  EXPECT_GT(20 * inside, inside + outside);
-  EXPECT_GT(20 * outside, inside + outside);
+  sides.check_both_sides();
 }
 
 TEST(Identities, PolarOfSumIsIntersectionOfPolars) {
   std::mt19937_64 rng(12);
-  int inside = 0, outside = 0;
+  Sides sides;
   for (int k = 0; k < 200; ++k) {
     const std::size_t d = 2 + k % 6;
     const Cone a = random_cone(rng, d, k), b = random_cone(rng, d, k + 2);
@@ -163,44 +184,24 @@ TEST(Identities, PolarOfSumIsIntersectionOfPolars) {
     expect_same(lhs, intersection(in_other_form(a, in_a).polar(), in_other_form(b, in_b).polar()),
                 k);
     // element-wise: z in A* n B* iff in A* and in B*, each decided on its given form
-    const Matrix given = joined(in_a.vectors(), in_b.vectors());
-    const Matrix answer = joined(lhs.span().rays, lhs.span().lines);
-    for (const Vector& z : test_points(rng, d, given, answer)) {
-      const bool in_both = in_a(z) && in_b(z);
-      EXPECT_EQ(testing::satisfies(lhs.face(), z), in_both) << "case " << k << " " << to_string(z);
-      (in_both ? inside : outside) += 1;
-    }
+    expect_intersection_of_polars(lhs, in_a, in_b, rng, d, k, sides);
   }
-  RecordProperty("inside", inside);
-  RecordProperty("outside", outside);
-  EXPECT_GT(20 * inside, inside + outside);
-  EXPECT_GT(20 * outside, inside + outside);
+  sides.check_both_sides();
 }
 
 TEST(Identities, PolarOfUnionIsIntersectionOfPolars) {
   std::mt19937_64 rng(13);
-  int inside = 0, outside = 0;
+  Sides sides;
   for (int k = 0; k < 200; ++k) {
     const std::size_t d = 2 + k % 6;
     const Cone x = random_cone(rng, d, k), y = random_cone(rng, d, k + 3);
     const PolarMembership in_x(x), in_y(y);
     const ConeUnion u(d, {x, y});
-    const Cone polar_union = u.polar();  // eq. (30)
-    // a vector is in (X u Y)* iff it is in X* and in Y*: decided on the given forms, not
-    // through the convex hull that u.polar() converts
-    const Matrix given = joined(in_x.vectors(), in_y.vectors());
-    const Matrix answer = joined(polar_union.span().rays, polar_union.span().lines);
-    for (const Vector& z : test_points(rng, d, given, answer)) {
-      const bool in_both = in_x(z) && in_y(z);
-      EXPECT_EQ(testing::satisfies(polar_union.face(), z), in_both)
-          << "case " << k << " " << to_string(z);
-      (in_both ? inside : outside) += 1;
-    }
+    // eq. (30): a vector is in (X u Y)* iff it is in X* and in Y*, decided on the given
+    // forms, not through the convex hull that u.polar() converts
+    expect_intersection_of_polars(u.polar(), in_x, in_y, rng, d, k, sides);
   }
-  RecordProperty("inside", inside);
-  RecordProperty("outside", outside);
-  EXPECT_GT(20 * inside, inside + outside);
-  EXPECT_GT(20 * outside, inside + outside);
+  sides.check_both_sides();
 }
 
 TEST(Operations, DimensionLinealityPointedInterior) {

@@ -26,6 +26,7 @@
 #include "polycone/io/report.hpp"
 #include "polycone/io/scene_json.hpp"
 #include "polycone/time_limit.hpp"
+#include "support/families.hpp"
 #include "support/random_cones.hpp"
 
 namespace polycone {
@@ -124,13 +125,7 @@ TEST(Threads, AFilledConeIsSharedReadOnly) {
 
 TEST(Threads, SplitConversionsRunFromSeveralThreads) {
   // the cyclic polytope C(12, 5): its facets to vertices splits its adjacency tests
-  SpanForm cyclic{6, {}, {}};
-  for (long t = 1; t <= 12; ++t) {
-    Vector v{1};
-    Integer p = 1;
-    for (int k = 1; k <= 5; ++k) v.push_back(p *= t);
-    cyclic.rays.push_back(v);
-  }
+  const SpanForm cyclic = families::homogenized_span(families::cyclic_v(12, 5));
   const FaceForm facets = to_face_form(cyclic);
   const SpanForm serial = to_span_form(facets);
   ASSERT_EQ(serial.rays.size(), 12u);
