@@ -31,7 +31,7 @@ void request_stop(int signal = 0) noexcept;
 /// Whether request_stop() was called (and not cleared since), and with which signal.
 bool stop_requested() noexcept;
 int stop_signal() noexcept;
-/// Forgets a request_stop() (the time limit, if any, stands again).
+/// Forgets a request_stop(). A time limit set before it starts again from now.
 void clear_stop_request() noexcept;
 
 }  // namespace polycone
