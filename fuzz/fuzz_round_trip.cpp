@@ -34,12 +34,6 @@ class Bytes {
   std::size_t pos_ = 0;
 };
 
-Integer dot(const Vector& a, const Vector& b) {
-  Integer s = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
-  return s;
-}
-
 std::string show(const Matrix& m) {
   std::string s;
   for (const Vector& v : m) {

@@ -63,9 +63,7 @@ void compare_answers(const Scene& scene) {
       }
       for (std::size_t j : used) {
         const Vector d = contact_vector(scene.space, c.point, c.normals.at(j));
-        Integer dot = 0;
-        for (std::size_t i = 0; i < d.size(); ++i) dot += d[i] * fc.escape[i];
-        fuzz::check(dot <= 0, "the escape motion keeps every contact of its choice");
+        fuzz::check(dot(d, fc.escape) <= 0, "the escape motion keeps every contact of its choice");
       }
     }
   }
