@@ -90,11 +90,9 @@ Command add_analyze_command(CLI::App& parent) {
       ->option_text("OUT");
   app->add_option("--svg", args->svg, "Also draw the scene and its analysis (planar scenes) to OUT")
       ->option_text("OUT");
-  app->add_option("--max-pieces", args->max_pieces,
-                  "Largest number of partial pieces examined for the union of cones; past "
-                  "it, stop with exit code 3")
-      ->capture_default_str()
-      ->check(CLI::Range(std::size_t(1), std::size_t(1) << 40));
+  add_max_pieces_option(app, args->max_pieces,
+                        "Largest number of partial pieces examined for the union of cones; past "
+                        "it, stop with exit code 3");
   return {app, [args] { return run_analyze(*args); }};
 }
 

@@ -2,8 +2,10 @@
 // The CLI's subcommands. Each lives in its own file and registers itself on the top-level
 // app; main() runs the one that was parsed and maps its exceptions to exit codes.
 #include <CLI/CLI.hpp>
+#include <cstddef>
 #include <functional>
 #include <stdexcept>
+#include <string>
 
 namespace polycone::cli {
 
@@ -19,6 +21,10 @@ class OutputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// `--max-pieces N` (FORMATS.md 6), with the same default display and bounds on every
+/// command that has it (analyze, modes, cwc); defined in cone_io.cpp.
+void add_max_pieces_option(CLI::App* app, std::size_t& value, const std::string& description);
 
 /// `polycone convert FILE [--float] [-o OUT] [--max-rays N] [--benchmark]`.
 Command add_convert_command(CLI::App& parent);

@@ -270,4 +270,10 @@ void write_output(const std::string& path, const std::string& text) {
   if (!out) throw OutputError(path + ": cannot write");
 }
 
+void add_max_pieces_option(CLI::App* app, std::size_t& value, const std::string& description) {
+  app->add_option("--max-pieces", value, description)
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t(1), std::size_t(1) << 40));
+}
+
 }  // namespace polycone::cli

@@ -58,11 +58,9 @@ Command add_cwc_command(CLI::App& parent) {
       "--circumscribed", args->circumscribed,
       "Spatial friction: circumscribed pyramids (every face tangent to or outside the "
       "Coulomb cone: a cone that holds the true CWC) instead of inscribed ones (inside it)");
-  app->add_option("--max-pieces", args->max_pieces,
-                  "Largest number of nodes of the tree over the \"any\" contacts' choices; "
-                  "past it, stop with exit code 3")
-      ->capture_default_str()
-      ->check(CLI::Range(std::size_t(1), std::size_t(1) << 40));
+  add_max_pieces_option(app, args->max_pieces,
+                        "Largest number of nodes of the tree over the \"any\" contacts' choices; "
+                        "past it, stop with exit code 3");
   app->add_option("--max-rays", args->max_rays,
                   "Largest number of rays held at any step of the conversion to face form; "
                   "past it, stop with exit code 3")

@@ -65,11 +65,9 @@ Command add_modes_command(CLI::App& parent) {
                   "with exit code 3")
       ->capture_default_str()
       ->check(CLI::Range(std::size_t(1), std::size_t(1) << 40));
-  app->add_option("--max-pieces", args->max_pieces,
-                  "Largest number of partial pieces examined for the \"any\" contacts; past "
-                  "it, stop with exit code 3")
-      ->capture_default_str()
-      ->check(CLI::Range(std::size_t(1), std::size_t(1) << 40));
+  add_max_pieces_option(app, args->max_pieces,
+                        "Largest number of partial pieces examined for the \"any\" contacts; past "
+                        "it, stop with exit code 3");
   return {app, [args] { return run_modes(*args); }};
 }
 
