@@ -1,16 +1,10 @@
-// Fuzz target: the mesh readers (io/mesh_stl, io/mesh_text, io/mesh_obj through
-// tinyobjloader) and the polyhedron built from a mesh (geometry/polyhedron). The first byte
-// picks the format (STL, OFF or OBJ); the rest is the file. Any bytes either give a mesh or
-// throw InputError naming the file, never crash. A mesh read is snapped to its default
-// grid, as a scene does; its faces must then index its vertices, and a closed one becomes a
-// polyhedron or is refused with a message.
-#include <unistd.h>
-
+// Fuzz target: the mesh readers (io/mesh_stl, io/mesh_text, io/mesh_obj) and the polyhedron
+// built from a mesh (geometry/polyhedron). The first byte picks the format (STL, OFF or OBJ); the
+// rest is the file. Any bytes either give a mesh or throw InputError naming the file, never crash.
+// A mesh read is snapped to its default grid, as a scene does; its faces must then index its
+// vertices, and a closed one becomes a polyhedron or is refused with a message.
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <string>
 
@@ -24,12 +18,6 @@ using namespace polycone;
 
 namespace {
 
-// tinyobjloader reads from a path: a per-process file in /tmp (or $TMPDIR)
-std::string obj_path() {
-  const char* dir = std::getenv("TMPDIR");
-  return std::string(dir ? dir : "/tmp") + "/polycone_fuzz_" + std::to_string(getpid()) + ".obj";
-}
-
 MeshData read(int format, const std::string& body, const std::string& shown) {
   switch (format) {
     case 0: {
@@ -41,14 +29,8 @@ MeshData read(int format, const std::string& body, const std::string& shown) {
       return detail::read_off(in, shown);
     }
     default: {
-      const std::string path = obj_path();
-      {
-        std::ofstream out(path, std::ios::binary);
-        out << body;
-      }
-      MeshData m = detail::read_obj(path, shown);
-      std::remove(path.c_str());
-      return m;
+      std::istringstream in(body);
+      return detail::read_obj(in, shown);
     }
   }
 }

@@ -23,7 +23,6 @@ packages=(
   python3-dev pybind11-dev          # the Python module (POLYCONE_BUILD_PYTHON)
   python3-numpy python3-pytest      # its numpy inputs and its tests
   librsvg2-bin                      # rsvg-convert: tests render the SVG pictures to PNG
-  libtinyobjloader-dev              # OBJ mesh files (scene geometry); STL and OFF are our own readers
   libopenmpi-dev openmpi-bin        # synthesis over MPI ranks (optional at build time: POLYCONE_MPI)
 )
 for arg in "$@"; do

@@ -2,6 +2,7 @@ add_library(polycone
   errors.cpp
   time_limit.cpp
   numeric/integer.cpp
+  numeric/sqrt.cpp
   linalg/elimination.cpp
   lp/simplex.cpp
   lp/float_simplex.cpp
@@ -89,8 +90,5 @@ target_link_libraries(polycone PUBLIC Threads::Threads)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 target_link_libraries(polycone PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 set_target_properties(polycone PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# OBJ meshes (io/mesh_obj.cpp): tinyobjloader, Debian libtinyobjloader-dev, its double
-# precision build (TINYOBJLOADER_USE_DOUBLE comes with the target). STL and OFF are read by
-# our own small readers. polyconeConfig.cmake finds it again for consumers of the static library.
-find_package(tinyobjloader CONFIG REQUIRED)
-target_link_libraries(polycone PRIVATE tinyobjloader::tinyobjloader_double)
+# Mesh files (io/mesh_*.cpp): OBJ, STL and OFF are read by our own small exact readers (OBJ
+# was read by tinyobjloader until its 8-bit face sizes corrupted faces of 256 vertices).

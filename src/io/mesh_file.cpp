@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +10,7 @@
 
 #include "mesh_readers.hpp"
 #include "polycone/errors.hpp"
+#include "polycone/numeric/sqrt.hpp"
 
 namespace polycone {
 
@@ -28,7 +28,7 @@ MeshData read_mesh_file(const std::string& path, const std::string& shown) {
                  [](unsigned char c) { return std::tolower(c); });
   MeshData mesh;
   if (ext == ".obj")
-    mesh = detail::read_obj(path, shown);
+    mesh = detail::read_obj(in, shown);
   else if (ext == ".stl")
     mesh = detail::read_stl(in, shown);
   else if (ext == ".off")
@@ -48,16 +48,16 @@ Rational snap_step(const Rational& tolerance) {
 
 Rational default_mesh_tolerance(const MeshData& mesh) {
   if (mesh.vertices.empty()) return Rational(1, 1000000000);
-  double d2 = 0;
+  // Exact: the squared diagonal of 1e200-sized coordinates overflows a double, and that of
+  // 1e-200-sized ones is 0 in doubles (a tolerance of 1e-9 then, far larger than the part).
+  Rational d2 = 0;
   for (std::size_t i = 0; i < 3; ++i) {
     Rational lo = mesh.vertices[0][i], hi = lo;
     for (const auto& v : mesh.vertices) lo = std::min(lo, v[i]), hi = std::max(hi, v[i]);
-    const double w = Rational(hi - lo).get_d();
-    d2 += w * w;
+    d2 += (hi - lo) * (hi - lo);
   }
-  const double diagonal = std::sqrt(d2);
-  Rational t = rational_from_double(diagonal > 0 ? diagonal : 1.0);
-  return t / 1000000000;
+  if (d2 == 0) d2 = 1;
+  return approximate_sqrt(d2) / 1000000000;
 }
 
 namespace {

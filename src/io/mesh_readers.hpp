@@ -7,7 +7,7 @@
 
 namespace polycone::detail {
 
-MeshData read_obj(const std::string& path, const std::string& shown);
+MeshData read_obj(std::istream& in, const std::string& shown);
 MeshData read_stl(std::istream& in, const std::string& shown);
 MeshData read_off(std::istream& in, const std::string& shown);
 

@@ -89,7 +89,7 @@ MeshData read_off(std::istream& in, const std::string& shown) {
           shown, line,
           "the file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
     const std::size_t k = count(w[0], shown, line, "a face's vertex count");
-    if (w.size() < k + 1)
+    if (k > w.size() - 1)  // (not k + 1 > w.size(): a count of 2^64 - 1 would wrap)
       throw ParseError(
           shown, line,
           "face " + std::to_string(f) + ": expected " + std::to_string(k) + " vertex indices");

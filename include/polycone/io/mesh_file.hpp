@@ -1,13 +1,12 @@
 #pragma once
-// Mesh files for spatial shapes: Wavefront OBJ (read with tinyobjloader), STL (ASCII and
-// binary) and OFF (our own small readers).
+// Mesh files for spatial shapes: Wavefront OBJ (its polygons: `v` and `f`), STL (ASCII and
+// binary) and OFF, each by our own small reader.
 //
-// Numbers become exact rationals. OFF and ASCII STL are read from their text exactly
-// ("0.1" is 1/10). OBJ is parsed by tinyobjloader into doubles and binary STL holds
-// floats: each value is taken as the shortest decimal that rounds back to the same double
-// (float), which is the file's text for any OBJ number of up to 15 significant digits, and
-// the decimal a CAD program meant for a float. The coordinates are then snapped to a grid
-// (snap_to_grid) and equal points welded into one vertex (STL repeats them per triangle).
+// Numbers become exact rationals. OBJ, OFF and ASCII STL are read from their text exactly
+// ("0.1" is 1/10). Binary STL holds floats: each is taken as the shortest decimal that
+// rounds back to the same float, the decimal a CAD program meant. The coordinates are then
+// snapped to a grid (snap_to_grid) and equal points welded into one vertex (STL repeats them
+// per triangle). A face may have any number of vertices.
 #include <cstddef>
 #include <string>
 #include <vector>
