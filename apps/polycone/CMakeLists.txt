@@ -15,6 +15,7 @@ add_executable(polycone_cli
   mpi_share.cpp
   benchmark.cpp
   cone_io.cpp
+  output_file.cpp
   cone_commands.cpp
   test_command.cpp
   resists_test.cpp

@@ -36,9 +36,6 @@ int run_analyze(const AnalyzeArgs& args) {
   if (!args.svg.empty()) outputs.push_back({"--svg", args.svg});
   check_outputs(outputs);
   const Scene scene = read_scene_input(args.file);
-  if (!args.svg.empty() && scene.space != Space::planar)
-    throw InputError(input_name(args.file) +
-                     ": --svg draws planar scenes only; this scene is spatial");
   AnalysisOptions options;
   options.max_pieces = args.max_pieces;
   options.friction_model = args.friction_model == "pyramid"
@@ -53,6 +50,11 @@ int run_analyze(const AnalyzeArgs& args) {
     write_report_text(report, scene, a, TextReportOptions{args.exact});
   write_output(args.output, report.str());
   if (!args.svg.empty()) {
+    // a picture that cannot be drawn never costs the report (FORMATS.md 6)
+    if (scene.space != Space::planar)
+      throw InputError(input_name(args.file) +
+                       ": --svg draws planar scenes only; this scene is spatial (the report is "
+                       "written, the picture is not)");
     std::ostringstream picture;
     write_scene_svg(picture, scene, a);
     write_output(args.svg, picture.str());

@@ -34,9 +34,6 @@ int run_assembly(const AssemblyArgs& args) {
   check_outputs(outputs);
   const assembly::Assembly a =
       args.file == "-" ? read_assembly(std::cin, kStdinName) : read_assembly_file(args.file);
-  if (!args.svg.empty() && a.space != Space::planar)
-    throw InputError(input_name(args.file) +
-                     ": --svg draws planar assemblies only; this one is spatial");
   assembly::AssemblyOptions options;
   options.ndbg.cells.max_cells = args.max_cells;
   options.ndbg.max_sweep_planes = args.max_sweep_planes;
@@ -58,6 +55,11 @@ int run_assembly(const AssemblyArgs& args) {
     write_assembly_text(report, a, plan);
   write_output(args.output, report.str());
   if (!args.svg.empty()) {
+    // a picture that cannot be drawn never costs the report (FORMATS.md 6)
+    if (a.space != Space::planar)
+      throw InputError(input_name(args.file) +
+                       ": --svg draws planar assemblies only; this one is spatial (the report "
+                       "is written, the picture is not)");
     std::ostringstream picture;
     write_assembly_svg(picture, a, plan);
     write_output(args.svg, picture.str());

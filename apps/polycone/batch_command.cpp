@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -79,6 +80,37 @@ std::string with_line(std::size_t line, const std::string& object) {
 
 using nlohmann::ordered_json;
 
+// Refuses a key that the question does not read (a misspelled "bset" would otherwise be
+// answered with the default), suggesting the closest one.
+void check_question_keys(const ordered_json& q, const std::string& kind, const char* doc_key,
+                         const std::string& where) {
+  std::vector<std::string> allowed = {"question", doc_key};
+  if (kind == "resists") allowed.emplace_back("wrench");
+  if (kind == "grasp") allowed.insert(allowed.end(), {"fingers", "best", "all"});
+  if (kind == "fixture") allowed.insert(allowed.end(), {"lattice", "locator_radius"});
+  for (const auto& item : q.items())
+    if (std::find(allowed.begin(), allowed.end(), item.key()) == allowed.end())
+      throw InputError(where + ": " + item.key() + ": " + unknown_key_message(item.key(), allowed) +
+                       " (the question '" + kind + "' reads " +
+                       [&] {
+                         std::string keys;
+                         for (const std::string& a : allowed)
+                           keys += (keys.empty() ? "\"" : ", \"") + a + "\"";
+                         return keys;
+                       }() +
+                       ")");
+}
+
+// An integer key in [1, most], as the CLI's option of the same name checks it.
+std::size_t count(const ordered_json& q, const char* key, std::size_t most,
+                  const std::string& where) {
+  const ordered_json& v = q[key];
+  if (!v.is_number_unsigned() || v.get<std::uint64_t>() < 1 || v.get<std::uint64_t>() > most)
+    throw InputError(where + ": " + key + ": expected an integer from 1 to " +
+                     std::to_string(most) + ", got " + v.dump());
+  return v.get<std::size_t>();
+}
+
 std::string answer(const std::string& text, const std::string& where, const AnalysisOptions& o) {
   const ordered_json q = ordered_json::parse(text, nullptr, false);
   if (q.is_discarded() || !q.is_object())
@@ -99,6 +131,7 @@ std::string answer(const std::string& text, const std::string& where, const Anal
                      "': expected analyze, form_closure, force_closure, quality, resists, "
                      "grasp, fixture or assembly");
   const char* doc_key = kind == "assembly" ? "assembly" : "scene";
+  check_question_keys(q, kind, doc_key, where);
   if (!q.contains(doc_key) || !q[doc_key].is_object())
     throw InputError(where + ": the question '" + kind + "' needs \"" + doc_key + "\": {...}");
   const std::string doc = *json_member_text(text, doc_key);  // its numbers' exact spelling
@@ -114,14 +147,16 @@ std::string answer(const std::string& text, const std::string& where, const Anal
   if (kind == "grasp") {
     const SynthesisScene s = parse_synthesis_scene(doc, doc_where);
     synthesis::GraspOptions g;
-    if (!q.contains("fingers") || !q["fingers"].is_number_unsigned())
+    // the CLI's --fingers, --best and --all, with the same ranges
+    if (!q.contains("fingers"))
       throw InputError(where + ": fingers: the question 'grasp' needs \"fingers\": K");
-    g.fingers = q["fingers"].get<std::size_t>();
-    const bool all = q.contains("all") && q["all"].is_boolean() && q["all"].get<bool>();
-    g.best = all ? 0
-                 : (q.contains("best") && q["best"].is_number_unsigned()
-                        ? std::max<std::size_t>(1, q["best"].get<std::size_t>())
-                        : 1);
+    g.fingers = count(q, "fingers", 64, where);
+    if (q.contains("all") && !q["all"].is_boolean())
+      throw InputError(where + ": all: expected true or false, got " + q["all"].dump());
+    const bool all = q.contains("all") && q["all"].get<bool>();
+    if (all && q.contains("best"))
+      throw InputError(where + ": best: \"best\" and \"all\": true exclude each other");
+    g.best = all ? 0 : q.contains("best") ? count(q, "best", std::size_t(1) << 30, where) : 1;
     g.threads = 1;  // the lines are the parallel work
     g.analysis = o;
     write_grasps_json(out, s, synthesis::synthesize_grasps(s.base, s.candidates, g));

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "output_file.hpp"  // OutputError, write_output
 #include "polycone/analysis/displacements.hpp"
 #include "polycone/analysis/resists.hpp"
 
@@ -19,12 +20,6 @@ struct Command {
   /// Runs the subcommand once its options are parsed; returns the exit code. Throws the
   /// library's errors, which main() maps to exit codes.
   std::function<int()> run;
-};
-
-/// An output file that cannot be opened or written (exit code 2: the user can fix the path).
-class OutputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
 };
 
 /// `--max-pieces N` (FORMATS.md 6), with the same default display and bounds on every

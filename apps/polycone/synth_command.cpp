@@ -42,8 +42,6 @@ int run_grasp(const GraspArgs& args) {
   check_outputs(outputs);
   const SynthesisScene s = args.file == "-" ? read_synthesis_scene(std::cin, kStdinName)
                                             : read_synthesis_scene_file(args.file);
-  if (!args.svg.empty() && s.base.space != Space::planar)
-    throw InputError(input_name(args.file) + ": --svg draws planar grasps only; this is spatial");
   synthesis::GraspOptions o;
   o.fingers = args.fingers;
   o.best = args.all ? 0 : (args.best ? args.best : 1);
@@ -64,8 +62,14 @@ int run_grasp(const GraspArgs& args) {
     write_grasps_text(report, s, g);
   write_output(args.output, report.str());
   if (!args.svg.empty()) {
+    // a picture that cannot be drawn never costs the report (FORMATS.md 6)
+    if (s.base.space != Space::planar)
+      throw InputError(input_name(args.file) +
+                       ": --svg draws planar grasps only; this is spatial (the report is "
+                       "written, the picture is not)");
     if (g.grasps.empty())
-      throw InputError(input_name(args.file) + ": --svg: no grasp closes, nothing to draw");
+      throw InputError(input_name(args.file) +
+                       ": --svg: no grasp closes, nothing to draw (the report is written)");
     Scene best = synthesis::grasp_scene(s.base, s.candidates, g.grasps[0].candidates);
     if (best.name.empty()) best.name = "the best grasp";
     std::ostringstream picture;

@@ -12,6 +12,7 @@
 #include "choice_walk.hpp"
 #include "mode_region.hpp"
 #include "polycone/errors.hpp"
+#include "polycone/linalg/elimination.hpp"
 #include "polycone/time_limit.hpp"
 
 namespace polycone {
@@ -204,6 +205,28 @@ ModeKey key_of(const ContactMode& m) {
   return {m.contacting, m.tight_normals, std::move(slidings)};
 }
 
+// The same cell is found in the pieces of each normal of an "any" contact that vanishes on
+// the whole cell (planar: opposite or parallel normals; spatial: also the point sliding
+// along the edge of two faces), each time with that normal's tangents. So that it is one
+// mode, a sliding contact names the first such normal, and its signs are read from that
+// normal's tangents at the witness: they are constant on the cell, since the point's
+// velocity, orthogonal to every such normal, has a fixed direction on it.
+void canonical_tangent(const Scene& scene, const Matrix& equalities, std::size_t rank_of_cell,
+                       const Vector& witness, ContactSliding& s) {
+  const Contact& c = scene.contacts[s.contact];
+  if (c.combine != Combine::any) return;
+  for (std::size_t j = 0; j < s.normal; ++j) {
+    Matrix grown = equalities;
+    grown.push_back(contact_vector(scene.space, c.point, c.normals[j]));
+    if (rank(std::move(grown), witness.size()) != rank_of_cell) continue;
+    s.normal = j;
+    s.signs.clear();
+    for (const Vector& t : tangential_rows(scene.space, c, j))
+      s.signs.push_back(sgn(dot(t, witness)));
+    return;
+  }
+}
+
 // Splits a realization into its sticking/sliding cells.
 std::vector<ContactMode> cells_of(const Scene& scene, const Realization& real,
                                   std::size_t max_cells) {
@@ -220,6 +243,11 @@ std::vector<ContactMode> cells_of(const Scene& scene, const Realization& real,
   for (detail::SignCell& cell : detail::sign_cells(real.region, real.mode.twist, rows, max_cells)) {
     ContactMode m = real.mode;
     m.twist = std::move(cell.witness);
+    // the cell's equalities: its region's, and the tangential rows it is zero on
+    Matrix equalities = real.region.zero;
+    for (std::size_t j = 0; j < rows.size(); ++j)
+      if (cell.signs[j] == 0) equalities.push_back(rows[j]);
+    const std::size_t rank_of_cell = rank(equalities, real.region.dof);
     for (std::size_t a = 0; a < m.contacting.size(); ++a) {
       ContactSliding s;
       s.contact = m.contacting[a];
@@ -227,6 +255,7 @@ std::vector<ContactMode> cells_of(const Scene& scene, const Realization& real,
                      cell.signs.begin() + static_cast<std::ptrdiff_t>(first_row[a + 1]));
       // a sticking contact's point does not move: no normal to name
       s.normal = s.sticking() ? 0 : real.tangent_normal[a];
+      if (!s.sticking()) canonical_tangent(scene, equalities, rank_of_cell, m.twist, s);
       m.sliding.push_back(std::move(s));
     }
     out.push_back(std::move(m));

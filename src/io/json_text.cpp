@@ -1,5 +1,6 @@
 #include "polycone/io/json_text.hpp"
 
+#include <algorithm>
 #include <ostream>
 #include <stdexcept>
 
@@ -58,6 +59,35 @@ std::optional<std::string> json_member_text(const std::string& json_text, const 
     return out;
   }
   return std::nullopt;
+}
+
+namespace {
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+}  // namespace
+
+std::string unknown_key_message(const std::string& key, const std::vector<std::string>& allowed) {
+  std::string best;
+  std::size_t best_d = 3;  // suggest only close matches
+  for (const auto& a : allowed) {
+    const std::size_t d = edit_distance(key, a);
+    if (d < best_d) {
+      best_d = d;
+      best = a;
+    }
+  }
+  return "unknown key '" + key + "'" + (best.empty() ? "" : "; did you mean '" + best + "'?");
 }
 
 }  // namespace polycone

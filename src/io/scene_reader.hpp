@@ -10,6 +10,7 @@
 #include "json_value.hpp"
 #include "polycone/contact/scene.hpp"
 #include "polycone/errors.hpp"
+#include "polycone/io/json_text.hpp"
 #include "polycone/numeric/integer.hpp"
 
 namespace polycone::detail {
@@ -84,17 +85,7 @@ class Reader {
                   const std::string& path) const {
     for (const auto& [key, value] : obj.members) {
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-      std::string best;
-      std::size_t best_d = 3;  // suggest only close matches
-      for (const auto& a : allowed) {
-        const std::size_t d = distance(key, a);
-        if (d < best_d) {
-          best_d = d;
-          best = a;
-        }
-      }
-      fail(path.empty() ? key : path + "." + key,
-           "unknown key '" + key + "'" + (best.empty() ? "" : "; did you mean '" + best + "'?"));
+      fail(path.empty() ? key : path + "." + key, unknown_key_message(key, allowed));
     }
   }
 
@@ -131,18 +122,6 @@ class Reader {
   }
 
  private:
-  static std::size_t distance(const std::string& a, const std::string& b) {
-    std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-      cur[0] = i;
-      for (std::size_t j = 1; j <= b.size(); ++j)
-        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
-      std::swap(prev, cur);
-    }
-    return prev[b.size()];
-  }
-
   std::string source_;
 };
 

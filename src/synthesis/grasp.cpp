@@ -105,6 +105,17 @@ struct Walk {
     keep(sh, Grasp{subset, epsilon_quality(s, q)});
   }
 
+  // Adds one work item's counts and grasps to a worker's.
+  void absorb(Share& into, Share&& item) const {
+    GraspSynthesis& r = into.result;
+    r.decided += item.result.decided;
+    r.pruned_by_count += item.result.pruned_by_count;
+    r.pruned_by_forces += item.result.pruned_by_forces;
+    r.pruned_by_bound += item.result.pruned_by_bound;
+    r.closed += item.result.closed;
+    for (Grasp& g : item.kept) keep(into, std::move(g));
+  }
+
   // The number of K-subsets below a node with `chosen` picked and candidates from `next` on.
   std::uint64_t below(std::size_t chosen, std::size_t next) const {
     const std::size_t left = cand.points.size() - next, need = options.fingers - chosen;
@@ -224,11 +235,16 @@ GraspSynthesis synthesize_grasps(const Scene& base, const Candidates& c,
   std::atomic<std::size_t> next_item{0};
   std::mutex error_lock;
   std::exception_ptr error;
+  // Each work item is walked with a share of its own, so that its quality bound is built
+  // from its own grasps only: what it prunes, and so every count of the report, is the same
+  // whichever thread or rank walks it, and after it whichever items (FORMATS.md 11).
   const auto work = [&](std::size_t t) {
     try {
       for (std::size_t k = next_item++; k < firsts.size(); k = next_item++) {
+        Walk::Share item;
         std::vector<std::size_t> subset{firsts[k]};
-        walk.dfs(shares[t], subset, firsts[k] + 1);
+        walk.dfs(item, subset, firsts[k] + 1);
+        walk.absorb(shares[t], std::move(item));
       }
     } catch (...) {
       const std::lock_guard<std::mutex> lock(error_lock);

@@ -97,11 +97,23 @@ TEST(CliAssembly, SvgHasAFramePerStepAndStdinWorks) {
       run_cli({"assembly", "-", "--json"}, kData / "good", "", kExamples / "stack.json");
   ASSERT_EQ(in.code, 0) << in.err;
   EXPECT_TRUE(nlohmann::json::parse(in.out).at("disassemblable").get<bool>());
-  // A spatial assembly has no picture.
-  const CliRun spatial = run_cli({"assembly", (kExamples / "tower.json").string(), "--svg",
-                                  (fs::temp_directory_path() / "polycone_no.svg").string()});
-  expect_one_line_error(spatial, 2);
-  EXPECT_NE(spatial.err.find("planar"), std::string::npos);
+  // A spatial assembly has no picture, but the picture never costs the report: it is
+  // printed whole (the same as without --svg), then the picture is refused with exit 2.
+  const fs::path no_svg = fs::temp_directory_path() / "polycone_no.svg";
+  for (const bool json : {true, false}) {
+    std::vector<std::string> args = {"assembly", (kExamples / "tower.json").string()};
+    if (json) args.emplace_back("--json");
+    const CliRun plain = run_cli(args);
+    args.insert(args.end(), {"--svg", no_svg.string()});
+    const CliRun spatial = run_cli(args);
+    EXPECT_EQ(spatial.code, 2) << spatial.err;
+    EXPECT_EQ(plain.code, 0) << plain.err;
+    EXPECT_FALSE(plain.out.empty());
+    EXPECT_EQ(spatial.out, plain.out);
+    EXPECT_NE(spatial.err.find("planar"), std::string::npos) << spatial.err;
+    EXPECT_NE(spatial.err.find("the report is written"), std::string::npos) << spatial.err;
+    EXPECT_FALSE(fs::exists(no_svg));
+  }
 }
 
 TEST(CliAssembly, BadFilesNameTheirFault) {

@@ -54,9 +54,16 @@ TEST(CliSynth, ExamplesAreSortedAndThreadsAgree) {
         EXPECT_EQ(g.at("points")[c], j.at("candidates")[g.at("candidates")[c].get<std::size_t>()]);
       EXPECT_GT(g.at("quality").get<double>(), 0);
     }
-    // --best 2 gives the first two of --all.
-    const auto best = nlohmann::json::parse(
-        run_cli({"synth", "grasp", path, "-k", k, "--best", "2", "--json"}).out);
+    // --best 2 gives the first two of --all, and the same report, counts included, for
+    // any number of threads (the quality bound prunes each first index on its own).
+    const CliRun best_one =
+        run_cli({"synth", "grasp", path, "-k", k, "--best", "2", "--json", "--threads", "1"});
+    for (const char* threads : {"2", "3", "0"}) {
+      const CliRun other =
+          run_cli({"synth", "grasp", path, "-k", k, "--best", "2", "--json", "--threads", threads});
+      EXPECT_EQ(best_one.out, other.out) << "--threads " << threads;
+    }
+    const auto best = nlohmann::json::parse(best_one.out);
     for (std::size_t i = 0; i < best.at("grasps").size(); ++i)
       EXPECT_EQ(best["grasps"][i]["candidates"], grasps[i]["candidates"]);
   }
@@ -262,6 +269,82 @@ TEST(CliSynth, BatchLinesAreTheSingleCommandsReports) {
   EXPECT_NE(bad.at("error").get<std::string>().find(":5: "), std::string::npos);
   EXPECT_EQ(nlohmann::json::parse(lines[4]).at("line"), 6);
   expect_one_line_error(run_cli({"batch", "/nonexistent/questions.jsonl"}), 2);
+}
+
+// --svg on what has no picture (a spatial scene, a grasp search that finds none) never costs
+// the report: it is printed as without --svg, then the picture is refused (exit 2).
+TEST(CliSynth, APictureThatCannotBeDrawnNeverCostsTheReport) {
+  const fs::path no_svg = fs::temp_directory_path() / "polycone_no_picture.svg";
+  const std::vector<std::vector<std::string>> commands = {
+      {"analyze", (kExamples / "modes" / "cube_on_plane.json").string()},
+      {"analyze", (kExamples / "modes" / "cube_on_plane.json").string(), "--json"},
+      {"synth", "grasp", (kExamples / "synthesis" / "box.json").string(), "-k", "7"},
+      {"synth", "grasp", (kExamples / "synthesis" / "hexagon.json").string(), "-k", "3"},
+  };
+  for (const auto& args : commands) {
+    SCOPED_TRACE(args[args.size() > 3 ? 2 : 1]);
+    const CliRun plain = run_cli(args);
+    ASSERT_EQ(plain.code, 0) << plain.err;
+    std::vector<std::string> with_svg = args;
+    with_svg.insert(with_svg.end(), {"--svg", no_svg.string()});
+    const CliRun refused = run_cli(with_svg);
+    EXPECT_EQ(refused.code, 2) << refused.err;
+    EXPECT_FALSE(plain.out.empty());
+    EXPECT_EQ(refused.out, plain.out);
+    EXPECT_NE(refused.err.find("the report is written"), std::string::npos) << refused.err;
+    EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+    EXPECT_FALSE(fs::exists(no_svg));
+  }
+}
+
+// A misspelled key is refused for its line (it was answered with the default), with the
+// closest key; keys the CLI's options exclude, or ranges it refuses, are refused the same.
+TEST(CliSynth, BatchRefusesUnknownAndConflictingKeys) {
+  const std::string h = one_line(slurp(kExamples / "synthesis" / "hexagon.json"));
+  const std::string plate = one_line(slurp(kExamples / "synthesis" / "fixture_l_plate.json"));
+  const std::string fig5 = one_line(slurp(kExamples / "scenes" / "fig5.json"));
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"{\"question\":\"grasp\",\"fingers\":4,\"bset\":3,\"scene\":" + h + "}",
+       "bset: unknown key 'bset'; did you mean 'best'?"},
+      {"{\"question\":\"grasp\",\"fingers\":4,\"alll\":true,\"scene\":" + h + "}",
+       "did you mean 'all'?"},
+      {"{\"question\":\"grasp\",\"fingers\":4,\"all\":true,\"best\":2,\"scene\":" + h + "}",
+       "exclude each other"},
+      {"{\"question\":\"grasp\",\"fingers\":4,\"all\":\"yes\",\"scene\":" + h + "}",
+       "all: expected true or false"},
+      {"{\"question\":\"grasp\",\"fingers\":4,\"best\":0,\"scene\":" + h + "}",
+       "best: expected an integer from 1"},
+      {"{\"question\":\"grasp\",\"fingers\":65,\"scene\":" + h + "}",
+       "fingers: expected an integer from 1 to 64"},
+      {"{\"question\":\"fixture\",\"lattice\":1,\"locator_raduis\":\"1/5\",\"scene\":" + plate +
+           "}",
+       "did you mean 'locator_radius'?"},
+      {"{\"question\":\"analyze\",\"scene\":" + fig5 + ",\"wrench\":[1,0,0]}",
+       "wrench: unknown key 'wrench'"},
+      {"{\"question\":\"quality\",\"secne\":" + fig5 + "}",
+       "secne: unknown key 'secne'; did you mean 'scene'?"},
+  };
+  const fs::path in = fs::temp_directory_path() / "polycone_test_batch_keys.jsonl";
+  {
+    std::ofstream out(in);
+    for (const auto& c : cases) out << c.first << "\n";
+    out << "{\"question\":\"grasp\",\"fingers\":4,\"best\":2,\"scene\":" << h << "}\n";
+  }
+  const CliRun run = run_cli({"batch", in.string(), "--threads", "1"});
+  fs::remove(in);
+  EXPECT_EQ(run.code, 2);
+  std::vector<std::string> lines;
+  std::istringstream split(run.out);
+  for (std::string l; std::getline(split, l);) lines.push_back(l);
+  ASSERT_EQ(lines.size(), cases.size() + 1);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const auto r = nlohmann::json::parse(lines[i]);
+    EXPECT_EQ(r.at("exit"), 2) << lines[i];
+    const std::string error = r.at("error").get<std::string>();
+    EXPECT_NE(error.find(":" + std::to_string(i + 1) + ": "), std::string::npos) << error;
+    EXPECT_NE(r.dump().find(cases[i].second), std::string::npos) << r.dump();
+  }
+  EXPECT_EQ(nlohmann::json::parse(lines.back()).at("grasps").size(), 2U);  // a good line
 }
 
 }  // namespace

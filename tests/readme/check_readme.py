@@ -2,7 +2,7 @@
 """Runs every `polycone ...` command of the README's ```sh blocks, as written, from a
 scratch folder that holds the repository's examples/ (so that relative paths work and
 outputs land in the scratch folder; `< FILE` feeds a file to the standard input). A command must exit 0, or 1 for `polycone test`
-(a "no"). Also checks that the report the README quotes for Fig. 5 is what polycone prints.
+(a "no"). Also checks that every output the README quotes is what polycone prints.
 
 usage: check_readme.py POLYCONE REPO_ROOT
 """
@@ -43,31 +43,41 @@ with tempfile.TemporaryDirectory() as scratch:
         elif not r.stdout and "-o" not in args and "--svg" not in args:
             failures.append(f"`{line}`: printed nothing")
 
-    # the quoted Fig. 5 report: each quoted line (but "...") appears in the real output
-    m = re.search(r"The first command prints.*?\n```\n(.*?)```", readme, re.S)
-    if not m:
-        failures.append("the README's quoted Fig. 5 report was not found")
-    else:
-        out = subprocess.run([polycone, "analyze", "examples/scenes/fig5.json"], cwd=scratch,
-                             capture_output=True, text=True).stdout.splitlines()
-        for quoted in m.group(1).splitlines():
+    # Every quoted output: a plain ``` block after an ```sh block is what the first polycone
+    # command of that block prints (the quick start's block: run-example.sh's command). Each
+    # quoted line but "..." must appear in the real output, in the quoted order.
+    blocks = list(re.finditer(r"```(\w*)\n(.*?)```", readme, re.S))
+    quoted_outputs = 0
+    for k, block in enumerate(blocks):
+        if block.group(1) != "":
+            continue
+        sh = next((b for b in reversed(blocks[:k]) if b.group(1) == "sh"), None)
+        if sh is None:
+            continue
+        lines = [l.split(" #")[0].strip() for l in sh.group(2).splitlines()]
+        cmds = [l for l in lines if l.startswith("polycone ")]
+        if cmds:
+            args = shlex.split(cmds[0])[1:]
+        elif any("run-example.sh" in l for l in lines):
+            args = ["analyze", "examples/scenes/fig5.json"]
+        else:
+            continue
+        quoted_outputs += 1
+        out = [o.rstrip() for o in subprocess.run([polycone] + args, cwd=scratch,
+                                                  capture_output=True, text=True,
+                                                  timeout=120).stdout.splitlines()]
+        at = 0
+        for quoted in block.group(2).splitlines():
             if quoted.strip() in ("", "..."):
                 continue
-            if quoted.rstrip() not in [o.rstrip() for o in out]:
-                failures.append(f"quoted line not in the report: {quoted!r}")
-
-    # the quoted `polycone modes` report, likewise
-    m = re.search(r"the first command prints\n\n```\n(.*?)```", readme, re.S)
-    if not m:
-        failures.append("the README's quoted modes report was not found")
-    else:
-        out = subprocess.run([polycone, "modes", "examples/modes/box_on_table.json", "--friction"],
-                             cwd=scratch, capture_output=True, text=True).stdout.splitlines()
-        for quoted in m.group(1).splitlines():
-            if quoted.strip() in ("", "..."):
-                continue
-            if quoted.rstrip() not in [o.rstrip() for o in out]:
-                failures.append(f"quoted modes line not in the report: {quoted!r}")
+            try:
+                at = out.index(quoted.rstrip(), at) + 1
+            except ValueError:
+                where = "not in" if quoted.rstrip() not in out else "out of order in"
+                failures.append(f"`polycone {' '.join(args)}`: quoted line {where} the output: "
+                                f"{quoted!r}")
+    if quoted_outputs < 6:
+        failures.append(f"only {quoted_outputs} quoted outputs found in the README")
 
 for f in failures:
     print("FAIL:", f)

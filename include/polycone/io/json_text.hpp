@@ -21,4 +21,9 @@ std::string pretty_json(const std::string& json_text);
 std::optional<std::string> json_member_text(const std::string& json_text, const std::string& key,
                                             std::vector<std::string>* items = nullptr);
 
+/// "unknown key 'bset'; did you mean 'best'?": the message for a key outside `allowed`,
+/// suggesting the allowed key closest to it (by edit distance, when it is at most 2 edits
+/// away). Every reader of polycone's JSON words it so.
+std::string unknown_key_message(const std::string& key, const std::vector<std::string>& allowed);
+
 }  // namespace polycone

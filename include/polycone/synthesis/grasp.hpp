@@ -18,8 +18,8 @@
 //   "any" contact pressing all its normals (a larger hull still), bounds them all: the branch
 //   is cut when that bound is below the N-th best (strictly, so ties sort as in --all).
 // Results are sorted by quality (exact: epsilon squared, a rational), best first, then by
-// indices; they are the same for any number of threads. With best N and several threads,
-// the counts of pruned branches depend on the order the threads meet the subsets.
+// indices. Each first index is walked on its own (its bound built from its own grasps), so
+// the results and every count are the same for any number of threads and shares.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
