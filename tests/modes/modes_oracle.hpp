@@ -146,14 +146,23 @@ inline std::set<std::vector<std::size_t>> brute_contacting_sets(const Scene& sce
   return out;
 }
 
-/// Planar single-normal scenes: every (contacting set, tangential signs) realized.
+/// A knife edge: an "any" contact with two opposite normals n and -n. Its gap rate is
+/// -|d . dq|: in contact where d . dq = 0, separated on either side.
+inline bool is_knife(const Contact& c) {
+  return c.combine == Combine::any && c.normals.size() == 2 &&
+         c.normals[0][0] == -c.normals[1][0] && c.normals[0][1] == -c.normals[1][1];
+}
+
+/// The planar sticking/sliding cells by brute force over subsets of contacts and the signs
+/// of their tangential velocities (along normal 0's tangent): each contact has one normal,
+/// or is a knife edge (is_knife).
 inline std::set<std::pair<std::vector<std::size_t>, std::vector<int>>> brute_planar_slidings(
     const Scene& scene) {
   const std::size_t m = scene.contacts.size();
   std::set<std::pair<std::vector<std::size_t>, std::vector<int>>> out;
   for (std::size_t mask = 0; mask < (std::size_t(1) << m); ++mask) {
     std::vector<std::size_t> set;
-    std::vector<RVec> zero, negative, tangent;
+    std::vector<RVec> zero, negative, tangent, knives;  // knives: separated knife edges' rows
     for (std::size_t i = 0; i < m; ++i) {
       const Contact& c = scene.contacts[i];
       const RVec row = linear_row(scene.space, c.point, c.normals[0]);
@@ -162,7 +171,7 @@ inline std::set<std::pair<std::vector<std::size_t>, std::vector<int>>> brute_pla
         zero.push_back(row);
         tangent.push_back(linear_row(scene.space, c.point, tangents(scene.space, c.normals[0])[0]));
       } else {
-        negative.push_back(row);
+        (is_knife(c) ? knives : negative).push_back(row);
       }
     }
     std::size_t cells = 1;
@@ -176,7 +185,14 @@ inline std::set<std::pair<std::vector<std::size_t>, std::vector<int>>> brute_pla
         signs.push_back(s);
         (s == 0 ? z : s > 0 ? pos : neg).push_back(tangent[a]);
       }
-      if (brute_point(3, z, neg, pos)) out.insert({set, signs});
+      bool found = false;
+      for (std::size_t sides = 0; sides < (std::size_t(1) << knives.size()) && !found; ++sides) {
+        std::vector<RVec> n2 = neg, p2 = pos;
+        for (std::size_t b = 0; b < knives.size(); ++b)
+          ((sides >> b) & 1 ? p2 : n2).push_back(knives[b]);
+        found = brute_point(3, z, n2, p2).has_value();
+      }
+      if (found) out.insert({set, signs});
     }
   }
   return out;

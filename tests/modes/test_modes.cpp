@@ -331,56 +331,8 @@ TEST(Modes, RandomPlanarSlidingAgreesWithBruteForce) {
 // -|d . dq|, so it is in contact exactly where d . dq = 0, and there it sticks or slides
 // left or right of n. Its two pieces (n chosen, -n chosen) meet on that whole hyperplane, so
 // every cell of it is found twice, once with each normal's tangent, which points the other
-// way: each must be reported once. The brute force reads every sliding with normal 0's
-// tangent, and a separating knife edge is either side of its hyperplane.
-std::set<std::pair<std::vector<std::size_t>, std::vector<int>>> brute_knife_slidings(
-    const Scene& scene) {
-  const std::size_t m = scene.contacts.size();
-  std::set<std::pair<std::vector<std::size_t>, std::vector<int>>> out;
-  for (std::size_t mask = 0; mask < (std::size_t(1) << m); ++mask) {
-    std::vector<std::size_t> set, knives;  // knives: separating knife edges
-    std::vector<RVec> zero, negative, tangent;
-    for (std::size_t i = 0; i < m; ++i) {
-      const Contact& c = scene.contacts[i];
-      const RVec row = testing::linear_row(scene.space, c.point, c.normals[0]);
-      if ((mask >> i) & 1) {
-        set.push_back(i);
-        zero.push_back(row);
-        tangent.push_back(testing::linear_row(scene.space, c.point,
-                                              testing::tangents(scene.space, c.normals[0])[0]));
-      } else if (c.combine == Combine::any) {
-        knives.push_back(i);
-      } else {
-        negative.push_back(row);
-      }
-    }
-    std::size_t cells = 1;
-    for (std::size_t i = 0; i < set.size(); ++i) cells *= 3;
-    for (std::size_t code = 0; code < cells; ++code) {
-      std::vector<int> signs;
-      std::vector<RVec> z = zero, neg = negative, pos;
-      std::size_t c = code;
-      for (std::size_t a = 0; a < set.size(); ++a, c /= 3) {
-        const int sg = static_cast<int>(c % 3) - 1;
-        signs.push_back(sg);
-        (sg == 0 ? z : sg > 0 ? pos : neg).push_back(tangent[a]);
-      }
-      bool found = false;
-      for (std::size_t sides = 0; sides < (std::size_t(1) << knives.size()) && !found; ++sides) {
-        std::vector<RVec> n2 = neg, p2 = pos;
-        for (std::size_t b = 0; b < knives.size(); ++b) {
-          const Contact& k = scene.contacts[knives[b]];
-          ((sides >> b) & 1 ? p2 : n2)
-              .push_back(testing::linear_row(scene.space, k.point, k.normals[0]));
-        }
-        found = testing::brute_point(3, z, n2, p2).has_value();
-      }
-      if (found) out.insert({set, signs});
-    }
-  }
-  return out;
-}
-
+// way: each must be reported once. The brute force (modes_oracle.hpp) reads every sliding
+// with normal 0's tangent.
 // Each mode's slidings read with normal 0's tangent, at its witness.
 std::pair<std::vector<std::size_t>, std::vector<int>> knife_signature(const Scene& s,
                                                                       const ContactMode& mode) {
@@ -410,7 +362,7 @@ TEST(Modes, KnifeEdgeCellsAreReportedOnce) {
   std::set<std::pair<std::vector<std::size_t>, std::vector<int>>> got;
   for (const auto& mode : alone.modes) got.insert(knife_signature(knife, mode));
   EXPECT_EQ(got.size(), alone.modes.size());
-  EXPECT_EQ(got, brute_knife_slidings(knife));
+  EXPECT_EQ(got, testing::brute_planar_slidings(knife));
 
   // random planar scenes where one or two contacts become knife edges
   std::mt19937_64 rng(2626);
@@ -426,7 +378,7 @@ TEST(Modes, KnifeEdgeCellsAreReportedOnce) {
     std::set<std::pair<std::vector<std::size_t>, std::vector<int>>> seen;
     for (const auto& mode : f.modes) seen.insert(knife_signature(s, mode));
     EXPECT_EQ(seen.size(), f.modes.size()) << "trial " << trial << ": a cell reported twice";
-    EXPECT_EQ(seen, brute_knife_slidings(s)) << "trial " << trial;
+    EXPECT_EQ(seen, testing::brute_planar_slidings(s)) << "trial " << trial;
     expect_witnesses(s, f);
   }
 }
