@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string>
 #include <type_traits>
 
 #include "exact_rows.hpp"
@@ -96,17 +98,28 @@ SpanForm convert_exact(const RowsRef& face, const ConversionOptions& options, Co
   return run_from_start(prepare<mpz_class>(face, options.order), face, options, st);
 }
 
+// What the answer's rays are, for the size checks' messages, and whether they run: only
+// where the answer may not fit in max_rays (ray_count_upper_bound, preprocess.hpp).
+struct AnswerChecks {
+  const char* what = "extreme rays";  // "facets" for a span form's conversion
+  bool may_exceed = false;
+  bool probe_at_once = false;  // reverse search's estimate before its search
+};
+
 // Reverse search in T, on the rows with the lineality space always projected out (it
 // needs a pointed cone); an Overflow restarts it in the next wider arithmetic.
 template <class T>
 SpanForm reverse_search_in(const RowsRef& face, const ConversionOptions& options,
-                           ConversionStats& st) {
+                           ConversionStats& st, const AnswerChecks& checks) {
   try {
     Rows<T> rows = prepare<T>(face, options.order, /*project_always=*/true);
     detail::ReverseSearchStats rs;
-    DDResult<T> r = detail::reverse_search<T>(rows, options.max_rays, &rs);
+    const detail::ReverseSearchLimits limits{options.max_rays, checks.may_exceed,
+                                             checks.probe_at_once, checks.what};
+    DDResult<T> r = detail::reverse_search<T>(rows, limits, &rs);
     st.reverse_search = true;
     st.bases = rs.bases;
+    st.probes = rs.probes;
     st.arithmetic = arithmetic_name<T>();
     st.double_description_dim = rows.dd_dim;
     st.max_intermediate_rays = r.ray_count();
@@ -115,14 +128,14 @@ SpanForm reverse_search_in(const RowsRef& face, const ConversionOptions& options
     if constexpr (std::is_same_v<T, mpz_class>)
       throw;  // not thrown by GMP arithmetic
     else
-      return reverse_search_in<typename Wider<T>::type>(face, options, st);
+      return reverse_search_in<typename Wider<T>::type>(face, options, st, checks);
   }
 }
 
 SpanForm convert_reverse_search(const RowsRef& face, const ConversionOptions& options,
-                                ConversionStats& st) {
-  if (options.gmp_only) return reverse_search_in<mpz_class>(face, options, st);
-  return reverse_search_in<std::int64_t>(face, options, st);
+                                ConversionStats& st, const AnswerChecks& checks) {
+  if (options.gmp_only) return reverse_search_in<mpz_class>(face, options, st, checks);
+  return reverse_search_in<std::int64_t>(face, options, st, checks);
 }
 
 // automatic's choice between the two methods: the double description, bounded by
@@ -130,7 +143,7 @@ SpanForm convert_reverse_search(const RowsRef& face, const ConversionOptions& op
 // search, which holds the answer only (bench/RESULTS.md section 14 found no cheaper
 // signal: on every benchmark input both finished, the double description was faster).
 SpanForm exact_or_reverse_search(const RowsRef& face, const ConversionOptions& options,
-                                 ConversionStats& st) {
+                                 ConversionStats& st, const AnswerChecks& checks) {
   try {
     return convert_exact(face, options, st);
   } catch (const detail::RaysLimit& e) {
@@ -140,17 +153,72 @@ SpanForm exact_or_reverse_search(const RowsRef& face, const ConversionOptions& o
   st = ConversionStats{};
   st.redundant_rows_removed = removed;
   st.after_rays_limit = true;
-  return convert_reverse_search(face, options, st);
+  AnswerChecks after_dd = checks;
+  after_dd.probe_at_once = true;
+  return convert_reverse_search(face, options, st, after_dd);
+}
+
+SpanForm convert_rows(const RowsRef& face, const ConversionOptions& options, ConversionStats* stats,
+                      const char* what);
+
+// "8.03e59" for a count of more than 15 digits (its leading digits, truncated: a lower
+// bound stays one), else the count.
+std::string count_text(const Integer& n) {
+  const std::string s = n.get_str();
+  if (s.size() <= 15) return s;
+  return s.substr(0, 1) + "." + s.substr(1, 2) + "e" + std::to_string(s.size() - 1);
+}
+
+// The product bound, certain (ProductSplit, preprocess.hpp): when the cone is a product of
+// cones sharing one coordinate t, its rays with t > 0 (t < 0) are the tuples of theirs, so
+// the answer has at least the product of the factors' counts. Past max_rays no method can
+// finish (each holds the whole answer at its end): LimitError at once, at the cost of the
+// factors' conversions. A factor that cannot be converted within the limits, or that is not
+// pointed, gives no bound, and the conversion goes on as before.
+void check_product_bound(const RowsRef& face, const ConversionOptions& options, const char* what) {
+  const std::optional<detail::ProductSplit> split = detail::product_split(face);
+  if (!split) return;
+  Integer positive = split->positive_side ? 1 : 0, negative = split->negative_side ? 1 : 0;
+  for (const FaceForm& factor : split->factors) {
+    SpanForm s;
+    try {
+      s = convert_rows(RowsRef{factor.dim, factor.inequalities, factor.equalities}, options,
+                       nullptr, what);
+    } catch (const LimitError&) {
+      return;
+    }
+    if (!s.lines.empty()) return;
+    unsigned long plus = 0, minus = 0;
+    for (const Vector& r : s.rays) {
+      plus += sgn(r[0]) > 0;
+      minus += sgn(r[0]) < 0;
+    }
+    positive *= plus;
+    negative *= minus;
+  }
+  const Integer bound = positive + negative;
+  if (bound <= static_cast<unsigned long>(options.max_rays)) return;
+  throw LimitError("conversion: the answer has at least " + count_text(bound) + " " + what +
+                   ", more than " + std::to_string(options.max_rays) + " (certain: the cone is " +
+                   "the product of " + std::to_string(split->factors.size()) +
+                   " cones sharing one coordinate, whose answers' sizes multiply); raise the " +
+                   "limit (--max-rays) if memory allows");
 }
 
 // The LP steps of preprocess.hpp where the signals say they pay, then the double
 // description on what is left (or reverse search, above).
-SpanForm convert_rows(const RowsRef& face, const ConversionOptions& options,
-                      ConversionStats* stats) {
+//
+// First, where the answer may not fit in max_rays (ray_count_upper_bound: never for small
+// inputs), the certain product bound, and reverse search's estimate (reverse_search.hpp).
+SpanForm convert_rows(const RowsRef& face, const ConversionOptions& options, ConversionStats* stats,
+                      const char* what) {
   ConversionStats local;
   ConversionStats& st = stats ? *stats : local;
+  AnswerChecks checks{what, false};
+  checks.may_exceed = detail::ray_count_upper_bound(face) > static_cast<double>(options.max_rays);
+  if (checks.may_exceed) check_product_bound(face, options, what);
   if (options.method == ConversionMethod::reverse_search)
-    return convert_reverse_search(face, options, st);
+    return convert_reverse_search(face, options, st, checks);
   if (options.method == ConversionMethod::automatic) {
     detail::Preprocessor pre(face);
     if (pre.zero()) {
@@ -180,10 +248,11 @@ SpanForm convert_rows(const RowsRef& face, const ConversionOptions& options,
         Matrix rows;
         rows.reserve(kept.size());
         for (std::size_t i : kept) rows.push_back(face.inequalities[i]);
-        return exact_or_reverse_search(RowsRef{face.dim, rows, face.equalities}, options, st);
+        return exact_or_reverse_search(RowsRef{face.dim, rows, face.equalities}, options, st,
+                                       checks);
       }
     }
-    return exact_or_reverse_search(face, options, st);
+    return exact_or_reverse_search(face, options, st, checks);
   }
   return convert_exact(face, options, st);
 }
@@ -193,7 +262,8 @@ SpanForm convert_rows(const RowsRef& face, const ConversionOptions& options,
 SpanForm to_span_form(const FaceForm& face, const ConversionOptions& options,
                       ConversionStats* stats) {
   validate(face);
-  return convert_rows(RowsRef{face.dim, face.inequalities, face.equalities}, options, stats);
+  return convert_rows(RowsRef{face.dim, face.inequalities, face.equalities}, options, stats,
+                      "extreme rays");
 }
 
 FaceForm to_face_form(const SpanForm& span, const ConversionOptions& options,
@@ -201,7 +271,7 @@ FaceForm to_face_form(const SpanForm& span, const ConversionOptions& options,
   validate(span);
   // span{U} + lin{L} is the polar of face{U} with equalities L; the polar of its span form
   // span{W} + lin{M} is face{W} with equalities M. (The rows are read in place.)
-  SpanForm p = convert_rows(RowsRef{span.dim, span.rays, span.lines}, options, stats);
+  SpanForm p = convert_rows(RowsRef{span.dim, span.rays, span.lines}, options, stats, "facets");
   return FaceForm{p.dim, std::move(p.rays), std::move(p.lines)};
 }
 

@@ -1,5 +1,9 @@
 #include "preprocess.hpp"
 
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
 #include "polycone/linalg/elimination.hpp"
 
 namespace polycone::detail {
@@ -51,7 +55,105 @@ std::vector<std::size_t> irredundant_inequalities(const RowsRef& f, lp::ConeMemb
   return kept;
 }
 
+constexpr std::size_t kNoColumn = std::numeric_limits<std::size_t>::max();
+
+// The split of f's rows at the hub column `hub` (see ProductSplit), or none.
+std::optional<ProductSplit> split_at(const RowsRef& f, std::size_t hub) {
+  const std::size_t d = f.dim;
+  // union-find over the columns: two columns are joined when a row has both (the hub aside)
+  std::vector<std::size_t> parent(d);
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  const auto find = [&](std::size_t j) {
+    while (parent[j] != j) j = parent[j] = parent[parent[j]];
+    return j;
+  };
+  std::vector<char> used(d, 0);
+  bool hub_used = false;
+  const auto scan = [&](const Vector& row) {
+    std::size_t first = kNoColumn;
+    for (std::size_t j = 0; j < d; ++j) {
+      if (sgn(row[j]) == 0) continue;
+      if (j == hub) {
+        hub_used = true;
+        continue;
+      }
+      used[j] = 1;
+      if (first == kNoColumn)
+        first = j;
+      else
+        parent[find(j)] = find(first);
+    }
+  };
+  for (const auto& row : f.inequalities) scan(row);
+  for (const auto& row : f.equalities) scan(row);
+  if (!hub_used) return std::nullopt;
+  std::vector<std::size_t> factor_of_root(d, kNoColumn), local(d, 0);
+  ProductSplit split;
+  for (std::size_t j = 0; j < d; ++j) {
+    if (j == hub || !used[j]) continue;
+    std::size_t& k = factor_of_root[find(j)];
+    if (k == kNoColumn) {
+      k = split.factors.size();
+      split.factors.push_back(FaceForm{1, {}, {}});
+    }
+    local[j] = split.factors[k].dim++;
+  }
+  if (split.factors.size() < 2) return std::nullopt;
+  std::vector<char> touches_hub(split.factors.size(), 0);
+  const auto place = [&](const Vector& row, bool equality) {
+    std::size_t j = 0;
+    while (j < d && (j == hub || sgn(row[j]) == 0)) ++j;
+    const int t = sgn(row[hub]);
+    if (j == d) {  // on the hub alone: a . y = a_hub t <= 0 (= 0)
+      if (t != 0) {
+        split.positive_side = split.positive_side && !equality && t < 0;
+        split.negative_side = split.negative_side && !equality && t > 0;
+      }
+      return;
+    }
+    const std::size_t k = factor_of_root[find(j)];
+    FaceForm& factor = split.factors[k];
+    Vector v(factor.dim, Integer(0));
+    v[0] = row[hub];
+    touches_hub[k] = touches_hub[k] || t != 0;
+    for (; j < d; ++j)
+      if (j != hub && sgn(row[j]) != 0) v[local[j]] = row[j];
+    (equality ? factor.equalities : factor.inequalities).push_back(std::move(v));
+  };
+  for (const auto& row : f.inequalities) place(row, false);
+  for (const auto& row : f.equalities) place(row, true);
+  // a factor whose rows never see the hub holds the line of t: not pointed, no bound
+  if (std::find(touches_hub.begin(), touches_hub.end(), 0) != touches_hub.end())
+    return std::nullopt;
+  return split;
+}
+
 }  // namespace
+
+double ray_count_upper_bound(const RowsRef& f) {
+  if (f.dim == 0) return 0;
+  const std::size_t n = f.inequalities.size() + f.equalities.size();
+  const std::size_t k = std::min(f.dim - 1, n / 2);
+  double b = 1;  // C(n, i), i = 0..k: each step rounds once or twice (relative 2^-52)
+  for (std::size_t i = 0; i < k; ++i) {
+    b = b * static_cast<double>(n - i) / static_cast<double>(i + 1);
+    if (b > 1e300) return std::numeric_limits<double>::infinity();
+  }
+  return b * (1 + 1e-6) + 1;  // 2k roundings of 2^-53 each, k < 2^40: far below 1e-6
+}
+
+std::optional<ProductSplit> product_split(const RowsRef& f) {
+  if (f.dim < 3) return std::nullopt;
+  if (auto s = split_at(f, 0)) return s;
+  std::vector<std::size_t> count(f.dim, 0);
+  for (const Matrix* m : {&f.inequalities, &f.equalities})
+    for (const auto& row : *m)
+      for (std::size_t j = 0; j < f.dim; ++j) count[j] += sgn(row[j]) != 0;
+  const std::size_t densest =
+      static_cast<std::size_t>(std::max_element(count.begin(), count.end()) - count.begin());
+  if (densest == 0) return std::nullopt;
+  return split_at(f, densest);
+}
 
 Preprocessor::Preprocessor(const RowsRef& f) : f_(f) {}
 

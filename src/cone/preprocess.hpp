@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "exact_rows.hpp"
+#include "polycone/cone/forms.hpp"
 #include "polycone/lp/cone_membership.hpp"
 
 namespace polycone::detail {
@@ -37,5 +38,30 @@ class Preprocessor {
   std::optional<lp::ConeMembership> cone_;  // built on first use
   lp::ConeMembership& cone();
 };
+
+/// An upper bound on the extreme rays of the cone of f (modulo its lineality space), from
+/// counting alone: each extreme ray of the pointed part, of dimension p <= dim, is the one
+/// ray of the cone tight on some p - 1 independent rows, so there are at most
+/// C(N, min(dim - 1, N / 2)) of them for N rows. In doubles, rounded up by a margin far above
+/// the rounding error, and +inf past the doubles' range. The same bound holds for a span
+/// form's facets (the polar's rays). Used to skip the size checks where the answer surely fits.
+double ray_count_upper_bound(const RowsRef& f);
+
+/// The cone of f as a product: with y = (t, x_1, .., x_k), t one column (the "hub", for a
+/// cdd file its homogenizing column), the rows split into k >= 2 groups whose other columns
+/// are disjoint, so that C = {y | (t, x_j) in C_j for each j} (plus rows on t alone). Then
+/// C n {t = 1} is the product of the polyhedra C_j n {t = 1}, and when every C_j is pointed
+/// the extreme rays of C with t > 0 are the products of those of the C_j (the vertices of a
+/// product are the tuples of the factors' vertices); likewise for t < 0. So the cube in
+/// R^199 (199 segments) has 2^199 vertices, certainly, at the cost of 199 conversions in R^2.
+struct ProductSplit {
+  std::vector<FaceForm> factors;  ///< each C_j, the hub its column 0, then x_j's columns
+  /// whether t = 1 (t = -1) satisfies the rows on the hub alone
+  bool positive_side = true, negative_side = true;
+};
+/// A split with the hub at column 0 or at the column in most rows (the first that splits),
+/// or none. Zero columns are ignored (free coordinates: the rays modulo lineality are the
+/// same without them). O(entries) for each hub tried.
+std::optional<ProductSplit> product_split(const RowsRef& f);
 
 }  // namespace polycone::detail

@@ -2,9 +2,13 @@
 #include "reverse_search.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "polycone/errors.hpp"
 #include "polycone/time_limit.hpp"
@@ -75,6 +79,45 @@ struct PivotOps<mpz_class> {
 
 constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 
+// The estimate's constants (reverse_search.hpp, ReverseSearchLimits): k probes, a stop when
+// h of them reach M times the limit (P <= C(20, 10) 100^-10 < 1.9e-15 for an answer within
+// it), the bases visited before the first probe, and the probes' share of the work (their
+// nodes at most 1/16 of the bases visited when each starts).
+constexpr std::size_t kProbes = 20, kProbesHigh = 10, kProbeStart = 1024, kProbeShare = 16;
+constexpr double kMargin = 100;
+
+// splitmix64 (Steele, Lea, Flood 2014), our own so that the probes, from a fixed seed, are
+// the same with every standard library; below(n) is exactly uniform (by rejection), as
+// the estimate's expectation needs.
+struct Random {
+  std::uint64_t state = 0x706f6c79636f6e65;  // "polycone"
+  std::uint64_t next() {
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15u);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+    return z ^ (z >> 31);
+  }
+  std::size_t below(std::size_t n) {
+    const std::uint64_t max = std::numeric_limits<std::uint64_t>::max();
+    const std::uint64_t accept = max - max % n;  // a multiple of n
+    for (;;)
+      if (const std::uint64_t x = next(); x < accept) return static_cast<std::size_t>(x % n);
+  }
+};
+
+// "3.1e9" for a message.
+std::string about(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2g", x);
+  std::string s = buf;
+  if (const auto e = s.find('e'); e != std::string::npos) {
+    std::size_t k = e + 1;
+    while (k < s.size() && (s[k] == '+' || s[k] == '0')) ++k;
+    s.erase(e + 1, k - e - 1);
+  }
+  return s;
+}
+
 // The dictionary x_B = (A_0 + A_N x_N) / delta: row 0 the objective, column 0 the constant
 // terms. Variables: the inequalities' slacks 0..m-1 (their index is their place in the
 // lexicographic order), the coordinates y_t as m + t, the linearities (the equalities and
@@ -84,8 +127,8 @@ class Dictionary {
   using Ops = PivotOps<T>;
 
  public:
-  Dictionary(const Rows<T>& rows, std::size_t max_rays)
-      : n_(rows.dd_dim), m_(rows.count - rows.equalities), max_rays_(max_rays) {
+  Dictionary(const Rows<T>& rows, const ReverseSearchLimits& limits)
+      : n_(rows.dd_dim), m_(rows.count - rows.equalities), limits_(limits) {
     const std::size_t e = rows.equalities;
     // The first tableau, delta = 1: x_i = b_i - g_i . y for each row (b = 0 but for the
     // normalization row s . y = -1, whose slack is -1 - s . y).
@@ -119,16 +162,29 @@ class Dictionary {
   std::vector<T> run(ReverseSearchStats& st) {
     std::vector<T> out;
     if (!set_up()) return out;
+    // the estimate's probes start from a copy of the root (reverse_search.hpp)
+    std::optional<Dictionary> root;
+    if (limits_.estimate) root.emplace(*this);
+    std::vector<double> probes;
+    std::size_t probe_nodes = 0;
+    Random random;
     const auto emit = [&] {
       ++st.bases;
       if (lexmin()) {
-        if (out.size() / std::max<std::size_t>(n_, 1) >= max_rays_)
+        if (out.size() / std::max<std::size_t>(n_, 1) >= limits_.max_rays)
           throw LimitError("conversion (reverse search) has more than " +
-                           std::to_string(max_rays_) +
-                           " extreme rays; raise the limit (--max-rays) if memory allows");
+                           std::to_string(limits_.max_rays) + " " + limits_.what +
+                           "; raise the limit (--max-rays) if memory allows");
         write_vertex(out);
       }
       if ((st.bases & 255u) == 0) check_time_limit("the conversion");
+      if (root && probes.size() < kProbes &&
+          (limits_.probe_at_once ||
+           (st.bases >= kProbeStart && kProbeShare * probe_nodes <= st.bases))) {
+        probes.push_back(root->probe(random, probe_nodes));
+        ++st.probes;
+        if (probes.size() == kProbes) stop_if_estimate_far_above(probes);
+      }
     };
     emit();
     std::size_t depth = 0;
@@ -157,6 +213,16 @@ class Dictionary {
       last = col_var_[e];
     }
     st.pivots += pivots_;
+    return out;
+  }
+
+  /// The estimate's probes alone, `count` of them from the root (probe_estimates).
+  std::vector<double> probes_only(std::size_t count) {
+    if (!set_up()) return std::vector<double>(count, 0.0);
+    std::vector<double> out;
+    Random random;
+    std::size_t nodes = 0;
+    for (std::size_t i = 0; i < count; ++i) out.push_back(probe(random, nodes));
     return out;
   }
 
@@ -374,7 +440,51 @@ class Dictionary {
     Arith<T>{}.normalize(out.data() + at0, n_);
   }
 
-  std::size_t n_, m_, max_rays_;
+  // One probe of the estimate from this basis (the root), on a copy: a random path down the
+  // tree, X = the sum over its nodes that output a ray of the product of their ancestors'
+  // numbers of children (reverse_search.hpp). `nodes` counts the path's nodes.
+  double probe(Random& random, std::size_t& nodes) const {
+    Dictionary d(*this);
+    double weight = 1, x = 0;
+    std::vector<std::pair<std::size_t, std::size_t>> children;
+    for (;;) {
+      if ((++nodes & 255u) == 0) check_time_limit("the conversion");
+      if (d.lexmin()) x += weight;
+      children.clear();
+      for (std::size_t j = 1; j < d.cols_; ++j)
+        if (const std::size_t r = d.child_row(j); r != kNone) children.emplace_back(r, j);
+      if (children.empty()) return x;
+      const auto [r, j] = children[random.below(children.size())];
+      weight *= static_cast<double>(children.size());
+      d.pivot(r, j);
+    }
+  }
+
+  static double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return (v[(v.size() - 1) / 2] + v[v.size() / 2]) / 2;
+  }
+
+  // After the k probes: LimitError when h of them reach M times the limit.
+  void stop_if_estimate_far_above(const std::vector<double>& probes) const {
+    const double far = kMargin * static_cast<double>(limits_.max_rays);
+    const auto high = static_cast<std::size_t>(
+        std::count_if(probes.begin(), probes.end(), [far](double x) { return x >= far; }));
+    if (high < kProbesHigh) return;
+    throw LimitError("conversion stopped early: by an estimate the answer has far more than " +
+                     std::to_string(limits_.max_rays) + " " + limits_.what + " (" +
+                     std::to_string(kProbes) +
+                     " random probes of the reverse-search tree, Knuth's estimate as in lrs: "
+                     "median " +
+                     about(median(probes)) + ", " + std::to_string(high) +
+                     " of them at 100 times the limit or more, which an answer within the limit "
+                     "gives with probability below 2e-15); raise the limit (--max-rays) if "
+                     "memory allows");
+  }
+
+  std::size_t n_, m_;
+  ReverseSearchLimits limits_;
+
   std::size_t cols_ = 0, linearities_ = 0, pivots_ = 0;
   std::vector<T> A_;
   T delta_;
@@ -385,13 +495,14 @@ class Dictionary {
 }  // namespace
 
 template <class T>
-DDResult<T> reverse_search(const Rows<T>& rows, std::size_t max_rays, ReverseSearchStats* stats) {
+DDResult<T> reverse_search(const Rows<T>& rows, const ReverseSearchLimits& limits,
+                           ReverseSearchStats* stats) {
   ReverseSearchStats local;
   ReverseSearchStats& st = stats ? *stats : local;
   DDResult<T> out;
   out.dim = rows.dd_dim;
   if (rows.dd_dim == 0) return out;
-  Dictionary<T> dict(rows, max_rays);
+  Dictionary<T> dict(rows, limits);
   out.rays = dict.run(st);
   // Each vertex is output at its lexmin basis, which is unique (Avis 2000); sorting the
   // rays and dropping repeats costs little and makes the order canonical.
@@ -414,10 +525,21 @@ DDResult<T> reverse_search(const Rows<T>& rows, std::size_t max_rays, ReverseSea
   return out;
 }
 
-template DDResult<std::int64_t> reverse_search(const Rows<std::int64_t>&, std::size_t,
-                                               ReverseSearchStats*);
-template DDResult<Int128> reverse_search(const Rows<Int128>&, std::size_t, ReverseSearchStats*);
-template DDResult<mpz_class> reverse_search(const Rows<mpz_class>&, std::size_t,
+template <class T>
+std::vector<double> probe_estimates(const Rows<T>& rows, std::size_t count) {
+  if (rows.dd_dim == 0) return std::vector<double>(count, 0.0);
+  Dictionary<T> dict(rows, ReverseSearchLimits{});
+  return dict.probes_only(count);
+}
+
+template DDResult<std::int64_t> reverse_search(const Rows<std::int64_t>&,
+                                               const ReverseSearchLimits&, ReverseSearchStats*);
+template DDResult<Int128> reverse_search(const Rows<Int128>&, const ReverseSearchLimits&,
+                                         ReverseSearchStats*);
+template DDResult<mpz_class> reverse_search(const Rows<mpz_class>&, const ReverseSearchLimits&,
                                             ReverseSearchStats*);
+
+template std::vector<double> probe_estimates(const Rows<std::int64_t>&, std::size_t);
+template std::vector<double> probe_estimates(const Rows<mpz_class>&, std::size_t);
 
 }  // namespace polycone::detail

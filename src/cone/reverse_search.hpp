@@ -28,6 +28,7 @@
 // Memory: the dictionary and the answer only. Time: per basis, O(m n) for the children
 // tests and O(m n) arithmetic operations per pivot, m rows and n columns.
 #include <cstddef>
+#include <vector>
 
 #include "exact_rows.hpp"
 
@@ -36,13 +37,51 @@ namespace polycone::detail {
 struct ReverseSearchStats {
   std::size_t bases = 0;   ///< lexicographically positive bases visited
   std::size_t pivots = 0;  ///< all pivots, the set-up's included
+  std::size_t probes = 0;  ///< random probes of the tree (the estimate below)
+};
+
+/// The answer's limit, and the early stop by an estimate of the answer's size.
+///
+/// The estimate (Knuth 1975; Avis & Devroye 2000, lrs's `estimate`): a probe walks one
+/// random path down the reverse-search tree from the root, choosing each time one of the
+/// node's children uniformly at random; X = the sum over the path's nodes that output a ray
+/// of the product of their ancestors' numbers of children. X >= 0 and E[X] = N, the number
+/// of rays. So by Markov's inequality P(X >= M L) <= N / (M L), at most 1/M when N <= L,
+/// and for k independent probes P(at least h of them >= M L) <= C(k, h) M^-h. With k = 20,
+/// h = 10, M = 100 that is below 2e-15: the search stops early (LimitError) only when 10 of
+/// 20 probes put the answer at 100 times max_rays or more, which an answer within the limit
+/// does with probability below 2e-15, whatever the tree. (The probes come from a fixed
+/// seed: the same input gives the same outcome on every run.) The probes run once the
+/// search has visited kProbeStart bases, each only while all the probes' nodes stay below a
+/// sixteenth of the bases visited, so they cost at most about 6% of the search, and nothing
+/// on a search that ends before (or at once: probe_at_once).
+///
+/// The estimate is weak: its distribution is heavy-tailed, and on the trees that reverse
+/// search walks (deep and narrow) the probes' median is far below the answer (20 probes of
+/// the polar of C(200, 12), 7.1e10 facets: median 27; the cube in R^40, 1.1e12: 1.9e5). It
+/// stops a search only where that median is 100 times the limit: the cube-like trees in high
+/// dimension (a binomial tree: the median in R^199 is about 3e8 against 8e59), where the
+/// product bound (conversion.cpp) has not already answered. The count, as the search goes,
+/// is the certain stop.
+struct ReverseSearchLimits {
+  std::size_t max_rays = 0;  ///< LimitError past this many rays
+  bool estimate = false;     ///< whether to probe (only where the answer may not fit)
+  /// probe at the root, before the search (automatic's fallback, after the double
+  /// description's intermediate cones outgrew max_rays: the probes cost little against that)
+  bool probe_at_once = false;
+  const char* what = "extreme rays";  ///< the answer's rays, in messages ("facets")
 };
 
 /// The extreme rays of the pointed cone of `rows` (see above), primitive, in R^rows.dd_dim
 /// (no lines). Throws Overflow when a number does not fit in T, LimitError past max_rays
-/// extreme rays.
+/// extreme rays or when the estimate says the answer is far larger (above).
 template <class T>
-DDResult<T> reverse_search(const Rows<T>& rows, std::size_t max_rays,
+DDResult<T> reverse_search(const Rows<T>& rows, const ReverseSearchLimits& limits,
                            ReverseSearchStats* stats = nullptr);
+
+/// `count` probes of the estimate alone (above), from the same fixed seed: each an unbiased
+/// estimate of the number of extreme rays (for tests of the estimate).
+template <class T>
+std::vector<double> probe_estimates(const Rows<T>& rows, std::size_t count);
 
 }  // namespace polycone::detail

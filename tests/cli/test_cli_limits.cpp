@@ -207,5 +207,61 @@ TEST(Interrupt, CtrlCStopsTheCliCleanly) {
   fs::remove_all(tmp);
 }
 
+// A conversion whose answer cannot fit stops at once, at the default settings, saying how
+// large the answer is (FORMATS.md section 6): the cube in R^199 (2^199 vertices) and the
+// cross-polytope's facets, certainly (a product), and 13 triangles' product (3^13 =
+// 1594323 vertices), each within seconds (under the sanitizers too) instead of minutes.
+TEST(Limits, AConversionThatCannotFitStopsAtOnceSayingHowLargeItIs) {
+  const fs::path tmp = fs::temp_directory_path() / ("polycone_blowup_" + std::to_string(getpid()));
+  fs::create_directories(tmp);
+  CddMatrix triangles = families::matrix(Representation::H, 27);
+  for (std::size_t i = 0; i < 13; ++i) {
+    for (std::size_t c : {2 * i + 1, 2 * i + 2}) {
+      std::vector<Rational> r(27, Rational(0));
+      r[c] = 1;
+      triangles.rows.push_back(r);
+    }
+    std::vector<Rational> r(27, Rational(0));
+    r[0] = 1;
+    r[2 * i + 1] = r[2 * i + 2] = -1;
+    triangles.rows.push_back(r);
+  }
+  struct Case {
+    std::string file;
+    CddMatrix matrix;
+    std::string says;
+  };
+  const std::vector<Case> cases = {
+      {"cube199.ine", families::cube_h(199), "at least 8.03e59 extreme rays, more than 1000000"},
+      {"cross199.ext", families::cross_v(199), "at least 8.03e59 facets, more than 1000000"},
+      {"triangles13.ine", triangles, "at least 1594323 extreme rays, more than 1000000"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.file);
+    std::ofstream(tmp / c.file) << to_cdd_string(c.matrix);
+    for (const char* method : {"auto", "dd", "rs"}) {
+      SCOPED_TRACE(method);
+      const auto start = std::chrono::steady_clock::now();
+      const CliRun run = run_cli({"convert", (tmp / c.file).string(), "--method", method}, tmp);
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      expect_limit(run, "--max-rays");
+      EXPECT_NE(run.err.find(c.says), std::string::npos) << run.err;
+      EXPECT_LT(seconds, 20.0);
+    }
+  }
+  // the cube in R^12 at a limit of its 2^12 vertices: converted; one less: stopped, exactly
+  std::ofstream(tmp / "cube12.ine") << to_cdd_string(families::cube_h(12));
+  const CliRun fits =
+      run_cli({"convert", (tmp / "cube12.ine").string(), "--max-rays", "4096"}, tmp);
+  EXPECT_EQ(fits.code, 0) << fits.err;
+  EXPECT_NE(fits.out.find("begin\n 4096 13 integer\n"), std::string::npos);
+  const CliRun over =
+      run_cli({"convert", (tmp / "cube12.ine").string(), "--max-rays", "4095"}, tmp);
+  expect_limit(over, "--max-rays");
+  EXPECT_NE(over.err.find("at least 4096 extreme rays, more than 4095"), std::string::npos);
+  fs::remove_all(tmp);
+}
+
 }  // namespace
 }  // namespace polycone

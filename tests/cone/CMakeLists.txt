@@ -23,3 +23,7 @@ target_include_directories(test_arithmetic_kernels PRIVATE ${PROJECT_SOURCE_DIR}
 polycone_add_test(test_float_verification test_float_verification.cpp)
 polycone_add_test(test_conversion_lineality test_conversion_lineality.cpp LIBS polycone_test_support)
 polycone_add_test(test_conversion_methods test_conversion_methods.cpp LIBS polycone_test_support)
+# white-box: the size checks' estimate (src/cone/reverse_search.hpp)
+polycone_add_test(test_conversion_size_checks test_conversion_size_checks.cpp
+                  LIBS polycone_test_support)
+target_include_directories(test_conversion_size_checks PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -85,6 +85,9 @@ struct ConversionStats {
   /// which visited this many bases; max_intermediate_rays is then the answer's size.
   bool reverse_search = false;
   std::size_t bases = 0;
+  /// Reverse search's random probes of its tree, for the estimate of the answer's size
+  /// (where the answer may not fit in max_rays; src/cone/reverse_search.hpp).
+  std::size_t probes = 0;
   /// automatic chose reverse search because the double description's intermediate cones
   /// outgrew max_rays before its last row.
   bool after_rays_limit = false;
