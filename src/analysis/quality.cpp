@@ -1,5 +1,6 @@
 #include "polycone/analysis/quality.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -10,6 +11,7 @@
 #include "polycone/analysis/form_closure_test.hpp"
 #include "polycone/cone/conversion.hpp"
 #include "polycone/errors.hpp"
+#include "polycone/numeric/sqrt.hpp"
 #include "polycone/time_limit.hpp"
 
 namespace polycone {
@@ -58,8 +60,9 @@ struct UnitWrenches {
 
 struct Frame {
   Q centroid;
-  Rational rho2;  // the torque scale squared
-  double rho = 1;
+  Rational rho2;     // the torque scale squared
+  Rational rho = 1;  // the torque scale, or near it (rho2 is what the hulls use)
+  double shown = 1;  // the torque scale reported
 };
 
 // The unit wrenches of one normal n of contact c: r = [f^; (x - c) x f^ (+ torsion)] for
@@ -94,7 +97,7 @@ std::vector<Q> normal_wrenches(const Scene& scene, const Contact& c, const Q& n,
     for (const Q& r : out) {
       double norm2 = 0;
       for (std::size_t i = 0; i < r.size(); ++i) {
-        const double v = r[i].get_d() / (i < t ? 1 : frame.rho);
+        const double v = i < t ? r[i].get_d() : Rational(r[i] / frame.rho).get_d();
         norm2 += v * v;
       }
       bound = std::max(bound, drift * std::sqrt(norm2));
@@ -109,7 +112,8 @@ Frame frame_of(const Scene& scene) {
   f.centroid = scene.centroid ? *scene.centroid : Q(k, Rational(0));
   if (scene.torque_scale) {
     f.rho2 = *scene.torque_scale * *scene.torque_scale;
-    f.rho = scene.torque_scale->get_d();
+    f.rho = *scene.torque_scale;
+    f.shown = f.rho.get_d();
     return f;
   }
   std::vector<Q> points = !scene.object_vertices.empty() ? scene.object_vertices : scene.outline;
@@ -122,7 +126,9 @@ Frame frame_of(const Scene& scene) {
     if (d2 > f.rho2) f.rho2 = d2;
   }
   if (f.rho2 == 0) f.rho2 = 1;
-  f.rho = std::sqrt(f.rho2.get_d());
+  f.rho = approximate_sqrt(f.rho2);  // no double of rho2: it overflows for 1e154-sized parts
+  const double d2 = f.rho2.get_d();
+  f.shown = std::isnormal(d2) ? std::sqrt(d2) : f.rho.get_d();
   return f;
 }
 
@@ -189,7 +195,7 @@ GraspQuality epsilon_quality(const Scene& scene, const QualityOptions& options) 
   const Frame frame = frame_of(scene);
   GraspQuality q;
   q.centroid = frame.centroid;
-  q.torque_scale = frame.rho;
+  q.torque_scale = frame.shown;
   q.torque_scale_squared = frame.rho2;
 
   UnitWrenches tree;
@@ -237,9 +243,16 @@ GraspQuality epsilon_quality(const Scene& scene, const QualityOptions& options) 
   q.weakest_facet = weakest.facet;
   // u = [a_f; rho a_m] / |[a_f; rho a_m]|
   const std::size_t t = n == 3 ? 2 : 3;
+  // exactly, then divided by its largest entry, so that no double overflows at any scale
+  std::vector<Rational> u(n);
+  Rational largest = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    u[i] = i < t ? Rational(weakest.facet[i]) : Rational(weakest.facet[i]) * frame.rho;
+    largest = std::max(largest, Rational(abs(u[i])));
+  }
   double norm2 = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double v = weakest.facet[i].get_d() * (i < t ? 1 : frame.rho);
+    const double v = largest == 0 ? 0 : Rational(u[i] / largest).get_d();
     q.weakest_direction.push_back(v);
     norm2 += v * v;
   }

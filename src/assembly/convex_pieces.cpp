@@ -1,6 +1,9 @@
 #include "convex_pieces.hpp"
 
 #include <algorithm>
+#include <map>
+#include <set>
+#include <utility>
 #include <variant>
 
 #include "polycone/cone/cone.hpp"
@@ -35,19 +38,81 @@ struct Plane {
   bool operator==(const Plane& o) const { return n == o.n && c == o.c; }
 };
 
-// The distinct planes of the faces, with either orientation counted once.
-std::vector<Plane> face_planes(const geometry::Polyhedron& p) {
+// One triangle of each face.
+std::vector<std::size_t> first_triangles(const geometry::Polyhedron& p) {
+  std::vector<std::size_t> first(p.face_normals.size(), p.triangles.size());
+  for (std::size_t t = p.triangles.size(); t-- > 0;) first[p.face_of[t]] = t;
+  return first;
+}
+
+// The distinct planes of the faces, with either orientation counted once, in the order of
+// the faces; it stops once there are more than `most`.
+std::vector<Plane> face_planes(const geometry::Polyhedron& p, std::size_t most) {
+  const std::vector<std::size_t> first = first_triangles(p);
   std::vector<Plane> out;
-  for (std::size_t t = 0; t < p.triangles.size(); ++t) {
-    Plane pl{p.face_normals[p.face_of[t]],
-             dot3(p.face_normals[p.face_of[t]], p.vertices[p.triangles[t][0]])};
-    const auto first =
+  std::set<std::pair<Point, Rational>> seen;
+  for (std::size_t f = 0; f < first.size() && out.size() <= most; ++f) {
+    if ((f & 0xff) == 0) check_time_limit("cutting a polyhedron into convex pieces");
+    Plane pl{p.face_normals[f], dot3(p.face_normals[f], p.vertices[p.triangles[first[f]][0]])};
+    const auto nonzero =
         std::find_if(pl.n.begin(), pl.n.end(), [](const Rational& x) { return x != 0; });
-    if (*first < 0) {
+    if (*nonzero < 0) {
       for (Rational& x : pl.n) x = -x;
       pl.c = -pl.c;
     }
-    if (std::find(out.begin(), out.end(), pl) == out.end()) out.push_back(pl);
+    if (seen.insert({pl.n, pl.c}).second) out.push_back(pl);
+  }
+  return out;
+}
+
+// Whether the closed surface bounds a convex body: every vertex on or below every face's
+// plane. A concave edge (found in one pass over the edges) answers no at once; otherwise
+// the test is faces x vertices, with the faces merged (a finely triangulated box has 6).
+bool convex_polyhedron(const geometry::Polyhedron& p, const std::vector<std::size_t>& used) {
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> run_by;  // (a, b) -> triangle
+  for (std::size_t t = 0; t < p.triangles.size(); ++t)
+    for (std::size_t e = 0; e < 3; ++e)
+      run_by[{p.triangles[t][e], p.triangles[t][(e + 1) % 3]}] = t;
+  std::size_t step = 0;
+  for (const auto& [ab, t] : run_by) {
+    if ((++step & 0xfff) == 0) check_time_limit("cutting a polyhedron into convex pieces");
+    const std::size_t u = run_by.at({ab.second, ab.first});
+    if (p.face_of[t] == p.face_of[u]) continue;
+    // (n_t x n_u) . (b - a) > 0 where t runs a -> b: a convex edge (as in locate.cpp)
+    const Point& nt = p.face_normals[p.face_of[t]];
+    const Point& nu = p.face_normals[p.face_of[u]];
+    const Point& a = p.vertices[ab.first];
+    const Point& b = p.vertices[ab.second];
+    const Point n{nt[1] * nu[2] - nt[2] * nu[1], nt[2] * nu[0] - nt[0] * nu[2],
+                  nt[0] * nu[1] - nt[1] * nu[0]};
+    const Point d{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    if (dot3(n, d) < 0) return false;
+  }
+  const std::vector<std::size_t> first = first_triangles(p);
+  for (std::size_t f = 0; f < first.size(); ++f) {
+    check_time_limit("cutting a polyhedron into convex pieces");
+    const Point& n = p.face_normals[f];
+    const Rational c = dot3(n, p.vertices[p.triangles[first[f]][0]]);
+    for (std::size_t i : used)
+      if (dot3(n, p.vertices[i]) > c) return false;
+  }
+  return true;
+}
+
+// The vertices on three or more faces. Every extreme point of the body's hull is one: a
+// vertex on one face plane is inside that planar face, and one on two lies inside a segment
+// of their common line, so neither is a corner (a finely triangulated box has thousands of
+// such vertices and 8 corners). The sweep cones of the hull need only these.
+std::vector<Point> corner_candidates(const geometry::Polyhedron& p,
+                                     const std::vector<std::size_t>& used) {
+  std::vector<std::vector<std::size_t>> faces_at(p.vertices.size());
+  for (std::size_t t = 0; t < p.triangles.size(); ++t)
+    for (std::size_t v : p.triangles[t]) faces_at[v].push_back(p.face_of[t]);
+  std::vector<Point> out;
+  for (std::size_t i : used) {
+    auto& f = faces_at[i];
+    std::sort(f.begin(), f.end());
+    if (std::unique(f.begin(), f.end()) - f.begin() >= 3) out.push_back(p.vertices[i]);
   }
   return out;
 }
@@ -99,7 +164,7 @@ std::vector<std::vector<Point>> decompose(const geometry::Polyhedron& p,
   for (const Plane& pl : planes) {
     std::vector<Cell> next;
     for (Cell& c : cells) {
-      check_time_limit("the convex pieces of a polyhedron");
+      check_time_limit("cutting a polyhedron into convex pieces");
       bool below = false, above = false;
       for (const Point& v : c.vertices) {
         const Rational s = dot3(pl.n, v) - pl.c;
@@ -124,6 +189,7 @@ std::vector<std::vector<Point>> decompose(const geometry::Polyhedron& p,
   }
   std::vector<std::vector<Point>> out;
   for (const Cell& c : cells) {
+    check_time_limit("cutting a polyhedron into convex pieces");
     Point mid{Rational(0), Rational(0), Rational(0)};
     for (const Point& v : c.vertices)
       for (std::size_t k = 0; k < 3; ++k) mid[k] += v[k];
@@ -145,19 +211,12 @@ std::vector<std::vector<Point>> convex_pieces(const geometry::Shape& s, bool& hu
     return out;
   }
   const auto& p = std::get<geometry::Polyhedron>(s.body);
-  std::vector<Point> pts;
-  for (std::size_t i : geometry::used_vertices(p)) pts.push_back(p.vertices[i]);
-  bool convex = true;
-  for (std::size_t t = 0; t < p.triangles.size() && convex; ++t) {
-    const Point& n = p.face_normals[p.face_of[t]];
-    const Rational c = dot3(n, p.vertices[p.triangles[t][0]]);
-    for (const Point& v : pts) convex = convex && dot3(n, v) <= c;
-  }
-  if (convex) return {pts};
-  const std::vector<Plane> planes = face_planes(p);
+  const std::vector<std::size_t> used = geometry::used_vertices(p);
+  if (convex_polyhedron(p, used)) return {corner_candidates(p, used)};
+  const std::vector<Plane> planes = face_planes(p, kMaxDecompositionPlanes);
   if (planes.size() > kMaxDecompositionPlanes) {
     hull = true;
-    return {pts};
+    return {corner_candidates(p, used)};
   }
   return decompose(p, planes);
 }

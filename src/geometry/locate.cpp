@@ -56,22 +56,42 @@ bool in_triangle(const Point& x, const Point& a, const Point& b, const Point& c,
          sgn(orient2(C, A, X)) * s >= 0;
 }
 
-Point tri_normal(const Polyhedron& p, std::size_t t) {
-  const auto& v = p.vertices;
+// The outward normal of triangle t: its face's (a positive multiple of the cross product of
+// its edges, as the triangles run counter-clockwise seen from outside), so nothing is
+// computed per triangle.
+const Point& tri_normal(const Polyhedron& p, std::size_t t) { return p.face_normals[p.face_of[t]]; }
+
+// x is outside the bounding box of triangle t: comparisons only, before any product.
+bool outside_box(const Polyhedron& p, std::size_t t, const Point& x) {
   const auto& tr = p.triangles[t];
-  return cross(sub(v[tr[1]], v[tr[0]]), sub(v[tr[2]], v[tr[0]]));
+  const auto& v = p.vertices;
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (x[k] < v[tr[0]][k] && x[k] < v[tr[1]][k] && x[k] < v[tr[2]][k]) return true;
+    if (x[k] > v[tr[0]][k] && x[k] > v[tr[1]][k] && x[k] > v[tr[2]][k]) return true;
+  }
+  return false;
 }
 
 // Ray casting with exact arithmetic; a ray that grazes an edge or lies in a plane is
 // replaced by the next one of a fixed list, so the answer is deterministic.
 bool inside_polyhedron(const Polyhedron& p, const Point& x) {
+  // outside the bounding box: outside (comparisons only, before any ray)
+  for (std::size_t k = 0; k < 3; ++k) {
+    bool below = true, above = true;
+    for (const auto& t : p.triangles)
+      for (std::size_t i : t) {
+        below = below && x[k] < p.vertices[i][k];
+        above = above && x[k] > p.vertices[i][k];
+      }
+    if (below || above) return false;
+  }
   static const int dirs[][3] = {{1, 3, 7},   {5, 1, 11},   {13, 17, 1},   {-7, 2, 19},
                                 {3, -23, 5}, {29, 31, -2}, {-37, -1, 41}, {43, -47, 53}};
   for (const auto& d : dirs) {
     const Point r = {Rational(d[0]), Rational(d[1]), Rational(d[2])};
     bool degenerate = false, inside = false;
     for (std::size_t t = 0; t < p.triangles.size() && !degenerate; ++t) {
-      const Point n = tri_normal(p, t);
+      const Point& n = tri_normal(p, t);
       const Point& a = p.vertices[p.triangles[t][0]];
       const Rational nr = dot(n, r), na = dot(n, sub(a, x));
       if (nr == 0) {
@@ -95,13 +115,13 @@ bool inside_polyhedron(const Polyhedron& p, const Point& x) {
   throw InputError("internal: no ray found for a point-in-polyhedron test");
 }
 
-// Edge adjacency: the triangle that runs a -> b.
-using EdgeMap = std::map<std::pair<std::size_t, std::size_t>, std::size_t>;
-EdgeMap directed_edges(const Polyhedron& p) {
-  EdgeMap m;
-  for (std::size_t t = 0; t < p.triangles.size(); ++t)
-    for (std::size_t e = 0; e < 3; ++e) m[{p.triangles[t][e], p.triangles[t][(e + 1) % 3]}] = t;
-  return m;
+// The triangle among `among` that runs a -> b.
+std::size_t running(const Polyhedron& p, const std::vector<std::size_t>& among, std::size_t a,
+                    std::size_t b) {
+  for (std::size_t t : among)
+    for (std::size_t e = 0; e < 3; ++e)
+      if (p.triangles[t][e] == a && p.triangles[t][(e + 1) % 3] == b) return t;
+  throw InputError("internal: an edge of a closed surface with one triangle");
 }
 
 }  // namespace
@@ -139,7 +159,8 @@ Local locate(const Polyhedron& p, const Point& x) {
   std::vector<std::size_t> holding;
   for (std::size_t t = 0; t < p.triangles.size(); ++t) {
     const auto& tr = p.triangles[t];
-    const Point n = tri_normal(p, t);
+    if (outside_box(p, t, x)) continue;
+    const Point& n = tri_normal(p, t);
     if (dot(n, sub(x, p.vertices[tr[0]])) != 0) continue;
     if (!in_triangle(x, p.vertices[tr[0]], p.vertices[tr[1]], p.vertices[tr[2]], n)) continue;
     faces.insert(p.face_of[t]);
@@ -165,7 +186,6 @@ Local locate(const Polyhedron& p, const Point& x) {
         rank3 = dot(normals[i], cross(normals[j], normals[k])) != 0;
   // The dihedral sign of every mesh edge through x between two faces: (n1 x n2) . (b - a)
   // with a -> b run by the first triangle is > 0 at a convex edge.
-  const EdgeMap edges = directed_edges(p);
   std::vector<std::size_t> face_list(faces.begin(), faces.end());
   auto slot = [&](std::size_t f) {
     return static_cast<std::size_t>(std::find(face_list.begin(), face_list.end(), f) -
@@ -178,7 +198,7 @@ Local locate(const Polyhedron& p, const Point& x) {
       const std::size_t ia = p.triangles[t][e], ib = p.triangles[t][(e + 1) % 3];
       const Point &a = p.vertices[ia], &b = p.vertices[ib];
       if (!on_segment(x, a, b)) continue;
-      const std::size_t u = edges.at({ib, ia});
+      const std::size_t u = running(p, holding, ib, ia);  // it holds x too, on its edge
       if (p.face_of[u] == p.face_of[t]) continue;
       const int s =
           sgn(dot(cross(p.face_normals[p.face_of[t]], p.face_normals[p.face_of[u]]), sub(b, a)));

@@ -1,5 +1,6 @@
 // The contacts of two simple polygons whose interiors do not meet (touch.hpp).
 #include "polycone/errors.hpp"
+#include "polycone/time_limit.hpp"
 #include "touch.hpp"
 #include "vec.hpp"
 
@@ -14,6 +15,7 @@ void check_vertices_outside(const Polygon& inner, const Polygon& outer, bool inn
                             const Labels& labels) {
   const Shape outer_shape{"", outer};
   for (std::size_t i = 0; i < inner.vertices.size(); ++i) {
+    check_time_limit("deriving the contacts of two polygons");
     const Point& v = inner.vertices[i];
     if (locate(outer, v).where != Local::Where::inside) continue;
     const std::string depth = shown_distance(squared_boundary_distance(outer_shape, v));
@@ -32,6 +34,7 @@ void planar_touch(const Polygon& a, const Polygon& b, Collector& out, const Labe
   const auto& va = a.vertices;
   const auto& vb = b.vertices;
   for (std::size_t i = 0; i < va.size(); ++i) {
+    check_time_limit("deriving the contacts of two polygons");
     const Point &a0 = va[i], &a1 = va[(i + 1) % va.size()];
     for (std::size_t j = 0; j < vb.size(); ++j) {
       const Point &b0 = vb[j], &b1 = vb[(j + 1) % vb.size()];
@@ -61,10 +64,12 @@ void planar_touch(const Polygon& a, const Polygon& b, Collector& out, const Labe
   }
   // Each vertex on the other's boundary: a vertex-face, face or vertex-vertex contact.
   for (const Point& v : va) {
+    check_time_limit("deriving the contacts of two polygons");
     const Local lb = locate(b, v);
     if (lb.on_boundary()) resolve(out, v, locate(a, v), lb, labels);
   }
   for (const Point& v : vb) {
+    check_time_limit("deriving the contacts of two polygons");
     const Local la = locate(a, v);
     if (la.on_boundary()) resolve(out, v, la, locate(b, v), labels);
   }

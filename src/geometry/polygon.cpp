@@ -1,22 +1,18 @@
 #include "polycone/geometry/polygon.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "polycone/errors.hpp"
+#include "polycone/numeric/sqrt.hpp"
+#include "polycone/time_limit.hpp"
 #include "vec.hpp"
 
 namespace polycone::geometry {
 
 namespace detail {
 
-std::string shown_distance(const Rational& squared) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", std::sqrt(squared.get_d()));
-  return buf;
-}
+std::string shown_distance(const Rational& squared) { return decimal_sqrt(squared); }
 
 }  // namespace detail
 
@@ -120,14 +116,17 @@ Polygon make_polygon(std::vector<Point> v, const std::string& where) {
     if (v[i].size() != 2)
       fail(where + "[" + std::to_string(i) + "]",
            "expected 2 numbers, got " + std::to_string(v[i].size()));
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < n; ++i) {
+    check_time_limit("checking a polygon");
     for (std::size_t j = i + 1; j < n; ++j)
       if (v[i] == v[j])
         fail(where, "vertices " + std::to_string(i) + " and " + std::to_string(j) +
                         " are the same point " + shown(v[i]));
+  }
   // Edge i runs from v[i] to v[i+1]. Adjacent edges may only share their common vertex;
   // other edges may not meet at all.
   for (std::size_t i = 0; i < n; ++i) {
+    check_time_limit("checking a polygon");
     const Point& a = v[i];
     const Point& b = v[(i + 1) % n];
     const Point& c = v[(i + 2) % n];

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "polycone/errors.hpp"
+#include "polycone/time_limit.hpp"
 #include "vec.hpp"
 
 namespace polycone::geometry {
@@ -28,13 +29,14 @@ void fan(const std::vector<Point>& v, const std::vector<std::size_t>& f, std::si
          const std::string& where, Polyhedron& out) {
   const std::string at = where + ": face " + std::to_string(k);
   if (f.size() < 3) fail(at, "a face needs at least 3 vertices, got " + std::to_string(f.size()));
-  for (std::size_t i = 0; i < f.size(); ++i) {
+  for (std::size_t i = 0; i < f.size(); ++i)
     if (f[i] >= v.size())
       fail(at, "vertex index " + std::to_string(f[i]) + " is out of range (there are " +
                    std::to_string(v.size()) + " vertices)");
-    for (std::size_t j = 0; j < i; ++j)
-      if (f[i] == f[j]) fail(at, "vertex " + std::to_string(f[i]) + " appears twice");
-  }
+  std::vector<std::size_t> sorted = f;  // a face may have any number of vertices: no n^2
+  std::sort(sorted.begin(), sorted.end());
+  const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
+  if (twice != sorted.end()) fail(at, "vertex " + std::to_string(*twice) + " appears twice");
   Point normal(3, Rational(0));  // Newell's normal: exact for a planar polygon
   for (std::size_t i = 0; i < f.size(); ++i)
     normal = add(normal, cross(v[f[i]], v[f[(i + 1) % f.size()]]));
@@ -74,20 +76,27 @@ Polyhedron make_polyhedron(const std::vector<Point>& vertices,
     fail(where, "a closed surface needs at least 4 faces, got " + std::to_string(faces.size()));
   Polyhedron p;
   p.vertices = vertices;
-  for (std::size_t k = 0; k < faces.size(); ++k) fan(vertices, faces[k], k, where, p);
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    if ((k & 0xff) == 0) check_time_limit("checking a polyhedron");
+    fan(vertices, faces[k], k, where, p);
+  }
   // Each undirected edge must be used by exactly two triangles, once in each direction.
   std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> uses;  // by (lo, hi)
-  for (std::size_t t = 0; t < p.triangles.size(); ++t)
+  for (std::size_t t = 0; t < p.triangles.size(); ++t) {
+    if ((t & 0xfff) == 0) check_time_limit("checking a polyhedron");
     for (std::size_t e = 0; e < 3; ++e) {
       const std::size_t a = p.triangles[t][e], b = p.triangles[t][(e + 1) % 3];
       uses[{std::min(a, b), std::max(a, b)}].push_back(t);
     }
+  }
   auto runs = [&](std::size_t t, std::size_t a, std::size_t b) {  // triangle t runs a -> b
     for (std::size_t e = 0; e < 3; ++e)
       if (p.triangles[t][e] == a && p.triangles[t][(e + 1) % 3] == b) return true;
     return false;
   };
+  std::size_t step = 0;
   for (const auto& [edge, ts] : uses) {
+    if ((++step & 0xfff) == 0) check_time_limit("checking a polyhedron");
     const auto [a, b] = edge;
     std::vector<std::size_t> src;
     for (std::size_t t : ts) src.push_back(p.source_face[t]);
@@ -115,6 +124,7 @@ Polyhedron make_polyhedron(const std::vector<Point>& vertices,
       around[p.triangles[t][e]].push_back(t);
     }
   for (const auto& [v, ts] : around) {
+    if ((v & 0xff) == 0) check_time_limit("checking a polyhedron");
     std::size_t t = ts[0], seen = 0;
     do {
       const auto& tr = p.triangles[t];
@@ -136,9 +146,11 @@ Polyhedron make_polyhedron(const std::vector<Point>& vertices,
     for (auto& t : p.triangles) std::swap(t[1], t[2]);
   // Merge coplanar triangles across shared edges (union-find over the edges).
   std::vector<Point> normal;
-  for (const auto& t : p.triangles)
+  for (const auto& t : p.triangles) {
+    if ((normal.size() & 0xfff) == 0) check_time_limit("checking a polyhedron");
     normal.push_back(
         primitive(cross(sub(vertices[t[1]], vertices[t[0]]), sub(vertices[t[2]], vertices[t[0]]))));
+  }
   std::vector<std::size_t> parent(p.triangles.size());
   std::iota(parent.begin(), parent.end(), std::size_t(0));
   for (const auto& [edge, ts] : uses)

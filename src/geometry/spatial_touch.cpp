@@ -4,6 +4,7 @@
 
 #include "polycone/errors.hpp"
 #include "polycone/geometry/polyhedron.hpp"
+#include "polycone/time_limit.hpp"
 #include "touch.hpp"
 #include "vec.hpp"
 
@@ -18,10 +19,14 @@ struct Edge {
 // The edges between two different faces (not the diagonals inside a merged face).
 std::vector<Edge> real_edges(const Polyhedron& p) {
   std::map<std::pair<std::size_t, std::size_t>, std::size_t> run;
-  for (std::size_t t = 0; t < p.triangles.size(); ++t)
+  for (std::size_t t = 0; t < p.triangles.size(); ++t) {
+    if ((t & 0xfff) == 0) check_time_limit("deriving the contacts of two polyhedra");
     for (std::size_t e = 0; e < 3; ++e) run[{p.triangles[t][e], p.triangles[t][(e + 1) % 3]}] = t;
+  }
   std::vector<Edge> out;
+  std::size_t step = 0;
   for (const auto& [ab, t] : run) {
+    if ((++step & 0xfff) == 0) check_time_limit("deriving the contacts of two polyhedra");
     if (ab.first > ab.second) continue;
     const std::size_t u = run.at({ab.second, ab.first});
     if (p.face_of[t] != p.face_of[u]) out.push_back({ab.first, ab.second});
@@ -103,6 +108,7 @@ void check_vertices_outside(const Polyhedron& inner, const Polyhedron& outer, bo
                             const Labels& labels) {
   const Shape outer_shape{"", outer};
   for (std::size_t i : used_vertices(inner)) {
+    check_time_limit("deriving the contacts of two polyhedra");
     const Point& v = inner.vertices[i];
     if (locate(outer, v).where != Local::Where::inside) continue;
     const std::string depth = shown_distance(squared_boundary_distance(outer_shape, v));
@@ -117,6 +123,7 @@ void check_vertices_outside(const Polyhedron& inner, const Polyhedron& outer, bo
 // Face-face patches: coplanar triangles with opposite normals, clipped against each other.
 void face_patches(const Polyhedron& a, const Polyhedron& b, Collector& out, const Labels& labels) {
   for (std::size_t s = 0; s < a.triangles.size(); ++s) {
+    check_time_limit("deriving the contacts of two polyhedra");
     const Point& na = a.face_normals[a.face_of[s]];
     const Rational ca = dot(na, a.vertices[a.triangles[s][0]]);
     for (std::size_t t = 0; t < b.triangles.size(); ++t) {
@@ -140,6 +147,7 @@ void face_patches(const Polyhedron& a, const Polyhedron& b, Collector& out, cons
 void edge_patches(const Polyhedron& e, const std::vector<Edge>& edges, const Polyhedron& f,
                   int sign, Collector& out) {
   for (const Edge& ed : edges) {
+    check_time_limit("deriving the contacts of two polyhedra");
     const Point &p = e.vertices[ed.a], &q = e.vertices[ed.b];
     for (std::size_t t = 0; t < f.triangles.size(); ++t) {
       const Point& n = f.face_normals[f.face_of[t]];
@@ -163,6 +171,7 @@ void edge_patches(const Polyhedron& e, const std::vector<Edge>& edges, const Pol
 void check_piercing(const Polyhedron& e, const std::vector<Edge>& edges, const Polyhedron& f,
                     const std::string& whose, const Labels& labels) {
   for (const Edge& ed : edges) {
+    check_time_limit("deriving the contacts of two polyhedra");
     const Point &p = e.vertices[ed.a], &q = e.vertices[ed.b];
     for (std::size_t t = 0; t < f.triangles.size(); ++t) {
       const Point& n = f.face_normals[f.face_of[t]];
@@ -198,17 +207,20 @@ void spatial_touch(const Polyhedron& a, const Polyhedron& b, Collector& out, con
   edge_patches(b, eb, a, +1, out);
   // Vertices on the other's boundary.
   for (std::size_t i : used_vertices(a)) {
+    check_time_limit("deriving the contacts of two polyhedra");
     const Point& v = a.vertices[i];
     const Local lb = locate(b, v);
     if (lb.on_boundary()) resolve(out, v, locate(a, v), lb, labels);
   }
   for (std::size_t i : used_vertices(b)) {
+    check_time_limit("deriving the contacts of two polyhedra");
     const Point& v = b.vertices[i];
     const Local la = locate(a, v);
     if (la.on_boundary()) resolve(out, v, la, locate(b, v), labels);
   }
   // Edges crossing at a point inside both.
   for (const Edge& e : ea) {
+    check_time_limit("deriving the contacts of two polyhedra");
     const Point &p = a.vertices[e.a], &q = a.vertices[e.b];
     for (const Edge& f : eb) {
       const Point &r = b.vertices[f.a], &s = b.vertices[f.b];

@@ -5,6 +5,7 @@
 
 #include "polycone/errors.hpp"
 #include "polycone/geometry/polygon.hpp"
+#include "polycone/time_limit.hpp"
 #include "vec.hpp"
 
 namespace polycone::geometry {
@@ -33,6 +34,7 @@ std::vector<std::array<std::size_t, 3>> triangulate(const Polygon& polygon) {
     const std::size_t n = ring.size();
     bool clipped = false;
     for (std::size_t k = 0; k < n && !clipped; ++k) {
+      check_time_limit("triangulating a polygon");
       const std::size_t a = ring[(k + n - 1) % n], b = ring[k], c = ring[(k + 1) % n];
       if (orient2(v[a], v[b], v[c]) <= 0) continue;  // reflex or straight: not an ear
       bool empty = true;

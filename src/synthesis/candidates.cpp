@@ -1,7 +1,6 @@
 #include "polycone/synthesis/candidates.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <set>
 #include <variant>
 
@@ -16,13 +15,17 @@ using geometry::Point;
 namespace {
 
 // ceil(sqrt(q) / s) for a squared length q and a spacing s > 0, exactly: the least m >= 1
-// with (m s)^2 >= q.
+// with (m s)^2 >= q, in integers (a double of q overflows for 1e154-sized parts). Past
+// 2^40 it saturates: the candidates' limit stops such a grid long before.
 long parts_for(const Rational& squared_length, const Rational& s) {
-  long m = static_cast<long>(std::ceil(std::sqrt(squared_length.get_d()) / s.get_d()));
-  m = std::max(m, 1L);
-  while (m > 1 && Rational(m - 1) * (m - 1) * s * s >= squared_length) --m;
-  while (Rational(m) * m * s * s < squared_length) ++m;
-  return m;
+  const Rational r = squared_length / (s * s);  // the least m with m^2 >= r
+  Integer m;
+  mpz_fdiv_q(m.get_mpz_t(), r.get_num_mpz_t(), r.get_den_mpz_t());
+  mpz_sqrt(m.get_mpz_t(), m.get_mpz_t());  // floor(sqrt(floor(r))): m^2 <= r < (m + 2)^2
+  while (Rational(m * m) < r) ++m;
+  if (m < 1) m = 1;
+  const long most = 1L << 40;
+  return m > most ? most : m.get_si();
 }
 
 Rational squared(const Point& a, const Point& b) {
