@@ -259,6 +259,12 @@ SpanForm convert_rows(const RowsRef& face, const ConversionOptions& options, Con
 
 }  // namespace
 
+void detail::check_answer_size(const RowsRef& f, const ConversionOptions& options,
+                               const char* what) {
+  if (detail::ray_count_upper_bound(f) > static_cast<double>(options.max_rays))
+    check_product_bound(f, options, what);
+}
+
 SpanForm to_span_form(const FaceForm& face, const ConversionOptions& options,
                       ConversionStats* stats) {
   validate(face);

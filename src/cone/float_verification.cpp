@@ -14,6 +14,7 @@
 #include "polycone/cone/cone.hpp"
 #include "polycone/cone/decisions.hpp"
 #include "polycone/errors.hpp"
+#include "preprocess.hpp"
 
 namespace polycone {
 namespace {
@@ -349,8 +350,10 @@ SpanForm to_span_form_verified_float(const FaceForm& face, const FloatOptions& o
                                      const ConversionOptions& exact, FloatVerification* report) {
   validate(face);
   FloatVerification local;
-  return verified(RowsRef{face.dim, face.inequalities, face.equalities}, options, "ray",
-                  report ? *report : local, [&] { return to_span_form(face, exact); });
+  const RowsRef rows{face.dim, face.inequalities, face.equalities};
+  detail::check_answer_size(rows, exact, "extreme rays");  // before the double path's time
+  return verified(rows, options, "ray", report ? *report : local,
+                  [&] { return to_span_form(face, exact); });
 }
 
 FaceForm to_face_form_verified_float(const SpanForm& span, const FloatOptions& options,
@@ -358,11 +361,12 @@ FaceForm to_face_form_verified_float(const SpanForm& span, const FloatOptions& o
   validate(span);
   FloatVerification local;
   // the polar: the generators are the rows, the lines its equalities (as to_face_form)
-  SpanForm polar = verified(
-      RowsRef{span.dim, span.rays, span.lines}, options, "facet", report ? *report : local, [&] {
-        FaceForm f = to_face_form(span, exact);
-        return SpanForm{f.dim, std::move(f.inequalities), std::move(f.equalities)};
-      });
+  const RowsRef rows{span.dim, span.rays, span.lines};
+  detail::check_answer_size(rows, exact, "facets");
+  SpanForm polar = verified(rows, options, "facet", report ? *report : local, [&] {
+    FaceForm f = to_face_form(span, exact);
+    return SpanForm{f.dim, std::move(f.inequalities), std::move(f.equalities)};
+  });
   return FaceForm{polar.dim, std::move(polar.rays), std::move(polar.lines)};
 }
 

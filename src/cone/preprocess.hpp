@@ -64,4 +64,10 @@ struct ProductSplit {
 /// same without them). O(entries) for each hub tried.
 std::optional<ProductSplit> product_split(const RowsRef& f);
 
+/// Where the answer may not fit in options.max_rays (ray_count_upper_bound), the product
+/// bound: LimitError, naming `what` ("extreme rays", "facets"), when the cone is a product
+/// whose answer is certainly larger. Defined in conversion.cpp, which runs it first in every
+/// exact conversion; the --float path runs it before its double-precision one.
+void check_answer_size(const RowsRef& f, const ConversionOptions& options, const char* what);
+
 }  // namespace polycone::detail

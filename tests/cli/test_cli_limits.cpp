@@ -250,6 +250,17 @@ TEST(Limits, AConversionThatCannotFitStopsAtOnceSayingHowLargeItIs) {
       EXPECT_LT(seconds, 20.0);
     }
   }
+  // --float too: the bound comes before the double-precision path (which would grow to 10^6
+  // rays of R^200 first)
+  for (const char* file : {"cube199.ine", "cross199.ext"}) {
+    SCOPED_TRACE(std::string(file) + " --float");
+    const auto start = std::chrono::steady_clock::now();
+    const CliRun run = run_cli({"convert", (tmp / file).string(), "--float"}, tmp);
+    expect_limit(run, "--max-rays");
+    EXPECT_NE(run.err.find("at least 8.03e59"), std::string::npos) << run.err;
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+              20.0);
+  }
   // the cube in R^12 at a limit of its 2^12 vertices: converted; one less: stopped, exactly
   std::ofstream(tmp / "cube12.ine") << to_cdd_string(families::cube_h(12));
   const CliRun fits =
