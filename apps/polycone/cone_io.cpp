@@ -101,9 +101,9 @@ void check_writable(const std::string& path) {
 
 std::string input_name(const std::string& path) { return path == "-" ? kStdinName : path; }
 
-CddMatrix read_cdd_input(const std::string& path) {
-  if (path == "-") return read_cdd(std::cin, kStdinName);
-  return read_cdd_file(path);
+CddMatrix read_cdd_input(const std::string& path, const CddReadOptions& options) {
+  if (path == "-") return read_cdd(std::cin, kStdinName, options);
+  return read_cdd_file(path, options);
 }
 
 Scene read_scene_input(const std::string& path) {

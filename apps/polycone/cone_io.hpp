@@ -24,7 +24,7 @@ inline constexpr const char* kStdinName = "<stdin>";
 std::string input_name(const std::string& path);
 
 /// read_cdd_file, or read_cdd on the standard input for "-".
-CddMatrix read_cdd_input(const std::string& path);
+CddMatrix read_cdd_input(const std::string& path, const CddReadOptions& options = {});
 /// read_scene_file, or read_scene on the standard input for "-".
 Scene read_scene_input(const std::string& path);
 

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -89,6 +90,22 @@ void write_result(const ConvertArgs& args, const CddMatrix& result) {
   write_cdd(out, result);
   out.close();
   if (!out) throw OutputError(args.output + ": cannot write");
+}
+
+// A file with `maximize` or `minimize` is an LP, solved exactly and written as cddlib's scdd
+// writes its answer (docs/FORMATS.md 4), instead of a conversion.
+void solve_lp(const ConvertArgs& args, const CddMatrix& input) {
+  const std::string where = input_name(args.file) + ":" + std::to_string(input.objective_line);
+  const char* option = input.objective == CddObjective::maximize ? "maximize" : "minimize";
+  if (args.benchmark || args.use_float) {
+    throw InputError(where + ": option `" + option + "`: the file is an LP, which polycone " +
+                     "solves exactly; " + (args.benchmark ? "--benchmark" : "--float") +
+                     " is for conversions");
+  }
+  const CddLpResult result = solve_cdd_lp(input);
+  std::ostringstream text;
+  write_cdd_lp_result(text, input, result);
+  write_output(args.output, text.str());
 }
 
 // What the conversion did, for --benchmark's note (the method chosen per instance).
@@ -190,7 +207,13 @@ int run_convert(ConvertArgs& args) {
                 : args.method_name == "rs" ? ConversionMethod::reverse_search
                                            : ConversionMethod::automatic;
   check_outputs({{"-o", args.output}});
-  CddMatrix input = read_cdd_input(args.file);
+  CddReadOptions read_options;
+  read_options.allow_objective = true;
+  CddMatrix input = read_cdd_input(args.file, read_options);
+  if (input.objective != CddObjective::none) {
+    solve_lp(args, input);
+    return kExitOk;
+  }
   if (args.benchmark) {
     print_benchmark(args, std::move(input));
   } else {

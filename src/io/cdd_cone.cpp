@@ -1,6 +1,8 @@
 #include "polycone/io/cdd_cone.hpp"
 
 #include <algorithm>
+#include <ostream>
+#include <stdexcept>
 #include <string>
 
 #include "polycone/errors.hpp"
@@ -242,6 +244,136 @@ CddMatrix convert_float_verified(const CddMatrix& in, const FloatOptions& option
   });
   if (doubles) out.number_type = NumberType::real;
   return out;
+}
+
+}  // namespace polycone
+
+namespace polycone {
+namespace {
+
+bool in_linearity(const CddMatrix& m, std::size_t i) {
+  return std::find(m.linearity.begin(), m.linearity.end(), i) != m.linearity.end();
+}
+
+std::string number_text(const Rational& x) {
+  Rational canonical = x;
+  canonical.canonicalize();
+  return canonical.get_str();
+}
+
+// An index right-aligned in 3 characters, as cddlib's "%3ld".
+std::string index3(std::size_t index) {
+  std::string text = std::to_string(index);
+  if (text.size() < 3) text.insert(0, 3 - text.size(), ' ');
+  return text;
+}
+
+// "  %3ld :  x", as cddlib lays out a solution's entries.
+std::string entry_line(std::size_t index, const Rational& x) {
+  return "  " + index3(index) + " :  " + number_text(x) + "\n";
+}
+
+}  // namespace
+
+CddLpResult solve_cdd_lp(const CddMatrix& m) {
+  if (m.representation != Representation::H)
+    throw InputError("an LP needs an H-representation, got a V-representation");
+  if (m.objective == CddObjective::none || m.objective_row.size() != m.cols || m.cols == 0)
+    throw InputError("the matrix has no objective (maximize or minimize)");
+  const bool maximize = m.objective == CddObjective::maximize;
+  const std::size_t d = m.cols - 1;
+  // b_i + a_i . x >= 0  <=>  -a_i . x <= b_i; minimize f <=> maximize -f.
+  // (canonical: GMP compares p/q exactly only in lowest terms, and a matrix built by hand
+  // may hold 4/2)
+  const auto canonical = [](Rational x) {
+    x.canonicalize();
+    return x;
+  };
+  lp::Problem p;
+  p.num_vars = d;
+  for (std::size_t i = 0; i < m.rows.size(); ++i) {
+    lp::RVector a(d);
+    for (std::size_t j = 0; j < d; ++j) a[j] = -canonical(m.rows[i][j + 1]);
+    p.A.push_back(std::move(a));
+    p.b.push_back(canonical(m.rows[i][0]));
+    p.equality.push_back(in_linearity(m, i));
+  }
+  p.c.resize(d);
+  for (std::size_t j = 0; j < d; ++j) {
+    const Rational c = canonical(m.objective_row[j + 1]);
+    p.c[j] = maximize ? c : Rational(-c);
+  }
+  const lp::Solution s = lp::solve(p);
+  if (!lp::verify(p, s)) throw std::logic_error("solve_cdd_lp: the LP's certificate failed");
+  CddLpResult r;
+  r.status = s.status;
+  const Rational c0 = canonical(m.objective_row[0]);
+  switch (s.status) {
+    case lp::Status::optimal:
+      r.x = s.x;
+      r.value = c0 + (maximize ? s.value : -s.value);
+      r.y = s.y;
+      if (!maximize)
+        for (Rational& y : r.y) y = -y;
+      break;
+    case lp::Status::infeasible:
+      r.y = s.y;
+      break;
+    case lp::Status::unbounded:
+      r.x = s.x;
+      r.direction = s.ray;
+      break;
+  }
+  return r;
+}
+
+void write_cdd_lp_result(std::ostream& out, const CddMatrix& m, const CddLpResult& r) {
+  const bool maximize = m.objective == CddObjective::maximize;
+  std::string text = "* polycone LP result, in the layout of cddlib's\n";
+  text += "* #constraints = " + std::to_string(m.rows.size()) + "\n";
+  text += "* #variables   = " + std::to_string(m.cols - 1) + "\n";
+  text += "* Algorithm: exact rational simplex, its certificate checked exactly\n";
+  text += maximize ? "* maximization is chosen\n" : "* minimization is chosen\n";
+  text += "* Objective function is\n";
+  for (std::size_t j = 0; j < m.objective_row.size(); ++j) {
+    const Rational& c = m.objective_row[j];
+    if (j > 0 && sgn(c) >= 0) text += " +";
+    text += " " + number_text(c);
+    if (j > 0) text += " X[" + index3(j) + "]";
+  }
+  text += "\n";
+  const auto entries = [&](const char* title, const std::vector<Rational>& v, bool all) {
+    text += std::string("  ") + title + "\n";
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (all || sgn(v[i]) != 0) text += entry_line(i + 1, v[i]);
+  };
+  switch (r.status) {
+    case lp::Status::optimal:
+      text += "* LP status: a dual pair (x,y) of optimal solutions found.\n";
+      text += "begin\n";
+      entries("primal_solution", r.x, true);
+      entries("dual_solution", r.y, false);
+      text += "  optimal_value :  " + number_text(r.value) + "\nend\n";
+      break;
+    case lp::Status::infeasible:
+      text += "* LP status: LP is inconsistent.\n";
+      text += "* The positive combination of original inequalities with\n";
+      text += "* the following coefficients will prove the inconsistency.\n";
+      text += "begin\n";
+      entries("dual_direction", r.y, false);
+      text += "end\n";
+      break;
+    case lp::Status::unbounded:
+      text += "* LP status: LP is dual inconsistent.\n";
+      text += "* The feasible point primal_solution and the direction primal_direction\n";
+      text += "* prove that the objective is unbounded.\n";
+      text += "begin\n";
+      entries("primal_solution", r.x, true);
+      entries("primal_direction", r.direction, true);
+      text += "end\n";
+      break;
+  }
+  out << text;
 }
 
 }  // namespace polycone

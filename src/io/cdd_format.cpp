@@ -165,9 +165,135 @@ struct LineCount {
   std::size_t count = 0;
 };
 
+// Options of cddlib's, cdd+'s and lrs's formats that polycone does not honour itself
+// (docs/FORMATS.md 4 has the whole table). `accepted` ones only change verbosity, the order
+// of the work or floating-point settings, never the answer; their arguments, on their
+// line, are skipped. The others are refused, with the reason.
+struct KnownOption {
+  std::string_view word;
+  bool accepted;
+  const char* reason;  // why it is refused; empty for accepted ones
+};
+
+constexpr const char* kNoIncidence =
+    "polycone writes the other representation only, without incidence or adjacency lists";
+constexpr const char* kPartial =
+    "it stops lrs's reverse search early, and the answer would be partial; polycone computes "
+    "the whole answer (--max-rays bounds it)";
+constexpr const char* kNoProjection =
+    "for a cone, `polycone project FILE --coords ...` projects it";
+constexpr const char* kOutput = "polycone writes the other representation only";
+
+constexpr KnownOption kKnownOptions[] = {
+    // verbosity, logs and checkpoints
+    {"debug", true, ""},
+    {"verbose", true, ""},
+    {"dynout_off", true, ""},
+    {"stdout_off", true, ""},
+    {"logfile_on", true, ""},
+    {"logfile_off", true, ""},
+    {"show_tableau", true, ""},
+    {"checkpoint", true, ""},
+    // the order of the work: the same answer
+    {"lexmin", true, ""},
+    {"lexmax", true, ""},
+    {"minindex", true, ""},
+    {"maxindex", true, ""},
+    {"mincutoff", true, ""},
+    {"maxcutoff", true, ""},
+    {"mixcutoff", true, ""},
+    {"random", true, ""},
+    {"lineshell", true, ""},
+    {"initbasis_at_bottom", true, ""},
+    {"nondegenerate", true, ""},
+    {"startingcobasis", true, ""},
+    {"cache", true, ""},
+    {"seed", true, ""},
+    {"dual_simplex", true, ""},
+    {"criss-cross", true, ""},
+    {"CMIalgorithm", true, ""},
+    {"signpivot", true, ""},
+    // arithmetic settings: polycone is exact
+    {"digits", true, ""},
+    {"zero_tolerance", true, ""},
+    {"round_output_off", true, ""},
+    {"output_digits", true, ""},
+    // refused: other outputs
+    {"incidence", false, kNoIncidence},
+    {"#incidence", false, kNoIncidence},
+    {"input_incidence", false, kNoIncidence},
+    {"adjacency", false, kNoIncidence},
+    {"#adjacency", false, kNoIncidence},
+    {"input_adjacency", false, kNoIncidence},
+    {"postanalysis", false, kNoIncidence},
+    {"printcobasis", false, kOutput},
+    {"printslack", false, kOutput},
+    {"allbases", false, kOutput},
+    {"geometric", false, kOutput},
+    {"countonly", false, kOutput},
+    {"integervertices", false, kOutput},
+    {"condensed_listing", false, kOutput},
+    {"verify_input", false, kOutput},
+    {"volume", false, "polycone computes no volumes"},
+    {"triangulation", false, "polycone computes no triangulations"},
+    {"voronoi", false, "polycone computes no Voronoi diagrams"},
+    {"Voronoi", false, "polycone computes no Voronoi diagrams"},
+    {"find_interior", false, "for a cone, `polycone info FILE` gives an interior point"},
+    {"facet_listing", false, kOutput},
+    {"facet_listing_external", false, kOutput},
+    {"vertex_listing", false, kOutput},
+    {"vertex_listing_external", false, kOutput},
+    {"tope_listing", false, kOutput},
+    {"row_decomposition", false, kOutput},
+    {"solve_rowsubproblem", false, kOutput},
+    {"manual_pivot", false, "it asks for pivots interactively"},
+    {"algebraic", false, "cdd+ dropped it in version 0.51"},
+    // refused: partial answers
+    {"maxdepth", false, kPartial},
+    {"mindepth", false, kPartial},
+    {"maxoutput", false, kPartial},
+    {"maxcobases", false, kPartial},
+    {"truncate", false, kPartial},
+    {"bound", false, kPartial},
+    {"estimates", false, kPartial},
+    {"subtreesize", false, kPartial},
+    {"restart", false, kPartial},
+    // refused: other problems
+    {"dualperturb", false, "it perturbs the objective function"},
+    {"strict_inequality", false, "polycone reads closed inequalities and equalities only"},
+    {"redund", false, "`polycone convert` twice gives the minimal representation"},
+    {"redund_list", false, "`polycone convert` twice gives the minimal representation"},
+    {"noredundcheck", false, "`polycone convert` twice gives the minimal representation"},
+    {"project", false, kNoProjection},
+    {"eliminate", false, kNoProjection},
+    {"extract", false, kNoProjection},
+    {"preprojection", false, kNoProjection},
+};
+
+const KnownOption* known_option(std::string_view word) {
+  for (const KnownOption& option : kKnownOptions) {
+    if (option.word == word) return &option;
+  }
+  return nullptr;
+}
+
+bool is_linearity_word(std::string_view word) {
+  // cddlib's synonyms (cdd+ spells the last one out)
+  return word == "linearity" || word == "equality" || word == "partial_enum" ||
+         word == "partial_enumeration";
+}
+
+bool is_lponly_word(std::string_view word) {
+  return word == "lponly" || word == "lponly_d" || word == "lponly_r" || word == "lponly_rd" ||
+         word == "lponly_b";
+}
+
+std::string option_name(std::string_view word) { return "option `" + std::string(word) + "`"; }
+
 class Reader {
  public:
-  Reader(std::string_view text, const std::string& source) : cursor_(text), source_(source) {}
+  Reader(std::string_view text, const std::string& source, const CddReadOptions& options)
+      : cursor_(text), source_(source), options_(options) {}
 
   CddMatrix read() {
     read_header();
@@ -176,6 +302,7 @@ class Reader {
     read_end();
     read_trailer();
     apply_linearity();
+    apply_options();
     return std::move(matrix_);
   }
 
@@ -209,14 +336,33 @@ class Reader {
                                 quoted(*representation));
         }
         representation = word;
+        declared_line_ = first->line;
         matrix_.representation = word == "H-representation" ? Representation::H : Representation::V;
-      } else if (word == "linearity") {
+        continue;  // lrs reads words, not lines: a keyword may follow on the same line
+      } else if (is_linearity_word(word)) {
         read_linearity(first->line);
         continue;
+      } else if (word == "nonnegative") {
+        if (nonnegative_line_ == 0) nonnegative_line_ = first->line;
+        continue;
+      } else if (word == "hull") {
+        if (hull_line_ == 0) hull_line_ = first->line;
+        continue;
+      } else if (word[0] != '*' && belongs_after_end(word)) {
+        fail(first->line, option_name(word) +
+                              " is not supported before 'begin' (cddlib and lrs read it only "
+                              "after 'end', and skip it here; move it after 'end')");
       }
-      // A name line, a comment ("*...") or an option cddlib ignores.
+      // A name line, a comment ("*..."), or an option that changes no answer.
       cursor_.skip_line();
     }
+  }
+
+  // An option that cddlib and lrs read only after "end" and that changes the answer there.
+  static bool belongs_after_end(std::string_view word) {
+    if (word == "maximize" || word == "minimize" || is_lponly_word(word)) return true;
+    const KnownOption* option = known_option(word);
+    return option != nullptr && !option->accepted;
   }
 
   // The rest of a "linearity k i1 .. ik" line.
@@ -313,24 +459,141 @@ class Reader {
       fail(cursor_.last_line(),
            "missing 'end' after the " + std::to_string(rows_) + " rows announced");
     }
-    if (token->text == "end") {
-      cursor_.skip_line();
-      return;
-    }
+    // What follows "end" on its line is read as options, as cddlib does (never dropped).
+    if (token->text == "end") return;
     count_on_line(token->line);
     if (const LineCount* misfit = misfit_row(rows_)) fail_row_length(*misfit);
     fail(token->line, "more than " + std::to_string(rows_) + " rows: expected 'end', found " +
                           quoted(token->text));
   }
 
-  // After "end": cddlib options; only "linearity" changes the matrix.
+  // After "end": one option a line, honoured or refused; comment lines start with '*'.
   void read_trailer() {
     while (const std::optional<Token> first = cursor_.next()) {
-      if (first->text == "linearity") {
-        read_linearity(first->line);
-      } else {
+      const std::string_view word = first->text;
+      const std::size_t line = first->line;
+      if (word[0] == '*') {
         cursor_.skip_line();
+      } else if (is_linearity_word(word)) {
+        read_linearity(line);
+      } else if (word == "maximize" || word == "minimize") {
+        read_objective(word, line);
+      } else if (is_lponly_word(word)) {
+        if (lponly_line_ == 0) lponly_line_ = line;
+        cursor_.skip_line();
+      } else if (word == "hull") {
+        if (hull_line_ == 0) hull_line_ = line;
+        cursor_.skip_line();
+      } else if (const KnownOption* option = known_option(word)) {
+        if (!option->accepted)
+          fail(line, option_name(word) + " is not supported (" + option->reason + ")");
+        cursor_.skip_line();
+      } else {
+        fail_unknown_trailer(word, line);
       }
+    }
+  }
+
+  [[noreturn]] void fail_unknown_trailer(std::string_view word, std::size_t line) const {
+    if (word == "nonnegative") {
+      fail(line, option_name(word) +
+                     " is not supported after 'end' (lrs reads it only before 'begin', and "
+                     "skips it here; move it before 'begin')");
+    }
+    if (word == "H-representation" || word == "V-representation") {
+      fail(line, quoted(word) + " after 'end': it belongs before 'begin'");
+    }
+    if (word == "begin" || word == "end") {
+      fail(line, quoted(word) + " after 'end': a cdd file holds one matrix");
+    }
+    Rational ignored;
+    if (parse_rational_status(word, ignored) == NumberStatus::ok) {
+      fail(line, "a number after 'end': the matrix ended with its " + std::to_string(rows_) +
+                     " rows announced (options and their arguments follow it)");
+    }
+    fail(line, "unknown option " + quoted(word) +
+                   " after 'end' (cddlib and lrs skip words they do not know; polycone refuses "
+                   "them, so that a misspelt option is not dropped; comment lines start with '*')");
+  }
+
+  // "maximize c_0 c_1 .. c_d" (or minimize): n numbers, which may continue on the next
+  // lines as cddlib reads them; nothing else may follow them on their last line.
+  void read_objective(std::string_view word, std::size_t line) {
+    if (matrix_.objective != CddObjective::none) {
+      fail(line, "a second objective: line " + std::to_string(matrix_.objective_line) +
+                     " already gives one");
+    }
+    const std::size_t n = matrix_.cols;
+    const std::string usage = option_name(word) + " needs the " + std::to_string(n) +
+                              " numbers c_0 .. c_" + std::to_string(n - 1) +
+                              " of the function c_0 + c_1 x_1 + ..";
+    std::vector<Rational> row;
+    row.reserve(n);
+    for (std::size_t c = 0; c < n; ++c) {
+      const std::optional<Token> token = cursor_.next();
+      if (!token) fail(line, usage + ", found " + std::to_string(c));
+      Rational value;
+      const NumberStatus status = parse_rational_status(token->text, value);
+      if (status != NumberStatus::ok) {
+        fail(token->line, number_fault(status, token->text) + " (" + option_name(word) +
+                              ", number " + std::to_string(c + 1) + " of " + std::to_string(n) +
+                              ")");
+      }
+      row.push_back(std::move(value));
+    }
+    if (const std::optional<Token> extra = cursor_.next_in_line()) {
+      fail(extra->line, usage + ", found more: " + quoted(extra->text));
+    }
+    matrix_.objective = word == "maximize" ? CddObjective::maximize : CddObjective::minimize;
+    matrix_.objective_row = std::move(row);
+    matrix_.objective_line = line;
+  }
+
+  // hull, nonnegative, lponly and the objective, once the whole file is read.
+  void apply_options() {
+    if (hull_line_ != 0) {
+      if (declared_line_ != 0 && matrix_.representation == Representation::H) {
+        fail(hull_line_,
+             "conflicting representations: option `hull` (a V-representation) "
+             "and 'H-representation' at line " +
+                 std::to_string(declared_line_));
+      }
+      matrix_.representation = Representation::V;
+    }
+    const bool v = matrix_.representation == Representation::V;
+    if (nonnegative_line_ != 0) {
+      if (v) {
+        fail(nonnegative_line_,
+             "option `nonnegative` is not supported for a V-representation (lrs adds x_i >= 0 "
+             "to an H-representation only)");
+      }
+      if (!matrix_.linearity.empty()) {
+        fail(nonnegative_line_,
+             "option `nonnegative` is not supported with `linearity` (lrs refuses the pair; "
+             "write the rows x_i >= 0 out)");
+      }
+      // lrs's meaning: x_i >= 0 for every variable, the rows `0 .. 1 .. 0`.
+      for (std::size_t j = 1; j < matrix_.cols; ++j) {
+        std::vector<Rational> row(matrix_.cols, Rational(0));
+        row[j] = 1;
+        matrix_.rows.push_back(std::move(row));
+      }
+    }
+    if (lponly_line_ != 0 && matrix_.objective == CddObjective::none) {
+      fail(lponly_line_, "option `lponly` needs `maximize` or `minimize`: there is no LP to solve");
+    }
+    if (matrix_.objective == CddObjective::none) return;
+    const std::string word = matrix_.objective == CddObjective::maximize ? "maximize" : "minimize";
+    if (v) {
+      fail(matrix_.objective_line,
+           option_name(word) +
+               " is not supported for a V-representation (an LP is over an H-representation's "
+               "polyhedron; lrs skips it here)");
+    }
+    if (!options_.allow_objective) {
+      fail(matrix_.objective_line, option_name(word) +
+                                       " is not supported here (the file is an LP: `polycone "
+                                       "convert FILE` solves it)");
     }
   }
 
@@ -420,14 +683,20 @@ class Reader {
 
   Cursor cursor_;
   const std::string& source_;
+  const CddReadOptions& options_;
   CddMatrix matrix_;
+  std::size_t declared_line_ = 0;     // the line of H-/V-representation
+  std::size_t hull_line_ = 0;         // the first `hull`
+  std::size_t nonnegative_line_ = 0;  // the first `nonnegative`
+  std::size_t lponly_line_ = 0;       // the first `lponly`
   std::size_t rows_ = 0;
   std::vector<LinearityLine> linearity_lines_;
   std::vector<LineCount> line_counts_;
   std::size_t row_start_line_ = 0;  // line of the first number of the row being read
 };
 
-CddMatrix read_cdd_text(std::string_view text, const std::string& source) {
+CddMatrix read_cdd_text(std::string_view text, const std::string& source,
+                        const CddReadOptions& options) {
   // A UTF-8 byte order mark, as some editors write, is not part of the first token.
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   const std::size_t bad = first_non_text_byte(text);
@@ -437,7 +706,7 @@ CddMatrix read_cdd_text(std::string_view text, const std::string& source) {
   if (std::all_of(text.begin(), text.end(), [](char c) { return is_blank(c) || c == '\n'; })) {
     throw ParseError(source, 0, "empty file: expected a cdd H- or V-representation");
   }
-  return Reader(text, source).read();
+  return Reader(text, source, options).read();
 }
 
 // ---- writer ----
@@ -513,15 +782,19 @@ void validate_for_writing(const CddMatrix& m) {
                        " is out of range for " + std::to_string(m.rows.size()) + " rows");
     }
   }
+  if (m.objective != CddObjective::none && m.objective_row.size() != m.cols) {
+    throw InputError("write_cdd: the objective has " + std::to_string(m.objective_row.size()) +
+                     " numbers, expected " + std::to_string(m.cols));
+  }
 }
 
 }  // namespace
 
-CddMatrix read_cdd(std::istream& in, const std::string& source) {
-  return read_cdd_text(detail::read_stream_text(in, source), source);
+CddMatrix read_cdd(std::istream& in, const std::string& source, const CddReadOptions& options) {
+  return read_cdd_text(detail::read_stream_text(in, source), source, options);
 }
 
-CddMatrix read_cdd_file(const std::string& path) {
+CddMatrix read_cdd_file(const std::string& path, const CddReadOptions& options) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     throw ParseError(path, 0, "cannot read: is a directory");
@@ -531,7 +804,7 @@ CddMatrix read_cdd_file(const std::string& path) {
     const int error = errno;
     throw ParseError(path, 0, std::string("cannot open: ") + std::strerror(error));
   }
-  return read_cdd(in, path);
+  return read_cdd(in, path, options);
 }
 
 void write_cdd(std::ostream& out, const CddMatrix& m) {
@@ -558,6 +831,15 @@ void write_cdd(std::ostream& out, const CddMatrix& m) {
     out << line;
   }
   out << "end\n";
+  if (m.objective != CddObjective::none) {
+    out << (m.objective == CddObjective::maximize ? "maximize\n" : "minimize\n");
+    line.clear();
+    for (const Rational& x : m.objective_row) {
+      line += ' ';
+      line += real ? real_string(x) : exact_string(x);
+    }
+    out << line << '\n';
+  }
 }
 
 std::string to_cdd_string(const CddMatrix& m) {

@@ -130,6 +130,55 @@ TEST(Convert, ConeBothWays) {
   EXPECT_EQ(directions(parse(to_h.out)), directions(h));
 }
 
+// lrs's nonnegative (issue 26): the example of the issue is the unit square, as lrs gives it
+// (it was one vertex and two rays: the option was dropped).
+TEST(Convert, NonnegativeAddsTheRowsXiAtLeastZero) {
+  const CliRun run = run_cli({"convert", "nonnegative.ine"});
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_EQ(directions(parse(run.out)),
+            (std::set<std::vector<Rational>>{row_of({1, 0, 0}), row_of({1, 1, 0}),
+                                             row_of({1, 0, 1}), row_of({1, 1, 1})}));
+}
+
+// maximize / minimize: the LP solved exactly, written as scdd writes it (known answers; the
+// random LPs against scdd_gmp are in tests/scdd/compare_scdd_lp.py).
+TEST(Convert, LpsAreSolvedWithTheirCertificates) {
+  const CliRun cube = run_cli({"convert", "lp_cube.ine"});
+  ASSERT_EQ(cube.code, 0) << cube.err;
+  EXPECT_NE(cube.out.find("* LP status: a dual pair (x,y) of optimal solutions found.\nbegin\n"
+                          "  primal_solution\n    1 :  1\n    2 :  1\n    3 :  1\n"),
+            std::string::npos)
+      << cube.out;
+  EXPECT_NE(cube.out.find("  optimal_value :  3\nend\n"), std::string::npos) << cube.out;
+  const CliRun eq = run_cli({"convert", "lp_equality.ine"});
+  ASSERT_EQ(eq.code, 0) << eq.err;
+  EXPECT_NE(eq.out.find("  optimal_value :  7/4\n"), std::string::npos) << eq.out;
+  const CliRun none = run_cli({"convert", "lp_infeasible.ine"});
+  ASSERT_EQ(none.code, 0) << none.err;
+  EXPECT_NE(none.out.find("* LP status: LP is inconsistent.\n"), std::string::npos) << none.out;
+  const CliRun far = run_cli({"convert", "lp_unbounded.ine"});
+  ASSERT_EQ(far.code, 0) << far.err;
+  EXPECT_NE(far.out.find("* LP status: LP is dual inconsistent.\n"), std::string::npos) << far.out;
+  // the answer goes to -o like a conversion's
+  const fs::path out = fs::temp_directory_path() / "polycone_test_cli_lp.lps";
+  const CliRun to_file = run_cli({"convert", "lp_cube.ine", "-o", out.string()});
+  ASSERT_EQ(to_file.code, 0) << to_file.err;
+  EXPECT_EQ(slurp(out), cube.out);
+  fs::remove(out);
+}
+
+TEST(Convert, LpsRefuseConversionFlagsAndOtherCommands) {
+  const CliRun flt = run_cli({"convert", "lp_cube.ine", "--float"});
+  expect_one_line_error(flt, 2);
+  EXPECT_NE(flt.err.find("lp_cube.ine:12: option `maximize`"), std::string::npos) << flt.err;
+  // a cone command would drop the objective: it refuses it, naming the file and the line
+  const CliRun dual = run_cli({"dual", "lp_unbounded.ine"});
+  expect_one_line_error(dual, 2);
+  EXPECT_NE(dual.err.find("lp_unbounded.ine:9: option `maximize` is not supported here"),
+            std::string::npos)
+      << dual.err;
+}
+
 TEST(Convert, FloatGivesRealNumbers) {
   const CliRun run = run_cli({"convert", "cone.ine", "--float"});
   ASSERT_EQ(run.code, 0) << run.err;

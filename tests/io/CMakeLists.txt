@@ -4,3 +4,5 @@ polycone_add_test(test_scene_json test_scene_json.cpp)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 polycone_add_test(test_json_value test_json_value.cpp LIBS nlohmann_json::nlohmann_json)
 target_include_directories(test_json_value PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# the cddlib, cdd+ and lrs options; LPs against cddlib's vertex enumeration
+polycone_add_test(test_cdd_options test_cdd_options.cpp LIBS polycone_test_support)

@@ -78,7 +78,7 @@ TEST(ReadCdd, NameCommentsAndLinearityBeforeBegin) {
 TEST(ReadCdd, LinearityAfterEndMergesAndDropsDuplicates) {
   const CddMatrix m = read(
       "H-representation\nlinearity 1 2\nbegin\n3 2 integer\n0 1\n0 2\n0 3\nend\n"
-      "linearity 3 3 2 3\nincidence\nadjacency\n");
+      "linearity 3 3 2 3\nlexmin\nminindex\n");
   EXPECT_EQ(m.linearity, (std::vector<std::size_t>{1, 2}));
 }
 
@@ -116,9 +116,13 @@ TEST(ReadCdd, CrLfLineEndingsByteOrderMarkAndUtf8Names) {
   EXPECT_EQ(m.rows.size(), 1u);
 }
 
-TEST(ReadCdd, IgnoresOptionsAfterEnd) {
-  const CddMatrix m = read("begin\n1 2 integer\n0 1\nend\nminindex\nadjacency\n3 x y\n");
+TEST(ReadCdd, AcceptsOptionsThatChangeNoAnswerAndRefusesTheOthers) {
+  // the whole table of options is tested in test_cdd_options.cpp
+  const CddMatrix m = read("begin\n1 2 integer\n0 1\nend\nminindex\n* adjacency\n");
   EXPECT_EQ(m.rows.size(), 1u);
+  expect_error("begin\n1 2 integer\n0 1\nend\nminindex\nadjacency\n", 6,
+               "option `adjacency` is not supported");
+  expect_error("begin\n1 2 integer\n0 1\nend\n3 x y\n", 5, "a number after 'end'");
 }
 
 TEST(ReadCdd, ReadsFileAndNamesItInErrors) {

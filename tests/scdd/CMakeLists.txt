@@ -17,6 +17,11 @@ if(POLYCONE_SCDD_GMP AND Python3_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_float.py
                    $<TARGET_FILE:polycone_cli> ${POLYCONE_SCDD_GMP}
                    ${PROJECT_SOURCE_DIR}/examples/data)
+  # the options polycone honours (issue 26): maximize/minimize as exact LPs, lrs's
+  # nonnegative, against scdd_gmp
+  add_test(NAME scdd_gmp_lp_and_nonnegative
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_scdd_lp.py
+                   $<TARGET_FILE:polycone_cli> ${POLYCONE_SCDD_GMP})
 else()
   message(WARNING "scdd_gmp or python3 not found: the scdd agreement test is skipped "
                   "(scripts/bootstrap.sh installs libcdd-tools)")

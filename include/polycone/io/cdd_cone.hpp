@@ -12,6 +12,7 @@
 #include "polycone/cone/float_verification.hpp"
 #include "polycone/cone/forms.hpp"
 #include "polycone/io/cdd_format.hpp"
+#include "polycone/lp/simplex.hpp"
 
 namespace polycone {
 
@@ -45,5 +46,36 @@ CddMatrix convert_float(const CddMatrix& in, const FloatOptions& options = {});
 /// are exact; the number type is real when a double holds every number exactly.
 CddMatrix convert_float_verified(const CddMatrix& in, const FloatOptions& options,
                                  const ConversionOptions& exact, FloatVerification* report);
+
+/// The answer to a cdd file's LP (`maximize`/`minimize` after "end"), in cddlib's sign
+/// conventions: row i reads b_i + a_i . x >= 0 (= 0 for a linearity row), the objective is
+/// f(x) = c_0 + c . x.
+struct CddLpResult {
+  lp::Status status = lp::Status::infeasible;
+  /// optimal: an optimal point; unbounded: a feasible point.
+  std::vector<Rational> x;
+  /// optimal: f(x).
+  Rational value;
+  /// One multiplier y_i per row. optimal: c = -sum y_i a_i and value = c_0 + sum y_i b_i,
+  /// with y_i >= 0 (maximize) or <= 0 (minimize) on inequality rows, any sign on linearity
+  /// rows: the dual certificate that no feasible point does better. infeasible: y_i >= 0 on
+  /// inequality rows, sum y_i a_i = 0 and sum y_i b_i < 0 (Farkas): the rows' combination
+  /// reads 0 >= a positive number.
+  std::vector<Rational> y;
+  /// unbounded: a_i . direction >= 0 on every row (= 0 on linearity rows), and
+  /// c . direction > 0 (maximize) or < 0 (minimize).
+  std::vector<Rational> direction;
+};
+
+/// Solves the LP of an H matrix with an objective exactly (lp::solve), its certificate
+/// checked exactly (lp::verify) before it is returned.
+/// @throws InputError if the matrix is a V-representation or has no objective.
+CddLpResult solve_cdd_lp(const CddMatrix& m);
+
+/// Writes the answer in the layout of cddlib's LP results (scdd's .lps files): comment lines,
+/// then "begin", primal_solution / dual_solution / optimal_value (optimal), dual_direction
+/// (infeasible) or primal_solution and primal_direction (unbounded), "end". Multipliers
+/// that are zero are not listed.
+void write_cdd_lp_result(std::ostream& out, const CddMatrix& m, const CddLpResult& result);
 
 }  // namespace polycone
