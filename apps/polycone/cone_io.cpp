@@ -257,19 +257,6 @@ Json json_matrix(const Matrix& m) {
   return a;
 }
 
-void write_output(const std::string& path, const std::string& text) {
-  if (is_stdout(path)) {
-    std::cout << text << std::flush;
-    if (!std::cout) throw OutputError("cannot write to the standard output");
-    return;
-  }
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw OutputError(path + ": cannot open for writing: " + std::strerror(errno));
-  out << text;
-  out.close();
-  if (!out) throw OutputError(path + ": cannot write");
-}
-
 void add_max_pieces_option(CLI::App* app, std::size_t& value, const std::string& description) {
   app->add_option("--max-pieces", value, description)
       ->capture_default_str()

@@ -10,6 +10,7 @@
 #include "polycone/cone/decisions.hpp"
 #include "polycone/contact/scene.hpp"
 #include "polycone/io/cdd_format.hpp"
+#include "output_file.hpp"  // write_output
 
 namespace polycone::cli {
 
@@ -74,10 +75,6 @@ void require_same_dimension(const ConeFile& a, const ConeFile& b);
 /// `output` (stdout when empty). @throws OutputError when the output cannot be written.
 void write_cone_form(const FaceForm& face, const std::string& output);
 
-/// Writes text to the file `path`, or to stdout when path is empty or "-"; the commands render
-/// their output in memory first, so a failed run writes nothing.
-/// @throws OutputError when the output cannot be opened or written.
-void write_output(const std::string& path, const std::string& text);
 void write_cone_form(const SpanForm& span, const std::string& output);
 
 /// Parses the numbers of `text` (integers, p/q or decimals, separated by blanks or

@@ -74,22 +74,12 @@ CddMatrix convert_once(const ConvertArgs& args, const CddMatrix& input) {
   }
 }
 
-// The output is written only once the conversion succeeded, so that a failed run leaves
-// an existing OUT untouched.
+// The output is written only once the conversion succeeded, and appears whole or not at
+// all (output_file.hpp), so that a failed or interrupted run leaves an existing OUT untouched.
 void write_result(const ConvertArgs& args, const CddMatrix& result) {
-  if (args.output.empty() || args.output == "-") {
-    write_cdd(std::cout, result);
-    std::cout.flush();
-    if (!std::cout) throw OutputError("cannot write to the standard output");
-    return;
-  }
-  std::ofstream out(args.output, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    throw OutputError(args.output + ": cannot open for writing: " + std::strerror(errno));
-  }
-  write_cdd(out, result);
-  out.close();
-  if (!out) throw OutputError(args.output + ": cannot write");
+  OutputFile out(args.output);
+  write_cdd(out.stream(), result);
+  out.commit();
 }
 
 // A file with `maximize` or `minimize` is an LP, solved exactly and written as cddlib's scdd

@@ -68,3 +68,9 @@ if(POLYCONE_HAVE_MPI AND MPIEXEC_EXECUTABLE)
     set_tests_properties(synth_mpi_two_ranks_${id} PROPERTIES LABELS mpi)
   endforeach()
 endif()
+
+# test_output_file: the CLI's outputs appear whole or not at all (a stop while writing
+# leaves OUT as it was); built from the CLI's own source.
+polycone_add_test(test_output_file test_output_file.cpp
+                  ${PROJECT_SOURCE_DIR}/apps/polycone/output_file.cpp)
+target_include_directories(test_output_file PRIVATE ${PROJECT_SOURCE_DIR})
