@@ -105,11 +105,26 @@ void write_fixtures_json(std::ostream& out, const FixtureScene& s,
       locators.push_back(json::array({detail::json_integer(l[0]), detail::json_integer(l[1])}));
     e["locators"] = locators;
     e["edges"] = x.edges;
+    e["locator_edges"] = x.locator_edges;
+    if (!x.locator_vertices[0].empty() || !x.locator_vertices[1].empty() ||
+        !x.locator_vertices[2].empty())
+      e["locator_vertices"] = x.locator_vertices;
     json contacts = json::array();
-    for (std::size_t k = 0; k < 4; ++k)
-      contacts.push_back(json{{"name", k < 3 ? "locator " + std::to_string(k + 1) : "clamp"},
-                              {"point", point(x.contacts[k].point)},
-                              {"normal", point(x.contacts[k].normal)}});
+    for (std::size_t k = 0; k < 4; ++k) {
+      const synthesis::FixtureContact& c = x.contacts[k];
+      json contact = {{"name", k < 3 ? "locator " + std::to_string(k + 1) : "clamp"},
+                      {"point", point(c.point)}};
+      if (c.normals.size() <= 1) {
+        contact["normal"] = point(c.normal);
+      } else {
+        // A locator touching several edges: a contact of section 2 with all its normals.
+        json normals = json::array();
+        for (const auto& n : c.normals) normals.push_back(point(n));
+        contact["normals"] = normals;
+        contact["combine"] = c.any ? "any" : "all";
+      }
+      contacts.push_back(contact);
+    }
     e["contacts"] = contacts;
     e["clamp_segment"] = json::array({point(x.clamp_segment[0]), point(x.clamp_segment[1])});
     e["clamp_parameter"] = exact(x.clamp_parameter);
@@ -135,9 +150,24 @@ void write_fixtures_text(std::ostream& out, const FixtureScene& s,
   for (std::size_t k = 0; k < f.fixtures.size(); ++k) {
     const synthesis::Fixture& x = f.fixtures[k];
     out << "  " << k + 1 << ". epsilon " << x.quality.epsilon << ": locators";
-    for (std::size_t i = 0; i < 3; ++i)
-      out << " [" << x.locators[i][0].get_str() << ", " << x.locators[i][1].get_str() << "]"
-          << " on edge " << x.edges[i] << (i < 2 ? "," : ";");
+    for (std::size_t i = 0; i < 3; ++i) {
+      out << " [" << x.locators[i][0].get_str() << ", " << x.locators[i][1].get_str() << "]";
+      // A locator touching several edges (or vertices): all of them ("or": either one).
+      const auto& edges = x.locator_edges[i];
+      const auto& vertices = x.locator_vertices[i];
+      if (edges.size() <= 1 && vertices.empty()) {
+        out << " on edge " << x.edges[i];
+      } else {
+        out << " on edge" << (edges.size() > 1 ? "s " : " ");
+        for (std::size_t j = 0; j < edges.size(); ++j)
+          out << (j == 0 ? "" : x.contacts[i].any ? " or " : " and ") << edges[j];
+        for (std::size_t j = 0; j < vertices.size(); ++j)
+          out << (j == 0 ? " and vertex" + std::string(vertices.size() > 1 ? "s " : " ")
+                         : std::string(" and "))
+              << vertices[j];
+      }
+      out << (i < 2 ? "," : ";");
+    }
     out << " clamp on edge " << x.edges[3] << " at " << shown(x.contacts[3].point)
         << "; part turned " << std::atan2(x.sin.value, x.cos.value) * 180 / 3.14159265358979323846
         << " degrees, moved by " << shown(x.translation) << (x.rational ? "" : " (~)") << "\n";

@@ -74,9 +74,20 @@ struct Pose {
   std::array<Surd, 3> inv_len;  // 1 / |m_k| (R > 0 only)
 };
 
+// Where a locator touches the part: its edges and (R > 0) convex vertices.
+struct Touch {
+  std::vector<std::size_t> edges;     // sorted
+  std::vector<std::size_t> vertices;  // sorted (R > 0)
+  bool any = false;                   // R = 0 at a convex vertex: either edge's normal
+};
+
 class Search {
  public:
-  Search(const geometry::Polygon& part, const FixtureOptions& o) : part_(part), o_(o) {
+  // `part` and `o` are in units of the pitch (o.pitch = 1), the part moved by -shift in its
+  // own frame; the designs' numbers are mapped back by `pitch` and `shift`.
+  Search(const geometry::Polygon& part, const FixtureOptions& o, const Rational& pitch,
+         const std::array<Rational, 2>& shift)
+      : part_(part), o_(o), scale_(pitch), scale_d_(pitch.get_d()), shift_(shift) {
     const std::size_t n = part.vertices.size();
     double lox = part.vertices[0][0].get_d(), hix = lox, loy = part.vertices[0][1].get_d(),
            hiy = loy;
@@ -117,9 +128,11 @@ class Search {
     }
     radius_ = o.radius.get_d();
     pitch_ = o.pitch.get_d();
+    // The slack of the doubles' distance ranges, relative to the part (its rounding is about
+    // 1e-16 of that): an absolute one would swamp a small part's ranges.
     double scale = 0;
     for (const auto& e : edges_) scale = std::max({scale, std::abs(e.gx0), std::abs(e.gy0)});
-    slack_ = 1e-9 * (1 + scale);
+    slack_ = 1e-9 * scale;
   }
 
   FixtureSynthesis run() {
@@ -138,7 +151,7 @@ class Search {
         reach = std::max(reach, hi + slack_);
       }
     const long span = static_cast<long>(std::floor(reach / pitch_)) + 1;
-    reach_ = 2 * reach + slack_ * 1e9;
+    reach_ = 2 * reach + slack_ * 1e9 + 1;
     // The walk's tables grow with the part's size in pitches squared: bounded, not left to
     // run out of memory on a part far larger than its lattice.
     const double holes = 2 * (double(span) + 1) * (double(span) + 1);
@@ -337,6 +350,9 @@ class Search {
       pose.tx = T.scale(T.sub(T.mul(ri, ny(j)), T.mul(rj, ny(i))), inv_det);
       pose.ty = T.scale(T.sub(T.mul(nx(i), rj), T.mul(nx(j), ri)), inv_det);
       // The third line passes through its centre too, and every contact is inside its edge.
+      // A point locator (R = 0) may stand at a vertex: an end of its edge.
+      const bool point = sgn(o_.radius) == 0;
+      std::array<int, 3> at_vertex{};  // -1: its edge's first vertex, 1: its second
       bool ok = true;
       for (int k = 0; k < 3 && ok; ++k) {
         const Surd X = T.sub(T.constant(qx[k]), pose.tx), Y = T.sub(T.constant(qy[k]), pose.ty);
@@ -349,25 +365,41 @@ class Search {
         pose.cy[k] = T.sub(T.mul(pose.cos, Y), T.mul(pose.sin, X));
         const Surd u = T.add(T.scale(T.sub(pose.cx[k], T.constant(E[k]->vx)), E[k]->ex),
                              T.scale(T.sub(pose.cy[k], T.constant(E[k]->vy)), E[k]->ey));
-        ok = T.sign(u) > 0 && T.sign(T.sub(u, T.constant(E[k]->len2))) < 0;
+        const int s0 = T.sign(u), s1 = T.sign(T.sub(u, T.constant(E[k]->len2)));
+        ok = point ? s0 >= 0 && s1 <= 0 : s0 > 0 && s1 < 0;
+        at_vertex[k] = s0 == 0 ? -1 : s1 == 0 ? 1 : 0;
       }
-      if (!ok || !clear(pose, e)) continue;
+      std::array<Touch, 3> touch;
+      if (!ok || !touches(pose, e, at_vertex, touch) || !first_triple(e, q, touch)) continue;
       ++out.located;
-      clamps(pose, e, q, out);
+      clamps(pose, e, q, touch, out);
     }
   }
 
-  // No locator inside the part; a locator touching an earlier edge than its own is that
-  // edge's design (found there), so it is skipped here.
-  bool clear(const Pose& pose, const std::array<std::size_t, 3>& e) const {
+  // No locator inside the part; every edge and vertex each touches. A disk (R > 0) touches
+  // an edge where its centre is at distance R from a point inside it, and a vertex where it
+  // is at distance R from it (only a convex vertex can be so). A point locator (R = 0)
+  // touches its edge, and the next one too at a vertex (at_vertex).
+  bool touches(const Pose& pose, const std::array<std::size_t, 3>& e,
+               const std::array<int, 3>& at_vertex, std::array<Touch, 3>& touch) const {
     const QuadraticTower& T = pose.tower;
+    const std::size_t n = edges_.size();
     const bool disk = sgn(o_.radius) != 0;
     const Rational r2 = o_.radius * o_.radius;
     for (int k = 0; k < 3; ++k) {
       const Surd& px = pose.cx[k];
       const Surd& py = pose.cy[k];
+      Touch& t = touch[k];
+      t.edges = {e[k]};
+      if (!disk && at_vertex[k] != 0) {
+        // Vertex v between edges a (ending at v) and b: convex where they turn left.
+        const std::size_t b = at_vertex[k] > 0 ? (e[k] + 1) % n : e[k];
+        const std::size_t a = (b + n - 1) % n;
+        t.edges = {std::min(a, b), std::max(a, b)};
+        t.any = edges_[a].ex * edges_[b].ey - edges_[a].ey * edges_[b].ex > 0;
+      }
       bool inside = false, on_boundary = false;
-      for (std::size_t j = 0; j < edges_.size(); ++j) {
+      for (std::size_t j = 0; j < n; ++j) {
         const Edge& g = edges_[j];
         const Surd ux = T.sub(px, T.constant(g.vx)), uy = T.sub(py, T.constant(g.vy));
         const Surd along = T.add(T.scale(ux, g.ex), T.scale(uy, g.ey));
@@ -389,7 +421,13 @@ class Search {
             cmp = norm_sign(side, T.constant(0), r2 * g.len2);
           }
           if (cmp < 0) return false;
-          if (cmp == 0 && sa > 0 && sb < 0 && j < e[k]) return false;  // touches an earlier edge
+          if (cmp == 0 && sa > 0 && sb < 0) {
+            if (j != e[k]) t.edges.push_back(j);
+          } else if (cmp == 0) {
+            const std::size_t v = sa <= 0 ? j : (j + 1) % n;
+            if (std::find(t.vertices.begin(), t.vertices.end(), v) == t.vertices.end())
+              t.vertices.push_back(v);
+          }
         } else if (T.sign(side) == 0 && sa >= 0 && sb <= 0) {
           on_boundary = true;
         }
@@ -402,47 +440,133 @@ class Search {
         }
       }
       if (disk ? inside : (inside && !on_boundary)) return false;
+      std::sort(t.edges.begin(), t.edges.end());
+      std::sort(t.vertices.begin(), t.vertices.end());
     }
     return true;
   }
 
-  // For each clamp edge, the open segment of clamp positions that close the part.
-  void clamps(const Pose& pose, const std::array<std::size_t, 3>& e,
-              const std::array<std::array<long, 2>, 3>& q, FixtureSynthesis& out) const {
-    const QuadraticTower& T = pose.tower;
-    std::array<std::array<Surd, 3>, 3> w;
+  // The edge triple (a, b, c) and locators solve for the part's rotation (not a family).
+  bool solves(const std::array<std::size_t, 3>& e,
+              const std::array<std::array<long, 2>, 3>& q) const {
+    Rational D[3];
+    for (int k = 0; k < 3; ++k) D[k] = det(e[(k + 1) % 3], e[(k + 2) % 3]);
+    if (sgn(D[0]) == 0 && sgn(D[1]) == 0 && sgn(D[2]) == 0) return false;
+    Rational A = 0, B = 0;
     for (int k = 0; k < 3; ++k) {
       const Edge& g = edges_[e[k]];
-      w[k] = {T.constant(g.mx), T.constant(g.my),
-              T.sub(T.scale(pose.cx[k], g.my), T.scale(pose.cy[k], g.mx))};
+      A += D[k] * (g.mx * q[k][0] + g.my * q[k][1]);  // the pitch is 1 (normalized)
+      B += D[k] * (g.mx * q[k][1] - g.my * q[k][0]);
     }
-    // g_k = w_{k+1} x w_{k+2}: the rows of det(W) W^-1.
-    std::array<std::array<Surd, 3>, 3> g;
-    for (int k = 0; k < 3; ++k) {
-      const auto& u = w[(k + 1) % 3];
-      const auto& v = w[(k + 2) % 3];
-      g[k] = {T.sub(T.mul(u[1], v[2]), T.mul(u[2], v[1])),
+    return sgn(A) != 0 || sgn(B) != 0;
+  }
+
+  // A pose where a locator touches several edges is met from each triple of its touched
+  // edges that solves it: it is kept at the first one (lexicographically), once.
+  bool first_triple(const std::array<std::size_t, 3>& e,
+                    const std::array<std::array<long, 2>, 3>& q,
+                    const std::array<Touch, 3>& touch) const {
+    if (touch[0].edges.size() == 1 && touch[1].edges.size() == 1 && touch[2].edges.size() == 1)
+      return true;
+    for (const std::size_t a : touch[0].edges)
+      for (const std::size_t b : touch[1].edges)
+        for (const std::size_t c : touch[2].edges) {
+          const std::array<std::size_t, 3> t = {a, b, c};
+          if (t == e) return true;
+          if (solves(t, q)) return false;  // met first at t
+        }
+    throw std::logic_error("fixture: a pose's triple is not among its touched edges");
+  }
+
+  // The normals a locator presses with, in the part's frame (unnormalized): its edges'
+  // outward normals, then its disk's normals at the vertices it touches (centre - vertex).
+  std::vector<std::array<Surd, 2>> locator_normals(const Pose& pose, int k, const Touch& t) const {
+    const QuadraticTower& T = pose.tower;
+    std::vector<std::array<Surd, 2>> out;
+    for (const std::size_t j : t.edges)
+      out.push_back({T.constant(edges_[j].mx), T.constant(edges_[j].my)});
+    for (const std::size_t v : t.vertices)
+      out.push_back({T.sub(pose.cx[k], T.constant(edges_[v].vx)),
+                     T.sub(pose.cy[k], T.constant(edges_[v].vy))});
+    return out;
+  }
+
+  // For each clamp edge, the open segment of clamp positions that close the part.
+  //
+  // With the locators' wrench rows w_i (one per normal; for each choice of the "any"
+  // contacts' normals), the contacts close with the clamp's w(lambda) exactly where the
+  // rows span R^3 and y . w(lambda) < 0 for every y of the dual cone K = {y | y . w_i >= 0},
+  // so for its generators: the cross products y = +-(w_i x w_j) that lie in K (an extreme
+  // ray of K, a pointed cone in R^3, is cut out by two independent rows). No generator:
+  // the locators close alone, and every clamp position does. Each y gives
+  // y . w(lambda) = alpha - lambda beta, affine in the clamp's edge parameter lambda.
+  void clamps(const Pose& pose, const std::array<std::size_t, 3>& e,
+              const std::array<std::array<long, 2>, 3>& q, const std::array<Touch, 3>& touch,
+              FixtureSynthesis& out) const {
+    const QuadraticTower& T = pose.tower;
+    using Row = std::array<Surd, 3>;
+    std::array<std::vector<Row>, 3> rows;  // each locator's rows
+    for (int k = 0; k < 3; ++k)
+      for (const auto& nrm : locator_normals(pose, k, touch[k]))
+        rows[k].push_back(
+            {nrm[0], nrm[1], T.sub(T.mul(pose.cx[k], nrm[1]), T.mul(pose.cy[k], nrm[0]))});
+    const auto cross = [&](const Row& u, const Row& v) -> Row {
+      return {T.sub(T.mul(u[1], v[2]), T.mul(u[2], v[1])),
               T.sub(T.mul(u[2], v[0]), T.mul(u[0], v[2])),
               T.sub(T.mul(u[0], v[1]), T.mul(u[1], v[0]))};
+    };
+    const auto dot = [&](const Row& u, const Row& v) {
+      return T.add(T.add(T.mul(u[0], v[0]), T.mul(u[1], v[1])), T.mul(u[2], v[2]));
+    };
+    // The generators of K over every choice of the "any" contacts (their normals one at a
+    // time, the others all of theirs).
+    std::vector<Row> generators;
+    std::array<std::size_t, 3> choice{};
+    for (;;) {
+      std::vector<Row> w;
+      for (int k = 0; k < 3; ++k) {
+        if (touch[k].any)
+          w.push_back(rows[k][choice[k]]);
+        else
+          w.insert(w.end(), rows[k].begin(), rows[k].end());
+      }
+      bool spans = false;
+      for (std::size_t i = 0; i < w.size(); ++i)
+        for (std::size_t j = i + 1; j < w.size(); ++j) {
+          Row y = cross(w[i], w[j]);
+          bool pos = true, neg = true;
+          for (std::size_t l = 0; l < w.size() && (pos || neg); ++l) {
+            if (l == i || l == j) continue;  // y . w_i = y . w_j = 0
+            const int sl = T.sign(dot(y, w[l]));
+            spans = spans || sl != 0;
+            pos = pos && sl >= 0;
+            neg = neg && sl <= 0;
+          }
+          if (pos == neg) continue;  // y = 0 or not in K either way (or rows of rank 2)
+          if (neg)
+            for (auto& x : y) x = T.scale(x, -1);
+          generators.push_back(std::move(y));
+        }
+      if (!spans) return;  // the locators' wrenches do not span R^3: no clamp closes
+      int k = 0;
+      while (k < 3 && !(touch[k].any && ++choice[k] < rows[k].size())) {
+        choice[k] = 0;
+        ++k;
+      }
+      if (k == 3) break;
     }
-    const Surd detw =
-        T.add(T.add(T.mul(w[0][0], g[0][0]), T.mul(w[0][1], g[0][1])), T.mul(w[0][2], g[0][2]));
-    const int sigma = T.sign(detw);
-    if (sigma == 0) return;  // the locators' wrenches are dependent: no clamp closes
     for (std::size_t dc = 0; dc < edges_.size(); ++dc) {
       const Edge& c = edges_[dc];
-      // mu_k det = alpha_k - lambda beta_k must have the sign -sigma, for lambda in (0, 1).
+      // alpha - lambda beta < 0 for every generator, lambda in (0, 1).
       const Rational m0 = c.vx * c.my - c.vy * c.mx;  // v x m
       std::vector<std::pair<Surd, Surd>> lower = {{T.constant(0), T.constant(1)}};
       std::vector<std::pair<Surd, Surd>> upper = {{T.constant(1), T.constant(1)}};
-      std::array<Surd, 3> alpha, beta;
+      std::vector<Surd> alpha, beta;
       bool possible = true;
-      for (int k = 0; k < 3 && possible; ++k) {
-        alpha[k] = T.scale(
-            T.add(T.add(T.scale(g[k][0], c.mx), T.scale(g[k][1], c.my)), T.scale(g[k][2], m0)),
-            Rational(sigma));
-        beta[k] = T.scale(g[k][2], c.len2 * sigma);
-        // sigma alpha - lambda sigma beta < 0.
+      for (std::size_t k = 0; k < generators.size() && possible; ++k) {
+        const Row& y = generators[k];
+        alpha.push_back(T.add(T.add(T.scale(y[0], c.mx), T.scale(y[1], c.my)), T.scale(y[2], m0)));
+        beta.push_back(T.scale(y[2], c.len2));
         const int sb = T.sign(beta[k]);
         if (sb == 0)
           possible = T.sign(alpha[k]) < 0;
@@ -462,7 +586,7 @@ class Search {
       const auto hi = *std::min_element(upper.begin(), upper.end(), less);
       if (!less(lo, hi)) continue;
       const auto closes = [&](const Rational& lambda) {
-        for (int k = 0; k < 3; ++k)
+        for (std::size_t k = 0; k < alpha.size(); ++k)
           if (T.sign(T.sub(alpha[k], T.scale(beta[k], lambda))) >= 0) return false;
         return sgn(lambda) > 0 && lambda < 1;
       };
@@ -472,7 +596,7 @@ class Search {
       if (out.fixtures.size() >= o_.max_fixtures)
         throw LimitError("the fixture search found more than --max-fixtures (" +
                          std::to_string(o_.max_fixtures) + ") designs");
-      out.fixtures.push_back(design(pose, e, dc, q, lambda, dlo, dhi));
+      out.fixtures.push_back(design(pose, e, dc, q, touch, lambda, dlo, dhi));
     }
   }
 
@@ -515,17 +639,37 @@ class Search {
     return n;
   }
 
+  // A number of the lattice's frame, in the caller's units: p x (exact where rational).
+  FixtureNumber mapped(const QuadraticTower& T, const Surd& x) const {
+    FixtureNumber n;
+    if (QuadraticTower::is_rational(x)) {
+      n.exact = x[0] * scale_;
+      n.value = n.exact->get_d();
+    } else {
+      n.value = T.value(x) * scale_d_;
+    }
+    return n;
+  }
+
   Fixture design(const Pose& pose, const std::array<std::size_t, 3>& e, std::size_t clamp_edge,
-                 const std::array<std::array<long, 2>, 3>& q, const Rational& lambda, double dlo,
-                 double dhi) const {
+                 const std::array<std::array<long, 2>, 3>& q, const std::array<Touch, 3>& touch,
+                 const Rational& lambda, double dlo, double dhi) const {
     const QuadraticTower& T = pose.tower;
     Fixture f;
     f.cos = number(T, pose.cos);
     f.sin = number(T, pose.sin);
-    f.translation = {number(T, pose.tx), number(T, pose.ty)};
+    // The part was searched moved by -shift (its own frame): x -> R (x - u) + t, so its
+    // translation is t - R u; and scaled by 1 / p.
+    const Surd rux = T.sub(T.scale(pose.cos, shift_[0]), T.scale(pose.sin, shift_[1]));
+    const Surd ruy = T.add(T.scale(pose.sin, shift_[0]), T.scale(pose.cos, shift_[1]));
+    f.translation = {mapped(T, T.sub(pose.tx, rux)), mapped(T, T.sub(pose.ty, ruy))};
     f.rational = f.cos.exact && f.sin.exact && f.translation[0].exact && f.translation[1].exact;
     for (int k = 0; k < 3; ++k) f.locators[k] = {Integer(q[k][0]), Integer(q[k][1])};
     f.edges = {e[0], e[1], e[2], clamp_edge};
+    for (int k = 0; k < 3; ++k) {
+      f.locator_edges[k] = touch[k].edges;
+      f.locator_vertices[k] = touch[k].vertices;
+    }
     f.clamp_parameter = lambda;
     // World points: x -> R x + t.
     // An irrational pose's points are written as doubles: computed in doubles, from the
@@ -535,78 +679,110 @@ class Search {
     const auto world = [&](const Surd& x, const Surd& y) -> FixturePoint {
       if (!f.rational) {
         const double vx = T.value(x), vy = T.value(y);
-        return {FixtureNumber{dc * vx - ds * vy + dtx, std::nullopt},
-                FixtureNumber{ds * vx + dc * vy + dty, std::nullopt}};
+        return {FixtureNumber{(dc * vx - ds * vy + dtx) * scale_d_, std::nullopt},
+                FixtureNumber{(ds * vx + dc * vy + dty) * scale_d_, std::nullopt}};
       }
-      return {number(T, T.add(T.sub(T.mul(pose.cos, x), T.mul(pose.sin, y)), pose.tx)),
-              number(T, T.add(T.add(T.mul(pose.sin, x), T.mul(pose.cos, y)), pose.ty))};
+      return {mapped(T, T.add(T.sub(T.mul(pose.cos, x), T.mul(pose.sin, y)), pose.tx)),
+              mapped(T, T.add(T.add(T.mul(pose.sin, x), T.mul(pose.cos, y)), pose.ty))};
+    };
+    // A direction of the part's frame, turned: unit where its length is rational, else both
+    // coordinates as unit doubles (a coordinate that happens to be rational must not keep its
+    // exact value beside the other's normalized one: that would turn the normal).
+    const auto direction = [&](const Surd& x, const Surd& y, const Rational& len) -> FixturePoint {
+      FixturePoint p = {number(T, T.scale(T.sub(T.mul(pose.cos, x), T.mul(pose.sin, y)), 1 / len)),
+                        number(T, T.scale(T.add(T.mul(pose.sin, x), T.mul(pose.cos, y)), 1 / len))};
+      if (!p[0].exact || !p[1].exact) {
+        const double h = std::hypot(p[0].value, p[1].value);
+        for (auto& c : p) {
+          c.value /= h;
+          c.exact.reset();
+        }
+      }
+      return p;
     };
     const auto normal = [&](const Edge& g) -> FixturePoint {
       // Unit where |m| is rational, else divided by its largest coordinate.
       Rational len = abs(g.mx) > abs(g.my) ? abs(g.mx) : abs(g.my);
       rational_sqrt(g.len2, len);
-      FixturePoint p = {
-          number(T, T.sub(T.scale(pose.cos, g.mx / len), T.scale(pose.sin, g.my / len))),
-          number(T, T.add(T.scale(pose.sin, g.mx / len), T.scale(pose.cos, g.my / len)))};
-      if (!p[0].exact || !p[1].exact) {
-        // Both as unit doubles: a coordinate that happens to be rational must not keep its
-        // exact value beside the other's normalized one (that would turn the normal).
-        const double h = std::hypot(p[0].value, p[1].value);
-        for (auto& x : p) {
-          x.value /= h;
-          x.exact.reset();
-        }
-      }
-      return p;
+      return direction(T.constant(g.mx), T.constant(g.my), len);
     };
-    Scene local;  // the part's frame, for the quality
-    local.space = Space::planar;
+    // The part's frame, rounded to rationals where irrational (for the quality).
+    const auto local = [&](const Surd& x) {
+      const FixtureNumber v = number(T, x);
+      return v.exact ? *v.exact : Rational(v.value);
+    };
+    Scene part_scene;  // the part's frame, for the quality
+    part_scene.space = Space::planar;
+    const bool disk = sgn(o_.radius) != 0;
     for (int k = 0; k < 3; ++k) {
-      const Edge& g = edges_[e[k]];
-      // The contact: the centre moved back by R along the unit normal.
-      Surd x = pose.cx[k], y = pose.cy[k];
-      if (sgn(o_.radius) != 0) {
-        x = T.sub(x, T.scale(pose.inv_len[k], o_.radius * g.mx));
-        y = T.sub(y, T.scale(pose.inv_len[k], o_.radius * g.my));
-      }
-      f.contacts[k] = {world(x, y), normal(g)};
-      if (sgn(o_.radius) == 0) {  // a point locator touches at its lattice point, exactly
-        for (int i = 0; i < 2; ++i) {
-          const Rational at = Rational(q[k][i]) * o_.pitch;
-          f.contacts[k].point[i] = FixtureNumber{at.get_d(), at};
-        }
-      }
+      const Touch& t = touch[k];
+      const bool several = t.edges.size() + t.vertices.size() > 1;
       Contact c;
       c.name = "locator " + std::to_string(k + 1);
-      const FixtureNumber lx = number(T, x), ly = number(T, y);
-      c.point = {lx.exact ? *lx.exact : Rational(lx.value),
-                 ly.exact ? *ly.exact : Rational(ly.value)};
-      c.normals = {{g.mx, g.my}};
-      local.contacts.push_back(c);
+      c.combine = t.any ? Combine::any : Combine::all;
+      FixtureContact& fc = f.contacts[k];
+      fc.any = t.any;
+      // Its edge's normal first, then the other edges', then the disk's at its vertices.
+      std::vector<std::size_t> order = {e[k]};
+      for (const std::size_t j : t.edges)
+        if (j != e[k]) order.push_back(j);
+      for (const std::size_t j : order) {
+        const Edge& g = edges_[j];
+        fc.normals.push_back(normal(g));
+        c.normals.push_back({g.mx, g.my});
+      }
+      for (const std::size_t v : t.vertices) {
+        const Surd x = T.sub(pose.cx[k], T.constant(edges_[v].vx));
+        const Surd y = T.sub(pose.cy[k], T.constant(edges_[v].vy));
+        fc.normals.push_back(direction(x, y, o_.radius));
+        c.normals.push_back({local(x), local(y)});
+      }
+      fc.normal = fc.normals[0];
+      if (!disk || several) {
+        // At its lattice point: a point locator's contact, or a disk's centre, where the
+        // lines of all its forces meet (the wrenches of the points it touches), exactly.
+        for (int i = 0; i < 2; ++i) {
+          const Rational at = Rational(q[k][i]) * scale_;
+          fc.point[i] = FixtureNumber{at.get_d(), at};
+        }
+        c.point = {local(pose.cx[k]), local(pose.cy[k])};
+      } else {
+        // The contact: the centre moved back by R along the unit normal.
+        const Edge& g = edges_[e[k]];
+        const Surd x = T.sub(pose.cx[k], T.scale(pose.inv_len[k], o_.radius * g.mx));
+        const Surd y = T.sub(pose.cy[k], T.scale(pose.inv_len[k], o_.radius * g.my));
+        fc.point = world(x, y);
+        c.point = {local(x), local(y)};
+      }
+      part_scene.contacts.push_back(c);
     }
     const Edge& g = edges_[clamp_edge];
     const Rational cx = g.vx + lambda * g.ex, cy = g.vy + lambda * g.ey;
-    f.contacts[3] = {world(T.constant(cx), T.constant(cy)), normal(g)};
+    f.contacts[3].point = world(T.constant(cx), T.constant(cy));
+    f.contacts[3].normal = normal(g);
+    f.contacts[3].normals = {f.contacts[3].normal};
     Contact c;
     c.name = "clamp";
     c.point = {cx, cy};
     c.normals = {{g.mx, g.my}};
-    local.contacts.push_back(c);
+    part_scene.contacts.push_back(c);
     const auto at = [&](double l) -> FixturePoint {
       const double x = g.vx.get_d() + l * g.dex, y = g.vy.get_d() + l * g.dey;
-      const double cs = T.value(pose.cos), sn = T.value(pose.sin);
-      return {FixtureNumber{cs * x - sn * y + T.value(pose.tx), std::nullopt},
-              FixtureNumber{sn * x + cs * y + T.value(pose.ty), std::nullopt}};
+      return {FixtureNumber{(dc * x - ds * y + dtx) * scale_d_, std::nullopt},
+              FixtureNumber{(ds * x + dc * y + dty) * scale_d_, std::nullopt}};
     };
     f.clamp_segment = {at(std::max(dlo, 0.0)), at(std::min(dhi, 1.0))};
-    local.centroid = geometry::area_centroid(part_.vertices);
-    local.object_vertices = part_.vertices;
-    f.quality = epsilon_quality(local);
+    part_scene.centroid = geometry::area_centroid(part_.vertices);
+    part_scene.object_vertices = part_.vertices;
+    f.quality = epsilon_quality(part_scene);
     return f;
   }
 
   const geometry::Polygon& part_;
   const FixtureOptions& o_;
+  Rational scale_;
+  double scale_d_ = 1;
+  std::array<Rational, 2> shift_;
   std::vector<Edge> edges_;
   double radius_ = 0, pitch_ = 1, slack_ = 0;
   /// The largest coordinate of the grown part or a locator in reach, for the margins.
@@ -621,7 +797,40 @@ FixtureSynthesis synthesize_fixtures(const geometry::Polygon& part, const Fixtur
   for (const auto& v : part.vertices)
     if (v.size() != 2) throw InputError("fixture synthesis needs a planar polygon");
   if (part.vertices.size() < 3) throw InputError("fixture synthesis needs a polygon");
-  return Search(part, options).run();
+  // The search runs in units of the pitch, on the part moved by a lattice vector near its
+  // bounding box's centre: the same numbers, so the same designs, at every scale and place
+  // (and doubles in range for its filters).
+  const Rational& p = options.pitch;
+  Rational lox = part.vertices[0][0], hix = lox, loy = part.vertices[0][1], hiy = loy;
+  for (const auto& v : part.vertices) {
+    lox = std::min(lox, v[0]);
+    hix = std::max(hix, v[0]);
+    loy = std::min(loy, v[1]);
+    hiy = std::max(hiy, v[1]);
+  }
+  // A part (with its locators' reach) of more than 2^40 pitches is past any --max-holes;
+  // said before the doubles below could overflow.
+  const Rational extent = (std::max(hix - lox, hiy - loy) + 2 * options.radius) / p;
+  if (extent > Rational(Integer(1) << 40))
+    throw LimitError("the part spans more than 2^40 lattice pitches, past --max-holes (" +
+                     std::to_string(options.max_holes) + " holes in reach); use a coarser lattice");
+  const auto floor_of = [](const Rational& x) {
+    Integer f;
+    mpz_fdiv_q(f.get_mpz_t(), x.get_num_mpz_t(), x.get_den_mpz_t());
+    return Rational(f);
+  };
+  const std::array<Rational, 2> shift = {floor_of((lox + hix) / (2 * p)),
+                                         floor_of((loy + hiy) / (2 * p))};
+  geometry::Polygon unit;
+  for (const auto& v : part.vertices)
+    unit.vertices.push_back({v[0] / p - shift[0], v[1] / p - shift[1]});
+  FixtureOptions o = options;
+  o.pitch = 1;
+  o.radius = options.radius / p;
+  FixtureSynthesis out = Search(unit, o, p, shift).run();
+  out.pitch = options.pitch;
+  out.radius = options.radius;
+  return out;
 }
 
 Scene fixture_scene(const geometry::Polygon& part, const Fixture& f) {
@@ -638,8 +847,13 @@ Scene fixture_scene(const geometry::Polygon& part, const Fixture& f) {
   for (std::size_t k = 0; k < 4; ++k) {
     Contact ct;
     ct.name = k < 3 ? "locator " + std::to_string(k + 1) : "clamp";
-    ct.point = {q(f.contacts[k].point[0]), q(f.contacts[k].point[1])};
-    ct.normals = {{q(f.contacts[k].normal[0]), q(f.contacts[k].normal[1])}};
+    const FixtureContact& fc = f.contacts[k];
+    ct.point = {q(fc.point[0]), q(fc.point[1])};
+    ct.normals.clear();
+    for (const FixturePoint& n :
+         fc.normals.empty() ? std::vector<FixturePoint>{fc.normal} : fc.normals)
+      ct.normals.push_back({q(n[0]), q(n[1])});
+    ct.combine = fc.any ? Combine::any : Combine::all;
     s.contacts.push_back(ct);
   }
   return s;

@@ -3,8 +3,11 @@
 polycone_add_test(test_grasp_synthesis test_grasp_synthesis.cpp)
 target_compile_definitions(test_grasp_synthesis PRIVATE
   POLYCONE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
-# Planar modular fixtures (issue 15, item 3): against a brute force, the conversion, motions.
-polycone_add_test(test_fixture_synthesis test_fixture_synthesis.cpp)
+# Planar modular fixtures (issue 15, item 3; issue 26, items 1, 2, 7): against a brute force,
+# the conversion, motions and scales; the report's contacts as a scene.
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+polycone_add_test(test_fixture_synthesis test_fixture_synthesis.cpp
+  LIBS nlohmann_json::nlohmann_json)
 # The exact arithmetic of the fixture poses: a tower of quadratic fields (an internal header).
 polycone_add_test(test_quadratic_tower test_quadratic_tower.cpp)
 target_include_directories(test_quadratic_tower PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -5,6 +5,13 @@
 // doubles; each clamp segment confirmed by the cone engine's form-closure test (the
 // conversion) at its midpoint. Decisions within a margin of their boundary are not
 // guessed: they are counted as ambiguous.
+//
+// Where a locator touches the part more than once (its disk at distance R, to within 1e-9
+// of the part, of another edge or a vertex; a point locator at a vertex), its contact is
+// the scene's contact with every normal there ("all", or "any" for a point at a convex
+// vertex, CONVENTIONS.md 2), and the clamp positions that close are found by the
+// conversion's form-closure test on a grid along the edge. A pose met from several edge
+// triples is one design.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -48,10 +55,38 @@ inline std::array<double, 3> solve3(const M3& m, const std::array<double, 3>& r)
   return x;
 }
 
+// A double as the simplest rational within 1e-12 of it (denominators up to 10^6, by its
+// continued fraction), else exactly: the oracle's scenes keep a rational pose's degenerate
+// contacts (two forces on one line) degenerate, as rounding would not.
+inline Rational snap(double x) {
+  double r = x;
+  long p0 = 0, q0 = 1, p1 = 1, q1 = 0;  // convergents p/q
+  for (int it = 0; it < 40; ++it) {
+    const double a = std::floor(r);
+    if (std::abs(a) > 1e12) break;
+    const long ai = static_cast<long>(a);
+    const long p2 = ai * p1 + p0, q2 = ai * q1 + q0;
+    if (q2 > 1000000) break;
+    p0 = p1, q0 = q1, p1 = p2, q1 = q2;
+    if (std::abs(x - double(p1) / double(q1)) < 1e-12 * (1 + std::abs(x))) {
+      Rational out(p1, q1);
+      out.canonicalize();
+      return out;
+    }
+    if (r == a) break;
+    r = 1 / (r - a);
+  }
+  return Rational(x);
+}
+
 struct OracleDesign {
   std::array<std::array<long, 2>, 3> locators;
   std::array<std::size_t, 4> edges;
   double angle;  // radians, (-pi, pi]
+  V translation;
+  /// Every edge each locator touches (sorted), and the vertices its disk touches.
+  std::array<std::vector<std::size_t>, 3> touched_edges, touched_vertices;
+  std::array<bool, 3> any{};  // a point locator at a convex vertex
 };
 
 struct OracleResult {
@@ -100,6 +135,7 @@ inline OracleResult brute_force_fixtures(const std::vector<std::array<double, 2>
     return (p - v[k] - l * e[k]).norm();
   };
   OracleResult out;
+  std::vector<OracleDesign> poses_seen;
   const int samples = 720;
   for (std::size_t i2 = 0; i2 < pts.size(); ++i2)
     for (std::size_t i3 = i2 + 1; i3 < pts.size(); ++i3) {
@@ -190,38 +226,123 @@ inline OracleResult brute_force_fixtures(const std::vector<std::array<double, 2>
               if (resid > 1e-6 * (1 + diam)) continue;
               V cen[3];
               bool ok = true, amb = false;
+              std::array<int, 3> at_vertex{};  // R = 0: -1 at its edge's first vertex, 1 last
+              const double tight = 1e-9 * (1 + diam);
               for (int k = 0; k < 3 && ok; ++k) {
                 cen[k] = rot(-t, q[k] - tr);
                 double lambda;
                 seg_dist(cen[k], ed[k], lambda);
-                if (lambda < -1e-9 || lambda > 1 + 1e-9)
+                if (lambda < -1e-9 || lambda > 1 + 1e-9) {
                   ok = false;
-                else if (lambda < 1e-6 || lambda > 1 - 1e-6)
+                } else if (radius == 0 && std::abs(lambda) < 1e-12 * (1 + diam)) {
+                  at_vertex[k] = -1;
+                } else if (radius == 0 && std::abs(1 - lambda) < 1e-12 * (1 + diam)) {
+                  at_vertex[k] = 1;
+                } else if (lambda < 1e-6 || lambda > 1 - 1e-6) {
                   amb = true;
+                }
               }
               if (!ok) continue;
+              std::array<std::vector<std::size_t>, 3> tedges, tverts;
+              std::array<bool, 3> any{};
               for (int k = 0; k < 3 && ok; ++k) {
+                tedges[k] = {ed[k]};
+                if (at_vertex[k] != 0) {
+                  const std::size_t b0 = at_vertex[k] > 0 ? (ed[k] + 1) % m : ed[k];
+                  const std::size_t a0 = (b0 + m - 1) % m;
+                  tedges[k] = {std::min(a0, b0), std::max(a0, b0)};
+                  any[k] = e[a0].x() * e[b0].y() - e[a0].y() * e[b0].x() > 0;
+                }
                 // The centre nudged outward must be outside; no edge nearer than R.
-                if (inside(cen[k] + 1e-7 * (1 + diam) * n[ed[k]])) ok = false;
+                if (at_vertex[k] == 0 && inside(cen[k] + 1e-7 * (1 + diam) * n[ed[k]])) ok = false;
+                if (at_vertex[k] != 0) {
+                  // A point at a vertex: outside the part just off it, along the bisector
+                  // of the two outward normals (a convex vertex) or between them (reflex).
+                  const V bis = (n[tedges[k][0]] + n[tedges[k][1]]).normalized();
+                  if (inside(cen[k] + 1e-7 * (1 + diam) * bis)) ok = false;
+                }
                 for (std::size_t j = 0; j < m && ok; ++j) {
-                  if (j == ed[k]) continue;
+                  if (j == ed[k] || (at_vertex[k] != 0 && (j == tedges[k][0] || j == tedges[k][1])))
+                    continue;
                   double lambda;
                   const double dist = seg_dist(cen[k], j, lambda);
                   if (dist < radius - eps) {
                     ok = false;
-                  } else if (radius > 0 && dist < radius + eps) {
-                    // Touching edge j too: listed with the first edge it touches inside.
+                  } else if (radius > 0 && std::abs(dist - radius) < tight) {
                     if (lambda > 1e-9 && lambda < 1 - 1e-9) {
-                      if (j < ed[k]) ok = false;
-                    } else if (lambda > -1e-9 && lambda < 1 + 1e-9) {
+                      tedges[k].push_back(j);
+                    } else if (lambda < -1e-9 || lambda > 1 + 1e-9) {
+                      // The disk touches the vertex nearest it (feet beyond the edge).
+                      const std::size_t vtx = lambda < 0 ? j : (j + 1) % m;
+                      if (std::find(tverts[k].begin(), tverts[k].end(), vtx) == tverts[k].end())
+                        tverts[k].push_back(vtx);
+                    } else {
                       amb = true;
                     }
+                  } else if (radius > 0 && dist < radius + eps) {
+                    amb = true;
                   }
                 }
+                std::sort(tedges[k].begin(), tedges[k].end());
+                std::sort(tverts[k].begin(), tverts[k].end());
               }
               if (!ok) continue;
               if (amb) {
                 ++out.ambiguous;
+                continue;
+              }
+              const bool several = tedges[0].size() + tedges[1].size() + tedges[2].size() +
+                                       tverts[0].size() + tverts[1].size() + tverts[2].size() >
+                                   3;
+              // The scene of the four contacts, in the part's frame, clamp at lm on dc.
+              const auto scene = [&](std::size_t dc, double lm) {
+                Scene s;
+                s.space = Space::planar;
+                for (int k = 0; k < 3; ++k) {
+                  Contact ct;
+                  const bool multi = tedges[k].size() + tverts[k].size() > 1;
+                  const V p = multi || radius == 0 ? cen[k] : cen[k] - radius * n[ed[k]];
+                  ct.point = {snap(p.x()), snap(p.y())};
+                  for (const std::size_t j : tedges[k])  // (e_y, -e_x): rational
+                    ct.normals.push_back({snap(e[j].y()), snap(-e[j].x())});
+                  for (const std::size_t vtx : tverts[k]) {
+                    const V dir = cen[k] - v[vtx];
+                    ct.normals.push_back({snap(dir.x()), snap(dir.y())});
+                  }
+                  ct.combine = any[k] ? Combine::any : Combine::all;
+                  s.contacts.push_back(ct);
+                }
+                const V p = v[dc] + lm * e[dc];
+                Contact ct;
+                ct.point = {snap(p.x()), snap(p.y())};
+                ct.normals = {{snap(e[dc].y()), snap(-e[dc].x())}};
+                s.contacts.push_back(ct);
+                return s;
+              };
+              // A pose met before (from another triple of the edges it touches).
+              const double ang = std::remainder(t, 2 * M_PI);
+              bool seen = false;
+              for (const auto& d0 : poses_seen)
+                seen = seen || (d0.locators == loc &&
+                                std::abs(std::remainder(d0.angle - ang, 2 * M_PI)) < 1e-7 &&
+                                (d0.translation - tr).norm() < 1e-7 * (1 + diam));
+              if (seen) continue;
+              poses_seen.push_back({loc, {a, b, c, 0}, ang, tr, tedges, tverts, any});
+              if (several) {
+                // The clamp positions that close, on a grid of each edge (the conversion):
+                // sure where two neighbours close (the rounding of the contacts could close
+                // a degenerate pose at one point).
+                for (std::size_t dc = 0; dc < m; ++dc) {
+                  int run = 0, best = 0;
+                  for (int g = 1; g < 128 && best < 2; ++g) {
+                    run = is_form_closed(scene(dc, g / 128.0)) ? run + 1 : 0;
+                    best = std::max(best, run);
+                  }
+                  if (best >= 2)
+                    out.sure.push_back({loc, {a, b, c, dc}, ang, tr, tedges, tverts, any});
+                  else if (best == 1)
+                    ++out.ambiguous;
+                }
                 continue;
               }
               // The clamp: W^-1 w4(lambda) < 0, affine in lambda.
@@ -257,20 +378,8 @@ inline OracleResult brute_force_fixtures(const std::vector<std::array<double, 2>
                   continue;
                 }
                 // Confirm with the conversion, on the contacts rounded to rationals.
-                Scene s;
-                s.space = Space::planar;
-                const double lm = (lo + hi) / 2;
-                for (int k = 0; k < 4; ++k) {
-                  const V p = k < 3 ? V(cen[k] - radius * n[ed[k]]) : V(v[dc] + lm * e[dc]);
-                  const V& nk = k < 3 ? n[ed[k]] : nd;
-                  Contact ct;
-                  ct.point = {Rational(p.x()), Rational(p.y())};
-                  ct.normals = {{Rational(nk.x()), Rational(nk.y())}};
-                  s.contacts.push_back(ct);
-                }
-                if (!is_form_closed(s)) continue;
-                double ang = std::remainder(t, 2 * M_PI);
-                out.sure.push_back({loc, {a, b, c, dc}, ang});
+                if (!is_form_closed(scene(dc, (lo + hi) / 2))) continue;
+                out.sure.push_back({loc, {a, b, c, dc}, ang, tr, tedges, tverts, any});
               }
             }
           }

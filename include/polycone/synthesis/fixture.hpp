@@ -10,7 +10,12 @@
 //   A locator is a disk of radius R centred on a lattice point (i p, j p). It touches the
 //   posed part at a point strictly inside an edge, its centre at distance R along that
 //   edge's outward normal; its disk may touch but never enter the part (R = 0: its point
-//   is not inside the part).
+//   is not inside the part, and may be a vertex of it).
+// - A locator presses with every normal where it touches: a disk touching several edges
+//   (R > 0: in a concave corner, or across a slot) or a convex vertex presses on each, an
+//   "all" contact; a point locator (R = 0) at a concave vertex presses on both edges ("all")
+//   and at a convex vertex on either ("any": the part may slip off along either edge, so
+//   the design must hold with each). The design's closure is decided with that contact.
 // - The clamp is a point pushing along an edge's inward normal, at a point strictly inside
 //   that edge. It slides (its position is continuous, not on the lattice): for each edge
 //   the clamp positions that close form an open segment, and the design reports it
@@ -19,11 +24,12 @@
 //   modelled.
 // - A design is the locators' lattice points, the part's pose and the clamp's edge. Up to
 //   lattice translations: the locators are sorted (by i, then j) and the first stands at
-//   [0, 0]. A locator touching several edges is listed with the first one (its contact
-//   with the others only holds the part more).
+//   [0, 0]. A pose where a locator touches several edges is found from each edge; it is
+//   listed once, with the first triple of touched edges that locates it.
 // - The 4 contacts are frictionless; the design is form-closed: their wrenches
-//   [n; x cross n] positively span the plane's R^3 (the three locators' wrenches are
-//   independent, and minus the clamp's is strictly inside their cone).
+//   [n; x cross n] positively span the plane's R^3 (for each choice of the "any" contacts'
+//   normals): the locators' wrenches span R^3, and minus the clamp's is strictly inside
+//   their cone (or they positively span it alone).
 // - Poses where the three locators leave the part free to turn while it keeps touching
 //   them (a one-parameter family) are not designs: the locators must locate the part.
 //
@@ -50,6 +56,10 @@
 // and computed in the tower when the bound does not settle it: the verdicts and the count
 // are exact. Numbers are written as exact rationals where they are rational (R = 0 or edges
 // of rational length and Delta a square) and as doubles otherwise.
+//
+// Scale. The search runs on the part in units of the pitch, moved by a lattice vector near
+// its centre (exactly): every design is the same at every scale and place, and the doubles
+// of the filters stay in range; the designs' numbers are mapped back exactly.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -86,8 +96,15 @@ struct FixtureNumber {
 using FixturePoint = std::array<FixtureNumber, 2>;
 
 struct FixtureContact {
-  FixturePoint point;   ///< on the posed part's boundary
-  FixturePoint normal;  ///< the edge's outward normal (unit), from the part into the locator
+  /// On the posed part's boundary; for a locator touching several points (R > 0), its
+  /// centre, where the lines of all its forces meet.
+  FixturePoint point;
+  /// The first edge's outward normal (unit), from the part into the locator; normals[0].
+  FixturePoint normal;
+  /// Every normal it presses with (one, or several for a locator touching several edges
+  /// or a vertex), combined by `any` ("any" at a convex vertex for R = 0, else "all").
+  std::vector<FixturePoint> normals;
+  bool any = false;
 };
 
 struct Fixture {
@@ -96,8 +113,14 @@ struct Fixture {
   FixturePoint translation;
   /// Sorted, the first [0, 0].
   std::array<std::array<Integer, 2>, 3> locators;
-  /// The edges the three locators and the clamp touch.
+  /// The edges the three locators and the clamp touch (for a locator touching several, the
+  /// one of the first triple that locates the pose).
   std::array<std::size_t, 4> edges{};
+  /// Every edge each locator touches (sorted): its edge, and others it touches at a point
+  /// inside them (R > 0) or at their common vertex (R = 0).
+  std::array<std::vector<std::size_t>, 3> locator_edges;
+  /// The vertices of the part each locator's disk touches (R > 0, convex vertices only).
+  std::array<std::vector<std::size_t>, 3> locator_vertices;
   /// The locators' contacts, then the clamp's.
   std::array<FixtureContact, 4> contacts;
   /// The clamp positions on its edge that close: the open segment between these points.
