@@ -164,7 +164,7 @@ SpanForm convert_rows(const RowsRef& face, const ConversionOptions& options, Con
 // "8.03e59" for a count of more than 15 digits (its leading digits, truncated: a lower
 // bound stays one), else the count.
 std::string count_text(const Integer& n) {
-  const std::string s = n.get_str();
+  std::string s = n.get_str();
   if (s.size() <= 15) return s;
   return s.substr(0, 1) + "." + s.substr(1, 2) + "e" + std::to_string(s.size() - 1);
 }
