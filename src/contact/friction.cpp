@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "normal_doubles.hpp"
 #include "polycone/cone/conversion.hpp"
+#include "polycone/time_limit.hpp"
 
 namespace polycone {
 namespace {
@@ -61,7 +63,10 @@ Matrix circumscribed_friction_edges(const std::vector<Rational>& n, const Ration
   if (mu == 0) return {primitive_integer_vector(n)};
   // a unit tangent basis (u, v) of n's plane, in doubles: only the directions matter, the
   // containment of K is proved exactly below
-  const double nx = n[0].get_d(), ny = n[1].get_d(), nz = n[2].get_d();
+  // (of n scaled by a power of two when its squares would overflow or vanish: bit for bit
+  // the same directions, and the same exact test below)
+  const std::vector<Rational> d = detail::sized_for_doubles(n, -400, 400);
+  const double nx = d[0].get_d(), ny = d[1].get_d(), nz = d[2].get_d();
   const double nn = std::sqrt(nx * nx + ny * ny + nz * nz);
   const double ax = std::fabs(nx), ay = std::fabs(ny), az = std::fabs(nz);
   const int k = ax <= ay && ax <= az ? 0 : (ay <= az ? 1 : 2);
@@ -78,6 +83,7 @@ Matrix circumscribed_friction_edges(const std::vector<Rational>& n, const Ration
     const double c = std::cos(th), s = std::sin(th);
     // the ideal tangent plane's outward normal t - mu n / |n|, pushed out until proved
     for (double push = 1e-9;; push *= 4) {
+      check_time_limit("the friction edges");
       const double lam = m * (1 + push) / nn;
       const std::vector<Rational> a{to_q(c * ux + s * vx - lam * nx),
                                     to_q(c * uy + s * vy - lam * ny),

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <string>
 
+#include "normal_doubles.hpp"
 #include "polycone/errors.hpp"
+#include "polycone/time_limit.hpp"
 
 namespace polycone {
 
@@ -131,8 +133,11 @@ std::vector<std::vector<Rational>> friction_edges(Space space, const std::vector
     const std::vector<Rational> perp{-n[1], n[0]};  // |perp| = |n|: the cone is exact
     return {{n[0] + mu * perp[0], n[1] + mu * perp[1]}, {n[0] - mu * perp[0], n[1] - mu * perp[1]}};
   }
-  // Tangent basis u, v of the plane orthogonal to n, with |u| = |v| = |n| in doubles.
-  const double nx = n[0].get_d(), ny = n[1].get_d(), nz = n[2].get_d();
+  // Tangent basis u, v of the plane orthogonal to n, with |u| = |v| = |n| in doubles: of n
+  // scaled by a power of two when it is tiny (the edges' grid of 1e-6 needs |n| near 1 or
+  // more) or huge (squares overflow); the edges' cone is the same, and so is the test below.
+  const std::vector<Rational> d = detail::sized_for_doubles(n, -10, 400);
+  const double nx = d[0].get_d(), ny = d[1].get_d(), nz = d[2].get_d();
   const double nn = std::sqrt(nx * nx + ny * ny + nz * nz);
   // the coordinate axis least aligned with n, crossed with n, gives a tangent u
   const double abs_n[3] = {std::fabs(nx), std::fabs(ny), std::fabs(nz)};
@@ -165,6 +170,7 @@ std::vector<std::vector<Rational>> friction_edges(Space space, const std::vector
         break;
       }
       shrink *= 0.999999;
+      check_time_limit("the friction edges");
     }
   }
   return out;

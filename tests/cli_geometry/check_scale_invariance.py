@@ -5,7 +5,8 @@ scaled numbers), gives the same answers as the original: `contacts` the same con
 the scaled points with the same normals; `analyze` the same verdicts and pieces, its
 displacement rays mapped by (dx, dtheta) -> (s dx, dtheta); `assembly` the same touching
 pairs, motions, NDBG cells and sequences; `synth grasp` the same grasps at the scaled
-points with exactly the same quality. Before, coordinates from about 1e154 up stopped with
+points with exactly the same quality. The hand-written scenes are also run with their
+normals times 1e200, 1e-200 and 1e-7 (the same verdicts, with and without friction). Before, coordinates from about 1e154 up stopped with
 "not a finite number: inf" (a double of a squared diagonal), and tiny ones were snapped to
 a grid of 1e-9.
 
@@ -39,19 +40,22 @@ def scale_numbers(v, s):
     return v
 
 
-def scale_scene(v, s, src_dir, work, made):
+def scale_scene(v, s, src_dir, work, made, t=1):
+    """v with its lengths times s and its contacts' normals times t."""
     if isinstance(v, dict):
         out = {}
         for k, x in v.items():
             if k in LENGTH_KEYS and not isinstance(x, dict):
                 out[k] = scale_numbers(x, s)
+            elif k in ("normal", "normals") and t != 1:
+                out[k] = scale_numbers(x, t)
             elif k == "mesh":
                 out[k] = scale_mesh(os.path.join(src_dir, x), s, work, made)
             else:
-                out[k] = scale_scene(x, s, src_dir, work, made)
+                out[k] = scale_scene(x, s, src_dir, work, made, t)
         return out
     if isinstance(v, list):
-        return [scale_scene(x, s, src_dir, work, made) for x in v]
+        return [scale_scene(x, s, src_dir, work, made, t) for x in v]
     return v
 
 
@@ -90,7 +94,7 @@ def scale_mesh(path, s, work, made):
 
 
 def run(cli, args):
-    r = subprocess.run([cli] + args, capture_output=True, text=True, timeout=600)
+    r = subprocess.run([cli] + args, capture_output=True, text=True, timeout=120)
     if r.returncode != 0:
         raise AssertionError(f"{' '.join(args)}: exit {r.returncode}: {r.stderr.strip()}")
     return json.loads(r.stdout)
@@ -195,14 +199,24 @@ def main():
         f = os.path.join(examples, "synthesis", name)
         jobs.append((f, ["synth", "grasp"], ["--fingers", str(k), "--best", "3", "--json"],
                      compare_grasps))
+    # hand-written contacts, with their normals' lengths changed too (1e-7 among them: a
+    # friction edge's grid of 1e-6 once looped forever on it, deaf to SIGTERM)
+    normal_jobs = []
+    for f in sorted(glob.glob(os.path.join(examples, "scenes", "*.json"))):
+        for t in (200, -200, -7):
+            normal_jobs.append((f, ["analyze"], ["--json"], compare_analysis, t))
     made = []
+    runs = 0
     for exponent in (200, -200):
         s = Fraction(10) ** exponent
-        for f, cmd, opts, compare in jobs:
-            where = f"{os.path.basename(f)} {' '.join(cmd)} x 1e{exponent}"
+        for f, cmd, opts, compare, t in [j + (0,) for j in jobs] + normal_jobs:
+            runs += 1
+            where = f"{os.path.basename(f)} {' '.join(cmd)} x 1e{exponent}" + (
+                f", normals x 1e{t}" if t else "")
             original = run(cli, cmd + [f] + opts)
-            scene = scale_scene(json.load(open(f)), s, os.path.dirname(f), work, made)
-            scaled_file = os.path.join(work, f"scaled_{exponent}_{os.path.basename(f)}")
+            text = json.load(open(f), parse_float=str)  # 0.71 is 71/100, not a double
+            scene = scale_scene(text, s, os.path.dirname(f), work, made, Fraction(10) ** t)
+            scaled_file = os.path.join(work, f"scaled_{exponent}_{t}_{os.path.basename(f)}")
             json.dump(scene, open(scaled_file, "w"))
             try:
                 scaled = run(cli, cmd + [scaled_file] + opts)
@@ -212,7 +226,7 @@ def main():
             compare(original, scaled, s, where)
     for f in failures:
         print("FAIL", f)
-    print(f"{len(jobs) * 2} runs, {len(failures)} failures")
+    print(f"{runs} runs, {len(failures)} failures")
     return 1 if failures else 0
 
 
