@@ -126,6 +126,39 @@ double value(const nlohmann::json& x) {
              : std::stod(s.substr(0, slash)) / std::stod(s.substr(slash + 1));
 }
 
+// The four contacts of each design, as a scene of its own, are form closed by `analyze`: at
+// R = 1/5 some locators sit in the L's concave corner and press with both edges' normals.
+TEST(CliSynth, CornerFixturesAreFormClosedByAnalyze) {
+  const std::string path = (kExamples / "synthesis" / "fixture_l_plate.json").string();
+  const CliRun run =
+      run_cli({"synth", "fixture", path, "--lattice", "1", "--locator-radius", "1/5", "--json"});
+  ASSERT_EQ(run.code, 0) << run.err;
+  const fs::path scene = fs::temp_directory_path() / "polycone_test_corner_fixture.json";
+  std::size_t corners = 0;
+  for (const auto& f : nlohmann::json::parse(run.out).at("fixtures")) {
+    nlohmann::json contacts = nlohmann::json::array();
+    bool corner = false;
+    for (const auto& ct : f.at("contacts")) {
+      nlohmann::json c = {{"point", ct.at("point")}};
+      for (const char* key : {"normal", "normals", "combine"})
+        if (ct.contains(key)) c[key] = ct.at(key);
+      corner = corner || ct.contains("normals");
+      contacts.push_back(c);
+    }
+    if (!corner) continue;
+    ++corners;
+    {
+      std::ofstream out(scene);
+      out << nlohmann::json{{"polycone", 1}, {"space", "planar"}, {"contacts", contacts}}.dump();
+    }
+    const CliRun a = run_cli({"analyze", scene.string(), "--json"});
+    ASSERT_EQ(a.code, 0) << a.err;
+    EXPECT_TRUE(nlohmann::json::parse(a.out).at("form_closure").get<bool>()) << f.dump();
+  }
+  fs::remove(scene);
+  EXPECT_GT(corners, 0U) << "no design with a locator in a corner";
+}
+
 TEST(CliSynth, EveryFixtureOfTheExampleIsFormClosedByAnalyze) {
   const std::string path = (kExamples / "synthesis" / "fixture_l_plate.json").string();
   const CliRun run =
@@ -155,8 +188,12 @@ TEST(CliSynth, EveryFixtureOfTheExampleIsFormClosedByAnalyze) {
     // design of a few, to keep the test short: the first 12 and the last.)
     if (i >= 12 && i + 1 != fixtures.size()) continue;
     nlohmann::json contacts = nlohmann::json::array();
-    for (const auto& ct : f.at("contacts"))
-      contacts.push_back({{"point", ct.at("point")}, {"normal", ct.at("normal")}});
+    for (const auto& ct : f.at("contacts")) {
+      nlohmann::json c = {{"point", ct.at("point")}};
+      for (const char* key : {"normal", "normals", "combine"})  // a corner locator: normals
+        if (ct.contains(key)) c[key] = ct.at(key);
+      contacts.push_back(c);
+    }
     {
       std::ofstream out(scene);
       out << nlohmann::json{{"polycone", 1}, {"space", "planar"}, {"contacts", contacts}}.dump();
