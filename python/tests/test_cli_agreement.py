@@ -13,8 +13,11 @@ from polycone import Cone, Scene
 
 from conftest import CDD_FILES, CLI, SCENES, SOURCE_DIR, cli_report
 
-CONE_FILES = CDD_FILES + sorted((SOURCE_DIR / "tests" / "cli" / "cones").glob("*.*")) + sorted(
+CLI_FILES = sorted((SOURCE_DIR / "tests" / "cli" / "cones").glob("*.*")) + sorted(
     (SOURCE_DIR / "tests" / "cli" / "good").glob("*.*"))
+# an LP file (maximize/minimize) is answered by `polycone convert` alone (FORMATS.md 4)
+LP_FILES = [p for p in CLI_FILES if re.search(r"^\s*(maximize|minimize)\b", p.read_text(), re.M)]
+CONE_FILES = CDD_FILES + [p for p in CLI_FILES if p not in LP_FILES]
 INTEGER = re.compile(r"-?[0-9]+\Z")
 
 
@@ -28,6 +31,13 @@ def ints(x):
             out["pieces"]["total"] = int(out["pieces"]["total"])
         return out
     return x
+
+
+def test_lp_files_are_refused_by_the_module_naming_the_objective():
+    assert len(LP_FILES) >= 3
+    for path in LP_FILES:
+        with pytest.raises(ValueError, match=r"maximize|minimize"):
+            polycone.convert(path)
 
 
 @pytest.mark.parametrize("path", SCENES, ids=lambda p: p.stem)
