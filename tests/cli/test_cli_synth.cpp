@@ -189,10 +189,10 @@ TEST(CliSynth, EveryFixtureOfTheExampleIsFormClosedByAnalyze) {
     if (i >= 12 && i + 1 != fixtures.size()) continue;
     nlohmann::json contacts = nlohmann::json::array();
     for (const auto& ct : f.at("contacts")) {
-      nlohmann::json c = {{"point", ct.at("point")}};
+      nlohmann::json contact = {{"point", ct.at("point")}};
       for (const char* key : {"normal", "normals", "combine"})  // a corner locator: normals
-        if (ct.contains(key)) c[key] = ct.at(key);
-      contacts.push_back(c);
+        if (ct.contains(key)) contact[key] = ct.at(key);
+      contacts.push_back(contact);
     }
     {
       std::ofstream out(scene);
