@@ -135,7 +135,8 @@ TEST(CliSynth, CornerFixturesAreFormClosedByAnalyze) {
   ASSERT_EQ(run.code, 0) << run.err;
   const fs::path scene = fs::temp_directory_path() / "polycone_test_corner_fixture.json";
   std::size_t corners = 0;
-  for (const auto& f : nlohmann::json::parse(run.out).at("fixtures")) {
+  const auto report = nlohmann::json::parse(run.out);
+  for (const auto& f : report.at("fixtures")) {
     nlohmann::json contacts = nlohmann::json::array();
     bool corner = false;
     for (const auto& ct : f.at("contacts")) {
