@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "output_file.hpp"  // write_output
 #include "polycone/cone/cone.hpp"
 #include "polycone/cone/decisions.hpp"
 #include "polycone/contact/scene.hpp"
 #include "polycone/io/cdd_format.hpp"
-#include "output_file.hpp"  // write_output
 
 namespace polycone::cli {
 
