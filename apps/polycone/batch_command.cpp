@@ -88,17 +88,19 @@ void check_question_keys(const ordered_json& q, const std::string& kind, const c
   if (kind == "resists") allowed.emplace_back("wrench");
   if (kind == "grasp") allowed.insert(allowed.end(), {"fingers", "best", "all"});
   if (kind == "fixture") allowed.insert(allowed.end(), {"lattice", "locator_radius"});
-  for (const auto& item : q.items())
-    if (std::find(allowed.begin(), allowed.end(), item.key()) == allowed.end())
-      throw InputError(where + ": " + item.key() + ": " + unknown_key_message(item.key(), allowed) +
-                       " (the question '" + kind + "' reads " +
-                       [&] {
-                         std::string keys;
-                         for (const std::string& a : allowed)
-                           keys += (keys.empty() ? "\"" : ", \"") + a + "\"";
-                         return keys;
-                       }() +
-                       ")");
+  for (const auto& item : q.items()) {
+    if (std::find(allowed.begin(), allowed.end(), item.key()) != allowed.end()) continue;
+    std::string message = where;
+    message += ": " + item.key() + ": " + unknown_key_message(item.key(), allowed);
+    message += " (the question '" + kind + "' reads ";
+    for (std::size_t k = 0; k < allowed.size(); ++k) {
+      message += k ? ", \"" : "\"";
+      message += allowed[k];
+      message += '"';
+    }
+    message += ")";
+    throw InputError(message);
+  }
 }
 
 // An integer key in [1, most], as the CLI's option of the same name checks it.
