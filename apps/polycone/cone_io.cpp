@@ -58,8 +58,6 @@ void write_form(const Form& form, const std::string& output) {
 
 namespace fs = std::filesystem;
 
-bool is_stdout(const std::string& path) { return path.empty() || path == "-"; }
-
 // Two spellings of one file: "out.svg" and "./out.svg", a symbolic link and its target.
 bool same_file(const std::string& a, const std::string& b) {
   std::error_code ec;

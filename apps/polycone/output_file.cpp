@@ -18,8 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool is_stdout(const std::string& path) { return path.empty() || path == "-"; }
-
 // ".NAME.polycone-PID-N" in NAME's folder: on the same file system, so rename() is atomic.
 std::string temporary_beside(const fs::path& target) {
   static std::atomic<unsigned> counter{0};
@@ -53,7 +51,7 @@ OutputFile::OutputFile(const std::string& path) : path_(path), to_stdout_(is_std
   file_.open(in_place ? target_ : temporary_, std::ios::binary | std::ios::trunc);
   if (!file_) {
     const int error = errno;
-    if (!temporary_.empty()) temporary_.clear();  // nothing was created
+    temporary_.clear();  // nothing was created
     throw OutputError(path_ + ": cannot open for writing: " + std::strerror(error));
   }
   if (!temporary_.empty() && fs::exists(status))  // the replaced file's permissions stay

@@ -46,6 +46,9 @@ class OutputFile {
   std::ofstream file_;
 };
 
+/// Whether OUT names the standard output: "" or "-".
+inline bool is_stdout(const std::string& path) { return path.empty() || path == "-"; }
+
 /// Writes text to OUT through an OutputFile (stdout for "" or "-").
 void write_output(const std::string& path, const std::string& text);
 

@@ -243,11 +243,21 @@ std::vector<ContactMode> cells_of(const Scene& scene, const Realization& real,
   for (detail::SignCell& cell : detail::sign_cells(real.region, real.mode.twist, rows, max_cells)) {
     ContactMode m = real.mode;
     m.twist = std::move(cell.witness);
-    // the cell's equalities: its region's, and the tangential rows it is zero on
-    Matrix equalities = real.region.zero;
-    for (std::size_t j = 0; j < rows.size(); ++j)
-      if (cell.signs[j] == 0) equalities.push_back(rows[j]);
-    const std::size_t rank_of_cell = rank(equalities, real.region.dof);
+    // the cell's equalities (its region's, and the tangential rows it is zero on) and their
+    // rank, for canonical_tangent: only where an "any" contact with several normals slides
+    Matrix equalities;
+    std::size_t rank_of_cell = 0;
+    const bool any_several =
+        std::any_of(m.contacting.begin(), m.contacting.end(), [&](std::size_t i) {
+          const Contact& c = scene.contacts[i];
+          return c.combine == Combine::any && c.normals.size() > 1;
+        });
+    if (any_several) {
+      equalities = real.region.zero;
+      for (std::size_t j = 0; j < rows.size(); ++j)
+        if (cell.signs[j] == 0) equalities.push_back(rows[j]);
+      rank_of_cell = rank(equalities, real.region.dof);
+    }
     for (std::size_t a = 0; a < m.contacting.size(); ++a) {
       ContactSliding s;
       s.contact = m.contacting[a];

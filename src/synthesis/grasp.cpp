@@ -14,6 +14,16 @@ namespace polycone::synthesis {
 
 namespace {
 
+// Adds one walk's counts to another's (a work item's to its worker's, a share's to the
+// merged report).
+void add_counts(GraspSynthesis& into, const GraspSynthesis& from) {
+  into.decided += from.decided;
+  into.pruned_by_count += from.pruned_by_count;
+  into.pruned_by_forces += from.pruned_by_forces;
+  into.pruned_by_bound += from.pruned_by_bound;
+  into.closed += from.closed;
+}
+
 bool has_friction(const Scene& s) {
   return std::any_of(s.contacts.begin(), s.contacts.end(),
                      [](const Contact& c) { return c.friction && *c.friction > 0; });
@@ -107,12 +117,7 @@ struct Walk {
 
   // Adds one work item's counts and grasps to a worker's.
   void absorb(Share& into, Share&& item) const {
-    GraspSynthesis& r = into.result;
-    r.decided += item.result.decided;
-    r.pruned_by_count += item.result.pruned_by_count;
-    r.pruned_by_forces += item.result.pruned_by_forces;
-    r.pruned_by_bound += item.result.pruned_by_bound;
-    r.closed += item.result.closed;
+    add_counts(into.result, item.result);
     for (Grasp& g : item.kept) keep(into, std::move(g));
   }
 
@@ -188,11 +193,7 @@ GraspSynthesis merge_shares(std::vector<GraspSynthesis> shares, std::size_t best
   out.candidates = shares[0].candidates;
   out.subsets = shares[0].subsets;
   for (GraspSynthesis& s : shares) {
-    out.decided += s.decided;
-    out.pruned_by_count += s.pruned_by_count;
-    out.pruned_by_forces += s.pruned_by_forces;
-    out.pruned_by_bound += s.pruned_by_bound;
-    out.closed += s.closed;
+    add_counts(out, s);
     for (Grasp& g : s.grasps) out.grasps.push_back(std::move(g));
   }
   std::sort(out.grasps.begin(), out.grasps.end(), better);
