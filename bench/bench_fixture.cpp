@@ -25,7 +25,7 @@
 
 #include "cdd_questions.hpp"
 #include "polycone/analysis/form_closure_test.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/geometry/polygon.hpp"
 #include "polycone/synthesis/fixture.hpp"
 #include "timing.hpp"

@@ -19,7 +19,7 @@
 #include <string>
 
 #include "polycone/analysis/modes.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "support/random_contact_scenes.hpp"
 
 extern "C" {

@@ -10,7 +10,7 @@
 
 #include "fuzz_common.hpp"
 #include "mesh_readers.hpp"  // src/io: the readers behind read_mesh_file
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/geometry/polyhedron.hpp"
 #include "polycone/io/mesh_file.hpp"
 

@@ -16,7 +16,7 @@
 #include "fuzz_common.hpp"
 #include "polycone/cone/conversion.hpp"
 #include "polycone/cone/float_verification.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/linalg/elimination.hpp"
 
 using namespace polycone;

@@ -22,7 +22,7 @@
 #include "polycone/analysis/forces.hpp"
 #include "polycone/analysis/form_closure_test.hpp"
 #include "polycone/assembly/plan.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/assembly_json.hpp"
 #include "polycone/io/fixture_json.hpp"
 #include "polycone/io/scene_json.hpp"

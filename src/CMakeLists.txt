@@ -1,6 +1,6 @@
 add_library(polycone
-  errors.cpp
-  time_limit.cpp
+  core/errors.cpp
+  core/time_limit.cpp
   numeric/integer.cpp
   numeric/sqrt.cpp
   linalg/elimination.cpp
@@ -41,7 +41,7 @@ add_library(polycone
   assembly/assembly.cpp
   assembly/directions.cpp
   assembly/blocking.cpp
-  assembly/convex_pieces.cpp
+  geometry/convex_pieces.cpp
   assembly/ndbg.cpp
   assembly/motions.cpp
   assembly/sequence.cpp
@@ -49,7 +49,7 @@ add_library(polycone
   synthesis/candidates.cpp
   synthesis/grasp.cpp
   synthesis/fixture.cpp
-  synthesis/quadratic_tower.cpp
+  numeric/quadratic_tower.cpp
   io/cdd_format.cpp
   io/cdd_cone.cpp
   io/json_value.cpp
@@ -79,6 +79,9 @@ add_library(polycone::polycone ALIAS polycone)
 target_include_directories(polycone PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Internal headers are named from src/ ("numeric/quadratic_tower.hpp") when another module
+# uses them.
+target_include_directories(polycone PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_features(polycone PUBLIC cxx_std_20)
 target_compile_options(polycone PRIVATE ${POLYCONE_WARNINGS})
 target_link_libraries(polycone PUBLIC polycone_gmp::gmpxx)

@@ -12,7 +12,7 @@
 #include "cone_io.hpp"
 #include "exit_codes.hpp"
 #include "polycone/analysis/analyze.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/report.hpp"
 #include "polycone/io/scene_json.hpp"
 #include "polycone/picture/svg.hpp"

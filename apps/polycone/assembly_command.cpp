@@ -10,7 +10,7 @@
 #include "cone_io.hpp"
 #include "exit_codes.hpp"
 #include "polycone/assembly/plan.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/assembly_json.hpp"
 #include "polycone/picture/svg.hpp"
 

@@ -30,14 +30,14 @@
 #include "exit_codes.hpp"
 #include "polycone/analysis/analyze.hpp"
 #include "polycone/analysis/form_closure_test.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 #include "polycone/io/assembly_json.hpp"
 #include "polycone/io/fixture_json.hpp"
 #include "polycone/io/json_text.hpp"
 #include "polycone/io/report.hpp"
 #include "polycone/io/scene_json.hpp"
 #include "polycone/io/synthesis_json.hpp"
-#include "polycone/time_limit.hpp"
 
 namespace polycone::cli {
 namespace {

@@ -9,7 +9,7 @@
 #include "cone_io.hpp"
 #include "exit_codes.hpp"
 #include "polycone/cone/operations.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 
 namespace polycone::cli {
 namespace {

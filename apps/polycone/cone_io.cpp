@@ -9,7 +9,7 @@
 #include <utility>
 
 #include "command.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/cdd_cone.hpp"
 #include "polycone/io/json_text.hpp"
 #include "polycone/io/scene_json.hpp"

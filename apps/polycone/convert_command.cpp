@@ -16,7 +16,7 @@
 #include "exit_codes.hpp"
 #include "polycone/cone/conversion.hpp"
 #include "polycone/cone/float_verification.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/cdd_cone.hpp"
 #include "polycone/io/cdd_format.hpp"
 

@@ -15,8 +15,8 @@
 
 #include "command.hpp"
 #include "exit_codes.hpp"
-#include "polycone/errors.hpp"
-#include "polycone/time_limit.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 
 #ifndef POLYCONE_VERSION
 #error "POLYCONE_VERSION must be defined by the build (the CMake project version)"

@@ -10,8 +10,8 @@
 #include <iostream>
 #include <system_error>
 
-#include "polycone/errors.hpp"
-#include "polycone/time_limit.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 
 namespace polycone::cli {
 namespace {

@@ -11,7 +11,7 @@
 #include "command.hpp"
 #include "cone_io.hpp"
 #include "exit_codes.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/picture/svg.hpp"
 
 namespace polycone::cli {

@@ -10,7 +10,7 @@
 #include "command.hpp"
 #include "cone_io.hpp"
 #include "exit_codes.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 
 namespace polycone::cli {
 namespace {

@@ -14,7 +14,7 @@
 #include "exit_codes.hpp"
 #include "mpi_share.hpp"
 #include "polycone/analysis/analyze.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/fixture_json.hpp"
 #include "polycone/io/synthesis_json.hpp"
 #include "polycone/numeric/integer.hpp"

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "types.hpp"
 
 namespace polycone::python {

@@ -9,7 +9,7 @@
 #include "polycone/analysis/form_closure_test.hpp"
 #include "polycone/cone/cone.hpp"
 #include "polycone/cone/decisions.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 
 namespace polycone::python {
 

@@ -19,7 +19,7 @@
 #include "polycone/analysis/modes.hpp"
 #include "polycone/analysis/quality.hpp"
 #include "polycone/analysis/resists.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/modes_report.hpp"
 #include "polycone/io/report.hpp"
 #include "polycone/picture/svg.hpp"

@@ -8,7 +8,7 @@
 
 #include "bindings.hpp"
 #include "polycone/assembly/plan.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/assembly_json.hpp"
 #include "polycone/io/fixture_json.hpp"
 #include "polycone/io/synthesis_json.hpp"

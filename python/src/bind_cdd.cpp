@@ -11,7 +11,7 @@
 #include "bindings.hpp"
 #include "cone_object.hpp"
 #include "convert.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/cdd_cone.hpp"
 #include "polycone/io/cdd_format.hpp"
 #include "types.hpp"

@@ -12,7 +12,7 @@
 #include "polycone/cone/cone_union.hpp"
 #include "polycone/cone/decisions.hpp"
 #include "polycone/cone/operations.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/picture/svg.hpp"
 #include "types.hpp"
 

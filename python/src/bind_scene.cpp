@@ -10,7 +10,7 @@
 
 #include "bindings.hpp"
 #include "convert.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/json_text.hpp"
 #include "polycone/io/scene_json.hpp"
 #include "scene_object.hpp"

@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "array_view.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "types.hpp"
 
 namespace polycone::python {

@@ -9,8 +9,8 @@
 #include <utility>
 
 #include "bindings.hpp"
-#include "polycone/errors.hpp"
-#include "polycone/time_limit.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 #include "types.hpp"
 
 #ifndef POLYCONE_VERSION

@@ -11,8 +11,8 @@
 
 #include "polycone/analysis/displacements.hpp"
 #include "polycone/cone/decisions.hpp"
-#include "polycone/errors.hpp"
-#include "polycone/time_limit.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 
 namespace polycone::detail {
 

@@ -9,9 +9,9 @@
 #include "polycone/cone/decisions.hpp"
 #include "polycone/cone/operations.hpp"
 #include "polycone/contact/friction.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 #include "polycone/linalg/elimination.hpp"
-#include "polycone/time_limit.hpp"
 
 namespace polycone {
 

@@ -11,9 +11,9 @@
 
 #include "choice_walk.hpp"
 #include "mode_region.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 #include "polycone/linalg/elimination.hpp"
-#include "polycone/time_limit.hpp"
 
 namespace polycone {
 namespace {

@@ -3,7 +3,7 @@
 #include <string>
 #include <utility>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 
 namespace polycone {
 namespace {

@@ -10,9 +10,9 @@
 #include "polycone/analysis/forces.hpp"
 #include "polycone/analysis/form_closure_test.hpp"
 #include "polycone/cone/conversion.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 #include "polycone/numeric/sqrt.hpp"
-#include "polycone/time_limit.hpp"
 
 namespace polycone {
 namespace {

@@ -6,9 +6,9 @@
 #include "choice_walk.hpp"
 #include "polycone/analysis/forces.hpp"
 #include "polycone/contact/friction.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 #include "polycone/lp/verified.hpp"
-#include "polycone/time_limit.hpp"
 
 namespace polycone {
 namespace {

@@ -4,9 +4,9 @@
 
 #include "mode_region.hpp"
 #include "polycone/analysis/modes.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 #include "polycone/lp/simplex.hpp"
-#include "polycone/time_limit.hpp"
 
 namespace polycone {
 

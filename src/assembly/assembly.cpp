@@ -3,7 +3,7 @@
 #include <set>
 #include <variant>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 
 namespace polycone::assembly {
 

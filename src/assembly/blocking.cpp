@@ -4,13 +4,13 @@
 #include <utility>
 #include <variant>
 
-#include "convex_pieces.hpp"
 #include "polycone/cone/cone.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 #include "polycone/geometry/contacts.hpp"
+#include "polycone/geometry/convex_pieces.hpp"
 #include "polycone/geometry/polygon.hpp"
 #include "polycone/geometry/polyhedron.hpp"
-#include "polycone/time_limit.hpp"
 
 namespace polycone::assembly {
 
@@ -105,7 +105,7 @@ Relations pair_relations(const Assembly& a) {
   for (std::size_t i = 0; i < r.parts; ++i) {
     for (const geometry::Shape& s : a.parts[i].shapes) {
       bool hull = false;
-      for (auto& piece : detail::convex_pieces(s, hull)) pieces[i].push_back(std::move(piece));
+      for (auto& piece : geometry::convex_pieces(s, hull)) pieces[i].push_back(std::move(piece));
       if (hull) r.hull_swept[i] = true;
     }
   }

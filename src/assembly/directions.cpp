@@ -4,9 +4,9 @@
 #include <string>
 
 #include "polycone/cone/cone.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 #include "polycone/linalg/elimination.hpp"
-#include "polycone/time_limit.hpp"
 
 namespace polycone::assembly {
 

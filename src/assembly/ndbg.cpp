@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "polycone/time_limit.hpp"
+#include "polycone/core/time_limit.hpp"
 
 namespace polycone::assembly {
 

@@ -5,7 +5,7 @@
 #include <optional>
 #include <tuple>
 
-#include "polycone/time_limit.hpp"
+#include "polycone/core/time_limit.hpp"
 
 namespace polycone::assembly {
 

@@ -5,9 +5,9 @@
 #include <unordered_set>
 
 #include "polycone/cone/operations.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 #include "polycone/linalg/elimination.hpp"
-#include "polycone/time_limit.hpp"
 
 namespace polycone {
 

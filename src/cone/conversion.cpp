@@ -7,7 +7,7 @@
 #include <type_traits>
 
 #include "exact_rows.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "preprocess.hpp"
 #include "reverse_search.hpp"
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/linalg/elimination.hpp"
 #include "polycone/lp/simplex.hpp"
 #include "polycone/lp/verified.hpp"

@@ -38,8 +38,8 @@
 #include <vector>
 
 #include "arithmetic.hpp"
-#include "polycone/errors.hpp"
-#include "polycone/time_limit.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 
 namespace polycone::detail {
 

@@ -13,7 +13,7 @@
 #include "exact_rows.hpp"
 #include "polycone/cone/cone.hpp"
 #include "polycone/cone/decisions.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "preprocess.hpp"
 
 namespace polycone {

@@ -10,8 +10,8 @@
 #include <string>
 #include <utility>
 
-#include "polycone/errors.hpp"
-#include "polycone/time_limit.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 
 namespace polycone::detail {
 namespace {

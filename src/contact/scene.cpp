@@ -1,11 +1,12 @@
 #include "polycone/contact/scene.hpp"
 
 #include <cmath>
+#include <iterator>
 #include <string>
 
 #include "normal_doubles.hpp"
-#include "polycone/errors.hpp"
-#include "polycone/time_limit.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 
 namespace polycone {
 
@@ -34,7 +35,20 @@ Rational dot(const std::vector<Rational>& a, const std::vector<Rational>& b) {
   return s;
 }
 
+constexpr const char* kKindNames[] = {"face",         "convex-vertex", "concave-vertex",
+                                      "convex-edge",  "concave-edge",  "vertex-face",
+                                      "patch-corner", "edge-edge",     "vertex-vertex"};
+static_assert(std::size(kKindNames) == std::size(kContactKinds));
+
 }  // namespace
+
+const char* to_string(ContactKind kind) { return kKindNames[static_cast<std::size_t>(kind)]; }
+
+std::optional<ContactKind> parse_contact_kind(std::string_view text) {
+  for (const ContactKind kind : kContactKinds)
+    if (text == to_string(kind)) return kind;
+  return std::nullopt;
+}
 
 void validate(const Scene& scene) {
   const std::size_t k = point_dim(scene.space);

@@ -5,7 +5,7 @@
 
 #include "polycone/cone/cone.hpp"
 #include "polycone/cone/operations.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/geometry/locate.hpp"
 #include "polycone/geometry/polygon.hpp"
 #include "polycone/geometry/polyhedron.hpp"

@@ -4,7 +4,7 @@
 #include <map>
 #include <set>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "vec.hpp"
 
 namespace polycone::geometry {

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <string>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 #include "polycone/numeric/sqrt.hpp"
-#include "polycone/time_limit.hpp"
 #include "vec.hpp"
 
 namespace polycone::geometry {

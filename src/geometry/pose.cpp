@@ -1,6 +1,6 @@
 #include "polycone/geometry/pose.hpp"
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "vec.hpp"
 
 namespace polycone::geometry {

@@ -2,9 +2,9 @@
 #include <algorithm>
 #include <map>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 #include "polycone/geometry/polyhedron.hpp"
-#include "polycone/time_limit.hpp"
 #include "touch.hpp"
 #include "vec.hpp"
 

@@ -3,9 +3,9 @@
 #include <cstddef>
 #include <vector>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 #include "polycone/geometry/polygon.hpp"
-#include "polycone/time_limit.hpp"
 #include "vec.hpp"
 
 namespace polycone::geometry {

@@ -4,7 +4,7 @@
 #include <istream>
 #include <optional>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "scene_geometry.hpp"
 #include "scene_reader.hpp"
 

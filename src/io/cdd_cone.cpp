@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 
 namespace polycone {
 namespace {

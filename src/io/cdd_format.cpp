@@ -30,7 +30,7 @@
 #include <utility>
 #include <vector>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "scene_reader.hpp"
 
 namespace polycone {

@@ -9,7 +9,7 @@
 #include <variant>
 
 #include "json_text.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "scene_geometry.hpp"
 #include "scene_reader.hpp"
 

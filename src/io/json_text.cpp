@@ -6,7 +6,7 @@
 
 #include "json_text.hpp"
 #include "json_value.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 
 namespace polycone {
 namespace detail {

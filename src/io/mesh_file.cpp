@@ -9,7 +9,7 @@
 #include <map>
 
 #include "mesh_readers.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/numeric/sqrt.hpp"
 
 namespace polycone {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "mesh_readers.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 
 namespace polycone::detail {
 

@@ -10,7 +10,7 @@
 #include <system_error>
 
 #include "json_value.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/geometry/contacts.hpp"
 #include "scene_geometry.hpp"
 #include "scene_reader.hpp"
@@ -117,14 +117,13 @@ Contact read_contact(const Reader& r, const JsonValue& v, const std::string& pat
   if (const JsonValue* e = Reader::find(v, "friction_edges"))
     c.friction_edges = r.edge_count(*e, path + ".friction_edges");
   if (const JsonValue* kind = Reader::find(v, "kind")) {
-    c.kind = r.expect(*kind, Kind::string, path + ".kind", "a string").text;
-    if (std::find_if(std::begin(kContactKinds), std::end(kContactKinds), [&](const char* known) {
-          return c.kind == known;
-        }) == std::end(kContactKinds)) {
+    const std::string text = r.expect(*kind, Kind::string, path + ".kind", "a string").text;
+    c.kind = parse_contact_kind(text);
+    if (!c.kind) {
       std::string list;
-      for (const char* known : kContactKinds)
-        list += std::string(list.empty() ? "" : ", ") + "\"" + known + "\"";
-      r.fail(path + ".kind", "unknown kind \"" + c.kind + "\" (expected one of " + list + ")");
+      for (const ContactKind known : kContactKinds)
+        list.append(list.empty() ? "" : ", ").append("\"").append(to_string(known)).append("\"");
+      r.fail(path + ".kind", "unknown kind \"" + text + "\" (expected one of " + list + ")");
     }
   }
   if (const JsonValue* with = Reader::find(v, "with"))

@@ -48,7 +48,7 @@ void write_scene_json(std::ostream& out, const Scene& scene) {
       o["soft"] = true;
       if (c.torsion) o["torsion"] = number(*c.torsion);
     }
-    if (!c.kind.empty()) o["kind"] = c.kind;
+    if (c.kind) o["kind"] = to_string(*c.kind);
     if (!c.with.empty()) o["with"] = c.with;
     contacts.push_back(o);
   }

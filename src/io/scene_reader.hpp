@@ -9,7 +9,7 @@
 
 #include "json_value.hpp"
 #include "polycone/contact/scene.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/json_text.hpp"
 #include "polycone/numeric/integer.hpp"
 

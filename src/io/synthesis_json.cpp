@@ -6,7 +6,7 @@
 #include <ostream>
 
 #include "json_text.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/scene_json.hpp"
 #include "scene_geometry.hpp"
 #include "scene_reader.hpp"

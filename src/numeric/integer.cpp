@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 
 namespace polycone {
 

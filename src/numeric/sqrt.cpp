@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 
 namespace polycone {
 

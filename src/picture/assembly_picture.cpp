@@ -6,7 +6,7 @@
 #include <utility>
 #include <variant>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/geometry/polygon.hpp"
 #include "polycone/picture/svg.hpp"
 #include "svg_writer.hpp"

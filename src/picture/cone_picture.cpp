@@ -5,7 +5,7 @@
 #include <cmath>
 #include <ostream>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/picture/svg.hpp"
 #include "svg_writer.hpp"
 

@@ -11,7 +11,7 @@
 #include <ostream>
 #include <sstream>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/geometry/polygon.hpp"
 #include "polycone/io/report.hpp"
 #include "polycone/picture/svg.hpp"

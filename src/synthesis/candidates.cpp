@@ -4,9 +4,9 @@
 #include <set>
 #include <variant>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 #include "polycone/geometry/contacts.hpp"
-#include "polycone/time_limit.hpp"
 
 namespace polycone::synthesis {
 

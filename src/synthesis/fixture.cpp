@@ -8,16 +8,16 @@
 #include <string>
 #include <tuple>
 
-#include "polycone/errors.hpp"
+#include "numeric/quadratic_tower.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 #include "polycone/geometry/polygon.hpp"
-#include "polycone/time_limit.hpp"
-#include "quadratic_tower.hpp"
 
 namespace polycone::synthesis {
 namespace {
 
-using detail::QuadraticTower;
-using detail::Surd;
+using polycone::detail::QuadraticTower;
+using polycone::detail::Surd;
 
 int sgn(const Rational& q) { return sgn(q.get_num()); }
 

@@ -7,8 +7,8 @@
 
 #include "polycone/analysis/forces.hpp"
 #include "polycone/analysis/form_closure_test.hpp"
-#include "polycone/errors.hpp"
-#include "polycone/time_limit.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 
 namespace polycone::synthesis {
 

@@ -6,7 +6,7 @@
 #include "polycone/analysis/analyze.hpp"
 #include "polycone/cone/decisions.hpp"
 #include "polycone/cone/operations.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/scene_json.hpp"
 #include "polycone/linalg/elimination.hpp"
 #include "support/certificates.hpp"

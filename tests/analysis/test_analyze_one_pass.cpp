@@ -12,7 +12,7 @@
 
 #include "polycone/analysis/analyze.hpp"
 #include "polycone/cone/decisions.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/scene_json.hpp"
 
 namespace polycone {

@@ -8,7 +8,7 @@
 #include "polycone/analysis/displacements.hpp"
 #include "polycone/analysis/form_closure_test.hpp"
 #include "polycone/cone/conversion.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/scene_json.hpp"
 
 namespace polycone {

@@ -5,7 +5,7 @@
 #include "polycone/analysis/planar.hpp"
 #include "polycone/cone/decisions.hpp"
 #include "polycone/contact/scene.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 
 namespace polycone {
 namespace {

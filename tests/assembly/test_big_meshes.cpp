@@ -11,9 +11,9 @@
 #include <thread>
 
 #include "polycone/assembly/plan.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 #include "polycone/geometry/polyhedron.hpp"
-#include "polycone/time_limit.hpp"
 
 namespace polycone::assembly {
 namespace {

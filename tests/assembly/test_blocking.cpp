@@ -5,7 +5,7 @@
 #include <random>
 
 #include "polycone/assembly/blocking.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/geometry/contacts.hpp"
 #include "sweep_oracle.hpp"
 

@@ -7,7 +7,7 @@
 #include <set>
 
 #include "polycone/assembly/directions.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/linalg/elimination.hpp"
 
 namespace polycone::assembly {

@@ -19,10 +19,10 @@
 #include "polycone/analysis/displacements.hpp"
 #include "polycone/analysis/modes.hpp"
 #include "polycone/cone/conversion.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 #include "polycone/io/cdd_format.hpp"
 #include "polycone/io/scene_json.hpp"
-#include "polycone/time_limit.hpp"
 #include "run_cli.hpp"
 #include "support/families.hpp"
 

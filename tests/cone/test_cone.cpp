@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "polycone/cone/cone.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "support/cone_checks.hpp"
 
 namespace polycone {

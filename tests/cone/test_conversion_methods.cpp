@@ -9,7 +9,7 @@
 #include <random>
 
 #include "polycone/cone/conversion.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/linalg/elimination.hpp"
 #include "polycone/lp/cone_membership.hpp"
 #include "polycone/lp/simplex.hpp"

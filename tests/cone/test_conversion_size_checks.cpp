@@ -17,7 +17,7 @@
 #include "cone/exact_rows.hpp"
 #include "cone/reverse_search.hpp"
 #include "polycone/cone/conversion.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "support/cdd_oracle.hpp"
 #include "support/families.hpp"
 

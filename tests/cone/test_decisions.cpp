@@ -5,7 +5,7 @@
 #include <random>
 
 #include "polycone/cone/decisions.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "support/certificates.hpp"
 #include "support/random_cones.hpp"
 

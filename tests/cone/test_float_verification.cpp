@@ -7,7 +7,7 @@
 
 #include "polycone/cone/conversion.hpp"
 #include "polycone/cone/float_verification.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "support/families.hpp"
 #include "support/random_cones.hpp"
 

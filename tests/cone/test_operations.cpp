@@ -10,7 +10,7 @@
 #include "polycone/cone/cone_union.hpp"
 #include "polycone/cone/decisions.hpp"
 #include "polycone/cone/operations.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/linalg/elimination.hpp"
 #include "support/certificates.hpp"
 #include "support/cone_checks.hpp"

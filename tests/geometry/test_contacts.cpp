@@ -6,7 +6,7 @@
 
 #include "polycone/analysis/analyze.hpp"
 #include "polycone/cone/decisions.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/geometry/contacts.hpp"
 #include "polycone/geometry/factories.hpp"
 #include "polycone/geometry/polygon.hpp"

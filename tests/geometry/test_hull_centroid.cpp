@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/geometry/polygon.hpp"
 
 namespace polycone::geometry {

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/geometry/contacts.hpp"
 #include "polycone/geometry/polygon.hpp"
 #include "polycone/geometry/polyhedron.hpp"

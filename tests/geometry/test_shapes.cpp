@@ -6,7 +6,7 @@
 #include <functional>
 #include <utility>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/geometry/factories.hpp"
 #include "polycone/geometry/locate.hpp"
 #include "polycone/geometry/polygon.hpp"

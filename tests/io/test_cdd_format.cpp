@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/cdd_format.hpp"
 
 namespace polycone {

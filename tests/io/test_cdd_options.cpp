@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/cdd_cone.hpp"
 #include "polycone/io/cdd_format.hpp"
 #include "support/cdd_oracle.hpp"

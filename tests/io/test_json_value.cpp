@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "io/json_value.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/json_text.hpp"
 
 namespace polycone {

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <string>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/scene_json.hpp"
 
 namespace polycone {

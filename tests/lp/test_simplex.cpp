@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/lp/simplex.hpp"
 #include "support/families.hpp"
 #include "support/random_lps.hpp"

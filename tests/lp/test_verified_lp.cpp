@@ -6,7 +6,7 @@
 
 #include <random>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/lp/verified.hpp"
 #include "support/families.hpp"
 #include "support/random_lps.hpp"

@@ -9,7 +9,7 @@
 
 #include "modes_oracle.hpp"
 #include "polycone/analysis/modes.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/scene_json.hpp"
 #include "support/random_contact_scenes.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/numeric/integer.hpp"
 
 namespace polycone {

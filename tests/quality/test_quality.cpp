@@ -13,7 +13,7 @@
 #include "polycone/analysis/forces.hpp"
 #include "polycone/analysis/quality.hpp"
 #include "polycone/contact/friction.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/scene_json.hpp"
 
 namespace polycone {

@@ -10,7 +10,7 @@
 #include "polycone/analysis/forces.hpp"
 #include "polycone/analysis/resists.hpp"
 #include "polycone/contact/friction.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "support/cdd_oracle.hpp"
 
 namespace polycone {

@@ -10,7 +10,7 @@
 #include "polycone/analysis/quality.hpp"
 #include "polycone/analysis/resists.hpp"
 #include "polycone/cone/decisions.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/io/scene_json.hpp"
 
 namespace polycone {

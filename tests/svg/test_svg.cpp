@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/picture/svg.hpp"
 
 namespace polycone {

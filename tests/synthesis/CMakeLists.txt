@@ -8,6 +8,3 @@ target_compile_definitions(test_grasp_synthesis PRIVATE
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 polycone_add_test(test_fixture_synthesis test_fixture_synthesis.cpp
   LIBS nlohmann_json::nlohmann_json)
-# The exact arithmetic of the fixture poses: a tower of quadratic fields (an internal header).
-polycone_add_test(test_quadratic_tower test_quadratic_tower.cpp)
-target_include_directories(test_quadratic_tower PRIVATE ${PROJECT_SOURCE_DIR}/src)

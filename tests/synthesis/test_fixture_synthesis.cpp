@@ -14,7 +14,7 @@
 
 #include "fixture_oracle.hpp"
 #include "polycone/analysis/form_closure_test.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/geometry/polygon.hpp"
 #include "polycone/io/fixture_json.hpp"
 #include "polycone/io/scene_json.hpp"

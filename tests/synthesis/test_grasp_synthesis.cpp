@@ -12,7 +12,7 @@
 #include <set>
 
 #include "polycone/cone/cone.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/geometry/polygon.hpp"
 #include "polycone/geometry/polyhedron.hpp"
 #include "polycone/synthesis/grasp.hpp"

@@ -22,10 +22,10 @@
 #include "polycone/cone/conversion.hpp"
 #include "polycone/cone/decisions.hpp"
 #include "polycone/cone/operations.hpp"
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/core/time_limit.hpp"
 #include "polycone/io/report.hpp"
 #include "polycone/io/scene_json.hpp"
-#include "polycone/time_limit.hpp"
 #include "support/families.hpp"
 #include "support/random_cones.hpp"
 

@@ -1,4 +1,4 @@
-#include "polycone/time_limit.hpp"
+#include "polycone/core/time_limit.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 
 namespace polycone {
 namespace {

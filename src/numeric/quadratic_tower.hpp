@@ -27,7 +27,7 @@
 
 #include "polycone/numeric/integer.hpp"
 
-namespace polycone::synthesis::detail {
+namespace polycone::detail {
 
 using Surd = std::vector<Rational>;
 
@@ -77,4 +77,4 @@ class QuadraticTower {
   bool rational_radicands_ = true;
 };
 
-}  // namespace polycone::synthesis::detail
+}  // namespace polycone::detail

@@ -1,4 +1,4 @@
-#include "polycone/errors.hpp"
+#include "polycone/core/errors.hpp"
 
 #include <string>
 #include <utility>

@@ -1,4 +1,4 @@
-#include "convex_pieces.hpp"
+#include "polycone/geometry/convex_pieces.hpp"
 
 #include <algorithm>
 #include <map>
@@ -7,12 +7,12 @@
 #include <variant>
 
 #include "polycone/cone/cone.hpp"
+#include "polycone/core/time_limit.hpp"
 #include "polycone/geometry/locate.hpp"
 #include "polycone/geometry/polygon.hpp"
 #include "polycone/geometry/polyhedron.hpp"
-#include "polycone/time_limit.hpp"
 
-namespace polycone::assembly::detail {
+namespace polycone::geometry {
 
 using geometry::Point;
 
@@ -221,4 +221,4 @@ std::vector<std::vector<Point>> convex_pieces(const geometry::Shape& s, bool& hu
   return decompose(p, planes);
 }
 
-}  // namespace polycone::assembly::detail
+}  // namespace polycone::geometry

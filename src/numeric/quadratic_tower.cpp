@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace polycone::synthesis::detail {
+namespace polycone::detail {
 namespace {
 
 int sgn(const Rational& q) { return sgn(q.get_num()); }
@@ -231,4 +231,4 @@ double QuadraticTower::value(const Surd& x) const {
   return v;
 }
 
-}  // namespace polycone::synthesis::detail
+}  // namespace polycone::detail

@@ -1,13 +1,13 @@
-// The tower of quadratic fields behind the fixture poses (src/synthesis/quadratic_tower.hpp):
+// The tower of quadratic fields behind the fixture poses (src/numeric/quadratic_tower.hpp):
 // exact signs against identities worked by hand, where the doubles' filter must decline and
 // the exact rule decide, and the canonical roots of rational radicands.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "synthesis/quadratic_tower.hpp"
+#include "numeric/quadratic_tower.hpp"
 
-namespace polycone::synthesis::detail {
+namespace polycone::detail {
 namespace {
 
 TEST(QuadraticTower, IdentitiesAreExactlyZero) {
@@ -79,4 +79,4 @@ TEST(QuadraticTower, FilteredComparisonsAgreeWithExactOnes) {
 }
 
 }  // namespace
-}  // namespace polycone::synthesis::detail
+}  // namespace polycone::detail

@@ -1,11 +1,11 @@
 #pragma once
-// Internal to the assembly planner: the convex pieces a part is swept as (blocking.cpp).
+// The convex pieces of a shape: what the assembly planner sweeps (assembly/blocking.cpp).
 #include <cstddef>
 #include <vector>
 
 #include "polycone/geometry/shape.hpp"
 
-namespace polycone::assembly::detail {
+namespace polycone::geometry {
 
 /// Nonconvex polyhedra with more distinct face planes than this are swept as their convex
 /// hull (the cells of their planes' arrangement could number planes^3).
@@ -19,4 +19,4 @@ inline constexpr std::size_t kMaxDecompositionPlanes = 32;
 /// kMaxDecompositionPlanes planes is given as its convex hull instead.
 std::vector<std::vector<geometry::Point>> convex_pieces(const geometry::Shape& s, bool& hull);
 
-}  // namespace polycone::assembly::detail
+}  // namespace polycone::geometry
