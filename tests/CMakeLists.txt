@@ -57,3 +57,20 @@ add_subdirectory(stress)
 add_subdirectory(assembly)
 add_subdirectory(quality)
 add_subdirectory(synthesis)
+
+# The dependency arrows (cmake/check_module_includes.cmake, run before each module compiles):
+# a file of module cone that includes io's report header is refused, naming the file, the
+# include and the module; the same file passes when io is allowed.
+set(arrows_input ${CMAKE_CURRENT_SOURCE_DIR}/support/module_arrows/wrong_include.cpp)
+add_test(NAME module_arrows_refuse
+  COMMAND ${CMAKE_COMMAND} -DMODULE=cone "-DALLOWED=core;numeric" -DFILES=${arrows_input}
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_module_includes.cmake)
+set_tests_properties(module_arrows_refuse PROPERTIES
+  PASS_REGULAR_EXPRESSION "wrong_include.cpp: #include \"polycone/io/report.hpp\": module 'cone' may not use 'io'")
+add_test(NAME module_arrows_refuse_exit
+  COMMAND ${CMAKE_COMMAND} -DMODULE=cone "-DALLOWED=core;numeric" -DFILES=${arrows_input}
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_module_includes.cmake)
+set_tests_properties(module_arrows_refuse_exit PROPERTIES WILL_FAIL TRUE)
+add_test(NAME module_arrows_allow
+  COMMAND ${CMAKE_COMMAND} -DMODULE=cone "-DALLOWED=core;numeric;io" -DFILES=${arrows_input}
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_module_includes.cmake)
