@@ -90,3 +90,13 @@ target_include_directories(bench_fixture SYSTEM PRIVATE ${POLYCONE_BENCH_CDD_INC
 target_link_libraries(bench_fixture PRIVATE polycone::polycone ${POLYCONE_BENCH_CDDGMP_LIBRARY}
                       polycone_gmp::gmpxx)
 target_compile_options(bench_fixture PRIVATE ${POLYCONE_WARNINGS})
+
+# bench/python/bench_python.py's C++ loop: a module of its own beside the package
+# (build/python/_polycone_bench*.so), so that the shipped module carries no benchmark hook.
+if(TARGET _polycone)
+  pybind11_add_module(_polycone_bench MODULE NO_EXTRAS python/bench_hooks.cpp)
+  target_link_libraries(_polycone_bench PRIVATE polycone::polycone)
+  target_compile_options(_polycone_bench PRIVATE ${POLYCONE_WARNINGS})
+  set_target_properties(_polycone_bench PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+endif()

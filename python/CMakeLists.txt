@@ -23,7 +23,6 @@ pybind11_add_module(_polycone MODULE NO_EXTRAS
   src/bind_scene.cpp
   src/bind_analysis.cpp
   src/bind_assembly.cpp
-  src/bench_hooks.cpp
 )
 target_link_libraries(_polycone PRIVATE polycone::polycone)
 target_compile_options(_polycone PRIVATE ${POLYCONE_WARNINGS})

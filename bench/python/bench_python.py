@@ -2,7 +2,8 @@
 """The Python module's costs, recorded (never a pass or fail):
 
 1. overhead per call: the same small questions through `import polycone` and as a C++
-   loop in the same build (polycone._polycone._bench_cpp), so the difference is what the
+   loop in the same build (the benchmark's own module _polycone_bench,
+   bench/python/bench_hooks.cpp), so the difference is what the
    Python layer adds (argument conversion to GMP, the result objects, the lock, the GIL);
 2. polycone from Python, exact, against cddlib's library in GMP and in double precision,
    loaded with ctypes (libcddgmp.so, libcdd.so from Debian's libcdd-dev), on the shared
@@ -40,7 +41,7 @@ from pathlib import Path
 
 import polycone
 from polycone import Cone
-from polycone import _polycone as core
+import _polycone_bench  # bench/python/bench_hooks.cpp, built beside the package
 
 DD_NO_ERROR = 17  # the last value of cddlib's dd_ErrorType (cddtypes.h)
 HERE = Path(__file__).resolve().parent
@@ -75,11 +76,11 @@ def measure(fn, target=0.3, batch=0.01, long=1.0):
 
 def measure_cpp(what, rows, vector):
     """Median seconds per call of the C++ loop, by the same protocol."""
-    seconds, _ = core._bench_cpp(what, rows, vector, 1)
+    seconds, _ = _polycone_bench.time_calls(what, rows, vector or [], 1)
     reps = max(1, int(0.01 / max(seconds, 1e-9)))
     samples, spent = [], 0.0
     while (spent < 0.3 or len(samples) < 3) and len(samples) < 15:
-        dt, _ = core._bench_cpp(what, rows, vector, reps)
+        dt, _ = _polycone_bench.time_calls(what, rows, vector or [], reps)
         samples.append(dt / reps)
         spent += dt
     return statistics.median(samples)

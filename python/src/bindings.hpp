@@ -16,7 +16,6 @@ void bind_cones(py::module_& m);
 void bind_cdd(py::module_& m);
 void bind_scenes(py::module_& m);
 void bind_analyses(py::module_& m);
-void bind_bench_hooks(py::module_& m);
 void bind_assembly(py::module_& m);
 
 /// Runs f() with the GIL released (the library's computations touch no Python object).
