@@ -35,6 +35,7 @@ target_link_libraries(polycone_test_cddgmp INTERFACE ${POLYCONE_CDDGMP_LIBRARY} 
 target_include_directories(polycone_test_cddgmp INTERFACE /usr/include/cdd)
 target_compile_definitions(polycone_test_cddgmp INTERFACE GMPRATIONAL)
 
+add_subdirectory(core)
 add_subdirectory(numeric)
 add_subdirectory(linalg)
 add_subdirectory(lp)

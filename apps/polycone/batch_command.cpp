@@ -31,7 +31,6 @@
 #include "polycone/analysis/analyze.hpp"
 #include "polycone/analysis/form_closure_test.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
 #include "polycone/io/assembly_json.hpp"
 #include "polycone/io/fixture_json.hpp"
 #include "polycone/io/json_text.hpp"

@@ -15,8 +15,10 @@
 
 #include "command.hpp"
 #include "exit_codes.hpp"
+#include "option_spelling.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
+#include "progress_line.hpp"
 
 #ifndef POLYCONE_VERSION
 #error "POLYCONE_VERSION must be defined by the build (the CMake project version)"
@@ -48,7 +50,7 @@ void install_stop_handlers() {
 int interrupted(const Interrupted& e) {
   const int signal = stop_signal();
   const std::string name = signal == SIGTERM ? "SIGTERM" : "Ctrl-C (SIGINT)";
-  report(std::string("interrupted by ") + name + ": " + e.what(), 0);
+  report(std::string("interrupted by ") + name + ": " + cli_message(e), 0);
   return 128 + (signal != 0 ? signal : SIGINT);
 }
 
@@ -58,10 +60,10 @@ int run_guarded(const std::function<int()>& run) {
     return run();
   } catch (const Interrupted& e) {
     return interrupted(e);
-  } catch (const LimitError& e) {
-    return report(e.what(), kExitLimit);
+  } catch (const LimitError& e) {  // option keys spelt as flags: --max-rays
+    return report(cli_message(e), kExitLimit);
   } catch (const InputError& e) {  // ParseError included
-    return report(e.what(), kExitBadInput);
+    return report(cli_message(e), kExitBadInput);
   } catch (const OutputError& e) {
     return report(e.what(), kExitBadInput);
   } catch (const std::bad_alloc&) {
@@ -85,6 +87,14 @@ void add_time_limit_option(CLI::App& app, std::string& seconds) {
                  "time (default: no limit)")
       ->option_text("SECONDS");
   for (CLI::App* sub : subcommands_of(app)) add_time_limit_option(*sub, seconds);
+}
+
+// `--quiet` likewise: it hides the progress line (progress_line.hpp).
+void add_quiet_flag(CLI::App& app, bool& quiet) {
+  app.add_flag("--quiet", quiet,
+               "Show no progress line (shown on stderr, when it is a terminal, once a run has "
+               "lasted one second)");
+  for (CLI::App* sub : subcommands_of(app)) add_quiet_flag(*sub, quiet);
 }
 
 void start_time_limit(const std::string& seconds) {
@@ -164,6 +174,8 @@ int run(int argc, char** argv) {
       add_batch_command(app)};
   std::string time_limit;
   add_time_limit_option(app, time_limit);
+  bool quiet = false;
+  add_quiet_flag(app, quiet);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -175,8 +187,15 @@ int run(int argc, char** argv) {
   install_stop_handlers();
   for (const Command& command : commands) {
     if (command.app->parsed()) {
+      ProgressLine progress;
       return run_guarded([&] {
         start_time_limit(time_limit);
+        progress.start(quiet);
+        // erased before the report returns, or before the error's message when one unwinds
+        const struct Stop {
+          ProgressLine& line;
+          ~Stop() { line.stop(); }
+        } stop{progress};
         return command.run();
       });
     }

@@ -10,8 +10,8 @@
 #include <iostream>
 #include <system_error>
 
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
 
 namespace polycone::cli {
 namespace {

@@ -9,8 +9,8 @@
 #include <utility>
 
 #include "bindings.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
 #include "types.hpp"
 
 #ifndef POLYCONE_VERSION

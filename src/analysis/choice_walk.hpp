@@ -12,7 +12,7 @@
 #include "polycone/analysis/displacements.hpp"
 #include "polycone/cone/decisions.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
+#include "polycone/core/budget.hpp"
 
 namespace polycone::detail {
 
@@ -49,7 +49,7 @@ void walk_choices(const Tree& tree, const AnalysisOptions& options, const bool& 
       throw LimitError(std::string(what) + " needs more than " +
                        std::to_string(options.max_pieces) +
                        " nodes of the tree over the \"any\" contacts' choices; raise the limit "
-                       "(--max-pieces) to go on");
+                       "(" + option_key("max_pieces") + ") to go on");
     const Cone partial = Cone::from_face(FaceForm{tree.dof, rows, {}});
     NonzeroResult nz;
     if (certify || options.method == Method::lp) {
@@ -120,7 +120,7 @@ std::size_t for_each_choice(const std::vector<std::vector<std::vector<Item>>>& l
       if (++visited > max_pieces)
         throw LimitError(std::string(what) + " needs more than " + std::to_string(max_pieces) +
                          " choices of the \"any\" contacts' normals; raise the limit "
-                         "(--max-pieces) to go on");
+                         "(" + option_key("max_pieces") + ") to go on");
       go = leaf(static_cast<const std::vector<std::size_t>&>(choice),
                 static_cast<const std::vector<Item>&>(items));
       return;

@@ -10,7 +10,7 @@
 #include "polycone/cone/operations.hpp"
 #include "polycone/contact/friction.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/linalg/elimination.hpp"
 
 namespace polycone {
@@ -65,7 +65,7 @@ HybridControl hybrid_control(const DisplacementSet& a, const Cone& force_set,
   if (n > 0 && pairs > options.max_pieces)
     throw LimitError("hybrid control needs " + std::to_string(pairs) +
                      " intersections of pairs of pieces, more than the limit of " +
-                     std::to_string(options.max_pieces) + "; raise it (--max-pieces) to go on");
+                     std::to_string(options.max_pieces) + "; raise it (" + option_key("max_pieces") + ") to go on");
   std::vector<Matrix> rows(n);
   for (std::size_t i = 0; i < n; ++i) append_face_rows(a.pieces[i].cone, rows[i]);
   ConeUnion both(a.dof);

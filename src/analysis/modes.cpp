@@ -11,8 +11,8 @@
 
 #include "choice_walk.hpp"
 #include "mode_region.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
 #include "polycone/linalg/elimination.hpp"
 
 namespace polycone {
@@ -112,7 +112,7 @@ std::vector<Bits> faces_of(const Matrix& rows, const SpanForm& span, std::size_t
                          ": a piece of the admissible displacement set has "
                          "more than " +
                          std::to_string(max_faces) +
-                         " faces; raise the limit (--max-modes) to go on");
+                         " faces; raise the limit (" + option_key("max_modes") + ") to go on");
     }
   }
   return faces;
@@ -281,11 +281,13 @@ ContactModes contact_modes(const Scene& scene, const ModesOptions& options) {
   out.dof = t.dof;
   out.friction = options.friction;
   std::vector<Realization> reals;
+  // progress (budget.hpp): the pieces walked, then the realizations merged
+  const ProgressStage progress("contact modes");
   detail::walk_choices(
       t, options.analysis, /*certify=*/false, kWhat,
       [&](const std::vector<std::size_t>& choice, const Cone& piece, const Matrix& rows,
           const NonzeroResult&) {
-        ++out.pieces;
+        progress.set_done(++out.pieces);
         piece_modes(scene, t, choice, rows, piece.span(), options.max_modes, reals, out.faces);
         return true;
       },
@@ -294,12 +296,15 @@ ContactModes contact_modes(const Scene& scene, const ModesOptions& options) {
 
   auto too_many = [&] {
     return LimitError(std::string(kWhat) + ": more than " + std::to_string(options.max_modes) +
-                      " modes; raise the limit (--max-modes) to go on");
+                      " modes; raise the limit (" + option_key("max_modes") + ") to go on");
   };
   // merge: the first realization of each contact-level mode gives its witness
   std::map<ModeKey, std::size_t> contacting_index;
   std::map<ModeKey, ContactMode> modes;
+  progress.set_done(0);
+  progress.set_expected(reals.size());
   for (const Realization& real : reals) {
+    progress.add();
     const ModeKey key = key_of(real.mode);
     if (contacting_index.emplace(key, contacting_index.size()).second && !options.friction)
       modes.emplace(key, real.mode);

@@ -10,8 +10,8 @@
 #include "polycone/analysis/forces.hpp"
 #include "polycone/analysis/form_closure_test.hpp"
 #include "polycone/cone/conversion.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
 #include "polycone/numeric/sqrt.hpp"
 
 namespace polycone {

@@ -6,8 +6,8 @@
 #include "choice_walk.hpp"
 #include "polycone/analysis/forces.hpp"
 #include "polycone/contact/friction.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
 #include "polycone/lp/verified.hpp"
 
 namespace polycone {

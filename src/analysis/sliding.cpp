@@ -4,8 +4,8 @@
 
 #include "mode_region.hpp"
 #include "polycone/analysis/modes.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
 #include "polycone/lp/simplex.hpp"
 
 namespace polycone {
@@ -94,7 +94,7 @@ std::vector<SignCell> sign_cells(const ModeRegion& region, const Vector& witness
       if (next.size() > max_cells)
         throw LimitError("the sticking/sliding modes: one contacting mode has more than " +
                          std::to_string(max_cells) +
-                         " cells; raise the limit (--max-modes) to go on");
+                         " cells; raise the limit (" + option_key("max_modes") + ") to go on");
     }
     cells = std::move(next);
   }

@@ -5,8 +5,8 @@
 #include <variant>
 
 #include "polycone/cone/cone.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
 #include "polycone/geometry/contacts.hpp"
 #include "polycone/geometry/convex_pieces.hpp"
 #include "polycone/geometry/polygon.hpp"
@@ -112,9 +112,12 @@ Relations pair_relations(const Assembly& a) {
   std::vector<std::vector<std::pair<Point, Point>>> boxes(r.parts);
   for (std::size_t i = 0; i < r.parts; ++i)
     for (const geometry::Shape& s : a.parts[i].shapes) boxes[i].push_back(bounds(s));
+  // progress (budget.hpp): the pairs of parts
+  const ProgressStage progress("assembly: pairs of parts", r.parts * (r.parts - 1) / 2);
   for (std::size_t i = 0; i < r.parts; ++i)
     for (std::size_t j = i + 1; j < r.parts; ++j) {
       check_time_limit("the assembly's blocking relations");
+      progress.add();
       PairRelation p;
       p.a = i;
       p.b = j;

@@ -4,8 +4,8 @@
 #include <string>
 
 #include "polycone/cone/cone.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
 #include "polycone/linalg/elimination.hpp"
 
 namespace polycone::assembly {
@@ -17,7 +17,7 @@ namespace {
 void check_cells(std::size_t count, const CellOptions& options) {
   if (count > options.max_cells)
     throw LimitError("the arrangement of directions has more than " +
-                     std::to_string(options.max_cells) + " cells (--max-cells); raise it");
+                     std::to_string(options.max_cells) + " cells (" + option_key("max_cells") + "); raise it");
 }
 
 }  // namespace
@@ -102,7 +102,10 @@ std::vector<DirectionCell> spatial_cells(const Matrix& planes, std::size_t dim,
       e[i] = 1;
       whole.lines.push_back(e);
     }
+  // progress (budget.hpp): the planes cut, of all
+  const ProgressStage progress("assembly: cells of directions", planes.size());
     regions.push_back(std::move(whole));
+    progress.add();
   }
   for (const Vector& h : planes) {
     std::vector<Region> next;

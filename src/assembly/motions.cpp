@@ -1,7 +1,7 @@
 #include "polycone/assembly/motions.hpp"
 
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
 
 namespace polycone::assembly {
 

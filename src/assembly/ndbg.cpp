@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "polycone/core/time_limit.hpp"
+#include "polycone/core/budget.hpp"
 
 namespace polycone::assembly {
 

@@ -5,8 +5,8 @@
 #include <unordered_set>
 
 #include "polycone/cone/operations.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
 #include "polycone/linalg/elimination.hpp"
 
 namespace polycone {

@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "exact_rows.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
 #include "preprocess.hpp"
 #include "reverse_search.hpp"
@@ -40,10 +41,13 @@ constexpr ArithmeticUsed arithmetic_name() {
 // repeated.
 template <class T>
 SpanForm run(detail::DoubleDescription<T>& dd, const Rows<T>& rows, std::size_t dim,
-             std::size_t from, ConversionStats& st) {
+             std::size_t from, ConversionStats& st, const ProgressStage& progress) {
   std::size_t i = from;
   try {
-    for (; i < rows.count; ++i) dd.add_row(rows.data.data() + i * rows.dd_dim, i < rows.equalities);
+    for (; i < rows.count; ++i) {
+      dd.add_row(rows.data.data() + i * rows.dd_dim, i < rows.equalities);
+      progress.set_done(i + 1);
+    }
   } catch (detail::RaysLimit& e) {
     e.at_last_row = i + 1 == rows.count;
     throw;
@@ -53,7 +57,7 @@ SpanForm run(detail::DoubleDescription<T>& dd, const Rows<T>& rows, std::size_t 
     } else {
       using W = typename Wider<T>::type;
       detail::DoubleDescription<W> wide(std::move(dd), Arith<W>{});
-      return run<W>(wide, widened_rows<W>(rows), dim, i, st);
+      return run<W>(wide, widened_rows<W>(rows), dim, i, st, progress);
     }
   }
   st.arithmetic = arithmetic_name<T>();
@@ -66,6 +70,8 @@ SpanForm run(detail::DoubleDescription<T>& dd, const Rows<T>& rows, std::size_t 
 template <class T>
 SpanForm run_from_start(const Rows<T>& rows, const RowsRef& f, const ConversionOptions& options,
                         ConversionStats& st) {
+  // progress (budget.hpp): the rows added; a conversion inside a longer stage reports nothing
+  const ProgressStage progress("conversion", rows.count);
   if constexpr (std::is_same_v<T, std::int64_t>) {
     // Most conversions finish in 64 bits; one object per thread serves them all, so that a
     // small conversion allocates (almost) nothing but its answer.
@@ -75,11 +81,11 @@ SpanForm run_from_start(const Rows<T>& rows, const RowsRef& f, const ConversionO
       detail::DoubleDescription<T>& dd;
       ~Trim() { dd.trim(std::size_t(1) << 20); }
     } trim{dd};
-    return run<T>(dd, rows, f.dim, 0, st);
+    return run<T>(dd, rows, f.dim, 0, st, progress);
   } else {
     detail::DoubleDescription<T> dd(rows.dd_dim, rows.count, Arith<T>{}, options.max_rays,
                                     options.threads);
-    return run<T>(dd, rows, f.dim, 0, st);
+    return run<T>(dd, rows, f.dim, 0, st, progress);
   }
 }
 
@@ -202,7 +208,7 @@ void check_product_bound(const RowsRef& face, const ConversionOptions& options, 
                    ", more than " + std::to_string(options.max_rays) + " (certain: the cone is " +
                    "the product of " + std::to_string(split->factors.size()) +
                    " cones sharing one coordinate, whose answers' sizes multiply); raise the " +
-                   "limit (--max-rays) if memory allows");
+                   "limit (" + option_key("max_rays") + ") if memory allows");
 }
 
 // The LP steps of preprocess.hpp where the signals say they pay, then the double

@@ -32,14 +32,14 @@
 #include <exception>
 #include <numeric>
 #include <string>
-#include <thread>
 #include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "arithmetic.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
+#include "polycone/core/parallel.hpp"
 
 namespace polycone::detail {
 
@@ -502,7 +502,6 @@ class DoubleDescription {
   struct PairChunk {
     std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
     std::vector<std::uint64_t> commons;
-    std::exception_ptr error;
   };
 
   POLYCONE_POPCNT_TARGET void scan_chunk_popcnt(std::size_t begin, std::size_t end, long min_common,
@@ -521,23 +520,13 @@ class DoubleDescription {
     const std::size_t t = std::min<std::size_t>(threads_, plus_rays_.size());
     std::vector<PairChunk> chunks(t);
     const bool popcnt = cpu_has_popcnt();
-    auto work = [&](std::size_t c) {
-      try {
-        const std::size_t begin = c * plus_rays_.size() / t, end = (c + 1) * plus_rays_.size() / t;
-        if (popcnt)
-          scan_chunk_popcnt(begin, end, min_common, kept, chunks[c]);
-        else
-          scan_chunk(begin, end, min_common, kept, chunks[c]);
-      } catch (...) {
-        chunks[c].error = std::current_exception();
-      }
-    };
-    std::vector<std::thread> pool;
-    for (std::size_t c = 1; c < t; ++c) pool.emplace_back(work, c);
-    work(0);
-    for (auto& th : pool) th.join();
-    for (auto& c : chunks)
-      if (c.error) std::rethrow_exception(c.error);
+    parallel_for(t, t, [&](std::size_t c, std::size_t) {
+      const std::size_t begin = c * plus_rays_.size() / t, end = (c + 1) * plus_rays_.size() / t;
+      if (popcnt)
+        scan_chunk_popcnt(begin, end, min_common, kept, chunks[c]);
+      else
+        scan_chunk(begin, end, min_common, kept, chunks[c]);
+    });
     for (auto& c : chunks) {
       adjacent_pairs_.insert(adjacent_pairs_.end(), c.pairs.begin(), c.pairs.end());
       pair_common_zero_sets_.insert(pair_common_zero_sets_.end(), c.commons.begin(),
@@ -841,7 +830,7 @@ class DoubleDescription {
   [[noreturn]] void throw_limit(std::size_t n) const {
     throw RaysLimit("conversion needs more than " + std::to_string(max_rays_) + " rays (reached " +
                     std::to_string(n) + " at row " + std::to_string(rows_added_ + 1) +
-                    "); raise the limit (--max-rays) if memory allows");
+                    "); raise the limit (" + option_key("max_rays") + ") if memory allows");
   }
 
   // The run's parameters.

@@ -10,8 +10,8 @@
 #include <string>
 #include <utility>
 
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
 
 namespace polycone::detail {
 namespace {
@@ -168,16 +168,21 @@ class Dictionary {
     std::vector<double> probes;
     std::size_t probe_nodes = 0;
     Random random;
+    // progress (budget.hpp): the bases visited, of an unknown number
+    const ProgressStage progress("conversion (reverse search)");
     const auto emit = [&] {
       ++st.bases;
       if (lexmin()) {
         if (out.size() / std::max<std::size_t>(n_, 1) >= limits_.max_rays)
           throw LimitError("conversion (reverse search) has more than " +
                            std::to_string(limits_.max_rays) + " " + limits_.what +
-                           "; raise the limit (--max-rays) if memory allows");
+                           "; raise the limit (" + option_key("max_rays") + ") if memory allows");
         write_vertex(out);
       }
-      if ((st.bases & 255u) == 0) check_time_limit("the conversion");
+      if ((st.bases & 255u) == 0) {
+        check_time_limit("the conversion");
+        progress.set_done(st.bases);
+      }
       if (root && probes.size() < kProbes &&
           (limits_.probe_at_once ||
            (st.bases >= kProbeStart && kProbeShare * probe_nodes <= st.bases))) {
@@ -478,7 +483,7 @@ class Dictionary {
                      "median " +
                      about(median(probes)) + ", " + std::to_string(high) +
                      " of them at 100 times the limit or more, which an answer within the limit "
-                     "gives with probability below 2e-15); raise the limit (--max-rays) if "
+                     "gives with probability below 2e-15); raise the limit (" + option_key("max_rays") + ") if "
                      "memory allows");
   }
 

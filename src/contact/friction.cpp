@@ -4,7 +4,7 @@
 
 #include "normal_doubles.hpp"
 #include "polycone/cone/conversion.hpp"
-#include "polycone/core/time_limit.hpp"
+#include "polycone/core/budget.hpp"
 
 namespace polycone {
 namespace {

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "normal_doubles.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
 
 namespace polycone {
 

@@ -7,7 +7,7 @@
 #include <variant>
 
 #include "polycone/cone/cone.hpp"
-#include "polycone/core/time_limit.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/geometry/locate.hpp"
 #include "polycone/geometry/polygon.hpp"
 #include "polycone/geometry/polyhedron.hpp"

@@ -1,6 +1,6 @@
 // The contacts of two simple polygons whose interiors do not meet (touch.hpp).
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
 #include "touch.hpp"
 #include "vec.hpp"
 

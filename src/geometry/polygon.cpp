@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <string>
 
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
 #include "polycone/numeric/sqrt.hpp"
 #include "vec.hpp"
 

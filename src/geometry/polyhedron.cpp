@@ -5,8 +5,8 @@
 #include <numeric>
 #include <utility>
 
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
 #include "vec.hpp"
 
 namespace polycone::geometry {

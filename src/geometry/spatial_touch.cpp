@@ -3,7 +3,7 @@
 #include <map>
 
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/geometry/polyhedron.hpp"
 #include "touch.hpp"
 #include "vec.hpp"

@@ -3,8 +3,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
 #include "polycone/geometry/polygon.hpp"
 #include "vec.hpp"
 

@@ -12,8 +12,8 @@
 #include <string>
 
 #include "mesh_readers.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
 
 namespace polycone::detail {
 

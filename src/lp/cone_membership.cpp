@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "float_simplex.hpp"
-#include "polycone/core/time_limit.hpp"
+#include "polycone/core/budget.hpp"
 
 namespace polycone::lp {
 namespace {

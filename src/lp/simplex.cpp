@@ -2,8 +2,8 @@
 
 #include <string>
 
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
 #include "standard_form.hpp"
 
 namespace polycone::lp {

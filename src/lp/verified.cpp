@@ -4,7 +4,7 @@
 #include <utility>
 
 #include "float_simplex.hpp"
-#include "polycone/core/time_limit.hpp"
+#include "polycone/core/budget.hpp"
 #include "standard_form.hpp"
 
 namespace polycone::lp {

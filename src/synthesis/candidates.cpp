@@ -4,8 +4,8 @@
 #include <set>
 #include <variant>
 
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
 #include "polycone/geometry/contacts.hpp"
 
 namespace polycone::synthesis {

@@ -10,7 +10,7 @@
 
 #include "numeric/quadratic_tower.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/geometry/polygon.hpp"
 
 namespace polycone::synthesis {
@@ -157,7 +157,7 @@ class Search {
     const double holes = 2 * (double(span) + 1) * (double(span) + 1);
     if (holes > double(o_.max_holes))
       throw LimitError("the part spans about " + std::to_string(span) +
-                       " lattice pitches, past --max-holes (" + std::to_string(o_.max_holes) +
+                       " lattice pitches, past " + option_key("max_holes") + " (" + std::to_string(o_.max_holes) +
                        " holes in reach); use a coarser lattice");
     std::vector<Offset> offsets;
     for (long i = 0; i <= span; ++i)
@@ -177,13 +177,15 @@ class Search {
       if (entries > o_.max_holes * 16)
         throw LimitError("the fixture search's tables of edge pairs and holes passed " +
                          std::to_string(o_.max_holes * 16) +
-                         " entries (16 x --max-holes); use a coarser lattice");
+                         " entries (16 x " + option_key("max_holes") + "); use a coarser lattice");
     }
+    // progress (budget.hpp): the triples of edges, each with its locator triples
+    const ProgressStage progress("fixture search", std::uint64_t(m) * m * m);
     std::uint64_t walked = 0;  // (q2, q3) pairs met, for the limit and the time checks
     for (std::size_t a = 0; a < m; ++a)
       for (std::size_t b = 0; b < m; ++b)
         for (std::size_t c = 0; c < m; ++c) {
-          ++out.edge_triples;
+          progress.set_done(++out.edge_triples);
           const Rational dab = det(a, b), dbc = det(b, c), dca = det(c, a);
           if (sgn(dab) == 0 && sgn(dbc) == 0 && sgn(dca) == 0) continue;  // all parallel
           const auto& l2 = annulus[a * m + b];
@@ -193,7 +195,7 @@ class Search {
             const Offset& q2 = offsets[k2];
             for (auto it = std::upper_bound(l3.begin(), l3.end(), k2); it != l3.end(); ++it) {
               if (++walked > o_.max_triples)
-                throw LimitError("the fixture search passed --max-triples (" +
+                throw LimitError("the fixture search passed " + option_key("max_triples") + " (" +
                                  std::to_string(o_.max_triples) + " locator triples walked)");
               if ((walked & 4095U) == 0) check_time_limit("the fixture search");
               const Offset& q3 = offsets[*it];
@@ -594,7 +596,7 @@ class Search {
       const double dhi = T.value(hi.first) / T.value(hi.second);
       const Rational lambda = clamp_parameter(dlo, dhi, lo, closes, T);
       if (out.fixtures.size() >= o_.max_fixtures)
-        throw LimitError("the fixture search found more than --max-fixtures (" +
+        throw LimitError("the fixture search found more than " + option_key("max_fixtures") + " (" +
                          std::to_string(o_.max_fixtures) + ") designs");
       out.fixtures.push_back(design(pose, e, dc, q, touch, lambda, dlo, dhi));
     }
@@ -792,8 +794,8 @@ class Search {
 }  // namespace
 
 FixtureSynthesis synthesize_fixtures(const geometry::Polygon& part, const FixtureOptions& options) {
-  if (sgn(options.pitch) <= 0) throw InputError("--lattice: the pitch must be > 0");
-  if (sgn(options.radius) < 0) throw InputError("--locator-radius: the radius must be >= 0");
+  if (sgn(options.pitch) <= 0) throw InputError(option_key("pitch") + ": the pitch must be > 0");
+  if (sgn(options.radius) < 0) throw InputError(option_key("radius") + ": the radius must be >= 0");
   for (const auto& v : part.vertices)
     if (v.size() != 2) throw InputError("fixture synthesis needs a planar polygon");
   if (part.vertices.size() < 3) throw InputError("fixture synthesis needs a polygon");
@@ -812,7 +814,7 @@ FixtureSynthesis synthesize_fixtures(const geometry::Polygon& part, const Fixtur
   // said before the doubles below could overflow.
   const Rational extent = (std::max(hix - lox, hiy - loy) + 2 * options.radius) / p;
   if (extent > Rational(Integer(1) << 40))
-    throw LimitError("the part spans more than 2^40 lattice pitches, past --max-holes (" +
+    throw LimitError("the part spans more than 2^40 lattice pitches, past " + option_key("max_holes") + " (" +
                      std::to_string(options.max_holes) + " holes in reach); use a coarser lattice");
   const auto floor_of = [](const Rational& x) {
     Integer f;

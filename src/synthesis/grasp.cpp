@@ -1,14 +1,12 @@
 #include "polycone/synthesis/grasp.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <mutex>
-#include <thread>
 
 #include "polycone/analysis/forces.hpp"
 #include "polycone/analysis/form_closure_test.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
+#include "polycone/core/parallel.hpp"
 
 namespace polycone::synthesis {
 
@@ -204,20 +202,22 @@ GraspSynthesis merge_shares(std::vector<GraspSynthesis> shares, std::size_t best
 GraspSynthesis synthesize_grasps(const Scene& base, const Candidates& c,
                                  const GraspOptions& options) {
   const std::size_t n = c.points.size();
-  if (options.fingers < 1) throw InputError("--fingers: expected at least 1 finger");
+  if (options.fingers < 1) throw InputError(option_key("fingers") + ": expected at least 1 finger");
   if (options.fingers > n)
-    throw InputError("--fingers " + std::to_string(options.fingers) + ": only " +
+    throw InputError(option_key("fingers", std::to_string(options.fingers)) + ": only " +
                      std::to_string(n) + " candidates");
   if (options.parts == 0 || options.part >= options.parts)
     throw InputError("grasp synthesis: share " + std::to_string(options.part) + " of " +
                      std::to_string(options.parts));
   Integer total;
   mpz_bin_uiui(total.get_mpz_t(), n, options.fingers);
-  if (total > options.max_subsets)
+  // the budget may override the options' limit (budget.hpp: limits by option key)
+  const std::uint64_t max_subsets = current_budget().limit("max_subsets", options.max_subsets);
+  if (total > max_subsets)
     throw LimitError("grasp synthesis: C(" + std::to_string(n) + ", " +
                      std::to_string(options.fingers) + ") = " + total.get_str() +
-                     " subsets, more than " + std::to_string(options.max_subsets) +
-                     " (--max-subsets); raise it, or use fewer candidates");
+                     " subsets, more than " + std::to_string(max_subsets) +
+                     " (" + option_key("max_subsets") + "); raise it, or use fewer candidates");
   Walk walk{base, c, options, false, 0, {}};
   walk.dof = dof(base.space);
   Scene all = grasp_scene(base, c, {});
@@ -230,37 +230,18 @@ GraspSynthesis synthesize_grasps(const Scene& base, const Candidates& c,
   std::vector<std::size_t> firsts;
   for (std::size_t i = options.part; i + options.fingers <= n; i += options.parts)
     firsts.push_back(i);
-  std::size_t threads = options.threads ? options.threads : std::thread::hardware_concurrency();
-  threads = std::max<std::size_t>(1, std::min(threads, firsts.size()));
-  std::vector<Walk::Share> shares(threads);
-  std::atomic<std::size_t> next_item{0};
-  std::mutex error_lock;
-  std::exception_ptr error;
+  std::vector<Walk::Share> shares(workers(firsts.size(), options.threads));
+  const ProgressStage progress("grasp synthesis", firsts.size());
   // Each work item is walked with a share of its own, so that its quality bound is built
   // from its own grasps only: what it prunes, and so every count of the report, is the same
   // whichever thread or rank walks it, and after it whichever items (FORMATS.md 11).
-  const auto work = [&](std::size_t t) {
-    try {
-      for (std::size_t k = next_item++; k < firsts.size(); k = next_item++) {
-        Walk::Share item;
-        std::vector<std::size_t> subset{firsts[k]};
-        walk.dfs(item, subset, firsts[k] + 1);
-        walk.absorb(shares[t], std::move(item));
-      }
-    } catch (...) {
-      const std::lock_guard<std::mutex> lock(error_lock);
-      if (!error) error = std::current_exception();
-      next_item = firsts.size();  // the others stop at their next item
-    }
-  };
-  if (threads == 1) {
-    work(0);
-  } else {
-    std::vector<std::thread> pool;
-    for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(work, t);
-    for (std::thread& th : pool) th.join();
-  }
-  if (error) std::rethrow_exception(error);
+  parallel_for(firsts.size(), options.threads, [&](std::size_t k, std::size_t worker) {
+    Walk::Share item;
+    std::vector<std::size_t> subset{firsts[k]};
+    walk.dfs(item, subset, firsts[k] + 1);
+    walk.absorb(shares[worker], std::move(item));
+    progress.add();
+  });
   std::vector<GraspSynthesis> results;
   for (Walk::Share& s : shares) {
     s.result.grasps = std::move(s.kept);

@@ -11,8 +11,8 @@
 #include <thread>
 
 #include "polycone/assembly/plan.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/core/time_limit.hpp"
 #include "polycone/geometry/polyhedron.hpp"
 
 namespace polycone::assembly {

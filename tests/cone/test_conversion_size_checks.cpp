@@ -98,7 +98,7 @@ TEST(SizeChecks, BlowUpFamiliesStopAtOnceWithACertainBound) {
     EXPECT_NE(what.find("at least 8.03e59 extreme rays, more than 1000000"), std::string::npos)
         << what;
     EXPECT_NE(what.find("product of 199 cones"), std::string::npos) << what;
-    EXPECT_NE(what.find("(--max-rays)"), std::string::npos) << what;
+    EXPECT_NE(what.find("(max_rays)"), std::string::npos) << what;  // the key, spelt the C++ way
     EXPECT_LT(seconds, 20.0) << "the cube in R^199";
     what = limit_message([&] { to_face_form(cross, options); }, &seconds);
     EXPECT_NE(what.find("at least 8.03e59 facets"), std::string::npos) << what;
@@ -286,7 +286,7 @@ TEST(SizeChecks, TheEstimateStopsACubeLikeConeThatIsNoProduct) {
   EXPECT_NE(what.find("by an estimate the answer has far more than 1000 extreme rays"),
             std::string::npos)
       << what;
-  EXPECT_NE(what.find("(--max-rays)"), std::string::npos) << what;
+  EXPECT_NE(what.find("(max_rays)"), std::string::npos) << what;  // the key, spelt the C++ way
   EXPECT_LT(seconds, 20.0);
 }
 

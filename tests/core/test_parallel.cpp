@@ -1,0 +1,97 @@
+// parallel_for (parallel.hpp): every item once, results built per item independent of the
+// thread count, the caller's budget in every worker, the first exception stopping the rest
+// and rethrown in the caller. Labelled "threads": the ThreadSanitizer preset runs it.
+#include "polycone/core/parallel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdint>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "polycone/core/budget.hpp"
+#include "polycone/core/errors.hpp"
+
+namespace polycone {
+namespace {
+
+std::vector<std::uint64_t> squares(std::size_t items, std::size_t threads) {
+  std::vector<std::uint64_t> out(items, 0);
+  parallel_for(items, threads, [&](std::size_t i, std::size_t) { out[i] += i * i + 1; });
+  return out;
+}
+
+TEST(ParallelFor, EveryItemOnceAndTheSameAnswerForEveryThreadCount) {
+  const std::vector<std::uint64_t> one = squares(1000, 1);
+  for (std::uint64_t i = 0; i < one.size(); ++i) ASSERT_EQ(one[i], i * i + 1);
+  for (const std::size_t t : {2u, 3u, 8u, 0u}) EXPECT_EQ(squares(1000, t), one) << t;
+  EXPECT_TRUE(squares(0, 4).empty());
+}
+
+TEST(ParallelFor, WorkersAreFewerThanItemsAndIndexedBelowTheirCount) {
+  EXPECT_EQ(workers(3, 8), 3u);
+  EXPECT_EQ(workers(100, 4), 4u);
+  EXPECT_EQ(workers(0, 4), 1u);
+  EXPECT_GE(workers(100, 0), 1u);
+  const std::size_t n = workers(50, 4);
+  std::vector<std::atomic<int>> per_worker(n);
+  parallel_for(50, 4, [&](std::size_t, std::size_t w) {
+    ASSERT_LT(w, n);
+    ++per_worker[w];
+  });
+  int total = 0;
+  for (auto& c : per_worker) total += c;
+  EXPECT_EQ(total, 50);
+}
+
+TEST(ParallelFor, TheCallingThreadIsWorkerZero) {
+  const std::thread::id caller = std::this_thread::get_id();
+  std::atomic<bool> zero_elsewhere{false};
+  parallel_for(64, 4, [&](std::size_t, std::size_t w) {
+    if (w == 0 && std::this_thread::get_id() != caller) zero_elsewhere = true;
+  });
+  EXPECT_FALSE(zero_elsewhere);
+}
+
+TEST(ParallelFor, WorkersRunWithTheCallersBudget) {
+  Budget b;
+  const BudgetScope scope(b);
+  std::atomic<int> other{0};
+  parallel_for(64, 4, [&](std::size_t, std::size_t) {
+    if (&current_budget() != &b) ++other;
+  });
+  EXPECT_EQ(other, 0);
+  // a stop request of the caller's budget stops the workers' checks
+  b.request_stop();
+  EXPECT_THROW(parallel_for(64, 4, [](std::size_t, std::size_t) { check_time_limit("x"); }),
+               Interrupted);
+}
+
+TEST(ParallelFor, TheFirstExceptionStopsTheOthersAndIsRethrown) {
+  std::atomic<std::size_t> ran{0};
+  const std::size_t items = 100000;
+  try {
+    parallel_for(items, 4, [&](std::size_t i, std::size_t) {
+      ++ran;
+      if (i == 10) throw LimitError("item 10");
+    });
+    FAIL() << "no exception";
+  } catch (const LimitError& e) {
+    EXPECT_STREQ(e.what(), "item 10");
+  }
+  EXPECT_LT(ran.load(), items);
+  // one thread: the same
+  ran = 0;
+  EXPECT_THROW(parallel_for(items, 1,
+                            [&](std::size_t i, std::size_t) {
+                              ++ran;
+                              if (i == 10) throw std::runtime_error("x");
+                            }),
+               std::runtime_error);
+  EXPECT_EQ(ran.load(), 11u);
+}
+
+}  // namespace
+}  // namespace polycone
