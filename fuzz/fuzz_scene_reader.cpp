@@ -186,9 +186,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   check_assembly(text);
   check_fixtures(text);
   Scene scene;
-  if (!parsed([&] { scene = parse_scene(text, "fuzz.json"); })) return 0;
+  if (!parsed([&] { scene = io::load_scene(text, "fuzz.json"); })) return 0;
   const std::string written = plain(scene);
-  const std::string again = plain(parse_scene(written, "written.json"));
+  const std::string again = plain(io::load_scene(written, "written.json"));
   fuzz::check(again == written, "a written scene reads back the same", written + "\n" + again);
   if (!small_scene(scene)) return 0;
   try {

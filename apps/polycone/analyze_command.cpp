@@ -35,7 +35,8 @@ int run_analyze(const AnalyzeArgs& args) {
   std::vector<OutputPath> outputs = {{"-o", args.output}};
   if (!args.svg.empty()) outputs.push_back({"--svg", args.svg});
   check_outputs(outputs);
-  const Scene scene = read_scene_input(args.file);
+  const io::SceneFile file = read_scene_input(args.file);
+  const Scene scene = io::scene_with_contacts(file);
   AnalysisOptions options;
   options.max_pieces = args.max_pieces;
   options.friction_model = args.friction_model == "pyramid"
@@ -56,7 +57,7 @@ int run_analyze(const AnalyzeArgs& args) {
                        ": --svg draws planar scenes only; this scene is spatial (the report is "
                        "written, the picture is not)");
     std::ostringstream picture;
-    write_scene_svg(picture, scene, a);
+    picture::write_scene_svg(picture, file, scene, a);
     write_output(args.svg, picture.str());
   }
   return kExitOk;

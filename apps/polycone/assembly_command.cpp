@@ -61,7 +61,7 @@ int run_assembly(const AssemblyArgs& args) {
                        ": --svg draws planar assemblies only; this one is spatial (the report "
                        "is written, the picture is not)");
     std::ostringstream picture;
-    write_assembly_svg(picture, a, plan);
+    picture::write_assembly_svg(picture, a, plan);
     write_output(args.svg, picture.str());
   }
   return kExitOk;

@@ -104,9 +104,9 @@ CddMatrix read_cdd_input(const std::string& path, const CddReadOptions& options)
   return read_cdd_file(path, options);
 }
 
-Scene read_scene_input(const std::string& path) {
-  if (path == "-") return read_scene(std::cin, kStdinName);
-  return read_scene_file(path);
+io::SceneFile read_scene_input(const std::string& path) {
+  if (path == "-") return io::read_scene(std::cin, kStdinName);
+  return io::read_scene_file(path);
 }
 
 void require_stdin_once(const std::vector<std::string>& files) {

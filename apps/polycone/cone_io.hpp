@@ -10,7 +10,8 @@
 #include "polycone/cone/cone.hpp"
 #include "polycone/cone/decisions.hpp"
 #include "polycone/contact/scene.hpp"
-#include "polycone/io/cdd_format.hpp"
+#include "polycone/io/cdd_file.hpp"
+#include "polycone/io/scene_json.hpp"
 
 namespace polycone::cli {
 
@@ -25,9 +26,10 @@ inline constexpr const char* kStdinName = "<stdin>";
 std::string input_name(const std::string& path);
 
 /// read_cdd_file, or read_cdd on the standard input for "-".
-CddMatrix read_cdd_input(const std::string& path, const CddReadOptions& options = {});
-/// read_scene_file, or read_scene on the standard input for "-".
-Scene read_scene_input(const std::string& path);
+io::CddMatrix read_cdd_input(const std::string& path, const io::CddReadOptions& options = {});
+/// read_scene_file, or read_scene on the standard input for "-" (what the file says; the
+/// commands derive its contacts, io::scene_with_contacts).
+io::SceneFile read_scene_input(const std::string& path);
 
 /// The standard input can be read once: @throws InputError when "-" is given twice.
 void require_stdin_once(const std::vector<std::string>& files);

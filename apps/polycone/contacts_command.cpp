@@ -20,7 +20,7 @@ struct ContactsArgs {
 
 int run_contacts(const ContactsArgs& args) {
   check_outputs({{"-o", args.output}});
-  const Scene scene = read_scene_input(args.file);
+  const Scene scene = io::scene_with_contacts(read_scene_input(args.file));
   std::ostringstream text;
   write_scene_json(text, scene);
   write_output(args.output, text.str());

@@ -23,7 +23,7 @@ struct CwcArgs {
 
 int run_cwc(const CwcArgs& args) {
   check_outputs({{"-o", args.output}});
-  const Scene scene = read_scene_input(args.file);
+  const Scene scene = io::scene_with_contacts(read_scene_input(args.file));
   AnalysisOptions options;
   options.max_pieces = args.max_pieces;
   Cone cwc = contact_wrench_cone(

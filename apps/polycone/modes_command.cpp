@@ -25,7 +25,7 @@ struct ModesArgs {
 
 int run_modes(const ModesArgs& args) {
   check_outputs({{"-o", args.output}});
-  const Scene scene = read_scene_input(args.file);
+  const Scene scene = io::scene_with_contacts(read_scene_input(args.file));
   ModesOptions options;
   options.friction = args.friction;
   options.max_modes = args.max_modes;

@@ -30,11 +30,11 @@ int run_plot(const PlotArgs& args) {
   if (d != 2 && d != 3)
     throw InputError(in.path + ": plot draws cones of R^2 and R^3; this cone lives in R^" +
                      std::to_string(d));
-  SvgOptions options;
+  picture::SvgOptions options;
   options.title = args.title;
   // Draw into memory first, so that a failure leaves no half-written file behind.
   std::ostringstream picture;
-  write_cone_svg(picture, in.cone, std::filesystem::path(in.path).filename().string(), options);
+  picture::write_cone_svg(picture, in.cone, std::filesystem::path(in.path).filename().string(), options);
   write_output(args.svg, picture.str());
   return kExitOk;
 }

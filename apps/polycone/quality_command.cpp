@@ -92,7 +92,7 @@ Json report_json(const Scene& scene, const Measured& m) {
 
 int run_quality(QualityArgs& args) {
   check_outputs({{"-o", args.output}});
-  const Scene scene = read_scene_input(args.file);
+  const Scene scene = io::scene_with_contacts(read_scene_input(args.file));
   args.options.friction_model = args.friction_model == "pyramid"
                                     ? AnalysisOptions::FrictionModel::pyramid
                                     : AnalysisOptions::FrictionModel::coulomb;

@@ -73,7 +73,7 @@ int run_grasp(const GraspArgs& args) {
     Scene best = synthesis::grasp_scene(s.base, s.candidates, g.grasps[0].candidates);
     if (best.name.empty()) best.name = "the best grasp";
     std::ostringstream picture;
-    write_scene_svg(picture, best, analyze(best));
+    picture::write_scene_svg(picture, best, analyze(best));
     write_output(args.svg, picture.str());
   }
   return kExitOk;
@@ -126,7 +126,7 @@ int run_fixture(const FixtureArgs& args) {
       throw InputError(input_name(args.file) +
                        ": --svg: no fixture holds the part, nothing to draw");
     std::ostringstream picture;
-    write_fixtures_svg(picture, s.part, f, s.name.empty() ? "fixtures" : s.name);
+    picture::write_fixtures_svg(picture, s.part, f, s.name.empty() ? "fixtures" : s.name);
     write_output(args.svg, picture.str());
   }
   return kExitOk;

@@ -431,16 +431,16 @@ generator of the failing `choice`, and `coulomb` (the no holds for the true Coul
         const Scene& scene = scene_arg(scene_obj, storage);
         const AnalysisOptions o =
             options_of(max_pieces, "coulomb", AnalysisOptions{}.max_friction_edges);
-        SvgOptions svg;
+        picture::SvgOptions svg;
         svg.width = width, svg.height = height, svg.font_size = font_size, svg.title = title;
         return without_gil([&] {
           std::ostringstream out;
-          write_scene_svg(out, scene, analyze(scene, o), svg);
+          picture::write_scene_svg(out, scene, analyze(scene, o), svg);
           return out.str();
         });
       },
-      py::arg("scene"), py::kw_only(), py::arg("width") = SvgOptions{}.width,
-      py::arg("height") = SvgOptions{}.height, py::arg("font_size") = SvgOptions{}.font_size,
+      py::arg("scene"), py::kw_only(), py::arg("width") = picture::SvgOptions{}.width,
+      py::arg("height") = picture::SvgOptions{}.height, py::arg("font_size") = picture::SvgOptions{}.font_size,
       py::arg("title") = "", py::arg("max_pieces") = defaults.max_pieces,
       "The picture `polycone analyze --svg` draws of a planar scene and its analysis, as SVG "
       "text.");

@@ -112,7 +112,7 @@ void bind_assembly(py::module_& m) {
           const synthesis::FixtureSynthesis f = synthesis::synthesize_fixtures(s.part, o);
           if (f.fixtures.empty()) throw InputError("no fixture holds the part, nothing to draw");
           std::ostringstream out;
-          write_fixtures_svg(out, s.part, f, s.name.empty() ? "fixtures" : s.name, frames);
+          picture::write_fixtures_svg(out, s.part, f, s.name.empty() ? "fixtures" : s.name, frames);
           return out.str();
         });
       },
@@ -157,7 +157,7 @@ void bind_assembly(py::module_& m) {
         const assembly::AssemblyOptions o = options_of(max_cells, max_pieces);
         return without_gil([&] {
           std::ostringstream out;
-          write_assembly_svg(out, a, assembly::plan_assembly(a, o));
+          picture::write_assembly_svg(out, a, assembly::plan_assembly(a, o));
           return out.str();
         });
       },

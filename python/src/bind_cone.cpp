@@ -408,7 +408,7 @@ contained: `separating`, a face vector a of the cone with a . vector > 0.
       [](ConeObject& c, const std::string& label) {
         std::ostringstream out;
         c.compute([&](const Cone& x) {
-          write_cone_svg(out, x, label);
+          picture::write_cone_svg(out, x, label);
           return 0;
         });
         return out.str();

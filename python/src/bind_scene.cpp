@@ -11,7 +11,6 @@
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/io/json_text.hpp"
 #include "polycone/io/scene_json.hpp"
 #include "scene_object.hpp"
 #include "types.hpp"
@@ -138,65 +137,55 @@ void write_json(std::string& out, py::handle obj, const NumberPolicy& policy,
 }
 
 Scene scene_from_dict(py::handle d, py::handle rationalize) {
-  return parse_scene(dict_json(d, rationalize, "scene"), "<dict>");
+  return io::load_scene(dict_json(d, rationalize, "scene"), "<dict>");
 }
 
 Scene scene_from_file(py::handle path) {
   const std::string p = fspath(path);
   py::gil_scoped_release release;
-  return read_scene_file(p);
+  return io::load_scene_file(p);
 }
 
-// ---- a Scene as a dict (exact numbers: int or Fraction) ----
+// ---- a Scene as JSON text and as a dict: io's writer (one writer of the scene format) ----
 
-py::list numbers(const std::vector<Rational>& v) {
-  py::list out;
-  for (const auto& x : v) out.append(to_python_number(x));
-  return out;
+std::string to_json(const Scene& s) {
+  std::ostringstream out;
+  io::write_scene_json(out, s);
+  return out.str();
+}
+
+// The writer's text back as Python values, exact: the writer writes integers as JSON
+// integers and other numbers as "p/q" strings, which become Fractions under the keys whose
+// values are numbers (every other string, a name or a kind, stays a string).
+py::object exact_numbers(py::handle v, bool numeric) {
+  static const char* const kNumberKeys[] = {"point",   "normal",   "normals",      "friction",
+                                            "torsion", "centroid", "torque_scale", "outline"};
+  if (PyDict_Check(v.ptr())) {
+    py::dict out;
+    for (auto kv : py::reinterpret_borrow<py::dict>(v)) {
+      const std::string key = kv.first.cast<std::string>();
+      const bool number = std::any_of(std::begin(kNumberKeys), std::end(kNumberKeys),
+                                      [&](const char* k) { return key == k; });
+      out[kv.first] = exact_numbers(kv.second, numeric || number);
+    }
+    return std::move(out);
+  }
+  if (PyList_Check(v.ptr())) {
+    py::list out;
+    for (auto x : v) out.append(exact_numbers(x, numeric));
+    return std::move(out);
+  }
+  if (numeric && PyUnicode_Check(v.ptr())) {
+    Rational x(v.cast<std::string>());
+    x.canonicalize();
+    return to_python_number(x);
+  }
+  return py::reinterpret_borrow<py::object>(v);
 }
 
 py::dict to_dict(const Scene& s) {
-  py::dict d;
-  d["polycone"] = 1;
-  if (!s.name.empty()) d["name"] = s.name;
-  d["space"] = s.space == Space::planar ? "planar" : "spatial";
-  if (s.friction_edges != Scene{}.friction_edges) d["friction_edges"] = s.friction_edges;
-  py::list contacts;
-  for (const Contact& c : s.contacts) {
-    py::dict cd;
-    if (!c.name.empty()) cd["name"] = c.name;
-    cd["point"] = numbers(c.point);
-    if (c.normals.size() == 1 && c.combine == Combine::all) {
-      cd["normal"] = numbers(c.normals.front());
-    } else {
-      py::list ns;
-      for (const auto& n : c.normals) ns.append(numbers(n));
-      cd["normals"] = ns;
-      cd["combine"] = c.combine == Combine::all ? "all" : "any";
-    }
-    if (c.friction) cd["friction"] = to_python_number(*c.friction);
-    if (c.friction_edges) cd["friction_edges"] = *c.friction_edges;
-    if (c.soft) {
-      cd["soft"] = true;
-      if (c.torsion) cd["torsion"] = to_python_number(*c.torsion);
-    }
-    contacts.append(cd);
-  }
-  if (s.centroid) d["centroid"] = numbers(*s.centroid);
-  if (s.torque_scale) d["torque_scale"] = to_python_number(*s.torque_scale);
-  d["contacts"] = contacts;
-  if (!s.outline.empty()) {
-    py::list o;
-    for (const auto& p : s.outline) o.append(numbers(p));
-    d["outline"] = o;
-  }
-  return d;
-}
-
-std::string to_json(const Scene& s) {
-  std::string text;
-  write_json(text, to_dict(s), NumberPolicy{}, "", 0);
-  return pretty_json(text);
+  const py::object loads = py::module_::import("json").attr("loads");
+  return exact_numbers(loads(to_json(s)), false).cast<py::dict>();
 }
 
 // ---- from arrays ----
@@ -372,7 +361,7 @@ json.load(f, parse_float=fractions.Fraction) (or pass the path itself).)doc");
   scene.def_static(
       "from_json",
       [](const std::string& text, const std::string& source) {
-        return SceneObject{parse_scene(text, source)};
+        return SceneObject{io::load_scene(text, source)};
       },
       py::arg("text"), py::kw_only(), py::arg("source") = "<json>",
       "A scene from JSON text, read exactly as `polycone analyze` reads a file (0.1 is 1/10); "
@@ -412,8 +401,7 @@ pictures. Numbers as in Cone.from_face. Raises InputError naming the position.)d
       "The scene as JSON text that `polycone analyze` reads (fractions as \"p/q\").");
   scene.def_property_readonly("name", [](const SceneObject& s) { return s.scene.name; });
   scene.def_property_readonly(
-      "space",
-      [](const SceneObject& s) { return s.scene.space == Space::planar ? "planar" : "spatial"; },
+      "space", [](const SceneObject& s) { return to_string(s.scene.space); },
       "\"planar\" or \"spatial\".");
   scene.def_property_readonly(
       "dof", [](const SceneObject& s) { return dof(s.scene.space); }, "3 or 6.");
@@ -454,7 +442,7 @@ pictures. Numbers as in Cone.from_face. Raises InputError naming the position.)d
   scene.attr("__hash__") = py::none();
   scene.def(py::pickle(
       [](const SceneObject& s) { return to_json(s.scene); },
-      [](const std::string& text) { return SceneObject{parse_scene(text, "<pickle>")}; }));
+      [](const std::string& text) { return SceneObject{io::load_scene(text, "<pickle>")}; }));
 }
 
 }  // namespace polycone::python

@@ -33,6 +33,7 @@ ConeUnion translational_directions(const DisplacementSet& a, std::vector<std::si
 }
 
 Analysis analyze(const Scene& scene, const AnalysisOptions& options) {
+  validate(scene);  // once: the steps below take the scene as valid
   Analysis r;
   r.dof = dof(scene.space);
   // One walk over the tree of contact rows answers form closure and the displacement set.
@@ -50,7 +51,7 @@ Analysis analyze(const Scene& scene, const AnalysisOptions& options) {
     soft = soft || c.torsion_of() > 0;
   }
   if (r.has_friction || soft) {  // a soft contact's torsion is friction too: not form closure
-    r.force_closure = force_closure(scene, options);
+    r.force_closure = detail::force_closure_of(scene, options);
   } else {
     // Frictionless, the wrenches are the contact vectors d_i and the walk over the choices
     // is form closure's (the same rows, the same cuts): its answer, read as statics. An

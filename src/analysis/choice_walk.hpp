@@ -5,16 +5,45 @@
 // statics walk it with contact wrenches (a choice's CWC is span{rows}, so face{rows} is its
 // polar). Either way a branch is cut when face{rows} = {0}: adding rows keeps it {0}.
 #include <cstddef>
+#include <iterator>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "polycone/analysis/choice_tree.hpp"
 #include "polycone/analysis/displacements.hpp"
 #include "polycone/cone/decisions.hpp"
-#include "polycone/core/errors.hpp"
+#include "polycone/contact/scene.hpp"
 #include "polycone/core/budget.hpp"
+#include "polycone/core/errors.hpp"
 
 namespace polycone::detail {
+
+/// The one builder of a scene's ChoiceTree: rows_of(i, contact, normal) gives the rows
+/// (a Matrix) of one normal of contacts[i]. The scene is not validated here: a public
+/// entry point validates it once, where it enters the library.
+template <class RowsOf>
+ChoiceTree build_choice_tree(const Scene& scene, RowsOf rows_of) {
+  ChoiceTree t;
+  t.dof = dof(scene.space);
+  for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
+    const Contact& c = scene.contacts[i];
+    if (c.combine == Combine::all || c.normals.size() == 1) {
+      for (const auto& n : c.normals) {
+        Matrix rows = rows_of(i, c, n);
+        t.common.insert(t.common.end(), std::make_move_iterator(rows.begin()),
+                        std::make_move_iterator(rows.end()));
+      }
+    } else {
+      std::vector<Matrix> alternatives;
+      alternatives.reserve(c.normals.size());
+      for (const auto& n : c.normals) alternatives.push_back(rows_of(i, c, n));
+      t.choices_total *= static_cast<unsigned long>(alternatives.size());
+      t.levels.push_back(std::move(alternatives));
+    }
+  }
+  return t;
+}
 
 /// Walks `tree` (members dof, common: Matrix, levels: vector of alternatives, each a
 /// Matrix of rows). visit(choice, partial, rows, nz) is called on every leaf where
@@ -49,7 +78,8 @@ void walk_choices(const Tree& tree, const AnalysisOptions& options, const bool& 
       throw LimitError(std::string(what) + " needs more than " +
                        std::to_string(options.max_pieces) +
                        " nodes of the tree over the \"any\" contacts' choices; raise the limit "
-                       "(" + option_key("max_pieces") + ") to go on");
+                       "(" +
+                       option_key("max_pieces") + ") to go on");
     const Cone partial = Cone::from_face(FaceForm{tree.dof, rows, {}});
     NonzeroResult nz;
     if (certify || options.method == Method::lp) {
@@ -120,7 +150,8 @@ std::size_t for_each_choice(const std::vector<std::vector<std::vector<Item>>>& l
       if (++visited > max_pieces)
         throw LimitError(std::string(what) + " needs more than " + std::to_string(max_pieces) +
                          " choices of the \"any\" contacts' normals; raise the limit "
-                         "(" + option_key("max_pieces") + ") to go on");
+                         "(" +
+                         option_key("max_pieces") + ") to go on");
       go = leaf(static_cast<const std::vector<std::size_t>&>(choice),
                 static_cast<const std::vector<Item>&>(items));
       return;

@@ -9,30 +9,11 @@
 namespace polycone {
 namespace {
 
-// The scene as a tree: the rows every piece has, then one level per "any" contact, each
-// alternative one row (a contact vector).
-struct Tree {
-  std::size_t dof = 0;
-  Matrix common;
-  std::vector<std::vector<Matrix>> levels;  // single normals and "all" contacts: common
-};
-
-Tree build_tree(const Scene& scene) {
-  validate(scene);
-  Tree t;
-  t.dof = dof(scene.space);
-  for (const auto& c : scene.contacts) {
-    Matrix rows;
-    for (const auto& n : c.normals) rows.push_back(contact_vector(scene.space, c.point, n));
-    if (c.combine == Combine::all || rows.size() == 1) {
-      t.common.insert(t.common.end(), rows.begin(), rows.end());
-    } else {
-      std::vector<Matrix> alternatives;
-      for (auto& r : rows) alternatives.push_back(Matrix{std::move(r)});
-      t.levels.push_back(std::move(alternatives));
-    }
-  }
-  return t;
+// The scene's tree of contact vectors: one row d = [n; x cross n] per normal.
+ChoiceTree contact_vector_tree(const Scene& scene) {
+  return detail::build_choice_tree(scene, [&](std::size_t, const Contact& c, const auto& n) {
+    return Matrix{contact_vector(scene.space, c.point, n)};
+  });
 }
 
 constexpr const char* kWhat = "the admissible displacement set";
@@ -51,7 +32,7 @@ DisplacementAnswers walk_displacements(const Scene& scene, const AnalysisOptions
                                        DisplacementQuestions questions) {
   const bool want_closure = questions != DisplacementQuestions::displacement_set;
   const bool want_set = questions != DisplacementQuestions::form_closure;
-  const Tree t = build_tree(scene);
+  const ChoiceTree t = contact_vector_tree(scene);
   DisplacementAnswers out;
   FormClosure& closure = out.form_closure;
   closure.closed = true;
@@ -102,11 +83,13 @@ DisplacementAnswers walk_displacements(const Scene& scene, const AnalysisOptions
 }  // namespace detail
 
 DisplacementSet admissible_displacements(const Scene& scene, const AnalysisOptions& options) {
+  validate(scene);
   return detail::walk_displacements(scene, options, detail::DisplacementQuestions::displacement_set)
       .displacement_set;
 }
 
 FormClosure form_closure(const Scene& scene, const AnalysisOptions& options) {
+  validate(scene);
   return detail::walk_displacements(scene, options, detail::DisplacementQuestions::form_closure)
       .form_closure;
 }

@@ -6,11 +6,12 @@
 #include <string>
 
 #include "choice_walk.hpp"
+#include "displacement_walk.hpp"
 #include "polycone/cone/decisions.hpp"
 #include "polycone/cone/operations.hpp"
 #include "polycone/contact/friction.hpp"
-#include "polycone/core/errors.hpp"
 #include "polycone/core/budget.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/linalg/elimination.hpp"
 
 namespace polycone {
@@ -65,7 +66,8 @@ HybridControl hybrid_control(const DisplacementSet& a, const Cone& force_set,
   if (n > 0 && pairs > options.max_pieces)
     throw LimitError("hybrid control needs " + std::to_string(pairs) +
                      " intersections of pairs of pieces, more than the limit of " +
-                     std::to_string(options.max_pieces) + "; raise it (" + option_key("max_pieces") + ") to go on");
+                     std::to_string(options.max_pieces) + "; raise it (" +
+                     option_key("max_pieces") + ") to go on");
   std::vector<Matrix> rows(n);
   for (std::size_t i = 0; i < n; ++i) append_face_rows(a.pieces[i].cone, rows[i]);
   ConeUnion both(a.dof);
@@ -97,51 +99,49 @@ HybridControl hybrid_control(const DisplacementSet& a, const Cone& force_set,
   return h;
 }
 
-ContactWrenches contact_wrench_tree(const Scene& scene, FrictionPyramid pyramid,
-                                    const std::vector<std::size_t>& edges) {
-  validate(scene);
+namespace {
+
+// contact_wrench_tree() on a validated scene.
+ChoiceTree wrench_tree(const Scene& scene, FrictionPyramid pyramid = FrictionPyramid::inscribed,
+                       const std::vector<std::size_t>& edges = {}) {
   if (!edges.empty() && edges.size() != scene.contacts.size())
     throw InputError("contact_wrench_tree: " + std::to_string(edges.size()) + " edge counts for " +
                      std::to_string(scene.contacts.size()) + " contacts");
-  ContactWrenches t;
-  t.dof = dof(scene.space);
-  for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
-    const Contact& c = scene.contacts[i];
+  return detail::build_choice_tree(scene, [&](std::size_t i, const Contact& c, const auto& n) {
     const Rational mu = c.friction ? *c.friction : Rational(0);
     const std::size_t k = edges.empty() ? scene.edges_of(c) : edges[i];
     const Rational gamma = c.torsion_of();
-    std::vector<Matrix> per_normal;
-    for (const auto& n : c.normals) {
-      std::vector<std::vector<Rational>> forces;
-      if (pyramid == FrictionPyramid::circumscribed && scene.space == Space::spatial && mu > 0) {
-        for (const auto& f : circumscribed_friction_edges(n, mu, k))
-          forces.emplace_back(f.begin(), f.end());
-      } else {
-        forces = friction_edges(scene.space, n, mu, k);
-      }
-      Matrix w;
-      for (const auto& f : forces) {
-        if (gamma > 0) {
-          for (int sign : {1, -1})
-            w.push_back(primitive_integer_vector(soft_wrench(c.point, f, n, gamma * sign)));
-        } else {
-          w.push_back(wrench_direction(scene.space, c.point, f));
-        }
-      }
-      per_normal.push_back(std::move(w));
-    }
-    if (c.combine == Combine::all || per_normal.size() == 1) {
-      for (auto& w : per_normal) t.common.insert(t.common.end(), w.begin(), w.end());
+    std::vector<std::vector<Rational>> forces;
+    if (pyramid == FrictionPyramid::circumscribed && scene.space == Space::spatial && mu > 0) {
+      for (const auto& f : circumscribed_friction_edges(n, mu, k))
+        forces.emplace_back(f.begin(), f.end());
     } else {
-      t.choices_total *= static_cast<unsigned long>(per_normal.size());
-      t.levels.push_back(std::move(per_normal));
+      forces = friction_edges(scene.space, n, mu, k);
     }
-  }
-  return t;
+    Matrix w;
+    for (const auto& f : forces) {
+      if (gamma > 0) {
+        for (int sign : {1, -1})
+          w.push_back(primitive_integer_vector(soft_wrench(c.point, f, n, gamma * sign)));
+      } else {
+        w.push_back(wrench_direction(scene.space, c.point, f));
+      }
+    }
+    return w;
+  });
+}
+
+}  // namespace
+
+ChoiceTree contact_wrench_tree(const Scene& scene, FrictionPyramid pyramid,
+                               const std::vector<std::size_t>& edges) {
+  validate(scene);
+  return wrench_tree(scene, pyramid, edges);
 }
 
 Matrix contact_wrenches(const Scene& scene) {
-  ContactWrenches t = contact_wrench_tree(scene);
+  validate(scene);
+  ChoiceTree t = wrench_tree(scene);
   Matrix w = std::move(t.common);
   for (const auto& level : t.levels)
     for (const auto& alt : level) w.insert(w.end(), alt.begin(), alt.end());
@@ -173,7 +173,8 @@ constexpr const char* kWhat = "the contact wrench cone";
 
 Cone contact_wrench_cone(const Scene& scene, const AnalysisOptions& options,
                          FrictionPyramid pyramid) {
-  const ContactWrenches t = contact_wrench_tree(scene, pyramid);
+  validate(scene);
+  const ChoiceTree t = wrench_tree(scene, pyramid);
   if (t.levels.empty()) return Cone::from_span(SpanForm{t.dof, t.common, {}});
   // the intersection of the choices' cones: their face rows together (each row once)
   std::set<Vector> rows;
@@ -197,7 +198,7 @@ Cone contact_wrench_cone(const Scene& scene, const AnalysisOptions& options,
 namespace {
 
 // Force closure on one tree of wrenches (one kind of pyramid): the walk over the choices.
-ForceClosure closure_on(const ContactWrenches& t, const AnalysisOptions& options) {
+ForceClosure closure_on(const ChoiceTree& t, const AnalysisOptions& options) {
   ForceClosure out;
   out.closed = true;
   out.choices_examined = detail::walk_choices(
@@ -221,10 +222,6 @@ bool has_spatial_friction(const Scene& s) {
   for (const auto& c : s.contacts)
     if (c.friction && *c.friction > 0) return true;
   return false;
-}
-
-std::vector<Rational> cross_q(const std::vector<Rational>& a, const std::vector<Rational>& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
 // The normals that a choice of the "any" contacts puts in play at contact i (every normal of
@@ -254,7 +251,7 @@ bool separates_true_cones(const Scene& s, const Vector& u, const std::vector<std
   for (std::size_t i = 0; i < s.contacts.size(); ++i) {
     const Contact& c = s.contacts[i];
     const Rational mu = c.friction ? *c.friction : Rational(0);
-    std::vector<Rational> g = cross_q(um, c.point);
+    std::vector<Rational> g = cross(um, c.point);
     for (std::size_t j = 0; j < 3; ++j) g[j] += uf[j];
     const Rational gamma = c.torsion_of();
     for (const auto* n : normals_in_play(s, i, choice, level)) {
@@ -289,14 +286,13 @@ Vector collinear_certificate(const Scene& s) {
       l = d;
       continue;
     }
-    const auto x = cross_q(l, d);
+    const auto x = cross(l, d);
     if (x[0] != 0 || x[1] != 0 || x[2] != 0) return {};
   }
   if (l.empty()) {  // one point: any axis through it (one along no soft contact's normal)
     l = {Rational(1), Rational(0), Rational(0)};
     for (const auto& c : s.contacts)
-      if (c.torsion_of() > 0)
-        l = cross_q(c.normals.front(), {Rational(1), Rational(2), Rational(3)});
+      if (c.torsion_of() > 0) l = cross(c.normals.front(), {Rational(1), Rational(2), Rational(3)});
     if (l[0] == 0 && l[1] == 0 && l[2] == 0) l = {Rational(1), Rational(0), Rational(0)};
   }
   // a soft contact resists the torque about the line unless its normals are orthogonal to it
@@ -304,7 +300,7 @@ Vector collinear_certificate(const Scene& s) {
     if (c.torsion_of() > 0)
       for (const auto& n : c.normals)
         if (l[0] * n[0] + l[1] * n[1] + l[2] * n[2] != 0) return {};
-  const auto m = cross_q(x1, l);
+  const auto m = cross(x1, l);
   return primitive_integer_vector({m[0], m[1], m[2], l[0], l[1], l[2]});
 }
 
@@ -330,19 +326,19 @@ Vector coplanar_pair_certificate(const Scene& s, const std::vector<std::size_t>&
       bool coplanar = true;
       for (const Contact* c : {&ci, &cj})
         for (const auto& n : c->normals) {
-          const auto x = cross_q(line, n);
+          const auto x = cross(line, n);
           if (x[0] == 0 && x[1] == 0 && x[2] == 0) continue;
           if (p.empty()) {
             p = x;
           } else {
-            const auto y = cross_q(p, x);
+            const auto y = cross(p, x);
             coplanar = coplanar && y[0] == 0 && y[1] == 0 && y[2] == 0;
           }
         }
       if (p.empty() || !coplanar) continue;
       for (int sign : {1, -1}) {
         std::vector<Rational> q{p[0] * sign, p[1] * sign, p[2] * sign};
-        const auto m = cross_q(ci.point, q);
+        const auto m = cross(ci.point, q);
         Vector u = primitive_integer_vector({m[0], m[1], m[2], q[0], q[1], q[2]});
         if (separates_true_cones(s, u, choice, fails)) return u;
       }
@@ -359,10 +355,12 @@ std::size_t largest_friction_edges(const Scene& s, const std::vector<std::size_t
 
 }  // namespace
 
-ForceClosure force_closure(const Scene& scene, const AnalysisOptions& options) {
+namespace detail {
+
+ForceClosure force_closure_of(const Scene& scene, const AnalysisOptions& options) {
   using Model = AnalysisOptions::FrictionModel;
   if (!has_spatial_friction(scene) || options.friction_model == Model::pyramid) {
-    ForceClosure out = closure_on(contact_wrench_tree(scene), options);
+    ForceClosure out = closure_on(wrench_tree(scene), options);
     out.model = options.friction_model;
     out.rounds = 1;
     bool friction = false;
@@ -382,7 +380,6 @@ ForceClosure force_closure(const Scene& scene, const AnalysisOptions& options) {
     for (const auto& c : scene.contacts) out.contact_edges.push_back(scene.edges_of(c));
     return out;
   }
-  validate(scene);
   std::vector<std::size_t> edges;
   for (const auto& c : scene.contacts) edges.push_back(scene.edges_of(c));
   if (Vector u = collinear_certificate(scene); !u.empty()) {
@@ -396,8 +393,7 @@ ForceClosure force_closure(const Scene& scene, const AnalysisOptions& options) {
   }
   for (std::size_t round = 1;; ++round) {
     check_time_limit("force closure");
-    ForceClosure in =
-        closure_on(contact_wrench_tree(scene, FrictionPyramid::inscribed, edges), options);
+    ForceClosure in = closure_on(wrench_tree(scene, FrictionPyramid::inscribed, edges), options);
     in.rounds = round;
     in.friction_edges = largest_friction_edges(scene, edges);
     in.contact_edges = edges;
@@ -416,8 +412,7 @@ ForceClosure force_closure(const Scene& scene, const AnalysisOptions& options) {
       return in;
     }
     // the circumscribed pyramids of the same choice: if they do not close, neither do the cones
-    const ContactWrenches out_tree =
-        contact_wrench_tree(scene, FrictionPyramid::circumscribed, edges);
+    const ChoiceTree out_tree = wrench_tree(scene, FrictionPyramid::circumscribed, edges);
     Matrix w = out_tree.common;
     for (std::size_t l = 0; l < out_tree.levels.size(); ++l) {
       const Matrix& alt = out_tree.levels[l][in.unbalanced_choice.at(l)];
@@ -444,6 +439,13 @@ ForceClosure force_closure(const Scene& scene, const AnalysisOptions& options) {
       return in;
     }
   }
+}
+
+}  // namespace detail
+
+ForceClosure force_closure(const Scene& scene, const AnalysisOptions& options) {
+  validate(scene);
+  return detail::force_closure_of(scene, options);
 }
 
 }  // namespace polycone

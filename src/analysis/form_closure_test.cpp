@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "displacement_walk.hpp"
 #include "polycone/analysis/displacements.hpp"
 #include "polycone/cone/conversion.hpp"
 #include "polycone/cone/forms.hpp"
@@ -130,7 +131,9 @@ bool is_form_closed(const Scene& scene) {
   validate(scene);
   Matrix rows;
   for (const Contact& c : scene.contacts) {
-    if (c.combine == Combine::any && c.normals.size() > 1) return form_closure(scene).closed;
+    if (c.combine == Combine::any && c.normals.size() > 1)
+      return detail::walk_displacements(scene, {}, detail::DisplacementQuestions::form_closure)
+          .form_closure.closed;
     for (const auto& normal : c.normals)
       rows.push_back(contact_vector(scene.space, c.point, normal));
   }

@@ -51,7 +51,7 @@ Rational rational_length(const Q& n, bool& exact) {
   return s;
 }
 
-// The unit wrenches of a scene as a tree over the "any" contacts (as ContactWrenches).
+// The unit wrenches of a scene as a tree over the "any" contacts (as ChoiceTree, rows exact).
 struct UnitWrenches {
   std::size_t dof = 0;
   std::vector<Q> common;

@@ -7,6 +7,7 @@
 #include "normal_doubles.hpp"
 #include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
+#include "validation_count.hpp"
 
 namespace polycone {
 
@@ -40,7 +41,23 @@ constexpr const char* kKindNames[] = {"face",         "convex-vertex", "concave-
                                       "patch-corner", "edge-edge",     "vertex-vertex"};
 static_assert(std::size(kKindNames) == std::size(kContactKinds));
 
+namespace detail {
+
+std::size_t& scene_validations() {
+  thread_local std::size_t count = 0;
+  return count;
+}
+
+}  // namespace detail
+
+void apply_defaults(Contact& contact, const ContactDefaults& defaults, OwnContactKeys own) {
+  if (!own.friction) contact.friction = defaults.friction;
+  if (!own.soft) contact.soft = defaults.soft;
+  if (!own.torsion) contact.torsion = contact.soft ? defaults.torsion : std::nullopt;
+}
+
 }  // namespace
+  ++detail::scene_validations();
 
 const char* to_string(ContactKind kind) { return kKindNames[static_cast<std::size_t>(kind)]; }
 

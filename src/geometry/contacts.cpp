@@ -67,7 +67,7 @@ void Collector::add_any(const Point& x, const std::vector<Point>& normals,
   for (const Point& n : normals) c.normals.push_back(primitive(n));
   std::sort(c.normals.begin(), c.normals.end());
   c.combine = Combine::any;
-  c.kind = kind;
+  c.kind = parse_contact_kind(kind);
   for (const Contact& u : unions_)
     if (u.point == c.point && u.normals == c.normals) return;
   unions_.push_back(c);
@@ -80,7 +80,7 @@ std::vector<Contact> Collector::contacts(const std::string& with) const {
       Contact c;
       c.point = g.points[i];
       c.normals = {g.normal};
-      c.kind = g.kinds[i];
+      c.kind = parse_contact_kind(g.kinds[i]);
       out.push_back(c);
     }
   out.insert(out.end(), unions_.begin(), unions_.end());
@@ -190,14 +190,14 @@ std::vector<Contact> finger_contacts(const Shape& object, const Finger& f, std::
   c.name = f.name.empty() ? "finger " + std::to_string(i + 1) : f.name;
   c.with = c.name;
   c.point = x;
-  c.kind = finger_kind(l);
+  c.kind = parse_contact_kind(finger_kind(l));
   if (l.mixed) {  // a saddle: one contact per convex piece, all of them holding
     std::vector<Contact> out;
     for (const auto& piece : l.pieces) {
       Contact p = c;
       p.normals = piece;
       p.combine = piece.size() == 1 ? Combine::all : Combine::any;
-      p.kind = piece.size() == 1 ? "concave-vertex" : "convex-vertex";
+      p.kind = piece.size() == 1 ? ContactKind::concave_vertex : ContactKind::convex_vertex;
       out.push_back(p);
     }
     return out;
@@ -281,10 +281,6 @@ Scene with_derived_contacts(Scene scene, const Geometry& g) {
   if (g.space == Space::planar) {
     if (scene.outline.empty() && g.object)
       scene.outline = std::get<Polygon>(g.object->body).vertices;
-    for (const Shape& s : g.environment) {
-      scene.environment_outlines.push_back(std::get<Polygon>(s.body).vertices);
-      scene.environment_names.push_back(s.name);
-    }
   }
   return scene;
 }

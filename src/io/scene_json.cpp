@@ -15,19 +15,12 @@
 #include "scene_geometry.hpp"
 #include "scene_reader.hpp"
 
-namespace polycone {
+namespace polycone::io {
 namespace {
 
 using detail::JsonValue;
 using detail::Reader;
 using Kind = JsonValue::Kind;
-
-// The scene's defaults for a contact that does not give its own.
-struct ContactDefaults {
-  std::optional<Rational> friction;  // "friction"
-  bool soft = false;                 // "soft"
-  std::optional<Rational> torsion;   // "torsion"
-};
 
 bool read_bool(const Reader& r, const JsonValue& v, const std::string& path) {
   if (v.kind != Kind::boolean)
@@ -69,7 +62,7 @@ Contact read_contact(const Reader& r, const JsonValue& v, const std::string& pat
                 "soft", "torsion", "kind", "with"},
                path);
   const std::size_t k = point_dim(space);
-  const char* sname = space == Space::planar ? "planar" : "spatial";
+  const char* sname = to_string(space);
   Contact c;
   if (const JsonValue* n = Reader::find(v, "name"))
     c.name = r.expect(*n, Kind::string, path + ".name", "a string").text;
@@ -105,13 +98,14 @@ Contact read_contact(const Reader& r, const JsonValue& v, const std::string& pat
     else
       r.fail(path + ".combine", "expected \"all\" or \"any\", got \"" + s + "\"");
   }
-  if (const JsonValue* f = Reader::find(v, "friction"))
-    c.friction = r.friction(*f, path + ".friction");
-  else
-    c.friction = defaults.friction;
-  c.soft = defaults.soft;
+  OwnContactKeys own;
+  own.friction = Reader::find(v, "friction") != nullptr;
+  own.soft = Reader::find(v, "soft") != nullptr;
+  own.torsion = Reader::find(v, "torsion") != nullptr;
+  if (own.friction) c.friction = r.friction(*Reader::find(v, "friction"), path + ".friction");
+  c.soft = defaults.soft;  // what read_soft checks "torsion" against when "soft" is not given
   read_soft(r, v, path, space, c.soft, c.torsion);
-  if (c.soft && !c.torsion) c.torsion = defaults.torsion;
+  apply_defaults(c, defaults, own);
   if (c.soft && !c.torsion)
     r.fail(path, "a soft contact needs \"torsion\": gamma >= 0 (here or at the scene's top level)");
   if (const JsonValue* e = Reader::find(v, "friction_edges"))
@@ -133,7 +127,9 @@ Contact read_contact(const Reader& r, const JsonValue& v, const std::string& pat
 
 }  // namespace
 
-namespace detail {
+}  // namespace polycone::io
+
+namespace polycone::detail {
 
 JsonValue parse_document(const std::string& text, const std::string& source, const char* what) {
   if (text.find('\0') != std::string::npos)
@@ -173,10 +169,15 @@ std::string base_folder(const std::string& source) {
   return base.empty() ? "." : base;
 }
 
-}  // namespace detail
+}  // namespace polycone::detail
 
-Scene parse_scene(const std::string& text, const std::string& source) {
-  const JsonValue root = detail::parse_document(text, source, "a JSON scene");
+namespace polycone::io {
+
+SceneFile parse_scene(const std::string& text, const std::string& source) {
+  return scene_from_json(detail::parse_document(text, source, "a JSON scene"), source);
+}
+
+SceneFile scene_from_json(const JsonValue& root, const std::string& source) {
   const Reader r(source);
   r.expect(root, Kind::object, "", "a JSON object");
   r.check_keys(
@@ -185,17 +186,19 @@ Scene parse_scene(const std::string& text, const std::string& source) {
        "centroid", "torque_scale", "outline", "object", "fingers", "environment", "tolerance"},
       "");
   r.check_format_version(root);
-  Scene s;
+  SceneFile file;
+  file.source = source;
+  Scene& s = file.scene;
   if (const JsonValue* n = Reader::find(root, "name"))
     s.name = r.expect(*n, Kind::string, "name", "a string").text;
   s.space = r.space_of(root);
   if (const JsonValue* e = Reader::find(root, "friction_edges"))
     s.friction_edges = r.edge_count(*e, "friction_edges");
-  ContactDefaults defaults;
+  ContactDefaults& defaults = file.defaults;
   if (const JsonValue* f = Reader::find(root, "friction"))
     defaults.friction = r.friction(*f, "friction");
   read_soft(r, root, "", s.space, defaults.soft, defaults.torsion);
-  const char* space_name = s.space == Space::planar ? "planar" : "spatial";
+  const char* space_name = to_string(s.space);
   if (const JsonValue* c = Reader::find(root, "centroid"))
     s.centroid = r.numbers(*c, "centroid", point_dim(s.space), space_name);
   if (const JsonValue* t = Reader::find(root, "torque_scale")) {
@@ -204,9 +207,9 @@ Scene parse_scene(const std::string& text, const std::string& source) {
       r.fail("torque_scale", "must be > 0 (a length), got " + Reader::shown(*t));
   }
   const JsonValue* contacts = Reader::find(root, "contacts");
-  const bool has_geometry = Reader::find(root, "object") || Reader::find(root, "fingers") ||
-                            Reader::find(root, "environment");
-  if (!contacts && !has_geometry)
+  const bool shapes = Reader::find(root, "object") || Reader::find(root, "fingers") ||
+                      Reader::find(root, "environment");
+  if (!contacts && !shapes)
     r.fail("", "missing key 'contacts' (or geometry: 'object' with 'fingers' or 'environment')");
   if (contacts) r.expect(*contacts, Kind::array, "contacts", "an array");
   for (std::size_t i = 0; contacts && i < contacts->items.size(); ++i)
@@ -214,40 +217,54 @@ Scene parse_scene(const std::string& text, const std::string& source) {
                                       s.space, defaults));
   if (const JsonValue* o = Reader::find(root, "outline")) {
     r.expect(*o, Kind::array, "outline", "an array of points");
-    const char* sname = s.space == Space::planar ? "planar" : "spatial";
+    const char* sname = to_string(s.space);
     for (std::size_t i = 0; i < o->items.size(); ++i)
       s.outline.push_back(
           r.numbers(o->items[i], "outline[" + std::to_string(i) + "]", point_dim(s.space), sname));
   }
-  if (has_geometry || Reader::find(root, "tolerance")) {
-    // Mesh paths are relative to the scene file's folder (the working folder for stdin).
-    const geometry::Geometry g =
-        detail::read_geometry(r, root, s.space, detail::base_folder(source));
-    const std::size_t first = s.contacts.size();
-    try {
-      s = geometry::with_derived_contacts(std::move(s), g);
-    } catch (const ParseError&) {
-      throw;
-    } catch (const InputError& e) {
-      throw InputError(source + ": " + e.what());
-    }
-    for (std::size_t i = first; i < s.contacts.size(); ++i) {
-      s.contacts[i].friction = defaults.friction;
-      s.contacts[i].soft = defaults.soft;
-      s.contacts[i].torsion = defaults.soft ? defaults.torsion : std::nullopt;
-      if (defaults.soft && !defaults.torsion)
-        r.fail("soft", "soft contacts need \"torsion\": gamma >= 0 at the scene's top level");
-    }
+  file.has_geometry = shapes || Reader::find(root, "tolerance");
+  // Mesh paths are relative to the scene file's folder (the working folder for stdin).
+  if (file.has_geometry)
+    file.geometry = detail::read_geometry(r, root, s.space, detail::base_folder(source));
+  else
+    file.geometry.space = s.space;
+  return file;
+}
+
+SceneFile read_scene(std::istream& in, const std::string& source) {
+  return parse_scene(detail::read_stream_text(in, source), source);
+}
+
+SceneFile read_scene_file(const std::string& path) {
+  return parse_scene(detail::read_text_file(path), path);
+}
+
+Scene scene_with_contacts(const SceneFile& file) {
+  if (!file.has_geometry) return file.scene;
+  const std::size_t first = file.scene.contacts.size();
+  Scene s;
+  try {
+    s = geometry::with_derived_contacts(file.scene, file.geometry);
+  } catch (const ParseError&) {
+    throw;
+  } catch (const InputError& e) {
+    throw InputError(file.source + ": " + e.what());
+  }
+  for (std::size_t i = first; i < s.contacts.size(); ++i) {
+    apply_defaults(s.contacts[i], file.defaults);
+    if (file.defaults.soft && !file.defaults.torsion)
+      detail::Reader(file.source)
+          .fail("soft", "soft contacts need \"torsion\": gamma >= 0 at the scene's top level");
   }
   return s;
 }
 
-Scene read_scene(std::istream& in, const std::string& source) {
-  return parse_scene(detail::read_stream_text(in, source), source);
+Scene load_scene(const std::string& text, const std::string& source) {
+  return scene_with_contacts(parse_scene(text, source));
 }
 
-Scene read_scene_file(const std::string& path) {
-  return parse_scene(detail::read_text_file(path), path);
+Scene load_scene_file(const std::string& path) {
+  return scene_with_contacts(read_scene_file(path));
 }
 
-}  // namespace polycone
+}  // namespace polycone::io

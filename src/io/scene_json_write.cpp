@@ -34,7 +34,7 @@ void write_scene_json(std::ostream& out, const Scene& scene) {
     json o;
     if (!c.name.empty()) o["name"] = c.name;
     o["point"] = point(c.point);
-    if (c.normals.size() == 1) {
+    if (c.normals.size() == 1 && c.combine == Combine::all) {
       o["normal"] = point(c.normals[0]);
     } else {
       json ns = json::array();

@@ -11,6 +11,7 @@
 #include "polycone/contact/scene.hpp"
 #include "polycone/core/errors.hpp"
 #include "polycone/io/json_text.hpp"
+#include "polycone/io/scene_json.hpp"
 #include "polycone/numeric/integer.hpp"
 
 namespace polycone::detail {
@@ -85,7 +86,7 @@ class Reader {
                   const std::string& path) const {
     for (const auto& [key, value] : obj.members) {
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-      fail(path.empty() ? key : path + "." + key, unknown_key_message(key, allowed));
+      fail(path.empty() ? key : path + "." + key, io::unknown_key_message(key, allowed));
     }
   }
 
@@ -142,3 +143,10 @@ std::string read_stream_text(std::istream& in, const std::string& source);
 std::string base_folder(const std::string& source);
 
 }  // namespace polycone::detail
+
+namespace polycone::io {
+
+/// parse_scene on a document already parsed (batch's questions parse each line once).
+SceneFile scene_from_json(const detail::JsonValue& root, const std::string& source);
+
+}  // namespace polycone::io

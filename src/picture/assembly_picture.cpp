@@ -11,7 +11,7 @@
 #include "polycone/picture/svg.hpp"
 #include "svg_writer.hpp"
 
-namespace polycone {
+namespace polycone::picture {
 
 using assembly::Assembly;
 using assembly::AssemblyPlan;
@@ -191,4 +191,4 @@ void write_assembly_svg(std::ostream& out, const Assembly& a, const AssemblyPlan
   w.finish();
 }
 
-}  // namespace polycone
+}  // namespace polycone::picture

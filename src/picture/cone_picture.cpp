@@ -9,7 +9,7 @@
 #include "polycone/picture/svg.hpp"
 #include "svg_writer.hpp"
 
-namespace polycone {
+namespace polycone::picture {
 namespace {
 
 using svg::Attrs;
@@ -412,4 +412,4 @@ void write_cone_svg(std::ostream& out, const Cone& cone, const std::string& labe
   w.finish();
 }
 
-}  // namespace polycone
+}  // namespace polycone::picture

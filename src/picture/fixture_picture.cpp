@@ -8,7 +8,7 @@
 #include "polycone/picture/svg.hpp"
 #include "svg_writer.hpp"
 
-namespace polycone {
+namespace polycone::picture {
 
 namespace {
 
@@ -120,4 +120,4 @@ void write_fixtures_svg(std::ostream& out, const geometry::Polygon& part,
   w.finish();
 }
 
-}  // namespace polycone
+}  // namespace polycone::picture

@@ -7,7 +7,7 @@
 #include "polycone/io/report.hpp"
 #include "scene_picture.hpp"
 
-namespace polycone::svg {
+namespace polycone::picture::svg {
 
 const std::vector<std::string>& dq_axes() {
   static const std::vector<std::string> axes = {"dx", "dy", "dθ"};
@@ -21,9 +21,9 @@ constexpr double kPi = std::numbers::pi;
 std::string span_text(const SpanForm& s) {
   std::string out;
   for (const Vector& r : s.rays)
-    out.append(out.empty() ? "" : ", ").append("+(" + linear_form(r, dq_axes()) + ")");
+    out.append(out.empty() ? "" : ", ").append("+(" + io::linear_form(r, dq_axes()) + ")");
   for (const Vector& l : s.lines)
-    out.append(out.empty() ? "" : ", ").append("±(" + linear_form(l, dq_axes()) + ")");
+    out.append(out.empty() ? "" : ", ").append("±(" + io::linear_form(l, dq_axes()) + ")");
   return out.empty() ? "{0}" : out;
 }
 
@@ -79,9 +79,10 @@ double ScenePanel::draw_side_panel() {
     y += 1.3 * fs_;
   };
   const FormClosure& fc = a_.form_closure;
-  verdict(
-      "form-closure", "form closure", fc.closed,
-      fc.closed || fc.escape.empty() ? "" : " (escape " + linear_form(fc.escape, dq_axes()) + ")");
+  verdict("form-closure", "form closure", fc.closed,
+          fc.closed || fc.escape.empty()
+              ? ""
+              : " (escape " + io::linear_form(fc.escape, dq_axes()) + ")");
   verdict("accessible", "accessible, detachable", a_.accessible, "");
   verdict("force-closure", "force closure", a_.force_closure.closed,
           a_.has_friction ? " (friction)" : " (frictionless)");
@@ -100,9 +101,9 @@ double ScenePanel::draw_side_panel() {
   if (!pieces.empty()) {
     std::string moves;
     for (const Vector& t : moves_)
-      moves.append(moves.empty() ? "" : ", ").append("+(" + linear_form(t, dq_axes()) + ")");
+      moves.append(moves.empty() ? "" : ", ").append("+(" + io::linear_form(t, dq_axes()) + ")");
     for (const Vector& t : move_lines_)
-      moves.append(moves.empty() ? "" : ", ").append("±(" + linear_form(t, dq_axes()) + ")");
+      moves.append(moves.empty() ? "" : ", ").append("±(" + io::linear_form(t, dq_axes()) + ")");
     y = paragraph(x, y, "translations: " + (moves.empty() ? std::string("none") : moves), max_w);
   }
   constexpr std::size_t kMaxTwists = 5;
@@ -110,7 +111,7 @@ double ScenePanel::draw_side_panel() {
     const Twist& t = twists_[i];
     const QPoint c = centre_of(t.dq);
     std::string line = "R" + std::to_string(i + 1) + ": " + (t.line ? "±(" : "+(") +
-                       linear_form(t.dq, dq_axes()) + ") about (" + num(c[0].get_d()) + ", " +
+                       io::linear_form(t.dq, dq_axes()) + ") about (" + num(c[0].get_d()) + ", " +
                        num(c[1].get_d()) + ")";
     if (pieces.size() > 1) {
       line += " in";
@@ -126,9 +127,9 @@ double ScenePanel::draw_side_panel() {
   const std::vector<std::string> fp = {"fx", "fy", "m"};
   std::size_t shown = 0;
   for (const Vector& r : ff.inequalities)
-    if (shown++ < 5) y = paragraph(x, y, linear_form(r, fp) + " ≤ 0", max_w);
+    if (shown++ < 5) y = paragraph(x, y, io::linear_form(r, fp) + " ≤ 0", max_w);
   for (const Vector& e : ff.equalities)
-    if (shown++ < 5) y = paragraph(x, y, linear_form(e, fp) + " = 0", max_w);
+    if (shown++ < 5) y = paragraph(x, y, io::linear_form(e, fp) + " = 0", max_w);
   if (shown == 0) y = paragraph(x, y, "every wrench is balanced", max_w);
   if (shown > 5) y = paragraph(x, y, "... " + std::to_string(shown) + " constraints in all", max_w);
   if (a_.has_friction)
@@ -160,7 +161,7 @@ double ScenePanel::draw_legend(double x, double y) {
                        {"stroke", kBodyEdge.color},
                        {"stroke-width", "1.4"}});
     });
-  if (!scene_.environment_outlines.empty())
+  if (in_.environment_drawn)
     entry("fixed body (environment)", [&](Pt p) {
       w_.leaf("rect", {{"x", num(p.x - 14)},
                        {"y", num(p.y - 8)},
@@ -239,4 +240,4 @@ double draw_scene_panel(Writer& w, const PanelInput& in) {
   return ScenePanel(w, in).draw_side_panel();
 }
 
-}  // namespace polycone::svg
+}  // namespace polycone::picture::svg

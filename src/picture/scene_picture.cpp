@@ -10,13 +10,14 @@
 #include <numbers>
 #include <ostream>
 #include <sstream>
+#include <variant>
 
 #include "polycone/core/errors.hpp"
 #include "polycone/geometry/polygon.hpp"
 #include "polycone/io/report.hpp"
 #include "polycone/picture/svg.hpp"
 
-namespace polycone::svg {
+namespace polycone::picture::svg {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -46,9 +47,11 @@ std::vector<Pt> directions_2d(const Matrix& m) {
 
 class ScenePicture {
  public:
-  ScenePicture(std::ostream& out, const Scene& scene, const Analysis& a, const SvgOptions& o)
+  ScenePicture(std::ostream& out, const Scene& scene, const Analysis& a, const SvgOptions& o,
+               const std::vector<geometry::Shape>& environment)
       : w_(out),
         scene_(scene),
+        environment_(environment),
         a_(a),
         fs_(std::max(12.0, o.font_size)),
         width_(at_least(o.width, 640)),
@@ -78,6 +81,7 @@ class ScenePicture {
 
   Writer w_;
   const Scene& scene_;
+  const std::vector<geometry::Shape>& environment_;  // the fixed bodies, planar polygons
   const Analysis& a_;
   double fs_, width_, height_;
   std::string title_;
@@ -196,16 +200,15 @@ void ScenePicture::draw_part() {
 // The fixed bodies of a scene with geometry, hatched, clipped to the scene's frame (a table
 // may reach far past the part).
 void ScenePicture::draw_environment() {
-  if (scene_.environment_outlines.empty()) return;
+  if (environment_.empty()) return;
   w_.open("g", {{"class", "environment"}, {"clip-path", "url(#scene-clip)"}});
-  for (std::size_t i = 0; i < scene_.environment_outlines.size(); ++i) {
+  for (const geometry::Shape& shape : environment_) {
     std::vector<Pt> pts;
-    for (const auto& v : scene_.environment_outlines[i])
+    for (const auto& v : std::get<geometry::Polygon>(shape.body).vertices)
       if (v.size() == 2) pts.push_back(px(v[0].get_d(), v[1].get_d()));
     if (pts.size() < 3) continue;
-    const std::string name = i < scene_.environment_names.size() ? scene_.environment_names[i] : "";
     w_.leaf("path", {{"class", "environment-shape"},
-                     {"data-name", name},
+                     {"data-name", shape.name},
                      {"d", polyline_path(pts, true)},
                      {"fill", "url(#environment-hatch)"},
                      {"stroke", "#555"},
@@ -324,7 +327,7 @@ void ScenePicture::draw_translations() {
     const Pt d = dir(v[0], v[1]);
     arrow(w_, line ? c - kMoveLen * d : c, c + kMoveLen * d, kMotion, line, 13);
     label_beside(w_, c + kMoveLen * d, d, 8,
-                 (line ? "±(" : "+(") + linear_form(dq, dq_axes()) + ")", fs_, "bold",
+                 (line ? "±(" : "+(") + io::linear_form(dq, dq_axes()) + ")", fs_, "bold",
                  kMotion.color, lo_, hi_);
     w_.close();
   };
@@ -465,6 +468,7 @@ void ScenePicture::draw() {
     Writer dry(scratch);
     PanelInput in{scene_, a_, moves_, move_lines_, twists_};
     in.part_drawn = in.wedge_drawn = in.line_of_action_drawn = true;
+    in.environment_drawn = !environment_.empty();
     in.x = width_ - kSideW + 4;
     in.width = kSideW - 20;
     in.top = 76;
@@ -482,7 +486,7 @@ void ScenePicture::draw() {
           "and the forces the contacts balance");
   w_.open("defs");
   hatch_pattern(w_, "force-hatch", "#c98c80", 45);
-  if (!scene_.environment_outlines.empty()) {  // scenes with geometry only
+  if (!environment_.empty()) {  // scenes with geometry only
     hatch_pattern(w_, "environment-hatch", "#8a8a8a", -45);
     w_.open("clipPath", {{"id", "scene-clip"}});
     w_.leaf("rect", {{"x", num(lo_.x)},
@@ -527,6 +531,7 @@ void ScenePicture::draw() {
   w_.close();
   PanelInput in{scene_, a_, moves_, move_lines_, twists_};
   in.part_drawn = part_.size() >= 2;
+  in.environment_drawn = !environment_.empty();
   in.part_is_hull = part_source_ == "hull";
   in.wedge_drawn = drew_wedge_;
   in.line_of_action_drawn = drew_line_of_action_;
@@ -540,12 +545,14 @@ void ScenePicture::draw() {
 
 }  // namespace
 
-}  // namespace polycone::svg
+}  // namespace polycone::picture::svg
 
-namespace polycone {
+namespace polycone::picture {
 
-void write_scene_svg(std::ostream& out, const Scene& scene, const Analysis& analysis,
-                     const SvgOptions& options) {
+namespace {
+
+void scene_svg(std::ostream& out, const Scene& scene, const Analysis& analysis,
+               const SvgOptions& options, const std::vector<geometry::Shape>& environment) {
   if (scene.space != Space::planar)
     throw InputError("SVG pictures are drawn for planar scenes only; this scene is spatial");
   if (analysis.dof != 3 || analysis.force_set.ambient_dim() != 3)
@@ -553,7 +560,21 @@ void write_scene_svg(std::ostream& out, const Scene& scene, const Analysis& anal
                      std::to_string(analysis.dof) + ")");
   validate(scene);
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  svg::ScenePicture(out, scene, analysis, options).draw();
+  svg::ScenePicture(out, scene, analysis, options, environment).draw();
 }
 
-}  // namespace polycone
+}  // namespace
+
+void write_scene_svg(std::ostream& out, const Scene& scene, const Analysis& analysis,
+                     const SvgOptions& options) {
+  scene_svg(out, scene, analysis, options, {});
+}
+
+void write_scene_svg(std::ostream& out, const io::SceneFile& file, const Scene& scene,
+                     const Analysis& analysis, const SvgOptions& options) {
+  static const std::vector<geometry::Shape> none;
+  scene_svg(out, scene, analysis, options,
+            file.geometry.space == Space::planar ? file.geometry.environment : none);
+}
+
+}  // namespace polycone::picture

@@ -11,7 +11,7 @@
 #include "polycone/contact/scene.hpp"
 #include "svg_writer.hpp"
 
-namespace polycone::svg {
+namespace polycone::picture::svg {
 
 inline constexpr Stroke kBodyEdge{"#222", 1.6, ""};
 inline constexpr Stroke kMotion{"#1f4e96", 3.0, ""};
@@ -51,6 +51,7 @@ struct PanelInput {
   const std::vector<Twist>& twists;
   bool part_drawn = false;
   bool part_is_hull = false;
+  bool environment_drawn = false;  ///< fixed bodies of the scene file's geometry
   bool wedge_drawn = false;
   bool line_of_action_drawn = false;
   double x = 0;      ///< left edge of the text
@@ -64,4 +65,4 @@ struct PanelInput {
 /// Returns the baseline of the panel's last line, in pixels.
 double draw_scene_panel(Writer& w, const PanelInput& in);
 
-}  // namespace polycone::svg
+}  // namespace polycone::picture::svg

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <ostream>
 
-namespace polycone::svg {
+namespace polycone::picture::svg {
 
 double dot(Pt a, Pt b) { return a.x * b.x + a.y * b.y; }
 double cross(Pt a, Pt b) { return a.x * b.y - a.y * b.x; }
@@ -392,4 +392,4 @@ double text_width(const std::string& s, double font_size) {
   return 0.6 * font_size * static_cast<double>(n);
 }
 
-}  // namespace polycone::svg
+}  // namespace polycone::picture::svg

@@ -14,7 +14,7 @@
 
 #include "polycone/numeric/integer.hpp"
 
-namespace polycone::svg {
+namespace polycone::picture::svg {
 
 struct Pt {
   double x = 0;
@@ -146,4 +146,4 @@ std::vector<std::string> wrap(const std::string& s, double max_w, double size);
 /// Approximate width of a text in pixels, for layout (0.6 em per character).
 double text_width(const std::string& s, double font_size);
 
-}  // namespace polycone::svg
+}  // namespace polycone::picture::svg

@@ -38,7 +38,7 @@ Scene fig5() {
 }
 
 Scene from_example(const std::string& name) {
-  return read_scene_file(std::string(POLYCONE_SOURCE_DIR) + "/examples/scenes/" + name);
+  return io::load_scene_file(std::string(POLYCONE_SOURCE_DIR) + "/examples/scenes/" + name);
 }
 
 const Cone x_axis = Cone::from_span(SpanForm{3, {{1, 0, 0}}, {}});

@@ -117,8 +117,9 @@ TEST(AnalyzeOnePass, AgreesWithTheSeparateCallsOnTheExampleScenes) {
   std::size_t with_any = 0;
   for (const fs::path& f : files) {
     SCOPED_TRACE(f.string());
-    const Scene s = read_scene_file(f.string());
-    for (const Contact& c : s.contacts)
+    const Scene s = io::load_scene_file(f.string());
+    std::size_t choices = 1;
+    for (const Contact& c : s.contacts) {
       with_any += c.combine == Combine::any && c.normals.size() > 1;
     expect_one_pass_agrees(s);
   }
@@ -163,7 +164,7 @@ TEST(AnalyzeOnePass, AgreesWithTheSeparateCallsOnRandomScenes) {
 
 TEST(AnalyzeOnePass, LimitIsTheDisplacementSetsLimit) {
   // With too small a node limit the one pass fails as admissible_displacements does.
-  const Scene s = read_scene_file(std::string(POLYCONE_SOURCE_DIR) +
+  const Scene s = io::load_scene_file(std::string(POLYCONE_SOURCE_DIR) +
                                   "/examples/scenes/square_convex_corner.json");
   AnalysisOptions o;
   o.max_pieces = 2;

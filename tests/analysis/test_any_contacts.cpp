@@ -139,7 +139,7 @@ TEST(AnyContacts, FrictionlessForceClosureIsFormClosureOnTheExamples) {
   const auto scenes = example_scenes();
   ASSERT_GE(scenes.size(), 6u);
   for (const auto& path : scenes) {
-    const Scene s = without_friction(read_scene_file(path.string()));
+    const Scene s = without_friction(io::load_scene_file(path.string()));
     EXPECT_EQ(force_closure(s).closed, form_closure(s).closed) << path;
   }
 }
@@ -225,7 +225,7 @@ TEST(AnyContacts, SquareWithAConvexCornerIsNeitherFormNorForceClosed) {
 }
 
 TEST(AnyContacts, ForceSetIsFrictionlessAndCwcMuZeroMatchesIt) {
-  Scene s = read_scene_file(std::string(POLYCONE_SOURCE_DIR) + "/examples/scenes/fig5.json");
+  Scene s = io::load_scene_file(std::string(POLYCONE_SOURCE_DIR) + "/examples/scenes/fig5.json");
   const Analysis a = analyze(s);
   EXPECT_TRUE(equals(contact_wrench_cone(s), a.force_set).equal);
   EXPECT_FALSE(a.force_closure.closed);
@@ -409,7 +409,7 @@ TEST(UnionSimplification, ThirteenAnyVerticesOnAFloor) {
 TEST(UnionSimplification, HugePieceCountsAreExact) {
   // a closed common part (the square held by four points), so the tree is cut at the root
   Scene s =
-      read_scene_file(std::string(POLYCONE_SOURCE_DIR) + "/examples/scenes/square_4_contacts.json");
+      io::load_scene_file(std::string(POLYCONE_SOURCE_DIR) + "/examples/scenes/square_4_contacts.json");
   for (int i = 0; i < 70; ++i)
     s.contacts.push_back(contact(q({1, 1}), {q({1, 0}), q({0, 1})}, Combine::any));
   const DisplacementSet a = admissible_displacements(s);

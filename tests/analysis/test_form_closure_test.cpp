@@ -15,7 +15,7 @@ namespace polycone {
 namespace {
 
 Scene from_example(const std::string& name) {
-  return read_scene_file(std::string(POLYCONE_SOURCE_DIR) + "/examples/scenes/" + name);
+  return io::load_scene_file(std::string(POLYCONE_SOURCE_DIR) + "/examples/scenes/" + name);
 }
 
 bool closed_by_conversion(const Matrix& rows, std::size_t n) {

@@ -100,7 +100,7 @@ TEST(Limits, EveryApiLimitThrowsLimitError) {
     }
   }
   // pieces: AnalysisOptions::max_pieces
-  const Scene fig5 = read_scene_file((kExamples / "scenes" / "fig5.json").string());
+  const Scene fig5 = io::load_scene_file((kExamples / "scenes" / "fig5.json").string());
   AnalysisOptions few;
   few.max_pieces = 1;
   EXPECT_THROW(admissible_displacements(fig5, few), LimitError);
@@ -109,7 +109,7 @@ TEST(Limits, EveryApiLimitThrowsLimitError) {
   ModesOptions modes;
   modes.max_modes = 1;
   EXPECT_THROW(
-      contact_modes(read_scene_file((kExamples / "modes" / "box_on_table.json").string()), modes),
+      contact_modes(io::load_scene_file((kExamples / "modes" / "box_on_table.json").string()), modes),
       LimitError);
   // time: set_time_limit
   set_time_limit(0.05);

@@ -51,14 +51,14 @@ const Shape kL = polygon_shape({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}},
 
 TEST(FingerPlanar, FaceConvexVertexConcaveVertex) {
   const Contact face = only_finger(planar(kL), P({1, 0}));
-  EXPECT_EQ(face.kind, "face");
+  EXPECT_EQ(face.kind, ContactKind::face);
   EXPECT_EQ(face.normals, std::vector<Point>{P({0, -1})});
   const Contact convex = only_finger(planar(kL), P({2, 0}));
-  EXPECT_EQ(convex.kind, "convex-vertex");
+  EXPECT_EQ(convex.kind, ContactKind::convex_vertex);
   EXPECT_EQ(convex.combine, Combine::any);
   EXPECT_EQ(sorted(convex.normals), sorted({P({0, -1}), P({1, 0})}));
   const Contact concave = only_finger(planar(kL), P({1, 1}));
-  EXPECT_EQ(concave.kind, "concave-vertex");
+  EXPECT_EQ(concave.kind, ContactKind::concave_vertex);
   EXPECT_EQ(concave.combine, Combine::all);
   EXPECT_EQ(sorted(concave.normals), sorted({P({0, 1}), P({1, 0})}));
 }
@@ -94,17 +94,17 @@ Shape bracket() {
 TEST(FingerSpatial, FaceOnTheDiagonalConvexAndConcaveEdgesAndVertices) {
   const Shape cube = box_shape(Point3{0, 0, 0}, Point3{2, 2, 2}, "cube");
   const Contact diagonal = only_finger(spatial(cube), P({1, 1, 2}));
-  EXPECT_EQ(diagonal.kind, "face");
+  EXPECT_EQ(diagonal.kind, ContactKind::face);
   EXPECT_EQ(diagonal.normals, std::vector<Point>{P({0, 0, 1})});
   const Contact edge = only_finger(spatial(cube), P({1, 0, 2}));
-  EXPECT_EQ(edge.kind, "convex-edge");
+  EXPECT_EQ(edge.kind, ContactKind::convex_edge);
   EXPECT_EQ(edge.combine, Combine::any);
   EXPECT_EQ(sorted(edge.normals), sorted({P({0, -1, 0}), P({0, 0, 1})}));
   const Contact corner = only_finger(spatial(cube), P({2, 2, 2}));
-  EXPECT_EQ(corner.kind, "convex-vertex");
+  EXPECT_EQ(corner.kind, ContactKind::convex_vertex);
   EXPECT_EQ(sorted(corner.normals), sorted({P({1, 0, 0}), P({0, 1, 0}), P({0, 0, 1})}));
   const Contact inner = only_finger(spatial(bracket()), P({1, 1, 1}));
-  EXPECT_EQ(inner.kind, "concave-edge");
+  EXPECT_EQ(inner.kind, ContactKind::concave_edge);
   EXPECT_EQ(inner.combine, Combine::all);
   EXPECT_EQ(sorted(inner.normals), sorted({P({1, 0, 0}), P({0, 0, 1})}));
 }
@@ -119,7 +119,7 @@ Shape hole_block() {
 TEST(FingerSpatial, ConcaveVertexAndSaddleOfAHole) {
   // the floor corner of the hole: floor and two walls, every edge concave
   const Contact floor = only_finger(spatial(hole_block()), P({1, 1, 0}));
-  EXPECT_EQ(floor.kind, "concave-vertex");
+  EXPECT_EQ(floor.kind, ContactKind::concave_vertex);
   EXPECT_EQ(floor.combine, Combine::all);
   EXPECT_EQ(sorted(floor.normals), sorted({P({0, 0, 1}), P({-1, 0, 0}), P({0, -1, 0})}));
   // the rim corner: top (+z) meets the walls (-x, -y) at convex edges, the walls meet at a
@@ -151,7 +151,7 @@ TEST(EnvironmentPlanar, VertexFaceFaceVertexVertexAndPatch) {
   const Shape table = box_shape(Point2{-5, -1}, Point2{5, 0}, "table");
   std::vector<Contact> cs = with_env(planar(apex), table);
   ASSERT_EQ(cs.size(), 1u);
-  EXPECT_EQ(cs[0].kind, "vertex-face");
+  EXPECT_EQ(cs[0].kind, ContactKind::vertex_face);
   EXPECT_EQ(cs[0].normals, std::vector<Point>{P({0, -1})});
   EXPECT_EQ(cs[0].with, "table");
   // a box resting on the apex of a fixed triangle: the box's face normal
@@ -159,21 +159,21 @@ TEST(EnvironmentPlanar, VertexFaceFaceVertexVertexAndPatch) {
   const Shape spike = polygon_shape({{0, 0}, {-1, -2}, {1, -2}}, "spike");
   cs = with_env(planar(box), spike);
   ASSERT_EQ(cs.size(), 1u);
-  EXPECT_EQ(cs[0].kind, "face");
+  EXPECT_EQ(cs[0].kind, ContactKind::face);
   EXPECT_EQ(cs[0].normals, std::vector<Point>{P({0, -1})});
   // two diamonds tip to tip: "any" of the separating normals
   const Shape up = polygon_shape({{0, 0}, {1, 1}, {0, 2}, {-1, 1}}, "up");
   const Shape down = polygon_shape({{0, 0}, {-1, -1}, {0, -2}, {1, -1}}, "down");
   cs = with_env(planar(up), down);
   ASSERT_EQ(cs.size(), 1u);
-  EXPECT_EQ(cs[0].kind, "vertex-vertex");
+  EXPECT_EQ(cs[0].kind, ContactKind::vertex_vertex);
   EXPECT_EQ(cs[0].combine, Combine::any);
   EXPECT_EQ(sorted(cs[0].normals), sorted({P({-1, -1}), P({1, -1})}));
   // a box on the table: the segment's two ends
   cs = with_env(planar(box), table);
   ASSERT_EQ(cs.size(), 2u);
   for (const Contact& c : cs) {
-    EXPECT_EQ(c.kind, "patch-corner");
+    EXPECT_EQ(c.kind, ContactKind::patch_corner);
     EXPECT_EQ(c.normals, std::vector<Point>{P({0, -1})});
   }
   EXPECT_EQ(sorted({cs[0].point, cs[1].point}), sorted({P({-2, 0}), P({2, 0})}));
@@ -186,7 +186,7 @@ TEST(EnvironmentSpatial, VertexFaceEdgeEdgeAndPatches) {
   const Shape table = box_shape(Point3{-5, -5, -1}, Point3{5, 5, 0}, "table");
   std::vector<Contact> cs = with_env(spatial(tet), table);
   ASSERT_EQ(cs.size(), 1u);
-  EXPECT_EQ(cs[0].kind, "vertex-face");
+  EXPECT_EQ(cs[0].kind, ContactKind::vertex_face);
   EXPECT_EQ(cs[0].normals, std::vector<Point>{P({0, 0, -1})});
   // an inverted roof (ridge along x at the bottom) across a roof (ridge along y at the top):
   // the edges cross at the origin, and the one separating normal is e_x x e_y, into the roof
@@ -198,7 +198,7 @@ TEST(EnvironmentSpatial, VertexFaceEdgeEdgeAndPatches) {
                        {{0, 2, 3, 1}, {0, 1, 5, 4}, {2, 4, 5, 3}, {0, 4, 2}, {1, 3, 5}}, "roof");
   cs = with_env(spatial(inverted), roof);
   ASSERT_EQ(cs.size(), 1u);
-  EXPECT_EQ(cs[0].kind, "edge-edge");
+  EXPECT_EQ(cs[0].kind, ContactKind::edge_edge);
   EXPECT_EQ(cs[0].point, P({0, 0, 0}));
   EXPECT_EQ(cs[0].normals, std::vector<Point>{P({0, 0, -1})});
   // an edge of a prism lying on the table: the edge-face patch's two ends
@@ -208,13 +208,13 @@ TEST(EnvironmentSpatial, VertexFaceEdgeEdgeAndPatches) {
   cs = with_env(spatial(prism), table);
   ASSERT_EQ(cs.size(), 2u);
   EXPECT_EQ(sorted({cs[0].point, cs[1].point}), sorted({P({-1, 0, 0}), P({1, 0, 0})}));
-  for (const Contact& c : cs) EXPECT_EQ(c.kind, "patch-corner");
+  for (const Contact& c : cs) EXPECT_EQ(c.kind, ContactKind::patch_corner);
   // a cube corner resting on another cube's corner
   const Shape a = box_shape(Point3{0, 0, 0}, Point3{1, 1, 1}, "a");
   const Shape b = box_shape(Point3{-1, -1, -1}, Point3{0, 0, 0}, "b");
   cs = with_env(spatial(a), b);
   ASSERT_EQ(cs.size(), 1u);
-  EXPECT_EQ(cs[0].kind, "vertex-vertex");
+  EXPECT_EQ(cs[0].kind, ContactKind::vertex_vertex);
   EXPECT_EQ(cs[0].combine, Combine::any);
   EXPECT_EQ(sorted(cs[0].normals), sorted({P({-1, 0, 0}), P({0, -1, 0}), P({0, 0, -1})}));
 }
@@ -303,7 +303,7 @@ TEST(Fingers, InsideOrAwayAreErrorsAndTheToleranceSnaps) {
   const std::vector<Contact> cs = derive_contacts(g);
   ASSERT_EQ(cs.size(), 1u);
   EXPECT_EQ(cs[0].point, P({1, 2}));
-  EXPECT_EQ(cs[0].kind, "face");
+  EXPECT_EQ(cs[0].kind, ContactKind::face);
 }
 
 }  // namespace

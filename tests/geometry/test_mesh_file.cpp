@@ -52,7 +52,7 @@ bool same(const std::vector<Contact>& a, const std::vector<Contact>& b) {
 TEST(MeshFile, EveryFormatGivesTheSameContacts) {
   const std::vector<Contact> obj = peg_contacts("peg.obj");
   ASSERT_EQ(obj.size(), 21u);  // the finger, and 4 corners on the floor and each of 4 walls
-  EXPECT_EQ(obj[0].kind, "face");
+  EXPECT_EQ(obj[0].kind, ContactKind::face);
   EXPECT_EQ(obj[0].normals.size(), 1u);
   EXPECT_TRUE(same(obj, peg_contacts("peg.stl")));        // binary STL
   EXPECT_TRUE(same(obj, peg_contacts("peg_ascii.stl")));  // ASCII STL
@@ -107,10 +107,10 @@ TEST(MeshFile, MissingAndUnknownFilesAreNamed) {
 }
 
 TEST(MeshFile, SceneWithMeshesReadsBackFromItsContacts) {
-  const Scene s = read_scene_file(kDir + "peg_in_hole_stl.json");
+  const Scene s = io::load_scene_file(kDir + "peg_in_hole_stl.json");
   std::ostringstream out;
-  write_scene_json(out, s);
-  const Scene back = parse_scene(out.str(), "back.json");
+  io::write_scene_json(out, s);
+  const Scene back = io::load_scene(out.str(), "back.json");
   ASSERT_EQ(back.contacts.size(), s.contacts.size());
   for (std::size_t i = 0; i < s.contacts.size(); ++i) {
     EXPECT_EQ(back.contacts[i].point, s.contacts[i].point);

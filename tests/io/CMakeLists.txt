@@ -1,5 +1,6 @@
 polycone_add_test(test_cdd_format test_cdd_format.cpp)
 polycone_add_test(test_scene_json test_scene_json.cpp)
+target_compile_definitions(test_scene_json PRIVATE POLYCONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # white-box: the library's JSON reader, against nlohmann's as an oracle
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 polycone_add_test(test_json_value test_json_value.cpp LIBS nlohmann_json::nlohmann_json)

@@ -6,7 +6,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <variant>
 
 #include "polycone/core/errors.hpp"
 #include "polycone/io/scene_json.hpp"
@@ -34,7 +36,7 @@ std::string spatial(const std::string& contacts, const std::string& extra = "") 
 // The message of the InputError that parsing `text` as "s.json" throws ("" if none).
 std::string error_of(const std::string& text) {
   try {
-    parse_scene(text, "s.json");
+    io::load_scene(text, "s.json");
   } catch (const InputError& e) {
     return e.what();
   }
@@ -43,7 +45,7 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(SceneNumbers, ExactBeyondADouble) {
-  const Scene s = parse_scene(
+  const Scene s = io::load_scene(
       planar("{\"point\": [1e400, \"1e-400\"], \"normal\": [\"-2.5E+400\", 1e-400]}"), "s.json");
   ASSERT_EQ(s.contacts.size(), 1u);
   EXPECT_EQ(s.contacts[0].point[0], Rational(power_of_ten(400)));
@@ -56,7 +58,7 @@ TEST(SceneNumbers, LongDecimalIsRead) {
   // 5,001 digits: finite, and read exactly
   const std::string digits = "1." + std::string(4999, '0') + "1";
   const Scene s =
-      parse_scene(planar("{\"point\": [" + digits + ", 0], \"normal\": [0, 1]}"), "s.json");
+      io::load_scene(planar("{\"point\": [" + digits + ", 0], \"normal\": [0, 1]}"), "s.json");
   EXPECT_EQ(s.contacts[0].point[0], 1 + Rational(Integer(1), power_of_ten(5000)));
 }
 
@@ -83,19 +85,19 @@ TEST(SceneVersion, MustBeTheNumberOne) {
             "s.json: polycone: the format version must be the number 1, got a boolean");
   EXPECT_EQ(error_of("{\"polycone\": 2, \"space\": \"planar\", \"contacts\": []}"),
             "s.json: polycone: unsupported format version 2 (this polycone reads 1)");
-  EXPECT_EQ(parse_scene("{\"polycone\": 1.0, \"space\": \"planar\", \"contacts\": []}", "s.json")
+  EXPECT_EQ(io::load_scene("{\"polycone\": 1.0, \"space\": \"planar\", \"contacts\": []}", "s.json")
                 .contacts.size(),
             0u);  // the number 1, however spelled
 }
 
 TEST(SceneFriction, SceneDefaultAndContactOverrides) {
-  const Scene s =
-      parse_scene(spatial("{\"point\": [0, 0, 0], \"normal\": [0, 0, 1]},"
-                          "{\"point\": [1, 0, 0], \"normal\": [0, 0, 1], \"friction\": 0.25},"
-                          "{\"point\": [0, 1, 0], \"normal\": [0, 0, 1], \"friction\": 0},"
-                          "{\"point\": [0, 0, 1], \"normal\": [1, 0, 0], \"friction_edges\": 12}",
-                          ", \"friction\": \"1/2\", \"friction_edges\": 6"),
-                  "s.json");
+  const Scene s = io::load_scene(
+      spatial("{\"point\": [0, 0, 0], \"normal\": [0, 0, 1]},"
+              "{\"point\": [1, 0, 0], \"normal\": [0, 0, 1], \"friction\": 0.25},"
+              "{\"point\": [0, 1, 0], \"normal\": [0, 0, 1], \"friction\": 0},"
+              "{\"point\": [0, 0, 1], \"normal\": [1, 0, 0], \"friction_edges\": 12}",
+              ", \"friction\": \"1/2\", \"friction_edges\": 6"),
+      "s.json");
   ASSERT_EQ(s.contacts.size(), 4u);
   EXPECT_EQ(s.contacts[0].friction, Rational(1, 2));  // the scene's
   EXPECT_EQ(s.contacts[1].friction, Rational(1, 4));  // its own
@@ -110,7 +112,7 @@ TEST(SceneFriction, SceneDefaultAndContactOverrides) {
 }
 
 TEST(SceneFriction, NoFrictionAnywhere) {
-  const Scene s = parse_scene(planar("{\"point\": [0, 0], \"normal\": [0, 1]}"), "s.json");
+  const Scene s = io::load_scene(planar("{\"point\": [0, 0], \"normal\": [0, 1]}"), "s.json");
   EXPECT_FALSE(s.contacts[0].friction.has_value());
 }
 
@@ -146,7 +148,7 @@ TEST(SceneJson, SyntaxFaultsHaveLineAndColumn) {
 }
 
 TEST(SceneJson, NamesKeepEscapedCharacters) {
-  const Scene s = parse_scene(planar("", ", \"name\": \"caf\\u00e9 \\ud83e\\udd16\""), "s.json");
+  const Scene s = io::load_scene(planar("", ", \"name\": \"caf\\u00e9 \\ud83e\\udd16\""), "s.json");
   EXPECT_EQ(s.name, "caf\xC3\xA9 \xF0\x9F\xA4\x96");
 }
 
@@ -179,13 +181,13 @@ TEST_F(SceneFile, DirectoryAndMissingFile) {
   const fs::path folder = dir_ / "scene.json";
   fs::create_directory(folder);
   try {
-    read_scene_file(folder.string());
+    io::load_scene_file(folder.string());
     FAIL() << "read a directory";
   } catch (const ParseError& e) {
     EXPECT_EQ(e.fault(), "cannot read: is a directory");
   }
   try {
-    read_scene_file((dir_ / "none.json").string());
+    io::load_scene_file((dir_ / "none.json").string());
     FAIL() << "read a missing file";
   } catch (const ParseError& e) {
     EXPECT_EQ(e.fault(), "cannot open: No such file or directory");
@@ -195,46 +197,186 @@ TEST_F(SceneFile, DirectoryAndMissingFile) {
 TEST_F(SceneFile, ReadsAFile) {
   const fs::path file = dir_ / "ok.json";
   std::ofstream(file) << planar("{\"point\": [0, 0], \"normal\": [0, 1]}");
-  EXPECT_EQ(read_scene_file(file.string()).contacts.size(), 1u);
+  EXPECT_EQ(io::load_scene_file(file.string()).contacts.size(), 1u);
 }
 
 // Geometry keys (CONVENTIONS.md 5): hand-written contacts are kept, derived ones follow.
 TEST(SceneGeometry, HandWrittenContactsAreKeptAndDerivedOnesFollow) {
-  const Scene s = parse_scene(planar(R"({"name": "mine", "point": [4, 1], "normal": [1, 0]})",
-                                     R"(, "object": {"name": "part", "box": [[0, 0], [4, 2]]},
+  const Scene s = io::load_scene(planar(R"({"name": "mine", "point": [4, 1], "normal": [1, 0]})",
+                                        R"(, "object": {"name": "part", "box": [[0, 0], [4, 2]]},
                 "fingers": [{"name": "F", "point": [0, 0]}],
                 "environment": [{"name": "table", "box": [[-9, -1], [9, 0]]}])"),
-                              "s.json");
+                                 "s.json");
   ASSERT_EQ(s.contacts.size(), 4u);  // mine, the finger, the table's two patch corners
   EXPECT_EQ(s.contacts[0].name, "mine");
-  EXPECT_EQ(s.contacts[0].kind, "");
-  EXPECT_EQ(s.contacts[1].kind, "convex-vertex");
+  EXPECT_FALSE(s.contacts[0].kind.has_value());
+  EXPECT_EQ(s.contacts[1].kind, ContactKind::convex_vertex);
   EXPECT_EQ(s.contacts[1].combine, Combine::any);
-  EXPECT_EQ(s.contacts[2].kind, "patch-corner");
+  EXPECT_EQ(s.contacts[2].kind, ContactKind::patch_corner);
   EXPECT_EQ(s.contacts[2].with, "table");
   EXPECT_EQ(s.outline.size(), 4u);
-  ASSERT_EQ(s.environment_outlines.size(), 1u);
-  EXPECT_EQ(s.environment_names[0], "table");
+}
+
+// The reader only reads: the geometry keys come back as geometry, and the scene has the
+// hand-written contacts alone until the caller derives the rest.
+TEST(SceneGeometry, TheReaderReturnsTheGeometryItReadAndDerivesNothing) {
+  const io::SceneFile file = io::parse_scene(
+      planar(R"({"name": "mine", "point": [4, 1], "normal": [1, 0]})",
+             R"(, "friction": "1/3", "object": {"name": "part", "box": [[0, 0], [4, 2]]},
+                "fingers": [{"name": "F", "point": [0, 0]}, {"point": [2, 2]}],
+                "environment": [{"name": "table", "box": [[-9, -1], [9, 0]]}])"),
+      "s.json");
+  EXPECT_EQ(file.source, "s.json");
+  ASSERT_EQ(file.scene.contacts.size(), 1u);
+  EXPECT_EQ(file.scene.contacts[0].name, "mine");
+  EXPECT_EQ(file.scene.contacts[0].friction, Rational(1, 3));
+  EXPECT_TRUE(file.scene.outline.empty());  // not derived from the object
+  EXPECT_FALSE(file.scene.centroid.has_value());
+  EXPECT_EQ(file.defaults.friction, Rational(1, 3));
+  ASSERT_TRUE(file.has_geometry);
+  const geometry::Geometry& g = file.geometry;
+  EXPECT_EQ(g.space, Space::planar);
+  ASSERT_TRUE(g.object.has_value());
+  EXPECT_EQ(g.object->name, "part");
+  EXPECT_EQ(std::get<geometry::Polygon>(g.object->body).vertices.size(), 4u);
+  ASSERT_EQ(g.fingers.size(), 2u);
+  EXPECT_EQ(g.fingers[0].name, "F");
+  EXPECT_EQ(g.fingers[1].point, (std::vector<Rational>{2, 2}));
+  ASSERT_EQ(g.environment.size(), 1u);
+  EXPECT_EQ(g.environment[0].name, "table");
+
+  // derived by the caller: the fingers', then the table's, each with the scene's friction
+  const Scene s = io::scene_with_contacts(file);
+  ASSERT_EQ(s.contacts.size(), 5u);  // mine, F, the finger at (2, 2), the table's two corners
+  EXPECT_EQ(s.contacts[0], file.scene.contacts[0]);
+  EXPECT_EQ(s.contacts[1].with, "F");
+  EXPECT_EQ(s.contacts[2].kind, ContactKind::face);
+  EXPECT_EQ(s.contacts[3].with, "table");
+  for (const Contact& c : s.contacts) EXPECT_EQ(c.friction, Rational(1, 3));
+  EXPECT_EQ(s.outline.size(), 4u);
+  EXPECT_EQ(s.centroid, (std::vector<Rational>{2, 1}));
+
+  // a file without geometry keys: its scene as read
+  const io::SceneFile plain =
+      io::parse_scene(planar(R"({"point": [0, 0], "normal": [0, 1]})"), "p.json");
+  EXPECT_FALSE(plain.has_geometry);
+  EXPECT_EQ(io::scene_with_contacts(plain), plain.scene);
+}
+
+TEST(SceneGeometry, DerivationErrorsNameTheFile) {
+  const io::SceneFile file = io::parse_scene(
+      R"({"polycone": 1, "space": "planar", "object": {"box": [[0, 0], [1, 1]]},
+          "fingers": [{"name": "F", "point": [3, 3]}]})",
+      "far.json");  // reading succeeds: nothing is derived yet
+  try {
+    (void)io::scene_with_contacts(file);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("far.json: fingers[0] ('F')", 0), 0u) << e.what();
+  }
+  const io::SceneFile soft = io::parse_scene(
+      R"({"polycone": 1, "space": "spatial", "soft": true, "object": {"box": [[0, 0, 0], [1, 1, 1]]},
+          "fingers": [{"point": [0, "1/2", "1/2"]}]})",
+      "soft.json");
+  try {
+    (void)io::scene_with_contacts(soft);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "soft.json: soft: soft contacts need \"torsion\": gamma >= 0 at the scene's top "
+              "level");
+  }
+}
+
+// The kinds' strings (CONVENTIONS.md 5, in its order) round-trip through the enum, and
+// through a file: read, written, read again.
+TEST(ContactKinds, StringsRoundTrip) {
+  const std::vector<std::string> names = {"face",         "convex-vertex", "concave-vertex",
+                                          "convex-edge",  "concave-edge",  "vertex-face",
+                                          "patch-corner", "edge-edge",     "vertex-vertex"};
+  ASSERT_EQ(std::size(kContactKinds), names.size());
+  std::string contacts;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    EXPECT_EQ(to_string(kContactKinds[i]), names[i]);
+    EXPECT_EQ(parse_contact_kind(names[i]), kContactKinds[i]);
+    contacts += std::string(i ? ", " : "") + R"({"point": [0, 0], "normal": [0, 1], "kind": ")" +
+                names[i] + "\"}";
+  }
+  EXPECT_FALSE(parse_contact_kind("corner").has_value());
+  EXPECT_FALSE(parse_contact_kind("Face").has_value());
+  EXPECT_FALSE(parse_contact_kind("").has_value());
+  const Scene s = io::load_scene(planar(contacts), "k.json");
+  std::ostringstream out;
+  io::write_scene_json(out, s);
+  const Scene back = io::load_scene(out.str(), "back.json");
+  ASSERT_EQ(back.contacts.size(), names.size());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    EXPECT_EQ(s.contacts[i].kind, kContactKinds[i]);
+    EXPECT_EQ(back.contacts[i].kind, kContactKinds[i]);
+  }
+  EXPECT_NE(out.str().find(R"("kind": "patch-corner")"), std::string::npos) << out.str();
+}
+
+// read -> write -> read: every example scene. The writer writes the scene the analyses
+// take (its derived contacts, centroid and outline; no geometry keys), so what it writes
+// reads back as that scene, with no geometry; a file without geometry keys reads back as the
+// same SceneFile. Only the object's vertices are not written (FORMATS.md: the quality's
+// default torque scale then comes from the outline or the contact points).
+TEST(SceneWriter, EveryExampleSceneRoundTrips) {
+  std::size_t scenes = 0, with_geometry = 0;
+  for (const char* folder : {"scenes", "modes", "quality", "geometry", "synthesis"}) {
+    for (const auto& entry :
+         fs::directory_iterator(fs::path(POLYCONE_SOURCE_DIR) / "examples" / folder)) {
+      if (entry.path().extension() != ".json") continue;
+      SCOPED_TRACE(entry.path().string());
+      io::SceneFile file;
+      try {
+        file = io::read_scene_file(entry.path().string());
+      } catch (const InputError&) {
+        continue;  // an assembly, a grasp or a fixture problem: not a scene file
+      }
+      ++scenes;
+      with_geometry += file.has_geometry ? 1 : 0;
+      const Scene s = io::scene_with_contacts(file);
+      std::ostringstream out;
+      io::write_scene_json(out, s);
+      const io::SceneFile back = io::parse_scene(out.str(), "back.json");
+      EXPECT_FALSE(back.has_geometry);
+      Scene expected = s;
+      expected.object_vertices.clear();
+      EXPECT_EQ(back.scene, expected) << out.str();
+      EXPECT_EQ(io::scene_with_contacts(back), back.scene);
+      if (!file.has_geometry) {
+        EXPECT_EQ(back.scene, file.scene);
+        // written again, the same text
+        std::ostringstream again;
+        io::write_scene_json(again, back.scene);
+        EXPECT_EQ(again.str(), out.str());
+      }
+    }
+  }
+  EXPECT_GE(scenes, 20u);
+  EXPECT_GE(with_geometry, 5u);
 }
 
 TEST(SceneGeometry, KindAndWithAreReadAndCheckedAndAPoseMovesTheShape) {
-  const Scene s = parse_scene(
+  const Scene s = io::load_scene(
       planar(R"({"point": [0, 0], "normal": [0, -1], "kind": "vertex-face", "with": "table"})"),
       "s.json");
-  EXPECT_EQ(s.contacts[0].kind, "vertex-face");
+  EXPECT_EQ(s.contacts[0].kind, ContactKind::vertex_face);
   EXPECT_EQ(s.contacts[0].with, "table");
   EXPECT_EQ(
       error_of(planar(R"({"point": [0, 0], "normal": [0, -1], "kind": "corner"})")).substr(0, 55),
       "s.json: contacts[0].kind: unknown kind \"corner\" (expect");
   // the box [0, 1]^2 turned a quarter about the origin, then moved by (5, 0): (5, 0) is a vertex
-  const Scene turned = parse_scene(
+  const Scene turned = io::load_scene(
       R"({"polycone": 1, "space": "planar",
           "object": {"box": [[0, 0], [1, 1]], "pose": {"translation": [5, 0], "rotation": [[0, -1], [1, 0]]}},
           "fingers": [{"point": [5, 0]}, {"point": [4, "1/2"]}]})",
       "s.json");
   ASSERT_EQ(turned.contacts.size(), 2u);
-  EXPECT_EQ(turned.contacts[0].kind, "convex-vertex");
-  EXPECT_EQ(turned.contacts[1].kind, "face");
+  EXPECT_EQ(turned.contacts[0].kind, ContactKind::convex_vertex);
+  EXPECT_EQ(turned.contacts[1].kind, ContactKind::face);
   EXPECT_EQ(turned.contacts[1].normals[0], (std::vector<Rational>{Rational(-1), Rational(0)}));
 }
 

@@ -19,7 +19,7 @@ namespace {
 using testing::RVec;
 
 Scene example(const std::string& file) {
-  return read_scene_file(std::string(POLYCONE_SOURCE_DIR) + "/examples/" + file);
+  return io::load_scene_file(std::string(POLYCONE_SOURCE_DIR) + "/examples/" + file);
 }
 
 ContactModes modes_of(const Scene& s, bool friction = false) {

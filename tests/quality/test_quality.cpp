@@ -22,7 +22,7 @@ namespace {
 using testing::Q;
 using D = std::vector<double>;
 
-Scene scene_of(const std::string& json) { return parse_scene(json, "test.json"); }
+Scene scene_of(const std::string& json) { return io::load_scene(json, "test.json"); }
 
 // ---- by hand ----
 

@@ -32,7 +32,7 @@ Q random_wrench(std::mt19937_64& rng, std::size_t dof) {
 
 // The choices' generator rows (primitive integer directions) from contact_wrench_tree.
 std::vector<Matrix> choice_generators(const Scene& s) {
-  const ContactWrenches t = contact_wrench_tree(s);
+  const ChoiceTree t = contact_wrench_tree(s);
   std::vector<Matrix> out;
   std::vector<std::size_t> choice(t.levels.size(), 0);
   for (;;) {
@@ -91,7 +91,7 @@ void check_certificate(const Scene& s, const Q& w, const Resistance& r) {
   ASSERT_EQ(r.twist.size(), w.size());
   EXPECT_GT(dot_q(w, r.twist), 0);
   // d . dq <= 0 for every generator of the failing choice
-  const ContactWrenches t = contact_wrench_tree(s, FrictionPyramid::inscribed, r.contact_edges);
+  const ChoiceTree t = contact_wrench_tree(s, FrictionPyramid::inscribed, r.contact_edges);
   Matrix rows = t.common;
   ASSERT_EQ(r.failing_choice.size(), t.levels.size());
   for (std::size_t l = 0; l < t.levels.size(); ++l)

@@ -19,7 +19,7 @@ namespace {
 // Two fingers at the centres of opposite faces of the box [-1, 1]^3, mu = 1/2, from
 // geometry; soft fingers of torsion 1/10 when `soft`.
 Scene antipodal_box(bool soft) {
-  return parse_scene(std::string(R"({"polycone": 1, "space": "spatial", "friction": "1/2", )") +
+  return io::load_scene(std::string(R"({"polycone": 1, "space": "spatial", "friction": "1/2", )") +
                          (soft ? R"("soft": true, "torsion": "1/10", )" : "") +
                          R"("object": {"box": [[-1, -1, -1], [1, 1, 1]]},
                             "fingers": [{"name": "L", "point": [-1, 0, 0]},
@@ -64,7 +64,7 @@ TEST(SoftFingers, AntipodalPairOnABoxIsForceClosedOnlyWhenSoft) {
 // Frictionless soft fingers press and twist but cannot pull sideways: two are not closed,
 // while their torsion still resists the torque about their line.
 TEST(SoftFingers, FrictionlessSoftPairIsNotClosed) {
-  const Scene s = parse_scene(R"({"polycone": 1, "space": "spatial", "soft": true,
+  const Scene s = io::load_scene(R"({"polycone": 1, "space": "spatial", "soft": true,
       "torsion": 1, "contacts": [{"point": [-1, 0, 0], "normal": [-1, 0, 0]},
                                  {"point": [1, 0, 0], "normal": [1, 0, 0]}]})",
                               "pair.json");
@@ -87,7 +87,7 @@ TEST(SoftFingers, SoftWrenchIsTheLinearizedModel) {
 
 void expect_error(const std::string& json, const std::string& message) {
   try {
-    parse_scene(json, "bad.json");
+    io::load_scene(json, "bad.json");
     ADD_FAILURE() << "no error for " << json;
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
@@ -135,8 +135,8 @@ TEST(SoftFingers, BadInputNamesTheJsonPath) {
 TEST(SoftFingers, WrittenSceneKeepsSoftContactsAndTheCentroid) {
   const Scene soft = antipodal_box(true);
   std::ostringstream out;
-  write_scene_json(out, soft);
-  const Scene back = parse_scene(out.str(), "written.json");
+  io::write_scene_json(out, soft);
+  const Scene back = io::load_scene(out.str(), "written.json");
   ASSERT_EQ(back.contacts.size(), 2u);
   EXPECT_TRUE(back.contacts[0].soft);
   EXPECT_EQ(back.contacts[0].torsion_of(), Rational(1, 10));

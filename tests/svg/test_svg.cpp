@@ -33,15 +33,15 @@ Scene fig5() {
   return s;
 }
 
-std::string scene_svg(const Scene& s, const SvgOptions& o = {}) {
+std::string scene_svg(const Scene& s, const picture::SvgOptions& o = {}) {
   std::ostringstream out;
-  write_scene_svg(out, s, analyze(s), o);
+  picture::write_scene_svg(out, s, analyze(s), o);
   return out.str();
 }
 
 std::string cone_svg(const Cone& c) {
   std::ostringstream out;
-  write_cone_svg(out, c, "test");
+  picture::write_cone_svg(out, c, "test");
   return out.str();
 }
 
@@ -81,14 +81,14 @@ TEST(SceneSvg, SpatialSceneThrows) {
   s.space = Space::spatial;
   s.contacts = {contact(q({0, 0, 0}), {q({0, 0, -1})})};
   std::ostringstream out;
-  EXPECT_THROW(write_scene_svg(out, s, analyze(s)), InputError);
+  EXPECT_THROW(picture::write_scene_svg(out, s, analyze(s)), InputError);
 }
 
 TEST(SceneSvg, AnalysisOfAnotherSizeThrows) {
   Scene spatial;
   spatial.space = Space::spatial;
   std::ostringstream out;
-  EXPECT_THROW(write_scene_svg(out, fig5(), analyze(spatial)), InputError);
+  EXPECT_THROW(picture::write_scene_svg(out, fig5(), analyze(spatial)), InputError);
 }
 
 TEST(SceneSvg, DegenerateScenesGiveFinitePictures) {
@@ -128,7 +128,7 @@ TEST(SceneSvg, FormClosedSceneHasNoDisplacementArrows) {
 }
 
 TEST(SceneSvg, SmallFontsAreRaisedTo12) {
-  SvgOptions o;
+  picture::SvgOptions o;
   o.font_size = 8;
   const std::string svg = scene_svg(fig5(), o);
   EXPECT_EQ(count(svg, "font-size=\"8\""), 0u);
@@ -149,8 +149,8 @@ Cone span(std::size_t dim, Matrix rays, Matrix lines = {}) {
 
 TEST(ConeSvg, WrongDimensionThrows) {
   std::ostringstream out;
-  EXPECT_THROW(write_cone_svg(out, Cone::zero(4)), InputError);
-  EXPECT_THROW(write_cone_svg(out, Cone::whole_space(1)), InputError);
+  EXPECT_THROW(picture::write_cone_svg(out, Cone::zero(4)), InputError);
+  EXPECT_THROW(picture::write_cone_svg(out, Cone::whole_space(1)), InputError);
 }
 
 TEST(ConeSvg, EveryKindOfPlaneConeIsDrawn) {

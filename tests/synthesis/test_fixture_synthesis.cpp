@@ -250,7 +250,7 @@ TEST(FixtureSynthesis, TheReportsContactsAreAScene) {
     EXPECT_EQ(f.at("locator_edges").size(), 3U);
     const nlohmann::json scene = {
         {"polycone", 1}, {"space", "planar"}, {"contacts", f.at("contacts")}};
-    EXPECT_TRUE(is_form_closed(parse_scene(scene.dump(), "report.json"))) << f.dump();
+    EXPECT_TRUE(is_form_closed(io::load_scene(scene.dump(), "report.json"))) << f.dump();
   }
   EXPECT_GT(several, 0U);
 }

@@ -87,7 +87,7 @@ TEST(Threads, DifferentConversionsAtOnceGiveTheSerialAnswers) {
 TEST(Threads, OneSceneAnalysedByEveryThreadAtOnce) {
   for (const char* name : {"fig5.json", "cube_7_contacts.json", "antipodal_friction.json"}) {
     const Scene scene =
-        read_scene_file(std::string(POLYCONE_SOURCE_DIR) + "/examples/scenes/" + name);
+        io::load_scene_file(std::string(POLYCONE_SOURCE_DIR) + "/examples/scenes/" + name);
     const std::string serial = report_of(scene);
     ASSERT_FALSE(serial.empty());
     std::vector<std::string> got(kThreads);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "polycone/analysis/choice_tree.hpp"
 #include "polycone/analysis/displacements.hpp"
 #include "polycone/cone/cone.hpp"
 #include "polycone/cone/cone_union.hpp"
@@ -50,19 +51,10 @@ HybridControl hybrid_control(const DisplacementSet& a, const Cone& force_set,
                              const AnalysisOptions& options = {});
 
 /// The wrenches a scene's contacts can apply, as a tree over the "any" contacts (as the
-/// displacement set's pieces are): `common` holds the wrenches of the single-normal and
-/// "all" contacts, and levels[k][j] the wrenches of normal j of the k-th "any" contact with
-/// several normals. The wrenches of a normal are [f; x cross f] for the edges f of its
-/// friction cone (frictionless: the normal itself), as primitive integer vectors; a soft
-/// contact's are the two soft_wrench() of each edge, with torsion +gamma and -gamma.
-struct ContactWrenches {
-  std::size_t dof = 0;
-  Matrix common;
-  std::vector<std::vector<Matrix>> levels;
-  /// The choices (one normal per "any" contact) as a number: the product of the levels' sizes.
-  Integer choices_total = 1;
-};
-
+/// displacement set's pieces are, ChoiceTree): the rows of a normal are the wrenches
+/// [f; x cross f] for the edges f of its friction cone (frictionless: the normal itself), as
+/// primitive integer vectors; a soft contact's are the two soft_wrench() of each edge, with
+/// torsion +gamma and -gamma.
 /// Which polyhedral cone stands for a spatial Coulomb cone.
 enum class FrictionPyramid {
   inscribed,      ///< friction_edges(): every edge exactly inside the cone
@@ -70,10 +62,10 @@ enum class FrictionPyramid {
 };
 
 /// The tree of contact wrenches. `edges` gives each contact's pyramid edges (or faces), in
-/// contact order; empty: scene.edges_of(contact).
-ContactWrenches contact_wrench_tree(const Scene& scene,
-                                    FrictionPyramid pyramid = FrictionPyramid::inscribed,
-                                    const std::vector<std::size_t>& edges = {});
+/// contact order; empty: scene.edges_of(contact). @throws InputError on an invalid scene.
+ChoiceTree contact_wrench_tree(const Scene& scene,
+                               FrictionPyramid pyramid = FrictionPyramid::inscribed,
+                               const std::vector<std::size_t>& edges = {});
 
 /// The wrench of a soft contact (spatial) pressing with force f at x along normal n with
 /// the torsion tau = `torsion` * (f . n / |n|) about n / |n|: [f; x cross f + tau n / |n|],

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "polycone/numeric/integer.hpp"
@@ -11,6 +12,8 @@
 namespace polycone {
 
 enum class Space { planar, spatial };
+/// "planar" or "spatial", as scene files, reports and messages spell it.
+inline const char* to_string(Space space) { return space == Space::planar ? "planar" : "spatial"; }
 
 /// Degrees of freedom: 3 for a planar body (dx, dy, dtheta), 6 for a spatial one.
 std::size_t dof(Space space);
@@ -22,6 +25,30 @@ enum class Combine {
   all,  ///< intersection: a point in a concave edge or corner of the body
   any,  ///< union: a point on a convex edge or vertex of the body
 };
+
+/// How a contact derived from geometry touches (CONVENTIONS.md 5), in that section's order.
+enum class ContactKind {
+  face,            ///< "face": a point on a face (edge, planar) of the object
+  convex_vertex,   ///< "convex-vertex"
+  concave_vertex,  ///< "concave-vertex"
+  convex_edge,     ///< "convex-edge"
+  concave_edge,    ///< "concave-edge"
+  vertex_face,     ///< "vertex-face": an object vertex on a fixed face, or the reverse
+  patch_corner,    ///< "patch-corner": a corner of a face-face or edge-face patch
+  edge_edge,       ///< "edge-edge"
+  vertex_vertex,   ///< "vertex-vertex"
+};
+
+/// Every kind, in CONVENTIONS.md 5's order.
+inline constexpr ContactKind kContactKinds[] = {
+    ContactKind::face,         ContactKind::convex_vertex, ContactKind::concave_vertex,
+    ContactKind::convex_edge,  ContactKind::concave_edge,  ContactKind::vertex_face,
+    ContactKind::patch_corner, ContactKind::edge_edge,     ContactKind::vertex_vertex};
+
+/// The scene file's string of a kind ("convex-vertex").
+const char* to_string(ContactKind kind);
+/// The kind a scene file's string names; none for any other string.
+std::optional<ContactKind> parse_contact_kind(std::string_view text);
 
 struct Contact {
   std::string name;                            ///< optional, for reports
@@ -43,17 +70,14 @@ struct Contact {
   std::optional<Rational> torsion;
   /// gamma of a soft contact, else 0.
   Rational torsion_of() const { return soft && torsion ? *torsion : Rational(0); }
-  /// For a contact derived from geometry (CONVENTIONS.md 5): how it touches ("face",
-  /// "convex-vertex", "patch-corner", ...), and the finger's or environment shape's name.
-  /// Empty for a hand-written contact; neither changes the analysis.
-  std::string kind;
+  /// For a contact derived from geometry (CONVENTIONS.md 5): how it touches (none for a
+  /// hand-written contact), and the finger's or environment shape's name (empty for a
+  /// hand-written one). Neither changes the analysis.
+  std::optional<ContactKind> kind;
   std::string with;
-};
 
-/// The kinds a derived contact may have (CONVENTIONS.md 5), in that order.
-inline constexpr const char* kContactKinds[] = {"face",         "convex-vertex", "concave-vertex",
-                                                "convex-edge",  "concave-edge",  "vertex-face",
-                                                "patch-corner", "edge-edge",     "vertex-vertex"};
+  friend bool operator==(const Contact&, const Contact&) = default;
+};
 
 struct Scene {
   std::string name;
@@ -66,12 +90,9 @@ struct Scene {
   std::size_t edges_of(const Contact& c) const {
     return c.friction_edges ? *c.friction_edges : friction_edges;
   }
-  /// The body's outline for pictures (planar: polygon vertices in order); may be empty.
+  /// The body's outline (planar: polygon vertices in order), for pictures and the quality's
+  /// default torque scale; may be empty.
   std::vector<std::vector<Rational>> outline;
-  /// The fixed bodies' outlines for pictures (planar polygons, from a scene's geometry);
-  /// `environment_names` holds their names, one per outline. May be empty.
-  std::vector<std::vector<std::vector<Rational>>> environment_outlines;
-  std::vector<std::string> environment_names;
   /// The point moments are taken about by the grasp quality (analysis/quality.hpp): the scene
   /// key "centroid", else the object's centroid (area or volume, from its shape), else none
   /// (then the scene's origin).
@@ -83,7 +104,31 @@ struct Scene {
   /// The object's vertices, from its shape (in the scene's frame), for the default torque
   /// scale; empty without an object.
   std::vector<std::vector<Rational>> object_vertices;
+
+  friend bool operator==(const Scene&, const Scene&) = default;
 };
+
+/// A scene file's top-level "friction", "soft" and "torsion" (CONVENTIONS.md 3): the values
+/// of the contacts that do not give their own.
+struct ContactDefaults {
+  std::optional<Rational> friction;
+  bool soft = false;
+  std::optional<Rational> torsion;
+};
+
+/// Which of "friction", "soft" and "torsion" a contact gives itself (a contact derived from
+/// geometry gives none).
+struct OwnContactKeys {
+  bool friction = false;
+  bool soft = false;
+  bool torsion = false;
+};
+
+/// The one place the defaults reach the contacts (the reader's hand-written contacts and
+/// the contacts derived from geometry alike): each key `own` does not name takes the
+/// default: friction = d.friction, soft = d.soft, and torsion = d.torsion when the contact
+/// is soft (else none).
+void apply_defaults(Contact& contact, const ContactDefaults& defaults, OwnContactKeys own = {});
 
 /// Checks sizes and values: points and normals of point_dim numbers, nonzero normals,
 /// at least one normal per contact, mu >= 0, friction_edges >= 3 for spatial friction, soft
@@ -102,14 +147,6 @@ Vector contact_vector(Space space, const std::vector<Rational>& point,
 /// the wrench's magnitude). contact_vector() is the same map applied to a normal.
 Vector wrench_direction(Space space, const std::vector<Rational>& point,
                         const std::vector<Rational>& force);
-
-/// Deprecated: the old name of wrench_direction(), which it returns (a primitive integer
-/// multiple of [f; x cross f], not the wrench itself).
-[[deprecated("use wrench_direction()")]] inline Vector wrench(Space space,
-                                                              const std::vector<Rational>& point,
-                                                              const std::vector<Rational>& force) {
-  return wrench_direction(space, point, force);
-}
 
 /// The edges of the contact's friction cone around normal n: planar, exactly n +- mu n_perp;
 /// spatial, `edges` rational vectors inside the Coulomb cone {f | |f_t| <= mu f_n} (inscribed:

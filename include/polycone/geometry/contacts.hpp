@@ -45,8 +45,8 @@ std::vector<Contact> contacts_between(const Shape& moving, const Shape& fixed,
                                       const std::string& fixed_label, const std::string& with);
 
 /// The scene with the derived contacts added after its own (hand-written contacts are kept
-/// as they are), and, for planar geometry, the object's polygon as the outline (unless the
-/// scene has one) and the environment's polygons for pictures.
+/// as they are), the object's vertices and centroid (unless the scene has one), and, for
+/// planar geometry, the object's polygon as the outline (unless the scene has one).
 Scene with_derived_contacts(Scene scene, const Geometry& geometry);
 
 }  // namespace polycone::geometry

@@ -63,9 +63,4 @@ struct Geometry {
   Rational tolerance = 0;
 };
 
-/// True when the geometry gives anything to derive contacts from.
-inline bool has_geometry(const Geometry& g) {
-  return g.object.has_value() || !g.fingers.empty() || !g.environment.empty();
-}
-
 }  // namespace polycone::geometry

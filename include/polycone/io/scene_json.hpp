@@ -17,12 +17,34 @@
 // of parse_rational (kMaxDecimalExponent, kMaxNumberDigits). Unknown keys are errors (a
 // typo must not be silently ignored), and every error names the JSON path. The JSON itself
 // is read strictly (RFC 8259), nested at most 1000 deep.
+//
+// The reader only reads: it returns what the file says (a SceneFile). The contacts of the
+// geometry keys (CONVENTIONS.md 5) are derived by the caller, scene_with_contacts().
 #include <iosfwd>
 #include <string>
 
 #include "polycone/contact/scene.hpp"
+#include "polycone/geometry/shape.hpp"
 
-namespace polycone {
+namespace polycone::io {
+
+/// What a scene file says, read and checked, nothing derived.
+struct SceneFile {
+  /// The file's name in messages (the reader's `source`).
+  std::string source;
+  /// The name, space and friction_edges, the hand-written "contacts" (each with the scene's
+  /// defaults applied where it gives no value of its own, apply_defaults()), and the
+  /// "centroid", "torque_scale" and "outline" keys. No contact from the geometry keys.
+  Scene scene;
+  /// The top-level "friction", "soft" and "torsion": the values of the contacts that give
+  /// none, the derived ones too.
+  ContactDefaults defaults;
+  /// Whether the file has any geometry key ("object", "fingers", "environment",
+  /// "tolerance"), and what they say: shapes in the scene's frame (poses applied, meshes
+  /// read and snapped to the tolerance's grid). Without geometry keys, an empty geometry.
+  bool has_geometry = false;
+  geometry::Geometry geometry;
+};
 
 /// @throws InputError "source: invalid JSON: line L, column C: what" for malformed JSON,
 ///   "source: line L, column C: duplicate key ..." and "source: line L, column C: arrays and
@@ -30,18 +52,35 @@ namespace polycone {
 ///   "source: contacts[3].normal: expected 2 numbers for a planar scene, got 3" for a
 ///   well-formed file that is not a valid scene; ParseError "source: empty file ...",
 ///   "source: binary file ...".
-Scene read_scene(std::istream& in, const std::string& source);
+SceneFile read_scene(std::istream& in, const std::string& source);
 /// read_scene on a file. @throws ParseError "path: cannot open: <reason>" and
 ///   "path: cannot read: is a directory" too.
-Scene read_scene_file(const std::string& path);
-Scene parse_scene(const std::string& text, const std::string& source);
+SceneFile read_scene_file(const std::string& path);
+SceneFile parse_scene(const std::string& text, const std::string& source);
 
-}  // namespace polycone
+/// The scene the analyses take: the file's own contacts, then those derived from its
+/// geometry (geometry::with_derived_contacts(): one per finger, then each environment
+/// shape's), which take the file's defaults (apply_defaults(), the one place they are
+/// applied), and, from the object, its vertices and centroid (unless the file gives one)
+/// and, planar, its outline (unless the file gives one). A file without geometry keys gives
+/// its scene as read.
+/// @throws InputError "source: fingers[1] ('F2') ... does not touch the object ..." and the
+///   other errors of geometry::derive_contacts(), named after the file; "source: soft: soft
+///   contacts need \"torsion\" ..." for derived contacts made soft without a torsion.
+Scene scene_with_contacts(const SceneFile& file);
 
-namespace polycone {
+/// scene_with_contacts(parse_scene(text, source)) and scene_with_contacts(read_scene_file(
+/// path)): a file read into the scene an analysis takes (what the CLI's commands do).
+Scene load_scene(const std::string& text, const std::string& source);
+Scene load_scene_file(const std::string& path);
+
+}  // namespace polycone::io
+
+namespace polycone::io {
 
 /// Writes a scene as a plain scene file (CONVENTIONS.md 3): "polycone", "name", "space",
-/// the contacts (with "kind" and "with" when they have them, and each contact's friction),
+/// the contacts ("normal" for one normal combined "all", else "normals" and "combine"; "kind"
+/// and "with" when they have them, and each contact's friction),
 /// "friction_edges" when it is not the default, soft contacts' "soft" and "torsion", the
 /// "centroid" and "torque_scale" when the scene has them (a derived object's centroid too),
 /// and the outline. No geometry keys: read back, the file gives the same contacts, hence the
@@ -50,4 +89,4 @@ namespace polycone {
 /// integers, or exact strings "p/q".
 void write_scene_json(std::ostream& out, const Scene& scene);
 
-}  // namespace polycone
+}  // namespace polycone::io

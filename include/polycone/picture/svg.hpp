@@ -11,7 +11,7 @@
 //     maps a scene point (x, y) to user coordinates (s x + tx, -s y + ty) (y up becomes y
 //     down). Shapes are written in user coordinates, so strokes, arrowheads and text keep
 //     their size; data-x / data-y carry exact scene coordinates where they matter.
-//   <g class="environment" clip-path>  a scene with geometry: one <path class=
+//   <g class="environment" clip-path>  a scene file with geometry: one <path class=
 //     "environment-shape" data-name> per fixed body, hatched, clipped to the scene's frame.
 //   <g class="part" data-source="outline|hull|none">  the body (its outline, else the
 //     convex hull of the contact points); <g class="centroid" data-x data-y>, its area
@@ -45,9 +45,10 @@
 #include "polycone/assembly/plan.hpp"
 #include "polycone/cone/cone.hpp"
 #include "polycone/contact/scene.hpp"
+#include "polycone/io/scene_json.hpp"
 #include "polycone/synthesis/fixture.hpp"
 
-namespace polycone {
+namespace polycone::picture {
 
 struct SvgOptions {
   /// Size of the picture in pixels (the viewBox is the same). The default fits a laptop
@@ -69,6 +70,10 @@ struct SvgOptions {
 /// @throws InputError for a spatial scene, or an analysis of another scene's size.
 void write_scene_svg(std::ostream& out, const Scene& scene, const Analysis& analysis,
                      const SvgOptions& options = {});
+/// The same picture of `scene` (scene_with_contacts(file)) with the fixed bodies of the
+/// scene file's geometry (its "environment" shapes, planar) drawn behind it.
+void write_scene_svg(std::ostream& out, const io::SceneFile& file, const Scene& scene,
+                     const Analysis& analysis, const SvgOptions& options = {});
 
 /// Draws a cone of R^2 or R^3 and its polar, as the paper's Fig. 4 does.
 /// - R^2: the wedge A (shaded) and its polar A* (hatched) around the origin, with the span
@@ -106,4 +111,4 @@ void write_fixtures_svg(std::ostream& out, const geometry::Polygon& part,
                         const synthesis::FixtureSynthesis& f, const std::string& title,
                         std::size_t frames = 6);
 
-}  // namespace polycone
+}  // namespace polycone::picture
