@@ -7,7 +7,6 @@
 #include <type_traits>
 
 #include "exact_rows.hpp"
-#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
 #include "preprocess.hpp"
 #include "reverse_search.hpp"
@@ -26,82 +25,22 @@ using detail::RowsRef;
 using detail::widened_rows;
 using detail::Wider;
 
-template <class T>
-constexpr ArithmeticUsed arithmetic_name() {
-  if constexpr (std::is_same_v<T, std::int64_t>)
-    return ArithmeticUsed::int64;
-  else if constexpr (std::is_same_v<T, detail::Int128>)
-    return ArithmeticUsed::int128;
-  else
-    return ArithmeticUsed::gmp;
-}
-
-// Processes rows[from..] in T. On an Overflow the state (that before the failed row) is
-// carried over to the next wider arithmetic, which goes on from that row: no work is
-// repeated.
-template <class T>
-SpanForm run(detail::DoubleDescription<T>& dd, const Rows<T>& rows, std::size_t dim,
-             std::size_t from, ConversionStats& st, const ProgressStage& progress) {
-  std::size_t i = from;
-  try {
-    for (; i < rows.count; ++i) {
-      dd.add_row(rows.data.data() + i * rows.dd_dim, i < rows.equalities);
-      progress.set_done(i + 1);
-    }
-  } catch (detail::RaysLimit& e) {
-    e.at_last_row = i + 1 == rows.count;
-    throw;
-  } catch (const Overflow&) {
-    if constexpr (std::is_same_v<T, mpz_class>) {
-      throw;  // not thrown by GMP arithmetic
-    } else {
-      using W = typename Wider<T>::type;
-      detail::DoubleDescription<W> wide(std::move(dd), Arith<W>{});
-      return run<W>(wide, widened_rows<W>(rows), dim, i, st, progress);
-    }
-  }
-  st.arithmetic = arithmetic_name<T>();
-  st.double_description_dim = rows.dd_dim;
-  detail::DDResult<T> result = std::move(dd).result();
-  st.max_intermediate_rays = result.peak_rays;
-  return canonical<T>(dim, result, rows);
-}
-
-template <class T>
-SpanForm run_from_start(const Rows<T>& rows, const RowsRef& f, const ConversionOptions& options,
-                        ConversionStats& st) {
-  // progress (budget.hpp): the rows added; a conversion inside a longer stage reports nothing
-  const ProgressStage progress("conversion", rows.count);
-  if constexpr (std::is_same_v<T, std::int64_t>) {
-    // Most conversions finish in 64 bits; one object per thread serves them all, so that a
-    // small conversion allocates (almost) nothing but its answer.
-    thread_local detail::DoubleDescription<T> dd;
-    dd.reset(rows.dd_dim, rows.count, Arith<T>{}, options.max_rays, options.threads);
-    struct Trim {
-      detail::DoubleDescription<T>& dd;
-      ~Trim() { dd.trim(std::size_t(1) << 20); }
-    } trim{dd};
-    return run<T>(dd, rows, f.dim, 0, st, progress);
-  } else {
-    detail::DoubleDescription<T> dd(rows.dd_dim, rows.count, Arith<T>{}, options.max_rays,
-                                    options.threads);
-    return run<T>(dd, rows, f.dim, 0, st, progress);
-  }
-}
-
 SpanForm convert_exact(const RowsRef& face, const ConversionOptions& options, ConversionStats& st) {
   // Start in the narrowest arithmetic the input fits in.
   if (!options.gmp_only) {
     try {
-      return run_from_start(prepare<std::int64_t>(face, options.order), face, options, st);
+      return detail::run_double_description(prepare<std::int64_t>(face, options.order), face.dim,
+                                            options, st);
     } catch (const Overflow&) {  // an input number does not fit (the run itself widens)
     }
     try {
-      return run_from_start(prepare<detail::Int128>(face, options.order), face, options, st);
+      return detail::run_double_description(prepare<detail::Int128>(face, options.order), face.dim,
+                                            options, st);
     } catch (const Overflow&) {
     }
   }
-  return run_from_start(prepare<mpz_class>(face, options.order), face, options, st);
+  return detail::run_double_description(prepare<mpz_class>(face, options.order), face.dim, options,
+                                        st);
 }
 
 // What the answer's rays are, for the size checks' messages, and whether they run: only
@@ -126,7 +65,7 @@ SpanForm reverse_search_in(const RowsRef& face, const ConversionOptions& options
     st.reverse_search = true;
     st.bases = rs.bases;
     st.probes = rs.probes;
-    st.arithmetic = arithmetic_name<T>();
+    st.arithmetic = detail::arithmetic_name<T>();
     st.double_description_dim = rows.dd_dim;
     st.max_intermediate_rays = r.ray_count();
     return canonical<T>(face.dim, r, rows);

@@ -1,6 +1,13 @@
-// Explicit instantiations of the double description method, one per arithmetic, so the
-// template is compiled once.
+// The double description method compiled once: its explicit instantiations, one per
+// arithmetic (double_description.hpp declares them extern), and the exact conversion's run
+// through the arithmetic tiers (run_double_description, exact_rows.hpp), the only code that
+// calls the method's members.
 #include "double_description.hpp"
+
+#include <type_traits>
+
+#include "exact_rows.hpp"
+#include "polycone/core/budget.hpp"
 
 namespace polycone::detail {
 
@@ -39,6 +46,73 @@ POLYCONE_POPCNT_TARGET long count_bits_popcnt(const std::uint64_t* a, std::size_
 long popcount_words(const std::uint64_t* a, std::size_t words) {
   return cpu_has_popcnt() ? count_bits_popcnt(a, words) : count_bits(a, words);
 }
+
+namespace {
+
+// Processes rows[from..] in T. On an Overflow the state (that before the failed row) is
+// carried over to the next wider arithmetic, which goes on from that row: no work is
+// repeated.
+template <class T>
+SpanForm run(DoubleDescription<T>& dd, const Rows<T>& rows, std::size_t dim, std::size_t from,
+             ConversionStats& st, const ProgressStage& progress) {
+  std::size_t i = from;
+  try {
+    for (; i < rows.count; ++i) {
+      dd.add_row(rows.data.data() + i * rows.dd_dim, i < rows.equalities);
+      progress.set_done(i + 1);
+    }
+  } catch (RaysLimit& e) {
+    e.at_last_row = i + 1 == rows.count;
+    throw;
+  } catch (const Overflow&) {
+    if constexpr (std::is_same_v<T, mpz_class>) {
+      throw;  // not thrown by GMP arithmetic
+    } else {
+      using W = typename Wider<T>::type;
+      DoubleDescription<W> wide(std::move(dd), Arith<W>{});
+      return run<W>(wide, widened_rows<W>(rows), dim, i, st, progress);
+    }
+  }
+  st.arithmetic = arithmetic_name<T>();
+  st.double_description_dim = rows.dd_dim;
+  DDResult<T> result = std::move(dd).result();
+  st.max_intermediate_rays = result.peak_rays;
+  return canonical<T>(dim, result, rows);
+}
+
+}  // namespace
+
+template <class T>
+SpanForm run_double_description(const Rows<T>& rows, std::size_t dim,
+                                const ConversionOptions& options, ConversionStats& st) {
+  // progress (budget.hpp): the rows added; a conversion inside a longer stage reports nothing
+  const ProgressStage progress("conversion", rows.count);
+  if constexpr (std::is_same_v<T, std::int64_t>) {
+    // Most conversions finish in 64 bits; one object per thread serves them all, so that a
+    // small conversion allocates (almost) nothing but its answer.
+    thread_local DoubleDescription<T> dd;
+    dd.reset(rows.dd_dim, rows.count, Arith<T>{}, options.max_rays, options.threads);
+    struct Trim {
+      DoubleDescription<T>& dd;
+      ~Trim() { dd.trim(std::size_t(1) << 20); }
+    } trim{dd};
+    return run<T>(dd, rows, dim, 0, st, progress);
+  } else {
+    DoubleDescription<T> dd(rows.dd_dim, rows.count, Arith<T>{}, options.max_rays, options.threads);
+    return run<T>(dd, rows, dim, 0, st, progress);
+  }
+}
+
+template SpanForm run_double_description<std::int64_t>(const Rows<std::int64_t>&, std::size_t,
+                                                       const ConversionOptions&, ConversionStats&);
+template SpanForm run_double_description<Int128>(const Rows<Int128>&, std::size_t,
+                                                 const ConversionOptions&, ConversionStats&);
+template SpanForm run_double_description<mpz_class>(const Rows<mpz_class>&, std::size_t,
+                                                    const ConversionOptions&, ConversionStats&);
+template DDResult<double> double_description<double>(std::size_t, const std::vector<double>&,
+                                                     const std::vector<double>&,
+                                                     const std::vector<std::size_t>&,
+                                                     const Arith<double>&, std::size_t);
 
 template class DoubleDescription<std::int64_t>;
 template class DoubleDescription<Int128>;

@@ -196,4 +196,31 @@ SpanForm canonical(std::size_t dim, DDResult<T>& r, const Rows<T>& rows) {
   }
 }
 
+// The tier's name for ConversionStats.
+template <class T>
+constexpr ArithmeticUsed arithmetic_name() {
+  if constexpr (std::is_same_v<T, std::int64_t>)
+    return ArithmeticUsed::int64;
+  else if constexpr (std::is_same_v<T, Int128>)
+    return ArithmeticUsed::int128;
+  else
+    return ArithmeticUsed::gmp;
+}
+
+/// The double description method on `rows` in T from the first row (conversion.cpp's exact
+/// path): an Overflow carries the state over to the next wider arithmetic, which goes on
+/// from the failed row; the answer in canonical form, `dim` its dimension. Compiled once,
+/// in double_description.cpp, with the method itself.
+template <class T>
+SpanForm run_double_description(const Rows<T>& rows, std::size_t dim,
+                                const ConversionOptions& options, ConversionStats& st);
+extern template SpanForm run_double_description<std::int64_t>(const Rows<std::int64_t>&,
+                                                              std::size_t, const ConversionOptions&,
+                                                              ConversionStats&);
+extern template SpanForm run_double_description<Int128>(const Rows<Int128>&, std::size_t,
+                                                        const ConversionOptions&, ConversionStats&);
+extern template SpanForm run_double_description<mpz_class>(const Rows<mpz_class>&, std::size_t,
+                                                           const ConversionOptions&,
+                                                           ConversionStats&);
+
 }  // namespace polycone::detail

@@ -27,3 +27,12 @@ polycone_add_test(test_conversion_methods test_conversion_methods.cpp LIBS polyc
 polycone_add_test(test_conversion_size_checks test_conversion_size_checks.cpp
                   LIBS polycone_test_support)
 target_include_directories(test_conversion_size_checks PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# The double description is compiled once: nm over every object of the library.
+set(library_objects)
+get_property(polycone_modules GLOBAL PROPERTY POLYCONE_MODULES)
+foreach(module IN LISTS polycone_modules)
+  list(APPEND library_objects $<TARGET_OBJECTS:polycone_${module}>)
+endforeach()
+add_test(NAME dd_compiled_once
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=${library_objects}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_compiled_once.cmake)
