@@ -22,17 +22,11 @@ using Q = std::vector<Rational>;
 // Bits of the rounding of an irrational |n|: relative error below 2^-40 (about 1e-12).
 constexpr unsigned long kLengthBits = 40;
 
-Rational dot_q(const Q& a, const Q& b) {
-  Rational s = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
-  return s;
-}
-
 // |n| exactly when |n|^2 is the square of a rational (exact = true), else rounded down to a
 // multiple of 2^-40 / den(|n|^2) (exact = false): a relative error below 2^-40, and far
 // smaller for normals with long decimals.
 Rational rational_length(const Q& n, bool& exact) {
-  const Rational q = dot_q(n, n);
+  const Rational q = dot(n, n);
   const Integer& num = q.get_num();
   const Integer& den = q.get_den();
   if (Rational root; rational_sqrt(q, root)) {
@@ -76,12 +70,12 @@ std::vector<Q> normal_wrenches(const Scene& scene, const Contact& c, const Q& n,
   const Rational s = rational_length(n, exact_length);
   exact = exact && exact_length;
   // |n| / s - 1 = (|n| - s) / s <= (|n|^2 - s^2) / (2 s^2), exactly (s <= |n|)
-  const double drift = exact_length ? 0 : Rational((dot_q(n, n) - s * s) / (2 * s * s)).get_d();
+  const double drift = exact_length ? 0 : Rational((dot(n, n) - s * s) / (2 * s * s)).get_d();
   Q xc(c.point);
   for (std::size_t i = 0; i < xc.size(); ++i) xc[i] -= frame.centroid[i];
   std::vector<Q> out;
   for (Q f : friction_edges(scene.space, n, mu, edges)) {
-    const Rational scale = s / dot_q(f, n);
+    const Rational scale = s / dot(f, n);
     for (auto& x : f) x *= scale;
     if (scene.space == Space::planar) {
       out.push_back({f[0], f[1], xc[0] * f[1] - xc[1] * f[0]});

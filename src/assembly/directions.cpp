@@ -42,8 +42,6 @@ namespace {
 // 0 for directions at angles [0, pi), 1 for [pi, 2 pi).
 int half(const Vector& v) { return v[1] < 0 || (v[1] == 0 && v[0] < 0) ? 1 : 0; }
 
-Integer cross2(const Vector& a, const Vector& b) { return a[0] * b[1] - a[1] * b[0]; }
-
 bool angle_less(const Vector& a, const Vector& b) {
   const int ha = half(a), hb = half(b);
   if (ha != hb) return ha < hb;

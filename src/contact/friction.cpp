@@ -10,15 +10,8 @@ namespace polycone {
 namespace {
 
 template <class V>
-Rational dot_q(const V& a, const std::vector<Rational>& b) {
-  Rational s = 0;
-  for (std::size_t i = 0; i < b.size(); ++i) s += Rational(a[i]) * b[i];
-  return s;
-}
-
-template <class V>
 bool in_cone(const V& f, const std::vector<Rational>& n, const Rational& mu) {
-  const Rational fn = dot_q(f, n);
+  const Rational fn = dot(n, f);
   if (fn < 0) return false;
   Rational ff = 0, nn = 0;
   for (std::size_t i = 0; i < n.size(); ++i) {
@@ -48,7 +41,7 @@ bool in_coulomb_cone(const Vector& f, const std::vector<Rational>& n, const Rati
 
 bool halfspace_holds_coulomb_cone(const std::vector<Rational>& g, const std::vector<Rational>& n,
                                   const Rational& mu) {
-  const Rational gn = dot_q(g, n);
+  const Rational gn = dot(n, g);
   if (gn > 0) return false;
   Rational gg = 0, nn = 0;
   for (std::size_t i = 0; i < n.size(); ++i) {

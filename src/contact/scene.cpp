@@ -26,16 +26,6 @@ bool is_zero(const std::vector<Rational>& v) {
   return true;
 }
 
-std::vector<Rational> cross(const std::vector<Rational>& a, const std::vector<Rational>& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
-Rational dot(const std::vector<Rational>& a, const std::vector<Rational>& b) {
-  Rational s = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
-  return s;
-}
-
 constexpr const char* kKindNames[] = {"face",         "convex-vertex", "concave-vertex",
                                       "convex-edge",  "concave-edge",  "vertex-face",
                                       "patch-corner", "edge-edge",     "vertex-vertex"};
@@ -116,7 +106,7 @@ Vector wrench_direction(Space space, const std::vector<Rational>& x,
                         const std::vector<Rational>& f) {
   std::vector<Rational> d(f);
   if (space == Space::planar) {
-    d.push_back(x[0] * f[1] - x[1] * f[0]);
+    d.push_back(cross2(x, f));
   } else {
     const auto m = cross(x, f);
     d.insert(d.end(), m.begin(), m.end());

@@ -25,15 +25,8 @@ std::vector<std::size_t> hull_corners(const std::vector<Point>& pts, const Point
   if (n.size() == 2) {
     for (const Point& p : pts) q.push_back({n[1] * p[0] - n[0] * p[1], Rational(0)});
   } else {
-    std::size_t k = 0;
-    for (std::size_t i = 1; i < 3; ++i)
-      if (abs(n[i]) > abs(n[k])) k = i;
-    for (const Point& p : pts) {
-      Point r;
-      for (std::size_t i = 0; i < 3; ++i)
-        if (i != k) r.push_back(p[i]);
-      q.push_back(r);
-    }
+    const std::size_t k = drop_axis(to_point3(n));
+    for (const Point& p : pts) q.push_back(to_point(project(to_point3(p), k)));
   }
   return convex_hull_corners(q);  // q[i] are distinct: the points are, on one plane
 }

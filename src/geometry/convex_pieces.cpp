@@ -11,35 +11,31 @@
 #include "polycone/geometry/locate.hpp"
 #include "polycone/geometry/polygon.hpp"
 #include "polycone/geometry/polyhedron.hpp"
+#include "solid.hpp"
+#include "vec.hpp"
 
 namespace polycone::geometry {
 
-using geometry::Point;
+using namespace detail;
 
 namespace {
 
-bool convex_polygon(const geometry::Polygon& p) {
-  const auto& v = p.vertices;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const Point& a = v[i];
-    const Point& b = v[(i + 1) % v.size()];
-    const Point& c = v[(i + 2) % v.size()];
-    if ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) < 0) return false;
-  }
+bool convex_polygon(const Polygon& p) {
+  const std::vector<Point2> v = typed<2>(p.vertices);
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (orientation(v[i], v[(i + 1) % v.size()], v[(i + 2) % v.size()]) < 0) return false;
   return true;
 }
 
-Rational dot3(const Point& a, const Point& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
 // A face plane n . x = c, n primitive (an outward normal of the polyhedron's face).
 struct Plane {
-  Point n;
+  Point3 n;
   Rational c;
   bool operator==(const Plane& o) const { return n == o.n && c == o.c; }
 };
 
 // One triangle of each face.
-std::vector<std::size_t> first_triangles(const geometry::Polyhedron& p) {
+std::vector<std::size_t> first_triangles(const Polyhedron& p) {
   std::vector<std::size_t> first(p.face_normals.size(), p.triangles.size());
   for (std::size_t t = p.triangles.size(); t-- > 0;) first[p.face_of[t]] = t;
   return first;
@@ -47,17 +43,17 @@ std::vector<std::size_t> first_triangles(const geometry::Polyhedron& p) {
 
 // The distinct planes of the faces, with either orientation counted once, in the order of
 // the faces; it stops once there are more than `most`.
-std::vector<Plane> face_planes(const geometry::Polyhedron& p, std::size_t most) {
-  const std::vector<std::size_t> first = first_triangles(p);
+std::vector<Plane> face_planes(const Solid& s, std::size_t most) {
+  const std::vector<std::size_t> first = first_triangles(s.mesh);
   std::vector<Plane> out;
-  std::set<std::pair<Point, Rational>> seen;
+  std::set<std::pair<Point3, Rational>> seen;
   for (std::size_t f = 0; f < first.size() && out.size() <= most; ++f) {
     if ((f & 0xff) == 0) check_time_limit("cutting a polyhedron into convex pieces");
-    Plane pl{p.face_normals[f], dot3(p.face_normals[f], p.vertices[p.triangles[first[f]][0]])};
+    Plane pl{s.normals[f], dot(s.normals[f], s.corner(first[f], 0))};
     const auto nonzero =
         std::find_if(pl.n.begin(), pl.n.end(), [](const Rational& x) { return x != 0; });
     if (*nonzero < 0) {
-      for (Rational& x : pl.n) x = -x;
+      pl.n = -pl.n;
       pl.c = -pl.c;
     }
     if (seen.insert({pl.n, pl.c}).second) out.push_back(pl);
@@ -68,7 +64,8 @@ std::vector<Plane> face_planes(const geometry::Polyhedron& p, std::size_t most) 
 // Whether the closed surface bounds a convex body: every vertex on or below every face's
 // plane. A concave edge (found in one pass over the edges) answers no at once; otherwise
 // the test is faces x vertices, with the faces merged (a finely triangulated box has 6).
-bool convex_polyhedron(const geometry::Polyhedron& p, const std::vector<std::size_t>& used) {
+bool convex_polyhedron(const Solid& s, const std::vector<std::size_t>& used) {
+  const Polyhedron& p = s.mesh;
   std::map<std::pair<std::size_t, std::size_t>, std::size_t> run_by;  // (a, b) -> triangle
   for (std::size_t t = 0; t < p.triangles.size(); ++t)
     for (std::size_t e = 0; e < 3; ++e)
@@ -79,22 +76,17 @@ bool convex_polyhedron(const geometry::Polyhedron& p, const std::vector<std::siz
     const std::size_t u = run_by.at({ab.second, ab.first});
     if (p.face_of[t] == p.face_of[u]) continue;
     // (n_t x n_u) . (b - a) > 0 where t runs a -> b: a convex edge (as in locate.cpp)
-    const Point& nt = p.face_normals[p.face_of[t]];
-    const Point& nu = p.face_normals[p.face_of[u]];
-    const Point& a = p.vertices[ab.first];
-    const Point& b = p.vertices[ab.second];
-    const Point n{nt[1] * nu[2] - nt[2] * nu[1], nt[2] * nu[0] - nt[0] * nu[2],
-                  nt[0] * nu[1] - nt[1] * nu[0]};
-    const Point d{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-    if (dot3(n, d) < 0) return false;
+    if (sign_of_dot(cross(s.normal(t), s.normal(u)), s.vertices[ab.second] - s.vertices[ab.first]) <
+        0)
+      return false;
   }
   const std::vector<std::size_t> first = first_triangles(p);
   for (std::size_t f = 0; f < first.size(); ++f) {
     check_time_limit("cutting a polyhedron into convex pieces");
-    const Point& n = p.face_normals[f];
-    const Rational c = dot3(n, p.vertices[p.triangles[first[f]][0]]);
+    const Point3& n = s.normals[f];
+    const Rational c = dot(n, s.corner(first[f], 0));
     for (std::size_t i : used)
-      if (dot3(n, p.vertices[i]) > c) return false;
+      if (side_of_plane(n, c, s.vertices[i]) > 0) return false;
   }
   return true;
 }
@@ -103,8 +95,7 @@ bool convex_polyhedron(const geometry::Polyhedron& p, const std::vector<std::siz
 // vertex on one face plane is inside that planar face, and one on two lies inside a segment
 // of their common line, so neither is a corner (a finely triangulated box has thousands of
 // such vertices and 8 corners). The sweep cones of the hull need only these.
-std::vector<Point> corner_candidates(const geometry::Polyhedron& p,
-                                     const std::vector<std::size_t>& used) {
+std::vector<Point> corner_candidates(const Polyhedron& p, const std::vector<std::size_t>& used) {
   std::vector<std::vector<std::size_t>> faces_at(p.vertices.size());
   for (std::size_t t = 0; t < p.triangles.size(); ++t)
     for (std::size_t v : p.triangles[t]) faces_at[v].push_back(p.face_of[t]);
@@ -119,13 +110,13 @@ std::vector<Point> corner_candidates(const geometry::Polyhedron& p,
 
 // A convex cell {x | a . x <= b for each row}, with its vertices.
 struct Cell {
-  std::vector<std::pair<Point, Rational>> rows;
-  std::vector<Point> vertices;
+  std::vector<std::pair<Point3, Rational>> rows;
+  std::vector<Point3> vertices;
 };
 
 // The vertices of a bounded cell: the rays of the cone {(x, s) | a . x - b s <= 0, s >= 0}
 // with s > 0, divided by s.
-std::vector<Point> vertices_of(const std::vector<std::pair<Point, Rational>>& rows) {
+std::vector<Point3> vertices_of(const std::vector<std::pair<Point3, Rational>>& rows) {
   FaceForm f{4, {}, {}};
   for (const auto& [a, b] : rows) {
     std::vector<Rational> r{a[0], a[1], a[2], -b};
@@ -133,7 +124,7 @@ std::vector<Point> vertices_of(const std::vector<std::pair<Point, Rational>>& ro
   }
   f.inequalities.push_back({0, 0, 0, -1});  // s >= 0
   const Cone k = Cone::from_face(std::move(f));
-  std::vector<Point> out;
+  std::vector<Point3> out;
   for (const Vector& r : k.span().rays) {
     if (r[3] <= 0) continue;
     out.push_back({Rational(r[0], r[3]), Rational(r[1], r[3]), Rational(r[2], r[3])});
@@ -142,18 +133,17 @@ std::vector<Point> vertices_of(const std::vector<std::pair<Point, Rational>>& ro
   return out;
 }
 
-std::vector<std::vector<Point>> decompose(const geometry::Polyhedron& p,
-                                          const std::vector<Plane>& planes) {
-  const std::vector<std::size_t> used = geometry::used_vertices(p);
-  Point lo = p.vertices[used[0]], hi = lo;
+std::vector<std::vector<Point>> decompose(const Solid& s, const std::vector<Plane>& planes) {
+  const std::vector<std::size_t> used = used_vertices(s.mesh);
+  Point3 lo = s.vertices[used[0]], hi = lo;
   for (std::size_t i : used)
     for (std::size_t k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], p.vertices[i][k]);
-      hi[k] = std::max(hi[k], p.vertices[i][k]);
+      lo[k] = std::min(lo[k], s.vertices[i][k]);
+      hi[k] = std::max(hi[k], s.vertices[i][k]);
     }
   Cell box;
   for (std::size_t k = 0; k < 3; ++k) {
-    Point e{Rational(0), Rational(0), Rational(0)};
+    Point3 e;
     e[k] = 1;
     box.rows.push_back({e, hi[k]});
     e[k] = -1;
@@ -166,10 +156,10 @@ std::vector<std::vector<Point>> decompose(const geometry::Polyhedron& p,
     for (Cell& c : cells) {
       check_time_limit("cutting a polyhedron into convex pieces");
       bool below = false, above = false;
-      for (const Point& v : c.vertices) {
-        const Rational s = dot3(pl.n, v) - pl.c;
-        below = below || s < 0;
-        above = above || s > 0;
+      for (const Point3& v : c.vertices) {
+        const int side = side_of_plane(pl.n, pl.c, v);
+        below = below || side < 0;
+        above = above || side > 0;
       }
       if (!(below && above)) {
         next.push_back(std::move(c));
@@ -177,9 +167,7 @@ std::vector<std::vector<Point>> decompose(const geometry::Polyhedron& p,
       }
       Cell a = c, b = c;
       a.rows.push_back({pl.n, pl.c});
-      Point m = pl.n;
-      for (Rational& x : m) x = -x;
-      b.rows.push_back({m, -pl.c});
+      b.rows.push_back({-pl.n, -pl.c});
       a.vertices = vertices_of(a.rows);
       b.vertices = vertices_of(b.rows);
       next.push_back(std::move(a));
@@ -190,35 +178,35 @@ std::vector<std::vector<Point>> decompose(const geometry::Polyhedron& p,
   std::vector<std::vector<Point>> out;
   for (const Cell& c : cells) {
     check_time_limit("cutting a polyhedron into convex pieces");
-    Point mid{Rational(0), Rational(0), Rational(0)};
-    for (const Point& v : c.vertices)
-      for (std::size_t k = 0; k < 3; ++k) mid[k] += v[k];
+    Point3 mid;
+    for (const Point3& v : c.vertices) mid += v;
     for (Rational& x : mid) x /= static_cast<long>(c.vertices.size());
-    if (geometry::locate(p, mid).where == geometry::Local::Where::inside) out.push_back(c.vertices);
+    if (locate(s, mid).where == Local::Where::inside) out.push_back(to_points(c.vertices));
   }
   return out;
 }
 
 }  // namespace
 
-std::vector<std::vector<Point>> convex_pieces(const geometry::Shape& s, bool& hull) {
+std::vector<std::vector<Point>> convex_pieces(const Shape& s, bool& hull) {
   hull = false;
-  if (const auto* poly = std::get_if<geometry::Polygon>(&s.body)) {
+  if (const auto* poly = std::get_if<Polygon>(&s.body)) {
     if (convex_polygon(*poly)) return {poly->vertices};
     std::vector<std::vector<Point>> out;
-    for (const auto& t : geometry::triangulate(*poly))
+    for (const auto& t : triangulate(*poly))
       out.push_back({poly->vertices[t[0]], poly->vertices[t[1]], poly->vertices[t[2]]});
     return out;
   }
-  const auto& p = std::get<geometry::Polyhedron>(s.body);
-  const std::vector<std::size_t> used = geometry::used_vertices(p);
-  if (convex_polyhedron(p, used)) return {corner_candidates(p, used)};
-  const std::vector<Plane> planes = face_planes(p, kMaxDecompositionPlanes);
+  const auto& p = std::get<Polyhedron>(s.body);
+  const Solid solid(p);
+  const std::vector<std::size_t> used = used_vertices(p);
+  if (convex_polyhedron(solid, used)) return {corner_candidates(p, used)};
+  const std::vector<Plane> planes = face_planes(solid, kMaxDecompositionPlanes);
   if (planes.size() > kMaxDecompositionPlanes) {
     hull = true;
     return {corner_candidates(p, used)};
   }
-  return decompose(p, planes);
+  return decompose(solid, planes);
 }
 
 }  // namespace polycone::geometry

@@ -5,6 +5,7 @@
 
 #include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
+#include "polycone/geometry/kernel.hpp"
 #include "polycone/numeric/sqrt.hpp"
 #include "vec.hpp"
 
@@ -25,33 +26,36 @@ namespace {
 }
 
 // The closed segments [a, b] and [c, d] meet; sets `at` to a common point.
-bool segments_meet(const Point& a, const Point& b, const Point& c, const Point& d, Point& at) {
-  const Rational d1 = orient2(a, b, c), d2 = orient2(a, b, d);
-  const Rational d3 = orient2(c, d, a), d4 = orient2(c, d, b);
+bool segments_meet(const Point2& a, const Point2& b, const Point2& c, const Point2& d, Point2& at) {
+  const Rational d1 = orient(a, b, c), d2 = orient(a, b, d);
+  const Rational d3 = orient(c, d, a), d4 = orient(c, d, b);
   if (sgn(d1) * sgn(d2) < 0 && sgn(d3) * sgn(d4) < 0) {
-    at = add(c, scaled(sub(d, c), d1 / (d1 - d2)));
+    at = c + (d - c) * (d1 / (d1 - d2));
     return true;
   }
-  for (const Point* p : {&c, &d})
+  for (const Point2* p : {&c, &d})
     if (on_segment(*p, a, b)) return at = *p, true;
-  for (const Point* p : {&a, &b})
+  for (const Point2* p : {&a, &b})
     if (on_segment(*p, c, d)) return at = *p, true;
   return false;
 }
 
-}  // namespace
-
-Rational twice_signed_area(const std::vector<Point>& v) {
+Rational twice_area(const std::vector<Point2>& v) {
   Rational s = 0;
   for (std::size_t i = 0; i < v.size(); ++i) s += cross2(v[i], v[(i + 1) % v.size()]);
   return s;
 }
 
-std::vector<std::size_t> convex_hull_corners(const std::vector<Point>& points) {
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (points[i].size() != 2)
+}  // namespace
+
+Rational twice_signed_area(const std::vector<Point>& v) { return twice_area(typed<2>(v)); }
+
+std::vector<std::size_t> convex_hull_corners(const std::vector<Point>& input) {
+  for (std::size_t i = 0; i < input.size(); ++i)
+    if (input[i].size() != 2)
       throw InputError("convex_hull: point " + std::to_string(i) + " has " +
-                       std::to_string(points[i].size()) + " coordinates, expected 2");
+                       std::to_string(input[i].size()) + " coordinates, expected 2");
+  const std::vector<Point2> points = typed<2>(input);
   std::vector<std::size_t> idx(points.size());
   for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
   std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
@@ -64,7 +68,7 @@ std::vector<std::size_t> convex_hull_corners(const std::vector<Point>& points) {
   // Andrew's monotone chain: the lower hull left to right, then the upper hull back; a
   // point that does not turn left (orient2 <= 0) is not a corner.
   auto turn = [&](std::size_t o, std::size_t a, std::size_t b) {
-    return sgn(orient2(points[o], points[a], points[b]));
+    return orientation(points[o], points[a], points[b]);
   };
   std::vector<std::size_t> h(2 * idx.size());
   std::size_t k = 0;
@@ -86,18 +90,19 @@ std::vector<Point> convex_hull(const std::vector<Point>& points) {
   return out;
 }
 
-Point area_centroid(const std::vector<Point>& v) {
-  for (std::size_t i = 0; i < v.size(); ++i)
-    if (v[i].size() != 2)
+Point area_centroid(const std::vector<Point>& input) {
+  for (std::size_t i = 0; i < input.size(); ++i)
+    if (input[i].size() != 2)
       throw InputError("area_centroid: vertex " + std::to_string(i) + " has " +
-                       std::to_string(v[i].size()) + " coordinates, expected 2");
-  if (v.empty()) return {Rational(0), Rational(0)};
+                       std::to_string(input[i].size()) + " coordinates, expected 2");
+  if (input.empty()) return {Rational(0), Rational(0)};
+  const std::vector<Point2> v = typed<2>(input);
   // The triangles (0, a, b) over the edges: twice their signed areas c, their centroids
   // (a + b) / 3, weighted by c.
   Rational area2 = 0, cx = 0, cy = 0;
   for (std::size_t i = 0; i < v.size(); ++i) {
-    const Point& a = v[i];
-    const Point& b = v[(i + 1) % v.size()];
+    const Point2& a = v[i];
+    const Point2& b = v[(i + 1) % v.size()];
     const Rational c = cross2(a, b);
     area2 += c;
     cx += (a[0] + b[0]) * c;
@@ -105,17 +110,18 @@ Point area_centroid(const std::vector<Point>& v) {
   }
   if (sgn(area2) != 0) return {cx / (3 * area2), cy / (3 * area2)};
   Rational sx = 0, sy = 0;
-  for (const Point& p : v) sx += p[0], sy += p[1];
+  for (const Point2& p : v) sx += p[0], sy += p[1];
   return {sx / Rational(v.size()), sy / Rational(v.size())};
 }
 
-Polygon make_polygon(std::vector<Point> v, const std::string& where) {
-  const std::size_t n = v.size();
+Polygon make_polygon(std::vector<Point> input, const std::string& where) {
+  const std::size_t n = input.size();
   if (n < 3) fail(where, "a polygon needs at least 3 vertices, got " + std::to_string(n));
   for (std::size_t i = 0; i < n; ++i)
-    if (v[i].size() != 2)
+    if (input[i].size() != 2)
       fail(where + "[" + std::to_string(i) + "]",
-           "expected 2 numbers, got " + std::to_string(v[i].size()));
+           "expected 2 numbers, got " + std::to_string(input[i].size()));
+  std::vector<Point2> v = typed<2>(input);
   for (std::size_t i = 0; i < n; ++i) {
     check_time_limit("checking a polygon");
     for (std::size_t j = i + 1; j < n; ++j)
@@ -127,26 +133,26 @@ Polygon make_polygon(std::vector<Point> v, const std::string& where) {
   // other edges may not meet at all.
   for (std::size_t i = 0; i < n; ++i) {
     check_time_limit("checking a polygon");
-    const Point& a = v[i];
-    const Point& b = v[(i + 1) % n];
-    const Point& c = v[(i + 2) % n];
-    if (orient2(a, b, c) == 0 && dot(sub(b, a), sub(c, b)) < 0)
+    const Point2& a = v[i];
+    const Point2& b = v[(i + 1) % n];
+    const Point2& c = v[(i + 2) % n];
+    if (collinear(a, b, c) && sign_of_dot(b - a, c - b) < 0)
       fail(where, "edges " + std::to_string(i) + " and " + std::to_string((i + 1) % n) +
                       " fold back on each other at " + shown(b) + " (the polygon is not simple)");
     for (std::size_t j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;  // adjacent through vertex 0
-      Point at;
+      Point2 at;
       if (segments_meet(a, b, v[j], v[(j + 1) % n], at))
         fail(where, "edges " + std::to_string(i) + " and " + std::to_string(j) + " meet at " +
                         shown(at) + " (the polygon is not simple)");
     }
   }
-  if (twice_signed_area(v) < 0) std::reverse(v.begin(), v.end());
+  if (twice_area(v) < 0) std::reverse(v.begin(), v.end());
   Polygon p;
   for (std::size_t i = 0; i < n; ++i) {
-    const Point& prev = v[(i + n - 1) % n];
-    const Point& next = v[(i + 1) % n];
-    if (orient2(prev, v[i], next) != 0) p.vertices.push_back(v[i]);
+    const Point2& prev = v[(i + n - 1) % n];
+    const Point2& next = v[(i + 1) % n];
+    if (!collinear(prev, v[i], next)) p.vertices.push_back(to_point(v[i]));
   }
   return p;
 }

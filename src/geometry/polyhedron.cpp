@@ -25,7 +25,7 @@ std::string edge_name(std::size_t a, std::size_t b) {
 
 // Fans face k into triangles after checking it: indices in range and distinct, the polygon
 // planar and convex (every turn the same way about its normal).
-void fan(const std::vector<Point>& v, const std::vector<std::size_t>& f, std::size_t k,
+void fan(const std::vector<Point3>& v, const std::vector<std::size_t>& f, std::size_t k,
          const std::string& where, Polyhedron& out) {
   const std::string at = where + ": face " + std::to_string(k);
   if (f.size() < 3) fail(at, "a face needs at least 3 vertices, got " + std::to_string(f.size()));
@@ -37,18 +37,17 @@ void fan(const std::vector<Point>& v, const std::vector<std::size_t>& f, std::si
   std::sort(sorted.begin(), sorted.end());
   const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
   if (twice != sorted.end()) fail(at, "vertex " + std::to_string(*twice) + " appears twice");
-  Point normal(3, Rational(0));  // Newell's normal: exact for a planar polygon
-  for (std::size_t i = 0; i < f.size(); ++i)
-    normal = add(normal, cross(v[f[i]], v[f[(i + 1) % f.size()]]));
+  Point3 normal;  // Newell's normal: exact for a planar polygon
+  for (std::size_t i = 0; i < f.size(); ++i) normal += cross(v[f[i]], v[f[(i + 1) % f.size()]]);
   if (is_zero(normal)) fail(at, "the face is degenerate (its vertices are collinear)");
   const std::size_t n = f.size();
   for (std::size_t i = 0; i < n; ++i) {
-    const Point& a = v[f[i]];
-    const Point& b = v[f[(i + 1) % n]];
-    const Point& c = v[f[(i + 2) % n]];
-    if (dot(normal, sub(a, v[f[0]])) != 0)
+    const Point3& a = v[f[i]];
+    const Point3& b = v[f[(i + 1) % n]];
+    const Point3& c = v[f[(i + 2) % n]];
+    if (sign_of_dot(normal, a - v[f[0]]) != 0)
       fail(at, "the face is not planar (vertex " + std::to_string(f[i]) + " is off its plane)");
-    if (dot(cross(sub(b, a), sub(c, b)), normal) <= 0)
+    if (sign_of_dot(cross(b - a, c - b), normal) <= 0)
       fail(at, "the face is not convex, or has three collinear vertices, at vertex " +
                    std::to_string(f[(i + 1) % n]) + " (split it into convex faces)");
   }
@@ -74,11 +73,12 @@ Polyhedron make_polyhedron(const std::vector<Point>& vertices,
            "expected 3 numbers, got " + std::to_string(vertices[i].size()));
   if (faces.size() < 4)
     fail(where, "a closed surface needs at least 4 faces, got " + std::to_string(faces.size()));
+  const std::vector<Point3> corner = typed<3>(vertices);
   Polyhedron p;
   p.vertices = vertices;
   for (std::size_t k = 0; k < faces.size(); ++k) {
     if ((k & 0xff) == 0) check_time_limit("checking a polyhedron");
-    fan(vertices, faces[k], k, where, p);
+    fan(corner, faces[k], k, where, p);
   }
   // Each undirected edge must be used by exactly two triangles, once in each direction.
   std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> uses;  // by (lo, hi)
@@ -139,17 +139,15 @@ Polyhedron make_polyhedron(const std::vector<Point>& vertices,
   }
   // Six times the signed volume; turn the surface outward.
   Rational volume = 0;
-  for (const auto& t : p.triangles)
-    volume += dot(vertices[t[0]], cross(vertices[t[1]], vertices[t[2]]));
+  for (const auto& t : p.triangles) volume += dot(corner[t[0]], cross(corner[t[1]], corner[t[2]]));
   if (volume == 0) fail(where, "the surface encloses no volume");
   if (volume < 0)
     for (auto& t : p.triangles) std::swap(t[1], t[2]);
   // Merge coplanar triangles across shared edges (union-find over the edges).
-  std::vector<Point> normal;
+  std::vector<Point3> normal;
   for (const auto& t : p.triangles) {
     if ((normal.size() & 0xfff) == 0) check_time_limit("checking a polyhedron");
-    normal.push_back(
-        primitive(cross(sub(vertices[t[1]], vertices[t[0]]), sub(vertices[t[2]], vertices[t[0]]))));
+    normal.push_back(primitive(cross(corner[t[1]] - corner[t[0]], corner[t[2]] - corner[t[0]])));
   }
   std::vector<std::size_t> parent(p.triangles.size());
   std::iota(parent.begin(), parent.end(), std::size_t(0));
@@ -159,7 +157,7 @@ Polyhedron make_polyhedron(const std::vector<Point>& vertices,
   for (std::size_t t = 0; t < p.triangles.size(); ++t) {
     const std::size_t r = find_root(parent, t);
     auto [it, fresh] = face_of_root.emplace(r, p.face_normals.size());
-    if (fresh) p.face_normals.push_back(normal[t]);
+    if (fresh) p.face_normals.push_back(to_point(normal[t]));
     p.face_of.push_back(it->second);
   }
   return p;
@@ -190,27 +188,27 @@ std::vector<std::size_t> used_vertices(const Polyhedron& p) {
 }
 
 Point volume_centroid(const Polyhedron& p) {
+  const std::vector<Point3> v = typed<3>(p.vertices);
   Rational volume6 = 0;  // six times the volume
-  Point weighted(3, Rational(0));
+  Point3 weighted;
   for (const auto& t : p.triangles) {
-    const Point& a = p.vertices[t[0]];
-    const Point& b = p.vertices[t[1]];
-    const Point& c = p.vertices[t[2]];
+    const Point3& a = v[t[0]];
+    const Point3& b = v[t[1]];
+    const Point3& c = v[t[2]];
     const Rational det = dot(a, cross(b, c));
     volume6 += det;
     for (std::size_t k = 0; k < 3; ++k) weighted[k] += det * (a[k] + b[k] + c[k]);
   }
   if (sgn(volume6) != 0) {
     for (auto& x : weighted) x /= 4 * volume6;
-    return weighted;
+    return to_point(weighted);
   }
   const std::vector<std::size_t> used = used_vertices(p);
-  Point mean(3, Rational(0));
-  for (std::size_t i : used)
-    for (std::size_t k = 0; k < 3; ++k) mean[k] += p.vertices[i][k];
+  Point3 mean;
+  for (std::size_t i : used) mean += v[i];
   if (!used.empty())
     for (auto& x : mean) x /= Rational(used.size());
-  return mean;
+  return to_point(mean);
 }
 
 }  // namespace polycone::geometry

@@ -30,8 +30,7 @@ void check_pose(const Pose& pose, std::size_t dim, const std::string& where) {
                          " (the matrix must be exactly orthogonal)");
     }
   const auto& r = pose.rotation;
-  const Rational det =
-      dim == 2 ? r[0][0] * r[1][1] - r[0][1] * r[1][0] : dot(r[0], cross(r[1], r[2]));
+  const Rational det = dim == 2 ? cross2(r[0], r[1]) : dot(r[0], cross(r[1], r[2]));
   if (det != 1)
     throw InputError(where + ".rotation: determinant " + det.get_str() +
                      ", not 1: a reflection is not a rigid motion");

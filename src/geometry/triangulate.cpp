@@ -5,24 +5,15 @@
 
 #include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
+#include "polycone/geometry/kernel.hpp"
 #include "polycone/geometry/polygon.hpp"
-#include "vec.hpp"
 
 namespace polycone::geometry {
 
-using detail::orient2;
-
-namespace {
-
-// p in the closed triangle a, b, c (counter-clockwise).
-bool in_closed_triangle(const Point& p, const Point& a, const Point& b, const Point& c) {
-  return orient2(a, b, p) >= 0 && orient2(b, c, p) >= 0 && orient2(c, a, p) >= 0;
-}
-
-}  // namespace
+using namespace kernel;
 
 std::vector<std::array<std::size_t, 3>> triangulate(const Polygon& polygon) {
-  const std::vector<Point>& v = polygon.vertices;
+  const std::vector<Point2> v = typed<2>(polygon.vertices);
   std::vector<std::size_t> ring(v.size());
   for (std::size_t i = 0; i < v.size(); ++i) ring[i] = i;
   std::vector<std::array<std::size_t, 3>> out;
@@ -36,7 +27,7 @@ std::vector<std::array<std::size_t, 3>> triangulate(const Polygon& polygon) {
     for (std::size_t k = 0; k < n && !clipped; ++k) {
       check_time_limit("triangulating a polygon");
       const std::size_t a = ring[(k + n - 1) % n], b = ring[k], c = ring[(k + 1) % n];
-      if (orient2(v[a], v[b], v[c]) <= 0) continue;  // reflex or straight: not an ear
+      if (orientation(v[a], v[b], v[c]) <= 0) continue;  // reflex or straight: not an ear
       bool empty = true;
       for (std::size_t m = 0; m < n && empty; ++m) {
         const std::size_t p = ring[m];

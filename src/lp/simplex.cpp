@@ -8,15 +8,7 @@
 
 namespace polycone::lp {
 
-Rational detail::dot(const RVector& a, const RVector& b) {
-  Rational s = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
-  return s;
-}
-
 namespace {
-
-using detail::dot;
 
 // The two-phase simplex on a dense tableau [B^-1 M' | B^-1 | B^-1 c'], where M' and c' are
 // M and c with rows negated so that c' >= 0, and the identity block is the artificials'.

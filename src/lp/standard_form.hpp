@@ -14,8 +14,6 @@ void check_sizes(const StandardProblem& p);
 /// p after check_sizes, with w of full length (empty w: zero costs).
 StandardProblem with_full_costs(const StandardProblem& p);
 
-Rational dot(const RVector& a, const RVector& b);
-
 using StandardSolver = std::function<StandardSolution(const StandardProblem&)>;
 
 /// See solve(const Problem&): the same mapping, with `standard` for the standard forms.

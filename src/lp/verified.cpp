@@ -159,7 +159,7 @@ std::optional<StandardSolution> rebuild(const StandardProblem& p, const Expanded
   if (!x) return std::nullopt;
   s.status = Status::optimal;
   s.x = std::move(*x);
-  s.value = detail::dot(p.w, s.y);
+  s.value = dot(p.w, s.y);
   return s;
 }
 

@@ -49,7 +49,7 @@ Pt label_point(const Assembly& a, std::size_t i) {
       const Pt p0{v[t[0]][0].get_d(), v[t[0]][1].get_d()};
       const Pt p1{v[t[1]][0].get_d(), v[t[1]][1].get_d()};
       const Pt p2{v[t[2]][0].get_d(), v[t[2]][1].get_d()};
-      const double area = svg::cross(p1 - p0, p2 - p0);
+      const double area = cross2(p1 - p0, p2 - p0);
       if (area > best_area) {
         best_area = area;
         best = (1.0 / 3.0) * (p0 + p1 + p2);

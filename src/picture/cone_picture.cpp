@@ -25,13 +25,9 @@ const Stroke kClipped{"#999", 1.2, "3 3"};
 const char* const kConeFill = "#c8d6ee";
 const char* const kPolarFill = "url(#polar-hatch)";
 
-double dot3(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-V3 cross3(const V3& a, const V3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
 V3 scaled(const V3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
 V3 plus(const V3& a, const V3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-double len3(const V3& a) { return std::sqrt(dot3(a, a)); }
+double len3(const V3& a) { return std::sqrt(dot(a, a)); }
 V3 unit3(const V3& a) {
   const double n = len3(a);
   return n > 0 ? scaled(a, 1 / n) : V3{0, 0, 0};
@@ -228,7 +224,7 @@ void draw_section(Writer& w, const PanelData& p, Pt lo, Pt hi, double fs) {
   std::vector<V3> basis;
   for (const Vector& l : lines) {
     V3 v = to_v3(l);
-    for (const V3& b : basis) v = plus(v, scaled(b, -dot3(v, b)));
+    for (const V3& b : basis) v = plus(v, scaled(b, -dot(v, b)));
     if (len3(v) > 1e-12) basis.push_back(unit3(v));
   }
   V3 wv{0, 0, 0};
@@ -237,7 +233,7 @@ void draw_section(Writer& w, const PanelData& p, Pt lo, Pt hi, double fs) {
   } else {
     for (const Vector& r : rays) {
       V3 v = to_v3(r);
-      for (const V3& b : basis) v = plus(v, scaled(b, -dot3(v, b)));
+      for (const V3& b : basis) v = plus(v, scaled(b, -dot(v, b)));
       wv = plus(wv, unit3(v));
     }
     wv = unit3(wv);
@@ -246,7 +242,7 @@ void draw_section(Writer& w, const PanelData& p, Pt lo, Pt hi, double fs) {
   if (len3(wv) < 1e-12) wv = lines.empty() ? V3{0, 0, 1} : unit3(to_v3(lines[0]));
   wv = unit3(wv);
   const V3 axis = std::abs(wv[2]) < 0.9 ? V3{0, 0, 1} : V3{1, 0, 0};
-  const V3 e1 = unit3(cross3(axis, wv)), e2 = cross3(wv, e1);
+  const V3 e1 = unit3(cross(axis, wv)), e2 = cross(wv, e1);
   // Images of the rays (and of lines not parallel to the plane) on w . x = 1.
   struct Mark {
     double s, t;
@@ -256,11 +252,11 @@ void draw_section(Writer& w, const PanelData& p, Pt lo, Pt hi, double fs) {
   double extent = 0;
   auto image = [&](const Vector& x, const std::string& name, bool line) {
     V3 v = to_v3(x);
-    double h = dot3(wv, v);
+    double h = dot(wv, v);
     if (line && h < 0) v = scaled(v, -1), h = -h;
     if (h <= 1e-12) return;
     v = scaled(v, 1 / h);
-    marks.push_back({dot3(v, e1), dot3(v, e2), (line ? "±" : "") + name, to_string(x)});
+    marks.push_back({dot(v, e1), dot(v, e2), (line ? "±" : "") + name, to_string(x)});
     extent = std::max({extent, std::abs(marks.back().s), std::abs(marks.back().t)});
   };
   for (std::size_t i = 0; i < rays.size(); ++i)
@@ -274,7 +270,7 @@ void draw_section(Writer& w, const PanelData& p, Pt lo, Pt hi, double fs) {
   auto constrain = [&](const Vector& a, int tag, double sign) {
     const V3 g = scaled(to_v3(a), sign);
     // g . (w + s e1 + t e2) <= 0, with w . x = 1 at the point w itself (|w| = 1).
-    poly = clip(poly, dot3(g, e1), dot3(g, e2), -dot3(g, wv), tag);
+    poly = clip(poly, dot(g, e1), dot(g, e2), -dot(g, wv), tag);
   };
   for (std::size_t i = 0; i < nf && !poly.empty(); ++i)
     constrain((*p.faces.m)[i], static_cast<int>(i), 1);

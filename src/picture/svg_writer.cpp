@@ -8,8 +8,6 @@
 
 namespace polycone::picture::svg {
 
-double dot(Pt a, Pt b) { return a.x * b.x + a.y * b.y; }
-double cross(Pt a, Pt b) { return a.x * b.y - a.y * b.x; }
 double norm(Pt a) { return std::hypot(a.x, a.y); }
 
 Pt unit(Pt a) {
@@ -275,16 +273,16 @@ bool cone_sector(Writer& w, Pt c, double r, const std::vector<Pt>& rays,
   } else if (lines.size() == 1 && !rays.empty()) {
     // The half disc on the side of the ray: start from the sense of the line that has the
     // ray counterclockwise of it.
-    a0 = angle(cross(lines[0], rays[0]) > 0 ? lines[0] : -1.0 * lines[0]);
+    a0 = angle(cross2(lines[0], rays[0]) > 0 ? lines[0] : -1.0 * lines[0]);
     sweep = std::numbers::pi;
   } else if (lines.size() == 1) {
     segment(tip(-1.0 * lines[0]), tip(lines[0]));
     return true;
   } else if (rays.size() >= 2) {
-    const bool ccw = cross(rays[0], rays[1]) > 0;
+    const bool ccw = cross2(rays[0], rays[1]) > 0;
     const Pt first = ccw ? rays[0] : rays[1], second = ccw ? rays[1] : rays[0];
     a0 = angle(first);
-    sweep = std::atan2(cross(first, second), dot(first, second));
+    sweep = std::atan2(cross2(first, second), dot(first, second));
   } else if (rays.size() == 1) {
     segment(c, tip(rays[0]));
     return true;

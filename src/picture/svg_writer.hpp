@@ -19,13 +19,14 @@ namespace polycone::picture::svg {
 struct Pt {
   double x = 0;
   double y = 0;
+  /// Coordinates by index, for polycone::dot and polycone::cross2 (numeric/products.hpp).
+  double operator[](std::size_t i) const { return i == 0 ? x : y; }
+  static constexpr std::size_t size() { return 2; }
 };
 
 inline Pt operator+(Pt a, Pt b) { return {a.x + b.x, a.y + b.y}; }
 inline Pt operator-(Pt a, Pt b) { return {a.x - b.x, a.y - b.y}; }
 inline Pt operator*(double s, Pt a) { return {s * a.x, s * a.y}; }
-double dot(Pt a, Pt b);
-double cross(Pt a, Pt b);
 double norm(Pt a);
 /// a / |a|, or (0, 0) for a (near) zero vector: callers test for it instead of dividing.
 Pt unit(Pt a);

@@ -3,6 +3,7 @@
 #include "polycone/synthesis/fixture.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -30,8 +31,6 @@ struct Edge {
   double gx0, gy0, gx1, gy1;
 };
 
-double cross(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
-
 double point_segment(double px, double py, const Edge& s) {
   const double ux = px - s.gx0, uy = py - s.gy0, ex = s.gx1 - s.gx0, ey = s.gy1 - s.gy0;
   const double l2 = ex * ex + ey * ey;
@@ -49,7 +48,7 @@ std::pair<double, double> distance_range(const Edge& a, const Edge& b, bool same
   if (same) return {0, hi};
   // Two segments either cross (distance 0) or are closest at an endpoint of one of them.
   const auto side = [](const Edge& s, double px, double py) {
-    return cross(s.gx1 - s.gx0, s.gy1 - s.gy0, px - s.gx0, py - s.gy0);
+    return cross2(std::array{s.gx1 - s.gx0, s.gy1 - s.gy0}, std::array{px - s.gx0, py - s.gy0});
   };
   const bool crosses = side(a, b.gx0, b.gy0) * side(a, b.gx1, b.gy1) <= 0 &&
                        side(b, a.gx0, a.gy0) * side(b, a.gx1, a.gy1) <= 0;
@@ -512,14 +511,6 @@ class Search {
       for (const auto& nrm : locator_normals(pose, k, touch[k]))
         rows[k].push_back(
             {nrm[0], nrm[1], T.sub(T.mul(pose.cx[k], nrm[1]), T.mul(pose.cy[k], nrm[0]))});
-    const auto cross = [&](const Row& u, const Row& v) -> Row {
-      return {T.sub(T.mul(u[1], v[2]), T.mul(u[2], v[1])),
-              T.sub(T.mul(u[2], v[0]), T.mul(u[0], v[2])),
-              T.sub(T.mul(u[0], v[1]), T.mul(u[1], v[0]))};
-    };
-    const auto dot = [&](const Row& u, const Row& v) {
-      return T.add(T.add(T.mul(u[0], v[0]), T.mul(u[1], v[1])), T.mul(u[2], v[2]));
-    };
     // The generators of K over every choice of the "any" contacts (their normals one at a
     // time, the others all of theirs).
     std::vector<Row> generators;
@@ -535,11 +526,11 @@ class Search {
       bool spans = false;
       for (std::size_t i = 0; i < w.size(); ++i)
         for (std::size_t j = i + 1; j < w.size(); ++j) {
-          Row y = cross(w[i], w[j]);
+          Row y = cross(w[i], w[j], T);
           bool pos = true, neg = true;
           for (std::size_t l = 0; l < w.size() && (pos || neg); ++l) {
             if (l == i || l == j) continue;  // y . w_i = y . w_j = 0
-            const int sl = T.sign(dot(y, w[l]));
+            const int sl = T.sign(dot(y, w[l], T));
             spans = spans || sl != 0;
             pos = pos && sl >= 0;
             neg = neg && sl <= 0;

@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "polycone/numeric/products.hpp"  // dot, cross
+
 namespace polycone {
 
 using Integer = mpz_class;
@@ -64,9 +66,6 @@ Vector primitive_integer_vector(const std::vector<Rational>& v);
 
 /// Divides an integer vector by the gcd of its entries (the zero vector stays zero).
 void make_primitive(Vector& v);
-
-/// Dot product.
-Integer dot(const Vector& a, const Vector& b);
 
 /// "1 -2 3"-style rendering, for messages and tests.
 std::string to_string(const Vector& v);
