@@ -22,7 +22,7 @@
 #include "instances.hpp"
 #include "polycone/cone/float_verification.hpp"
 #include "polycone/io/cdd_cone.hpp"
-#include "polycone/io/cdd_format.hpp"
+#include "polycone/io/cdd_file.hpp"
 #include "polycone_runner.hpp"
 #include "report.hpp"
 #include "timing.hpp"
@@ -132,11 +132,11 @@ ToolResult run_tool(Tool t, const Instance& in, const TimingConfig& config) {
 
 void write_instance(const std::string& dir, const InstanceSpec& spec, const Instance& in) {
   const bool h = in.direction == Direction::h_to_v;
-  CddMatrix m = h ? cdd_matrix_of(in.face, true) : cdd_matrix_of(in.span, true);
-  m.number_type = NumberType::integer;
+  io::CddMatrix m = h ? io::cdd_matrix_of(in.face, true) : io::cdd_matrix_of(in.span, true);
+  m.number_type = io::NumberType::integer;
   const std::string path = dir + "/" + spec.name + (h ? ".ine" : ".ext");
   std::ofstream out(path);
-  write_cdd(out, m);
+  io::write_cdd(out, m);
   if (!out) usage_error("cannot write " + path);
 }
 

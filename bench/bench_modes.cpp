@@ -137,8 +137,8 @@ int main(int argc, char** argv) {
         }
       }
       const double per_poly = static_cast<double>(modes) / t_poly;
-      std::printf("| %s | %zu | %d | %.1f | %.0f | ", space == Space::planar ? "planar" : "spatial",
-                  k, scenes, static_cast<double>(modes) / scenes, per_poly);
+      std::printf("| %s | %zu | %d | %.1f | %.0f | ", to_string(space), k, scenes,
+                  static_cast<double>(modes) / scenes, per_poly);
       if (k <= max_brute) {
         const double per_cdd = static_cast<double>(modes) / t_cdd;
         std::printf("%.0f | %.1f | ", per_cdd, per_poly / per_cdd);

@@ -9,7 +9,7 @@
 
 namespace polycone::bench {
 
-const char* space_name(Space s) { return s == Space::planar ? "planar" : "spatial"; }
+const char* space_name(Space s) { return to_string(s); }
 
 namespace {
 

@@ -18,7 +18,7 @@ using namespace polycone;
 
 namespace {
 
-MeshData read(int format, const std::string& body, const std::string& shown) {
+io::MeshData read(int format, const std::string& body, const std::string& shown) {
   switch (format) {
     case 0: {
       std::istringstream in(body);
@@ -41,7 +41,7 @@ namespace {
 
 void one_format(int format, const std::string& body) {
   const std::string shown = "fuzz.mesh";
-  MeshData mesh;
+  io::MeshData mesh;
   try {
     mesh = read(format, body, shown);
   } catch (const InputError& e) {
@@ -52,8 +52,8 @@ void one_format(int format, const std::string& body) {
     for (std::size_t v : face) fuzz::check(v < mesh.vertices.size(), "a face indexes a vertex");
   }
   if (mesh.vertices.size() > 200 || mesh.faces.size() > 400) return;
-  const Rational t = default_mesh_tolerance(mesh);
-  snap_to_grid(mesh, t > 0 ? snap_step(t) : Rational(0));
+  const Rational t = io::default_mesh_tolerance(mesh);
+  io::snap_to_grid(mesh, t > 0 ? io::snap_step(t) : Rational(0));
   for (const auto& face : mesh.faces) {
     for (std::size_t v : face) fuzz::check(v < mesh.vertices.size(), "snapping keeps indices");
   }

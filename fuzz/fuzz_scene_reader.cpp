@@ -23,8 +23,9 @@
 #include "polycone/analysis/form_closure_test.hpp"
 #include "polycone/assembly/plan.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/io/assembly_json.hpp"
-#include "polycone/io/fixture_json.hpp"
+#include "polycone/io/assembly_file.hpp"
+#include "polycone/io/assembly_report.hpp"
+#include "polycone/io/fixtures_report.hpp"
 #include "polycone/io/scene_json.hpp"
 
 using namespace polycone;
@@ -33,7 +34,7 @@ namespace {
 
 std::string plain(const Scene& s) {
   std::ostringstream out;
-  write_scene_json(out, s);
+  io::write_scene_json(out, s);
   return out.str();
 }
 
@@ -103,7 +104,7 @@ bool parsed(const Read& read) {
 
 void check_assembly(const std::string& text) {
   assembly::Assembly a;
-  if (!parsed([&] { a = parse_assembly(text, "fuzz.json"); })) return;
+  if (!parsed([&] { a = io::parse_assembly(text, "fuzz.json"); })) return;
   if (a.parts.size() > 5) return;
   for (const auto& part : a.parts)
     for (const auto& shape : part.shapes)
@@ -146,8 +147,8 @@ void check_assembly(const std::string& text) {
 }
 
 void check_fixtures(const std::string& text) {
-  FixtureScene f;
-  if (!parsed([&] { f = parse_fixture_scene(text, "fuzz.json"); })) return;
+  io::FixtureScene f;
+  if (!parsed([&] { f = io::parse_fixture_scene(text, "fuzz.json"); })) return;
   const auto& v = f.part.vertices;
   if (v.size() > 6 || !fuzz::small_numbers(v, 24)) return;
   Rational lo_x = v[0][0], hi_x = lo_x, lo_y = v[0][1], hi_y = lo_y;

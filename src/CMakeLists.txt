@@ -100,24 +100,31 @@ polycone_module(synthesis
 polycone_module(io
   USES core numeric linalg lp cone contact geometry analysis assembly synthesis
   SOURCES
-    io/cdd_format.cpp
-    io/cdd_cone.cpp
     io/json_value.cpp
+    io/json_writer.cpp
     io/json_text.cpp
-    io/scene_json.cpp
-    io/scene_geometry_json.cpp
-    io/scene_json_write.cpp
+    io/cdd_file.cpp
+    io/cdd_cone.cpp
     io/mesh_file.cpp
     io/mesh_obj.cpp
     io/mesh_text.cpp
     io/mesh_stl.cpp
-    io/report_json.cpp
-    io/report_text.cpp
+    io/scene_json.cpp
+    io/scene_geometry_json.cpp
+    io/scene_json_write.cpp
+    io/assembly_file.cpp
+    io/synthesis_scene_file.cpp
+    io/fixture_scene_file.cpp
+    io/analysis_report.cpp
     io/modes_report.cpp
-    io/assembly_json.cpp
+    io/quality_report.cpp
+    io/resists_report.cpp
+    io/decisions_report.cpp
+    io/info_report.cpp
+    io/grasps_report.cpp
+    io/fixtures_report.cpp
     io/assembly_report.cpp
-    io/synthesis_json.cpp
-    io/fixture_json.cpp
+    io/questions.cpp
 )
 # nlohmann-json is header-only and used inside io only, to write JSON (reports); scene files
 # are read by our own parser (io/json_value.cpp, which says why).

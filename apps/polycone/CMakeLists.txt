@@ -18,15 +18,13 @@ add_executable(polycone_cli
   cone_io.cpp
   output_file.cpp
   cone_commands.cpp
-  test_command.cpp
-  resists_test.cpp
+  decide_command.cpp
+  resists_command.cpp
   quality_command.cpp
   plot_command.cpp
 )
-# JSON output of `info` and `test` (Debian nlohmann-json3-dev, header-only).
-find_package(nlohmann_json 3 CONFIG REQUIRED)
-target_link_libraries(polycone_cli PRIVATE polycone::polycone CLI11::CLI11
-                      nlohmann_json::nlohmann_json)
+# Options and printing only: every report is written by the library's io module.
+target_link_libraries(polycone_cli PRIVATE polycone::polycone CLI11::CLI11)
 target_compile_definitions(polycone_cli PRIVATE POLYCONE_VERSION="${PROJECT_VERSION}")
 target_compile_options(polycone_cli PRIVATE ${POLYCONE_WARNINGS})
 # The binary is build/polycone, the path the benchmark README points POLYCONE at.

@@ -13,7 +13,7 @@
 #include "exit_codes.hpp"
 #include "polycone/analysis/analyze.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/io/report.hpp"
+#include "polycone/io/analysis_report.hpp"
 #include "polycone/io/scene_json.hpp"
 #include "polycone/picture/svg.hpp"
 
@@ -46,9 +46,9 @@ int run_analyze(const AnalyzeArgs& args) {
   const Analysis a = analyze(scene, options);
   std::ostringstream report;
   if (args.json)
-    write_report_json(report, scene, a);
+    io::write_analysis_json(report, scene, a);
   else
-    write_report_text(report, scene, a, TextReportOptions{args.exact});
+    io::write_analysis_text(report, scene, a, io::TextReportOptions{args.exact});
   write_output(args.output, report.str());
   if (!args.svg.empty()) {
     // a picture that cannot be drawn never costs the report (FORMATS.md 6)

@@ -11,7 +11,8 @@
 #include "exit_codes.hpp"
 #include "polycone/assembly/plan.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/io/assembly_json.hpp"
+#include "polycone/io/assembly_file.hpp"
+#include "polycone/io/assembly_report.hpp"
 #include "polycone/picture/svg.hpp"
 
 namespace polycone::cli {
@@ -32,8 +33,8 @@ int run_assembly(const AssemblyArgs& args) {
   std::vector<OutputPath> outputs = {{"-o", args.output}};
   if (!args.svg.empty()) outputs.push_back({"--svg", args.svg});
   check_outputs(outputs);
-  const assembly::Assembly a =
-      args.file == "-" ? read_assembly(std::cin, kStdinName) : read_assembly_file(args.file);
+  const assembly::Assembly a = args.file == "-" ? io::read_assembly(std::cin, kStdinName)
+                                                : io::read_assembly_file(args.file);
   assembly::AssemblyOptions options;
   options.ndbg.cells.max_cells = args.max_cells;
   options.ndbg.max_sweep_planes = args.max_sweep_planes;
@@ -50,9 +51,9 @@ int run_assembly(const AssemblyArgs& args) {
   }
   std::ostringstream report;
   if (args.json)
-    write_assembly_json(report, a, plan, AssemblyReportOptions{args.arcs});
+    io::write_assembly_json(report, a, plan, io::AssemblyReportOptions{args.arcs});
   else
-    write_assembly_text(report, a, plan);
+    io::write_assembly_text(report, a, plan);
   write_output(args.output, report.str());
   if (!args.svg.empty()) {
     // a picture that cannot be drawn never costs the report (FORMATS.md 6)

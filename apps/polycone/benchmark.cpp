@@ -62,7 +62,7 @@ BenchmarkTimes run_benchmark(const std::function<double()>& conversion, double f
   return {median * 1e6, per_call.front() * 1e6, reps};
 }
 
-OutputCounts count_output(const CddMatrix& output) {
+OutputCounts count_output(const io::CddMatrix& output) {
   OutputCounts counts;
   std::vector<bool> in_linearity(output.rows.size(), false);
   for (const std::size_t i : output.linearity) {
@@ -76,7 +76,7 @@ OutputCounts count_output(const CddMatrix& output) {
     if (trivial) continue;
     if (in_linearity[i]) {
       ++counts.n_lin;
-    } else if (output.representation == Representation::V && sgn(row.front()) != 0) {
+    } else if (output.representation == io::Representation::V && sgn(row.front()) != 0) {
       ++counts.n_vertices;
     } else {
       ++counts.n_out;

@@ -12,7 +12,7 @@
 #include <functional>
 #include <string>
 
-#include "polycone/io/cdd_format.hpp"
+#include "polycone/io/cdd_file.hpp"
 
 namespace polycone::cli {
 
@@ -41,7 +41,7 @@ struct OutputCounts {
   long n_lin = 0;       ///< lineality basis (V) or equations (H): the linearity rows
   long n_vertices = 0;  ///< V rows with a nonzero first entry, counted apart as cddlib does
 };
-OutputCounts count_output(const CddMatrix& output);
+OutputCounts count_output(const io::CddMatrix& output);
 
 /// The drivers' line "tool file dir n_out n_lin median_us min_us reps", tab-separated,
 /// with the file's base name, ending in a newline.

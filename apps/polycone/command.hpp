@@ -4,7 +4,6 @@
 #include <CLI/CLI.hpp>
 #include <cstddef>
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -41,11 +40,11 @@ Command add_project_command(CLI::App& parent);
 /// `polycone info FILE [--json]`: dimensions, pointedness, counts, an interior point.
 Command add_info_command(CLI::App& parent);
 
-/// `polycone test nonzero|contains|subset|equal ... [--method M] [--json]` (test_command.cpp):
+/// `polycone test nonzero|contains|subset|equal ... [--method M] [--json]` (decide_command.cpp):
 /// the answer and its certificate; exit code 0 for yes, 1 for no. Also `test resists`.
 Command add_test_command(CLI::App& parent);
 
-/// `polycone test resists SCENE --wrench "f m" [--json]` (resists_test.cpp).
+/// `polycone test resists SCENE --wrench "f m" [--json]` (resists_command.cpp).
 struct ResistsArgs {
   std::string scene;
   std::string wrench;
@@ -83,11 +82,6 @@ Command add_assembly_command(CLI::App& parent);
 /// `polycone synth grasp SCENE --fingers K [--all | --best N] [--json] [--threads N]`
 /// (synth_command.cpp): grasp synthesis.
 Command add_synth_command(CLI::App& parent);
-
-/// The JSON reports `batch` shares with `quality` and `test resists`.
-nlohmann::ordered_json quality_json(const Scene& scene, const AnalysisOptions& options);
-nlohmann::ordered_json resistance_json(const Resistance& r, const std::vector<Rational>& w,
-                                       const std::string& file);
 
 /// `polycone batch [FILE] [--threads N] [-o OUT]` (batch_command.cpp): one JSON question per
 /// line, one JSON report per line.

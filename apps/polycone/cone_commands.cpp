@@ -10,6 +10,7 @@
 #include "exit_codes.hpp"
 #include "polycone/cone/operations.hpp"
 #include "polycone/core/errors.hpp"
+#include "polycone/io/info_report.hpp"
 
 namespace polycone::cli {
 namespace {
@@ -47,7 +48,7 @@ int run_dual(const FormArgs& args) {
   check_outputs({{"-o", args.output}});
   const ConeFile in = read_cone_file(args.files.front());
   // DUAL: face{a}* = span{a} and span{u}* = face{u}, the same vectors (eq. 18-19).
-  write_result(in.cone.polar(), in.representation == Representation::V, args);
+  write_result(in.cone.polar(), in.representation == io::Representation::V, args);
   return kExitOk;
 }
 
@@ -147,39 +148,12 @@ struct InfoArgs {
 
 int run_info(const InfoArgs& args) {
   const ConeFile in = read_cone_file(args.file);
-  const Cone& c = in.cone;
-  const SpanForm& span = c.span();
-  const FaceForm& face = c.face();
-  const std::size_t lineality = lineality_space(c).size();
-  const Vector interior = relative_interior_point(c);
-  if (args.json) {
-    print_json(Json{{"file", in.path},
-                    {"ambient_dimension", c.ambient_dim()},
-                    {"dimension", dimension(c)},
-                    {"lineality_dimension", lineality},
-                    {"pointed", lineality == 0},
-                    {"extreme_rays", span.rays.size()},
-                    {"facets", face.inequalities.size()},
-                    {"implicit_equalities", face.equalities.size()},
-                    {"relative_interior_point", json_vector(interior)},
-                    {"cone",
-                     {{"rays", json_matrix(span.rays)},
-                      {"lines", json_matrix(span.lines)},
-                      {"faces", json_matrix(face.inequalities)},
-                      {"equalities", json_matrix(face.equalities)}}}});
-    return kExitOk;
-  }
-  std::ostringstream text;
-  text << in.path << ": a cone in R^" << c.ambient_dim() << '\n'
-       << "dimension: " << dimension(c) << '\n'
-       << "lineality dimension: " << lineality << '\n'
-       << "pointed: " << (lineality == 0 ? "yes" : "no") << '\n'
-       << "extreme rays: " << span.rays.size()
-       << (lineality == 0 ? "" : " (modulo the lineality space)") << '\n'
-       << "facets: " << face.inequalities.size() << '\n'
-       << "implicit equalities: " << face.equalities.size() << '\n'
-       << "relative interior point: " << to_text_vector(interior) << '\n';
-  print_text(text.str());
+  std::ostringstream out;
+  if (args.json)
+    io::write_info_json(out, in.path, in.cone);
+  else
+    io::write_info_text(out, in.path, in.cone);
+  print_text(out.str());
   return kExitOk;
 }
 

@@ -11,7 +11,6 @@
 #include "command.hpp"
 #include "polycone/core/errors.hpp"
 #include "polycone/io/cdd_cone.hpp"
-#include "polycone/io/json_text.hpp"
 #include "polycone/io/scene_json.hpp"
 
 namespace polycone::cli {
@@ -21,19 +20,19 @@ bool is_zero_after_first(const std::vector<Rational>& row) {
   return std::all_of(row.begin() + 1, row.end(), [](const Rational& x) { return sgn(x) == 0; });
 }
 
-bool in_linearity(const CddMatrix& m, std::size_t i) {
+bool in_linearity(const io::CddMatrix& m, std::size_t i) {
   return std::binary_search(m.linearity.begin(), m.linearity.end(), i);
 }
 
 // A row with a nonzero first entry that only restates the origin (see read_cone_file).
-bool is_origin_row(const CddMatrix& m, std::size_t i) {
+bool is_origin_row(const io::CddMatrix& m, std::size_t i) {
   const std::vector<Rational>& row = m.rows[i];
   return sgn(row.front()) > 0 && !in_linearity(m, i) && is_zero_after_first(row);
 }
 
 // The matrix without its origin rows, the linearity renumbered. Throws for a polyhedron.
-CddMatrix homogeneous_part(const CddMatrix& m, const std::string& path) {
-  CddMatrix out = m;
+io::CddMatrix homogeneous_part(const io::CddMatrix& m, const std::string& path) {
+  io::CddMatrix out = m;
   out.rows.clear();
   out.linearity.clear();
   for (std::size_t i = 0; i < m.rows.size(); ++i) {
@@ -53,7 +52,7 @@ CddMatrix homogeneous_part(const CddMatrix& m, const std::string& path) {
 
 template <class Form>
 void write_form(const Form& form, const std::string& output) {
-  write_output(output, to_cdd_string(cdd_matrix_of(form, /*homogeneous=*/true)));
+  write_output(output, io::to_cdd_string(io::cdd_matrix_of(form, /*homogeneous=*/true)));
 }
 
 namespace fs = std::filesystem;
@@ -99,9 +98,9 @@ void check_writable(const std::string& path) {
 
 std::string input_name(const std::string& path) { return path == "-" ? kStdinName : path; }
 
-CddMatrix read_cdd_input(const std::string& path, const CddReadOptions& options) {
-  if (path == "-") return read_cdd(std::cin, kStdinName, options);
-  return read_cdd_file(path, options);
+io::CddMatrix read_cdd_input(const std::string& path, const io::CddReadOptions& options) {
+  if (path == "-") return io::read_cdd(std::cin, kStdinName, options);
+  return io::read_cdd_file(path, options);
 }
 
 io::SceneFile read_scene_input(const std::string& path) {
@@ -142,12 +141,12 @@ void check_outputs(const std::vector<OutputPath>& outputs) {
 
 ConeFile read_cone_file(const std::string& path) {
   const std::string name = input_name(path);
-  const CddMatrix m = homogeneous_part(read_cdd_input(path), name);
+  const io::CddMatrix m = homogeneous_part(read_cdd_input(path), name);
   try {
-    if (m.representation == Representation::H) {
-      return ConeFile{name, Representation::H, Cone::from_face(face_form_of(m))};
+    if (m.representation == io::Representation::H) {
+      return ConeFile{name, io::Representation::H, Cone::from_face(io::face_form_of(m))};
     }
-    return ConeFile{name, Representation::V, Cone::from_span(span_form_of(m))};
+    return ConeFile{name, io::Representation::V, Cone::from_span(io::span_form_of(m))};
   } catch (const ParseError&) {
     throw;
   } catch (const InputError& e) {
@@ -203,56 +202,9 @@ Method method_of(const std::string& name) {
   return Method::automatic;
 }
 
-void print_json(const Json& json) {
-  std::cout << pretty_json(json.dump()) << '\n' << std::flush;
-  if (!std::cout) throw OutputError("cannot write to the standard output");
-}
-
 void print_text(const std::string& text) {
   std::cout << text << std::flush;
   if (!std::cout) throw OutputError("cannot write to the standard output");
-}
-
-std::string to_text(const std::vector<Rational>& v) {
-  if (v.empty()) return "(empty)";
-  std::string s;
-  for (const Rational& x : v) {
-    if (!s.empty()) s += ' ';
-    s += x.get_str();
-  }
-  return s;
-}
-
-std::string to_text_vector(const Vector& v) {
-  return to_text(std::vector<Rational>(v.begin(), v.end()));
-}
-
-Json json_number(const Integer& x) {
-  if (x.fits_slong_p()) return Json(x.get_si());
-  return Json(x.get_str());
-}
-
-Json json_number(const Rational& x) {
-  if (x.get_den() == 1) return json_number(Integer(x.get_num()));
-  return Json(x.get_str());
-}
-
-Json json_vector(const Vector& v) {
-  Json a = Json::array();
-  for (const Integer& x : v) a.push_back(json_number(x));
-  return a;
-}
-
-Json json_vector(const std::vector<Rational>& v) {
-  Json a = Json::array();
-  for (const Rational& x : v) a.push_back(json_number(x));
-  return a;
-}
-
-Json json_matrix(const Matrix& m) {
-  Json a = Json::array();
-  for (const Vector& v : m) a.push_back(json_vector(v));
-  return a;
 }
 
 void add_max_pieces_option(CLI::App* app, std::size_t& value, const std::string& description) {

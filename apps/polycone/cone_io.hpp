@@ -1,8 +1,7 @@
 #pragma once
-// What the cone subcommands (dual, intersect, sum, project, info, test) share: reading a
-// cone file, writing a cdd result, parsing vectors and methods, and rendering numbers as
-// text or JSON.
-#include <nlohmann/json.hpp>
+// What the CLI's subcommands share: reading the files named on the command line (cone
+// files, cdd files, scenes; "-" is the standard input), checking and writing the outputs,
+// and parsing the vectors and methods options give. The reports are io's.
 #include <string>
 #include <vector>
 
@@ -14,8 +13,6 @@
 #include "polycone/io/scene_json.hpp"
 
 namespace polycone::cli {
-
-using Json = nlohmann::ordered_json;
 
 // ---- inputs: a FILE of "-" is the standard input ----
 
@@ -54,7 +51,7 @@ void check_outputs(const std::vector<OutputPath>& outputs);
 /// A cone read from a cdd file, in the form the file gives (H: face form, V: span form).
 struct ConeFile {
   std::string path;
-  Representation representation = Representation::H;
+  io::Representation representation = io::Representation::H;
   Cone cone;
 };
 
@@ -88,19 +85,7 @@ std::vector<Rational> parse_vector(const std::string& text, std::size_t dim,
 /// "auto", "lp" or "conversion" (the values the --method option accepts).
 Method method_of(const std::string& name);
 
-/// Writes `json` (indented) or `text` to stdout. @throws OutputError if stdout fails.
-void print_json(const Json& json);
+/// Writes `text` (a report) to stdout. @throws OutputError if stdout fails.
 void print_text(const std::string& text);
-
-/// "1 -2 3/4"; "(empty)" for no entries.
-std::string to_text(const std::vector<Rational>& v);
-std::string to_text_vector(const Vector& v);
-
-/// Integers as JSON numbers (decimal strings past 64 bits), other rationals as "p/q".
-Json json_number(const Integer& x);
-Json json_number(const Rational& x);
-Json json_vector(const Vector& v);
-Json json_vector(const std::vector<Rational>& v);
-Json json_matrix(const Matrix& m);
 
 }  // namespace polycone::cli

@@ -22,7 +22,7 @@ int run_contacts(const ContactsArgs& args) {
   check_outputs({{"-o", args.output}});
   const Scene scene = io::scene_with_contacts(read_scene_input(args.file));
   std::ostringstream text;
-  write_scene_json(text, scene);
+  io::write_scene_json(text, scene);
   write_output(args.output, text.str());
   return kExitOk;
 }

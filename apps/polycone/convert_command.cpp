@@ -18,7 +18,7 @@
 #include "polycone/cone/float_verification.hpp"
 #include "polycone/core/errors.hpp"
 #include "polycone/io/cdd_cone.hpp"
-#include "polycone/io/cdd_format.hpp"
+#include "polycone/io/cdd_file.hpp"
 
 namespace polycone::cli {
 namespace {
@@ -37,7 +37,7 @@ struct ConvertArgs {
 // --float prints the double-precision answer only once it is verified exactly, in exact
 // numbers (number type real when a double holds each exactly); when it cannot be, it says
 // why on stderr and prints the exact answer (float_verification.hpp).
-CddMatrix convert_float_verified(const ConvertArgs& args, const CddMatrix& input) {
+io::CddMatrix convert_float_verified(const ConvertArgs& args, const io::CddMatrix& input) {
   FloatOptions options;
   options.max_rays = args.max_rays;
   ConversionOptions exact;
@@ -45,7 +45,7 @@ CddMatrix convert_float_verified(const ConvertArgs& args, const CddMatrix& input
   exact.method = args.method;
   exact.threads = args.threads;
   FloatVerification check;
-  CddMatrix out = polycone::convert_float_verified(input, options, exact, &check);
+  io::CddMatrix out = polycone::io::convert_float_verified(input, options, exact, &check);
   if (!check.certified && !args.benchmark)
     std::cerr << "polycone: note: --float: printing the exact answer, the double-precision one "
                  "was not verified: "
@@ -53,7 +53,7 @@ CddMatrix convert_float_verified(const ConvertArgs& args, const CddMatrix& input
   return out;
 }
 
-CddMatrix convert_unnamed(const ConvertArgs& args, const CddMatrix& input) {
+io::CddMatrix convert_unnamed(const ConvertArgs& args, const io::CddMatrix& input) {
   if (args.use_float) return convert_float_verified(args, input);
   ConversionOptions options;
   options.max_rays = args.max_rays;
@@ -64,7 +64,7 @@ CddMatrix convert_unnamed(const ConvertArgs& args, const CddMatrix& input) {
 
 // The library does not know which file a matrix came from; a message about the input
 // (a V row with a negative first entry, say) must name it (CONVENTIONS.md 4, exit code 2).
-CddMatrix convert_once(const ConvertArgs& args, const CddMatrix& input) {
+io::CddMatrix convert_once(const ConvertArgs& args, const io::CddMatrix& input) {
   try {
     return convert_unnamed(args, input);
   } catch (const ParseError&) {
@@ -76,25 +76,25 @@ CddMatrix convert_once(const ConvertArgs& args, const CddMatrix& input) {
 
 // The output is written only once the conversion succeeded, and appears whole or not at
 // all (output_file.hpp), so that a failed or interrupted run leaves an existing OUT untouched.
-void write_result(const ConvertArgs& args, const CddMatrix& result) {
+void write_result(const ConvertArgs& args, const io::CddMatrix& result) {
   OutputFile out(args.output);
-  write_cdd(out.stream(), result);
+  io::write_cdd(out.stream(), result);
   out.commit();
 }
 
 // A file with `maximize` or `minimize` is an LP, solved exactly and written as cddlib's scdd
 // writes its answer (docs/FORMATS.md 4), instead of a conversion.
-void solve_lp(const ConvertArgs& args, const CddMatrix& input) {
+void solve_lp(const ConvertArgs& args, const io::CddMatrix& input) {
   const std::string where = input_name(args.file) + ":" + std::to_string(input.objective_line);
-  const char* option = input.objective == CddObjective::maximize ? "maximize" : "minimize";
+  const char* option = input.objective == io::CddObjective::maximize ? "maximize" : "minimize";
   if (args.benchmark || args.use_float) {
     throw InputError(where + ": option `" + option + "`: the file is an LP, which polycone " +
                      "solves exactly; " + (args.benchmark ? "--benchmark" : "--float") +
                      " is for conversions");
   }
-  const CddLpResult result = solve_cdd_lp(input);
+  const io::CddLpResult result = io::solve_cdd_lp(input);
   std::ostringstream text;
-  write_cdd_lp_result(text, input, result);
+  io::write_cdd_lp_result(text, input, result);
   write_output(args.output, text.str());
 }
 
@@ -120,9 +120,9 @@ std::string describe(const ConversionStats& st) {
 // convert_float whole (its conversion to doubles included).
 // The input matrix is taken over: once the exact forms are built from it, it is released,
 // so that the process holds what the drivers of the yardstick hold (input object, answer).
-void print_benchmark(const ConvertArgs& args, CddMatrix input) {
-  const bool h = input.representation == Representation::H;
-  const bool hom = is_homogeneous(input);
+void print_benchmark(const ConvertArgs& args, io::CddMatrix input) {
+  const bool h = input.representation == io::Representation::H;
+  const bool hom = io::is_homogeneous(input);
   ConversionOptions options;
   options.max_rays = args.max_rays;
   options.method = args.method;
@@ -133,9 +133,9 @@ void print_benchmark(const ConvertArgs& args, CddMatrix input) {
   if (!args.use_float) {
     try {
       if (h)
-        face = face_form_of(input);
+        face = io::face_form_of(input);
       else
-        span = span_form_of(input);
+        span = io::span_form_of(input);
     } catch (const ParseError&) {
       throw;
     } catch (const InputError& e) {
@@ -143,22 +143,22 @@ void print_benchmark(const ConvertArgs& args, CddMatrix input) {
     }
     input.rows = {};
   }
-  CddMatrix last;  // the first answer, for its counts
+  io::CddMatrix last;  // the first answer, for its counts
   const auto timed_conversion = [&](bool keep) {
     const auto start = std::chrono::steady_clock::now();
     double seconds = 0;
     if (args.use_float) {
-      CddMatrix result = convert_once(args, input);
+      io::CddMatrix result = convert_once(args, input);
       seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (keep) last = std::move(result);
     } else if (h) {
       SpanForm result = to_span_form(face, options, keep ? &stats : nullptr);
       seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (keep) last = cdd_matrix_of(result, hom);
+      if (keep) last = io::cdd_matrix_of(result, hom);
     } else {
       FaceForm result = to_face_form(span, options, keep ? &stats : nullptr);
       seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (keep) last = cdd_matrix_of(result, hom);
+      if (keep) last = io::cdd_matrix_of(result, hom);
     }
     return seconds;
   };
@@ -197,10 +197,10 @@ int run_convert(ConvertArgs& args) {
                 : args.method_name == "rs" ? ConversionMethod::reverse_search
                                            : ConversionMethod::automatic;
   check_outputs({{"-o", args.output}});
-  CddReadOptions read_options;
+  io::CddReadOptions read_options;
   read_options.allow_objective = true;
-  CddMatrix input = read_cdd_input(args.file, read_options);
-  if (input.objective != CddObjective::none) {
+  io::CddMatrix input = read_cdd_input(args.file, read_options);
+  if (input.objective != io::CddObjective::none) {
     solve_lp(args, input);
     return kExitOk;
   }

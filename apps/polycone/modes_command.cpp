@@ -33,9 +33,9 @@ int run_modes(const ModesArgs& args) {
   const ContactModes modes = contact_modes(scene, options);
   std::ostringstream report;
   if (args.json)
-    write_modes_json(report, scene, modes);
+    io::write_modes_json(report, scene, modes);
   else
-    write_modes_text(report, scene, modes);
+    io::write_modes_text(report, scene, modes);
   write_output(args.output, report.str());
   return kExitOk;
 }

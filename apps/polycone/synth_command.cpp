@@ -15,8 +15,9 @@
 #include "mpi_share.hpp"
 #include "polycone/analysis/analyze.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/io/fixture_json.hpp"
-#include "polycone/io/synthesis_json.hpp"
+#include "polycone/io/fixtures_report.hpp"
+#include "polycone/io/grasps_report.hpp"
+#include "polycone/io/questions.hpp"
 #include "polycone/numeric/integer.hpp"
 #include "polycone/picture/svg.hpp"
 
@@ -40,8 +41,8 @@ int run_grasp(const GraspArgs& args) {
   std::vector<OutputPath> outputs = {{"-o", args.output}};
   if (!args.svg.empty()) outputs.push_back({"--svg", args.svg});
   check_outputs(outputs);
-  const SynthesisScene s = args.file == "-" ? read_synthesis_scene(std::cin, kStdinName)
-                                            : read_synthesis_scene_file(args.file);
+  const io::SynthesisScene s = args.file == "-" ? io::read_synthesis_scene(std::cin, kStdinName)
+                                                : io::read_synthesis_scene_file(args.file);
   synthesis::GraspOptions o;
   o.fingers = args.fingers;
   o.best = args.all ? 0 : (args.best ? args.best : 1);
@@ -57,9 +58,9 @@ int run_grasp(const GraspArgs& args) {
   if (ranks.rank != 0) return kExitOk;
   std::ostringstream report;
   if (args.json)
-    write_grasps_json(report, s, g);
+    io::write_grasps_json(report, s, g);
   else
-    write_grasps_text(report, s, g);
+    io::write_grasps_text(report, s, g);
   write_output(args.output, report.str());
   if (!args.svg.empty()) {
     // a picture that cannot be drawn never costs the report (FORMATS.md 6)
@@ -91,35 +92,24 @@ struct FixtureArgs {
   std::uint64_t max_holes = synthesis::FixtureOptions{}.max_holes;
 };
 
-Rational length_option(const std::string& text, const char* option, bool zero_ok) {
-  Rational x;
-  if (!parse_rational(text, x))
-    throw InputError(std::string(option) + ": expected a number (such as 1, 0.5 or 1/4), got \"" +
-                     text + "\"");
-  if (x < 0 || (!zero_ok && x == 0))
-    throw InputError(std::string(option) + ": must be " + (zero_ok ? ">= 0" : "> 0") + ", got " +
-                     text);
-  return x;
-}
-
 int run_fixture(const FixtureArgs& args) {
   std::vector<OutputPath> outputs = {{"-o", args.output}};
   if (!args.svg.empty()) outputs.push_back({"--svg", args.svg});
   check_outputs(outputs);
   synthesis::FixtureOptions o;
-  o.pitch = length_option(args.lattice, "--lattice", false);
-  o.radius = length_option(args.radius, "--locator-radius", true);
+  o.pitch = io::length_value(args.lattice, "--lattice", false);
+  o.radius = io::length_value(args.radius, "--locator-radius", true);
   o.max_fixtures = args.max_fixtures;
   o.max_triples = args.max_triples;
   o.max_holes = args.max_holes;
-  const FixtureScene s = args.file == "-" ? read_fixture_scene(std::cin, kStdinName)
-                                          : read_fixture_scene_file(args.file);
+  const io::FixtureScene s = args.file == "-" ? io::read_fixture_scene(std::cin, kStdinName)
+                                              : io::read_fixture_scene_file(args.file);
   const synthesis::FixtureSynthesis f = synthesis::synthesize_fixtures(s.part, o);
   std::ostringstream report;
   if (args.json)
-    write_fixtures_json(report, s, f);
+    io::write_fixtures_json(report, s, f);
   else
-    write_fixtures_text(report, s, f);
+    io::write_fixtures_text(report, s, f);
   write_output(args.output, report.str());
   if (!args.svg.empty()) {
     if (f.fixtures.empty())
@@ -152,10 +142,10 @@ Command add_synth_command(CLI::App& parent) {
       ->required();
   grasp->add_option("--fingers,-k", args->fingers, "The number of fingers K")
       ->required()
-      ->check(CLI::Range(std::size_t(1), std::size_t(64)));
+      ->check(CLI::Range(std::size_t(1), io::kMaxFingers));
   auto* all = grasp->add_flag("--all", args->all, "Report every subset that holds");
   grasp->add_option("--best", args->best, "Report the N best (the default: 1)")
-      ->check(CLI::Range(std::size_t(1), std::size_t(1) << 30))
+      ->check(CLI::Range(std::size_t(1), io::kMaxBest))
       ->excludes(all);
   grasp->add_flag("--json", args->json, "Write the JSON report instead of the text one");
   grasp->add_option("-o,--output", args->output, "Write the report to OUT (-: stdout)")

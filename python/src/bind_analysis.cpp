@@ -20,8 +20,10 @@
 #include "polycone/analysis/quality.hpp"
 #include "polycone/analysis/resists.hpp"
 #include "polycone/core/errors.hpp"
+#include "polycone/io/analysis_report.hpp"
 #include "polycone/io/modes_report.hpp"
-#include "polycone/io/report.hpp"
+#include "polycone/io/quality_report.hpp"
+#include "polycone/io/questions.hpp"
 #include "polycone/picture/svg.hpp"
 #include "scene_object.hpp"
 #include "types.hpp"
@@ -129,7 +131,7 @@ void bind_analyses(py::module_& m) {
         return without_gil([&] {
           const Analysis a = analyze(scene, o);
           std::ostringstream out;
-          write_report_json(out, scene, a);
+          io::write_analysis_json(out, scene, a);
           return out.str();
         });
       },
@@ -149,7 +151,7 @@ void bind_analyses(py::module_& m) {
         return without_gil([&] {
           const ContactModes modes = contact_modes(scene, o);
           std::ostringstream out;
-          write_modes_json(out, scene, modes);
+          io::write_modes_json(out, scene, modes);
           return out.str();
         });
       },
@@ -339,13 +341,8 @@ shape (k, m, n)), in order, as a list of bools. The sets are shared among `threa
         Scene storage;
         const Scene& scene = scene_arg(scene_obj, storage);
         const AnalysisOptions o = options_of(max_pieces, friction_model, max_friction_edges);
-        // as `polycone quality`: the pyramids that decided force closure
-        const GraspQuality q = without_gil([&] {
-          QualityOptions qo;
-          qo.analysis = o;
-          qo.edges = polycone::force_closure(scene, o).contact_edges;
-          return epsilon_quality(scene, qo);
-        });
+        // as `polycone quality` measures it: the pyramids that decided force closure
+        const GraspQuality q = without_gil([&] { return io::measure_quality(scene, o).quality; });
         py::dict d;
         d["closed"] = q.closed;
         d["epsilon"] = q.epsilon;
@@ -424,6 +421,15 @@ wrench exactly); when no, a `twist` dq with wrench . dq > 0 and d . dq <= 0 for 
 generator of the failing `choice`, and `coulomb` (the no holds for the true Coulomb cones).)doc");
 
   m.def(
+      "_answer_question",
+      [](const std::string& line, std::size_t max_pieces) {
+        const AnalysisOptions o =
+            options_of(max_pieces, "coulomb", AnalysisOptions{}.max_friction_edges);
+        return without_gil([&] { return io::answer_question(line, "question", o); });
+      },
+      py::arg("line"), py::arg("max_pieces"));
+
+  m.def(
       "scene_svg",
       [](py::handle scene_obj, double width, double height, double font_size,
          const std::string& title, std::size_t max_pieces) {
@@ -440,8 +446,9 @@ generator of the failing `choice`, and `coulomb` (the no holds for the true Coul
         });
       },
       py::arg("scene"), py::kw_only(), py::arg("width") = picture::SvgOptions{}.width,
-      py::arg("height") = picture::SvgOptions{}.height, py::arg("font_size") = picture::SvgOptions{}.font_size,
-      py::arg("title") = "", py::arg("max_pieces") = defaults.max_pieces,
+      py::arg("height") = picture::SvgOptions{}.height,
+      py::arg("font_size") = picture::SvgOptions{}.font_size, py::arg("title") = "",
+      py::arg("max_pieces") = defaults.max_pieces,
       "The picture `polycone analyze --svg` draws of a planar scene and its analysis, as SVG "
       "text.");
 

@@ -9,9 +9,10 @@
 #include "bindings.hpp"
 #include "polycone/assembly/plan.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/io/assembly_json.hpp"
-#include "polycone/io/fixture_json.hpp"
-#include "polycone/io/synthesis_json.hpp"
+#include "polycone/io/assembly_file.hpp"
+#include "polycone/io/assembly_report.hpp"
+#include "polycone/io/fixtures_report.hpp"
+#include "polycone/io/grasps_report.hpp"
 #include "polycone/picture/svg.hpp"
 #include "scene_object.hpp"
 
@@ -22,11 +23,11 @@ namespace {
 // An assembly from a dict in the file's JSON format, or from a path.
 assembly::Assembly assembly_arg(py::handle obj) {
   if (PyDict_Check(obj.ptr()))
-    return parse_assembly(dict_json(obj, py::none(), "assembly"), "<dict>");
+    return io::parse_assembly(dict_json(obj, py::none(), "assembly"), "<dict>");
   if (PyUnicode_Check(obj.ptr()) || PyObject_HasAttrString(obj.ptr(), "__fspath__")) {
     const std::string path = fspath(obj);
     py::gil_scoped_release release;
-    return read_assembly_file(path);
+    return io::read_assembly_file(path);
   }
   throw py::type_error("assembly: expected a dict in the assembly file format, or a path; got " +
                        py::repr(obj).cast<std::string>());
@@ -41,25 +42,25 @@ assembly::AssemblyOptions options_of(std::size_t max_cells, std::size_t max_piec
   return o;
 }
 
-SynthesisScene synthesis_arg(py::handle obj) {
+io::SynthesisScene synthesis_arg(py::handle obj) {
   if (PyDict_Check(obj.ptr()))
-    return parse_synthesis_scene(dict_json(obj, py::none(), "scene"), "<dict>");
+    return io::parse_synthesis_scene(dict_json(obj, py::none(), "scene"), "<dict>");
   if (PyUnicode_Check(obj.ptr()) || PyObject_HasAttrString(obj.ptr(), "__fspath__")) {
     const std::string path = fspath(obj);
     py::gil_scoped_release release;
-    return read_synthesis_scene_file(path);
+    return io::read_synthesis_scene_file(path);
   }
   throw py::type_error("scene: expected a dict in the synthesis scene format, or a path; got " +
                        py::repr(obj).cast<std::string>());
 }
 
-FixtureScene fixture_arg(py::handle obj) {
+io::FixtureScene fixture_arg(py::handle obj) {
   if (PyDict_Check(obj.ptr()))
-    return parse_fixture_scene(dict_json(obj, py::none(), "scene"), "<dict>");
+    return io::parse_fixture_scene(dict_json(obj, py::none(), "scene"), "<dict>");
   if (PyUnicode_Check(obj.ptr()) || PyObject_HasAttrString(obj.ptr(), "__fspath__")) {
     const std::string path = fspath(obj);
     py::gil_scoped_release release;
-    return read_fixture_scene_file(path);
+    return io::read_fixture_scene_file(path);
   }
   throw py::type_error("scene: expected a dict in the fixture scene format, or a path; got " +
                        py::repr(obj).cast<std::string>());
@@ -93,11 +94,11 @@ void bind_assembly(py::module_& m) {
       "_fixtures_json",
       [](py::handle obj, const std::string& lattice, const std::string& radius,
          std::size_t max_fixtures) {
-        const FixtureScene s = fixture_arg(obj);
+        const io::FixtureScene s = fixture_arg(obj);
         const synthesis::FixtureOptions o = fixture_options(lattice, radius, max_fixtures);
         return without_gil([&] {
           std::ostringstream out;
-          write_fixtures_json(out, s, synthesis::synthesize_fixtures(s.part, o));
+          io::write_fixtures_json(out, s, synthesis::synthesize_fixtures(s.part, o));
           return out.str();
         });
       },
@@ -106,7 +107,7 @@ void bind_assembly(py::module_& m) {
       "_fixtures_svg",
       [](py::handle obj, const std::string& lattice, const std::string& radius,
          std::size_t max_fixtures, std::size_t frames) {
-        const FixtureScene s = fixture_arg(obj);
+        const io::FixtureScene s = fixture_arg(obj);
         const synthesis::FixtureOptions o = fixture_options(lattice, radius, max_fixtures);
         return without_gil([&] {
           const synthesis::FixtureSynthesis f = synthesis::synthesize_fixtures(s.part, o);
@@ -122,7 +123,7 @@ void bind_assembly(py::module_& m) {
       "_grasps_json",
       [](py::handle obj, std::size_t fingers, std::size_t best, std::size_t threads,
          std::uint64_t max_subsets, std::size_t max_pieces) {
-        const SynthesisScene s = synthesis_arg(obj);
+        const io::SynthesisScene s = synthesis_arg(obj);
         synthesis::GraspOptions o;
         o.fingers = fingers;
         o.best = best;
@@ -132,7 +133,7 @@ void bind_assembly(py::module_& m) {
         o.analysis.max_pieces = max_pieces;
         return without_gil([&] {
           std::ostringstream out;
-          write_grasps_json(out, s, synthesis::synthesize_grasps(s.base, s.candidates, o));
+          io::write_grasps_json(out, s, synthesis::synthesize_grasps(s.base, s.candidates, o));
           return out.str();
         });
       },
@@ -145,7 +146,8 @@ void bind_assembly(py::module_& m) {
         const assembly::AssemblyOptions o = options_of(max_cells, max_pieces);
         return without_gil([&] {
           std::ostringstream out;
-          write_assembly_json(out, a, assembly::plan_assembly(a, o), AssemblyReportOptions{arcs});
+          io::write_assembly_json(out, a, assembly::plan_assembly(a, o),
+                                  io::AssemblyReportOptions{arcs});
           return out.str();
         });
       },

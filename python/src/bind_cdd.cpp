@@ -13,7 +13,7 @@
 #include "convert.hpp"
 #include "polycone/core/errors.hpp"
 #include "polycone/io/cdd_cone.hpp"
-#include "polycone/io/cdd_format.hpp"
+#include "polycone/io/cdd_file.hpp"
 #include "types.hpp"
 
 namespace polycone::python {
@@ -24,43 +24,43 @@ std::string fspath(py::handle path) {
   return py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
 }
 
-const char* number_type_name(NumberType t) {
+const char* number_type_name(io::NumberType t) {
   switch (t) {
-    case NumberType::integer:
+    case io::NumberType::integer:
       return "integer";
-    case NumberType::rational:
+    case io::NumberType::rational:
       return "rational";
-    case NumberType::real:
+    case io::NumberType::real:
       return "real";
   }
   return "rational";
 }
 
-py::object to_python(const CddMatrix& m) {
+py::object to_python(const io::CddMatrix& m) {
   py::list rows;
   for (const auto& r : m.rows) {
     py::list row;
     for (const auto& x : r) row.append(to_python_number(x));
     rows.append(row);
   }
-  return registered_types().cdd_matrix(m.representation == Representation::H ? "H" : "V", rows,
+  return registered_types().cdd_matrix(m.representation == io::Representation::H ? "H" : "V", rows,
                                        python::to_python(m.linearity),
                                        number_type_name(m.number_type), m.cols);
 }
 
-CddMatrix from_python(py::handle obj, const NumberPolicy& policy) {
-  CddMatrix m;
+io::CddMatrix from_python(py::handle obj, const NumberPolicy& policy) {
+  io::CddMatrix m;
   const std::string rep = obj.attr("representation").cast<std::string>();
   if (rep != "H" && rep != "V")
     throw InputError("representation: expected \"H\" or \"V\", got \"" + rep + "\"");
-  m.representation = rep == "H" ? Representation::H : Representation::V;
+  m.representation = rep == "H" ? io::Representation::H : io::Representation::V;
   const std::string type = obj.attr("number_type").cast<std::string>();
   if (type == "integer")
-    m.number_type = NumberType::integer;
+    m.number_type = io::NumberType::integer;
   else if (type == "rational")
-    m.number_type = NumberType::rational;
+    m.number_type = io::NumberType::rational;
   else if (type == "real")
-    m.number_type = NumberType::real;
+    m.number_type = io::NumberType::real;
   else
     throw InputError("number_type: expected \"integer\", \"rational\" or \"real\", got \"" + type +
                      "\"");
@@ -88,15 +88,15 @@ CddMatrix from_python(py::handle obj, const NumberPolicy& policy) {
   return m;
 }
 
-bool in_linearity(const CddMatrix& m, std::size_t i) {
+bool in_linearity(const io::CddMatrix& m, std::size_t i) {
   return std::binary_search(m.linearity.begin(), m.linearity.end(), i);
 }
 
 // As the CLI's cone commands read a file: the rows that only restate the origin (the V point
 // `t 0 .. 0`, t > 0, how {0} is written; the H row `b 0 .. 0`, b > 0, always true) are
 // dropped; any other row with a nonzero first entry makes it a polyhedron, refused.
-CddMatrix homogeneous_part(const CddMatrix& m, const std::string& name) {
-  CddMatrix out = m;
+io::CddMatrix homogeneous_part(const io::CddMatrix& m, const std::string& name) {
+  io::CddMatrix out = m;
   out.rows.clear();
   out.linearity.clear();
   for (std::size_t i = 0; i < m.rows.size(); ++i) {
@@ -119,12 +119,13 @@ CddMatrix homogeneous_part(const CddMatrix& m, const std::string& name) {
   return out;
 }
 
-std::unique_ptr<ConeObject> cone_of(const CddMatrix& in, const std::string& name, bool homogenize) {
-  const CddMatrix m = homogenize ? in : homogeneous_part(in, name);
+std::unique_ptr<ConeObject> cone_of(const io::CddMatrix& in, const std::string& name,
+                                    bool homogenize) {
+  const io::CddMatrix m = homogenize ? in : homogeneous_part(in, name);
   try {
-    if (m.representation == Representation::H)
-      return std::make_unique<ConeObject>(Cone::from_face(face_form_of(m)));
-    return std::make_unique<ConeObject>(Cone::from_span(span_form_of(m)));
+    if (m.representation == io::Representation::H)
+      return std::make_unique<ConeObject>(Cone::from_face(io::face_form_of(m)));
+    return std::make_unique<ConeObject>(Cone::from_span(io::span_form_of(m)));
   } catch (const ParseError&) {
     throw;
   } catch (const InputError& e) {
@@ -151,10 +152,10 @@ void bind_cdd(py::module_& m) {
       "_read_cdd_matrix",
       [](py::handle path) {
         const std::string p = fspath(path);
-        CddMatrix mat;
+        io::CddMatrix mat;
         {
           py::gil_scoped_release release;
-          mat = read_cdd_file(p);
+          mat = io::read_cdd_file(p);
         }
         return to_python(mat);
       },
@@ -163,18 +164,18 @@ void bind_cdd(py::module_& m) {
       "_parse_cdd",
       [](const std::string& text, const std::string& source) {
         std::istringstream in(text);
-        return to_python(read_cdd(in, source));
+        return to_python(io::read_cdd(in, source));
       },
       py::arg("text"), py::arg("source"));
   m.def(
       "_cdd_to_string",
-      [](py::handle obj) { return to_cdd_string(from_python(obj, NumberPolicy{})); },
+      [](py::handle obj) { return io::to_cdd_string(from_python(obj, NumberPolicy{})); },
       py::arg("matrix"));
   m.def(
       "_convert",
       [](py::handle obj, bool use_float, std::size_t max_rays, py::handle rationalize,
          const std::string& method, unsigned threads) {
-        const CddMatrix in = from_python(obj, NumberPolicy::from(rationalize));
+        const io::CddMatrix in = from_python(obj, NumberPolicy::from(rationalize));
         if (max_rays == 0) throw InputError("max_rays: expected a positive number of rays, got 0");
         if (method != "auto" && method != "dd" && method != "rs")
           throw InputError("method: expected 'auto', 'dd' or 'rs', got '" + method + "'");
@@ -183,7 +184,7 @@ void bind_cdd(py::module_& m) {
         const ConversionMethod how = method == "dd"   ? ConversionMethod::double_description
                                      : method == "rs" ? ConversionMethod::reverse_search
                                                       : ConversionMethod::automatic;
-        CddMatrix out;
+        io::CddMatrix out;
         {
           py::gil_scoped_release release;
           if (use_float) {
@@ -194,7 +195,7 @@ void bind_cdd(py::module_& m) {
             exact.max_rays = max_rays;
             exact.method = how;
             exact.threads = threads;
-            out = convert_float_verified(in, o, exact, nullptr);
+            out = io::convert_float_verified(in, o, exact, nullptr);
           } else {
             ConversionOptions o;
             o.max_rays = max_rays;
@@ -217,10 +218,10 @@ void bind_cdd(py::module_& m) {
       "read_cdd",
       [](py::handle path, bool homogenize) {
         const std::string p = fspath(path);
-        CddMatrix mat;
+        io::CddMatrix mat;
         {
           py::gil_scoped_release release;
-          mat = read_cdd_file(p);
+          mat = io::read_cdd_file(p);
         }
         return cone_of(mat, p, homogenize);
       },
@@ -244,8 +245,9 @@ itself use read_cdd_matrix. Raises ParseError (an InputError) "FILE:LINE: fault"
             throw InputError("form: expected \"face\" (an H file) or \"span\" (a V file), got \"" +
                              which + "\"");
         }
-        const std::string text = which == "face" ? to_cdd_string(cdd_matrix_of(c.face(), true))
-                                                 : to_cdd_string(cdd_matrix_of(c.span(), true));
+        const std::string text = which == "face"
+                                     ? io::to_cdd_string(io::cdd_matrix_of(c.face(), true))
+                                     : io::to_cdd_string(io::cdd_matrix_of(c.span(), true));
         if (path.is_none()) return py::str(text);
         write_text(fspath(path), text);
         return py::none();

@@ -427,7 +427,7 @@ pictures. Numbers as in Cone.from_face. Raises InputError naming the position.)d
   scene.def("__repr__", [](const SceneObject& s) {
     std::ostringstream r;
     r << "<polycone.Scene " << (s.scene.name.empty() ? "" : "'" + s.scene.name + "' ")
-      << (s.scene.space == Space::planar ? "planar" : "spatial") << ", " << s.scene.contacts.size()
+      << to_string(s.scene.space) << ", " << s.scene.contacts.size()
       << (s.scene.contacts.size() == 1 ? " contact>" : " contacts>");
     return r.str();
   });

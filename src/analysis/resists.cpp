@@ -138,8 +138,7 @@ Resistance resists(const Scene& scene, const std::vector<Rational>& wrench,
   const std::size_t n = dof(scene.space);
   if (wrench.size() != n)
     throw InputError("the wrench has " + std::to_string(wrench.size()) + " numbers, expected " +
-                     std::to_string(n) + " for a " +
-                     (scene.space == Space::planar ? "planar" : "spatial") + " scene (f, m)");
+                     std::to_string(n) + " for a " + to_string(scene.space) + " scene (f, m)");
   bool friction = false;
   for (const auto& c : scene.contacts) friction = friction || (c.friction && *c.friction > 0);
   const bool spatial_friction = friction && scene.space == Space::spatial;

@@ -47,7 +47,7 @@ void apply_defaults(Contact& contact, const ContactDefaults& defaults, OwnContac
 }
 
 }  // namespace
-  ++detail::scene_validations();
+++detail::scene_validations();
 
 const char* to_string(ContactKind kind) { return kKindNames[static_cast<std::size_t>(kind)]; }
 
@@ -63,15 +63,14 @@ void validate(const Scene& scene) {
     const Contact& c = scene.contacts[i];
     if (c.point.size() != k)
       throw InputError(where(i, "point") + ": expected " + std::to_string(k) + " numbers for a " +
-                       (scene.space == Space::planar ? "planar" : "spatial") + " scene, got " +
-                       std::to_string(c.point.size()));
+                       to_string(scene.space) + " scene, got " + std::to_string(c.point.size()));
     if (c.normals.empty()) throw InputError(where(i, "normal") + ": a contact needs a normal");
     for (std::size_t j = 0; j < c.normals.size(); ++j) {
       const std::string key =
           c.normals.size() == 1 ? "normal" : "normals[" + std::to_string(j) + "]";
       if (c.normals[j].size() != k)
         throw InputError(where(i, key) + ": expected " + std::to_string(k) + " numbers for a " +
-                         (scene.space == Space::planar ? "planar" : "spatial") + " scene, got " +
+                         to_string(scene.space) + " scene, got " +
                          std::to_string(c.normals[j].size()));
       if (is_zero(c.normals[j])) throw InputError(where(i, key) + ": the normal is zero");
     }

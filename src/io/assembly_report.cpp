@@ -1,11 +1,11 @@
-// The report of `polycone assembly`: JSON for programs, text for people.
-#include <nlohmann/json.hpp>
+// The report of `polycone assembly` (assembly_report.hpp): JSON for programs, text for people.
+#include "polycone/io/assembly_report.hpp"
+
 #include <ostream>
 
-#include "json_text.hpp"
-#include "polycone/io/assembly_json.hpp"
+#include "report_documents.hpp"
 
-namespace polycone {
+namespace polycone::io {
 
 using assembly::Assembly;
 using assembly::AssemblyPlan;
@@ -14,7 +14,7 @@ using assembly::PartSet;
 
 namespace {
 
-using json = nlohmann::ordered_json;
+using json = detail::Json;
 
 json names(const Assembly& a, const PartSet& s) {
   json out = json::array();
@@ -49,12 +49,12 @@ json ndbg_json(const Assembly& a, const Ndbg& n, const AssemblyReportOptions& op
 
 }  // namespace
 
-void write_assembly_json(std::ostream& out, const Assembly& a, const AssemblyPlan& plan,
-                         const AssemblyReportOptions& options) {
+detail::Json assembly_document(const Assembly& a, const AssemblyPlan& plan,
+                               const AssemblyReportOptions& options) {
   json j;
   j["polycone"] = 1;
   j["name"] = a.name;
-  j["space"] = a.space == Space::planar ? "planar" : "spatial";
+  j["space"] = to_string(a.space);
   json parts = json::array();
   for (const auto& p : a.parts) parts.push_back(json{{"name", p.name}, {"fixed", p.fixed}});
   j["parts"] = parts;
@@ -109,7 +109,12 @@ void write_assembly_json(std::ostream& out, const Assembly& a, const AssemblyPla
                                   {"direction", detail::json_integers(back)}});
   }
   j["assembly_sequence"] = assembly_steps;
-  detail::write_pretty_json(out, j);
+  return j;
+}
+
+void write_assembly_json(std::ostream& out, const Assembly& a, const AssemblyPlan& plan,
+                         const AssemblyReportOptions& options) {
+  detail::write_json(out, assembly_document(a, plan, options));
   out << '\n';
 }
 
@@ -147,9 +152,8 @@ void ndbg_text(std::ostream& out, const Assembly& a, const char* what, const Ndb
 }  // namespace
 
 void write_assembly_text(std::ostream& out, const Assembly& a, const AssemblyPlan& plan) {
-  const bool planar = a.space == Space::planar;
-  out << "assembly" << (a.name.empty() ? "" : " \"" + a.name + "\"") << ": "
-      << (planar ? "planar" : "spatial") << ", " << a.parts.size() << " parts\n";
+  out << "assembly" << (a.name.empty() ? "" : " \"" + a.name + "\"") << ": " << to_string(a.space)
+      << ", " << a.parts.size() << " parts\n";
   for (const auto& p : a.parts) out << "  " << p.name << (p.fixed ? " (fixed)" : "") << "\n";
   out << "\ntouching:\n";
   bool any = false;
@@ -205,4 +209,4 @@ void write_assembly_text(std::ostream& out, const Assembly& a, const AssemblyPla
   }
 }
 
-}  // namespace polycone
+}  // namespace polycone::io

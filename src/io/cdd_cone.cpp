@@ -7,7 +7,7 @@
 
 #include "polycone/core/errors.hpp"
 
-namespace polycone {
+namespace polycone::io {
 namespace {
 
 std::vector<Rational> negated(const std::vector<Rational>& v, std::size_t from) {
@@ -222,9 +222,9 @@ CddMatrix convert_float(const CddMatrix& in, const FloatOptions& options) {
                       options.eps);
 }
 
-}  // namespace polycone
+}  // namespace polycone::io
 
-namespace polycone {
+namespace polycone::io {
 
 CddMatrix convert_float_verified(const CddMatrix& in, const FloatOptions& options,
                                  const ConversionOptions& exact, FloatVerification* report) {
@@ -246,9 +246,9 @@ CddMatrix convert_float_verified(const CddMatrix& in, const FloatOptions& option
   return out;
 }
 
-}  // namespace polycone
+}  // namespace polycone::io
 
-namespace polycone {
+namespace polycone::io {
 namespace {
 
 bool in_linearity(const CddMatrix& m, std::size_t i) {
@@ -376,4 +376,4 @@ void write_cdd_lp_result(std::ostream& out, const CddMatrix& m, const CddLpResul
   out << text;
 }
 
-}  // namespace polycone
+}  // namespace polycone::io

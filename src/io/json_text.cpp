@@ -1,34 +1,14 @@
+// pretty_json, json_member_text and unknown_key_message (polycone/io/json_text.hpp), over
+// the JsonValue parser and the one JSON writer.
 #include "polycone/io/json_text.hpp"
 
 #include <algorithm>
 #include <ostream>
-#include <stdexcept>
 
-#include "json_text.hpp"
 #include "json_value.hpp"
 #include "polycone/core/errors.hpp"
 
-namespace polycone {
-namespace detail {
-
-// One layout for every JSON polycone writes: the document is dumped by nlohmann and laid
-// out by the JsonValue writer (json_value.cpp), as pretty_json does. Invalid UTF-8 in a
-// string (a file name in Latin-1, say) is written as U+FFFD instead of making nlohmann throw.
-void write_pretty_json(std::ostream& out, const nlohmann::ordered_json& j, int indent) {
-  const std::string compact =
-      j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
-  JsonValue value;
-  JsonError error;
-  if (!parse_json(compact, value, error)) {
-    throw std::logic_error("write_pretty_json: nlohmann wrote JSON that does not parse: " +
-                           error.located());
-  }
-  std::string text;
-  write_pretty_json(text, value, indent);
-  out << text;
-}
-
-}  // namespace detail
+namespace polycone::io {
 
 std::string pretty_json(const std::string& json_text) {
   detail::JsonValue value;
@@ -90,4 +70,4 @@ std::string unknown_key_message(const std::string& key, const std::vector<std::s
   return "unknown key '" + key + "'" + (best.empty() ? "" : "; did you mean '" + best + "'?");
 }
 
-}  // namespace polycone
+}  // namespace polycone::io

@@ -470,30 +470,6 @@ class Parser {
   std::size_t pos_ = 0;
 };
 
-void write_scalar(std::string& out, const JsonValue& v) {
-  switch (v.kind) {
-    case JsonValue::Kind::null:
-      out += "null";
-      return;
-    case JsonValue::Kind::boolean:
-      out += v.boolean ? "true" : "false";
-      return;
-    case JsonValue::Kind::number:
-      out += v.text;
-      return;
-    case JsonValue::Kind::string:
-      out += json_quoted(v.text);
-      return;
-    case JsonValue::Kind::array:
-    case JsonValue::Kind::object:
-      break;
-  }
-}
-
-bool is_scalar(const JsonValue& v) {
-  return v.kind != JsonValue::Kind::array && v.kind != JsonValue::Kind::object;
-}
-
 }  // namespace
 
 bool parse_json(std::string_view text, JsonValue& out, JsonError& error) {
@@ -506,90 +482,6 @@ bool parse_json(std::string_view text, JsonValue& out, JsonError& error) {
     error = parser.locate(f.offset, f.what);
     error.syntax = f.syntax;
     return false;
-  }
-}
-
-std::string json_quoted(std::string_view s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    const auto byte = static_cast<unsigned char>(c);
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\b':
-        out += "\\b";
-        break;
-      case '\f':
-        out += "\\f";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (byte < 0x20) {
-          char buffer[8];
-          std::snprintf(buffer, sizeof buffer, "\\u%04x", byte);  // as nlohmann writes it
-          out += buffer;
-        } else {
-          out += c;
-        }
-    }
-  }
-  out += '"';
-  return out;
-}
-
-// The recursion is bounded by kMaxJsonDepth: every JsonValue comes from parse_json.
-void write_pretty_json(std::string& out, const JsonValue& v, int indent) {
-  const std::string pad(static_cast<std::size_t>(indent), ' ');
-  const std::string inner(static_cast<std::size_t>(indent + 2), ' ');
-  if (v.kind == JsonValue::Kind::object) {
-    if (v.members.empty()) {
-      out += "{}";
-      return;
-    }
-    out += "{\n";
-    for (std::size_t i = 0; i < v.members.size(); ++i) {
-      out += i == 0 ? "" : ",\n";
-      out += inner;
-      out += json_quoted(v.members[i].first);
-      out += ": ";
-      write_pretty_json(out, v.members[i].second, indent + 2);
-    }
-    out += '\n';
-    out += pad;
-    out += '}';
-  } else if (v.kind == JsonValue::Kind::array) {
-    if (std::all_of(v.items.begin(), v.items.end(), is_scalar)) {
-      out += '[';
-      for (std::size_t i = 0; i < v.items.size(); ++i) {
-        if (i != 0) out += ',';
-        write_scalar(out, v.items[i]);
-      }
-      out += ']';
-      return;
-    }
-    out += "[\n";
-    for (std::size_t i = 0; i < v.items.size(); ++i) {
-      out += i == 0 ? "" : ",\n";
-      out += inner;
-      write_pretty_json(out, v.items[i], indent + 2);
-    }
-    out += '\n';
-    out += pad;
-    out += ']';
-  } else {
-    write_scalar(out, v);
   }
 }
 

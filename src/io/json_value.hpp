@@ -2,7 +2,7 @@
 // A minimal JSON document that keeps every number's text, read by a strict RFC 8259 parser
 // of our own (json_value.cpp).
 //
-// Why not nlohmann's parser (nlohmann still *writes* polycone's JSON, json_text.cpp):
+// Why not nlohmann's parser (nlohmann holds the documents polycone writes, json_writer.hpp):
 // - it converts every number as it reads it, so "1e400" fails with its own "number
 //   overflow" exception and a 30-digit integer turns into a double, where a scene's
 //   numbers must stay exact: this parser keeps each number's text, for parse_rational;
@@ -68,10 +68,11 @@ struct JsonError {
 bool parse_json(std::string_view text, JsonValue& out, JsonError& error);
 
 /// Writes a value in polycone's layout (see polycone/io/json_text.hpp): two spaces per
-/// level, arrays of scalars on one line, numbers as their text.
+/// level, arrays of scalars on one line, numbers as their text. Defined by the one JSON
+/// writer, json_writer.cpp.
 void write_pretty_json(std::string& out, const JsonValue& value, int indent = 0);
 
-/// s as a JSON string literal, quotes included (control characters, '"' and '\' escaped).
+/// The one string escape, json_writer.hpp's.
 std::string json_quoted(std::string_view s);
 
 }  // namespace polycone::detail

@@ -12,7 +12,7 @@
 #include "polycone/core/errors.hpp"
 #include "polycone/numeric/sqrt.hpp"
 
-namespace polycone {
+namespace polycone::io {
 
 MeshData read_mesh_file(const std::string& path, const std::string& shown) {
   std::error_code ec;
@@ -92,4 +92,4 @@ void snap_to_grid(MeshData& mesh, const Rational& step) {
   mesh.vertices = std::move(welded);
 }
 
-}  // namespace polycone
+}  // namespace polycone::io

@@ -7,6 +7,8 @@
 
 namespace polycone::detail {
 
+using io::MeshData;
+
 MeshData read_obj(std::istream& in, const std::string& shown);
 MeshData read_stl(std::istream& in, const std::string& shown);
 MeshData read_off(std::istream& in, const std::string& shown);

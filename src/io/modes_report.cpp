@@ -3,10 +3,10 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
-#include "json_text.hpp"
-#include "polycone/io/report.hpp"
+#include "json_writer.hpp"
+#include "polycone/io/analysis_report.hpp"
 
-namespace polycone {
+namespace polycone::io {
 namespace {
 
 using json = nlohmann::ordered_json;
@@ -42,7 +42,7 @@ void write_modes_json(std::ostream& out, const Scene& scene, const ContactModes&
   json j;
   j["polycone"] = 1;
   j["name"] = scene.name;
-  j["space"] = scene.space == Space::planar ? "planar" : "spatial";
+  j["space"] = to_string(scene.space);
   j["dof"] = modes.dof;
   j["axes"] = displacement_axes(scene.space);
   j["friction"] = modes.friction;
@@ -79,15 +79,15 @@ void write_modes_json(std::ostream& out, const Scene& scene, const ContactModes&
     list.push_back(std::move(e));
   }
   j["modes"] = list;
-  detail::write_pretty_json(out, j);
+  detail::write_json(out, j);
   out << '\n';
 }
 
 void write_modes_text(std::ostream& out, const Scene& scene, const ContactModes& modes) {
   const auto axes = displacement_axes(scene.space);
   out << "scene " << (scene.name.empty() ? "(unnamed)" : scene.name) << ": "
-      << (scene.space == Space::planar ? "planar" : "spatial") << ", " << modes.dof << " dof, "
-      << scene.contacts.size() << " contacts\n\n";
+      << to_string(scene.space) << ", " << modes.dof << " dof, " << scene.contacts.size()
+      << " contacts\n\n";
   out << "contacting/separating modes  " << modes.contacting_modes << '\n';
   if (modes.friction) out << "sticking/sliding modes       " << modes.modes.size() << '\n';
   out << "\ncontacts:";
@@ -124,4 +124,4 @@ void write_modes_text(std::ostream& out, const Scene& scene, const ContactModes&
   }
 }
 
-}  // namespace polycone
+}  // namespace polycone::io

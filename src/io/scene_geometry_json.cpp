@@ -58,13 +58,13 @@ geometry::Pose read_pose(const Reader& r, const JsonValue& v, const std::string&
 }  // namespace
 
 Rational default_tolerance_of(const geometry::Shape& shape) {
-  MeshData box;
+  io::MeshData box;
   if (const auto* poly = std::get_if<geometry::Polygon>(&shape.body)) {
     for (const auto& v : poly->vertices) box.vertices.push_back({v[0], v[1], Rational(0)});
   } else {
     box.vertices = std::get<geometry::Polyhedron>(shape.body).vertices;
   }
-  return default_mesh_tolerance(box);
+  return io::default_mesh_tolerance(box);
 }
 
 namespace {}  // namespace
@@ -92,7 +92,7 @@ geometry::Shape read_shape(const Reader& r, const JsonValue& v, const std::strin
   const JsonValue& body = *Reader::find(v, key);
   const bool planar = space == Space::planar;
   const std::size_t k = planar ? 2 : 3;
-  const char* sname = planar ? "planar" : "spatial";
+  const char* sname = to_string(space);
   geometry::Shape shape;
   if (const JsonValue* n = Reader::find(v, "name"))
     shape.name = r.expect(*n, Kind::string, path + ".name", "a string").text;
@@ -136,9 +136,9 @@ geometry::Shape read_shape(const Reader& r, const JsonValue& v, const std::strin
     const std::string file = r.expect(body, Kind::string, at, "a file path").text;
     const std::filesystem::path full = std::filesystem::path(base_dir) / file;
     const std::string shown = full.lexically_normal().string();
-    MeshData mesh;
+    io::MeshData mesh;
     try {
-      mesh = read_mesh_file(full.string(), shown);
+      mesh = io::read_mesh_file(full.string(), shown);
     } catch (const InputError& e) {
       r.fail(at, e.what());
     }
@@ -146,8 +146,8 @@ geometry::Shape read_shape(const Reader& r, const JsonValue& v, const std::strin
     // object itself, or when the object is not read yet).
     const Rational t = tolerance        ? *tolerance
                        : object_default ? *object_default
-                                        : default_mesh_tolerance(mesh);
-    snap_to_grid(mesh, t > 0 ? snap_step(t) : Rational(0));
+                                        : io::default_mesh_tolerance(mesh);
+    io::snap_to_grid(mesh, t > 0 ? io::snap_step(t) : Rational(0));
     if (t > mesh_tolerance) mesh_tolerance = t;
     shape.body = geometry::make_polyhedron(mesh.vertices, mesh.faces, where + ": " + shown);
   }
@@ -181,7 +181,7 @@ geometry::Geometry read_geometry(const Reader& r, const JsonValue& root, Space s
   if (const JsonValue* fs = Reader::find(root, "fingers")) {
     r.expect(*fs, Kind::array, "fingers", "an array of fingers");
     const std::size_t k = space == Space::planar ? 2 : 3;
-    const char* sname = space == Space::planar ? "planar" : "spatial";
+    const char* sname = to_string(space);
     for (std::size_t i = 0; i < fs->items.size(); ++i) {
       const std::string path = "fingers[" + std::to_string(i) + "]";
       const JsonValue& f = fs->items[i];

@@ -1,10 +1,10 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
-#include "json_text.hpp"
+#include "json_writer.hpp"
 #include "polycone/io/scene_json.hpp"
 
-namespace polycone {
+namespace polycone::io {
 
 namespace {
 
@@ -27,7 +27,7 @@ void write_scene_json(std::ostream& out, const Scene& scene) {
   json j;
   j["polycone"] = 1;
   if (!scene.name.empty()) j["name"] = scene.name;
-  j["space"] = scene.space == Space::planar ? "planar" : "spatial";
+  j["space"] = to_string(scene.space);
   if (scene.friction_edges != Scene{}.friction_edges) j["friction_edges"] = scene.friction_edges;
   json contacts = json::array();
   for (const Contact& c : scene.contacts) {
@@ -60,8 +60,8 @@ void write_scene_json(std::ostream& out, const Scene& scene) {
     for (const auto& p : scene.outline) o.push_back(point(p));
     j["outline"] = o;
   }
-  detail::write_pretty_json(out, j);
+  detail::write_json(out, j);
   out << '\n';
 }
 
-}  // namespace polycone
+}  // namespace polycone::io

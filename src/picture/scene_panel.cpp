@@ -4,7 +4,7 @@
 #include <numbers>
 #include <ostream>
 
-#include "polycone/io/report.hpp"
+#include "polycone/io/analysis_report.hpp"
 #include "scene_picture.hpp"
 
 namespace polycone::picture::svg {

@@ -14,7 +14,7 @@
 
 #include "polycone/core/errors.hpp"
 #include "polycone/geometry/polygon.hpp"
-#include "polycone/io/report.hpp"
+#include "polycone/io/analysis_report.hpp"
 #include "polycone/picture/svg.hpp"
 
 namespace polycone::picture::svg {

@@ -10,7 +10,8 @@
 #include "polycone/assembly/plan.hpp"
 #include "polycone/cone/decisions.hpp"
 #include "polycone/geometry/contacts.hpp"
-#include "polycone/io/assembly_json.hpp"
+#include "polycone/io/assembly_file.hpp"
+#include "polycone/io/assembly_report.hpp"
 #include "sweep_oracle.hpp"
 
 namespace polycone::assembly {
@@ -66,7 +67,7 @@ void check_sequence(const Assembly& a, const Sequence& s) {
 std::vector<std::string> names(const Assembly& a, const PartSet& s) { return names_of(a, s); }
 
 TEST(Examples, StackComesOutTopFirstStraightUp) {
-  const Assembly a = read_assembly_file(kDir + "stack.json");
+  const Assembly a = io::read_assembly_file(kDir + "stack.json");
   const AssemblyPlan p = plan_assembly(a);
   check_sequence(a, p.sequence);
   ASSERT_TRUE(p.sequence.disassemblable);
@@ -86,7 +87,7 @@ TEST(Examples, StackComesOutTopFirstStraightUp) {
 }
 
 TEST(Examples, PegLeavesItsHoleAlongTheAxisOnly) {
-  const Assembly a = read_assembly_file(kDir + "peg_in_hole.json");
+  const Assembly a = io::read_assembly_file(kDir + "peg_in_hole.json");
   const AssemblyPlan p = plan_assembly(a);
   check_sequence(a, p.sequence);
   ASSERT_TRUE(p.sequence.disassemblable);
@@ -105,7 +106,7 @@ TEST(Examples, PegLeavesItsHoleAlongTheAxisOnly) {
 }
 
 TEST(Examples, InterlockingPuzzleNeedsAPair) {
-  const Assembly a = read_assembly_file(kDir + "puzzle.json");
+  const Assembly a = io::read_assembly_file(kDir + "puzzle.json");
   const AssemblyPlan p = plan_assembly(a);
   check_sequence(a, p.sequence);
   const std::size_t frame = index_of(a, "frame"), left = index_of(a, "left"),
@@ -131,7 +132,7 @@ TEST(Examples, InterlockingPuzzleNeedsAPair) {
 }
 
 TEST(Examples, SlidingLidThenTheGift) {
-  const Assembly a = read_assembly_file(kDir + "sliding_lid.json");
+  const Assembly a = io::read_assembly_file(kDir + "sliding_lid.json");
   const AssemblyPlan p = plan_assembly(a);
   check_sequence(a, p.sequence);
   EXPECT_TRUE(p.extended.complete);
@@ -152,7 +153,7 @@ TEST(Examples, SlidingLidThenTheGift) {
 }
 
 TEST(Examples, TowerComesApartInItsOneOrder) {
-  const Assembly a = read_assembly_file(kDir + "tower.json");
+  const Assembly a = io::read_assembly_file(kDir + "tower.json");
   const AssemblyPlan p = plan_assembly(a);
   check_sequence(a, p.sequence);
   ASSERT_TRUE(p.sequence.disassemblable);
@@ -224,7 +225,7 @@ TEST(Ndbg, CellsAgainstBruteForceDirections) {
   for (const char* f :
        {"stack.json", "peg_in_hole.json", "puzzle.json", "sliding_lid.json", "tower.json"}) {
     SCOPED_TRACE(f);
-    const Assembly a = read_assembly_file(kDir + f);
+    const Assembly a = io::read_assembly_file(kDir + f);
     const AssemblyPlan p = plan_assembly(a);
     check_cells_brute_force(p.relations, p.infinitesimal, Motion::infinitesimal, rng);
     check_cells_brute_force(p.relations, p.extended, Motion::extended, rng);
@@ -273,7 +274,7 @@ TEST(Motions, AgreeWithAnalyzeOfThePartInItsEnvironment) {
   for (const char* f :
        {"stack.json", "peg_in_hole.json", "puzzle.json", "sliding_lid.json", "tower.json"}) {
     SCOPED_TRACE(f);
-    const Assembly a = read_assembly_file(kDir + f);
+    const Assembly a = io::read_assembly_file(kDir + f);
     const AssemblyPlan p = plan_assembly(a);
     for (const SeparatingMotion& m : p.motions)
       if (m.moving.size() == 1 && a.parts[m.moving[0]].shapes.size() == 1)
@@ -291,7 +292,7 @@ TEST(Motions, AgreeWithAnalyzeOfThePartInItsEnvironment) {
 // the peg in the OBJ block with a hole leaves along +z only, as the same block built from
 // five boxes says, for every direction tried.
 TEST(Meshes, NonconvexMeshSweepsAsItsBoxes) {
-  const Assembly mesh = read_assembly_file(kDir + "peg_in_hole_mesh.json");
+  const Assembly mesh = io::read_assembly_file(kDir + "peg_in_hole_mesh.json");
   const AssemblyPlan p = plan_assembly(mesh);
   EXPECT_TRUE(p.extended.exact);
   ASSERT_TRUE(p.sequence.disassemblable);
@@ -332,7 +333,7 @@ TEST(Meshes, NonconvexMeshSweepsAsItsBoxes) {
 TEST(Sequence, BlockedAssemblyListsItsGroup) {
   // The puzzle's two pieces without the frame's opening: a closed frame around them cannot
   // be a simple polygon, so lock them by a fixed lid over the opening instead.
-  Assembly a = read_assembly_file(kDir + "puzzle.json");
+  Assembly a = io::read_assembly_file(kDir + "puzzle.json");
   Part lid;
   lid.name = "lid";
   lid.fixed = true;

@@ -30,7 +30,9 @@ struct TempFile {
   fs::path path;
 };
 
-inline CddMatrix cone_file(const std::string& name) { return parse(slurp(kData / "cones" / name)); }
+inline io::CddMatrix cone_file(const std::string& name) {
+  return parse(slurp(kData / "cones" / name));
+}
 
 inline Json json_of(const CliRun& run) {
   const Json j = Json::parse(run.out, nullptr, /*allow_exceptions=*/false);
@@ -68,7 +70,7 @@ inline Rational dot(const RVector& a, const RVector& b) {
 inline RVector vec(std::initializer_list<int> entries) { return row_of(entries); }
 
 // The face vectors a of a homogeneous H file (row `0 -a`), with a flag for equalities.
-inline std::vector<RVector> face_vectors(const CddMatrix& h, bool equalities) {
+inline std::vector<RVector> face_vectors(const io::CddMatrix& h, bool equalities) {
   std::vector<RVector> out;
   for (std::size_t i = 0; i < h.rows.size(); ++i) {
     const bool lin = std::find(h.linearity.begin(), h.linearity.end(), i) != h.linearity.end();
@@ -82,7 +84,7 @@ inline std::vector<RVector> face_vectors(const CddMatrix& h, bool equalities) {
 
 // Is x in the cone of the H file `name`?
 inline bool satisfies(const std::string& name, const RVector& x) {
-  const CddMatrix h = cone_file(name);
+  const io::CddMatrix h = cone_file(name);
   for (const RVector& a : face_vectors(h, false)) {
     if (sgn(dot(a, x)) > 0) return false;
   }
@@ -93,7 +95,7 @@ inline bool satisfies(const std::string& name, const RVector& x) {
 }
 
 // The vectors u of a homogeneous V file (rows `0 u`), rays and lines alike.
-inline std::vector<RVector> generators(const CddMatrix& v) {
+inline std::vector<RVector> generators(const io::CddMatrix& v) {
   std::vector<RVector> out;
   for (const std::vector<Rational>& row : v.rows) out.emplace_back(row.begin() + 1, row.end());
   return out;

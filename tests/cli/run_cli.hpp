@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "polycone/io/cdd_format.hpp"
+#include "polycone/io/cdd_file.hpp"
 
 namespace polycone {
 
@@ -81,14 +81,14 @@ inline CliRun run_cli(const std::vector<std::string>& args, const fs::path& cwd 
   return run;
 }
 
-inline CddMatrix parse(const std::string& text) {
+inline io::CddMatrix parse(const std::string& text) {
   std::istringstream in(text);
-  return read_cdd(in, "<polycone output>");
+  return io::read_cdd(in, "<polycone output>");
 }
 
 // The rows as a set, each scaled by a positive number to make its first nonzero entry
 // +-1, so that outputs compare whatever positive scaling the conversion chose.
-inline std::set<std::vector<Rational>> directions(const CddMatrix& m) {
+inline std::set<std::vector<Rational>> directions(const io::CddMatrix& m) {
   std::set<std::vector<Rational>> rows;
   for (std::vector<Rational> row : m.rows) {
     const auto nonzero =

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "polycone/io/cdd_format.hpp"
+#include "polycone/io/cdd_file.hpp"
 #include "run_cli.hpp"
 
 namespace polycone {
@@ -90,8 +90,8 @@ TEST(Convert, SquareGivesItsFourVertices) {
   const CliRun run = run_cli({"convert", "square.ine"});
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_EQ(run.err, "");
-  const CddMatrix v = parse(run.out);
-  EXPECT_EQ(v.representation, Representation::V);
+  const io::CddMatrix v = parse(run.out);
+  EXPECT_EQ(v.representation, io::Representation::V);
   EXPECT_TRUE(v.linearity.empty());
   EXPECT_EQ(directions(v),
             (std::set<std::vector<Rational>>{row_of({1, 1, 1}), row_of({1, 1, -1}),
@@ -101,7 +101,7 @@ TEST(Convert, SquareGivesItsFourVertices) {
 TEST(Convert, CubeGivesItsEightVerticesAndBack) {
   const CliRun run = run_cli({"convert", "cube.ine"});
   ASSERT_EQ(run.code, 0) << run.err;
-  const CddMatrix v = parse(run.out);
+  const io::CddMatrix v = parse(run.out);
   std::set<std::vector<Rational>> vertices;
   for (const int x : {-1, 1}) {
     for (const int y : {-1, 1}) {
@@ -120,8 +120,8 @@ TEST(Convert, CubeGivesItsEightVerticesAndBack) {
 }
 
 TEST(Convert, ConeBothWays) {
-  const CddMatrix h = parse(slurp(kData / "good" / "cone.ine"));
-  const CddMatrix v = parse(slurp(kData / "good" / "cone.ext"));
+  const io::CddMatrix h = parse(slurp(kData / "good" / "cone.ine"));
+  const io::CddMatrix v = parse(slurp(kData / "good" / "cone.ext"));
   const CliRun to_v = run_cli({"convert", "cone.ine"});
   ASSERT_EQ(to_v.code, 0) << to_v.err;
   EXPECT_EQ(directions(parse(to_v.out)), directions(v));
@@ -183,8 +183,8 @@ TEST(Convert, FloatGivesRealNumbers) {
   const CliRun run = run_cli({"convert", "cone.ine", "--float"});
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_NE(run.out.find(" real\n"), std::string::npos) << run.out;
-  const CddMatrix v = parse(run.out);
-  EXPECT_EQ(v.number_type, NumberType::real);
+  const io::CddMatrix v = parse(run.out);
+  EXPECT_EQ(v.number_type, io::NumberType::real);
   EXPECT_EQ(directions(v), directions(parse(slurp(kData / "good" / "cone.ext"))));
 }
 

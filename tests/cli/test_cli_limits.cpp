@@ -21,7 +21,7 @@
 #include "polycone/cone/conversion.hpp"
 #include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/io/cdd_format.hpp"
+#include "polycone/io/cdd_file.hpp"
 #include "polycone/io/scene_json.hpp"
 #include "run_cli.hpp"
 #include "support/families.hpp"
@@ -34,7 +34,7 @@ const fs::path kExamples = fs::path(POLYCONE_SOURCE_DIR) / "examples";
 // The cyclic polytope C(n, d) as a V file: n points on the moment curve, a long conversion.
 fs::path write_cyclic(const fs::path& dir, int n, int d) {
   const fs::path path = dir / ("cyclic_" + std::to_string(n) + "_" + std::to_string(d) + ".ext");
-  std::ofstream(path) << to_cdd_string(families::cyclic_v(n, d));
+  std::ofstream(path) << io::to_cdd_string(families::cyclic_v(n, d));
   return path;
 }
 
@@ -109,7 +109,8 @@ TEST(Limits, EveryApiLimitThrowsLimitError) {
   ModesOptions modes;
   modes.max_modes = 1;
   EXPECT_THROW(
-      contact_modes(io::load_scene_file((kExamples / "modes" / "box_on_table.json").string()), modes),
+      contact_modes(io::load_scene_file((kExamples / "modes" / "box_on_table.json").string()),
+                    modes),
       LimitError);
   // time: set_time_limit
   set_time_limit(0.05);
@@ -214,7 +215,7 @@ TEST(Interrupt, CtrlCStopsTheCliCleanly) {
 TEST(Limits, AConversionThatCannotFitStopsAtOnceSayingHowLargeItIs) {
   const fs::path tmp = fs::temp_directory_path() / ("polycone_blowup_" + std::to_string(getpid()));
   fs::create_directories(tmp);
-  CddMatrix triangles = families::matrix(Representation::H, 27);
+  io::CddMatrix triangles = families::matrix(io::Representation::H, 27);
   for (std::size_t i = 0; i < 13; ++i) {
     for (std::size_t c : {2 * i + 1, 2 * i + 2}) {
       std::vector<Rational> r(27, Rational(0));
@@ -228,7 +229,7 @@ TEST(Limits, AConversionThatCannotFitStopsAtOnceSayingHowLargeItIs) {
   }
   struct Case {
     std::string file;
-    CddMatrix matrix;
+    io::CddMatrix matrix;
     std::string says;
   };
   const std::vector<Case> cases = {
@@ -238,7 +239,7 @@ TEST(Limits, AConversionThatCannotFitStopsAtOnceSayingHowLargeItIs) {
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.file);
-    std::ofstream(tmp / c.file) << to_cdd_string(c.matrix);
+    std::ofstream(tmp / c.file) << io::to_cdd_string(c.matrix);
     for (const char* method : {"auto", "dd", "rs"}) {
       SCOPED_TRACE(method);
       const auto start = std::chrono::steady_clock::now();
@@ -262,7 +263,7 @@ TEST(Limits, AConversionThatCannotFitStopsAtOnceSayingHowLargeItIs) {
               20.0);
   }
   // the cube in R^12 at a limit of its 2^12 vertices: converted; one less: stopped, exactly
-  std::ofstream(tmp / "cube12.ine") << to_cdd_string(families::cube_h(12));
+  std::ofstream(tmp / "cube12.ine") << io::to_cdd_string(families::cube_h(12));
   const CliRun fits =
       run_cli({"convert", (tmp / "cube12.ine").string(), "--max-rays", "4096"}, tmp);
   EXPECT_EQ(fits.code, 0) << fits.err;

@@ -32,22 +32,22 @@ TEST(CliFig5, ForceSetIsTheHalfSpaceOfMinusX) {
   const CliRun summed = ops({"sum", "fig5_A1.ine", "fig5_A2.ine", "-o", sum.path.string()});
   ASSERT_EQ(summed.code, 0) << summed.err;
   EXPECT_EQ(summed.out, "");
-  const CddMatrix v = parse(slurp(sum.path));
-  EXPECT_EQ(v.representation, Representation::V);
+  const io::CddMatrix v = parse(slurp(sum.path));
+  EXPECT_EQ(v.representation, io::Representation::V);
   EXPECT_EQ(v.rows.size(), 2u);  // the two pieces' rays, not minimized
   EXPECT_EQ(directions(v), (std::set<RVector>{vec({0, 1, 0, 0})}));
 
   const CliRun raw = ops({"dual", sum.path.string()});
   ASSERT_EQ(raw.code, 0) << raw.err;
-  const CddMatrix raw_h = parse(raw.out);
-  EXPECT_EQ(raw_h.representation, Representation::H);
+  const io::CddMatrix raw_h = parse(raw.out);
+  EXPECT_EQ(raw_h.representation, io::Representation::H);
   EXPECT_EQ(raw_h.rows, (std::vector<RVector>{vec({0, -1, 0, 0}), vec({0, -1, 0, 0})}));
 
   const TempFile force("fig5_force.ine");
   const CliRun minimal = ops({"dual", sum.path.string(), "--minimal", "-o", force.path.string()});
   ASSERT_EQ(minimal.code, 0) << minimal.err;
-  const CddMatrix h = parse(slurp(force.path));
-  EXPECT_EQ(h.representation, Representation::H);
+  const io::CddMatrix h = parse(slurp(force.path));
+  EXPECT_EQ(h.representation, io::Representation::H);
   EXPECT_TRUE(h.linearity.empty());
   EXPECT_EQ(h.rows, (std::vector<RVector>{vec({0, -1, 0, 0})}));
 
@@ -96,8 +96,8 @@ TEST(CliFig5, A1IsAccessibleAlongPlusXOnly) {
 TEST(CliDual, FaceFileBecomesSpanOfTheSameVectors) {
   const CliRun run = ops({"dual", "orthant.ine"});
   ASSERT_EQ(run.code, 0) << run.err;
-  const CddMatrix v = parse(run.out);
-  EXPECT_EQ(v.representation, Representation::V);
+  const io::CddMatrix v = parse(run.out);
+  EXPECT_EQ(v.representation, io::Representation::V);
   // rows `0 c` of the H file are the face vectors a = -c: the same vectors, in order.
   EXPECT_EQ(v.rows,
             (std::vector<RVector>{vec({0, -1, 0, 0}), vec({0, 0, -1, 0}), vec({0, 0, 0, -1})}));
@@ -106,15 +106,15 @@ TEST(CliDual, FaceFileBecomesSpanOfTheSameVectors) {
 TEST(CliDual, LinesBecomeEqualitiesAndBack) {
   const CliRun run = ops({"dual", "slab.ext"});
   ASSERT_EQ(run.code, 0) << run.err;
-  const CddMatrix h = parse(run.out);
-  EXPECT_EQ(h.representation, Representation::H);
+  const io::CddMatrix h = parse(run.out);
+  EXPECT_EQ(h.representation, io::Representation::H);
   EXPECT_EQ(h.rows, (std::vector<RVector>{vec({0, -1, 0, 0}), vec({0, 0, -1, 0})}));
   EXPECT_EQ(h.linearity, (std::vector<std::size_t>{1}));
   const TempFile polar("slab_polar.ine");
   std::ofstream(polar.path) << run.out;
   const CliRun twice = ops({"dual", polar.path.string()});
   ASSERT_EQ(twice.code, 0) << twice.err;
-  const CddMatrix v = parse(twice.out);
+  const io::CddMatrix v = parse(twice.out);
   EXPECT_EQ(v.rows, cone_file("slab.ext").rows);
   EXPECT_EQ(v.linearity, cone_file("slab.ext").linearity);
 }
@@ -141,8 +141,8 @@ TEST(CliDual, MinimalFormOfTheSquareCone) {
 TEST(CliDual, ZeroAndWholeSpaceRoundTrip) {
   const CliRun whole = ops({"dual", "zero.ext"});
   ASSERT_EQ(whole.code, 0) << whole.err;
-  const CddMatrix h = parse(whole.out);
-  EXPECT_EQ(h.representation, Representation::H);
+  const io::CddMatrix h = parse(whole.out);
+  EXPECT_EQ(h.representation, io::Representation::H);
   EXPECT_TRUE(h.rows.empty());
   EXPECT_EQ(h.cols, 4u);
   const TempFile file("whole.ine");
@@ -162,7 +162,7 @@ TEST(CliDual, ZeroAndWholeSpaceRoundTrip) {
 TEST(CliIntersect, OrthantAndSquareCone) {
   const CliRun raw = ops({"intersect", "orthant.ine", "square.ext"});
   ASSERT_EQ(raw.code, 0) << raw.err;
-  EXPECT_EQ(parse(raw.out).representation, Representation::H);
+  EXPECT_EQ(parse(raw.out).representation, io::Representation::H);
   EXPECT_EQ(parse(raw.out).rows.size(), 3u + 4u);  // orthant's rows + the square's facets
   const CliRun minimal = ops({"intersect", "orthant.ine", "square.ext", "--minimal"});
   ASSERT_EQ(minimal.code, 0) << minimal.err;
@@ -179,8 +179,8 @@ TEST(CliSum, RayAndItsOppositeMakeALine) {
   EXPECT_TRUE(parse(raw.out).linearity.empty());
   const CliRun minimal = ops({"sum", "fig5_ray.ext", "minus_x.ext", "--minimal"});
   ASSERT_EQ(minimal.code, 0) << minimal.err;
-  const CddMatrix v = parse(minimal.out);
-  EXPECT_EQ(v.representation, Representation::V);
+  const io::CddMatrix v = parse(minimal.out);
+  EXPECT_EQ(v.representation, io::Representation::V);
   EXPECT_EQ(v.rows, (std::vector<RVector>{vec({0, 1, 0, 0})}));
   EXPECT_EQ(v.linearity, (std::vector<std::size_t>{0}));
 }
@@ -207,8 +207,8 @@ TEST(CliProject, FaceFormOfTheImage) {
   // (z, x) of the square cone: z >= |x|, i.e. z - x >= 0 and z + x >= 0.
   const CliRun run = ops({"project", "square.ine", "--coords", "2,0", "--face"});
   ASSERT_EQ(run.code, 0) << run.err;
-  const CddMatrix h = parse(run.out);
-  EXPECT_EQ(h.representation, Representation::H);
+  const io::CddMatrix h = parse(run.out);
+  EXPECT_EQ(h.representation, io::Representation::H);
   EXPECT_EQ(directions(h), (std::set<RVector>{vec({0, 1, -1}), vec({0, 1, 1})}));
 }
 

@@ -66,7 +66,7 @@ TEST(CddlibDifferential, SpanToFace) {
 
 TEST(CddlibDifferential, FamiliesAsCones) {
   using namespace families;
-  const CddMatrix hs[] = {cube_h(5), cross_h(5), simplex_h(6), product_of_simplices_h(3, 4)};
+  const io::CddMatrix hs[] = {cube_h(5), cross_h(5), simplex_h(6), product_of_simplices_h(3, 4)};
   for (const auto& h : hs) {
     const FaceForm f = homogenized_face(h);
     EXPECT_EQ(to_span_form(f, suite_options()).rays.size(), testing::cdd_span_form(f).rays.size());

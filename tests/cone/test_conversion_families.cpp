@@ -15,21 +15,21 @@ namespace {
 
 using namespace families;
 
-std::size_t points(const CddMatrix& v) {
+std::size_t points(const io::CddMatrix& v) {
   return static_cast<std::size_t>(
       std::count_if(v.rows.begin(), v.rows.end(), [](const auto& r) { return r[0] == 1; }));
 }
 
 // Both directions, as a polytope and as its homogenized cone: the expected counts.
-void expect_counts(const CddMatrix& h, const CddMatrix& v, std::size_t vertices,
+void expect_counts(const io::CddMatrix& h, const io::CddMatrix& v, std::size_t vertices,
                    std::size_t facets) {
-  const CddMatrix v_out = convert(h);
-  EXPECT_EQ(v_out.representation, Representation::V);
+  const io::CddMatrix v_out = convert(h);
+  EXPECT_EQ(v_out.representation, io::Representation::V);
   EXPECT_EQ(v_out.rows.size(), vertices);
   EXPECT_EQ(points(v_out), vertices);
   EXPECT_TRUE(v_out.linearity.empty());
-  const CddMatrix h_out = convert(v);
-  EXPECT_EQ(h_out.representation, Representation::H);
+  const io::CddMatrix h_out = convert(v);
+  EXPECT_EQ(h_out.representation, io::Representation::H);
   EXPECT_EQ(h_out.rows.size(), facets);
   EXPECT_TRUE(h_out.linearity.empty());
 
@@ -45,7 +45,7 @@ TEST(Families, CubeVerticesAreAllSignVectors) {
   for (std::size_t d = 1; d <= 8; ++d) {
     SCOPED_TRACE(d);
     expect_counts(cube_h(d), cube_v(d), std::size_t(1) << d, 2 * d);
-    const CddMatrix v = convert(cube_h(d));
+    const io::CddMatrix v = convert(cube_h(d));
     for (const auto& r : v.rows)
       for (std::size_t j = 1; j <= d; ++j) EXPECT_EQ(abs(r[j]), 1);
   }
@@ -69,11 +69,11 @@ TEST(Families, CyclicPolytopeFacetsFromUpperBoundTheorem) {
   for (std::size_t d = 2; d <= 6; ++d) {
     for (std::size_t n = d + 1; n <= d + 8; ++n) {
       SCOPED_TRACE(::testing::Message() << "C(" << n << "," << d << ")");
-      const CddMatrix v = cyclic_v(n, d);
-      const CddMatrix h = convert(v);
+      const io::CddMatrix v = cyclic_v(n, d);
+      const io::CddMatrix h = convert(v);
       EXPECT_EQ(Integer(static_cast<unsigned long>(h.rows.size())), cyclic_facets(n, d));
       // and back: the facets give exactly the n moment points
-      const CddMatrix back = convert(h);
+      const io::CddMatrix back = convert(h);
       EXPECT_EQ(back.rows.size(), n);
       expect_counts(h, v, n, h.rows.size());
     }

@@ -38,8 +38,8 @@ std::string method_name(ConversionMethod m) {
 }
 
 // The product of k triangles conv{0, e_1, e_2} in R^2k: 3k facets, 3^k vertices.
-CddMatrix triangles_h(std::size_t k) {
-  CddMatrix m = families::matrix(Representation::H, 2 * k + 1);
+io::CddMatrix triangles_h(std::size_t k) {
+  io::CddMatrix m = families::matrix(io::Representation::H, 2 * k + 1);
   for (std::size_t i = 0; i < k; ++i) {
     for (std::size_t c : {2 * i + 1, 2 * i + 2}) {
       std::vector<Rational> r(2 * k + 1, Rational(0));

@@ -53,7 +53,7 @@ TEST(FloatVerification, SimpleConesAreCertified) {
   // simple vertices (cube, a simplex, a product of simplices) and simplicial facets
   // (cross-polytope, a small cyclic polytope): certified, and the same as the exact answer
   using namespace families;
-  for (const CddMatrix& h : {cube_h(5), simplex_h(6), product_of_simplices_h(3, 4)}) {
+  for (const io::CddMatrix& h : {cube_h(5), simplex_h(6), product_of_simplices_h(3, 4)}) {
     const FaceForm f = homogenized_face(h);
     FloatVerification report;
     const SpanForm s = to_span_form_verified_float(f, {}, {}, &report);
@@ -63,7 +63,7 @@ TEST(FloatVerification, SimpleConesAreCertified) {
     EXPECT_EQ(s.rays, exact.rays);
     EXPECT_EQ(s.lines, exact.lines);
   }
-  for (const CddMatrix& v : {cross_v(5), cyclic_v(10, 4)}) {
+  for (const io::CddMatrix& v : {cross_v(5), cyclic_v(10, 4)}) {
     const SpanForm s = homogenized_span(v);
     FloatVerification report;
     const FaceForm f = to_face_form_verified_float(s, {}, {}, &report);

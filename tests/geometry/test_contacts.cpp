@@ -110,9 +110,9 @@ TEST(FingerSpatial, FaceOnTheDiagonalConvexAndConcaveEdgesAndVertices) {
 }
 
 Shape hole_block() {
-  MeshData m =
-      read_mesh_file(std::string(POLYCONE_EXAMPLES_DIR) + "/geometry/hole.obj", "hole.obj");
-  snap_to_grid(m, Rational(0));
+  io::MeshData m =
+      io::read_mesh_file(std::string(POLYCONE_EXAMPLES_DIR) + "/geometry/hole.obj", "hole.obj");
+  io::snap_to_grid(m, Rational(0));
   return Shape{"block", make_polyhedron(m.vertices, m.faces, "hole.obj")};
 }
 

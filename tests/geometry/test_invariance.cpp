@@ -121,8 +121,9 @@ TEST(Invariance, SpatialScenes) {
                                      box_shape(Point3{0, -1, 0}, Point3{5, 0, 5}, "wall y")}),
                    spatial_motion());
   auto mesh = [](const char* name) {
-    MeshData m = read_mesh_file(std::string(POLYCONE_EXAMPLES_DIR) + "/geometry/" + name, name);
-    snap_to_grid(m, Rational(0));
+    io::MeshData m =
+        io::read_mesh_file(std::string(POLYCONE_EXAMPLES_DIR) + "/geometry/" + name, name);
+    io::snap_to_grid(m, Rational(0));
     return Shape{name, make_polyhedron(m.vertices, m.faces, name)};
   };
   Geometry peg;

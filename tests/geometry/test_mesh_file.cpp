@@ -26,8 +26,8 @@ using geometry::Point;
 const std::string kDir = std::string(POLYCONE_EXAMPLES_DIR) + "/geometry/";
 
 geometry::Shape mesh(const std::string& name) {
-  MeshData m = read_mesh_file(kDir + name, name);
-  snap_to_grid(m, snap_step(default_mesh_tolerance(m)));
+  io::MeshData m = io::read_mesh_file(kDir + name, name);
+  io::snap_to_grid(m, io::snap_step(io::default_mesh_tolerance(m)));
   return geometry::Shape{name, geometry::make_polyhedron(m.vertices, m.faces, name)};
 }
 
@@ -73,7 +73,7 @@ TEST(MeshFile, BinaryStlFloatsAreTheirShortestDecimals) {
     out.write(reinterpret_cast<const char*>(v), sizeof v);
     out.write("\0\0", 2);
   }
-  const MeshData m = read_mesh_file(path, "tri.stl");
+  const io::MeshData m = io::read_mesh_file(path, "tri.stl");
   ASSERT_EQ(m.vertices.size(), 3u);
   EXPECT_EQ(m.vertices[0][0], Rational(1, 10));  // 0.1f is 0.100000001490116..., shown as 0.1
   EXPECT_EQ(m.vertices[0][2], Rational(3, 10));
@@ -82,14 +82,14 @@ TEST(MeshFile, BinaryStlFloatsAreTheirShortestDecimals) {
 }
 
 TEST(MeshFile, SnappingRoundsToThePowerOfTenBelowTheTolerance) {
-  EXPECT_EQ(snap_step(Rational(3, 1000000000)), Rational(1, 1000000000));
-  EXPECT_EQ(snap_step(Rational(1, 100)), Rational(1, 100));
-  MeshData m;
+  EXPECT_EQ(io::snap_step(Rational(3, 1000000000)), Rational(1, 1000000000));
+  EXPECT_EQ(io::snap_step(Rational(1, 100)), Rational(1, 100));
+  io::MeshData m;
   m.vertices = {{Rational(300000001, 1000000000), Rational(-2), Rational(0)},
                 {Rational(3, 10), Rational(-2), Rational(0)},
                 {Rational(-15) / 10000000, Rational(0), Rational(1)}};
   m.faces = {{0, 1, 2}};
-  snap_to_grid(m, Rational(1, 1000000));
+  io::snap_to_grid(m, Rational(1, 1000000));
   ASSERT_EQ(m.vertices.size(), 2u);  // the first two are welded
   EXPECT_EQ(m.vertices[0][0], Rational(3, 10));
   EXPECT_EQ(m.vertices[1][0], Rational(-2) / 1000000);  // -1.5e-6: half away from zero
@@ -98,12 +98,12 @@ TEST(MeshFile, SnappingRoundsToThePowerOfTenBelowTheTolerance) {
 
 TEST(MeshFile, MissingAndUnknownFilesAreNamed) {
   try {
-    read_mesh_file(kDir + "nothere.obj", "nothere.obj");
+    io::read_mesh_file(kDir + "nothere.obj", "nothere.obj");
     FAIL();
   } catch (const ParseError& e) {
     EXPECT_EQ(std::string(e.what()), "nothere.obj: cannot open: No such file or directory");
   }
-  EXPECT_THROW(read_mesh_file(kDir + "peg_in_hole_obj.json", "x.json"), ParseError);
+  EXPECT_THROW(io::read_mesh_file(kDir + "peg_in_hole_obj.json", "x.json"), ParseError);
 }
 
 TEST(MeshFile, SceneWithMeshesReadsBackFromItsContacts) {
@@ -133,7 +133,7 @@ std::string temp_file(const std::string& name, const std::string& text) {
 ParseError refusal(const std::string& name, const std::string& text) {
   const std::string path = temp_file(name, text);
   try {
-    read_mesh_file(path, name);
+    io::read_mesh_file(path, name);
   } catch (const ParseError& e) {
     std::filesystem::remove(path);
     return e;
@@ -204,7 +204,7 @@ TEST(MeshFile, ObjReadsReferencesOfEveryFormAndNumbersExactly) {
       "v 0 0 1e-300 0.5 0.5 0.5\r\nvt 0 0\r\nvn 0 0 1\r\ng side\r\ns off\r\nusemtl m\r\n"
       "f -4 -2 -3\r\nf 1/1 2/1 4/1\r\nf 1//1 4//1 \\\r\n 3//1\r\nf 2/1/1 3/1/1 4/1/1\r\n";
   const std::string path = temp_file("tet.obj", text);
-  const MeshData m = read_mesh_file(path, "tet.obj");
+  const io::MeshData m = io::read_mesh_file(path, "tet.obj");
   std::filesystem::remove(path);
   ASSERT_EQ(m.vertices.size(), 4u);
   EXPECT_EQ(m.vertices[1][0], Rational(1, 10));
@@ -256,7 +256,7 @@ TEST(MeshFile, FacesOfAnySizeAreReadWhole) {
       std::vector<Point> base;
       const std::string name = "prism" + std::to_string(n) + (obj ? ".obj" : ".off");
       const std::string path = temp_file(name, prism(n, obj, base));
-      MeshData m = read_mesh_file(path, name);
+      io::MeshData m = io::read_mesh_file(path, name);
       std::filesystem::remove(path);
       ASSERT_EQ(m.vertices.size(), 2 * n);
       ASSERT_EQ(m.faces.size(), n + 2);
@@ -317,21 +317,21 @@ TEST(MeshFile, StlNumbersThatAreNotNumbersAreRefused) {
 TEST(MeshFile, TheDefaultToleranceFollowsTheMeshsScale) {
   // exactly 10^k times for a mesh scaled by 10^k, however large or small (a double of the
   // squared diagonal overflows at 1e154 and is 0 at 1e-154)
-  MeshData m;
+  io::MeshData m;
   m.vertices = {{Rational(0), Rational(0), Rational(0)},
                 {Rational(3), Rational(1), Rational(2)},
                 {Rational(1), Rational(5), Rational(1, 3)}};
-  const Rational t = default_mesh_tolerance(m);
+  const Rational t = io::default_mesh_tolerance(m);
   EXPECT_GT(t, Rational(5, 1000000000));  // 1e-9 of sqrt(9 + 25 + 4) = 6.16...
   EXPECT_LT(t, Rational(7, 1000000000));
   for (const char* scale : {"1e200", "1e-200", "1e400", "1e-400"}) {
     Rational k;
     ASSERT_TRUE(parse_rational(scale, k));
-    MeshData big = m;
+    io::MeshData big = m;
     for (auto& p : big.vertices)
       for (Rational& x : p) x *= k;
-    EXPECT_EQ(default_mesh_tolerance(big), t * k) << scale;
-    EXPECT_EQ(snap_step(default_mesh_tolerance(big)), snap_step(t) * k) << scale;
+    EXPECT_EQ(io::default_mesh_tolerance(big), t * k) << scale;
+    EXPECT_EQ(io::snap_step(io::default_mesh_tolerance(big)), io::snap_step(t) * k) << scale;
   }
 }
 

@@ -10,16 +10,16 @@
 #include <vector>
 
 #include "polycone/core/errors.hpp"
-#include "polycone/io/cdd_format.hpp"
+#include "polycone/io/cdd_file.hpp"
 
 namespace polycone {
 namespace {
 
 using namespace std::string_literals;
 
-CddMatrix read(const std::string& text) {
+io::CddMatrix read(const std::string& text) {
   std::istringstream in(text);
-  return read_cdd(in, "t.ine");
+  return io::read_cdd(in, "t.ine");
 }
 
 std::vector<Rational> row_of(std::initializer_list<const char*> entries) {
@@ -46,9 +46,9 @@ void expect_error(const std::string& text, std::size_t line, const std::string& 
 // ---- reading good files ----
 
 TEST(ReadCdd, MinimalHRepresentation) {
-  const CddMatrix m = read("H-representation\nbegin\n 2 3 integer\n 0 1 0\n 0 0 -1\nend\n");
-  EXPECT_EQ(m.representation, Representation::H);
-  EXPECT_EQ(m.number_type, NumberType::integer);
+  const io::CddMatrix m = read("H-representation\nbegin\n 2 3 integer\n 0 1 0\n 0 0 -1\nend\n");
+  EXPECT_EQ(m.representation, io::Representation::H);
+  EXPECT_EQ(m.number_type, io::NumberType::integer);
   EXPECT_EQ(m.cols, 3u);
   ASSERT_EQ(m.rows.size(), 2u);
   EXPECT_EQ(m.rows[0], row_of({"0", "1", "0"}));
@@ -57,12 +57,12 @@ TEST(ReadCdd, MinimalHRepresentation) {
 }
 
 TEST(ReadCdd, DefaultsToHRepresentationAsCddlib) {
-  const CddMatrix m = read("begin\n1 2 rational\n0 1\nend\n");
-  EXPECT_EQ(m.representation, Representation::H);
+  const io::CddMatrix m = read("begin\n1 2 rational\n0 1\nend\n");
+  EXPECT_EQ(m.representation, io::Representation::H);
 }
 
 TEST(ReadCdd, NameCommentsAndLinearityBeforeBegin) {
-  const CddMatrix m = read(
+  const io::CddMatrix m = read(
       "square cone\n"
       "* a comment with H-representation in it\n"
       "V-representation\n"
@@ -71,54 +71,54 @@ TEST(ReadCdd, NameCommentsAndLinearityBeforeBegin) {
       " 3 3 integer\n"
       " 0 1 0\n 0 0 1\n 0 1 1\n"
       "end\n");
-  EXPECT_EQ(m.representation, Representation::V);
+  EXPECT_EQ(m.representation, io::Representation::V);
   EXPECT_EQ(m.linearity, (std::vector<std::size_t>{0, 2}));
 }
 
 TEST(ReadCdd, LinearityAfterEndMergesAndDropsDuplicates) {
-  const CddMatrix m = read(
+  const io::CddMatrix m = read(
       "H-representation\nlinearity 1 2\nbegin\n3 2 integer\n0 1\n0 2\n0 3\nend\n"
       "linearity 3 3 2 3\nlexmin\nminindex\n");
   EXPECT_EQ(m.linearity, (std::vector<std::size_t>{1, 2}));
 }
 
 TEST(ReadCdd, ZeroLinearityAndZeroRows) {
-  const CddMatrix m = read("linearity 0\nbegin\n 0 4 rational\nend\n");
+  const io::CddMatrix m = read("linearity 0\nbegin\n 0 4 rational\nend\n");
   EXPECT_TRUE(m.rows.empty());
   EXPECT_TRUE(m.linearity.empty());
   EXPECT_EQ(m.cols, 4u);
 }
 
 TEST(ReadCdd, RationalAndRealNumbersAreExact) {
-  const CddMatrix q = read("begin\n1 4 rational\n1/2 -3/4 0.125 7\nend\n");
+  const io::CddMatrix q = read("begin\n1 4 rational\n1/2 -3/4 0.125 7\nend\n");
   EXPECT_EQ(q.rows[0], row_of({"1/2", "-3/4", "1/8", "7"}));
-  const CddMatrix r = read("begin\n1 3 real\n0.1 1.5e-3 -2\nend\n");
-  EXPECT_EQ(r.number_type, NumberType::real);
+  const io::CddMatrix r = read("begin\n1 3 real\n0.1 1.5e-3 -2\nend\n");
+  EXPECT_EQ(r.number_type, io::NumberType::real);
   EXPECT_EQ(r.rows[0], row_of({"1/10", "3/2000", "-2"}));
 }
 
 TEST(ReadCdd, LeadingZerosAreDecimalNotOctal) {
-  const CddMatrix m = read("begin\n1 5 rational\n08 007 0.08 010/03 -0.5e01\nend\n");
+  const io::CddMatrix m = read("begin\n1 5 rational\n08 007 0.08 010/03 -0.5e01\nend\n");
   EXPECT_EQ(m.rows[0], row_of({"8", "7", "2/25", "10/3", "-5"}));
 }
 
 TEST(ReadCdd, TokensMaySpanLinesAsInCddlib) {
-  const CddMatrix m = read("begin 2\n 3 integer 0 1\n 2\n 0 1 2 end");
+  const io::CddMatrix m = read("begin 2\n 3 integer 0 1\n 2\n 0 1 2 end");
   ASSERT_EQ(m.rows.size(), 2u);
   EXPECT_EQ(m.rows[0], row_of({"0", "1", "2"}));
   EXPECT_EQ(m.rows[1], row_of({"0", "1", "2"}));
 }
 
 TEST(ReadCdd, CrLfLineEndingsByteOrderMarkAndUtf8Names) {
-  const CddMatrix m = read(
+  const io::CddMatrix m = read(
       "\xEF\xBB\xBFW\xC3\xBCrfel\r\nV-representation\r\nbegin\r\n1 2 integer\r\n0 1\r\nend\r\n");
-  EXPECT_EQ(m.representation, Representation::V);
+  EXPECT_EQ(m.representation, io::Representation::V);
   EXPECT_EQ(m.rows.size(), 1u);
 }
 
 TEST(ReadCdd, AcceptsOptionsThatChangeNoAnswerAndRefusesTheOthers) {
   // the whole table of options is tested in test_cdd_options.cpp
-  const CddMatrix m = read("begin\n1 2 integer\n0 1\nend\nminindex\n* adjacency\n");
+  const io::CddMatrix m = read("begin\n1 2 integer\n0 1\nend\nminindex\n* adjacency\n");
   EXPECT_EQ(m.rows.size(), 1u);
   expect_error("begin\n1 2 integer\n0 1\nend\nminindex\nadjacency\n", 6,
                "option `adjacency` is not supported");
@@ -131,9 +131,9 @@ TEST(ReadCdd, ReadsFileAndNamesItInErrors) {
   const std::string bad = (dir / "polycone_test_cdd_bad.ine").string();
   std::ofstream(good) << "V-representation\nbegin\n1 3 integer\n0 1 1\nend\n";
   std::ofstream(bad) << "begin\n1 3 integer\n0 1\nend\n";
-  EXPECT_EQ(read_cdd_file(good).representation, Representation::V);
+  EXPECT_EQ(io::read_cdd_file(good).representation, io::Representation::V);
   try {
-    read_cdd_file(bad);
+    io::read_cdd_file(bad);
     ADD_FAILURE() << "no error";
   } catch (const ParseError& e) {
     EXPECT_EQ(std::string(e.what()), bad + ":3: row 1 has 2 numbers, expected 3");
@@ -144,14 +144,14 @@ TEST(ReadCdd, ReadsFileAndNamesItInErrors) {
 
 TEST(ReadCdd, MissingFileAndDirectory) {
   try {
-    read_cdd_file("/nonexistent/polycone/x.ine");
+    io::read_cdd_file("/nonexistent/polycone/x.ine");
     ADD_FAILURE() << "no error";
   } catch (const ParseError& e) {
     EXPECT_EQ(e.line(), 0u);
     EXPECT_EQ(e.file(), "/nonexistent/polycone/x.ine");
     EXPECT_NE(e.fault().find("cannot open"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(read_cdd_file(std::filesystem::temp_directory_path().string()), ParseError);
+  EXPECT_THROW(io::read_cdd_file(std::filesystem::temp_directory_path().string()), ParseError);
 }
 
 // ---- errors: line numbers and messages ----
@@ -277,13 +277,13 @@ TEST(ReadCddErrors, LongTokensAreShortenedInMessages) {
 // ---- writing ----
 
 TEST(WriteCdd, CddLayoutWithOneBasedLinearity) {
-  CddMatrix m;
-  m.representation = Representation::H;
+  io::CddMatrix m;
+  m.representation = io::Representation::H;
   m.cols = 4;
   m.rows = {row_of({"0", "1", "0", "-1"}), row_of({"0", "0", "1", "0"}),
             row_of({"0", "-1", "0", "0"})};
   m.linearity = {2, 0};
-  EXPECT_EQ(to_cdd_string(m),
+  EXPECT_EQ(io::to_cdd_string(m),
             "H-representation\n"
             "linearity 2 1 3\n"
             "begin\n"
@@ -295,81 +295,82 @@ TEST(WriteCdd, CddLayoutWithOneBasedLinearity) {
 }
 
 TEST(WriteCdd, RationalAndRealTypes) {
-  CddMatrix m;
-  m.representation = Representation::V;
+  io::CddMatrix m;
+  m.representation = io::Representation::V;
   m.cols = 3;
   m.rows = {row_of({"1", "1/3", "-5/2"})};
-  EXPECT_EQ(to_cdd_string(m), "V-representation\nbegin\n 1 3 rational\n 1 1/3 -5/2\nend\n");
-  m.number_type = NumberType::real;
+  EXPECT_EQ(io::to_cdd_string(m), "V-representation\nbegin\n 1 3 rational\n 1 1/3 -5/2\nend\n");
+  m.number_type = io::NumberType::real;
   m.rows = {row_of({"1/10", "100000000000000000000", "-1/1024"})};
-  EXPECT_EQ(to_cdd_string(m), "V-representation\nbegin\n 1 3 real\n 0.1 1e20 -0.0009765625\nend\n");
+  EXPECT_EQ(io::to_cdd_string(m),
+            "V-representation\nbegin\n 1 3 real\n 0.1 1e20 -0.0009765625\nend\n");
   // Beyond a double's range or below its smallest value: written exactly.
   Rational huge;
   mpz_ui_pow_ui(huge.get_num_mpz_t(), 10, 400);
   m.rows = {{huge, Rational(1) / huge, Rational(0)}};
-  EXPECT_EQ(to_cdd_string(m), "V-representation\nbegin\n 1 3 real\n 1" + std::string(400, '0') +
-                                  " 1/1" + std::string(400, '0') + " 0\nend\n");
+  EXPECT_EQ(io::to_cdd_string(m), "V-representation\nbegin\n 1 3 real\n 1" + std::string(400, '0') +
+                                      " 1/1" + std::string(400, '0') + " 0\nend\n");
   // Within a double's range but with more digits than a double holds (found by the fuzzer,
   // fuzz/regressions/cdd_reader): written exactly, never rounded, so it reads back the same.
   m.rows = {
       row_of({"1/3", "12345678901234567891", "1000000000000000000001/10000000000000000000000"})};
-  EXPECT_EQ(to_cdd_string(m),
+  EXPECT_EQ(io::to_cdd_string(m),
             "V-representation\nbegin\n 1 3 real\n 1/3 12345678901234567891 "
             "1000000000000000000001/10000000000000000000000\nend\n");
-  EXPECT_EQ(read(to_cdd_string(m)).rows, m.rows);
+  EXPECT_EQ(read(io::to_cdd_string(m)).rows, m.rows);
 }
 
 TEST(WriteCdd, EmptyMatrix) {
-  CddMatrix m;
-  m.representation = Representation::V;
+  io::CddMatrix m;
+  m.representation = io::Representation::V;
   m.cols = 3;
-  EXPECT_EQ(to_cdd_string(m), "V-representation\nbegin\n 0 3 integer\nend\n");
-  EXPECT_EQ(read(to_cdd_string(m)).cols, 3u);
+  EXPECT_EQ(io::to_cdd_string(m), "V-representation\nbegin\n 0 3 integer\nend\n");
+  EXPECT_EQ(read(io::to_cdd_string(m)).cols, 3u);
 }
 
 TEST(WriteCdd, RejectsInconsistentMatrices) {
-  CddMatrix m;
+  io::CddMatrix m;
   m.cols = 2;
   m.rows = {row_of({"0", "1", "2"})};
-  EXPECT_THROW(to_cdd_string(m), InputError);
+  EXPECT_THROW(io::to_cdd_string(m), InputError);
   m.rows = {row_of({"0", "1"})};
   m.linearity = {1};
-  EXPECT_THROW(to_cdd_string(m), InputError);
+  EXPECT_THROW(io::to_cdd_string(m), InputError);
   m.cols = 0;
   m.rows.clear();
   m.linearity.clear();
-  EXPECT_THROW(to_cdd_string(m), InputError);
+  EXPECT_THROW(io::to_cdd_string(m), InputError);
 }
 
 // Seeded random matrices survive write -> read unchanged.
 TEST(WriteCdd, RoundTrip) {
   std::mt19937 rng(20240611);
   for (int trial = 0; trial < 300; ++trial) {
-    CddMatrix m;
-    m.representation = trial % 2 == 0 ? Representation::H : Representation::V;
-    m.number_type = static_cast<NumberType>(trial % 3);
+    io::CddMatrix m;
+    m.representation = trial % 2 == 0 ? io::Representation::H : io::Representation::V;
+    m.number_type = static_cast<io::NumberType>(trial % 3);
     m.cols = 1 + rng() % 6;
     const std::size_t rows = rng() % 7;
     for (std::size_t i = 0; i < rows; ++i) {
       std::vector<Rational> row;
       for (std::size_t j = 0; j < m.cols; ++j) {
         const long num = static_cast<long>(rng() % 2001) - 1000;
-        const long den = m.number_type == NumberType::integer ? 1 : 1 + rng() % 16;
+        const long den = m.number_type == io::NumberType::integer ? 1 : 1 + rng() % 16;
         Rational x(num, den);
         x.canonicalize();
-        if (m.number_type == NumberType::real) x = Rational(x.get_d());  // a double's value
+        if (m.number_type == io::NumberType::real) x = Rational(x.get_d());  // a double's value
         row.push_back(x);
       }
       m.rows.push_back(row);
       if (rng() % 3 == 0) m.linearity.push_back(i);
     }
-    const std::string text = to_cdd_string(m);
-    const CddMatrix back = read(text);
+    const std::string text = io::to_cdd_string(m);
+    const io::CddMatrix back = read(text);
     EXPECT_EQ(back.representation, m.representation) << text;
     EXPECT_EQ(back.cols, m.cols) << text;
     ASSERT_EQ(back.rows.size(), m.rows.size()) << text;
     for (std::size_t i = 0; i < m.rows.size(); ++i) {
-      if (m.number_type != NumberType::real) {
+      if (m.number_type != io::NumberType::real) {
         EXPECT_EQ(back.rows[i], m.rows[i]) << text;
         continue;
       }
@@ -380,7 +381,7 @@ TEST(WriteCdd, RoundTrip) {
       }
     }
     EXPECT_EQ(back.linearity, m.linearity) << text;
-    EXPECT_EQ(to_cdd_string(back), text);  // deterministic bytes
+    EXPECT_EQ(io::to_cdd_string(back), text);  // deterministic bytes
   }
 }
 

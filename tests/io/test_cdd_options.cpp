@@ -15,17 +15,17 @@
 
 #include "polycone/core/errors.hpp"
 #include "polycone/io/cdd_cone.hpp"
-#include "polycone/io/cdd_format.hpp"
+#include "polycone/io/cdd_file.hpp"
 #include "support/cdd_oracle.hpp"
 
 namespace polycone {
 namespace {
 
-CddMatrix read(const std::string& text, bool allow_objective = false) {
+io::CddMatrix read(const std::string& text, bool allow_objective = false) {
   std::istringstream in(text);
-  CddReadOptions options;
+  io::CddReadOptions options;
   options.allow_objective = allow_objective;
-  return read_cdd(in, "t.ine", options);
+  return io::read_cdd(in, "t.ine", options);
 }
 
 // Reading `text` throws a ParseError at `line` whose fault contains `phrase`.
@@ -52,8 +52,8 @@ std::vector<Rational> row_of(std::initializer_list<int> entries) {
 // ---- options that change no answer ----
 
 TEST(CddOptions, VerbosityOrderAndArithmeticOptionsChangeNothing) {
-  const CddMatrix plain = read("H-representation\n" + kSquareRows);
-  const CddMatrix with =
+  const io::CddMatrix plain = read("H-representation\n" + kSquareRows);
+  const io::CddMatrix with =
       read("name line\ndigits 100\nH-representation\n" + kSquareRows +
            "* a comment\nlexmin\nminindex\nrandom 7\ndebug 0 0\nverbose\ndynout_off\nlogfile_on\n"
            "zero_tolerance 1e-6\nnondegenerate\nstartingcobasis 1 2\ncache 10\nseed 3\n"
@@ -61,14 +61,14 @@ TEST(CddOptions, VerbosityOrderAndArithmeticOptionsChangeNothing) {
   EXPECT_EQ(with.rows, plain.rows);
   EXPECT_EQ(with.representation, plain.representation);
   EXPECT_EQ(with.linearity, plain.linearity);
-  EXPECT_EQ(with.objective, CddObjective::none);
+  EXPECT_EQ(with.objective, io::CddObjective::none);
 }
 
 TEST(CddOptions, LinearitySynonymsOfCddlib) {
   for (const std::string word : {"linearity", "equality", "partial_enum", "partial_enumeration"}) {
-    const CddMatrix before = read(word + " 1 2\n" + kSquareRows);
+    const io::CddMatrix before = read(word + " 1 2\n" + kSquareRows);
     EXPECT_EQ(before.linearity, (std::vector<std::size_t>{1})) << word;
-    const CddMatrix after = read(kSquareRows + word + " 1 1\n");
+    const io::CddMatrix after = read(kSquareRows + word + " 1 1\n");
     EXPECT_EQ(after.linearity, (std::vector<std::size_t>{0})) << word;
   }
 }
@@ -102,11 +102,11 @@ TEST(CddOptions, UnknownWordsAfterEndAreRefused) {
   expect_error("begin\n 2 3 integer\n 1 -1 0\n 1 0 -1\nend adjacency\n", 5,
                "option `adjacency` is not supported");
   EXPECT_EQ(read("begin\n 2 3 integer\n 1 -1 0\n 1 0 -1\nend maximize 0 1 1\n", true).objective,
-            CddObjective::maximize);
+            io::CddObjective::maximize);
   EXPECT_EQ(read("begin\n 2 3 integer\n 1 -1 0\n 1 0 -1\nend * a comment\n").rows.size(), 2u);
   // and lrs reads the keywords before "begin" as words: several may share a line
-  const CddMatrix shared = read("V-representation hull\n" + kSquareRows);
-  EXPECT_EQ(shared.representation, Representation::V);
+  const io::CddMatrix shared = read("V-representation hull\n" + kSquareRows);
+  EXPECT_EQ(shared.representation, io::Representation::V);
   EXPECT_EQ(read("H-representation nonnegative\n" + kSquareRows).rows.size(), 4u);
   // free text before begin is the name and comments, as in cddlib and lrs
   EXPECT_EQ(read("The unit square\nNumber of rows 2\n" + kSquareRows).rows.size(), 2u);
@@ -116,11 +116,11 @@ TEST(CddOptions, UnknownWordsAfterEndAreRefused) {
 
 TEST(CddOptions, NonnegativeAddsTheRowsXiAtLeastZero) {
   // the example of issue 26: lrs gives the unit square
-  const CddMatrix m = read("nonnegative\nH-representation\n" + kSquareRows);
+  const io::CddMatrix m = read("nonnegative\nH-representation\n" + kSquareRows);
   ASSERT_EQ(m.rows.size(), 4u);
   EXPECT_EQ(m.rows[2], row_of({0, 1, 0}));
   EXPECT_EQ(m.rows[3], row_of({0, 0, 1}));
-  const SpanForm vertices = testing::cdd_span_form(face_form_of(m));
+  const SpanForm vertices = testing::cdd_span_form(io::face_form_of(m));
   std::set<std::vector<Integer>> points;
   for (const Vector& r : vertices.rays) {
     ASSERT_GT(r[0], 0);  // no ray: a polytope
@@ -129,13 +129,13 @@ TEST(CddOptions, NonnegativeAddsTheRowsXiAtLeastZero) {
   EXPECT_TRUE(vertices.lines.empty());
   EXPECT_EQ(points, (std::set<std::vector<Integer>>{{0, 0}, {1, 0}, {0, 1}, {1, 1}}));
   // and polycone's conversion agrees
-  const CddMatrix v = convert(m);
+  const io::CddMatrix v = convert(m);
   EXPECT_EQ(v.rows.size(), 4u);
   for (const auto& row : v.rows) EXPECT_EQ(row[0], 1);
 }
 
 TEST(CddOptions, NonnegativeOnACone) {
-  const CddMatrix m = read("nonnegative\nbegin\n 1 3 integer\n 0 1 -1\nend\n");
+  const io::CddMatrix m = read("nonnegative\nbegin\n 1 3 integer\n 0 1 -1\nend\n");
   ASSERT_EQ(m.rows.size(), 3u);
   EXPECT_EQ(m.rows[1], row_of({0, 1, 0}));
   EXPECT_EQ(m.rows[2], row_of({0, 0, 1}));
@@ -152,25 +152,27 @@ TEST(CddOptions, NonnegativeRefusals) {
 // ---- hull ----
 
 TEST(CddOptions, HullMeansAVRepresentation) {
-  EXPECT_EQ(read("hull\n" + kSquareRows).representation, Representation::V);
-  EXPECT_EQ(read(kSquareRows + "hull\n").representation, Representation::V);
-  EXPECT_EQ(read("V-representation\n" + kSquareRows + "hull\n").representation, Representation::V);
+  EXPECT_EQ(read("hull\n" + kSquareRows).representation, io::Representation::V);
+  EXPECT_EQ(read(kSquareRows + "hull\n").representation, io::Representation::V);
+  EXPECT_EQ(read("V-representation\n" + kSquareRows + "hull\n").representation,
+            io::Representation::V);
   expect_error("H-representation\nhull\n" + kSquareRows, 2, "conflicting representations");
 }
 
 // ---- maximize / minimize ----
 
 TEST(CddOptions, ObjectiveIsReadExactlyAcrossLines) {
-  const CddMatrix m = read("H-representation\n" + kSquareRows + "minimize\n 1/2\n 0.1 -3\n", true);
-  EXPECT_EQ(m.objective, CddObjective::minimize);
+  const io::CddMatrix m =
+      read("H-representation\n" + kSquareRows + "minimize\n 1/2\n 0.1 -3\n", true);
+  EXPECT_EQ(m.objective, io::CddObjective::minimize);
   EXPECT_EQ(m.objective_line, 7u);
   ASSERT_EQ(m.objective_row.size(), 3u);
   EXPECT_EQ(m.objective_row[0], Rational(1, 2));
   EXPECT_EQ(m.objective_row[1], Rational(1, 10));
   EXPECT_EQ(m.objective_row[2], Rational(-3));
   // written after end, and read back the same
-  std::istringstream back(to_cdd_string(m));
-  const CddMatrix again = read_cdd(back, "back", CddReadOptions{true});
+  std::istringstream back(io::to_cdd_string(m));
+  const io::CddMatrix again = io::read_cdd(back, "back", io::CddReadOptions{true});
   EXPECT_EQ(again.objective, m.objective);
   EXPECT_EQ(again.objective_row, m.objective_row);
   EXPECT_EQ(again.rows, m.rows);
@@ -186,7 +188,8 @@ TEST(CddOptions, ObjectiveRefusals) {
   expect_error(kSquareRows + "lponly\n", 6, "needs `maximize` or `minimize`");
   // a reader that does not solve LPs refuses the objective instead of dropping it
   expect_error(kSquareRows + "maximize 0 1 1\n", 6, "`polycone convert FILE` solves it", false);
-  EXPECT_EQ(read(kSquareRows + "maximize 0 1 1\nlponly\n", true).objective, CddObjective::maximize);
+  EXPECT_EQ(read(kSquareRows + "maximize 0 1 1\nlponly\n", true).objective,
+            io::CddObjective::maximize);
 }
 
 // ---- the LP, against cddlib ----
@@ -198,7 +201,7 @@ struct Oracle {
 
 // The LP's answer from cddlib's vertex enumeration of the homogenized cone
 // {(t, x) : t b_i + a_i . x >= 0, t >= 0}: a point of P is a generator with t > 0.
-Oracle oracle(const CddMatrix& m) {
+Oracle oracle(const io::CddMatrix& m) {
   const std::size_t n = m.cols;
   FaceForm face;
   face.dim = n;
@@ -213,7 +216,7 @@ Oracle oracle(const CddMatrix& m) {
   t[0] = -1;
   face.inequalities.push_back(t);
   const SpanForm s = testing::cdd_span_form(face);
-  const bool maximize = m.objective == CddObjective::maximize;
+  const bool maximize = m.objective == io::CddObjective::maximize;
   const auto f_dir = [&](const Vector& r) {
     Rational v = 0;
     for (std::size_t j = 1; j < n; ++j) v += m.objective_row[j] * Rational(r[j]);
@@ -247,20 +250,20 @@ Oracle oracle(const CddMatrix& m) {
   return o;
 }
 
-bool is_lin(const CddMatrix& m, std::size_t i) {
+bool is_lin(const io::CddMatrix& m, std::size_t i) {
   return std::find(m.linearity.begin(), m.linearity.end(), i) != m.linearity.end();
 }
 
-Rational row_at(const CddMatrix& m, std::size_t i, const std::vector<Rational>& x) {
+Rational row_at(const io::CddMatrix& m, std::size_t i, const std::vector<Rational>& x) {
   Rational v = m.rows[i][0];
   for (std::size_t j = 1; j < m.cols; ++j) v += m.rows[i][j] * x[j - 1];
   return v;
 }
 
 // The certificate of each status, by its definition (cdd_cone.hpp).
-void check_certificate(const CddMatrix& m, const CddLpResult& r) {
+void check_certificate(const io::CddMatrix& m, const io::CddLpResult& r) {
   const std::size_t d = m.cols - 1;
-  const bool maximize = m.objective == CddObjective::maximize;
+  const bool maximize = m.objective == io::CddObjective::maximize;
   const auto feasible = [&](const std::vector<Rational>& x) {
     ASSERT_EQ(x.size(), d);
     for (std::size_t i = 0; i < m.rows.size(); ++i) {
@@ -315,22 +318,23 @@ void check_certificate(const CddMatrix& m, const CddLpResult& r) {
 }
 
 TEST(CddLp, KnownAnswers) {
-  const CddMatrix cube = read(
+  const io::CddMatrix cube = read(
       "begin\n 6 4 integer\n 1 1 0 0\n 1 0 1 0\n 1 0 0 1\n 1 -1 0 0\n 1 0 -1 0\n 1 0 0 -1\n"
       "end\nmaximize\n 0 1 1 1\n",
       true);
-  const CddLpResult r = solve_cdd_lp(cube);
+  const io::CddLpResult r = io::solve_cdd_lp(cube);
   ASSERT_EQ(r.status, lp::Status::optimal);
   EXPECT_EQ(r.value, 3);
   EXPECT_EQ(r.x, (std::vector<Rational>{1, 1, 1}));
   check_certificate(cube, r);
-  const CddMatrix infeasible = read("begin\n 2 2 integer\n -2 1\n 1 -1\nend\nminimize 0 1\n", true);
-  const CddLpResult i = solve_cdd_lp(infeasible);
+  const io::CddMatrix infeasible =
+      read("begin\n 2 2 integer\n -2 1\n 1 -1\nend\nminimize 0 1\n", true);
+  const io::CddLpResult i = io::solve_cdd_lp(infeasible);
   EXPECT_EQ(i.status, lp::Status::infeasible);
   check_certificate(infeasible, i);
   // nonnegative's rows take part in the LP: min x + y over the square [0, 1]^2 is 0
-  const CddMatrix square = read("nonnegative\n" + kSquareRows + "minimize 0 1 1\n", true);
-  const CddLpResult s = solve_cdd_lp(square);
+  const io::CddMatrix square = read("nonnegative\n" + kSquareRows + "minimize 0 1 1\n", true);
+  const io::CddLpResult s = io::solve_cdd_lp(square);
   ASSERT_EQ(s.status, lp::Status::optimal);
   EXPECT_EQ(s.value, 0);
   check_certificate(square, s);
@@ -341,7 +345,7 @@ TEST(CddLp, RandomLpsAgreeWithCddlib) {
   std::uniform_int_distribution<int> u(-4, 4);
   int counts[3] = {0, 0, 0};
   for (int k = 0; k < 300; ++k) {
-    CddMatrix m;
+    io::CddMatrix m;
     m.cols = 2 + rng() % 3;
     const std::size_t rows = rng() % 8;
     for (std::size_t i = 0; i < rows; ++i) {
@@ -351,22 +355,22 @@ TEST(CddLp, RandomLpsAgreeWithCddlib) {
       m.rows.push_back(row);
       if (rng() % 6 == 0) m.linearity.push_back(i);
     }
-    m.objective = rng() % 2 == 0 ? CddObjective::maximize : CddObjective::minimize;
+    m.objective = rng() % 2 == 0 ? io::CddObjective::maximize : io::CddObjective::minimize;
     m.objective_row.resize(m.cols);
     for (auto& x : m.objective_row) {
       x = Rational(u(rng), 1 + rng() % 3);
       x.canonicalize();
     }
-    CddLpResult r;
+    io::CddLpResult r;
     try {
-      r = solve_cdd_lp(m);
+      r = io::solve_cdd_lp(m);
     } catch (const std::exception& e) {
-      FAIL() << e.what() << "\n" << to_cdd_string(m);
+      FAIL() << e.what() << "\n" << io::to_cdd_string(m);
     }
     const Oracle o = oracle(m);
-    ASSERT_EQ(r.status, o.status) << "case " << k << "\n" << to_cdd_string(m);
+    ASSERT_EQ(r.status, o.status) << "case " << k << "\n" << io::to_cdd_string(m);
     if (r.status == lp::Status::optimal) {
-      EXPECT_EQ(r.value, o.value) << to_cdd_string(m);
+      EXPECT_EQ(r.value, o.value) << io::to_cdd_string(m);
     }
     check_certificate(m, r);
     ++counts[static_cast<int>(r.status)];
@@ -375,9 +379,9 @@ TEST(CddLp, RandomLpsAgreeWithCddlib) {
 }
 
 TEST(CddLp, WrittenInCddlibsLayout) {
-  const CddMatrix m = read("begin\n 2 2 integer\n -2 1\n 1 -1\nend\nminimize 0 1\n", true);
+  const io::CddMatrix m = read("begin\n 2 2 integer\n -2 1\n 1 -1\nend\nminimize 0 1\n", true);
   std::ostringstream out;
-  write_cdd_lp_result(out, m, solve_cdd_lp(m));
+  io::write_cdd_lp_result(out, m, io::solve_cdd_lp(m));
   const std::string text = out.str();
   EXPECT_NE(text.find("* minimization is chosen\n"), std::string::npos) << text;
   EXPECT_NE(text.find("* Objective function is\n 0 + 1 X[  1]\n"), std::string::npos) << text;

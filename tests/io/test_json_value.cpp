@@ -167,7 +167,7 @@ TEST(JsonValue, WriterQuotesAsNlohmannDoes) {
 }
 
 TEST(PrettyJson, LayoutAndExactNumbers) {
-  EXPECT_EQ(pretty_json("{\"a\":[1,2.50],\"b\":{\"c\":[[1e400],[]],\"d\":{}},\"e\":\"x\\ty\"}"),
+  EXPECT_EQ(io::pretty_json("{\"a\":[1,2.50],\"b\":{\"c\":[[1e400],[]],\"d\":{}},\"e\":\"x\\ty\"}"),
             "{\n"
             "  \"a\": [1,2.50],\n"
             "  \"b\": {\n"
@@ -179,19 +179,19 @@ TEST(PrettyJson, LayoutAndExactNumbers) {
             "  },\n"
             "  \"e\": \"x\\ty\"\n"
             "}");
-  EXPECT_EQ(pretty_json("123456789012345678901234567890"), "123456789012345678901234567890");
+  EXPECT_EQ(io::pretty_json("123456789012345678901234567890"), "123456789012345678901234567890");
 }
 
 TEST(PrettyJson, NotJsonIsAnInputErrorWithoutLibraryText) {
   try {
-    pretty_json("[1,");
+    io::pretty_json("[1,");
     FAIL() << "accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
               "pretty_json: not JSON: line 1, column 4: unexpected end of "
               "the file: expected a value");
   }
-  EXPECT_THROW(pretty_json(nested_arrays(5000)), InputError);
+  EXPECT_THROW(io::pretty_json(nested_arrays(5000)), InputError);
 }
 
 // Whether nlohmann refuses text only because a number overflows a double (which this reader

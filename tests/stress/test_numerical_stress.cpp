@@ -16,15 +16,15 @@
 #include "polycone/cone/conversion.hpp"
 #include "polycone/cone/float_verification.hpp"
 #include "polycone/io/cdd_cone.hpp"
-#include "polycone/io/cdd_format.hpp"
+#include "polycone/io/cdd_file.hpp"
 #include "support/cdd_oracle.hpp"
 
 namespace polycone {
 namespace {
 
-CddMatrix cdd(const std::string& text) {
+io::CddMatrix cdd(const std::string& text) {
   std::istringstream in(text);
-  return read_cdd(in, "stress");
+  return io::read_cdd(in, "stress");
 }
 
 void expect_same(const SpanForm& a, const SpanForm& b, const std::string& what) {
@@ -86,8 +86,8 @@ FaceForm scaled(const FaceForm& f, const Integer& k) {
 // none is in the cone of the others has four facets.
 TEST(CddlibFloatFailures, Issue44FourGeneratorsGiveFourFacets) {
   const SpanForm s =
-      span_form_of(cdd("V-representation\nbegin\n4 4 real\n0 0.5 1 -0.4561\n0 -0.5 1 -0.51431\n"
-                       "0 0.47213 0.94423 0.48569\n0 -0.47213 0.94423 0.43067\nend\n"));
+      io::span_form_of(cdd("V-representation\nbegin\n4 4 real\n0 0.5 1 -0.4561\n0 -0.5 1 -0.51431\n"
+                           "0 0.47213 0.94423 0.48569\n0 -0.47213 0.94423 0.43067\nend\n"));
   const FaceForm exact = to_face_form(s);
   EXPECT_EQ(exact.inequalities.size(), 4u);
   EXPECT_TRUE(exact.equalities.empty());
@@ -100,11 +100,11 @@ TEST(CddlibFloatFailures, Issue44FourGeneratorsGiveFourFacets) {
 // reports 3 of the vertices; the reporter counts 5 in a plot.
 TEST(CddlibFloatFailures, Issue67NearlyEqualCoefficients) {
   const FaceForm f =
-      face_form_of(cdd("H-representation\nbegin\n6 3 real\n"
-                       "-0.5367662906646729 0.9292178750038147 0.36953237652778625\n"
-                       "0.39611172676086426 0.058287363499403 -0.9982998371124268\n"
-                       "-0.17240175604820251 -0.0582873672246933 0.9982998371124268\n"
-                       "-0.45 1. 0.\n0.45 -0. -1.\n-0.35 0. 1.\nend\n"));
+      io::face_form_of(cdd("H-representation\nbegin\n6 3 real\n"
+                           "-0.5367662906646729 0.9292178750038147 0.36953237652778625\n"
+                           "0.39611172676086426 0.058287363499403 -0.9982998371124268\n"
+                           "-0.17240175604820251 -0.0582873672246933 0.9982998371124268\n"
+                           "-0.45 1. 0.\n0.45 -0. -1.\n-0.35 0. 1.\nend\n"));
   const SpanForm exact = to_span_form(f);
   std::size_t points = 0;  // the homogenizing coordinate is first: t > 0 is a vertex
   for (const Vector& r : exact.rays) points += r[0] > 0;
@@ -116,11 +116,11 @@ TEST(CddlibFloatFailures, Issue67NearlyEqualCoefficients) {
 // two of them not vertices.
 TEST(CddlibFloatFailures, Issue34NumericallyInconsistent) {
   const SpanForm s =
-      span_form_of(cdd("V-representation\nbegin\n10 4 real\n"
-                       "1 -8.02 -2.955 -2.412\n1 -7.942 -2.622 -2.362\n1 -7.956 -1.271 -2.403\n"
-                       "1 -7.878 -0.937 -2.353\n1 -7.763 1.284 -2.392\n1 -7.685 1.617 -2.342\n"
-                       "1 -7.699 2.968 -2.383\n1 -7.621 3.301 -2.333\n1 -6.495 3.278 -1.779\n"
-                       "1 0.773 3.13 -2.645\nend\n"));
+      io::span_form_of(cdd("V-representation\nbegin\n10 4 real\n"
+                           "1 -8.02 -2.955 -2.412\n1 -7.942 -2.622 -2.362\n1 -7.956 -1.271 -2.403\n"
+                           "1 -7.878 -0.937 -2.353\n1 -7.763 1.284 -2.392\n1 -7.685 1.617 -2.342\n"
+                           "1 -7.699 2.968 -2.383\n1 -7.621 3.301 -2.333\n1 -6.495 3.278 -1.779\n"
+                           "1 0.773 3.13 -2.645\nend\n"));
   check_span_to_face(s, "cddlib issue 34");
   const FaceForm facets = to_face_form(s);
   const SpanForm back = to_span_form(facets);
@@ -197,7 +197,7 @@ TEST(NumericalStress, HugeAndTinyMagnitudesAreTheSameCone) {
       ine << "\n";
     }
     ine << "end\n";
-    const FaceForm tiny = face_form_of(cdd(ine.str()));
+    const FaceForm tiny = io::face_form_of(cdd(ine.str()));
     ASSERT_EQ(tiny.dim, 4u);
     expect_same(to_span_form(tiny), base, "rows times 1e-300, read from a cdd file");
   }

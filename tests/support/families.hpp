@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "polycone/cone/forms.hpp"
-#include "polycone/io/cdd_format.hpp"
+#include "polycone/io/cdd_file.hpp"
 
 namespace polycone::families {
 
@@ -15,17 +15,17 @@ inline std::vector<Rational> row(std::initializer_list<long> xs) {
   return r;
 }
 
-inline CddMatrix matrix(Representation rep, std::size_t cols) {
-  CddMatrix m;
+inline io::CddMatrix matrix(io::Representation rep, std::size_t cols) {
+  io::CddMatrix m;
   m.representation = rep;
-  m.number_type = NumberType::integer;
+  m.number_type = io::NumberType::integer;
   m.cols = cols;
   return m;
 }
 
 /// [-1,1]^d: 2d facets 1 -+ x_i >= 0.
-inline CddMatrix cube_h(std::size_t d) {
-  CddMatrix m = matrix(Representation::H, d + 1);
+inline io::CddMatrix cube_h(std::size_t d) {
+  io::CddMatrix m = matrix(io::Representation::H, d + 1);
   for (std::size_t i = 0; i < d; ++i)
     for (int s : {1, -1}) {
       std::vector<Rational> r(d + 1, Rational(0));
@@ -37,8 +37,8 @@ inline CddMatrix cube_h(std::size_t d) {
 }
 
 /// [-1,1]^d: its 2^d vertices.
-inline CddMatrix cube_v(std::size_t d) {
-  CddMatrix m = matrix(Representation::V, d + 1);
+inline io::CddMatrix cube_v(std::size_t d) {
+  io::CddMatrix m = matrix(io::Representation::V, d + 1);
   for (std::size_t mask = 0; mask < (std::size_t(1) << d); ++mask) {
     std::vector<Rational> r(d + 1, Rational(1));
     for (std::size_t i = 0; i < d; ++i) r[i + 1] = (mask >> i) & 1 ? -1 : 1;
@@ -48,8 +48,8 @@ inline CddMatrix cube_v(std::size_t d) {
 }
 
 /// The cross-polytope conv{+-e_i}: 2d vertices.
-inline CddMatrix cross_v(std::size_t d) {
-  CddMatrix m = matrix(Representation::V, d + 1);
+inline io::CddMatrix cross_v(std::size_t d) {
+  io::CddMatrix m = matrix(io::Representation::V, d + 1);
   for (std::size_t i = 0; i < d; ++i)
     for (int s : {1, -1}) {
       std::vector<Rational> r(d + 1, Rational(0));
@@ -61,15 +61,15 @@ inline CddMatrix cross_v(std::size_t d) {
 }
 
 /// The cross-polytope: its 2^d facets 1 - s.x >= 0, s in {-1,1}^d.
-inline CddMatrix cross_h(std::size_t d) {
-  CddMatrix m = cube_v(d);
-  m.representation = Representation::H;
+inline io::CddMatrix cross_h(std::size_t d) {
+  io::CddMatrix m = cube_v(d);
+  m.representation = io::Representation::H;
   return m;
 }
 
 /// The standard simplex conv{0, e_1..e_d}: d+1 vertices, d+1 facets.
-inline CddMatrix simplex_v(std::size_t d) {
-  CddMatrix m = matrix(Representation::V, d + 1);
+inline io::CddMatrix simplex_v(std::size_t d) {
+  io::CddMatrix m = matrix(io::Representation::V, d + 1);
   for (std::size_t i = 0; i <= d; ++i) {
     std::vector<Rational> r(d + 1, Rational(0));
     r[0] = 1;
@@ -78,8 +78,8 @@ inline CddMatrix simplex_v(std::size_t d) {
   }
   return m;
 }
-inline CddMatrix simplex_h(std::size_t d) {
-  CddMatrix m = matrix(Representation::H, d + 1);
+inline io::CddMatrix simplex_h(std::size_t d) {
+  io::CddMatrix m = matrix(io::Representation::H, d + 1);
   for (std::size_t i = 0; i < d; ++i) {
     std::vector<Rational> r(d + 1, Rational(0));
     r[i + 1] = 1;
@@ -92,8 +92,8 @@ inline CddMatrix simplex_h(std::size_t d) {
 }
 
 /// The cyclic polytope C(n, d): the points (t, t^2, .., t^d), t = 1..n.
-inline CddMatrix cyclic_v(std::size_t n, std::size_t d) {
-  CddMatrix m = matrix(Representation::V, d + 1);
+inline io::CddMatrix cyclic_v(std::size_t n, std::size_t d) {
+  io::CddMatrix m = matrix(io::Representation::V, d + 1);
   for (std::size_t t = 1; t <= n; ++t) {
     std::vector<Rational> r(d + 1, Rational(1));
     Integer p = 1;
@@ -124,9 +124,9 @@ inline Integer cyclic_facets(std::size_t n, std::size_t d) {
 }
 
 /// The product of simplices Delta_a x Delta_b in R^{a+b}: a+b+2 facets, (a+1)(b+1) vertices.
-inline CddMatrix product_of_simplices_h(std::size_t a, std::size_t b) {
+inline io::CddMatrix product_of_simplices_h(std::size_t a, std::size_t b) {
   const std::size_t d = a + b;
-  CddMatrix m = matrix(Representation::H, d + 1);
+  io::CddMatrix m = matrix(io::Representation::H, d + 1);
   for (std::size_t i = 0; i < d; ++i) {
     std::vector<Rational> r(d + 1, Rational(0));
     r[i + 1] = 1;
@@ -140,9 +140,9 @@ inline CddMatrix product_of_simplices_h(std::size_t a, std::size_t b) {
   m.rows.push_back(sy);
   return m;
 }
-inline CddMatrix product_of_simplices_v(std::size_t a, std::size_t b) {
+inline io::CddMatrix product_of_simplices_v(std::size_t a, std::size_t b) {
   const std::size_t d = a + b;
-  CddMatrix m = matrix(Representation::V, d + 1);
+  io::CddMatrix m = matrix(io::Representation::V, d + 1);
   for (std::size_t i = 0; i <= a; ++i)
     for (std::size_t j = 0; j <= b; ++j) {
       std::vector<Rational> r(d + 1, Rational(0));
@@ -157,7 +157,7 @@ inline CddMatrix product_of_simplices_v(std::size_t a, std::size_t b) {
 /// The homogenized cone of a cdd matrix, read as a cone in R^cols: an H row c gives the
 /// face vector -c, a V row (t, v) the ray (t, v). For a polytope this is the cone over it,
 /// whose extreme rays are its vertices and whose facets are its facets.
-inline FaceForm homogenized_face(const CddMatrix& m) {
+inline FaceForm homogenized_face(const io::CddMatrix& m) {
   FaceForm f;
   f.dim = m.cols;
   for (std::size_t i = 0; i < m.rows.size(); ++i) {
@@ -167,7 +167,7 @@ inline FaceForm homogenized_face(const CddMatrix& m) {
   }
   return f;
 }
-inline SpanForm homogenized_span(const CddMatrix& m) {
+inline SpanForm homogenized_span(const io::CddMatrix& m) {
   SpanForm s;
   s.dim = m.cols;
   for (const auto& r : m.rows) s.rays.push_back(primitive_integer_vector(r));

@@ -16,7 +16,7 @@
 #include "polycone/analysis/form_closure_test.hpp"
 #include "polycone/core/errors.hpp"
 #include "polycone/geometry/polygon.hpp"
-#include "polycone/io/fixture_json.hpp"
+#include "polycone/io/fixtures_report.hpp"
 #include "polycone/io/scene_json.hpp"
 #include "polycone/synthesis/fixture.hpp"
 
@@ -234,11 +234,11 @@ TEST(FixtureSynthesis, ALocatorInAConcaveCornerPressesOnBothEdges) {
 // The JSON report writes such a locator as a contact of section 2 with both normals: its
 // four contacts, as written, make a scene that the scene reader and the conversion close.
 TEST(FixtureSynthesis, TheReportsContactsAreAScene) {
-  FixtureScene fs;
+  io::FixtureScene fs;
   fs.part = polygon({{0, 0}, {Rational(5, 2), 0}, {Rational(5, 2), 1}, {1, 1}, {1, 2}, {0, 2}});
   const auto r = synthesize_fixtures(fs.part, options(1, Rational(1, 5)));
   std::ostringstream text;
-  write_fixtures_json(text, fs, r);
+  io::write_fixtures_json(text, fs, r);
   const auto j = nlohmann::json::parse(text.str());
   ASSERT_EQ(j.at("fixtures").size(), r.fixtures.size());
   std::size_t several = 0;

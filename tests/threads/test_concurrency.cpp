@@ -24,7 +24,7 @@
 #include "polycone/cone/operations.hpp"
 #include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/io/report.hpp"
+#include "polycone/io/analysis_report.hpp"
 #include "polycone/io/scene_json.hpp"
 #include "support/families.hpp"
 #include "support/random_cones.hpp"
@@ -64,7 +64,7 @@ std::vector<FaceForm> random_cones(std::size_t count, std::uint64_t seed) {
 
 std::string report_of(const Scene& scene) {
   std::ostringstream out;
-  write_report_json(out, scene, analyze(scene));
+  io::write_analysis_json(out, scene, analyze(scene));
   return out.str();
 }
 

@@ -11,10 +11,10 @@
 #include "polycone/cone/conversion.hpp"
 #include "polycone/cone/float_verification.hpp"
 #include "polycone/cone/forms.hpp"
-#include "polycone/io/cdd_format.hpp"
+#include "polycone/io/cdd_file.hpp"
 #include "polycone/lp/simplex.hpp"
 
-namespace polycone {
+namespace polycone::io {
 
 /// Is the file's first column all zero?
 bool is_homogeneous(const CddMatrix& m);
@@ -78,4 +78,4 @@ CddLpResult solve_cdd_lp(const CddMatrix& m);
 /// that are zero are not listed.
 void write_cdd_lp_result(std::ostream& out, const CddMatrix& m, const CddLpResult& result);
 
-}  // namespace polycone
+}  // namespace polycone::io

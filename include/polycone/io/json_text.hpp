@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace polycone {
+namespace polycone::io {
 
 /// Re-lays out a JSON text in polycone's layout, keeping the order of keys and each
 /// number's text exactly as written (1e400 stays 1e400, a 40-digit integer keeps its digits).
@@ -26,4 +26,4 @@ std::optional<std::string> json_member_text(const std::string& json_text, const 
 /// away). Every reader of polycone's JSON words it so.
 std::string unknown_key_message(const std::string& key, const std::vector<std::string>& allowed);
 
-}  // namespace polycone
+}  // namespace polycone::io

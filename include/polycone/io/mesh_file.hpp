@@ -13,7 +13,7 @@
 
 #include "polycone/geometry/shape.hpp"
 
-namespace polycone {
+namespace polycone::io {
 
 struct MeshData {
   std::vector<geometry::Point> vertices;
@@ -37,4 +37,4 @@ Rational default_mesh_tolerance(const MeshData& mesh);
 /// only welds.
 void snap_to_grid(MeshData& mesh, const Rational& step);
 
-}  // namespace polycone
+}  // namespace polycone::io

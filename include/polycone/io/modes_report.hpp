@@ -17,7 +17,7 @@
 #include "polycone/analysis/modes.hpp"
 #include "polycone/contact/scene.hpp"
 
-namespace polycone {
+namespace polycone::io {
 
 void write_modes_json(std::ostream& out, const Scene& scene, const ContactModes& modes);
 void write_modes_text(std::ostream& out, const Scene& scene, const ContactModes& modes);
@@ -25,4 +25,4 @@ void write_modes_text(std::ostream& out, const Scene& scene, const ContactModes&
 /// A contact's sliding in words: "sticking", planar "left" / "right", spatial "sliding(+,-)".
 std::string sliding_label(Space space, const ContactSliding& s);
 
-}  // namespace polycone
+}  // namespace polycone::io

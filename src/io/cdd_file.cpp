@@ -8,7 +8,7 @@
 // Limits, so that a hostile size line cannot make us allocate gigabytes: at most
 // kMaxCols columns and kMaxEntries numbers; each number within parse_rational's limits
 // (kMaxDecimalExponent, kMaxNumberDigits). Memory is otherwise proportional to the file's size.
-#include "polycone/io/cdd_format.hpp"
+#include "polycone/io/cdd_file.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -33,7 +33,7 @@
 #include "polycone/core/errors.hpp"
 #include "scene_reader.hpp"
 
-namespace polycone {
+namespace polycone::io {
 namespace {
 
 constexpr std::size_t kMaxCols = 100'000;
@@ -848,4 +848,4 @@ std::string to_cdd_string(const CddMatrix& m) {
   return out.str();
 }
 
-}  // namespace polycone
+}  // namespace polycone::io

@@ -1,21 +1,25 @@
 // Reading assembly files (CONVENTIONS.md 7).
-#include "polycone/io/assembly_json.hpp"
+#include "polycone/io/assembly_file.hpp"
 
 #include <istream>
 #include <optional>
 
+#include "documents.hpp"
 #include "polycone/core/errors.hpp"
 #include "scene_geometry.hpp"
 #include "scene_reader.hpp"
 
-namespace polycone {
+namespace polycone::io {
 
 using detail::JsonValue;
 using detail::Reader;
 using Kind = JsonValue::Kind;
 
 assembly::Assembly parse_assembly(const std::string& text, const std::string& source) {
-  const JsonValue root = detail::parse_document(text, source, "a JSON assembly");
+  return assembly_from_json(detail::parse_document(text, source, "a JSON assembly"), source);
+}
+
+assembly::Assembly assembly_from_json(const JsonValue& root, const std::string& source) {
   const Reader r(source);
   r.expect(root, Kind::object, "", "a JSON object");
   r.check_keys(root, {"polycone", "name", "space", "parts", "tolerance"}, "");
@@ -77,4 +81,4 @@ assembly::Assembly read_assembly_file(const std::string& path) {
   return parse_assembly(detail::read_text_file(path), path);
 }
 
-}  // namespace polycone
+}  // namespace polycone::io

@@ -27,17 +27,17 @@
 #include "polycone/analysis/analyze.hpp"
 #include "polycone/contact/scene.hpp"
 
-namespace polycone {
+namespace polycone::io {
 
-void write_report_json(std::ostream& out, const Scene& scene, const Analysis& a);
+void write_analysis_json(std::ostream& out, const Scene& scene, const Analysis& a);
 
 struct TextReportOptions {
   /// Exact integers everywhere. Off (the default): a vector with an integer of more than 12
   /// digits is shown as decimals scaled to max-abs 1, 6 significant digits, marked "~[...]".
   bool exact = false;
 };
-void write_report_text(std::ostream& out, const Scene& scene, const Analysis& a,
-                       const TextReportOptions& options = {});
+void write_analysis_text(std::ostream& out, const Scene& scene, const Analysis& a,
+                         const TextReportOptions& options = {});
 
 /// Axis names: dx dy dtheta / fx fy m (planar), dx dy dz dthx dthy dthz / fx fy fz mx my mz.
 std::vector<std::string> displacement_axes(Space space);
@@ -46,4 +46,4 @@ std::vector<std::string> force_axes(Space space);
 /// "dx - 2 dtheta" for the vector (1, 0, -2) on the given axes; "0" for zero.
 std::string linear_form(const Vector& v, const std::vector<std::string>& axes);
 
-}  // namespace polycone
+}  // namespace polycone::io

@@ -1,61 +1,18 @@
-// Fixture scenes and the fixture report (fixture_json.hpp).
-#include "polycone/io/fixture_json.hpp"
+// The report of `polycone synth fixture` (fixtures_report.hpp).
+#include "polycone/io/fixtures_report.hpp"
 
 #include <cmath>
-#include <istream>
-#include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
 #include <variant>
 
-#include "json_text.hpp"
-#include "polycone/core/errors.hpp"
-#include "scene_geometry.hpp"
-#include "scene_reader.hpp"
+#include "report_documents.hpp"
 
-namespace polycone {
-
-using detail::JsonValue;
-using detail::Reader;
-using Kind = JsonValue::Kind;
-
-FixtureScene parse_fixture_scene(const std::string& text, const std::string& source) {
-  const JsonValue root = detail::parse_document(text, source, "a JSON scene");
-  const Reader r(source);
-  r.expect(root, Kind::object, "", "a JSON object");
-  for (const char* key : {"fingers", "environment", "contacts", "candidates"})
-    if (Reader::find(root, key))
-      r.fail(key, "fixture synthesis places the locators and the clamp itself; remove \"" +
-                      std::string(key) + "\" (the scene needs only the \"object\")");
-  r.check_keys(root, {"polycone", "name", "space", "object", "tolerance"}, "");
-  r.check_format_version(root);
-  FixtureScene out;
-  if (const JsonValue* n = Reader::find(root, "name"))
-    out.name = r.expect(*n, Kind::string, "name", "a string").text;
-  if (r.space_of(root) != Space::planar)
-    r.fail("space",
-           "fixture synthesis is planar (a polygon on a lattice of holes), got \"spatial\"");
-  if (!Reader::find(root, "object"))
-    r.fail("", "missing key 'object' (the part to hold: a polygon or a box)");
-  const geometry::Geometry g =
-      detail::read_geometry(r, root, Space::planar, detail::base_folder(source));
-  const auto* poly = std::get_if<geometry::Polygon>(&g.object->body);
-  if (!poly) r.fail("object", "fixture synthesis needs a polygon");
-  out.part = *poly;
-  return out;
-}
-
-FixtureScene read_fixture_scene(std::istream& in, const std::string& source) {
-  return parse_fixture_scene(detail::read_stream_text(in, source), source);
-}
-
-FixtureScene read_fixture_scene_file(const std::string& path) {
-  return parse_fixture_scene(detail::read_text_file(path), path);
-}
+namespace polycone::io {
 
 namespace {
 
-using json = nlohmann::ordered_json;
+using json = detail::Json;
 
 json exact(const Rational& q) { return detail::json_rational(q); }
 
@@ -80,8 +37,7 @@ std::string shown(const synthesis::FixturePoint& p) {
 
 }  // namespace
 
-void write_fixtures_json(std::ostream& out, const FixtureScene& s,
-                         const synthesis::FixtureSynthesis& f) {
+detail::Json fixtures_document(const FixtureScene& s, const synthesis::FixtureSynthesis& f) {
   json j;
   j["polycone"] = 1;
   j["name"] = s.name;
@@ -134,7 +90,12 @@ void write_fixtures_json(std::ostream& out, const FixtureScene& s,
     list.push_back(e);
   }
   j["fixtures"] = list;
-  detail::write_pretty_json(out, j);
+  return j;
+}
+
+void write_fixtures_json(std::ostream& out, const FixtureScene& s,
+                         const synthesis::FixtureSynthesis& f) {
+  detail::write_json(out, fixtures_document(s, f));
   out << '\n';
 }
 
@@ -174,4 +135,4 @@ void write_fixtures_text(std::ostream& out, const FixtureScene& s,
   }
 }
 
-}  // namespace polycone
+}  // namespace polycone::io

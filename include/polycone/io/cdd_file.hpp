@@ -26,7 +26,7 @@
 
 #include "polycone/numeric/integer.hpp"
 
-namespace polycone {
+namespace polycone::io {
 
 enum class Representation { H, V };
 enum class NumberType { integer, rational, real };
@@ -69,4 +69,4 @@ CddMatrix read_cdd_file(const std::string& path, const CddReadOptions& options =
 void write_cdd(std::ostream& out, const CddMatrix& m);
 std::string to_cdd_string(const CddMatrix& m);
 
-}  // namespace polycone
+}  // namespace polycone::io

@@ -1,10 +1,121 @@
+// The report of `polycone analyze` (analysis_report.hpp): its JSON document and its text.
+#include "polycone/io/analysis_report.hpp"
+
 #include <cstdio>
 #include <ostream>
 #include <sstream>
 
-#include "polycone/io/report.hpp"
+#include "report_documents.hpp"
 
-namespace polycone {
+namespace polycone::io {
+namespace {
+
+using json = detail::Json;
+
+json number(const Integer& x) { return detail::json_integer(x); }
+
+json vec(const Vector& v) { return detail::json_integers(v); }
+
+json mat(const Matrix& m) { return detail::json_matrix(m); }
+
+json cone(const Cone& c) { return detail::json_cone(c); }
+
+json indices(const std::vector<std::size_t>& v) {
+  json a = json::array();
+  for (auto x : v) a.push_back(x);
+  return a;
+}
+
+json names(const std::vector<std::string>& v) {
+  json a = json::array();
+  for (const auto& x : v) a.push_back(x);
+  return a;
+}
+
+}  // namespace
+
+detail::Json analysis_document(const Scene& scene, const Analysis& a) {
+  json j;
+  j["polycone"] = 1;
+  j["name"] = scene.name;
+  j["space"] = to_string(scene.space);
+  j["dof"] = a.dof;
+  j["axes"] = json{{"displacement", names(displacement_axes(scene.space))},
+                   {"force", names(force_axes(scene.space))}};
+  j["form_closure"] = a.form_closure.closed;
+  j["accessible"] = a.accessible;
+  j["detachable"] = a.accessible;
+  json pieces = json::array();
+  for (const auto& p : a.displacement_set.pieces) pieces.push_back(cone(p.cone));
+  j["displacement_set"] = pieces;
+  j["force_set"] = cone(a.force_set);
+  j["pieces"] = json{{"total", number(a.displacement_set.pieces_total)},
+                     {"examined", a.displacement_set.pieces_examined},
+                     {"nonzero", a.displacement_set.pieces.size()},
+                     {"form_closure_examined", a.form_closure.pieces_examined}};
+  if (a.form_closure.closed) {
+    json g = json::array();
+    for (const auto& c : a.form_closure.certificates) {
+      g.push_back(json{{"choice", indices(c.choice)},
+                       {"rows", mat(c.certificate.rows.inequalities)},
+                       {"multipliers", vec(c.certificate.inequality_multipliers)},
+                       {"equality_rows", mat(c.certificate.rows.equalities)},
+                       {"equality_multipliers", vec(c.certificate.equality_multipliers)}});
+    }
+    j["form_closure_certificate"] = json{{"gordan", g}};
+  } else {
+    j["form_closure_certificate"] = json{{"escape", vec(a.form_closure.escape)},
+                                         {"choice", indices(a.form_closure.escape_choice)}};
+  }
+  json t = json::array();
+  for (const auto& p : a.translational.pieces()) t.push_back(cone(p));
+  j["translational_directions"] = t;
+  j["translational_source"] = indices(a.translational_source);
+  json uni = json::array();
+  for (const auto& m : a.hybrid.position_unidirectional) uni.push_back(mat(m));
+  json lin = json::array();
+  for (const auto& m : a.hybrid.piece_lineality) lin.push_back(mat(m));
+  json both = json::array();
+  for (const auto& c : a.hybrid.position_both_senses.pieces())
+    both.push_back(json{{"rays", mat(c.span().rays)}, {"lines", mat(c.span().lines)}});
+  j["hybrid_control"] = json{{"position_both_senses", both},
+                             {"position_bidirectional", mat(a.hybrid.position_bidirectional)},
+                             {"position_unidirectional", uni},
+                             {"piece_lineality", lin},
+                             {"force_bidirectional", mat(a.hybrid.force_bidirectional)},
+                             {"force_unidirectional", mat(a.hybrid.force_unidirectional)}};
+  j["friction"] = a.has_friction;
+  const ForceClosure& fc = a.force_closure;
+  j["force_closure"] = fc.determined ? json(fc.closed) : json(nullptr);
+  j["friction_model"] = fc.model == AnalysisOptions::FrictionModel::coulomb ? "coulomb" : "pyramid";
+  j["force_closure_decided_by"] = fc.decided_by;
+  j["friction_edges"] = fc.friction_edges;
+  if (!fc.determined) j["force_closure_margin"] = fc.margin;
+  if (!fc.determined) {
+    j["force_closure_certificate"] = json::object();
+  } else if (a.force_closure.closed) {
+    json g = json::array();
+    for (const auto& c : a.force_closure.certificates)
+      g.push_back(json{{"choice", indices(c.choice)},
+                       {"rows", mat(c.certificate.rows.inequalities)},
+                       {"multipliers", vec(c.certificate.inequality_multipliers)}});
+    json cert = json::object();
+    if (a.force_closure.certificates.size() == 1)
+      cert["multipliers"] = vec(a.force_closure.certificates[0].certificate.inequality_multipliers);
+    cert["gordan"] = g;
+    j["force_closure_certificate"] = cert;
+  } else {
+    j["force_closure_certificate"] =
+        json{{"unbalanced_wrench", vec(a.force_closure.unbalanced_wrench)},
+             {"choice", indices(a.force_closure.unbalanced_choice)}};
+  }
+  return j;
+}
+
+void write_analysis_json(std::ostream& out, const Scene& scene, const Analysis& a) {
+  detail::write_json(out, analysis_document(scene, a));
+  out << '\n';
+}
 
 std::vector<std::string> displacement_axes(Space space) {
   if (space == Space::planar) return {"dx", "dy", "dtheta"};
@@ -186,15 +297,15 @@ void write_gordan(std::ostream& out, const NonzeroResult& nz, const std::vector<
 
 }  // namespace
 
-void write_report_text(std::ostream& out, const Scene& scene, const Analysis& a,
-                       const TextReportOptions& options) {
+void write_analysis_text(std::ostream& out, const Scene& scene, const Analysis& a,
+                         const TextReportOptions& options) {
   const Style st{options.exact};
   const auto dq = displacement_axes(scene.space);
   const auto fp = force_axes(scene.space);
   std::vector<std::string> tq(dq.begin(), dq.begin() + (scene.space == Space::planar ? 2 : 3));
   out << "scene " << (scene.name.empty() ? "(unnamed)" : scene.name) << ": "
-      << (scene.space == Space::planar ? "planar" : "spatial") << ", " << a.dof << " dof, "
-      << scene.contacts.size() << " contacts\n\n";
+      << to_string(scene.space) << ", " << a.dof << " dof, " << scene.contacts.size()
+      << " contacts\n\n";
   out << "form closure       " << yes_no(a.form_closure.closed);
   if (!a.form_closure.closed)
     out << "   escape dq = " << st.bracket(a.form_closure.escape) << " = "
@@ -280,4 +391,4 @@ void write_report_text(std::ostream& out, const Scene& scene, const Analysis& a,
       << "\n";
 }
 
-}  // namespace polycone
+}  // namespace polycone::io

@@ -1,5 +1,5 @@
 #pragma once
-// Assembly files (CONVENTIONS.md 7) and the report of `polycone assembly`.
+// Assembly files (CONVENTIONS.md 7), read exactly.
 //
 //   {"polycone": 1, "name": "...", "space": "planar" | "spatial",
 //    "parts": [{"name": "base", "polygon": [...], "fixed": true},
@@ -17,9 +17,8 @@
 #include <string>
 
 #include "polycone/assembly/assembly.hpp"
-#include "polycone/assembly/plan.hpp"
 
-namespace polycone {
+namespace polycone::io {
 
 /// @throws InputError / ParseError "source: parts[2].box: ..." for anything wrong.
 assembly::Assembly parse_assembly(const std::string& text, const std::string& source);
@@ -28,20 +27,4 @@ assembly::Assembly read_assembly(std::istream& in, const std::string& source);
 /// parse_assembly on a file. @throws ParseError "path: cannot open: <reason>" too.
 assembly::Assembly read_assembly_file(const std::string& path);
 
-struct AssemblyReportOptions {
-  /// Write each NDBG cell's arcs (blocker, blocked): O(parts^2) per cell.
-  bool arcs = false;
-};
-
-/// The JSON report (see docs/FORMATS.md section 9): "polycone", "name", "space", "parts",
-/// "touching", "motions", "ndbg" {"infinitesimal", "extended"}, "disassemblable",
-/// "sequence", "blocked", "direction_changes", "assembly_sequence".
-void write_assembly_json(std::ostream& out, const assembly::Assembly& a,
-                         const assembly::AssemblyPlan& plan,
-                         const AssemblyReportOptions& options = {});
-
-/// The same for people.
-void write_assembly_text(std::ostream& out, const assembly::Assembly& a,
-                         const assembly::AssemblyPlan& plan);
-
-}  // namespace polycone
+}  // namespace polycone::io

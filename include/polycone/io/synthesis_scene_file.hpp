@@ -1,5 +1,5 @@
 #pragma once
-// Synthesis scenes (CONVENTIONS.md 6) and the report of `polycone synth grasp`.
+// Synthesis scenes (CONVENTIONS.md 6), the input of `polycone synth grasp`.
 //
 // A synthesis scene is a scene file (section 3 and 5 keys) with an "object" and
 // "candidates": [{"point": [...]}, ...] (points on the object's boundary), or
@@ -10,7 +10,7 @@
 
 #include "polycone/synthesis/grasp.hpp"
 
-namespace polycone {
+namespace polycone::io {
 
 struct SynthesisScene {
   Scene base;  ///< the scene's own contacts and keys
@@ -25,14 +25,4 @@ SynthesisScene parse_synthesis_scene(const std::string& text, const std::string&
 SynthesisScene read_synthesis_scene(std::istream& in, const std::string& source);
 SynthesisScene read_synthesis_scene_file(const std::string& path);
 
-/// The JSON report: "polycone", "name", "space", "fingers", "friction", "candidates"
-/// (points), "subsets" {"total", "decided", "pruned_by_count", "pruned_by_forces",
-/// "pruned_by_bound", "closed"}, "grasps" [{"candidates", "points", "quality",
-/// "quality_squared", "quality_exact"}] (docs/FORMATS.md section 11).
-void write_grasps_json(std::ostream& out, const SynthesisScene& s,
-                       const synthesis::GraspSynthesis& g);
-/// The same for people.
-void write_grasps_text(std::ostream& out, const SynthesisScene& s,
-                       const synthesis::GraspSynthesis& g);
-
-}  // namespace polycone
+}  // namespace polycone::io

@@ -1,5 +1,5 @@
 #pragma once
-// Fixture scenes (CONVENTIONS.md 6) and the report of `polycone synth fixture`.
+// Fixture scenes (CONVENTIONS.md 6), the input of `polycone synth fixture`.
 //
 // A fixture scene is a planar scene file with an "object" (a polygon or a box, with its
 // pose) and nothing that touches it: the search places the locators and the clamp itself.
@@ -8,7 +8,7 @@
 
 #include "polycone/synthesis/fixture.hpp"
 
-namespace polycone {
+namespace polycone::io {
 
 struct FixtureScene {
   std::string name;
@@ -21,14 +21,4 @@ FixtureScene parse_fixture_scene(const std::string& text, const std::string& sou
 FixtureScene read_fixture_scene(std::istream& in, const std::string& source);
 FixtureScene read_fixture_scene_file(const std::string& path);
 
-/// The JSON report: "polycone", "name", "space", "lattice", "locator_radius", "edges",
-/// "searched" {"edge_triples", "locator_triples", "poses", "located", "fixtures"} and
-/// "fixtures" [{"pose", "locators", "edges", "contacts", "clamp_segment", "clamp_parameter",
-/// "quality", "quality_squared", "exact"}] (docs/FORMATS.md section 12).
-void write_fixtures_json(std::ostream& out, const FixtureScene& s,
-                         const synthesis::FixtureSynthesis& f);
-/// The same for people.
-void write_fixtures_text(std::ostream& out, const FixtureScene& s,
-                         const synthesis::FixtureSynthesis& f);
-
-}  // namespace polycone
+}  // namespace polycone::io
