@@ -27,7 +27,6 @@ std::int64_t deadline_after(double seconds) {
   return now_ns() + static_cast<std::int64_t>(seconds * 1e9);
 }
 
-constinit thread_local Budget* current = nullptr;
 
 [[noreturn]] void throw_interrupted(const char* what) {
   throw Interrupted(std::string(what) + " was interrupted before it finished; no answer");
@@ -46,7 +45,9 @@ Budget::Budget() noexcept : armed_(1), is_process_(false) {}
 
 constinit Budget Budget::process_{Process{}};
 
-Budget& Budget::process() noexcept { return process_; }
+namespace detail {
+constinit thread_local Budget* current_budget = nullptr;
+}  // namespace detail
 
 void Budget::rearm() noexcept {
   const bool armed = !is_process_ || deadline_ns_.load(std::memory_order_relaxed) != 0 ||
@@ -131,15 +132,15 @@ Progress Budget::progress() const noexcept {
   return p;
 }
 
-Budget& current_budget() noexcept { return current != nullptr ? *current : Budget::process(); }
-
-BudgetScope::BudgetScope(Budget& budget) noexcept : previous_(current) { current = &budget; }
-
-BudgetScope::BudgetScope(Budget* budget) noexcept : previous_(current) {
-  if (budget != nullptr) current = budget;
+BudgetScope::BudgetScope(Budget& budget) noexcept : previous_(detail::current_budget) {
+  detail::current_budget = &budget;
 }
 
-BudgetScope::~BudgetScope() { current = previous_; }
+BudgetScope::BudgetScope(Budget* budget) noexcept : previous_(detail::current_budget) {
+  if (budget != nullptr) detail::current_budget = budget;
+}
+
+BudgetScope::~BudgetScope() { detail::current_budget = previous_; }
 
 ProgressStage::ProgressStage(const char* stage, std::uint64_t expected) noexcept
     : budget_(&current_budget()) {
@@ -158,7 +159,6 @@ ProgressStage::~ProgressStage() {
 void set_time_limit(double seconds) { Budget::process().set_time_limit(seconds); }
 void clear_time_limit() { Budget::process().clear_time_limit(); }
 double time_limit_seconds() { return Budget::process().time_limit_seconds(); }
-void check_time_limit(const char* what) { current_budget().check(what); }
 void request_stop(int signal) noexcept { Budget::process().request_stop(signal); }
 bool stop_requested() noexcept { return Budget::process().stop_requested(); }
 int stop_signal() noexcept { return Budget::process().stop_signal(); }

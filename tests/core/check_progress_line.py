@@ -2,12 +2,12 @@
 
     check_progress_line.py POLYCONE WORKDIR
 
-A conversion that lasts over a second (the 17-dimensional cross-polytope's vertices: 131,072
-facets) is run with stderr on a pseudo-terminal and stdout in a file: stderr shows the
-progress line ("polycone: conversion D/E (P%), S s", rewritten with '\r') and ends with it
-erased; stdout is byte-identical to a run without a terminal, whose stderr is empty. With
---quiet, or on a run shorter than a second, stderr stays empty on the terminal too. A run
-that fails after a second erases the line before its message.
+A conversion of minutes (the cyclic polytope C(60, 8)'s vertices) stopped by --time-limit
+2.5 is run with stderr on a pseudo-terminal: stderr shows the progress line ("polycone:
+conversion D/E (P%), S s", rewritten in place with '\r', from one second on), erased before
+the limit's message, which reads as without a terminal. With --quiet the terminal gets the
+message alone. A run that succeeds (C(40, 8)) writes the same stdout with stderr on a
+terminal as without, and a short one (C(10, 4)) shows no line at all.
 """
 import os
 import pty
@@ -15,26 +15,23 @@ import re
 import subprocess
 import sys
 import tempfile
+import time
 
 cli, workdir = sys.argv[1], sys.argv[2]
 os.makedirs(workdir, exist_ok=True)
 
 
-def cross_polytope(d):
-    path = os.path.join(workdir, "cross%d.ext" % d)
-    rows = []
-    for i in range(d):
-        for s in (1, -1):
-            r = [1] + [0] * d
-            r[1 + i] = s
-            rows.append(" ".join(map(str, r)))
+def cyclic(n, d):
+    path = os.path.join(workdir, "cyclic_%d_%d.ext" % (n, d))
+    rows = [" ".join(["1"] + [str(i**k) for k in range(1, d + 1)]) for i in range(1, n + 1)]
     with open(path, "w") as f:
-        f.write("V-representation\nbegin\n%d %d integer\n%s\nend\n" % (len(rows), d + 1, "\n".join(rows)))
+        f.write("V-representation\nbegin\n%d %d integer\n%s\nend\n" % (n, d + 1, "\n".join(rows)))
     return path
 
 
 def run(args, terminal):
-    """(exit code, stdout bytes, stderr bytes) of the CLI; stderr on a pty when `terminal`."""
+    """(exit code, stdout bytes, stderr bytes, seconds) of the CLI; stderr on a pty when `terminal`."""
+    start = time.monotonic()
     with tempfile.TemporaryFile() as out:
         if terminal:
             master, slave = pty.openpty()
@@ -56,7 +53,7 @@ def run(args, terminal):
             p = subprocess.run([cli] + args, stdin=subprocess.DEVNULL, stdout=out, stderr=subprocess.PIPE)
             err, code = p.stderr, p.returncode
         out.seek(0)
-        return code, out.read(), err
+        return code, out.read(), err, time.monotonic() - start
 
 
 failures = []
@@ -67,41 +64,47 @@ def check(what, ok, detail=""):
         failures.append("%s: %s" % (what, detail))
 
 
-big = cross_polytope(17)
-small = cross_polytope(3)
+LINE = rb"\rpolycone: conversion (\d+)/(\d+) \((\d+)%\), (\d+\.\d) s *"
+long_run = ["convert", cyclic(60, 8), "--time-limit", "2.5"]
+message = b"polycone: the conversion ran past the time limit of 2.5 s; raise it (--time-limit SECONDS) to go on"
 
-code, plain_out, plain_err = run(["convert", big], False)
-check("plain run", code == 0 and plain_err == b"", (code, plain_err[:200]))
-check("plain run's answer", plain_out.count(b"\n") > 131072, len(plain_out))
+code, out, plain_err, _ = run(long_run, False)
+check("without a terminal: exit code 3, the message alone", code == 3 and out == b"" and plain_err == message + b"\n",
+      (code, plain_err))
 
-code, tty_out, tty_err = run(["convert", big], True)
-check("terminal run's exit code", code == 0, code)
-check("stdout unchanged on a terminal", tty_out == plain_out, (len(tty_out), len(plain_out)))
-lines = re.findall(rb"\rpolycone: conversion (\d+)/(\d+) \((\d+)%\), (\d+\.\d) s", tty_err)
-check("the progress line appears", len(lines) >= 1, tty_err[:300])
+code, out, err, _ = run(long_run, True)
+check("on a terminal: exit code 3, no stdout", code == 3 and out == b"", (code, out[:100]))
+# the terminal turns "\n" into "\r\n"
+check("the message last, on a clean line", err.endswith(b"\r" + message + b"\r\n"), err[-300:])
+shown = err[: len(err) - len(message) - 2]
+lines = re.findall(LINE, shown)
+check("the progress line appears", len(lines) >= 2, shown[:300])
+check("nothing else before the message", re.fullmatch(rb"(" + LINE + rb")+\r *\r", shown) is not None, shown[-300:])
 done = [int(d) for d, _, _, _ in lines]
-check("its counts increase", done == sorted(done), done)
-check("its times pass one second", all(float(s) >= 1.0 for _, _, _, s in lines), lines)
-check("it ends erased", re.fullmatch(rb"(\r[^\r\n]*)*\r *\r", tty_err) is not None and tty_err.endswith(b"\r"),
-      tty_err[-200:])
+check("its rows done never decrease", done == sorted(done), done)
+check("done <= expected, the percentage", all(int(d) <= int(e) and int(p) == int(d) * 100 // int(e)
+                                              for d, e, p, _ in lines), lines)
+check("from one second on", all(float(t) >= 1.0 for _, _, _, t in lines), lines)
 
-code, quiet_out, quiet_err = run(["convert", big, "--quiet"], True)
-check("--quiet", code == 0 and quiet_err == b"" and quiet_out == plain_out, quiet_err[:200])
-code, quiet_out, quiet_err = run(["--quiet", "convert", big], True)
-check("--quiet before the command", code == 0 and quiet_err == b"", quiet_err[:200])
+code, out, err, _ = run(long_run + ["--quiet"], True)
+check("--quiet: the message alone", code == 3 and err == message + b"\r\n", err[:300])
+code, out, err, _ = run(["--quiet"] + long_run, True)
+check("--quiet before the command", code == 3 and err == message + b"\r\n", err[:300])
 
-code, small_out, small_err = run(["convert", small], True)
-check("a short run shows nothing", code == 0 and small_err == b"" and small_out.startswith(b"H-representation"),
-      small_err[:200])
+# a run that succeeds: the same stdout with stderr on a terminal
+ok_run = ["convert", cyclic(40, 8)]
+code, plain_out, plain_err, _ = run(ok_run, False)
+check("the answer without a terminal", code == 0 and plain_err == b"" and plain_out.startswith(b"H-representation"),
+      (code, plain_err[:200]))
+code, tty_out, tty_err, seconds = run(ok_run, True)
+check("stdout unchanged with stderr on a terminal", code == 0 and tty_out == plain_out, (code, len(tty_out)))
+check("stderr ends erased, or empty", tty_err == b"" or re.fullmatch(rb"(\rpolycone: [^\r\n]* s *)+\r *\r", tty_err)
+      is not None, tty_err[-300:])
+if seconds > 1.6:
+    check("a run past a second shows the line", tty_err != b"", seconds)
 
-# a run stopped by its time limit after the line appeared: the message on a clean line
-code, _, limit_err = run(["convert", big, "--time-limit", "1.6"], True)
-message = b"polycone: the conversion ran past the time limit of 1.6 s; raise it (--time-limit SECONDS) to go on\r\n"
-check("the limit's exit code", code == 3, code)
-check("the message after the erased line", limit_err.endswith(b"\r" + message) and b"conversion " in limit_err,
-      limit_err[-300:])
-_, _, plain_limit_err = run(["convert", big, "--time-limit", "1.6"], False)
-check("the message without a terminal", plain_limit_err == message.replace(b"\r\n", b"\n"), plain_limit_err)
+code, out, err, seconds = run(["convert", cyclic(10, 4)], True)
+check("a short run shows nothing", code == 0 and (err == b"" or seconds > 1.0), (err[:200], seconds))
 
 if failures:
     print("\n".join(failures))

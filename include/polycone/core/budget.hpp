@@ -55,7 +55,7 @@ class Budget {
   Budget& operator=(const Budget&) = delete;
 
   /// The process-wide budget: the default of every thread.
-  static Budget& process() noexcept;
+  static Budget& process() noexcept { return process_; }
 
   // --- the deadline ---------------------------------------------------------------------
   /// Sets the deadline `seconds` from now (seconds > 0), replacing any earlier one.
@@ -118,8 +118,16 @@ class Budget {
   std::atomic<int> depth_{0};
 };
 
+namespace detail {
+/// The thread's current budget, null for the process's (BudgetScope sets it).
+extern constinit thread_local Budget* current_budget;
+}  // namespace detail
+
 /// The running thread's budget: the innermost BudgetScope's, else Budget::process().
-Budget& current_budget() noexcept;
+inline Budget& current_budget() noexcept {
+  Budget* b = detail::current_budget;
+  return b != nullptr ? *b : Budget::process();
+}
 
 /// Installs `budget` as the thread's current budget until the scope ends (scopes nest).
 class BudgetScope {
@@ -173,8 +181,9 @@ void set_time_limit(double seconds);
 void clear_time_limit();
 /// Budget::process().time_limit_seconds().
 double time_limit_seconds();
-/// current_budget().check(what): the check every long loop makes.
-void check_time_limit(const char* what = "the computation");
+/// current_budget().check(what): the check every long loop makes (inline: on the common
+/// path a thread-local load and one relaxed atomic load).
+inline void check_time_limit(const char* what = "the computation") { current_budget().check(what); }
 /// Budget::process().request_stop(signal): async-signal-safe.
 void request_stop(int signal = 0) noexcept;
 bool stop_requested() noexcept;
