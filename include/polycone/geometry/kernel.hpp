@@ -59,13 +59,27 @@ class Vec {
     for (Rational& x : c_) x *= s;
     return *this;
   }
-  friend Vec operator+(Vec a, const Vec& b) { return a += b; }
-  friend Vec operator-(Vec a, const Vec& b) { return a -= b; }
-  friend Vec operator*(Vec a, const Rational& s) { return a *= s; }
-  friend Vec operator*(const Rational& s, Vec a) { return a *= s; }
-  friend Vec operator-(Vec a) {
-    for (Rational& x : a.c_) x = -x;
-    return a;
+  // Each result is written once into fresh coordinates (GMP works best without aliasing).
+  friend Vec operator+(const Vec& a, const Vec& b) {
+    Vec r;
+    for (std::size_t i = 0; i < N; ++i) r.c_[i] = a.c_[i] + b.c_[i];
+    return r;
+  }
+  friend Vec operator-(const Vec& a, const Vec& b) {
+    Vec r;
+    for (std::size_t i = 0; i < N; ++i) r.c_[i] = a.c_[i] - b.c_[i];
+    return r;
+  }
+  friend Vec operator*(const Vec& a, const Rational& s) {
+    Vec r;
+    for (std::size_t i = 0; i < N; ++i) r.c_[i] = a.c_[i] * s;
+    return r;
+  }
+  friend Vec operator*(const Rational& s, const Vec& a) { return a * s; }
+  friend Vec operator-(const Vec& a) {
+    Vec r;
+    for (std::size_t i = 0; i < N; ++i) r.c_[i] = -a.c_[i];
+    return r;
   }
 
  private:
