@@ -15,8 +15,9 @@ import contextlib
 import json as _json
 import os as _os
 import re as _re
+import threading as _threading
 from fractions import Fraction
-from typing import Any, Dict, Iterator, Optional, Union
+from typing import Any, Callable, Dict, Iterator, Optional, Union
 
 from ._results import (
     CddMatrix,
@@ -82,6 +83,59 @@ cwc = contact_wrench_cone
 
 _INTEGER = _re.compile(r"-?[0-9]+\Z")
 
+#: A progress callback: progress(stage, done, expected), expected 0 when unknown.
+ProgressCallback = Callable[[str, int, int], Any]
+
+_PROGRESS_DOC = """
+    time_limit: seconds this call may run (LimitError past them), besides any deadline of
+    set_time_limit. progress: a callable progress(stage, done, expected) called from the
+    calling thread about five times a second while the computation runs (without the GIL):
+    the stage's name ("conversion", "grasp synthesis", "fixture search", "contact modes",
+    "assembly: pairs of parts", ...), the items done (increasing within a stage) and the
+    items expected (0: unknown). An exception raised by progress stops the computation and
+    is raised by this call."""
+
+
+def _with_budget(progress: Optional[ProgressCallback], time_limit: Optional[float], fn: Any, *args: Any) -> Any:
+    # fn(*args) under a budget of its own (time_limit=), its progress reported to `progress`
+    # from this thread while fn runs in a worker thread (fn releases the GIL).
+    if progress is None and time_limit is None:
+        return fn(*args)
+    if progress is not None and not callable(progress):
+        raise TypeError("progress: expected a callable progress(stage, done, expected), got %r" % (progress,))
+    budget = _polycone._Budget()
+    if time_limit is not None:
+        budget.set_time_limit(time_limit)
+    if progress is None:
+        return budget.run(fn, *args)
+    box: Dict[str, Any] = {}
+
+    def work() -> None:
+        try:
+            box["value"] = budget.run(fn, *args)
+        except BaseException as e:  # raised in this thread below
+            box["error"] = e
+
+    worker = _threading.Thread(target=work, name="polycone", daemon=True)
+    worker.start()
+    last = None
+    try:
+        while True:
+            worker.join(0.2)
+            if not worker.is_alive():
+                break
+            now = budget.progress()
+            if now[0] is not None and now != last:
+                last = now
+                progress(*now)
+    except BaseException:
+        budget.request_stop()
+        worker.join()
+        raise
+    if "error" in box:
+        raise box["error"]
+    return box["value"]
+
 
 def _exact_ints(x: Any) -> Any:
     # The JSON report writes integers past 64 bits as decimal strings, so that no JSON
@@ -104,6 +158,8 @@ def analyze(
     max_pieces: int = 100000,
     friction_model: str = "coulomb",
     max_friction_edges: int = 256,
+    time_limit: Optional[float] = None,
+    progress: Optional[ProgressCallback] = None,
 ) -> Dict[str, Any]:
     """Everything the paper asks of a scene: the report of ``polycone analyze --json`` as a dict.
 
@@ -120,7 +176,7 @@ def analyze(
     Raises InputError for a bad scene, LimitError past max_pieces tree nodes (or the time
     limit). Runs without the GIL: analyses in several threads run in parallel.
     """
-    text = _polycone._analyze_json(scene, max_pieces, friction_model, max_friction_edges)
+    text = _with_budget(progress, time_limit, _polycone._analyze_json, scene, max_pieces, friction_model, max_friction_edges)
     return _exact_ints(_json.loads(text))
 
 
@@ -130,6 +186,8 @@ def modes(
     friction: bool = False,
     max_modes: int = 100000,
     max_pieces: int = 100000,
+    time_limit: Optional[float] = None,
+    progress: Optional[ProgressCallback] = None,
 ) -> Dict[str, Any]:
     """The contact modes of a scene: the report of ``polycone modes SCENE --json`` as a dict.
 
@@ -144,7 +202,7 @@ def modes(
     Raises InputError for a bad scene, LimitError past max_modes modes, max_pieces tree
     nodes, or the time limit. Runs without the GIL.
     """
-    text = _polycone._modes_json(scene, friction, max_modes, max_pieces)
+    text = _with_budget(progress, time_limit, _polycone._modes_json, scene, friction, max_modes, max_pieces)
     return _exact_ints(_json.loads(text))
 
 
@@ -167,8 +225,10 @@ def assembly(
     Raises InputError for a bad assembly (overlapping parts included), LimitError past
     max_cells cells of an arrangement or the time limit. Runs without the GIL.
     """
-    text = _polycone._assembly_json(assembly, arcs, max_cells, max_pieces)
+    text = _with_budget(progress, time_limit, _polycone._assembly_json, assembly, arcs, max_cells, max_pieces)
     return _exact_ints(_json.loads(text))
+    time_limit: Optional[float] = None,
+    progress: Optional[ProgressCallback] = None,
 
 
 def assembly_svg(
@@ -202,8 +262,12 @@ def synth_grasp(
     Raises InputError for a bad scene or too many fingers, LimitError past max_subsets
     subsets or the time limit. Runs without the GIL.
     """
-    text = _polycone._grasps_json(scene, fingers, 0 if best is None else best, threads, max_subsets, max_pieces)
+    text = _with_budget(
+        progress, time_limit, _polycone._grasps_json, scene, fingers, 0 if best is None else best, threads, max_subsets, max_pieces
+    )
     return _exact_ints(_json.loads(text))
+    time_limit: Optional[float] = None,
+    progress: Optional[ProgressCallback] = None,
 
 
 _RATIONAL_TEXT = _re.compile(r"^-?[0-9]+/[0-9]+$")
@@ -241,7 +305,9 @@ def synth_fixture(
     Raises InputError for a bad scene or lengths, LimitError past max_fixtures designs or
     the time limit. Runs without the GIL.
     """
-    text = _polycone._fixtures_json(scene, str(lattice), str(locator_radius), max_fixtures)
+    time_limit: Optional[float] = None,
+    progress: Optional[ProgressCallback] = None,
+    text = _with_budget(progress, time_limit, _polycone._fixtures_json, scene, str(lattice), str(locator_radius), max_fixtures)
     return _fractions(_exact_ints(_json.loads(text)))
 
 
@@ -290,9 +356,16 @@ def convert(
     """
     if not isinstance(matrix, CddMatrix):
         matrix = read_cdd_matrix(matrix)
+    time_limit: Optional[float] = None,
+    progress: Optional[ProgressCallback] = None,
     if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
         raise InputError("threads: expected a positive int, got %r" % (threads,))
-    return _polycone._convert(matrix, float, max_rays, rationalize, method, threads)
+    return _with_budget(progress, time_limit, _polycone._convert, matrix, float, max_rays, rationalize, method, threads)
+
+
+for _f in (analyze, modes, assembly, synth_grasp, synth_fixture, convert):
+    _f.__doc__ = (_f.__doc__ or "").rstrip() + "\n" + _PROGRESS_DOC + "\n    "
+del _f
 
 
 @contextlib.contextmanager

@@ -21,6 +21,7 @@
 #include "polycone/analysis/resists.hpp"
 #include "polycone/core/errors.hpp"
 #include "polycone/io/analysis_report.hpp"
+#include "polycone/core/parallel.hpp"
 #include "polycone/io/modes_report.hpp"
 #include "polycone/io/quality_report.hpp"
 #include "polycone/io/questions.hpp"
@@ -94,19 +95,9 @@ std::vector<bool> in_threads(std::size_t count, std::size_t threads, Decide&& de
   if (threads == 1) return decide(0, count);
   const std::size_t per = (count + threads - 1) / threads;
   std::vector<std::vector<bool>> answers(threads);
-  std::vector<std::exception_ptr> errors(threads);
-  std::vector<std::thread> pool;
-  for (std::size_t t = 0; t < threads; ++t)
-    pool.emplace_back([&, t] {
-      try {
-        answers[t] = decide(std::min(count, t * per), std::min(count, (t + 1) * per));
-      } catch (...) {
-        errors[t] = std::current_exception();
-      }
-    });
-  for (auto& th : pool) th.join();
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  parallel_for(threads, threads, [&](std::size_t t, std::size_t) {
+    answers[t] = decide(std::min(count, t * per), std::min(count, (t + 1) * per));
+  });
   std::vector<bool> out;
   for (const auto& a : answers) out.insert(out.end(), a.begin(), a.end());
   return out;

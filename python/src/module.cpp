@@ -3,10 +3,9 @@
 // report as a dict, the pycddlib-like shim).
 #include <pybind11/pybind11.h>
 
-#include <cstring>
 #include <exception>
 #include <string>
-#include <utility>
+#include <string_view>
 
 #include "bindings.hpp"
 #include "polycone/core/budget.hpp"
@@ -26,19 +25,17 @@ PyObject* input_error = nullptr;
 PyObject* parse_error = nullptr;
 PyObject* limit_error = nullptr;
 
-// The library's limit messages name the CLI's options; in Python they are arguments.
-std::string python_spelling(std::string message) {
-  static const std::pair<const char*, const char*> options[] = {
-      {"(--max-rays)", "(max_rays=)"},
-      {"(--max-pieces)", "(max_pieces=)"},
-      {"(--time-limit SECONDS)", "(polycone.set_time_limit, polycone.time_limit)"},
-  };
-  for (const auto& [cli, python] : options) {
-    const std::size_t at = message.find(cli);
-    if (at != std::string::npos) message.replace(at, std::strlen(cli), python);
-  }
-  return message;
+// The library's errors name their options by key (errors.hpp: the C++ options field); in
+// Python the options are keyword arguments: `max_rays=`, `fingers=5`, `time_limit=SECONDS`.
+std::string python_spelling(std::string_view key, std::string_view argument) {
+  using namespace std::string_view_literals;
+  std::string out(key == "pitch" ? "lattice"sv : key == "radius" ? "locator_radius"sv : key);
+  out += '=';
+  out += argument;
+  return out;
 }
+
+std::string python_message(const std::exception& e) { return spelt_message(e, python_spelling); }
 
 }  // namespace
 
@@ -77,16 +74,16 @@ void bind_errors(py::module_& m) {
       if (p) std::rethrow_exception(p);
     } catch (const ParseError& e) {
       py::object exc = py::reinterpret_steal<py::object>(
-          PyObject_CallOneArg(parse_error, py::str(e.what()).ptr()));
+          PyObject_CallOneArg(parse_error, py::str(python_message(e)).ptr()));
       if (!exc) return;  // the call set a Python error already
       exc.attr("file") = e.file();
       exc.attr("line") = e.line();
       exc.attr("fault") = e.fault();
       PyErr_SetObject(parse_error, exc.ptr());
     } catch (const InputError& e) {
-      PyErr_SetString(input_error, e.what());
+      PyErr_SetString(input_error, python_message(e).c_str());
     } catch (const LimitError& e) {
-      PyErr_SetString(limit_error, python_spelling(e.what()).c_str());
+      PyErr_SetString(limit_error, python_message(e).c_str());
     } catch (const Interrupted& e) {  // request_stop(): as Ctrl-C is in Python
       PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
     }
@@ -140,10 +137,34 @@ PYBIND11_MODULE(_polycone, m) {
   m.def("clear_stop_request", &polycone::clear_stop_request,
         "Forgets request_stop(): computations run again.");
 
+  // A budget of one call (budget.hpp), for the functions' time_limit= and progress=
+  // (polycone/__init__.py, _with_budget): run() calls a function with the budget installed in
+  // this thread; progress() may be read from another thread while it runs.
+  py::class_<polycone::Budget>(m, "_Budget", "Internal: the budget of one call.")
+      .def(py::init<>())
+      .def("set_time_limit", &polycone::Budget::set_time_limit, py::arg("seconds"))
+      .def(
+          "request_stop", [](polycone::Budget& b) { b.request_stop(); },
+          "Stops the call at its next check (it raises KeyboardInterrupt).")
+      .def(
+          "progress",
+          [](const polycone::Budget& b) {
+            const polycone::Progress p = b.progress();
+            return py::make_tuple(p.stage != nullptr ? py::object(py::str(p.stage)) : py::none(),
+                                  p.done, p.expected);
+          },
+          "(stage or None, done, expected): the call's progress now.")
+      .def(
+          "run",
+          [](polycone::Budget& b, const py::function& f, const py::args& args) {
+            const polycone::BudgetScope scope(b);
+            return f(*args);
+          },
+          "f(*args) with this budget installed in the calling thread.");
+
   pp::bind_cones(m);
   pp::bind_cdd(m);
   pp::bind_scenes(m);
   pp::bind_analyses(m);
-  pp::bind_bench_hooks(m);
   pp::bind_assembly(m);
 }

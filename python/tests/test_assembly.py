@@ -90,7 +90,7 @@ def test_bad_arguments():
         )
     with pytest.raises(TypeError):
         polycone.assembly(42)
-    with pytest.raises(LimitError, match="max-cells"):
+    with pytest.raises(LimitError, match=r"\(max_cells=\)"):
         polycone.assembly(ASSEMBLIES / "sliding_lid.json", max_cells=5)
     with pytest.raises(InputError, match="planar"):
         polycone.assembly_svg(ASSEMBLIES / "tower.json")
