@@ -28,8 +28,6 @@ inline std::string cli_spelling(std::string_view key, std::string_view argument)
 }
 
 /// The message of `e` as the CLI prints it: option keys spelt as flags.
-inline std::string cli_message(const std::exception& e) {
-  return spelt_message(e, cli_spelling);
-}
+inline std::string cli_message(const std::exception& e) { return spelt_message(e, cli_spelling); }
 
 }  // namespace polycone::cli

@@ -111,8 +111,8 @@ std::vector<Bits> faces_of(const Matrix& rows, const SpanForm& span, std::size_t
         throw LimitError(std::string(kWhat) +
                          ": a piece of the admissible displacement set has "
                          "more than " +
-                         std::to_string(max_faces) +
-                         " faces; raise the limit (" + option_key("max_modes") + ") to go on");
+                         std::to_string(max_faces) + " faces; raise the limit (" +
+                         option_key("max_modes") + ") to go on");
     }
   }
   return faces;

@@ -93,8 +93,8 @@ std::vector<SignCell> sign_cells(const ModeRegion& region, const Vector& witness
       }
       if (next.size() > max_cells)
         throw LimitError("the sticking/sliding modes: one contacting mode has more than " +
-                         std::to_string(max_cells) +
-                         " cells; raise the limit (" + option_key("max_modes") + ") to go on");
+                         std::to_string(max_cells) + " cells; raise the limit (" +
+                         option_key("max_modes") + ") to go on");
     }
     cells = std::move(next);
   }

@@ -17,7 +17,8 @@ namespace {
 void check_cells(std::size_t count, const CellOptions& options) {
   if (count > options.max_cells)
     throw LimitError("the arrangement of directions has more than " +
-                     std::to_string(options.max_cells) + " cells (" + option_key("max_cells") + "); raise it");
+                     std::to_string(options.max_cells) + " cells (" + option_key("max_cells") +
+                     "); raise it");
 }
 
 }  // namespace
@@ -100,12 +101,12 @@ std::vector<DirectionCell> spatial_cells(const Matrix& planes, std::size_t dim,
       e[i] = 1;
       whole.lines.push_back(e);
     }
+    regions.push_back(std::move(whole));
+  }
   // progress (budget.hpp): the planes cut, of all
   const ProgressStage progress("assembly: cells of directions", planes.size());
-    regions.push_back(std::move(whole));
-    progress.add();
-  }
   for (const Vector& h : planes) {
+    progress.add();
     std::vector<Region> next;
     next.reserve(regions.size() * 2);
     for (Region& r : regions) {

@@ -483,7 +483,9 @@ class Dictionary {
                      "median " +
                      about(median(probes)) + ", " + std::to_string(high) +
                      " of them at 100 times the limit or more, which an answer within the limit "
-                     "gives with probability below 2e-15); raise the limit (" + option_key("max_rays") + ") if "
+                     "gives with probability below 2e-15); raise the limit (" +
+                     option_key("max_rays") +
+                     ") if "
                      "memory allows");
   }
 

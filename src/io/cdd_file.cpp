@@ -179,7 +179,7 @@ constexpr const char* kNoIncidence =
     "polycone writes the other representation only, without incidence or adjacency lists";
 constexpr const char* kPartial =
     "it stops lrs's reverse search early, and the answer would be partial; polycone computes "
-    "the whole answer (\x02" "max_rays" "\x03 bounds it)";  // option_key("max_rays"), errors.hpp
+    "the whole answer (\x02max_rays\x03 bounds it)";  // option_key("max_rays"), errors.hpp
 constexpr const char* kNoProjection =
     "for a cone, `polycone project FILE --coords ...` projects it";
 constexpr const char* kOutput = "polycone writes the other representation only";

@@ -155,8 +155,8 @@ class Search {
     // run out of memory on a part far larger than its lattice.
     const double holes = 2 * (double(span) + 1) * (double(span) + 1);
     if (holes > double(o_.max_holes))
-      throw LimitError("the part spans about " + std::to_string(span) +
-                       " lattice pitches, past " + option_key("max_holes") + " (" + std::to_string(o_.max_holes) +
+      throw LimitError("the part spans about " + std::to_string(span) + " lattice pitches, past " +
+                       option_key("max_holes") + " (" + std::to_string(o_.max_holes) +
                        " holes in reach); use a coarser lattice");
     std::vector<Offset> offsets;
     for (long i = 0; i <= span; ++i)
@@ -175,8 +175,8 @@ class Search {
       entries += annulus[p].size();
       if (entries > o_.max_holes * 16)
         throw LimitError("the fixture search's tables of edge pairs and holes passed " +
-                         std::to_string(o_.max_holes * 16) +
-                         " entries (16 x " + option_key("max_holes") + "); use a coarser lattice");
+                         std::to_string(o_.max_holes * 16) + " entries (16 x " +
+                         option_key("max_holes") + "); use a coarser lattice");
     }
     // progress (budget.hpp): the triples of edges, each with its locator triples
     const ProgressStage progress("fixture search", std::uint64_t(m) * m * m);
@@ -805,8 +805,9 @@ FixtureSynthesis synthesize_fixtures(const geometry::Polygon& part, const Fixtur
   // said before the doubles below could overflow.
   const Rational extent = (std::max(hix - lox, hiy - loy) + 2 * options.radius) / p;
   if (extent > Rational(Integer(1) << 40))
-    throw LimitError("the part spans more than 2^40 lattice pitches, past " + option_key("max_holes") + " (" +
-                     std::to_string(options.max_holes) + " holes in reach); use a coarser lattice");
+    throw LimitError("the part spans more than 2^40 lattice pitches, past " +
+                     option_key("max_holes") + " (" + std::to_string(options.max_holes) +
+                     " holes in reach); use a coarser lattice");
   const auto floor_of = [](const Rational& x) {
     Integer f;
     mpz_fdiv_q(f.get_mpz_t(), x.get_num_mpz_t(), x.get_den_mpz_t());

@@ -216,8 +216,8 @@ GraspSynthesis synthesize_grasps(const Scene& base, const Candidates& c,
   if (total > max_subsets)
     throw LimitError("grasp synthesis: C(" + std::to_string(n) + ", " +
                      std::to_string(options.fingers) + ") = " + total.get_str() +
-                     " subsets, more than " + std::to_string(max_subsets) +
-                     " (" + option_key("max_subsets") + "); raise it, or use fewer candidates");
+                     " subsets, more than " + std::to_string(max_subsets) + " (" +
+                     option_key("max_subsets") + "); raise it, or use fewer candidates");
   Walk walk{base, c, options, false, 0, {}};
   walk.dof = dof(base.space);
   Scene all = grasp_scene(base, c, {});

@@ -1,7 +1,5 @@
 // The Budget (budget.hpp): its deadline, its stop request, limits by option key, the
 // thread's current budget, and progress, nested stages and a known conversion's counts.
-#include "polycone/core/budget.hpp"
-
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -11,6 +9,7 @@
 #include <vector>
 
 #include "polycone/cone/conversion.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
 #include "support/families.hpp"
 

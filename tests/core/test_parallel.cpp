@@ -1,8 +1,6 @@
 // parallel_for (parallel.hpp): every item once, results built per item independent of the
 // thread count, the caller's budget in every worker, the first exception stopping the rest
 // and rethrown in the caller. Labelled "threads": the ThreadSanitizer preset runs it.
-#include "polycone/core/parallel.hpp"
-
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -13,6 +11,7 @@
 
 #include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
+#include "polycone/core/parallel.hpp"
 
 namespace polycone {
 namespace {
