@@ -30,8 +30,8 @@ class ProgressLine {
 
   /// The text of the line for a stage with `done` of `expected` items (0: unknown) after
   /// `seconds`: "conversion 12/40 (30%) 3.2 s".
-  static std::string text(const char* stage, unsigned long long done,
-                          unsigned long long expected, double seconds);
+  static std::string text(const char* stage, unsigned long long done, unsigned long long expected,
+                          double seconds);
 
  private:
   class Guard;  // the streambuf put in front of std::cout's and std::cerr's
@@ -43,9 +43,9 @@ class ProgressLine {
   std::mutex lock_;
   std::condition_variable wake_;
   bool stopping_ = false;
-  bool shown_ = false;           // the line is on the terminal now
-  std::size_t shown_width_ = 0;  // its length
-  bool at_line_start_ = true;    // the last character written to a terminal was '\n'
+  bool shown_ = false;             // the line is on the terminal now
+  std::size_t shown_width_ = 0;    // its length
+  bool at_line_start_ = true;      // the last character written to a terminal was '\n'
   std::streambuf* err_ = nullptr;  // std::cerr's own buffer (the line is written to it)
   std::unique_ptr<Guard> out_guard_, err_guard_;
   std::streambuf* out_saved_ = nullptr;

@@ -27,7 +27,6 @@ std::int64_t deadline_after(double seconds) {
   return now_ns() + static_cast<std::int64_t>(seconds * 1e9);
 }
 
-
 [[noreturn]] void throw_interrupted(const char* what) {
   throw Interrupted(std::string(what) + " was interrupted before it finished; no answer");
 }
