@@ -210,7 +210,7 @@ std::string answer_question(std::string_view line, const std::string& where,
 }
 
 BatchLine answer_batch_line(std::size_t line, std::string_view text, const std::string& source,
-                            const AnalysisOptions& options) {
+                            const AnalysisOptions& options, const OptionSpelling& spelling) {
   using detail::Json;
   const std::string where = source + ":" + std::to_string(line);
   try {
@@ -219,9 +219,9 @@ BatchLine answer_batch_line(std::size_t line, std::string_view text, const std::
     throw;
   } catch (const LimitError& e) {
     check_time_limit("the batch");  // the time limit and Ctrl-C end the whole batch
-    return {with_line(line, Json{{"error", e.what()}, {"exit", kLimit}}), kLimit};
+    return {with_line(line, Json{{"error", e.spelt(spelling)}, {"exit", kLimit}}), kLimit};
   } catch (const InputError& e) {
-    return {with_line(line, Json{{"error", e.what()}, {"exit", kBadInput}}), kBadInput};
+    return {with_line(line, Json{{"error", e.spelt(spelling)}, {"exit", kBadInput}}), kBadInput};
   }
 }
 

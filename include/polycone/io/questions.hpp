@@ -18,6 +18,7 @@
 #include <string_view>
 
 #include "polycone/analysis/analyze.hpp"
+#include "polycone/core/errors.hpp"
 
 namespace polycone::io {
 
@@ -46,8 +47,11 @@ struct BatchLine {
   std::string text;  ///< one line of JSON, no newline
   int exit = 0;      ///< 0, 2 or 3, as in the text
 };
+/// A failing line's message spells option keys by `spelling` (errors.hpp: the CLI passes
+/// its flags, `--max-pieces`).
 /// @throws Interrupted, and LimitError when the time limit has passed.
 BatchLine answer_batch_line(std::size_t line, std::string_view text, const std::string& source,
-                            const AnalysisOptions& options = {});
+                            const AnalysisOptions& options = {},
+                            const OptionSpelling& spelling = cpp_spelling);
 
 }  // namespace polycone::io
