@@ -14,10 +14,12 @@ int main() {
   const polycone::Scene scene = scene_of(fig5);
   const polycone::Analysis a = polycone::analyze(scene);
   for (const polycone::Contact& c : scene.contacts)
-    std::cout << c.name << ": " << c.kind << ", " << c.normals.size() << " normal(s)\n";
+    std::cout << c.name << ": " << (c.kind ? polycone::to_string(*c.kind) : "") << ", "
+              << c.normals.size() << " normal(s)\n";
   std::cout << "Fig. 5: form closure " << (a.form_closure.closed ? "yes" : "no") << ", accessible "
             << (a.accessible ? "yes" : "no") << "\n";
-  bool ok = !a.form_closure.closed && a.accessible && scene.contacts[1].kind == "convex-vertex";
+  bool ok = !a.form_closure.closed && a.accessible &&
+            scene.contacts[1].kind == polycone::ContactKind::convex_vertex;
 
   Geometry corner;
   corner.space = polycone::Space::spatial;
