@@ -40,6 +40,7 @@ add_subdirectory(numeric)
 add_subdirectory(linalg)
 add_subdirectory(lp)
 add_subdirectory(cone)
+add_subdirectory(contact)
 add_subdirectory(io)
 add_subdirectory(cli)
 if(NOT POLYCONE_SANITIZE AND NOT POLYCONE_TSAN)  # the consumer project: no sanitizers
