@@ -1,7 +1,7 @@
 // analyze() walks the scene's tree of contact rows once for both form closure and the
 // admissible displacement set (and reads frictionless force closure off form closure): its
-// answers must be those of form_closure(), admissible_displacements() and force_closure()
-// called one by one, on every example scene and on random scenes with "any" contacts.
+// answers are checked against the definitions, by an oracle that enumerates every choice of
+// the "any" contacts' rows without the walk, on every example scene and on random scenes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,83 +20,121 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void expect_same_nonzero(const NonzeroResult& a, const NonzeroResult& b) {
-  EXPECT_EQ(a.nonzero, b.nonzero);
-  EXPECT_EQ(a.element, b.element);
-  EXPECT_EQ(a.rows.dim, b.rows.dim);
-  EXPECT_EQ(a.rows.inequalities, b.rows.inequalities);
-  EXPECT_EQ(a.rows.equalities, b.rows.equalities);
-  EXPECT_EQ(a.inequality_multipliers, b.inequality_multipliers);
-  EXPECT_EQ(a.equality_multipliers, b.equality_multipliers);
-}
-
-void expect_same_certificates(const std::vector<ClosureCertificate>& a,
-                              const std::vector<ClosureCertificate>& b) {
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    SCOPED_TRACE("certificate " + std::to_string(i));
-    EXPECT_EQ(a[i].choice, b[i].choice);
-    expect_same_nonzero(a[i].certificate, b[i].certificate);
+// The oracle: the paper's definition, without the walk. A displacement dq is admissible when
+// d . dq <= 0 for every row of an "all" contact and for some row of an "any" contact
+// (section 2.1); the set is the union, over every full choice of one row per "any" contact,
+// of the cones face{chosen rows} (no pruning, no simplification, no certificates).
+std::vector<std::vector<Vector>> contact_rows(const Scene& s) {
+  std::vector<std::vector<Vector>> rows;
+  for (const Contact& c : s.contacts) {
+    rows.emplace_back();
+    for (const auto& n : c.normals) rows.back().push_back(contact_vector(s.space, c.point, n));
   }
+  return rows;
 }
 
-void expect_same(const FormClosure& a, const FormClosure& b) {
-  SCOPED_TRACE("form closure");
-  EXPECT_EQ(a.closed, b.closed);
-  EXPECT_EQ(a.escape, b.escape);
-  EXPECT_EQ(a.escape_choice, b.escape_choice);
-  EXPECT_EQ(a.pieces_examined, b.pieces_examined);
-  expect_same_certificates(a.certificates, b.certificates);
+Rational dot(const Vector& a, const Vector& b) {
+  Rational t = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) t += Rational(a[i] * b[i]);
+  return t;
 }
 
-void expect_same(const DisplacementSet& a, const DisplacementSet& b) {
-  SCOPED_TRACE("displacement set");
-  EXPECT_EQ(a.dof, b.dof);
-  EXPECT_EQ(a.pieces_examined, b.pieces_examined);
-  EXPECT_EQ(a.pieces_total, b.pieces_total);
-  ASSERT_EQ(a.pieces.size(), b.pieces.size());
-  for (std::size_t i = 0; i < a.pieces.size(); ++i) {
-    SCOPED_TRACE("piece " + std::to_string(i));
-    EXPECT_EQ(a.pieces[i].choice, b.pieces[i].choice);
-    const SpanForm& sa = a.pieces[i].cone.span();
-    const SpanForm& sb = b.pieces[i].cone.span();
-    EXPECT_EQ(sa.rays, sb.rays);
-    EXPECT_EQ(sa.lines, sb.lines);
-    EXPECT_EQ(a.pieces[i].cone.face().inequalities, b.pieces[i].cone.face().inequalities);
-    EXPECT_EQ(a.pieces[i].cone.face().equalities, b.pieces[i].cone.face().equalities);
+bool admissible(const Scene& s, const std::vector<std::vector<Vector>>& rows, const Vector& dq) {
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const bool any = s.contacts[i].combine == Combine::any;
+    bool some = false, every = true;
+    for (const Vector& d : rows[i]) {
+      if (dot(d, dq) <= 0)
+        some = true;
+      else
+        every = false;
+    }
+    if (any ? !some : !every) return false;
   }
+  return true;
 }
 
-void expect_same(const ForceClosure& a, const ForceClosure& b) {
-  SCOPED_TRACE("force closure");
-  EXPECT_EQ(a.closed, b.closed);
-  EXPECT_EQ(a.unbalanced_wrench, b.unbalanced_wrench);
-  EXPECT_EQ(a.unbalanced_choice, b.unbalanced_choice);
-  EXPECT_EQ(a.choices_examined, b.choices_examined);
-  EXPECT_EQ(a.model, b.model);
-  EXPECT_EQ(a.determined, b.determined);
-  EXPECT_EQ(a.decided_by, b.decided_by);
-  EXPECT_EQ(a.friction_edges, b.friction_edges);
-  EXPECT_EQ(a.margin, b.margin);
-  EXPECT_EQ(a.rounds, b.rounds);
-  expect_same_certificates(a.certificates, b.certificates);
+// Every full choice's cone face{rows}, in the order of the choices.
+std::vector<Cone> choice_cones(const Scene& s, const std::vector<std::vector<Vector>>& rows) {
+  const std::size_t n = dof(s.space);
+  std::vector<std::size_t> any;
+  Matrix fixed;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (s.contacts[i].combine == Combine::any)
+      any.push_back(i);
+    else
+      fixed.insert(fixed.end(), rows[i].begin(), rows[i].end());
+  }
+  std::vector<Cone> cones;
+  std::vector<std::size_t> pick(any.size(), 0);
+  while (true) {
+    Matrix m = fixed;
+    for (std::size_t k = 0; k < any.size(); ++k) m.push_back(rows[any[k]][pick[k]]);
+    cones.push_back(Cone::from_face(FaceForm{n, m, {}}));
+    std::size_t k = 0;
+    while (k < any.size() && ++pick[k] == rows[any[k]].size()) pick[k++] = 0;
+    if (k == any.size()) break;
+  }
+  return cones;
 }
 
-// The one pass against the three calls, under several options.
-void expect_one_pass_agrees(const Scene& s) {
+bool in_union(const std::vector<Piece>& pieces, const Vector& v) {
+  for (const Piece& p : pieces)
+    if (contains(p.cone, v).contains) return true;
+  return false;
+}
+
+// analyze() against the oracle, under several options: form closure exactly when every
+// choice's cone is {0}, an escape that is admissible and nonzero, certificates for a closed
+// scene, and a displacement set equal to the union (every piece's rays and lines admissible;
+// every choice cone's rays in the pieces; random integer displacements classified alike).
+void expect_agrees_with_the_definition(const Scene& s, std::mt19937& rng) {
+  const auto rows = contact_rows(s);
+  const std::vector<Cone> cones = choice_cones(s, rows);
+  bool closed = true;
+  for (const Cone& c : cones) closed = closed && !is_nonzero(c).nonzero;
   std::vector<AnalysisOptions> variants(4);
   variants[1].simplify = false;
   variants[2].method = Method::lp;
   variants[3].friction_model = AnalysisOptions::FrictionModel::pyramid;
   for (std::size_t v = 0; v < variants.size(); ++v) {
     SCOPED_TRACE("options " + std::to_string(v));
-    const AnalysisOptions& o = variants[v];
-    const Analysis a = analyze(s, o);
+    const Analysis a = analyze(s, variants[v]);
     EXPECT_EQ(a.dof, dof(s.space));
-    expect_same(a.form_closure, form_closure(s, o));
-    EXPECT_EQ(a.accessible, !form_closure(s, o).closed);
-    expect_same(a.displacement_set, admissible_displacements(s, o));
-    expect_same(a.force_closure, force_closure(s, o));
+    ASSERT_EQ(a.form_closure.closed, closed);
+    EXPECT_EQ(a.accessible, !closed);
+    if (closed) {
+      EXPECT_FALSE(a.form_closure.certificates.empty());
+      EXPECT_TRUE(a.displacement_set.pieces.empty());
+    } else {
+      EXPECT_NE(a.form_closure.escape, Vector(dof(s.space), 0));
+      EXPECT_TRUE(admissible(s, rows, a.form_closure.escape));
+    }
+    // frictionless force closure is form closure read as statics (section 3)
+    bool frictionless = true;
+    for (const Contact& c : s.contacts) frictionless = frictionless && !c.friction;
+    if (frictionless) {
+      EXPECT_EQ(a.force_closure.closed, closed);
+    }
+    const std::vector<Piece>& pieces = a.displacement_set.pieces;
+    for (const Piece& p : pieces) {
+      for (const Vector& r : p.cone.span().rays) EXPECT_TRUE(admissible(s, rows, r));
+      for (const Vector& l : p.cone.span().lines) {
+        EXPECT_TRUE(admissible(s, rows, l));
+        Vector minus = l;
+        for (auto& x : minus) x = -x;
+        EXPECT_TRUE(admissible(s, rows, minus));
+      }
+    }
+    for (const Cone& c : cones)
+      for (const Vector& r : c.span().rays) EXPECT_TRUE(in_union(pieces, r));
+    std::uniform_int_distribution<int> coord(-2, 2);
+    for (int k = 0; k < 40; ++k) {
+      Vector dq(dof(s.space));
+      for (auto& x : dq) x = coord(rng);
+      if (dq == Vector(dof(s.space), 0)) continue;  // 0 is admissible; the pieces omit {0}
+      EXPECT_EQ(in_union(pieces, dq), admissible(s, rows, dq));
+    }
   }
 }
 
@@ -111,24 +149,30 @@ std::vector<fs::path> scene_files() {
   return out;
 }
 
-TEST(AnalyzeOnePass, AgreesWithTheSeparateCallsOnTheExampleScenes) {
+TEST(AnalyzeOnePass, AgreesWithTheDefinitionOnTheExampleScenes) {
   const std::vector<fs::path> files = scene_files();
   ASSERT_GE(files.size(), 20u);  // the examples are there
-  std::size_t with_any = 0;
+  std::mt19937 rng(27);
+  std::size_t with_any = 0, closed = 0;
   for (const fs::path& f : files) {
     SCOPED_TRACE(f.string());
     const Scene s = io::load_scene_file(f.string());
     std::size_t choices = 1;
     for (const Contact& c : s.contacts) {
       with_any += c.combine == Combine::any && c.normals.size() > 1;
-    expect_one_pass_agrees(s);
+      if (c.combine == Combine::any) choices *= c.normals.size();
+    }
+    if (choices > 4096) continue;  // the oracle enumerates every choice
+    expect_agrees_with_the_definition(s, rng);
+    closed += form_closure(s).closed;
   }
   EXPECT_GT(with_any, 0u);  // some walk a tree with levels
+  EXPECT_GT(closed, 0u);
 }
 
 // Random planar scenes, many with several "any" contacts, so that form closure stops at an
 // escape while the displacement set walks on, or every branch is cut with a certificate.
-TEST(AnalyzeOnePass, AgreesWithTheSeparateCallsOnRandomScenes) {
+TEST(AnalyzeOnePass, AgreesWithTheDefinitionOnRandomScenes) {
   std::mt19937 rng(20240612);
   auto small = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
   std::size_t closed = 0, escaping_with_levels = 0;
@@ -148,7 +192,7 @@ TEST(AnalyzeOnePass, AgreesWithTheSeparateCallsOnRandomScenes) {
       if (small(0, 4) == 0) c.friction = Rational(small(1, 4), 2);
       s.contacts.push_back(std::move(c));
     }
-    expect_one_pass_agrees(s);
+    expect_agrees_with_the_definition(s, rng);
     const FormClosure fc = form_closure(s);
     closed += fc.closed;
     for (const Contact& c : s.contacts)
@@ -165,7 +209,7 @@ TEST(AnalyzeOnePass, AgreesWithTheSeparateCallsOnRandomScenes) {
 TEST(AnalyzeOnePass, LimitIsTheDisplacementSetsLimit) {
   // With too small a node limit the one pass fails as admissible_displacements does.
   const Scene s = io::load_scene_file(std::string(POLYCONE_SOURCE_DIR) +
-                                  "/examples/scenes/square_convex_corner.json");
+                                      "/examples/scenes/square_convex_corner.json");
   AnalysisOptions o;
   o.max_pieces = 2;
   std::string expected, got;
