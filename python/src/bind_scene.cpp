@@ -168,12 +168,12 @@ py::object exact_numbers(py::handle v, bool numeric) {
                                       [&](const char* k) { return key == k; });
       out[kv.first] = exact_numbers(kv.second, numeric || number);
     }
-    return std::move(out);
+    return out;
   }
   if (PyList_Check(v.ptr())) {
     py::list out;
     for (auto x : v) out.append(exact_numbers(x, numeric));
-    return std::move(out);
+    return out;
   }
   if (numeric && PyUnicode_Check(v.ptr())) {
     Rational x(v.cast<std::string>());
