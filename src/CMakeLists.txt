@@ -126,8 +126,9 @@ polycone_module(io
     io/assembly_report.cpp
     io/questions.cpp
 )
-# nlohmann-json is header-only and used inside io only, to write JSON (reports); scene files
-# are read by our own parser (io/json_value.cpp, which says why).
+# nlohmann-json is header-only and used inside io only, to hold the documents the one JSON
+# writer writes (io/json_writer.hpp); JSON is read by our own parser (io/json_value.cpp, which
+# says why).
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 target_link_libraries(polycone_io PRIVATE nlohmann_json::nlohmann_json)
 polycone_module(picture

@@ -4,24 +4,23 @@
 // parallel and writes the reports in order. Blank lines are skipped. The exit code is the
 // largest of the lines' (0 when every line is answered).
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <cstring>
-#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <mutex>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "command.hpp"
 #include "cone_io.hpp"
 #include "exit_codes.hpp"
+#include "option_spelling.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
+#include "polycone/core/parallel.hpp"
 #include "polycone/io/questions.hpp"
 
 namespace polycone::cli {
@@ -52,8 +51,6 @@ int run_batch(const BatchArgs& args) {
   }
   AnalysisOptions o;
   o.max_pieces = args.max_pieces;
-  std::size_t threads = args.threads ? args.threads : std::thread::hardware_concurrency();
-  threads = std::max<std::size_t>(threads, 1);
   std::ostringstream all;
   int code = kExitOk;
   std::size_t line_number = 0;
@@ -61,6 +58,7 @@ int run_batch(const BatchArgs& args) {
   constexpr std::size_t kChunk = 1024;
   std::string line;
   bool more = true;
+  const ProgressStage progress("batch: lines");  // lines answered (budget.hpp), of unknown
   while (more) {
     std::vector<std::pair<std::size_t, std::string>> chunk;
     while (chunk.size() < kChunk && (more = static_cast<bool>(std::getline(*in, line)))) {
@@ -69,25 +67,10 @@ int run_batch(const BatchArgs& args) {
       chunk.emplace_back(line_number, line);
     }
     std::vector<io::BatchLine> results(chunk.size());
-    std::atomic<std::size_t> next{0};
-    std::exception_ptr error;
-    std::mutex error_lock;
-    const auto work = [&] {
-      try {
-        for (std::size_t k = next++; k < chunk.size(); k = next++)
-          results[k] = io::answer_batch_line(chunk[k].first, chunk[k].second, source, o);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(error_lock);
-        if (!error) error = std::current_exception();
-        next = chunk.size();
-      }
-    };
-    const std::size_t t = std::min(threads, std::max<std::size_t>(chunk.size(), 1));
-    std::vector<std::thread> pool;
-    for (std::size_t i = 1; i < t; ++i) pool.emplace_back(work);
-    work();
-    for (std::thread& th : pool) th.join();
-    if (error) std::rethrow_exception(error);
+    parallel_for(chunk.size(), args.threads, [&](std::size_t k, std::size_t) {
+      results[k] = io::answer_batch_line(chunk[k].first, chunk[k].second, source, o, cli_spelling);
+      progress.add();
+    });
     for (const io::BatchLine& r : results) {
       all << r.text << '\n';
       code = std::max(code, r.exit);

@@ -13,6 +13,7 @@
 #include "polycone/io/assembly_report.hpp"
 #include "polycone/io/fixtures_report.hpp"
 #include "polycone/io/grasps_report.hpp"
+#include "polycone/io/questions.hpp"
 #include "polycone/picture/svg.hpp"
 #include "scene_object.hpp"
 
@@ -66,22 +67,13 @@ io::FixtureScene fixture_arg(py::handle obj) {
                        py::repr(obj).cast<std::string>());
 }
 
-// A length given as str(x) of an int, a Fraction, a decimal string or a float.
-Rational length_arg(const std::string& text, const char* name, bool zero_ok) {
-  Rational x;
-  if (!parse_rational(text, x))
-    throw InputError(std::string(name) + ": expected a number, got " + text);
-  if (x < 0 || (!zero_ok && x == 0))
-    throw InputError(std::string(name) + ": must be " + (zero_ok ? ">= 0" : "> 0") + ", got " +
-                     text);
-  return x;
-}
-
 synthesis::FixtureOptions fixture_options(const std::string& lattice, const std::string& radius,
                                           std::size_t max_fixtures) {
   synthesis::FixtureOptions o;
-  o.pitch = length_arg(lattice, "lattice", false);
-  o.radius = length_arg(radius, "locator_radius", true);
+  // lattice and locator_radius come as str(x) of an int, a Fraction, a decimal string or a
+  // float, checked as the CLI's --lattice and --locator-radius and batch's keys are
+  o.pitch = io::length_value(lattice, "lattice", false);
+  o.radius = io::length_value(radius, "locator_radius", true);
   if (max_fixtures == 0) throw InputError("max_fixtures: expected a positive number, got 0");
   o.max_fixtures = max_fixtures;
   return o;
