@@ -206,6 +206,22 @@ def modes(
     return _exact_ints(_json.loads(text))
 
 
+def answer(question: Union[Dict[str, Any], str], *, max_pieces: int = 100000) -> Dict[str, Any]:
+    """One of ``polycone batch``'s questions answered, by the same code (docs/FORMATS.md,
+    section 11): a scene (a dict with "polycone"), answered as ``analyze`` would, or
+    {"question": "analyze" | "form_closure" | "force_closure" | "quality" | "resists" | "grasp"
+    | "fixture" | "assembly", "scene": {...}, ...} with the question's keys ("wrench",
+    "fingers", "best", "all", "lattice", "locator_radius"; "assembly": {...} for "assembly").
+    Give it as a dict or as its JSON text (exact numbers as strings, "1/3"). Returns the report
+    batch writes for that line, without "line", as a dict.
+
+    Raises InputError for a bad question or document, LimitError past max_pieces or the time
+    limit. Runs without the GIL.
+    """
+    text = question if isinstance(question, str) else _json.dumps(question)
+    return _exact_ints(_json.loads(_polycone._answer_question(text, max_pieces)))
+
+
 def assembly(
     assembly: Union[Dict[str, Any], str, "_os.PathLike[str]"],
     *,
@@ -415,6 +431,7 @@ __all__ = [
     "admissible_displacements",
     "admissible_forces",
     "analyze",
+    "answer",
     "as_array",
     "assembly",
     "assembly_svg",
