@@ -68,7 +68,7 @@ add_test(NAME module_arrows_refuse
   COMMAND ${CMAKE_COMMAND} -DMODULE=cone "-DALLOWED=core;numeric" -DFILES=${arrows_input}
           -P ${PROJECT_SOURCE_DIR}/cmake/check_module_includes.cmake)
 set_tests_properties(module_arrows_refuse PROPERTIES
-  PASS_REGULAR_EXPRESSION "wrong_include.cpp: #include \"polycone/io/report.hpp\": module 'cone' may not use 'io'")
+  PASS_REGULAR_EXPRESSION "wrong_include.cpp: #include \"polycone/io/analysis_report.hpp\": module 'cone' may not use 'io'")
 add_test(NAME module_arrows_refuse_exit
   COMMAND ${CMAKE_COMMAND} -DMODULE=cone "-DALLOWED=core;numeric" -DFILES=${arrows_input}
           -P ${PROJECT_SOURCE_DIR}/cmake/check_module_includes.cmake)

@@ -3,5 +3,5 @@
 #include <vector>
 
 #include "cone/arithmetic.hpp"
-#include "polycone/io/report.hpp"
+#include "polycone/io/analysis_report.hpp"
 #include "polycone/numeric/integer.hpp"
