@@ -96,7 +96,9 @@ TEST(Limits, EveryApiLimitThrowsLimitError) {
       to_face_form(c16, options);
       ADD_FAILURE() << "no LimitError at max_rays = 10";
     } catch (const LimitError& e) {
-      EXPECT_NE(std::string(e.what()).find("max-rays"), std::string::npos) << e.what();
+      // the key, spelt the C++ way (the CLI spells it --max-rays)
+      EXPECT_NE(std::string(e.what()).find("(max_rays)"), std::string::npos) << e.what();
+      EXPECT_EQ(e.option_keys(), std::vector<std::string>{"max_rays"});
     }
   }
   // pieces: AnalysisOptions::max_pieces
@@ -120,7 +122,8 @@ TEST(Limits, EveryApiLimitThrowsLimitError) {
     to_face_form(big, options);
     ADD_FAILURE() << "C(40, 8) converted within 0.05 s";
   } catch (const LimitError& e) {
-    EXPECT_NE(std::string(e.what()).find("--time-limit"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(time_limit=SECONDS)"), std::string::npos) << e.what();
+    EXPECT_EQ(e.option_keys(), std::vector<std::string>{"time_limit"});
   }
   clear_time_limit();
 }
