@@ -1,7 +1,13 @@
-// The double description method compiled once: its explicit instantiations, one per
-// arithmetic (double_description.hpp declares them extern), and the exact conversion's run
-// through the arithmetic tiers (run_double_description, exact_rows.hpp), the only code that
-// calls the method's members.
+// The double description method compiled once, here: the exact conversion's run through the
+// arithmetic tiers (run_double_description, exact_rows.hpp) and the double-precision run
+// (double_description<double>), explicitly instantiated, are the only code that calls the
+// method's members, which are instantiated here for them. The header declares the class
+// extern template to every other unit, so that none compiles it again (a call from another
+// unit would fail to link; tests/cone: dd_compiled_once reads the objects with nm). This
+// unit does not see those declarations: members instantiated implicitly, for their one
+// caller, are inlined as the compiler sees fit; an explicit instantiation of the whole class
+// costs 1-3.5% more instructions on the callgrind guard.
+#define POLYCONE_DD_INSTANTIATION
 #include "double_description.hpp"
 
 #include <type_traits>
@@ -113,10 +119,5 @@ template DDResult<double> double_description<double>(std::size_t, const std::vec
                                                      const std::vector<double>&,
                                                      const std::vector<std::size_t>&,
                                                      const Arith<double>&, std::size_t);
-
-template class DoubleDescription<std::int64_t>;
-template class DoubleDescription<Int128>;
-template class DoubleDescription<mpz_class>;
-template class DoubleDescription<double>;
 
 }  // namespace polycone::detail

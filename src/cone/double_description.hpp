@@ -880,13 +880,15 @@ class DoubleDescription {
   std::vector<std::uint32_t> minus_rays_by_row_, shared_row_count_, touched_minus_rays_;
 };
 
-// The method is compiled once, in double_description.cpp, for each arithmetic; the units
-// that include this header use those instantiations instead of compiling their own
+// The method is compiled once, in double_description.cpp (which does not see these
+// declarations, POLYCONE_DD_INSTANTIATION, and says why): no other unit instantiates it
 // (tests/cone: dd_compiled_once reads the objects' symbols with nm).
+#ifndef POLYCONE_DD_INSTANTIATION
 extern template class DoubleDescription<std::int64_t>;
 extern template class DoubleDescription<Int128>;
 extern template class DoubleDescription<mpz_class>;
 extern template class DoubleDescription<double>;
+#endif
 
 /// Runs the method on the rows of `equalities` (first) and of `inequalities` in the given
 /// order; both are row-major with `dim` entries per row. (One arithmetic, no widening: the
@@ -904,9 +906,11 @@ DDResult<T> double_description(std::size_t dim, const std::vector<T>& equalities
   return std::move(dd).result();
 }
 
+#ifndef POLYCONE_DD_INSTANTIATION
 extern template DDResult<double> double_description<double>(std::size_t, const std::vector<double>&,
                                                             const std::vector<double>&,
                                                             const std::vector<std::size_t>&,
                                                             const Arith<double>&, std::size_t);
+#endif
 
 }  // namespace polycone::detail
