@@ -132,7 +132,7 @@ void frame(svg::Writer& w, double x0, double y0, const Assembly& a, const std::v
 void write_assembly_svg(std::ostream& out, const Assembly& a, const AssemblyPlan& plan,
                         const SvgOptions& options) {
   if (a.space != Space::planar)
-    throw InputError("--svg draws planar assemblies only; this one is spatial");
+    throw InputError(option_key("svg") + " draws planar assemblies only; this one is spatial");
   const double font = std::max(12.0, options.font_size);
   const auto& steps = plan.sequence.steps;
   const std::size_t frames = steps.size() + 1;
