@@ -79,11 +79,11 @@ void run(const Instance& in) {
   o.fingers = in.fingers;
   o.threads = 1;
   double t = bench::now_seconds();
-  const GraspSynthesis one = synthesize_grasps(base, c, o);
+  const GraspSynthesis one = synthesize_grasps(base, {}, c, o);
   const double s1 = bench::now_seconds() - t;
   o.threads = 2;
   t = bench::now_seconds();
-  const GraspSynthesis two = synthesize_grasps(base, c, o);
+  const GraspSynthesis two = synthesize_grasps(base, {}, c, o);
   const double s2 = bench::now_seconds() - t;
   std::set<std::vector<std::size_t>> closed;
   for (const Grasp& g : one.grasps) closed.insert(g.candidates);

@@ -20,9 +20,10 @@ struct ContactsArgs {
 
 int run_contacts(const ContactsArgs& args) {
   check_outputs({{"-o", args.output}});
-  const Scene scene = io::scene_with_contacts(read_scene_input(args.file));
+  const io::SceneFile file = read_scene_input(args.file);
+  const Scene scene = io::scene_with_contacts(file);
   std::ostringstream text;
-  io::write_scene_json(text, scene);
+  io::write_scene_json(text, scene, io::quality_frame(file));
   write_output(args.output, text.str());
   return kExitOk;
 }

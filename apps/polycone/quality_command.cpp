@@ -23,11 +23,12 @@ struct QualityArgs {
 
 int run_quality(QualityArgs& args) {
   check_outputs({{"-o", args.output}});
-  const Scene scene = io::scene_with_contacts(read_scene_input(args.file));
+  const io::SceneFile file = read_scene_input(args.file);
+  const Scene scene = io::scene_with_contacts(file);
   args.options.friction_model = args.friction_model == "pyramid"
                                     ? AnalysisOptions::FrictionModel::pyramid
                                     : AnalysisOptions::FrictionModel::coulomb;
-  const io::QualityReport r = io::measure_quality(scene, args.options);
+  const io::QualityReport r = io::measure_quality(scene, io::quality_frame(file), args.options);
   std::ostringstream out;
   if (args.json)
     io::write_quality_json(out, scene, r);

@@ -54,7 +54,7 @@ int run_grasp(const GraspArgs& args) {
   o.part = static_cast<std::size_t>(ranks.rank);
   o.parts = static_cast<std::size_t>(ranks.size);
   const synthesis::GraspSynthesis g =
-      gather_shares(synthesis::synthesize_grasps(s.base, s.candidates, o), o.best);
+      gather_shares(synthesis::synthesize_grasps(s.base, s.frame, s.candidates, o), o.best);
   if (ranks.rank != 0) return kExitOk;
   std::ostringstream report;
   if (args.json)

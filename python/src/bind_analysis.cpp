@@ -329,11 +329,12 @@ shape (k, m, n)), in order, as a list of bools. The sets are shared among `threa
       "epsilon_quality",
       [](py::handle scene_obj, std::size_t max_pieces, const std::string& friction_model,
          std::size_t max_friction_edges) {
-        Scene storage;
-        const Scene& scene = scene_arg(scene_obj, storage);
+        SceneObject storage;
+        const SceneObject& scene = scene_object_arg(scene_obj, storage);
         const AnalysisOptions o = options_of(max_pieces, friction_model, max_friction_edges);
         // as `polycone quality` measures it: the pyramids that decided force closure
-        const GraspQuality q = without_gil([&] { return io::measure_quality(scene, o).quality; });
+        const GraspQuality q =
+            without_gil([&] { return io::measure_quality(scene.scene, scene.frame, o).quality; });
         py::dict d;
         d["closed"] = q.closed;
         d["epsilon"] = q.epsilon;

@@ -125,7 +125,8 @@ void bind_assembly(py::module_& m) {
         o.analysis.max_pieces = max_pieces;
         return without_gil([&] {
           std::ostringstream out;
-          io::write_grasps_json(out, s, synthesis::synthesize_grasps(s.base, s.candidates, o));
+          io::write_grasps_json(out, s,
+                                synthesis::synthesize_grasps(s.base, s.frame, s.candidates, o));
           return out.str();
         });
       },

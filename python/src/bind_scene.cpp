@@ -136,21 +136,26 @@ void write_json(std::string& out, py::handle obj, const NumberPolicy& policy,
   }
 }
 
-Scene scene_from_dict(py::handle d, py::handle rationalize) {
-  return io::load_scene(dict_json(d, rationalize, "scene"), "<dict>");
+// A file read: its contacts derived, its quality frame.
+SceneObject scene_object_of(const io::SceneFile& file) {
+  return SceneObject{io::scene_with_contacts(file), io::quality_frame(file)};
 }
 
-Scene scene_from_file(py::handle path) {
+SceneObject scene_from_dict(py::handle d, py::handle rationalize) {
+  return scene_object_of(io::parse_scene(dict_json(d, rationalize, "scene"), "<dict>"));
+}
+
+SceneObject scene_from_file(py::handle path) {
   const std::string p = fspath(path);
   py::gil_scoped_release release;
-  return io::load_scene_file(p);
+  return scene_object_of(io::read_scene_file(p));
 }
 
 // ---- a Scene as JSON text and as a dict: io's writer (one writer of the scene format) ----
 
-std::string to_json(const Scene& s) {
+std::string to_json(const SceneObject& s) {
   std::ostringstream out;
-  io::write_scene_json(out, s);
+  io::write_scene_json(out, s.scene, s.frame);
   return out.str();
 }
 
@@ -183,7 +188,7 @@ py::object exact_numbers(py::handle v, bool numeric) {
   return py::reinterpret_borrow<py::object>(v);
 }
 
-py::dict to_dict(const Scene& s) {
+py::dict to_dict(const SceneObject& s) {
   const py::object loads = py::module_::import("json").attr("loads");
   return exact_numbers(loads(to_json(s)), false).cast<py::dict>();
 }
@@ -216,9 +221,10 @@ std::vector<T> per_contact(py::handle value, std::size_t m, const char* name, F&
   return out;
 }
 
-Scene scene_from_arrays(py::handle points, py::handle normals, py::handle space, py::handle combine,
-                        py::handle friction, py::handle friction_edges, py::handle names,
-                        const std::string& name, py::handle outline, py::handle rationalize) {
+SceneObject scene_from_arrays(py::handle points, py::handle normals, py::handle space,
+                              py::handle combine, py::handle friction, py::handle friction_edges,
+                              py::handle names, const std::string& name, py::handle outline,
+                              py::handle rationalize) {
   const NumberPolicy policy = NumberPolicy::from(rationalize);
   Scene s;
   s.name = name;
@@ -299,7 +305,9 @@ Scene scene_from_arrays(py::handle points, py::handle normals, py::handle space,
       s.outline.push_back(to_rational_vector(p, policy, Where{"outline"}.at(j++), k));
   }
   validate(s);
-  return s;
+  QualityFrame frame;
+  frame.vertices = s.outline;  // as a file's "outline" gives them (io::quality_frame())
+  return SceneObject{std::move(s), std::move(frame)};
 }
 
 }  // namespace
@@ -317,8 +325,8 @@ std::string fspath(py::handle path) {
   return py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
 }
 
-const Scene& scene_arg(py::handle obj, Scene& storage) {
-  if (py::isinstance<SceneObject>(obj)) return obj.cast<SceneObject&>().scene;
+const SceneObject& scene_object_arg(py::handle obj, SceneObject& storage) {
+  if (py::isinstance<SceneObject>(obj)) return obj.cast<SceneObject&>();
   if (PyDict_Check(obj.ptr())) {
     storage = scene_from_dict(obj, py::none());
     return storage;
@@ -330,6 +338,13 @@ const Scene& scene_arg(py::handle obj, Scene& storage) {
   throw py::type_error(
       "scene: expected a polycone.Scene, a dict in the scene file format, or a path; got " +
       py::repr(obj).cast<std::string>());
+}
+
+const Scene& scene_arg(py::handle obj, Scene& storage) {
+  if (py::isinstance<SceneObject>(obj)) return obj.cast<SceneObject&>().scene;
+  SceneObject read;
+  storage = std::move(scene_object_arg(obj, read).scene);
+  return storage;
 }
 
 void bind_scenes(py::module_& m) {
@@ -345,9 +360,7 @@ normals (Scene.from_arrays). Numbers are exact. Immutable.)doc");
   scene.attr("__module__") = "polycone";
   scene.def_static(
       "from_dict",
-      [](py::handle d, py::handle rationalize) {
-        return SceneObject{scene_from_dict(d, rationalize)};
-      },
+      [](py::handle d, py::handle rationalize) { return scene_from_dict(d, rationalize); },
       py::arg("d"), py::kw_only(), py::arg("rationalize") = py::none(),
       R"doc(A scene from a dict with the keys of a scene file ({"polycone": 1, "space": ..., "contacts": [...]},
 docs/FORMATS.md section 2), checked as a file is: unknown keys, wrong sizes, zero normals
@@ -361,14 +374,13 @@ json.load(f, parse_float=fractions.Fraction) (or pass the path itself).)doc");
   scene.def_static(
       "from_json",
       [](const std::string& text, const std::string& source) {
-        return SceneObject{io::load_scene(text, source)};
+        return scene_object_of(io::parse_scene(text, source));
       },
       py::arg("text"), py::kw_only(), py::arg("source") = "<json>",
       "A scene from JSON text, read exactly as `polycone analyze` reads a file (0.1 is 1/10); "
       "`source` names it in messages.");
   scene.def_static(
-      "from_file", [](py::handle path) { return SceneObject{scene_from_file(path)}; },
-      py::arg("path"),
+      "from_file", [](py::handle path) { return scene_from_file(path); }, py::arg("path"),
       "Reads a scene file (JSON, \"polycone\": 1). Raises InputError (ParseError) naming the "
       "file.");
   scene.def_static(
@@ -376,8 +388,8 @@ json.load(f, parse_float=fractions.Fraction) (or pass the path itself).)doc");
       [](py::handle points, py::handle normals, py::handle space, py::handle combine,
          py::handle friction, py::handle friction_edges, py::handle names, const std::string& name,
          py::handle outline, py::handle rationalize) {
-        return SceneObject{scene_from_arrays(points, normals, space, combine, friction,
-                                             friction_edges, names, name, outline, rationalize)};
+        return scene_from_arrays(points, normals, space, combine, friction, friction_edges, names,
+                                 name, outline, rationalize);
       },
       py::arg("points"), py::arg("normals"), py::kw_only(), py::arg("space") = py::none(),
       py::arg("combine") = "all", py::arg("friction") = py::none(),
@@ -393,11 +405,11 @@ frictionless) and names: one value for all, or one per contact. friction_edges: 
 spatial friction pyramids' edges (3..1000, default 8). outline: the body's polygon, for
 pictures. Numbers as in Cone.from_face. Raises InputError naming the position.)doc");
   scene.def(
-      "to_dict", [](const SceneObject& s) { return to_dict(s.scene); },
+      "to_dict", [](const SceneObject& s) { return to_dict(s); },
       "The scene as a dict in the file format (numbers exact: int or Fraction); "
       "Scene.from_dict(s.to_dict()) is the same scene.");
   scene.def(
-      "to_json", [](const SceneObject& s) { return to_json(s.scene); },
+      "to_json", [](const SceneObject& s) { return to_json(s); },
       "The scene as JSON text that `polycone analyze` reads (fractions as \"p/q\").");
   scene.def_property_readonly("name", [](const SceneObject& s) { return s.scene.name; });
   scene.def_property_readonly(
@@ -408,7 +420,7 @@ pictures. Numbers as in Cone.from_face. Raises InputError naming the position.)d
   scene.def_property_readonly("friction_edges",
                               [](const SceneObject& s) { return s.scene.friction_edges; });
   scene.def_property_readonly(
-      "contacts", [](const SceneObject& s) { return py::object(to_dict(s.scene)["contacts"]); },
+      "contacts", [](const SceneObject& s) { return py::object(to_dict(s)["contacts"]); },
       "The contacts as dicts (the file format's keys).");
   scene.def(
       "contact_vectors",
@@ -436,13 +448,13 @@ pictures. Numbers as in Cone.from_face. Raises InputError naming the position.)d
       [](const SceneObject& a, py::object b) -> py::object {
         if (!py::isinstance<SceneObject>(b))
           return py::reinterpret_borrow<py::object>(Py_NotImplemented);
-        return py::bool_(to_json(a.scene) == to_json(b.cast<SceneObject&>().scene));
+        return py::bool_(to_json(a) == to_json(b.cast<SceneObject&>()));
       },
       py::is_operator());
   scene.attr("__hash__") = py::none();
   scene.def(py::pickle(
-      [](const SceneObject& s) { return to_json(s.scene); },
-      [](const std::string& text) { return SceneObject{io::load_scene(text, "<pickle>")}; }));
+      [](const SceneObject& s) { return to_json(s); },
+      [](const std::string& text) { return scene_object_of(io::parse_scene(text, "<pickle>")); }));
 }
 
 }  // namespace polycone::python

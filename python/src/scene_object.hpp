@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "polycone/analysis/quality.hpp"
 #include "polycone/contact/scene.hpp"
 
 namespace polycone::python {
@@ -13,12 +14,16 @@ namespace py = pybind11;
 
 struct SceneObject {
   Scene scene;
+  /// The quality's frame (io::quality_frame() of the file it was read from).
+  QualityFrame frame;
 };
 
 /// The scene of a Scene object, or one built from a dict (the scene file's JSON format) or
 /// read from a path (str or os.PathLike) into `storage`.
 /// @throws InputError for a bad scene; TypeError for any other argument.
 const Scene& scene_arg(py::handle obj, Scene& storage);
+/// scene_arg with the scene's quality frame.
+const SceneObject& scene_object_arg(py::handle obj, SceneObject& storage);
 
 /// A dict (the JSON formats: a scene, an assembly) as JSON text, its numbers exact (or
 /// rationalized by `rationalize`, as the scene readers do). `what` names it in messages.

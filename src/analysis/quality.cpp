@@ -100,17 +100,22 @@ std::vector<Q> normal_wrenches(const Scene& scene, const Contact& c, const Q& n,
   return out;
 }
 
-Frame frame_of(const Scene& scene) {
+Frame frame_of(const Scene& scene, const QualityFrame& given) {
   const std::size_t k = point_dim(scene.space);
+  if (given.centroid && given.centroid->size() != k)
+    throw InputError("centroid: expected " + std::to_string(k) + " numbers, got " +
+                     std::to_string(given.centroid->size()));
+  if (given.torque_scale && *given.torque_scale <= 0)
+    throw InputError("torque_scale: must be > 0, got " + given.torque_scale->get_str());
   Frame f;
-  f.centroid = scene.centroid ? *scene.centroid : Q(k, Rational(0));
-  if (scene.torque_scale) {
-    f.rho2 = *scene.torque_scale * *scene.torque_scale;
-    f.rho = *scene.torque_scale;
+  f.centroid = given.centroid ? *given.centroid : Q(k, Rational(0));
+  if (given.torque_scale) {
+    f.rho2 = *given.torque_scale * *given.torque_scale;
+    f.rho = *given.torque_scale;
     f.shown = f.rho.get_d();
     return f;
   }
-  std::vector<Q> points = !scene.object_vertices.empty() ? scene.object_vertices : scene.outline;
+  std::vector<Q> points = given.vertices;
   if (points.empty())
     for (const auto& c : scene.contacts) points.push_back(c.point);
   f.rho2 = 0;
@@ -186,7 +191,7 @@ GraspQuality epsilon_quality(const Scene& scene, const QualityOptions& options) 
     throw InputError("epsilon_quality: " + std::to_string(options.edges.size()) +
                      " edge counts for " + std::to_string(scene.contacts.size()) + " contacts");
   const std::size_t n = dof(scene.space);
-  const Frame frame = frame_of(scene);
+  const Frame frame = frame_of(scene, options.frame);
   GraspQuality q;
   q.centroid = frame.centroid;
   q.torque_scale = frame.shown;

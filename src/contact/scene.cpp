@@ -88,11 +88,6 @@ void validate(const Scene& scene) {
     if (c.torsion && *c.torsion < 0)
       throw InputError(where(i, "torsion") + ": must be >= 0, got " + c.torsion->get_str());
   }
-  if (scene.centroid && scene.centroid->size() != k)
-    throw InputError("centroid: expected " + std::to_string(k) + " numbers, got " +
-                     std::to_string(scene.centroid->size()));
-  if (scene.torque_scale && *scene.torque_scale <= 0)
-    throw InputError("torque_scale: must be > 0, got " + scene.torque_scale->get_str());
   if (scene.space == Space::spatial && scene.friction_edges < 3)
     throw InputError("friction_edges: a spatial friction pyramid needs at least 3 edges");
   for (std::size_t i = 0; i < scene.outline.size(); ++i)

@@ -260,22 +260,25 @@ std::vector<Contact> contacts_between(const Shape& moving, const Shape& fixed,
 
 Scene with_derived_contacts(Scene scene, const Geometry& g) {
   for (Contact& c : derive_contacts(g)) scene.contacts.push_back(std::move(c));
-  if (g.object) {
-    if (const auto* polygon = std::get_if<Polygon>(&g.object->body)) {
-      scene.object_vertices = polygon->vertices;
-      if (!scene.centroid) scene.centroid = area_centroid(polygon->vertices);
-    } else {
-      const auto& polyhedron = std::get<Polyhedron>(g.object->body);
-      for (std::size_t i : used_vertices(polyhedron))
-        scene.object_vertices.push_back(polyhedron.vertices[i]);
-      if (!scene.centroid) scene.centroid = volume_centroid(polyhedron);
-    }
-  }
   if (g.space == Space::planar) {
     if (scene.outline.empty() && g.object)
       scene.outline = std::get<Polygon>(g.object->body).vertices;
   }
   return scene;
+}
+
+std::vector<Point> shape_vertices(const Shape& shape) {
+  if (const auto* polygon = std::get_if<Polygon>(&shape.body)) return polygon->vertices;
+  const auto& polyhedron = std::get<Polyhedron>(shape.body);
+  std::vector<Point> out;
+  for (std::size_t i : used_vertices(polyhedron)) out.push_back(polyhedron.vertices[i]);
+  return out;
+}
+
+Point shape_centroid(const Shape& shape) {
+  if (const auto* polygon = std::get_if<Polygon>(&shape.body))
+    return area_centroid(polygon->vertices);
+  return volume_centroid(std::get<Polyhedron>(shape.body));
 }
 
 }  // namespace polycone::geometry

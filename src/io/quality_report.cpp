@@ -40,10 +40,12 @@ std::string rationals_text(const std::vector<Rational>& v) {
 
 }  // namespace
 
-QualityReport measure_quality(const Scene& scene, const AnalysisOptions& options) {
+QualityReport measure_quality(const Scene& scene, const QualityFrame& frame,
+                              const AnalysisOptions& options) {
   QualityReport m;
   m.force_closure = force_closure(scene, options);
   QualityOptions qo;
+  qo.frame = frame;
   qo.analysis = options;
   qo.edges = m.force_closure.contact_edges;
   m.quality = epsilon_quality(scene, qo);

@@ -89,8 +89,9 @@ Rational length(const JsonValue& q, const char* key, bool required, bool zero_ok
 }
 
 // The report of a question's scene document.
-detail::Json scene_answer(const std::string& kind, const Scene& s, const JsonValue& q,
+detail::Json scene_answer(const std::string& kind, const SceneFile& file, const JsonValue& q,
                           const std::string& where, const AnalysisOptions& o) {
+  const Scene s = scene_with_contacts(file);
   using detail::Json;
   if (kind == "analyze") return analysis_document(s, analyze(s, o));
   if (kind == "form_closure") return Json{{"form_closure", is_form_closed(s)}};
@@ -99,7 +100,7 @@ detail::Json scene_answer(const std::string& kind, const Scene& s, const JsonVal
     return Json{{"force_closure", f.determined ? Json(f.closed) : Json()},
                 {"decided_by", f.decided_by}};
   }
-  if (kind == "quality") return quality_document(s, measure_quality(s, o));
+  if (kind == "quality") return quality_document(s, measure_quality(s, quality_frame(file), o));
   // resists
   const JsonValue* wrench = member(q, "wrench");
   if (!wrench || wrench->kind != Kind::array)
@@ -175,7 +176,7 @@ detail::Json answer_document(std::string_view text, const std::string& where,
     g.best = every ? 0 : best ? count(*best, "best", kMaxBest, where) : 1;
     g.threads = 1;  // the lines are the parallel work
     g.analysis = o;
-    return grasps_document(s, synthesis::synthesize_grasps(s.base, s.candidates, g));
+    return grasps_document(s, synthesis::synthesize_grasps(s.base, s.frame, s.candidates, g));
   }
   if (kind == "fixture") {
     const FixtureScene s = fixture_scene_from_json(*doc, doc_where);
@@ -184,7 +185,7 @@ detail::Json answer_document(std::string_view text, const std::string& where,
     f.radius = length(q, "locator_radius", false, true, where);
     return fixtures_document(s, synthesis::synthesize_fixtures(s.part, f));
   }
-  return scene_answer(kind, scene_with_contacts(scene_from_json(*doc, doc_where)), q, where, o);
+  return scene_answer(kind, scene_from_json(*doc, doc_where), q, where, o);
 }
 
 // {"line": L, ...the object's members}, on one line.

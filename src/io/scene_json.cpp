@@ -200,10 +200,10 @@ SceneFile scene_from_json(const JsonValue& root, const std::string& source) {
   read_soft(r, root, "", s.space, defaults.soft, defaults.torsion);
   const char* space_name = to_string(s.space);
   if (const JsonValue* c = Reader::find(root, "centroid"))
-    s.centroid = r.numbers(*c, "centroid", point_dim(s.space), space_name);
+    file.centroid = r.numbers(*c, "centroid", point_dim(s.space), space_name);
   if (const JsonValue* t = Reader::find(root, "torque_scale")) {
-    s.torque_scale = r.number(*t, "torque_scale");
-    if (*s.torque_scale <= 0)
+    file.torque_scale = r.number(*t, "torque_scale");
+    if (*file.torque_scale <= 0)
       r.fail("torque_scale", "must be > 0 (a length), got " + Reader::shown(*t));
   }
   const JsonValue* contacts = Reader::find(root, "contacts");
@@ -257,6 +257,19 @@ Scene scene_with_contacts(const SceneFile& file) {
           .fail("soft", "soft contacts need \"torsion\": gamma >= 0 at the scene's top level");
   }
   return s;
+}
+
+QualityFrame quality_frame(const SceneFile& file) {
+  QualityFrame f;
+  f.centroid = file.centroid;
+  f.torque_scale = file.torque_scale;
+  if (file.has_geometry && file.geometry.object) {
+    if (!f.centroid) f.centroid = geometry::shape_centroid(*file.geometry.object);
+    f.vertices = geometry::shape_vertices(*file.geometry.object);
+  } else {
+    f.vertices = file.scene.outline;
+  }
+  return f;
 }
 
 Scene load_scene(const std::string& text, const std::string& source) {

@@ -23,7 +23,7 @@ json point(const std::vector<Rational>& p) {
 
 }  // namespace
 
-void write_scene_json(std::ostream& out, const Scene& scene) {
+void write_scene_json(std::ostream& out, const Scene& scene, const QualityFrame& frame) {
   json j;
   j["polycone"] = 1;
   if (!scene.name.empty()) j["name"] = scene.name;
@@ -52,8 +52,8 @@ void write_scene_json(std::ostream& out, const Scene& scene) {
     if (!c.with.empty()) o["with"] = c.with;
     contacts.push_back(o);
   }
-  if (scene.centroid) j["centroid"] = point(*scene.centroid);
-  if (scene.torque_scale) j["torque_scale"] = number(*scene.torque_scale);
+  if (frame.centroid) j["centroid"] = point(*frame.centroid);
+  if (frame.torque_scale) j["torque_scale"] = number(*frame.torque_scale);
   j["contacts"] = contacts;
   if (!scene.outline.empty()) {
     json o = json::array();

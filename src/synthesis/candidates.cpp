@@ -101,14 +101,9 @@ Candidates make_candidates(Space space, const geometry::Shape& object, const Can
   g.space = space;
   g.object = object;
   g.tolerance = tolerance;
-  {
-    Scene frame;
-    frame.space = space;
-    frame = geometry::with_derived_contacts(std::move(frame), g);
-    out.object_vertices = frame.object_vertices;
-    out.centroid = frame.centroid ? *frame.centroid : std::vector<Rational>(point_dim(space), 0);
-    out.outline = frame.outline;
-  }
+  out.object_vertices = geometry::shape_vertices(object);
+  out.centroid = geometry::shape_centroid(object);
+  if (space == Space::planar) out.outline = out.object_vertices;
   for (std::size_t i = 0; i < pts.size(); ++i) {
     check_time_limit("the candidate points");
     g.fingers = {geometry::Finger{"candidate " + std::to_string(i), pts[i]}};

@@ -765,9 +765,10 @@ class Search {
               FixtureNumber{(ds * x + dc * y + dty) * scale_d_, std::nullopt}};
     };
     f.clamp_segment = {at(std::max(dlo, 0.0)), at(std::min(dhi, 1.0))};
-    part_scene.centroid = geometry::area_centroid(part_.vertices);
-    part_scene.object_vertices = part_.vertices;
-    f.quality = epsilon_quality(part_scene);
+    QualityOptions qo;
+    qo.frame.centroid = geometry::area_centroid(part_.vertices);
+    qo.frame.vertices = part_.vertices;
+    f.quality = epsilon_quality(part_scene, qo);
     return f;
   }
 
@@ -836,8 +837,6 @@ Scene fixture_scene(const geometry::Polygon& part, const Fixture& f) {
     return {c * p[0] - sn * p[1] + tx, sn * p[0] + c * p[1] + ty};
   };
   for (const auto& v : part.vertices) s.outline.push_back(pose(v));
-  s.object_vertices = s.outline;
-  s.centroid = pose(geometry::area_centroid(part.vertices));
   for (std::size_t k = 0; k < 4; ++k) {
     Contact ct;
     ct.name = k < 3 ? "locator " + std::to_string(k + 1) : "clamp";

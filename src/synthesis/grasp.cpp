@@ -62,6 +62,7 @@ struct Walk {
   const Scene& base;
   const Candidates& cand;
   const GraspOptions& options;
+  const QualityFrame& frame;
   bool friction = false;
   std::size_t dof = 0;
   AnalysisOptions closure;  // the closure test's options
@@ -108,6 +109,7 @@ struct Walk {
     if (!closed(s)) return;
     ++sh.result.closed;
     QualityOptions q;
+    q.frame = frame;
     q.analysis = options.analysis;
     q.analysis.friction_model = AnalysisOptions::FrictionModel::pyramid;
     keep(sh, Grasp{subset, epsilon_quality(s, q)});
@@ -139,6 +141,7 @@ struct Walk {
     Scene s = grasp_scene(base, cand, all);
     for (Contact& c : s.contacts) c.combine = Combine::all;
     QualityOptions q;
+    q.frame = frame;
     q.analysis = options.analysis;
     q.analysis.friction_model = AnalysisOptions::FrictionModel::pyramid;
     try {
@@ -173,14 +176,17 @@ struct Walk {
 
 Scene grasp_scene(const Scene& base, const Candidates& c, const std::vector<std::size_t>& subset) {
   Scene s = base;
-  // One frame for every subset: the object's centroid and vertices (the reader's, or the
-  // candidates').
-  if (!s.centroid && !c.centroid.empty()) s.centroid = c.centroid;
-  if (s.object_vertices.empty()) s.object_vertices = c.object_vertices;
   if (s.outline.empty()) s.outline = c.outline;
   for (std::size_t i : subset)
     for (const Contact& k : c.contacts.at(i)) s.contacts.push_back(k);
   return s;
+}
+
+QualityFrame grasp_frame(const QualityFrame& base, const Candidates& c) {
+  QualityFrame f = base;
+  if (!f.centroid && !c.centroid.empty()) f.centroid = c.centroid;
+  if (f.vertices.empty()) f.vertices = c.object_vertices;
+  return f;
 }
 
 GraspSynthesis merge_shares(std::vector<GraspSynthesis> shares, std::size_t best) {
@@ -199,7 +205,7 @@ GraspSynthesis merge_shares(std::vector<GraspSynthesis> shares, std::size_t best
   return out;
 }
 
-GraspSynthesis synthesize_grasps(const Scene& base, const Candidates& c,
+GraspSynthesis synthesize_grasps(const Scene& base, const QualityFrame& frame, const Candidates& c,
                                  const GraspOptions& options) {
   const std::size_t n = c.points.size();
   if (options.fingers < 1) throw InputError(option_key("fingers") + ": expected at least 1 finger");
@@ -218,7 +224,8 @@ GraspSynthesis synthesize_grasps(const Scene& base, const Candidates& c,
                      std::to_string(options.fingers) + ") = " + total.get_str() +
                      " subsets, more than " + std::to_string(max_subsets) + " (" +
                      option_key("max_subsets") + "); raise it, or use fewer candidates");
-  Walk walk{base, c, options, false, 0, {}};
+  const QualityFrame grasps_frame = grasp_frame(frame, c);
+  Walk walk{base, c, options, grasps_frame, false, 0, {}};
   walk.dof = dof(base.space);
   Scene all = grasp_scene(base, c, {});
   for (const auto& k : c.contacts)

@@ -97,19 +97,19 @@ TEST(OptionKeys, GraspSynthesisCarriesFingersAndMaxSubsets) {
   synthesis::Candidates cand;
   synthesis::GraspOptions o;
   o.fingers = 0;
-  Caught c = caught<InputError>([&] { synthesis::synthesize_grasps(Scene{}, cand, o); });
+  Caught c = caught<InputError>([&] { synthesis::synthesize_grasps(Scene{}, {}, cand, o); });
   EXPECT_EQ(c.keys, std::vector<std::string>{"fingers"});
   EXPECT_EQ(c.cpp, "fingers: expected at least 1 finger");
   EXPECT_EQ(c.cli, "--fingers: expected at least 1 finger");
   o.fingers = 2;
-  c = caught<InputError>([&] { synthesis::synthesize_grasps(Scene{}, cand, o); });
+  c = caught<InputError>([&] { synthesis::synthesize_grasps(Scene{}, {}, cand, o); });
   EXPECT_EQ(c.cpp, "fingers=2: only 0 candidates");
   EXPECT_EQ(c.cli, "--fingers 2: only 0 candidates");
   cand.points.resize(30);
   cand.contacts.resize(30);
   o.fingers = 3;
   o.max_subsets = 10;
-  c = caught<LimitError>([&] { synthesis::synthesize_grasps(Scene{}, cand, o); });
+  c = caught<LimitError>([&] { synthesis::synthesize_grasps(Scene{}, {}, cand, o); });
   EXPECT_EQ(c.keys, std::vector<std::string>{"max_subsets"});
   EXPECT_TRUE(has(c.cpp, "= 4060 subsets, more than 10 (max_subsets); raise it")) << c.cpp;
   EXPECT_TRUE(has(c.cli, "(--max-subsets)")) << c.cli;
@@ -117,7 +117,7 @@ TEST(OptionKeys, GraspSynthesisCarriesFingersAndMaxSubsets) {
   Budget b;
   b.set_limit("max_subsets", 20);
   const BudgetScope scope(b);
-  c = caught<LimitError>([&] { synthesis::synthesize_grasps(Scene{}, cand, o); });
+  c = caught<LimitError>([&] { synthesis::synthesize_grasps(Scene{}, {}, cand, o); });
   EXPECT_TRUE(has(c.cpp, "more than 20 (max_subsets)")) << c.cpp;
 }
 

@@ -60,7 +60,8 @@ TEST(Questions, ScenesAnswerAsTheCommands) {
     SCOPED_TRACE(path.string());
     const std::string text = read(path);
     const std::string where = "q.jsonl:1";
-    const Scene s = io::load_scene(text, where);
+    const io::SceneFile file = io::parse_scene(text, where);
+    const Scene s = io::scene_with_contacts(file);
     std::ostringstream analysis;
     io::write_analysis_json(analysis, s, analyze(s));
     EXPECT_EQ(io::answer_question(text, where), compact(analysis.str()));  // a bare scene
@@ -75,7 +76,7 @@ TEST(Questions, ScenesAnswerAsTheCommands) {
     EXPECT_EQ(ask("form_closure"),
               std::string("{\"form_closure\":") + (is_form_closed(s) ? "true" : "false") + "}");
     std::ostringstream quality;
-    io::write_quality_json(quality, s, io::measure_quality(s));
+    io::write_quality_json(quality, s, io::measure_quality(s, io::quality_frame(file)));
     EXPECT_EQ(ask("quality"), compact(quality.str()));
     std::vector<Rational> w(dof(s.space), Rational(0));
     w[1] = -1;
@@ -98,7 +99,8 @@ TEST(Questions, SynthesisAndAssemblyAnswerAsTheCommands) {
     g.best = 2;
     g.threads = 1;
     std::ostringstream report;
-    io::write_grasps_json(report, s, synthesis::synthesize_grasps(s.base, s.candidates, g));
+    io::write_grasps_json(report, s,
+                          synthesis::synthesize_grasps(s.base, s.frame, s.candidates, g));
     EXPECT_EQ(
         io::answer_question(
             "{\"question\":\"grasp\",\"fingers\":3,\"best\":2,\"scene\":" + text + "}", where),

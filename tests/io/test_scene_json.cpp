@@ -231,7 +231,7 @@ TEST(SceneGeometry, TheReaderReturnsTheGeometryItReadAndDerivesNothing) {
   EXPECT_EQ(file.scene.contacts[0].name, "mine");
   EXPECT_EQ(file.scene.contacts[0].friction, Rational(1, 3));
   EXPECT_TRUE(file.scene.outline.empty());  // not derived from the object
-  EXPECT_FALSE(file.scene.centroid.has_value());
+  EXPECT_FALSE(file.centroid.has_value());
   EXPECT_EQ(file.defaults.friction, Rational(1, 3));
   ASSERT_TRUE(file.has_geometry);
   const geometry::Geometry& g = file.geometry;
@@ -254,7 +254,11 @@ TEST(SceneGeometry, TheReaderReturnsTheGeometryItReadAndDerivesNothing) {
   EXPECT_EQ(s.contacts[3].with, "table");
   for (const Contact& c : s.contacts) EXPECT_EQ(c.friction, Rational(1, 3));
   EXPECT_EQ(s.outline.size(), 4u);
-  EXPECT_EQ(s.centroid, (std::vector<Rational>{2, 1}));
+  // the quality's frame: the object's centroid and vertices
+  const QualityFrame frame = io::quality_frame(file);
+  EXPECT_EQ(frame.centroid, (std::vector<Rational>{2, 1}));
+  EXPECT_FALSE(frame.torque_scale.has_value());
+  EXPECT_EQ(frame.vertices, std::get<geometry::Polygon>(g.object->body).vertices);
 
   // a file without geometry keys: its scene as read
   const io::SceneFile plain =
@@ -338,19 +342,20 @@ TEST(SceneWriter, EveryExampleSceneRoundTrips) {
       ++scenes;
       with_geometry += file.has_geometry ? 1 : 0;
       const Scene s = io::scene_with_contacts(file);
+      const QualityFrame frame = io::quality_frame(file);
       std::ostringstream out;
-      io::write_scene_json(out, s);
+      io::write_scene_json(out, s, frame);
       const io::SceneFile back = io::parse_scene(out.str(), "back.json");
       EXPECT_FALSE(back.has_geometry);
-      Scene expected = s;
-      expected.object_vertices.clear();
-      EXPECT_EQ(back.scene, expected) << out.str();
+      EXPECT_EQ(back.scene, s) << out.str();
+      EXPECT_EQ(back.centroid, frame.centroid);
+      EXPECT_EQ(back.torque_scale, frame.torque_scale);
       EXPECT_EQ(io::scene_with_contacts(back), back.scene);
       if (!file.has_geometry) {
         EXPECT_EQ(back.scene, file.scene);
         // written again, the same text
         std::ostringstream again;
-        io::write_scene_json(again, back.scene);
+        io::write_scene_json(again, back.scene, io::quality_frame(back));
         EXPECT_EQ(again.str(), out.str());
       }
     }

@@ -5,12 +5,25 @@
 #include <random>
 #include <vector>
 
+#include "polycone/analysis/quality.hpp"
 #include "polycone/contact/scene.hpp"
 #include "support/random_grasps.hpp"
 
 namespace polycone::testing {
 
 using Q = std::vector<Rational>;
+
+// A grasp and the frame its quality is measured in.
+struct FramedGrasp {
+  Scene scene;
+  QualityFrame frame;
+};
+
+// epsilon_quality of the grasp in its frame.
+inline GraspQuality quality_of(const FramedGrasp& g, QualityOptions options = {}) {
+  options.frame = g.frame;
+  return epsilon_quality(g.scene, options);
+}
 
 // A rational in [-1, 1] with denominator 1000.
 inline Rational unit_decimal(std::mt19937_64& rng) {
@@ -29,7 +42,7 @@ inline Rational fraction(long p, long q) {
 // length is irrational in general, which the quality rounds), or on the square [-1, 1]^2
 // with the side's normal; mu from {0, 1/10, ..., 8/10}; sometimes a finger on a corner of
 // the square ("any" of the two sides' normals); a random centroid near the origin.
-inline Scene random_planar_grasp(std::mt19937_64& rng, std::size_t k) {
+inline FramedGrasp random_planar_grasp(std::mt19937_64& rng, std::size_t k) {
   Scene s;
   s.space = Space::planar;
   const bool square = rng() % 2 == 0;
@@ -57,14 +70,15 @@ inline Scene random_planar_grasp(std::mt19937_64& rng, std::size_t k) {
     if (mu > 0) c.friction = mu;
     s.contacts.push_back(c);
   }
-  s.centroid = Q{unit_decimal(rng) / 5, unit_decimal(rng) / 5};
-  return s;
+  QualityFrame frame;
+  frame.centroid = Q{unit_decimal(rng) / 5, unit_decimal(rng) / 5};
+  return {s, frame};
 }
 
 // Spatial: random_grasp() (sphere or box, with friction), here with friction_edges edges, or
 // frictionless (mu dropped), or with soft fingers of torsion 1/10 to 1/2.
-inline Scene random_spatial_grasp(std::mt19937_64& rng, std::size_t k, bool friction, bool soft,
-                                  std::size_t edges) {
+inline FramedGrasp random_spatial_grasp(std::mt19937_64& rng, std::size_t k, bool friction,
+                                        bool soft, std::size_t edges) {
   Scene s = random_grasp(rng, rng() % 2 == 0, k);
   s.friction_edges = edges;
   for (auto& c : s.contacts) {
@@ -74,8 +88,9 @@ inline Scene random_spatial_grasp(std::mt19937_64& rng, std::size_t k, bool fric
       c.torsion = fraction(static_cast<long>(1 + rng() % 5), 10);
     }
   }
-  s.centroid = Q{unit_decimal(rng) / 5, unit_decimal(rng) / 5, unit_decimal(rng) / 5};
-  return s;
+  QualityFrame frame;
+  frame.centroid = Q{unit_decimal(rng) / 5, unit_decimal(rng) / 5, unit_decimal(rng) / 5};
+  return {s, frame};
 }
 
 // A rigid motion x -> R x + t with R exactly orthogonal and rational.
@@ -113,15 +128,15 @@ inline Motion spatial_motion() {
           {fraction(3, 2), fraction(-1, 7), Rational(5)}};
 }
 
-inline Scene moved(const Scene& s, const Motion& m) {
-  Scene out = s;
-  for (auto& c : out.contacts) {
+inline FramedGrasp moved(const FramedGrasp& g, const Motion& m) {
+  FramedGrasp out = g;
+  for (auto& c : out.scene.contacts) {
     c.point = m.apply(c.point);
     for (auto& n : c.normals) n = m.turn(n);
   }
-  if (out.centroid) out.centroid = m.apply(*out.centroid);
-  for (auto& v : out.object_vertices) v = m.apply(v);
-  for (auto& v : out.outline) v = m.apply(v);
+  for (auto& v : out.scene.outline) v = m.apply(v);
+  if (out.frame.centroid) out.frame.centroid = m.apply(*out.frame.centroid);
+  for (auto& v : out.frame.vertices) v = m.apply(v);
   return out;
 }
 

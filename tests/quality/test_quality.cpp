@@ -19,10 +19,16 @@
 namespace polycone {
 namespace {
 
+using testing::FramedGrasp;
 using testing::Q;
+using testing::quality_of;
 using D = std::vector<double>;
 
-Scene scene_of(const std::string& json) { return io::load_scene(json, "test.json"); }
+// A scene file's contacts and quality frame (io::quality_frame()).
+FramedGrasp scene_of(const std::string& json) {
+  const io::SceneFile file = io::parse_scene(json, "test.json");
+  return {io::scene_with_contacts(file), io::quality_frame(file)};
+}
 
 // ---- by hand ----
 
@@ -36,7 +42,7 @@ TEST(QualityByHand, SquareHeldAtTwoMidpointsWithFriction) {
   const std::string body =
       R"("space": "planar", "friction": 1, "object": {"box": [[0, 0], [1, 1]]},
          "fingers": [{"point": [0, "1/2"]}, {"point": [1, "1/2"]}])";
-  const GraspQuality q = epsilon_quality(scene_of(R"({"polycone": 1, )" + body + "}"));
+  const GraspQuality q = quality_of(scene_of(R"({"polycone": 1, )" + body + "}"));
   ASSERT_TRUE(q.closed);
   EXPECT_TRUE(q.exact);
   EXPECT_EQ(q.epsilon_squared, Rational(1, 4));
@@ -45,7 +51,7 @@ TEST(QualityByHand, SquareHeldAtTwoMidpointsWithFriction) {
   EXPECT_EQ(q.torque_scale_squared, Rational(1, 2));
   EXPECT_EQ(q.facets, 4u);
   const GraspQuality t =
-      epsilon_quality(scene_of(R"({"polycone": 1, "torque_scale": "1/2", )" + body + "}"));
+      quality_of(scene_of(R"({"polycone": 1, "torque_scale": "1/2", )" + body + "}"));
   EXPECT_EQ(t.epsilon_squared, Rational(1, 3));
   EXPECT_NEAR(t.epsilon, 1 / std::sqrt(3.0), 1e-15);
   // the weakest direction is a unit facet normal, at distance epsilon from the origin
@@ -62,7 +68,7 @@ TEST(QualityByHand, OpenGraspsHaveEpsilonZero) {
        {R"([{"point": [0, "1/2"]}, {"point": [1, "1/2"]}])",
         R"([{"point": ["1/2", 0]}, {"point": [1, "1/2"]}, {"point": ["1/2", 1]},
             {"point": [0, "1/2"]}])"}) {
-    const GraspQuality q = epsilon_quality(scene_of(
+    const GraspQuality q = quality_of(scene_of(
         std::string(R"({"polycone": 1, "space": "planar", "object": {"box": [[0, 0], [1, 1]]},
                         "fingers": )") +
         fingers + "}"));
@@ -76,7 +82,7 @@ TEST(QualityByHand, OpenGraspsHaveEpsilonZero) {
 // hull reaches gamma along it, so epsilon <= gamma (rho = 1 here: the contact points are at
 // distance 1 from the centroid).
 TEST(QualityByHand, TwoSoftFingersAreBoundedByTheirTorsion) {
-  const GraspQuality q = epsilon_quality(scene_of(R"({"polycone": 1, "space": "spatial",
+  const GraspQuality q = quality_of(scene_of(R"({"polycone": 1, "space": "spatial",
       "friction": "1/2", "soft": true, "torsion": "1/10",
       "contacts": [{"point": [-1, 0, 0], "normal": [-1, 0, 0]},
                    {"point": [1, 0, 0], "normal": [1, 0, 0]}]})"));
@@ -89,16 +95,17 @@ TEST(QualityByHand, TwoSoftFingersAreBoundedByTheirTorsion) {
 // The centroid of a spatial object is its volume centroid: an L-shaped prism.
 TEST(QualityByHand, VolumeCentroidOfAnLShape) {
   // an L of two unit cubes [0,2]x[0,1]x[0,1] and [0,1]x[1,2]x[0,1]: centroid (5/6, 5/6, 1/2)
-  const Scene s = scene_of(R"({"polycone": 1, "space": "spatial", "contacts": [],
+  const FramedGrasp s = scene_of(R"({"polycone": 1, "space": "spatial", "contacts": [],
     "object": {"polyhedron": {"vertices": [[0,0,0],[2,0,0],[2,1,0],[1,1,0],[1,2,0],[0,2,0],
                                            [0,0,1],[2,0,1],[2,1,1],[1,1,1],[1,2,1],[0,2,1]],
       "faces": [[0,5,4,3],[0,3,2,1],[6,7,8,9],[6,9,10,11],[0,1,7,6],[1,2,8,7],[2,3,9,8],
                 [3,4,10,9],[4,5,11,10],[5,0,6,11]]}}})");
-  ASSERT_TRUE(s.centroid.has_value());
-  EXPECT_EQ(*s.centroid, (Q{Rational(5, 6), Rational(5, 6), Rational(1, 2)}));
+  ASSERT_TRUE(s.frame.centroid.has_value());
+  EXPECT_EQ(*s.frame.centroid, (Q{Rational(5, 6), Rational(5, 6), Rational(1, 2)}));
+  EXPECT_EQ(s.frame.vertices.size(), 12u);
   // the default torque scale: the farthest vertex, (2, 0, 0) or (0, 2, 0) at z = 0 or 1
   const Rational d = Rational(7, 6) * Rational(7, 6) + Rational(25, 36) + Rational(1, 4);
-  EXPECT_EQ(epsilon_quality(s).torque_scale_squared, d);
+  EXPECT_EQ(quality_of(s).torque_scale_squared, d);
 }
 
 // ---- an independent computation in doubles ----
@@ -249,8 +256,9 @@ double reference_torque_scale(const Scene& s, const Q& c) {
   return std::sqrt(best);
 }
 
-void expect_matches_reference(const Scene& s, std::size_t& closed) {
-  const GraspQuality q = epsilon_quality(s);
+void expect_matches_reference(const FramedGrasp& g, std::size_t& closed) {
+  const Scene& s = g.scene;
+  const GraspQuality q = quality_of(g);
   EXPECT_NEAR(q.torque_scale, reference_torque_scale(s, q.centroid), 1e-12 * q.torque_scale);
   if (!q.closed) return;
   ++closed;
@@ -287,9 +295,9 @@ TEST(QualityAgainstDoubles, RandomSpatialGrasps) {
 
 // ---- rigid motions ----
 
-void expect_invariant(const Scene& s, const testing::Motion& m, std::size_t& closed) {
-  const GraspQuality a = epsilon_quality(s);
-  const GraspQuality b = epsilon_quality(testing::moved(s, m));
+void expect_invariant(const FramedGrasp& s, const testing::Motion& m, std::size_t& closed) {
+  const GraspQuality a = quality_of(s);
+  const GraspQuality b = quality_of(testing::moved(s, m));
   EXPECT_EQ(a.closed, b.closed);
   EXPECT_EQ(a.epsilon_squared, b.epsilon_squared);  // exactly: |R n| = |n|, the same rounding
   EXPECT_EQ(a.torque_scale_squared, b.torque_scale_squared);
@@ -319,25 +327,25 @@ TEST(QualityInvariance, RigidMotionsOfRandomGrasps) {
 TEST(QualityInvariance, APosedObjectMovesItsCentroid) {
   const std::string fingers = R"([{"point": [0, "1/2"]}, {"point": [3, 1]}, {"point": [2, 2]},
                                    {"point": [2, 0]}])";
-  const Scene a = scene_of(R"({"polycone": 1, "space": "planar", "friction": "1/2",
+  const FramedGrasp a = scene_of(R"({"polycone": 1, "space": "planar", "friction": "1/2",
       "object": {"polygon": [[0, 0], [3, 0], [3, 2], [1, 2], [0, 1]]}, "fingers": )" +
-                           fingers + "}");
+                                 fingers + "}");
   const testing::Motion m = testing::planar_motion();
   std::string moved_fingers = "[";
-  for (const auto& c : a.contacts) {
+  for (const auto& c : a.scene.contacts) {
     const Q p = m.apply(c.point);
     moved_fingers += std::string(moved_fingers.size() > 1 ? ", " : "") + R"({"point": [")" +
                      p[0].get_str() + R"(", ")" + p[1].get_str() + R"("]})";
   }
   moved_fingers += "]";
-  const Scene b = scene_of(R"({"polycone": 1, "space": "planar", "friction": "1/2",
+  const FramedGrasp b = scene_of(R"({"polycone": 1, "space": "planar", "friction": "1/2",
       "object": {"polygon": [[0, 0], [3, 0], [3, 2], [1, 2], [0, 1]],
                  "pose": {"rotation": [["3/5", "-4/5"], ["4/5", "3/5"]],
                           "translation": ["7/3", "-5/2"]}}, "fingers": )" +
-                           moved_fingers + "}");
-  ASSERT_TRUE(a.centroid && b.centroid);
-  EXPECT_EQ(*b.centroid, m.apply(*a.centroid));
-  const GraspQuality qa = epsilon_quality(a), qb = epsilon_quality(b);
+                                 moved_fingers + "}");
+  ASSERT_TRUE(a.frame.centroid && b.frame.centroid);
+  EXPECT_EQ(*b.frame.centroid, m.apply(*a.frame.centroid));
+  const GraspQuality qa = quality_of(a), qb = quality_of(b);
   ASSERT_TRUE(qa.closed);
   EXPECT_EQ(qa.epsilon_squared, qb.epsilon_squared);
   EXPECT_EQ(qa.torque_scale_squared, qb.torque_scale_squared);
@@ -345,11 +353,12 @@ TEST(QualityInvariance, APosedObjectMovesItsCentroid) {
 
 // ---- the verdict: epsilon > 0 exactly when force_closure() says closed ----
 
-void expect_same_verdict(const Scene& s, std::size_t& closed, std::size_t& open) {
+void expect_same_verdict(const FramedGrasp& g, std::size_t& closed, std::size_t& open) {
+  const Scene& s = g.scene;
   AnalysisOptions pyramid;
   pyramid.friction_model = AnalysisOptions::FrictionModel::pyramid;
   const ForceClosure fc = force_closure(s, pyramid);
-  const GraspQuality q = epsilon_quality(s);
+  const GraspQuality q = quality_of(g);
   EXPECT_EQ(q.closed, fc.closed);
   EXPECT_EQ(q.epsilon > 0, fc.closed);
   EXPECT_EQ(sgn(q.epsilon_squared) > 0, fc.closed);
@@ -359,7 +368,7 @@ void expect_same_verdict(const Scene& s, std::size_t& closed, std::size_t& open)
   if (!coulomb.determined) return;
   QualityOptions decided;
   decided.edges = coulomb.contact_edges;
-  EXPECT_EQ(epsilon_quality(s, decided).closed, coulomb.closed);
+  EXPECT_EQ(quality_of(g, decided).closed, coulomb.closed);
 }
 
 TEST(QualityVerdict, AgreesWithForceClosurePlanar) {
@@ -395,7 +404,8 @@ TEST(QualityVerdict, CoulombRefinedPyramids) {
       "friction_edges": 4, "contacts": [
       {"point": ["-679/1000", "-223/500", "583/1000"], "normal": ["-679/1000", "-223/500", "583/1000"]},
       {"point": ["7/20", "697/1000", "313/500"], "normal": ["7/20", "697/1000", "313/500"]},
-      {"point": ["-497/500", "-12/125", "1/20"], "normal": ["-497/500", "-12/125", "1/20"]}]})");
+      {"point": ["-497/500", "-12/125", "1/20"], "normal": ["-497/500", "-12/125", "1/20"]}]})")
+                      .scene;
   const ForceClosure fc = force_closure(s);
   ASSERT_TRUE(fc.closed);
   ASSERT_GT(fc.rounds, 1u);
@@ -414,10 +424,35 @@ TEST(QualityVerdict, CoulombRefinedPyramids) {
 
 TEST(QualityInput, WrongEdgeCountIsRefused) {
   std::mt19937_64 rng(1);
-  const Scene s = testing::random_planar_grasp(rng, 3);
+  const FramedGrasp s = testing::random_planar_grasp(rng, 3);
   QualityOptions o;
   o.edges = {8};
-  EXPECT_THROW(epsilon_quality(s, o), InputError);
+  EXPECT_THROW(quality_of(s, o), InputError);
+}
+
+// The frame is the caller's: its centroid and torque scale are checked as the scene file's
+// keys are, and used as given.
+TEST(QualityInput, TheFrameIsCheckedAndUsed) {
+  std::mt19937_64 rng(1);
+  FramedGrasp s = testing::random_planar_grasp(rng, 3);
+  s.frame.centroid = Q{1, 2, 3};
+  try {
+    (void)quality_of(s);
+    ADD_FAILURE() << "a spatial centroid for a planar scene was accepted";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "centroid: expected 2 numbers, got 3");
+  }
+  s.frame.centroid = Q{Rational(1, 3), Rational(-2, 7)};
+  s.frame.torque_scale = Rational(0);
+  EXPECT_THROW(quality_of(s), InputError);
+  s.frame.torque_scale = Rational(3, 2);
+  const GraspQuality q = quality_of(s);
+  EXPECT_EQ(q.centroid, *s.frame.centroid);
+  EXPECT_EQ(q.torque_scale_squared, Rational(9, 4));
+  // without a torque scale, the farthest of the frame's vertices (not the contacts)
+  s.frame.torque_scale.reset();
+  s.frame.vertices = {Q{Rational(1, 3), Rational(-2, 7) + 5}};
+  EXPECT_EQ(quality_of(s).torque_scale_squared, 25);
 }
 
 }  // namespace

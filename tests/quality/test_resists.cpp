@@ -104,7 +104,7 @@ TEST(Resists, CertificatesAndCddlibPlanar) {
   std::mt19937_64 rng(11);
   std::size_t yes = 0, no = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    const Scene s = testing::random_planar_grasp(rng, 1 + trial % 5);
+    const Scene s = testing::random_planar_grasp(rng, 1 + trial % 5).scene;
     const Q w = random_wrench(rng, 3);
     const Resistance r = resists(s, w);
     check_certificate(s, w, r);
@@ -120,7 +120,7 @@ TEST(Resists, CertificatesAndCddlibSpatial) {
   std::size_t yes = 0, no = 0;
   for (int trial = 0; trial < 120; ++trial) {
     const bool friction = trial % 3 != 0, soft = trial % 4 == 1;
-    const Scene s = testing::random_spatial_grasp(rng, 2 + trial % 4, friction, soft, 6);
+    const Scene s = testing::random_spatial_grasp(rng, 2 + trial % 4, friction, soft, 6).scene;
     const Q w = random_wrench(rng, 6);
     AnalysisOptions pyramid;  // cddlib gets the same pyramids: no refinement
     pyramid.friction_model = AnalysisOptions::FrictionModel::pyramid;
@@ -146,9 +146,10 @@ TEST(Resists, ForceClosedGraspsResistEveryWrench) {
   std::size_t closed = 0;
   for (int trial = 0; trial < 200; ++trial) {
     const bool planar = trial % 2 == 0;
-    const Scene s = planar ? testing::random_planar_grasp(rng, 3 + trial % 4)
+    const Scene s = planar ? testing::random_planar_grasp(rng, 3 + trial % 4).scene
                            : testing::random_spatial_grasp(rng, 3 + trial % 5, trial % 4 != 0,
-                                                           trial % 5 == 0, 6);
+                                                           trial % 5 == 0, 6)
+                                 .scene;
     AnalysisOptions pyramid;
     pyramid.friction_model = AnalysisOptions::FrictionModel::pyramid;
     const bool fc = force_closure(s, pyramid).closed;
@@ -177,7 +178,7 @@ TEST(Resists, ForceClosedGraspsResistEveryWrench) {
 
 TEST(Resists, WrongLengthIsRefused) {
   std::mt19937_64 rng(1);
-  const Scene s = testing::random_planar_grasp(rng, 3);
+  const Scene s = testing::random_planar_grasp(rng, 3).scene;
   EXPECT_THROW(resists(s, {1, 2}), InputError);
 }
 

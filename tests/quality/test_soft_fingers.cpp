@@ -18,14 +18,16 @@ namespace {
 
 // Two fingers at the centres of opposite faces of the box [-1, 1]^3, mu = 1/2, from
 // geometry; soft fingers of torsion 1/10 when `soft`.
-Scene antipodal_box(bool soft) {
-  return io::load_scene(std::string(R"({"polycone": 1, "space": "spatial", "friction": "1/2", )") +
-                         (soft ? R"("soft": true, "torsion": "1/10", )" : "") +
-                         R"("object": {"box": [[-1, -1, -1], [1, 1, 1]]},
+io::SceneFile antipodal_box_file(bool soft) {
+  return io::parse_scene(std::string(R"({"polycone": 1, "space": "spatial", "friction": "1/2", )") +
+                             (soft ? R"("soft": true, "torsion": "1/10", )" : "") +
+                             R"("object": {"box": [[-1, -1, -1], [1, 1, 1]]},
                             "fingers": [{"name": "L", "point": [-1, 0, 0]},
                                         {"name": "R", "point": [1, 0, 0]}]})",
-                     "box.json");
+                         "box.json");
 }
+
+Scene antipodal_box(bool soft) { return io::scene_with_contacts(antipodal_box_file(soft)); }
 
 TEST(SoftFingers, AntipodalPairOnABoxIsForceClosedOnlyWhenSoft) {
   const Scene soft = antipodal_box(true), hard = antipodal_box(false);
@@ -67,7 +69,7 @@ TEST(SoftFingers, FrictionlessSoftPairIsNotClosed) {
   const Scene s = io::load_scene(R"({"polycone": 1, "space": "spatial", "soft": true,
       "torsion": 1, "contacts": [{"point": [-1, 0, 0], "normal": [-1, 0, 0]},
                                  {"point": [1, 0, 0], "normal": [1, 0, 0]}]})",
-                              "pair.json");
+                                 "pair.json");
   const ForceClosure f = force_closure(s);
   EXPECT_FALSE(f.closed);
   EXPECT_EQ(f.decided_by, "frictionless (soft contacts' torsion exact)");
@@ -133,15 +135,19 @@ TEST(SoftFingers, BadInputNamesTheJsonPath) {
 // `polycone contacts` writes soft contacts and the centroid, so the plain scene it writes
 // reads back to the same statics.
 TEST(SoftFingers, WrittenSceneKeepsSoftContactsAndTheCentroid) {
-  const Scene soft = antipodal_box(true);
+  const io::SceneFile file = antipodal_box_file(true);
+  const Scene soft = io::scene_with_contacts(file);
+  const QualityFrame frame = io::quality_frame(file);
   std::ostringstream out;
-  io::write_scene_json(out, soft);
-  const Scene back = io::load_scene(out.str(), "written.json");
+  io::write_scene_json(out, soft, frame);
+  const io::SceneFile back_file = io::parse_scene(out.str(), "written.json");
+  const Scene back = io::scene_with_contacts(back_file);
   ASSERT_EQ(back.contacts.size(), 2u);
   EXPECT_TRUE(back.contacts[0].soft);
   EXPECT_EQ(back.contacts[0].torsion_of(), Rational(1, 10));
-  ASSERT_TRUE(back.centroid.has_value());
-  EXPECT_EQ(*back.centroid, *soft.centroid);
+  ASSERT_TRUE(frame.centroid.has_value());
+  ASSERT_TRUE(back_file.centroid.has_value());
+  EXPECT_EQ(*back_file.centroid, *frame.centroid);
   EXPECT_TRUE(force_closure(back).closed);
 }
 

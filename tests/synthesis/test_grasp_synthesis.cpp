@@ -104,7 +104,7 @@ TEST(GraspSynthesis, AllAgainstBruteForceOnRandomPolygons) {
     GraspOptions o;
     o.fingers = 4;
     if (c.points.size() > 22) continue;
-    const GraspSynthesis g = synthesize_grasps(base_of(Space::planar), c, o);
+    const GraspSynthesis g = synthesize_grasps(base_of(Space::planar), {}, c, o);
     EXPECT_EQ(found(g), brute_force(base_of(Space::planar), c, 4)) << "trial " << trial;
     EXPECT_EQ(g.closed, g.grasps.size());
     EXPECT_EQ(Integer(g.decided + g.pruned_by_count + g.pruned_by_forces), g.subsets);
@@ -130,13 +130,13 @@ TEST(GraspSynthesis, AllAgainstBruteForceOnABox) {
   const Candidates c = make_candidates(Space::spatial, box, spec);
   GraspOptions o;
   o.fingers = 7;
-  const GraspSynthesis g = synthesize_grasps(base_of(Space::spatial), c, o);
+  const GraspSynthesis g = synthesize_grasps(base_of(Space::spatial), {}, c, o);
   const auto want = brute_force(base_of(Space::spatial), c, 7);
   EXPECT_EQ(found(g), want);
   EXPECT_FALSE(want.empty());
   // Six contacts never hold a body in space, nor three in the plane.
   o.fingers = 6;
-  const GraspSynthesis six = synthesize_grasps(base_of(Space::spatial), c, o);
+  const GraspSynthesis six = synthesize_grasps(base_of(Space::spatial), {}, c, o);
   EXPECT_TRUE(six.grasps.empty());
   EXPECT_EQ(six.decided, 0U);  // every subset rejected by the count, exactly
 }
@@ -149,7 +149,7 @@ TEST(GraspSynthesis, ThreeFingersNeverHoldAPolygon) {
     const Candidates c = make_candidates(Space::planar, random_convex_polygon(rng), spec);
     GraspOptions o;
     o.fingers = 3;
-    EXPECT_TRUE(synthesize_grasps(base_of(Space::planar), c, o).grasps.empty());
+    EXPECT_TRUE(synthesize_grasps(base_of(Space::planar), {}, c, o).grasps.empty());
   }
 }
 
@@ -184,12 +184,12 @@ TEST(GraspSynthesis, ThirtyTwoGonNeedsFriction) {
   GraspOptions o;
   o.fingers = 4;
   o.best = 1;
-  EXPECT_TRUE(synthesize_grasps(base_of(Space::planar), c, o).grasps.empty());
+  EXPECT_TRUE(synthesize_grasps(base_of(Space::planar), {}, c, o).grasps.empty());
   Candidates rough = c;
   for (auto& cs : rough.contacts)
     for (Contact& k : cs) k.friction = Rational(1, 2);
   o.fingers = 3;
-  const GraspSynthesis g = synthesize_grasps(base_of(Space::planar), rough, o);
+  const GraspSynthesis g = synthesize_grasps(base_of(Space::planar), {}, rough, o);
   ASSERT_EQ(g.grasps.size(), 1U);
   EXPECT_GT(g.grasps[0].quality.epsilon, 0);
 }
@@ -216,7 +216,7 @@ TEST(GraspSynthesis, TwoFingersWithFrictionAreNguyensAntipodalPairs) {
       for (Contact& k : cs) k.friction = mu;
     GraspOptions o;
     o.fingers = 2;
-    const auto got = found(synthesize_grasps(base_of(Space::planar), c, o));
+    const auto got = found(synthesize_grasps(base_of(Space::planar), {}, c, o));
     for (std::size_t i = 0; i < c.points.size(); ++i)
       for (std::size_t j = i + 1; j < c.points.size(); ++j) {
         // Inside the cone of the inward normal m with half-angle atan(mu), strictly:
@@ -253,15 +253,15 @@ TEST(GraspSynthesis, ThreadsAndSharesGiveOneAnswer) {
   GraspOptions o;
   o.fingers = 4;
   o.threads = 1;
-  const GraspSynthesis one = synthesize_grasps(base_of(Space::planar), c, o);
+  const GraspSynthesis one = synthesize_grasps(base_of(Space::planar), {}, c, o);
   o.threads = 2;
-  const GraspSynthesis two = synthesize_grasps(base_of(Space::planar), c, o);
+  const GraspSynthesis two = synthesize_grasps(base_of(Space::planar), {}, c, o);
   std::vector<GraspSynthesis> shares;
   for (std::size_t p = 0; p < 3; ++p) {
     GraspOptions s = o;
     s.part = p;
     s.parts = 3;
-    shares.push_back(synthesize_grasps(base_of(Space::planar), c, s));
+    shares.push_back(synthesize_grasps(base_of(Space::planar), {}, c, s));
   }
   const GraspSynthesis merged = merge_shares(shares, 0);
   for (const GraspSynthesis* g : {&two, &merged}) {
@@ -275,7 +275,7 @@ TEST(GraspSynthesis, ThreadsAndSharesGiveOneAnswer) {
   }
   // The best 5 are the first 5 of --all, whatever the bound cut.
   o.best = 5;
-  const GraspSynthesis best = synthesize_grasps(base_of(Space::planar), c, o);
+  const GraspSynthesis best = synthesize_grasps(base_of(Space::planar), {}, c, o);
   ASSERT_EQ(best.grasps.size(), std::min<std::size_t>(5, one.grasps.size()));
   for (std::size_t i = 0; i < best.grasps.size(); ++i)
     EXPECT_EQ(best.grasps[i].candidates, one.grasps[i].candidates);
@@ -288,10 +288,10 @@ TEST(GraspSynthesis, BadRequests) {
   const Candidates c = make_candidates(Space::planar, random_convex_polygon(rng), spec);
   GraspOptions o;
   o.fingers = c.points.size() + 1;
-  EXPECT_THROW(synthesize_grasps(base_of(Space::planar), c, o), InputError);
+  EXPECT_THROW(synthesize_grasps(base_of(Space::planar), {}, c, o), InputError);
   o.fingers = 4;
   o.max_subsets = 3;
-  EXPECT_THROW(synthesize_grasps(base_of(Space::planar), c, o), LimitError);
+  EXPECT_THROW(synthesize_grasps(base_of(Space::planar), {}, c, o), LimitError);
   CandidateSpec off;
   off.points = {pt(100, 100)};
   EXPECT_THROW(make_candidates(Space::planar, random_convex_polygon(rng), off), InputError);

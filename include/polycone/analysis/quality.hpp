@@ -35,6 +35,7 @@
 // hull's facets. Planar grasps of a few contacts take microseconds; spatial grasps with
 // friction pyramids take the time of their hull (about E^(K/2)... facets in the worst case).
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "polycone/analysis/displacements.hpp"
@@ -42,7 +43,26 @@
 
 namespace polycone {
 
+/// The frame the quality measures moments in: where they are taken about and what divides
+/// them. Not part of the scene (the contacts): a scene file gives it (io::quality_frame(): the
+/// keys "centroid" and "torque_scale", the object's centroid and vertices), synthesis its
+/// object's.
+struct QualityFrame {
+  /// The point moments are taken about; none: the origin.
+  std::optional<std::vector<Rational>> centroid;
+  /// The torque scale (> 0); none: the largest distance from the centroid to one of
+  /// `vertices`, or without vertices to a contact point (1 if that is 0).
+  std::optional<Rational> torque_scale;
+  /// The object's vertices (the planar outline when there is no object), for the default
+  /// torque scale; may be empty.
+  std::vector<std::vector<Rational>> vertices;
+
+  friend bool operator==(const QualityFrame&, const QualityFrame&) = default;
+};
+
 struct QualityOptions {
+  /// Where moments are taken about and what divides them.
+  QualityFrame frame;
   /// max_pieces bounds the choices of the "any" contacts (each costs one hull).
   AnalysisOptions analysis;
   /// The pyramid edges of each contact (spatial friction), in contact order; empty: the
@@ -76,11 +96,11 @@ struct GraspQuality {
   /// The choice of the "any" contacts (one normal index each, in contact order) where
   /// epsilon is least (closed) or where the hull misses the origin (not closed).
   std::vector<std::size_t> weakest_choice;
-  /// The centroid used: Scene::centroid, else the origin.
+  /// The centroid used: QualityFrame::centroid, else the origin.
   std::vector<Rational> centroid;
-  /// The torque scale used, and its square exactly: Scene::torque_scale; else the largest
-  /// distance from the centroid to a vertex of the object (Scene::object_vertices), of the
-  /// outline, or to a contact point, in that order of availability (1 if that is 0).
+  /// The torque scale used, and its square exactly: QualityFrame::torque_scale; else the
+  /// largest distance from the centroid to one of QualityFrame::vertices, or without them to
+  /// a contact point (1 if that is 0).
   double torque_scale = 1;
   Rational torque_scale_squared = 1;
   /// Facets of the weakest choice's hull (0 when not closed), unit wrenches per choice, and
@@ -91,7 +111,9 @@ struct GraspQuality {
 };
 
 /// The Ferrari-Canny epsilon of the scene's contacts (see above).
-/// @throws InputError on an invalid scene or a wrong number of options.edges;
+/// @throws InputError on an invalid scene, a frame's centroid of the wrong size
+///   ("centroid: expected 2 numbers, got 3"), a torque scale <= 0 or a wrong number of
+///   options.edges;
 ///   LimitError past options.analysis.max_pieces choices or the time limit.
 GraspQuality epsilon_quality(const Scene& scene, const QualityOptions& options = {});
 

@@ -90,20 +90,8 @@ struct Scene {
   std::size_t edges_of(const Contact& c) const {
     return c.friction_edges ? *c.friction_edges : friction_edges;
   }
-  /// The body's outline (planar: polygon vertices in order), for pictures and the quality's
-  /// default torque scale; may be empty.
+  /// The body's outline (planar: polygon vertices in order), for pictures; may be empty.
   std::vector<std::vector<Rational>> outline;
-  /// The point moments are taken about by the grasp quality (analysis/quality.hpp): the scene
-  /// key "centroid", else the object's centroid (area or volume, from its shape), else none
-  /// (then the scene's origin).
-  std::optional<std::vector<Rational>> centroid;
-  /// The quality's torque scale (scene key "torque_scale", > 0); none: the default (the
-  /// largest distance from the centroid to a vertex of the object, or without an object to a
-  /// contact point).
-  std::optional<Rational> torque_scale;
-  /// The object's vertices, from its shape (in the scene's frame), for the default torque
-  /// scale; empty without an object.
-  std::vector<std::vector<Rational>> object_vertices;
 
   friend bool operator==(const Scene&, const Scene&) = default;
 };
@@ -132,8 +120,7 @@ void apply_defaults(Contact& contact, const ContactDefaults& defaults, OwnContac
 
 /// Checks sizes and values: points and normals of point_dim numbers, nonzero normals,
 /// at least one normal per contact, mu >= 0, friction_edges >= 3 for spatial friction, soft
-/// contacts only in space and each with a torsion >= 0, a centroid of point_dim numbers and a
-/// torque scale > 0.
+/// contacts only in space and each with a torsion >= 0, outline points of point_dim numbers.
 /// @throws InputError naming the contact ("contacts[3].normal: ...").
 void validate(const Scene& scene);
 

@@ -45,8 +45,13 @@ std::vector<Contact> contacts_between(const Shape& moving, const Shape& fixed,
                                       const std::string& fixed_label, const std::string& with);
 
 /// The scene with the derived contacts added after its own (hand-written contacts are kept
-/// as they are), the object's vertices and centroid (unless the scene has one), and, for
-/// planar geometry, the object's polygon as the outline (unless the scene has one).
+/// as they are) and, for planar geometry, the object's polygon as the outline (unless the
+/// scene has one).
 Scene with_derived_contacts(Scene scene, const Geometry& geometry);
+
+/// A shape's vertices: a polygon's, a polyhedron's used ones (used_vertices()).
+std::vector<Point> shape_vertices(const Shape& shape);
+/// A shape's centroid: a polygon's area centroid, a polyhedron's volume centroid.
+Point shape_centroid(const Shape& shape);
 
 }  // namespace polycone::geometry

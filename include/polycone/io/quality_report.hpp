@@ -22,10 +22,12 @@ struct QualityReport {
   GraspQuality quality;
 };
 
-/// Computes both, as `polycone quality` does.
+/// Computes both, as `polycone quality` does, the quality in `frame` (quality_frame() of
+/// the scene's file).
 /// @throws InputError, LimitError as force_closure and epsilon_quality;
 ///   std::logic_error if the hull and force closure disagree on closure.
-QualityReport measure_quality(const Scene& scene, const AnalysisOptions& options = {});
+QualityReport measure_quality(const Scene& scene, const QualityFrame& frame,
+                              const AnalysisOptions& options = {});
 
 void write_quality_json(std::ostream& out, const Scene& scene, const QualityReport& r);
 void write_quality_text(std::ostream& out, const QualityReport& r);

@@ -21,8 +21,11 @@
 // The reader only reads: it returns what the file says (a SceneFile). The contacts of the
 // geometry keys (CONVENTIONS.md 5) are derived by the caller, scene_with_contacts().
 #include <iosfwd>
+#include <optional>
 #include <string>
+#include <vector>
 
+#include "polycone/analysis/quality.hpp"
 #include "polycone/contact/scene.hpp"
 #include "polycone/geometry/shape.hpp"
 
@@ -34,8 +37,11 @@ struct SceneFile {
   std::string source;
   /// The name, space and friction_edges, the hand-written "contacts" (each with the scene's
   /// defaults applied where it gives no value of its own, apply_defaults()), and the
-  /// "centroid", "torque_scale" and "outline" keys. No contact from the geometry keys.
+  /// "outline" key. No contact from the geometry keys.
   Scene scene;
+  /// The quality's keys "centroid" and "torque_scale" (quality_frame()).
+  std::optional<std::vector<Rational>> centroid;
+  std::optional<Rational> torque_scale;
   /// The top-level "friction", "soft" and "torsion": the values of the contacts that give
   /// none, the derived ones too.
   ContactDefaults defaults;
@@ -61,13 +67,17 @@ SceneFile parse_scene(const std::string& text, const std::string& source);
 /// The scene the analyses take: the file's own contacts, then those derived from its
 /// geometry (geometry::with_derived_contacts(): one per finger, then each environment
 /// shape's), which take the file's defaults (apply_defaults(), the one place they are
-/// applied), and, from the object, its vertices and centroid (unless the file gives one)
-/// and, planar, its outline (unless the file gives one). A file without geometry keys gives
-/// its scene as read.
+/// applied), and, planar, the object's outline (unless the file gives one). A file without
+/// geometry keys gives its scene as read.
 /// @throws InputError "source: fingers[1] ('F2') ... does not touch the object ..." and the
 ///   other errors of geometry::derive_contacts(), named after the file; "source: soft: soft
 ///   contacts need \"torsion\" ..." for derived contacts made soft without a torsion.
 Scene scene_with_contacts(const SceneFile& file);
+
+/// The frame the file's quality is measured in: the "centroid" key, else the object's
+/// (area or volume) centroid, else none; the "torque_scale" key; the object's vertices, else
+/// the "outline" (for the default torque scale).
+QualityFrame quality_frame(const SceneFile& file);
 
 /// scene_with_contacts(parse_scene(text, source)) and scene_with_contacts(read_scene_file(
 /// path)): a file read into the scene an analysis takes (what the CLI's commands do).
@@ -82,11 +92,11 @@ namespace polycone::io {
 /// the contacts ("normal" for one normal combined "all", else "normals" and "combine"; "kind"
 /// and "with" when they have them, and each contact's friction),
 /// "friction_edges" when it is not the default, soft contacts' "soft" and "torsion", the
-/// "centroid" and "torque_scale" when the scene has them (a derived object's centroid too),
-/// and the outline. No geometry keys: read back, the file gives the same contacts, hence the
-/// same analysis (the quality's default torque scale then comes from the outline, planar,
-/// or the contact points, spatial, instead of the object's vertices). Numbers are JSON
-/// integers, or exact strings "p/q".
-void write_scene_json(std::ostream& out, const Scene& scene);
+/// frame's "centroid" and "torque_scale" when it has them (quality_frame(): a derived
+/// object's centroid too), and the outline. No geometry keys: read back, the file gives the
+/// same contacts, hence the same analysis (the quality's default torque scale then comes from
+/// the outline, planar, or the contact points, spatial, instead of the object's vertices).
+/// Numbers are JSON integers, or exact strings "p/q".
+void write_scene_json(std::ostream& out, const Scene& scene, const QualityFrame& frame = {});
 
 }  // namespace polycone::io

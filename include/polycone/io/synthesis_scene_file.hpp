@@ -14,6 +14,8 @@ namespace polycone::io {
 
 struct SynthesisScene {
   Scene base;  ///< the scene's own contacts and keys
+  /// The quality's frame (quality_frame() of the file: its keys, else the object's).
+  QualityFrame frame;
   geometry::Shape object;
   synthesis::CandidateSpec spec;
   synthesis::Candidates candidates;

@@ -27,10 +27,10 @@ struct Candidates {
   /// The contacts of a fingertip at each point (one, or several at a saddle vertex), as
   /// geometry derives them (CONVENTIONS.md 5): a face's normal, "any" at a convex corner.
   std::vector<std::vector<Contact>> contacts;
-  /// The object's vertices, centroid (area or volume) and planar outline, as the scene reader
-  /// sets them: every grasp's quality takes its moments about this centroid and its default
-  /// torque scale from these vertices, the same for every subset (so qualities compare, and
-  /// grow with the set).
+  /// The object's vertices, centroid (area or volume) and planar outline, as
+  /// io::quality_frame() takes them from a scene file's object: every grasp's quality
+  /// (grasp_frame()) takes its moments about this centroid and its default torque scale from
+  /// these vertices, the same for every subset (so qualities compare, and grow with the set).
   std::vector<std::vector<Rational>> object_vertices;
   std::vector<Rational> centroid;
   std::vector<std::vector<Rational>> outline;

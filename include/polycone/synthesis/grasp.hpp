@@ -70,15 +70,20 @@ struct GraspSynthesis {
 };
 
 /// The scene of one subset: `base` (its own contacts, which every grasp keeps, its
-/// friction and quality keys; the candidates' object centroid, vertices and outline where it
-/// has none) with the subset's candidate contacts added.
+/// friction; the candidates' outline where it has none) with the subset's candidate contacts
+/// added.
 Scene grasp_scene(const Scene& base, const Candidates& c, const std::vector<std::size_t>& subset);
 
+/// The frame every grasp's quality is measured in: `base`'s (the scene file's,
+/// io::quality_frame()), the candidates' object centroid and vertices where it has none.
+QualityFrame grasp_frame(const QualityFrame& base, const Candidates& c);
+
 /// The synthesis. `base` gives friction (its "friction" for every candidate contact, in
-/// the candidates' own contacts), the centroid and torque scale, and contacts every grasp keeps.
+/// the candidates' own contacts) and contacts every grasp keeps; `frame` the quality's
+/// centroid and torque scale (grasp_frame()).
 /// @throws InputError for fingers < 1 or more than the candidates; LimitError past
 ///   max_subsets subsets, the "any" trees' limits or the time limit.
-GraspSynthesis synthesize_grasps(const Scene& base, const Candidates& c,
+GraspSynthesis synthesize_grasps(const Scene& base, const QualityFrame& frame, const Candidates& c,
                                  const GraspOptions& options);
 
 /// Merges the shares of several processes (GraspOptions::part) into one result, as one
