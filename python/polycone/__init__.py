@@ -212,14 +212,14 @@ def answer(question: Union[Dict[str, Any], str], *, max_pieces: int = 100000) ->
     {"question": "analyze" | "form_closure" | "force_closure" | "quality" | "resists" | "grasp"
     | "fixture" | "assembly", "scene": {...}, ...} with the question's keys ("wrench",
     "fingers", "best", "all", "lattice", "locator_radius"; "assembly": {...} for "assembly").
-    Give it as a dict or as its JSON text (exact numbers as strings, "1/3"). Returns the report
+    Give it as a dict (numbers as every function takes them: floats exactly, "1/3" strings) or
+    as its JSON text (decimals exactly as written). Returns the report
     batch writes for that line, without "line", as a dict.
 
     Raises InputError for a bad question or document, LimitError past max_pieces or the time
     limit. Runs without the GIL.
     """
-    text = question if isinstance(question, str) else _json.dumps(question)
-    return _exact_ints(_json.loads(_polycone._answer_question(text, max_pieces)))
+    return _exact_ints(_json.loads(_polycone._answer_question(question, max_pieces)))
 
 
 def assembly(
@@ -228,6 +228,8 @@ def assembly(
     arcs: bool = False,
     max_cells: int = 200000,
     max_pieces: int = 100000,
+    time_limit: Optional[float] = None,
+    progress: Optional[ProgressCallback] = None,
 ) -> Dict[str, Any]:
     """Assembly planning: the report of ``polycone assembly FILE --json`` as a dict.
 
@@ -243,8 +245,6 @@ def assembly(
     """
     text = _with_budget(progress, time_limit, _polycone._assembly_json, assembly, arcs, max_cells, max_pieces)
     return _exact_ints(_json.loads(text))
-    time_limit: Optional[float] = None,
-    progress: Optional[ProgressCallback] = None,
 
 
 def assembly_svg(
@@ -265,6 +265,8 @@ def synth_grasp(
     threads: int = 0,
     max_subsets: int = 200000000,
     max_pieces: int = 100000,
+    time_limit: Optional[float] = None,
+    progress: Optional[ProgressCallback] = None,
 ) -> Dict[str, Any]:
     """Grasp synthesis: the report of ``polycone synth grasp SCENE --fingers K --json`` as a dict.
 
@@ -282,8 +284,6 @@ def synth_grasp(
         progress, time_limit, _polycone._grasps_json, scene, fingers, 0 if best is None else best, threads, max_subsets, max_pieces
     )
     return _exact_ints(_json.loads(text))
-    time_limit: Optional[float] = None,
-    progress: Optional[ProgressCallback] = None,
 
 
 _RATIONAL_TEXT = _re.compile(r"^-?[0-9]+/[0-9]+$")
@@ -306,6 +306,8 @@ def synth_fixture(
     *,
     locator_radius: Any = 0,
     max_fixtures: int = 100000,
+    time_limit: Optional[float] = None,
+    progress: Optional[ProgressCallback] = None,
 ) -> Dict[str, Any]:
     """Fixture synthesis: the report of ``polycone synth fixture SCENE --lattice PITCH
     --locator-radius R --json`` as a dict.
@@ -321,8 +323,6 @@ def synth_fixture(
     Raises InputError for a bad scene or lengths, LimitError past max_fixtures designs or
     the time limit. Runs without the GIL.
     """
-    time_limit: Optional[float] = None,
-    progress: Optional[ProgressCallback] = None,
     text = _with_budget(progress, time_limit, _polycone._fixtures_json, scene, str(lattice), str(locator_radius), max_fixtures)
     return _fractions(_exact_ints(_json.loads(text)))
 
@@ -357,6 +357,8 @@ def convert(
     rationalize: Any = None,
     method: str = "auto",
     threads: int = 1,
+    time_limit: Optional[float] = None,
+    progress: Optional[ProgressCallback] = None,
 ) -> CddMatrix:
     """The other representation of a cdd matrix (H -> V or V -> H), minimal and canonical:
     what ``polycone convert`` writes (``convert(path).to_string()`` is the CLI's output).
@@ -372,8 +374,6 @@ def convert(
     """
     if not isinstance(matrix, CddMatrix):
         matrix = read_cdd_matrix(matrix)
-    time_limit: Optional[float] = None,
-    progress: Optional[ProgressCallback] = None,
     if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
         raise InputError("threads: expected a positive int, got %r" % (threads,))
     return _with_budget(progress, time_limit, _polycone._convert, matrix, float, max_rays, rationalize, method, threads)

@@ -20,8 +20,8 @@
 #include "polycone/analysis/quality.hpp"
 #include "polycone/analysis/resists.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/io/analysis_report.hpp"
 #include "polycone/core/parallel.hpp"
+#include "polycone/io/analysis_report.hpp"
 #include "polycone/io/modes_report.hpp"
 #include "polycone/io/quality_report.hpp"
 #include "polycone/io/questions.hpp"
@@ -414,7 +414,11 @@ generator of the failing `choice`, and `coulomb` (the no holds for the true Coul
 
   m.def(
       "_answer_question",
-      [](const std::string& line, std::size_t max_pieces) {
+      [](py::handle question, std::size_t max_pieces) {
+        // a dict's numbers as the other functions take them (floats exactly), a str as written
+        const std::string line = py::isinstance<py::str>(question)
+                                     ? question.cast<std::string>()
+                                     : dict_json(question, py::none(), "question");
         const AnalysisOptions o =
             options_of(max_pieces, "coulomb", AnalysisOptions{}.max_friction_edges);
         return without_gil([&] { return io::answer_question(line, "question", o); });
@@ -425,15 +429,16 @@ generator of the failing `choice`, and `coulomb` (the no holds for the true Coul
       "scene_svg",
       [](py::handle scene_obj, double width, double height, double font_size,
          const std::string& title, std::size_t max_pieces) {
-        Scene storage;
-        const Scene& scene = scene_arg(scene_obj, storage);
+        SceneObject storage;
+        const SceneObject& object = scene_object_arg(scene_obj, storage);
+        const Scene& scene = object.scene;
         const AnalysisOptions o =
             options_of(max_pieces, "coulomb", AnalysisOptions{}.max_friction_edges);
         picture::SvgOptions svg;
         svg.width = width, svg.height = height, svg.font_size = font_size, svg.title = title;
         return without_gil([&] {
           std::ostringstream out;
-          picture::write_scene_svg(out, scene, analyze(scene, o), svg);
+          picture::write_scene_svg(out, scene, object.outline, analyze(scene, o), svg);
           return out.str();
         });
       },

@@ -4,13 +4,13 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cstring>
 #include <sstream>
 
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "polycone/core/errors.hpp"
+#include "polycone/io/json_text.hpp"
 #include "polycone/io/scene_json.hpp"
 #include "scene_object.hpp"
 #include "types.hpp"
@@ -21,37 +21,7 @@ namespace {
 
 // ---- a Python value as JSON text, numbers exact ----
 
-void write_json_string(std::string& out, const std::string& s) {
-  out += '"';
-  for (const unsigned char ch : s) {
-    switch (ch) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (ch < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", ch);
-          out += buf;
-        } else {
-          out += static_cast<char>(ch);
-        }
-    }
-  }
-  out += '"';
-}
+void write_json_string(std::string& out, const std::string& s) { out += io::json_string(s); }
 
 // An integer as a JSON integer; a fraction whose denominator is 2^a 5^b (every double) as
 // its exact decimal, which the reader takes back exactly; any other fraction as "p/q".
@@ -138,7 +108,8 @@ void write_json(std::string& out, py::handle obj, const NumberPolicy& policy,
 
 // A file read: its contacts derived, its quality frame.
 SceneObject scene_object_of(const io::SceneFile& file) {
-  return SceneObject{io::scene_with_contacts(file), io::quality_frame(file)};
+  return SceneObject{io::scene_with_contacts(file), io::quality_frame(file),
+                     io::scene_outline(file)};
 }
 
 SceneObject scene_from_dict(py::handle d, py::handle rationalize) {
@@ -155,7 +126,7 @@ SceneObject scene_from_file(py::handle path) {
 
 std::string to_json(const SceneObject& s) {
   std::ostringstream out;
-  io::write_scene_json(out, s.scene, s.frame);
+  io::write_scene_json(out, s.scene, s.frame, s.outline);
   return out.str();
 }
 
@@ -299,15 +270,16 @@ SceneObject scene_from_arrays(py::handle points, py::handle normals, py::handle 
       throw InputError("friction_edges: expected an integer from 3 to 1000, got " + e.get_str());
     s.friction_edges = e.get_ui();
   }
+  std::vector<std::vector<Rational>> body;
   if (!outline.is_none()) {
     std::size_t j = 0;
     for (auto p : outline)
-      s.outline.push_back(to_rational_vector(p, policy, Where{"outline"}.at(j++), k));
+      body.push_back(to_rational_vector(p, policy, Where{"outline"}.at(j++), k));
   }
   validate(s);
   QualityFrame frame;
-  frame.vertices = s.outline;  // as a file's "outline" gives them (io::quality_frame())
-  return SceneObject{std::move(s), std::move(frame)};
+  frame.vertices = body;  // as a file's "outline" gives them (io::quality_frame())
+  return SceneObject{std::move(s), std::move(frame), std::move(body)};
 }
 
 }  // namespace

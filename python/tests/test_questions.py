@@ -19,7 +19,9 @@ def test_a_scene_is_answered_as_analyze(path):
     scene = json.loads(path.read_text())
     assert polycone.answer(scene) == polycone.analyze(scene)
     assert polycone.answer({"question": "analyze", "scene": scene}) == polycone.analyze(scene)
-    assert polycone.answer(path.read_text()) == polycone.analyze(scene)  # as JSON text
+    # as JSON text: decimals exactly as written, as analyze reads the file (the dict above
+    # holds json.loads's floats, taken exactly: other numbers)
+    assert polycone.answer(path.read_text()) == polycone.analyze(path)
 
 
 @pytest.mark.parametrize("path", scenes(), ids=lambda p: p.stem)

@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "json_value.hpp"
+#include "json_writer.hpp"
 #include "polycone/core/errors.hpp"
 
 namespace polycone::io {
@@ -69,5 +70,7 @@ std::string unknown_key_message(const std::string& key, const std::vector<std::s
   }
   return "unknown key '" + key + "'" + (best.empty() ? "" : "; did you mean '" + best + "'?");
 }
+
+std::string json_string(std::string_view s) { return detail::json_quoted(s); }
 
 }  // namespace polycone::io

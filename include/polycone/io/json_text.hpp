@@ -3,6 +3,7 @@
 // array of numbers stays on one line (a report is mostly vectors).
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace polycone::io {
@@ -20,6 +21,10 @@ std::string pretty_json(const std::string& json_text);
 /// @throws InputError as pretty_json for text that is not JSON.
 std::optional<std::string> json_member_text(const std::string& json_text, const std::string& key,
                                             std::vector<std::string>* items = nullptr);
+
+/// `s` as a JSON string literal, quoted and escaped as every JSON text polycone writes (the
+/// one escape, json_writer.cpp; invalid UTF-8 becomes U+FFFD).
+std::string json_string(std::string_view s);
 
 /// "unknown key 'bset'; did you mean 'best'?": the message for a key outside `allowed`,
 /// suggesting the allowed key closest to it (by edit distance, when it is at most 2 edits
