@@ -91,7 +91,7 @@ Peer peer(const geometry::Polygon& part, const FixtureSynthesis& s, std::size_t 
   std::vector<FaceForm> cones;
   for (std::size_t k = 0; k < s.fixtures.size() && k < cap; ++k) {
     out.rational += s.fixtures[k].rational ? 1 : 0;
-    scenes.push_back(fixture_scene(part, s.fixtures[k]));
+    scenes.push_back(fixture_scene(s.fixtures[k]));
     FaceForm f{3, {}, {}};
     for (const Contact& c : scenes.back().contacts)
       f.inequalities.push_back(contact_vector(Space::planar, c.point, c.normals[0]));

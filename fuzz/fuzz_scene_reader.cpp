@@ -175,7 +175,7 @@ void check_fixtures(const std::string& text) {
     fuzz::check(d.locators[0][0] == 0 && d.locators[0][1] == 0, "the first locator at [0, 0]");
     fuzz::check(d.locators[0] < d.locators[1] && d.locators[1] < d.locators[2],
                 "the locators sorted");
-    fuzz::check(is_form_closed(synthesis::fixture_scene(f.part, d)),
+    fuzz::check(is_form_closed(synthesis::fixture_scene(d)),
                 "a fixture is form-closed by the conversion");
   }
 }

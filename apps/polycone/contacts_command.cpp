@@ -23,7 +23,7 @@ int run_contacts(const ContactsArgs& args) {
   const io::SceneFile file = read_scene_input(args.file);
   const Scene scene = io::scene_with_contacts(file);
   std::ostringstream text;
-  io::write_scene_json(text, scene, io::quality_frame(file));
+  io::write_scene_json(text, scene, io::quality_frame(file), io::scene_outline(file));
   write_output(args.output, text.str());
   return kExitOk;
 }

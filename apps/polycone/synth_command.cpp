@@ -74,7 +74,7 @@ int run_grasp(const GraspArgs& args) {
     Scene best = synthesis::grasp_scene(s.base, s.candidates, g.grasps[0].candidates);
     if (best.name.empty()) best.name = "the best grasp";
     std::ostringstream picture;
-    picture::write_scene_svg(picture, best, analyze(best));
+    picture::write_scene_svg(picture, best, s.outline, analyze(best));
     write_output(args.svg, picture.str());
   }
   return kExitOk;

@@ -4,6 +4,7 @@
 #include <pybind11/pybind11.h>
 
 #include <string>
+#include <vector>
 
 #include "polycone/analysis/quality.hpp"
 #include "polycone/contact/scene.hpp"
@@ -16,6 +17,8 @@ struct SceneObject {
   Scene scene;
   /// The quality's frame (io::quality_frame() of the file it was read from).
   QualityFrame frame;
+  /// The body's outline for pictures (io::scene_outline(), or from_arrays's outline).
+  std::vector<std::vector<Rational>> outline;
 };
 
 /// The scene of a Scene object, or one built from a dict (the scene file's JSON format) or

@@ -90,10 +90,6 @@ void validate(const Scene& scene) {
   }
   if (scene.space == Space::spatial && scene.friction_edges < 3)
     throw InputError("friction_edges: a spatial friction pyramid needs at least 3 edges");
-  for (std::size_t i = 0; i < scene.outline.size(); ++i)
-    if (scene.outline[i].size() != k)
-      throw InputError("outline[" + std::to_string(i) + "]: expected " + std::to_string(k) +
-                       " numbers");
 }
 
 Vector wrench_direction(Space space, const std::vector<Rational>& x,

@@ -260,10 +260,6 @@ std::vector<Contact> contacts_between(const Shape& moving, const Shape& fixed,
 
 Scene with_derived_contacts(Scene scene, const Geometry& g) {
   for (Contact& c : derive_contacts(g)) scene.contacts.push_back(std::move(c));
-  if (g.space == Space::planar) {
-    if (scene.outline.empty() && g.object)
-      scene.outline = std::get<Polygon>(g.object->body).vertices;
-  }
   return scene;
 }
 

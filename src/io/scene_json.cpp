@@ -219,7 +219,7 @@ SceneFile scene_from_json(const JsonValue& root, const std::string& source) {
     r.expect(*o, Kind::array, "outline", "an array of points");
     const char* sname = to_string(s.space);
     for (std::size_t i = 0; i < o->items.size(); ++i)
-      s.outline.push_back(
+      file.outline.push_back(
           r.numbers(o->items[i], "outline[" + std::to_string(i) + "]", point_dim(s.space), sname));
   }
   file.has_geometry = shapes || Reader::find(root, "tolerance");
@@ -267,9 +267,16 @@ QualityFrame quality_frame(const SceneFile& file) {
     if (!f.centroid) f.centroid = geometry::shape_centroid(*file.geometry.object);
     f.vertices = geometry::shape_vertices(*file.geometry.object);
   } else {
-    f.vertices = file.scene.outline;
+    f.vertices = file.outline;
   }
   return f;
+}
+
+std::vector<std::vector<Rational>> scene_outline(const SceneFile& file) {
+  if (!file.outline.empty()) return file.outline;
+  if (file.has_geometry && file.geometry.space == Space::planar && file.geometry.object)
+    return std::get<geometry::Polygon>(file.geometry.object->body).vertices;
+  return {};
 }
 
 Scene load_scene(const std::string& text, const std::string& source) {

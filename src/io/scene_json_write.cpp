@@ -23,7 +23,8 @@ json point(const std::vector<Rational>& p) {
 
 }  // namespace
 
-void write_scene_json(std::ostream& out, const Scene& scene, const QualityFrame& frame) {
+void write_scene_json(std::ostream& out, const Scene& scene, const QualityFrame& frame,
+                      const std::vector<std::vector<Rational>>& outline) {
   json j;
   j["polycone"] = 1;
   if (!scene.name.empty()) j["name"] = scene.name;
@@ -55,9 +56,9 @@ void write_scene_json(std::ostream& out, const Scene& scene, const QualityFrame&
   if (frame.centroid) j["centroid"] = point(*frame.centroid);
   if (frame.torque_scale) j["torque_scale"] = number(*frame.torque_scale);
   j["contacts"] = contacts;
-  if (!scene.outline.empty()) {
+  if (!outline.empty()) {
     json o = json::array();
-    for (const auto& p : scene.outline) o.push_back(point(p));
+    for (const auto& p : outline) o.push_back(point(p));
     j["outline"] = o;
   }
   detail::write_json(out, j);

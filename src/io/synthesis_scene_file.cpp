@@ -36,6 +36,7 @@ SynthesisScene synthesis_scene_from_json(const JsonValue& root, const std::strin
   const SceneFile file = scene_from_json(rest, source);
   out.base = scene_with_contacts(file);
   out.frame = quality_frame(file);
+  out.outline = scene_outline(file);
   const Space space = out.base.space;
   const geometry::Geometry& g = file.geometry;
   out.object = *g.object;

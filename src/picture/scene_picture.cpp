@@ -47,10 +47,11 @@ std::vector<Pt> directions_2d(const Matrix& m) {
 
 class ScenePicture {
  public:
-  ScenePicture(std::ostream& out, const Scene& scene, const Analysis& a, const SvgOptions& o,
-               const std::vector<geometry::Shape>& environment)
+  ScenePicture(std::ostream& out, const Scene& scene, const Outline& outline, const Analysis& a,
+               const SvgOptions& o, const std::vector<geometry::Shape>& environment)
       : w_(out),
         scene_(scene),
+        outline_(outline),
         environment_(environment),
         a_(a),
         fs_(std::max(12.0, o.font_size)),
@@ -81,6 +82,7 @@ class ScenePicture {
 
   Writer w_;
   const Scene& scene_;
+  const Outline& outline_;                           // the body's polygon, may be empty
   const std::vector<geometry::Shape>& environment_;  // the fixed bodies, planar polygons
   const Analysis& a_;
   double fs_, width_, height_;
@@ -100,7 +102,7 @@ class ScenePicture {
 };
 
 void ScenePicture::collect() {
-  for (const auto& v : scene_.outline)
+  for (const auto& v : outline_)
     if (v.size() == 2) part_.push_back({v[0], v[1]});
   if (!part_.empty()) {
     part_source_ = "outline";
@@ -551,8 +553,9 @@ namespace polycone::picture {
 
 namespace {
 
-void scene_svg(std::ostream& out, const Scene& scene, const Analysis& analysis,
-               const SvgOptions& options, const std::vector<geometry::Shape>& environment) {
+void scene_svg(std::ostream& out, const Scene& scene, const Outline& outline,
+               const Analysis& analysis, const SvgOptions& options,
+               const std::vector<geometry::Shape>& environment) {
   if (scene.space != Space::planar)
     throw InputError("SVG pictures are drawn for planar scenes only; this scene is spatial");
   if (analysis.dof != 3 || analysis.force_set.ambient_dim() != 3)
@@ -560,20 +563,25 @@ void scene_svg(std::ostream& out, const Scene& scene, const Analysis& analysis,
                      std::to_string(analysis.dof) + ")");
   validate(scene);
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  svg::ScenePicture(out, scene, analysis, options, environment).draw();
+  svg::ScenePicture(out, scene, outline, analysis, options, environment).draw();
 }
 
 }  // namespace
 
 void write_scene_svg(std::ostream& out, const Scene& scene, const Analysis& analysis,
                      const SvgOptions& options) {
-  scene_svg(out, scene, analysis, options, {});
+  scene_svg(out, scene, {}, analysis, options, {});
+}
+
+void write_scene_svg(std::ostream& out, const Scene& scene, const Outline& outline,
+                     const Analysis& analysis, const SvgOptions& options) {
+  scene_svg(out, scene, outline, analysis, options, {});
 }
 
 void write_scene_svg(std::ostream& out, const io::SceneFile& file, const Scene& scene,
                      const Analysis& analysis, const SvgOptions& options) {
   static const std::vector<geometry::Shape> none;
-  scene_svg(out, scene, analysis, options,
+  scene_svg(out, scene, io::scene_outline(file), analysis, options,
             file.geometry.space == Space::planar ? file.geometry.environment : none);
 }
 

@@ -828,15 +828,10 @@ FixtureSynthesis synthesize_fixtures(const geometry::Polygon& part, const Fixtur
   return out;
 }
 
-Scene fixture_scene(const geometry::Polygon& part, const Fixture& f) {
+Scene fixture_scene(const Fixture& f) {
   const auto q = [](const FixtureNumber& n) { return n.exact ? *n.exact : Rational(n.value); };
   Scene s;
   s.space = Space::planar;
-  const Rational c = q(f.cos), sn = q(f.sin), tx = q(f.translation[0]), ty = q(f.translation[1]);
-  const auto pose = [&](const geometry::Point& p) -> std::vector<Rational> {
-    return {c * p[0] - sn * p[1] + tx, sn * p[0] + c * p[1] + ty};
-  };
-  for (const auto& v : part.vertices) s.outline.push_back(pose(v));
   for (std::size_t k = 0; k < 4; ++k) {
     Contact ct;
     ct.name = k < 3 ? "locator " + std::to_string(k + 1) : "clamp";

@@ -176,7 +176,6 @@ struct Walk {
 
 Scene grasp_scene(const Scene& base, const Candidates& c, const std::vector<std::size_t>& subset) {
   Scene s = base;
-  if (s.outline.empty()) s.outline = c.outline;
   for (std::size_t i : subset)
     for (const Contact& k : c.contacts.at(i)) s.contacts.push_back(k);
   return s;

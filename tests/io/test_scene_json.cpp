@@ -202,11 +202,13 @@ TEST_F(SceneFile, ReadsAFile) {
 
 // Geometry keys (CONVENTIONS.md 5): hand-written contacts are kept, derived ones follow.
 TEST(SceneGeometry, HandWrittenContactsAreKeptAndDerivedOnesFollow) {
-  const Scene s = io::load_scene(planar(R"({"name": "mine", "point": [4, 1], "normal": [1, 0]})",
-                                        R"(, "object": {"name": "part", "box": [[0, 0], [4, 2]]},
+  const io::SceneFile file =
+      io::parse_scene(planar(R"({"name": "mine", "point": [4, 1], "normal": [1, 0]})",
+                             R"(, "object": {"name": "part", "box": [[0, 0], [4, 2]]},
                 "fingers": [{"name": "F", "point": [0, 0]}],
                 "environment": [{"name": "table", "box": [[-9, -1], [9, 0]]}])"),
-                                 "s.json");
+                      "s.json");
+  const Scene s = io::scene_with_contacts(file);
   ASSERT_EQ(s.contacts.size(), 4u);  // mine, the finger, the table's two patch corners
   EXPECT_EQ(s.contacts[0].name, "mine");
   EXPECT_FALSE(s.contacts[0].kind.has_value());
@@ -214,7 +216,7 @@ TEST(SceneGeometry, HandWrittenContactsAreKeptAndDerivedOnesFollow) {
   EXPECT_EQ(s.contacts[1].combine, Combine::any);
   EXPECT_EQ(s.contacts[2].kind, ContactKind::patch_corner);
   EXPECT_EQ(s.contacts[2].with, "table");
-  EXPECT_EQ(s.outline.size(), 4u);
+  EXPECT_EQ(io::scene_outline(file).size(), 4u);  // the object's polygon
 }
 
 // The reader only reads: the geometry keys come back as geometry, and the scene has the
@@ -230,7 +232,7 @@ TEST(SceneGeometry, TheReaderReturnsTheGeometryItReadAndDerivesNothing) {
   ASSERT_EQ(file.scene.contacts.size(), 1u);
   EXPECT_EQ(file.scene.contacts[0].name, "mine");
   EXPECT_EQ(file.scene.contacts[0].friction, Rational(1, 3));
-  EXPECT_TRUE(file.scene.outline.empty());  // not derived from the object
+  EXPECT_TRUE(file.outline.empty());  // not derived from the object
   EXPECT_FALSE(file.centroid.has_value());
   EXPECT_EQ(file.defaults.friction, Rational(1, 3));
   ASSERT_TRUE(file.has_geometry);
@@ -253,7 +255,7 @@ TEST(SceneGeometry, TheReaderReturnsTheGeometryItReadAndDerivesNothing) {
   EXPECT_EQ(s.contacts[2].kind, ContactKind::face);
   EXPECT_EQ(s.contacts[3].with, "table");
   for (const Contact& c : s.contacts) EXPECT_EQ(c.friction, Rational(1, 3));
-  EXPECT_EQ(s.outline.size(), 4u);
+  EXPECT_EQ(io::scene_outline(file), std::get<geometry::Polygon>(g.object->body).vertices);
   // the quality's frame: the object's centroid and vertices
   const QualityFrame frame = io::quality_frame(file);
   EXPECT_EQ(frame.centroid, (std::vector<Rational>{2, 1}));
@@ -344,18 +346,20 @@ TEST(SceneWriter, EveryExampleSceneRoundTrips) {
       const Scene s = io::scene_with_contacts(file);
       const QualityFrame frame = io::quality_frame(file);
       std::ostringstream out;
-      io::write_scene_json(out, s, frame);
+      io::write_scene_json(out, s, frame, io::scene_outline(file));
       const io::SceneFile back = io::parse_scene(out.str(), "back.json");
       EXPECT_FALSE(back.has_geometry);
       EXPECT_EQ(back.scene, s) << out.str();
       EXPECT_EQ(back.centroid, frame.centroid);
       EXPECT_EQ(back.torque_scale, frame.torque_scale);
+      EXPECT_EQ(back.outline, io::scene_outline(file));
       EXPECT_EQ(io::scene_with_contacts(back), back.scene);
       if (!file.has_geometry) {
         EXPECT_EQ(back.scene, file.scene);
+        EXPECT_EQ(back.outline, file.outline);
         // written again, the same text
         std::ostringstream again;
-        io::write_scene_json(again, back.scene, io::quality_frame(back));
+        io::write_scene_json(again, back.scene, io::quality_frame(back), back.outline);
         EXPECT_EQ(again.str(), out.str());
       }
     }

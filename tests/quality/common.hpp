@@ -134,7 +134,6 @@ inline FramedGrasp moved(const FramedGrasp& g, const Motion& m) {
     c.point = m.apply(c.point);
     for (auto& n : c.normals) n = m.turn(n);
   }
-  for (auto& v : out.scene.outline) v = m.apply(v);
   if (out.frame.centroid) out.frame.centroid = m.apply(*out.frame.centroid);
   for (auto& v : out.frame.vertices) v = m.apply(v);
   return out;

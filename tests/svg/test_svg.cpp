@@ -104,13 +104,18 @@ TEST(SceneSvg, DegenerateScenesGiveFinitePictures) {
   Scene tiny;
   tiny.contacts = {contact(q({Rational(1, 1000000000), 0}), {q({1, 0})}),
                    contact(q({0, Rational(1, 1000000000)}), {q({0, 1})})};
-  Scene flat_outline = fig5();  // an outline of zero area: the centroid is the vertex mean
-  flat_outline.outline = {q({0, 0}), q({1, 0}), q({2, 0})};
-  for (const Scene* s : {&empty, &one_point, &collinear, &huge, &tiny, &flat_outline}) {
+  for (const Scene* s : {&empty, &one_point, &collinear, &huge, &tiny}) {
     const std::string svg = scene_svg(*s);
     expect_finite(svg);
     EXPECT_EQ(count(svg, "class=\"contact\""), s->contacts.size());
   }
+  // an outline of zero area: the centroid is the vertex mean
+  const Scene flat = fig5();
+  std::ostringstream out;
+  picture::write_scene_svg(out, flat, {q({0, 0}), q({1, 0}), q({2, 0})}, analyze(flat));
+  expect_finite(out.str());
+  EXPECT_EQ(count(out.str(), "class=\"contact\""), flat.contacts.size());
+  EXPECT_EQ(count(out.str(), "data-source=\"outline\""), 1u);
 }
 
 TEST(SceneSvg, FormClosedSceneHasNoDisplacementArrows) {

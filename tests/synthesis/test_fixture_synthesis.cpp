@@ -115,7 +115,7 @@ Comparison compare_with_oracle(const geometry::Polygon& part, const Rational& pi
   // conversion on its own scene (exact where the pose is rational).
   for (std::size_t k = 0; k < exact.fixtures.size(); ++k)
     if (!used[k]) {
-      EXPECT_TRUE(is_form_closed(synthesis::fixture_scene(part, exact.fixtures[k])));
+      EXPECT_TRUE(is_form_closed(synthesis::fixture_scene(exact.fixtures[k])));
     }
   EXPECT_LE(exact.fixtures.size(), oracle.sure.size() + oracle.ambiguous)
       << "designs the search found and the brute force did not";
@@ -227,7 +227,7 @@ TEST(FixtureSynthesis, ALocatorInAConcaveCornerPressesOnBothEdges) {
   EXPECT_FALSE(found->contacts[2].any);
   EXPECT_EQ(*found->contacts[2].point[0].exact, 1);
   EXPECT_EQ(*found->contacts[2].point[1].exact, 1);
-  EXPECT_TRUE(is_form_closed(synthesis::fixture_scene(part, *found)));
+  EXPECT_TRUE(is_form_closed(synthesis::fixture_scene(*found)));
   EXPECT_TRUE(found->quality.closed);
 }
 
@@ -279,7 +279,7 @@ void check_designs(const geometry::Polygon& part, const FixtureOptions& o) {
   ASSERT_FALSE(r.fixtures.empty());
   const std::size_t m = part.vertices.size();
   for (const Fixture& f : r.fixtures) {
-    const Scene s = synthesis::fixture_scene(part, f);
+    const Scene s = synthesis::fixture_scene(f);
     EXPECT_TRUE(is_form_closed(s));
     EXPECT_TRUE(f.quality.closed);
     EXPECT_GT(f.quality.epsilon, 0);

@@ -90,9 +90,6 @@ struct Scene {
   std::size_t edges_of(const Contact& c) const {
     return c.friction_edges ? *c.friction_edges : friction_edges;
   }
-  /// The body's outline (planar: polygon vertices in order), for pictures; may be empty.
-  std::vector<std::vector<Rational>> outline;
-
   friend bool operator==(const Scene&, const Scene&) = default;
 };
 
@@ -120,7 +117,7 @@ void apply_defaults(Contact& contact, const ContactDefaults& defaults, OwnContac
 
 /// Checks sizes and values: points and normals of point_dim numbers, nonzero normals,
 /// at least one normal per contact, mu >= 0, friction_edges >= 3 for spatial friction, soft
-/// contacts only in space and each with a torsion >= 0, outline points of point_dim numbers.
+/// contacts only in space and each with a torsion >= 0.
 /// @throws InputError naming the contact ("contacts[3].normal: ...").
 void validate(const Scene& scene);
 

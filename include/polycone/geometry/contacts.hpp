@@ -45,8 +45,7 @@ std::vector<Contact> contacts_between(const Shape& moving, const Shape& fixed,
                                       const std::string& fixed_label, const std::string& with);
 
 /// The scene with the derived contacts added after its own (hand-written contacts are kept
-/// as they are) and, for planar geometry, the object's polygon as the outline (unless the
-/// scene has one).
+/// as they are).
 Scene with_derived_contacts(Scene scene, const Geometry& geometry);
 
 /// A shape's vertices: a polygon's, a polyhedron's used ones (used_vertices()).

@@ -36,9 +36,11 @@ struct SceneFile {
   /// The file's name in messages (the reader's `source`).
   std::string source;
   /// The name, space and friction_edges, the hand-written "contacts" (each with the scene's
-  /// defaults applied where it gives no value of its own, apply_defaults()), and the
-  /// "outline" key. No contact from the geometry keys.
+  /// defaults applied where it gives no value of its own, apply_defaults()). No contact from
+  /// the geometry keys.
   Scene scene;
+  /// The "outline" key: the body's polygon for pictures (scene_outline()).
+  std::vector<std::vector<Rational>> outline;
   /// The quality's keys "centroid" and "torque_scale" (quality_frame()).
   std::optional<std::vector<Rational>> centroid;
   std::optional<Rational> torque_scale;
@@ -67,8 +69,7 @@ SceneFile parse_scene(const std::string& text, const std::string& source);
 /// The scene the analyses take: the file's own contacts, then those derived from its
 /// geometry (geometry::with_derived_contacts(): one per finger, then each environment
 /// shape's), which take the file's defaults (apply_defaults(), the one place they are
-/// applied), and, planar, the object's outline (unless the file gives one). A file without
-/// geometry keys gives its scene as read.
+/// applied). A file without geometry keys gives its scene as read.
 /// @throws InputError "source: fingers[1] ('F2') ... does not touch the object ..." and the
 ///   other errors of geometry::derive_contacts(), named after the file; "source: soft: soft
 ///   contacts need \"torsion\" ..." for derived contacts made soft without a torsion.
@@ -78,6 +79,10 @@ Scene scene_with_contacts(const SceneFile& file);
 /// (area or volume) centroid, else none; the "torque_scale" key; the object's vertices, else
 /// the "outline" (for the default torque scale).
 QualityFrame quality_frame(const SceneFile& file);
+
+/// The body's outline a picture draws: the "outline" key, else a planar object's polygon,
+/// else none.
+std::vector<std::vector<Rational>> scene_outline(const SceneFile& file);
 
 /// scene_with_contacts(parse_scene(text, source)) and scene_with_contacts(read_scene_file(
 /// path)): a file read into the scene an analysis takes (what the CLI's commands do).
@@ -97,6 +102,7 @@ namespace polycone::io {
 /// same contacts, hence the same analysis (the quality's default torque scale then comes from
 /// the outline, planar, or the contact points, spatial, instead of the object's vertices).
 /// Numbers are JSON integers, or exact strings "p/q".
-void write_scene_json(std::ostream& out, const Scene& scene, const QualityFrame& frame = {});
+void write_scene_json(std::ostream& out, const Scene& scene, const QualityFrame& frame = {},
+                      const std::vector<std::vector<Rational>>& outline = {});
 
 }  // namespace polycone::io

@@ -16,6 +16,8 @@ struct SynthesisScene {
   Scene base;  ///< the scene's own contacts and keys
   /// The quality's frame (quality_frame() of the file: its keys, else the object's).
   QualityFrame frame;
+  /// The body's outline for the picture (scene_outline() of the file).
+  std::vector<std::vector<Rational>> outline;
   geometry::Shape object;
   synthesis::CandidateSpec spec;
   synthesis::Candidates candidates;

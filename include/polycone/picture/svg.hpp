@@ -40,6 +40,7 @@
 //     glyphs drawn), and <text class="title">.
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "polycone/analysis/analyze.hpp"
 #include "polycone/assembly/plan.hpp"
@@ -68,10 +69,17 @@ struct SvgOptions {
 /// the nearby instantaneous centres fill the drawing area; far centres and lines of action
 /// are pinned to its border with their coordinates written out.
 /// @throws InputError for a spatial scene, or an analysis of another scene's size.
+/// The part is the convex hull of the contact points.
 void write_scene_svg(std::ostream& out, const Scene& scene, const Analysis& analysis,
                      const SvgOptions& options = {});
-/// The same picture of `scene` (scene_with_contacts(file)) with the fixed bodies of the
-/// scene file's geometry (its "environment" shapes, planar) drawn behind it.
+/// A body's polygon (vertices in order), in the scene's frame.
+using Outline = std::vector<std::vector<Rational>>;
+/// The same picture with the part drawn as `outline` (when it is not empty).
+void write_scene_svg(std::ostream& out, const Scene& scene, const Outline& outline,
+                     const Analysis& analysis, const SvgOptions& options = {});
+/// The same picture of `scene` (scene_with_contacts(file)) with the part drawn as the file's
+/// outline (io::scene_outline(): the "outline" key, else the planar object) and the fixed
+/// bodies of the scene file's geometry (its "environment" shapes, planar) behind it.
 void write_scene_svg(std::ostream& out, const io::SceneFile& file, const Scene& scene,
                      const Analysis& analysis, const SvgOptions& options = {});
 

@@ -151,8 +151,8 @@ struct FixtureSynthesis {
 ///   max_fixtures designs, max_triples triples, max_holes holes or the time limit.
 FixtureSynthesis synthesize_fixtures(const geometry::Polygon& part, const FixtureOptions& options);
 
-/// The scene of one design, in the lattice's frame: the posed part's outline and the four
-/// contacts (rounded to rationals where the pose is not rational).
-Scene fixture_scene(const geometry::Polygon& part, const Fixture& f);
+/// The scene of one design, in the lattice's frame: the four contacts on the posed part
+/// (rounded to rationals where the pose is not rational).
+Scene fixture_scene(const Fixture& f);
 
 }  // namespace polycone::synthesis

@@ -70,8 +70,7 @@ struct GraspSynthesis {
 };
 
 /// The scene of one subset: `base` (its own contacts, which every grasp keeps, its
-/// friction; the candidates' outline where it has none) with the subset's candidate contacts
-/// added.
+/// friction) with the subset's candidate contacts added.
 Scene grasp_scene(const Scene& base, const Candidates& c, const std::vector<std::size_t>& subset);
 
 /// The frame every grasp's quality is measured in: `base`'s (the scene file's,
