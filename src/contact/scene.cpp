@@ -31,6 +31,16 @@ constexpr const char* kKindNames[] = {"face",         "convex-vertex", "concave-
                                       "patch-corner", "edge-edge",     "vertex-vertex"};
 static_assert(std::size(kKindNames) == std::size(kContactKinds));
 
+}  // namespace
+
+const char* to_string(ContactKind kind) { return kKindNames[static_cast<std::size_t>(kind)]; }
+
+std::optional<ContactKind> parse_contact_kind(std::string_view text) {
+  for (const ContactKind kind : kContactKinds)
+    if (text == to_string(kind)) return kind;
+  return std::nullopt;
+}
+
 namespace detail {
 
 std::size_t& scene_validations() {
@@ -46,18 +56,8 @@ void apply_defaults(Contact& contact, const ContactDefaults& defaults, OwnContac
   if (!own.torsion) contact.torsion = contact.soft ? defaults.torsion : std::nullopt;
 }
 
-}  // namespace
-++detail::scene_validations();
-
-const char* to_string(ContactKind kind) { return kKindNames[static_cast<std::size_t>(kind)]; }
-
-std::optional<ContactKind> parse_contact_kind(std::string_view text) {
-  for (const ContactKind kind : kContactKinds)
-    if (text == to_string(kind)) return kind;
-  return std::nullopt;
-}
-
 void validate(const Scene& scene) {
+  ++detail::scene_validations();
   const std::size_t k = point_dim(scene.space);
   for (std::size_t i = 0; i < scene.contacts.size(); ++i) {
     const Contact& c = scene.contacts[i];

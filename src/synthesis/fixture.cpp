@@ -10,8 +10,8 @@
 #include <tuple>
 
 #include "numeric/quadratic_tower.hpp"
-#include "polycone/core/errors.hpp"
 #include "polycone/core/budget.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/geometry/polygon.hpp"
 
 namespace polycone::synthesis {
@@ -178,9 +178,9 @@ class Search {
                          std::to_string(o_.max_holes * 16) + " entries (16 x " +
                          option_key("max_holes") + "); use a coarser lattice");
     }
+    std::uint64_t walked = 0;  // (q2, q3) pairs met, for the limit and the time checks
     // progress (budget.hpp): the triples of edges, each with its locator triples
     const ProgressStage progress("fixture search", std::uint64_t(m) * m * m);
-    std::uint64_t walked = 0;  // (q2, q3) pairs met, for the limit and the time checks
     for (std::size_t a = 0; a < m; ++a)
       for (std::size_t b = 0; b < m; ++b)
         for (std::size_t c = 0; c < m; ++c) {
