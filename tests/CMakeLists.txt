@@ -48,16 +48,14 @@ if(NOT POLYCONE_SANITIZE AND NOT POLYCONE_TSAN)  # the consumer project: no sani
 endif()
 add_subdirectory(scdd)
 add_subdirectory(analysis)
-add_subdirectory(modes)
 add_subdirectory(cli_analyze)
 add_subdirectory(cli_geometry)
 add_subdirectory(geometry)
-add_subdirectory(svg)
+add_subdirectory(picture)
 add_subdirectory(readme)
 add_subdirectory(threads)
 add_subdirectory(stress)
 add_subdirectory(assembly)
-add_subdirectory(quality)
 add_subdirectory(synthesis)
 
 # The dependency arrows (cmake/check_module_includes.cmake, run before each module compiles):

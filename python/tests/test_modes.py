@@ -1,5 +1,5 @@
 """polycone.modes: the CLI's report as a dict, counts derived by hand (see
-tests/modes/test_modes.cpp), witnesses checked from the point velocity in Fractions, the same
+tests/analysis/test_modes.cpp), witnesses checked from the point velocity in Fractions, the same
 answer as `polycone modes --json`, and bad arguments."""
 import json
 from fractions import Fraction

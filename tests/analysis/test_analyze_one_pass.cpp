@@ -142,7 +142,7 @@ std::vector<fs::path> scene_files() {
   std::vector<fs::path> out;
   const std::string root = POLYCONE_SOURCE_DIR;
   for (const char* dir :
-       {"/examples/scenes", "/examples/geometry", "/examples/modes", "/tests/svg/data"})
+       {"/examples/scenes", "/examples/geometry", "/examples/modes", "/tests/picture/data"})
     for (const auto& e : fs::directory_iterator(root + dir))
       if (e.path().extension() == ".json") out.push_back(e.path());
   std::sort(out.begin(), out.end());

@@ -14,3 +14,6 @@ target_compile_definitions(test_questions PRIVATE
   POLYCONE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 # the cddlib, cdd+ and lrs options; LPs against cddlib's vertex enumeration
 polycone_add_test(test_cdd_options test_cdd_options.cpp LIBS polycone_test_support)
+# The mesh readers (OBJ, STL, OFF), on the examples' meshes and hostile files.
+polycone_add_test(test_mesh_file test_mesh_file.cpp)
+target_compile_definitions(test_mesh_file PRIVATE POLYCONE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

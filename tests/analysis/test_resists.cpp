@@ -6,7 +6,7 @@
 
 #include <random>
 
-#include "common.hpp"
+#include "quality_common.hpp"
 #include "polycone/analysis/forces.hpp"
 #include "polycone/analysis/resists.hpp"
 #include "polycone/contact/friction.hpp"

@@ -9,7 +9,7 @@
 #include <functional>
 #include <random>
 
-#include "common.hpp"
+#include "quality_common.hpp"
 #include "polycone/analysis/forces.hpp"
 #include "polycone/analysis/quality.hpp"
 #include "polycone/contact/friction.hpp"
