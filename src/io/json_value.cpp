@@ -45,30 +45,9 @@ bool is_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z')
 // Length of the UTF-8 sequence starting at s[i] (1 to 4), or 0 if it is not valid UTF-8
 // (overlong forms, surrogates and code points above U+10FFFF included).
 std::size_t utf8_length(std::string_view s, std::size_t i) {
-  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
-  const unsigned char c = byte(i);
-  if (c < 0x80) return 1;
-  std::size_t extra = 0;
-  unsigned char low = 0x80, high = 0xBF;  // the allowed range of the second byte
-  if (c >= 0xC2 && c <= 0xDF) {
-    extra = 1;
-  } else if (c >= 0xE0 && c <= 0xEF) {
-    extra = 2;
-    if (c == 0xE0) low = 0xA0;
-    if (c == 0xED) high = 0x9F;
-  } else if (c >= 0xF0 && c <= 0xF4) {
-    extra = 3;
-    if (c == 0xF0) low = 0x90;
-    if (c == 0xF4) high = 0x8F;
-  } else {
-    return 0;
-  }
-  if (i + extra >= s.size()) return 0;
-  if (byte(i + 1) < low || byte(i + 1) > high) return 0;
-  for (std::size_t k = 2; k <= extra; ++k) {
-    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
-  }
-  return extra + 1;
+  if (static_cast<unsigned char>(s[i]) < 0x80) return 1;
+  std::size_t bad = 0;
+  return utf8_sequence(s, i, bad);
 }
 
 void append_utf8(std::string& out, std::uint32_t cp) {
@@ -483,6 +462,40 @@ bool parse_json(std::string_view text, JsonValue& out, JsonError& error) {
     error.syntax = f.syntax;
     return false;
   }
+}
+
+// The length of the valid UTF-8 sequence at s[i] (2 to 4 bytes; s[i] >= 0x80), or 0 when it
+// is invalid; then `bad` is the number of bytes that go into one U+FFFD: the lead byte alone
+// when it can start no sequence, else the bytes before the first one that cannot continue
+// it (that byte is read again as the start of the next sequence).
+std::size_t utf8_sequence(std::string_view s, std::size_t i, std::size_t& bad) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = byte(i);
+  std::size_t extra = 0;
+  unsigned char low = 0x80, high = 0xBF;  // the allowed range of the second byte
+  if (c >= 0xC2 && c <= 0xDF) {
+    extra = 1;
+  } else if (c >= 0xE0 && c <= 0xEF) {
+    extra = 2;
+    if (c == 0xE0) low = 0xA0;
+    if (c == 0xED) high = 0x9F;
+  } else if (c >= 0xF0 && c <= 0xF4) {
+    extra = 3;
+    if (c == 0xF0) low = 0x90;
+    if (c == 0xF4) high = 0x8F;
+  } else {
+    bad = 1;
+    return 0;
+  }
+  for (std::size_t k = 1; k <= extra; ++k) {
+    const bool ok = i + k < s.size() && byte(i + k) >= (k == 1 ? low : 0x80) &&
+                    byte(i + k) <= (k == 1 ? high : 0xBF);
+    if (!ok) {
+      bad = k;
+      return 0;
+    }
+  }
+  return extra + 1;
 }
 
 }  // namespace polycone::detail

@@ -75,4 +75,11 @@ void write_pretty_json(std::string& out, const JsonValue& value, int indent = 0)
 /// The one string escape, json_writer.hpp's.
 std::string json_quoted(std::string_view s);
 
+/// The length of the valid UTF-8 sequence at s[i] (s[i] >= 0x80; 2 to 4 bytes), or 0 when
+/// it is invalid (overlong forms, surrogates, code points above U+10FFFF, a cut sequence);
+/// then `bad` is the number of bytes that go into one U+FFFD: the lead byte alone when it can
+/// start no sequence, else the bytes before the first one that cannot continue it. The
+/// reader (which refuses invalid text) and the writer (which replaces it) both use it.
+std::size_t utf8_sequence(std::string_view s, std::size_t i, std::size_t& bad);
+
 }  // namespace polycone::detail

@@ -45,43 +45,7 @@ Json json_cone(const Cone& c) {
               {"equalities", json_matrix(c.face().equalities)}};
 }
 
-namespace {
-
-// The length of the valid UTF-8 sequence at s[i] (2 to 4 bytes; s[i] >= 0x80), or 0 when it
-// is invalid; then `bad` is the number of bytes that go into one U+FFFD: the lead byte alone
-// when it can start no sequence, else the bytes before the first one that cannot continue
-// it (that byte is read again as the start of the next sequence).
-std::size_t utf8_sequence(std::string_view s, std::size_t i, std::size_t& bad) {
-  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
-  const unsigned char c = byte(i);
-  std::size_t extra = 0;
-  unsigned char low = 0x80, high = 0xBF;  // the allowed range of the second byte
-  if (c >= 0xC2 && c <= 0xDF) {
-    extra = 1;
-  } else if (c >= 0xE0 && c <= 0xEF) {
-    extra = 2;
-    if (c == 0xE0) low = 0xA0;
-    if (c == 0xED) high = 0x9F;
-  } else if (c >= 0xF0 && c <= 0xF4) {
-    extra = 3;
-    if (c == 0xF0) low = 0x90;
-    if (c == 0xF4) high = 0x8F;
-  } else {
-    bad = 1;
-    return 0;
-  }
-  for (std::size_t k = 1; k <= extra; ++k) {
-    const bool ok = i + k < s.size() && byte(i + k) >= (k == 1 ? low : 0x80) &&
-                    byte(i + k) <= (k == 1 ? high : 0xBF);
-    if (!ok) {
-      bad = k;
-      return 0;
-    }
-  }
-  return extra + 1;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::string json_quoted(std::string_view s) {
   std::string out = "\"";

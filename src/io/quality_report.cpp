@@ -7,6 +7,7 @@
 #include <string>
 
 #include "report_documents.hpp"
+#include "report_text.hpp"
 
 namespace polycone::io {
 namespace {
@@ -28,15 +29,7 @@ std::string doubles_text(const std::vector<double>& v) {
   return "[" + s + "]";
 }
 
-std::string rationals_text(const std::vector<Rational>& v) {
-  if (v.empty()) return "(empty)";
-  std::string s;
-  for (const Rational& x : v) {
-    if (!s.empty()) s += ' ';
-    s += x.get_str();
-  }
-  return s;
-}
+using detail::rationals_text;
 
 }  // namespace
 

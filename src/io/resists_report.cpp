@@ -4,21 +4,14 @@
 #include <ostream>
 
 #include "report_documents.hpp"
+#include "report_text.hpp"
 
 namespace polycone::io {
 namespace {
 
 using detail::Json;
 
-std::string rationals_text(const std::vector<Rational>& v) {
-  if (v.empty()) return "(empty)";
-  std::string s;
-  for (const Rational& x : v) {
-    if (!s.empty()) s += ' ';
-    s += x.get_str();
-  }
-  return s;
-}
+using detail::rationals_text;
 
 std::string choice_text(const std::vector<std::size_t>& choice) {
   std::string s;
