@@ -34,7 +34,8 @@ int run_plot(const PlotArgs& args) {
   options.title = args.title;
   // Draw into memory first, so that a failure leaves no half-written file behind.
   std::ostringstream picture;
-  picture::write_cone_svg(picture, in.cone, std::filesystem::path(in.path).filename().string(), options);
+  picture::write_cone_svg(picture, in.cone, std::filesystem::path(in.path).filename().string(),
+                          options);
   write_output(args.svg, picture.str());
   return kExitOk;
 }

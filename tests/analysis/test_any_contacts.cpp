@@ -408,8 +408,8 @@ TEST(UnionSimplification, ThirteenAnyVerticesOnAFloor) {
 
 TEST(UnionSimplification, HugePieceCountsAreExact) {
   // a closed common part (the square held by four points), so the tree is cut at the root
-  Scene s =
-      io::load_scene_file(std::string(POLYCONE_SOURCE_DIR) + "/examples/scenes/square_4_contacts.json");
+  Scene s = io::load_scene_file(std::string(POLYCONE_SOURCE_DIR) +
+                                "/examples/scenes/square_4_contacts.json");
   for (int i = 0; i < 70; ++i)
     s.contacts.push_back(contact(q({1, 1}), {q({1, 0}), q({0, 1})}, Combine::any));
   const DisplacementSet a = admissible_displacements(s);

@@ -9,12 +9,12 @@
 #include <functional>
 #include <random>
 
-#include "quality_common.hpp"
 #include "polycone/analysis/forces.hpp"
 #include "polycone/analysis/quality.hpp"
 #include "polycone/contact/friction.hpp"
 #include "polycone/core/errors.hpp"
 #include "polycone/io/scene_json.hpp"
+#include "quality_common.hpp"
 
 namespace polycone {
 namespace {

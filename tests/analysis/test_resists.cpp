@@ -6,11 +6,11 @@
 
 #include <random>
 
-#include "quality_common.hpp"
 #include "polycone/analysis/forces.hpp"
 #include "polycone/analysis/resists.hpp"
 #include "polycone/contact/friction.hpp"
 #include "polycone/core/errors.hpp"
+#include "quality_common.hpp"
 #include "support/cdd_oracle.hpp"
 
 namespace polycone {
