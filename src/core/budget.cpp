@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <string>
 
@@ -12,7 +11,6 @@ namespace polycone {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr std::int64_t kNoDeadline = std::numeric_limits<std::int64_t>::max();
 
 static_assert(std::atomic<std::int64_t>::is_always_lock_free &&
                   std::atomic<int>::is_always_lock_free,
