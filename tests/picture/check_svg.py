@@ -58,15 +58,15 @@ def planar_scenes(source):
             with open(os.path.join(d, f)) as fh:
                 if json.load(fh).get("space") == "planar":
                     out.append(os.path.join(d, f))
-    data = os.path.join(source, "tests", "svg", "data")
+    data = os.path.join(source, "tests", "picture", "data")
     for f in ("no_contacts.json", "one_point.json", "far_centre.json"):
         out.append(os.path.join(data, f))
     return out
 
 
 def cone_files(source):
-    return [os.path.join(source, "tests", "svg", "data", "wedge2.ine"),
-            os.path.join(source, "tests", "svg", "data", "pyramid3.ext"),
+    return [os.path.join(source, "tests", "picture", "data", "wedge2.ine"),
+            os.path.join(source, "tests", "picture", "data", "pyramid3.ext"),
             os.path.join(source, "examples", "data", "fig5_A1.ine"),
             os.path.join(source, "examples", "data", "fig5_force_set.ext"),
             os.path.join(source, "examples", "data", "halfplane_strip.ine")]
@@ -248,7 +248,7 @@ def structure(args):
         if run([args.polycone, "plot", cone, "--svg", out]).returncode == 0:
             check_cone(cone, out)
     # Bad inputs: exit code 2 with a message that says what is wrong, and no file left.
-    data = os.path.join(args.source, "tests", "svg", "data")
+    data = os.path.join(args.source, "tests", "picture", "data")
     bad = [([args.polycone, "analyze", os.path.join(data, "spatial.json"), "--svg"], "planar"),
            ([args.polycone, "plot", os.path.join(data, "cone5.ine"), "--svg"], "R\\^5"),
            ([args.polycone, "plot", os.path.join(args.source, "examples", "data", "cube3.ine"),
