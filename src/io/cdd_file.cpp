@@ -30,6 +30,7 @@
 #include <utility>
 #include <vector>
 
+#include "json_value.hpp"
 #include "polycone/core/errors.hpp"
 #include "scene_reader.hpp"
 
@@ -58,27 +59,10 @@ std::size_t first_non_text_byte(std::string_view text) {
       ++i;
       continue;
     }
-    std::size_t extra = 0;
-    unsigned char low = 0x80, high = 0xBF;  // allowed range of the first continuation byte
-    if (c >= 0xC2 && c <= 0xDF) {
-      extra = 1;
-    } else if (c >= 0xE0 && c <= 0xEF) {
-      extra = 2;
-      if (c == 0xE0) low = 0xA0;   // no overlong forms
-      if (c == 0xED) high = 0x9F;  // no UTF-16 surrogates
-    } else if (c >= 0xF0 && c <= 0xF4) {
-      extra = 3;
-      if (c == 0xF0) low = 0x90;
-      if (c == 0xF4) high = 0x8F;  // nothing above U+10FFFF
-    } else {
-      return i;
-    }
-    if (i + extra >= text.size()) return i;
-    if (byte(i + 1) < low || byte(i + 1) > high) return i;
-    for (std::size_t k = 2; k <= extra; ++k) {
-      if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return i;
-    }
-    i += extra + 1;
+    std::size_t bad = 0;  // (the writer's U+FFFD count; a text file refuses the byte)
+    const std::size_t n = detail::utf8_sequence(text, i, bad);  // the one UTF-8 decoder
+    if (n == 0) return i;
+    i += n;
   }
   return std::string_view::npos;
 }
