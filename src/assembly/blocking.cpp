@@ -104,9 +104,7 @@ Relations pair_relations(const Assembly& a) {
   r.hull_swept.assign(r.parts, false);
   for (std::size_t i = 0; i < r.parts; ++i) {
     for (const geometry::Shape& s : a.parts[i].shapes) {
-      bool hull = false;
-      for (auto& piece : geometry::convex_pieces(s, hull)) pieces[i].push_back(std::move(piece));
-      if (hull) r.hull_swept[i] = true;
+      for (auto& piece : geometry::convex_pieces(s)) pieces[i].push_back(std::move(piece.vertices));
     }
   }
   std::vector<std::vector<std::pair<Point, Point>>> boxes(r.parts);

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <string>
 #include <utility>
 #include <variant>
 
 #include "polycone/cone/cone.hpp"
 #include "polycone/core/budget.hpp"
+#include "polycone/core/errors.hpp"
 #include "polycone/geometry/locate.hpp"
 #include "polycone/geometry/polygon.hpp"
 #include "polycone/geometry/polyhedron.hpp"
@@ -42,12 +44,12 @@ std::vector<std::size_t> first_triangles(const Polyhedron& p) {
 }
 
 // The distinct planes of the faces, with either orientation counted once, in the order of
-// the faces; it stops once there are more than `most`.
-std::vector<Plane> face_planes(const Solid& s, std::size_t most) {
+// the faces.
+std::vector<Plane> face_planes(const Solid& s) {
   const std::vector<std::size_t> first = first_triangles(s.mesh);
   std::vector<Plane> out;
   std::set<std::pair<Point3, Rational>> seen;
-  for (std::size_t f = 0; f < first.size() && out.size() <= most; ++f) {
+  for (std::size_t f = 0; f < first.size(); ++f) {
     if ((f & 0xff) == 0) check_time_limit("cutting a polyhedron into convex pieces");
     Plane pl{s.normals[f], dot(s.normals[f], s.corner(first[f], 0))};
     const auto nonzero =
@@ -133,7 +135,38 @@ std::vector<Point3> vertices_of(const std::vector<std::pair<Point3, Rational>>& 
   return out;
 }
 
-std::vector<std::vector<Point>> decompose(const Solid& s, const std::vector<Plane>& planes) {
+// The piece whose corners are the points of `v` (all of them extreme), its facets those of
+// the cone over {(x, 1)}: rows a with a . (x, 1) <= 0, i.e. a[:d] . x <= -a[d].
+ConvexPiece piece_of(std::vector<Point> v) {
+  const std::size_t d = v.front().size();
+  SpanForm span{d + 1, {}, {}};
+  for (const Point& x : v) {
+    std::vector<Rational> h(x.begin(), x.end());
+    h.push_back(1);
+    span.rays.push_back(primitive_integer_vector(h));
+  }
+  const Cone k = Cone::from_span(std::move(span));
+  ConvexPiece out;
+  out.vertices = std::move(v);
+  for (const Vector& row : k.face().inequalities) {
+    const Point a(row.begin(), row.begin() + static_cast<std::ptrdiff_t>(d));
+    const Vector n = primitive_integer_vector(a);
+    std::size_t i = 0;
+    while (n[i] == 0) ++i;
+    out.normals.emplace_back(n.begin(), n.end());
+    out.offsets.push_back(-Rational(row[d]) * Rational(n[i]) / a[i]);
+  }
+  return out;
+}
+
+void check_count(std::size_t count, const DecompositionOptions& o) {
+  if (count > o.max_pieces)
+    throw LimitError("the convex decomposition has more than " + std::to_string(o.max_pieces) +
+                     " pieces (" + option_key("max_convex_pieces") + "); raise it");
+}
+
+std::vector<ConvexPiece> decompose(const Solid& s, const std::vector<Plane>& planes,
+                                   const DecompositionOptions& o) {
   const std::vector<std::size_t> used = used_vertices(s.mesh);
   Point3 lo = s.vertices[used[0]], hi = lo;
   for (std::size_t i : used)
@@ -175,38 +208,38 @@ std::vector<std::vector<Point>> decompose(const Solid& s, const std::vector<Plan
     }
     cells = std::move(next);
   }
-  std::vector<std::vector<Point>> out;
+  std::vector<ConvexPiece> out;
   for (const Cell& c : cells) {
     check_time_limit("cutting a polyhedron into convex pieces");
     Point3 mid;
     for (const Point3& v : c.vertices) mid += v;
     for (Rational& x : mid) x /= static_cast<long>(c.vertices.size());
-    if (locate(s, mid).where == Local::Where::inside) out.push_back(to_points(c.vertices));
+    if (locate(s, mid).where == Local::Where::inside) {
+      out.push_back(piece_of(to_points(c.vertices)));
+      check_count(out.size(), o);
+    }
   }
   return out;
 }
 
 }  // namespace
 
-std::vector<std::vector<Point>> convex_pieces(const Shape& s, bool& hull) {
-  hull = false;
+std::vector<ConvexPiece> convex_pieces(const Shape& s, const DecompositionOptions& o) {
   if (const auto* poly = std::get_if<Polygon>(&s.body)) {
-    if (convex_polygon(*poly)) return {poly->vertices};
-    std::vector<std::vector<Point>> out;
-    for (const auto& t : triangulate(*poly))
-      out.push_back({poly->vertices[t[0]], poly->vertices[t[1]], poly->vertices[t[2]]});
+    if (convex_polygon(*poly)) return {piece_of(poly->vertices)};
+    std::vector<ConvexPiece> out;
+    for (const auto& t : triangulate(*poly)) {
+      check_time_limit("cutting a polygon into convex pieces");
+      out.push_back(piece_of({poly->vertices[t[0]], poly->vertices[t[1]], poly->vertices[t[2]]}));
+      check_count(out.size(), o);
+    }
     return out;
   }
   const auto& p = std::get<Polyhedron>(s.body);
   const Solid solid(p);
   const std::vector<std::size_t> used = used_vertices(p);
-  if (convex_polyhedron(solid, used)) return {corner_candidates(p, used)};
-  const std::vector<Plane> planes = face_planes(solid, kMaxDecompositionPlanes);
-  if (planes.size() > kMaxDecompositionPlanes) {
-    hull = true;
-    return {corner_candidates(p, used)};
-  }
-  return decompose(solid, planes);
+  if (convex_polyhedron(solid, used)) return {piece_of(corner_candidates(p, used))};
+  return decompose(solid, face_planes(solid), o);
 }
 
 }  // namespace polycone::geometry

@@ -1,5 +1,6 @@
 #pragma once
-// The convex pieces of a shape: what the assembly planner sweeps (assembly/blocking.cpp).
+// The convex pieces of a shape: what the assembly planner sweeps (assembly/blocking.cpp) and
+// what the overlap test of two parts compares.
 #include <cstddef>
 #include <vector>
 
@@ -7,16 +8,24 @@
 
 namespace polycone::geometry {
 
-/// Nonconvex polyhedra with more distinct face planes than this are swept as their convex
-/// hull (the cells of their planes' arrangement could number planes^3).
-inline constexpr std::size_t kMaxDecompositionPlanes = 32;
+/// One convex piece of a shape: a convex polygon (planar) or polyhedron (spatial).
+struct ConvexPiece {
+  std::vector<Point> vertices;    ///< its corners (extreme points), each once
+  std::vector<Point> normals;     ///< its facets {x | normals[k] . x <= offsets[k]}: outward,
+  std::vector<Rational> offsets;  ///< primitive integer normals, each facet once
+};
 
-/// The convex pieces of a shape, each as the points whose convex hull it is, their union the
-/// shape and their interiors disjoint: a convex polygon or polyhedron itself; a nonconvex
-/// polygon's triangles; a nonconvex polyhedron's cells of the arrangement of its own face
-/// planes that lie inside it (exact: the surface lies on those planes, so each cell is
-/// wholly inside or outside). `hull` is set when a polyhedron with more than
-/// kMaxDecompositionPlanes planes is given as its convex hull instead.
-std::vector<std::vector<geometry::Point>> convex_pieces(const geometry::Shape& s, bool& hull);
+/// Options of convex_pieces().
+struct DecompositionOptions {
+  /// At most this many pieces per shape (key "max_convex_pieces"); more throw LimitError.
+  std::size_t max_pieces = 1000000;
+};
+
+/// The convex pieces of a shape: union the shape, interiors pairwise disjoint; exact for any
+/// closed oriented manifold polyhedron (no hull fallback). Polygons: itself when convex,
+/// else triangles (or larger convex pieces).
+/// @throws LimitError (key max_convex_pieces) past options.max_pieces pieces; LimitError
+///   (time_limit) or Interrupted from the budget's checks (budget.hpp).
+std::vector<ConvexPiece> convex_pieces(const Shape& s, const DecompositionOptions& o = {});
 
 }  // namespace polycone::geometry
