@@ -56,6 +56,7 @@ add_subdirectory(readme)
 add_subdirectory(threads)
 add_subdirectory(stress)
 add_subdirectory(assembly)
+add_subdirectory(corpus)
 add_subdirectory(synthesis)
 
 # The dependency arrows (cmake/check_module_includes.cmake, run before each module compiles):
