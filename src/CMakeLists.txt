@@ -84,6 +84,7 @@ polycone_module(assembly
   SOURCES
     assembly/assembly.cpp
     assembly/directions.cpp
+    assembly/boundary_cells.cpp
     assembly/blocking.cpp
     assembly/ndbg.cpp
     assembly/motions.cpp

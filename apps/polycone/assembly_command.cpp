@@ -25,7 +25,7 @@ struct AssemblyArgs {
   bool json = false;
   bool arcs = false;
   std::size_t max_cells = assembly::CellOptions{}.max_cells;
-  std::size_t max_sweep_planes = assembly::NdbgOptions{}.max_sweep_planes;
+  std::size_t max_sweep_planes = 64;  // accepted for old scripts; no effect (issue 28)
   std::size_t max_pieces = AnalysisOptions{}.max_pieces;
 };
 
@@ -37,7 +37,6 @@ int run_assembly(const AssemblyArgs& args) {
                                                 : io::read_assembly_file(args.file);
   assembly::AssemblyOptions options;
   options.ndbg.cells.max_cells = args.max_cells;
-  options.ndbg.max_sweep_planes = args.max_sweep_planes;
   options.analysis.max_pieces = args.max_pieces;
   assembly::AssemblyPlan plan;
   try {
@@ -95,8 +94,8 @@ Command add_assembly_command(CLI::App& parent) {
       ->capture_default_str()
       ->check(CLI::Range(std::size_t(1), std::size_t(1) << 40));
   app->add_option("--max-sweep-planes", args->max_sweep_planes,
-                  "Spatial: the most distinct sweep planes whose arrangement is built; past it "
-                  "the extended NDBG uses the contact normals' cells (said in the report)")
+                  "No effect, accepted for old scripts: the spatial NDBG is built from the "
+                  "blocking cones' boundaries, complete at any size")
       ->capture_default_str()
       ->check(CLI::Range(std::size_t(0), std::size_t(1) << 20));
   add_max_pieces_option(app, args->max_pieces,

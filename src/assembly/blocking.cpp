@@ -1,6 +1,7 @@
 #include "polycone/assembly/blocking.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <utility>
 #include <variant>
 
@@ -23,6 +24,9 @@ std::size_t pair_index(std::size_t i, std::size_t j, std::size_t n) {
   return i * n - i * (i + 1) / 2 + (j - i - 1);
 }
 
+// The facet rows of the cone spanned by the rays and lines (double description).
+Matrix rows_of_span(SpanForm s) { return Cone::from_span(std::move(s)).face().inequalities; }
+
 // The facets of cone{q - p}: the open cone of directions along which hull(P) swept to
 // infinity meets the interior of hull(Q). No rows: every direction (the hulls overlap).
 Matrix sweep_cone(const std::vector<Point>& p, const std::vector<Point>& q, std::size_t dim) {
@@ -38,8 +42,186 @@ Matrix sweep_cone(const std::vector<Point>& p, const std::vector<Point>& q, std:
       }
       if (!zero) s.rays.push_back(primitive_integer_vector(d));
     }
-  const Cone c = Cone::from_span(std::move(s));
-  return c.face().inequalities;
+  return rows_of_span(std::move(s));
+}
+
+Rational dotq(const Point& a, const Point& b) {
+  Rational s = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) s += a[k] * b[k];
+  return s;
+}
+
+Integer det3(const Vector& a, const Vector& b, const Vector& c) {
+  return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+         a[2] * (b[0] * c[1] - b[1] * c[0]);
+}
+
+Vector cross_int(const Vector& a, const Vector& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+Integer dot_int(const Vector& a, const Vector& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+Vector integer_vector(const Point& x) { return primitive_integer_vector(x); }
+
+// The facets of the pointed cone spanned by `rays` (distinct primitive vectors with
+// w . r > 0 for each): the edges of the convex hull of their central projection on the plane
+// w . x = 1, by Andrew's monotone chain in exact integers (the orientation of three projected
+// rays is the sign of a 3 x 3 determinant, as w . r > 0). Empty when the rays span less
+// than space.
+Matrix pointed_cone_rows(const Matrix& rays, const Vector& w) {
+  Vector e1 =
+      w[0] != 0 || w[1] != 0 ? Vector{w[1], -w[0], Integer(0)} : Vector{Integer(0), w[2], -w[1]};
+  Vector e2 = cross_int(w, e1);
+  const std::size_t n = rays.size();
+  std::vector<Vector> abc(n);
+  for (std::size_t i = 0; i < n; ++i)
+    abc[i] = {dot_int(e1, rays[i]), dot_int(e2, rays[i]), dot_int(w, rays[i])};
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
+    const Vector& u = abc[i];
+    const Vector& v = abc[j];
+    const int x = sgn(u[0] * v[2] - v[0] * u[2]);
+    if (x != 0) return x < 0;
+    return sgn(u[1] * v[2] - v[1] * u[2]) < 0;
+  });
+  const auto turn = [&](std::size_t i, std::size_t j, std::size_t k) {
+    return sgn(det3(abc[i], abc[j], abc[k]));
+  };
+  std::vector<std::size_t> hull;
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t base = hull.size();
+    for (std::size_t t = 0; t < n; ++t) {
+      const std::size_t i = pass == 0 ? order[t] : order[n - 1 - t];
+      while (hull.size() >= base + 2 && turn(hull[hull.size() - 2], hull.back(), i) <= 0)
+        hull.pop_back();
+      hull.push_back(i);
+    }
+    hull.pop_back();
+  }
+  if (hull.size() < 3) return {};
+  Matrix out;
+  for (std::size_t k = 0; k < hull.size(); ++k) {
+    const Vector& u = rays[hull[k]];
+    const Vector& v = rays[hull[(k + 1) % hull.size()]];
+    Vector f = cross_int(u, v);
+    if (sgn(dot_int(f, rays[hull[(k + 2) % hull.size()]])) > 0)
+      for (Integer& x : f) x = -x;
+    make_primitive(f);
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+// The facets of the closed cone {x | n . x <= 0} of the rows, as its span.
+SpanForm span_of_rows(Matrix rows) {
+  return Cone::from_face(FaceForm{3, std::move(rows), {}}).span();
+}
+
+// The spatial sweep cone of convex pieces P and Q, int cone(Q - P), without the double
+// description over all |P| |Q| differences where it can:
+// - a facet plane of P or Q that separates them strictly: the cone is pointed, all q - p on
+//   one side, and its facets are the hull edges of the differences' central projection;
+// - a facet plane that separates them touching, at a point c common to both: cone(Q - P)
+//   is then the tangent cone of Q - P at 0, T_Q(c) + (-T_P(c)), the tangent cones spanned
+//   by the facets of each piece through c (for q - p = (q - c) + (c - p), and conversely
+//   a (q - c) + b (c - p) is b (q - p) + (a - b) (q - c) when a >= b, in cone(Q - P) as
+//   c lies in P; alike when b > a);
+// - otherwise (an overlap, or a separation by an edge-edge plane only), the double
+//   description over the differences.
+Matrix spatial_sweep_cone(const geometry::ConvexPiece& p, const geometry::ConvexPiece& q) {
+  std::optional<Point> strict;
+  std::optional<std::pair<Point, Rational>> touch;  // the plane n . x = o between them
+  for (std::size_t k = 0; k < p.normals.size() && !strict; ++k) {
+    const Point& n = p.normals[k];
+    bool above = true, on = false;
+    for (const Point& y : q.vertices) {
+      const int s = sgn(dotq(n, y) - p.offsets[k]);
+      if (s < 0) {
+        above = false;
+        break;
+      }
+      on = on || s == 0;
+    }
+    if (above && !on) strict = n;
+    if (above && on && !touch) touch = std::make_pair(n, p.offsets[k]);
+  }
+  for (std::size_t k = 0; k < q.normals.size() && !strict; ++k) {
+    const Point& n = q.normals[k];
+    bool beyond = true, on = false;  // P on the far side of Q's facet
+    for (const Point& x : p.vertices) {
+      const int s = sgn(dotq(n, x) - q.offsets[k]);
+      if (s < 0) {
+        beyond = false;
+        break;
+      }
+      on = on || s == 0;
+    }
+    if (beyond && !on) {
+      Point m = n;
+      for (Rational& x : m) x = -x;
+      strict = m;
+    }
+    if (beyond && on && !touch) {
+      Point m = n;
+      for (Rational& x : m) x = -x;
+      touch = std::make_pair(m, -q.offsets[k]);
+    }
+  }
+  if (strict) {
+    Matrix rays;
+    rays.reserve(p.vertices.size() * q.vertices.size());
+    for (const Point& x : p.vertices)
+      for (const Point& y : q.vertices) {
+        Point d(3);
+        for (std::size_t k = 0; k < 3; ++k) d[k] = y[k] - x[k];
+        rays.push_back(primitive_integer_vector(d));
+      }
+    std::sort(rays.begin(), rays.end());
+    rays.erase(std::unique(rays.begin(), rays.end()), rays.end());
+    Matrix rows = pointed_cone_rows(rays, integer_vector(*strict));
+    if (!rows.empty()) return rows;
+  } else if (touch) {
+    const auto& [n, o] = *touch;
+    const auto inside = [](const geometry::ConvexPiece& piece, const Point& x) {
+      for (std::size_t k = 0; k < piece.normals.size(); ++k)
+        if (dotq(piece.normals[k], x) > piece.offsets[k]) return false;
+      return true;
+    };
+    std::optional<Point> common;
+    for (const Point& x : p.vertices)
+      if (dotq(n, x) == o && inside(q, x)) {
+        common = x;
+        break;
+      }
+    if (!common)
+      for (const Point& y : q.vertices)
+        if (dotq(n, y) == o && inside(p, y)) {
+          common = y;
+          break;
+        }
+    if (common) {
+      const auto active = [&](const geometry::ConvexPiece& piece) {
+        Matrix rows;
+        for (std::size_t k = 0; k < piece.normals.size(); ++k)
+          if (dotq(piece.normals[k], *common) == piece.offsets[k])
+            rows.push_back(integer_vector(piece.normals[k]));
+        return span_of_rows(std::move(rows));
+      };
+      const SpanForm tq = active(q), tp = active(p);
+      SpanForm sum{3, tq.rays, tq.lines};
+      for (Vector r : tp.rays) {
+        for (Integer& x : r) x = -x;
+        sum.rays.push_back(std::move(r));
+      }
+      sum.lines.insert(sum.lines.end(), tp.lines.begin(), tp.lines.end());
+      return rows_of_span(std::move(sum));
+    }
+  }
+  return sweep_cone(p.vertices, q.vertices, 3);
 }
 
 // The shape's bounding box, lo and hi per coordinate.
@@ -100,13 +282,10 @@ Relations pair_relations(const Assembly& a) {
   r.parts = a.parts.size();
   for (const Part& part : a.parts) r.names.push_back(part.name);
   const std::size_t dim = point_dim(a.space);
-  std::vector<std::vector<std::vector<Point>>> pieces(r.parts);
-  r.hull_swept.assign(r.parts, false);
-  for (std::size_t i = 0; i < r.parts; ++i) {
-    for (const geometry::Shape& s : a.parts[i].shapes) {
-      for (auto& piece : geometry::convex_pieces(s)) pieces[i].push_back(std::move(piece.vertices));
-    }
-  }
+  std::vector<std::vector<geometry::ConvexPiece>> pieces(r.parts);
+  for (std::size_t i = 0; i < r.parts; ++i)
+    for (const geometry::Shape& s : a.parts[i].shapes)
+      for (auto& piece : geometry::convex_pieces(s)) pieces[i].push_back(std::move(piece));
   std::vector<std::vector<std::pair<Point, Point>>> boxes(r.parts);
   for (std::size_t i = 0; i < r.parts; ++i)
     for (const geometry::Shape& s : a.parts[i].shapes) boxes[i].push_back(bounds(s));
@@ -131,11 +310,12 @@ Relations pair_relations(const Assembly& a) {
         }
       for (std::size_t k = 0; k < p.contacts.size(); ++k)
         p.contacts[k].name = a.parts[j].name + " " + std::to_string(k + 1);
-      const bool hulls = r.hull_swept[i] || r.hull_swept[j];
       for (const auto& pi : pieces[i])
         for (const auto& qj : pieces[j]) {
-          Matrix rows = sweep_cone(pi, qj, dim);
-          if (rows.empty() && !hulls)  // the contact derivation finds overlaps first
+          check_time_limit("the assembly's sweep cones");
+          Matrix rows =
+              dim == 3 ? spatial_sweep_cone(pi, qj) : sweep_cone(pi.vertices, qj.vertices, dim);
+          if (rows.empty())  // the contact derivation finds overlaps first
             throw InputError(part_label(a, i) + " and " + part_label(a, j) +
                              " overlap: their interiors meet");
           p.sweeps.push_back(std::move(rows));

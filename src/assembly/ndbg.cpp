@@ -1,6 +1,8 @@
 #include "polycone/assembly/ndbg.hpp"
 
 #include <algorithm>
+#include <map>
+#include <utility>
 
 #include "polycone/core/budget.hpp"
 
@@ -115,35 +117,103 @@ BlockingGraph blocking_graph(const Relations& r, Motion motion, const Vector& v)
   return g;
 }
 
+namespace {
+
+Vector negated_vector(Vector v) {
+  for (Integer& x : v) x = -x;
+  return v;
+}
+
+// The open cones of directions v along which p.a, moving by an infinitesimal amount, pushes
+// into p.b: {n . v > 0} for each normal of an "all" contact, {n_k . v > 0 for every k} for
+// an "any" one (rows -n).
+std::vector<Matrix> contact_cones(const PairRelation& p) {
+  std::vector<Matrix> out;
+  for (const Contact& c : p.contacts) {
+    if (c.combine == Combine::any) {
+      Matrix rows;
+      for (const auto& n : c.normals) rows.push_back(negated_vector(primitive_integer_vector(n)));
+      out.push_back(std::move(rows));
+    } else {
+      for (const auto& n : c.normals)
+        out.push_back(Matrix{negated_vector(primitive_integer_vector(n))});
+    }
+  }
+  return out;
+}
+
+Integer plainness(const Vector& v) {
+  Integer s = 0;
+  for (const Integer& x : v) s += abs(x);
+  return s;
+}
+
+bool plainer(const Vector& a, const Vector& b) {
+  const Integer pa = plainness(a), pb = plainness(b);
+  if (pa != pb) return pa < pb;
+  return a < b;
+}
+
+}  // namespace
+
 Ndbg build_ndbg(const Relations& r, Motion motion, const NdbgOptions& options) {
   Ndbg out;
   out.motion = motion;
   const std::size_t dim = point_dim(r.space);
-  std::vector<DirectionCell> cells;
-  if (motion == Motion::infinitesimal) {
-    cells = direction_cells(dim, r.contact_normals(), options.cells);
-    out.model = "the arrangement of the contact normals";
-  } else {
-    out.exact = std::none_of(r.hull_swept.begin(), r.hull_swept.end(), [](bool b) { return b; });
-    const Matrix planes = distinct_planes(r.sweep_planes());
-    if (dim == 2 || planes.size() <= options.max_sweep_planes) {
-      cells = direction_cells(dim, planes, options.cells);
-      out.model = "the arrangement of the sweep cones' facets";
-    } else {
-      cells = direction_cells(dim, r.contact_normals(), options.cells);
-      out.complete = false;
-      out.model = "the cells of the contact normals, each tested along its own direction (" +
-                  std::to_string(planes.size()) + " sweep planes, more than " +
-                  std::to_string(options.max_sweep_planes) + ")";
+  const bool infinitesimal = motion == Motion::infinitesimal;
+  if (dim == 2) {
+    std::vector<DirectionCell> cells =
+        direction_cells(dim, infinitesimal ? r.contact_normals() : r.sweep_planes(), options.cells);
+    out.model = infinitesimal ? "the arrangement of the contact normals"
+                              : "the arrangement of the sweep cones' facets";
+    out.cells.reserve(cells.size());
+    for (DirectionCell& c : cells) {
+      check_time_limit("the blocking graphs");
+      BlockingGraph g = blocking_graph(r, motion, c.direction);
+      out.cells.push_back({std::move(c), std::move(g)});
     }
-    if (!out.exact) out.model += "; nonconvex polyhedra swept as their convex hulls";
+    return out;
   }
-  out.cells.reserve(cells.size());
+  std::vector<std::vector<Matrix>> unions;
+  unions.reserve(r.pairs.size());
+  for (const PairRelation& p : r.pairs)
+    unions.push_back(infinitesimal ? contact_cones(p) : p.sweeps);
+  // Plain candidates: the 26 directions of entries in {-1, 0, 1} and the contact normals,
+  // both ways.
+  Matrix plain;
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z)
+        if (x != 0 || y != 0 || z != 0) plain.push_back({Integer(x), Integer(y), Integer(z)});
+  for (const Vector& n : distinct_planes(r.contact_normals())) {
+    plain.push_back(n);
+    plain.push_back(negated_vector(n));
+  }
+  std::vector<DirectionCell> cells = boundary_cells(unions, plain, options.cells);
+  out.model = infinitesimal
+                  ? "the cells of the contact cones' boundaries, one per graph and dimension"
+                  : "the cells of the sweep cones' boundaries, one per graph and dimension";
+  // progress (budget.hpp): the candidate directions' graphs
+  const ProgressStage progress("assembly: blocking graphs", cells.size());
+  std::map<std::pair<std::size_t, std::vector<std::pair<std::size_t, std::size_t>>>, std::size_t>
+      listed;
   for (DirectionCell& c : cells) {
+    progress.add();
     check_time_limit("the blocking graphs");
     BlockingGraph g = blocking_graph(r, motion, c.direction);
-    out.cells.push_back({std::move(c), std::move(g)});
+    auto key = std::make_pair(c.dimension, g.arcs());
+    const auto it = listed.find(key);
+    if (it == listed.end()) {
+      listed.emplace(std::move(key), out.cells.size());
+      out.cells.push_back({std::move(c), std::move(g)});
+    } else if (plainer(c.direction, out.cells[it->second].cell.direction)) {
+      out.cells[it->second].cell.direction = std::move(c.direction);
+    }
   }
+  std::sort(out.cells.begin(), out.cells.end(), [](const NdbgCell& a, const NdbgCell& b) {
+    if (a.cell.dimension != b.cell.dimension) return a.cell.dimension > b.cell.dimension;
+    return a.cell.direction < b.cell.direction;
+  });
   return out;
 }
 

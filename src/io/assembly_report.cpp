@@ -88,7 +88,8 @@ detail::Json assembly_document(const Assembly& a, const AssemblyPlan& plan,
   j["ndbg"] = json{{"infinitesimal", ndbg_json(a, plan.infinitesimal, options)},
                    {"extended", ndbg_json(a, plan.extended, options)}};
   const assembly::Sequence& s = plan.sequence;
-  // Undetermined (null) when no sequence was found with an NDBG that may miss directions.
+  // The NDBG is complete and exact, so the answer is always decided (null is kept for
+  // readers of the format: it meant undetermined).
   j["disassemblable"] = s.decided ? json(s.disassemblable) : json(nullptr);
   json steps = json::array();
   for (const auto& st : s.steps)
@@ -178,25 +179,15 @@ void write_assembly_text(std::ostream& out, const Assembly& a, const AssemblyPla
   out << "\nnon-directional blocking graph:\n";
   ndbg_text(out, a, "infinitesimal", plan.infinitesimal);
   ndbg_text(out, a, "extended", plan.extended);
-  if (!plan.extended.exact)
-    out << "  (nonconvex polyhedra are swept as their convex hulls: a direction found free is "
-           "free, some free directions may be missed)\n";
   const assembly::Sequence& s = plan.sequence;
-  out << "\ndisassembly: "
-      << (s.disassemblable ? "yes"
-          : s.decided      ? "no"
-                           : "undetermined (the extended NDBG may miss directions; give "
-                             "nonconvex polyhedra as convex \"shapes\")")
-      << ", " << s.steps.size() << " step" << (s.steps.size() == 1 ? "" : "s") << ", "
-      << s.direction_changes << " direction change" << (s.direction_changes == 1 ? "" : "s")
-      << "\n";
+  out << "\ndisassembly: " << (s.disassemblable ? "yes" : "no") << ", " << s.steps.size() << " step"
+      << (s.steps.size() == 1 ? "" : "s") << ", " << s.direction_changes << " direction change"
+      << (s.direction_changes == 1 ? "" : "s") << "\n";
   for (std::size_t k = 0; k < s.steps.size(); ++k)
     out << "  " << k + 1 << ". remove " << assembly::set_text(a, s.steps[k].remove) << " from "
         << assembly::set_text(a, s.steps[k].from) << " along " << vec(s.steps[k].direction) << "\n";
   for (const PartSet& g : s.blocked)
-    out << "  blocked: " << assembly::set_text(a, g)
-        << (s.decided ? " cannot be split by a translation\n"
-                      : ": no split found along the cells' directions\n");
+    out << "  blocked: " << assembly::set_text(a, g) << " cannot be split by a translation\n";
   if (!s.steps.empty()) {
     out << "\nassembly (the reverse):\n";
     for (std::size_t k = 0; k < s.steps.size(); ++k) {

@@ -10,8 +10,10 @@
 // - random_tiling(): a box cut by random lines into convex pieces that touch along edges.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <optional>
 #include <random>
+#include <string>
 #include <variant>
 #include <vector>
 
@@ -153,6 +155,113 @@ inline bool part_sweep_hits(const assembly::Assembly& a, std::size_t mover, std:
     for (const Convex& q : pieces_of(a.parts[other]))
       if (sweep_hits(p, q, d)) return true;
   return false;
+}
+
+/// Boxes of a 3 x 3 x 2 grid of unit cells, some cells merged along x, some left empty: they
+/// touch along faces, edges and corners.
+inline assembly::Assembly random_boxes(std::mt19937& rng) {
+  assembly::Assembly a;
+  a.space = Space::spatial;
+  std::bernoulli_distribution keep(0.7), wide(0.3);
+  for (int z = 0; z < 2; ++z)
+    for (int y = 0; y < 3; ++y)
+      for (int x = 0; x < 3; ++x) {
+        if (!keep(rng)) continue;
+        const int x1 = (x < 2 && wide(rng)) ? x + 2 : x + 1;
+        assembly::Part p;
+        p.name = "b" + std::to_string(a.parts.size());
+        p.shapes.push_back({p.name, geometry::box_polyhedron(
+                                        {Rational(x), Rational(y), Rational(z)},
+                                        {Rational(x1), Rational(y + 1), Rational(z + 1)}, p.name)});
+        a.parts.push_back(std::move(p));
+        if (x1 == x + 2) ++x;
+      }
+  return a;
+}
+
+/// A convex prism over the counter-clockwise polygon `base` (x, y), from z0 to z1.
+inline geometry::Polyhedron prism(const std::vector<Point>& base, const Rational& z0,
+                                  const Rational& z1, const std::string& where) {
+  std::vector<Point> v;
+  const std::size_t m = base.size();
+  for (const Rational& z : {z0, z1})
+    for (const Point& b : base) v.push_back({b[0], b[1], z});
+  std::vector<std::vector<std::size_t>> faces;
+  std::vector<std::size_t> bottom, top;
+  for (std::size_t i = 0; i < m; ++i) {
+    bottom.push_back(m - 1 - i);
+    top.push_back(m + i);
+    const std::size_t j = (i + 1) % m;
+    faces.push_back({i, j, m + j, m + i});
+  }
+  faces.push_back(bottom);
+  faces.push_back(top);
+  return geometry::make_polyhedron(v, faces, where);
+}
+
+/// n points on the circle of radius 1 about the origin, counter-clockwise, at angles near
+/// -pi + (k + 1/2) 2 pi / n: the rational points ((1 - t^2) / (1 + t^2), 2 t / (1 + t^2))
+/// for t near tan(angle / 2) (so the polygon is strictly convex, exactly).
+inline std::vector<Point> round_polygon(int n) {
+  std::vector<Point> out;
+  const double pi = 3.14159265358979323846;
+  for (int k = 0; k < n; ++k) {
+    const double angle = -pi + (k + 0.5) * 2 * pi / n;
+    Rational t(static_cast<long>(std::lround(std::tan(angle / 2) * 1000)), 1000);
+    t.canonicalize();
+    const Rational t2 = t * t;
+    const Rational x = (1 - t2) / (1 + t2), y = 2 * t / (1 + t2);
+    out.push_back({x, y});
+  }
+  return out;
+}
+
+/// A round peg (the prism over round_polygon(n), z from `peg_low` to 2) in a hole of the
+/// same polygon through a block [-2, 2]^2 x [0, 1], fixed, given as convex pieces: for each
+/// edge of the hole, the prism over the region between the edge and the block's side along
+/// the rays from the axis through its ends (a corner of the square included), and, for a
+/// blind hole, a slab [-2, 2]^2 x [-1, 0] under it. The peg's side touches every piece of
+/// the ring along a face, its bottom the slab (blind) or nothing (through, peg_low = 0).
+inline assembly::Assembly round_peg(int n, bool blind) {
+  const std::vector<Point> hole = round_polygon(n);
+  assembly::Assembly a;
+  a.space = Space::spatial;
+  assembly::Part block;
+  block.name = "block";
+  block.fixed = true;
+  if (blind)
+    block.shapes.push_back(
+        {"slab", geometry::box_polyhedron({Rational(-2), Rational(-2), Rational(-1)},
+                                          {Rational(2), Rational(2), Rational(0)}, "slab")});
+  // The point where the ray from the origin through p leaves the square [-2, 2]^2.
+  const auto out_to_square = [](const Point& p) {
+    const Rational ax = abs(p[0]), ay = abs(p[1]);
+    const Rational m = ax < ay ? ay : ax;
+    return Point{p[0] * 2 / m, p[1] * 2 / m};
+  };
+  const std::vector<Point> corners{{Rational(2), Rational(2)},
+                                   {Rational(-2), Rational(2)},
+                                   {Rational(-2), Rational(-2)},
+                                   {Rational(2), Rational(-2)}};
+  const auto cross = [](const Point& u, const Point& w) -> Rational {
+    return u[0] * w[1] - u[1] * w[0];
+  };
+  for (int k = 0; k < n; ++k) {
+    const Point& p = hole[k];
+    const Point& q = hole[(k + 1) % n];
+    std::vector<Point> region{p, out_to_square(p)};
+    for (const Point& c : corners)
+      if (cross(p, c) > 0 && cross(c, q) > 0) region.push_back(c);
+    region.push_back(out_to_square(q));
+    region.push_back(q);
+    const std::string name = "ring " + std::to_string(k);
+    block.shapes.push_back({name, prism(region, Rational(0), Rational(1), name)});
+  }
+  assembly::Part peg;
+  peg.name = "peg";
+  peg.shapes.push_back({"peg", prism(hole, Rational(blind ? 0 : -1), Rational(2), "peg")});
+  a.parts = {block, peg};
+  return a;
 }
 
 /// A box [0, 12] x [0, 8] cut by `lines` random lines into convex polygons, which tile it:

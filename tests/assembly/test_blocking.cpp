@@ -13,6 +13,7 @@ namespace polycone::assembly {
 namespace {
 
 using testing_assembly::part_sweep_hits;
+using testing_assembly::random_boxes;
 using testing_assembly::random_tiling;
 
 Vector random_direction(std::mt19937& rng, std::size_t dim, int range) {
@@ -22,28 +23,6 @@ Vector random_direction(std::mt19937& rng, std::size_t dim, int range) {
     for (auto& x : v) x = d(rng);
     if (std::any_of(v.begin(), v.end(), [](const Integer& x) { return x != 0; })) return v;
   }
-}
-
-// Boxes of a 3 x 3 x 2 grid of unit cells, some cells merged along x, some left empty: they
-// touch along faces, edges and corners.
-Assembly random_boxes(std::mt19937& rng) {
-  Assembly a;
-  a.space = Space::spatial;
-  std::bernoulli_distribution keep(0.7), wide(0.3);
-  for (int z = 0; z < 2; ++z)
-    for (int y = 0; y < 3; ++y)
-      for (int x = 0; x < 3; ++x) {
-        if (!keep(rng)) continue;
-        const int x1 = (x < 2 && wide(rng)) ? x + 2 : x + 1;
-        Part p;
-        p.name = "b" + std::to_string(a.parts.size());
-        p.shapes.push_back({p.name, geometry::box_polyhedron(
-                                        {Rational(x), Rational(y), Rational(z)},
-                                        {Rational(x1), Rational(y + 1), Rational(z + 1)}, p.name)});
-        a.parts.push_back(std::move(p));
-        if (x1 == x + 2) ++x;
-      }
-  return a;
 }
 
 TEST(Sweeps, PlanarAgainstSeparatingAxes) {

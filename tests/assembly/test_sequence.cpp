@@ -5,6 +5,7 @@
 
 #include <map>
 #include <random>
+#include <set>
 
 #include "polycone/analysis/analyze.hpp"
 #include "polycone/assembly/plan.hpp"
@@ -189,10 +190,22 @@ TEST(GuibasYao, RandomConvexTilingsComeApartOnePartAtATime) {
   EXPECT_GT(parts, 800U);
 }
 
-// The graph of any direction is the graph of the cell it lies in (found by its signs on the
-// arrangement's planes): a brute force over random rational directions.
+// The graph of any direction is the graph of the cell it lies in (planar: found by its signs
+// on the arrangement's planes; spatial, where cells of one graph and dimension are listed
+// once: some listed cell's graph), a brute force over random rational directions.
 void check_cells_brute_force(const Relations& r, const Ndbg& n, Motion motion, std::mt19937& rng) {
   const std::size_t dim = point_dim(r.space);
+  if (dim == 3) {
+    std::set<std::vector<std::pair<std::size_t, std::size_t>>> listed;
+    for (const NdbgCell& c : n.cells) listed.insert(c.graph.arcs());
+    std::uniform_int_distribution<int> d(-6, 6);
+    for (int k = 0; k < 200; ++k) {
+      const Vector v{d(rng), d(rng), d(rng)};
+      if (v == Vector{0, 0, 0}) continue;
+      EXPECT_EQ(listed.count(blocking_graph(r, motion, v).arcs()), 1U) << to_string(v);
+    }
+    return;
+  }
   const Matrix planes =
       distinct_planes(motion == Motion::infinitesimal ? r.contact_normals() : r.sweep_planes());
   std::map<std::vector<int>, std::vector<const NdbgCell*>> by_signs;

@@ -10,13 +10,10 @@
 //   int(a + t v) n int(b) != {} for some t >= 0, that is t v in int(b (+) -a). For convex
 //   pieces P of a and Q of b the directions that meet are the interior of the cone spanned
 //   by the vertices of Q (+) -P, the differences q - p of their vertices: an open cone,
-//   {v | f . v < 0 for every facet f}. Parts are cut into convex pieces: a polygon, itself
-//   when convex, else its triangles; a polyhedron, itself when convex, else the cells of the
-//   arrangement of its own face planes that lie inside it (exact, as its surface lies on
-//   those planes), up to 32 distinct planes. So sweeps are exact for simple polygons and for
-//   polyhedra and meshes of up to 32 face planes (boxes, brackets, blocks with holes). A
-//   polyhedron with more (a curved surface's mesh) is swept as its convex hull: then a
-//   direction said free is free, but some free directions may be missed.
+//   {v | f . v < 0 for every facet f}. Parts are cut into convex pieces
+//   (geometry/convex_pieces.hpp: a polygon, itself when convex, else triangles; a
+//   polyhedron or mesh, itself when convex, else exact convex pieces of any number of face
+//   planes), so the sweeps are exact for every part.
 // Moving b along v is moving a along -v, so one relation serves both.
 #include <cstddef>
 #include <string>
@@ -46,9 +43,6 @@ struct Relations {
   std::vector<PairRelation> pairs;
   /// The parts' names: a contact's "with".
   std::vector<std::string> names;
-  /// Part i has a polyhedron of more than 32 face planes, nonconvex, swept as its convex
-  /// hull (extended tests not exact).
-  std::vector<bool> hull_swept;
 
   const PairRelation& pair(std::size_t i, std::size_t j) const;
   /// Every contact normal (rows of R^2 or R^3): the planes of the infinitesimal arrangement.
@@ -58,7 +52,10 @@ struct Relations {
 };
 
 /// The contacts and sweeps of every pair of parts. Time: a contact derivation per pair, and
-/// a cone per pair of convex pieces.
+/// a cone per pair of convex pieces: spatial pieces that a facet plane of one separates
+/// strictly, a hull of |P| |Q| projected differences (O(n log n)); touching at a common
+/// point on such a plane, the sum of two tangent cones; otherwise the double description
+/// over the differences.
 /// @throws InputError naming both parts when two parts overlap.
 Relations pair_relations(const Assembly& a);
 

@@ -42,6 +42,25 @@ struct CellOptions {
 std::vector<DirectionCell> direction_cells(std::size_t dim, const Matrix& hyperplanes,
                                            const CellOptions& options = {});
 
+/// Directions on the sphere (d = 3) that represent every cell of the arrangement made by the
+/// boundaries of the unions and of their opposites (-U): each union a list of open convex
+/// cones, each cone its rows f ({v | f . v < 0 for every row}; no rows: every v). The
+/// boundary of a union U of open cones is the union of the cones' facets less U itself:
+/// closed arcs of great circles and isolated points. Its cells are the vertices (dimension 1:
+/// the arcs' ends, their crossings, the isolated points), the open edges between them
+/// (dimension 2) and the regions they bound (dimension 3). Returned: every vertex; one point
+/// inside each edge; for each edge, a point just off it on either side (nearer than any other
+/// circle carrying a boundary); and the `plain` directions (zero rows ignored), each with the
+/// dimension of the cell it lies in (with no arcs at all, the 26 directions of entries in
+/// {-1, 0, 1} too, for the one region). A cell may be represented several times; every
+/// cell is represented. So membership in each union, and in each opposite, is the same at
+/// every direction of a cell as at its representative.
+/// Exact: arcs are compared by exact angles in integer coordinates of their circle.
+/// @throws InputError unless every row has 3 entries.
+/// @throws LimitError past options.max_cells representatives.
+std::vector<DirectionCell> boundary_cells(const std::vector<std::vector<Matrix>>& unions,
+                                          const Matrix& plain, const CellOptions& options = {});
+
 /// The distinct planes of the rows: each row made primitive with its first nonzero entry
 /// positive, zero rows dropped, sorted, repeats dropped.
 Matrix distinct_planes(const Matrix& rows);

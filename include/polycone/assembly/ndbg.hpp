@@ -57,12 +57,15 @@ struct NdbgCell {
 
 struct Ndbg {
   Motion motion = Motion::infinitesimal;
+  /// Planar: every cell of the arrangement on the circle, in order. Spatial: one cell per
+  /// blocking graph and dimension that some cell of the arrangement has (see build_ndbg),
+  /// with the plainest direction of those found for it.
   std::vector<NdbgCell> cells;
-  /// Every direction lies in a listed cell, whose graph holds on all of it. False for spatial
-  /// sweeps past NdbgOptions::max_sweep_planes: the cells are then those of the contact
-  /// normals, and each graph is that of the cell's own direction, tested exactly.
+  /// Every direction's graph is the graph of a listed cell: always true (kept for the
+  /// reports' "complete" key).
   bool complete = true;
-  /// The sweeps are exact (no nonconvex polyhedron swept as its hull).
+  /// The sweeps are exact: always true, every part is swept through its convex pieces (kept
+  /// for the reports' "exact" key).
   bool exact = true;
   /// How the cells were made, for reports.
   std::string model;
@@ -70,14 +73,20 @@ struct Ndbg {
 
 struct NdbgOptions {
   CellOptions cells;
-  /// Spatial sweeps: the largest number of distinct sweep planes whose arrangement is built.
-  std::size_t max_sweep_planes = 64;
 };
 
-/// The NDBG of the motion. Infinitesimal: the arrangement of the contact normals' planes
-/// (planar: the normals' perpendicular directions on the circle). Extended: the arrangement
-/// of the sweep cones' facet planes (see Ndbg::complete for large spatial assemblies).
-/// @throws LimitError past options.cells.max_cells cells.
+/// The NDBG of the motion. Planar: the arrangement on the circle of the lines perpendicular
+/// to the contact normals (infinitesimal) or to the sweep cones' facets (extended), every
+/// cell listed. Spatial: the graph at v depends only on whether v (and -v) lies in each
+/// pair's blocking union (the open cones {n . v > 0} of its "all" contacts' normals and
+/// {n_k . v > 0 for all k} of its "any" contacts; or the pair's sweep cones), so the cells
+/// are those of the arrangement of the unions' boundaries (boundary_cells): every vertex, a
+/// point inside each edge, points just off each edge, and the plain directions (entries in
+/// {-1, 0, 1}, the contact normals); each candidate's graph is computed exactly, and the
+/// candidates of the same graph and dimension are listed once, with the plainest direction
+/// (least sum of absolute entries, then the least). Every direction's graph is then the
+/// graph of a listed cell of the dimension of the direction's own cell.
+/// @throws LimitError past options.cells.max_cells cells (spatial: representatives).
 Ndbg build_ndbg(const Relations& r, Motion motion, const NdbgOptions& options = {});
 
 }  // namespace polycone::assembly

@@ -39,9 +39,8 @@ struct Step {
 
 struct Sequence {
   bool disassemblable = false;
-  /// false when no complete sequence was found but one may exist: the extended NDBG was not
-  /// complete, or not exact (a nonconvex polyhedron swept as its hull), so a group may split
-  /// along a direction the cells miss. `disassemblable` is then false and means "not found".
+  /// Always true: the extended NDBG is complete and exact, so `disassemblable` false means
+  /// that no sequence exists (kept for the reports, where false was "undetermined").
   bool decided = true;
   std::vector<Step> steps;
   /// The groups that no step splits (empty when disassemblable).
