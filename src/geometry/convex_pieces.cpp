@@ -77,9 +77,34 @@ struct PlaneRec {
   Rational c;
   D3 nd{};
   double cd = 0;
+  std::array<Integer, 4> z;  // the integer form z[0..2] . x = z[3]
 };
 
-PlaneRec make_plane(const Point3& n, const Rational& c) { return {n, c, approx(n), c.get_d()}; }
+PlaneRec make_plane(const Point3& n, const Rational& c) {
+  PlaneRec p{n, c, approx(n), c.get_d(), {}};
+  const Integer q = c.get_den();
+  for (std::size_t k = 0; k < 3; ++k) p.z[k] = n[k].get_num() * q;
+  p.z[3] = c.get_num();
+  return p;
+}
+
+// The point on three planes whose normals are independent, by Cramer's rule on their
+// integer forms (one division per coordinate: cheaper than a chain of rational steps).
+Point3 meet(const PlaneRec& a, const PlaneRec& b, const PlaneRec& c) {
+  using Col = std::array<const Integer*, 3>;
+  auto det = [](const Col& u, const Col& v, const Col& w) {
+    return Integer(*u[0] * (*v[1] * *w[2] - *v[2] * *w[1]) -
+                   *u[1] * (*v[0] * *w[2] - *v[2] * *w[0]) +
+                   *u[2] * (*v[0] * *w[1] - *v[1] * *w[0]));
+  };
+  // the columns of the three planes' rows (A, B, C) and their right-hand sides D
+  const Col x{&a.z[0], &b.z[0], &c.z[0]}, y{&a.z[1], &b.z[1], &c.z[1]},
+      z{&a.z[2], &b.z[2], &c.z[2]}, d{&a.z[3], &b.z[3], &c.z[3]};
+  const Integer den = det(x, y, z);
+  Point3 out{Rational(det(d, y, z), den), Rational(det(x, d, z), den), Rational(det(x, y, d), den)};
+  for (Rational& r : out) r.canonicalize();
+  return out;
+}
 
 // The sign of n . x - c. The doubles nd, cd and xd are the exact values rounded toward zero
 // (mpq_get_d), each within a relative 2^-52; the products and sums add at most 5 more
@@ -141,9 +166,6 @@ struct Cell {
   std::vector<CellFace> faces;
 };
 
-// Whether projecting along axis k keeps the turning of a loop seen from the side m points to.
-bool keeps_turn(const Point3& m, std::size_t k) { return (k != 1) == (m[k] > 0); }
-
 // The part of the cell where the plane rec `below` (outward) has n . x <= c, given the
 // sides of the cell's vertices for it; empty when that part has no interior.
 std::optional<Cell> clip_cell(const Cell& cell, const std::vector<int>& sides, std::uint32_t below,
@@ -156,60 +178,68 @@ std::optional<Cell> clip_cell(const Cell& cell, const std::vector<int>& sides, s
   Cell out;
   constexpr std::uint32_t kNone = UINT32_MAX;
   std::vector<std::uint32_t> renum(cell.v.size(), kNone);
-  std::vector<std::uint32_t> on_plane;
   for (std::size_t i = 0; i < cell.v.size(); ++i)
     if (sides[i] <= 0) {
       renum[i] = static_cast<std::uint32_t>(out.v.size());
       out.v.push_back(cell.v[i]);
       out.vd.push_back(cell.vd[i]);
-      if (sides[i] == 0) on_plane.push_back(renum[i]);
     }
-  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> cut;  // edge -> new vertex
-  auto crossing_of = [&](std::uint32_t a, std::uint32_t b) {
-    const std::pair<std::uint32_t, std::uint32_t> key{std::min(a, b), std::max(a, b)};
-    auto [it, fresh] = cut.emplace(key, static_cast<std::uint32_t>(out.v.size()));
-    if (fresh) {
-      out.v.push_back(crossing(h, cell.v[key.first], cell.v[key.second]));
-      out.vd.push_back(approx(out.v.back()));
-      on_plane.push_back(it->second);
-    }
-    return it->second;
+  // The crossing points: one per edge that crosses the plane, the meet of the two faces'
+  // planes along that edge with the plane.
+  struct Cut {
+    std::uint32_t vertex;
+    std::array<std::uint32_t, 2> planes;
   };
-  for (const CellFace& f : cell.faces) {
-    bool below_here = false, above_here = false;
-    for (std::uint32_t i : f.loop) {
-      below_here = below_here || sides[i] < 0;
-      above_here = above_here || sides[i] > 0;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, Cut> cut;  // edge -> its crossing
+  auto crossing_of = [&](std::uint32_t a, std::uint32_t b, std::uint32_t face_plane) {
+    const std::pair<std::uint32_t, std::uint32_t> key{std::min(a, b), std::max(a, b)};
+    const Cut fresh_cut{static_cast<std::uint32_t>(out.v.size()), {face_plane, face_plane}};
+    auto [it, fresh] = cut.emplace(key, fresh_cut);
+    if (fresh) {
+      out.v.emplace_back();
+      out.vd.emplace_back();
+    } else {
+      it->second.planes[1] = face_plane;
     }
+    return it->second.vertex;
+  };
+  // The cap's edges: each face cut by the plane, or with an edge on it, has one edge on the
+  // plane, which the cap runs the other way: cap_next[w] = u for a face's edge u -> w.
+  std::map<std::uint32_t, std::uint32_t> cap_next;
+  for (const CellFace& f : cell.faces) {
+    bool below_here = false;
+    for (std::uint32_t i : f.loop) below_here = below_here || sides[i] < 0;
     if (!below_here) continue;  // above the plane, or only touching it
     CellFace g{f.plane, {}};
+    std::vector<bool> on;  // g's vertices on the plane
     for (std::size_t k = 0; k < f.loop.size(); ++k) {
       const std::uint32_t a = f.loop[k], b = f.loop[(k + 1) % f.loop.size()];
-      if (sides[a] <= 0) g.loop.push_back(renum[a]);
-      if (sides[a] * sides[b] < 0) g.loop.push_back(crossing_of(a, b));
+      if (sides[a] <= 0) {
+        g.loop.push_back(renum[a]);
+        on.push_back(sides[a] == 0);
+      }
+      if (sides[a] * sides[b] < 0) {
+        g.loop.push_back(crossing_of(a, b, f.plane));
+        on.push_back(true);
+      }
+    }
+    for (std::size_t k = 0; k < g.loop.size(); ++k) {
+      const std::size_t l = (k + 1) % g.loop.size();
+      if (on[k] && on[l]) cap_next[g.loop[l]] = g.loop[k];
     }
     out.faces.push_back(std::move(g));
   }
-  // The cap: the cell's section by the plane, a convex polygon whose corners are the
-  // vertices on the plane, ordered by angle about their centroid, counter-clockwise seen
-  // from the side `below` points to.
-  const std::size_t k = drop_axis(h.n);
-  std::vector<Point2> q;
-  for (std::uint32_t i : on_plane) q.push_back(project(out.v[i], k));
-  Point2 g;
-  for (const Point2& x : q) g += x;
-  g *= Rational(1, static_cast<long>(q.size()));
-  auto upper = [&](const Point2& x) { return x[1] > g[1] || (x[1] == g[1] && x[0] > g[0]); };
-  std::vector<std::size_t> order(q.size());
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const bool ua = upper(q[a]), ub = upper(q[b]);
-    if (ua != ub) return ua;
-    return orientation(g, q[a], q[b]) > 0;
-  });
+  for (const auto& [edge, c] : cut) {
+    out.v[c.vertex] = meet(planes.rec[c.planes[0]], planes.rec[c.planes[1]], h);
+    out.vd[c.vertex] = approx(out.v[c.vertex]);
+  }
   CellFace cap{below, {}};
-  for (std::size_t i : order) cap.loop.push_back(on_plane[i]);
-  if (!keeps_turn(h.n, k)) std::reverse(cap.loop.begin(), cap.loop.end());
+  const std::uint32_t first = cap_next.begin()->first;
+  std::uint32_t at = first;
+  do {
+    cap.loop.push_back(at);
+    at = cap_next.at(at);
+  } while (at != first && cap.loop.size() <= cap_next.size());
   out.faces.push_back(std::move(cap));
   return out;
 }
