@@ -1,6 +1,8 @@
 #include "polycone/assembly/blocking.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <optional>
 #include <utility>
 #include <variant>
@@ -132,28 +134,71 @@ SpanForm span_of_rows(Matrix rows) {
 //   c lies in P; alike when b > a);
 // - otherwise (an overlap, or a separation by an edge-edge plane only), the double
 //   description over the differences.
-Matrix spatial_sweep_cone(const geometry::ConvexPiece& p, const geometry::ConvexPiece& q) {
+using Approx = std::array<double, 3>;
+
+Approx approx(const Point& x) { return {x[0].get_d(), x[1].get_d(), x[2].get_d()}; }
+
+// A convex piece with its corners and facets in doubles, for the filter of side_of().
+struct FilteredPiece {
+  const geometry::ConvexPiece* piece = nullptr;
+  std::vector<Approx> vertices, normals;
+  std::vector<double> offsets;
+};
+
+FilteredPiece filtered(const geometry::ConvexPiece& p) {
+  FilteredPiece f;
+  f.piece = &p;
+  for (const Point& x : p.vertices) f.vertices.push_back(approx(x));
+  for (const Point& n : p.normals) f.normals.push_back(approx(n));
+  for (const Rational& o : p.offsets) f.offsets.push_back(o.get_d());
+  return f;
+}
+
+// The sign of n . x - o, in doubles where a rigorous bound decides it, else exactly. Each
+// double is its rational rounded (relative error below 2^-52); the products and sums add at
+// most about 8 such errors of the magnitude |n| . |x| + |o|, far below 1e-12 of it.
+int side_of(const Point& n, const Approx& nd, const Rational& o, double od, const Point& x,
+            const Approx& xd) {
+  const double s = nd[0] * xd[0] + nd[1] * xd[1] + nd[2] * xd[2] - od;
+  const double mag =
+      std::abs(nd[0] * xd[0]) + std::abs(nd[1] * xd[1]) + std::abs(nd[2] * xd[2]) + std::abs(od);
+  if (std::isfinite(s) && std::isfinite(mag) && mag > 1e-280) {
+    const double bound = mag * 1e-12;
+    if (s > bound) return 1;
+    if (s < -bound) return -1;
+  }
+  return sgn(dotq(n, x) - o);
+}
+
+// Facet k of `a` against corner i of `b`: the sign of n_k . x_i - o_k.
+int facet_side(const FilteredPiece& a, std::size_t k, const FilteredPiece& b, std::size_t i) {
+  return side_of(a.piece->normals[k], a.normals[k], a.piece->offsets[k], a.offsets[k],
+                 b.piece->vertices[i], b.vertices[i]);
+}
+
+Matrix spatial_sweep_cone(const FilteredPiece& fp, const FilteredPiece& fq) {
+  const geometry::ConvexPiece& p = *fp.piece;
+  const geometry::ConvexPiece& q = *fq.piece;
   std::optional<Point> strict;
-  std::optional<std::pair<Point, Rational>> touch;  // the plane n . x = o between them
+  // The touching plane: facet k of P (Q beyond it) or of Q (P beyond it).
+  std::optional<std::pair<bool, std::size_t>> touch;  // (a facet of P, its index)
   for (std::size_t k = 0; k < p.normals.size() && !strict; ++k) {
-    const Point& n = p.normals[k];
     bool above = true, on = false;
-    for (const Point& y : q.vertices) {
-      const int s = sgn(dotq(n, y) - p.offsets[k]);
+    for (std::size_t i = 0; i < q.vertices.size(); ++i) {
+      const int s = facet_side(fp, k, fq, i);
       if (s < 0) {
         above = false;
         break;
       }
       on = on || s == 0;
     }
-    if (above && !on) strict = n;
-    if (above && on && !touch) touch = std::make_pair(n, p.offsets[k]);
+    if (above && !on) strict = p.normals[k];
+    if (above && on && !touch) touch = std::make_pair(true, k);
   }
   for (std::size_t k = 0; k < q.normals.size() && !strict; ++k) {
-    const Point& n = q.normals[k];
     bool beyond = true, on = false;  // P on the far side of Q's facet
-    for (const Point& x : p.vertices) {
-      const int s = sgn(dotq(n, x) - q.offsets[k]);
+    for (std::size_t i = 0; i < p.vertices.size(); ++i) {
+      const int s = facet_side(fq, k, fp, i);
       if (s < 0) {
         beyond = false;
         break;
@@ -161,15 +206,11 @@ Matrix spatial_sweep_cone(const geometry::ConvexPiece& p, const geometry::Convex
       on = on || s == 0;
     }
     if (beyond && !on) {
-      Point m = n;
+      Point m = q.normals[k];
       for (Rational& x : m) x = -x;
       strict = m;
     }
-    if (beyond && on && !touch) {
-      Point m = n;
-      for (Rational& x : m) x = -x;
-      touch = std::make_pair(m, -q.offsets[k]);
-    }
+    if (beyond && on && !touch) touch = std::make_pair(false, k);
   }
   if (strict) {
     Matrix rays;
@@ -185,33 +226,31 @@ Matrix spatial_sweep_cone(const geometry::ConvexPiece& p, const geometry::Convex
     Matrix rows = pointed_cone_rows(rays, integer_vector(*strict));
     if (!rows.empty()) return rows;
   } else if (touch) {
-    const auto& [n, o] = *touch;
-    const auto inside = [](const geometry::ConvexPiece& piece, const Point& x) {
-      for (std::size_t k = 0; k < piece.normals.size(); ++k)
-        if (dotq(piece.normals[k], x) > piece.offsets[k]) return false;
+    const FilteredPiece& owner = touch->first ? fp : fq;
+    const std::size_t plane = touch->second;
+    // Is corner i of `a` on the plane and inside `b`?
+    const auto common_at = [&](const FilteredPiece& a, std::size_t i, const FilteredPiece& b) {
+      if (facet_side(owner, plane, a, i) != 0) return false;
+      for (std::size_t k = 0; k < b.piece->normals.size(); ++k)
+        if (facet_side(b, k, a, i) > 0) return false;
       return true;
     };
-    std::optional<Point> common;
-    for (const Point& x : p.vertices)
-      if (dotq(n, x) == o && inside(q, x)) {
-        common = x;
-        break;
-      }
-    if (!common)
-      for (const Point& y : q.vertices)
-        if (dotq(n, y) == o && inside(p, y)) {
-          common = y;
-          break;
-        }
-    if (common) {
-      const auto active = [&](const geometry::ConvexPiece& piece) {
+    const FilteredPiece* at = nullptr;
+    std::size_t corner = 0;
+    for (std::size_t i = 0; i < p.vertices.size() && !at; ++i)
+      if (common_at(fp, i, fq)) at = &fp, corner = i;
+    for (std::size_t i = 0; i < q.vertices.size() && !at; ++i)
+      if (common_at(fq, i, fp)) at = &fq, corner = i;
+    if (at) {
+      // The facets of `piece` through the common corner: its tangent cone there.
+      const auto tangent = [&](const FilteredPiece& piece) {
         Matrix rows;
-        for (std::size_t k = 0; k < piece.normals.size(); ++k)
-          if (dotq(piece.normals[k], *common) == piece.offsets[k])
-            rows.push_back(integer_vector(piece.normals[k]));
+        for (std::size_t k = 0; k < piece.piece->normals.size(); ++k)
+          if (facet_side(piece, k, *at, corner) == 0)
+            rows.push_back(integer_vector(piece.piece->normals[k]));
         return span_of_rows(std::move(rows));
       };
-      const SpanForm tq = active(q), tp = active(p);
+      const SpanForm tq = tangent(fq), tp = tangent(fp);
       SpanForm sum{3, tq.rays, tq.lines};
       for (Vector r : tp.rays) {
         for (Integer& x : r) x = -x;
@@ -286,6 +325,11 @@ Relations pair_relations(const Assembly& a) {
   for (std::size_t i = 0; i < r.parts; ++i)
     for (const geometry::Shape& s : a.parts[i].shapes)
       for (auto& piece : geometry::convex_pieces(s)) pieces[i].push_back(std::move(piece));
+  std::vector<std::vector<FilteredPiece>> approximate(r.parts);
+  if (dim == 3)
+    for (std::size_t i = 0; i < r.parts; ++i)
+      for (const geometry::ConvexPiece& piece : pieces[i])
+        approximate[i].push_back(filtered(piece));
   std::vector<std::vector<std::pair<Point, Point>>> boxes(r.parts);
   for (std::size_t i = 0; i < r.parts; ++i)
     for (const geometry::Shape& s : a.parts[i].shapes) boxes[i].push_back(bounds(s));
@@ -310,11 +354,11 @@ Relations pair_relations(const Assembly& a) {
         }
       for (std::size_t k = 0; k < p.contacts.size(); ++k)
         p.contacts[k].name = a.parts[j].name + " " + std::to_string(k + 1);
-      for (const auto& pi : pieces[i])
-        for (const auto& qj : pieces[j]) {
+      for (std::size_t pi = 0; pi < pieces[i].size(); ++pi)
+        for (std::size_t qj = 0; qj < pieces[j].size(); ++qj) {
           check_time_limit("the assembly's sweep cones");
-          Matrix rows =
-              dim == 3 ? spatial_sweep_cone(pi, qj) : sweep_cone(pi.vertices, qj.vertices, dim);
+          Matrix rows = dim == 3 ? spatial_sweep_cone(approximate[i][pi], approximate[j][qj])
+                                 : sweep_cone(pieces[i][pi].vertices, pieces[j][qj].vertices, dim);
           if (rows.empty())  // the contact derivation finds overlaps first
             throw InputError(part_label(a, i) + " and " + part_label(a, j) +
                              " overlap: their interiors meet");

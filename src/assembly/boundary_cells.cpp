@@ -342,19 +342,46 @@ std::vector<DirectionCell> boundary_cells(const std::vector<std::vector<Matrix>>
       }
       if (everything) continue;  // the union is every direction: no boundary
     }
+    std::vector<std::size_t> by_width(cones.size());
+    for (std::size_t i = 0; i < cones.size(); ++i) by_width[i] = i;
+    std::stable_sort(by_width.begin(), by_width.end(), [&](std::size_t i, std::size_t j) {
+      return cones[i].rows.size() < cones[j].rows.size();
+    });
     std::map<Vector, std::vector<std::size_t>> facets;  // circle -> cones with a facet on it
     for (std::size_t i = 0; i < cones.size(); ++i)
       for (const Vector& f : cones[i].rows) facets[plane_key(f)].push_back(i);
     for (const auto& [key, owners] : facets) {
       check_time_limit("the boundaries of the blocking cones");
       const Circle& k = circle_of(key);
-      std::vector<Arc> closed, open;
+      std::vector<Arc> closed;
       for (std::size_t i : owners)
         if (auto a = cone_arc(cones[i], k, false)) closed.push_back(*a);
-      for (const OpenCone& c : cones)
+      // The closed arcs less the cones' open arcs, a batch at a time, the widest cones
+      // (fewest facets) first; once only points are left, each is tested in the cones.
+      std::vector<Arc> s = subtract(closed, {}), open;
+      for (std::size_t t = 0; t < cones.size() && !s.empty(); ++t) {
+        const OpenCone& c = cones[by_width[t]];
+        const bool points = std::all_of(s.begin(), s.end(),
+                                        [](const Arc& a) { return !a.full && same_dir(a.a, a.b); });
+        if (points && open.empty()) {
+          s.erase(std::remove_if(s.begin(), s.end(),
+                                 [&](const Arc& a) {
+                                   const Vector v = k.to3(a.a);
+                                   return std::all_of(
+                                       c.rows.begin(), c.rows.end(),
+                                       [&](const Vector& f) { return sgn(dot3(f, v)) < 0; });
+                                 }),
+                  s.end());
+          continue;
+        }
         if (meets(c, key))
           if (auto a = cone_arc(c, k, true)) open.push_back(*a);
-      std::vector<Arc> s = subtract(closed, open);
+        if (open.size() >= 32) {
+          s = subtract(s, open);
+          open.clear();
+        }
+      }
+      if (!open.empty()) s = subtract(s, open);
       if (s.empty()) continue;
       std::vector<Arc>& here = by_circle[key];
       for (const Arc& a : s) {
@@ -363,20 +390,38 @@ std::vector<DirectionCell> boundary_cells(const std::vector<std::vector<Matrix>>
       }
     }
   }
+  // The circles that carry arcs; the isolated points (of any circle) apart: a point is a
+  // vertex by itself, and only the arcs' circles need crossing.
   std::vector<BoundaryCircle> bc;
-  for (auto& [key, pieces] : by_circle) bc.push_back({circles.at(key), std::move(pieces)});
+  std::set<Vector> vertices, isolated;
+  for (auto& [key, pieces] : by_circle) {
+    const Circle& k = circles.at(key);
+    bool arcs = false;
+    for (const Arc& a : pieces) {
+      if (!a.full) vertices.insert(k.to3(a.a)), vertices.insert(k.to3(a.b));
+      if (!a.full && same_dir(a.a, a.b))
+        isolated.insert(k.to3(a.a));
+      else
+        arcs = true;
+    }
+    if (arcs) bc.push_back({k, std::move(pieces)});
+  }
   const std::size_t nc = bc.size();
-  // Per circle: its vertices (the pieces' ends, the crossings inside both circles' pieces)
-  // and every crossing with another circle.
+  // Per arcs' circle: its vertices (the pieces' ends, the crossings inside both circles'
+  // pieces, the isolated points in its pieces) and every crossing with another arcs' circle.
   std::vector<std::vector<std::pair<Vec2, bool>>> points(nc);  // (point, is a vertex)
-  std::set<Vector> vertices;
-  for (std::size_t i = 0; i < nc; ++i)
+  for (std::size_t i = 0; i < nc; ++i) {
     for (const Arc& a : bc[i].pieces)
-      if (!a.full)
-        for (const Vec2* e : {&a.a, &a.b}) {
-          points[i].push_back({*e, true});
-          vertices.insert(bc[i].circle.to3(*e));
-        }
+      if (!a.full) {
+        points[i].push_back({a.a, true});
+        points[i].push_back({a.b, true});
+      }
+    for (const Vector& p : isolated)
+      if (dot3(bc[i].circle.h, p) == 0) {
+        const Vec2 u = bc[i].circle.to2(p);
+        points[i].push_back({u, bc[i].holds(u)});
+      }
+  }
   {
     const ProgressStage crossings("assembly: crossings of the boundaries", nc);
     for (std::size_t i = 0; i < nc; ++i) {
@@ -430,6 +475,18 @@ std::vector<DirectionCell> boundary_cells(const std::vector<std::vector<Matrix>>
       out.push_back({m, 2});
       // Just off the edge on either side: m + t h for 0 < t <= eps meets no other circle.
       std::optional<Rational> eps;
+      // The isolated points on the great circle through m and h: m + t h reaches p = a m +
+      // b h (a = p . m / |m|^2, b = p . h / |h|^2) at t = b / a when a > 0.
+      for (const Vector& p : isolated) {
+        if (sgn(dot3(cross3(m, b.circle.h), p)) != 0) continue;
+        Rational alpha(dot3(p, m), dot3(m, m));
+        Rational beta(dot3(p, b.circle.h), dot3(b.circle.h, b.circle.h));
+        alpha.canonicalize();  // the denominators are positive; GMP wants lowest terms
+        beta.canonicalize();
+        if (sgn(alpha) <= 0 || sgn(beta) == 0) continue;
+        const Rational t = abs(Rational(beta / alpha));
+        if (!eps || t < *eps) eps = t;
+      }
       for (std::size_t j = 0; j < nc; ++j) {
         if (j == i) continue;
         const Integer gh = dot3(bc[j].circle.h, b.circle.h);
