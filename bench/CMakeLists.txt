@@ -100,3 +100,10 @@ if(TARGET _polycone)
   set_target_properties(_polycone_bench PROPERTIES
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 endif()
+
+# bench_contacts: contacts between two meshes of 10^5 triangles, the self-intersection check
+# (issue 28); no peer. It reads one internal header (src/geometry/self_intersection.hpp).
+add_executable(bench_contacts bench_contacts.cpp)
+target_include_directories(bench_contacts PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bench_contacts PRIVATE polycone::polycone polycone_gmp::gmpxx)
+target_compile_options(bench_contacts PRIVATE ${POLYCONE_WARNINGS})

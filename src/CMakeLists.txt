@@ -63,6 +63,8 @@ polycone_module(geometry
     geometry/contacts.cpp
     geometry/planar_touch.cpp
     geometry/spatial_touch.cpp
+    geometry/bvh.cpp
+    geometry/self_intersection.cpp
     geometry/factories.cpp
     geometry/convex_pieces.cpp
 )

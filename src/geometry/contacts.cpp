@@ -37,20 +37,24 @@ Vector integer_vector(const Point& p) { return primitive_integer_vector(p); }
 
 void Collector::add_single(const Point& x, const Point& normal, const std::string& kind) {
   const Point n = primitive(normal);
-  const Rational offset = dot(n, x);
-  auto it = std::find_if(groups_.begin(), groups_.end(),
-                         [&](const Group& g) { return g.normal == n && g.offset == offset; });
-  if (it == groups_.end()) {
-    groups_.push_back({n, offset, {}, {}});
-    it = groups_.end() - 1;
-  }
-  const auto at = std::find(it->points.begin(), it->points.end(), x);
-  if (at == it->points.end()) {
-    it->points.push_back(x);
-    it->kinds.push_back(kind);
+  Rational offset = dot(n, x);
+  auto [git, fresh] = group_index_.try_emplace({n, offset}, groups_.size());
+  if (fresh) groups_.push_back({n, std::move(offset), {}, {}, {}});
+  Group& g = groups_[git->second];
+  const auto [at, added] = g.index.try_emplace(x, g.points.size());
+  if (added) {
+    g.points.push_back(x);
+    g.kinds.push_back(kind);
   } else if (kind == "patch-corner") {
-    it->kinds[static_cast<std::size_t>(at - it->points.begin())] = kind;
+    g.kinds[at->second] = kind;
   }
+}
+
+void Collector::add_group(const Point& x, const Point& normal) {
+  const Point n = primitive(normal);
+  Rational offset = dot(n, x);
+  if (group_index_.try_emplace({n, offset}, groups_.size()).second)
+    groups_.push_back({n, std::move(offset), {}, {}, {}});
 }
 
 void Collector::add_any(const Point& x, const std::vector<Point>& normals,
@@ -61,8 +65,7 @@ void Collector::add_any(const Point& x, const std::vector<Point>& normals,
   std::sort(c.normals.begin(), c.normals.end());
   c.combine = Combine::any;
   c.kind = parse_contact_kind(kind);
-  for (const Contact& u : unions_)
-    if (u.point == c.point && u.normals == c.normals) return;
+  if (!union_keys_.insert({c.point, c.normals}).second) return;
   unions_.push_back(c);
 }
 
@@ -93,6 +96,13 @@ void resolve(Collector& out, const Point& x, const Local& a, const Local& b, con
     throw InputError((a.saddle ? labels.object : labels.other) + " has a saddle vertex at " +
                      shown(x) + " (neither convex nor concave), where it touches " +
                      (a.saddle ? labels.other : labels.object) + ": not supported");
+  // Both on faces (the bulk of a face-face patch's vertices): separated iff the normals are
+  // opposite, what the cones below give.
+  if (a.where == Local::Where::face && b.where == Local::Where::face) {
+    if (primitive(a.pieces[0][0]) != primitive(negated(b.pieces[0][0])))
+      overlap(labels, "their interiors meet at " + shown(x) + " (no plane separates them there)");
+    return out.add_single(x, a.pieces[0][0], "face");
+  }
   // Each pair of convex pieces must be separated by a plane: the normals that separate
   // them are the extreme rays of cone(P's normals) n cone(-Q's normals); none means the
   // interiors meet here (a vertex on a face, say, with the body's edges going into it).

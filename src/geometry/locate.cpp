@@ -1,9 +1,15 @@
 #include "polycone/geometry/locate.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
+#include <cstdint>
 #include <map>
+#include <optional>
 #include <set>
 
+#include "polycone/cone/cone.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
 #include "solid.hpp"
 #include "vec.hpp"
@@ -55,22 +61,38 @@ bool outside_box(const Solid& s, std::size_t t, const Point3& x) {
 // replaced by the next one of a fixed list, so the answer is deterministic.
 bool inside_polyhedron(const Solid& s, const Point3& x) {
   const Polyhedron& p = s.mesh;
-  // outside the bounding box: outside (comparisons only, before any ray)
-  for (std::size_t k = 0; k < 3; ++k) {
-    bool below = true, above = true;
-    for (const auto& t : p.triangles)
-      for (std::size_t i : t) {
-        below = below && x[k] < s.vertices[i][k];
-        above = above && x[k] > s.vertices[i][k];
-      }
-    if (below || above) return false;
+  if (s.tree) {
+    // outside the tree's box: outside (a box holding the exact one)
+    if (!touch(point_box(x), s.tree->bounds())) return false;
+  } else {
+    // outside the bounding box: outside (comparisons only, before any ray)
+    for (std::size_t k = 0; k < 3; ++k) {
+      bool below = true, above = true;
+      for (const auto& t : p.triangles)
+        for (std::size_t i : t) {
+          below = below && x[k] < s.vertices[i][k];
+          above = above && x[k] > s.vertices[i][k];
+        }
+      if (below || above) return false;
+    }
   }
   static const int dirs[][3] = {{1, 3, 7},   {5, 1, 11},   {13, 17, 1},   {-7, 2, 19},
                                 {3, -23, 5}, {29, 31, -2}, {-37, -1, 41}, {43, -47, 53}};
+  std::vector<std::size_t> hit;  // the triangles the ray may meet
   for (const auto& d : dirs) {
     const Point3 r{d[0], d[1], d[2]};
+    hit.clear();
+    if (s.tree) {
+      s.tree->visit([&](const Box& b) { return ray_meets_box(x, r, b); },
+                    [&](std::size_t t) { hit.push_back(t); });
+    } else {
+      hit.resize(p.triangles.size());
+      for (std::size_t t = 0; t < hit.size(); ++t) hit[t] = t;
+    }
     bool degenerate = false, inside = false;
-    for (std::size_t t = 0; t < p.triangles.size() && !degenerate; ++t) {
+    for (std::size_t k = 0; k < hit.size() && !degenerate; ++k) {
+      if ((k & 0xfff) == 0xfff) check_time_limit("locating a point in a polyhedron");
+      const std::size_t t = hit[k];
       const Point3& n = s.normal(t);
       const Point3& a = s.corner(t, 0);
       const Rational nr = dot(n, r), na = dot(n, a - x);
@@ -137,6 +159,394 @@ Point2 nearest_boundary_point(const Polygon& poly, const Point2& x) {
   return nearest(candidates, x);
 }
 
+// The first parameter t > 0 where the ray x + t d may meet triangle t of the solid (x not
+// on it), or none: a lower bound of the true one when the ray lies in the triangle's plane
+// (the nearest crossing of its edges' lines), exact otherwise.
+std::optional<Rational> ray_entry(const Solid& s, std::size_t t, const Point3& x, const Point3& d) {
+  const Point3& n = s.normal(t);
+  const Point3 &a = s.corner(t, 0), &b = s.corner(t, 1), &c = s.corner(t, 2);
+  const Rational nd = dot(n, d), na = dot(n, a - x);
+  if (nd != 0) {
+    const Rational along = na / nd;
+    if (along <= 0) return std::nullopt;
+    if (!in_triangle(x + d * along, a, b, c, n)) return std::nullopt;
+    return along;
+  }
+  if (na != 0) return std::nullopt;  // a parallel plane
+  const std::size_t k = drop_axis(n);
+  const Point2 X = project(x, k), D = project(d, k);
+  const std::array<Point2, 3> q{project(a, k), project(b, k), project(c, k)};
+  std::optional<Rational> best;
+  for (std::size_t e = 0; e < 3; ++e) {
+    // X + t D on the line q[e] q[e+1]: cross2(q1 - q0, X + t D - q0) = 0
+    const Point2 u = q[(e + 1) % 3] - q[e];
+    const Rational den = cross2(u, D);
+    if (den == 0) continue;
+    const Rational along = -cross2(u, X - q[e]) / den;
+    if (along > 0 && (!best || along < *best)) best = along;
+  }
+  return best;
+}
+
+// Whether the direction d (off every plane of the faces at x) points into the solid at x:
+// the point x + t d, for t below the first meeting of the ray with a triangle not holding
+// x, is inside.
+bool points_inside(const Solid& s, const Point3& x, const Point3& d,
+                   const std::vector<std::size_t>& holding) {
+  std::vector<std::size_t> hit;
+  if (s.tree) {
+    s.tree->visit([&](const Box& b) { return ray_meets_box(x, d, b); },
+                  [&](std::size_t t) { hit.push_back(t); });
+  } else {
+    hit.resize(s.mesh.triangles.size());
+    for (std::size_t t = 0; t < hit.size(); ++t) hit[t] = t;
+  }
+  std::optional<Rational> first;
+  for (std::size_t k = 0; k < hit.size(); ++k) {
+    if ((k & 0xfff) == 0xfff) check_time_limit("locating a point in a polyhedron");
+    const std::size_t t = hit[k];
+    if (std::find(holding.begin(), holding.end(), t) != holding.end()) continue;
+    const std::optional<Rational> e = ray_entry(s, t, x, d);
+    if (e && (!first || *e < *first)) first = e;
+  }
+  if (!first) return false;  // the ray leaves without meeting the surface: outside
+  return inside_polyhedron(s, x + d * (*first / 2));
+}
+
+// The convex pieces of a pointed tangent cone at a vertex x (every edge direction in one
+// open half-space c . d > 0, the body on the bounded side of its link): the link projected
+// onto the plane c . d = 1 is a simple polygon, cut into triangles by ear clipping (exact
+// orientations) whose diagonals are then dropped where the union stays convex (Hertel and
+// Mehlhorn); each piece is the cone over a convex polygon, its facets the planes through x
+// and the polygon's sides (faces of the body, or planes through two edges). None when the
+// cone is not of that form.
+std::optional<std::vector<std::vector<Point>>> pointed_pieces(
+    const Solid& s, const Point3& x, const std::vector<std::size_t>& holding) {
+  // The link: the triangles (x, a, b), counter-clockwise from outside, give a -> b.
+  std::map<std::size_t, std::size_t> next;
+  for (std::size_t t : holding) {
+    const auto& tr = s.mesh.triangles[t];
+    std::size_t at = 3;
+    for (std::size_t i = 0; i < 3; ++i)
+      if (s.vertices[tr[i]] == x) at = i;
+    if (at == 3) return std::nullopt;  // x inside a triangle's edge
+    if (!next.emplace(tr[(at + 1) % 3], tr[(at + 2) % 3]).second) return std::nullopt;
+  }
+  std::vector<Point3> ring;  // edge directions in link order
+  {
+    const std::size_t start = next.begin()->first;
+    std::size_t v = start;
+    do {
+      ring.push_back(s.vertices[v] - x);
+      const auto it = next.find(v);
+      if (it == next.end() || ring.size() > next.size()) return std::nullopt;
+      v = it->second;
+    } while (v != start);
+    if (ring.size() != next.size()) return std::nullopt;
+  }
+  // A direction c with c . e > 0 for every edge direction e.
+  std::vector<Point3> candidates;
+  {
+    Point3 c1, c2;
+    for (std::size_t t : holding) c1 -= s.normal(t);
+    for (const Point3& e : ring) {
+      Rational m = 0;
+      for (const Rational& v : e) m = std::max(m, Rational(abs(v)));
+      c2 += e * (1 / m);
+    }
+    candidates = {c1,
+                  c2,
+                  Point3{0, 0, 1},
+                  Point3{0, 0, -1},
+                  Point3{1, 0, 0},
+                  Point3{-1, 0, 0},
+                  Point3{0, 1, 0},
+                  Point3{0, -1, 0}};
+  }
+  const Point3* c = nullptr;
+  for (const Point3& cand : candidates)
+    if (std::all_of(ring.begin(), ring.end(),
+                    [&](const Point3& e) { return sign_of_dot(cand, e) > 0; })) {
+      c = &cand;
+      break;
+    }
+  if (!c) return std::nullopt;
+  // The projected polygon, in 2-D (dropping the axis where c is largest), made
+  // counter-clockwise; the body must be on its bounded side: clockwise about c seen as the
+  // link runs (see the cube's corner: e_y -> e_x on the face z = 0, (e_y x e_x) . c < 0).
+  const std::size_t k = drop_axis(*c);
+  std::vector<Point3> lifted;  // e / (c . e), on the plane c . d = 1
+  for (const Point3& e : ring) lifted.push_back(e * (1 / dot(*c, e)));
+  Rational turn = 0;
+  for (std::size_t i = 0; i < lifted.size(); ++i)
+    turn += dot(cross(lifted[i], lifted[(i + 1) % lifted.size()]), *c);
+  if (turn >= 0) return std::nullopt;  // the body outside the link: not pointed
+  std::vector<Point2> poly;
+  std::vector<Point3> dirs;
+  for (std::size_t i = 0; i < lifted.size(); ++i) {
+    poly.push_back(project(lifted[i], k));
+    dirs.push_back(ring[i]);
+  }
+  Rational area = 0;
+  for (std::size_t i = 0; i < poly.size(); ++i)
+    area += cross2(poly[i], poly[(i + 1) % poly.size()]);
+  if (area < 0) {
+    std::reverse(poly.begin(), poly.end());
+    std::reverse(dirs.begin(), dirs.end());
+  }
+  // Straight vertices dropped (edges within one face).
+  for (bool changed = true; changed && poly.size() > 3;) {
+    changed = false;
+    for (std::size_t i = 0; i < poly.size() && poly.size() > 3; ++i) {
+      const std::size_t n = poly.size();
+      if (orientation(poly[(i + n - 1) % n], poly[i], poly[(i + 1) % n]) == 0) {
+        poly.erase(poly.begin() + static_cast<long>(i));
+        dirs.erase(dirs.begin() + static_cast<long>(i));
+        changed = true;
+      }
+    }
+  }
+  // Ear clipping: triangles of indices into poly.
+  std::vector<std::size_t> left(poly.size());
+  for (std::size_t i = 0; i < left.size(); ++i) left[i] = i;
+  std::vector<std::array<std::size_t, 3>> tris;
+  while (left.size() > 3) {
+    check_time_limit("splitting a saddle vertex");
+    const std::size_t n = left.size();
+    bool clipped = false;
+    for (std::size_t i = 0; i < n && !clipped; ++i) {
+      const std::size_t a = left[(i + n - 1) % n], b = left[i], cc = left[(i + 1) % n];
+      if (orientation(poly[a], poly[b], poly[cc]) <= 0) continue;
+      bool empty = true;
+      for (std::size_t j = 0; j < n && empty; ++j) {
+        const std::size_t v = left[j];
+        if (v == a || v == b || v == cc) continue;
+        if (orientation(poly[left[(j + n - 1) % n]], poly[v], poly[left[(j + 1) % n]]) > 0)
+          continue;  // only reflex vertices can lie in an ear
+        empty = !in_closed_triangle(poly[v], poly[a], poly[b], poly[cc]);
+      }
+      if (!empty) continue;
+      tris.push_back({a, b, cc});
+      left.erase(left.begin() + static_cast<long>(i));
+      clipped = true;
+    }
+    if (!clipped) return std::nullopt;  // not a simple polygon
+  }
+  tris.push_back({left[0], left[1], left[2]});
+  // Hertel-Mehlhorn: merge across a diagonal while both its ends stay convex.
+  std::vector<std::vector<std::size_t>> pieces;
+  for (const auto& t : tris) pieces.push_back({t[0], t[1], t[2]});
+  const auto convex_at = [&](const std::vector<std::size_t>& q) {
+    const std::size_t n = q.size();
+    for (std::size_t i = 0; i < n; ++i)
+      if (orientation(poly[q[(i + n - 1) % n]], poly[q[i]], poly[q[(i + 1) % n]]) <= 0)
+        return false;
+    return true;
+  };
+  for (bool merged = true; merged;) {
+    merged = false;
+    check_time_limit("splitting a saddle vertex");
+    for (std::size_t p = 0; p < pieces.size() && !merged; ++p)
+      for (std::size_t q = p + 1; q < pieces.size() && !merged; ++q) {
+        const auto& A = pieces[p];
+        const auto& B = pieces[q];
+        // a side u -> v of A that B runs v -> u
+        for (std::size_t i = 0; i < A.size() && !merged; ++i) {
+          const std::size_t u = A[i], v = A[(i + 1) % A.size()];
+          for (std::size_t j = 0; j < B.size() && !merged; ++j) {
+            if (B[j] != v || B[(j + 1) % B.size()] != u) continue;
+            std::vector<std::size_t> m;  // A from v round to u, then B from u round to v
+            for (std::size_t r = 1; r <= A.size(); ++r) m.push_back(A[(i + r) % A.size()]);
+            for (std::size_t r = 2; r < B.size(); ++r) m.push_back(B[(j + r) % B.size()]);
+            if (!convex_at(m)) continue;
+            pieces[p] = m;
+            pieces.erase(pieces.begin() + static_cast<long>(q));
+            merged = true;
+          }
+        }
+      }
+  }
+  std::vector<std::vector<Point>> out;
+  for (const auto& q : pieces) {
+    std::vector<Point> normals;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      Point3 n = primitive(cross(dirs[q[i]], dirs[q[(i + 1) % q.size()]]));
+      if (sign_of_dot(n, dirs[q[(i + 2) % q.size()]]) > 0) n = -n;  // outward of the piece
+      normals.push_back(to_point(n));
+    }
+    out.push_back(std::move(normals));
+  }
+  return out;
+}
+
+// The convex pieces of the tangent cone at a saddle vertex x: the cells of the arrangement
+// of the faces' planes through x (the cone's boundary lies on them, so each cell is inside
+// it or outside), each labelled by one direction inside it; then a cover of the inside
+// cells by the largest convex unions of cells, the prime implicants of the cells' sign
+// vectors (a set of planes with a side each, every cell on those sides inside the cone),
+// chosen greedily, most cells first. Exact: each piece is an intersection of half-spaces
+// bounded by the face planes, and their union is the tangent cone.
+std::vector<std::vector<Point>> saddle_pieces(const Solid& s, const Point3& x,
+                                              const std::vector<std::size_t>& holding,
+                                              const std::vector<Point3>& normals) {
+  std::vector<Point3> planes;  // each plane once, its normal's first nonzero entry positive
+  for (Point3 n : normals) {
+    const auto nz = std::find_if(n.begin(), n.end(), [](const Rational& v) { return v != 0; });
+    if (*nz < 0) n = -n;
+    if (std::find(planes.begin(), planes.end(), n) == planes.end()) planes.push_back(n);
+  }
+  const std::size_t k = planes.size();
+  // The cells, each as rows r . d <= 0.
+  std::vector<Matrix> cells{Matrix{}};
+  for (const Point3& p : planes) {
+    std::vector<Matrix> next;
+    const Vector row = primitive_integer_vector(to_point(p));
+    Vector minus = row;
+    for (Integer& v : minus) v = -v;
+    for (Matrix& c : cells) {
+      check_time_limit("splitting a saddle vertex");
+      const Cone cone = Cone::from_face(FaceForm{3, c, {}});
+      bool above = false, below = false;
+      for (const Vector& r : cone.span().rays) {
+        const int side = sgn(dot(row, r));
+        above = above || side > 0;
+        below = below || side < 0;
+      }
+      for (const Vector& l : cone.span().lines)
+        if (sgn(dot(row, l)) != 0) above = below = true;
+      if (!(above && below)) {
+        next.push_back(std::move(c));
+        continue;
+      }
+      Matrix a = c, b = c;
+      a.push_back(row);
+      b.push_back(minus);
+      next.push_back(std::move(a));
+      next.push_back(std::move(b));
+    }
+    cells = std::move(next);
+  }
+  // Each cell's sign vector (bit j: below plane j) and whether it is inside the cone.
+  std::vector<std::uint32_t> below_mask;
+  std::vector<bool> inside;
+  for (const Matrix& c : cells) {
+    check_time_limit("splitting a saddle vertex");
+    const Cone cone = Cone::from_face(FaceForm{3, c, {}});
+    Point3 d;  // the rays' sum: inside the pointed cell (the planes have rank 3)
+    for (const Vector& r : cone.span().rays)
+      for (std::size_t i = 0; i < 3; ++i) d[i] += Rational(r[i]);
+    std::uint32_t mask = 0;
+    for (std::size_t j = 0; j < k; ++j)
+      if (sign_of_dot(planes[j], d) < 0) mask |= std::uint32_t(1) << j;
+    below_mask.push_back(mask);
+    inside.push_back(points_inside(s, x, d, holding));
+  }
+  const auto piece_of = [&](std::uint32_t fixed, std::uint32_t below) {
+    std::vector<Point> piece;
+    for (std::size_t j = 0; j < k; ++j)
+      if (fixed >> j & 1) piece.push_back(to_point((below >> j & 1) ? planes[j] : -planes[j]));
+    return piece;
+  };
+  std::vector<std::vector<Point>> out;
+  if (k > 10) {  // 3^k candidate unions: too many; the inside cells themselves
+    for (std::size_t c = 0; c < cells.size(); ++c)
+      if (inside[c]) out.push_back(piece_of((std::uint32_t(1) << k) - 1, below_mask[c]));
+    return out;
+  }
+  // Implicants: (fixed planes, sides) with some cell on those sides and every such cell inside.
+  const std::uint32_t all = (std::uint32_t(1) << k) - 1;
+  std::set<std::pair<std::uint32_t, std::uint32_t>> implicants;
+  for (std::uint32_t fixed = 0; fixed <= all; ++fixed) {
+    check_time_limit("splitting a saddle vertex");
+    for (std::uint32_t below = fixed;; below = (below - 1) & fixed) {
+      bool some = false, every = true;
+      for (std::size_t c = 0; c < cells.size() && every; ++c)
+        if ((below_mask[c] & fixed) == below) {
+          some = true;
+          every = inside[c];
+        }
+      if (some && every) implicants.insert({fixed, below});
+      if (below == 0) break;
+    }
+  }
+  struct Prime {
+    std::uint32_t fixed, below;
+    std::vector<std::size_t> covers;
+  };
+  std::vector<Prime> primes;
+  for (const auto& [fixed, below] : implicants) {
+    bool prime = true;
+    for (std::size_t j = 0; j < k && prime; ++j)
+      if (fixed >> j & 1) {
+        const std::uint32_t bit = std::uint32_t(1) << j;
+        prime = !implicants.count({fixed & ~bit, below & ~bit});
+      }
+    if (!prime) continue;
+    Prime p{fixed, below, {}};
+    for (std::size_t c = 0; c < cells.size(); ++c)
+      if ((below_mask[c] & fixed) == below) p.covers.push_back(c);
+    primes.push_back(std::move(p));
+  }
+  // A least cover (of the fewest pieces, then the fewest planes taken on their outer side;
+  // the first in the primes' order of equals); past 20 primes, a greedy one.
+  std::stable_sort(primes.begin(), primes.end(), [](const Prime& a, const Prime& b) {
+    const auto key = [](const Prime& p) {
+      return std::make_pair(std::popcount(p.fixed & ~p.below), std::popcount(p.fixed));
+    };
+    return key(a) < key(b);
+  });
+  std::vector<std::size_t> inside_cells;
+  for (std::size_t c = 0; c < cells.size(); ++c)
+    if (inside[c]) inside_cells.push_back(c);
+  const auto negations = [&](const Prime& p) {
+    return static_cast<std::size_t>(std::popcount(p.fixed & ~p.below));
+  };
+  const auto covers_all = [&](const std::vector<std::size_t>& chosen) {
+    std::vector<bool> covered(cells.size(), false);
+    for (std::size_t i : chosen)
+      for (std::size_t c : primes[i].covers) covered[c] = true;
+    return std::all_of(inside_cells.begin(), inside_cells.end(),
+                       [&](std::size_t c) { return covered[c]; });
+  };
+  std::vector<std::size_t> best;
+  if (primes.size() <= 20) {
+    std::size_t best_cost = 0;
+    for (std::size_t size = 1; size <= primes.size() && best.empty(); ++size) {
+      std::vector<std::size_t> pick(size);
+      for (std::size_t i = 0; i < size; ++i) pick[i] = i;
+      for (;;) {
+        check_time_limit("splitting a saddle vertex");
+        if (covers_all(pick)) {
+          std::size_t cost = 0;
+          for (std::size_t i : pick) cost += negations(primes[i]);
+          if (best.empty() || cost < best_cost) best = pick, best_cost = cost;
+        }
+        // the next combination
+        std::size_t i = size;
+        while (i > 0 && pick[i - 1] == primes.size() - size + i - 1) --i;
+        if (i == 0) break;
+        ++pick[i - 1];
+        for (std::size_t j = i; j < size; ++j) pick[j] = pick[j - 1] + 1;
+      }
+    }
+  } else {
+    std::vector<bool> covered(cells.size(), false);
+    for (;;) {
+      std::size_t pick = primes.size(), pick_new = 0;
+      for (std::size_t i = 0; i < primes.size(); ++i) {
+        std::size_t fresh = 0;
+        for (std::size_t c : primes[i].covers) fresh += covered[c] ? 0 : 1;
+        if (fresh > pick_new) pick = i, pick_new = fresh;
+      }
+      if (pick == primes.size()) break;
+      for (std::size_t c : primes[pick].covers) covered[c] = true;
+      best.push_back(pick);
+    }
+  }
+  for (std::size_t i : best) out.push_back(piece_of(primes[i].fixed, primes[i].below));
+  return out;
+}
+
 }  // namespace
 
 namespace detail {
@@ -146,7 +556,15 @@ Local locate(const Solid& s, const Point3& x) {
   Local out;
   std::set<std::size_t> faces;
   std::vector<std::size_t> holding;
-  for (std::size_t t = 0; t < p.triangles.size(); ++t) {
+  std::vector<std::size_t> near;  // the triangles whose boxes hold x
+  if (s.tree) {
+    s.tree->query(point_box(x), [&](std::size_t t) { near.push_back(t); });
+    std::sort(near.begin(), near.end());
+  } else {
+    near.resize(p.triangles.size());
+    for (std::size_t t = 0; t < near.size(); ++t) near[t] = t;
+  }
+  for (std::size_t t : near) {
     if (outside_box(s, t, x)) continue;
     const Point3& n = s.normal(t);
     if (sign_of_dot(n, x - s.corner(t, 0)) != 0) continue;
@@ -205,8 +623,15 @@ Local locate(const Solid& s, const Point3& x) {
     // A saddle vertex of three faces is exactly the union of the wedges of its convex edges
     // and the half-spaces of the faces whose edges are both concave (H1 n (H2 u H3), or
     // (H1 n H2) u H3): those are its convex pieces. Other saddles are left unsupported.
-    out.saddle = true;
-    if (normals.size() != 3 || pair_sign.size() != 3) return out;
+    if (normals.size() != 3 || pair_sign.size() != 3) {
+      // Any other saddle: split exactly along the planes of its faces (saddle_pieces); one
+      // of many faces, pointed, by its link's triangles (pointed_pieces).
+      std::optional<std::vector<std::vector<Point>>> pointed;
+      if (normals.size() > 8) pointed = pointed_pieces(s, x, holding);
+      out.pieces = pointed ? std::move(*pointed) : saddle_pieces(s, x, holding, normals);
+      out.mixed = true;
+      return out;
+    }
     for (const auto& [ij, sign] : pair_sign)
       if (sign > 0)
         out.pieces.push_back({to_point(normals[ij.first]), to_point(normals[ij.second])});
@@ -230,9 +655,28 @@ Local locate(const Solid& s, const Point3& x) {
 
 Point3 nearest_boundary_point(const Solid& s, const Point3& x) {
   std::vector<Point3> candidates;
-  for (std::size_t t = 0; t < s.mesh.triangles.size(); ++t)
+  for (std::size_t t = 0; t < s.mesh.triangles.size(); ++t) {
+    if ((t & 0xfff) == 0xfff) check_time_limit("the nearest boundary point");
     candidates.push_back(closest_on_triangle(x, s.corner(t, 0), s.corner(t, 1), s.corner(t, 2)));
+  }
   return nearest(candidates, x);
+}
+
+std::vector<Box> vertex_boxes(const Solid& s) {
+  std::vector<Box> out;
+  out.reserve(s.vertices.size());
+  for (const Point3& v : s.vertices) {
+    if ((out.size() & 0xfff) == 0xfff) check_time_limit("boxes of a polyhedron");
+    out.push_back(point_box(v));
+  }
+  return out;
+}
+
+std::vector<Box> triangle_boxes(const Solid& s, const std::vector<Box>& vertex_boxes) {
+  std::vector<Box> out(s.mesh.triangles.size());
+  for (std::size_t t = 0; t < out.size(); ++t)
+    for (std::size_t v : s.mesh.triangles[t]) out[t].add(vertex_boxes[v]);
+  return out;
 }
 
 }  // namespace detail

@@ -1,6 +1,10 @@
 #pragma once
 // Internal: collecting the contacts of the object with one fixed body.
+#include <cstddef>
+#include <map>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "polycone/contact/scene.hpp"
@@ -22,6 +26,14 @@ class Collector {
  public:
   Collector() = default;
   void add_single(const Point& x, const Point& normal, const std::string& kind);
+  /// Creates the group of (normal, normal . x) if there is none yet, with no point: a patch
+  /// whose points are all inside both faces (none a corner of the hull) still places its
+  /// group in the order of the groups.
+  void add_group(const Point& x, const Point& normal);
+  /// Whether the group of this primitive normal and offset exists.
+  bool has_group(const Point& primitive_normal, const Rational& offset) const {
+    return group_index_.count({primitive_normal, offset}) > 0;
+  }
   void add_any(const Point& x, const std::vector<Point>& normals, const std::string& kind);
   /// The contacts, named "<with> 1", "<with> 2", ...
   std::vector<Contact> contacts(const std::string& with) const;
@@ -32,9 +44,12 @@ class Collector {
     Rational offset;
     std::vector<Point> points;
     std::vector<std::string> kinds;
+    std::map<Point, std::size_t> index;  ///< of points
   };
   std::vector<Group> groups_;
+  std::map<std::pair<Point, Rational>, std::size_t> group_index_;  ///< of groups_
   std::vector<Contact> unions_;
+  std::set<std::pair<Point, std::vector<Point>>> union_keys_;  ///< (point, sorted normals)
 };
 
 /// The constraint where the object (local form `a`) touches a fixed body (local form `b`)
