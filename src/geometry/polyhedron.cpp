@@ -7,6 +7,7 @@
 
 #include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
+#include "self_intersection.hpp"
 #include "vec.hpp"
 
 namespace polycone::geometry {
@@ -160,6 +161,7 @@ Polyhedron make_polyhedron(const std::vector<Point>& vertices,
     if (fresh) p.face_normals.push_back(to_point(normal[t]));
     p.face_of.push_back(it->second);
   }
+  check_self_intersections(p, where);  // self_intersection.hpp
   return p;
 }
 
