@@ -16,6 +16,7 @@
 // order and the test stops as soon as the interval of t is empty, which decides the same.
 // Before the queries it prints "pieces <part> <count>" per part; errors go to stderr, exit 1.
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -38,10 +39,29 @@ using polycone::geometry::ConvexPiece;
 using polycone::geometry::Point;
 namespace ta = polycone::testing_assembly;
 
+// A piece for the sweep test: its corners as integers over one common denominator (so that
+// the projections, most of the work, are integer dot products), its face normals and edge
+// directions as primitive integer vectors, its bounding box.
+using I3 = std::array<Integer, 3>;
+
 struct Piece {
   ta::Convex convex;
-  std::vector<Rational> lo, hi;  // its bounding box
+  std::vector<I3> corners;  // scale * vertices
+  Integer scale;
+  std::vector<I3> faces, edges;
+  std::vector<Rational> lo, hi;
 };
+
+I3 integer_axis(const Point& v) {
+  const polycone::Vector w = polycone::primitive_integer_vector(v);
+  return {w[0], w[1], w[2]};
+}
+
+Integer idot(const I3& a, const I3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+I3 icross(const I3& a, const I3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
 
 // The edge directions of a convex polyhedron from its corners and facets: two facets that
 // share two corners meet in an edge, along the cross product of their normals.
@@ -112,6 +132,16 @@ Piece make_piece(const ConvexPiece& c) {
   p.convex.vertices = c.vertices;
   p.convex.faces = c.normals;
   p.convex.edges = edge_directions(c);
+  p.scale = 1;
+  for (const Point& v : c.vertices)
+    for (const Rational& x : v) p.scale = lcm(p.scale, Integer(x.get_den()));
+  for (const Point& v : c.vertices) {
+    I3 w;
+    for (std::size_t i = 0; i < 3; ++i) w[i] = Integer(v[i] * p.scale);
+    p.corners.push_back(w);
+  }
+  for (const Point& n : p.convex.faces) p.faces.push_back(integer_axis(n));
+  for (const Point& e : p.convex.edges) p.edges.push_back(integer_axis(e));
   p.lo = p.hi = c.vertices[0];
   for (const Point& v : c.vertices)
     for (std::size_t i = 0; i < 3; ++i) {
@@ -133,20 +163,23 @@ bool hits(const Piece& p, const Piece& q, const Point& v) {
   }
   Rational lo = 0;
   std::optional<Rational> hi;
-  auto axis = [&](const Point& n) {  // false: this axis separates for every t >= 0
-    Rational pmin = ta::dotq(n, p.convex.vertices[0]), pmax = pmin;
-    Rational qmin = ta::dotq(n, q.convex.vertices[0]), qmax = qmin;
-    for (const Point& x : p.convex.vertices) {
-      const Rational d = ta::dotq(n, x);
-      if (d < pmin) pmin = d;
-      if (d > pmax) pmax = d;
+  auto range = [](const Piece& x, const I3& n, Rational& lo_out, Rational& hi_out) {
+    Integer a = idot(n, x.corners[0]), b = a;
+    for (const I3& c : x.corners) {
+      const Integer d = idot(n, c);
+      if (d < a) a = d;
+      if (d > b) b = d;
     }
-    for (const Point& x : q.convex.vertices) {
-      const Rational d = ta::dotq(n, x);
-      if (d < qmin) qmin = d;
-      if (d > qmax) qmax = d;
-    }
-    const Rational s = ta::dotq(n, v);
+    lo_out = Rational(a, x.scale);
+    hi_out = Rational(b, x.scale);
+    lo_out.canonicalize();
+    hi_out.canonicalize();
+  };
+  auto axis = [&](const I3& n) {  // false: this axis separates for every t >= 0
+    Rational pmin, pmax, qmin, qmax;
+    range(p, n, pmin, pmax);
+    range(q, n, qmin, qmax);
+    const Rational s = n[0] * v[0] + n[1] * v[1] + n[2] * v[2];
     if (s == 0) return pmax > qmin && pmin < qmax;
     Rational a = (qmin - pmax) / s, b = (qmax - pmin) / s;
     if (s < 0) std::swap(a, b);
@@ -154,13 +187,13 @@ bool hits(const Piece& p, const Piece& q, const Point& v) {
     if (!hi || b < *hi) hi = b;
     return !hi || lo < *hi;
   };
-  for (const Point& n : q.convex.faces)
+  for (const I3& n : q.faces)
     if (!axis(n)) return false;
-  for (const Point& n : p.convex.faces)
+  for (const I3& n : p.faces)
     if (!axis(n)) return false;
-  for (const Point& e : p.convex.edges)
-    for (const Point& f : q.convex.edges) {
-      const Point n = ta::crossq(e, f);
+  for (const I3& e : p.edges)
+    for (const I3& f : q.edges) {
+      const I3 n = icross(e, f);
       if (n[0] == 0 && n[1] == 0 && n[2] == 0) continue;
       if (!axis(n)) return false;
     }
