@@ -190,6 +190,35 @@ Ndbg build_ndbg(const Relations& r, Motion motion, const NdbgOptions& options) {
     plain.push_back(negated_vector(n));
   }
   std::vector<DirectionCell> cells = boundary_cells(unions, plain, options.cells);
+  // The graphs from the unions' cones, each once (primitive rows, sorted), widest first: the
+  // same tests as blocks_extended and blocks_infinitesimally, in integers.
+  for (std::vector<Matrix>& u : unions) {
+    check_time_limit("the blocking graphs");
+    for (Matrix& c : u) {
+      for (Vector& f : c) make_primitive(f);
+      std::sort(c.begin(), c.end());
+      c.erase(std::unique(c.begin(), c.end()), c.end());
+    }
+    std::sort(u.begin(), u.end(), [](const Matrix& x, const Matrix& y) {
+      return x.size() != y.size() ? x.size() < y.size() : x < y;
+    });
+    u.erase(std::unique(u.begin(), u.end()), u.end());
+  }
+  const auto in_union = [](const std::vector<Matrix>& u, const Vector& v, int side) {
+    return std::any_of(u.begin(), u.end(), [&](const Matrix& c) {
+      return std::all_of(c.begin(), c.end(),
+                         [&](const Vector& f) { return side * sign_of_dot(f, v) < 0; });
+    });
+  };
+  const auto graph_of = [&](const Vector& v) {
+    BlockingGraph g(r.parts);
+    for (std::size_t k = 0; k < r.pairs.size(); ++k) {
+      const PairRelation& p = r.pairs[k];
+      if (in_union(unions[k], v, 1)) g.set_blocks(p.b, p.a);   // p.a moving along v
+      if (in_union(unions[k], v, -1)) g.set_blocks(p.a, p.b);  // p.b along v: p.a along -v
+    }
+    return g;
+  };
   out.model = infinitesimal
                   ? "the cells of the contact cones' boundaries, one per graph and dimension"
                   : "the cells of the sweep cones' boundaries, one per graph and dimension";
@@ -200,7 +229,7 @@ Ndbg build_ndbg(const Relations& r, Motion motion, const NdbgOptions& options) {
   for (DirectionCell& c : cells) {
     progress.add();
     check_time_limit("the blocking graphs");
-    BlockingGraph g = blocking_graph(r, motion, c.direction);
+    BlockingGraph g = graph_of(c.direction);
     auto key = std::make_pair(c.dimension, g.arcs());
     const auto it = listed.find(key);
     if (it == listed.end()) {
