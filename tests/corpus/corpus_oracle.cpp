@@ -17,6 +17,7 @@
 // Before the queries it prints "pieces <part> <count>" per part; errors go to stderr, exit 1.
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -63,63 +64,6 @@ I3 icross(const I3& a, const I3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
-// The edge directions of a convex polyhedron from its corners and facets: two facets that
-// share two corners meet in an edge, along the cross product of their normals.
-std::vector<Point> edge_directions(const ConvexPiece& c) {
-  std::map<std::pair<std::size_t, std::size_t>, int> shared;
-  for (const Point& v : c.vertices) {
-    std::vector<std::size_t> tight;
-    for (std::size_t k = 0; k < c.normals.size(); ++k)
-      if (ta::dotq(c.normals[k], v) == c.offsets[k]) tight.push_back(k);
-    if (tight.size() < 3) throw std::runtime_error("a corner on fewer than three facets");
-    for (std::size_t a = 0; a < tight.size(); ++a)
-      for (std::size_t b = a + 1; b < tight.size(); ++b) ++shared[{tight[a], tight[b]}];
-  }
-  std::vector<Point> out;
-  std::vector<polycone::Vector> keys;
-  for (const auto& [pair, count] : shared) {
-    if (count < 2) continue;
-    const Point d = ta::crossq(c.normals[pair.first], c.normals[pair.second]);
-    if (d[0] == 0 && d[1] == 0 && d[2] == 0) continue;
-    ta::add_axis(out, keys, d);
-  }
-  return out;
-}
-
-// The volume of a convex polyhedron: each facet's corners in order around its normal, fanned
-// from the first, as tetrahedra with the piece's first corner.
-Rational piece_volume(const ConvexPiece& c) {
-  Rational vol = 0;
-  const Point& o = c.vertices[0];
-  for (std::size_t k = 0; k < c.normals.size(); ++k) {
-    std::vector<Point> f;
-    for (const Point& v : c.vertices)
-      if (ta::dotq(c.normals[k], v) == c.offsets[k]) f.push_back(v);
-    if (f.size() < 3) throw std::runtime_error("a facet with fewer than three corners");
-    const Point& n = c.normals[k];
-    const Point u = ta::minus(f[1], f[0]);
-    const Point w = ta::crossq(n, u);
-    // the angle of d = x - f[0] about f[0] in the basis (u, w), exactly: half-plane first
-    auto half = [&](const Point& d) {
-      const Rational s = ta::dotq(w, d);
-      return s < 0 || (s == 0 && ta::dotq(u, d) < 0);
-    };
-    // f[0] is a corner of a convex polygon: the others lie within a half-turn seen from it,
-    // at angles in (-pi, pi) from u, the negative ones (half) first
-    std::vector<Point> rest(f.begin() + 1, f.end());
-    std::sort(rest.begin(), rest.end(), [&](const Point& a, const Point& b) {
-      const Point da = ta::minus(a, f[0]), db = ta::minus(b, f[0]);
-      if (half(da) != half(db)) return half(da);
-      return ta::dotq(ta::crossq(da, db), n) > 0;
-    });
-    for (std::size_t i = 0; i + 1 < rest.size(); ++i) {
-      const Point a = ta::minus(f[0], o), b = ta::minus(rest[i], o), d = ta::minus(rest[i + 1], o);
-      vol += ta::dotq(a, ta::crossq(b, d));
-    }
-  }
-  return vol / 6;
-}
-
 Rational mesh_volume(const polycone::geometry::Polyhedron& p) {
   Rational vol = 0;
   for (const auto& t : p.triangles)
@@ -127,11 +71,15 @@ Rational mesh_volume(const polycone::geometry::Polyhedron& p) {
   return vol / 6;
 }
 
-Piece make_piece(const ConvexPiece& c) {
+// A piece prepared for the sweep test, and its volume: the corners in integers over their
+// common denominator; which corners lie on which facet (exactly); the edge directions (two
+// facets sharing two corners meet in an edge, along the cross product of their normals); the
+// volume from each facet's corners in order around its normal, fanned, as tetrahedra with the
+// first corner.
+Piece make_piece(const ConvexPiece& c, Rational& volume) {
   Piece p;
   p.convex.vertices = c.vertices;
   p.convex.faces = c.normals;
-  p.convex.edges = edge_directions(c);
   p.scale = 1;
   for (const Point& v : c.vertices)
     for (const Rational& x : v) p.scale = lcm(p.scale, Integer(x.get_den()));
@@ -140,8 +88,68 @@ Piece make_piece(const ConvexPiece& c) {
     for (std::size_t i = 0; i < 3; ++i) w[i] = Integer(v[i] * p.scale);
     p.corners.push_back(w);
   }
-  for (const Point& n : p.convex.faces) p.faces.push_back(integer_axis(n));
-  for (const Point& e : p.convex.edges) p.edges.push_back(integer_axis(e));
+  for (const Point& n : c.normals) p.faces.push_back(integer_axis(n));
+  std::vector<std::vector<std::size_t>> on(c.normals.size());  // corners on each facet
+  std::vector<std::vector<std::size_t>> tight(c.vertices.size());
+  for (std::size_t k = 0; k < c.normals.size(); ++k) {
+    // normals[k] is primitive integer: offsets[k] * scale is the corners' n . X on it
+    I3 n;
+    for (std::size_t i = 0; i < 3; ++i) n[i] = Integer(c.normals[k][i]);
+    const Rational level = c.offsets[k] * p.scale;
+    for (std::size_t j = 0; j < p.corners.size(); ++j)
+      if (Rational(idot(n, p.corners[j])) == level) {
+        on[k].push_back(j);
+        tight[j].push_back(k);
+      }
+    if (on[k].size() < 3) throw std::runtime_error("a facet with fewer than three corners");
+  }
+  std::map<std::pair<std::size_t, std::size_t>, int> shared;
+  for (const auto& t : tight) {
+    if (t.size() < 3) throw std::runtime_error("a corner on fewer than three facets");
+    for (std::size_t a = 0; a < t.size(); ++a)
+      for (std::size_t b = a + 1; b < t.size(); ++b) ++shared[{t[a], t[b]}];
+  }
+  std::vector<polycone::Vector> keys;
+  for (const auto& [pair, count] : shared) {
+    if (count < 2) continue;
+    const Point d = ta::crossq(c.normals[pair.first], c.normals[pair.second]);
+    if (d[0] == 0 && d[1] == 0 && d[2] == 0) continue;
+    const std::size_t before = p.convex.edges.size();
+    ta::add_axis(p.convex.edges, keys, d);
+    if (p.convex.edges.size() > before) p.edges.push_back(integer_axis(d));
+  }
+  // The volume, times 6 scale^3.
+  Integer vol = 0;
+  const I3& o = p.corners[0];
+  auto sub = [](const I3& a, const I3& b) -> I3 { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; };
+  for (std::size_t k = 0; k < on.size(); ++k) {
+    const I3& n = p.faces[k];
+    const I3& f0 = p.corners[on[k][0]];
+    const I3 u = sub(p.corners[on[k][1]], f0);
+    const I3 w = icross(n, u);
+    // the angle of d = x - f0 in the basis (u, w), exactly: f0 is a corner of a convex
+    // polygon, so the others lie within a half-turn seen from it, at angles in (-pi, pi)
+    // from u; the negative ones (half) first
+    auto half = [&](const I3& d) {
+      const Integer s = idot(w, d);
+      return s < 0 || (s == 0 && idot(u, d) < 0);
+    };
+    std::vector<I3> rest;
+    for (std::size_t i = 1; i < on[k].size(); ++i) rest.push_back(sub(p.corners[on[k][i]], f0));
+    std::sort(rest.begin(), rest.end(), [&](const I3& a, const I3& b) {
+      if (half(a) != half(b)) return half(a);
+      return idot(icross(a, b), n) > 0;
+    });
+    const I3 a = sub(f0, o);
+    for (std::size_t i = 0; i + 1 < rest.size(); ++i) {
+      // (f0 - o) . ((f0 + r_i - o) x (f0 + r_i+1 - o)), with f0 + r = the corner
+      const I3 b = {a[0] + rest[i][0], a[1] + rest[i][1], a[2] + rest[i][2]};
+      const I3 d = {a[0] + rest[i + 1][0], a[1] + rest[i + 1][1], a[2] + rest[i + 1][2]};
+      vol += idot(a, icross(b, d));
+    }
+  }
+  volume = Rational(vol, 6 * p.scale * p.scale * p.scale);
+  volume.canonicalize();
   p.lo = p.hi = c.vertices[0];
   for (const Point& v : c.vertices)
     for (std::size_t i = 0; i < 3; ++i) {
@@ -217,12 +225,20 @@ int run(const std::string& file) {
     std::vector<Piece>& out = pieces[part.name];
     for (const auto& shape : part.shapes) {
       const auto& poly = std::get<polycone::geometry::Polyhedron>(shape.body);
+      const auto t0 = std::chrono::steady_clock::now();
       const std::vector<ConvexPiece> cut = polycone::geometry::convex_pieces(shape);
+      const auto t1 = std::chrono::steady_clock::now();
       Rational total = 0;
       for (const ConvexPiece& c : cut) {
-        total += piece_volume(c);
-        out.push_back(make_piece(c));
+        Rational vol;
+        out.push_back(make_piece(c, vol));
+        if (vol <= 0) throw std::runtime_error(part.name + ": a piece of volume <= 0");
+        total += vol;
       }
+      const auto t2 = std::chrono::steady_clock::now();
+      std::fprintf(stderr, "%s: convex_pieces %.2f s, the oracle's checks %.2f s\n",
+                   part.name.c_str(), std::chrono::duration<double>(t1 - t0).count(),
+                   std::chrono::duration<double>(t2 - t1).count());
       const Rational want = mesh_volume(poly);
       if (total != want) {
         std::ostringstream msg;
