@@ -278,7 +278,9 @@ int run(const std::string& file) {
                 h != ta::sweep_hits(ps[i].convex, qs[j].convex, v))
               throw std::runtime_error("the early-exit sweep test disagrees with sweep_hits");
             if (h) {
-              answer = "hit " + r + "\t" + std::to_string(i) + "\t" + s + "\t" + std::to_string(j);
+              std::ostringstream hit;
+              hit << "hit " << r << '\t' << i << '\t' << s << '\t' << j;
+              answer = hit.str();
               break;
             }
           }
