@@ -351,16 +351,30 @@ def main():
         generate(base, item, segments)
         plain = run_item(base, item, segments, mod)
         rotations = ROTATIONS if item in ("peg-blind", "burr3") else {"q1": ROTATIONS["q1"]}
-        for key, q in rotations.items():
+        name = item + ("-%d" % segments if segments else "")
+        variants = [(key, q, False) for key, q in rotations.items()]
+        if item in ("peg-blind", "burr3", "burr6", "bracket"):
+            variants.append(("q1-pose", ROTATIONS["q1"], True))
+        for key, q, posed in variants:
             r = rotation(q)
-            folder = os.path.join(WORK, key)
-            generate(folder, item, segments, q)
-            name = item + ("-%d" % segments if segments else "")
-            path = os.path.join(folder, name + ".json")
+            if posed:
+                # the plain meshes, each part with the rotation as its "pose" (the reader's path)
+                with open(os.path.join(base, name + ".json")) as f:
+                    doc = json.load(f)
+                rows = [[str(x) for x in row] for row in r]
+                for part in doc["parts"]:
+                    part["pose"] = {"rotation": rows}
+                path = os.path.join(base, name + "-posed.json")
+                with open(path, "w") as f:
+                    json.dump(doc, f, indent=1)
+            else:
+                folder = os.path.join(WORK, key)
+                generate(folder, item, segments, q)
+                path = os.path.join(folder, name + ".json")
             report = plan(path)
             if report is None or plain is None:
                 continue
-            print("  rotated by %s:" % (q,))
+            print("  rotated by %s%s:" % (q, " (as poses)" if posed else ""))
             for k, s in enumerate(report["sequence"]):
                 print("  %d. remove %s from %s along %s" % (k + 1, s["remove"], s["from"], s["direction"]))
             expect(report["disassemblable"] == plain["disassemblable"], "%s: another verdict" % path)
