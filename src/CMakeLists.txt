@@ -65,6 +65,7 @@ polycone_module(geometry
     geometry/spatial_touch.cpp
     geometry/bvh.cpp
     geometry/self_intersection.cpp
+    geometry/overlap.cpp
     geometry/factories.cpp
     geometry/convex_pieces.cpp
 )

@@ -1,12 +1,16 @@
 #include "polycone/geometry/contacts.hpp"
 
 #include <algorithm>
+#include <optional>
+#include <utility>
 #include <variant>
 
 #include "polycone/cone/cone.hpp"
 #include "polycone/cone/operations.hpp"
 #include "polycone/core/errors.hpp"
+#include "polycone/geometry/convex_pieces.hpp"
 #include "polycone/geometry/locate.hpp"
+#include "polycone/geometry/overlap.hpp"
 #include "polycone/geometry/polygon.hpp"
 #include "polycone/geometry/polyhedron.hpp"
 #include "touch.hpp"
@@ -145,6 +149,25 @@ using namespace detail;
 
 namespace {
 
+// The shapes' bounding boxes overlap with a volume (an area in the plane), exactly.
+bool boxes_overlap(const Shape& a, const Shape& b) {
+  const auto bounds = [](const Shape& s) {
+    const std::vector<Point> v = shape_vertices(s);
+    Point lo = v.at(0), hi = v.at(0);
+    for (const Point& p : v)
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        if (p[k] < lo[k]) lo[k] = p[k];
+        if (p[k] > hi[k]) hi[k] = p[k];
+      }
+    return std::make_pair(lo, hi);
+  };
+  const auto [alo, ahi] = bounds(a);
+  const auto [blo, bhi] = bounds(b);
+  for (std::size_t k = 0; k < alo.size(); ++k)
+    if (!(alo[k] < bhi[k] && blo[k] < ahi[k])) return false;
+  return true;
+}
+
 std::string finger_label(const Finger& f, std::size_t i) {
   return "fingers[" + std::to_string(i) + "]" + (f.name.empty() ? "" : " ('" + f.name + "')");
 }
@@ -265,6 +288,12 @@ std::vector<Contact> contacts_between(const Shape& moving, const Shape& fixed,
   else
     spatial_touch(std::get<Polyhedron>(moving.body), std::get<Polyhedron>(fixed.body), collect,
                   labels);
+  // The complete test, through the convex pieces (overlap.hpp), where the boxes share a
+  // volume: the local checks above name the common faults; this one finds every other.
+  if (boxes_overlap(moving, fixed))
+    if (const std::optional<Point> x =
+            interior_overlap(convex_pieces(moving), convex_pieces(fixed)))
+      overlap(labels, "their interiors meet at " + shown(*x) + ", a point inside both");
   return collect.contacts(with);
 }
 

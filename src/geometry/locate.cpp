@@ -389,12 +389,11 @@ std::optional<std::vector<std::vector<Point>>> pointed_pieces(
 std::vector<std::vector<Point>> saddle_pieces(const Solid& s, const Point3& x,
                                               const std::vector<std::size_t>& holding,
                                               const std::vector<Point3>& normals) {
-  std::vector<Point3> planes;  // each plane once, its normal's first nonzero entry positive
-  for (Point3 n : normals) {
-    const auto nz = std::find_if(n.begin(), n.end(), [](const Rational& v) { return v != 0; });
-    if (*nz < 0) n = -n;
-    if (std::find(planes.begin(), planes.end(), n) == planes.end()) planes.push_back(n);
-  }
+  std::vector<Point3> planes;  // each plane once, by the outward normal of its first face
+  for (const Point3& n : normals)
+    if (std::find(planes.begin(), planes.end(), n) == planes.end() &&
+        std::find(planes.begin(), planes.end(), -n) == planes.end())
+      planes.push_back(n);
   const std::size_t k = planes.size();
   // The cells, each as rows r . d <= 0.
   std::vector<Matrix> cells{Matrix{}};

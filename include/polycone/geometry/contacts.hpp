@@ -26,11 +26,13 @@ namespace polycone::geometry {
 
 /// The contacts of the geometry: one per finger (in order), then each environment shape's
 /// (in order), named after the finger, or "<shape> <k>". Complexity: O(F T) for F fingers
-/// and T triangles, plus O(T_A T_B) per environment shape.
+/// and T triangles, plus, per environment shape, O((T_A + T_B) log(T_A + T_B) + K) for K
+/// pairs of triangles whose boxes touch (a bounding-volume hierarchy, src/geometry/bvh.hpp),
+/// and the overlap test of the convex pieces where the shapes' boxes share a volume.
+/// A finger on a saddle vertex gives one contact per convex piece of the vertex's cone.
 /// @throws InputError "fingers[1] ('F2') is inside the object, 0.25 deep",
 ///   "fingers[1] ('F2') at (3, 1) does not touch the object (0.5 away)",
-///   "the object and environment[0] ('table') overlap: ... 0.1 deep", and for a finger
-///   on a saddle vertex (neither convex nor concave), which no single contact describes.
+///   "the object and environment[0] ('table') overlap: ... 0.1 deep".
 std::vector<Contact> derive_contacts(const Geometry& geometry);
 
 /// The contacts of `moving` with one fixed shape `fixed`, both in the scene's frame and of
@@ -38,8 +40,11 @@ std::vector<Contact> derive_contacts(const Geometry& geometry);
 /// touching one environment shape, normals pointing from `moving` into `fixed`, each
 /// contact's "with" set to `with` and named "<with> 1", "<with> 2", ... None when they do not
 /// touch. The labels name the two shapes in messages ("parts[0] ('base')").
-/// @throws InputError "<moving_label> and <fixed_label> overlap: ..." when their interiors
-///   meet, and for a saddle vertex where they touch.
+/// @throws InputError "<moving_label> and <fixed_label> overlap: ..." exactly when their
+///   interiors meet: the local checks' messages (a vertex deep inside, an edge through a
+///   face, faces on one side of a plane, no plane separating them at a point), else the
+///   convex pieces' test (overlap.hpp): "... overlap: their interiors meet at (x, y, z), a
+///   point inside both".
 std::vector<Contact> contacts_between(const Shape& moving, const Shape& fixed,
                                       const std::string& moving_label,
                                       const std::string& fixed_label, const std::string& with);
