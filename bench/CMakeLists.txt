@@ -107,3 +107,6 @@ add_executable(bench_contacts bench_contacts.cpp)
 target_include_directories(bench_contacts PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bench_contacts PRIVATE polycone::polycone polycone_gmp::gmpxx)
 target_compile_options(bench_contacts PRIVATE ${POLYCONE_WARNINGS})
+
+# bench_decomposition (issue 28): convex pieces against CGAL, when CGAL is installed.
+add_subdirectory(decomposition)

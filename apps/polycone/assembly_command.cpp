@@ -10,7 +10,9 @@
 #include "cone_io.hpp"
 #include "exit_codes.hpp"
 #include "polycone/assembly/plan.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
+#include "polycone/geometry/convex_pieces.hpp"
 #include "polycone/io/assembly_file.hpp"
 #include "polycone/io/assembly_report.hpp"
 #include "polycone/picture/svg.hpp"
@@ -27,12 +29,14 @@ struct AssemblyArgs {
   std::size_t max_cells = assembly::CellOptions{}.max_cells;
   std::size_t max_sweep_planes = 64;  // accepted for old scripts; no effect (issue 28)
   std::size_t max_pieces = AnalysisOptions{}.max_pieces;
+  std::size_t max_convex_pieces = geometry::DecompositionOptions{}.max_pieces;
 };
 
 int run_assembly(const AssemblyArgs& args) {
   std::vector<OutputPath> outputs = {{"-o", args.output}};
   if (!args.svg.empty()) outputs.push_back({"--svg", args.svg});
   check_outputs(outputs);
+  Budget::process().set_limit("max_convex_pieces", args.max_convex_pieces);
   const assembly::Assembly a = args.file == "-" ? io::read_assembly(std::cin, kStdinName)
                                                 : io::read_assembly_file(args.file);
   assembly::AssemblyOptions options;
@@ -98,6 +102,11 @@ Command add_assembly_command(CLI::App& parent) {
                   "blocking cones' boundaries, complete at any size")
       ->capture_default_str()
       ->check(CLI::Range(std::size_t(0), std::size_t(1) << 20));
+  app->add_option("--max-convex-pieces", args->max_convex_pieces,
+                  "Largest number of convex pieces of one part's shape (a nonconvex mesh is cut "
+                  "into convex pieces); past it, stop with exit code 3")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t(1), std::size_t(1) << 40));
   add_max_pieces_option(app, args->max_pieces,
                         "Largest number of partial pieces examined for the \"any\" contacts of "
                         "one separating motion; past it, stop with exit code 3");

@@ -36,11 +36,16 @@ namespace {
 
 constexpr const char* kWhat = "cutting a polyhedron into convex pieces";
 
-void check_count(std::size_t count, const DecompositionOptions& o) {
-  if (count > o.max_pieces)
-    throw LimitError("the convex decomposition of a shape has more than " +
-                     std::to_string(o.max_pieces) + " pieces (" + option_key("max_convex_pieces") +
-                     "); raise it");
+// The limit on pieces: the options', unless the budget overrides its key (the CLI's
+// --max-convex-pieces).
+std::size_t most_pieces(const DecompositionOptions& o) {
+  return static_cast<std::size_t>(current_budget().limit("max_convex_pieces", o.max_pieces));
+}
+
+void check_count(std::size_t count, std::size_t most) {
+  if (count > most)
+    throw LimitError("the convex decomposition of a shape has more than " + std::to_string(most) +
+                     " pieces (" + option_key("max_convex_pieces") + "); raise it");
 }
 
 // ---- Polygons.
@@ -484,6 +489,7 @@ std::vector<ConvexPiece> decompose(const Solid& s, const DecompositionOptions& o
   stack.push_back({std::move(box), std::move(root)});
   std::vector<ConvexPiece> out;
   std::vector<int> sides;
+  const std::size_t most = most_pieces(o);
   ProgressStage progress("convex pieces");
   while (!stack.empty()) {
     check_time_limit(kWhat);
@@ -526,7 +532,7 @@ std::vector<ConvexPiece> decompose(const Solid& s, const DecompositionOptions& o
     if (!behind) continue;
     if (back.empty()) {
       out.push_back(cell_piece(*behind, planes));
-      check_count(out.size(), o);
+      check_count(out.size(), most);
       progress.set_done(out.size());
     } else {
       stack.push_back({std::move(*behind), std::move(back)});
@@ -540,12 +546,13 @@ std::vector<ConvexPiece> decompose(const Solid& s, const DecompositionOptions& o
 std::vector<ConvexPiece> convex_pieces(const Shape& s, const DecompositionOptions& o) {
   if (const auto* poly = std::get_if<Polygon>(&s.body)) {
     if (convex_polygon(*poly)) return {polygon_piece(poly->vertices)};
+    const std::size_t most = most_pieces(o);
     std::vector<ConvexPiece> out;
     for (const auto& t : triangulate(*poly)) {
       check_time_limit("cutting a polygon into convex pieces");
       out.push_back(
           polygon_piece({poly->vertices[t[0]], poly->vertices[t[1]], poly->vertices[t[2]]}));
-      check_count(out.size(), o);
+      check_count(out.size(), most);
     }
     return out;
   }

@@ -7,6 +7,7 @@
 
 #include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
+#include "polycone/geometry/polygon.hpp"
 #include "self_intersection.hpp"
 #include "vec.hpp"
 
@@ -24,8 +25,19 @@ std::string edge_name(std::size_t a, std::size_t b) {
   return std::to_string(std::min(a, b)) + "-" + std::to_string(std::max(a, b));
 }
 
-// Fans face k into triangles after checking it: indices in range and distinct, the polygon
-// planar and convex (every turn the same way about its normal).
+// Whether the closed segments [a, b] and [c, d] of the plane meet.
+bool segments_meet(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  const int o1 = orientation(a, b, c), o2 = orientation(a, b, d);
+  const int o3 = orientation(c, d, a), o4 = orientation(c, d, b);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  return (o1 == 0 && on_segment(c, a, b)) || (o2 == 0 && on_segment(d, a, b)) ||
+         (o3 == 0 && on_segment(a, c, d)) || (o4 == 0 && on_segment(b, c, d));
+}
+
+// Triangulates face k after checking it: indices in range and distinct, the polygon planar
+// and simple. A convex face (every turn the same way about its normal, its vertices in
+// order about the first) is fanned; any other simple face is cut into triangles exactly by
+// ear clipping in its plane projected onto a coordinate plane.
 void fan(const std::vector<Point3>& v, const std::vector<std::size_t>& f, std::size_t k,
          const std::string& where, Polyhedron& out) {
   const std::string at = where + ": face " + std::to_string(k);
@@ -42,18 +54,59 @@ void fan(const std::vector<Point3>& v, const std::vector<std::size_t>& f, std::s
   for (std::size_t i = 0; i < f.size(); ++i) normal += cross(v[f[i]], v[f[(i + 1) % f.size()]]);
   if (is_zero(normal)) fail(at, "the face is degenerate (its vertices are collinear)");
   const std::size_t n = f.size();
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n; ++i)
+    if (sign_of_dot(normal, v[f[i]] - v[f[0]]) != 0)
+      fail(at, "the face is not planar (vertex " + std::to_string(f[i]) + " is off its plane)");
+  bool convex = true;
+  for (std::size_t i = 0; i < n && convex; ++i) {
     const Point3& a = v[f[i]];
     const Point3& b = v[f[(i + 1) % n]];
     const Point3& c = v[f[(i + 2) % n]];
-    if (sign_of_dot(normal, a - v[f[0]]) != 0)
-      fail(at, "the face is not planar (vertex " + std::to_string(f[i]) + " is off its plane)");
-    if (sign_of_dot(cross(b - a, c - b), normal) <= 0)
-      fail(at, "the face is not convex, or has three collinear vertices, at vertex " +
-                   std::to_string(f[(i + 1) % n]) + " (split it into convex faces)");
+    convex = sign_of_dot(cross(b - a, c - b), normal) > 0;
   }
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    out.triangles.push_back({f[0], f[i], f[i + 1]});
+  for (std::size_t i = 1; i + 1 < n && convex; ++i)  // winding once, not a star
+    convex = sign_of_dot(cross(v[f[i]] - v[f[0]], v[f[i + 1]] - v[f[0]]), normal) > 0;
+  if (convex) {
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      out.triangles.push_back({f[0], f[i], f[i + 1]});
+      out.source_face.push_back(k);
+    }
+    return;
+  }
+  // Projected along the normal's largest axis (turned counter-clockwise below).
+  const std::size_t axis = drop_axis(normal);
+  std::vector<std::size_t> ring = f;
+  std::vector<Point2> q;
+  for (std::size_t i : ring) q.push_back(project(v[i], axis));
+  // Simple: no two edges meet but adjacent ones at their common vertex (which must not fold
+  // back along the edge before it).
+  for (std::size_t i = 0; i < n; ++i) {
+    if ((i & 0x3f) == 0) check_time_limit("checking a polyhedron");
+    const Point2 &a = q[i], &b = q[(i + 1) % n];
+    const Point2& c = q[(i + 2) % n];
+    if (orientation(a, b, c) == 0 && dot(b - a, c - b) < 0)
+      fail(at, "the face is not simple (it folds back at vertex " +
+                   std::to_string(ring[(i + 1) % n]) + ")");
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // adjacent across vertex 0
+      if (segments_meet(a, b, q[j], q[(j + 1) % n]))
+        fail(at, "the face is not simple (its edges " + std::to_string(ring[i]) + "-" +
+                     std::to_string(ring[(i + 1) % n]) + " and " + std::to_string(ring[j]) + "-" +
+                     std::to_string(ring[(j + 1) % n]) + " meet)");
+    }
+  }
+  Rational area = 0;
+  for (std::size_t i = 0; i < n; ++i) area += cross2(q[i], q[(i + 1) % n]);
+  if (area < 0) {
+    std::reverse(ring.begin(), ring.end());
+    std::reverse(q.begin(), q.end());
+  }
+  Polygon polygon;
+  for (const Point2& x : q) polygon.vertices.push_back(to_point(x));
+  for (const auto& t : triangulate(polygon)) {
+    std::array<std::size_t, 3> tri{ring[t[0]], ring[t[1]], ring[t[2]]};
+    if (area < 0) std::swap(tri[1], tri[2]);  // back to the face's own turning
+    out.triangles.push_back(tri);
     out.source_face.push_back(k);
   }
 }
@@ -67,7 +120,7 @@ std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i) {
 
 Polyhedron make_polyhedron(const std::vector<Point>& vertices,
                            const std::vector<std::vector<std::size_t>>& faces,
-                           const std::string& where) {
+                           const std::string& where, Facing facing) {
   for (std::size_t i = 0; i < vertices.size(); ++i)
     if (vertices[i].size() != 3)
       fail(where + ": vertex " + std::to_string(i),
@@ -142,6 +195,11 @@ Polyhedron make_polyhedron(const std::vector<Point>& vertices,
   Rational volume = 0;
   for (const auto& t : p.triangles) volume += dot(corner[t[0]], cross(corner[t[1]], corner[t[2]]));
   if (volume == 0) fail(where, "the surface encloses no volume");
+  if (volume < 0 && facing == Facing::outward)
+    fail(where, "face " + std::to_string(p.source_face[0]) +
+                    " turns clockwise seen from outside, as every face does: the surface is "
+                    "inverted (its signed volume is negative); reverse the order of each "
+                    "face's vertices");
   if (volume < 0)
     for (auto& t : p.triangles) std::swap(t[1], t[2]);
   // Merge coplanar triangles across shared edges (union-find over the edges).

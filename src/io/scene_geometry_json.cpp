@@ -149,7 +149,8 @@ geometry::Shape read_shape(const Reader& r, const JsonValue& v, const std::strin
                                         : io::default_mesh_tolerance(mesh);
     io::snap_to_grid(mesh, t > 0 ? io::snap_step(t) : Rational(0));
     if (t > mesh_tolerance) mesh_tolerance = t;
-    shape.body = geometry::make_polyhedron(mesh.vertices, mesh.faces, where + ": " + shown);
+    shape.body = geometry::make_polyhedron(mesh.vertices, mesh.faces, where + ": " + shown,
+                                           geometry::Facing::outward);
   }
   if (const JsonValue* p = Reader::find(v, "pose"))
     shape = geometry::posed(shape, read_pose(r, *p, path + ".pose", k, sname));

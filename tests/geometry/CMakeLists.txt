@@ -4,6 +4,7 @@ foreach(t test_shapes test_contacts test_invariance test_hull_centroid
   polycone_add_test(${t} ${t}.cpp)
   target_compile_definitions(${t} PRIVATE POLYCONE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 endforeach()
+polycone_add_test(test_convex_pieces test_convex_pieces.cpp)
 # The contacts of large meshes, saddles and overlaps (issue 28); test_bvh reads internal
 # headers (src/geometry/bvh.hpp, self_intersection.hpp).
 polycone_add_test(test_overlap test_overlap.cpp)
