@@ -271,63 +271,85 @@ std::optional<std::vector<std::vector<Point>>> pointed_pieces(
       break;
     }
   if (!c) return std::nullopt;
-  // The projected polygon, in 2-D (dropping the axis where c is largest), made
-  // counter-clockwise; the body must be on its bounded side: clockwise about c seen as the
-  // link runs (see the cube's corner: e_y -> e_x on the face z = 0, (e_y x e_x) . c < 0).
-  const std::size_t k = drop_axis(*c);
-  std::vector<Point3> lifted;  // e / (c . e), on the plane c . d = 1
-  for (const Point3& e : ring) lifted.push_back(e * (1 / dot(*c, e)));
-  Rational turn = 0;
-  for (std::size_t i = 0; i < lifted.size(); ++i)
-    turn += dot(cross(lifted[i], lifted[(i + 1) % lifted.size()]), *c);
-  if (turn >= 0) return std::nullopt;  // the body outside the link: not pointed
-  std::vector<Point2> poly;
+  // The link seen along c: the orientation of three edge directions' central projections
+  // onto the plane c . d = 1 is the sign of det(e_a, e_b, e_c) (the projections are positive
+  // multiples), on primitive integer directions: no division. The body must be on the
+  // bounded side: the link runs clockwise about c (see the cube's corner: e_y -> e_x on the
+  // face z = 0, det(c, e_y, e_x) < 0).
+  std::vector<Vector> dir;
+  for (const Point3& e : ring) dir.push_back(primitive_integer_vector(to_point(e)));
+  const auto det = [&](std::size_t i, std::size_t j, std::size_t k) {
+    const Vector &a = dir[i], &b = dir[j], &cc = dir[k];
+    const Integer d = a[0] * (b[1] * cc[2] - b[2] * cc[1]) - a[1] * (b[0] * cc[2] - b[2] * cc[0]) +
+                      a[2] * (b[0] * cc[1] - b[1] * cc[0]);
+    return sgn(d);
+  };
+  {
+    // The projected polygon's orientation is its turn at a corner of its hull: the corner
+    // extreme along u1, then u2 (both across c), compared as (u . e) / (c . e) exactly.
+    const Point3 u1 = cross(*c, drop_axis(*c) == 0 ? Point3{0, 1, 0} : Point3{1, 0, 0});
+    const Point3 u2 = cross(*c, u1);
+    const auto ratio_less = [&](const Point3& u, std::size_t i, std::size_t j) {
+      return dot(u, ring[i]) * dot(*c, ring[j]) < dot(u, ring[j]) * dot(*c, ring[i]);
+    };
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < ring.size(); ++i)
+      if (ratio_less(u1, best, i) || (!ratio_less(u1, i, best) && ratio_less(u2, best, i)))
+        best = i;
+    const std::size_t n = ring.size();
+    if (det((best + n - 1) % n, best, (best + 1) % n) >= 0)
+      return std::nullopt;  // the body outside the link: not pointed
+  }
+  // counter-clockwise about c: the link reversed
+  std::vector<std::size_t> order(ring.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = ring.size() - 1 - i;
   std::vector<Point3> dirs;
-  for (std::size_t i = 0; i < lifted.size(); ++i) {
-    poly.push_back(project(lifted[i], k));
-    dirs.push_back(ring[i]);
+  for (std::size_t i : order) dirs.push_back(ring[i]);
+  {
+    std::vector<Vector> reordered;
+    for (std::size_t i : order) reordered.push_back(dir[i]);
+    dir = std::move(reordered);
   }
-  Rational area = 0;
-  for (std::size_t i = 0; i < poly.size(); ++i)
-    area += cross2(poly[i], poly[(i + 1) % poly.size()]);
-  if (area < 0) {
-    std::reverse(poly.begin(), poly.end());
-    std::reverse(dirs.begin(), dirs.end());
-  }
+  std::vector<std::size_t> poly(dirs.size());
+  for (std::size_t i = 0; i < poly.size(); ++i) poly[i] = i;
   // Straight vertices dropped (edges within one face).
   for (bool changed = true; changed && poly.size() > 3;) {
     changed = false;
     for (std::size_t i = 0; i < poly.size() && poly.size() > 3; ++i) {
       const std::size_t n = poly.size();
-      if (orientation(poly[(i + n - 1) % n], poly[i], poly[(i + 1) % n]) == 0) {
+      if (det(poly[(i + n - 1) % n], poly[i], poly[(i + 1) % n]) == 0) {
         poly.erase(poly.begin() + static_cast<long>(i));
-        dirs.erase(dirs.begin() + static_cast<long>(i));
         changed = true;
       }
     }
   }
-  // Ear clipping: triangles of indices into poly.
-  std::vector<std::size_t> left(poly.size());
-  for (std::size_t i = 0; i < left.size(); ++i) left[i] = i;
+  const auto in_closed = [&](std::size_t p, std::size_t a, std::size_t b, std::size_t cc) {
+    return det(a, b, p) >= 0 && det(b, cc, p) >= 0 && det(cc, a, p) >= 0;
+  };
+  // Ear clipping: triangles of direction indices.
+  std::vector<std::size_t> left = poly;
   std::vector<std::array<std::size_t, 3>> tris;
+  std::size_t from = 0;  // where the last ear was: the next is usually near
   while (left.size() > 3) {
     check_time_limit("splitting a saddle vertex");
     const std::size_t n = left.size();
     bool clipped = false;
-    for (std::size_t i = 0; i < n && !clipped; ++i) {
+    for (std::size_t step = 0; step < n && !clipped; ++step) {
+      const std::size_t i = (from + step) % n;
       const std::size_t a = left[(i + n - 1) % n], b = left[i], cc = left[(i + 1) % n];
-      if (orientation(poly[a], poly[b], poly[cc]) <= 0) continue;
+      if (det(a, b, cc) <= 0) continue;
       bool empty = true;
       for (std::size_t j = 0; j < n && empty; ++j) {
         const std::size_t v = left[j];
         if (v == a || v == b || v == cc) continue;
-        if (orientation(poly[left[(j + n - 1) % n]], poly[v], poly[left[(j + 1) % n]]) > 0)
+        if (det(left[(j + n - 1) % n], v, left[(j + 1) % n]) > 0)
           continue;  // only reflex vertices can lie in an ear
-        empty = !in_closed_triangle(poly[v], poly[a], poly[b], poly[cc]);
+        empty = !in_closed(v, a, b, cc);
       }
       if (!empty) continue;
       tris.push_back({a, b, cc});
       left.erase(left.begin() + static_cast<long>(i));
+      from = i == 0 ? 0 : i - 1;
       clipped = true;
     }
     if (!clipped) return std::nullopt;  // not a simple polygon
@@ -339,8 +361,7 @@ std::optional<std::vector<std::vector<Point>>> pointed_pieces(
   const auto convex_at = [&](const std::vector<std::size_t>& q) {
     const std::size_t n = q.size();
     for (std::size_t i = 0; i < n; ++i)
-      if (orientation(poly[q[(i + n - 1) % n]], poly[q[i]], poly[q[(i + 1) % n]]) <= 0)
-        return false;
+      if (det(q[(i + n - 1) % n], q[i], q[(i + 1) % n]) <= 0) return false;
     return true;
   };
   for (bool merged = true; merged;) {
