@@ -9,6 +9,8 @@
 // circle is worked in exact integer coordinates of its plane, (x, y) for x e1 + y e2 with e1,
 // e2 an orthogonal integer basis of it, where arcs are compared by exact angles.
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <set>
@@ -184,7 +186,29 @@ struct OpenCone {
   Matrix rows;
   Matrix rays;
   Matrix lines;
+  std::vector<std::array<double, 3>> approx;  ///< the rows in doubles, for contains()
 };
+
+// Is v strictly inside the open cone? Each row's sign in doubles where a rigorous bound
+// decides it (the rounding of each entry and of the 3-term sum, far below 1e-12 of the
+// magnitude), else exactly.
+bool contains(const OpenCone& c, const Vector& v, const std::array<double, 3>& vd) {
+  for (std::size_t k = 0; k < c.rows.size(); ++k) {
+    const auto& f = c.approx[k];
+    const double s = f[0] * vd[0] + f[1] * vd[1] + f[2] * vd[2];
+    const double mag = std::abs(f[0] * vd[0]) + std::abs(f[1] * vd[1]) + std::abs(f[2] * vd[2]);
+    if (std::isfinite(s) && std::isfinite(mag) && mag > 1e-280) {
+      if (s < -1e-12 * mag) continue;
+      if (s > 1e-12 * mag) return false;
+    }
+    if (sgn(dot3(c.rows[k], v)) >= 0) return false;
+  }
+  return true;
+}
+
+std::array<double, 3> approx3(const Vector& v) {
+  return {v[0].get_d(), v[1].get_d(), v[2].get_d()};
+}
 
 // Does the open cone meet the circle {h . v = 0}? Exactly when its closure has rays on both
 // strict sides of the plane or a line across it.
@@ -338,7 +362,8 @@ std::vector<DirectionCell> boundary_cells(const std::vector<std::vector<Matrix>>
         if (!seen.insert(rows).second) continue;
         const Cone k = Cone::from_face(FaceForm{3, rows, {}});
         if (!k.face().equalities.empty()) continue;
-        cones.push_back({k.face().inequalities, k.span().rays, k.span().lines});
+        cones.push_back({k.face().inequalities, k.span().rays, k.span().lines, {}});
+        for (const Vector& f : cones.back().rows) cones.back().approx.push_back(approx3(f));
       }
       if (everything) continue;  // the union is every direction: no boundary
     }
@@ -356,10 +381,36 @@ std::vector<DirectionCell> boundary_cells(const std::vector<std::vector<Matrix>>
       std::vector<Arc> closed;
       for (std::size_t i : owners)
         if (auto a = cone_arc(cones[i], k, false)) closed.push_back(*a);
-      // The closed arcs less the cones' open arcs, a batch at a time, the widest cones
-      // (fewest facets) first; once only points are left, each is tested in the cones.
+      // The closed arcs less the cones' open arcs. First, while a point of what is left lies
+      // in some cone, that cone's arc goes (a few cones cover most facets); a point in no
+      // cone is on the boundary, and then every cone meeting the circle is subtracted, a
+      // batch at a time, the widest (fewest facets) first.
       std::vector<Arc> s = subtract(closed, {}), open;
+      std::vector<bool> used(cones.size(), false);
+      bool uncovered = false;
+      while (!s.empty() && !uncovered) {
+        check_time_limit("the boundaries of the blocking cones");
+        const Arc& first = s.front();
+        const Vec2 u2 = first.full                   ? east()
+                        : same_dir(first.a, first.b) ? first.a
+                        : !same_dir(first.a, neg2(first.b)) && sgn(cross2(first.a, first.b)) > 0
+                            ? primitive2(first.a.x + first.b.x, first.a.y + first.b.y)
+                            : rot90(first.a);
+        const Vector sample = k.to3(u2);
+        const std::array<double, 3> ud = approx3(sample);
+        uncovered = true;
+        for (std::size_t t = 0; t < cones.size(); ++t) {
+          const std::size_t ci = by_width[t];
+          if (used[ci] || !contains(cones[ci], sample, ud)) continue;
+          used[ci] = true;
+          uncovered = false;
+          if (auto a = cone_arc(cones[ci], k, true)) s = subtract(s, {*a});
+          break;
+        }
+      }
       for (std::size_t t = 0; t < cones.size() && !s.empty(); ++t) {
+        if ((t & 255) == 255) check_time_limit("the boundaries of the blocking cones");
+        if (used[by_width[t]]) continue;
         const OpenCone& c = cones[by_width[t]];
         const bool points = std::all_of(s.begin(), s.end(),
                                         [](const Arc& a) { return !a.full && same_dir(a.a, a.b); });
@@ -367,9 +418,7 @@ std::vector<DirectionCell> boundary_cells(const std::vector<std::vector<Matrix>>
           s.erase(std::remove_if(s.begin(), s.end(),
                                  [&](const Arc& a) {
                                    const Vector v = k.to3(a.a);
-                                   return std::all_of(
-                                       c.rows.begin(), c.rows.end(),
-                                       [&](const Vector& f) { return sgn(dot3(f, v)) < 0; });
+                                   return contains(c, v, approx3(v));
                                  }),
                   s.end());
           continue;
