@@ -6,10 +6,12 @@
 #   scripts/bootstrap.sh --peers  # also the other cone tools, for the shared yardstick
 #                                 # (../shared/bench): PPL, Normaliz, lrs, hyperfine
 #   scripts/bootstrap.sh --callgrind  # also valgrind, for bench/callgrind/guard.sh
+#   scripts/bootstrap.sh --cgal   # also CGAL, the peer of bench/decomposition (GPL; never
+#                                 # linked with polycone, not needed by the tests)
 #   scripts/bootstrap.sh --clang  # also Clang 14 with its sanitizer and libFuzzer runtimes,
 #                                 # clang-format and clang-tidy: the reliability checks
 #                                 # (scripts/fuzz.sh, scripts/check-*.sh, .ci/run)
-#                                 # (the flags combine: --peers --callgrind --clang)
+#                                 # (the flags combine: --peers --callgrind --clang --cgal)
 set -euo pipefail
 
 packages=(
@@ -33,6 +35,9 @@ for arg in "$@"; do
   if [ "$arg" = "--clang" ]; then
     packages+=(clang-14 libclang-rt-14-dev clang-format-14 clang-tidy-14
                libc6-dev-arm64-cross libstdc++-12-dev-arm64-cross)  # check-portable.sh
+  fi
+  if [ "$arg" = "--cgal" ]; then
+    packages+=(libcgal-dev)  # bench/decomposition's cgal_decomposition only
   fi
   if [ "$arg" = "--callgrind" ]; then
     # the instruction-count regression guard (bench/callgrind/guard.sh), a separate step

@@ -26,7 +26,10 @@ using namespace polycone::geometry::families;
 void write_off(const Polyhedron& p, const std::string& path) {
   std::ofstream out(path);
   out << "OFF\n" << p.vertices.size() << ' ' << p.triangles.size() << " 0\n";
-  for (const Point& v : p.vertices) out << v[0] << ' ' << v[1] << ' ' << v[2] << '\n';
+  // CGAL's reader takes decimals: 17 significant digits (the grid's values, nearly)
+  out.precision(17);
+  for (const Point& v : p.vertices)
+    out << v[0].get_d() << ' ' << v[1].get_d() << ' ' << v[2].get_d() << '\n';
   for (const auto& t : p.triangles) out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
 }
 
