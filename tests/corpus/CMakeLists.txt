@@ -21,5 +21,11 @@ foreach(case IN LISTS corpus_cases)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_corpus.py
             $<TARGET_FILE:polycone_cli> $<TARGET_FILE:corpus_oracle> ${PROJECT_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/work/${id} ${case})
-  set_tests_properties(corpus_${id} PROPERTIES LABELS corpus)
+  # The large items (seconds to a minute each in Release) are labelled heavy too: the
+  # sanitizer presets leave them out, the release test run has them.
+  set(labels corpus)
+  if(case MATCHES "256|gears|sphere")
+    list(APPEND labels heavy)
+  endif()
+  set_tests_properties(corpus_${id} PROPERTIES LABELS "${labels}")
 endforeach()

@@ -24,7 +24,7 @@ from fractions import Fraction
 POLYCONE, ORACLE, SOURCE, WORK, CASE = sys.argv[1:6]
 SCRIPT = os.path.join(SOURCE, "scripts", "make-corpus.py")
 COMMITTED = os.path.join(SOURCE, "examples", "assembly", "corpus")
-TIME_LIMIT = "60"  # a hang fails the test instead of the whole suite; not a timing
+TIME_LIMIT = "900"  # a hang fails the test instead of the whole suite; not a timing
 
 # Rotations by unit quaternions (w, x, y, z) with |q|^2 = 10 and 25: exact decimals.
 ROTATIONS = {"q1": (1, 1, 2, 2), "q2": (4, 2, 2, 1)}
