@@ -491,6 +491,7 @@ std::vector<DirectionCell> boundary_cells(const std::vector<std::vector<Matrix>>
     }
   }
   std::vector<DirectionCell> out;
+  out.reserve(vertices.size());
   for (const Vector& v : vertices) out.push_back({v, 1});
   bool any_arc = false;
   for (std::size_t i = 0; i < nc; ++i) {
