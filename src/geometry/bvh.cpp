@@ -65,7 +65,7 @@ Bvh::Bvh(std::vector<Box> boxes) : boxes_(std::move(boxes)) {
       const Box& b = boxes_[items_[i]];
       box.add(b);
       for (int k = 0; k < 3; ++k) {
-        const double c = centre[3 * items_[i] + static_cast<std::size_t>(k)];
+        const double c = centre[(std::size_t{3} * items_[i]) + static_cast<std::size_t>(k)];
         centres.lo[k] = std::min(centres.lo[k], c);
         centres.hi[k] = std::max(centres.hi[k], c);
       }
@@ -84,8 +84,8 @@ Bvh::Bvh(std::vector<Box> boxes) : boxes_(std::move(boxes)) {
     const std::uint32_t half = t.count / 2;
     auto* begin = items_.data() + t.first;
     std::nth_element(begin, begin + half, begin + t.count, [&](std::uint32_t x, std::uint32_t y) {
-      const double cx = centre[3 * x + static_cast<std::size_t>(axis)];
-      const double cy = centre[3 * y + static_cast<std::size_t>(axis)];
+      const double cx = centre[(std::size_t{3} * x) + static_cast<std::size_t>(axis)];
+      const double cy = centre[(std::size_t{3} * y) + static_cast<std::size_t>(axis)];
       return cx < cy || (cx == cy && x < y);
     });
     const auto left = static_cast<std::uint32_t>(nodes_.size());

@@ -87,7 +87,7 @@ struct PlaneRec {
 
 PlaneRec make_plane(const Point3& n, const Rational& c) {
   PlaneRec p{n, c, approx(n), c.get_d(), {}};
-  const Integer q = c.get_den();
+  const Integer& q = c.get_den();
   for (std::size_t k = 0; k < 3; ++k) p.z[k] = n[k].get_num() * q;
   p.z[3] = c.get_num();
   return p;

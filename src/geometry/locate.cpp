@@ -277,6 +277,7 @@ std::optional<std::vector<std::vector<Point>>> pointed_pieces(
   // bounded side: the link runs clockwise about c (see the cube's corner: e_y -> e_x on the
   // face z = 0, det(c, e_y, e_x) < 0).
   std::vector<Vector> dir;
+  dir.reserve(ring.size());
   for (const Point3& e : ring) dir.push_back(primitive_integer_vector(to_point(e)));
   const auto det = [&](std::size_t i, std::size_t j, std::size_t k) {
     const Vector &a = dir[i], &b = dir[j], &cc = dir[k];
@@ -304,9 +305,11 @@ std::optional<std::vector<std::vector<Point>>> pointed_pieces(
   std::vector<std::size_t> order(ring.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = ring.size() - 1 - i;
   std::vector<Point3> dirs;
+  dirs.reserve(order.size());
   for (std::size_t i : order) dirs.push_back(ring[i]);
   {
     std::vector<Vector> reordered;
+    reordered.reserve(order.size());
     for (std::size_t i : order) reordered.push_back(dir[i]);
     dir = std::move(reordered);
   }
@@ -357,6 +360,7 @@ std::optional<std::vector<std::vector<Point>>> pointed_pieces(
   tris.push_back({left[0], left[1], left[2]});
   // Hertel-Mehlhorn: merge across a diagonal while both its ends stay convex.
   std::vector<std::vector<std::size_t>> pieces;
+  pieces.reserve(tris.size());
   for (const auto& t : tris) pieces.push_back({t[0], t[1], t[2]});
   const auto convex_at = [&](const std::vector<std::size_t>& q) {
     const std::size_t n = q.size();

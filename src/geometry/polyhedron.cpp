@@ -77,6 +77,7 @@ void fan(const std::vector<Point3>& v, const std::vector<std::size_t>& f, std::s
   const std::size_t axis = drop_axis(normal);
   std::vector<std::size_t> ring = f;
   std::vector<Point2> q;
+  q.reserve(ring.size());
   for (std::size_t i : ring) q.push_back(project(v[i], axis));
   // Simple: no two edges meet but adjacent ones at their common vertex (which must not fold
   // back along the edge before it).
