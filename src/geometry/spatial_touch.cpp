@@ -2,6 +2,9 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
+#include <cstdint>
+#include <map>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -146,102 +149,262 @@ void check_vertices_outside(const Indexed& inner, const Indexed& outer, bool inn
   }
 }
 
+// ---- A float filter: the sign of a 2-D orientation from the doubles nearest the exact
+// coordinates (each within 2u of its value, u = 2^-53: get_d truncates), when the error
+// bound proves it (the error is below 64 u m^2, m the largest magnitude; 256 u m^2 leaves a
+// wide margin for every rounding of the evaluation); 2 when it cannot tell, and the caller
+// decides exactly.
+constexpr double kU = 1.0 / 9007199254740992.0;  // 2^-53
+
+struct D2 {
+  double x = 0, y = 0;
+};
+
+int filtered_orient2(const D2& p, const D2& q, const D2& r) {
+  const double m = std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(q.x), std::fabs(q.y),
+                             std::fabs(r.x), std::fabs(r.y)});
+  if (!(m < 1e150 && m > 1e-140)) return 2;
+  const double det = (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+  const double bound = 256 * kU * m * m;
+  if (det > bound) return 1;
+  if (det < -bound) return -1;
+  return 2;
+}
+
+D2 approx(const Point2& p) { return {p[0].get_d(), p[1].get_d()}; }
+
+// A point of a plane's grid: its projected coordinates times the plane's common denominator
+// (integers below 2^62 in magnitude, so that a 2-D orientation is exact in 128 bits).
+struct G2 {
+  std::int64_t x = 0, y = 0;
+  bool on = false;  ///< whether the point has grid coordinates
+};
+
+__extension__ typedef __int128 W;  // GCC and Clang
+
+int grid_orient2(const G2& p, const G2& q, const G2& r) {
+  const W det = W(q.x - p.x) * W(r.y - p.y) - W(q.y - p.y) * W(r.x - p.x);
+  return det > 0 ? 1 : det < 0 ? -1 : 0;
+}
+
+// A projected point exactly, in doubles, and on its plane's grid when it is a vertex.
+struct Pt2 {
+  Point2 p;
+  D2 d;
+  G2 g;
+};
+
+// The sign of orient(a, b, c): on the grid when all three are on it, else by the filter when
+// it can tell, else exactly.
+int orient_sign(const Pt2& a, const Pt2& b, const Pt2& c) {
+  if (a.g.on && b.g.on && c.g.on) return grid_orient2(a.g, b.g, c.g);
+  const int f = filtered_orient2(a.d, b.d, c.d);
+  return f != 2 ? f : orientation(a.p, b.p, c.p);
+}
+
+constexpr std::int64_t kGridMax = std::int64_t(1) << 62;
+
+// x * scale on the grid, when it is an integer below kGridMax in magnitude (scale is a
+// multiple of x's denominator).
+bool to_grid(const Rational& x, const mpz_class& scale, std::int64_t& out) {
+  const mpz_class v = x.get_num() * (scale / x.get_den());
+  if (!v.fits_slong_p()) return false;
+  const long w = v.get_si();
+  if (w >= kGridMax || w <= -kGridMax) return false;
+  out = w;
+  return true;
+}
+
 // Face-face patches: coplanar triangles with opposite normals, clipped against each other.
 // A vertex of a patch: where it is, and on which sides of the two triangles it lies (bit e:
 // the side from corner e to corner e + 1, in the projected counter-clockwise order).
 struct PatchVertex {
-  Point2 p;
+  Pt2 at;
   unsigned s_sides = 0, t_sides = 0;
 };
 
 // The corner of a triangle on both sides of a two-bit mask.
 std::size_t corner_of(unsigned sides) { return sides == 3 ? 1 : sides == 6 ? 2 : 0; }
 
-// The triangle's corner indices in the projected counter-clockwise order.
-std::array<std::size_t, 3> ccw_order(const Solid& s, std::size_t t, std::size_t k) {
-  std::array<std::size_t, 3> o{0, 1, 2};
-  if (orientation(project(s.corner(t, 0), k), project(s.corner(t, 1), k),
-                  project(s.corner(t, 2), k)) < 0)
-    std::swap(o[1], o[2]);
-  return o;
+// A triangle seen along the axis its normal drops (drop_axis: the same for either sign of
+// the normal): its corners projected counter-clockwise (`order`: their corner indices), in
+// doubles too, and which of its sides (bit e: ccw[e] -> ccw[e + 1]) are real edges. Made
+// once per triangle, when it first meets a coplanar one.
+struct Flat {
+  std::array<Pt2, 3> ccw;
+  std::array<std::size_t, 3> order{0, 1, 2};
+  unsigned rim = 0;
+  bool ready = false;
+};
+
+// `scale`: the common denominator of the projected corners of every triangle of both on the
+// triangle's plane.
+const Flat& flat_of(const Indexed& ix, std::vector<Flat>& cache, std::size_t t, std::size_t k,
+                    const mpz_class& scale) {
+  Flat& f = cache[t];
+  if (f.ready) return f;
+  const Solid& s = ix.solid;
+  for (std::size_t i = 0; i < 3; ++i) {
+    Pt2& c = f.ccw[i];
+    c.p = project(s.corner(t, i), k);
+    c.d = approx(c.p);
+    c.g.on = to_grid(c.p[0], scale, c.g.x) && to_grid(c.p[1], scale, c.g.y);
+  }
+  if (orient_sign(f.ccw[0], f.ccw[1], f.ccw[2]) < 0) {
+    std::swap(f.ccw[1], f.ccw[2]);
+    std::swap(f.order[1], f.order[2]);
+  }
+  for (std::size_t e = 0; e < 3; ++e)
+    if (ix.rim_side(t, f.order[e], f.order[(e + 1) % 3])) f.rim |= 1u << e;
+  f.ready = true;
+  return f;
 }
 
 // Sutherland-Hodgman: the triangle `mine` clipped by the counter-clockwise triangle `tri`,
-// keeping each vertex's sides.
-std::vector<PatchVertex> clip_labeled(const std::array<Point2, 3>& mine,
-                                      const std::array<Point2, 3>& tri) {
-  std::vector<PatchVertex> poly;
+// keeping each vertex's sides. The sides of the line by the filter, a crossing exactly.
+std::vector<PatchVertex> clip_labeled(const Flat& mine, const Flat& tri) {
+  std::vector<PatchVertex> poly, next;
+  poly.reserve(6);
+  next.reserve(6);
   for (std::size_t i = 0; i < 3; ++i)
-    poly.push_back({mine[i], (1u << i) | (1u << ((i + 2) % 3)), 0});
+    poly.push_back({mine.ccw[i], (1u << i) | (1u << ((i + 2) % 3)), 0});
+  std::array<int, 8> side{};
   for (std::size_t e = 0; e < 3 && !poly.empty(); ++e) {
-    const Point2 &c = tri[e], &d = tri[(e + 1) % 3];
-    std::vector<PatchVertex> next;
+    const Pt2 &c = tri.ccw[e], &d = tri.ccw[(e + 1) % 3];
+    for (std::size_t i = 0; i < poly.size(); ++i) side[i] = orient_sign(c, d, poly[i].at);
+    next.clear();
     for (std::size_t i = 0; i < poly.size(); ++i) {
-      const PatchVertex &p = poly[i], &q = poly[(i + 1) % poly.size()];
-      const Rational sp = orient(c, d, p.p), sq = orient(c, d, q.p);
+      const std::size_t j = (i + 1) % poly.size();
+      const PatchVertex &p = poly[i], &q = poly[j];
+      const int sp = side[i], sq = side[j];
       if (sp >= 0) {
         next.push_back(p);
         if (sp == 0) next.back().t_sides |= 1u << e;
       }
-      if ((sp > 0 && sq < 0) || (sp < 0 && sq > 0))
-        next.push_back({p.p + (q.p - p.p) * (sp / (sp - sq)), p.s_sides & q.s_sides,
-                        (p.t_sides & q.t_sides) | (1u << e)});
+      if ((sp > 0 && sq < 0) || (sp < 0 && sq > 0)) {
+        const Rational op = orient(c.p, d.p, p.at.p), oq = orient(c.p, d.p, q.at.p);
+        PatchVertex x{{p.at.p + (q.at.p - p.at.p) * (op / (op - oq)), {}, {}},
+                      p.s_sides & q.s_sides,
+                      (p.t_sides & q.t_sides) | (1u << e)};
+        x.at.d = approx(x.at.p);
+        next.push_back(std::move(x));
+      }
     }
     poly.swap(next);
   }
   return poly;
 }
 
+// Whether the clipped polygon (convex, counter-clockwise or degenerate) has zero area: each
+// triangle of its fan from the first vertex is >= 0, so one proven > 0 says no.
+bool zero_area(const std::vector<PatchVertex>& patch) {
+  for (std::size_t i = 1; i + 1 < patch.size(); ++i)
+    if (orient_sign(patch[0].at, patch[i].at, patch[i + 1].at) == 1) return false;
+  Rational area = 0;
+  for (std::size_t i = 0; i < patch.size(); ++i)
+    area += cross2(patch[i].at.p, patch[(i + 1) % patch.size()].at.p);
+  return area == 0;
+}
+
+// The planes of the triangles, numbered: a triangle's plane is its face's normal (exactly
+// as given) with the offset of its first corner. plane_a[s]: the number of a's triangle s;
+// for b's triangle t, same_b[t] is the number of a's plane (n, c) equal to t's, opposite_b[t]
+// that of (-n, -c), or -1 when a has none.
+struct Planes {
+  std::vector<long> plane_a, same_b, opposite_b;
+  std::size_t count = 0;  ///< a's planes
+};
+
+Planes number_planes(const Solid& a, const Solid& b) {
+  using Key = std::array<Rational, 4>;
+  std::map<Key, long> ids;
+  Planes p;
+  p.plane_a.resize(a.mesh.triangles.size());
+  for (std::size_t s = 0; s < a.mesh.triangles.size(); ++s) {
+    if ((s & 0xfff) == 0xfff) check_time_limit("deriving the contacts of two polyhedra");
+    const Point3& n = a.normal(s);
+    const Key key{n[0], n[1], n[2], dot(n, a.corner(s, 0))};
+    p.plane_a[s] = ids.try_emplace(key, static_cast<long>(ids.size())).first->second;
+  }
+  p.same_b.assign(b.mesh.triangles.size(), -1);
+  p.opposite_b.assign(b.mesh.triangles.size(), -1);
+  for (std::size_t t = 0; t < b.mesh.triangles.size(); ++t) {
+    if ((t & 0xfff) == 0xfff) check_time_limit("deriving the contacts of two polyhedra");
+    const Point3& n = b.normal(t);
+    Key key{n[0], n[1], n[2], dot(n, b.corner(t, 0))};
+    if (const auto it = ids.find(key); it != ids.end()) p.same_b[t] = it->second;
+    for (Rational& x : key) x = -x;
+    if (const auto it = ids.find(key); it != ids.end()) p.opposite_b[t] = it->second;
+  }
+  p.count = ids.size();
+  return p;
+}
+
 void face_patches(const Indexed& ia, const Indexed& ib, const Pairs& tri_pairs, Collector& out,
                   const Labels& labels) {
   const Solid &a = ia.solid, &b = ib.solid;
+  const Planes planes = number_planes(a, b);
+  // The planes' common denominators, over the triangles of both in coplanar pairs.
+  std::vector<mpz_class> scale(planes.count, 1);
+  {
+    std::vector<bool> seen_a(a.mesh.triangles.size()), seen_b(b.mesh.triangles.size());
+    const auto add = [&scale](const Solid& x, std::size_t t, long id) {
+      const std::size_t k = drop_axis(x.normal(t));
+      mpz_class& l = scale[static_cast<std::size_t>(id)];
+      for (std::size_t i = 0; i < 3; ++i)
+        for (std::size_t j = 0; j < 3; ++j)
+          if (j != k) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x.corner(t, i)[j].get_den_mpz_t());
+    };
+    std::size_t pre = 0;
+    for (const auto& [s, t] : tri_pairs) {
+      if ((++pre & 0xfff) == 0) check_time_limit("deriving the contacts of two polyhedra");
+      const long id = planes.plane_a[s];
+      if (id != planes.opposite_b[t] && id != planes.same_b[t]) continue;
+      if (!seen_a[s]) add(a, s, id);
+      if (!seen_b[t]) add(b, t, id);
+      seen_a[s] = seen_b[t] = true;
+    }
+  }
+  std::vector<Flat> flat_a(a.mesh.triangles.size()), flat_b(b.mesh.triangles.size());
   std::size_t step = 0;
   for (const auto& [s, t] : tri_pairs) {
     if ((++step & 0xff) == 0) check_time_limit("deriving the contacts of two polyhedra");
+    const bool opposite = planes.plane_a[s] == planes.opposite_b[t];
+    const bool same = planes.plane_a[s] == planes.same_b[t];
+    if (!opposite && !same) continue;  // not on one plane with equal or opposite normals
     const Point3& na = a.normal(s);
-    const Point3& nb = b.normal(t);
-    const bool opposite = -na == nb, same = na == nb;
-    if (!opposite && !same) continue;
     const Rational ca = dot(na, a.corner(s, 0));
-    if (side_of_plane(na, ca, b.corner(t, 0)) != 0) continue;
     const std::size_t k = drop_axis(na);
-    const std::array<Point2, 3> mine = projected_ccw(a, s, k);
-    const std::array<Point2, 3> theirs = projected_ccw(b, t, k);
+    const mpz_class& grid = scale[static_cast<std::size_t>(planes.plane_a[s])];
+    const Flat& mine = flat_of(ia, flat_a, s, k, grid);
+    const Flat& theirs = flat_of(ib, flat_b, t, k, grid);
     if (opposite && ia.inner(s) && ib.inner(t)) {
       // Both inside their faces: no patch corner of the hull, only the group's place, found
       // once: a patch of positive area unless a side's line has the other on or beyond it.
       if (out.has_group(to_point(na), ca)) continue;
       bool apart = false;
       for (int side = 0; side < 2 && !apart; ++side) {
-        const auto& p = side == 0 ? mine : theirs;
-        const auto& q = side == 0 ? theirs : mine;
-        for (std::size_t e = 0; e < 3 && !apart; ++e)
-          apart = orient(p[e], p[(e + 1) % 3], q[0]) <= 0 &&
-                  orient(p[e], p[(e + 1) % 3], q[1]) <= 0 &&
-                  orient(p[e], p[(e + 1) % 3], q[2]) <= 0;
+        const Flat& p = side == 0 ? mine : theirs;
+        const Flat& q = side == 0 ? theirs : mine;
+        for (std::size_t e = 0; e < 3 && !apart; ++e) {
+          const std::size_t f = (e + 1) % 3;
+          apart = true;
+          for (std::size_t i = 0; i < 3 && apart; ++i)
+            apart = orient_sign(p.ccw[e], p.ccw[f], q.ccw[i]) <= 0;
+        }
       }
       if (!apart) out.add_group(to_point(a.corner(s, 0)), to_point(na));
       continue;
     }
     const std::vector<PatchVertex> patch = clip_labeled(mine, theirs);
-    if (patch.size() < 3) continue;
-    {
-      Rational area = 0;
-      for (std::size_t i = 0; i < patch.size(); ++i)
-        area += cross2(patch[i].p, patch[(i + 1) % patch.size()].p);
-      if (area == 0) continue;
-    }
+    if (patch.size() < 3 || zero_area(patch)) continue;
     if (same)
       overlap(labels, "a face of each lies on the plane " + shown(na) + " . x = " + ca.get_str() +
                           " with both bodies on the same side");
     // A point inside both faces (on no real edge of either) is inside the patches' union, so
     // no corner of its hull: only the others are written (the group keeps its place).
-    const std::array<std::size_t, 3> os = ccw_order(a, s, k), ot = ccw_order(b, t, k);
-    unsigned rim_s = 0, rim_t = 0;
-    for (std::size_t e = 0; e < 3; ++e) {
-      if (ia.rim_side(s, os[e], os[(e + 1) % 3])) rim_s |= 1u << e;
-      if (ib.rim_side(t, ot[e], ot[(e + 1) % 3])) rim_t |= 1u << e;
-    }
+    const std::array<std::size_t, 3>&os = mine.order, &ot = theirs.order;
+    const unsigned rim_s = mine.rim, rim_t = theirs.rim;
     const auto on_rim = [&](const PatchVertex& v) {
       if ((v.s_sides & rim_s) || (v.t_sides & rim_t)) return true;
       if (std::popcount(v.s_sides) == 2 && ia.on_rim[a.mesh.triangles[s][os[corner_of(v.s_sides)]]])
@@ -252,19 +415,20 @@ void face_patches(const Indexed& ia, const Indexed& ib, const Pairs& tri_pairs, 
     bool first = true;
     for (const PatchVertex& v : patch) {
       if (!on_rim(v)) continue;
-      const Point x = to_point(lift(v.p, k, na, ca));
+      const Point x = to_point(lift(v.at.p, k, na, ca));
       if (first) out.add_group(x, to_point(na));
       first = false;
       out.add_single(x, to_point(na), "patch-corner");
     }
-    if (first) out.add_group(to_point(lift(patch[0].p, k, na, ca)), to_point(na));
+    if (first) out.add_group(to_point(lift(patch[0].at.p, k, na, ca)), to_point(na));
   }
 }
 
 // Edge-face patches: an edge of one lying on a face of the other. `a_edges` of polyhedron
 // `e` lie on faces of `f`; the normal is `sign` times the face's normal.
-void edge_patches(const Indexed& ie, const Pairs& edge_tris, const Solid& f, int sign,
+void edge_patches(const Indexed& ie, const Pairs& edge_tris, const Indexed& fi, int sign,
                   Collector& out) {
+  const Solid& f = fi.solid;
   std::size_t step = 0;
   for (const auto& [ei, t] : edge_tris) {
     if ((++step & 0xff) == 0) check_time_limit("deriving the contacts of two polyhedra");
@@ -275,10 +439,31 @@ void edge_patches(const Indexed& ie, const Pairs& edge_tris, const Solid& f, int
     if (side_of_plane(n, c, p) != 0 || side_of_plane(n, c, q) != 0) continue;
     const std::size_t k = drop_axis(n);
     Rational lo, hi;
-    if (!clip_segment(project(p, k), project(q, k), projected_ccw(f, t, k), lo, hi)) continue;
+    const Point2 p2 = project(p, k), q2 = project(q, k);
+    std::array<std::size_t, 3> o{0, 1, 2};
+    std::array<Point2, 3> tri{project(f.corner(t, 0), k), project(f.corner(t, 1), k),
+                              project(f.corner(t, 2), k)};
+    if (orientation(tri[0], tri[1], tri[2]) < 0) {
+      std::swap(tri[1], tri[2]);
+      std::swap(o[1], o[2]);
+    }
+    if (!clip_segment(p2, q2, tri, lo, hi)) continue;
     // Along the face's rim (a real edge of f) it is an edge-edge contact, which the
-    // vertices at its ends give; only a segment through the face's interior is a patch.
-    if (locate(f, p + (q - p) * ((lo + hi) / 2)).where != Local::Where::face) continue;
+    // vertices at its ends give; only a segment through the face's interior is a patch. Its
+    // middle strictly inside the triangle is on the face (no other face of a surface without
+    // self-intersections holds it), on a side that is a real edge it is not (the triangle
+    // across holds it too); else the point is located.
+    const Rational mid = (lo + hi) / 2;
+    const Point2 m2 = p2 + (q2 - p2) * mid;
+    bool strictly_inside = true, on_real_edge = false;
+    for (std::size_t e = 0; e < 3 && !on_real_edge; ++e) {
+      const int side = orientation(tri[e], tri[(e + 1) % 3], m2);
+      if (side > 0) continue;
+      strictly_inside = false;
+      on_real_edge = side == 0 && fi.rim_side(t, o[e], o[(e + 1) % 3]);
+    }
+    if (on_real_edge) continue;
+    if (!strictly_inside && locate(f, p + (q - p) * mid).where != Local::Where::face) continue;
     const Point normal = to_point(sign > 0 ? n : -n);
     out.add_single(to_point(p + (q - p) * lo), normal, "patch-corner");
     out.add_single(to_point(p + (q - p) * hi), normal, "patch-corner");
@@ -346,8 +531,8 @@ void spatial_touch(const Polyhedron& pa, const Polyhedron& pb, Collector& out,
   check_piercing(ia, a_edge_tris, b, labels.object + "'s", labels);
   check_piercing(ib, b_edge_tris, a, labels.other + "'s", labels);
   face_patches(ia, ib, tri_pairs, out, labels);
-  edge_patches(ia, a_edge_tris, b, -1, out);
-  edge_patches(ib, b_edge_tris, a, +1, out);
+  edge_patches(ia, a_edge_tris, ib, -1, out);
+  edge_patches(ib, b_edge_tris, ia, +1, out);
   // Vertices on the other's boundary.
   for (std::size_t i : used_vertices(pa)) {
     if ((i & 0xff) == 0) check_time_limit("deriving the contacts of two polyhedra");
