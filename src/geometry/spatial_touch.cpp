@@ -150,10 +150,10 @@ void check_vertices_outside(const Indexed& inner, const Indexed& outer, bool inn
 }
 
 // ---- A float filter: the sign of a 2-D orientation from the doubles nearest the exact
-// coordinates (each within 2u of its value, u = 2^-53: get_d truncates), when the error
-// bound proves it (the error is below 64 u m^2, m the largest magnitude; 256 u m^2 leaves a
-// wide margin for every rounding of the evaluation); 2 when it cannot tell, and the caller
-// decides exactly.
+// coordinates (each within 8u of its value relatively, u = 2^-53: get_d truncates, and a
+// crossing's quotient rounds three more times), when the error bound proves it (the error is
+// below 16 * 8u m^2 + 32u m^2, m the largest magnitude; 1024 u m^2 leaves a wide margin);
+// 2 when it cannot tell, and the caller decides exactly.
 constexpr double kU = 1.0 / 9007199254740992.0;  // 2^-53
 
 struct D2 {
@@ -165,7 +165,7 @@ int filtered_orient2(const D2& p, const D2& q, const D2& r) {
                              std::fabs(r.x), std::fabs(r.y)});
   if (!(m < 1e150 && m > 1e-140)) return 2;
   const double det = (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
-  const double bound = 256 * kU * m * m;
+  const double bound = 1024 * kU * m * m;
   if (det > bound) return 1;
   if (det < -bound) return -1;
   return 2;
@@ -180,18 +180,48 @@ struct G2 {
   bool on = false;  ///< whether the point has grid coordinates
 };
 
-__extension__ typedef __int128 W;  // GCC and Clang
+__extension__ typedef __int128 W;            // GCC and Clang
+__extension__ typedef unsigned __int128 UW;  // the same
+
+// orient() on the grid, exact: the differences are below 2^63, the products below 2^126.
+W grid_det(const G2& p, const G2& q, const G2& r) {
+  return W(q.x - p.x) * W(r.y - p.y) - W(q.y - p.y) * W(r.x - p.x);
+}
 
 int grid_orient2(const G2& p, const G2& q, const G2& r) {
-  const W det = W(q.x - p.x) * W(r.y - p.y) - W(q.y - p.y) * W(r.x - p.x);
+  const W det = grid_det(p, q, r);
   return det > 0 ? 1 : det < 0 ? -1 : 0;
 }
 
-// A projected point exactly, in doubles, and on its plane's grid when it is a vertex.
+mpz_class to_mpz(W v) {
+  const bool negative = v < 0;
+  const UW u = negative ? UW(0) - UW(v) : UW(v);
+  mpz_class r(static_cast<unsigned long>(u >> 64));
+  r <<= 64;
+  r += static_cast<unsigned long>(u & ~0ul);
+  return negative ? mpz_class(-r) : r;
+}
+
+// A projected point exactly, in doubles, and on its plane's grid when it is a vertex. A
+// crossing of two grid segments is kept as (hx, hy) / (hw * scale) until its exact point is
+// needed (most are only tested against lines, by the filter).
 struct Pt2 {
-  Point2 p;
+  const Point2& point() const {
+    if (!exact) {
+      const mpz_class den = hw * *scale;
+      p = Point2{Rational(hx, den), Rational(hy, den)};
+      p[0].canonicalize();
+      p[1].canonicalize();
+      exact = true;
+    }
+    return p;
+  }
+  mutable Point2 p;
   D2 d;
   G2 g;
+  mutable bool exact = true;
+  mpz_class hx, hy, hw;
+  const mpz_class* scale = nullptr;
 };
 
 // The sign of orient(a, b, c): on the grid when all three are on it, else by the filter when
@@ -199,7 +229,14 @@ struct Pt2 {
 int orient_sign(const Pt2& a, const Pt2& b, const Pt2& c) {
   if (a.g.on && b.g.on && c.g.on) return grid_orient2(a.g, b.g, c.g);
   const int f = filtered_orient2(a.d, b.d, c.d);
-  return f != 2 ? f : orientation(a.p, b.p, c.p);
+  if (f != 2) return f;
+  if (a.g.on && b.g.on && !c.exact) {
+    // c = (hx, hy) / hw on the grid: orient(a, b, c) hw = (b - a) x ((hx, hy) - a hw)
+    const mpz_class det = mpz_class(b.g.x - a.g.x) * (c.hy - c.hw * a.g.y) -
+                          mpz_class(b.g.y - a.g.y) * (c.hx - c.hw * a.g.x);
+    return sgn(det) * sgn(c.hw);
+  }
+  return orientation(a.point(), b.point(), c.point());
 }
 
 constexpr std::int64_t kGridMax = std::int64_t(1) << 62;
@@ -262,7 +299,56 @@ const Flat& flat_of(const Indexed& ix, std::vector<Flat>& cache, std::size_t t, 
 
 // Sutherland-Hodgman: the triangle `mine` clipped by the counter-clockwise triangle `tri`,
 // keeping each vertex's sides. The sides of the line by the filter, a crossing exactly.
-std::vector<PatchVertex> clip_labeled(const Flat& mine, const Flat& tri) {
+// A point of the grid or a kept crossing, homogeneous on the grid: (x, y) / w.
+struct Homogeneous {
+  mpz_class x, y, w;
+};
+
+Homogeneous homogeneous(const Pt2& p) {
+  if (p.g.on) return {mpz_class(p.g.x), mpz_class(p.g.y), mpz_class(1)};
+  return {p.hx, p.hy, p.hw};
+}
+
+// orient(c, d, p) w for c, d on the grid and p = (x, y) / w.
+mpz_class homogeneous_orient(const G2& c, const G2& d, const Homogeneous& p) {
+  return mpz_class(d.x - c.x) * (p.y - p.w * c.y) - mpz_class(d.y - c.y) * (p.x - p.w * c.x);
+}
+
+// The point where p -> q crosses the line c -> d (p and q strictly on either side): with
+// op = orient(c, d, p) and oq likewise, (q op - p oq) / (op - oq), kept on the grid in
+// homogeneous form (P / wp, Q / wq: (Q Op - P Oq) / (Op wq - Oq wp), Op = op wp, Oq = oq wq)
+// when c and d are on it and p and q are on it or kept so.
+Pt2 crossing(const Pt2& c, const Pt2& d, const Pt2& p, const Pt2& q, const mpz_class& scale) {
+  Pt2 x;
+  if (c.g.on && d.g.on && (p.g.on || !p.exact) && (q.g.on || !q.exact)) {
+    if (p.g.on && q.g.on) {
+      const mpz_class op = to_mpz(grid_det(c.g, d.g, p.g)), oq = to_mpz(grid_det(c.g, d.g, q.g));
+      x.hx = op * q.g.x - oq * p.g.x;
+      x.hy = op * q.g.y - oq * p.g.y;
+      x.hw = op - oq;
+    } else {
+      const Homogeneous hp = homogeneous(p), hq = homogeneous(q);
+      const mpz_class op = homogeneous_orient(c.g, d.g, hp), oq = homogeneous_orient(c.g, d.g, hq);
+      x.hx = hq.x * op - hp.x * oq;
+      x.hy = hq.y * op - hp.y * oq;
+      x.hw = op * hq.w - oq * hp.w;
+    }
+    const double den = x.hw.get_d() * scale.get_d();
+    x.d = {x.hx.get_d() / den, x.hy.get_d() / den};
+    if (std::isfinite(den) && den != 0 && std::isfinite(x.d.x) && std::isfinite(x.d.y)) {
+      x.exact = false;
+      x.scale = &scale;
+      return x;
+    }
+  }
+  const Point2 &pp = p.point(), &qp = q.point();
+  const Rational op = orient(c.point(), d.point(), pp), oq = orient(c.point(), d.point(), qp);
+  x.p = pp + (qp - pp) * (op / (op - oq));
+  x.d = approx(x.p);
+  return x;
+}
+
+std::vector<PatchVertex> clip_labeled(const Flat& mine, const Flat& tri, const mpz_class& scale) {
   std::vector<PatchVertex> poly, next;
   poly.reserve(6);
   next.reserve(6);
@@ -282,12 +368,8 @@ std::vector<PatchVertex> clip_labeled(const Flat& mine, const Flat& tri) {
         if (sp == 0) next.back().t_sides |= 1u << e;
       }
       if ((sp > 0 && sq < 0) || (sp < 0 && sq > 0)) {
-        const Rational op = orient(c.p, d.p, p.at.p), oq = orient(c.p, d.p, q.at.p);
-        PatchVertex x{{p.at.p + (q.at.p - p.at.p) * (op / (op - oq)), {}, {}},
-                      p.s_sides & q.s_sides,
-                      (p.t_sides & q.t_sides) | (1u << e)};
-        x.at.d = approx(x.at.p);
-        next.push_back(std::move(x));
+        next.push_back({crossing(c, d, p.at, q.at, scale), p.s_sides & q.s_sides,
+                        (p.t_sides & q.t_sides) | (1u << e)});
       }
     }
     poly.swap(next);
@@ -302,7 +384,7 @@ bool zero_area(const std::vector<PatchVertex>& patch) {
     if (orient_sign(patch[0].at, patch[i].at, patch[i + 1].at) == 1) return false;
   Rational area = 0;
   for (std::size_t i = 0; i < patch.size(); ++i)
-    area += cross2(patch[i].at.p, patch[(i + 1) % patch.size()].at.p);
+    area += cross2(patch[i].at.point(), patch[(i + 1) % patch.size()].at.point());
   return area == 0;
 }
 
@@ -396,7 +478,7 @@ void face_patches(const Indexed& ia, const Indexed& ib, const Pairs& tri_pairs, 
       if (!apart) out.add_group(to_point(a.corner(s, 0)), to_point(na));
       continue;
     }
-    const std::vector<PatchVertex> patch = clip_labeled(mine, theirs);
+    const std::vector<PatchVertex> patch = clip_labeled(mine, theirs, grid);
     if (patch.size() < 3 || zero_area(patch)) continue;
     if (same)
       overlap(labels, "a face of each lies on the plane " + shown(na) + " . x = " + ca.get_str() +
@@ -415,12 +497,12 @@ void face_patches(const Indexed& ia, const Indexed& ib, const Pairs& tri_pairs, 
     bool first = true;
     for (const PatchVertex& v : patch) {
       if (!on_rim(v)) continue;
-      const Point x = to_point(lift(v.at.p, k, na, ca));
+      const Point x = to_point(lift(v.at.point(), k, na, ca));
       if (first) out.add_group(x, to_point(na));
       first = false;
       out.add_single(x, to_point(na), "patch-corner");
     }
-    if (first) out.add_group(to_point(lift(patch[0].at.p, k, na, ca)), to_point(na));
+    if (first) out.add_group(to_point(lift(patch[0].at.point(), k, na, ca)), to_point(na));
   }
 }
 
