@@ -86,12 +86,19 @@ def main():
         expect(r.stdout == "", f"{what} wrote {r.stdout[:80]!r}")
         expect(took < 10, f"{what}: stopped {took:.1f} s after a limit of 1 s")
         # while the mesh is read and checked, and later, in the convex pieces or contacts
+        # (the later ones at 4 s: the whole run takes 5-9 s on one core; one that has already
+        # finished by then is reported, not failed: the signal then tests nothing)
         for sig, name, delay in ((signal.SIGTERM, "SIGTERM", 1.5),
-                                 (signal.SIGTERM, "SIGTERM", 8),
-                                 (signal.SIGINT, r"Ctrl-C \(SIGINT\)", 8)):
+                                 (signal.SIGTERM, "SIGTERM", 4),
+                                 (signal.SIGINT, r"Ctrl-C \(SIGINT\)", 4)):
             p = subprocess.Popen([cli] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                  text=True)
             time.sleep(delay)
+            if p.poll() is not None:
+                p.communicate()
+                print(f"{what} finished (exit {p.returncode}) before {sig.name} at {delay} s")
+                expect(p.returncode == 0, f"{what}: exit {p.returncode} before the signal")
+                continue
             p.send_signal(sig)
             sent = time.monotonic()
             try:
