@@ -487,12 +487,12 @@ void face_patches(const Indexed& ia, const Indexed& ib, const Pairs& tri_pairs, 
     // no corner of its hull: only the others are written (the group keeps its place).
     const std::array<std::size_t, 3>&os = mine.order, &ot = theirs.order;
     const unsigned rim_s = mine.rim, rim_t = theirs.rim;
+    const auto &corners_s = a.mesh.triangles[s], &corners_t = b.mesh.triangles[t];
     const auto on_rim = [&](const PatchVertex& v) {
       if ((v.s_sides & rim_s) || (v.t_sides & rim_t)) return true;
-      if (std::popcount(v.s_sides) == 2 && ia.on_rim[a.mesh.triangles[s][os[corner_of(v.s_sides)]]])
+      if (std::popcount(v.s_sides) == 2 && ia.on_rim[corners_s[os[corner_of(v.s_sides)]]])
         return true;
-      return std::popcount(v.t_sides) == 2 &&
-             ib.on_rim[b.mesh.triangles[t][ot[corner_of(v.t_sides)]]];
+      return std::popcount(v.t_sides) == 2 && ib.on_rim[corners_t[ot[corner_of(v.t_sides)]]];
     };
     bool first = true;
     for (const PatchVertex& v : patch) {
