@@ -110,12 +110,12 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 
 TEST(BigMeshes, TheTimeLimitStopsABoxOfFiftyThousandTriangles) {
   const Assembly a = on_base(fine_box(64));  // 49,152 triangles
-  set_time_limit(1);
+  set_time_limit(0.1);                       // the whole plan takes about 1 s
   const auto start = std::chrono::steady_clock::now();
   EXPECT_THROW(plan_assembly(a), LimitError);
   const double took = seconds_since(start);
   clear_time_limit();
-  std::printf("stopped by the limit of 1 s after %.2f s\n", took);
+  std::printf("stopped by the limit of 0.1 s after %.2f s\n", took);
   EXPECT_LT(took, 10.0) << "a guard against a loop that never checks, not a timing";
 }
 
