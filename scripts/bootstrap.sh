@@ -24,6 +24,7 @@ packages=(
   python3
   python3-dev pybind11-dev          # the Python module (POLYCONE_BUILD_PYTHON)
   python3-numpy python3-pytest      # its numpy inputs and its tests
+  python3-gmpy2                     # gmpy2 numbers into polycone.cdd.gmp (its tests; pycddlib's gmp tests)
   librsvg2-bin                      # rsvg-convert: tests render the SVG pictures to PNG
   libopenmpi-dev openmpi-bin        # synthesis over MPI ranks (optional at build time: POLYCONE_MPI)
 )

@@ -208,6 +208,44 @@ void bind_cdd(py::module_& m) {
       },
       py::arg("matrix"), py::arg("use_float"), py::arg("max_rays"), py::arg("rationalize"),
       py::arg("method") = "auto", py::arg("threads") = 1u);
+  // polycone.cdd's LP (linprog_solve, redundant, implicit_linearity, ...): rows b a read
+  // b + a.x >= 0 (= 0 in linearity), the objective c_0 + c.x, solved exactly by
+  // io::solve_cdd_lp. Returns (status, x, value, y, direction), status "optimal",
+  // "infeasible" or "unbounded" (the fields as CddLpResult's).
+  m.def(
+      "_cdd_lp",
+      [](py::handle rows, py::handle linearity, py::handle objective, bool maximize) {
+        io::CddMatrix mat;
+        mat.representation = io::Representation::H;
+        mat.objective = maximize ? io::CddObjective::maximize : io::CddObjective::minimize;
+        mat.objective_row = to_rational_vector(objective, NumberPolicy{}, Where{"objective"});
+        mat.cols = mat.objective_row.size();
+        if (mat.cols == 0) throw InputError("objective: expected at least one number");
+        const Where where{"rows"};
+        for (auto row : rows)
+          mat.rows.push_back(
+              to_rational_vector(row, NumberPolicy{}, where.at(mat.rows.size()), mat.cols));
+        for (auto i : linearity) {
+          const Integer k = to_integer(i, Where{"linearity"});
+          if (k < 0 || k >= static_cast<long>(mat.rows.size()))
+            throw InputError("linearity: row index " + k.get_str() + " out of range");
+          mat.linearity.push_back(k.get_ui());
+        }
+        std::sort(mat.linearity.begin(), mat.linearity.end());
+        mat.linearity.erase(std::unique(mat.linearity.begin(), mat.linearity.end()),
+                            mat.linearity.end());
+        io::CddLpResult r;
+        {
+          py::gil_scoped_release release;
+          r = io::solve_cdd_lp(mat);
+        }
+        const char* status = r.status == lp::Status::optimal      ? "optimal"
+                             : r.status == lp::Status::infeasible ? "infeasible"
+                                                                  : "unbounded";
+        return py::make_tuple(status, python::to_python(r.x), to_python_number(r.value),
+                              python::to_python(r.y), python::to_python(r.direction));
+      },
+      py::arg("rows"), py::arg("linearity"), py::arg("objective"), py::arg("maximize"));
   m.def(
       "_cone_of_matrix",
       [](py::handle obj, bool homogenize, py::handle rationalize) {

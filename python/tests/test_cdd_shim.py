@@ -127,8 +127,10 @@ def test_matrix_api():
         cdd.Polyhedron(m)
     m.rep_type = cdd.RepType.INEQUALITY
     assert str(m) == ("H-representation\nlinearity 1 3\nbegin\n 3 2 integer\n 1 2\n 3 4\n 5 6\nend\n")
-    with pytest.raises(NotImplementedError):
-        m.canonicalize()
+    # pycddlib 2's canonicalize: 1 + 2x >= 0 and 3 + 4x >= 0 with 5 + 6x = 0 (x = -5/6):
+    # 1 - 5/3 < 0, so the set is empty and the matrix is left as it is
+    assert m.canonicalize() == (frozenset(), frozenset())
+    assert m.row_size == 3
 
 
 def test_pycddlib3_functions():
