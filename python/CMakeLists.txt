@@ -23,6 +23,7 @@ pybind11_add_module(_polycone MODULE NO_EXTRAS
   src/bind_scene.cpp
   src/bind_analysis.cpp
   src/bind_assembly.cpp
+  src/bind_polytope.cpp
 )
 target_link_libraries(_polycone PRIVATE polycone::polycone)
 target_compile_options(_polycone PRIVATE ${POLYCONE_WARNINGS})
@@ -36,6 +37,7 @@ set(python_files
   polycone/py.typed
   polycone/_results.py
   polycone/_union.py
+  polycone/polytope.py
   polycone/cdd/__init__.py
   polycone/cdd/gmp.py
 )

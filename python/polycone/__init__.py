@@ -462,3 +462,6 @@ __all__ = [
     "time_limit_seconds",
     "write_cdd",
 ]
+
+from .polytope import *  # noqa: E402,F401,F403  (polytopes and polyhedra: polytope.py)
+__all__ += polytope.__all__  # noqa: F405

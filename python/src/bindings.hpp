@@ -17,6 +17,7 @@ void bind_cdd(py::module_& m);
 void bind_scenes(py::module_& m);
 void bind_analyses(py::module_& m);
 void bind_assembly(py::module_& m);
+void bind_polytopes(py::module_& m);  // bind_polytope.cpp (polycone/polytope.py)
 
 /// Runs f() with the GIL released (the library's computations touch no Python object).
 template <class F>

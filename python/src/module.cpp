@@ -167,4 +167,5 @@ PYBIND11_MODULE(_polycone, m) {
   pp::bind_scenes(m);
   pp::bind_analyses(m);
   pp::bind_assembly(m);
+  pp::bind_polytopes(m);
 }
