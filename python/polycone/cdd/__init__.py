@@ -399,7 +399,10 @@ class Polyhedron:
                 out.rep_type = RepType.GENERATOR if self._input.rep_type == RepType.INEQUALITY else RepType.INEQUALITY
                 self._other = out
             else:
-                out = _polycone._convert(_standard_lines(self._input), False, 1_000_000, None)
+                std = _standard_lines(self._input)
+                out = _polycone._convert(std, False, 1_000_000, None)
+                if len(std.linearity) < len(self._input.lin_set):
+                    out = _without_trivial_rows(out)
                 self._other = Matrix._from_polycone(out, self._input)
                 self._out_exact = [[Fraction(x) for x in r] for r in out.rows]
         return self._other
@@ -437,6 +440,19 @@ def _standard_lines(mat: Matrix) -> CddMatrix:
             lin.discard(line)
     rep = "H" if mat.rep_type == RepType.INEQUALITY else "V"
     return CddMatrix(rep, rows, sorted(lin), "rational", mat.col_size)
+
+
+def _without_trivial_rows(h: CddMatrix) -> CddMatrix:
+    """h without its inequalities that read c x_0 >= 0 modulo its equalities (the face at
+    infinity of the cone _standard_lines made: no constraint on the polyhedron; the line
+    through a point, as pycddlib reads it, has no such face)."""
+    rows = [[Fraction(x) for x in r] for r in h.rows]
+    eqs = [rows[i] for i in h.linearity]
+    e0 = [Fraction(1)] + [Fraction(0)] * (h.cols - 1)
+    base = _rank(eqs + [e0])
+    keep = [i for i in range(len(rows)) if i in h.linearity or _rank(eqs + [e0, rows[i]]) > base]
+    lin = [k for k, i in enumerate(keep) if i in h.linearity]
+    return CddMatrix(h.representation, [h.rows[i] for i in keep], lin, h.number_type, h.cols)
 
 
 class _Polyhedron3(Polyhedron):
