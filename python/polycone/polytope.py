@@ -80,21 +80,16 @@ def _np() -> Any:
 
 def _array(rows: List[List[Any]], cols: int, as_float: bool) -> Any:
     np = _np()
-    if as_float:
-        return np.array(rows, dtype=float).reshape(len(rows), cols)
-    out = np.empty((len(rows), cols), dtype=object)
-    for i, r in enumerate(rows):
-        out[i, :] = r
-    return out
+    if not rows:
+        return np.empty((0, cols), dtype=float if as_float else object)
+    return np.array(rows, dtype=float if as_float else object)
 
 
 def _vector(values: List[Any], as_float: bool) -> Any:
     np = _np()
-    if as_float:
-        return np.array(values, dtype=float).reshape(len(values))
-    out = np.empty(len(values), dtype=object)
-    out[:] = values
-    return out
+    if not values:
+        return np.empty(0, dtype=float if as_float else object)
+    return np.array(values, dtype=float if as_float else object)
 
 
 def _as_float(exact: Optional[bool], saw_float: bool) -> bool:
@@ -231,11 +226,7 @@ class Polyhedron:
         rows, eqs = self._Hmin()
         f = self._out(exact)
         A, b, Aeq, beq = _polycone._poly_rows(self._n, rows, eqs, f)
-        if equalities:
-            return _array(A, self._n, f), _vector(b, f), _array(Aeq, self._n, f), _vector(beq, f)
-        A = A + Aeq + [[-x for x in r] for r in Aeq]
-        b = b + beq + [-x for x in beq]
-        return _array(A, self._n, f), _vector(b, f)
+        return _rows_arrays(self._n, A, b, Aeq, beq, f, equalities)
 
     def A(self, *, exact: Optional[bool] = None) -> Any:
         """Drake's A(): the A of halfspaces()."""
@@ -483,20 +474,31 @@ def _set_of(P: Any, what: str, **kw: Any) -> Polyhedron:
 
 # ---- functions ----
 
+def _points(A: Any, b: Any, Aeq: Any, beq: Any, dim: Any, tolerance: Any, rationalize: Any,
+            exact: Any) -> Tuple[Any, Any, Any]:
+    n, (P, R, L), f = _polycone._poly_vertices(A, b, Aeq, beq, dim, tolerance, rationalize, exact)
+    return _array(P, n, f), _array(R, n, f), _array(L, n, f)
+
+
 def vertices(A: Any, b: Any, Aeq: Any = None, beq: Any = None, *, tolerance: Optional[float] = DEFAULT_TOLERANCE,
              rationalize: Any = None, exact: Optional[bool] = None, dim: Optional[int] = None) -> Any:
     """The vertices of the polytope {x | A x <= b, Aeq x = beq}, one per row (sorted): an array
     of shape (k, n), k = 0 for the empty set. pypoman's compute_polytope_vertices(A, b).
     Raises InputError when the set is unbounded (generators() gives its rays and lines)."""
-    P = Polyhedron.from_halfspaces(A, b, Aeq, beq, dim=dim, tolerance=tolerance, rationalize=rationalize, exact=exact)
-    return P.vertices()
+    V, R, L = _points(A, b, Aeq, beq, dim, tolerance, rationalize, exact)
+    if len(R) or len(L):
+        raise _polycone.InputError(
+            "vertices: the set is unbounded (%d rays, %d lines): use generators() for its "
+            "points, rays and lines" % (len(R), len(L)))
+    return V
 
 
 def generators(A: Any, b: Any, Aeq: Any = None, beq: Any = None, *, tolerance: Optional[float] = DEFAULT_TOLERANCE,
                rationalize: Any = None, exact: Optional[bool] = None, dim: Optional[int] = None) -> Tuple[Any, Any, Any]:
-    """(V, R, L) of {x | A x <= b, Aeq x = beq} = conv(V) + cone(R) + lin(L), minimal."""
-    P = Polyhedron.from_halfspaces(A, b, Aeq, beq, dim=dim, tolerance=tolerance, rationalize=rationalize, exact=exact)
-    return P.generators()
+    """(V, R, L) of {x | A x <= b, Aeq x = beq} = conv(V) + cone(R) + lin(L), minimal: the
+    points (sorted), the extreme rays and a basis of the lines. With lines, the points are
+    those of the minimal faces orthogonal to the lines. The empty set has none."""
+    return _points(A, b, Aeq, beq, dim, tolerance, rationalize, exact)
 
 
 def halfspaces(V: Any, rays: Any = None, lines: Any = None, *, tolerance: Optional[float] = DEFAULT_TOLERANCE,
@@ -505,8 +507,17 @@ def halfspaces(V: Any, rays: Any = None, lines: Any = None, *, tolerance: Option
     """(A, b) with conv(V) + cone(rays) + lin(lines) = {x | A x <= b}: one row per facet, each
     equality of a lower-dimensional set as two rows (equalities=True: (A, b, Aeq, beq)).
     pypoman's compute_polytope_halfspaces(V)."""
-    P = Polyhedron.from_vertices(V, rays, lines, dim=dim, tolerance=tolerance, rationalize=rationalize, exact=exact)
-    return P.halfspaces(equalities=equalities)
+    n, (A, b, Aeq, beq), f = _polycone._poly_halfspaces(V, rays, lines, dim, tolerance, rationalize, exact)
+    return _rows_arrays(n, A, b, Aeq, beq, f, equalities)
+
+
+def _rows_arrays(n: int, A: Any, b: Any, Aeq: Any, beq: Any, f: bool, equalities: bool) -> Tuple[Any, ...]:
+    if equalities:
+        return _array(A, n, f), _vector(b, f), _array(Aeq, n, f), _vector(beq, f)
+    if Aeq:
+        A = A + Aeq + [[-x for x in r] for r in Aeq]
+        b = b + beq + [-x for x in beq]
+    return _array(A, n, f), _vector(b, f)
 
 
 def project(A: Any, b: Any, E: Any, f: Any = None, *, Aeq: Any = None, beq: Any = None,

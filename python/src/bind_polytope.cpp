@@ -553,11 +553,89 @@ Rational dual_norm_bound(const Vector& a, std::size_t n, int norm) {
   return out;
 }
 
+// (points sorted, rays, lines) of homogenized generators.
+py::tuple points_out(std::size_t n, const Matrix& g, const Matrix& l, bool as_float) {
+  py::list points, rays, ls;
+  std::vector<RVector> pts;
+  for (const auto& v : g) {
+    if (sgn(v[n]) > 0) {
+      pts.push_back(point_of(v, n));
+    } else {
+      rays.append(
+          vector_out(RVector(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n)), as_float));
+    }
+  }
+  std::sort(pts.begin(), pts.end());
+  for (const auto& p : pts) points.append(vector_out(p, as_float));
+  for (const auto& v : l)
+    ls.append(vector_out(RVector(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n)), as_float));
+  return py::make_tuple(points, rays, ls);
+}
+
+// (A, b, Aeq, beq) of homogenized face rows; float rows scaled to max |A[i, j]| = 1.
+py::tuple rows_out(std::size_t n, const Matrix& rows, const Matrix& equalities, bool as_float) {
+  py::list out;
+  for (const Matrix* m : {&rows, &equalities}) {
+    py::list a, b;
+    for (const auto& w : *m) {
+      Integer big = 0;
+      for (std::size_t k = 0; k < n; ++k) big = std::max(big, Integer(abs(w[k])));
+      if (!as_float || big == 0) big = 1;
+      RVector av(n);
+      for (std::size_t k = 0; k < n; ++k) av[k] = Rational(w[k], big), av[k].canonicalize();
+      Rational bv(-w[n], big);
+      bv.canonicalize();
+      a.append(vector_out(av, as_float));
+      b.append(number_out(bv, as_float));
+    }
+    out.append(a);
+    out.append(b);
+  }
+  return py::tuple(out);
+}
+
+bool as_float_of(py::handle exact, bool saw_float) {
+  if (exact.is_none()) return saw_float;
+  if (!PyBool_Check(exact.ptr()))
+    throw InputError("exact: expected None, True or False, got " +
+                     py::repr(exact).cast<std::string>());
+  return !exact.cast<bool>();
+}
+
 }  // namespace
 
 void bind_polytopes(py::module_& m) {
   const std::size_t default_max_rays = ConversionOptions{}.max_rays;
 
+  // The functions' whole path in one call (polycone.vertices, generators, halfspaces).
+  m.def(
+      "_poly_vertices",
+      [](py::handle A, py::handle b, py::handle Aeq, py::handle beq, py::handle dim,
+         py::handle tolerance, py::handle rationalize, py::handle exact, std::size_t max_rays) {
+        FloatReading r = reading_of(tolerance, rationalize);
+        const HRep h = read_h(A, b, Aeq, beq, dim, r);
+        const bool as_float = as_float_of(exact, r.saw_float);
+        const double merge = r.saw_float && !r.explicit_policy ? r.tolerance : 0.0;
+        const VRep v = without_gil([&] { return h_to_v(h, max_rays, merge); });
+        return py::make_tuple(h.n, points_out(h.n, v.generators, v.lines, as_float), as_float);
+      },
+      py::arg("A"), py::arg("b"), py::arg("Aeq"), py::arg("beq"), py::arg("dim"),
+      py::arg("tolerance"), py::arg("rationalize"), py::arg("exact"),
+      py::arg("max_rays") = default_max_rays,
+      "Internal: (n, (points, rays, lines), as_float) of A x <= b, Aeq x = beq.");
+  m.def(
+      "_poly_halfspaces",
+      [](py::handle V, py::handle rays, py::handle lines, py::handle dim, py::handle tolerance,
+         py::handle rationalize, py::handle exact, std::size_t max_rays) {
+        FloatReading r = reading_of(tolerance, rationalize);
+        const VRep v = read_v(V, rays, lines, dim, r);
+        const bool as_float = as_float_of(exact, r.saw_float);
+        const HRep h = without_gil([&] { return v_to_h(v, max_rays); });
+        return py::make_tuple(h.n, rows_out(h.n, h.rows, h.equalities, as_float), as_float);
+      },
+      py::arg("V"), py::arg("rays"), py::arg("lines"), py::arg("dim"), py::arg("tolerance"),
+      py::arg("rationalize"), py::arg("exact"), py::arg("max_rays") = default_max_rays,
+      "Internal: (n, (A, b, Aeq, beq), as_float) of conv(V) + cone(rays) + lin(lines).");
   m.def(
       "_poly_read_h",
       [](py::handle A, py::handle b, py::handle Aeq, py::handle beq, py::handle dim,
@@ -608,48 +686,16 @@ void bind_polytopes(py::module_& m) {
   m.def(
       "_poly_points",
       [](std::size_t n, py::handle generators, py::handle lines, bool as_float) {
-        const Matrix g = int_rows(generators, n + 1, "generators");
-        const Matrix l = int_rows(lines, n + 1, "lines");
-        py::list points, rays, ls;
-        std::vector<RVector> pts;
-        for (const auto& v : g) {
-          if (sgn(v[n]) > 0) {
-            pts.push_back(point_of(v, n));
-          } else {
-            RVector r(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n));
-            rays.append(vector_out(r, as_float));
-          }
-        }
-        std::sort(pts.begin(), pts.end());
-        for (const auto& p : pts) points.append(vector_out(p, as_float));
-        for (const auto& v : l)
-          ls.append(
-              vector_out(RVector(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n)), as_float));
-        return py::make_tuple(points, rays, ls);
+        return points_out(n, int_rows(generators, n + 1, "generators"),
+                          int_rows(lines, n + 1, "lines"), as_float);
       },
       py::arg("n"), py::arg("generators"), py::arg("lines"), py::arg("as_float"),
       "Internal: (points, rays, lines) of homogenized generators, points sorted.");
   m.def(
       "_poly_rows",
       [](std::size_t n, py::handle rows, py::handle equalities, bool as_float) {
-        py::list out;
-        for (py::handle h : {rows, equalities}) {
-          py::list a, b;
-          for (const auto& w : int_rows(h, n + 1, "rows")) {
-            Integer big = 0;
-            for (std::size_t k = 0; k < n; ++k) big = std::max(big, Integer(abs(w[k])));
-            if (!as_float || big == 0) big = 1;  // floats: max |A[i, j]| = 1
-            RVector av(n);
-            for (std::size_t k = 0; k < n; ++k) av[k] = Rational(w[k], big), av[k].canonicalize();
-            Rational bv(-w[n], big);
-            bv.canonicalize();
-            a.append(vector_out(av, as_float));
-            b.append(number_out(bv, as_float));
-          }
-          out.append(a);
-          out.append(b);
-        }
-        return py::tuple(out);
+        return rows_out(n, int_rows(rows, n + 1, "rows"), int_rows(equalities, n + 1, "rows"),
+                        as_float);
       },
       py::arg("n"), py::arg("rows"), py::arg("equalities"), py::arg("as_float"),
       "Internal: (A, b, Aeq, beq) of homogenized face rows.");
