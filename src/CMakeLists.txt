@@ -99,6 +99,7 @@ polycone_module(synthesis
   SOURCES
     synthesis/candidates.cpp
     synthesis/grasp.cpp
+    synthesis/grasp_filter.cpp
     synthesis/fixture.cpp
 )
 polycone_module(io

@@ -29,6 +29,8 @@ struct GraspArgs {
   std::string output;
   std::string svg;
   bool json = false;
+  bool exact = false;
+  bool no_filter = false;
   bool all = false;
   std::size_t best = 0;
   std::size_t fingers = 0;
@@ -49,6 +51,8 @@ int run_grasp(const GraspArgs& args) {
   o.threads = args.threads;
   o.max_subsets = args.max_subsets;
   o.analysis.max_pieces = args.max_pieces;
+  o.filter = !args.no_filter;
+  o.prune = !args.no_filter;
   // Under mpirun, each rank walks its share and rank 0 writes the one report.
   const Ranks ranks = mpi_ranks();
   o.part = static_cast<std::size_t>(ranks.rank);
@@ -60,8 +64,13 @@ int run_grasp(const GraspArgs& args) {
   if (args.json)
     io::write_grasps_json(report, s, g);
   else
-    io::write_grasps_text(report, s, g);
+    io::write_grasps_text(report, s, g, args.exact);
   write_output(args.output, report.str());
+  // at the time limit: the report of the best grasps so far is written, then exit code 3
+  if (!g.complete)
+    throw LimitError("grasp synthesis " + g.stopped +
+                     " (the report holds the best grasps so far); raise " +
+                     option_key("time_limit") + " to go on");
   if (!args.svg.empty()) {
     // a picture that cannot be drawn never costs the report (FORMATS.md 6)
     if (s.base.space != Space::planar)
@@ -148,6 +157,12 @@ Command add_synth_command(CLI::App& parent) {
       ->check(CLI::Range(std::size_t(1), io::kMaxBest))
       ->excludes(all);
   grasp->add_flag("--json", args->json, "Write the JSON report instead of the text one");
+  grasp->add_flag("--exact", args->exact,
+                  "Text report: every coordinate as an exact rational (by default one with more "
+                  "than 12 digits is shown as a decimal, ~0.524084)");
+  grasp->add_flag("--no-filter", args->no_filter,
+                  "Decide every subset exactly, in index order, without the float filter or "
+                  "branch pruning (the same grasps, slower)");
   grasp->add_option("-o,--output", args->output, "Write the report to OUT (-: stdout)")
       ->option_text("OUT");
   grasp->add_option("--svg", args->svg, "Draw the best planar grasp and its analysis to OUT")

@@ -2,7 +2,9 @@
 #include "polycone/io/grasps_report.hpp"
 
 #include <cstdint>
+#include <cstdio>
 #include <ostream>
+#include <string>
 
 #include "report_documents.hpp"
 
@@ -22,6 +24,16 @@ json point(const geometry::Point& p) {
 
 json count(std::uint64_t x) { return json(x); }
 
+// A coordinate as `analyze` shows numbers: exact, or "~0.524084" when its numerator or
+// denominator has more than 12 digits (unless `exact`).
+std::string coordinate(const Rational& x, bool exact) {
+  const auto digits = [](const Integer& z) { return mpz_sizeinbase(z.get_mpz_t(), 10); };
+  if (exact || (digits(x.get_num()) <= 12 && digits(x.get_den()) <= 12)) return x.get_str();
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "~%.6g", x.get_d());
+  return buf;
+}
+
 }  // namespace
 
 detail::Json grasps_document(const SynthesisScene& s, const synthesis::GraspSynthesis& g) {
@@ -39,7 +51,14 @@ detail::Json grasps_document(const SynthesisScene& s, const synthesis::GraspSynt
                       {"pruned_by_count", count(g.pruned_by_count)},
                       {"pruned_by_forces", count(g.pruned_by_forces)},
                       {"pruned_by_bound", count(g.pruned_by_bound)},
-                      {"closed", count(g.closed)}};
+                      {"closed", count(g.closed)},
+                      {"visited", count(g.visited)},
+                      {"pruned_branches", count(g.pruned_branches)},
+                      {"pruned_in_branches", count(g.pruned_in_branches)}};
+  j["filter"] = json{{"float", count(g.float_decisions)}, {"exact", count(g.exact_decisions)}};
+  j["exhaustive"] = true;
+  j["complete"] = g.complete;
+  if (!g.complete) j["stopped"] = g.stopped;
   json grasps = json::array();
   for (const synthesis::Grasp& gr : g.grasps) {
     json e;
@@ -63,7 +82,7 @@ void write_grasps_json(std::ostream& out, const SynthesisScene& s,
 }
 
 void write_grasps_text(std::ostream& out, const SynthesisScene& s,
-                       const synthesis::GraspSynthesis& g) {
+                       const synthesis::GraspSynthesis& g, bool exact) {
   out << "grasp synthesis" << (s.base.name.empty() ? "" : " \"" + s.base.name + "\"") << ": "
       << g.fingers << " fingers, " << g.candidates << " candidates, "
       << (g.friction ? "force closure (friction)" : "form closure (frictionless)") << "\n";
@@ -71,7 +90,11 @@ void write_grasps_text(std::ostream& out, const SynthesisScene& s,
       << g.pruned_by_count << " (too few rows) + " << g.pruned_by_forces
       << " (forces miss a half-space) + " << g.pruned_by_bound << " (quality bound); closed "
       << g.closed << "\n";
-  if (g.grasps.empty()) out << "no grasp closes\n";
+  out << "visited " << g.visited << " subsets one by one; " << g.pruned_branches
+      << " branches cut (" << g.pruned_in_branches << " subsets); decisions: " << g.float_decisions
+      << " by the float filter, " << g.exact_decisions << " exact\n";
+  if (!g.complete) out << "incomplete: " << g.stopped << "; the best grasps so far:\n";
+  if (g.grasps.empty()) out << (g.complete ? "no grasp closes\n" : "none measured yet\n");
   for (std::size_t k = 0; k < g.grasps.size(); ++k) {
     const auto& gr = g.grasps[k];
     out << "  " << k + 1 << ". epsilon " << gr.quality.epsilon << (gr.quality.exact ? "" : " (~)")
@@ -79,7 +102,7 @@ void write_grasps_text(std::ostream& out, const SynthesisScene& s,
     for (std::size_t i : gr.candidates) {
       out << " " << i << " (";
       for (std::size_t c = 0; c < s.candidates.points[i].size(); ++c)
-        out << (c ? ", " : "") << s.candidates.points[i][c].get_str();
+        out << (c ? ", " : "") << coordinate(s.candidates.points[i][c], exact);
       out << ")";
     }
     out << "\n";

@@ -1,12 +1,16 @@
 #include "polycone/synthesis/grasp.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
 
 #include "polycone/analysis/forces.hpp"
 #include "polycone/analysis/form_closure_test.hpp"
 #include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
 #include "polycone/core/parallel.hpp"
+#include "polycone/synthesis/grasp_filter.hpp"
 
 namespace polycone::synthesis {
 
@@ -20,6 +24,13 @@ void add_counts(GraspSynthesis& into, const GraspSynthesis& from) {
   into.pruned_by_forces += from.pruned_by_forces;
   into.pruned_by_bound += from.pruned_by_bound;
   into.closed += from.closed;
+  into.visited += from.visited;
+  into.pruned_branches += from.pruned_branches;
+  into.pruned_in_branches += from.pruned_in_branches;
+  into.float_decisions += from.float_decisions;
+  into.exact_decisions += from.exact_decisions;
+  into.complete = into.complete && from.complete;
+  if (into.stopped.empty()) into.stopped = from.stopped;
 }
 
 bool has_friction(const Scene& s) {
@@ -35,18 +46,17 @@ bool better(const Grasp& a, const Grasp& b) {
 }
 
 // The rows of one choice: "all" contacts give each normal, "any" contacts one.
-std::size_t rows_per_choice(const Scene& s) {
+std::size_t rows_per_choice(const std::vector<Contact>& contacts) {
   std::size_t rows = 0;
-  for (const Contact& c : s.contacts) rows += c.combine == Combine::any ? 1 : c.normals.size();
+  for (const Contact& c : contacts) rows += c.combine == Combine::any ? 1 : c.normals.size();
   return rows;
 }
 
-// The forces the contacts can apply positively span R^2 or R^3: the friction cones' edges
-// (the normals without friction), every normal of an "any" contact.
-bool forces_span(const Scene& s) {
-  const std::size_t d = point_dim(s.space);
+// The forces the contacts can apply (their friction cones' edges, the normals without
+// friction, every normal of an "any" contact), as primitive integer rows.
+Matrix force_rows(const Scene& s, const std::vector<Contact>& contacts) {
   Matrix rows;
-  for (const Contact& c : s.contacts)
+  for (const Contact& c : contacts)
     for (const auto& n : c.normals) {
       if (c.friction && *c.friction > 0) {
         for (const auto& e : friction_edges(s.space, n, *c.friction, s.edges_of(c)))
@@ -55,7 +65,126 @@ bool forces_span(const Scene& s) {
         rows.push_back(primitive_integer_vector(n));
       }
     }
-  return is_form_closed(rows, d);
+  return rows;
+}
+
+// What each candidate (and the scene's own contacts, kept in every grasp) brings to a
+// subset, built once (issue 29, item 1): its rows per choice, its forces and its contact
+// wrenches (exact and rounded for the filter), and its unit wrenches in doubles for the
+// quality's upper bound.
+struct Prepared {
+  std::vector<Contact> contacts;
+  std::size_t rows = 0;
+  Matrix forces;
+  FloatRows forces_f;
+  Matrix common;
+  FloatRows common_f;
+  std::vector<std::vector<FloatRows>> levels_f;  // "any" contacts: one alternative per normal
+  bool any = false;
+  bool soft = false;
+  std::vector<double> unit;  // unit wrenches [f^; (x - c) x f^ / rho], row-major
+  double relative_error = 1e-11;
+};
+
+// The frame in doubles for the unit wrenches; none when the torque scale depends on the
+// subset (no vertices, no scale given).
+struct FloatFrame {
+  bool usable = false;
+  std::vector<double> centroid;
+  double rho = 1;
+};
+
+FloatFrame float_frame(const QualityFrame& f, Space space) {
+  FloatFrame out;
+  const std::size_t k = point_dim(space);
+  std::vector<Rational> c = f.centroid ? *f.centroid : std::vector<Rational>(k, Rational(0));
+  if (c.size() != k) return out;
+  Rational rho2 = 0;
+  if (f.torque_scale) {
+    rho2 = *f.torque_scale * *f.torque_scale;
+  } else {
+    if (f.vertices.empty()) return out;
+    for (const auto& p : f.vertices) {
+      if (p.size() != k) return out;
+      Rational d2 = 0;
+      for (std::size_t i = 0; i < k; ++i) d2 += (p[i] - c[i]) * (p[i] - c[i]);
+      if (d2 > rho2) rho2 = d2;
+    }
+    if (rho2 == 0) rho2 = 1;
+  }
+  const double r2 = rho2.get_d();
+  if (!std::isnormal(r2)) return out;
+  out.rho = std::sqrt(r2);
+  for (const Rational& x : c) out.centroid.push_back(x.get_d());
+  out.usable = std::isfinite(out.rho);
+  return out;
+}
+
+Prepared prepare(const Scene& base, std::vector<Contact> contacts, const FloatFrame& frame) {
+  Prepared p;
+  const std::size_t d = dof(base.space);
+  p.contacts = std::move(contacts);
+  p.rows = rows_per_choice(p.contacts);
+  p.forces = force_rows(base, p.contacts);
+  p.forces_f = float_rows(p.forces, point_dim(base.space));
+  Scene s = base;
+  s.contacts = p.contacts;
+  const ChoiceTree tree = contact_wrench_tree(s);
+  p.common = tree.common;
+  p.common_f = float_rows(p.common, d);
+  for (const auto& level : tree.levels) {
+    std::vector<FloatRows> alternatives;
+    for (const Matrix& m : level) alternatives.push_back(float_rows(m, d));
+    p.levels_f.push_back(std::move(alternatives));
+  }
+  p.any = !p.levels_f.empty();
+  for (const Contact& c : p.contacts) p.soft = p.soft || c.soft;
+  if (p.any || p.soft || !frame.usable) return p;
+  // the unit wrenches of epsilon_quality (quality.hpp), in doubles
+  for (const Contact& c : p.contacts) {
+    const Rational mu = c.friction ? *c.friction : Rational(0);
+    std::vector<double> xc;
+    double xlen = 0;
+    for (std::size_t i = 0; i < c.point.size(); ++i) {
+      xc.push_back(c.point[i].get_d() - frame.centroid[i]);
+      xlen += xc.back() * xc.back();
+    }
+    p.relative_error = std::max(p.relative_error, 1e-11 * std::sqrt(xlen) / frame.rho);
+    for (const auto& n : c.normals) {
+      std::vector<double> nd;
+      double nn = 0;
+      for (const Rational& x : n) nd.push_back(x.get_d()), nn += nd.back() * nd.back();
+      const double nlen = std::sqrt(nn);
+      for (const auto& fe : friction_edges(base.space, n, mu, base.edges_of(c))) {
+        std::vector<double> f;
+        double fn = 0;
+        for (std::size_t i = 0; i < fe.size(); ++i) {
+          f.push_back(fe[i].get_d());
+          fn += f.back() * nd[i];
+        }
+        for (double& x : f) x *= nlen / fn;
+        if (base.space == Space::planar) {
+          p.unit.insert(p.unit.end(), {f[0], f[1], (xc[0] * f[1] - xc[1] * f[0]) / frame.rho});
+        } else {
+          p.unit.insert(p.unit.end(), {f[0], f[1], f[2], (xc[1] * f[2] - xc[2] * f[1]) / frame.rho,
+                                       (xc[2] * f[0] - xc[0] * f[2]) / frame.rho,
+                                       (xc[0] * f[1] - xc[1] * f[0]) / frame.rho});
+        }
+      }
+    }
+  }
+  for (double v : p.unit)
+    if (!std::isfinite(v)) p.unit.clear();
+  return p;
+}
+
+// The subset's candidates in the caller's numbering, ascending.
+std::vector<std::size_t> original(const std::vector<std::size_t>& order,
+                                  const std::vector<std::size_t>& subset) {
+  std::vector<std::size_t> out;
+  for (std::size_t i : subset) out.push_back(order[i]);
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 struct Walk {
@@ -65,15 +194,22 @@ struct Walk {
   const QualityFrame& frame;
   bool friction = false;
   std::size_t dof = 0;
-  AnalysisOptions closure;  // the closure test's options
+  AnalysisOptions closure;         // the closure test's options
+  Prepared kept;                   // the scene's own contacts
+  std::vector<Prepared> prepared;  // by the walk's order
+  std::vector<std::size_t> order;  // walk index -> candidate index
+  bool float_quality = false;
+  const ProgressStage* progress = nullptr;
 
   // One worker's findings.
   struct Share {
     GraspSynthesis result;
-    std::vector<Grasp> kept;  // best N: a heap-free sorted list, at most N
+    std::vector<Grasp> kept;       // best N: a heap-free sorted list, at most N
+    std::uint64_t unreported = 0;  // leaves not yet added to the progress
   };
 
-  bool closed(const Scene& s) const {
+  bool closed_exactly(const std::vector<std::size_t>& subset) const {
+    const Scene s = grasp_scene(base, cand, original(order, subset));
     if (!friction) return is_form_closed(s);
     const ForceClosure f = force_closure(s, closure);
     return f.determined && f.closed;
@@ -95,62 +231,135 @@ struct Walk {
     if (sh.kept.size() > options.best) sh.kept.pop_back();
   }
 
-  void leaf(Share& sh, const std::vector<std::size_t>& subset) const {
-    const Scene s = grasp_scene(base, cand, subset);
-    if (!friction && rows_per_choice(s) < dof + 1) {
-      ++sh.result.pruned_by_count;
-      return;
+  // The forces of the kept contacts and the subset positively span: the filter, else exact.
+  bool forces_span(Share& sh, const std::vector<std::size_t>& subset) const {
+    FloatRows rows = kept.forces_f;
+    for (std::size_t i : subset) rows.append(prepared[i].forces_f);
+    if (options.filter) {
+      const FilterVerdict v = positively_spans_filtered(rows);
+      if (v != FilterVerdict::unknown) {
+        ++sh.result.float_decisions;
+        return v == FilterVerdict::yes;
+      }
     }
-    if (!forces_span(s)) {
+    ++sh.result.exact_decisions;
+    Matrix exact = kept.forces;
+    for (std::size_t i : subset)
+      exact.insert(exact.end(), prepared[i].forces.begin(), prepared[i].forces.end());
+    return is_form_closed(exact, point_dim(base.space));
+  }
+
+  // Closure: every choice of the "any" contacts' normals positively spans (filtered, up to
+  // 256 choices), else the exact test.
+  bool closed(Share& sh, const std::vector<std::size_t>& subset) const {
+    if (options.filter) {
+      FloatRows common = kept.common_f;
+      std::vector<const std::vector<FloatRows>*> levels;
+      for (const auto& l : kept.levels_f) levels.push_back(&l);
+      for (std::size_t i : subset) {
+        common.append(prepared[i].common_f);
+        for (const auto& l : prepared[i].levels_f) levels.push_back(&l);
+      }
+      std::vector<std::size_t> choice(levels.size(), 0);
+      bool known = true;
+      for (std::size_t tried = 0; tried < 256; ++tried) {
+        FloatRows rows = common;
+        for (std::size_t k = 0; k < levels.size(); ++k) rows.append((*levels[k])[choice[k]]);
+        const FilterVerdict v = positively_spans_filtered(rows);
+        if (v == FilterVerdict::no) {
+          ++sh.result.float_decisions;
+          return false;
+        }
+        if (v == FilterVerdict::unknown) known = false;
+        std::size_t k = 0;
+        while (k < levels.size() && ++choice[k] == levels[k]->size()) choice[k++] = 0;
+        if (k == levels.size()) {
+          if (known) {
+            ++sh.result.float_decisions;
+            return true;
+          }
+          break;
+        }
+      }
+    }
+    ++sh.result.exact_decisions;
+    return closed_exactly(subset);
+  }
+
+  void count_leaf(Share& sh) const {
+    ++sh.result.visited;
+    if (++sh.unreported == 256) {
+      if (progress) progress->add(sh.unreported);
+      sh.unreported = 0;
+    }
+  }
+
+  void leaf(Share& sh, const std::vector<std::size_t>& subset) const {
+    count_leaf(sh);
+    if (!friction) {
+      std::size_t rows = kept.rows;
+      for (std::size_t i : subset) rows += prepared[i].rows;
+      if (rows < dof + 1) {
+        ++sh.result.pruned_by_count;
+        return;
+      }
+    }
+    if (!forces_span(sh, subset)) {
       ++sh.result.pruned_by_forces;
       return;
     }
     ++sh.result.decided;
-    if (!closed(s)) return;
+    if (!closed(sh, subset)) return;
     ++sh.result.closed;
+    const Grasp* t = threshold(sh);
+    if (t && float_quality && options.filter) {
+      // the quality's rigorous upper bound first: below the N-th best, no exact hull
+      std::vector<double> points = kept.unit;
+      double error = kept.relative_error;
+      for (std::size_t i : subset) {
+        points.insert(points.end(), prepared[i].unit.begin(), prepared[i].unit.end());
+        error = std::max(error, prepared[i].relative_error);
+      }
+      const double bar = t->quality.epsilon_squared.get_d() * (1 - 1e-14);
+      // a few fixed directions first (the support function bounds epsilon along any), then
+      // the float hull's weakest facet
+      const double quick =
+          epsilon_directions_bound(points, dof, error, t->quality.weakest_direction);
+      if (quick * quick * (1 + 1e-12) < bar) return;
+      const EpsilonBound b = epsilon_upper_bound(points, dof, error);
+      if (b.upper * b.upper * (1 + 1e-12) < bar) return;
+    }
+    const std::vector<std::size_t> indices = original(order, subset);
     QualityOptions q;
     q.frame = frame;
     q.analysis = options.analysis;
     q.analysis.friction_model = AnalysisOptions::FrictionModel::pyramid;
-    keep(sh, Grasp{subset, epsilon_quality(s, q)});
-  }
-
-  // Adds one work item's counts and grasps to a worker's.
-  void absorb(Share& into, Share&& item) const {
-    add_counts(into.result, item.result);
-    for (Grasp& g : item.kept) keep(into, std::move(g));
+    keep(sh, Grasp{indices, epsilon_quality(grasp_scene(base, cand, indices), q)});
   }
 
   // The number of K-subsets below a node with `chosen` picked and candidates from `next` on.
   std::uint64_t below(std::size_t chosen, std::size_t next) const {
-    const std::size_t left = cand.points.size() - next, need = options.fingers - chosen;
+    const std::size_t left = prepared.size() - next, need = options.fingers - chosen;
     if (need > left) return 0;
     Integer b;
     mpz_bin_uiui(b.get_mpz_t(), left, need);
     return b.get_ui();
   }
 
-  // An upper bound of epsilon over every K-subset below the node: epsilon of all the
-  // candidates it may still take, "any" contacts pressing all their normals.
-  bool bound_below(const Share& sh, std::vector<std::size_t>& subset, std::size_t next) const {
-    const Grasp* t = threshold(sh);
-    if (!t || below(subset.size(), next) < 16) return false;  // not worth a hull
-    std::vector<std::size_t> all = subset;
-    for (std::size_t i = next; i < cand.points.size(); ++i) all.push_back(i);
-    if (all.size() > 24) return false;  // the hull would cost more than the branch
-    Scene s = grasp_scene(base, cand, all);
-    for (Contact& c : s.contacts) c.combine = Combine::all;
-    QualityOptions q;
-    q.frame = frame;
-    q.analysis = options.analysis;
-    q.analysis.friction_model = AnalysisOptions::FrictionModel::pyramid;
-    try {
-      const GraspQuality g = epsilon_quality(s, q);
-      return g.epsilon_squared < t->quality.epsilon_squared;
-    } catch (const LimitError&) {
-      check_time_limit("grasp synthesis");
-      return false;
-    }
+  // Branch pruning (issue 29, item 3): the forces of the kept contacts, the chosen ones and
+  // every candidate still to come lie in one open half-space (the filter's separation,
+  // rigorous), so no subset below positively spans them.
+  bool forces_miss_below(const std::vector<std::size_t>& subset, std::size_t next) const {
+    if (!options.filter || options.prune == false) return false;
+    const std::size_t n = prepared.size();
+    std::size_t count = kept.forces_f.rows();
+    for (std::size_t i : subset) count += prepared[i].forces_f.rows();
+    for (std::size_t i = next; i < n; ++i) count += prepared[i].forces_f.rows();
+    if (count > 512) return false;  // the LP would cost more than it saves
+    FloatRows rows = kept.forces_f;
+    for (std::size_t i : subset) rows.append(prepared[i].forces_f);
+    for (std::size_t i = next; i < n; ++i) rows.append(prepared[i].forces_f);
+    return positively_spans_filtered(rows) == FilterVerdict::no;
   }
 
   void dfs(Share& sh, std::vector<std::size_t>& subset, std::size_t next) const {
@@ -159,11 +368,15 @@ struct Walk {
       leaf(sh, subset);
       return;
     }
-    if (!subset.empty() && bound_below(sh, subset, next)) {
-      sh.result.pruned_by_bound += below(subset.size(), next);
+    if (!subset.empty() && below(subset.size(), next) > 1 && forces_miss_below(subset, next)) {
+      const std::uint64_t cut = below(subset.size(), next);
+      sh.result.pruned_by_forces += cut;
+      sh.result.pruned_in_branches += cut;
+      ++sh.result.pruned_branches;
+      if (progress) progress->add(cut);
       return;
     }
-    const std::size_t n = cand.points.size();
+    const std::size_t n = prepared.size();
     for (std::size_t i = next; i + (options.fingers - subset.size()) <= n; ++i) {
       subset.push_back(i);
       dfs(sh, subset, i + 1);
@@ -204,6 +417,30 @@ GraspSynthesis merge_shares(std::vector<GraspSynthesis> shares, std::size_t best
   return out;
 }
 
+std::vector<std::size_t> share_of(std::size_t n, std::size_t fingers, std::size_t part,
+                                  std::size_t parts) {
+  // the first indices by their subsets below, largest first, each to the least loaded part
+  std::vector<std::pair<Integer, std::size_t>> items;
+  for (std::size_t i = 0; i + fingers <= n; ++i) {
+    Integer b;
+    mpz_bin_uiui(b.get_mpz_t(), n - i - 1, fingers - 1);
+    items.emplace_back(b, i);
+  }
+  std::stable_sort(items.begin(), items.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<Integer> load(parts, Integer(0));
+  std::vector<std::size_t> mine;
+  for (const auto& [weight, first] : items) {
+    std::size_t at = 0;
+    for (std::size_t p = 1; p < parts; ++p)
+      if (load[p] < load[at]) at = p;
+    load[at] += weight;
+    if (at == part) mine.push_back(first);
+  }
+  std::sort(mine.begin(), mine.end());
+  return mine;
+}
+
 GraspSynthesis synthesize_grasps(const Scene& base, const QualityFrame& frame, const Candidates& c,
                                  const GraspOptions& options) {
   const std::size_t n = c.points.size();
@@ -224,30 +461,76 @@ GraspSynthesis synthesize_grasps(const Scene& base, const QualityFrame& frame, c
                      " subsets, more than " + std::to_string(max_subsets) + " (" +
                      option_key("max_subsets") + "); raise it, or use fewer candidates");
   const QualityFrame grasps_frame = grasp_frame(frame, c);
-  Walk walk{base, c, options, grasps_frame, false, 0, {}};
+  Walk walk{base, c, options, grasps_frame, false, 0, {}, {}, {}, {}, false, nullptr};
   walk.dof = dof(base.space);
   Scene all = grasp_scene(base, c, {});
   for (const auto& k : c.contacts)
     for (const Contact& x : k) all.contacts.push_back(x);
+  validate(all);
   walk.friction = has_friction(all);
   walk.closure = options.analysis;
   walk.closure.friction_model = AnalysisOptions::FrictionModel::pyramid;
-  // Work items: the first index, in the caller's share.
-  std::vector<std::size_t> firsts;
-  for (std::size_t i = options.part; i + options.fingers <= n; i += options.parts)
-    firsts.push_back(i);
+  // Per-candidate work once (issue 29, item 1), in the walk's order: by the first normal's
+  // height along a fixed direction, so that the candidates still to come face one way and
+  // whole branches miss a half-space.
+  const FloatFrame ff = float_frame(grasps_frame, base.space);
+  walk.kept = prepare(base, base.contacts, ff);
+  std::vector<Prepared> by_index;
+  std::vector<double> height(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    check_time_limit("grasp synthesis");
+    by_index.push_back(prepare(base, c.contacts[i], ff));
+    const std::vector<double> g = {0.8017837257372732, 0.5345224838248488, 0.2672612419124244};
+    if (!c.contacts[i].empty()) {
+      const auto& nv = c.contacts[i][0].normals[0];
+      double len = 0, h = 0;
+      for (std::size_t k = 0; k < nv.size(); ++k) {
+        len += nv[k].get_d() * nv[k].get_d();
+        h += nv[k].get_d() * g[k];
+      }
+      height[i] = len > 0 ? h / std::sqrt(len) : 0;
+    }
+  }
+  walk.order.resize(n);
+  for (std::size_t i = 0; i < n; ++i) walk.order[i] = i;
+  if (options.prune)
+    std::stable_sort(walk.order.begin(), walk.order.end(),
+                     [&](std::size_t a, std::size_t b) { return height[a] > height[b]; });
+  for (std::size_t i : walk.order) walk.prepared.push_back(std::move(by_index[i]));
+  walk.float_quality = !walk.kept.any && !walk.kept.soft &&
+                       (base.contacts.empty() || !walk.kept.unit.empty()) && ff.usable;
+  for (const Prepared& p : walk.prepared)
+    walk.float_quality = walk.float_quality && !p.unit.empty();
+  // Work items: the first index, in the caller's share (a balanced split, issue 29 item 8).
+  const std::vector<std::size_t> firsts = share_of(n, options.fingers, options.part, options.parts);
+  std::uint64_t mine = 0;
+  for (std::size_t i : firsts) mine += walk.below(1, i + 1);
   std::vector<Walk::Share> shares(workers(firsts.size(), options.threads));
-  const ProgressStage progress("grasp synthesis", firsts.size());
-  // Each work item is walked with a share of its own, so that its quality bound is built
-  // from its own grasps only: what it prunes, and so every count of the report, is the same
-  // whichever thread or rank walks it, and after it whichever items (FORMATS.md 11).
-  parallel_for(firsts.size(), options.threads, [&](std::size_t k, std::size_t worker) {
-    Walk::Share item;
-    std::vector<std::size_t> subset{firsts[k]};
-    walk.dfs(item, subset, firsts[k] + 1);
-    walk.absorb(shares[worker], std::move(item));
-    progress.add();
-  });
+  const ProgressStage progress("grasp synthesis", mine);
+  walk.progress = &progress;
+  // Every count is a function of the subset or the branch alone, so the same for any number
+  // of threads and shares; the quality's threshold is a worker's own, but it only skips
+  // grasps below an exact N-th best, so the best N are the same too.
+  bool stopped = false;
+  std::string why;
+  try {
+    parallel_for(firsts.size(), options.threads, [&](std::size_t k, std::size_t worker) {
+      std::vector<std::size_t> subset{firsts[k]};
+      walk.dfs(shares[worker], subset, firsts[k] + 1);
+    });
+  } catch (const LimitError&) {
+    // the time limit: the best grasps so far (each decided and measured exactly), marked
+    // incomplete; any other limit is an error
+    bool timed_out = false;
+    try {
+      current_budget().check("grasp synthesis");
+    } catch (const LimitError&) {
+      timed_out = true;
+    }
+    if (!timed_out) throw;
+    stopped = true;
+    why = "stopped at the time limit";
+  }
   std::vector<GraspSynthesis> results;
   for (Walk::Share& s : shares) {
     s.result.grasps = std::move(s.kept);
@@ -258,6 +541,10 @@ GraspSynthesis synthesize_grasps(const Scene& base, const QualityFrame& frame, c
   out.fingers = options.fingers;
   out.candidates = n;
   out.subsets = total;
+  if (stopped) {
+    out.complete = false;
+    out.stopped = why;
+  }
   return out;
 }
 

@@ -10,12 +10,14 @@ namespace polycone::io {
 
 /// The JSON report: "polycone", "name", "space", "fingers", "friction", "candidates"
 /// (points), "subsets" {"total", "decided", "pruned_by_count", "pruned_by_forces",
-/// "pruned_by_bound", "closed"}, "grasps" [{"candidates", "points", "quality",
-/// "quality_squared", "quality_exact"}] (docs/FORMATS.md section 11).
+/// "pruned_by_bound", "closed", "visited", "pruned_branches", "pruned_in_branches"}, "filter"
+/// {"float", "exact"}, "exhaustive", "complete" (and "stopped" when not), "grasps" [{"candidates",
+/// "points", "quality", "quality_squared", "quality_exact"}] (docs/FORMATS.md section 11).
 void write_grasps_json(std::ostream& out, const SynthesisScene& s,
                        const synthesis::GraspSynthesis& g);
-/// The same for people.
+/// The same for people: coordinates with a numerator or denominator of more than 12 digits
+/// as 6-digit decimals marked "~", unless `exact`.
 void write_grasps_text(std::ostream& out, const SynthesisScene& s,
-                       const synthesis::GraspSynthesis& g);
+                       const synthesis::GraspSynthesis& g, bool exact = false);
 
 }  // namespace polycone::io

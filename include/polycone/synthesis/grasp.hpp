@@ -18,10 +18,20 @@
 //   "any" contact pressing all its normals (a larger hull still), bounds them all: the branch
 //   is cut when that bound is below the N-th best (strictly, so ties sort as in --all).
 // Results are sorted by quality (exact: epsilon squared, a rational), best first, then by
-// indices. Each first index is walked on its own (its bound built from its own grasps), so
-// the results and every count are the same for any number of threads and shares.
+// indices.
+//
+// Issue 29: each candidate's rows are built once; decisions go through the float filter
+// (grasp_filter.hpp), exact where it cannot decide; the walk orders the candidates by their
+// normals and cuts a branch whose forces (the chosen and every candidate still to come)
+// miss an open half-space; with best N, a closed subset whose rigorous float upper bound of
+// epsilon is below the N-th best exact one is dropped without its exact hull (the bound on
+// supersets is no longer tried: pruned_by_bound stays 0). Every count is a function of a
+// subset or a branch alone, so the results and the counts are the same for any number of
+// threads and shares. At the time limit the walk stops with the best grasps so far
+// (complete = false).
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "polycone/analysis/quality.hpp"
@@ -44,6 +54,12 @@ struct GraspOptions {
   /// the work of several processes (MPI ranks). parts = 1: all.
   std::size_t part = 0;
   std::size_t parts = 1;
+  /// The float filter (grasp_filter.hpp): decisions and quality bounds in doubles where
+  /// they are rigorous, exact otherwise. Off: every decision exact (the answers are the same).
+  bool filter = true;
+  /// Branch pruning and the walk's order (the candidates by the direction of their normal).
+  /// Off: every subset visited in index order (the answers are the same).
+  bool prune = true;
 };
 
 struct Grasp {
@@ -67,6 +83,18 @@ struct GraspSynthesis {
   std::vector<Grasp> grasps;
   /// All closed subsets found (with best N: among those decided).
   std::uint64_t closed = 0;
+  /// Subsets reached one by one (the rest lie below cut branches); branches cut because the
+  /// forces of the chosen and every candidate still to come miss a half-space, and the
+  /// subsets below them (also counted in pruned_by_forces).
+  std::uint64_t visited = 0;
+  std::uint64_t pruned_branches = 0;
+  std::uint64_t pruned_in_branches = 0;
+  /// Decisions (forces and closure) settled by the float filter, and by exact arithmetic.
+  std::uint64_t float_decisions = 0;
+  std::uint64_t exact_decisions = 0;
+  /// false: stopped at the time limit (`stopped` says so); the grasps are the best so far.
+  bool complete = true;
+  std::string stopped;
 };
 
 /// The scene of one subset: `base` (its own contacts, which every grasp keeps, its

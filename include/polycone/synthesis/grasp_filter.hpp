@@ -1,0 +1,66 @@
+#pragma once
+// The float filter of grasp synthesis (issue 29): decisions in doubles with a rigorous error
+// bound, each either certain or "unknown" (the caller then decides exactly).
+//
+// Positive spanning. Exact integer rows w_k in R^d are rounded to doubles r~_k = w_k / s_k
+// (s_k > 0 their largest entry's double, so |r~_k - w_k / s_k| <= 5e-16 entrywise: positive
+// factors change no verdict). One small LP in doubles (max t: sum_k lambda_k r_k = 0,
+// sum lambda = 1, lambda_k >= t) proposes a certificate, which is then checked with a priori
+// bounds of every rounding (Higham's gamma_n) and of the rows' own rounding:
+// - spans: lambda~ > 0 and a basis B of d rows; the exact lambda_B = -B^-T sum_N lambda~_k w_k
+//   is bounded through an approximate inverse R with ||I - R B^T|| < 1 (so B is a basis):
+//   when every lambda_B is still > 0, the rows have a strictly positive dependency and rank
+//   d, so they positively span R^d;
+// - does not span: the LP's dual u with r_k . u < 0 for every k, checked with its bound: no
+//   positive combination reaches u.
+// Anything else (a bound too wide, a dependency or a separation on the boundary, numbers out
+// of double range) is "unknown".
+//
+// The quality. An upper bound of the Ferrari-Canny epsilon of points p_k (unit wrenches in
+// the normalized space) known to within a relative distance `relative_error` of the exact
+// points: the float double description of the polar proposes the weakest facet's unit
+// normal u, and epsilon <= max_k u . p_k for every unit u (the support function of the hull),
+// rounded upward. It only ever cuts a grasp whose exact quality is below a threshold.
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "polycone/numeric/integer.hpp"
+
+namespace polycone::synthesis {
+
+/// Rows rounded to doubles for the filter, each scaled by a positive factor to max-abs 1.
+struct FloatRows {
+  std::size_t dim = 0;
+  std::vector<double> values;  ///< row-major
+  /// false: some entry is out of double range (the filter then answers unknown).
+  bool finite = true;
+  std::size_t rows() const { return dim == 0 ? 0 : values.size() / dim; }
+  void append(const FloatRows& r);
+};
+
+FloatRows float_rows(const Matrix& rows, std::size_t dim);
+
+enum class FilterVerdict { yes, no, unknown };
+
+/// Whether the exact rows that `rows` rounds positively span R^dim (see above).
+FilterVerdict positively_spans_filtered(const FloatRows& rows);
+
+struct EpsilonBound {
+  /// The float estimate of epsilon, and a rigorous upper bound (+inf: none found).
+  double estimate = 0;
+  double upper = std::numeric_limits<double>::infinity();
+};
+
+/// `points`: row-major, `dim` per point; each exact point within relative_error * |p~_k|
+/// (Euclidean) of p~_k.
+EpsilonBound epsilon_upper_bound(const std::vector<double>& points, std::size_t dim,
+                                 double relative_error);
+
+/// The same bound from fixed directions only (the axes both ways, the diagonals, and
+/// `extra` when given): the least over them of max_k u . p_k, rounded upward. Cheaper than
+/// the hull, and as rigorous.
+double epsilon_directions_bound(const std::vector<double>& points, std::size_t dim,
+                                double relative_error, const std::vector<double>& extra = {});
+
+}  // namespace polycone::synthesis

@@ -1,0 +1,422 @@
+#include "polycone/synthesis/grasp_filter.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "polycone/cone/conversion.hpp"
+
+namespace polycone::synthesis {
+
+namespace {
+
+constexpr double kUnit = 1.1102230246251565e-16;  // 2^-53
+// |r~ - w / s| entrywise for a row scaled to max-abs 1 (truncation of get_d and the division)
+constexpr double kRowError = 5e-16;
+// Absolute slack for subnormal roundings (each bound below adds it).
+constexpr double kTiny = 1e-290;
+
+double gamma(std::size_t n) {
+  const double nu = static_cast<double>(n) * kUnit;
+  return 2 * nu / (1 - nu);  // twice Higham's gamma_n: room for the bound's own roundings
+}
+
+// A dense tableau: `rows` constraints over `cols` columns and the right-hand side (last).
+struct Tableau {
+  std::size_t rows = 0, cols = 0;
+  std::vector<double> a;  // rows x (cols + 1)
+  std::vector<std::size_t> basis;
+  double& at(std::size_t i, std::size_t j) { return a[i * (cols + 1) + j]; }
+  double at(std::size_t i, std::size_t j) const { return a[i * (cols + 1) + j]; }
+  double rhs(std::size_t i) const { return at(i, cols); }
+
+  void pivot(std::size_t r, std::size_t c) {
+    const double p = at(r, c);
+    for (std::size_t j = 0; j <= cols; ++j) at(r, j) /= p;
+    for (std::size_t i = 0; i < rows; ++i) {
+      if (i == r) continue;
+      const double f = at(i, c);
+      if (f == 0) continue;
+      for (std::size_t j = 0; j <= cols; ++j) at(i, j) -= f * at(r, j);
+      at(i, c) = 0;
+    }
+    basis[r] = c;
+  }
+
+  // Maximizes cost . x over columns < `allowed` entering (Bland's rule). false: unbounded or
+  // the iteration cap.
+  bool run(const std::vector<double>& cost, std::size_t allowed) {
+    const std::size_t cap = 50 * (rows + cols);
+    for (std::size_t it = 0; it < cap; ++it) {
+      std::size_t enter = cols;
+      for (std::size_t j = 0; j < allowed && enter == cols; ++j) {
+        double rc = cost[j];
+        for (std::size_t i = 0; i < rows; ++i) rc -= cost[basis[i]] * at(i, j);
+        if (rc > 1e-11) enter = j;
+      }
+      if (enter == cols) return true;
+      std::size_t leave = rows;
+      double best = 0;
+      for (std::size_t i = 0; i < rows; ++i) {
+        const double v = at(i, enter);
+        if (v <= 1e-11) continue;
+        const double ratio = rhs(i) / v;
+        if (leave == rows || ratio < best || (ratio == best && basis[i] < basis[leave]))
+          leave = i, best = ratio;
+      }
+      if (leave == rows) return false;
+      pivot(leave, enter);
+    }
+    return false;
+  }
+};
+
+// Solves M x = b for a d x d row-major M by Gaussian elimination with partial pivoting; false
+// when a pivot is zero.
+bool solve(std::vector<double> m, std::vector<double>& b, std::size_t d) {
+  for (std::size_t k = 0; k < d; ++k) {
+    std::size_t p = k;
+    for (std::size_t i = k + 1; i < d; ++i)
+      if (std::abs(m[i * d + k]) > std::abs(m[p * d + k])) p = i;
+    if (m[p * d + k] == 0) return false;
+    if (p != k) {
+      for (std::size_t j = 0; j < d; ++j) std::swap(m[p * d + j], m[k * d + j]);
+      std::swap(b[p], b[k]);
+    }
+    for (std::size_t i = k + 1; i < d; ++i) {
+      const double f = m[i * d + k] / m[k * d + k];
+      for (std::size_t j = k; j < d; ++j) m[i * d + j] -= f * m[k * d + j];
+      b[i] -= f * b[k];
+    }
+  }
+  for (std::size_t k = d; k-- > 0;) {
+    double s = b[k];
+    for (std::size_t j = k + 1; j < d; ++j) s -= m[k * d + j] * b[j];
+    b[k] = s / m[k * d + k];
+  }
+  return true;
+}
+
+// The rows r_k . u < 0 for every exact row: a separation.
+bool separates(const FloatRows& w, const std::vector<double>& u) {
+  const std::size_t d = w.dim, m = w.rows();
+  double unorm = 0;
+  for (double x : u) unorm += std::abs(x);
+  if (!(unorm > 0) || !std::isfinite(unorm)) return false;
+  const double g = gamma(d);
+  for (std::size_t k = 0; k < m; ++k) {
+    const double* r = &w.values[k * d];
+    double s = 0, mag = 0;
+    for (std::size_t j = 0; j < d; ++j) s += r[j] * u[j], mag += std::abs(r[j] * u[j]);
+    // the exact row is within kRowError of r entrywise; the sum's rounding within g * mag
+    const double bound = g * mag + kRowError * unorm * (1 + g) + kTiny;
+    if (!(s + bound < 0)) return false;
+  }
+  return true;
+}
+
+// A basis of d rows by greedy Gram-Schmidt on the rows (the largest residual first); false
+// when fewer than d rows stand out.
+bool pick_basis(const FloatRows& w, std::vector<std::size_t>& basis) {
+  const std::size_t d = w.dim, m = w.rows();
+  std::vector<std::vector<double>> q;
+  std::vector<bool> used(m, false);
+  for (std::size_t k = 0; k < d; ++k) {
+    double best = 0;
+    std::size_t at = m;
+    std::vector<double> best_v;
+    for (std::size_t i = 0; i < m; ++i) {
+      if (used[i]) continue;
+      std::vector<double> v(w.values.begin() + static_cast<std::ptrdiff_t>(i * d),
+                            w.values.begin() + static_cast<std::ptrdiff_t>((i + 1) * d));
+      for (const auto& e : q) {
+        double p = 0;
+        for (std::size_t j = 0; j < d; ++j) p += v[j] * e[j];
+        for (std::size_t j = 0; j < d; ++j) v[j] -= p * e[j];
+      }
+      double n2 = 0;
+      for (double x : v) n2 += x * x;
+      if (n2 > best) best = n2, at = i, best_v = std::move(v);
+    }
+    if (at == m || best < 1e-20) return false;
+    const double n = std::sqrt(best);
+    for (double& x : best_v) x /= n;
+    q.push_back(std::move(best_v));
+    used[at] = true;
+    basis.push_back(at);
+  }
+  return true;
+}
+
+// A strictly positive dependency lambda~ of the rows, checked: see the header.
+bool certifies_span(const FloatRows& w, const std::vector<double>& lambda) {
+  const std::size_t d = w.dim, m = w.rows();
+  for (double l : lambda)
+    if (!(l > 0) || !std::isfinite(l)) return false;
+  std::vector<std::size_t> basis;
+  if (!pick_basis(w, basis)) return false;
+  std::vector<bool> in_basis(m, false);
+  for (std::size_t b : basis) in_basis[b] = true;
+  // b~ = -sum_N lambda_k r_k, with its bound beta from the exact rows
+  std::vector<double> b(d, 0), bmag(d, 0);
+  double lsum = 0;
+  for (std::size_t k = 0; k < m; ++k) {
+    if (in_basis[k]) continue;
+    lsum += lambda[k];
+    for (std::size_t j = 0; j < d; ++j) {
+      b[j] -= lambda[k] * w.values[k * d + j];
+      bmag[j] += std::abs(lambda[k] * w.values[k * d + j]);
+    }
+  }
+  const double gm = gamma(m + 1);
+  double beta = 0;
+  for (std::size_t j = 0; j < d; ++j)
+    beta = std::max(beta, gm * bmag[j] + kRowError * lsum * (1 + gm) + kTiny);
+  // M~ = B~^T: column i is basis row i
+  std::vector<double> mt(d * d);
+  for (std::size_t i = 0; i < d; ++i)
+    for (std::size_t j = 0; j < d; ++j) mt[j * d + i] = w.values[basis[i] * d + j];
+  std::vector<double> x = b;
+  if (!solve(mt, x, d)) return false;
+  // R ~ M~^-1, by columns
+  std::vector<double> r(d * d);
+  for (std::size_t c = 0; c < d; ++c) {
+    std::vector<double> e(d, 0);
+    e[c] = 1;
+    if (!solve(mt, e, d)) return false;
+    for (std::size_t i = 0; i < d; ++i) r[i * d + c] = e[i];
+  }
+  const double gd = gamma(d + 1);
+  double rnorm = 0, alpha = 0, res = 0, xnorm = 0;
+  for (std::size_t i = 0; i < d; ++i) {
+    double row = 0, a_row = 0;
+    for (std::size_t j = 0; j < d; ++j) {
+      row += std::abs(r[i * d + j]);
+      // (I - R M~)_ij and its rounding bound
+      double s = i == j ? 1 : 0, mag = std::abs(s);
+      for (std::size_t k = 0; k < d; ++k) {
+        s -= r[i * d + k] * mt[k * d + j];
+        mag += std::abs(r[i * d + k] * mt[k * d + j]);
+      }
+      a_row += std::abs(s) + gd * mag + kTiny;
+    }
+    rnorm = std::max(rnorm, row);
+    alpha = std::max(alpha, a_row);
+    xnorm = std::max(xnorm, std::abs(x[i]));
+  }
+  if (!std::isfinite(rnorm)) return false;
+  // ||I - R M|| <= ||I - R M~|| + ||R|| ||M~ - M||, ||M~ - M||_inf <= d kRowError
+  alpha += rnorm * static_cast<double>(d) * kRowError * (1 + gd);
+  if (!(alpha < 0.5)) return false;
+  for (std::size_t i = 0; i < d; ++i) {
+    double s = b[i], mag = std::abs(b[i]);
+    for (std::size_t j = 0; j < d; ++j) {
+      s -= mt[i * d + j] * x[j];
+      mag += std::abs(mt[i * d + j] * x[j]);
+    }
+    res = std::max(res, std::abs(s) + gd * mag + kTiny);
+  }
+  // ||b - M x~|| <= ||b~ - M~ x~|| + beta + ||M - M~|| ||x~||
+  res += beta + static_cast<double>(d) * kRowError * xnorm * (1 + gd);
+  const double dx = rnorm * res / (1 - alpha) * (1 + 4 * gd);
+  for (std::size_t i = 0; i < d; ++i)
+    if (!(x[i] - dx > 0)) return false;
+  return true;
+}
+
+// max_k u . p_k for the exact points (each within relative_error |p~_k| of p~_k), over |u|,
+// rounded upward: an upper bound of epsilon for a u of length near 1 (+inf when not > 0).
+double support_bound(const std::vector<double>& points, std::size_t dim, double relative_error,
+                     const std::vector<double>& u) {
+  const std::size_t m = points.size() / dim;
+  const double g = gamma(dim + 2);
+  double n2 = 0;
+  for (double x : u) n2 += x * x;
+  const double norm = std::sqrt(n2) * (1 - g);  // |u| >= this
+  if (!(norm > 0)) return std::numeric_limits<double>::infinity();
+  double h = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < m; ++k) {
+    const double* p = &points[k * dim];
+    double s = 0, mag = 0, p2 = 0;
+    for (std::size_t j = 0; j < dim; ++j) {
+      s += u[j] * p[j];
+      mag += std::abs(u[j] * p[j]);
+      p2 += p[j] * p[j];
+    }
+    const double len = std::sqrt(p2) * (1 + g) * std::sqrt(n2) * (1 + g);
+    h = std::max(h, s + g * mag + relative_error * len * (1 + g) + kTiny);
+  }
+  if (!(h > 0)) return std::numeric_limits<double>::infinity();
+  return h / norm * (1 + g);
+}
+
+}  // namespace
+
+void FloatRows::append(const FloatRows& r) {
+  values.insert(values.end(), r.values.begin(), r.values.end());
+  finite = finite && r.finite;
+}
+
+FloatRows float_rows(const Matrix& rows, std::size_t dim) {
+  FloatRows out;
+  out.dim = dim;
+  out.values.reserve(rows.size() * dim);
+  for (const Vector& w : rows) {
+    double big = 0;
+    std::vector<double> v(dim);
+    for (std::size_t j = 0; j < dim; ++j) {
+      v[j] = w[j].get_d();
+      big = std::max(big, std::abs(v[j]));
+    }
+    if (!std::isfinite(big) || big == 0) out.finite = false;
+    for (double x : v) out.values.push_back(big > 0 ? x / big : 0);
+  }
+  return out;
+}
+
+FilterVerdict positively_spans_filtered(const FloatRows& w) {
+  const std::size_t d = w.dim, m = w.rows();
+  if (!w.finite || d == 0) return FilterVerdict::unknown;
+  if (m < d + 1) return FilterVerdict::no;  // fewer than d + 1 vectors never positively span
+  // columns: mu_0..mu_{m-1}, t+, t-, then d + 1 artificials; rows: the d coordinates of
+  // sum (t + mu_k) r_k = 0, then sum (t + mu_k) = 1
+  Tableau t;
+  t.rows = d + 1;
+  t.cols = m + 2 + d + 1;
+  t.a.assign(t.rows * (t.cols + 1), 0);
+  for (std::size_t k = 0; k < m; ++k) {
+    for (std::size_t j = 0; j < d; ++j) {
+      const double v = w.values[k * d + j];
+      t.at(j, k) = v;
+      t.at(j, m) += v;
+      t.at(j, m + 1) -= v;
+    }
+    t.at(d, k) = 1;
+  }
+  t.at(d, m) = static_cast<double>(m);
+  t.at(d, m + 1) = -static_cast<double>(m);
+  t.at(d, t.cols) = 1;
+  for (std::size_t i = 0; i <= d; ++i) {
+    t.at(i, m + 2 + i) = 1;
+    t.basis.push_back(m + 2 + i);
+  }
+  std::vector<double> cost1(t.cols, 0);
+  for (std::size_t i = 0; i <= d; ++i) cost1[m + 2 + i] = -1;
+  if (!t.run(cost1, m + 2)) return FilterVerdict::unknown;
+  double infeasible = 0;
+  for (std::size_t i = 0; i <= d; ++i)
+    if (t.basis[i] >= m + 2) infeasible += t.rhs(i);
+  const auto duals = [&](const std::vector<double>& cost) {
+    std::vector<double> y(d + 1, 0);
+    for (std::size_t j = 0; j <= d; ++j)
+      for (std::size_t i = 0; i <= d; ++i) y[j] += cost[t.basis[i]] * t.at(i, m + 2 + j);
+    return y;
+  };
+  if (infeasible > 1e-9) {
+    // no affine dependency through 0: the phase-1 duals separate (either sign is tried)
+    std::vector<double> y = duals(cost1), u(d);
+    for (std::size_t j = 0; j < d; ++j) u[j] = y[j];
+    if (separates(w, u)) return FilterVerdict::no;
+    for (double& x : u) x = -x;
+    if (separates(w, u)) return FilterVerdict::no;
+    return FilterVerdict::unknown;
+  }
+  // drive the artificials left at zero out of the basis where a column allows
+  for (std::size_t i = 0; i <= d; ++i) {
+    if (t.basis[i] < m + 2) continue;
+    for (std::size_t j = 0; j < m + 2; ++j)
+      if (std::abs(t.at(i, j)) > 1e-9) {
+        t.pivot(i, j);
+        break;
+      }
+  }
+  std::vector<double> cost2(t.cols, 0);
+  cost2[m] = 1;
+  cost2[m + 1] = -1;
+  if (!t.run(cost2, m + 2)) return FilterVerdict::unknown;
+  std::vector<double> x(m + 2, 0);
+  for (std::size_t i = 0; i <= d; ++i)
+    if (t.basis[i] < m + 2) x[t.basis[i]] = t.rhs(i);
+  const double tmin = x[m] - x[m + 1];
+  if (tmin > 1e-12) {
+    std::vector<double> lambda(m);
+    for (std::size_t k = 0; k < m; ++k) lambda[k] = tmin + x[k];
+    return certifies_span(w, lambda) ? FilterVerdict::yes : FilterVerdict::unknown;
+  }
+  if (tmin < -1e-12) {
+    // the dual: r_k . y + y_d >= 0 with y_d = t*, so u = -y separates
+    const std::vector<double> y = duals(cost2);
+    std::vector<double> u(d);
+    for (std::size_t j = 0; j < d; ++j) u[j] = -y[j];
+    return separates(w, u) ? FilterVerdict::no : FilterVerdict::unknown;
+  }
+  return FilterVerdict::unknown;
+}
+
+EpsilonBound epsilon_upper_bound(const std::vector<double>& points, std::size_t dim,
+                                 double relative_error) {
+  EpsilonBound out;
+  const std::size_t m = dim == 0 ? 0 : points.size() / dim;
+  if (m == 0) return out;
+  for (double v : points)
+    if (!std::isfinite(v)) return out;
+  FloatFaceForm face;
+  face.dim = dim + 1;
+  for (std::size_t k = 0; k < m; ++k) {
+    std::vector<double> row(points.begin() + static_cast<std::ptrdiff_t>(k * dim),
+                            points.begin() + static_cast<std::ptrdiff_t>((k + 1) * dim));
+    row.push_back(-1);
+    face.inequalities.push_back(std::move(row));
+  }
+  std::vector<double> bottom(dim + 1, 0);
+  bottom[dim] = -1;
+  face.inequalities.push_back(std::move(bottom));
+  FloatSpanForm span;
+  try {
+    span = to_span_form_float(face);
+  } catch (const std::exception&) {
+    return out;
+  }
+  if (!span.lines.empty()) return out;
+  // the weakest facet: the polar vertex a = ray / ray_d farthest from 0
+  double farthest = -1;
+  std::vector<double> u;
+  for (const auto& ray : span.rays) {
+    if (!(ray[dim] > 1e-12)) return out;  // unbounded polar: the float answer is off
+    double n2 = 0;
+    for (std::size_t j = 0; j < dim; ++j) n2 += ray[j] * ray[j];
+    const double a2 = n2 / (ray[dim] * ray[dim]);
+    if (a2 > farthest) farthest = a2, u.assign(ray.begin(), ray.end() - 1);
+  }
+  if (u.empty() || !(farthest > 0)) return out;
+  out.estimate = 1 / std::sqrt(farthest);
+  double n2 = 0;
+  for (double x : u) n2 += x * x;
+  const double norm = std::sqrt(n2);
+  if (!(norm > 0)) return out;
+  for (double& x : u) x /= norm;
+  out.upper = support_bound(points, dim, relative_error, u);
+  return out;
+}
+
+double epsilon_directions_bound(const std::vector<double>& points, std::size_t dim,
+                                double relative_error, const std::vector<double>& extra) {
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<double> u(dim, 0);
+  for (std::size_t j = 0; j < dim; ++j)
+    for (double sign : {1.0, -1.0}) {
+      std::fill(u.begin(), u.end(), 0);
+      u[j] = sign;
+      best = std::min(best, support_bound(points, dim, relative_error, u));
+    }
+  if (extra.size() == dim) {
+    double n2 = 0;
+    for (double x : extra) n2 += x * x;
+    if (n2 > 0) {
+      for (std::size_t j = 0; j < dim; ++j) u[j] = extra[j] / std::sqrt(n2);
+      best = std::min(best, support_bound(points, dim, relative_error, u));
+    }
+  }
+  return best;
+}
+
+}  // namespace polycone::synthesis
