@@ -26,6 +26,7 @@ packages=(
   python3-numpy python3-pytest      # its numpy inputs and its tests
   python3-gmpy2                     # gmpy2 numbers into polycone.cdd.gmp (its tests; pycddlib's gmp tests)
   librsvg2-bin                      # rsvg-convert: tests render the SVG pictures to PNG
+  chromium                          # tests/browser: the --html viewer in a real browser (headless)
   libopenmpi-dev openmpi-bin        # synthesis over MPI ranks (optional at build time: POLYCONE_MPI)
 )
 for arg in "$@"; do
@@ -46,6 +47,28 @@ for arg in "$@"; do
   fi
 done
 
+# npm vendors three.js for the --html viewer (web/package-lock.json); Debian's npm where none
+# is installed (a node from elsewhere brings its own npm)
+command -v npm >/dev/null || packages+=(npm)
+
+# web/node_modules: three.js at the exact version of web/package-lock.json, by `npm ci` from
+# the npm registry; nothing is fetched when that version is already there (offline-safe).
+vendor_web() {
+  local web
+  web="$(cd "$(dirname "$0")/.." && pwd)/web"
+  local want have=""
+  want="$(sed -n '/"node_modules\/three"/,/}/s/.*"version": "\([^"]*\)".*/\1/p' "$web/package-lock.json")"
+  if [ -f "$web/node_modules/three/package.json" ]; then
+    have="$(sed -n 's/^  "version": "\([^"]*\)".*/\1/p' "$web/node_modules/three/package.json")"
+  fi
+  if [ -n "$want" ] && [ "$want" = "$have" ]; then
+    echo "bootstrap: three.js $have vendored in web/node_modules"
+    return
+  fi
+  echo "bootstrap: npm ci in web/ (three.js $want)"
+  (cd "$web" && npm ci --no-audit --no-fund --loglevel=error)
+}
+
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
@@ -55,6 +78,7 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "bootstrap: all packages present"
+  vendor_web
   exit 0
 fi
 
@@ -67,3 +91,4 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -q
 $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+vendor_web

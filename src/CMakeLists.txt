@@ -145,7 +145,50 @@ polycone_module(picture
     picture/cone_picture.cpp
     picture/assembly_picture.cpp
     picture/fixture_picture.cpp
+    picture/html_viewer.cpp
 )
+# The 3-D viewer of `--html` (src/picture/html_viewer.cpp): three.js, vendored in web/ by
+# scripts/bootstrap.sh (npm ci), and the viewer's own script and style, embedded into a
+# generated source (cmake/embed_viewer.cmake). Without them the library still builds and
+# `--html` exits 2 naming what is missing.
+set(polycone_web ${PROJECT_SOURCE_DIR}/web)
+set(polycone_viewer_files ${polycone_web}/node_modules/three/build/three.module.min.js
+    ${polycone_web}/node_modules/three/LICENSE ${polycone_web}/viewer.js ${polycone_web}/viewer.css)
+set(polycone_viewer_missing "")
+foreach(f IN LISTS polycone_viewer_files)
+  if(NOT EXISTS ${f})
+    file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${f})
+    list(APPEND polycone_viewer_missing ${rel})
+  endif()
+endforeach()
+set(polycone_three_version "")
+if(EXISTS ${polycone_web}/node_modules/three/package.json)
+  file(READ ${polycone_web}/node_modules/three/package.json three_package)
+  string(JSON polycone_three_version GET "${three_package}" version)
+endif()
+if(polycone_viewer_missing)
+  string(REPLACE ";" ", " polycone_viewer_missing "${polycone_viewer_missing}")
+  set(polycone_viewer_missing
+      "this polycone was built without the 3-D viewer's files (${polycone_viewer_missing}): run scripts/bootstrap.sh, which vendors three.js with npm ci, and build again")
+  message(WARNING "polycone: --html is disabled: ${polycone_viewer_missing}")
+endif()
+set(polycone_viewer_depends ${polycone_viewer_files})
+if(polycone_viewer_missing)
+  set(polycone_viewer_depends "")
+endif()
+set(polycone_viewer_source ${CMAKE_CURRENT_BINARY_DIR}/generated/html_assets.cpp)
+list(GET polycone_viewer_files 0 polycone_three_file)
+list(GET polycone_viewer_files 1 polycone_three_license)
+add_custom_command(OUTPUT ${polycone_viewer_source}
+  COMMAND ${CMAKE_COMMAND} "-DOUT=${polycone_viewer_source}" "-DTHREE=${polycone_three_file}"
+          "-DLICENSE=${polycone_three_license}" "-DVERSION=${polycone_three_version}"
+          "-DSCRIPT=${polycone_web}/viewer.js" "-DSTYLE=${polycone_web}/viewer.css"
+          "-DMISSING=${polycone_viewer_missing}" -P ${PROJECT_SOURCE_DIR}/cmake/embed_viewer.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/cmake/embed_viewer.cmake ${polycone_viewer_depends}
+  COMMENT "Embedding the 3-D viewer (three.js ${polycone_three_version})"
+  VERBATIM)
+target_sources(polycone_picture PRIVATE ${polycone_viewer_source})
+target_link_libraries(polycone_picture PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(polycone)
 get_property(polycone_modules GLOBAL PROPERTY POLYCONE_MODULES)

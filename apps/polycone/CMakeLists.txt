@@ -17,6 +17,7 @@ add_executable(polycone_cli
   benchmark.cpp
   cone_io.cpp
   output_file.cpp
+  pictures.cpp
   cone_commands.cpp
   decide_command.cpp
   resists_command.cpp

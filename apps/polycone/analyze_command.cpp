@@ -11,10 +11,12 @@
 #include "command.hpp"
 #include "cone_io.hpp"
 #include "exit_codes.hpp"
+#include "pictures.hpp"
 #include "polycone/analysis/analyze.hpp"
 #include "polycone/core/errors.hpp"
 #include "polycone/io/analysis_report.hpp"
 #include "polycone/io/scene_json.hpp"
+#include "polycone/picture/html.hpp"
 #include "polycone/picture/svg.hpp"
 
 namespace polycone::cli {
@@ -24,6 +26,7 @@ struct AnalyzeArgs {
   std::string file;
   std::string output;  // empty: stdout
   std::string svg;     // empty: no picture
+  std::string html;    // empty: no 3-D view
   bool json = false;
   bool exact = false;
   std::string friction_model = "coulomb";
@@ -34,6 +37,7 @@ struct AnalyzeArgs {
 int run_analyze(const AnalyzeArgs& args) {
   std::vector<OutputPath> outputs = {{"-o", args.output}};
   if (!args.svg.empty()) outputs.push_back({"--svg", args.svg});
+  if (!args.html.empty()) outputs.push_back({"--html", args.html});
   check_outputs(outputs);
   const io::SceneFile file = read_scene_input(args.file);
   const Scene scene = io::scene_with_contacts(file);
@@ -44,22 +48,24 @@ int run_analyze(const AnalyzeArgs& args) {
                                : AnalysisOptions::FrictionModel::coulomb;
   options.max_friction_edges = args.max_friction_edges;
   const Analysis a = analyze(scene, options);
+  // the pictures first: a closed pipe on the report never loses them (pictures.hpp)
+  Pictures pictures;
+  if (!args.svg.empty() && scene.space != Space::planar)
+    pictures.refuse(input_name(args.file) +
+                    ": --svg draws planar scenes only; this scene is spatial (the report is "
+                    "written, the picture is not)");
+  else
+    pictures.write(args.svg,
+                   [&](std::ostream& out) { picture::write_scene_svg(out, file, scene, a); });
+  pictures.write(args.html,
+                 [&](std::ostream& out) { picture::write_scene_html(out, file, scene, a); });
   std::ostringstream report;
   if (args.json)
     io::write_analysis_json(report, scene, a);
   else
     io::write_analysis_text(report, scene, a, io::TextReportOptions{args.exact});
   write_output(args.output, report.str());
-  if (!args.svg.empty()) {
-    // a picture that cannot be drawn never costs the report (FORMATS.md 6)
-    if (scene.space != Space::planar)
-      throw InputError(input_name(args.file) +
-                       ": --svg draws planar scenes only; this scene is spatial (the report is "
-                       "written, the picture is not)");
-    std::ostringstream picture;
-    picture::write_scene_svg(picture, file, scene, a);
-    write_output(args.svg, picture.str());
-  }
+  pictures.finish();  // a picture that cannot be drawn never costs the report (FORMATS.md 6)
   return kExitOk;
 }
 
@@ -92,6 +98,10 @@ Command add_analyze_command(CLI::App& parent) {
                   "Write the report to OUT instead of stdout (-: stdout)")
       ->option_text("OUT");
   app->add_option("--svg", args->svg, "Also draw the scene and its analysis (planar scenes) to OUT")
+      ->option_text("OUT");
+  app->add_option("--html", args->html,
+                  "Also write an interactive 3-D view of the scene and its analysis to OUT (one "
+                  "HTML file, works offline)")
       ->option_text("OUT");
   add_max_pieces_option(app, args->max_pieces,
                         "Largest number of partial pieces examined for the union of cones; past "

@@ -140,8 +140,11 @@ void check_outputs(const std::vector<OutputPath>& outputs) {
 }
 
 ConeFile read_cone_file(const std::string& path) {
-  const std::string name = input_name(path);
-  const io::CddMatrix m = homogeneous_part(read_cdd_input(path), name);
+  return cone_file_of(read_cdd_input(path), input_name(path));
+}
+
+ConeFile cone_file_of(const io::CddMatrix& matrix, const std::string& name) {
+  const io::CddMatrix m = homogeneous_part(matrix, name);
   try {
     if (m.representation == io::Representation::H) {
       return ConeFile{name, io::Representation::H, Cone::from_face(io::face_form_of(m))};

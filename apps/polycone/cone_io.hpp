@@ -65,6 +65,8 @@ struct ConeFile {
 /// @throws InputError "PATH: expected a cone (...)" for any other inhomogeneous file (a
 ///   polytope or polyhedron), and the reader's ParseError for a malformed file.
 ConeFile read_cone_file(const std::string& path);
+/// The same on a matrix already read; `name` names it in messages.
+ConeFile cone_file_of(const io::CddMatrix& matrix, const std::string& name);
 
 /// @throws InputError naming both files and their dimensions when the cones live in
 ///   different spaces.

@@ -1,0 +1,29 @@
+#include "pictures.hpp"
+
+#include <sstream>
+
+#include "polycone/core/errors.hpp"
+
+namespace polycone::cli {
+
+void Pictures::write(const std::string& path, const std::function<void(std::ostream&)>& draw) {
+  if (path.empty()) return;
+  std::ostringstream picture;
+  try {
+    draw(picture);
+  } catch (const InputError&) {
+    if (!error_) error_ = std::current_exception();
+    return;
+  }
+  write_output(path, picture.str());
+}
+
+void Pictures::refuse(const std::string& message) {
+  if (!error_) error_ = std::make_exception_ptr(InputError(message));
+}
+
+void Pictures::finish() const {
+  if (error_) std::rethrow_exception(error_);
+}
+
+}  // namespace polycone::cli

@@ -1,0 +1,380 @@
+#!/usr/bin/env python3
+"""The 3-D viewer (`--html OUT`) in a real browser: Debian's chromium, headless, with WebGL
+on SwiftShader, no network (a fresh network namespace when we may make one, else every host
+mapped to nowhere), driven through the DevTools protocol over a pipe (no extra package).
+
+Each case runs the CLI to write a page, loads it and checks what a person would see:
+- no console error, no uncaught exception, no request other than file:, data: and blob:;
+- the viewer started (window.polyconeViewer.ready) within the time limit;
+- non-background pixels inside the part's projected box (the box from the input files
+  themselves: an OBJ's vertices, a polygon's corners, the cube's +-1), and few outside it
+  where the case says so;
+- each contact marker's colour at its projected position (red: one normal, orange: a
+  concave corner with all its normals, purple: a convex corner with any of them);
+- a different image after a scripted orbit.
+
+    check_viewer.py --polycone BIN --source DIR --out DIR CASE
+"""
+import argparse
+import base64
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+import zlib
+
+WIDTH, HEIGHT = 1000, 700
+COLOURS = {"single": (0xD6, 0x27, 0x28), "all": (0xFF, 0x7F, 0x0E), "any": (0x94, 0x67, 0xBD)}
+
+
+# ---- PNG, decoded by hand (8-bit RGB or RGBA, as chromium writes them) ----
+def decode_png(blob):
+    assert blob[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+    pos, chunks, width = 8, [], 0
+    while pos < len(blob):
+        n = int.from_bytes(blob[pos:pos + 4], "big")
+        kind = blob[pos + 4:pos + 8]
+        body = blob[pos + 8:pos + 8 + n]
+        pos += 12 + n
+        if kind == b"IHDR":
+            width, height = int.from_bytes(body[0:4], "big"), int.from_bytes(body[4:8], "big")
+            depth, colour = body[8], body[9]
+            assert depth == 8 and colour in (2, 6), f"PNG depth {depth} colour {colour}"
+            channels = 3 if colour == 2 else 4
+        elif kind == b"IDAT":
+            chunks.append(body)
+    raw = zlib.decompress(b"".join(chunks))
+    stride = width * channels
+    rows, prev, i = [], bytearray(stride), 0
+    for _ in range(height):
+        f = raw[i]
+        line = bytearray(raw[i + 1:i + 1 + stride])
+        i += 1 + stride
+        for x in range(stride):
+            a = line[x - channels] if x >= channels else 0
+            b = prev[x]
+            c = prev[x - channels] if x >= channels else 0
+            if f == 1:
+                line[x] = (line[x] + a) & 255
+            elif f == 2:
+                line[x] = (line[x] + b) & 255
+            elif f == 3:
+                line[x] = (line[x] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[x] = (line[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(bytes(line))
+        prev = line
+    return width, height, channels, rows
+
+
+class Image:
+    def __init__(self, blob):
+        self.width, self.height, self.channels, self.rows = decode_png(blob)
+
+    def pixel(self, x, y):
+        r = self.rows[y]
+        k = x * self.channels
+        return r[k], r[k + 1], r[k + 2]
+
+
+# ---- the DevTools protocol over --remote-debugging-pipe (fd 3 in, fd 4 out) ----
+class Browser:
+    def __init__(self, chromium, profile):
+        to_child_r, self.to_child = os.pipe()
+        self.from_child, from_child_w = os.pipe()
+        # the child's ends moved above 3 and 4, so that placing them there clobbers neither
+        high_r, high_w = os.dup2(to_child_r, 20), os.dup2(from_child_w, 21)
+        os.close(to_child_r)
+        os.close(from_child_w)
+        to_child_r, from_child_w = high_r, high_w
+        args = [chromium, "--headless", "--no-sandbox", "--use-angle=swiftshader",
+                "--enable-unsafe-swiftshader", "--remote-debugging-pipe", "--no-first-run",
+                "--no-default-browser-check", "--disable-extensions", "--disable-sync",
+                "--disable-background-networking", "--disable-component-update",
+                "--host-resolver-rules=MAP * ~NOTFOUND", "--proxy-server=127.0.0.1:9",
+                f"--user-data-dir={profile}", f"--window-size={WIDTH},{HEIGHT}", "about:blank"]
+        if os.geteuid() == 0 and shutil.which("unshare") and \
+                subprocess.run(["unshare", "-n", "true"]).returncode == 0:
+            args = ["unshare", "-n"] + args  # no network at all
+
+        def child_fds():
+            os.dup2(to_child_r, 3)
+            os.dup2(from_child_w, 4)
+
+        env = dict(os.environ, DBUS_SESSION_BUS_ADDRESS="disabled:")
+        self.process = subprocess.Popen(args, pass_fds=(3, 4, to_child_r, from_child_w),
+                                        preexec_fn=child_fds, stdout=subprocess.DEVNULL,
+                                        stderr=subprocess.DEVNULL, env=env)
+        os.close(to_child_r)
+        os.close(from_child_w)
+        self.buffer = b""
+        self.next_id = 0
+        self.events = []
+
+    def close(self):
+        try:
+            self.send("Browser.close")
+        except Exception:
+            pass
+        try:
+            self.process.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            self.process.kill()
+            self.process.wait()
+
+    def _read_message(self, deadline):
+        while b"\0" not in self.buffer:
+            if time.time() > deadline:
+                raise TimeoutError("no answer from chromium")
+            import select
+            ready, _, _ = select.select([self.from_child], [], [], 0.5)
+            if ready:
+                chunk = os.read(self.from_child, 1 << 20)
+                if not chunk:
+                    raise RuntimeError("chromium closed its pipe (exit %s)" % self.process.poll())
+                self.buffer += chunk
+        message, self.buffer = self.buffer.split(b"\0", 1)
+        return json.loads(message)
+
+    def send(self, method, params=None, session=None, timeout=30):
+        self.next_id += 1
+        message = {"id": self.next_id, "method": method, "params": params or {}}
+        if session:
+            message["sessionId"] = session
+        os.write(self.to_child, json.dumps(message).encode() + b"\0")
+        deadline = time.time() + timeout
+        while True:
+            answer = self._read_message(deadline)
+            if answer.get("id") == self.next_id:
+                if "error" in answer:
+                    raise RuntimeError(f"{method}: {answer['error']}")
+                return answer.get("result", {})
+            self.events.append(answer)
+
+    def pump(self, seconds):
+        deadline = time.time() + seconds
+        try:
+            while True:
+                self.events.append(self._read_message(deadline))
+        except TimeoutError:
+            pass
+
+
+class Page:
+    def __init__(self, browser):
+        self.b = browser
+        target = browser.send("Target.createTarget", {"url": "about:blank"})["targetId"]
+        self.session = browser.send("Target.attachToTarget",
+                                    {"targetId": target, "flatten": True})["sessionId"]
+        for domain in ("Runtime", "Log", "Network", "Page"):
+            self.call(domain + ".enable")
+        self.call("Emulation.setDeviceMetricsOverride",
+                  {"width": WIDTH, "height": HEIGHT, "deviceScaleFactor": 1, "mobile": False})
+
+    def call(self, method, params=None, timeout=30):
+        return self.b.send(method, params, self.session, timeout)
+
+    def evaluate(self, expression):
+        r = self.call("Runtime.evaluate", {"expression": expression, "returnByValue": True,
+                                           "awaitPromise": True})
+        if "exceptionDetails" in r:
+            raise RuntimeError(f"{expression}: {r['exceptionDetails']}")
+        return r["result"].get("value")
+
+    def screenshot(self):
+        self.evaluate("polyconeViewer.render(), 0")
+        return Image(base64.b64decode(self.call("Page.captureScreenshot", {"format": "png"})["data"]))
+
+    def problems(self):
+        out = []
+        for e in self.b.events:
+            if e.get("sessionId") != self.session:
+                continue
+            m, p = e.get("method"), e.get("params", {})
+            if m == "Runtime.exceptionThrown":
+                out.append("exception: " + json.dumps(p["exceptionDetails"])[:400])
+            elif m == "Runtime.consoleAPICalled" and p.get("type") in ("error", "assert"):
+                out.append("console.error: " + json.dumps(p.get("args"))[:400])
+            elif m == "Log.entryAdded" and p["entry"].get("level") == "error":
+                out.append("log error: " + p["entry"].get("text", "")[:400])
+            elif m == "Network.requestWillBeSent":
+                url = p["request"]["url"]
+                if not url.startswith(("file:", "data:", "blob:", "about:")):
+                    out.append("network request: " + url)
+        return out
+
+
+# ---- the cases: what to run, and what must be seen ----
+def obj_vertices(path):
+    with open(path) as f:
+        return [[float(x) for x in line.split()[1:4]] for line in f if line.startswith("v ")]
+
+
+def cases(source):
+    ex = os.path.join(source, "examples")
+    return {
+        # a spatial scene from meshes: the peg's box from peg.obj, placed as the scene says
+        # (no pose: its own coordinates), and the contacts the CLI derived, drawn by kind
+        "peg": {"args": ["analyze", f"{ex}/geometry/peg_in_hole_obj.json"],
+                "box": obj_vertices(f"{ex}/geometry/peg.obj"), "contacts": True},
+        # a planar scene with its outline and hand-written contacts (the paper's Fig. 5)
+        "fig5": {"args": ["analyze", f"{ex}/scenes/fig5.json"],
+                 "box": json.load(open(f"{ex}/scenes/fig5.json")).get("outline"),
+                 "contacts": True},
+        # a polytope from a cdd file: the cube [-1, 1]^3
+        "cube": {"args": ["plot", f"{ex}/data/cube3.ine"],
+                 "box": [[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]},
+        # a cone of R^3 and its polar (clipped to the cube [-1, 1]^3)
+        "cone": {"args": ["plot", f"{ex}/data/octahedron.ext"], "box": None},
+        # an assembly, each step animated; contact modes; synthesized grasps
+        "assembly": {"args": ["assembly", f"{ex}/assembly/sliding_lid.json"], "box": None,
+                     "items": 2},
+        "modes": {"args": ["modes", f"{ex}/modes/box_on_table.json"], "box": None,
+                  "contacts": True, "items": 4},
+    }
+
+
+def check_case(name, case, args, browser):
+    failures = []
+    page_file = os.path.join(args.out, name + ".html")
+    run = subprocess.run([args.polycone] + case["args"] + ["--html", page_file],
+                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if run.returncode != 0:
+        return [f"polycone {' '.join(case['args'])} --html: exit {run.returncode}: {run.stderr}"]
+    t0 = time.time()
+    page = Page(browser)
+    page.call("Page.navigate", {"url": "file://" + os.path.abspath(page_file)})
+    deadline = time.time() + 30
+    while not page.evaluate("!!(window.polyconeViewer && (polyconeViewer.ready || "
+                            "polyconeViewer.errors.length))"):
+        if time.time() > deadline:
+            return ["the viewer did not start within 30 s"] + page.problems()
+        time.sleep(0.1)
+    errors = page.evaluate("polyconeViewer.errors")
+    if args.verbose:
+        print(f"  {name}: ready after {time.time() - t0:.1f} s")
+    if errors:
+        failures += ["viewer error: " + e for e in errors]
+    page.evaluate("polyconeViewer.still(), 0")
+    browser.pump(0.3)
+    image = page.screenshot()
+    if args.verbose:
+        print(f"  {name}: screenshot after {time.time() - t0:.1f} s")
+    if (image.width, image.height) != (WIDTH, HEIGHT):
+        failures.append(f"screenshot {image.width}x{image.height}, expected {WIDTH}x{HEIGHT}")
+    # where the drawing is: the canvas, left of the panel
+    canvas = page.evaluate("(() => { const r = document.querySelector('#view canvas')"
+                           ".getBoundingClientRect(); return [r.left, r.top, r.width, r.height]; })()")
+    cx0, cy0, cw, ch = [int(round(v)) for v in canvas]
+    background = (255, 255, 255)
+
+    def non_background(x0, y0, x1, y1, step=3):
+        n = total = 0
+        for y in range(max(y0, cy0), min(y1, cy0 + ch), step):
+            for x in range(max(x0, cx0), min(x1, cx0 + cw), step):
+                total += 1
+                n += max(abs(a - b) for a, b in zip(image.pixel(x, y), background)) > 24
+        return n, total
+
+    n_all, t_all = non_background(cx0, cy0, cx0 + cw, cy0 + ch)
+    if n_all < 0.01 * t_all:
+        failures.append(f"the drawing is blank: {n_all} of {t_all} sampled pixels drawn")
+    if case.get("box"):
+        ps = [page.evaluate("polyconeViewer.project(%r, %r, %r)" %
+                            (float(p[0]), float(p[1]), float(p[2]) if len(p) > 2 else 0.0))
+              for p in case["box"]]
+        x0, x1 = int(min(p[0] for p in ps)), int(max(p[0] for p in ps))
+        y0, y1 = int(min(p[1] for p in ps)), int(max(p[1] for p in ps))
+        n, t = non_background(x0, y0, x1, y1)
+        if t == 0 or x1 - x0 < 20 or y1 - y0 < 20:
+            failures.append(f"the part's box projects to {x0}..{x1} x {y0}..{y1}: too small or off "
+                            "the canvas")
+        elif n < 0.6 * t:
+            failures.append(f"the part's box {x0}..{x1} x {y0}..{y1}: only {n} of {t} sampled "
+                            "pixels drawn (expected the part to fill most of it)")
+    if case.get("contacts"):
+        contacts = page.evaluate("polyconeViewer.data.scene.contacts")
+        for i, c in enumerate(contacts):
+            kind = "single" if "normal" in c else ("any" if c.get("combine") == "any" else "all")
+            want = COLOURS[kind]
+            p = [float(eval_rational(x)) for x in c["point"]] + [0.0]
+            px, py = page.evaluate("polyconeViewer.project(%r, %r, %r)" % (p[0], p[1], p[2]))
+            got = [image.pixel(int(px) + dx, int(py) + dy) for dx in (-1, 0, 1) for dy in (-1, 0, 1)
+                   if cx0 <= int(px) + dx < cx0 + cw and cy0 <= int(py) + dy < cy0 + ch]
+            if not any(max(abs(a - b) for a, b in zip(g, want)) <= 40 for g in got):
+                failures.append(f"contact {i} ({c.get('name')}, {kind}) at pixel ({px:.0f}, "
+                                f"{py:.0f}): colours {got[:3]}, expected about {want}")
+    if case.get("items"):
+        n = page.evaluate("document.querySelectorAll('#panel li.item').length")
+        if n != case["items"]:
+            failures.append(f"{n} items listed in the panel, expected {case['items']}")
+        page.evaluate("document.querySelectorAll('#panel li.item')[%d].click(), 0" % (n - 1))
+    page.evaluate("polyconeViewer.orbit(0.9, 0.3), 0")
+    turned = page.screenshot()
+    changed = sum(1 for y in range(cy0, cy0 + ch, 4) for x in range(cx0, cx0 + cw, 4)
+                  if image.pixel(x, y) != turned.pixel(x, y))
+    if changed < 200:
+        failures.append(f"the orbit changed only {changed} sampled pixels")
+    if args.keep:
+        with open(os.path.join(args.out, name + ".png"), "wb") as f:
+            f.write(base64.b64decode(page.call("Page.captureScreenshot", {"format": "png"})["data"]))
+    browser.pump(0.2)
+    failures += page.problems()
+    return failures
+
+
+def eval_rational(x):
+    if isinstance(x, (int, float)):
+        return x
+    if "/" in x:
+        p, q = x.split("/")
+        return int(p) / int(q)
+    return float(x)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--polycone", required=True)
+    ap.add_argument("--source", required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--chromium", default=shutil.which("chromium") or "chromium")
+    ap.add_argument("--keep", action="store_true", help="also write NAME.png, the orbited view")
+    ap.add_argument("--verbose", action="store_true", help="say how long each phase took")
+    ap.add_argument("case", nargs="+")
+    args = ap.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    if not shutil.which(args.chromium):
+        print(f"chromium not found ({args.chromium}): scripts/bootstrap.sh installs it")
+        return 1
+    all_cases = cases(args.source)
+    failed = passed = 0
+    profile = tempfile.mkdtemp(prefix="polycone-chromium-")
+    browser = Browser(args.chromium, profile)
+    try:
+        browser.send("Browser.getVersion", timeout=60)
+        for name in args.case:
+            start = time.time()
+            failures = check_case(name, all_cases[name], args, browser)
+            took = time.time() - start
+            if failures:
+                failed += 1
+                print(f"FAIL {name} ({took:.1f} s)")
+                for f in failures:
+                    print("  " + f)
+            else:
+                passed += 1
+                print(f"ok   {name} ({took:.1f} s)")
+    finally:
+        browser.close()
+        shutil.rmtree(profile, ignore_errors=True)
+    print(f"{passed} passed, {failed} failed")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
