@@ -147,7 +147,9 @@ def test_strong_redundancy():
     m = cdd.matrix_from_array(rows, rep_type=H)
     assert cdd.s_redundant(m, 4) is None
     x = cdd.s_redundant(m, 5)  # redundant, but tight at x = 1: a point of the square there
-    assert cdd.redundant(m, 5) is None and value(rows[5], x) <= 0
+    assert cdd.redundant(m, 5) is None and value(rows[5], x) == 0
+    x = cdd.s_redundant(m, 0)  # not even redundant: still a point where the row is 0
+    assert value(rows[0], x) == 0 and all(value(rows[k], x) >= 0 for k in range(1, 6))
     assert all(value(rows[k], x) >= 0 for k in range(5))
     assert cdd.s_redundant_rows(m) == {4}
     # V: the midpoint of a segment is strongly redundant, a repeated end point is not

@@ -612,14 +612,18 @@ def s_redundant(mat: Matrix, row: int) -> Optional[List[Any]]:
     """A certificate that `row` is not strongly redundant, else None.
 
     H: strongly redundant when every point of the polyhedron satisfies the row strictly;
-    the certificate is a point of the other rows' set where the row is <= 0. V: strongly
+    the certificate is a point of the other rows' set where the row is 0. V: strongly
     redundant when the generator is in the relative interior of the others' hull; the
     certificate is a halfspace holding the other generators with the generator on or
     outside its boundary."""
     _check_row(mat, row)
     others = [j for j in range(mat.row_size) if j != row]
     if mat.rep_type == RepType.INEQUALITY:
-        r = _min_row(mat, row, others, True)
+        # the least value of the row >= 0 over the other rows' set: 0 at the certificate
+        rows, _ = _system(mat)
+        cons = [rows[j] for j in others] + [rows[row]]
+        lin = [k for k, j in enumerate(others) if j in mat.lin_set]
+        r = _vertex_solve(cons, lin, rows[row], False)
         if r.status != "optimal" or r.value > 0:
             return None
         return _certificate(mat, r.x)
