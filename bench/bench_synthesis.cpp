@@ -7,17 +7,32 @@
 // finds no nonzero element), in GMP and in double precision, with the verdicts compared.
 // The candidates lie inside edges or faces (one normal each), so every subset is one cone.
 //
-//   build/bench/bench_synthesis [--quick]
+// Issue 29, "spheres": an icosphere of 80 triangles with float coordinates (the doubles of
+// its points, as an OFF file of doubles gives them, bench/synthesis_objects.py), friction
+// 1/2, 3 fingers at face centres, --best 3: subsets per second of the new path (per-candidate
+// rows once, the float filter, branch pruning, the quality's bound) and of the old one
+// (GraspOptions::filter and prune off: every subset decided and measured exactly, in index
+// order, stopped after a time budget when it would take longer) in the same run, with the
+// same best grasps; then the closure decisions alone on every 3-subset (the filter with its
+// exact fallback, is_form_closed alone, cddlib's GMP and double LPs), verdicts compared.
+//
+//   build/bench/bench_synthesis [--quick] [--spheres]
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <map>
 #include <set>
 
 #include "cdd_questions.hpp"
+#include "polycone/analysis/forces.hpp"
 #include "polycone/analysis/form_closure_test.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/geometry/polygon.hpp"
 #include "polycone/geometry/polyhedron.hpp"
 #include "polycone/synthesis/grasp.hpp"
+#include "polycone/synthesis/grasp_filter.hpp"
 #include "timing.hpp"
 
 namespace {
@@ -137,10 +152,197 @@ void run(const Instance& in) {
     std::printf("  (DISAGREE: threads or the direct test)\n");
 }
 
+// The icosphere of 20 * 4^k triangles with double coordinates, and candidates at the centres
+// of `count` faces spread over it (every (faces / count)-th), as bench/synthesis_objects.py.
+Instance icosphere(int subdivisions, std::size_t count) {
+  const double t = (1 + std::sqrt(5.0)) / 2;
+  std::vector<std::array<double, 3>> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
+                                          {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
+                                          {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<std::array<std::size_t, 3>> f = {
+      {0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+      {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+      {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  const auto unit = [](std::array<double, 3> p) {
+    const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    for (double& x : p) x /= r;
+    return p;
+  };
+  for (auto& p : v) p = unit(p);
+  for (int s = 0; s < subdivisions; ++s) {
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> mids;
+    const auto mid = [&](std::size_t a, std::size_t b) {
+      const auto key = std::minmax(a, b);
+      const auto it = mids.find(key);
+      if (it != mids.end()) return it->second;
+      v.push_back(
+          unit({(v[a][0] + v[b][0]) / 2, (v[a][1] + v[b][1]) / 2, (v[a][2] + v[b][2]) / 2}));
+      return mids[key] = v.size() - 1;
+    };
+    std::vector<std::array<std::size_t, 3>> g;
+    for (const auto& [a, b, c] : f) {
+      const std::size_t ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
+      g.insert(g.end(), {{a, ab, ca}, {b, bc, ab}, {c, ca, bc}, {ab, bc, ca}});
+    }
+    f = g;
+  }
+  std::vector<Point> pts;
+  for (const auto& p : v) pts.push_back({Rational(p[0]), Rational(p[1]), Rational(p[2])});
+  std::vector<std::vector<std::size_t>> faces;
+  for (const auto& [a, b, c] : f) faces.push_back({a, b, c});
+  Instance in{
+      "icosphere " + std::to_string(f.size()) + ", " + std::to_string(count) + " face centres",
+      Space::spatial,
+      {"ball", geometry::make_polyhedron(pts, faces, "ball")},
+      {},
+      3};
+  for (std::size_t k = 0; k < count; ++k) {
+    const auto& tri = f[k * f.size() / count];
+    Point c(3);
+    for (std::size_t i = 0; i < 3; ++i)
+      c[i] = (pts[tri[0]][i] + pts[tri[1]][i] + pts[tri[2]][i]) / 3;
+    in.spec.points.push_back(c);
+  }
+  return in;
+}
+
+Candidates rough(Candidates c) {
+  for (auto& cs : c.contacts)
+    for (Contact& k : cs) k.friction = Rational(1, 2);
+  return c;
+}
+
+// The new path and the old one on --best 3; the old one stopped after `old_budget` seconds
+// (its rate from the subsets it reached).
+void run_sphere(const Instance& in, double old_budget) {
+  const Candidates c = rough(make_candidates(in.space, in.object, in.spec));
+  Scene base;
+  base.space = in.space;
+  GraspOptions o;
+  o.fingers = in.fingers;
+  o.best = 3;
+  o.threads = 1;
+  double t = bench::now_seconds();
+  const GraspSynthesis fast = synthesize_grasps(base, {}, c, o);
+  const double s_new = bench::now_seconds() - t;
+  GraspOptions old = o;
+  old.filter = false;
+  old.prune = false;
+  GraspSynthesis slow;
+  {
+    Budget budget;
+    budget.set_time_limit(old_budget);
+    const BudgetScope scope(budget);
+    t = bench::now_seconds();
+    slow = synthesize_grasps(base, {}, c, old);
+  }
+  const double s_old = bench::now_seconds() - t;
+  const double n = fast.subsets.get_d();
+  bool same = slow.complete && slow.grasps.size() == fast.grasps.size();
+  for (std::size_t i = 0; same && i < fast.grasps.size(); ++i)
+    same = slow.grasps[i].candidates == fast.grasps[i].candidates &&
+           slow.grasps[i].quality.epsilon_squared == fast.grasps[i].quality.epsilon_squared;
+  std::printf(
+      "| %s | %zu | %.0f | %.3f s | %.0f | %s%.1f s | %.0f | %.1f | %llu + %llu cut | %s |\n",
+      in.name.c_str(), c.points.size(), n, s_new, n / s_new, slow.complete ? "" : "> ", s_old,
+      static_cast<double>(slow.visited) / s_old,
+      (n / s_new) / (static_cast<double>(slow.visited) / s_old),
+      static_cast<unsigned long long>(fast.visited),
+      static_cast<unsigned long long>(fast.pruned_in_branches),
+      slow.complete ? (same ? "yes" : "NO") : "(old path stopped)");
+  std::fflush(stdout);
+}
+
+// The closure decisions alone on every 3-subset's wrench rows (the inscribed pyramids, 24
+// rows in R^6): the filter with its exact fallback, is_form_closed alone, cddlib's LPs (on
+// the first `cdd_count` subsets for GMP).
+void run_decisions(const Instance& in, std::size_t gmp_count) {
+  const Candidates c = rough(make_candidates(in.space, in.object, in.spec));
+  std::vector<Matrix> rows;
+  std::vector<FloatRows> frows;
+  for (const auto& cs : c.contacts) {
+    Scene s;
+    s.space = in.space;
+    s.contacts = cs;
+    rows.push_back(contact_wrench_tree(s).common);
+    frows.push_back(float_rows(rows.back(), 6));
+  }
+  std::vector<Matrix> sets;
+  std::vector<FloatRows> fsets;
+  const std::size_t n = rows.size();
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a + 1; b < n; ++b)
+      for (std::size_t d = b + 1; d < n; ++d) {
+        Matrix m = rows[a];
+        m.insert(m.end(), rows[b].begin(), rows[b].end());
+        m.insert(m.end(), rows[d].begin(), rows[d].end());
+        sets.push_back(std::move(m));
+        FloatRows f = frows[a];
+        f.append(frows[b]);
+        f.append(frows[d]);
+        fsets.push_back(std::move(f));
+      }
+  double t = bench::now_seconds();
+  std::vector<bool> ours;
+  std::size_t fallbacks = 0;
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    const FilterVerdict v = positively_spans_filtered(fsets[k]);
+    if (v == FilterVerdict::unknown) ++fallbacks;
+    ours.push_back(v == FilterVerdict::unknown ? is_form_closed(sets[k], 6)
+                                               : v == FilterVerdict::yes);
+  }
+  const double s_ours = bench::now_seconds() - t;
+  const std::size_t exact_count = std::min(sets.size(), gmp_count);
+  t = bench::now_seconds();
+  std::size_t exact_disagree = 0;
+  for (std::size_t k = 0; k < exact_count; ++k)
+    exact_disagree += is_form_closed(sets[k], 6) != ours[k] ? 1 : 0;
+  const double s_exact = bench::now_seconds() - t;
+  double gmp = 0, flt = 0;
+  std::size_t gmp_disagree = 0, flt_disagree = 0;
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    const FaceForm f{6, sets[k], {}};
+    if (k < exact_count) {
+      const auto g = polycone::bench::cdd_gmp::nonzero(f, polycone::bench::CddSolver::dual_simplex)
+                         ->answer(&gmp);
+      gmp_disagree += !g.ok || g.yes == ours[k] ? 1 : 0;  // nonzero: not closed
+    }
+    const auto fl = polycone::bench::cdd_float::nonzero(f, polycone::bench::CddSolver::dual_simplex)
+                        ->answer(&flt);
+    flt_disagree += !fl.ok || fl.yes == ours[k] ? 1 : 0;
+  }
+  const double m = static_cast<double>(sets.size()), e = static_cast<double>(exact_count);
+  std::printf(
+      "| %s | %zu | %.0f | %zu | %.0f | %.0f | %.0f | %.1f | %zu/%zu | %zu/%zu | %zu/%zu |\n",
+      in.name.c_str(), sets.size(), m / s_ours, fallbacks, e / s_exact, e / gmp, m / flt,
+      (m / s_ours) / (m / flt), exact_disagree, exact_count, gmp_disagree, exact_count,
+      flt_disagree, sets.size());
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  bool quick = false, spheres = false;
+  for (int i = 1; i < argc; ++i) {
+    quick = quick || std::strcmp(argv[i], "--quick") == 0;
+    spheres = spheres || std::strcmp(argv[i], "--spheres") == 0;
+  }
+  if (spheres) {
+    std::printf(
+        "| instance (friction 1/2, K = 3, --best 3) | candidates | subsets | new | new subsets/s "
+        "| old | old subsets/s | ratio | visited + cut | same best 3 |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n");
+    run_sphere(icosphere(1, 16), 60);
+    if (!quick) run_sphere(icosphere(1, 40), 30);
+    std::printf(
+        "\n| decisions (3-subsets, 24 wrench rows in R^6) | subsets | filter + exact /s | exact "
+        "fallbacks | is_form_closed /s | cddlib GMP LP /s | cddlib double LP /s | filter / cdd "
+        "double | exact disagrees | GMP disagrees | double disagrees |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n");
+    run_decisions(icosphere(1, quick ? 16 : 40), quick ? 100 : 300);
+    return 0;
+  }
   std::printf(
       "| instance | candidates | K | subsets | closed | synth 1 thread /s | synth 2 threads /s "
       "| is_form_closed /s | cddlib GMP LP /s | cddlib double LP /s | GMP agrees | double "

@@ -8,3 +8,5 @@ target_compile_definitions(test_grasp_synthesis PRIVATE
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 polycone_add_test(test_fixture_synthesis test_fixture_synthesis.cpp
   LIBS nlohmann_json::nlohmann_json)
+# The float filter of grasp synthesis (issue 29): against the exact tests.
+polycone_add_test(test_grasp_filter test_grasp_filter.cpp)

@@ -6,12 +6,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <random>
 #include <set>
 
+#include "polycone/analysis/forces.hpp"
 #include "polycone/cone/cone.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
 #include "polycone/geometry/polygon.hpp"
 #include "polycone/geometry/polyhedron.hpp"
@@ -85,6 +89,116 @@ std::set<std::vector<std::size_t>> brute_force(const Scene& base, const Candidat
   };
   rec(0);
   return out;
+}
+
+// An icosphere of 20 * 4^k triangles (unit radius), its coordinates the doubles of the
+// normalized points (`grid` 0), as a float mesh gives them, or rounded to multiples of
+// 1 / grid; with candidates at the centres of every `step`-th face.
+struct Icosphere {
+  geometry::Shape shape;
+  CandidateSpec spec;
+};
+
+Icosphere icosphere(int subdivisions, std::size_t step, long grid) {
+  const double t = (1 + std::sqrt(5.0)) / 2;
+  std::vector<std::array<double, 3>> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
+                                          {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
+                                          {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<std::array<std::size_t, 3>> f = {
+      {0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+      {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+      {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  const auto unit = [](std::array<double, 3> p) {
+    const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    for (double& x : p) x /= r;
+    return p;
+  };
+  for (auto& p : v) p = unit(p);
+  for (int s = 0; s < subdivisions; ++s) {
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> mids;
+    const auto mid = [&](std::size_t a, std::size_t b) {
+      const auto key = std::minmax(a, b);
+      const auto it = mids.find(key);
+      if (it != mids.end()) return it->second;
+      v.push_back(
+          unit({(v[a][0] + v[b][0]) / 2, (v[a][1] + v[b][1]) / 2, (v[a][2] + v[b][2]) / 2}));
+      return mids[key] = v.size() - 1;
+    };
+    std::vector<std::array<std::size_t, 3>> g;
+    for (const auto& [a, b, c] : f) {
+      const std::size_t ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
+      g.insert(g.end(), {{a, ab, ca}, {b, bc, ab}, {c, ca, bc}, {ab, bc, ca}});
+    }
+    f = g;
+  }
+  std::vector<Point> pts;
+  for (const auto& p : v) {
+    Point q;
+    for (double x : p)
+      q.push_back(grid == 0 ? Rational(x)
+                            : Rational(std::lround(x * static_cast<double>(grid)), grid));
+    pts.push_back(q);
+  }
+  std::vector<std::vector<std::size_t>> faces;
+  for (const auto& [a, b, c] : f) faces.push_back({a, b, c});
+  Icosphere out{{"icosphere", geometry::make_polyhedron(pts, faces, "icosphere")}, {}};
+  for (std::size_t k = 0; k < f.size(); k += step) {
+    Point c(3);
+    for (std::size_t i = 0; i < 3; ++i)
+      c[i] = (pts[f[k][0]][i] + pts[f[k][1]][i] + pts[f[k][2]][i]) / 3;
+    out.spec.points.push_back(c);
+  }
+  return out;
+}
+
+Candidates rough(Candidates c, const Rational& mu, bool soft = false) {
+  for (auto& cs : c.contacts)
+    for (Contact& k : cs) {
+      k.friction = mu;
+      if (soft) {
+        k.soft = true;
+        k.torsion = Rational(1, 10);
+      }
+    }
+  return c;
+}
+
+// Force closure by conversion, an independent path: for every choice of the "any" contacts,
+// the contact wrenches' face{rows} = {0}.
+bool force_closed_by_conversion(const Scene& s) {
+  const ChoiceTree tree = contact_wrench_tree(s);
+  const std::size_t n = dof(s.space);
+  std::vector<std::size_t> choice(tree.levels.size(), 0);
+  while (true) {
+    FaceForm f{n, tree.common, {}};
+    for (std::size_t k = 0; k < tree.levels.size(); ++k)
+      for (const auto& r : tree.levels[k][choice[k]]) f.inequalities.push_back(r);
+    const Cone cone = Cone::from_face(f);
+    if (!cone.span().rays.empty() || !cone.span().lines.empty()) return false;
+    std::size_t k = 0;
+    while (k < tree.levels.size() && ++choice[k] == tree.levels[k].size()) choice[k++] = 0;
+    if (k == tree.levels.size()) return true;
+  }
+}
+
+void expect_same_grasps(const GraspSynthesis& a, const GraspSynthesis& b) {
+  ASSERT_EQ(a.grasps.size(), b.grasps.size());
+  for (std::size_t i = 0; i < a.grasps.size(); ++i) {
+    EXPECT_EQ(a.grasps[i].candidates, b.grasps[i].candidates) << i;
+    EXPECT_EQ(a.grasps[i].quality.epsilon_squared, b.grasps[i].quality.epsilon_squared) << i;
+  }
+}
+
+void expect_same_counts(const GraspSynthesis& a, const GraspSynthesis& b) {
+  EXPECT_EQ(a.visited, b.visited);
+  EXPECT_EQ(a.pruned_branches, b.pruned_branches);
+  EXPECT_EQ(a.pruned_in_branches, b.pruned_in_branches);
+  EXPECT_EQ(a.pruned_by_count, b.pruned_by_count);
+  EXPECT_EQ(a.pruned_by_forces, b.pruned_by_forces);
+  EXPECT_EQ(a.decided, b.decided);
+  EXPECT_EQ(a.closed, b.closed);
+  EXPECT_EQ(a.float_decisions, b.float_decisions);
+  EXPECT_EQ(a.exact_decisions, b.exact_decisions);
 }
 
 std::set<std::vector<std::size_t>> found(const GraspSynthesis& g) {
@@ -279,6 +393,176 @@ TEST(GraspSynthesis, ThreadsAndSharesGiveOneAnswer) {
   ASSERT_EQ(best.grasps.size(), std::min<std::size_t>(5, one.grasps.size()));
   for (std::size_t i = 0; i < best.grasps.size(); ++i)
     EXPECT_EQ(best.grasps[i].candidates, one.grasps[i].candidates);
+}
+
+// Issue 29: the float filter, the walk's order and the branch pruning change no answer. On a
+// float icosphere (coordinates the doubles of its points) and a rounded one, with friction,
+// the same grasps with the same exact qualities as every subset decided exactly in index
+// order, for --all and --best.
+TEST(GraspSynthesis, FilterAndPruningKeepTheAnswers) {
+  const Icosphere ball = icosphere(1, 10, 0);  // 8 face centres of a float icosphere
+  const Candidates c =
+      rough(make_candidates(Space::spatial, ball.shape, ball.spec), Rational(1, 2));
+  GraspOptions fast;
+  fast.fingers = 3;
+  fast.threads = 1;
+  GraspOptions slow = fast;
+  slow.filter = false;
+  slow.prune = false;
+  const GraspSynthesis a = synthesize_grasps(base_of(Space::spatial), {}, c, fast);
+  const GraspSynthesis b = synthesize_grasps(base_of(Space::spatial), {}, c, slow);
+  expect_same_grasps(a, b);
+  EXPECT_EQ(a.closed, b.closed);
+  EXPECT_GT(a.closed, 0U);
+  EXPECT_EQ(b.float_decisions, 0U);
+  EXPECT_GT(a.float_decisions, 0U);
+
+  const Icosphere r = icosphere(1, 8, 1000);  // 10 face centres, coordinates in 1/1000
+  const Candidates rc = rough(make_candidates(Space::spatial, r.shape, r.spec), Rational(1, 2));
+  fast.best = slow.best = 3;
+  expect_same_grasps(synthesize_grasps(base_of(Space::spatial), {}, rc, fast),
+                     synthesize_grasps(base_of(Space::spatial), {}, rc, slow));
+}
+
+// The pruned, filtered search against a brute force by conversion (force closure with the
+// friction cones' wrenches, every subset), planar with friction: --all, and --best as the
+// first of --all.
+TEST(GraspSynthesis, FrictionAgainstBruteForceOnRandomPolygons) {
+  std::mt19937 rng(2903);
+  std::size_t held = 0;
+  for (int trial = 0; trial < 4; ++trial) {
+    CandidateSpec spec;
+    spec.spacing = 2;
+    const Candidates c =
+        rough(make_candidates(Space::planar, random_convex_polygon(rng), spec), Rational(1, 3));
+    GraspOptions o;
+    o.fingers = 2 + trial % 2;
+    const GraspSynthesis g = synthesize_grasps(base_of(Space::planar), {}, c, o);
+    std::set<std::vector<std::size_t>> want;
+    std::vector<std::size_t> subset;
+    std::function<void(std::size_t)> rec = [&](std::size_t next) {
+      if (subset.size() == o.fingers) {
+        if (force_closed_by_conversion(grasp_scene(base_of(Space::planar), c, subset)))
+          want.insert(subset);
+        return;
+      }
+      for (std::size_t i = next; i < c.points.size(); ++i) {
+        subset.push_back(i);
+        rec(i + 1);
+        subset.pop_back();
+      }
+    };
+    rec(0);
+    EXPECT_EQ(found(g), want) << "trial " << trial;
+    held += want.size();
+    EXPECT_EQ(g.closed, want.size());
+    GraspOptions b = o;
+    b.best = 3;
+    const GraspSynthesis best = synthesize_grasps(base_of(Space::planar), {}, c, b);
+    ASSERT_EQ(best.grasps.size(), std::min<std::size_t>(3, g.grasps.size()));
+    for (std::size_t i = 0; i < best.grasps.size(); ++i) {
+      EXPECT_EQ(best.grasps[i].candidates, g.grasps[i].candidates);
+      EXPECT_EQ(best.grasps[i].quality.epsilon_squared, g.grasps[i].quality.epsilon_squared);
+    }
+  }
+  EXPECT_GT(held, 10U);
+}
+
+// Every count (visited, pruned, decided, by the filter or exactly) is the same for 1, 2 and 8
+// threads and for 3 shares merged, and so are the best grasps.
+TEST(GraspSynthesis, CountsDoNotDependOnThreadsOrShares) {
+  const Icosphere r = icosphere(1, 6, 1000);  // 14 face centres
+  const Candidates c = rough(make_candidates(Space::spatial, r.shape, r.spec), Rational(1, 2));
+  GraspOptions o;
+  o.fingers = 3;
+  o.best = 2;
+  o.threads = 1;
+  const GraspSynthesis one = synthesize_grasps(base_of(Space::spatial), {}, c, o);
+  EXPECT_EQ(Integer(one.visited + one.pruned_in_branches), one.subsets);
+  EXPECT_GT(one.pruned_branches, 0U);
+  for (std::size_t threads : {2U, 8U}) {
+    o.threads = threads;
+    const GraspSynthesis t = synthesize_grasps(base_of(Space::spatial), {}, c, o);
+    expect_same_counts(one, t);
+    expect_same_grasps(one, t);
+  }
+  o.threads = 1;
+  std::vector<GraspSynthesis> shares;
+  for (std::size_t p = 0; p < 3; ++p) {
+    GraspOptions s = o;
+    s.part = p;
+    s.parts = 3;
+    shares.push_back(synthesize_grasps(base_of(Space::spatial), {}, c, s));
+  }
+  const GraspSynthesis merged = merge_shares(shares, o.best);
+  expect_same_counts(one, merged);
+  expect_same_grasps(one, merged);
+}
+
+// Two hard fingers never hold a body in space (nothing resists the twist about the line
+// between them); two soft fingers hold a sphere at antipodal points with friction.
+TEST(GraspSynthesis, TwoFingersOnASphere) {
+  Icosphere r = icosphere(1, 8, 1000);  // 10 face centres and their antipodes
+  const std::size_t half = r.spec.points.size();
+  for (std::size_t i = 0; i < half; ++i) {
+    Point q = r.spec.points[i];
+    for (Rational& x : q) x = -x;
+    r.spec.points.push_back(q);
+  }
+  const Candidates hard = rough(make_candidates(Space::spatial, r.shape, r.spec), Rational(1, 2));
+  GraspOptions o;
+  o.fingers = 2;
+  o.best = 1;
+  o.threads = 1;
+  const GraspSynthesis h = synthesize_grasps(base_of(Space::spatial), {}, hard, o);
+  EXPECT_EQ(h.closed, 0U);
+  EXPECT_EQ(h.subsets, 190);
+  const Candidates soft =
+      rough(make_candidates(Space::spatial, r.shape, r.spec), Rational(1, 2), true);
+  const GraspSynthesis g = synthesize_grasps(base_of(Space::spatial), {}, soft, o);
+  std::size_t antipodal = 0;
+  for (std::size_t i = 0; i < soft.points.size(); ++i)
+    for (std::size_t j = i + 1; j < soft.points.size(); ++j) {
+      const auto& p = soft.points[i];
+      const auto& q = soft.points[j];
+      if (p[0] == -q[0] && p[1] == -q[1] && p[2] == -q[2]) {
+        ++antipodal;
+        EXPECT_TRUE(force_closed_by_conversion(grasp_scene(base_of(Space::spatial), soft, {i, j})));
+      }
+    }
+  EXPECT_GE(antipodal, half);
+  EXPECT_GE(g.closed, antipodal);
+  ASSERT_EQ(g.grasps.size(), 1U);
+  EXPECT_TRUE(force_closed_by_conversion(
+      grasp_scene(base_of(Space::spatial), soft, g.grasps[0].candidates)));
+}
+
+// At the time limit, the best grasps so far, each closed and measured exactly, and the
+// result marked incomplete.
+TEST(GraspSynthesis, TheTimeLimitKeepsTheBestSoFar) {
+  const Icosphere ball = icosphere(1, 1, 0);  // 80 face centres of a float icosphere
+  const Candidates c =
+      rough(make_candidates(Space::spatial, ball.shape, ball.spec), Rational(1, 2));
+  GraspOptions o;
+  o.fingers = 3;
+  o.best = 3;
+  o.threads = 1;
+  Budget budget;
+  budget.set_time_limit(0.5);
+  const BudgetScope scope(budget);
+  GraspSynthesis g;
+  try {
+    g = synthesize_grasps(base_of(Space::spatial), {}, c, o);
+  } catch (const LimitError&) {
+    GTEST_SKIP() << "the machine is too slow to reach the walk within 0.5 s";
+  }
+  EXPECT_FALSE(g.complete);  // C(80, 3) = 82160 subsets take far longer
+  EXPECT_LT(Integer(g.visited + g.pruned_in_branches), g.subsets);
+  budget.clear_time_limit();
+  for (const Grasp& gr : g.grasps) {
+    EXPECT_TRUE(force_closed_by_conversion(grasp_scene(base_of(Space::spatial), c, gr.candidates)));
+    EXPECT_GT(gr.quality.epsilon_squared, 0);
+  }
 }
 
 TEST(GraspSynthesis, BadRequests) {

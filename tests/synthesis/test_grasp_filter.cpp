@@ -1,0 +1,194 @@
+// The float filter of grasp synthesis (issue 29) against exact answers: positive spanning
+// against is_form_closed (and a conversion) on random and degenerate rows, where the filter
+// must defer on the boundary; Nguyen's antipodal pair at mu (1 +- 1e-9) under rational
+// rotations; the quality's upper bound never below the exact epsilon.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+
+#include "polycone/analysis/form_closure_test.hpp"
+#include "polycone/analysis/quality.hpp"
+#include "polycone/cone/cone.hpp"
+#include "polycone/synthesis/grasp_filter.hpp"
+
+namespace polycone::synthesis {
+namespace {
+
+Vector ints(std::initializer_list<long> v) {
+  Vector out;
+  for (long x : v) out.emplace_back(x);
+  return out;
+}
+
+FilterVerdict verdict(const Matrix& rows, std::size_t d) {
+  return positively_spans_filtered(float_rows(rows, d));
+}
+
+// Positive spanning by conversion: face{rows} = {0} (another path than is_form_closed).
+bool spans_by_conversion(const Matrix& rows, std::size_t d) {
+  const Cone cone = Cone::from_face(FaceForm{d, rows, {}});
+  return cone.span().rays.empty() && cone.span().lines.empty();
+}
+
+TEST(GraspFilter, AgreesWithTheExactTestOnRandomRows) {
+  std::mt19937 rng(2901);
+  std::size_t decided = 0, unknown = 0, yes = 0, no = 0, trials = 0;
+  for (std::size_t d : {3U, 6U}) {
+    for (int trial = 0; trial < (d == 3 ? 40000 : 10000); ++trial) {
+      // small entries make exact dependencies and boundary cases common
+      const int span = trial % 3 == 0 ? 1 : (trial % 3 == 1 ? 3 : 1000);
+      std::uniform_int_distribution<int> entry(-span, span);
+      std::uniform_int_distribution<std::size_t> count(d, 3 * d);
+      Matrix rows(count(rng), Vector(d));
+      for (auto& r : rows)
+        for (auto& x : r) x = entry(rng);
+      if (trial % 5 == 0)  // a row and its negative: a line in the cone
+        rows.push_back(Vector(rows[0].begin(), rows[0].end())), rows.back()[0] = -rows[0][0];
+      ++trials;
+      const bool exact = is_form_closed(rows, d);
+      const FilterVerdict v = verdict(rows, d);
+      if (v == FilterVerdict::unknown) {
+        ++unknown;
+        continue;
+      }
+      ++decided;
+      (v == FilterVerdict::yes ? yes : no)++;
+      ASSERT_EQ(v == FilterVerdict::yes, exact) << "d " << d << " trial " << trial;
+      if (trial % 50 == 0) {
+        ASSERT_EQ(spans_by_conversion(rows, d), exact);
+      }
+    }
+  }
+  // the filter settles most of them, both ways
+  EXPECT_GT(decided, trials * 8 / 10);
+  EXPECT_GT(yes, 1000U);
+  EXPECT_GT(no, 1000U);
+  EXPECT_GT(unknown, 0U);
+  std::cout << trials << " row sets: " << yes << " spanning and " << no
+            << " not, decided by the filter; " << unknown << " left to the exact test\n";
+}
+
+TEST(GraspFilter, DefersOnTheBoundary) {
+  // +-e1, +-e2, e3: not spanning, but no strict separation (u = -e3 is tight on four rows)
+  const Matrix open = {ints({1, 0, 0}), ints({-1, 0, 0}), ints({0, 1, 0}), ints({0, -1, 0}),
+                       ints({0, 0, 1})};
+  EXPECT_FALSE(is_form_closed(open, 3));
+  EXPECT_EQ(verdict(open, 3), FilterVerdict::unknown);
+  // +-e1, +-e2 twice: a positive dependency, but rank 2
+  const Matrix flat = {ints({1, 0, 0}),  ints({-1, 0, 0}), ints({0, 1, 0}),
+                       ints({0, -1, 0}), ints({1, 1, 0}),  ints({-1, -1, 0})};
+  EXPECT_EQ(verdict(flat, 3), FilterVerdict::unknown);
+  // the octahedron's directions span, the simplex's corners {e1, e2, e3, -(e1+e2+e3)} too
+  const Matrix octa = {ints({1, 0, 0}),  ints({-1, 0, 0}), ints({0, 1, 0}),
+                       ints({0, -1, 0}), ints({0, 0, 1}),  ints({0, 0, -1})};
+  EXPECT_EQ(verdict(octa, 3), FilterVerdict::yes);
+  const Matrix simplex = {ints({1, 0, 0}), ints({0, 1, 0}), ints({0, 0, 1}), ints({-1, -1, -1})};
+  EXPECT_EQ(verdict(simplex, 3), FilterVerdict::yes);
+  // one corner moved off: {e1, e2, e3, -(e1 + e2)} miss the half-space z < 0
+  const Matrix miss = {ints({1, 0, 0}), ints({0, 1, 0}), ints({0, 0, 1}), ints({-1, -1, 0})};
+  EXPECT_NE(verdict(miss, 3), FilterVerdict::yes);
+  // too few rows never span
+  EXPECT_EQ(verdict({ints({1, 0, 0}), ints({-1, 0, 0}), ints({0, 1, 0})}, 3), FilterVerdict::no);
+  // numbers past double range: unknown, never a guess
+  Vector huge = ints({1, 0, 0});
+  mpz_ui_pow_ui(huge[0].get_mpz_t(), 10, 400);
+  EXPECT_EQ(verdict({huge, ints({-1, 0, 0}), ints({0, 1, 0}), ints({0, -1, 0}), ints({0, 0, 1}),
+                     ints({0, 0, -1})},
+                    3),
+            FilterVerdict::unknown);
+}
+
+// Two planar fingers with friction mu at (0, 0) pressing along +y and at (1/2, 1) along -y:
+// the segment between them makes tan = 1/2 with the normals, so they hold exactly when
+// mu > 1/2 (Nguyen). Their wrench rows [f; x cross f] for the cone edges n +- mu t, rotated.
+Matrix nguyen_rows(const Rational& mu, const Rational& c, const Rational& s) {
+  const auto rot = [&](const Rational& x, const Rational& y) {
+    return std::vector<Rational>{c * x - s * y, s * x + c * y};
+  };
+  Matrix rows;
+  const std::vector<std::vector<Rational>> points = {rot(0, 0), rot(Rational(1, 2), 1)};
+  const std::vector<std::vector<Rational>> normals = {rot(0, 1), rot(0, -1)};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto& n = normals[k];
+    const std::vector<Rational> t = {-n[1], n[0]};
+    for (int sign : {1, -1}) {
+      const std::vector<Rational> f = {n[0] + sign * mu * t[0], n[1] + sign * mu * t[1]};
+      const auto& x = points[k];
+      rows.push_back(primitive_integer_vector({f[0], f[1], x[0] * f[1] - x[1] * f[0]}));
+    }
+  }
+  return rows;
+}
+
+TEST(GraspFilter, NguyensPairNearTheBoundary) {
+  const Rational half(1, 2), tiny(1, 1000000000);
+  const std::vector<std::pair<Rational, Rational>> rotations = {
+      {1, 0},
+      {Rational(3, 5), Rational(4, 5)},
+      {Rational(5, 13), Rational(-12, 13)},
+      {Rational(-8, 17), Rational(15, 17)},
+      {Rational(20, 29), Rational(21, 29)}};
+  std::size_t settled = 0;
+  for (const auto& [c, s] : rotations)
+    for (const Rational& mu :
+         std::vector<Rational>{half * (1 + tiny), half * (1 - tiny), half, half * 2, half / 2}) {
+      const Matrix rows = nguyen_rows(mu, c, s);
+      const bool holds = mu > half;
+      ASSERT_EQ(is_form_closed(rows, 3), holds);
+      const FilterVerdict v = verdict(rows, 3);
+      if (v != FilterVerdict::unknown) {
+        ++settled;
+        EXPECT_EQ(v == FilterVerdict::yes, holds) << "mu " << mu << " rotation " << c << " " << s;
+      }
+      if (mu == half) {
+        EXPECT_NE(v, FilterVerdict::yes);  // on the boundary: exactly open
+      }
+    }
+  EXPECT_GE(settled, rotations.size() * 2);  // mu = 1 and 1/4 at least
+}
+
+// The unit wrenches of planar frictionless contacts, as epsilon_quality measures them, in
+// doubles: [n^; (x - c) x n^ / rho].
+TEST(GraspFilter, TheQualityBoundIsNeverBelowTheExactEpsilon) {
+  std::mt19937 rng(2902);
+  std::uniform_int_distribution<int> coord(-20, 20);
+  std::size_t checked = 0, tight = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Scene s;
+    s.space = Space::planar;
+    std::vector<double> points;
+    for (int k = 0; k < 5; ++k) {
+      Contact c;
+      c.point = {Rational(coord(rng), 4), Rational(coord(rng), 4)};
+      // normals of rational length (Pythagorean), so the exact epsilon is the true one
+      const int trip[][2] = {{3, 4}, {5, 12}, {8, 15}, {1, 0}, {0, 1}};
+      const auto& t = trip[rng() % 5];
+      const int sx = rng() % 2 ? 1 : -1, sy = rng() % 2 ? 1 : -1;
+      c.normals = {{Rational(sx * t[0]), Rational(sy * t[1])}};
+      const double len = std::hypot(t[0], t[1]);
+      const double nx = sx * t[0] / len, ny = sy * t[1] / len;
+      const double x = c.point[0].get_d(), y = c.point[1].get_d();
+      s.contacts.push_back(c);
+      points.insert(points.end(), {nx, ny, x * ny - y * nx});  // rho = 1, centroid 0
+    }
+    QualityOptions q;
+    q.frame.centroid = std::vector<Rational>{0, 0};
+    q.frame.torque_scale = Rational(1);
+    const GraspQuality exact = epsilon_quality(s, q);
+    if (!exact.closed) continue;
+    ++checked;
+    const EpsilonBound b = epsilon_upper_bound(points, 3, 1e-11);
+    const double quick = epsilon_directions_bound(points, 3, 1e-11, exact.weakest_direction);
+    ASSERT_TRUE(std::isfinite(b.upper));
+    EXPECT_GE(Rational(b.upper) * Rational(b.upper), exact.epsilon_squared);
+    EXPECT_GE(Rational(quick) * Rational(quick), exact.epsilon_squared);
+    if (b.upper < exact.epsilon * (1 + 1e-9)) ++tight;
+  }
+  EXPECT_GT(checked, 20U);
+  EXPECT_GE(tight * 10, checked * 8);  // the float hull mostly finds the weakest facet
+}
+
+}  // namespace
+}  // namespace polycone::synthesis
