@@ -36,6 +36,7 @@ set(python_files
   polycone/__init__.pyi
   polycone/py.typed
   polycone/_results.py
+  polycone/_reports.py
   polycone/_union.py
   polycone/polytope.py
   polycone/cdd/__init__.py
@@ -101,4 +102,17 @@ if(POLYCONE_BUILD_TESTS)
             ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_check
             ${POLYCONE_PYTHON_INSTALL_DIR} ${PROJECT_SOURCE_DIR}/examples/scenes/fig5.json)
   set_tests_properties(python_installed_module PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 300)
+
+  # The package as pip users get it (pyproject.toml, setup.py): the wheel built from this
+  # build directory (setup.py reuses it: POLYCONE_BUILD_DIR), installed into a fresh venv
+  # under it, the pytest suite run against the installed package, `pip uninstall` leaving
+  # nothing. Needs Debian's python3-build, python3-venv and python3-wheel.
+  add_test(NAME python_wheel_venv
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_wheel.py
+            ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/wheel_check)
+  set_tests_properties(python_wheel_venv PROPERTIES
+    ENVIRONMENT "POLYCONE_CLI=$<TARGET_FILE:polycone_cli>"
+    # it brings the module up to date in this build directory: not beside another build step
+    RUN_SERIAL TRUE
+    TIMEOUT 600)
 endif()

@@ -32,6 +32,25 @@ from ._results import (
     Rows,
     SubsetResult,
 )
+from ._reports import (
+    Analysis,
+    AssemblyPlan,
+    Balance,
+    ConeForms,
+    ContactForce,
+    Fixture,
+    FixtureSynthesis,
+    Grasp,
+    GraspSynthesis,
+    Mode,
+    Modes,
+    Motion,
+    Quality,
+    Report,
+    Resistance,
+    Step,
+    exact as _exact,
+)
 from . import _polycone
 
 _polycone._register_types(
@@ -53,6 +72,7 @@ from ._polycone import (  # noqa: E402
     Cone,
     InputError,
     LimitError,
+    MissingFileError,
     ParseError,
     Scene,
     admissible_displacements,
@@ -61,14 +81,11 @@ from ._polycone import (  # noqa: E402
     clear_time_limit,
     contact_vector,
     contact_wrench_cone,
-    epsilon_quality,
     force_closure,
-    form_closed_batch,
     form_closure,
     is_form_closed,
     read_cdd,
     request_stop,
-    resists,
     scene_svg,
     set_time_limit,
     time_limit_seconds,
@@ -96,16 +113,28 @@ _PROGRESS_DOC = """
     is raised by this call."""
 
 
-def _with_budget(progress: Optional[ProgressCallback], time_limit: Optional[float], fn: Any, *args: Any) -> Any:
-    # fn(*args) under a budget of its own (time_limit=), its progress reported to `progress`
-    # from this thread while fn runs in a worker thread (fn releases the GIL).
-    if progress is None and time_limit is None:
+def _with_budget(
+    progress: Optional[ProgressCallback],
+    time_limit: Optional[float],
+    fn: Any,
+    *args: Any,
+    limits: Optional[Dict[str, int]] = None,
+) -> Any:
+    # fn(*args) under a budget of its own (time_limit=; limits: option keys -> values, the
+    # limits that are no argument of fn), its progress reported to `progress` from this
+    # thread while fn runs in a worker thread (fn releases the GIL).
+    limits = {k: v for k, v in (limits or {}).items() if v is not None}
+    if progress is None and time_limit is None and not limits:
         return fn(*args)
     if progress is not None and not callable(progress):
         raise TypeError("progress: expected a callable progress(stage, done, expected), got %r" % (progress,))
     budget = _polycone._Budget()
     if time_limit is not None:
         budget.set_time_limit(time_limit)
+    for key, value in limits.items():
+        if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+            raise InputError("%s: expected a positive int, got %r" % (key, value))
+        budget.set_limit(key, value)
     if progress is None:
         return budget.run(fn, *args)
     box: Dict[str, Any] = {}
@@ -137,21 +166,6 @@ def _with_budget(progress: Optional[ProgressCallback], time_limit: Optional[floa
     return box["value"]
 
 
-def _exact_ints(x: Any) -> Any:
-    # The JSON report writes integers past 64 bits as decimal strings, so that no JSON
-    # reader rounds them; in Python they are ints again. Such strings only occur inside
-    # vectors and as pieces.total; names (the only other strings) are never inside a list.
-    if isinstance(x, list):
-        return [int(v) if isinstance(v, str) and _INTEGER.match(v) else _exact_ints(v) for v in x]
-    if isinstance(x, dict):
-        out = {k: _exact_ints(v) for k, v in x.items()}
-        pieces = out.get("pieces")
-        if isinstance(pieces, dict) and isinstance(pieces.get("total"), str) and _INTEGER.match(pieces["total"]):
-            pieces["total"] = int(pieces["total"])
-        return out
-    return x
-
-
 def analyze(
     scene: Union[Scene, Dict[str, Any], str, "_os.PathLike[str]"],
     *,
@@ -160,24 +174,26 @@ def analyze(
     max_friction_edges: int = 256,
     time_limit: Optional[float] = None,
     progress: Optional[ProgressCallback] = None,
-) -> Dict[str, Any]:
-    """Everything the paper asks of a scene: the report of ``polycone analyze --json`` as a dict.
+) -> Analysis:
+    """Everything the paper asks of a scene: the report of ``polycone analyze --json``, typed.
 
     scene: a Scene, a dict in the scene file format (docs/FORMATS.md section 2), or a path.
-    The keys are those of docs/FORMATS.md section 3: ``dof``, ``form_closure``,
+    Returns an Analysis: a dataclass whose fields are the report's keys (``a.force_set``),
+    also read as a Mapping (``a["force_set"]``). The keys are those of docs/FORMATS.md
+    section 3: ``dof``, ``form_closure``,
     ``accessible``, ``displacement_set`` (a list of cones), ``force_set`` (a cone),
     ``detachable``, ``pieces``, ``form_closure_certificate``, ``translational_directions``,
     ``hybrid_control``, ``force_closure`` and its certificate. A cone is the dict
-    {"rays", "lines", "faces", "equalities"} of its minimal forms (Cone.from_dict reads it
-    back). Every integer is a Python int, however large. The report is the CLI's: the same
-    scene gives the same dict as json.loads of ``polycone analyze SCENE --json``, but with
-    ints where the JSON holds integers past 64 bits as strings.
+    {"rays", "lines", "faces", "equalities"} of its minimal forms, a ConeForms (``.cone()``
+    is the Cone). Every integer is a Python int, however large. The report is the CLI's: the
+    same scene gives a report equal to json.loads of ``polycone analyze SCENE --json``, but
+    with ints where the JSON holds integers past 64 bits as strings.
 
     Raises InputError for a bad scene, LimitError past max_pieces tree nodes (or the time
     limit). Runs without the GIL: analyses in several threads run in parallel.
     """
     text = _with_budget(progress, time_limit, _polycone._analyze_json, scene, max_pieces, friction_model, max_friction_edges)
-    return _exact_ints(_json.loads(text))
+    return Analysis.from_json(_json.loads(text))
 
 
 def modes(
@@ -188,8 +204,8 @@ def modes(
     max_pieces: int = 100000,
     time_limit: Optional[float] = None,
     progress: Optional[ProgressCallback] = None,
-) -> Dict[str, Any]:
-    """The contact modes of a scene: the report of ``polycone modes SCENE --json`` as a dict.
+) -> Modes:
+    """The contact modes of a scene: the report of ``polycone modes SCENE --json``, typed (Modes).
 
     scene: a Scene, a dict in the scene file format, or a path. ``report["modes"]`` lists
     every contacting/separating mode (a face of the admissible displacement cone), or with
@@ -203,7 +219,7 @@ def modes(
     nodes, or the time limit. Runs without the GIL.
     """
     text = _with_budget(progress, time_limit, _polycone._modes_json, scene, friction, max_modes, max_pieces)
-    return _exact_ints(_json.loads(text))
+    return Modes.from_json(_json.loads(text))
 
 
 def answer(question: Union[Dict[str, Any], str], *, max_pieces: int = 100000) -> Dict[str, Any]:
@@ -219,7 +235,7 @@ def answer(question: Union[Dict[str, Any], str], *, max_pieces: int = 100000) ->
     Raises InputError for a bad question or document, LimitError past max_pieces or the time
     limit. Runs without the GIL.
     """
-    return _exact_ints(_json.loads(_polycone._answer_question(question, max_pieces)))
+    return _exact(_json.loads(_polycone._answer_question(question, max_pieces)))
 
 
 def assembly(
@@ -228,10 +244,11 @@ def assembly(
     arcs: bool = False,
     max_cells: int = 200000,
     max_pieces: int = 100000,
+    max_convex_pieces: Optional[int] = None,
     time_limit: Optional[float] = None,
     progress: Optional[ProgressCallback] = None,
-) -> Dict[str, Any]:
-    """Assembly planning: the report of ``polycone assembly FILE --json`` as a dict.
+) -> AssemblyPlan:
+    """Assembly planning: the report of ``polycone assembly FILE --json``, typed (AssemblyPlan).
 
     assembly: a dict in the assembly file format (docs/FORMATS.md section 9: "parts", each a
     shape with "name" and "fixed", or "shapes" for a part of several convex pieces), or a
@@ -241,10 +258,14 @@ def assembly(
     non-directional blocking graph (with each cell's arcs when ``arcs=True``).
 
     Raises InputError for a bad assembly (overlapping parts included), LimitError past
-    max_cells cells of an arrangement or the time limit. Runs without the GIL.
+    max_cells cells of an arrangement, max_convex_pieces convex pieces of a non-convex part
+    (default: the library's, 4096) or the time limit. Runs without the GIL.
     """
-    text = _with_budget(progress, time_limit, _polycone._assembly_json, assembly, arcs, max_cells, max_pieces)
-    return _exact_ints(_json.loads(text))
+    text = _with_budget(
+        progress, time_limit, _polycone._assembly_json, assembly, arcs, max_cells, max_pieces,
+        limits={"max_convex_pieces": max_convex_pieces},
+    )
+    return AssemblyPlan.from_json(_json.loads(text))
 
 
 def assembly_svg(
@@ -267,8 +288,8 @@ def synth_grasp(
     max_pieces: int = 100000,
     time_limit: Optional[float] = None,
     progress: Optional[ProgressCallback] = None,
-) -> Dict[str, Any]:
-    """Grasp synthesis: the report of ``polycone synth grasp SCENE --fingers K --json`` as a dict.
+) -> GraspSynthesis:
+    """Grasp synthesis: the report of ``polycone synth grasp SCENE --fingers K --json``, typed.
 
     scene: a dict in the synthesis scene format (an "object" and "candidates": a list of
     {"point": [...]}, or {"spacing": s}; docs/FORMATS.md section 11), or a path. ``best=N``
@@ -283,21 +304,7 @@ def synth_grasp(
     text = _with_budget(
         progress, time_limit, _polycone._grasps_json, scene, fingers, 0 if best is None else best, threads, max_subsets, max_pieces
     )
-    return _exact_ints(_json.loads(text))
-
-
-_RATIONAL_TEXT = _re.compile(r"^-?[0-9]+/[0-9]+$")
-
-
-def _fractions(x: Any) -> Any:
-    # Exact non-integers of a fixture report ("p/q" strings) as Fractions; names stay.
-    if isinstance(x, list):
-        return [_fractions(v) for v in x]
-    if isinstance(x, dict):
-        return {k: (v if k == "name" else _fractions(v)) for k, v in x.items()}
-    if isinstance(x, str) and _RATIONAL_TEXT.match(x):
-        return Fraction(x)
-    return x
+    return GraspSynthesis.from_json(_json.loads(text))
 
 
 def synth_fixture(
@@ -306,11 +313,13 @@ def synth_fixture(
     *,
     locator_radius: Any = 0,
     max_fixtures: int = 100000,
+    max_triples: int = 2000000000,
+    max_holes: int = 4000000,
     time_limit: Optional[float] = None,
     progress: Optional[ProgressCallback] = None,
-) -> Dict[str, Any]:
+) -> FixtureSynthesis:
     """Fixture synthesis: the report of ``polycone synth fixture SCENE --lattice PITCH
-    --locator-radius R --json`` as a dict.
+    --locator-radius R --json``, typed (FixtureSynthesis).
 
     scene: a dict in the fixture scene format (a planar "object", a polygon or a box;
     docs/FORMATS.md section 12), or a path. lattice and locator_radius: numbers (int,
@@ -320,11 +329,15 @@ def synth_fixture(
     "contacts" (the clamp's last), "clamp_segment", "clamp_parameter", "quality", ...}.
     Exact numbers come back as ints and Fractions, the others (algebraic poses) as floats.
 
-    Raises InputError for a bad scene or lengths, LimitError past max_fixtures designs or
-    the time limit. Runs without the GIL.
+    Raises InputError for a bad scene or lengths, LimitError past max_fixtures designs,
+    max_triples triples of lattice holes, max_holes holes near the part, or the time limit.
+    Runs without the GIL.
     """
-    text = _with_budget(progress, time_limit, _polycone._fixtures_json, scene, str(lattice), str(locator_radius), max_fixtures)
-    return _fractions(_exact_ints(_json.loads(text)))
+    text = _with_budget(
+        progress, time_limit, _polycone._fixtures_json, scene, str(lattice), str(locator_radius), max_fixtures,
+        max_triples, max_holes,
+    )
+    return FixtureSynthesis.from_json(_json.loads(text))
 
 
 def fixture_svg(
@@ -337,6 +350,61 @@ def fixture_svg(
 ) -> str:
     """The picture ``polycone synth fixture --svg`` draws (the best `frames` fixtures), as SVG text."""
     return _polycone._fixtures_svg(scene, str(lattice), str(locator_radius), max_fixtures, frames)
+
+
+def epsilon_quality(
+    scene: Union[Scene, Dict[str, Any], str, "_os.PathLike[str]"],
+    *,
+    max_pieces: int = 100000,
+    friction_model: str = "coulomb",
+    max_friction_edges: int = 256,
+) -> Quality:
+    return Quality.from_json(
+        _polycone.epsilon_quality(
+            scene, max_pieces=max_pieces, friction_model=friction_model, max_friction_edges=max_friction_edges
+        )
+    )
+
+
+def resists(
+    scene: Union[Scene, Dict[str, Any], str, "_os.PathLike[str]"],
+    wrench: Any,
+    *,
+    max_pieces: int = 100000,
+    friction_model: str = "coulomb",
+    max_friction_edges: int = 256,
+    rationalize: Any = None,
+) -> Resistance:
+    return Resistance.from_json(
+        _polycone.resists(
+            scene,
+            wrench,
+            max_pieces=max_pieces,
+            friction_model=friction_model,
+            max_friction_edges=max_friction_edges,
+            rationalize=rationalize,
+        )
+    )
+
+
+def form_closed_batch(sets: Any, n: Optional[int] = None, *, threads: Optional[int] = None, rationalize: Any = None) -> Any:
+    answers = _polycone.form_closed_batch(sets, n, threads=threads, rationalize=rationalize)
+    if type(sets).__module__ == "numpy" and type(sets).__name__ == "ndarray":
+        import numpy
+
+        return numpy.array(answers, dtype=bool)
+    return answers
+
+
+epsilon_quality.__doc__ = (_polycone.epsilon_quality.__doc__ or "").split("\n", 1)[-1].strip().replace(
+    "as `polycone quality --json` reports it:\na dict with", "as `polycone quality --json` reports it:\na Quality with"
+)
+resists.__doc__ = (_polycone.resists.__doc__ or "").split("\n", 1)[-1].strip().replace(
+    "A dict: `resists`", "A Resistance (true when it resists): `resists`"
+)
+form_closed_batch.__doc__ = (_polycone.form_closed_batch.__doc__ or "").split("\n", 1)[-1].strip().replace(
+    "in order, as a list of bools.", "in order, as a list of bools (a numpy bool array when sets is a numpy array)."
+)
 
 
 def read_cdd_matrix(path: Union[str, "_os.PathLike[str]"]) -> CddMatrix:
@@ -422,6 +490,23 @@ __all__ = [
     "ForceClosure",
     "InputError",
     "LimitError",
+    "MissingFileError",
+    "Report",
+    "ConeForms",
+    "Analysis",
+    "Modes",
+    "Mode",
+    "Quality",
+    "Resistance",
+    "Balance",
+    "ContactForce",
+    "GraspSynthesis",
+    "Grasp",
+    "FixtureSynthesis",
+    "Fixture",
+    "AssemblyPlan",
+    "Motion",
+    "Step",
     "NonzeroResult",
     "ParseError",
     "Piece",

@@ -28,6 +28,175 @@ class ParseError(InputError):
 
 class LimitError(RuntimeError): ...
 
+class MissingFileError(FileNotFoundError, ParseError):
+    file: str
+    line: int
+    fault: str
+
+# ---- typed reports (_reports.py): dicts of the CLI's JSON reports whose declared keys are
+# also attributes; exact numbers are int or Fraction, never "p/q" strings ----
+
+ExactNumber = Union[int, Fraction]
+
+class Report(Dict[str, Any]):
+    @classmethod
+    def from_json(cls, d: Dict[str, Any]) -> Any: ...
+    @classmethod
+    def declared_keys(cls) -> Tuple[str, ...]: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+
+class ConeForms(Report):
+    rays: Optional[Rows]
+    lines: Optional[Rows]
+    faces: Optional[Rows]
+    equalities: Optional[Rows]
+    @property
+    def dim(self) -> int: ...
+    def cone(self, dim: Optional[int] = ...) -> Cone: ...
+
+class Analysis(Report):
+    polycone: int
+    name: str
+    space: Literal["planar", "spatial"]
+    dof: int
+    axes: Dict[str, List[str]]
+    form_closure: bool
+    accessible: bool
+    detachable: bool
+    displacement_set: List[ConeForms]
+    force_set: ConeForms
+    pieces: Dict[str, int]
+    form_closure_certificate: Dict[str, Any]
+    translational_directions: List[ConeForms]
+    translational_source: List[int]
+    hybrid_control: Dict[str, Any]
+    friction: bool
+    force_closure: Optional[bool]
+    friction_model: Optional[str]
+    force_closure_decided_by: Optional[str]
+    friction_edges: Optional[int]
+    force_closure_margin: Optional[float]
+    force_closure_certificate: Optional[Dict[str, Any]]
+
+class Mode(Report):
+    contacting: List[int]
+    separating: List[int]
+    sliding: Dict[str, Any]
+    twist: List[int]
+
+class Modes(Report):
+    polycone: int
+    name: str
+    space: Literal["planar", "spatial"]
+    dof: int
+    axes: List[str]
+    friction: bool
+    counts: Dict[str, int]
+    contacts: List[Any]
+    modes: List[Mode]
+
+class Quality(Report):
+    closed: bool
+    epsilon: float
+    epsilon_squared: ExactNumber
+    exact: bool
+    error_bound: float
+    weakest_direction: List[float]
+    weakest_facet: List[ExactNumber]
+    weakest_choice: List[int]
+    centroid: List[ExactNumber]
+    torque_scale: float
+    torque_scale_squared: ExactNumber
+    facets: int
+
+class ContactForce(Report):
+    contact: int
+    normal: int
+    edge: int
+    force: List[ExactNumber]
+    wrench: List[ExactNumber]
+    multiplier: ExactNumber
+
+class Balance(Report):
+    choice: List[int]
+    forces: List[ContactForce]
+
+class Resistance(Report):
+    resists: bool
+    decided_by: str
+    balances: Optional[List[Balance]]
+    twist: Optional[List[int]]
+    choice: Optional[List[int]]
+    coulomb: Optional[bool]
+
+class Grasp(Report):
+    candidates: List[int]
+    points: List[List[ExactNumber]]
+    quality: float
+    quality_squared: ExactNumber
+    quality_exact: bool
+
+class GraspSynthesis(Report):
+    polycone: int
+    name: str
+    space: Literal["planar", "spatial"]
+    fingers: int
+    friction: bool
+    candidates: List[Any]
+    subsets: Dict[str, int]
+    grasps: List[Grasp]
+
+class Fixture(Report):
+    pose: Dict[str, Any]
+    locators: List[List[int]]
+    edges: List[int]
+    locator_edges: List[Any]
+    contacts: List[Any]
+    clamp_segment: List[Any]
+    clamp_parameter: ExactNumber
+    quality: float
+    quality_squared: ExactNumber
+    exact: bool
+
+class FixtureSynthesis(Report):
+    polycone: int
+    name: str
+    space: Literal["planar"]
+    lattice: ExactNumber
+    locator_radius: ExactNumber
+    edges: int
+    searched: Dict[str, int]
+    fixtures: List[Fixture]
+
+class Motion(Report):
+    moving: List[str]
+    rest: List[str]
+    contacts: int
+    accessible: bool
+    displacement_set: List[ConeForms]
+    translations: List[ConeForms]
+
+class Step(Report):
+    remove: Optional[List[str]]
+    from_: Optional[List[str]]  # the report's key "from"
+    insert: Optional[List[str]]
+    into: Optional[List[str]]
+    direction: List[int]
+
+class AssemblyPlan(Report):
+    polycone: int
+    name: str
+    space: Literal["planar", "spatial"]
+    parts: List[Dict[str, Any]]
+    touching: List[Dict[str, Any]]
+    motions: List[Motion]
+    ndbg: Dict[str, Any]
+    disassemblable: bool
+    sequence: List[Step]
+    blocked: List[Any]
+    direction_changes: Optional[int]
+    assembly_sequence: Optional[List[Step]]
+
 class Rows(List[List[int]]):
     dim: int
     def __init__(self, rows: Sequence[Sequence[int]] = ..., dim: Optional[int] = ...) -> None: ...
@@ -242,23 +411,23 @@ class Scene:
 
 def analyze(
     scene: SceneLike, *, max_pieces: int = ..., friction_model: Literal["coulomb", "pyramid"] = ..., max_friction_edges: int = ..., time_limit: Optional[float] = ..., progress: Optional[Callable[[str, int, int], Any]] = ...
-) -> Dict[str, Any]: ...
+) -> Analysis: ...
 def answer(question: Union[Dict[str, Any], str], *, max_pieces: int = ...) -> Dict[str, Any]: ...
 def modes(
     scene: SceneLike, *, friction: bool = ..., max_modes: int = ..., max_pieces: int = ..., time_limit: Optional[float] = ..., progress: Optional[Callable[[str, int, int], Any]] = ...
-) -> Dict[str, Any]: ...
+) -> Modes: ...
 def assembly(
-    assembly: Union[Dict[str, Any], str, "os.PathLike[str]"], *, arcs: bool = ..., max_cells: int = ..., max_pieces: int = ..., time_limit: Optional[float] = ..., progress: Optional[Callable[[str, int, int], Any]] = ...
-) -> Dict[str, Any]: ...
+    assembly: Union[Dict[str, Any], str, "os.PathLike[str]"], *, arcs: bool = ..., max_cells: int = ..., max_pieces: int = ..., max_convex_pieces: Optional[int] = ..., time_limit: Optional[float] = ..., progress: Optional[Callable[[str, int, int], Any]] = ...
+) -> AssemblyPlan: ...
 def assembly_svg(
     assembly: Union[Dict[str, Any], str, "os.PathLike[str]"], *, max_cells: int = ..., max_pieces: int = ...
 ) -> str: ...
 def synth_grasp(
     scene: Union[Dict[str, Any], str, "os.PathLike[str]"], fingers: int, *, best: Optional[int] = ..., threads: int = ..., max_subsets: int = ..., max_pieces: int = ..., time_limit: Optional[float] = ..., progress: Optional[Callable[[str, int, int], Any]] = ...
-) -> Dict[str, Any]: ...
+) -> GraspSynthesis: ...
 def synth_fixture(
-    scene: Union[Dict[str, Any], str, "os.PathLike[str]"], lattice: Any, *, locator_radius: Any = ..., max_fixtures: int = ..., time_limit: Optional[float] = ..., progress: Optional[Callable[[str, int, int], Any]] = ...
-) -> Dict[str, Any]: ...
+    scene: Union[Dict[str, Any], str, "os.PathLike[str]"], lattice: Any, *, locator_radius: Any = ..., max_fixtures: int = ..., max_triples: int = ..., max_holes: int = ..., time_limit: Optional[float] = ..., progress: Optional[Callable[[str, int, int], Any]] = ...
+) -> FixtureSynthesis: ...
 def fixture_svg(
     scene: Union[Dict[str, Any], str, "os.PathLike[str]"],
     lattice: Any,
@@ -273,7 +442,7 @@ def force_closure(
 ) -> ForceClosure: ...
 def epsilon_quality(
     scene: SceneLike, *, max_pieces: int = ..., friction_model: Literal["coulomb", "pyramid"] = ..., max_friction_edges: int = ...
-) -> Dict[str, Any]: ...
+) -> Quality: ...
 def resists(
     scene: SceneLike,
     wrench: VectorLike,
@@ -282,7 +451,7 @@ def resists(
     friction_model: Literal["coulomb", "pyramid"] = ...,
     max_friction_edges: int = ...,
     rationalize: Rationalize = ...,
-) -> Dict[str, Any]: ...
+) -> Resistance: ...
 def contact_wrench_cone(scene: SceneLike, *, circumscribed: bool = ..., max_pieces: int = ...) -> Cone: ...
 def cwc(scene: SceneLike, *, circumscribed: bool = ..., max_pieces: int = ...) -> Cone: ...
 def admissible_displacements(
@@ -295,7 +464,7 @@ def is_form_closed(rows: MatrixLike, n: Optional[int] = ..., *, rationalize: Rat
 def is_form_closed(rows: SceneLike) -> bool: ...
 def form_closed_batch(
     sets: Any, n: Optional[int] = ..., *, threads: Optional[int] = ..., rationalize: Rationalize = ...
-) -> List[bool]: ...
+) -> Union[List[bool], Any]: ...  # a numpy bool array when sets is a numpy array
 def contact_vector(
     space: Literal["planar", "spatial"], point: VectorLike, normal: VectorLike, *, rationalize: Rationalize = ...
 ) -> List[int]: ...

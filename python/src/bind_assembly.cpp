@@ -3,6 +3,7 @@
 // --json` and `polycone synth fixture --json` as JSON text (polycone.assembly,
 // polycone.synth_grasp and polycone.synth_fixture parse them into dicts), and the pictures.
 // Each computes without the GIL.
+#include <cstdint>
 #include <sstream>
 #include <string>
 
@@ -68,7 +69,8 @@ io::FixtureScene fixture_arg(py::handle obj) {
 }
 
 synthesis::FixtureOptions fixture_options(const std::string& lattice, const std::string& radius,
-                                          std::size_t max_fixtures) {
+                                          std::size_t max_fixtures, std::uint64_t max_triples = 0,
+                                          std::uint64_t max_holes = 0) {
   synthesis::FixtureOptions o;
   // lattice and locator_radius come as str(x) of an int, a Fraction, a decimal string or a
   // float, checked as the CLI's --lattice and --locator-radius and batch's keys are
@@ -76,6 +78,8 @@ synthesis::FixtureOptions fixture_options(const std::string& lattice, const std:
   o.radius = io::length_value(radius, "locator_radius", true);
   if (max_fixtures == 0) throw InputError("max_fixtures: expected a positive number, got 0");
   o.max_fixtures = max_fixtures;
+  if (max_triples != 0) o.max_triples = max_triples;  // 0: the default (fixture_svg)
+  if (max_holes != 0) o.max_holes = max_holes;
   return o;
 }
 
@@ -85,16 +89,20 @@ void bind_assembly(py::module_& m) {
   m.def(
       "_fixtures_json",
       [](py::handle obj, const std::string& lattice, const std::string& radius,
-         std::size_t max_fixtures) {
+         std::size_t max_fixtures, std::uint64_t max_triples, std::uint64_t max_holes) {
         const io::FixtureScene s = fixture_arg(obj);
-        const synthesis::FixtureOptions o = fixture_options(lattice, radius, max_fixtures);
+        if (max_triples == 0) throw InputError("max_triples: expected a positive number, got 0");
+        if (max_holes == 0) throw InputError("max_holes: expected a positive number, got 0");
+        const synthesis::FixtureOptions o =
+            fixture_options(lattice, radius, max_fixtures, max_triples, max_holes);
         return without_gil([&] {
           std::ostringstream out;
           io::write_fixtures_json(out, s, synthesis::synthesize_fixtures(s.part, o));
           return out.str();
         });
       },
-      py::arg("scene"), py::arg("lattice"), py::arg("locator_radius"), py::arg("max_fixtures"));
+      py::arg("scene"), py::arg("lattice"), py::arg("locator_radius"), py::arg("max_fixtures"),
+      py::arg("max_triples"), py::arg("max_holes"));
   m.def(
       "_fixtures_svg",
       [](py::handle obj, const std::string& lattice, const std::string& radius,

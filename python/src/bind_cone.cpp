@@ -177,6 +177,15 @@ polycone.Rows of Python ints (primitive integer vectors: equal cones give equal 
 A Cone is immutable and safe to share between threads; long computations release the GIL.)doc");
 
   cone.attr("__module__") = "polycone";  // shown as polycone.Cone (and pickled under that name)
+  cone.def(py::init([](const py::args& args, const py::kwargs& kwargs) -> ConePtr {
+             throw py::type_error(
+                 "Cone() is not built from arguments" + called_with(args, kwargs) +
+                 ": use Cone.from_span(rays) for the nonnegative combinations of the rays, "
+                 "Cone.from_face(rows) for {x | a . x <= 0 for each row a}, Cone.zero(dim), "
+                 "Cone.whole_space(dim) or Cone.from_dict(d)");
+           }),
+           "Not a constructor: raises TypeError naming Cone.from_span, Cone.from_face, "
+           "Cone.zero, Cone.whole_space and Cone.from_dict.");
   cone.def_static("from_face", &from_face, py::arg("rows"), py::arg("equalities") = py::tuple(),
                   py::kw_only(), py::arg("dim") = py::none(), py::arg("rationalize") = py::none(),
                   py::arg("max_rays") = default_max_rays,

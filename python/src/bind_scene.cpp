@@ -330,6 +330,15 @@ to the analyses directly), from JSON text, from a file, or from arrays of points
 normals (Scene.from_arrays). Numbers are exact. Immutable.)doc");
 
   scene.attr("__module__") = "polycone";
+  scene.def(py::init([](const py::args& args, const py::kwargs& kwargs) -> SceneObject {
+              throw py::type_error(
+                  "Scene() is not built from arguments" + called_with(args, kwargs) +
+                  ": use Scene.from_dict(d) (the scene file's JSON as a dict), "
+                  "Scene.from_file(path), Scene.from_json(text) or Scene.from_arrays(points, "
+                  "normals); the analyses also take the dict or the path itself");
+            }),
+            "Not a constructor: raises TypeError naming Scene.from_dict, Scene.from_file, "
+            "Scene.from_json and Scene.from_arrays.");
   scene.def_static(
       "from_dict",
       [](py::handle d, py::handle rationalize) { return scene_from_dict(d, rationalize); },

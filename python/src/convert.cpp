@@ -480,6 +480,19 @@ py::list to_python(const std::vector<std::size_t>& v) {
   return out;
 }
 
+std::string called_with(const py::args& args, const py::kwargs& kwargs) {
+  if (args.empty() && kwargs.empty()) return "";
+  std::string out = " (called with ";
+  if (!args.empty())
+    out += std::to_string(args.size()) +
+           (args.size() == 1 ? " positional argument" : " positional arguments");
+  if (!kwargs.empty()) {
+    out += args.empty() ? "the keywords" : " and the keywords";
+    for (auto kv : kwargs) out += " " + py::str(kv.first).cast<std::string>() + "=";
+  }
+  return out + ")";
+}
+
 py::object to_rows(const Matrix& m, std::size_t dim) {
   // list's own tp_new makes an empty Rows without running Rows.__init__ (a Python call)
   PyTypeObject* type = reinterpret_cast<PyTypeObject*>(registered_types().rows.ptr());

@@ -107,6 +107,10 @@ py::list to_python(const std::vector<std::size_t>& v);
 /// A polycone.Rows (a list of integer vectors that knows its dimension and has as_array()).
 py::object to_rows(const Matrix& m, std::size_t dim);
 
+/// " (called with 2 positional arguments and the keywords dim=)", for a TypeError's message;
+/// "" when there were none.
+std::string called_with(const py::args& args, const py::kwargs& kwargs);
+
 /// Is obj a numpy array? (false when numpy was never imported: nothing can be one then).
 bool is_numpy_array(py::handle obj);
 

@@ -3,6 +3,8 @@
 // report as a dict, the pycddlib-like shim).
 #include <pybind11/pybind11.h>
 
+#include <cerrno>
+#include <cstring>
 #include <exception>
 #include <string>
 #include <string_view>
@@ -24,15 +26,25 @@ namespace {
 PyObject* input_error = nullptr;
 PyObject* parse_error = nullptr;
 PyObject* limit_error = nullptr;
+PyObject* missing_file_error = nullptr;
 
 // The library's errors name their options by key (errors.hpp: the C++ options field); in
 // Python the options are keyword arguments: `max_rays=`, `fingers=5`, `time_limit=SECONDS`.
+// The keys whose Python spelling is not the field's name: FixtureOptions::pitch and radius
+// (synth_fixture's lattice= and locator_radius=), and the CLI's picture option (in Python
+// the function assembly_svg).
 std::string python_spelling(std::string_view key, std::string_view argument) {
   using namespace std::string_view_literals;
+  if (key == "svg") return "assembly_svg()";
   std::string out(key == "pitch" ? "lattice"sv : key == "radius" ? "locator_radius"sv : key);
   out += '=';
   out += argument;
   return out;
+}
+
+// A file that does not exist: the readers' ParseError "FILE: cannot open: <strerror(ENOENT)>".
+bool is_missing_file(const ParseError& e) {
+  return e.line() == 0 && e.fault() == std::string("cannot open: ") + std::strerror(ENOENT);
 }
 
 std::string python_message(const std::exception& e) { return spelt_message(e, python_spelling); }
@@ -64,22 +76,40 @@ void bind_errors(py::module_& m) {
       "limit): the answer is too big or too slow to compute within it. A RuntimeError; the "
       "CLI's exit code 3.",
       PyExc_RuntimeError, nullptr);
-  if (!input_error || !parse_error || !limit_error) throw py::error_already_set();
+  // Both a FileNotFoundError (what Python users catch) and a ParseError (as before).
+  const py::tuple missing_bases =
+      py::make_tuple(py::handle(PyExc_FileNotFoundError), py::handle(parse_error));
+  missing_file_error = PyErr_NewExceptionWithDoc(
+      "polycone.MissingFileError",
+      "A file that does not exist: a FileNotFoundError (errno ENOENT, filename the path) and a "
+      "ParseError (an InputError) whose message reads \"FILE: cannot open: No such file or "
+      "directory\".",
+      missing_bases.ptr(), nullptr);
+  if (!input_error || !parse_error || !limit_error || !missing_file_error)
+    throw py::error_already_set();
   m.add_object("InputError", py::handle(input_error));
   m.add_object("ParseError", py::handle(parse_error));
   m.add_object("LimitError", py::handle(limit_error));
+  m.add_object("MissingFileError", py::handle(missing_file_error));
 
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const ParseError& e) {
+      const bool missing = is_missing_file(e);
+      PyObject* type = missing ? missing_file_error : parse_error;
       py::object exc = py::reinterpret_steal<py::object>(
-          PyObject_CallOneArg(parse_error, py::str(python_message(e)).ptr()));
+          PyObject_CallOneArg(type, py::str(python_message(e)).ptr()));
       if (!exc) return;  // the call set a Python error already
       exc.attr("file") = e.file();
       exc.attr("line") = e.line();
       exc.attr("fault") = e.fault();
-      PyErr_SetObject(parse_error, exc.ptr());
+      if (missing) {  // as open() would set them
+        exc.attr("errno") = ENOENT;
+        exc.attr("strerror") = std::strerror(ENOENT);
+        exc.attr("filename") = e.file();
+      }
+      PyErr_SetObject(type, exc.ptr());
     } catch (const InputError& e) {
       PyErr_SetString(input_error, python_message(e).c_str());
     } catch (const LimitError& e) {
@@ -143,6 +173,8 @@ PYBIND11_MODULE(_polycone, m) {
   py::class_<polycone::Budget>(m, "_Budget", "Internal: the budget of one call.")
       .def(py::init<>())
       .def("set_time_limit", &polycone::Budget::set_time_limit, py::arg("seconds"))
+      .def("set_limit", &polycone::Budget::set_limit, py::arg("key"), py::arg("value"),
+           "Overrides the limit of option `key` (e.g. \"max_convex_pieces\") for the call.")
       .def(
           "request_stop", [](polycone::Budget& b) { b.request_stop(); },
           "Stops the call at its next check (it raises KeyboardInterrupt).")

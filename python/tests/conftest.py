@@ -18,6 +18,15 @@ from pathlib import Path
 import pytest
 
 SOURCE_DIR = Path(os.environ.get("POLYCONE_SOURCE_DIR", Path(__file__).resolve().parents[2]))
+
+# check_wheel.py runs this suite against the package pip installed into a venv: every test
+# must then import that package, not the build tree's or the source tree's.
+if os.environ.get("POLYCONE_EXPECT_PACKAGE"):
+    import polycone as _installed
+
+    _where = Path(_installed.__file__).resolve().parent
+    if _where != Path(os.environ["POLYCONE_EXPECT_PACKAGE"]).resolve():
+        raise RuntimeError(f"polycone was imported from {_where}, not from {os.environ['POLYCONE_EXPECT_PACKAGE']}")
 CLI = os.environ.get("POLYCONE_CLI", str(SOURCE_DIR / "build" / "polycone"))
 SCENES = sorted((SOURCE_DIR / "examples" / "scenes").glob("*.json"))
 CDD_FILES = sorted((SOURCE_DIR / "examples" / "data").glob("*.*"))

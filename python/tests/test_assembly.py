@@ -14,6 +14,17 @@ from conftest import SOURCE_DIR
 ASSEMBLIES = SOURCE_DIR / "examples" / "assembly"
 
 
+def fractions_of(x):
+    """The CLI's JSON with its exact "p/q" strings as Fractions (names have no '/')."""
+    if isinstance(x, list):
+        return [fractions_of(v) for v in x]
+    if isinstance(x, dict):
+        return {k: fractions_of(v) for k, v in x.items()}
+    if isinstance(x, str) and "/" in x:
+        return Fraction(x)
+    return x
+
+
 def box(lo, hi):
     return [[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]]
 
@@ -99,7 +110,9 @@ def test_bad_arguments():
 def test_synth_grasp_is_the_cli(cli):
     hexagon = SOURCE_DIR / "examples" / "synthesis" / "hexagon.json"
     report = polycone.synth_grasp(hexagon, 4, best=None, threads=1)
-    assert report == json.loads(cli("synth", "grasp", hexagon, "-k", "4", "--all", "--json", "--threads", "1"))
+    text = json.loads(cli("synth", "grasp", hexagon, "-k", "4", "--all", "--json", "--threads", "1"))
+    assert report == fractions_of(text)  # the CLI's "p/q" strings are Fractions in Python
+    assert all(isinstance(x, Fraction) for g in report.grasps for p in g.points for x in p if x.denominator != 1)
     assert report["grasps"] and all(len(g["candidates"]) == 4 for g in report["grasps"])
     # a dict works as a file does; the best 2 are the head of --all
     doc = json.loads(hexagon.read_text())

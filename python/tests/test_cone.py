@@ -168,8 +168,9 @@ def test_read_cdd_and_polyhedra():
     with pytest.raises(polycone.ParseError) as e:
         polycone.parse_cdd("H-representation\nbegin\n 1 3 integer\n 0 1\nend\n", "bad.ine")
     assert e.value.file == "bad.ine" and e.value.line > 0 and isinstance(e.value, InputError)
-    with pytest.raises(polycone.ParseError, match="cannot open"):
+    with pytest.raises(FileNotFoundError, match="No such file or directory") as missing:
         polycone.read_cdd(data / "no_such_file.ine")
+    assert missing.value.errno == 2 and missing.value.filename == str(data / "no_such_file.ine")
 
 
 def test_max_rays_limit():

@@ -148,8 +148,9 @@ def test_bad_scene_files_and_arguments(tmp_path):
     bad.write_text('{"polycone": 1, "space": "planar", "contacts": [}')
     with pytest.raises(InputError, match="bad.json: invalid JSON: line 1"):
         polycone.analyze(bad)
-    with pytest.raises(polycone.ParseError, match="cannot open"):
+    with pytest.raises(FileNotFoundError, match="No such file or directory") as missing:
         polycone.form_closure(str(tmp_path / "missing.json"))
+    assert missing.value.filename == str(tmp_path / "missing.json") and isinstance(missing.value, polycone.ParseError)
     with pytest.raises(TypeError):
         polycone.analyze(42)
     with pytest.raises(InputError, match="max_pieces"):
@@ -189,7 +190,7 @@ def test_is_form_closed_and_batch():
     subsets = [rows[[i for i in range(4) if i != k]] for k in range(4)] + [rows]
     assert polycone.form_closed_batch(subsets) == [False] * 4 + [True]
     stack = np.stack([rows] * 300)  # (300, 4, 3)
-    assert polycone.form_closed_batch(stack, threads=4) == [True] * 300
+    assert polycone.form_closed_batch(stack, threads=4).tolist() == [True] * 300  # numpy in, numpy out
     assert polycone.form_closed_batch([]) == []
     with pytest.raises(InputError, match=r"sets\[1\]\[0\]: expected 3 numbers"):
         polycone.form_closed_batch([rows, [[1, 0]]])

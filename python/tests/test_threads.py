@@ -102,15 +102,16 @@ def test_batch_from_numpy_stacks():
         if stack is None:  # unsigned: shift to nonnegative entries and compare with the shifted lists
             shifted = [[[x + 3 for x in r] for r in s] for s in sets]
             stack = np.array(shifted, dtype=dtype)
-            assert polycone.form_closed_batch(stack, threads=4) == polycone.form_closed_batch(shifted, threads=1)
+            assert (polycone.form_closed_batch(stack, threads=4) == polycone.form_closed_batch(shifted, threads=1)).all()
             continue
         for threads in (1, 2, 4):
-            assert polycone.form_closed_batch(stack, threads=threads) == want
+            assert polycone.form_closed_batch(stack, threads=threads).tolist() == want
     big = np.zeros((3000, 5, 3), dtype=np.int64)
     big[::2] = np.array(sets)
-    assert polycone.form_closed_batch(big[::2], threads=4) == want  # a strided view
-    assert polycone.form_closed_batch(np.array(sets, dtype=np.float64)) == want  # floats: the element path
-    assert polycone.form_closed_batch(np.zeros((0, 4, 3), dtype=np.int64)) == []
+    assert polycone.form_closed_batch(big[::2], threads=4).tolist() == want  # a strided view
+    assert polycone.form_closed_batch(np.array(sets, dtype=np.float64)).tolist() == want  # floats: the element path
+    empty = polycone.form_closed_batch(np.zeros((0, 4, 3), dtype=np.int64))
+    assert isinstance(empty, np.ndarray) and empty.dtype == bool and empty.shape == (0,)
     with pytest.raises(polycone.InputError, match="rows of 4 numbers"):
         polycone.form_closed_batch(np.array(sets), 4)
 
