@@ -342,3 +342,21 @@ def test_a_line_through_a_point_as_a_generator():
 def test_empty_matrix_makes_an_empty_polyhedron():
     poly = cdd.polyhedron_from_matrix(cdd.matrix_from_array([], rep_type=H))
     assert cdd.copy_generators(poly).array == []
+
+
+def test_matrix_adjacency_by_lps_agrees_with_the_conversion():
+    # a random polytope in R^3 (a box cut by random planes), made irredundant: the facets
+    # adjacent by LPs are those the conversion's incidences make adjacent; weak adjacency
+    # (a common point) holds for every adjacent pair
+    import random
+
+    rnd = random.Random(7)
+    rows = [[3, -1, 0, 0], [3, 1, 0, 0], [3, 0, -1, 0], [3, 0, 1, 0], [3, 0, 0, -1], [3, 0, 0, 1]]
+    rows += [[rnd.randint(2, 6)] + [rnd.randint(-3, 3) for _ in range(3)] for _ in range(6)]
+    m = gmp.matrix_from_array(rows, rep_type=H)
+    gmp.matrix_redundancy_remove(m)
+    adj = gmp.matrix_adjacency(m)
+    assert adj == gmp.copy_input_adjacency(gmp.polyhedron_from_matrix(m))[:-1]
+    weak = gmp.matrix_weak_adjacency(m)
+    assert all(a <= w for a, w in zip(adj, weak))
+    assert all(len(a) >= 3 for a in adj)  # a facet of a 3-polytope has at least 3 neighbours

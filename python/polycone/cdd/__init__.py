@@ -794,31 +794,23 @@ def matrix_rank(mat: Matrix, ignored_rows: Iterable[int] = (), ignored_cols: Ite
 
 
 def _face_dim(rows: List[List[Fraction]], lin: Set[int], tight: Iterable[int]) -> int:
-    """The dimension of the face {z : rows . z >= 0, = 0 for lin and tight} of a cone, by
-    one LP: maximize sum t_k subject to rows_k . z >= t_k, 0 <= t_k <= 1. The cone being
-    closed under sums and scaling, t_k = 1 exactly for the rows not 0 on the whole face;
-    the others are its implicit equalities."""
+    """The dimension of the face {z : rows . z >= 0, = 0 for lin and tight} of a cone: its
+    implicit equalities found by LPs maximizing the sum of the rows not yet seen positive
+    (each bounded by 1). Each LP with a positive optimum shows at least one more row
+    positive somewhere on the face; the rows never shown positive are 0 on all of it."""
     eq = set(lin) | set(tight)
     n = len(rows[0])
-    free = [k for k in range(len(rows)) if k not in eq]
-    width = n + len(free)
-    cons: List[List[Fraction]] = []
-    for k, r in enumerate(rows):
-        cons.append([Fraction(0)] + list(r) + [Fraction(0)] * len(free))
-    for q, k in enumerate(free):
-        t = [Fraction(0)] * (width + 1)
-        t[1 + n + q] = Fraction(-1)
-        cons[k] = [a + b for a, b in zip(cons[k], t)]  # rows_k . z - t_k >= 0
-        lo = [Fraction(0)] * (width + 1)
-        lo[1 + n + q] = Fraction(1)
-        hi = [Fraction(1)] + [Fraction(0)] * width
-        hi[1 + n + q] = Fraction(-1)
-        cons += [lo, hi]
-    objective = [Fraction(0)] * (1 + n) + [Fraction(1)] * len(free)
-    res = _solve(cons, sorted(eq), objective, True)
-    t_values = res.x[n:] if res.status == "optimal" else [Fraction(0)] * len(free)
-    implicit = sorted(eq) + [k for q, k in enumerate(free) if t_values[q] == 0]
-    return n - _rank([rows[k] for k in implicit])
+    cons = [[Fraction(0)] + r for r in rows]
+    unknown = [k for k in range(len(rows)) if k not in eq]
+    while unknown:
+        bounds = [[Fraction(1)] + [-t for t in rows[k]] for k in unknown]
+        total = [Fraction(0)] + [sum((rows[k][c] for k in unknown), Fraction(0)) for c in range(n)]
+        res = _solve(cons + bounds, sorted(eq), total, True)
+        if res.status != "optimal" or res.value <= 0:
+            break
+        z = res.x
+        unknown = [k for k in unknown if _dot(rows[k], z) == 0]
+    return n - _rank([rows[k] for k in sorted(eq) + unknown])
 
 
 def _homogeneous_adjacency(mat: Matrix, weak: bool) -> List[Set[int]]:
