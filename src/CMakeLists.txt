@@ -143,6 +143,7 @@ polycone_module(picture
     picture/scene_picture.cpp
     picture/scene_panel.cpp
     picture/cone_picture.cpp
+    picture/polytope_picture.cpp
     picture/assembly_picture.cpp
     picture/fixture_picture.cpp
     picture/html_viewer.cpp

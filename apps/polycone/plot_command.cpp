@@ -79,6 +79,14 @@ int run_plot(const PlotArgs& args) {
     write_output(args.html, page.str());
     if (args.svg.empty()) return kExitOk;
   }
+  if (!io::is_homogeneous(m) && !args.svg.empty()) {  // a polytope: its vertices and facets
+    picture::SvgOptions polytope_options;
+    polytope_options.title = args.title;
+    std::ostringstream picture;
+    picture::write_polytope_svg(picture, m, name, polytope_options);
+    write_output(args.svg, picture.str());
+    return kExitOk;
+  }
   const ConeFile in = cone_file_of(m, name);
   const std::size_t d = in.cone.ambient_dim();
   if (d != 2 && d != 3)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <ostream>
+#include <sstream>
 #include <utility>
 #include <variant>
 
@@ -89,6 +90,12 @@ void frame(svg::Writer& w, double x0, double y0, const Assembly& a, const std::v
   }
   w.open("g", attrs);
   svg::frame_box(w, x0, y0, kFrameW, kFrameH, title, font);
+  struct Name {
+    Pt at;
+    std::string text;
+    bool dark;  // on the moved part's dark fill
+  };
+  std::vector<Name> names;  // written after the arrow, placed clear of it
   Pt ghost_c{0, 0}, moved_c{0, 0};
   std::size_t ghosts = 0, moved = 0;
   for (const Drawn& d : parts) {
@@ -111,36 +118,43 @@ void frame(svg::Writer& w, double x0, double y0, const Assembly& a, const std::v
                   {"stroke-width", "1.5"}};
     if (!dash.empty()) pa.push_back({"stroke-dasharray", dash});
     w.leaf("path", pa);
-    if (role != "ghost")
-      svg::label(w, c + Pt{0, font / 3}, a.parts[d.part].name, 0.9 * font, "middle", "normal",
-                 role == "remove" ? "#fff" : "#000");
+    if (role != "ghost") names.push_back({c, a.parts[d.part].name, role == "remove"});
     if (role == "ghost") ghost_c = ghost_c + c, ++ghosts;
     if (role == "remove") moved_c = moved_c + c, ++moved;
   }
   if (direction && ghosts > 0 && moved > 0) {
     const Pt from = (1.0 / static_cast<double>(ghosts)) * ghost_c;
-    const Pt to = (1.0 / static_cast<double>(moved)) * moved_c;
+    Pt to = (1.0 / static_cast<double>(moved)) * moved_c;
+    // The head stops short of the moved part's name, which sits where the arrow ends.
+    const Pt u = svg::unit(to - from);
+    double half_w = 0;
+    for (const Name& n : names)
+      if (n.dark && svg::norm(n.at - to) < 1e-6)
+        half_w = std::max(half_w, svg::text_width(n.text, 0.9 * font) / 2);
+    if (half_w > 0) {
+      const double half_h = 0.6 * font;
+      const double exit = std::min(std::abs(u.x) > 1e-9 ? half_w / std::abs(u.x) : 1e9,
+                                   std::abs(u.y) > 1e-9 ? half_h / std::abs(u.y) : 1e9);
+      if (svg::norm(to - from) > exit + 30) to = to - (exit + 6) * u;
+    }
     w.open("g", {{"class", "direction-arrow"}});
     svg::arrow(w, from, to, svg::Stroke{"#000", 2.2, ""});
     w.close();
   }
+  // Inside the frame, under its title, on a light box (readable on the moved part's dark
+  // fill too).
+  const Pt lo{x0 + 4, y0 + 34}, hi{x0 + kFrameW - 4, y0 + kFrameH - 4};
+  for (const Name& n : names)
+    svg::label_near(w, n.at, n.text, 0.9 * font, "normal", "#000", lo, hi);
   w.close();
 }
 
-}  // namespace
-
-void write_assembly_svg(std::ostream& out, const Assembly& a, const AssemblyPlan& plan,
-                        const SvgOptions& options) {
-  if (a.space != Space::planar)
-    throw InputError(option_key("svg") + " draws planar assemblies only; this one is spatial");
-  const double font = std::max(12.0, options.font_size);
+void draw_assembly(std::ostream& out, const Assembly& a, const AssemblyPlan& plan,
+                   const SvgOptions& options, svg::Placer* placer, double width, double height,
+                   double font) {
   const auto& steps = plan.sequence.steps;
-  const std::size_t frames = steps.size() + 1;
-  const std::size_t cols = std::min<std::size_t>(frames, 3);
-  const std::size_t rows = (frames + cols - 1) / cols;
-  const double width = static_cast<double>(cols) * kFrameW;
-  const double height = static_cast<double>(rows) * kFrameH + 60;
-  svg::Writer w(out);
+  const std::size_t cols = std::min<std::size_t>(steps.size() + 1, 3);
+  svg::Writer w(out, placer);
   svg::open_svg(w, width, height);
   const std::string title = !options.title.empty() ? options.title
                             : !a.name.empty()      ? a.name
@@ -189,6 +203,30 @@ void write_assembly_svg(std::ostream& out, const Assembly& a, const AssemblyPlan
           parts, t, &st.direction, k + 1, font);
   }
   w.finish();
+}
+
+}  // namespace
+
+void write_assembly_svg(std::ostream& out, const Assembly& a, const AssemblyPlan& plan,
+                        const SvgOptions& options) {
+  if (a.space != Space::planar)
+    throw InputError(option_key("svg") + " draws planar assemblies only; this one is spatial");
+  const double font = std::max(12.0, options.font_size);
+  const std::size_t frames = plan.sequence.steps.size() + 1;
+  const std::size_t cols = std::min<std::size_t>(frames, 3);
+  const std::size_t rows = (frames + cols - 1) / cols;
+  const double width = static_cast<double>(cols) * kFrameW;
+  const double height = static_cast<double>(rows) * kFrameH + 60;
+  // Twice: the first pass notes the ink and the names asked for, the second writes them
+  // where the placer put them.
+  svg::Placer placer;
+  placer.set_page(width, height);
+  {
+    std::ostringstream scratch;
+    draw_assembly(scratch, a, plan, options, &placer, width, height, font);
+  }
+  placer.place();
+  draw_assembly(out, a, plan, options, &placer, width, height, font);
 }
 
 }  // namespace polycone::picture

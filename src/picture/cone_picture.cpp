@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <ostream>
+#include <sstream>
 
 #include "polycone/core/errors.hpp"
 #include "polycone/picture/svg.hpp"
@@ -286,11 +287,34 @@ void draw_section(Writer& w, const PanelData& p, Pt lo, Pt hi, double fs) {
   };
   for (const Vert& v : poly) widen(v.s, v.t);
   for (const Mark& m : marks) widen(m.s, m.t);
+  // The axes: where the positive x_i axis pierces the plane w . x = 1 (w_i > 0), when that
+  // is near the section; the caption names the axes that do not.
+  struct Axis {
+    double s, t;
+    std::string name;
+  };
+  std::vector<Axis> axes;
+  std::string unseen;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::string name = "x" + std::to_string(i + 1);
+    V3 e{0, 0, 0};
+    e[i] = 1;
+    if (wv[i] > 1e-9) {
+      const V3 q = scaled(e, 1 / wv[i]);
+      const double s = dot(q, e1), t = dot(q, e2);
+      if (std::max(std::abs(s), std::abs(t)) <= 1.3 * std::max(extent, 0.5)) {
+        axes.push_back({s, t, name});
+        widen(s, t);
+        continue;
+      }
+    }
+    unseen.append(unseen.empty() ? "" : ", ").append(name);
+  }
   if (blo.x > bhi.x) widen(0, 0);
   const double span = std::max({bhi.x - blo.x, bhi.y - blo.y, 1e-9});
   const double bw = std::max(bhi.x - blo.x, 0.3 * span), bh = std::max(bhi.y - blo.y, 0.3 * span);
   // Between the panel's title and its caption, with room for the labels around.
-  const double top = lo.y + 2 * fs, bottom = hi.y - 1.6 * fs;
+  const double top = lo.y + 2 * fs, bottom = hi.y - 2.9 * fs;
   const double scale = std::min((hi.x - lo.x - 120) / bw, (bottom - top - 80) / bh);
   const Pt centre{mid.x, 0.5 * (top + bottom)};
   const Pt bc = 0.5 * (blo + bhi);
@@ -328,8 +352,8 @@ void draw_section(Writer& w, const PanelData& p, Pt lo, Pt hi, double fs) {
       w.leaf("path", path);
       Pt out = svg::unit(0.5 * (a + b) - mean);
       if (svg::norm(out) == 0) out = svg::unit(Pt{-(b - a).y, (b - a).x});
-      svg::label(w, 0.5 * (a + b) + 14.0 * out + Pt{0, 0.35 * fs}, g.prefix + std::to_string(k + 1),
-                 fs, "middle", "bold", p.edge.color);
+      svg::label_beside(w, 0.5 * (a + b), out, 10, g.prefix + std::to_string(k + 1), fs, "bold",
+                        p.edge.color, lo, hi);
       w.close();
     }
   }
@@ -339,11 +363,29 @@ void draw_section(Writer& w, const PanelData& p, Pt lo, Pt hi, double fs) {
     w.leaf("circle", {{"cx", num(q.x)}, {"cy", num(q.y)}, {"r", "4"}, {"fill", "#000"}});
     Pt out = svg::unit(q - mean);
     if (svg::norm(out) == 0) out = {0.7, -0.7};
-    svg::label_beside(w, q, out, 10, m.name, fs, "bold");
+    svg::label_beside(w, q, out, 10, m.name, fs, "bold", "#000", lo, hi);
     w.close();
   }
+  w.open("g", {{"class", "axes"}});
+  for (const Axis& x : axes) {
+    const Pt q = at(x.s, x.t);
+    for (const Pt d : {Pt{6, 0}, Pt{0, 6}}) {
+      Attrs l = {{"d", svg::polyline_path({q - d, q + d}, false)}};
+      for (auto& kv : svg::stroke_attrs({"#777", 1.4, ""})) l.push_back(kv);
+      w.leaf("path", l);
+    }
+    Pt out = svg::unit(q - mean);
+    if (svg::norm(out) == 0) out = {0.7, -0.7};
+    svg::label_beside(w, q, out, 8, "+" + x.name, fs, "normal", "#555", lo, hi);
+  }
+  w.close();
   const std::string where = "cut by w·x = 1, w ≈ (" + num(wv[0]) + ", " + num(wv[1]) + ", " +
                             num(wv[2]) + ")" + (bounded ? "" : "; unbounded, clipped");
+  if (!axes.empty() || !unseen.empty())
+    svg::label(w, {mid.x, hi.y - 1.9 * fs},
+               "+ marks an axis x_i piercing the plane" +
+                   (unseen.empty() ? std::string() : " (" + unseen + " off the picture)"),
+               fs * 0.9, "middle", "normal", "#333");
   svg::label(w, {mid.x, hi.y - 0.6 * fs}, where, fs * 0.9, "middle", "normal", "#333");
   w.leaf("rect", {{"x", num(lo.x)},
                   {"y", num(lo.y)},
@@ -352,6 +394,29 @@ void draw_section(Writer& w, const PanelData& p, Pt lo, Pt hi, double fs) {
                   {"fill", "none"},
                   {"stroke", "#bbb"}});
   w.close();
+}
+
+void draw_cone(std::ostream& out, svg::Placer* placer, std::size_t d, const PanelData& a,
+               const PanelData& polar, const std::string& title, double width, double height,
+               double fs) {
+  Writer w(out, placer);
+  begin_svg(w, width, height, title);
+  svg::label(w, {16, 34}, title, 1.4 * fs, "start", "bold");
+  if (d == 2) {
+    draw_plane(w, a, polar, width, height, fs);
+  } else {
+    const double list_h = 9 * 1.3 * fs;
+    const double pw = (width - 48) / 2, top = 52, bottom = height - list_h - 12;
+    draw_section(w, a, {16, top}, {16 + pw, bottom}, fs);
+    draw_section(w, polar, {32 + pw, top}, {32 + 2 * pw, bottom}, fs);
+    double y = bottom + 1.6 * fs;
+    for (const PanelData* p : {&a, &polar}) {
+      const double x = p == &a ? 20 : 36 + pw;
+      svg::label(w, {x, y}, heading(*p), fs, "start", "bold", p->edge.color);
+      list_vectors(w, x, y + 1.35 * fs, fs, *p, 6);
+    }
+  }
+  w.finish();
 }
 
 }  // namespace
@@ -388,24 +453,16 @@ void write_cone_svg(std::ostream& out, const Cone& cone, const std::string& labe
                             : label.empty() ? "a cone of R^" + std::to_string(d) + " and its polar"
                                             : label + ": a cone and its polar";
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  Writer w(out);
-  begin_svg(w, width, height, title);
-  svg::label(w, {16, 34}, title, 1.4 * fs, "start", "bold");
-  if (d == 2) {
-    draw_plane(w, a, polar, width, height, fs);
-  } else {
-    const double list_h = 9 * 1.3 * fs;
-    const double pw = (width - 48) / 2, top = 52, bottom = height - list_h - 12;
-    draw_section(w, a, {16, top}, {16 + pw, bottom}, fs);
-    draw_section(w, polar, {32 + pw, top}, {32 + 2 * pw, bottom}, fs);
-    double y = bottom + 1.6 * fs;
-    for (const PanelData* p : {&a, &polar}) {
-      const double x = p == &a ? 20 : 36 + pw;
-      svg::label(w, {x, y}, heading(*p), fs, "start", "bold", p->edge.color);
-      list_vectors(w, x, y + 1.35 * fs, fs, *p, 6);
-    }
+  // Twice: the first pass notes the ink and the labels asked for, the second writes the
+  // labels where the placer put them.
+  svg::Placer placer;
+  placer.set_page(width, height);
+  {
+    std::ostringstream scratch;
+    draw_cone(scratch, &placer, d, a, polar, title, width, height, fs);
   }
-  w.finish();
+  placer.place();
+  draw_cone(out, &placer, d, a, polar, title, width, height, fs);
 }
 
 }  // namespace polycone::picture

@@ -14,6 +14,11 @@ const std::vector<std::string>& dq_axes() {
   return axes;
 }
 
+std::string force_text(const Vector& f, bool line) {
+  static const std::vector<std::string> axes = {"fx", "fy", "m"};
+  return (line ? "±(" : "+(") + io::linear_form(f, axes) + ")";
+}
+
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -52,6 +57,7 @@ class ScenePanel {
   const std::vector<Vector>& moves_;
   const std::vector<Vector>& move_lines_;
   const std::vector<Twist>& twists_;
+  double max_w_ = 0;
 };
 
 // Writes s wrapped to max_w pixels from the baseline y down; returns the next baseline.
@@ -132,6 +138,15 @@ double ScenePanel::draw_side_panel() {
     if (shown++ < 5) y = paragraph(x, y, io::linear_form(e, fp) + " = 0", max_w);
   if (shown == 0) y = paragraph(x, y, "every wrench is balanced", max_w);
   if (shown > 5) y = paragraph(x, y, "... " + std::to_string(shown) + " constraints in all", max_w);
+  // The generators, as the picture labels their lines of action.
+  std::string gens;
+  std::size_t n_gens = 0;
+  for (const Vector& r : a_.force_set.span().rays)
+    if (n_gens++ < 6) gens.append(gens.empty() ? "" : ", ").append(force_text(r, false));
+  for (const Vector& l : a_.force_set.span().lines)
+    if (n_gens++ < 6) gens.append(gens.empty() ? "" : ", ").append(force_text(l, true));
+  if (n_gens > 6) gens += ", ... (" + std::to_string(n_gens) + ")";
+  if (n_gens > 0) y = paragraph(x, y, "spanned by " + gens, max_w);
   if (a_.has_friction)
     y = paragraph(x, y, "(F is frictionless; force closure counts friction)", max_w);
   w_.close();
@@ -139,6 +154,7 @@ double ScenePanel::draw_side_panel() {
 }
 
 double ScenePanel::draw_legend(double x, double y) {
+  max_w_ = in_.width;
   w_.open("g", {{"class", "legend"}});
   label(w_, {x, y}, "Legend", fs_ * 1.08, "start", "bold");
   y += 1.1 * fs_;
@@ -230,8 +246,19 @@ double ScenePanel::draw_legend(double x, double y) {
     w_.leaf("circle", {{"cx", num(p.x)}, {"cy", num(p.y)}, {"r", "3.5"}, {"fill", "#444"}});
   });
   label(w_, {x, y + 0.2 * fs_}, "two heads: both senses", fs_, "start", "normal", "#333");
+  y += 0.2 * fs_;
+  if (in_.line_of_action_drawn) {
+    // The notation, once: a force label is the wrench (fx, fy, m) as a linear form.
+    y += 1.3 * fs_;
+    for (const std::string& line :
+         wrap("+(a fx + b fy + c m): the force (a, b) on its line x b - y a = c", max_w_, fs_)) {
+      label(w_, {x, y}, line, fs_, "start", "normal", "#333");
+      y += 1.3 * fs_;
+    }
+    y -= 1.3 * fs_;
+  }
   w_.close();
-  return y + 0.2 * fs_;
+  return y;
 }
 
 }  // namespace

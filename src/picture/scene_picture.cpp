@@ -33,12 +33,6 @@ double at_least(double v, double lo) { return std::isfinite(v) && v > lo ? v : l
 
 std::string vec_attr(const Vector& v) { return to_string(v); }
 
-std::string bracket(const Vector& v) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s.append(i ? ", " : "").append(v[i].get_str());
-  return s + "]";
-}
-
 std::vector<Pt> directions_2d(const Matrix& m) {
   std::vector<Pt> out;
   for (const Vector& v : m) out.push_back({direction(v)[0], direction(v)[1]});
@@ -48,8 +42,8 @@ std::vector<Pt> directions_2d(const Matrix& m) {
 class ScenePicture {
  public:
   ScenePicture(std::ostream& out, const Scene& scene, const Outline& outline, const Analysis& a,
-               const SvgOptions& o, const std::vector<geometry::Shape>& environment)
-      : w_(out),
+               const SvgOptions& o, const std::vector<geometry::Shape>& environment, Placer* placer)
+      : w_(out, placer),
         scene_(scene),
         outline_(outline),
         environment_(environment),
@@ -265,10 +259,11 @@ void ScenePicture::draw_line_of_action(const Vector& p, bool line) {
       if (score > best) best = score, mid = q;
     }
     arrow(w_, mid - 28.0 * d, mid + 28.0 * d, kForceSolid, line, 11);
-    label_beside(w_, mid, Pt{d.y, -d.x}, 10, (line ? "±" : "") + bracket(p), fs_ * 0.9, "normal",
-                 kForce.color, lo_, hi_);
+    // The wrench in the panel's words: +(4 fx - fy - m) is (fx, fy, m) = (4, -1, -1).
+    label_beside(w_, mid, Pt{d.y, -d.x}, 10, force_text(p, line), fs_, "normal", kForce.color, lo_,
+                 hi_);
   } else {
-    notes_.push_back("force " + bracket(p) + ": its line of action lies off the picture");
+    notes_.push_back("force " + force_text(p, line) + ": its line of action lies off the picture");
   }
   w_.close();
 }
@@ -398,7 +393,7 @@ void ScenePicture::draw_twists() {
         if (norm(o - c) > 1) free = std::min(free, norm(at - o));
       if (free > best + 6) best = free, best_u = u;  // a clear gain, not a tie, moves it
     }
-    label_beside(w_, c, best_u, r + 8, text, fs_ * 0.9, "normal", kMotion.color, lo_, hi_);
+    label_beside(w_, c, best_u, r + 8, text, fs_, "normal", kMotion.color, lo_, hi_);
     w_.close();
   }
 }
@@ -478,6 +473,7 @@ void ScenePicture::draw() {
     height_ = std::max(height_, std::ceil(draw_scene_panel(dry, in) + 2 * fs_));
   }
   fit();
+  if (w_.placer()) w_.placer()->set_page(width_, height_);
   open_svg(w_, width_, height_);
   const std::string title = !title_.empty()        ? title_
                             : !scene_.name.empty() ? scene_.name
@@ -563,7 +559,15 @@ void scene_svg(std::ostream& out, const Scene& scene, const Outline& outline,
                      std::to_string(analysis.dof) + ")");
   validate(scene);
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  svg::ScenePicture(out, scene, outline, analysis, options, environment).draw();
+  // Twice: the first pass notes the ink and the labels asked for, the second writes the
+  // labels where the placer put them.
+  svg::Placer placer;
+  {
+    std::ostringstream scratch;
+    svg::ScenePicture(scratch, scene, outline, analysis, options, environment, &placer).draw();
+  }
+  placer.place();
+  svg::ScenePicture(out, scene, outline, analysis, options, environment, &placer).draw();
 }
 
 }  // namespace

@@ -37,6 +37,10 @@ struct Twist {
 /// The twist's axes for labels, with the Greek letter the paper uses: dx dy dθ.
 const std::vector<std::string>& dq_axes();
 
+/// A wrench of F in the panel's and the picture's words: "+(4 fx − fy − m)" for the ray
+/// (4, -1, -1), "±(..)" for a line.
+std::string force_text(const Vector& f, bool line);
+
 /// The instantaneous centre of a twist with dtheta != 0 (analysis/planar.hpp).
 inline QPoint centre_of(const Vector& dq) { return *instantaneous_centre(dq); }
 

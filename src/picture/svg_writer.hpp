@@ -39,21 +39,88 @@ std::string escape(const std::string& s);
 
 using Attrs = std::vector<std::pair<std::string, std::string>>;
 
-/// Writes elements with indentation. Attribute values are escaped here.
+class Placer;
+
+/// Writes elements with indentation. Attribute values are escaped here. With a Placer that
+/// records, every path, circle and text written is also noted as ink labels keep off.
 class Writer {
  public:
-  explicit Writer(std::ostream& out) : out_(out) {}
+  explicit Writer(std::ostream& out, Placer* placer = nullptr) : out_(out), placer_(placer) {}
   void open(const std::string& tag, const Attrs& attrs = {});
   void close();
   void leaf(const std::string& tag, const Attrs& attrs);
   void text(const std::string& tag, const Attrs& attrs, const std::string& content);
   /// Closes every element still open (the root last).
   void finish();
+  Placer* placer() const { return placer_; }
 
  private:
   void indent();
   std::ostream& out_;
+  Placer* placer_;
   std::vector<std::string> stack_;
+};
+
+/// An axis-aligned box in pixels (a text's ink, a marker).
+struct Rect {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool meets(const Rect& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+};
+
+/// The box of a text of `size` pixels whose baseline starts at `at` (anchor start, middle
+/// or end): 0.76 em above the baseline, 0.24 em below, text_width() wide.
+Rect text_rect(Pt at, const std::string& s, double size, const std::string& anchor, bool bold);
+
+/// Label placement (issue 31). A picture is drawn twice with the same Placer: the first
+/// pass records the ink (the segments of every path, the arrowheads, the circles, the fixed
+/// texts) and the movable labels asked for by label_beside() and label_near(); place() then
+/// puts each movable label, in the order asked, where it meets no other text and no
+/// arrowhead or marker, crosses as few strokes as it can, stays inside its bounds, and is as
+/// near its point and its wished direction as that allows. A label moved away from its
+/// point gets a thin leader line (<path class="leader">). The second pass writes the labels
+/// where place() put them.
+class Placer {
+ public:
+  struct Request {
+    Pt p, u;           ///< the labelled point and the wished direction ((0, 0): centred on p)
+    double gap = 0;    ///< the wished distance from p
+    double size = 14;  ///< font size
+    bool bold = false;
+    std::string text;
+    Pt lo, hi;  ///< bounds (none when lo >= hi: the page)
+  };
+  struct Result {
+    Pt at;               ///< baseline start as written (with anchor)
+    std::string anchor;  ///< start, middle, end
+    bool leader = false;
+    Pt from, to;  ///< the leader line
+  };
+  /// The page: labels without bounds of their own stay inside it.
+  void set_page(double width, double height) { page_ = {0, 0, width, height}; }
+  bool recording() const { return recording_; }
+  /// Records ink (the first pass).
+  void ink_path(const std::string& d, bool filled);
+  void ink_circle(Pt c, double r);
+  void ink_text(const Rect& r) { fixed_.push_back(r); }
+  /// Records a request (first pass) or gives the next placed result (second pass).
+  Result request(const Request& r);
+  /// Places the recorded requests; the next pass replays them.
+  void place();
+
+ private:
+  struct Seg {
+    Pt a, b;
+  };
+  double cost(const Rect& box, const Rect& bounds) const;
+  bool recording_ = true;
+  Rect page_{0, 0, 1e9, 1e9};
+  std::vector<Seg> segs_;
+  std::vector<std::vector<Pt>> heads_;  // filled small triangles
+  std::vector<Rect> marks_;             // circles
+  std::vector<Rect> fixed_;             // texts placed so far (fixed, then the placed labels)
+  std::vector<Request> requests_;
+  std::vector<Result> results_;
+  std::size_t next_ = 0;
 };
 
 /// Opens the document's root: <svg> of width x height pixels, its viewBox the same.
@@ -140,11 +207,19 @@ void label_beside(Writer& w, Pt p, Pt u, double gap, const std::string& s, doubl
                   const std::string& weight = "normal", const std::string& color = "#000",
                   Pt lo = {}, Pt hi = {});
 
-/// Greedy line breaking to max_w pixels: after commas first, at spaces when a piece
+/// A label centred on p if it fits there, else nearby (see Placer); without a Placer,
+/// centred on p.
+void label_near(Writer& w, Pt p, const std::string& s, double size,
+                const std::string& weight = "normal", const std::string& color = "#000", Pt lo = {},
+                Pt hi = {});
+
+/// Greedy line breaking to max_w pixels: after commas outside brackets first (a pair
+/// "(1, 2)" is never split), at spaces when a piece
 /// between commas is too long by itself. Continuation lines are indented.
 std::vector<std::string> wrap(const std::string& s, double max_w, double size);
 
-/// Approximate width of a text in pixels, for layout (0.6 em per character).
-double text_width(const std::string& s, double font_size);
+/// Approximate width of a text in pixels, for layout: the advance widths of DejaVu Sans
+/// (the pictures' first font), a tenth more in bold.
+double text_width(const std::string& s, double font_size, bool bold = false);
 
 }  // namespace polycone::picture::svg

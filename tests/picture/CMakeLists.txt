@@ -17,3 +17,8 @@ add_test(NAME svg_structure COMMAND ${check} --out ${CMAKE_CURRENT_BINARY_DIR}/s
 add_test(NAME svg_render COMMAND ${check} --out ${CMAKE_CURRENT_BINARY_DIR}/render
          --rsvg "${POLYCONE_RSVG_CONVERT}" render)
 add_test(NAME svg_docs COMMAND ${check} --out ${CMAKE_CURRENT_BINARY_DIR}/docs docs)
+# Label overlap (issue 31): every planar picture of the examples and the README, and docs/*.svg:
+# no two text boxes meet, no arrowhead or glyph covers a label, labels inside their frames.
+add_test(NAME svg_labels COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_labels.py
+         --polycone $<TARGET_FILE:polycone_cli> --source ${PROJECT_SOURCE_DIR}
+         --out ${CMAKE_CURRENT_BINARY_DIR}/labels)

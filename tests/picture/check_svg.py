@@ -236,6 +236,33 @@ def check_cone(path, svg_path):
               f"{name}: generators {v}")
 
 
+def check_polytope(svg_path, want_vertices, n_facets, listing):
+    name = os.path.basename(svg_path)
+    root = ET.parse(svg_path).getroot()
+    check_numbers(root, name)
+    check_text(root, name)
+    got = {tuple(Fraction(x) for x in g.get("data-v").strip("()").split(", "))
+           for g in groups(root, "vertex")}
+    check(got == want_vertices, f"{name}: vertices {sorted(got)}, expected {sorted(want_vertices)}")
+    texts = ["".join(t.itertext()) for t in root.iter(SVG + "text")]
+    check(any(t.startswith(f"{n_facets} ") for t in texts), f"{name}: no '{n_facets} facets'")
+    check(any(t.endswith(listing) for t in texts), f"{name}: no facet '{listing}' listed")
+    if len(next(iter(want_vertices))) == 3:
+        faces = [p for p in root.iter(SVG + "path") if "face" in classes(p)]
+        front = [p for p in faces if p.get("data-side") == "front"]
+        hidden = [g for g in groups(root, "vertex") if g.get("data-hidden") == "true"]
+        # Seen from a direction with no zero component, 3 of the cube's 6 faces face the
+        # viewer and one corner is hidden, with its 3 edges.
+        if n_facets == 6:
+            edges = [p for p in root.iter(SVG + "path") if "hidden-edge" in classes(p)]
+            check(len(faces) == 3 and len(front) == 3 and len(hidden) == 1 and len(edges) == 3,
+                  f"{name}: {len(front)} front faces of {len(faces)}, {len(hidden)} hidden "
+                  f"corners, {len(edges)} hidden edges")
+        axes = groups(root, "axes")
+        check(len(axes) == 1 and sorted("".join(t.itertext()) for t in axes[0].iter(SVG + "text"))
+              == ["x1", "x2", "x3"], f"{name}: the axes x1, x2, x3 are named")
+
+
 def structure(args):
     os.makedirs(args.out, exist_ok=True)
     for scene in planar_scenes(args.source):
@@ -247,12 +274,25 @@ def structure(args):
         out = os.path.join(args.out, os.path.basename(cone) + ".svg")
         if run([args.polycone, "plot", cone, "--svg", out]).returncode == 0:
             check_cone(cone, out)
+    # Polytopes (inhomogeneous cdd files): the vertices and facets against the closed forms.
+    for f, want_v, n_facets, listing in (
+            (os.path.join(args.source, "examples", "data", "cube3.ine"),
+             {(x, y, z) for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)}, 6, "x3 ≤ 1"),
+            (os.path.join(args.source, "examples", "data", "octahedron.ext"),
+             {tuple(s * (i == k) for i in range(3)) for k in range(3) for s in (-1, 1)}, 8,
+             "x1 + x2 + x3 ≤ 1"),
+            (os.path.join(args.source, "tests", "picture", "data", "triangle2.ext"),
+             {(0, 0), (2, 0), (0, 1)}, 3, "x1 + 2 x2 ≤ 2")):
+        out = os.path.join(args.out, os.path.basename(f) + ".svg")
+        if run([args.polycone, "plot", f, "--svg", out]).returncode == 0:
+            check_polytope(out, want_v, n_facets, listing)
     # Bad inputs: exit code 2 with a message that says what is wrong, and no file left.
     data = os.path.join(args.source, "tests", "picture", "data")
     bad = [([args.polycone, "analyze", os.path.join(data, "spatial.json"), "--svg"], "planar"),
            ([args.polycone, "plot", os.path.join(data, "cone5.ine"), "--svg"], "R\\^5"),
-           ([args.polycone, "plot", os.path.join(args.source, "examples", "data", "cube3.ine"),
-             "--svg"], "expected a cone")]
+           ([args.polycone, "plot", os.path.join(data, "unbounded2.ine"), "--svg"],
+            r"unbounded2.ine: plot draws bounded polytopes; this polyhedron is unbounded "
+            r"\(a ray along \(0, 1\)\)")]
     for i, (cmd, message) in enumerate(bad):
         out = os.path.join(args.out, f"bad{i}.svg")
         if os.path.exists(out):

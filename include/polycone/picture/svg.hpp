@@ -46,6 +46,7 @@
 #include "polycone/assembly/plan.hpp"
 #include "polycone/cone/cone.hpp"
 #include "polycone/contact/scene.hpp"
+#include "polycone/io/cdd_file.hpp"
 #include "polycone/io/scene_json.hpp"
 #include "polycone/synthesis/fixture.hpp"
 
@@ -96,6 +97,22 @@ void write_scene_svg(std::ostream& out, const io::SceneFile& file, const Scene& 
 /// @throws InputError for a cone of another dimension.
 void write_cone_svg(std::ostream& out, const Cone& cone, const std::string& label = "",
                     const SvgOptions& options = {});
+
+/// Draws a polytope of R^2 or R^3 given by an inhomogeneous cdd matrix (`polycone plot
+/// FILE --svg OUT` on a polytope): its vertices and facets, each found from the other by the
+/// exact conversion (io::convert). R^2: the polygon with the axes x1, x2; R^3: an
+/// orthographic view (azimuth -55 degrees, elevation 25, x3 up), the facets seen from
+/// outside shaded, the hidden edges dashed, and a triad of x1, x2, x3. Vertices are named
+/// v1, v2, .. and facets f1, f2, .. (the matrix's H rows, in order), as the side panel lists
+/// them: v1 = (1, 0, 0), f1: x1 ≤ 1.
+/// Groups: <g class="polytope" data-dim>, <g class="vertex" data-v>, <path class="face"
+/// data-facet data-side="front|back">, <g class="axes">, <g class="listing">. `label` (the
+/// file's path) begins the messages; its file name titles the picture when options.title
+/// is empty.
+/// @throws InputError for another dimension, an unbounded polyhedron (naming a ray or line)
+///   or an empty one.
+void write_polytope_svg(std::ostream& out, const io::CddMatrix& m, const std::string& label = "",
+                        const SvgOptions& options = {});
 
 /// Draws a planar disassembly: a frame with the whole assembly, then one frame per step of
 /// the sequence, in rows of three. A step's frame shows its group: the `from` parts (fixed
