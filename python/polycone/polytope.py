@@ -35,6 +35,7 @@ to max |A[i, j]| = 1; exact rows are primitive integer vectors (as Fractions), c
 """
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any, List, Optional, Sequence, Tuple
@@ -78,18 +79,35 @@ def _np() -> Any:
     return numpy
 
 
+def _objects(items: Any, count: int) -> Any:
+    # a 1-D object array; np.fromiter (numpy >= 1.23) is far faster than np.array here, which
+    # asks every Fraction whether it is a sequence
+    np = _np()
+    try:
+        return np.fromiter(items, dtype=object, count=count)
+    except (ValueError, TypeError):  # older numpy: no object dtype in fromiter
+        out = np.empty(count, dtype=object)
+        for i, x in enumerate(items):
+            out[i] = x
+        return out
+
+
 def _array(rows: List[List[Any]], cols: int, as_float: bool) -> Any:
     np = _np()
     if not rows:
         return np.empty((0, cols), dtype=float if as_float else object)
-    return np.array(rows, dtype=float if as_float else object)
+    if as_float:
+        return np.array(rows, dtype=float)
+    return _objects(itertools.chain.from_iterable(rows), len(rows) * cols).reshape(len(rows), cols)
 
 
 def _vector(values: List[Any], as_float: bool) -> Any:
     np = _np()
     if not values:
         return np.empty(0, dtype=float if as_float else object)
-    return np.array(values, dtype=float if as_float else object)
+    if as_float:
+        return np.array(values, dtype=float)
+    return _objects(values, len(values))
 
 
 def _as_float(exact: Optional[bool], saw_float: bool) -> bool:

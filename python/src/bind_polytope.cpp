@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <map>
 #include <numeric>
 #include <optional>
 #include <string>
@@ -331,14 +332,37 @@ double nearest(const Rational& x) {
   return toward_zero;
 }
 
-py::object number_out(const Rational& x, bool as_float) {
-  if (as_float) return py::float_(nearest(x));
-  return to_fraction(x);
+// The double nearest to x: one correctly rounded division when the numerator and the
+// denominator are doubles exactly, else nearest().
+double to_double(const Rational& x) {
+  if (mpz_sizeinbase(x.get_num_mpz_t(), 2) <= 53 && mpz_sizeinbase(x.get_den_mpz_t(), 2) <= 53)
+    return x.get_num().get_d() / x.get_den().get_d();
+  return nearest(x);
 }
 
-py::list vector_out(const RVector& v, bool as_float) {
-  py::list out;
-  for (const auto& x : v) out.append(number_out(x, as_float));
+// The Fractions of one call's output, shared when equal (a Fraction is immutable): a cube's
+// 384 coordinates are two objects.
+struct FractionCache {
+  std::map<std::pair<long, long>, py::object> small;
+};
+
+py::object number_out(const Rational& x, bool as_float, FractionCache* cache = nullptr) {
+  if (as_float) return py::float_(to_double(x));
+  if (cache == nullptr || !x.get_num().fits_slong_p() || !x.get_den().fits_slong_p())
+    return to_fraction(x);
+  const std::pair<long, long> key(x.get_num().get_si(), x.get_den().get_si());
+  const auto it = cache->small.find(key);
+  if (it != cache->small.end()) return it->second;
+  py::object f = to_fraction(x);
+  cache->small.emplace(key, f);
+  return f;
+}
+
+py::list vector_out(const RVector& v, bool as_float, FractionCache* cache = nullptr) {
+  py::list out(v.size());
+  for (std::size_t k = 0; k < v.size(); ++k)
+    PyList_SET_ITEM(out.ptr(), static_cast<Py_ssize_t>(k),
+                    number_out(v[k], as_float, cache).release().ptr());
   return out;
 }
 
@@ -556,25 +580,28 @@ Rational dual_norm_bound(const Vector& a, std::size_t n, int norm) {
 // (points sorted, rays, lines) of homogenized generators.
 py::tuple points_out(std::size_t n, const Matrix& g, const Matrix& l, bool as_float) {
   py::list points, rays, ls;
+  FractionCache cache;
   std::vector<RVector> pts;
   for (const auto& v : g) {
     if (sgn(v[n]) > 0) {
       pts.push_back(point_of(v, n));
     } else {
-      rays.append(
-          vector_out(RVector(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n)), as_float));
+      rays.append(vector_out(RVector(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n)),
+                             as_float, &cache));
     }
   }
   std::sort(pts.begin(), pts.end());
-  for (const auto& p : pts) points.append(vector_out(p, as_float));
+  for (const auto& p : pts) points.append(vector_out(p, as_float, &cache));
   for (const auto& v : l)
-    ls.append(vector_out(RVector(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n)), as_float));
+    ls.append(vector_out(RVector(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n)), as_float,
+                         &cache));
   return py::make_tuple(points, rays, ls);
 }
 
 // (A, b, Aeq, beq) of homogenized face rows; float rows scaled to max |A[i, j]| = 1.
 py::tuple rows_out(std::size_t n, const Matrix& rows, const Matrix& equalities, bool as_float) {
   py::list out;
+  FractionCache cache;
   for (const Matrix* m : {&rows, &equalities}) {
     py::list a, b;
     for (const auto& w : *m) {
@@ -585,8 +612,8 @@ py::tuple rows_out(std::size_t n, const Matrix& rows, const Matrix& equalities, 
       for (std::size_t k = 0; k < n; ++k) av[k] = Rational(w[k], big), av[k].canonicalize();
       Rational bv(-w[n], big);
       bv.canonicalize();
-      a.append(vector_out(av, as_float));
-      b.append(number_out(bv, as_float));
+      a.append(vector_out(av, as_float, &cache));
+      b.append(number_out(bv, as_float, &cache));
     }
     out.append(a);
     out.append(b);
