@@ -493,17 +493,19 @@ def _set_of(P: Any, what: str, **kw: Any) -> Polyhedron:
 # ---- functions ----
 
 def _points(A: Any, b: Any, Aeq: Any, beq: Any, dim: Any, tolerance: Any, rationalize: Any,
-            exact: Any) -> Tuple[Any, Any, Any]:
-    n, (P, R, L), f = _polycone._poly_vertices(A, b, Aeq, beq, dim, tolerance, rationalize, exact)
+            exact: Any, max_rays: int) -> Tuple[Any, Any, Any]:
+    n, (P, R, L), f = _polycone._poly_vertices(A, b, Aeq, beq, dim, tolerance, rationalize, exact, max_rays)
     return _array(P, n, f), _array(R, n, f), _array(L, n, f)
 
 
 def vertices(A: Any, b: Any, Aeq: Any = None, beq: Any = None, *, tolerance: Optional[float] = DEFAULT_TOLERANCE,
-             rationalize: Any = None, exact: Optional[bool] = None, dim: Optional[int] = None) -> Any:
+             rationalize: Any = None, exact: Optional[bool] = None, dim: Optional[int] = None,
+             max_rays: int = _MAX_RAYS) -> Any:
     """The vertices of the polytope {x | A x <= b, Aeq x = beq}, one per row (sorted): an array
     of shape (k, n), k = 0 for the empty set. pypoman's compute_polytope_vertices(A, b).
-    Raises InputError when the set is unbounded (generators() gives its rays and lines)."""
-    V, R, L = _points(A, b, Aeq, beq, dim, tolerance, rationalize, exact)
+    Raises InputError when the set is unbounded (generators() gives its rays and lines), and
+    LimitError when the conversion holds more than max_rays rays at a step."""
+    V, R, L = _points(A, b, Aeq, beq, dim, tolerance, rationalize, exact, max_rays)
     if len(R) or len(L):
         raise _polycone.InputError(
             "vertices: the set is unbounded (%d rays, %d lines): use generators() for its "
@@ -512,20 +514,22 @@ def vertices(A: Any, b: Any, Aeq: Any = None, beq: Any = None, *, tolerance: Opt
 
 
 def generators(A: Any, b: Any, Aeq: Any = None, beq: Any = None, *, tolerance: Optional[float] = DEFAULT_TOLERANCE,
-               rationalize: Any = None, exact: Optional[bool] = None, dim: Optional[int] = None) -> Tuple[Any, Any, Any]:
+               rationalize: Any = None, exact: Optional[bool] = None, dim: Optional[int] = None,
+               max_rays: int = _MAX_RAYS) -> Tuple[Any, Any, Any]:
     """(V, R, L) of {x | A x <= b, Aeq x = beq} = conv(V) + cone(R) + lin(L), minimal: the
     points (sorted), the extreme rays and a basis of the lines. With lines, the points are
     those of the minimal faces orthogonal to the lines. The empty set has none."""
-    return _points(A, b, Aeq, beq, dim, tolerance, rationalize, exact)
+    return _points(A, b, Aeq, beq, dim, tolerance, rationalize, exact, max_rays)
 
 
 def halfspaces(V: Any, rays: Any = None, lines: Any = None, *, tolerance: Optional[float] = DEFAULT_TOLERANCE,
                rationalize: Any = None, exact: Optional[bool] = None, dim: Optional[int] = None,
-               equalities: bool = False) -> Tuple[Any, ...]:
+               equalities: bool = False, max_rays: int = _MAX_RAYS) -> Tuple[Any, ...]:
     """(A, b) with conv(V) + cone(rays) + lin(lines) = {x | A x <= b}: one row per facet, each
     equality of a lower-dimensional set as two rows (equalities=True: (A, b, Aeq, beq)).
     pypoman's compute_polytope_halfspaces(V)."""
-    n, (A, b, Aeq, beq), f = _polycone._poly_halfspaces(V, rays, lines, dim, tolerance, rationalize, exact)
+    n, (A, b, Aeq, beq), f = _polycone._poly_halfspaces(V, rays, lines, dim, tolerance, rationalize, exact,
+                                                         max_rays)
     return _rows_arrays(n, A, b, Aeq, beq, f, equalities)
 
 

@@ -86,16 +86,26 @@ bool is_binary_float(py::handle o) {
          std::strcmp(name, "numpy.longdouble") == 0 || std::strcmp(name, "numpy.float128") == 0;
 }
 
+const NumberPolicy kExact{};  // floats as their binary values
+
 Cell read_cell(py::handle o, FloatReading& r, const Where& where) {
   Cell c;
+  if (PyLong_CheckExact(o.ptr())) {  // the common case, without to_rational's dispatch
+    int overflow = 0;
+    const long long v = PyLong_AsLongLongAndOverflow(o.ptr(), &overflow);
+    if (overflow == 0) {
+      mpq_set_si(c.value.get_mpq_t(), static_cast<long>(v), 1);
+      return c;
+    }
+  }
   if (is_binary_float(o)) {
     r.saw_float = true;
     if (r.explicit_policy) {
       c.value = to_rational(o, r.policy, where);
     } else if (r.tolerance == 0) {
-      c.value = to_rational(o, NumberPolicy{}, where);
+      c.value = to_rational(o, kExact, where);
     } else {
-      c.value = to_rational(o, NumberPolicy{}, where);  // checks finiteness, names the place
+      c.value = to_rational(o, kExact, where);  // checks finiteness, names the place
       c.x = py::cast<double>(o);
       c.pending = true;
     }
@@ -103,7 +113,7 @@ Cell read_cell(py::handle o, FloatReading& r, const Where& where) {
   }
   if (PyList_Check(o.ptr()) || PyTuple_Check(o.ptr()) || is_numpy_array(o))
     throw InputError(where.str() + ": expected a number, got a sequence");
-  c.value = to_rational(o, NumberPolicy{}, where);
+  c.value = to_rational(o, kExact, where);
   return c;
 }
 

@@ -427,6 +427,10 @@ def test_errors_name_the_argument():
         pc.vertices([[1, 0], [0]], [1, 1])
     with pytest.raises(pc.InputError, match=r"V\[0\]\[1\]: nan"):
         pc.halfspaces([[0.0, float("nan")]])
+    with pytest.raises(pc.LimitError, match="max_rays"):
+        pc.vertices(*cube_h(8), max_rays=10)  # 256 vertices
+    with pytest.raises(pc.InputError, match="max_rays"):
+        pc.halfspaces([[0, 0]], max_rays=0)
     with pytest.raises(pc.InputError, match="intersect"):
         pc.intersect(pc.convex_hull([[0]]), pc.convex_hull([[0, 0]]))
 
