@@ -281,6 +281,25 @@ def test_floats_read_as_meant():
     assert len(pc.vertices(*pc.halfspaces(V2))) == 3
 
 
+def test_float_planes_through_one_apex_give_one_vertex():
+    # a pyramid: 7 side planes through an apex, their b = n . apex rounded in floats, so that
+    # read exactly they miss one another's apex by rounding errors; and z >= 0
+    rng = np.random.default_rng(0)
+    apex = rng.uniform(0.2, 0.9, 3)
+    th = np.linspace(0, 2 * np.pi, 8)[:-1] + rng.uniform(0, 0.3, 7)
+    N = np.array([[np.cos(t) * rng.uniform(0.5, 2), np.sin(t) * rng.uniform(0.5, 2), rng.uniform(0.3, 1.5)] for t in th])
+    A = np.vstack([N, [0, 0, -1]])
+    b = np.append(N @ apex, 0)
+    V = pc.vertices(A, b)
+    tops = V[V[:, 2] > 1e-6]
+    assert len(tops) == 1 and np.max(np.abs(tops[0] - apex)) < 1e-12
+    assert len(pc.vertices(A, b, tolerance=0)[pc.vertices(A, b, tolerance=0)[:, 2] > 1e-6]) > 1
+    # the base: the same with and without merging (its points are far apart)
+    base = V[V[:, 2] <= 1e-6]
+    V0 = pc.vertices(A, b, tolerance=0)
+    assert np.allclose(base, V0[V0[:, 2] <= 1e-6], rtol=0, atol=1e-12)
+
+
 def test_tolerance_argument_checked():
     with pytest.raises(pc.InputError, match="tolerance"):
         pc.vertices([[1.0]], [1.0], tolerance=-1)
