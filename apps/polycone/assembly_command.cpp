@@ -9,12 +9,14 @@
 #include "command.hpp"
 #include "cone_io.hpp"
 #include "exit_codes.hpp"
+#include "pictures.hpp"
 #include "polycone/assembly/plan.hpp"
 #include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
 #include "polycone/geometry/convex_pieces.hpp"
 #include "polycone/io/assembly_file.hpp"
 #include "polycone/io/assembly_report.hpp"
+#include "polycone/picture/html.hpp"
 #include "polycone/picture/svg.hpp"
 
 namespace polycone::cli {
@@ -24,6 +26,7 @@ struct AssemblyArgs {
   std::string file;
   std::string output;
   std::string svg;
+  std::string html;
   bool json = false;
   bool arcs = false;
   std::size_t max_cells = assembly::CellOptions{}.max_cells;
@@ -35,6 +38,7 @@ struct AssemblyArgs {
 int run_assembly(const AssemblyArgs& args) {
   std::vector<OutputPath> outputs = {{"-o", args.output}};
   if (!args.svg.empty()) outputs.push_back({"--svg", args.svg});
+  if (!args.html.empty()) outputs.push_back({"--html", args.html});
   check_outputs(outputs);
   Budget::process().set_limit("max_convex_pieces", args.max_convex_pieces);
   const assembly::Assembly a = args.file == "-" ? io::read_assembly(std::cin, kStdinName)
@@ -52,22 +56,32 @@ int run_assembly(const AssemblyArgs& args) {
   } catch (const InputError& e) {
     throw InputError(input_name(args.file) + ": " + e.what());
   }
+  // the pictures first: a closed pipe on the report never loses them (pictures.hpp)
+  Pictures pictures;
+  if (!args.svg.empty() && a.space != Space::planar)
+    pictures.refuse(input_name(args.file) +
+                    ": --svg draws planar assemblies only; this one is spatial (the report "
+                    "is written, the picture is not)");
+  else
+    pictures.write(args.svg, [&](std::ostream& out) { picture::write_assembly_svg(out, a, plan); });
+  if (!args.html.empty()) {
+    std::ostringstream json;  // with the arcs: the blocking graph of each cell
+    io::write_assembly_json(json, a, plan, io::AssemblyReportOptions{true});
+    picture::HtmlView view;
+    view.kind = "assembly";
+    view.title = a.name;
+    view.report_json = json.str();
+    view.extra.emplace_back("space", a.space == Space::planar ? "\"planar\"" : "\"spatial\"");
+    view.extra.emplace_back("bodies", picture::assembly_bodies_json(a));
+    pictures.write(args.html, [&](std::ostream& out) { picture::write_html(out, view); });
+  }
   std::ostringstream report;
   if (args.json)
     io::write_assembly_json(report, a, plan, io::AssemblyReportOptions{args.arcs});
   else
     io::write_assembly_text(report, a, plan);
   write_output(args.output, report.str());
-  if (!args.svg.empty()) {
-    // a picture that cannot be drawn never costs the report (FORMATS.md 6)
-    if (a.space != Space::planar)
-      throw InputError(input_name(args.file) +
-                       ": --svg draws planar assemblies only; this one is spatial (the report "
-                       "is written, the picture is not)");
-    std::ostringstream picture;
-    picture::write_assembly_svg(picture, a, plan);
-    write_output(args.svg, picture.str());
-  }
+  pictures.finish();  // a picture that cannot be drawn never costs the report (FORMATS.md 6)
   return kExitOk;
 }
 
@@ -91,6 +105,10 @@ Command add_assembly_command(CLI::App& parent) {
       ->option_text("OUT");
   app->add_option("--svg", args->svg,
                   "Also draw the disassembly of a planar assembly, one frame per step, to OUT")
+      ->option_text("OUT");
+  app->add_option("--html", args->html,
+                  "Also write an interactive 3-D view to OUT (one HTML file, works offline): "
+                  "each step animated along its direction, the blocking graph beside it")
       ->option_text("OUT");
   app->add_option("--max-cells", args->max_cells,
                   "Largest number of cells of an arrangement of directions; past it, stop with "

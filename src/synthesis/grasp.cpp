@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -206,6 +207,12 @@ struct Walk {
     GraspSynthesis result;
     std::vector<Grasp> kept;       // best N: a heap-free sorted list, at most N
     std::uint64_t unreported = 0;  // leaves not yet added to the progress
+    // best N: closed subsets waiting for their exact quality, with an upper bound of epsilon
+    struct Pending {
+      std::vector<std::size_t> subset;
+      double upper = 0;
+    };
+    std::vector<Pending> pending;
   };
 
   bool closed_exactly(const std::vector<std::size_t>& subset) const {
@@ -311,30 +318,77 @@ struct Walk {
     ++sh.result.decided;
     if (!closed(sh, subset)) return;
     ++sh.result.closed;
-    const Grasp* t = threshold(sh);
-    if (t && float_quality && options.filter) {
-      // the quality's rigorous upper bound first: below the N-th best, no exact hull
-      std::vector<double> points = kept.unit;
-      double error = kept.relative_error;
-      for (std::size_t i : subset) {
-        points.insert(points.end(), prepared[i].unit.begin(), prepared[i].unit.end());
-        error = std::max(error, prepared[i].relative_error);
-      }
-      const double bar = t->quality.epsilon_squared.get_d() * (1 - 1e-14);
-      // a few fixed directions first (the support function bounds epsilon along any), then
-      // the float hull's weakest facet
+    if (options.best == 0 || !float_quality || !options.filter) {
+      measure(sh, subset);
+      return;
+    }
+    // best N: the quality's rigorous upper bounds first (fixed directions, then a local
+    // search on the polar); what passes waits in a batch, measured best bound first, so the
+    // N-th best rises early and the rest is cut without an exact hull
+    std::vector<double> points;
+    double error = 0;
+    unit_points(subset, points, error);
+    double upper = std::numeric_limits<double>::infinity();
+    if (const Grasp* t = threshold(sh)) {
+      const double bar = cut_below(*t);
       const double quick =
           epsilon_directions_bound(points, dof, error, t->quality.weakest_direction);
       if (quick * quick * (1 + 1e-12) < bar) return;
-      const EpsilonBound b = epsilon_upper_bound(points, dof, error);
-      if (b.upper * b.upper * (1 + 1e-12) < bar) return;
+      upper = epsilon_local_bound(points, dof, error, t->quality.weakest_direction);
+      if (upper * upper * (1 + 1e-12) < bar) return;
+    } else {
+      upper = epsilon_local_bound(points, dof, error, std::vector<double>(dof, 1));
     }
+    sh.pending.push_back({subset, upper});
+    if (sh.pending.size() >= 64) flush(sh);
+  }
+
+  // epsilon^2 of the N-th best, rounded down a little: a bound below it cuts.
+  static double cut_below(const Grasp& t) {
+    return t.quality.epsilon_squared.get_d() * (1 - 1e-14);
+  }
+
+  void unit_points(const std::vector<std::size_t>& subset, std::vector<double>& points,
+                   double& error) const {
+    points = kept.unit;
+    error = kept.relative_error;
+    for (std::size_t i : subset) {
+      points.insert(points.end(), prepared[i].unit.begin(), prepared[i].unit.end());
+      error = std::max(error, prepared[i].relative_error);
+    }
+  }
+
+  // The exact quality of a closed subset, kept if it is among the N best.
+  void measure(Share& sh, const std::vector<std::size_t>& subset) const {
     const std::vector<std::size_t> indices = original(order, subset);
     QualityOptions q;
     q.frame = frame;
     q.analysis = options.analysis;
     q.analysis.friction_model = AnalysisOptions::FrictionModel::pyramid;
     keep(sh, Grasp{indices, epsilon_quality(grasp_scene(base, cand, indices), q)});
+  }
+
+  // The batch, best upper bound first: each still above the N-th best is bounded by the
+  // float hull, then measured exactly.
+  void flush(Share& sh) const {
+    std::vector<Share::Pending> batch = std::move(sh.pending);
+    sh.pending.clear();
+    std::stable_sort(batch.begin(), batch.end(),
+                     [](const auto& a, const auto& b) { return a.upper > b.upper; });
+    for (const Share::Pending& p : batch) {
+      if (const Grasp* t = threshold(sh)) {
+        const double bar = cut_below(*t);
+        if (p.upper * p.upper * (1 + 1e-12) < bar) break;  // and every later one
+        std::vector<double> points;
+        double error = 0;
+        unit_points(p.subset, points, error);
+        const double local = epsilon_local_bound(points, dof, error, t->quality.weakest_direction);
+        if (local * local * (1 + 1e-12) < bar) continue;
+        const EpsilonBound b = epsilon_upper_bound(points, dof, error);
+        if (b.upper * b.upper * (1 + 1e-12) < bar) continue;
+      }
+      measure(sh, p.subset);
+    }
   }
 
   // The number of K-subsets below a node with `chosen` picked and candidates from `next` on.
@@ -518,6 +572,8 @@ GraspSynthesis synthesize_grasps(const Scene& base, const QualityFrame& frame, c
       std::vector<std::size_t> subset{firsts[k]};
       walk.dfs(shares[worker], subset, firsts[k] + 1);
     });
+    parallel_for(shares.size(), options.threads,
+                 [&](std::size_t k, std::size_t) { walk.flush(shares[k]); });
   } catch (const LimitError&) {
     // the time limit: the best grasps so far (each decided and measured exactly), marked
     // incomplete; any other limit is an error

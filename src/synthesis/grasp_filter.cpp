@@ -398,6 +398,49 @@ EpsilonBound epsilon_upper_bound(const std::vector<double>& points, std::size_t 
   return out;
 }
 
+double epsilon_local_bound(const std::vector<double>& points, std::size_t dim,
+                           double relative_error, const std::vector<double>& start) {
+  const double none = std::numeric_limits<double>::infinity();
+  const std::size_t m = dim == 0 ? 0 : points.size() / dim;
+  if (m == 0 || start.size() != dim) return none;
+  std::vector<double> v = start;
+  double best = none, last = 0;
+  for (int round = 0; round < 8; ++round) {
+    // max v . a over the polar {a | p_k . a <= 1}, by its dual: min sum y, sum y_k p_k = v,
+    // y >= 0 (rows flipped to a right-hand side >= 0; d artificials)
+    Tableau t;
+    t.rows = dim;
+    t.cols = m + dim;
+    t.a.assign(t.rows * (t.cols + 1), 0);
+    std::vector<double> sign(dim, 1);
+    for (std::size_t j = 0; j < dim; ++j) {
+      sign[j] = v[j] < 0 ? -1 : 1;
+      for (std::size_t k = 0; k < m; ++k) t.at(j, k) = sign[j] * points[k * dim + j];
+      t.at(j, m + j) = 1;
+      t.at(j, t.cols) = sign[j] * v[j];
+      t.basis.push_back(m + j);
+    }
+    std::vector<double> cost1(t.cols, 0), cost2(t.cols, 0);
+    for (std::size_t j = 0; j < dim; ++j) cost1[m + j] = -1;
+    for (std::size_t k = 0; k < m; ++k) cost2[k] = -1;
+    if (!t.run(cost1, m) || !t.run(cost2, m)) break;
+    std::vector<double> a(dim, 0);
+    for (std::size_t j = 0; j < dim; ++j) {
+      double w = 0;
+      for (std::size_t i = 0; i < dim; ++i) w += cost2[t.basis[i]] * t.at(i, m + j);
+      a[j] = -sign[j] * w;
+    }
+    double n2 = 0;
+    for (double x : a) n2 += x * x;
+    if (!(n2 > 0) || !std::isfinite(n2)) break;
+    best = std::min(best, support_bound(points, dim, relative_error, a));
+    if (n2 <= last * (1 + 1e-9)) break;  // a local farthest vertex
+    last = n2;
+    v = a;
+  }
+  return best;
+}
+
 double epsilon_directions_bound(const std::vector<double>& points, std::size_t dim,
                                 double relative_error, const std::vector<double>& extra) {
   double best = std::numeric_limits<double>::infinity();

@@ -181,7 +181,9 @@ TEST(GraspFilter, TheQualityBoundIsNeverBelowTheExactEpsilon) {
     ++checked;
     const EpsilonBound b = epsilon_upper_bound(points, 3, 1e-11);
     const double quick = epsilon_directions_bound(points, 3, 1e-11, exact.weakest_direction);
+    const double local = epsilon_local_bound(points, 3, 1e-11, {1, 0, 0});
     ASSERT_TRUE(std::isfinite(b.upper));
+    EXPECT_GE(Rational(local) * Rational(local), exact.epsilon_squared);
     EXPECT_GE(Rational(b.upper) * Rational(b.upper), exact.epsilon_squared);
     EXPECT_GE(Rational(quick) * Rational(quick), exact.epsilon_squared);
     if (b.upper < exact.epsilon * (1 + 1e-9)) ++tight;

@@ -63,4 +63,11 @@ EpsilonBound epsilon_upper_bound(const std::vector<double>& points, std::size_t 
 double epsilon_directions_bound(const std::vector<double>& points, std::size_t dim,
                                 double relative_error, const std::vector<double>& extra = {});
 
+/// The same bound from a local search on the polar {a | p_k . a <= 1}: from `start`, each
+/// round maximizes v . a by a small LP and moves v to the vertex found, so |a| grows to a
+/// local maximum (epsilon <= 1 / |a|, the bound taken from a / |a| as above). +inf when the
+/// LP fails.
+double epsilon_local_bound(const std::vector<double>& points, std::size_t dim,
+                           double relative_error, const std::vector<double>& start);
+
 }  // namespace polycone::synthesis
