@@ -445,7 +445,8 @@ Matrix merge_generators(const Matrix& g, std::size_t n, double tolerance) {
     double big = 0;
     std::vector<double> x(n);
     for (std::size_t k = 0; k < n; ++k) big = std::max(big, std::fabs(x[k] = g[i][k].get_d()));
-    for (auto& y : x) y /= big;
+    if (big > 0)
+      for (auto& y : x) y /= big;
     r.push_back(std::move(x));
   }
   Matrix out;
