@@ -126,3 +126,5 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/polyconeConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/polyconeConfigVersion.cmake
               cmake/polyconeGMP.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/polycone)
+# ---- install: polycone.pc for pkg-config, beside the CMake package ----
+include(polyconePkgConfig)
