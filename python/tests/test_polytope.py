@@ -228,6 +228,59 @@ def test_cyclic_polytope(m, d):
     assert point_set(pc.vertices(A, b)) == point_set(V)
 
 
+def rank(vectors):
+    rows = [[Fraction(x) for x in v] for v in vectors]
+    r = 0
+    cols = len(rows[0]) if rows else 0
+    for c in range(cols):
+        pivot = next((i for i in range(r, len(rows)) if rows[i][c] != 0), None)
+        if pivot is None:
+            continue
+        rows[r], rows[pivot] = rows[pivot], rows[r]
+        for i in range(len(rows)):
+            if i != r and rows[i][c] != 0:
+                f = rows[i][c] / rows[r][c]
+                rows[i] = [x - f * y for x, y in zip(rows[i], rows[r])]
+        r += 1
+    return r
+
+
+def f_vector(V, A, b):
+    """(f_0, .., f_{n-1}) from the vertex-facet incidences alone: the proper faces are the
+    nonempty intersections of facets' vertex sets, each of the dimension of its affine hull."""
+    V = [tuple(Fraction(x) for x in v) for v in V]
+    facets = {frozenset(i for i, v in enumerate(V) if sum(x * y for x, y in zip(a, v)) == bb) for a, bb in zip(A, b)}
+    faces, frontier = set(facets), set(facets)
+    while frontier:
+        new = {f & g for f in frontier for g in facets} - faces - {frozenset()}
+        faces |= new
+        frontier = new
+    n = len(V[0])
+    f = [0] * n
+    for face in faces:
+        pts = [V[i] for i in sorted(face)]
+        f[rank([[x - y for x, y in zip(p, pts[0])] for p in pts[1:]]) if len(pts) > 1 else 0] += 1
+    return f
+
+
+@pytest.mark.parametrize("n", [2, 3, 4])
+def test_f_vectors_in_closed_form(n):
+    A, b = cube_h(n)
+    assert f_vector(pc.vertices(A, b), A, b) == [2 ** (n - k) * comb(n, k) for k in range(n)]
+    C = cross_v(n)
+    A2, b2 = pc.halfspaces(C)
+    assert f_vector(C, A2, b2) == [2 ** (k + 1) * comb(n, k + 1) for k in range(n)]
+    S = [[0] * n] + [[int(j == k) for j in range(n)] for k in range(n)]
+    A3, b3 = pc.halfspaces(S)
+    assert f_vector(pc.vertices(A3, b3), A3, b3) == [comb(n + 1, k + 1) for k in range(n)]
+    # cyclic polytopes C(m, n): polygons, then f = (m, 3m - 6, 2m - 4) and (m, C(m, 2), m(m - 3), m(m - 3)/2)
+    m = 8
+    V = [[t ** j for j in range(1, n + 1)] for t in range(1, m + 1)]
+    A4, b4 = pc.halfspaces(V)
+    expected = {2: [m, m], 3: [m, 3 * m - 6, 2 * m - 4], 4: [m, comb(m, 2), m * (m - 3), m * (m - 3) // 2]}[n]
+    assert f_vector(pc.vertices(A4, b4), A4, b4) == expected
+
+
 # ---- floats as users mean them ----
 
 def sphere_points(seed=0, count=200):
