@@ -22,7 +22,7 @@ users mean them, by the `tolerance=` every function takes (default DEFAULT_TOLER
   - the computation is then exact;
   - points of the answer that lie within tolerance * (the largest coordinate) of one
     another, and ray directions within tolerance, are reported once (one of them, exact).
-tolerance=0 reads every float as its exact binary value and merges nothing (a float V ->
+tolerance=0 (or None) reads every float as its exact binary value and merges nothing (a float V ->
 H -> V round trip then keeps every rounding error as a vertex). rationalize= instead reads
 floats as Cone.from_face does ("decimal", a positive int N for the closest fraction with
 denominator <= N, or "exact"), with nothing merged. Exact inputs never depend on
