@@ -88,7 +88,7 @@
     var points = [];   // every point drawn, for the frame
     var pickables = [];
     var labelList = [];
-    var animations = [];  // functions of the time in seconds
+    var deferred = [];  // what runs once the camera is placed: the first item chosen
     var partGroup = new THREE.Group();
     scene.add(partGroup);
 
@@ -192,7 +192,16 @@
       if (!ps.length) { lo = [-1, -1, -1]; hi = [1, 1, 1]; }
       return { lo: lo, hi: hi, centre: scale(add(lo, hi), 0.5), size: Math.max(norm(sub(hi, lo)), 1e-9) };
     }
-    var frame = boxOf(bodiesPoints());
+    // the frame: the part and the contacts (the environment may reach past it), else all
+    function focusPoints() {
+      var ps = [];
+      (d.bodies || []).forEach(function (b) {
+        if (b.role === 'part' || b.role === 'finger') ((b.polygon || b.vertices) || (b.point ? [b.point] : [])).forEach(function (p) { ps.push(v3(p)); });
+      });
+      ((d.scene && d.scene.contacts) || []).forEach(function (c) { ps.push(v3(c.point)); });
+      return ps.length && d.kind !== 'assembly' ? ps : bodiesPoints();
+    }
+    var frame = boxOf(focusPoints());
     var size = frame.size > 1e-9 && isFinite(frame.size) ? frame.size : 2;
     if (d.kind === 'cone' || d.kind === 'polytope') size = 2;
 
@@ -218,7 +227,7 @@
         var colour = COLOURS[role] !== undefined ? COLOURS[role] : COLOURS.environment;
         var parent = role === 'part' && d.kind !== 'assembly' ? partGroup : scene;
         var text = (role === 'part' ? 'part' : role) + ' ' + (b.name || '');
-        var opacity = role === 'part' ? 0.9 : 0.45;
+        var opacity = role === 'part' ? 0.9 : 0.3;
         if (b.polygon) b.object = polygonMesh(b.polygon.map(vec), colour, opacity, parent, text, role === 'part' ? 0 : -0.001 * size);
         else if (b.vertices) b.object = meshFrom(b.vertices.map(v3), b.triangles, colour, opacity, parent, text);
         else if (b.point) {
@@ -444,7 +453,7 @@
           while (chosen.children.length) chosen.remove(chosen.children[0]);
           report.grasps[i].points.forEach(function (p) { sphere(v3(p), size * 0.022, COLOURS.chosen, chosen, 'finger of grasp ' + (i + 1), true); });
         });
-        if (lis.length) lis[0].click();
+        if (lis.length) deferred.push(function () { lis[0].click(); });
       }
       if (d.kind === 'quality' && report.quality !== undefined) {
         section('Quality');
@@ -505,45 +514,76 @@
       panel.appendChild(graph);
       section('Picked');
       panel.appendChild(info);
-      if (steps.length) panel.querySelector('li.item').click();
+      if (steps.length) deferred.push(function () { panel.querySelector('li.item').click(); });
     }
     var assemblyMotion = null;
+    function cellFor(dir) {
+      // the NDBG cell of the step's direction: the extended graph's, else the infinitesimal one's
+      var u = unit(v3(dir)), models = ['extended', 'infinitesimal'];
+      for (var m = 0; m < models.length; ++m) {
+        var g = report.ndbg && report.ndbg[models[m]];
+        var cells = (g && g.cells) || [];
+        for (var k = 0; k < cells.length; ++k)
+          if (norm(sub(unit(v3(cells[k].direction)), u)) < 1e-9) return { cell: cells[k], model: models[m] };
+      }
+      return null;
+    }
     function drawGraph(holder, step, i) {
-      // the parts that touch (the report's "touching"), the step's removed parts marked
+      // the blocking graph of the step's cell: an arrow from each blocker to the part it blocks
       holder.innerHTML = '';
-      holder.appendChild(el('h2', {}, 'Step ' + (i + 1) + ': what touches'));
       var names = (report.parts || []).map(function (p) { return p.name; });
-      var n = names.length, w = 300, h = 220, r = 80;
+      var found = i === 0 ? cellFor(step.direction) : null;
+      holder.appendChild(el('h2', {}, 'Step ' + (i + 1) + ': ' + (found ? 'the blocking graph along ' + fmtVec(step.direction) : 'what touches')));
+      var n = names.length, w = 300, h = 230, r = 82;
       var ns = 'http://www.w3.org/2000/svg';
       var svg = document.createElementNS(ns, 'svg');
       svg.setAttribute('class', 'graph');
       svg.setAttribute('width', w);
       svg.setAttribute('height', h);
+      svg.innerHTML = '<defs><marker id="head" viewBox="0 0 10 10" refX="10" refY="5" markerWidth="7" markerHeight="7" orient="auto"><path d="M0,0 L10,5 L0,10 z" fill="#444444"/></marker>' +
+        '<marker id="headred" viewBox="0 0 10 10" refX="10" refY="5" markerWidth="7" markerHeight="7" orient="auto"><path d="M0,0 L10,5 L0,10 z" fill="' + css(COLOURS.remove) + '"/></marker></defs>';
       var at = names.map(function (_, k) { var a = 2 * Math.PI * k / Math.max(n, 1) - Math.PI / 2; return [w / 2 + r * Math.cos(a), h / 2 + r * Math.sin(a)]; });
-      (report.touching || []).forEach(function (t) {
-        var a = names.indexOf(t.parts[0]), b = names.indexOf(t.parts[1]);
-        if (a < 0 || b < 0) return;
+      var removed = function (k) { return step.remove.indexOf(names[k]) >= 0; };
+      function edge(a, b, arrowHead, red, bend) {
+        var dx = at[b][0] - at[a][0], dy = at[b][1] - at[a][1], len = Math.sqrt(dx * dx + dy * dy) || 1;
+        var ux = dx / len, uy = dy / len, off = bend ? 5 : 0;
+        var x1 = at[a][0] + ux * 9 - uy * off, y1 = at[a][1] + uy * 9 + ux * off;
+        var x2 = at[b][0] - ux * 9 - uy * off, y2 = at[b][1] - uy * 9 + ux * off;
         var ln = document.createElementNS(ns, 'line');
-        ln.setAttribute('x1', at[a][0]); ln.setAttribute('y1', at[a][1]);
-        ln.setAttribute('x2', at[b][0]); ln.setAttribute('y2', at[b][1]);
-        var cut = step.remove.indexOf(t.parts[0]) >= 0 !== step.remove.indexOf(t.parts[1]) >= 0;
-        ln.setAttribute('stroke', cut ? css(COLOURS.remove) : '#999999');
-        ln.setAttribute('stroke-width', cut ? 2.5 : 1.2);
+        ln.setAttribute('x1', x1); ln.setAttribute('y1', y1); ln.setAttribute('x2', x2); ln.setAttribute('y2', y2);
+        ln.setAttribute('stroke', red ? css(COLOURS.remove) : '#777777');
+        ln.setAttribute('stroke-width', red ? 2.2 : 1.2);
+        ln.setAttribute('class', arrowHead ? 'arc' : 'touch');
+        if (arrowHead) ln.setAttribute('marker-end', red ? 'url(#headred)' : 'url(#head)');
         svg.appendChild(ln);
-      });
+      }
+      if (found) {
+        var arcs = found.cell.arcs || [];
+        arcs.forEach(function (a) {
+          var both = arcs.some(function (b) { return b[0] === a[1] && b[1] === a[0]; });
+          edge(a[0], a[1], true, removed(a[0]) || removed(a[1]), both);
+        });
+      } else {
+        (report.touching || []).forEach(function (t) {
+          var a = names.indexOf(t.parts[0]), b = names.indexOf(t.parts[1]);
+          if (a >= 0 && b >= 0) edge(a, b, false, removed(a) !== removed(b), false);
+        });
+      }
       names.forEach(function (name, k) {
         var c = document.createElementNS(ns, 'circle');
         c.setAttribute('cx', at[k][0]); c.setAttribute('cy', at[k][1]); c.setAttribute('r', 6);
-        c.setAttribute('fill', step.remove.indexOf(name) >= 0 ? css(COLOURS.remove) : '#555555');
+        c.setAttribute('fill', removed(k) ? css(COLOURS.remove) : '#555555');
         svg.appendChild(c);
         var t = document.createElementNS(ns, 'text');
-        t.setAttribute('x', at[k][0] + 9); t.setAttribute('y', at[k][1] + 4);
+        t.setAttribute('x', at[k][0] + 9); t.setAttribute('y', at[k][1] - 6);
         t.setAttribute('font-size', '12');
         t.textContent = name;
         svg.appendChild(t);
       });
       holder.appendChild(svg);
-      holder.appendChild(el('div', { class: 'small' }, 'red: the parts removed and the contacts they leave'));
+      holder.appendChild(el('div', { class: 'small' }, found
+        ? 'An arrow from a blocker to the part it blocks along this direction (the ' + found.model + ' NDBG\'s cell, of the whole assembly); red: the parts removed and their arcs.'
+        : 'The report\'s cells are of the whole assembly; for this later step: which parts touch, red the removed parts and the contacts they leave.'));
     }
 
     // ---- cones of R^2 and R^3 (clipped to the cube [-1, 1]^d) and polytopes ----
@@ -666,10 +706,10 @@
     }
 
     // ---- camera and orbit ----
-    var all = boxOf(points.length ? points : [[-1, -1, -1], [1, 1, 1]]);
+    var all = boxOf(d.kind === 'cone' || d.kind === 'polytope' || !points.length ? (points.length ? points : [[-1, -1, -1], [1, 1, 1]]) : focusPoints());
     var target = new THREE.Vector3(all.centre[0], all.centre[1], all.centre[2]);
     var radius = Math.max(all.size, 1e-6);
-    var orbit = { azimuth: planar ? -Math.PI / 2 : -Math.PI / 3, elevation: planar ? Math.PI / 2 - 0.001 : 0.45, distance: radius * 1.9 };
+    var orbit = { azimuth: planar ? -Math.PI / 2 : -Math.PI / 3, elevation: planar ? Math.PI / 2 - 0.001 : 0.45, distance: radius * 2.2 };
     function placeCamera() {
       var ce = Math.cos(orbit.elevation), se = Math.sin(orbit.elevation);
       camera.position.set(target.x + orbit.distance * ce * Math.cos(orbit.azimuth),
@@ -794,6 +834,7 @@
 
     window.addEventListener('resize', function () { resize(); render(); });
     resize();
+    deferred.forEach(function (f) { f(); });
     render();
     requestAnimationFrame(loop);
     viewer.ready = true;

@@ -6,8 +6,10 @@
 #include "command.hpp"
 #include "cone_io.hpp"
 #include "exit_codes.hpp"
+#include "pictures.hpp"
 #include "polycone/analysis/forces.hpp"
 #include "polycone/io/scene_json.hpp"
+#include "polycone/picture/html.hpp"
 
 namespace polycone::cli {
 namespace {
@@ -15,6 +17,7 @@ namespace {
 struct CwcArgs {
   std::string file;
   std::string output;
+  std::string html;
   bool span = false;
   bool circumscribed = false;
   std::size_t max_pieces = AnalysisOptions{}.max_pieces;
@@ -22,8 +25,11 @@ struct CwcArgs {
 };
 
 int run_cwc(const CwcArgs& args) {
-  check_outputs({{"-o", args.output}});
-  const Scene scene = io::scene_with_contacts(read_scene_input(args.file));
+  std::vector<OutputPath> outputs = {{"-o", args.output}};
+  if (!args.html.empty()) outputs.push_back({"--html", args.html});
+  check_outputs(outputs);
+  const io::SceneFile file = read_scene_input(args.file);
+  const Scene scene = io::scene_with_contacts(file);
   AnalysisOptions options;
   options.max_pieces = args.max_pieces;
   Cone cwc = contact_wrench_cone(
@@ -32,10 +38,21 @@ int run_cwc(const CwcArgs& args) {
   ConversionOptions conversion;
   conversion.max_rays = args.max_rays;
   cwc.set_conversion_options(conversion);
+  Pictures pictures;  // before the report (pictures.hpp)
+  if (!args.html.empty()) {
+    picture::HtmlView view;
+    view.kind = "cwc";
+    view.title = scene.name;
+    view.file = &file;
+    view.scene = &scene;
+    view.extra.emplace_back("cwc", picture::cone_json(cwc));
+    pictures.write(args.html, [&](std::ostream& out) { picture::write_html(out, view); });
+  }
   if (args.span)  // the generating wrenches as given, or the minimal span of an intersection
     write_cone_form(cwc.stored_span() ? *cwc.stored_span() : cwc.span(), args.output);
   else
     write_cone_form(cwc.face(), args.output);
+  pictures.finish();
   return kExitOk;
 }
 
@@ -51,6 +68,9 @@ Command add_cwc_command(CLI::App& parent) {
                   "Scene file (JSON, \"polycone\": 1); - reads the standard input")
       ->required();
   app->add_option("-o,--output", args->output, "Write to OUT instead of stdout (-: stdout)")
+      ->option_text("OUT");
+  app->add_option("--html", args->html,
+                  "Also write an interactive 3-D view to OUT (one HTML file, works offline)")
       ->option_text("OUT");
   app->add_flag("--span", args->span,
                 "Write the generating wrenches (V-representation) instead of the face form");

@@ -7,6 +7,7 @@
 #include "command.hpp"
 #include "cone_io.hpp"
 #include "exit_codes.hpp"
+#include "pictures.hpp"
 #include "polycone/analysis/modes.hpp"
 #include "polycone/io/modes_report.hpp"
 #include "polycone/io/scene_json.hpp"
@@ -17,6 +18,7 @@ namespace {
 struct ModesArgs {
   std::string file;
   std::string output;  // empty: stdout
+  std::string html;
   bool json = false;
   bool friction = false;
   std::size_t max_modes = ModesOptions{}.max_modes;
@@ -24,19 +26,26 @@ struct ModesArgs {
 };
 
 int run_modes(const ModesArgs& args) {
-  check_outputs({{"-o", args.output}});
-  const Scene scene = io::scene_with_contacts(read_scene_input(args.file));
+  std::vector<OutputPath> outputs = {{"-o", args.output}};
+  if (!args.html.empty()) outputs.push_back({"--html", args.html});
+  check_outputs(outputs);
+  const io::SceneFile file = read_scene_input(args.file);
+  const Scene scene = io::scene_with_contacts(file);
   ModesOptions options;
   options.friction = args.friction;
   options.max_modes = args.max_modes;
   options.analysis.max_pieces = args.max_pieces;
   const ContactModes modes = contact_modes(scene, options);
+  Pictures pictures;  // before the report (pictures.hpp)
+  pictures.write_page(args.html, "modes", &file, scene,
+                      [&](std::ostream& out) { io::write_modes_json(out, scene, modes); });
   std::ostringstream report;
   if (args.json)
     io::write_modes_json(report, scene, modes);
   else
     io::write_modes_text(report, scene, modes);
   write_output(args.output, report.str());
+  pictures.finish();
   return kExitOk;
 }
 
@@ -58,6 +67,9 @@ Command add_modes_command(CLI::App& parent) {
   app->add_flag("--json", args->json, "Write the JSON report instead of the text one");
   app->add_option("-o,--output", args->output,
                   "Write the report to OUT instead of stdout (-: stdout)")
+      ->option_text("OUT");
+  app->add_option("--html", args->html,
+                  "Also write an interactive 3-D view to OUT (one HTML file, works offline)")
       ->option_text("OUT");
   app->add_option("--max-modes", args->max_modes,
                   "Largest number of modes reported (with --friction: sticking/sliding modes), "

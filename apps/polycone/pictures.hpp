@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "output_file.hpp"
+#include "polycone/contact/scene.hpp"
+#include "polycone/io/scene_json.hpp"
 
 namespace polycone::cli {
 
@@ -20,6 +22,10 @@ class Pictures {
   /// Draws into memory and writes OUT now, unless `path` is empty. An InputError of `draw`
   /// is kept for finish(); an OutputError is thrown at once.
   void write(const std::string& path, const std::function<void(std::ostream&)>& draw);
+  /// `--html OUT`: a 3-D page of `kind` (polycone/picture/html.hpp) with the bodies of
+  /// `file` (when given), the contacts of `scene` and the report `json` writes (its --json).
+  void write_page(const std::string& path, const std::string& kind, const io::SceneFile* file,
+                  const Scene& scene, const std::function<void(std::ostream&)>& json);
   /// Keeps `message` as the error of a picture that cannot be drawn.
   void refuse(const std::string& message);
   /// @throws the first kept error, after the report is written.

@@ -8,6 +8,7 @@
 #include "command.hpp"
 #include "cone_io.hpp"
 #include "exit_codes.hpp"
+#include "pictures.hpp"
 #include "polycone/io/quality_report.hpp"
 
 namespace polycone::cli {
@@ -16,25 +17,32 @@ namespace {
 struct QualityArgs {
   std::string file;
   std::string output;
+  std::string html;
   bool json = false;
   std::string friction_model = "coulomb";
   AnalysisOptions options;
 };
 
 int run_quality(QualityArgs& args) {
-  check_outputs({{"-o", args.output}});
+  std::vector<OutputPath> outputs = {{"-o", args.output}};
+  if (!args.html.empty()) outputs.push_back({"--html", args.html});
+  check_outputs(outputs);
   const io::SceneFile file = read_scene_input(args.file);
   const Scene scene = io::scene_with_contacts(file);
   args.options.friction_model = args.friction_model == "pyramid"
                                     ? AnalysisOptions::FrictionModel::pyramid
                                     : AnalysisOptions::FrictionModel::coulomb;
   const io::QualityReport r = io::measure_quality(scene, io::quality_frame(file), args.options);
+  Pictures pictures;  // before the report (pictures.hpp)
+  pictures.write_page(args.html, "quality", &file, scene,
+                      [&](std::ostream& json) { io::write_quality_json(json, scene, r); });
   std::ostringstream out;
   if (args.json)
     io::write_quality_json(out, scene, r);
   else
     io::write_quality_text(out, r);
   write_output(args.output, out.str());
+  pictures.finish();
   return kExitOk;
 }
 
@@ -52,6 +60,9 @@ Command add_quality_command(CLI::App& parent) {
       ->required();
   app->add_flag("--json", args->json, "Write a JSON report instead of the text one");
   app->add_option("-o,--output", args->output, "Write to OUT instead of stdout (-: stdout)")
+      ->option_text("OUT");
+  app->add_option("--html", args->html,
+                  "Also write an interactive 3-D view to OUT (one HTML file, works offline)")
       ->option_text("OUT");
   app->add_option("--friction-model", args->friction_model,
                   "Spatial friction: coulomb (the pyramids refined until force closure is "

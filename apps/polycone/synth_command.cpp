@@ -13,12 +13,14 @@
 #include "cone_io.hpp"
 #include "exit_codes.hpp"
 #include "mpi_share.hpp"
+#include "pictures.hpp"
 #include "polycone/analysis/analyze.hpp"
 #include "polycone/core/errors.hpp"
 #include "polycone/io/fixtures_report.hpp"
 #include "polycone/io/grasps_report.hpp"
 #include "polycone/io/questions.hpp"
 #include "polycone/numeric/integer.hpp"
+#include "polycone/picture/html.hpp"
 #include "polycone/picture/svg.hpp"
 
 namespace polycone::cli {
@@ -28,6 +30,7 @@ struct GraspArgs {
   std::string file;
   std::string output;
   std::string svg;
+  std::string html;
   bool json = false;
   bool exact = false;
   bool no_filter = false;
@@ -42,6 +45,7 @@ struct GraspArgs {
 int run_grasp(const GraspArgs& args) {
   std::vector<OutputPath> outputs = {{"-o", args.output}};
   if (!args.svg.empty()) outputs.push_back({"--svg", args.svg});
+  if (!args.html.empty()) outputs.push_back({"--html", args.html});
   check_outputs(outputs);
   const io::SynthesisScene s = args.file == "-" ? io::read_synthesis_scene(std::cin, kStdinName)
                                                 : io::read_synthesis_scene_file(args.file);
@@ -60,12 +64,25 @@ int run_grasp(const GraspArgs& args) {
   const synthesis::GraspSynthesis g =
       gather_shares(synthesis::synthesize_grasps(s.base, s.frame, s.candidates, o), o.best);
   if (ranks.rank != 0) return kExitOk;
+  Pictures pictures;  // the 3-D page before the report (pictures.hpp)
+  if (!args.html.empty()) {
+    std::ostringstream json;
+    io::write_grasps_json(json, s, g);
+    picture::HtmlView view;
+    view.kind = "grasps";
+    view.title = s.base.name;
+    view.scene = &s.base;
+    view.report_json = json.str();
+    view.extra.emplace_back("bodies", picture::shapes_json({s.object}, "part"));
+    pictures.write(args.html, [&](std::ostream& out) { picture::write_html(out, view); });
+  }
   std::ostringstream report;
   if (args.json)
     io::write_grasps_json(report, s, g);
   else
     io::write_grasps_text(report, s, g, args.exact);
   write_output(args.output, report.str());
+  pictures.finish();
   // at the time limit: the report of the best grasps so far is written, then exit code 3
   if (!g.complete)
     throw LimitError("grasp synthesis " + g.stopped +
@@ -73,17 +90,12 @@ int run_grasp(const GraspArgs& args) {
                      option_key("time_limit") + " to go on");
   if (!args.svg.empty()) {
     // a picture that cannot be drawn never costs the report (FORMATS.md 6)
-    if (s.base.space != Space::planar)
-      throw InputError(input_name(args.file) +
-                       ": --svg draws planar grasps only; this is spatial (the report is "
-                       "written, the picture is not)");
     if (g.grasps.empty())
       throw InputError(input_name(args.file) +
                        ": --svg: no grasp closes, nothing to draw (the report is written)");
-    Scene best = synthesis::grasp_scene(s.base, s.candidates, g.grasps[0].candidates);
-    if (best.name.empty()) best.name = "the best grasp";
+    // planar: the best grasps ranked, the candidates; spatial: an orthographic view
     std::ostringstream picture;
-    picture::write_scene_svg(picture, best, s.outline, analyze(best));
+    picture::write_grasps_svg(picture, s, g);
     write_output(args.svg, picture.str());
   }
   return kExitOk;
@@ -165,7 +177,12 @@ Command add_synth_command(CLI::App& parent) {
                   "branch pruning (the same grasps, slower)");
   grasp->add_option("-o,--output", args->output, "Write the report to OUT (-: stdout)")
       ->option_text("OUT");
-  grasp->add_option("--svg", args->svg, "Draw the best planar grasp and its analysis to OUT")
+  grasp
+      ->add_option("--html", args->html,
+                   "Also write an interactive 3-D view to OUT (one HTML file, works offline): "
+                   "the ranked grasps with their epsilon, click to show each, the candidates")
+      ->option_text("OUT");
+  grasp->add_option("--svg", args->svg, "Draw the best grasps (up to 6, ranked, with epsilon and the candidates; spatial: an orthographic view of the best) to OUT")
       ->option_text("OUT");
   grasp->add_option("--threads", args->threads, "Worker threads (0, the default: one per core)")
       ->check(CLI::Range(std::size_t(0), std::size_t(1024)));

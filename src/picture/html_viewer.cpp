@@ -183,6 +183,14 @@ void write_polytope_html(std::ostream& out, const std::vector<std::vector<Ration
   write_html(out, view);
 }
 
+std::string shapes_json(const std::vector<geometry::Shape>& shapes, const std::string& role) {
+  Json bodies = Json::array();
+  for (const auto& shape : shapes) bodies.push_back(shape_json(shape, role));
+  return js::json_string(bodies, js::JsonLayout::one_line);
+}
+
+std::string cone_json(const Cone& cone) { return js::json_string(js::json_cone(cone)); }
+
 std::string assembly_bodies_json(const assembly::Assembly& a) {
   Json bodies = Json::array();
   for (const auto& part : a.parts)

@@ -15,7 +15,18 @@ set(check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer.py
     --polycone $<TARGET_FILE:polycone_cli> --source ${PROJECT_SOURCE_DIR}
     --chromium ${POLYCONE_CHROMIUM})
 add_test(NAME browser_scenes COMMAND ${check} --out ${CMAKE_CURRENT_BINARY_DIR}/scenes
-         peg fig5)
+         peg fig5 modes grasps)
 add_test(NAME browser_cones COMMAND ${check} --out ${CMAKE_CURRENT_BINARY_DIR}/cones
-         cube cone)
+         cube cone assembly)
 set_tests_properties(browser_scenes browser_cones PROPERTIES LABELS browser TIMEOUT 240)
+
+# Item 4: the pictures are whole on disk when the report's reader closed the pipe at once
+# (no browser needed; --html too where the viewer is built in).
+set(pipe_args)
+if(EXISTS ${PROJECT_SOURCE_DIR}/web/node_modules/three/build/three.module.min.js)
+  set(pipe_args --html)
+endif()
+add_test(NAME pictures_before_report
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_pipe.py
+                 --polycone $<TARGET_FILE:polycone_cli> --source ${PROJECT_SOURCE_DIR}
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/pipe ${pipe_args})

@@ -26,7 +26,7 @@ import tempfile
 import time
 import zlib
 
-WIDTH, HEIGHT = 1000, 700
+WIDTH, HEIGHT = 900, 480  # the page; the canvas is what is left of the panel's 340 pixels
 COLOURS = {"single": (0xD6, 0x27, 0x28), "all": (0xFF, 0x7F, 0x0E), "any": (0x94, 0x67, 0xBD)}
 
 
@@ -187,8 +187,11 @@ class Page:
         return r["result"].get("value")
 
     def screenshot(self):
-        self.evaluate("polyconeViewer.render(), 0")
-        return Image(base64.b64decode(self.call("Page.captureScreenshot", {"format": "png"})["data"]))
+        """The 3-D view as drawn: the WebGL canvas's pixels (kept: preserveDrawingBuffer),
+        read without a compositor frame, which SwiftShader makes slow."""
+        url = self.evaluate("polyconeViewer.render(), "
+                            "document.querySelector('#view canvas').toDataURL('image/png')")
+        return Image(base64.b64decode(url.split(",", 1)[1]))
 
     def problems(self):
         out = []
@@ -236,6 +239,10 @@ def cases(source):
                      "items": 2},
         "modes": {"args": ["modes", f"{ex}/modes/box_on_table.json"], "box": None,
                   "contacts": True, "items": 4},
+        "grasps": {"args": ["synth", "grasp", f"{ex}/synthesis/l_part.json", "-k", "7",
+                            "--best", "3"],
+                   # an L: its box is a little more than half full seen from any side
+                   "box": obj_vertices(f"{ex}/synthesis/l_part.obj"), "fill": 0.4, "items": 3},
     }
 
 
@@ -261,16 +268,21 @@ def check_case(name, case, args, browser):
     if errors:
         failures += ["viewer error: " + e for e in errors]
     page.evaluate("polyconeViewer.still(), 0")
-    browser.pump(0.3)
+    browser.pump(0.1)
     image = page.screenshot()
     if args.verbose:
         print(f"  {name}: screenshot after {time.time() - t0:.1f} s")
-    if (image.width, image.height) != (WIDTH, HEIGHT):
-        failures.append(f"screenshot {image.width}x{image.height}, expected {WIDTH}x{HEIGHT}")
-    # where the drawing is: the canvas, left of the panel
+    # where the drawing is: the canvas, left of the panel; project() answers in page pixels
     canvas = page.evaluate("(() => { const r = document.querySelector('#view canvas')"
                            ".getBoundingClientRect(); return [r.left, r.top, r.width, r.height]; })()")
-    cx0, cy0, cw, ch = [int(round(v)) for v in canvas]
+    left, top, cw, ch = [int(round(v)) for v in canvas]
+    cx0 = cy0 = 0
+    if (image.width, image.height) != (cw, ch) or cw < WIDTH - 400:
+        failures.append(f"canvas image {image.width}x{image.height}, expected {cw}x{ch}")
+
+    def project(p):
+        x, y = page.evaluate("polyconeViewer.project(%r, %r, %r)" % tuple(p))
+        return x - left, y - top
     background = (255, 255, 255)
 
     def non_background(x0, y0, x1, y1, step=3):
@@ -285,8 +297,7 @@ def check_case(name, case, args, browser):
     if n_all < 0.01 * t_all:
         failures.append(f"the drawing is blank: {n_all} of {t_all} sampled pixels drawn")
     if case.get("box"):
-        ps = [page.evaluate("polyconeViewer.project(%r, %r, %r)" %
-                            (float(p[0]), float(p[1]), float(p[2]) if len(p) > 2 else 0.0))
+        ps = [project((float(p[0]), float(p[1]), float(p[2]) if len(p) > 2 else 0.0))
               for p in case["box"]]
         x0, x1 = int(min(p[0] for p in ps)), int(max(p[0] for p in ps))
         y0, y1 = int(min(p[1] for p in ps)), int(max(p[1] for p in ps))
@@ -294,7 +305,7 @@ def check_case(name, case, args, browser):
         if t == 0 or x1 - x0 < 20 or y1 - y0 < 20:
             failures.append(f"the part's box projects to {x0}..{x1} x {y0}..{y1}: too small or off "
                             "the canvas")
-        elif n < 0.6 * t:
+        elif n < case.get("fill", 0.6) * t:
             failures.append(f"the part's box {x0}..{x1} x {y0}..{y1}: only {n} of {t} sampled "
                             "pixels drawn (expected the part to fill most of it)")
     if case.get("contacts"):
@@ -303,7 +314,7 @@ def check_case(name, case, args, browser):
             kind = "single" if "normal" in c else ("any" if c.get("combine") == "any" else "all")
             want = COLOURS[kind]
             p = [float(eval_rational(x)) for x in c["point"]] + [0.0]
-            px, py = page.evaluate("polyconeViewer.project(%r, %r, %r)" % (p[0], p[1], p[2]))
+            px, py = project(p[:3])
             got = [image.pixel(int(px) + dx, int(py) + dy) for dx in (-1, 0, 1) for dy in (-1, 0, 1)
                    if cx0 <= int(px) + dx < cx0 + cw and cy0 <= int(py) + dy < cy0 + ch]
             if not any(max(abs(a - b) for a, b in zip(g, want)) <= 40 for g in got):
@@ -323,8 +334,9 @@ def check_case(name, case, args, browser):
     if args.keep:
         with open(os.path.join(args.out, name + ".png"), "wb") as f:
             f.write(base64.b64decode(page.call("Page.captureScreenshot", {"format": "png"})["data"]))
-    browser.pump(0.2)
+    browser.pump(0.1)
     failures += page.problems()
+    page.call("Page.close")
     return failures
 
 
@@ -337,6 +349,33 @@ def eval_rational(x):
     return float(x)
 
 
+def shoot(args):
+    profile = tempfile.mkdtemp(prefix="polycone-chromium-")
+    browser = Browser(args.chromium, profile)
+    try:
+        page = Page(browser)
+        page.call("Page.navigate", {"url": "file://" + os.path.abspath(args.shot[0])})
+        deadline = time.time() + 30
+        while not page.evaluate("!!(window.polyconeViewer && polyconeViewer.ready)"):
+            if time.time() > deadline:
+                print("not ready:", page.problems())
+                return 1
+            time.sleep(0.1)
+        if args.click >= 0:
+            page.evaluate("document.querySelectorAll('#panel li.item')[%d].click(), 0" % args.click)
+        if args.orbit:
+            page.evaluate("polyconeViewer.orbit(%r, %r), 0" % tuple(args.orbit))
+        browser.pump(1.0)
+        with open(args.shot[1], "wb") as f:
+            f.write(base64.b64decode(page.call("Page.captureScreenshot", {"format": "png"})["data"]))
+        for p in page.problems() + page.evaluate("polyconeViewer.errors"):
+            print(p)
+    finally:
+        browser.close()
+        shutil.rmtree(profile, ignore_errors=True)
+    return 0
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--polycone", required=True)
@@ -345,12 +384,18 @@ def main():
     ap.add_argument("--chromium", default=shutil.which("chromium") or "chromium")
     ap.add_argument("--keep", action="store_true", help="also write NAME.png, the orbited view")
     ap.add_argument("--verbose", action="store_true", help="say how long each phase took")
-    ap.add_argument("case", nargs="+")
+    ap.add_argument("--shot", nargs=2, metavar=("PAGE", "PNG"),
+                    help="only load PAGE and write its screenshot to PNG (for docs/)")
+    ap.add_argument("--click", type=int, default=-1, help="with --shot: click item N first")
+    ap.add_argument("--orbit", type=float, nargs=2, default=None, help="with --shot: orbit by A E")
+    ap.add_argument("case", nargs="*")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     if not shutil.which(args.chromium):
         print(f"chromium not found ({args.chromium}): scripts/bootstrap.sh installs it")
         return 1
+    if args.shot:
+        return shoot(args)
     all_cases = cases(args.source)
     failed = passed = 0
     profile = tempfile.mkdtemp(prefix="polycone-chromium-")

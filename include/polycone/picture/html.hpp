@@ -67,6 +67,13 @@ void write_polytope_html(std::ostream& out, const std::vector<std::vector<Ration
                          const std::vector<std::vector<Rational>>& facets,
                          const std::string& label);
 
+/// A cone as JSON {"rays", "lines", "faces", "equalities"}, its minimal forms (the io
+/// layer's writer), for HtmlView::extra.
+std::string cone_json(const Cone& cone);
+
+/// Shapes as the data's "bodies", each with `role`.
+std::string shapes_json(const std::vector<geometry::Shape>& shapes, const std::string& role);
+
 /// The bodies of an assembly's parts (role "part", or "fixed") as the data's "bodies".
 std::string assembly_bodies_json(const assembly::Assembly& a);
 
