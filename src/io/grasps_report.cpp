@@ -54,7 +54,8 @@ detail::Json grasps_document(const SynthesisScene& s, const synthesis::GraspSynt
                       {"closed", count(g.closed)},
                       {"visited", count(g.visited)},
                       {"pruned_branches", count(g.pruned_branches)},
-                      {"pruned_in_branches", count(g.pruned_in_branches)}};
+                      {"pruned_in_branches", count(g.pruned_in_branches)},
+                      {"pruned_by_wrenches", count(g.pruned_by_wrenches)}};
   j["filter"] = json{{"float", count(g.float_decisions)}, {"exact", count(g.exact_decisions)}};
   j["exhaustive"] = true;
   j["complete"] = g.complete;
@@ -88,10 +89,11 @@ void write_grasps_text(std::ostream& out, const SynthesisScene& s,
       << (g.friction ? "force closure (friction)" : "form closure (frictionless)") << "\n";
   out << "subsets: " << g.subsets.get_str() << "; decided " << g.decided << ", pruned "
       << g.pruned_by_count << " (too few rows) + " << g.pruned_by_forces
-      << " (forces miss a half-space) + " << g.pruned_by_bound << " (quality bound); closed "
+      << " (forces miss a half-space) + " << g.pruned_by_wrenches
+      << " (wrenches miss a half-space) + " << g.pruned_by_bound << " (quality bound); closed "
       << g.closed << "\n";
-  out << "visited " << g.visited << " subsets one by one; " << g.pruned_branches
-      << " branches cut (" << g.pruned_in_branches << " subsets); decisions: " << g.float_decisions
+  out << "visited " << g.visited << " one by one, " << g.pruned_in_branches << " in "
+      << g.pruned_branches << " branches cut; decisions: " << g.float_decisions
       << " by the float filter, " << g.exact_decisions << " exact\n";
   if (!g.complete) out << "incomplete: " << g.stopped << "; the best grasps so far:\n";
   if (g.grasps.empty()) out << (g.complete ? "no grasp closes\n" : "none measured yet\n");

@@ -28,6 +28,7 @@ void add_counts(GraspSynthesis& into, const GraspSynthesis& from) {
   into.visited += from.visited;
   into.pruned_branches += from.pruned_branches;
   into.pruned_in_branches += from.pruned_in_branches;
+  into.pruned_by_wrenches += from.pruned_by_wrenches;
   into.float_decisions += from.float_decisions;
   into.exact_decisions += from.exact_decisions;
   into.complete = into.complete && from.complete;
@@ -80,6 +81,7 @@ struct Prepared {
   FloatRows forces_f;
   Matrix common;
   FloatRows common_f;
+  FloatRows all_f;  // common_f and every alternative of the "any" contacts
   std::vector<std::vector<FloatRows>> levels_f;  // "any" contacts: one alternative per normal
   bool any = false;
   bool soft = false;
@@ -138,6 +140,9 @@ Prepared prepare(const Scene& base, std::vector<Contact> contacts, const FloatFr
     for (const Matrix& m : level) alternatives.push_back(float_rows(m, d));
     p.levels_f.push_back(std::move(alternatives));
   }
+  p.all_f = p.common_f;
+  for (const auto& level : p.levels_f)
+    for (const FloatRows& r : level) p.all_f.append(r);
   p.any = !p.levels_f.empty();
   for (const Contact& c : p.contacts) p.soft = p.soft || c.soft;
   if (p.any || p.soft || !frame.usable) return p;
@@ -400,19 +405,21 @@ struct Walk {
     return b.get_ui();
   }
 
-  // Branch pruning (issue 29, item 3): the forces of the kept contacts, the chosen ones and
-  // every candidate still to come lie in one open half-space (the filter's separation,
-  // rigorous), so no subset below positively spans them.
-  bool forces_miss_below(const std::vector<std::size_t>& subset, std::size_t next) const {
-    if (!options.filter || options.prune == false) return false;
+  // Branch pruning (issue 29, item 3): the forces (or the wrenches, every "any" normal's
+  // included) of the kept contacts, the chosen ones and every candidate still to come lie in
+  // one open half-space (the filter's separation, rigorous), so no subset below positively
+  // spans them.
+  bool misses_below(const std::vector<std::size_t>& subset, std::size_t next,
+                    FloatRows Prepared::*what, std::size_t most) const {
+    if (!options.filter || !options.prune) return false;
     const std::size_t n = prepared.size();
-    std::size_t count = kept.forces_f.rows();
-    for (std::size_t i : subset) count += prepared[i].forces_f.rows();
-    for (std::size_t i = next; i < n; ++i) count += prepared[i].forces_f.rows();
-    if (count > 512) return false;  // the LP would cost more than it saves
-    FloatRows rows = kept.forces_f;
-    for (std::size_t i : subset) rows.append(prepared[i].forces_f);
-    for (std::size_t i = next; i < n; ++i) rows.append(prepared[i].forces_f);
+    std::size_t count = (kept.*what).rows();
+    for (std::size_t i : subset) count += (prepared[i].*what).rows();
+    for (std::size_t i = next; i < n; ++i) count += (prepared[i].*what).rows();
+    if (count > most) return false;  // the LP would cost more than it saves
+    FloatRows rows = kept.*what;
+    for (std::size_t i : subset) rows.append(prepared[i].*what);
+    for (std::size_t i = next; i < n; ++i) rows.append(prepared[i].*what);
     return positively_spans_filtered(rows) == FilterVerdict::no;
   }
 
@@ -422,13 +429,16 @@ struct Walk {
       leaf(sh, subset);
       return;
     }
-    if (!subset.empty() && below(subset.size(), next) > 1 && forces_miss_below(subset, next)) {
-      const std::uint64_t cut = below(subset.size(), next);
-      sh.result.pruned_by_forces += cut;
-      sh.result.pruned_in_branches += cut;
-      ++sh.result.pruned_branches;
-      if (progress) progress->add(cut);
-      return;
+    if (!subset.empty() && below(subset.size(), next) > 1) {
+      const bool forces = misses_below(subset, next, &Prepared::forces_f, 512);
+      if (forces || misses_below(subset, next, &Prepared::all_f, 128)) {
+        const std::uint64_t cut = below(subset.size(), next);
+        (forces ? sh.result.pruned_by_forces : sh.result.pruned_by_wrenches) += cut;
+        sh.result.pruned_in_branches += cut;
+        ++sh.result.pruned_branches;
+        if (progress) progress->add(cut);
+        return;
+      }
     }
     const std::size_t n = prepared.size();
     for (std::size_t i = next; i + (options.fingers - subset.size()) <= n; ++i) {

@@ -193,6 +193,7 @@ void expect_same_counts(const GraspSynthesis& a, const GraspSynthesis& b) {
   EXPECT_EQ(a.visited, b.visited);
   EXPECT_EQ(a.pruned_branches, b.pruned_branches);
   EXPECT_EQ(a.pruned_in_branches, b.pruned_in_branches);
+  EXPECT_EQ(a.pruned_by_wrenches, b.pruned_by_wrenches);
   EXPECT_EQ(a.pruned_by_count, b.pruned_by_count);
   EXPECT_EQ(a.pruned_by_forces, b.pruned_by_forces);
   EXPECT_EQ(a.decided, b.decided);
@@ -221,7 +222,8 @@ TEST(GraspSynthesis, AllAgainstBruteForceOnRandomPolygons) {
     const GraspSynthesis g = synthesize_grasps(base_of(Space::planar), {}, c, o);
     EXPECT_EQ(found(g), brute_force(base_of(Space::planar), c, 4)) << "trial " << trial;
     EXPECT_EQ(g.closed, g.grasps.size());
-    EXPECT_EQ(Integer(g.decided + g.pruned_by_count + g.pruned_by_forces), g.subsets);
+    EXPECT_EQ(Integer(g.decided + g.pruned_by_count + g.pruned_by_forces + g.pruned_by_wrenches),
+              g.subsets);
     // sorted by exact quality, best first
     for (std::size_t i = 1; i < g.grasps.size(); ++i)
       EXPECT_GE(g.grasps[i - 1].quality.epsilon_squared, g.grasps[i].quality.epsilon_squared);

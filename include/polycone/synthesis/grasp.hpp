@@ -89,6 +89,9 @@ struct GraspSynthesis {
   std::uint64_t visited = 0;
   std::uint64_t pruned_branches = 0;
   std::uint64_t pruned_in_branches = 0;
+  /// Subsets below branches whose wrenches (every "any" normal included) miss a half-space
+  /// while their forces do not (also in pruned_in_branches).
+  std::uint64_t pruned_by_wrenches = 0;
   /// Decisions (forces and closure) settled by the float filter, and by exact arithmetic.
   std::uint64_t float_decisions = 0;
   std::uint64_t exact_decisions = 0;
