@@ -144,6 +144,8 @@ polycone_module(picture
     picture/scene_panel.cpp
     picture/cone_picture.cpp
     picture/polytope_picture.cpp
+    picture/spatial_picture.cpp
+    picture/grasp_picture.cpp
     picture/assembly_picture.cpp
     picture/fixture_picture.cpp
     picture/html_viewer.cpp

@@ -50,13 +50,9 @@ int run_analyze(const AnalyzeArgs& args) {
   const Analysis a = analyze(scene, options);
   // the pictures first: a closed pipe on the report never loses them (pictures.hpp)
   Pictures pictures;
-  if (!args.svg.empty() && scene.space != Space::planar)
-    pictures.refuse(input_name(args.file) +
-                    ": --svg draws planar scenes only; this scene is spatial (the report is "
-                    "written, the picture is not)");
-  else
-    pictures.write(args.svg,
-                   [&](std::ostream& out) { picture::write_scene_svg(out, file, scene, a); });
+  // planar: the scene picture; spatial: an orthographic view (polycone/picture/svg.hpp)
+  pictures.write(args.svg,
+                 [&](std::ostream& out) { picture::write_scene_svg(out, file, scene, a); });
   pictures.write(args.html,
                  [&](std::ostream& out) { picture::write_scene_html(out, file, scene, a); });
   std::ostringstream report;
@@ -97,7 +93,9 @@ Command add_analyze_command(CLI::App& parent) {
   app->add_option("-o,--output", args->output,
                   "Write the report to OUT instead of stdout (-: stdout)")
       ->option_text("OUT");
-  app->add_option("--svg", args->svg, "Also draw the scene and its analysis (planar scenes) to OUT")
+  app->add_option("--svg", args->svg,
+                  "Also draw the scene and its analysis to OUT (SVG; an orthographic view of a "
+                  "spatial scene)")
       ->option_text("OUT");
   app->add_option("--html", args->html,
                   "Also write an interactive 3-D view of the scene and its analysis to OUT (one "

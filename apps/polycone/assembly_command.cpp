@@ -58,12 +58,8 @@ int run_assembly(const AssemblyArgs& args) {
   }
   // the pictures first: a closed pipe on the report never loses them (pictures.hpp)
   Pictures pictures;
-  if (!args.svg.empty() && a.space != Space::planar)
-    pictures.refuse(input_name(args.file) +
-                    ": --svg draws planar assemblies only; this one is spatial (the report "
-                    "is written, the picture is not)");
-  else
-    pictures.write(args.svg, [&](std::ostream& out) { picture::write_assembly_svg(out, a, plan); });
+  // planar: a frame per step; spatial: an orthographic view (polycone/picture/svg.hpp)
+  pictures.write(args.svg, [&](std::ostream& out) { picture::write_assembly_svg(out, a, plan); });
   if (!args.html.empty()) {
     std::ostringstream json;  // with the arcs: the blocking graph of each cell
     io::write_assembly_json(json, a, plan, io::AssemblyReportOptions{true});

@@ -207,10 +207,59 @@ void draw_assembly(std::ostream& out, const Assembly& a, const AssemblyPlan& pla
 
 }  // namespace
 
+namespace {
+
+// A spatial assembly: one orthographic view of every part, an arrow per step from the
+// middle of what it removes along its direction, and the steps in the panel.
+void spatial_assembly_svg(std::ostream& out, const Assembly& a, const AssemblyPlan& plan,
+                          const SvgOptions& options) {
+  SpatialPicture p;
+  const std::string name = !options.title.empty() ? options.title
+                           : !a.name.empty()      ? a.name
+                                                  : "spatial assembly";
+  const auto& seq = plan.sequence;
+  p.title = name;
+  for (const assembly::Part& part : a.parts)
+    for (const geometry::Shape& s : part.shapes)
+      if (const auto* m = std::get_if<geometry::Polyhedron>(&s.body))
+        p.bodies.push_back(
+            {m, &s == &part.shapes.front() ? part.name : "", part.fixed ? "fixed" : "part"});
+  p.panel.push_back("# Verdict");
+  p.panel.push_back(seq.disassemblable
+                        ? "disassemblable in " + std::to_string(seq.steps.size()) + " steps"
+                    : seq.decided ? "not disassemblable by translations"
+                                  : "no sequence found (undetermined)");
+  if (!seq.steps.empty()) p.panel.push_back("# Steps (blue arrows)");
+  for (std::size_t k = 0; k < seq.steps.size(); ++k) {
+    const auto& st = seq.steps[k];
+    std::string dir;
+    for (const Integer& x : st.direction) dir += (dir.empty() ? "" : ", ") + x.get_str();
+    p.panel.push_back(std::to_string(k + 1) + ": " + assembly::set_text(a, st.remove) + " along (" +
+                      dir + ")");
+    std::vector<Rational> mid = {0, 0, 0};
+    long n = 0;
+    for (std::size_t i : st.remove)
+      for (const geometry::Shape& s : a.parts[i].shapes)
+        if (const auto* m = std::get_if<geometry::Polyhedron>(&s.body))
+          for (const auto& v : m->vertices) {
+            for (std::size_t c = 0; c < 3; ++c) mid[c] += v[c];
+            ++n;
+          }
+    if (n > 0)
+      for (Rational& x : mid) x /= n;
+    const std::vector<double> d = svg::direction(st.direction);
+    p.arrows.push_back({mid, {d[0], d[1], d[2]}, std::to_string(k + 1)});
+  }
+  p.panel.push_back("# Legend");
+  p.panel.push_back("fixed parts light and see-through; orthographic view, hidden edges dashed");
+  write_spatial_svg(out, p, options);
+}
+
+}  // namespace
+
 void write_assembly_svg(std::ostream& out, const Assembly& a, const AssemblyPlan& plan,
                         const SvgOptions& options) {
-  if (a.space != Space::planar)
-    throw InputError(option_key("svg") + " draws planar assemblies only; this one is spatial");
+  if (a.space != Space::planar) return spatial_assembly_svg(out, a, plan, options);
   const double font = std::max(12.0, options.font_size);
   const std::size_t frames = plan.sequence.steps.size() + 1;
   const std::size_t cols = std::min<std::size_t>(frames, 3);

@@ -549,11 +549,80 @@ namespace polycone::picture {
 
 namespace {
 
+// A spatial scene: the orthographic view of its bodies and contacts, the verdicts and the
+// translations in the panel.
+void spatial_scene_svg(std::ostream& out, const Scene& scene, const Analysis& a,
+                       const SvgOptions& options, const geometry::Geometry* geometry) {
+  if (a.dof != 6)
+    throw InputError("SVG picture: the analysis is not of a spatial scene (dof " +
+                     std::to_string(a.dof) + ")");
+  validate(scene);
+  SpatialPicture p;
+  p.title = !options.title.empty() ? options.title
+            : !scene.name.empty()  ? scene.name
+                                   : "spatial scene";
+  if (geometry) {
+    if (geometry->object)
+      if (const auto* m = std::get_if<geometry::Polyhedron>(&geometry->object->body))
+        p.bodies.push_back({m, geometry->object->name, "part"});
+    for (const geometry::Shape& e : geometry->environment)
+      if (const auto* m = std::get_if<geometry::Polyhedron>(&e.body))
+        p.bodies.push_back({m, e.name, "fixed"});
+  }
+  p.contacts = scene.contacts;
+  const std::vector<std::string> dq = io::displacement_axes(Space::spatial);
+  const std::vector<std::string> txyz = {"dx", "dy", "dz"};
+  const FormClosure& fc = a.form_closure;
+  p.panel.push_back("# Verdicts");
+  p.panel.push_back(
+      std::string("form closure: ") + (fc.closed ? "yes" : "no") +
+      (fc.closed || fc.escape.empty() ? "" : " (escape " + io::linear_form(fc.escape, dq) + ")"));
+  p.panel.push_back(std::string("accessible, detachable: ") + (a.accessible ? "yes" : "no"));
+  p.panel.push_back(std::string("force closure: ") + (a.force_closure.closed ? "yes" : "no") +
+                    (a.has_friction ? " (friction)" : " (frictionless)"));
+  p.panel.push_back("# Translations");
+  std::size_t n = 0;
+  // The translational directions, drawn from the part's middle too.
+  std::vector<Rational> middle = {0, 0, 0};
+  if (!scene.contacts.empty()) {
+    for (const Contact& c : scene.contacts)
+      for (std::size_t k = 0; k < 3 && k < c.point.size(); ++k) middle[k] += c.point[k];
+    for (Rational& x : middle) x /= static_cast<long>(scene.contacts.size());
+  }
+  for (const Cone& piece : a.translational.pieces()) {
+    for (const Vector& r : piece.span().rays) {
+      if (++n > 8) continue;
+      const std::string t = "+(" + io::linear_form(r, txyz) + ")";
+      p.panel.push_back(t);
+      const std::vector<double> d = svg::direction(r);
+      p.arrows.push_back({middle, {d[0], d[1], d[2]}, t});
+    }
+    for (const Vector& l : piece.span().lines) {
+      if (++n > 8) continue;
+      p.panel.push_back("±(" + io::linear_form(l, txyz) + ")");
+    }
+  }
+  if (n == 0) p.panel.push_back("none");
+  if (n > 8) p.panel.push_back("... " + std::to_string(n) + " in all");
+  p.panel.push_back("# Admissible displacements A");
+  const std::size_t pieces = a.displacement_set.pieces.size();
+  p.panel.push_back(pieces == 0   ? "A = {0}: nothing moves"
+                    : pieces == 1 ? "one piece (the report lists it)"
+                                  : std::to_string(pieces) + " pieces (the report lists them)");
+  p.panel.push_back("# Legend");
+  p.panel.push_back("black dot and arrow: a contact and its normal");
+  if (!p.arrows.empty()) p.panel.push_back("blue arrow: a translation from the contacts' middle");
+  p.panel.push_back(p.bodies.empty() ? "orthographic view"
+                                     : "orthographic view; hidden edges dashed");
+  write_spatial_svg(out, p, options);
+}
+
 void scene_svg(std::ostream& out, const Scene& scene, const Outline& outline,
                const Analysis& analysis, const SvgOptions& options,
-               const std::vector<geometry::Shape>& environment) {
+               const std::vector<geometry::Shape>& environment,
+               const geometry::Geometry* geometry = nullptr) {
   if (scene.space != Space::planar)
-    throw InputError("SVG pictures are drawn for planar scenes only; this scene is spatial");
+    return spatial_scene_svg(out, scene, analysis, options, geometry);
   if (analysis.dof != 3 || analysis.force_set.ambient_dim() != 3)
     throw InputError("SVG picture: the analysis is not of a planar scene (dof " +
                      std::to_string(analysis.dof) + ")");
@@ -586,7 +655,8 @@ void write_scene_svg(std::ostream& out, const io::SceneFile& file, const Scene& 
                      const Analysis& analysis, const SvgOptions& options) {
   static const std::vector<geometry::Shape> none;
   scene_svg(out, scene, io::scene_outline(file), analysis, options,
-            file.geometry.space == Space::planar ? file.geometry.environment : none);
+            file.geometry.space == Space::planar ? file.geometry.environment : none,
+            &file.geometry);
 }
 
 }  // namespace polycone::picture

@@ -263,6 +263,48 @@ def check_polytope(svg_path, want_vertices, n_facets, listing):
               == ["x1", "x2", "x3"], f"{name}: the axes x1, x2, x3 are named")
 
 
+def spatial(args):
+    """A spatial --svg is an orthographic view: the contacts (one group each, as the report
+    counts them), the bodies' faces by name, and the steps' arrows of an assembly."""
+    ex = os.path.join(args.source, "examples")
+    for scene in (os.path.join(args.source, "tests", "picture", "data", "spatial.json"),
+                  os.path.join(ex, "scenes", "cube_7_contacts.json"),
+                  os.path.join(ex, "geometry", "peg_in_hole_obj.json")):
+        out = os.path.join(args.out, "spatial_" + os.path.basename(scene).replace(".json", ".svg"))
+        report = draw_scene(args, scene, out)
+        if report is None:
+            continue
+        name = os.path.basename(out)
+        root = ET.parse(out).getroot()
+        check_numbers(root, name)
+        check_text(root, name)
+        view = groups(root, "view")
+        check(len(view) == 1 and view[0].get("data-projection") == "orthographic",
+              f"{name}: no orthographic view")
+        with open(scene) as fh:
+            written = json.load(fh).get("contacts")
+        drawn = groups(root, "contact")
+        points = [c for c in root.iter(SVG + "circle") if "contact-point" in classes(c)]
+        check(len(points) == len(drawn) > 0 and (written is None or len(drawn) == len(written)),
+              f"{name}: {len(drawn)} contacts drawn, {len(points)} points, file: "
+              f"{None if written is None else len(written)}")
+        check(report["space"] == "spatial", f"{name}: not spatial")
+        if "peg_in_hole" in scene:
+            bodies = {p.get("data-body") for p in root.iter(SVG + "path") if "face" in classes(p)}
+            check(bodies == {"peg", "block"}, f"{name}: faces of {sorted(bodies)}")
+    for f, steps in (("sliding_lid.json", 2), ("tower.json", 3)):
+        out = os.path.join(args.out, "spatial_" + f.replace(".json", ".svg"))
+        p = run([args.polycone, "assembly", os.path.join(ex, "assembly", f), "--json", "--svg", out])
+        if p.returncode != 0:
+            continue
+        report = json.loads(p.stdout)
+        root = ET.parse(out).getroot()
+        check_numbers(root, f)
+        motions = groups(root, "motion")
+        check(len(motions) == len(report["sequence"]) == steps,
+              f"{f}: {len(motions)} step arrows, {len(report['sequence'])} steps")
+
+
 def structure(args):
     os.makedirs(args.out, exist_ok=True)
     for scene in planar_scenes(args.source):
@@ -288,8 +330,8 @@ def structure(args):
             check_polytope(out, want_v, n_facets, listing)
     # Bad inputs: exit code 2 with a message that says what is wrong, and no file left.
     data = os.path.join(args.source, "tests", "picture", "data")
-    bad = [([args.polycone, "analyze", os.path.join(data, "spatial.json"), "--svg"], "planar"),
-           ([args.polycone, "plot", os.path.join(data, "cone5.ine"), "--svg"], "R\\^5"),
+    spatial(args)
+    bad = [([args.polycone, "plot", os.path.join(data, "cone5.ine"), "--svg"], "R\\^5"),
            ([args.polycone, "plot", os.path.join(data, "unbounded2.ine"), "--svg"],
             r"unbounded2.ine: plot draws bounded polytopes; this polyhedron is unbounded "
             r"\(a ray along \(0, 1\)\)")]

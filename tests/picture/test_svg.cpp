@@ -76,12 +76,23 @@ TEST(SceneSvg, Fig5HasOneGroupPerContactAndOneTranslation) {
   EXPECT_EQ(count(svg, "class=\"force-ray\""), 0u);
 }
 
-TEST(SceneSvg, SpatialSceneThrows) {
+TEST(SceneSvg, SpatialSceneIsAnOrthographicView) {
+  // One contact on the floor z = 0 pushing up: the body may lift (+dz) and slide; not closed.
   Scene s;
   s.space = Space::spatial;
-  s.contacts = {contact(q({0, 0, 0}), {q({0, 0, -1})})};
+  s.contacts = {contact(q({0, 0, 0}), {q({0, 0, 1})})};
   std::ostringstream out;
-  EXPECT_THROW(picture::write_scene_svg(out, s, analyze(s)), InputError);
+  picture::write_scene_svg(out, s, analyze(s));
+  const std::string svg = out.str();
+  EXPECT_EQ(count(svg, "data-projection=\"orthographic\""), 1u);
+  EXPECT_EQ(count(svg, "class=\"contact\""), 1u);
+  EXPECT_EQ(count(svg, "class=\"contact-point\""), 1u);
+  EXPECT_NE(svg.find("form closure: no"), std::string::npos);
+  EXPECT_EQ(svg.find("nan"), std::string::npos);
+  // A planar analysis of a spatial scene is still refused.
+  Scene planar;
+  std::ostringstream other;
+  EXPECT_THROW(picture::write_scene_svg(other, s, analyze(planar)), InputError);
 }
 
 TEST(SceneSvg, AnalysisOfAnotherSizeThrows) {

@@ -38,6 +38,7 @@
 //   <g class="verdicts"> with <text class="verdict" data-test="form-closure|accessible|
 //     force-closure" data-value="yes|no">, <g class="sets">, <g class="legend"> (only the
 //     glyphs drawn), and <text class="title">.
+#include <array>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -48,7 +49,9 @@
 #include "polycone/contact/scene.hpp"
 #include "polycone/io/cdd_file.hpp"
 #include "polycone/io/scene_json.hpp"
+#include "polycone/io/synthesis_scene_file.hpp"
 #include "polycone/synthesis/fixture.hpp"
+#include "polycone/synthesis/grasp.hpp"
 
 namespace polycone::picture {
 
@@ -114,6 +117,42 @@ void write_cone_svg(std::ostream& out, const Cone& cone, const std::string& labe
 void write_polytope_svg(std::ostream& out, const io::CddMatrix& m, const std::string& label = "",
                         const SvgOptions& options = {});
 
+/// A body of a spatial picture: its mesh (not owned), its name, and its role: "part" (the
+/// object, or a part that stays), "fixed" (the environment, a fixed part: light and
+/// see-through), "moved" (a part a step removes).
+struct SpatialBody {
+  const geometry::Polyhedron* mesh = nullptr;
+  std::string name;
+  std::string role = "part";
+};
+/// A motion drawn as an arrow from a point along a direction, labelled.
+struct SpatialArrow {
+  std::vector<Rational> from;
+  std::array<double, 3> direction{};
+  std::string label;
+};
+/// What a spatial picture shows; `panel` is the side panel's text, a line beginning with
+/// "# " a heading.
+struct SpatialPicture {
+  std::string title;
+  std::vector<SpatialBody> bodies;
+  std::vector<Contact> contacts;              ///< drawn with their normals, named
+  std::vector<std::vector<Rational>> points;  ///< small grey dots (grasp candidates)
+  std::vector<SpatialArrow> arrows;
+  std::vector<std::string> panel;
+};
+
+/// An orthographic view (azimuth -55 degrees, elevation 25, z up) of a spatial answer: the
+/// bodies' faces shaded back to front (the fixed ones see-through), the edges where faces
+/// meet (hidden ones thin and dashed), the contacts with their normals and names, the
+/// points, the arrows, an x-y-z triad, and the side panel. Groups: <g class="view"
+/// data-projection="orthographic" data-toward="x y z"> (the unit vector toward the viewer),
+/// <path class="face" data-body>, <path class="edge|hidden-edge">, <g class="contact"
+/// id="contact-K" data-name> with <circle class="contact-point">, <circle class="candidate">,
+/// <g class="motion" data-label>, <g class="axes">, <g class="sets">.
+void write_spatial_svg(std::ostream& out, const SpatialPicture& picture,
+                       const SvgOptions& options = {});
+
 /// Draws a planar disassembly: a frame with the whole assembly, then one frame per step of
 /// the sequence, in rows of three. A step's frame shows its group: the `from` parts (fixed
 /// parts hatched), the removed parts where they were (dashed, data-role="ghost") and moved
@@ -124,6 +163,18 @@ void write_polytope_svg(std::ostream& out, const io::CddMatrix& m, const std::st
 /// @throws InputError for a spatial assembly.
 void write_assembly_svg(std::ostream& out, const assembly::Assembly& a,
                         const assembly::AssemblyPlan& plan, const SvgOptions& options = {});
+
+/// Draws the grasps of a synthesis (`polycone synth grasp ... --svg OUT`). Planar: one frame
+/// per grasp, up to `frames` of them, in rows of three, best first, each titled with its
+/// rank and epsilon ("rank 1: ε = 0.2425", "(~)" when epsilon is rounded), showing the
+/// object, every candidate point (grey dots) and the grasp's fingers (named c0, c1, .. by
+/// candidate index, as the report numbers them, with their normals and friction cones). Spatial: an
+/// orthographic view of the best grasp (write_spatial_svg) with the ranked list in the panel.
+/// Groups: <g class="grasp" data-rank data-epsilon data-candidates="c0, c3, c5">,
+/// <circle class="candidate">, <g class="finger" data-x data-y>.
+void write_grasps_svg(std::ostream& out, const io::SynthesisScene& s,
+                      const synthesis::GraspSynthesis& g, std::size_t frames = 6,
+                      const SvgOptions& options = {});
 
 /// Draws the best fixtures of a part (`polycone synth fixture ... --svg OUT`): one frame per
 /// design, up to `frames` of them, in rows of three, best first. A frame shows the lattice's
