@@ -88,8 +88,9 @@ def test_limit_messages_name_the_keyword_arguments():
     rows = [[s if j == i else 0 for j in range(6)] + [-1] for i in range(6) for s in (1, -1)]
     cube = polycone.Cone.from_face(rows, max_rays=2)
     assert "max_rays=" in limit_message(lambda: cube.rays)
-    with pytest.raises(polycone.InputError, match=r"^assembly_svg\(\) draws planar assemblies only"):
-        polycone.assembly_svg(EXAMPLES / "assembly" / "tower.json")
+    # a spatial assembly's picture is an orthographic view now (issue 31), not an error
+    assert 'data-projection="orthographic"' in polycone.assembly_svg(
+        EXAMPLES / "assembly" / "tower.json")
 
 
 def keyword_arguments():
