@@ -4,14 +4,24 @@
 # then the three packages installed with apt-get (their dependencies from Debian), each
 # smoke-tested, and removed again (purged: nothing of them is left).
 #
-#   scripts/check-debian.sh [WORK_DIR]   # as root or with sudo (it installs the .debs)
+#   scripts/check-debian.sh [--reuse] [WORK_DIR]   # as root or with sudo (it installs the .debs)
 #
-# WORK_DIR defaults to $POLYCONE_BUILD_DIR/debian-check (build/debian-check). The packages'
-# build is a build of its own (library, CLI and module, Release, without tests): about
-# 6 minutes on 2 cores (measured 2026-12-24). Needs debhelper (scripts/bootstrap.sh).
+# --reuse packages the existing build $POLYCONE_BUILD_DIR (build/, what scripts/test.sh made:
+# CI builds the project once) through debian/rules' POLYCONE_DEB_BUILD_DIR: its install paths
+# are set to Debian's for the packaging and restored afterwards, nothing is recompiled.
+# Without it, dpkg-buildpackage makes a build of its own (library, CLI and module, Release,
+# without tests), as a Debian builder does. WORK_DIR defaults to $POLYCONE_BUILD_DIR/debian-check.
+# Needs debhelper (scripts/bootstrap.sh).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-work="${1:-${POLYCONE_BUILD_DIR:-$root/build}/debian-check}"
+build="$(realpath "${POLYCONE_BUILD_DIR:-$root/build}")"
+reuse=""
+if [ "${1:-}" = "--reuse" ]; then
+  reuse="$build"
+  shift
+  [ -f "$reuse/CMakeCache.txt" ] || { echo "check-debian: $reuse is not a CMake build directory" >&2; exit 1; }
+fi
+work="${1:-$build/debian-check}"
 version="$(sed -n '1s/^polycone (\([^)]*\)).*/\1/p' "$root/debian/changelog")"
 src="$work/polycone-$version"
 SUDO=""
@@ -33,11 +43,23 @@ if [ -d "$root/web/node_modules/three" ]; then  # the viewer's three.js, vendore
   mkdir -p "$src/web/node_modules"
   cp -r "$root/web/node_modules/three" "$src/web/node_modules/"
 fi
-(cd "$src" && DEB_BUILD_OPTIONS="parallel=${POLYCONE_JOBS:-2}" dpkg-buildpackage -us -uc -b >"$work/build.log" 2>&1) || {
+restore=()
+if [ -n "$reuse" ]; then  # the build's install paths as they were, to put back afterwards
+  for v in CMAKE_INSTALL_PREFIX CMAKE_INSTALL_LIBDIR POLYCONE_PYTHON_INSTALL_DIR; do
+    restore+=("-D$v=$(sed -n "s/^$v:[A-Z]*=//p" "$reuse/CMakeCache.txt")")
+  done
+fi
+status=0
+(cd "$src" && POLYCONE_DEB_BUILD_DIR="$reuse" DEB_BUILD_OPTIONS="parallel=${POLYCONE_JOBS:-2}" \
+   dpkg-buildpackage -us -uc -b >"$work/build.log" 2>&1) || status=$?
+if [ -n "$reuse" ]; then
+  cmake "$reuse" "${restore[@]}" >/dev/null
+fi
+if [ "$status" -ne 0 ]; then
   tail -40 "$work/build.log" >&2
   echo "check-debian: dpkg-buildpackage failed (log: $work/build.log)" >&2
   exit 1
-}
+fi
 built=$((SECONDS - start))
 debs=()
 for p in "${packages[@]}"; do
