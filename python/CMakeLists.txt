@@ -24,6 +24,7 @@ pybind11_add_module(_polycone MODULE NO_EXTRAS
   src/bind_analysis.cpp
   src/bind_assembly.cpp
   src/bind_polytope.cpp
+  src/bind_picture.cpp
 )
 target_link_libraries(_polycone PRIVATE polycone::polycone)
 target_compile_options(_polycone PRIVATE ${POLYCONE_WARNINGS})
@@ -38,6 +39,7 @@ set(python_files
   polycone/_results.py
   polycone/_reports.py
   polycone/_union.py
+  polycone/_pictures.py
   polycone/polytope.py
   polycone/cdd/__init__.py
   polycone/cdd/gmp.py

@@ -92,6 +92,8 @@ from ._polycone import (  # noqa: E402
     write_cdd,
 )
 from ._union import ConeUnion  # noqa: E402
+from . import _pictures  # noqa: E402  (_repr_html_ and _repr_svg_: the viewer of --html)
+_pictures.install(Scene, Cone, (Analysis, Modes, AssemblyPlan, GraspSynthesis))
 
 __version__: str = _polycone.__version__
 
@@ -193,7 +195,7 @@ def analyze(
     limit). Runs without the GIL: analyses in several threads run in parallel.
     """
     text = _with_budget(progress, time_limit, _polycone._analyze_json, scene, max_pieces, friction_model, max_friction_edges)
-    return Analysis.from_json(_json.loads(text))
+    return _pictures.attach(Analysis.from_json(_json.loads(text)), "scene", scene, text)
 
 
 def modes(
@@ -219,7 +221,7 @@ def modes(
     nodes, or the time limit. Runs without the GIL.
     """
     text = _with_budget(progress, time_limit, _polycone._modes_json, scene, friction, max_modes, max_pieces)
-    return Modes.from_json(_json.loads(text))
+    return _pictures.attach(Modes.from_json(_json.loads(text)), "modes", scene, text)
 
 
 def answer(question: Union[Dict[str, Any], str], *, max_pieces: int = 100000) -> Dict[str, Any]:
@@ -265,7 +267,7 @@ def assembly(
         progress, time_limit, _polycone._assembly_json, assembly, arcs, max_cells, max_pieces,
         limits={"max_convex_pieces": max_convex_pieces},
     )
-    return AssemblyPlan.from_json(_json.loads(text))
+    return _pictures.attach(AssemblyPlan.from_json(_json.loads(text)), "assembly", assembly, text)
 
 
 def assembly_svg(
@@ -304,7 +306,7 @@ def synth_grasp(
     text = _with_budget(
         progress, time_limit, _polycone._grasps_json, scene, fingers, 0 if best is None else best, threads, max_subsets, max_pieces
     )
-    return GraspSynthesis.from_json(_json.loads(text))
+    return _pictures.attach(GraspSynthesis.from_json(_json.loads(text)), "grasps", scene, text)
 
 
 def synth_fixture(

@@ -200,4 +200,5 @@ PYBIND11_MODULE(_polycone, m) {
   pp::bind_analyses(m);
   pp::bind_assembly(m);
   pp::bind_polytopes(m);
+  pp::bind_pictures(m);
 }

@@ -356,7 +356,13 @@ def shoot(args):
         page = Page(browser)
         page.call("Page.navigate", {"url": "file://" + os.path.abspath(args.shot[0])})
         deadline = time.time() + 30
-        while not page.evaluate("!!(window.polyconeViewer && polyconeViewer.ready)"):
+        if args.frame:  # the viewer inside an iframe (a notebook's _repr_html_)
+            expr = ("(() => { const f = document.querySelector('iframe'); const w = f && "
+                    "f.contentWindow; return !!(w && w.polyconeViewer && (w.polyconeViewer.ready"
+                    " || w.polyconeViewer.errors.length)); })()")
+        else:
+            expr = "!!(window.polyconeViewer && polyconeViewer.ready)"
+        while not page.evaluate(expr):
             if time.time() > deadline:
                 print("not ready:", page.problems())
                 return 1
@@ -368,7 +374,7 @@ def shoot(args):
         browser.pump(1.0)
         with open(args.shot[1], "wb") as f:
             f.write(base64.b64decode(page.call("Page.captureScreenshot", {"format": "png"})["data"]))
-        for p in page.problems() + page.evaluate("polyconeViewer.errors"):
+        for p in page.problems() + (page.evaluate("polyconeViewer.errors") if not args.frame else []):
             print(p)
     finally:
         browser.close()
@@ -386,6 +392,7 @@ def main():
     ap.add_argument("--verbose", action="store_true", help="say how long each phase took")
     ap.add_argument("--shot", nargs=2, metavar=("PAGE", "PNG"),
                     help="only load PAGE and write its screenshot to PNG (for docs/)")
+    ap.add_argument("--frame", action="store_true", help="with --shot: the viewer is in an iframe")
     ap.add_argument("--click", type=int, default=-1, help="with --shot: click item N first")
     ap.add_argument("--orbit", type=float, nargs=2, default=None, help="with --shot: orbit by A E")
     ap.add_argument("case", nargs="*")
