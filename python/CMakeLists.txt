@@ -98,6 +98,13 @@ if(POLYCONE_BUILD_TESTS)
     set_tests_properties(example_python_${name} PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 300)
   endforeach()
 
+  # The example notebook, executed as Jupyter does (run_notebook.py: nbconvert --execute, or
+  # its code cells as a script where Debian's jupyter-nbconvert is missing).
+  add_test(NAME example_python_notebook
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_notebook.py
+            ${PROJECT_SOURCE_DIR}/examples/python/05_notebook.ipynb ${CMAKE_CURRENT_BINARY_DIR}/notebooks)
+  set_tests_properties(example_python_notebook PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 300)
+
   # `cmake --install` into a scratch prefix, then the module imported from there alone.
   add_test(NAME python_installed_module
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_install.py

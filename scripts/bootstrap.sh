@@ -25,6 +25,7 @@ packages=(
   python3-dev pybind11-dev          # the Python module (POLYCONE_BUILD_PYTHON)
   python3-numpy python3-pytest      # its numpy inputs and its tests
   python3-setuptools python3-wheel python3-pip python3-venv python3-build  # pip install . / the wheel (pyproject.toml), offline
+  jupyter-nbconvert python3-ipykernel  # the example notebook, executed (examples/python/05_notebook.ipynb)
   debhelper                         # dpkg-buildpackage of debian/ (scripts/check-debian.sh)
   python3-gmpy2                     # gmpy2 numbers into polycone.cdd.gmp (its tests; pycddlib's gmp tests)
   librsvg2-bin                      # rsvg-convert: tests render the SVG pictures to PNG
