@@ -321,10 +321,15 @@ Relations pair_relations(const Assembly& a) {
   r.parts = a.parts.size();
   for (const Part& part : a.parts) r.names.push_back(part.name);
   const std::size_t dim = point_dim(a.space);
+  // The pieces by part and shape (for the contacts' overlap test), and by part.
+  std::vector<std::vector<std::vector<geometry::ConvexPiece>>> shape_pieces(r.parts);
   std::vector<std::vector<geometry::ConvexPiece>> pieces(r.parts);
   for (std::size_t i = 0; i < r.parts; ++i)
-    for (const geometry::Shape& s : a.parts[i].shapes)
-      for (auto& piece : geometry::convex_pieces(s)) pieces[i].push_back(std::move(piece));
+    for (const geometry::Shape& s : a.parts[i].shapes) {
+      shape_pieces[i].push_back(geometry::convex_pieces(s));
+      pieces[i].insert(pieces[i].end(), shape_pieces[i].back().begin(),
+                       shape_pieces[i].back().end());
+    }
   std::vector<std::vector<FilteredPiece>> approximate(r.parts);
   if (dim == 3)
     for (std::size_t i = 0; i < r.parts; ++i)
@@ -348,8 +353,8 @@ Relations pair_relations(const Assembly& a) {
         for (std::size_t sj = 0; sj < a.parts[j].shapes.size(); ++sj) {
           if (apart(boxes[i][si], boxes[j][sj])) continue;  // no contact, no overlap
           std::vector<Contact> c = geometry::contacts_between(
-              a.parts[i].shapes[si], a.parts[j].shapes[sj], shape_label(a, i, si),
-              shape_label(a, j, sj), a.parts[j].name);
+              a.parts[i].shapes[si], a.parts[j].shapes[sj], shape_pieces[i][si],
+              shape_pieces[j][sj], shape_label(a, i, si), shape_label(a, j, sj), a.parts[j].name);
           p.contacts.insert(p.contacts.end(), c.begin(), c.end());
         }
       for (std::size_t k = 0; k < p.contacts.size(); ++k)

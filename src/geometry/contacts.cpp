@@ -1,6 +1,7 @@
 #include "polycone/geometry/contacts.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <optional>
 #include <utility>
 #include <variant>
@@ -273,9 +274,14 @@ std::vector<Contact> derive_contacts(const Geometry& g) {
   return out;
 }
 
-std::vector<Contact> contacts_between(const Shape& moving, const Shape& fixed,
-                                      const std::string& moving_label,
-                                      const std::string& fixed_label, const std::string& with) {
+namespace {
+
+// `pieces`: both shapes' convex pieces, made when first needed.
+std::vector<Contact> touching(
+    const Shape& moving, const Shape& fixed, const std::string& moving_label,
+    const std::string& fixed_label, const std::string& with,
+    const std::function<
+        std::pair<const std::vector<ConvexPiece>*, const std::vector<ConvexPiece>*>()>& pieces) {
   Collector collect;
   const Labels labels{moving_label, fixed_label};
   const auto* a = std::get_if<Polygon>(&moving.body);
@@ -290,11 +296,35 @@ std::vector<Contact> contacts_between(const Shape& moving, const Shape& fixed,
                   labels);
   // The complete test, through the convex pieces (overlap.hpp), where the boxes share a
   // volume: the local checks above name the common faults; this one finds every other.
-  if (boxes_overlap(moving, fixed))
-    if (const std::optional<Point> x =
-            interior_overlap(convex_pieces(moving), convex_pieces(fixed)))
+  if (boxes_overlap(moving, fixed)) {
+    const auto [p, q] = pieces();
+    if (const std::optional<Point> x = interior_overlap(*p, *q))
       overlap(labels, "their interiors meet at " + shown(*x) + ", a point inside both");
+  }
   return collect.contacts(with);
+}
+
+}  // namespace
+
+std::vector<Contact> contacts_between(const Shape& moving, const Shape& fixed,
+                                      const std::string& moving_label,
+                                      const std::string& fixed_label, const std::string& with) {
+  std::vector<ConvexPiece> p, q;
+  return touching(moving, fixed, moving_label, fixed_label, with, [&] {
+    p = convex_pieces(moving);
+    q = convex_pieces(fixed);
+    return std::pair{&p, &q};
+  });
+}
+
+std::vector<Contact> contacts_between(const Shape& moving, const Shape& fixed,
+                                      const std::vector<ConvexPiece>& moving_pieces,
+                                      const std::vector<ConvexPiece>& fixed_pieces,
+                                      const std::string& moving_label,
+                                      const std::string& fixed_label, const std::string& with) {
+  return touching(moving, fixed, moving_label, fixed_label, with, [&] {
+    return std::pair{&moving_pieces, &fixed_pieces};
+  });
 }
 
 Scene with_derived_contacts(Scene scene, const Geometry& g) {

@@ -4,8 +4,10 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <optional>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -68,6 +70,40 @@ struct Indexed {
     for (std::size_t e = 0; e < edges.size(); ++e) owned[edges[e].owner].push_back(e);
     on_rim.assign(p.vertices.size(), false);
     for (const Edge& e : edges) on_rim[e.a] = on_rim[e.b] = true;
+    offsets.resize(p.face_normals.size());
+    approx_normals.resize(p.face_normals.size());
+    approx_offsets.resize(p.face_normals.size());
+    std::vector<bool> seen(p.face_normals.size());
+    for (std::size_t t = 0; t < p.triangles.size(); ++t) {
+      const std::size_t f = p.face_of[t];
+      if (seen[f]) continue;
+      seen[f] = true;
+      offsets[f] = dot(solid.normals[f], solid.corner(t, 0));
+      for (std::size_t k = 0; k < 3; ++k) approx_normals[f][k] = solid.normals[f][k].get_d();
+      approx_offsets[f] = offsets[f].get_d();
+    }
+    approx_vertices.resize(p.vertices.size());
+    for (std::size_t i = 0; i < p.vertices.size(); ++i)
+      for (std::size_t k = 0; k < 3; ++k) approx_vertices[i][k] = solid.vertices[i][k].get_d();
+  }
+  // The side of triangle t's plane that vertex v of `other` is on (side_of_plane), from
+  // doubles when their error bound proves it, else exactly. The doubles are within 2u of
+  // the exact values relatively (get_d truncates); the sum of three products and the
+  // offset, each rounded, is then within 16u of the sum of magnitudes, and 64u leaves a
+  // margin.
+  int side(std::size_t t, const Indexed& other, std::size_t v) const {
+    const std::size_t f = solid.mesh.face_of[t];
+    const std::array<double, 3>&n = approx_normals[f], &x = other.approx_vertices[v];
+    const double c = approx_offsets[f];
+    const double value = n[0] * x[0] + n[1] * x[1] + n[2] * x[2] - c;
+    const double size =
+        std::fabs(n[0] * x[0]) + std::fabs(n[1] * x[1]) + std::fabs(n[2] * x[2]) + std::fabs(c);
+    if (size < 1e300 && size > 1e-290) {
+      const double bound = 64 * 1.1102230246251565e-16 * size;
+      if (value > bound) return 1;
+      if (value < -bound) return -1;
+    }
+    return side_of_plane(solid.normals[f], offsets[f], other.solid.vertices[v]);
   }
   // The triangle lies inside its face: none of its corners is on the face's rim (so, with no
   // T-junctions, none of its points).
@@ -95,6 +131,9 @@ struct Indexed {
   std::vector<Edge> edges;
   std::vector<std::vector<std::size_t>> owned;  ///< by triangle: the edges it holds
   std::vector<bool> on_rim;                     ///< by vertex: on a real edge
+  std::vector<Rational> offsets;                ///< by face: n . x on its plane
+  std::vector<std::array<double, 3>> approx_normals, approx_vertices;  ///< nearest doubles
+  std::vector<double> approx_offsets;
 };
 
 using Pairs = std::vector<std::pair<std::size_t, std::size_t>>;
@@ -388,6 +427,123 @@ bool zero_area(const std::vector<PatchVertex>& patch) {
   return area == 0;
 }
 
+// ---- Face against face. Two convex faces on one plane are clipped once, as polygons: the
+// fans of a round floor and of a peg's round end meet in about n^2 triangle pairs of
+// positive area, their faces in one polygon of at most 2n corners.
+
+// A face's rim as one convex loop, counter-clockwise as projected (flat_of's sense), on the
+// plane's grid; `convex` false when the rim is not one convex loop (a face with a hole, a
+// notch, a rim that meets itself): its pairs are then clipped triangle by triangle.
+struct FaceLoop {
+  bool ready = false, convex = false;
+  std::vector<Pt2> ccw;
+};
+
+std::vector<std::vector<std::size_t>> face_triangles(const Polyhedron& p) {
+  std::vector<std::vector<std::size_t>> out(p.face_normals.size());
+  for (std::size_t t = 0; t < p.triangles.size(); ++t) out[p.face_of[t]].push_back(t);
+  return out;
+}
+
+const FaceLoop& loop_of(const Indexed& ix, const std::vector<std::size_t>& triangles, FaceLoop& f,
+                        std::size_t k, const mpz_class& scale) {
+  if (f.ready) return f;
+  f.ready = true;
+  const Polyhedron& m = ix.solid.mesh;
+  std::vector<std::pair<std::size_t, std::size_t>> next;  // the rim's sides a -> b, by a
+  for (std::size_t t : triangles)
+    for (std::size_t e = 0; e < 3; ++e)
+      if (ix.rim_side(t, e, (e + 1) % 3))
+        next.emplace_back(m.triangles[t][e], m.triangles[t][(e + 1) % 3]);
+  std::sort(next.begin(), next.end());
+  if (next.size() < 3) return f;
+  for (std::size_t i = 1; i < next.size(); ++i)
+    if (next[i].first == next[i - 1].first) return f;  // the rim meets itself
+  std::vector<std::size_t> order;
+  order.reserve(next.size());
+  const std::size_t start = next[0].first;
+  std::size_t v = start;
+  for (std::size_t i = 0; i < next.size(); ++i) {
+    if (i > 0 && v == start) return f;  // more than one loop
+    order.push_back(v);
+    const auto it =
+        std::lower_bound(next.begin(), next.end(), std::pair<std::size_t, std::size_t>{v, 0});
+    if (it == next.end() || it->first != v) return f;
+    v = it->second;
+  }
+  if (v != start) return f;
+  std::vector<Pt2> ccw(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    Pt2& c = ccw[i];
+    c.p = project(ix.solid.vertices[order[i]], k);
+    c.d = approx(c.p);
+    c.g.on = to_grid(c.p[0], scale, c.g.x) && to_grid(c.p[1], scale, c.g.y);
+  }
+  // Convex: no two turns of opposite signs (a simple loop, as the rim of a mesh without
+  // self-intersections is, then winds once).
+  bool left = false, right = false;
+  const std::size_t n = ccw.size();
+  for (std::size_t i = 0; i < n && !(left && right); ++i) {
+    const int turn = orient_sign(ccw[i], ccw[(i + 1) % n], ccw[(i + 2) % n]);
+    left = left || turn > 0;
+    right = right || turn < 0;
+  }
+  if (left == right) return f;  // both, or a loop with no turn
+  if (right) std::reverse(ccw.begin(), ccw.end());
+  f.ccw = std::move(ccw);
+  f.convex = true;
+  return f;
+}
+
+// The convex polygon f n g (Sutherland-Hodgman, f clipped by each side's line of g): its
+// corners. Each working corner keeps the line its next side lies on (two points of f or
+// g), so that every crossing is made from the two loops' own corners, never from earlier
+// crossings; `made` holds the crossings.
+std::vector<const Pt2*> clip_faces(const FaceLoop& f, const FaceLoop& g, const mpz_class& scale,
+                                   std::deque<Pt2>& made) {
+  struct Corner {
+    const Pt2* at;
+    const Pt2 *a, *b;  ///< the line of the side from this corner to the next
+  };
+  std::vector<Corner> poly, next;
+  const std::size_t n = f.ccw.size(), m = g.ccw.size();
+  poly.reserve(n + m);
+  next.reserve(n + m);
+  for (std::size_t i = 0; i < n; ++i) poly.push_back({&f.ccw[i], &f.ccw[i], &f.ccw[(i + 1) % n]});
+  std::vector<int> side;
+  for (std::size_t j = 0; j < m && !poly.empty(); ++j) {
+    if ((j & 0x3f) == 0x3f) check_time_limit("deriving the contacts of two polyhedra");
+    const Pt2 &c = g.ccw[j], &d = g.ccw[(j + 1) % m];
+    side.resize(poly.size());
+    bool inside = true;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      side[i] = orient_sign(c, d, *poly[i].at);
+      inside = inside && side[i] >= 0;
+    }
+    if (inside) continue;
+    next.clear();
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const std::size_t i1 = (i + 1) % poly.size();
+      const Corner& p = poly[i];
+      const int sp = side[i], sq = side[i1];
+      if (sp > 0 || (sp == 0 && sq >= 0)) next.push_back(p);
+      if (sp == 0 && sq < 0) next.push_back({p.at, &c, &d});  // on to the line, along it
+      if ((sp > 0 && sq < 0) || (sp < 0 && sq > 0)) {
+        made.push_back(crossing(c, d, *p.a, *p.b, scale));
+        if (sp > 0)
+          next.push_back({&made.back(), &c, &d});  // leaving: along the line
+        else
+          next.push_back({&made.back(), p.a, p.b});  // entering: along p's side
+      }
+    }
+    poly.swap(next);
+  }
+  std::vector<const Pt2*> out;
+  out.reserve(poly.size());
+  for (const Corner& c : poly) out.push_back(c.at);
+  return out;
+}
+
 // The planes of the triangles, numbered: a triangle's plane is its face's normal (exactly
 // as given) with the offset of its first corner. plane_a[s]: the number of a's triangle s;
 // for b's triangle t, same_b[t] is the number of a's plane (n, c) equal to t's, opposite_b[t]
@@ -422,11 +578,31 @@ Planes number_planes(const Solid& a, const Solid& b) {
   return p;
 }
 
+// Whether a side's line of one triangle has the other on it or beyond (orient <= 0 for its
+// three corners): then their interiors are disjoint, and any patch has zero area. For two
+// triangles of positive area the converse holds too (separating axes).
+bool interiors_apart(const Flat& x, const Flat& y) {
+  for (int side = 0; side < 2; ++side) {
+    const Flat& p = side == 0 ? x : y;
+    const Flat& q = side == 0 ? y : x;
+    for (std::size_t e = 0; e < 3; ++e) {
+      const std::size_t f = (e + 1) % 3;
+      if (orient_sign(p.ccw[e], p.ccw[f], q.ccw[0]) <= 0 &&
+          orient_sign(p.ccw[e], p.ccw[f], q.ccw[1]) <= 0 &&
+          orient_sign(p.ccw[e], p.ccw[f], q.ccw[2]) <= 0)
+        return true;
+    }
+  }
+  return false;
+}
+
 void face_patches(const Indexed& ia, const Indexed& ib, const Pairs& tri_pairs, Collector& out,
                   const Labels& labels) {
   const Solid &a = ia.solid, &b = ib.solid;
   const Planes planes = number_planes(a, b);
-  // The planes' common denominators, over the triangles of both in coplanar pairs.
+  const std::vector<std::vector<std::size_t>> tris_a = face_triangles(a.mesh),
+                                              tris_b = face_triangles(b.mesh);
+  // The planes' common denominators, over the faces of both in coplanar pairs.
   std::vector<mpz_class> scale(planes.count, 1);
   {
     std::vector<bool> seen_a(a.mesh.triangles.size()), seen_b(b.mesh.triangles.size());
@@ -437,17 +613,36 @@ void face_patches(const Indexed& ia, const Indexed& ib, const Pairs& tri_pairs, 
         for (std::size_t j = 0; j < 3; ++j)
           if (j != k) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x.corner(t, i)[j].get_den_mpz_t());
     };
+    // Every triangle of a face in a coplanar pair, so that the faces' loops are on the grid.
+    std::vector<bool> face_seen_a(a.mesh.face_normals.size()),
+        face_seen_b(b.mesh.face_normals.size());
+    const auto add_face = [&add](const Solid& x, const std::vector<std::size_t>& triangles,
+                                 std::vector<bool>& seen, long id) {
+      for (std::size_t u : triangles)
+        if (!seen[u]) {
+          add(x, u, id);
+          seen[u] = true;
+        }
+    };
     std::size_t pre = 0;
     for (const auto& [s, t] : tri_pairs) {
       if ((++pre & 0xfff) == 0) check_time_limit("deriving the contacts of two polyhedra");
       const long id = planes.plane_a[s];
       if (id != planes.opposite_b[t] && id != planes.same_b[t]) continue;
-      if (!seen_a[s]) add(a, s, id);
-      if (!seen_b[t]) add(b, t, id);
-      seen_a[s] = seen_b[t] = true;
+      if (const std::size_t fa = a.mesh.face_of[s]; !face_seen_a[fa]) {
+        face_seen_a[fa] = true;
+        add_face(a, tris_a[fa], seen_a, id);
+      }
+      if (const std::size_t fb = b.mesh.face_of[t]; !face_seen_b[fb]) {
+        face_seen_b[fb] = true;
+        add_face(b, tris_b[fb], seen_b, id);
+      }
     }
   }
   std::vector<Flat> flat_a(a.mesh.triangles.size()), flat_b(b.mesh.triangles.size());
+  std::vector<FaceLoop> loops_a(tris_a.size()), loops_b(tris_b.size());
+  std::set<std::pair<std::size_t, std::size_t>> faces_done;  // convex pairs clipped whole
+  std::deque<Pt2> made;
   std::size_t step = 0;
   for (const auto& [s, t] : tri_pairs) {
     if ((++step & 0xff) == 0) check_time_limit("deriving the contacts of two polyhedra");
@@ -455,27 +650,42 @@ void face_patches(const Indexed& ia, const Indexed& ib, const Pairs& tri_pairs, 
     const bool same = planes.plane_a[s] == planes.same_b[t];
     if (!opposite && !same) continue;  // not on one plane with equal or opposite normals
     const Point3& na = a.normal(s);
-    const Rational ca = dot(na, a.corner(s, 0));
     const std::size_t k = drop_axis(na);
     const mpz_class& grid = scale[static_cast<std::size_t>(planes.plane_a[s])];
     const Flat& mine = flat_of(ia, flat_a, s, k, grid);
     const Flat& theirs = flat_of(ib, flat_b, t, k, grid);
+    // Most coplanar pairs meet in a point or a side at most (the fans of two round faces
+    // all share their centre): a side's line with the other triangle on or beyond it proves
+    // the patch has no area, without clipping.
+    const std::size_t fa = a.mesh.face_of[s], fb = b.mesh.face_of[t];
+    const bool whole = loop_of(ia, tris_a[fa], loops_a[fa], k, grid).convex &&
+                       loop_of(ib, tris_b[fb], loops_b[fb], k, grid).convex;
+    if (whole && faces_done.count({fa, fb}) > 0) continue;
+    if (interiors_apart(mine, theirs)) continue;
+    const Rational ca = dot(na, a.corner(s, 0));
+    if (whole) {
+      // The first pair of the two faces with a patch of positive area (where the pairs'
+      // patches would place the group): the faces' patch, whole. Its corners are those of
+      // the pairs' patches' hull (the rest lie on its sides or inside).
+      const std::vector<PatchVertex> patch = clip_labeled(mine, theirs, grid);
+      if (patch.size() < 3 || zero_area(patch)) continue;
+      faces_done.insert({fa, fb});
+      if (same)
+        overlap(labels, "a face of each lies on the plane " + shown(na) + " . x = " + ca.get_str() +
+                            " with both bodies on the same side");
+      made.clear();
+      const std::vector<const Pt2*> corners = clip_faces(loops_a[fa], loops_b[fb], grid, made);
+      for (std::size_t i = 0; i < corners.size(); ++i) {
+        const Point x = to_point(lift(corners[i]->point(), k, na, ca));
+        if (i == 0) out.add_group(x, to_point(na));
+        out.add_single(x, to_point(na), "patch-corner");
+      }
+      continue;
+    }
     if (opposite && ia.inner(s) && ib.inner(t)) {
       // Both inside their faces: no patch corner of the hull, only the group's place, found
-      // once: a patch of positive area unless a side's line has the other on or beyond it.
-      if (out.has_group(to_point(na), ca)) continue;
-      bool apart = false;
-      for (int side = 0; side < 2 && !apart; ++side) {
-        const Flat& p = side == 0 ? mine : theirs;
-        const Flat& q = side == 0 ? theirs : mine;
-        for (std::size_t e = 0; e < 3 && !apart; ++e) {
-          const std::size_t f = (e + 1) % 3;
-          apart = true;
-          for (std::size_t i = 0; i < 3 && apart; ++i)
-            apart = orient_sign(p.ccw[e], p.ccw[f], q.ccw[i]) <= 0;
-        }
-      }
-      if (!apart) out.add_group(to_point(a.corner(s, 0)), to_point(na));
+      // once.
+      if (!out.has_group(to_point(na), ca)) out.add_group(to_point(a.corner(s, 0)), to_point(na));
       continue;
     }
     const std::vector<PatchVertex> patch = clip_labeled(mine, theirs, grid);
@@ -515,10 +725,9 @@ void edge_patches(const Indexed& ie, const Pairs& edge_tris, const Indexed& fi, 
   for (const auto& [ei, t] : edge_tris) {
     if ((++step & 0xff) == 0) check_time_limit("deriving the contacts of two polyhedra");
     const Edge& ed = ie.edges[ei];
+    if (fi.side(t, ie, ed.a) != 0 || fi.side(t, ie, ed.b) != 0) continue;
     const Point3 &p = ie.solid.vertices[ed.a], &q = ie.solid.vertices[ed.b];
     const Point3& n = f.normal(t);
-    const Rational c = dot(n, f.corner(t, 0));
-    if (side_of_plane(n, c, p) != 0 || side_of_plane(n, c, q) != 0) continue;
     const std::size_t k = drop_axis(n);
     Rational lo, hi;
     const Point2 p2 = project(p, k), q2 = project(q, k);
@@ -554,12 +763,14 @@ void edge_patches(const Indexed& ie, const Pairs& edge_tris, const Indexed& fi, 
 
 // An edge of `e` through the interior of a face of `f` (its ends strictly on either side of
 // the face's plane, the crossing point inside the face): the interiors meet.
-void check_piercing(const Indexed& ie, const Pairs& edge_tris, const Solid& f,
+void check_piercing(const Indexed& ie, const Pairs& edge_tris, const Indexed& fi,
                     const std::string& whose, const Labels& labels) {
+  const Solid& f = fi.solid;
   std::size_t step = 0;
   for (const auto& [ei, t] : edge_tris) {
     if ((++step & 0xff) == 0) check_time_limit("deriving the contacts of two polyhedra");
     const Edge& ed = ie.edges[ei];
+    if (fi.side(t, ie, ed.a) * fi.side(t, ie, ed.b) >= 0) continue;  // not through the plane
     const Point3 &p = ie.solid.vertices[ed.a], &q = ie.solid.vertices[ed.b];
     const Point3& n = f.normal(t);
     const Rational c = dot(n, f.corner(t, 0));
@@ -610,8 +821,8 @@ void spatial_touch(const Polyhedron& pa, const Polyhedron& pb, Collector& out,
   std::vector<std::optional<Local>> a_on_b, b_on_a;
   check_vertices_outside(ia, ib, true, labels, a_on_b);
   check_vertices_outside(ib, ia, false, labels, b_on_a);
-  check_piercing(ia, a_edge_tris, b, labels.object + "'s", labels);
-  check_piercing(ib, b_edge_tris, a, labels.other + "'s", labels);
+  check_piercing(ia, a_edge_tris, ib, labels.object + "'s", labels);
+  check_piercing(ib, b_edge_tris, ia, labels.other + "'s", labels);
   face_patches(ia, ib, tri_pairs, out, labels);
   edge_patches(ia, a_edge_tris, ib, -1, out);
   edge_patches(ib, b_edge_tris, ia, +1, out);

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "polycone/contact/scene.hpp"
+#include "polycone/geometry/convex_pieces.hpp"
 #include "polycone/geometry/shape.hpp"
 
 namespace polycone::geometry {
@@ -46,6 +47,13 @@ std::vector<Contact> derive_contacts(const Geometry& geometry);
 ///   convex pieces' test (overlap.hpp): "... overlap: their interiors meet at (x, y, z), a
 ///   point inside both".
 std::vector<Contact> contacts_between(const Shape& moving, const Shape& fixed,
+                                      const std::string& moving_label,
+                                      const std::string& fixed_label, const std::string& with);
+/// The same, with the shapes' convex pieces (convex_pieces(moving), convex_pieces(fixed)) that
+/// the caller already has, for the overlap test.
+std::vector<Contact> contacts_between(const Shape& moving, const Shape& fixed,
+                                      const std::vector<ConvexPiece>& moving_pieces,
+                                      const std::vector<ConvexPiece>& fixed_pieces,
                                       const std::string& moving_label,
                                       const std::string& fixed_label, const std::string& with);
 
