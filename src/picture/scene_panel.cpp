@@ -116,13 +116,14 @@ double ScenePanel::draw_side_panel() {
   for (std::size_t i = 0; i < twists_.size() && i < kMaxTwists; ++i) {
     const Twist& t = twists_[i];
     const QPoint c = centre_of(t.dq);
-    std::string line = "R" + std::to_string(i + 1) + ": " + (t.line ? "±(" : "+(") +
-                       io::linear_form(t.dq, dq_axes()) + ") about (" + num(c[0].get_d()) + ", " +
-                       num(c[1].get_d()) + ")";
+    // "R1 in A1: +(..) about (0.25, 0.5)": the pieces first, so they never wrap alone.
+    std::string line = "R" + std::to_string(i + 1);
     if (pieces.size() > 1) {
       line += " in";
       for (std::size_t k : t.pieces) line.append(" A").append(std::to_string(k + 1));
     }
+    line += ": " + std::string(t.line ? "±(" : "+(") + io::linear_form(t.dq, dq_axes()) +
+            ") about (" + num(c[0].get_d()) + ", " + num(c[1].get_d()) + ")";
     y = paragraph(x, y, line, max_w);
   }
   if (twists_.size() > kMaxTwists)
