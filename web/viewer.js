@@ -455,6 +455,34 @@
         });
         if (lis.length) deferred.push(function () { lis[0].click(); });
       }
+      if (d.kind === 'fixtures' && report.fixtures) {
+        section('Fixtures (' + report.fixtures.length + ' reported, best first)');
+        if (!report.fixtures.length) line('No fixture holds the part.', 'small');
+        var fixtureGroup = new THREE.Group();
+        scene.add(fixtureGroup);
+        var pitch = num(report.lattice || 1);
+        var fl = list(report.fixtures.map(function (f, i) {
+          return '#' + (i + 1) + (f.quality !== undefined ? '  quality ' + (+num(f.quality).toPrecision(4)) : '') +
+            '  locators ' + f.locators.map(fmtVec).join(' ');
+        }), function (i) {
+          var f = report.fixtures[i];
+          var R = f.pose.rotation.map(vec), t = vec(f.pose.translation);
+          var m = new THREE.Matrix4().set(R[0][0], R[0][1], 0, t[0], R[1][0], R[1][1], 0, t[1], 0, 0, 1, 0, 0, 0, 0, 1);
+          partGroup.matrixAutoUpdate = false;
+          partGroup.matrix.copy(m);
+          while (fixtureGroup.children.length) fixtureGroup.remove(fixtureGroup.children[0]);
+          f.locators.forEach(function (l) { sphere([num(l[0]) * pitch, num(l[1]) * pitch, 0], size * 0.03, COLOURS.finger, fixtureGroup, 'locator at ' + fmtVec(l)); });
+          if (f.clamp_segment) segments([f.clamp_segment.map(v3)].map(function (p) { return [p[0], p[1]]; }), COLOURS.chosen, fixtureGroup);
+          drawContacts(f.contacts);
+          info.textContent = 'fixture ' + (i + 1) + ': the part posed by rotation ' + JSON.stringify(R.map(function (r) { return r.map(function (x) { return +x.toPrecision(4); }); })) + ', translation ' + fmtVec(t.map(function (x) { return +x.toPrecision(4); }));
+        });
+        if (fl.length) deferred.push(function () { fl[0].click(); });
+      }
+      if (d.kind === 'cwc' && d.cwc) {
+        section('Contact wrench cone');
+        line((d.cwc.rays || []).length + ' extreme rays, ' + (d.cwc.lines || []).length + ' lines; ' + (d.cwc.faces || []).length + ' facets, ' + (d.cwc.equalities || []).length + ' equalities (wrenches ' + (planar ? '(fx, fy, m)' : '(fx, fy, fz, mx, my, mz)') + ')', 'small');
+        (d.cwc.faces || []).slice(0, 40).forEach(function (r, i) { line('a' + (i + 1) + ' = ' + fmtVec(r) + '  (a . w <= 0)', 'small'); });
+      }
       if (d.kind === 'quality' && report.quality !== undefined) {
         section('Quality');
         line('epsilon ' + JSON.stringify(report.quality).slice(0, 80), 'small');

@@ -105,6 +105,7 @@ struct FixtureArgs {
   std::string file;
   std::string output;
   std::string svg;
+  std::string html;
   std::string lattice;
   std::string radius = "0";
   bool json = false;
@@ -116,6 +117,7 @@ struct FixtureArgs {
 int run_fixture(const FixtureArgs& args) {
   std::vector<OutputPath> outputs = {{"-o", args.output}};
   if (!args.svg.empty()) outputs.push_back({"--svg", args.svg});
+  if (!args.html.empty()) outputs.push_back({"--html", args.html});
   check_outputs(outputs);
   synthesis::FixtureOptions o;
   o.pitch = io::length_value(args.lattice, "--lattice", false);
@@ -126,12 +128,26 @@ int run_fixture(const FixtureArgs& args) {
   const io::FixtureScene s = args.file == "-" ? io::read_fixture_scene(std::cin, kStdinName)
                                               : io::read_fixture_scene_file(args.file);
   const synthesis::FixtureSynthesis f = synthesis::synthesize_fixtures(s.part, o);
+  Pictures pictures;  // the 3-D page before the report (pictures.hpp)
+  if (!args.html.empty()) {
+    std::ostringstream json;
+    io::write_fixtures_json(json, s, f);
+    picture::HtmlView view;
+    view.kind = "fixtures";
+    view.title = s.name;
+    view.report_json = json.str();
+    view.extra.emplace_back("space", "\"planar\"");
+    view.extra.emplace_back("bodies",
+                            picture::shapes_json({geometry::Shape{"part", s.part}}, "part"));
+    pictures.write(args.html, [&](std::ostream& out) { picture::write_html(out, view); });
+  }
   std::ostringstream report;
   if (args.json)
     io::write_fixtures_json(report, s, f);
   else
     io::write_fixtures_text(report, s, f);
   write_output(args.output, report.str());
+  pictures.finish();
   if (!args.svg.empty()) {
     if (f.fixtures.empty())
       throw InputError(input_name(args.file) +
@@ -182,7 +198,10 @@ Command add_synth_command(CLI::App& parent) {
                    "Also write an interactive 3-D view to OUT (one HTML file, works offline): "
                    "the ranked grasps with their epsilon, click to show each, the candidates")
       ->option_text("OUT");
-  grasp->add_option("--svg", args->svg, "Draw the best grasps (up to 6, ranked, with epsilon and the candidates; spatial: an orthographic view of the best) to OUT")
+  grasp
+      ->add_option("--svg", args->svg,
+                   "Draw the best grasps (up to 6, ranked, with epsilon and the candidates; "
+                   "spatial: an orthographic view of the best) to OUT")
       ->option_text("OUT");
   grasp->add_option("--threads", args->threads, "Worker threads (0, the default: one per core)")
       ->check(CLI::Range(std::size_t(0), std::size_t(1024)));
@@ -208,6 +227,11 @@ Command add_synth_command(CLI::App& parent) {
       ->option_text("R");
   fixture->add_flag("--json", fargs->json, "Write the JSON report instead of the text one");
   fixture->add_option("-o,--output", fargs->output, "Write the report to OUT (-: stdout)")
+      ->option_text("OUT");
+  fixture
+      ->add_option("--html", fargs->html,
+                   "Also write an interactive 3-D view to OUT (one HTML file, works offline): "
+                   "the fixtures best first, click to show each posed with its locators")
       ->option_text("OUT");
   fixture->add_option("--svg", fargs->svg, "Draw the best fixtures (up to 6) to OUT")
       ->option_text("OUT");
