@@ -126,6 +126,8 @@ synthesis::GraspSynthesis gather_shares(const synthesis::GraspSynthesis& mine, s
   out.fingers = mine.fingers;
   out.candidates = mine.candidates;
   out.subsets = mine.subsets;
+  out.exhaustive = mine.exhaustive;
+  out.sampled = mine.sampled;
   return out;
 }
 

@@ -34,6 +34,8 @@ struct GraspArgs {
   bool json = false;
   bool exact = false;
   bool no_filter = false;
+  std::uint64_t sample = 0;
+  std::uint64_t seed = 1;
   bool all = false;
   std::size_t best = 0;
   std::size_t fingers = 0;
@@ -57,6 +59,8 @@ int run_grasp(const GraspArgs& args) {
   o.analysis.max_pieces = args.max_pieces;
   o.filter = !args.no_filter;
   o.prune = !args.no_filter;
+  o.sample = args.sample;
+  o.seed = args.seed;
   // Under mpirun, each rank walks its share and rank 0 writes the one report.
   const Ranks ranks = mpi_ranks();
   o.part = static_cast<std::size_t>(ranks.rank);
@@ -191,6 +195,13 @@ Command add_synth_command(CLI::App& parent) {
   grasp->add_flag("--no-filter", args->no_filter,
                   "Decide every subset exactly, in index order, without the float filter or "
                   "branch pruning (the same grasps, slower)");
+  grasp
+      ->add_option("--sample", args->sample,
+                   "Not exhaustive: draw N subsets (antipodal pairs, then fingers opposing "
+                   "them, as Dex-Net samples), each decided and measured exactly")
+      ->check(CLI::Range(std::uint64_t(1), std::uint64_t(1) << 40))
+      ->option_text("N");
+  grasp->add_option("--seed", args->seed, "The seed of --sample (default 1)")->option_text("S");
   grasp->add_option("-o,--output", args->output, "Write the report to OUT (-: stdout)")
       ->option_text("OUT");
   grasp

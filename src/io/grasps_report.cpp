@@ -57,7 +57,9 @@ detail::Json grasps_document(const SynthesisScene& s, const synthesis::GraspSynt
                       {"pruned_in_branches", count(g.pruned_in_branches)},
                       {"pruned_by_wrenches", count(g.pruned_by_wrenches)}};
   j["filter"] = json{{"float", count(g.float_decisions)}, {"exact", count(g.exact_decisions)}};
-  j["exhaustive"] = true;
+  j["exhaustive"] = g.exhaustive;
+  if (!g.exhaustive)
+    j["sample"] = json{{"drawn", count(g.sampled)}, {"distinct", count(g.visited)}};
   j["complete"] = g.complete;
   if (!g.complete) j["stopped"] = g.stopped;
   json grasps = json::array();
@@ -95,6 +97,9 @@ void write_grasps_text(std::ostream& out, const SynthesisScene& s,
   out << "visited " << g.visited << " one by one, " << g.pruned_in_branches << " in "
       << g.pruned_branches << " branches cut; decisions: " << g.float_decisions
       << " by the float filter, " << g.exact_decisions << " exact\n";
+  if (!g.exhaustive)
+    out << "not exhaustive: " << g.visited << " distinct subsets of " << g.sampled
+        << " drawn (--sample), each decided and measured exactly\n";
   if (!g.complete) out << "incomplete: " << g.stopped << "; the best grasps so far:\n";
   if (g.grasps.empty()) out << (g.complete ? "no grasp closes\n" : "none measured yet\n");
   for (std::size_t k = 0; k < g.grasps.size(); ++k) {

@@ -1,8 +1,11 @@
 #include "polycone/synthesis/grasp.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <random>
+#include <set>
 #include <string>
 #include <utility>
 
@@ -472,12 +475,103 @@ GraspSynthesis merge_shares(std::vector<GraspSynthesis> shares, std::size_t best
   out.fingers = shares[0].fingers;
   out.candidates = shares[0].candidates;
   out.subsets = shares[0].subsets;
+  out.exhaustive = shares[0].exhaustive;
+  out.sampled = shares[0].sampled;
   for (GraspSynthesis& s : shares) {
     add_counts(out, s);
     for (Grasp& g : s.grasps) out.grasps.push_back(std::move(g));
   }
   std::sort(out.grasps.begin(), out.grasps.end(), better);
   if (best > 0 && out.grasps.size() > best) out.grasps.resize(best);
+  return out;
+}
+
+// Dex-Net's way (Mahler et al. 2017): a first finger uniformly at random; on every other draw
+// (every draw for 2 fingers) the second where the line from the first along its force (its
+// first normal) leaves the object within the friction cone of both (antipodal: among the
+// candidates whose direction from the first is within atan(mu) of both forces, one at
+// random; none: the best aligned); every further finger at random among the candidates
+// whose force opposes the sum of the forces chosen (normal-cone sampling), else any. Repeats are
+// drawn once. A 64-bit Mersenne twister from `seed`, its raw outputs reduced modulo, so the
+// same seed draws the same subsets everywhere.
+std::vector<std::vector<std::size_t>> sample_subsets(const Candidates& c, const GraspOptions& o) {
+  const std::size_t n = c.points.size();
+  std::vector<std::array<double, 3>> x(n), f(n);
+  double mu = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = 0; k < c.points[i].size() && k < 3; ++k) x[i][k] = c.points[i][k].get_d();
+    f[i] = {0, 0, 0};
+    if (!c.contacts[i].empty()) {
+      const Contact& k0 = c.contacts[i][0];
+      double len = 0;
+      for (std::size_t k = 0; k < k0.normals[0].size() && k < 3; ++k) {
+        f[i][k] = k0.normals[0][k].get_d();
+        len += f[i][k] * f[i][k];
+      }
+      if (len > 0)
+        for (double& v : f[i]) v /= std::sqrt(len);
+      if (k0.friction) mu = std::max(mu, k0.friction->get_d());
+    }
+  }
+  const double cosine = std::cos(std::atan(mu > 0 ? mu : 0.5));
+  const auto along = [&](std::size_t a, std::size_t b) {  // cos of (x_b - x_a, f_a)
+    double d[3], len = 0, dot = 0;
+    for (int k = 0; k < 3; ++k) d[k] = x[b][k] - x[a][k], len += d[k] * d[k];
+    if (!(len > 0)) return -1.0;
+    for (int k = 0; k < 3; ++k) dot += d[k] * f[a][k];
+    return dot / std::sqrt(len);
+  };
+  std::mt19937_64 rng(o.seed);
+  std::set<std::vector<std::size_t>> seen;
+  std::vector<std::vector<std::size_t>> out;
+  for (std::uint64_t s = 0; s < o.sample; ++s) {
+    if (s % 256 == 0) check_time_limit("grasp sampling");
+    std::vector<std::size_t> pick{static_cast<std::size_t>(rng() % n)};
+    std::vector<bool> used(n, false);
+    used[pick[0]] = true;
+    if (o.fingers >= 2 && (o.fingers == 2 || s % 2 == 0)) {
+      std::vector<std::size_t> good;
+      std::size_t best = n;
+      double best_cos = -2;
+      for (std::size_t b = 0; b < n; ++b) {
+        if (used[b]) continue;
+        const double ca = along(pick[0], b), cb = along(b, pick[0]);
+        if (ca >= cosine && cb >= cosine) good.push_back(b);
+        if (std::min(ca, cb) > best_cos) best_cos = std::min(ca, cb), best = b;
+      }
+      const std::size_t b = good.empty() ? best : good[rng() % good.size()];
+      if (b == n) continue;
+      pick.push_back(b);
+      used[b] = true;
+    }
+    while (pick.size() < o.fingers) {
+      double m[3] = {0, 0, 0};
+      for (std::size_t i : pick)
+        for (int k = 0; k < 3; ++k) m[k] += f[i][k];
+      std::vector<std::size_t> good;
+      for (std::size_t b = 0; b < n; ++b) {
+        if (used[b]) continue;
+        double dot = 0;
+        for (int k = 0; k < 3; ++k) dot += f[b][k] * m[k];
+        if (dot < 0) good.push_back(b);
+      }
+      std::size_t b = n;
+      if (!good.empty()) {
+        b = good[rng() % good.size()];
+      } else {
+        std::vector<std::size_t> rest;
+        for (std::size_t i = 0; i < n; ++i)
+          if (!used[i]) rest.push_back(i);
+        if (rest.empty()) break;
+        b = rest[rng() % rest.size()];
+      }
+      pick.push_back(b);
+      used[b] = true;
+    }
+    if (pick.size() != o.fingers) continue;
+    std::sort(pick.begin(), pick.end());
+    if (seen.insert(pick).second) out.push_back(pick);
+  }
   return out;
 }
 
@@ -519,7 +613,7 @@ GraspSynthesis synthesize_grasps(const Scene& base, const QualityFrame& frame, c
   mpz_bin_uiui(total.get_mpz_t(), n, options.fingers);
   // the budget may override the options' limit (budget.hpp: limits by option key)
   const std::uint64_t max_subsets = current_budget().limit("max_subsets", options.max_subsets);
-  if (total > max_subsets)
+  if (options.sample == 0 && total > max_subsets)
     throw LimitError("grasp synthesis: C(" + std::to_string(n) + ", " +
                      std::to_string(options.fingers) + ") = " + total.get_str() +
                      " subsets, more than " + std::to_string(max_subsets) + " (" +
@@ -565,11 +659,28 @@ GraspSynthesis synthesize_grasps(const Scene& base, const QualityFrame& frame, c
                        (base.contacts.empty() || !walk.kept.unit.empty()) && ff.usable;
   for (const Prepared& p : walk.prepared)
     walk.float_quality = walk.float_quality && !p.unit.empty();
-  // Work items: the first index, in the caller's share (a balanced split, issue 29 item 8).
-  const std::vector<std::size_t> firsts = share_of(n, options.fingers, options.part, options.parts);
+  // Work items: the first index, in the caller's share (a balanced split, issue 29 item 8);
+  // or, sampling, the subsets drawn
+  std::vector<std::size_t> firsts;
+  std::vector<std::vector<std::size_t>> drawn;
   std::uint64_t mine = 0;
-  for (std::size_t i : firsts) mine += walk.below(1, i + 1);
-  std::vector<Walk::Share> shares(workers(firsts.size(), options.threads));
+  if (options.sample > 0) {
+    std::vector<std::size_t> at(n);  // candidate index -> walk index
+    for (std::size_t i = 0; i < n; ++i) at[walk.order[i]] = i;
+    const std::vector<std::vector<std::size_t>> sampled = sample_subsets(c, options);
+    for (std::size_t k = options.part; k < sampled.size(); k += options.parts) {
+      std::vector<std::size_t> w;
+      for (std::size_t i : sampled[k]) w.push_back(at[i]);
+      std::sort(w.begin(), w.end());
+      drawn.push_back(std::move(w));
+    }
+    mine = drawn.size();
+  } else {
+    firsts = share_of(n, options.fingers, options.part, options.parts);
+    for (std::size_t i : firsts) mine += walk.below(1, i + 1);
+  }
+  std::vector<Walk::Share> shares(
+      workers(options.sample > 0 ? drawn.size() : firsts.size(), options.threads));
   const ProgressStage progress("grasp synthesis", mine);
   walk.progress = &progress;
   // Every count is a function of the subset or the branch alone, so the same for any number
@@ -578,10 +689,17 @@ GraspSynthesis synthesize_grasps(const Scene& base, const QualityFrame& frame, c
   bool stopped = false;
   std::string why;
   try {
-    parallel_for(firsts.size(), options.threads, [&](std::size_t k, std::size_t worker) {
-      std::vector<std::size_t> subset{firsts[k]};
-      walk.dfs(shares[worker], subset, firsts[k] + 1);
-    });
+    if (options.sample > 0) {
+      parallel_for(drawn.size(), options.threads, [&](std::size_t k, std::size_t worker) {
+        check_time_limit("grasp synthesis");
+        walk.leaf(shares[worker], drawn[k]);
+      });
+    } else {
+      parallel_for(firsts.size(), options.threads, [&](std::size_t k, std::size_t worker) {
+        std::vector<std::size_t> subset{firsts[k]};
+        walk.dfs(shares[worker], subset, firsts[k] + 1);
+      });
+    }
     parallel_for(shares.size(), options.threads,
                  [&](std::size_t k, std::size_t) { walk.flush(shares[k]); });
   } catch (const LimitError&) {
@@ -610,6 +728,10 @@ GraspSynthesis synthesize_grasps(const Scene& base, const QualityFrame& frame, c
   if (stopped) {
     out.complete = false;
     out.stopped = why;
+  }
+  if (options.sample > 0) {
+    out.exhaustive = false;
+    out.sampled = options.sample;
   }
   return out;
 }

@@ -567,6 +567,42 @@ TEST(GraspSynthesis, TheTimeLimitKeepsTheBestSoFar) {
   }
 }
 
+// --sample: the same subsets for the same seed (others for another), each drawn once; every
+// grasp reported closes (by conversion), none better than the exhaustive best; the result
+// says it is not exhaustive.
+TEST(GraspSynthesis, SamplingIsReproducibleAndEveryGraspCloses) {
+  const Icosphere r = icosphere(1, 4, 1000);  // 20 face centres
+  const Candidates c = rough(make_candidates(Space::spatial, r.shape, r.spec), Rational(1, 2));
+  GraspOptions o;
+  o.fingers = 3;
+  o.best = 4;
+  o.sample = 300;
+  o.seed = 5;
+  const auto drawn = sample_subsets(c, o);
+  EXPECT_EQ(sample_subsets(c, o), drawn);
+  EXPECT_EQ(std::set<std::vector<std::size_t>>(drawn.begin(), drawn.end()).size(), drawn.size());
+  GraspOptions other = o;
+  other.seed = 6;
+  EXPECT_NE(sample_subsets(c, other), drawn);
+  const GraspSynthesis a = synthesize_grasps(base_of(Space::spatial), {}, c, o);
+  o.threads = 2;
+  const GraspSynthesis b = synthesize_grasps(base_of(Space::spatial), {}, c, o);
+  expect_same_grasps(a, b);
+  expect_same_counts(a, b);
+  EXPECT_FALSE(a.exhaustive);
+  EXPECT_EQ(a.sampled, 300U);
+  EXPECT_EQ(a.visited, drawn.size());
+  ASSERT_FALSE(a.grasps.empty());
+  for (const Grasp& g : a.grasps)
+    EXPECT_TRUE(force_closed_by_conversion(grasp_scene(base_of(Space::spatial), c, g.candidates)));
+  GraspOptions all = o;
+  all.sample = 0;
+  all.best = 1;
+  const GraspSynthesis exhaustive = synthesize_grasps(base_of(Space::spatial), {}, c, all);
+  EXPECT_TRUE(exhaustive.exhaustive);
+  EXPECT_LE(a.grasps[0].quality.epsilon_squared, exhaustive.grasps[0].quality.epsilon_squared);
+}
+
 TEST(GraspSynthesis, BadRequests) {
   std::mt19937 rng(45);
   CandidateSpec spec;

@@ -60,6 +60,11 @@ struct GraspOptions {
   /// Branch pruning and the walk's order (the candidates by the direction of their normal).
   /// Off: every subset visited in index order (the answers are the same).
   bool prune = true;
+  /// > 0: not exhaustive; this many subsets drawn (sample_subsets(), as Dex-Net samples
+  /// antipodal pairs and further fingers in the forces' opposing cone), each distinct one
+  /// decided and measured exactly. `seed` makes the draw reproducible.
+  std::uint64_t sample = 0;
+  std::uint64_t seed = 1;
 };
 
 struct Grasp {
@@ -98,7 +103,16 @@ struct GraspSynthesis {
   /// false: stopped at the time limit (`stopped` says so); the grasps are the best so far.
   bool complete = true;
   std::string stopped;
+  /// false: the subsets were sampled (GraspOptions::sample), `sampled` drawn, `visited` of
+  /// them distinct.
+  bool exhaustive = true;
+  std::uint64_t sampled = 0;
 };
+
+/// The subsets `options.sample` draws (candidate indices, ascending, each once) from
+/// `options.seed`.
+std::vector<std::vector<std::size_t>> sample_subsets(const Candidates& c,
+                                                     const GraspOptions& options);
 
 /// The scene of one subset: `base` (its own contacts, which every grasp keeps, its
 /// friction) with the subset's candidate contacts added.
