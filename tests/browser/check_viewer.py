@@ -233,7 +233,11 @@ def cases(source):
         "cube": {"args": ["plot", f"{ex}/data/cube3.ine"],
                  "box": [[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]},
         # a cone of R^3 and its polar (clipped to the cube [-1, 1]^3)
-        "cone": {"args": ["plot", f"{ex}/data/octahedron.ext"], "box": None},
+        "cone": {"args": ["plot", f"{ex}/data/fig5_A1.ine"], "box": None},
+        # a polytope from its vertices: the octahedron conv{+-e_i}
+        "octahedron": {"args": ["plot", f"{ex}/data/octahedron.ext"],
+                       "box": [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]],
+                       "fill": 0.4},
         # an assembly, each step animated; contact modes; synthesized grasps
         "assembly": {"args": ["assembly", f"{ex}/assembly/sliding_lid.json"], "box": None,
                      "items": 2},
@@ -350,6 +354,8 @@ def eval_rational(x):
 
 
 def shoot(args):
+    global WIDTH, HEIGHT
+    WIDTH, HEIGHT = args.size
     profile = tempfile.mkdtemp(prefix="polycone-chromium-")
     browser = Browser(args.chromium, profile)
     try:
@@ -392,6 +398,7 @@ def main():
     ap.add_argument("--verbose", action="store_true", help="say how long each phase took")
     ap.add_argument("--shot", nargs=2, metavar=("PAGE", "PNG"),
                     help="only load PAGE and write its screenshot to PNG (for docs/)")
+    ap.add_argument("--size", type=int, nargs=2, default=[WIDTH, HEIGHT], help="with --shot: W H")
     ap.add_argument("--frame", action="store_true", help="with --shot: the viewer is in an iframe")
     ap.add_argument("--click", type=int, default=-1, help="with --shot: click item N first")
     ap.add_argument("--orbit", type=float, nargs=2, default=None, help="with --shot: orbit by A E")
