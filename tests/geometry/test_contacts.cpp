@@ -306,5 +306,113 @@ TEST(Fingers, InsideOrAwayAreErrorsAndTheToleranceSnaps) {
   EXPECT_EQ(cs[0].kind, ContactKind::face);
 }
 
+// ---- Coplanar faces of many corners (round ends), against a brute force: the patch of two
+// faces on one plane is given by the corners of the hull of their intersection, which are
+// among the corners of each inside the other and the crossings of their sides.
+
+using Q2 = std::array<Rational, 2>;
+
+// A convex polygon on a circle of radius r about (cx, cy), counter-clockwise, its corners
+// exact: ((1 - t^2) / (1 + t^2), 2 t / (1 + t^2)) for t = j / m, j = -m .. m - 1 (the right
+// half-circle from -90 degrees), then those turned by 180 degrees (the left).
+std::vector<Q2> round_polygon(long m, const Rational& r, const Rational& cx, const Rational& cy) {
+  std::vector<Q2> right, out;
+  for (long j = -m; j < m; ++j) {
+    const Rational t(j, m);
+    right.push_back({(1 - t * t) / (1 + t * t), 2 * t / (1 + t * t)});
+  }
+  for (const Q2& q : right) out.push_back({cx + r * q[0], cy + r * q[1]});
+  for (const Q2& q : right) out.push_back({cx - r * q[0], cy - r * q[1]});
+  return out;
+}
+
+Rational cross2q(const Q2& o, const Q2& a, const Q2& b) {
+  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+}
+
+bool inside(const std::vector<Q2>& poly, const Q2& x) {  // closed, poly counter-clockwise
+  for (std::size_t i = 0; i < poly.size(); ++i)
+    if (cross2q(poly[i], poly[(i + 1) % poly.size()], x) < 0) return false;
+  return true;
+}
+
+// The corners of the hull of p n q, by brute force (Andrew's chain over the candidates).
+std::vector<Q2> intersection_corners(const std::vector<Q2>& p, const std::vector<Q2>& q) {
+  std::vector<Q2> c;
+  for (const Q2& x : p)
+    if (inside(q, x)) c.push_back(x);
+  for (const Q2& x : q)
+    if (inside(p, x)) c.push_back(x);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = 0; j < q.size(); ++j) {
+      const Q2 &a = p[i], &b = p[(i + 1) % p.size()], &u = q[j], &v = q[(j + 1) % q.size()];
+      const Rational sa = cross2q(u, v, a), sb = cross2q(u, v, b);
+      const Rational su = cross2q(a, b, u), sv = cross2q(a, b, v);
+      if (sgn(sa) * sgn(sb) < 0 && sgn(su) * sgn(sv) < 0) {
+        const Rational t = sa / (sa - sb);
+        c.push_back({a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t});
+      }
+    }
+  std::sort(c.begin(), c.end());
+  c.erase(std::unique(c.begin(), c.end()), c.end());
+  std::vector<Q2> h(2 * c.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    while (k >= 2 && cross2q(h[k - 2], h[k - 1], c[i]) <= 0) --k;
+    h[k++] = c[i];
+  }
+  for (std::size_t i = c.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross2q(h[k - 2], h[k - 1], c[i]) <= 0) --k;
+    h[k++] = c[i];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+// The prism over a counter-clockwise polygon between heights z0 < z1, its ends one face each.
+Shape prism(const std::vector<Q2>& poly, long z0, long z1, const std::string& name) {
+  std::vector<Point> v;
+  const std::size_t n = poly.size();
+  for (const Q2& q : poly) v.push_back({q[0], q[1], Rational(z0)});
+  for (const Q2& q : poly) v.push_back({q[0], q[1], Rational(z1)});
+  std::vector<std::vector<std::size_t>> faces;
+  std::vector<std::size_t> bottom, top;
+  for (std::size_t i = 0; i < n; ++i) {
+    bottom.push_back(n - 1 - i);
+    top.push_back(n + i);
+    faces.push_back({i, (i + 1) % n, n + (i + 1) % n, n + i});
+  }
+  faces.push_back(bottom);
+  faces.push_back(top);
+  return Shape{name, make_polyhedron(v, faces, name)};
+}
+
+TEST(EnvironmentSpatial, RoundEndsOnRoundTopsGiveTheirIntersectionsCorners) {
+  struct Case {
+    std::vector<Q2> object, table;
+  };
+  const std::vector<Case> cases = {
+      // two discs of 32 and 28 corners, off centre: a lens
+      {round_polygon(16, 5, 0, 0), round_polygon(14, 4, Rational(3, 2), Rational(1, 3))},
+      // a small disc well inside a big one: the small disc's corners
+      {round_polygon(12, 2, Rational(1, 2), 0), round_polygon(20, 7, 0, 0)},
+      // equal discs, one turned (other corners): their common part
+      {round_polygon(9, 3, 0, 0), round_polygon(10, 3, Rational(1, 7), 0)},
+  };
+  for (const Case& c : cases) {
+    const Shape object = prism(c.object, 0, 1, "object");
+    const Shape table = prism(c.table, -1, 0, "table");
+    std::vector<Point> expected;
+    for (const Q2& x : intersection_corners(c.object, c.table))
+      expected.push_back({x[0], x[1], Rational(0)});
+    std::vector<Point> got;
+    for (const Contact& k : with_env(spatial(object), table)) {
+      EXPECT_EQ(k.normals, std::vector<Point>{P({0, 0, -1})});
+      got.push_back(k.point);
+    }
+    EXPECT_EQ(sorted(got), sorted(expected));
+  }
+}
+
 }  // namespace
 }  // namespace polycone::geometry
