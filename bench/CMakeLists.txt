@@ -108,5 +108,12 @@ target_include_directories(bench_contacts PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bench_contacts PRIVATE polycone::polycone polycone_gmp::gmpxx)
 target_compile_options(bench_contacts PRIVATE ${POLYCONE_WARNINGS})
 
+# bench_mesh: reading, snapping and checking large mesh files (make_polyhedron, the
+# self-intersection check; issue 28); no peer. It reads one internal header, as bench_contacts.
+add_executable(bench_mesh bench_mesh.cpp)
+target_include_directories(bench_mesh PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bench_mesh PRIVATE polycone::polycone polycone_gmp::gmpxx)
+target_compile_options(bench_mesh PRIVATE ${POLYCONE_WARNINGS})
+
 # bench_decomposition (issue 28): convex pieces against CGAL, when CGAL is installed.
 add_subdirectory(decomposition)

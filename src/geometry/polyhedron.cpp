@@ -1,8 +1,11 @@
 #include "polycone/geometry/polyhedron.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <utility>
 
 #include "polycone/core/budget.hpp"
@@ -117,110 +120,249 @@ std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i) {
   return i;
 }
 
+using Wide3 = std::array<Wide, 3>;
+
+// The cross product (b - a) x (c - a) of grid points, exact (components below 2^75).
+Wide3 grid_normal(const GridPoint& a, const GridPoint& b, const GridPoint& c) {
+  const Wide ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
+  const Wide vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];
+  return {uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
+}
+
+Wide wide_abs(Wide x) { return x < 0 ? -x : x; }
+
+Wide wide_gcd(Wide a, Wide b) {
+  a = wide_abs(a), b = wide_abs(b);
+  while (b != 0) {
+    const Wide r = a % b;
+    a = b, b = r;
+  }
+  return a;
+}
+
+// The primitive positive multiple of a nonzero vector (as kernel::primitive()).
+Wide3 grid_primitive(Wide3 n) {
+  const Wide g = wide_gcd(wide_gcd(n[0], n[1]), n[2]);
+  for (Wide& x : n) x /= g;
+  return n;
+}
+
+Integer wide_integer(Wide x) {
+  const bool negative = x < 0;
+  const auto u = static_cast<UWide>(negative ? -x : x);
+  Integer z = static_cast<unsigned long>(static_cast<std::uint64_t>(u >> 64));
+  mpz_mul_2exp(z.get_mpz_t(), z.get_mpz_t(), 64);
+  z += static_cast<unsigned long>(static_cast<std::uint64_t>(u));
+  if (negative) z = -z;
+  return z;
+}
+
+// a . (b x c) of grid points (below 2^113 in magnitude).
+Wide grid_det(const GridPoint& a, const GridPoint& b, const GridPoint& c) {
+  const Wide bx = b[0], by = b[1], bz = b[2], cx = c[0], cy = c[1], cz = c[2];
+  return a[0] * (by * cz - bz * cy) + a[1] * (bz * cx - bx * cz) + a[2] * (bx * cy - by * cx);
+}
+
+struct EdgeUse {
+  std::size_t lo, hi, t;
+  bool operator<(const EdgeUse& o) const {
+    return lo != o.lo ? lo < o.lo : hi != o.hi ? hi < o.hi : t < o.t;
+  }
+};
+
 }  // namespace
 
 Polyhedron make_polyhedron(const std::vector<Point>& vertices,
                            const std::vector<std::vector<std::size_t>>& faces,
                            const std::string& where, Facing facing) {
+  return detail::make_polyhedron_in(vertices, faces, where, facing, true);
+}
+
+Polyhedron detail::make_polyhedron_in(const std::vector<Point>& vertices,
+                                      const std::vector<std::vector<std::size_t>>& faces,
+                                      const std::string& where, Facing facing, bool integers) {
   for (std::size_t i = 0; i < vertices.size(); ++i)
     if (vertices[i].size() != 3)
       fail(where + ": vertex " + std::to_string(i),
            "expected 3 numbers, got " + std::to_string(vertices[i].size()));
   if (faces.size() < 4)
     fail(where, "a closed surface needs at least 4 faces, got " + std::to_string(faces.size()));
-  const std::vector<Point3> corner = typed<3>(vertices);
+  // Integer coordinates over one denominator when they are small enough (meshes snapped to a
+  // grid): the checks and normals of triangles in integers; rationals otherwise, and for the
+  // other faces. Both give the same signs, so the same results and messages.
+  const std::optional<std::vector<GridPoint>> grid =
+      integers ? integer_grid(vertices) : std::nullopt;
+  std::vector<Point3> corner;
+  const auto corners = [&]() -> const std::vector<Point3>& {
+    if (corner.empty() && !vertices.empty()) corner = typed<3>(vertices);
+    return corner;
+  };
   Polyhedron p;
   p.vertices = vertices;
   for (std::size_t k = 0; k < faces.size(); ++k) {
     if ((k & 0xff) == 0) check_time_limit("checking a polyhedron");
-    fan(corner, faces[k], k, where, p);
+    const std::vector<std::size_t>& f = faces[k];
+    if (grid && f.size() == 3 && f[0] < vertices.size() && f[1] < vertices.size() &&
+        f[2] < vertices.size() && f[0] != f[1] && f[0] != f[2] && f[1] != f[2]) {
+      // A triangle: Newell's normal is (b - a) x (c - a), and a triangle with a nonzero one
+      // is planar and convex (fan() fans it as it is).
+      const Wide3 n = grid_normal((*grid)[f[0]], (*grid)[f[1]], (*grid)[f[2]]);
+      if (n[0] == 0 && n[1] == 0 && n[2] == 0)
+        fail(where + ": face " + std::to_string(k),
+             "the face is degenerate (its vertices are collinear)");
+      p.triangles.push_back({f[0], f[1], f[2]});
+      p.source_face.push_back(k);
+      continue;
+    }
+    fan(corners(), f, k, where, p);
   }
-  // Each undirected edge must be used by exactly two triangles, once in each direction.
-  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> uses;  // by (lo, hi)
-  for (std::size_t t = 0; t < p.triangles.size(); ++t) {
+  const std::size_t nt = p.triangles.size();
+  // Each undirected edge must be used by exactly two triangles, once in each direction: the
+  // uses sorted by (lo, hi) and triangle, checked edge by edge in that order.
+  std::vector<EdgeUse> uses;
+  uses.reserve(3 * nt);
+  for (std::size_t t = 0; t < nt; ++t) {
     if ((t & 0xfff) == 0) check_time_limit("checking a polyhedron");
     for (std::size_t e = 0; e < 3; ++e) {
       const std::size_t a = p.triangles[t][e], b = p.triangles[t][(e + 1) % 3];
-      uses[{std::min(a, b), std::max(a, b)}].push_back(t);
+      uses.push_back({std::min(a, b), std::max(a, b), t});
     }
   }
+  std::sort(uses.begin(), uses.end());
   auto runs = [&](std::size_t t, std::size_t a, std::size_t b) {  // triangle t runs a -> b
     for (std::size_t e = 0; e < 3; ++e)
       if (p.triangles[t][e] == a && p.triangles[t][(e + 1) % 3] == b) return true;
     return false;
   };
-  std::size_t step = 0;
-  for (const auto& [edge, ts] : uses) {
-    if ((++step & 0xfff) == 0) check_time_limit("checking a polyhedron");
-    const auto [a, b] = edge;
-    std::vector<std::size_t> src;
-    for (std::size_t t : ts) src.push_back(p.source_face[t]);
-    if (ts.size() == 1)
-      fail(where, "edge " + edge_name(a, b) + " belongs to face " + std::to_string(src[0]) +
+  for (std::size_t i = 0, j = 0; i < uses.size(); i = j) {
+    if ((i & 0xfff) == 0) check_time_limit("checking a polyhedron");
+    const std::size_t a = uses[i].lo, b = uses[i].hi;
+    for (j = i + 1; j < uses.size() && uses[j].lo == a && uses[j].hi == b;) ++j;
+    const std::size_t count = j - i;
+    if (count == 1)
+      fail(where, "edge " + edge_name(a, b) + " belongs to face " +
+                      std::to_string(p.source_face[uses[i].t]) +
                       " only: the surface is not closed");
-    if (ts.size() > 2) {
+    if (count > 2) {
       std::string list;
-      for (std::size_t i = 0; i < src.size(); ++i) list += (i ? ", " : "") + std::to_string(src[i]);
-      fail(where, "edge " + edge_name(a, b) + " is shared by " + std::to_string(ts.size()) +
+      for (std::size_t m = i; m < j; ++m)
+        list += (m > i ? ", " : "") + std::to_string(p.source_face[uses[m].t]);
+      fail(where, "edge " + edge_name(a, b) + " is shared by " + std::to_string(count) +
                       " faces (" + list + "): the surface is not manifold");
     }
-    if (runs(ts[0], a, b) == runs(ts[1], a, b))
-      fail(where, "faces " + std::to_string(src[0]) + " and " + std::to_string(src[1]) +
-                      " run edge " + edge_name(a, b) +
-                      " the same way: the surface is not consistently oriented");
+    if (runs(uses[i].t, a, b) == runs(uses[i + 1].t, a, b))
+      fail(where, "faces " + std::to_string(p.source_face[uses[i].t]) + " and " +
+                      std::to_string(p.source_face[uses[i + 1].t]) + " run edge " +
+                      edge_name(a, b) + " the same way: the surface is not consistently oriented");
   }
   // Each vertex's triangles form one fan: walking across edges around it reaches them all
-  // (two sheets that share only a vertex are not a manifold surface).
-  std::map<std::pair<std::size_t, std::size_t>, std::size_t> run_by;  // (a, b) -> triangle
-  std::map<std::size_t, std::vector<std::size_t>> around;             // vertex -> triangles
-  for (std::size_t t = 0; t < p.triangles.size(); ++t)
+  // (two sheets that share only a vertex are not a manifold surface). Each directed edge is
+  // now run by exactly one triangle: run_by, sorted by (from, to), finds it.
+  std::vector<EdgeUse> run_by;  // (from, to, triangle)
+  run_by.reserve(3 * nt);
+  std::vector<std::size_t> start(vertices.size() + 1, 0);  // vertex -> its triangles in `around`
+  for (std::size_t t = 0; t < nt; ++t)
     for (std::size_t e = 0; e < 3; ++e) {
-      run_by[{p.triangles[t][e], p.triangles[t][(e + 1) % 3]}] = t;
-      around[p.triangles[t][e]].push_back(t);
+      run_by.push_back({p.triangles[t][e], p.triangles[t][(e + 1) % 3], t});
+      ++start[p.triangles[t][e] + 1];
     }
-  for (const auto& [v, ts] : around) {
+  std::sort(run_by.begin(), run_by.end());
+  for (std::size_t v = 0; v < vertices.size(); ++v) start[v + 1] += start[v];
+  std::vector<std::size_t> around(3 * nt);  // by vertex, each vertex's triangles in order
+  {
+    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    for (std::size_t t = 0; t < nt; ++t)
+      for (std::size_t e = 0; e < 3; ++e) around[next[p.triangles[t][e]]++] = t;
+  }
+  for (std::size_t v = 0; v < vertices.size(); ++v) {
     if ((v & 0xff) == 0) check_time_limit("checking a polyhedron");
-    std::size_t t = ts[0], seen = 0;
+    const std::size_t count = start[v + 1] - start[v];
+    if (count == 0) continue;
+    const std::size_t first = around[start[v]];
+    std::size_t t = first, seen = 0;
     do {
       const auto& tr = p.triangles[t];
       const std::size_t at = tr[0] == v ? 0 : tr[1] == v ? 1 : 2;
       const std::size_t before = tr[(at + 2) % 3];  // t runs before -> v
-      t = run_by.at({v, before});
+      const auto it = std::lower_bound(run_by.begin(), run_by.end(), EdgeUse{v, before, 0});
+      t = it->t;  // the edge check found the edge run both ways
       ++seen;
-    } while (t != ts[0] && seen <= ts.size());
-    if (seen != ts.size())
+    } while (t != first && seen <= count);
+    if (seen != count)
       fail(where, "vertex " + std::to_string(v) +
                       " joins separate sheets of the surface: the surface is not manifold");
   }
-  // Six times the signed volume; turn the surface outward.
-  Rational volume = 0;
-  for (const auto& t : p.triangles) volume += dot(corner[t[0]], cross(corner[t[1]], corner[t[2]]));
-  if (volume == 0) fail(where, "the surface encloses no volume");
-  if (volume < 0 && facing == Facing::outward)
+  // Six times the signed volume (d^3 times it on the grid); turn the surface outward.
+  int volume_sign = 0;
+  if (grid) {
+    Integer total = 0;
+    Wide part = 0;  // below 2^123: flushed every 1024 triangles
+    for (std::size_t t = 0; t < nt; ++t) {
+      const auto& tr = p.triangles[t];
+      part += grid_det((*grid)[tr[0]], (*grid)[tr[1]], (*grid)[tr[2]]);
+      if ((t & 0x3ff) == 0x3ff || t + 1 == nt) {
+        total += wide_integer(part);
+        part = 0;
+      }
+    }
+    volume_sign = sgn(total);
+  } else {
+    const std::vector<Point3>& c = corners();
+    Rational volume = 0;
+    for (const auto& t : p.triangles) volume += dot(c[t[0]], cross(c[t[1]], c[t[2]]));
+    volume_sign = sgn(volume);
+  }
+  if (volume_sign == 0) fail(where, "the surface encloses no volume");
+  if (volume_sign < 0 && facing == Facing::outward)
     fail(where, "face " + std::to_string(p.source_face[0]) +
                     " turns clockwise seen from outside, as every face does: the surface is "
                     "inverted (its signed volume is negative); reverse the order of each "
                     "face's vertices");
-  if (volume < 0)
+  if (volume_sign < 0)
     for (auto& t : p.triangles) std::swap(t[1], t[2]);
   // Merge coplanar triangles across shared edges (union-find over the edges).
-  std::vector<Point3> normal;
-  for (const auto& t : p.triangles) {
-    if ((normal.size() & 0xfff) == 0) check_time_limit("checking a polyhedron");
-    normal.push_back(primitive(cross(corner[t[1]] - corner[t[0]], corner[t[2]] - corner[t[0]])));
-  }
-  std::vector<std::size_t> parent(p.triangles.size());
+  std::vector<std::size_t> parent(nt);
   std::iota(parent.begin(), parent.end(), std::size_t(0));
-  for (const auto& [edge, ts] : uses)
-    if (normal[ts[0]] == normal[ts[1]]) parent[find_root(parent, ts[0])] = find_root(parent, ts[1]);
-  std::map<std::size_t, std::size_t> face_of_root;
-  for (std::size_t t = 0; t < p.triangles.size(); ++t) {
-    const std::size_t r = find_root(parent, t);
-    auto [it, fresh] = face_of_root.emplace(r, p.face_normals.size());
-    if (fresh) p.face_normals.push_back(to_point(normal[t]));
-    p.face_of.push_back(it->second);
+  if (grid) {
+    std::vector<Wide3> normal;
+    normal.reserve(nt);
+    for (const auto& t : p.triangles) {
+      if ((normal.size() & 0xfff) == 0) check_time_limit("checking a polyhedron");
+      normal.push_back(grid_primitive(grid_normal((*grid)[t[0]], (*grid)[t[1]], (*grid)[t[2]])));
+    }
+    for (std::size_t i = 0; i < uses.size(); i += 2)
+      if (normal[uses[i].t] == normal[uses[i + 1].t])
+        parent[find_root(parent, uses[i].t)] = find_root(parent, uses[i + 1].t);
+    std::vector<std::size_t> face_of_root(nt, nt);
+    for (std::size_t t = 0; t < nt; ++t) {
+      const std::size_t r = find_root(parent, t);
+      if (face_of_root[r] == nt) {
+        face_of_root[r] = p.face_normals.size();
+        const Wide3& n = normal[t];
+        p.face_normals.push_back({Rational(wide_integer(n[0])), Rational(wide_integer(n[1])),
+                                  Rational(wide_integer(n[2]))});
+      }
+      p.face_of.push_back(face_of_root[r]);
+    }
+  } else {
+    const std::vector<Point3>& c = corners();
+    std::vector<Point3> normal;
+    for (const auto& t : p.triangles) {
+      if ((normal.size() & 0xfff) == 0) check_time_limit("checking a polyhedron");
+      normal.push_back(primitive(cross(c[t[1]] - c[t[0]], c[t[2]] - c[t[0]])));
+    }
+    for (std::size_t i = 0; i < uses.size(); i += 2)
+      if (normal[uses[i].t] == normal[uses[i + 1].t])
+        parent[find_root(parent, uses[i].t)] = find_root(parent, uses[i + 1].t);
+    std::map<std::size_t, std::size_t> face_of_root;
+    for (std::size_t t = 0; t < nt; ++t) {
+      const std::size_t r = find_root(parent, t);
+      auto [it, fresh] = face_of_root.emplace(r, p.face_normals.size());
+      if (fresh) p.face_normals.push_back(to_point(normal[t]));
+      p.face_of.push_back(it->second);
+    }
   }
-  check_self_intersections(p, where);  // self_intersection.hpp
+  check_self_intersections(p, where, grid ? &*grid : nullptr);  // self_intersection.hpp
   return p;
 }
 

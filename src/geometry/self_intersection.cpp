@@ -77,16 +77,11 @@ struct Fault {
 
 class Checker {
  public:
-  explicit Checker(const Polyhedron& p) : p_(p), s_(p) {
+  Checker(const Polyhedron& p, const std::vector<GridPoint>* grid) : p_(p), s_(p), grid_(grid) {
     approx_.reserve(s_.vertices.size());
     for (const Point3& v : s_.vertices)
       approx_.push_back({v[0].get_d(), v[1].get_d(), v[2].get_d()});
     for (const Point3& n : s_.normals) axis_.push_back(drop_axis(n));
-    offset_.reserve(p.triangles.size());
-    for (std::size_t t = 0; t < p.triangles.size(); ++t) {
-      if ((t & 0xfff) == 0xfff) check_time_limit("checking a polyhedron for self-intersections");
-      offset_.push_back(dot(s_.normal(t), s_.corner(t, 0)));
-    }
   }
   const Solid& solid() const { return s_; }
 
@@ -131,6 +126,12 @@ class Checker {
         return std::nullopt;
       return "overlap at their common vertex " + std::to_string(v);
     }
+    if (grid_) {
+      if (!meet_at_vertex(ts[si], ts[(si + 1) % 3], ts[(si + 2) % 3], tt[(ti + 1) % 3],
+                          tt[(ti + 2) % 3]))
+        return std::nullopt;
+      return "overlap at their common vertex " + std::to_string(ts[si]);
+    }
     const Point3& v = s_.vertices[ts[si]];
     const Point3 e1 = s_.vertices[ts[(si + 1) % 3]] - v, e2 = s_.vertices[ts[(si + 2) % 3]] - v;
     const Point3 f1 = s_.vertices[tt[(ti + 1) % 3]] - v, f2 = s_.vertices[tt[(ti + 2) % 3]] - v;
@@ -163,6 +164,55 @@ class Checker {
     return side != 0;
   }
 
+  // The difference of grid vertices b - a (below 2^37 in magnitude).
+  std::array<Wide, 3> diff(std::size_t b, std::size_t a) const {
+    const GridPoint &gb = (*grid_)[b], &ga = (*grid_)[a];
+    return {Wide(gb[0] - ga[0]), Wide(gb[1] - ga[1]), Wide(gb[2] - ga[2])};
+  }
+  // Component k of x cross y (below 2^75).
+  static Wide cross_at(const std::array<Wide, 3>& x, const std::array<Wide, 3>& y, std::size_t k) {
+    const std::size_t i = (k + 1) % 3, j = (k + 2) % 3;
+    return x[i] * y[j] - x[j] * y[i];
+  }
+  static int sign(Wide x) { return x > 0 ? 1 : x < 0 ? -1 : 0; }
+  // The sign of x . (y cross z), exact (below 2^114).
+  static int det_sign(const std::array<Wide, 3>& x, const std::array<Wide, 3>& y,
+                      const std::array<Wide, 3>& z) {
+    return sign(x[0] * cross_at(y, z, 0) + x[1] * cross_at(y, z, 1) + x[2] * cross_at(y, z, 2));
+  }
+
+  // fault()'s test for two triangles of different faces with one common vertex v, corners
+  // (v, a1, b1) and (v, a2, b2), in integers. With e = a1 - v, e' = b1 - v, f = a2 - v,
+  // f' = b2 - v and the normals n ~ e x e', m ~ f x f': when the planes differ (u = n x m
+  // not zero), e x u . n = (e . m)|n|^2 since e . n = 0 (and likewise for the others), so the
+  // sector tests along +-u are signs of e . m, e' . m, f . n and f' . n; in one plane, the
+  // sector tests are signs of cross products' components along an axis where n is not zero.
+  bool meet_at_vertex(std::size_t v, std::size_t a1, std::size_t b1, std::size_t a2,
+                      std::size_t b2) const {
+    const auto e1 = diff(a1, v), e2 = diff(b1, v), f1 = diff(a2, v), f2 = diff(b2, v);
+    const int sf1 = det_sign(e1, e2, f1), sf2 = det_sign(e1, e2, f2);  // f . n
+    if (sf1 != 0 || sf2 != 0) {  // the planes differ: their common line through v
+      const int se1 = det_sign(f1, f2, e1), se2 = det_sign(f1, f2, e2);  // e . m
+      return (se1 >= 0 && se2 <= 0 && sf1 <= 0 && sf2 >= 0) ||
+             (se1 <= 0 && se2 >= 0 && sf1 >= 0 && sf2 <= 0);
+    }
+    std::size_t k = 0;  // an axis along which n is not zero
+    while (cross_at(e1, e2, k) == 0) ++k;
+    const int ns = sign(cross_at(e1, e2, k)), ms = sign(cross_at(f1, f2, k));
+    const auto in = [k](const std::array<Wide, 3>& x, const std::array<Wide, 3>& x1,
+                        const std::array<Wide, 3>& x2, int turn) {
+      return sign(cross_at(x1, x, k)) * turn >= 0 && sign(cross_at(x, x2, k)) * turn >= 0;
+    };
+    return in(f1, e1, e2, ns) || in(f2, e1, e2, ns) || in(e1, f1, f2, ms) || in(e2, f1, f2, ms);
+  }
+
+  // The side of triangle s's plane that vertex q is on (the sign of n . q - offset), in
+  // integers.
+  int grid_side(std::size_t s, std::size_t q) const {
+    const auto& a = p_.triangles[s];
+    return det_sign(diff(a[1], a[0]), diff(a[2], a[0]), diff(q, a[0]));
+  }
+
   // The sign of the orientation of the projected vertices (axis k dropped): filtered, else
   // exact.
   int orient2(std::size_t a, std::size_t b, std::size_t c, std::size_t k) const {
@@ -170,6 +220,12 @@ class Checker {
     const int f = filtered_orient2(approx_[a][i], approx_[a][j], approx_[b][i], approx_[b][j],
                                    approx_[c][i], approx_[c][j]);
     if (f != 2) return f;
+    if (grid_) {  // exact in integers: differences below 2^37, products below 2^74
+      const GridPoint &ga = (*grid_)[a], &gb = (*grid_)[b], &gc = (*grid_)[c];
+      const Wide det =
+          Wide(gb[i] - ga[i]) * (gc[j] - ga[j]) - Wide(gb[j] - ga[j]) * (gc[i] - ga[i]);
+      return det > 0 ? 1 : det < 0 ? -1 : 0;
+    }
     const Point3 &pa = s_.vertices[a], &pb = s_.vertices[b], &pc = s_.vertices[c];
     return sgn((pb[i] - pa[i]) * (pc[j] - pa[j]) - (pb[j] - pa[j]) * (pc[i] - pa[i]));
   }
@@ -196,17 +252,29 @@ class Checker {
   std::optional<std::string> apart(std::size_t s, std::size_t t) const {
     const Point3& n = s_.normal(s);
     const Point3& m = s_.normal(t);
+    if (grid_) {  // the signs in integers first: most pairs end there
+      for (const auto& [x, y] : {std::pair{s, t}, std::pair{t, s}}) {
+        int pos = 0, neg = 0;
+        for (std::size_t q : p_.triangles[y]) {
+          const int side = grid_side(x, q);
+          pos += side > 0, neg += side < 0;
+        }
+        if (pos == 3 || neg == 3) return std::nullopt;
+        if (pos == 0 && neg == 0) return coplanar(s, t);
+      }
+    }
     std::array<Rational, 3> dt, ds;  // t's corners against s's plane, s's against t's
+    const Rational offset_s = offset(s), offset_t = offset(t);
     int pos = 0, neg = 0;
     for (std::size_t i = 0; i < 3; ++i) {
-      dt[i] = dot(n, s_.corner(t, i)) - offset_[s];
+      dt[i] = dot(n, s_.corner(t, i)) - offset_s;
       pos += sgn(dt[i]) > 0, neg += sgn(dt[i]) < 0;
     }
     if (pos == 3 || neg == 3) return std::nullopt;
     if (pos == 0 && neg == 0) return coplanar(s, t);
     pos = neg = 0;
     for (std::size_t i = 0; i < 3; ++i) {
-      ds[i] = dot(m, s_.corner(s, i)) - offset_[t];
+      ds[i] = dot(m, s_.corner(s, i)) - offset_t;
       pos += sgn(ds[i]) > 0, neg += sgn(ds[i]) < 0;
     }
     if (pos == 3 || neg == 3) return std::nullopt;
@@ -252,21 +320,54 @@ class Checker {
     for (std::size_t i = 0; i < 3; ++i)
       for (std::size_t j = 0; j < 3; ++j)
         if (segments_meet(a[i], a[(i + 1) % 3], b[j], b[(j + 1) % 3]))
-          return "overlap in the plane " + shown(s_.normal(s)) + " . x = " + offset_[s].get_str();
+          return "overlap in the plane " + shown(s_.normal(s)) + " . x = " + offset(s).get_str();
     return std::nullopt;
   }
 
+  // The offset of triangle t's plane: normal . x = offset.
+  Rational offset(std::size_t t) const { return dot(s_.normal(t), s_.corner(t, 0)); }
+
   const Polyhedron& p_;
   Solid s_;
-  std::vector<Rational> offset_;
-  std::vector<D3> approx_;         ///< the vertices in doubles (nearest below in magnitude)
-  std::vector<std::size_t> axis_;  ///< by face: drop_axis of its normal
+  const std::vector<GridPoint>* grid_;  ///< integer_grid(p.vertices), if any
+  std::vector<D3> approx_;              ///< the vertices in doubles (nearest below in magnitude)
+  std::vector<std::size_t> axis_;       ///< by face: drop_axis of its normal
 };
 
 }  // namespace
 
+std::optional<std::vector<GridPoint>> integer_grid(const std::vector<Point>& vertices) {
+  Integer d = 1;
+  for (const Point& v : vertices)
+    for (const Rational& x : v)
+      if (!mpz_divisible_p(d.get_mpz_t(), x.get_den_mpz_t())) {
+        mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), x.get_den_mpz_t());
+        if (mpz_sizeinbase(d.get_mpz_t(), 2) > 62) return std::nullopt;
+      }
+  std::vector<GridPoint> out(vertices.size());
+  Integer q, z;
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    if (vertices[i].size() != 3) return std::nullopt;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const Rational& x = vertices[i][k];
+      mpz_divexact(q.get_mpz_t(), d.get_mpz_t(), x.get_den_mpz_t());
+      mpz_mul(z.get_mpz_t(), q.get_mpz_t(), x.get_num_mpz_t());
+      if (mpz_sizeinbase(z.get_mpz_t(), 2) > 36) return std::nullopt;  // |z| >= 2^36 possible
+      out[i][k] = mpz_get_si(z.get_mpz_t());
+      if (out[i][k] >= kGridLimit || out[i][k] <= -kGridLimit) return std::nullopt;
+    }
+  }
+  return out;
+}
+
 void check_self_intersections(const Polyhedron& p, const std::string& where) {
-  const Checker check(p);
+  const std::optional<std::vector<GridPoint>> grid = integer_grid(p.vertices);
+  check_self_intersections(p, where, grid ? &*grid : nullptr);
+}
+
+void check_self_intersections(const Polyhedron& p, const std::string& where,
+                              const std::vector<GridPoint>* grid) {
+  const Checker check(p, grid);
   const Bvh tree(triangle_boxes(check.solid(), vertex_boxes(check.solid())));
   std::optional<Fault> first;
   std::size_t step = 0;

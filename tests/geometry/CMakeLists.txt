@@ -11,3 +11,6 @@ polycone_add_test(test_overlap test_overlap.cpp)
 polycone_add_test(test_saddle test_saddle.cpp)
 polycone_add_test(test_bvh test_bvh.cpp)
 target_include_directories(test_bvh PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# make_polyhedron() in integers against rationals (reads src/geometry/self_intersection.hpp).
+polycone_add_test(test_mesh_grid test_mesh_grid.cpp)
+target_include_directories(test_mesh_grid PRIVATE ${PROJECT_SOURCE_DIR}/src)
