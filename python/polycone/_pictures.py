@@ -19,8 +19,8 @@ FRAME_HEIGHT = 560
 
 def framed(page: str, height: int = FRAME_HEIGHT) -> str:
     """A whole HTML page as an <iframe srcdoc>, for a notebook's output."""
-    return ('<iframe srcdoc="%s" style="width: 100%%; height: %dpx; border: 1px solid #ddd" '
-            '></iframe>' % (_html.escape(page, quote=True), height))
+    return ('<iframe srcdoc="%s" style="width: 100%%; height: %dpx; border: 1px solid #ddd">'
+            '</iframe>' % (_html.escape(page, quote=True), height))
 
 
 def _unavailable() -> Optional[str]:
