@@ -855,6 +855,10 @@
       return [rect.left + (v.x + 1) / 2 * rect.width, rect.top + (1 - v.y) / 2 * rect.height];
     };
     viewer.still = function () { clock.running = false; clock.t = 0; render(); };
+    // the animation at time t (seconds), stopped there; the moving part's pose as a 4x4 matrix
+    // (column-major, three.js's order), or null when nothing moves
+    viewer.seek = function (t) { clock.running = false; clock.t = t; render(); };
+    viewer.motionMatrix = function () { return motion ? motion.group.matrix.toArray() : null; };
     viewer.render = render;
     viewer.data = d;
     viewer.contactColour = function (i) { return COLOURS[contactKind(contacts[i])]; };

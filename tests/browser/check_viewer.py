@@ -224,11 +224,12 @@ def cases(source):
         # a spatial scene from meshes: the peg's box from peg.obj, placed as the scene says
         # (no pose: its own coordinates), and the contacts the CLI derived, drawn by kind
         "peg": {"args": ["analyze", f"{ex}/geometry/peg_in_hole_obj.json"],
-                "box": obj_vertices(f"{ex}/geometry/peg.obj"), "contacts": True},
+                "box": obj_vertices(f"{ex}/geometry/peg.obj"), "contacts": True,
+                "escape": [0, 0, 1]},  # a peg in a blind hole comes out upwards only
         # a planar scene with its outline and hand-written contacts (the paper's Fig. 5)
         "fig5": {"args": ["analyze", f"{ex}/scenes/fig5.json"],
                  "box": json.load(open(f"{ex}/scenes/fig5.json")).get("outline"),
-                 "contacts": True},
+                 "contacts": True, "escape": [1, 0, 0]},  # the piece slides out along +x
         # a polytope from a cdd file: the cube [-1, 1]^3
         "cube": {"args": ["plot", f"{ex}/data/cube3.ine"],
                  "box": [[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]},
@@ -324,6 +325,28 @@ def check_case(name, case, args, browser):
             if not any(max(abs(a - b) for a, b in zip(g, want)) <= 40 for g in got):
                 failures.append(f"contact {i} ({c.get('name')}, {kind}) at pixel ({px:.0f}, "
                                 f"{py:.0f}): colours {got[:3]}, expected about {want}")
+    if case.get("escape"):
+        # the escape twist animated: at t = 1 s the part has moved along the expected
+        # direction (a pure translation: rotation part the identity), and the image changed
+        want = case["escape"]
+        page.evaluate("polyconeViewer.seek(1.0), 0")
+        m = page.evaluate("polyconeViewer.motionMatrix()")
+        if m is None:
+            failures.append("no escape motion animated")
+        else:
+            rot = [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]]
+            move = m[12:15]
+            if any(abs(a - b) > 1e-9 for a, b in zip(rot, [1, 0, 0, 0, 1, 0, 0, 0, 1])):
+                failures.append(f"escape: the part turned ({rot}), expected a translation")
+            n = sum(x * x for x in move) ** 0.5
+            if n < 1e-6 or any(abs(a / n - b) > 1e-9 for a, b in zip(move, want)):
+                failures.append(f"escape: the part moved by {move}, expected along {want}")
+            moved = page.screenshot()
+            changed = sum(1 for y in range(0, ch, 4) for x in range(0, cw, 4)
+                          if image.pixel(x, y) != moved.pixel(x, y))
+            if changed < 50:
+                failures.append(f"escape: the animation changed only {changed} sampled pixels")
+        page.evaluate("polyconeViewer.still(), 0")
     if case.get("items"):
         n = page.evaluate("document.querySelectorAll('#panel li.item').length")
         if n != case["items"]:
