@@ -83,7 +83,8 @@ double attr_num(const Attrs& attrs, const std::string& key) {
 void record_ink(Placer& placer, const std::string& tag, const Attrs& attrs) {
   if (tag == "path") {
     const std::string fill = attr(attrs, "fill", "#000");
-    placer.ink_path(attr(attrs, "d"), fill != "none" && fill.rfind("url(", 0) != 0);
+    placer.ink_path(attr(attrs, "d"), fill != "none" && fill.rfind("url(", 0) != 0,
+                    attr(attrs, "stroke", "none") != "none");
   } else if (tag == "circle") {
     placer.ink_circle({attr_num(attrs, "cx"), attr_num(attrs, "cy")}, attr_num(attrs, "r"));
   }
@@ -414,13 +415,14 @@ Rect text_rect(Pt at, const std::string& s, double size, const std::string& anch
   return {left, at.y - 0.76 * size, left + tw, at.y + 0.24 * size};
 }
 
-void Placer::ink_path(const std::string& d, bool filled) {
+void Placer::ink_path(const std::string& d, bool filled, bool stroked) {
   std::vector<Pt> pts;
   bool closed = false;
   std::vector<Pt> run;
   auto flush = [&] {
     if (closed && run.size() >= 2) run.push_back(run.front());
-    for (std::size_t i = 0; i + 1 < run.size(); ++i) segs_.push_back({run[i], run[i + 1]});
+    if (stroked)
+      for (std::size_t i = 0; i + 1 < run.size(); ++i) segs_.push_back({run[i], run[i + 1]});
     run.clear();
     closed = false;
   };
@@ -466,7 +468,8 @@ void Placer::ink_circle(Pt c, double r) {
   if (r > 0 && r <= 12) marks_.push_back({c.x - r, c.y - r, c.x + r, c.y + r});
 }
 
-double Placer::cost(const Rect& box, const Rect& bounds) const {
+double Placer::cost(const Rect& box, const Rect& bounds,
+                    const std::vector<std::size_t>& near) const {
   double c = 0;
   if (box.x0 < bounds.x0 || box.x1 > bounds.x1 || box.y0 < bounds.y0 || box.y1 > bounds.y1)
     c += 1e7;
@@ -481,8 +484,8 @@ double Placer::cost(const Rect& box, const Rect& bounds) const {
       hb = {std::min(hb.x0, q.x), std::min(hb.y0, q.y), std::max(hb.x1, q.x), std::max(hb.y1, q.y)};
     if (pad.meets(hb)) c += 3e4;
   }
-  for (const Seg& s : segs_)
-    if (seg_meets_rect(s.a, s.b, pad)) c += 400;
+  for (std::size_t i : near)
+    if (seg_meets_rect(segs_[i].a, segs_[i].b, pad)) c += 400;
   return c;
 }
 
@@ -506,6 +509,17 @@ void Placer::place() {
                             : Rect{page_.x0 + 2, page_.y0 + 2, page_.x1 - 2, page_.y1 - 2};
     const Pt u = unit(r.u);
     const bool centred = u.x == 0 && u.y == 0;
+    // The strokes within reach of every candidate (a large mesh holds many far away).
+    const double reach = r.gap + 200 + text_width(r.text, r.size, r.bold);
+    const Rect zone{r.p.x - reach, r.p.y - reach, r.p.x + reach, r.p.y + reach};
+    std::vector<std::size_t> near;
+    for (std::size_t i = 0; i < segs_.size(); ++i) {
+      const Seg& s = segs_[i];
+      const Rect sb{std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y), std::max(s.a.x, s.b.x),
+                    std::max(s.a.y, s.b.y)};
+      if (sb.x1 >= zone.x0 && sb.x0 <= zone.x1 && sb.y1 >= zone.y0 && sb.y0 <= zone.y1)
+        near.push_back(i);
+    }
     Result best;
     Rect best_box;
     double best_cost = 1e300;
@@ -518,7 +532,7 @@ void Placer::place() {
         res.at = beside(r.p, v, gap, r.size, res.anchor);
       }
       const Rect box = text_rect(res.at, r.text, r.size, res.anchor, r.bold);
-      const double c = cost(box, bounds) + penalty;
+      const double c = cost(box, bounds, near) + penalty;
       if (c < best_cost) best_cost = c, best = res, best_box = box;
     };
     const double gap0 = centred ? 0 : r.gap;

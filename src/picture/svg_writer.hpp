@@ -99,7 +99,8 @@ class Placer {
   void set_page(double width, double height) { page_ = {0, 0, width, height}; }
   bool recording() const { return recording_; }
   /// Records ink (the first pass).
-  void ink_path(const std::string& d, bool filled);
+  /// A path's segments (when stroked) and, when it is a small filled triangle, a head.
+  void ink_path(const std::string& d, bool filled, bool stroked = true);
   void ink_circle(Pt c, double r);
   void ink_text(const Rect& r) { fixed_.push_back(r); }
   /// Records a request (first pass) or gives the next placed result (second pass).
@@ -111,7 +112,7 @@ class Placer {
   struct Seg {
     Pt a, b;
   };
-  double cost(const Rect& box, const Rect& bounds) const;
+  double cost(const Rect& box, const Rect& bounds, const std::vector<std::size_t>& near) const;
   bool recording_ = true;
   Rect page_{0, 0, 1e9, 1e9};
   std::vector<Seg> segs_;

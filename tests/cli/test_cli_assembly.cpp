@@ -97,22 +97,21 @@ TEST(CliAssembly, SvgHasAFramePerStepAndStdinWorks) {
       run_cli({"assembly", "-", "--json"}, kData / "good", "", kExamples / "stack.json");
   ASSERT_EQ(in.code, 0) << in.err;
   EXPECT_TRUE(nlohmann::json::parse(in.out).at("disassemblable").get<bool>());
-  // A spatial assembly has no picture, but the picture never costs the report: it is
-  // printed whole (the same as without --svg), then the picture is refused with exit 2.
-  const fs::path no_svg = fs::temp_directory_path() / "polycone_no.svg";
+  // A spatial assembly's picture is an orthographic view (issue 31), and the report is the
+  // same as without --svg.
+  const fs::path view = fs::temp_directory_path() / "polycone_spatial_view.svg";
   for (const bool json : {true, false}) {
     std::vector<std::string> args = {"assembly", (kExamples / "tower.json").string()};
     if (json) args.emplace_back("--json");
     const CliRun plain = run_cli(args);
-    args.insert(args.end(), {"--svg", no_svg.string()});
+    args.insert(args.end(), {"--svg", view.string()});
     const CliRun spatial = run_cli(args);
-    EXPECT_EQ(spatial.code, 2) << spatial.err;
+    EXPECT_EQ(spatial.code, 0) << spatial.err;
     EXPECT_EQ(plain.code, 0) << plain.err;
     EXPECT_FALSE(plain.out.empty());
     EXPECT_EQ(spatial.out, plain.out);
-    EXPECT_NE(spatial.err.find("planar"), std::string::npos) << spatial.err;
-    EXPECT_NE(spatial.err.find("the report is written"), std::string::npos) << spatial.err;
-    EXPECT_FALSE(fs::exists(no_svg));
+    EXPECT_NE(slurp(view).find("data-projection=\"orthographic\""), std::string::npos);
+    fs::remove(view);
   }
 }
 

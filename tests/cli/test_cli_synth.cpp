@@ -69,19 +69,35 @@ TEST(CliSynth, ExamplesAreSortedAndThreadsAgree) {
   }
 }
 
-TEST(CliSynth, SvgDrawsTheBestPlanarGrasp) {
+// --svg draws the best N, ranked, each with its fingers, and every candidate (issue 31).
+TEST(CliSynth, SvgDrawsTheBestPlanarGrasps) {
   const fs::path svg = fs::temp_directory_path() / "polycone_test_grasp.svg";
-  const CliRun run = run_cli({"synth", "grasp", (kExamples / "synthesis" / "hexagon.json").string(),
-                              "-k", "4", "--svg", svg.string()});
+  const std::string path = (kExamples / "synthesis" / "hexagon.json").string();
+  const CliRun run =
+      run_cli({"synth", "grasp", path, "-k", "4", "--best", "3", "--svg", svg.string()});
   ASSERT_EQ(run.code, 0) << run.err;
+  const CliRun json = run_cli({"synth", "grasp", path, "-k", "4", "--best", "3", "--json"});
+  ASSERT_EQ(json.code, 0) << json.err;
+  const auto report = nlohmann::json::parse(json.out);
   const std::string text = slurp(svg);
   fs::remove(svg);
-  std::size_t contacts = 0;
-  for (std::size_t at = text.find("class=\"contact\""); at != std::string::npos;
-       at = text.find("class=\"contact\"", at + 1))
-    ++contacts;
-  EXPECT_EQ(contacts, 4U);
-  EXPECT_NE(text.find("data-test=\"form-closure\" data-value=\"yes\""), std::string::npos);
+  auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+      ++n;
+    return n;
+  };
+  const std::size_t grasps = report.at("grasps").size();
+  ASSERT_EQ(grasps, 3U);
+  EXPECT_EQ(count("class=\"grasp\""), grasps);
+  EXPECT_EQ(count("class=\"finger\""), 4 * grasps);
+  EXPECT_EQ(count("class=\"candidate\""), grasps * report.at("candidates").size());
+  // The best grasp's fingers, named by candidate index as the report numbers them.
+  std::string names;
+  for (const auto& c : report["grasps"][0]["candidates"])
+    names += (names.empty() ? "c" : ", c") + std::to_string(c.get<int>());
+  EXPECT_NE(text.find("data-rank=\"1\""), std::string::npos);
+  EXPECT_NE(text.find("data-candidates=\"" + names + "\""), std::string::npos) << names;
 }
 
 // Each file of DIR/expected.tsv fails with exit code 2 and its message; how many.
@@ -309,14 +325,24 @@ TEST(CliSynth, BatchLinesAreTheSingleCommandsReports) {
   expect_one_line_error(run_cli({"batch", "/nonexistent/questions.jsonl"}), 2);
 }
 
-// --svg on what has no picture (a spatial scene, a grasp search that finds none) never costs
-// the report: it is printed as without --svg, then the picture is refused (exit 2).
+// --svg on what has no picture (a grasp search that finds none) never costs the report: it
+// is printed as without --svg, then the picture is refused (exit 2). A spatial scene's or
+// grasp's picture is an orthographic view (issue 31).
 TEST(CliSynth, APictureThatCannotBeDrawnNeverCostsTheReport) {
+  const fs::path view = fs::temp_directory_path() / "polycone_spatial_view.svg";
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"analyze", (kExamples / "modes" / "cube_on_plane.json").string(), "--svg"},
+           {"synth", "grasp", (kExamples / "synthesis" / "box.json").string(), "-k", "7",
+            "--svg"}}) {
+    std::vector<std::string> with_svg = args;
+    with_svg.push_back(view.string());
+    const CliRun drawn = run_cli(with_svg);
+    EXPECT_EQ(drawn.code, 0) << drawn.err;
+    EXPECT_NE(slurp(view).find("data-projection=\"orthographic\""), std::string::npos);
+    fs::remove(view);
+  }
   const fs::path no_svg = fs::temp_directory_path() / "polycone_no_picture.svg";
   const std::vector<std::vector<std::string>> commands = {
-      {"analyze", (kExamples / "modes" / "cube_on_plane.json").string()},
-      {"analyze", (kExamples / "modes" / "cube_on_plane.json").string(), "--json"},
-      {"synth", "grasp", (kExamples / "synthesis" / "box.json").string(), "-k", "7"},
       {"synth", "grasp", (kExamples / "synthesis" / "hexagon.json").string(), "-k", "3"},
   };
   for (const auto& args : commands) {

@@ -112,9 +112,10 @@ def arrowheads(root):
 
 
 # The groups whose strokes are glyphs a label must keep off: the rotation arcs and the
-# translation arrows, the normals, the friction cones, the couples and the force wedge.
+# translation arrows, the normals, the friction cones, the couples and the force wedge, a
+# grasp's fingers, a spatial step's arrow and a planar step's.
 GLYPHS = ("displacement-ray", "displacement-line", "normal", "friction-cone", "force-couple",
-          "force-wedge", "translation-cone")
+          "force-wedge", "translation-cone", "finger", "motion", "direction-arrow")
 
 
 def glyph_segments(root):
@@ -245,36 +246,29 @@ def planar_pictures(polycone, source, out):
 
 
 def self_test():
-    """The checker itself finds what it must: two texts on top of each other, a head on a
-    label, a label past its frame; and passes a clean picture."""
-    def pic(body):
-        return ET.fromstring('<svg xmlns="http://www.w3.org/2000/svg" width="200" height="100">'
-                             + body + "</svg>")
+    """The checker itself finds what it must (two texts on top of each other, a head on a
+    label, a label past its frame, a rotation arc through a label) and passes a clean
+    picture."""
     t = '<text x="{}" y="{}" font-size="14">{}</text>'
     bad = [t.format(10, 20, "left finger") + t.format(60, 24, "R1"),
            t.format(10, 20, "right") + '<path d="M30 15 L22 10 L22 20 Z" fill="#000"/>',
            '<rect x="0" y="0" width="40" height="50" fill="none" stroke="#bbb"/>' +
-           t.format(20, 20, "right")]
+           t.format(20, 20, "right"),
+           '<g class="displacement-ray"><path d="M5 15 L60 15" stroke="#000" fill="none"/></g>' +
+           t.format(10, 20, "groove 4")]
     good = t.format(10, 20, "left finger") + t.format(10, 44, "R1") + \
         '<path d="M150 15 L142 10 L142 20 Z" fill="#000"/>'
-    ok = True
-    for body in bad:
-        path = "/dev/null"
-        root = pic(body)
-        tmp = os.path.join(os.environ.get("TMPDIR", "/tmp"), f"check_labels_{os.getpid()}.svg")
-        ET.ElementTree(root).write(tmp)
-        if not check_picture(tmp):
-            print(f"FAIL: self-test: no problem found in {body}")
-            ok = False
-        os.remove(tmp)
-        del path
     tmp = os.path.join(os.environ.get("TMPDIR", "/tmp"), f"check_labels_{os.getpid()}.svg")
-    ET.ElementTree(pic(good)).write(tmp)
-    found = check_picture(tmp)
+    ok = True
+    for body, want in [(b, True) for b in bad] + [(good, False)]:
+        with open(tmp, "w") as fh:
+            fh.write('<svg xmlns="http://www.w3.org/2000/svg" width="200" height="100">' + body +
+                     "</svg>")
+        found = check_picture(tmp)
+        if bool(found) != want:
+            print(f"FAIL: self-test: {body}: {found or 'no problem found'}")
+            ok = False
     os.remove(tmp)
-    if found:
-        print(f"FAIL: self-test: a clean picture gave {found}")
-        ok = False
     return ok
 
 
