@@ -103,8 +103,8 @@ def test_bad_arguments():
         polycone.assembly(42)
     with pytest.raises(LimitError, match=r"\(max_cells=\)"):
         polycone.assembly(ASSEMBLIES / "sliding_lid.json", max_cells=5)
-    with pytest.raises(InputError, match="planar"):
-        polycone.assembly_svg(ASSEMBLIES / "tower.json")
+    # a spatial assembly's picture is an orthographic view (issue 31), no longer refused
+    assert 'data-projection="orthographic"' in polycone.assembly_svg(ASSEMBLIES / "tower.json")
 
 
 def test_synth_grasp_is_the_cli(cli):

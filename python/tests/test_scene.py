@@ -178,8 +178,9 @@ def test_other_analyses():
     assert polycone.cwc(FIG5) == polycone.admissible_forces(FIG5)
     svg = polycone.scene_svg(FIG5)
     assert "<svg" in svg and 'class="contact"' in svg
-    with pytest.raises(InputError, match="planar"):
-        polycone.scene_svg(SOURCE_DIR / "examples" / "scenes" / "cube_7_contacts.json")
+    # a spatial scene's picture is an orthographic view (issue 31), no longer refused
+    cube = polycone.scene_svg(SOURCE_DIR / "examples" / "scenes" / "cube_7_contacts.json")
+    assert "<svg" in cube and 'data-projection="orthographic"' in cube
 
 
 def test_is_form_closed_and_batch():
