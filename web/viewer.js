@@ -452,7 +452,20 @@
         }), function (i) {
           while (chosen.children.length) chosen.remove(chosen.children[0]);
           report.grasps[i].points.forEach(function (p) { sphere(v3(p), size * 0.022, COLOURS.chosen, chosen, 'finger of grasp ' + (i + 1), true); });
+          var cone = d.grasp_cones && d.grasp_cones[i];
+          if (cone) {
+            // its contact wrench cone, projected on the forces, clipped to a cube beside the part
+            var inset = new THREE.Group();
+            inset.position.set(frame.hi[0] + size * 0.22, frame.centre[1], frame.centre[2]);
+            inset.scale.setScalar(size * 0.1);
+            chosen.add(inset);
+            drawRegionInto(inset, conePlanes(cone, 3), COLOURS.polar, 0.5, 'grasp ' + (i + 1) + "'s wrench cone on " + (planar ? '(fx, fy, m)' : '(fx, fy, fz)'));
+            segments([[[-1, -1, -1], [1, -1, -1]], [[-1, -1, -1], [-1, 1, -1]], [[-1, -1, -1], [-1, -1, 1]]], 0x888888, inset);
+            cwcNote.textContent = 'Orange, beside the part: grasp ' + (i + 1) + "'s contact wrench cone " +
+              (planar ? 'in (fx, fy, m)' : 'projected on the forces (fx, fy, fz)') + ', clipped to a cube (' + (cone.rays || []).length + ' rays, ' + (cone.lines || []).length + ' lines).';
+          }
         });
+        var cwcNote = line('', 'small');
         if (lis.length) deferred.push(function () { lis[0].click(); });
       }
       if (d.kind === 'fixtures' && report.fixtures) {
@@ -661,9 +674,12 @@
       return ps;
     }
     function drawRegion(planes, colour, opacity, what, faceLabels) {
+      return drawRegionInto(scene, planes, colour, opacity, what, faceLabels);
+    }
+    function drawRegionInto(parent, planes, colour, opacity, what, faceLabels) {
       var r = region(planes);
       var g = new THREE.Group();
-      scene.add(g);
+      parent.add(g);
       r.faces.forEach(function (f) {
         var tri = [];
         for (var k = 1; k + 1 < f.ring.length; ++k) tri.push([0, k, k + 1]);

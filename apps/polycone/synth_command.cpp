@@ -78,6 +78,11 @@ int run_grasp(const GraspArgs& args) {
     view.scene = &s.base;
     view.report_json = json.str();
     view.extra.emplace_back("bodies", picture::shapes_json({s.object}, "part"));
+    std::vector<std::vector<std::size_t>> shown;  // the first 12 grasps' wrench cones
+    for (std::size_t i = 0; i < g.grasps.size() && i < 12; ++i)
+      shown.push_back(g.grasps[i].candidates);
+    view.extra.emplace_back("grasp_cones",
+                            picture::grasp_wrench_cones_json(s.base, s.candidates, shown));
     pictures.write(args.html, [&](std::ostream& out) { picture::write_html(out, view); });
   }
   std::ostringstream report;

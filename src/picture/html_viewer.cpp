@@ -7,9 +7,12 @@
 
 #include "io/json_writer.hpp"
 #include "picture/html_assets.hpp"
+#include "polycone/analysis/forces.hpp"
+#include "polycone/cone/operations.hpp"
 #include "polycone/core/errors.hpp"
 #include "polycone/io/analysis_report.hpp"
 #include "polycone/picture/html.hpp"
+#include "polycone/synthesis/grasp.hpp"
 
 namespace polycone::picture {
 namespace {
@@ -181,6 +184,17 @@ void write_polytope_html(std::ostream& out, const std::vector<std::vector<Ration
   view.extra.emplace_back("vertices", js::json_string(points, js::JsonLayout::one_line));
   view.extra.emplace_back("facets", js::json_string(rows, js::JsonLayout::one_line));
   write_html(out, view);
+}
+
+std::string grasp_wrench_cones_json(const Scene& base, const synthesis::Candidates& candidates,
+                                    const std::vector<std::vector<std::size_t>>& subsets) {
+  Json cones = Json::array();
+  for (const auto& subset : subsets) {
+    const Scene scene = synthesis::grasp_scene(base, candidates, subset);
+    const Cone cwc = contact_wrench_cone(scene, AnalysisOptions{}, FrictionPyramid::inscribed);
+    cones.push_back(js::json_cone(scene.space == Space::planar ? cwc : projection(cwc, {0, 1, 2})));
+  }
+  return js::json_string(cones, js::JsonLayout::one_line);
 }
 
 std::string shapes_json(const std::vector<geometry::Shape>& shapes, const std::string& role) {

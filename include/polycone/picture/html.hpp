@@ -26,6 +26,7 @@
 #include "polycone/cone/cone.hpp"
 #include "polycone/contact/scene.hpp"
 #include "polycone/io/scene_json.hpp"
+#include "polycone/synthesis/candidates.hpp"
 
 namespace polycone::picture {
 
@@ -70,6 +71,13 @@ void write_polytope_html(std::ostream& out, const std::vector<std::vector<Ration
 /// A cone as JSON {"rays", "lines", "faces", "equalities"}, its minimal forms (the io
 /// layer's writer), for HtmlView::extra.
 std::string cone_json(const Cone& cone);
+
+/// The contact wrench cones of the grasps `subsets` of the candidates (the scene
+/// synthesis::grasp_scene() makes of each, frictionless or with the base's friction,
+/// inscribed pyramids in space), projected onto the forces (fx, fy, fz) in space, whole in
+/// the plane (fx, fy, m): a JSON array of cones, for the data's "grasp_cones".
+std::string grasp_wrench_cones_json(const Scene& base, const synthesis::Candidates& candidates,
+                                    const std::vector<std::vector<std::size_t>>& subsets);
 
 /// Shapes as the data's "bodies", each with `role`.
 std::string shapes_json(const std::vector<geometry::Shape>& shapes, const std::string& role);
