@@ -140,6 +140,7 @@ Prepared prepare(const Scene& base, std::vector<Contact> contacts, const FloatFr
   p.common_f = float_rows(p.common, d);
   for (const auto& level : tree.levels) {
     std::vector<FloatRows> alternatives;
+    alternatives.reserve(level.size());
     for (const Matrix& m : level) alternatives.push_back(float_rows(m, d));
     p.levels_f.push_back(std::move(alternatives));
   }
@@ -191,6 +192,7 @@ Prepared prepare(const Scene& base, std::vector<Contact> contacts, const FloatFr
 std::vector<std::size_t> original(const std::vector<std::size_t>& order,
                                   const std::vector<std::size_t>& subset) {
   std::vector<std::size_t> out;
+  out.reserve(subset.size());
   for (std::size_t i : subset) out.push_back(order[i]);
   std::sort(out.begin(), out.end());
   return out;

@@ -11,12 +11,8 @@
 //   and the forces the subset can apply (its normals, or its friction cones' edges, all of an
 //   "any" contact's normals together) must positively span the plane or space, else no
 //   wrench pushing the other way is resisted. A subset they reject is not closed, exactly.
-// - best N (`best` > 0): a depth-first walk over the subsets in index order keeps the N best
-//   found so far; at a node with chosen set P and candidates i.. left, every K-subset below
-//   it lies in S = P u {i, ..., n-1}, and epsilon grows with the set (a larger hull holds the
-//   smaller one, for every choice of the "any" contacts), so epsilon(S), computed with every
-//   "any" contact pressing all its normals (a larger hull still), bounds them all: the branch
-//   is cut when that bound is below the N-th best (strictly, so ties sort as in --all).
+// - best N (`best` > 0): the N best by exact quality (see issue 29 below for how most
+//   subsets are cut without their exact hull).
 // Results are sorted by quality (exact: epsilon squared, a rational), best first, then by
 // indices.
 //
