@@ -63,6 +63,7 @@ void grasp_frame(svg::Writer& w, double x0, double y0, const io::SynthesisScene&
   svg::frame_box(w, x0, y0, kFrameW, kFrameH,
                  "rank " + std::to_string(rank + 1) + ": " + eps_text(grasp.quality), font);
   std::vector<Pt> q;
+  q.reserve(body.size());
   for (Pt p : body) q.push_back(map(p));
   if (q.size() >= 3)
     w.leaf("path", {{"class", "part"},

@@ -232,6 +232,7 @@ void PolytopePicture::draw() {
   }
   auto poly = [&](const std::vector<std::size_t>& cyc) {
     std::vector<Pt> pts;
+    pts.reserve(cyc.size());
     for (std::size_t k : cyc) pts.push_back(at(v3(p_.vertices[k])));
     return pts;
   };
