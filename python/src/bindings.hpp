@@ -18,7 +18,7 @@ void bind_scenes(py::module_& m);
 void bind_analyses(py::module_& m);
 void bind_assembly(py::module_& m);
 void bind_polytopes(py::module_& m);  // bind_polytope.cpp (polycone/polytope.py)
-void bind_pictures(py::module_& m);  // bind_picture.cpp (polycone/_pictures.py)
+void bind_pictures(py::module_& m);   // bind_picture.cpp (polycone/_pictures.py)
 
 /// Runs f() with the GIL released (the library's computations touch no Python object).
 template <class F>
