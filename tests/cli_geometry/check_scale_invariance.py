@@ -5,7 +5,7 @@ scaled numbers), gives the same answers as the original: `contacts` the same con
 the scaled points with the same normals; `analyze` the same verdicts and pieces, its
 displacement rays mapped by (dx, dtheta) -> (s dx, dtheta); `assembly` the same touching
 pairs, motions, NDBG cells and sequences; `synth grasp` the same grasps at the scaled
-points with exactly the same quality. The hand-written scenes are also run with their
+points with exactly the same quality (and the same counts of subsets and closed ones). The hand-written scenes are also run with their
 normals times 1e200, 1e-200 and 1e-7 (the same verdicts, with and without friction). Before, coordinates from about 1e154 up stopped with
 "not a finite number: inf" (a double of a squared diagonal), and tiny ones were snapped to
 a grid of 1e-9.
@@ -173,7 +173,12 @@ def compare_assembly(a, b, s, where):
 
 
 def compare_grasps(a, b, s, where):
-    expect(a["subsets"] == b["subsets"], f"{where}: subsets {a['subsets']} -> {b['subsets']}")
+    # The answer: how many subsets, how many close. How the search got there (decided,
+    # pruned, visited) depends on where the float filter can cut a branch, which it cannot
+    # at 1e+-200 (the moments' doubles are out of its range, so every branch is walked).
+    for key in ("total", "closed"):
+        expect(a["subsets"][key] == b["subsets"][key],
+               f"{where}: subsets {a['subsets']} -> {b['subsets']}")
     expect(scaled_points(a["candidates"], s) == as_q(b["candidates"]), f"{where}: candidates")
     expect(len(a["grasps"]) == len(b["grasps"]), f"{where}: number of grasps")
     for ga, gb in zip(a["grasps"], b["grasps"]):
