@@ -18,15 +18,19 @@
 #include "polycone/io/cdd_cone.hpp"
 #include "polycone/picture/svg.hpp"
 #include "svg_writer.hpp"
+#include "view3.hpp"
 
 namespace polycone::picture {
 namespace {
 
+using detail::sub;
+using detail::unit3;
+using detail::V3;
+using detail::v3;
 using svg::Attrs;
 using svg::num;
 using svg::Pt;
 using svg::Writer;
-using V3 = std::array<double, 3>;
 
 constexpr double kPanelW = 330;
 
@@ -107,19 +111,6 @@ bool on_facet(const std::vector<Rational>& f, const std::vector<Rational>& x) {
   return sgn(s) == 0;
 }
 
-V3 v3(const std::vector<Rational>& x) {
-  return {x[0].get_d(), x[1].get_d(), x.size() > 2 ? x[2].get_d() : 0.0};
-}
-V3 sub(V3 a, V3 b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot3(V3 a, V3 b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-V3 cross3(V3 a, V3 b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-V3 unit3(V3 a) {
-  const double n = std::sqrt(dot3(a, a));
-  return n > 0 ? V3{a[0] / n, a[1] / n, a[2] / n} : V3{0, 0, 0};
-}
-
 // The vertices of facet f, in order around it (angles in the facet's plane).
 std::vector<std::size_t> facet_cycle(const Polytope& p, const std::vector<Rational>& f) {
   std::vector<std::size_t> on;
@@ -135,10 +126,10 @@ std::vector<std::size_t> facet_cycle(const Polytope& p, const std::vector<Ration
   c = {c[0] / n, c[1] / n, c[2] / n};
   const V3 normal = p.dim == 3 ? unit3({f[1].get_d(), f[2].get_d(), f[3].get_d()}) : V3{0, 0, 1};
   const V3 e1 = unit3(sub(v3(p.vertices[on[0]]), c));
-  const V3 e2 = cross3(normal, e1);
+  const V3 e2 = cross(normal, e1);
   auto angle = [&](std::size_t i) {
     const V3 d = sub(v3(p.vertices[i]), c);
-    return std::atan2(dot3(d, e2), dot3(d, e1));
+    return std::atan2(dot(d, e2), dot(d, e1));
   };
   std::sort(on.begin(), on.end(),
             [&](std::size_t a, std::size_t b) { return angle(a) < angle(b); });
@@ -154,8 +145,8 @@ class PolytopePicture {
 
  private:
   Pt at(V3 x) const {
-    return {centre_.x + scale_ * (dot3(x, right_) - mid_.x),
-            centre_.y - scale_ * (dot3(x, up_) - mid_.y)};
+    return {centre_.x + scale_ * (dot(x, right_) - mid_.x),
+            centre_.y - scale_ * (dot(x, up_) - mid_.y)};
   }
   void draw_axes();
   void draw_panel();
@@ -175,10 +166,10 @@ void PolytopePicture::draw() {
                                                     : std::vector<std::string>{"x1", "x2"};
   if (p_.dim == 3) {
     // Orthographic, seen from azimuth -55 degrees and elevation 25 (x3 up).
-    const double az = -55 * std::numbers::pi / 180, el = 25 * std::numbers::pi / 180;
-    toward_ = {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
-    right_ = unit3(cross3({0, 0, 1}, toward_));
-    up_ = cross3(toward_, right_);
+    const detail::View3 view = detail::standard_view();
+    right_ = view.right;
+    up_ = view.up;
+    toward_ = view.toward;
   }
   lo_ = {16, 56};
   hi_ = {width_ - kPanelW - 12, height_ - 16};
@@ -186,7 +177,7 @@ void PolytopePicture::draw() {
   Pt blo{0, 0}, bhi{0, 0};
   for (const auto& x : p_.vertices) {
     const V3 q = v3(x);
-    const Pt s{dot3(q, right_), dot3(q, up_)};
+    const Pt s{dot(q, right_), dot(q, up_)};
     blo = {std::min(blo.x, s.x), std::min(blo.y, s.y)};
     bhi = {std::max(bhi.x, s.x), std::max(bhi.y, s.y)};
   }
@@ -224,11 +215,11 @@ void PolytopePicture::draw() {
     if (p_.dim == 3 && cyc.size() < 3) continue;
     if (p_.dim == 2 && cyc.size() < 2) continue;
     double depth = 0;
-    for (std::size_t k : cyc) depth += dot3(v3(p_.vertices[k]), toward_);
+    for (std::size_t k : cyc) depth += dot(v3(p_.vertices[k]), toward_);
     depth /= static_cast<double>(cyc.size());
     // Outward normal: -a (the row reads b + a.x >= 0).
     const V3 out = p_.dim == 3 ? unit3({-f[1].get_d(), -f[2].get_d(), -f[3].get_d()}) : V3{0, 0, 0};
-    faces.push_back({i, cyc, depth, dot3(out, toward_)});
+    faces.push_back({i, cyc, depth, dot(out, toward_)});
   }
   auto poly = [&](const std::vector<std::size_t>& cyc) {
     std::vector<Pt> pts;
@@ -267,7 +258,7 @@ void PolytopePicture::draw() {
       if (f.facing <= 1e-9) continue;
       const auto& r = p_.facets[f.index];
       const V3 out = unit3({-r[1].get_d(), -r[2].get_d(), -r[3].get_d()});
-      const double shade = 0.55 + 0.45 * std::max(0.0, dot3(out, light));
+      const double shade = 0.55 + 0.45 * std::max(0.0, dot(out, light));
       const int g = static_cast<int>(std::lround(150 + 90 * shade));
       char fill[16];
       std::snprintf(fill, sizeof fill, "#%02x%02x%02x", std::min(g - 40, 255),
@@ -376,7 +367,7 @@ void PolytopePicture::draw_axes() {
     for (int k = 0; k < 3; ++k) {
       V3 e{0, 0, 0};
       e[static_cast<std::size_t>(k)] = 1;
-      const Pt d{dot3(e, right_), -dot3(e, up_)};
+      const Pt d{dot(e, right_), -dot(e, up_)};
       if (svg::norm(d) < 0.05) continue;
       svg::arrow(w_, o, o + 42.0 * d, {"#555", 1.4, ""}, false, 8);
       svg::label_beside(w_, o + 42.0 * d, svg::unit(d), 5, names[k], fs_, "bold", "#555", lo_, hi_);

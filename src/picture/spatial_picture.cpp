@@ -16,32 +16,22 @@
 
 #include "polycone/picture/svg.hpp"
 #include "svg_writer.hpp"
+#include "view3.hpp"
 
 namespace polycone::picture {
 namespace {
 
+using detail::sub;
+using detail::unit3;
+using detail::V3;
+using detail::v3;
 using svg::Attrs;
 using svg::num;
 using svg::Pt;
 using svg::Writer;
-using V3 = std::array<double, 3>;
 
 constexpr double kSideW = 318;
 constexpr std::size_t kMaxNamed = 10;
-
-V3 v3(const std::vector<Rational>& x) {
-  return {x.size() > 0 ? x[0].get_d() : 0, x.size() > 1 ? x[1].get_d() : 0,
-          x.size() > 2 ? x[2].get_d() : 0};
-}
-V3 sub(V3 a, V3 b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot3(V3 a, V3 b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-V3 cross3(V3 a, V3 b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-V3 unit3(V3 a) {
-  const double n = std::sqrt(dot3(a, a));
-  return n > 0 ? V3{a[0] / n, a[1] / n, a[2] / n} : V3{0, 0, 0};
-}
 
 struct Style {
   const char* fill;
@@ -61,20 +51,20 @@ class SpatialDrawing {
   SpatialDrawing(std::ostream& out, const SpatialPicture& p, double fs, double width, double height,
                  svg::Placer* placer)
       : w_(out, placer), p_(p), fs_(fs), width_(width), height_(height) {
-    const double az = -55 * std::numbers::pi / 180, el = 25 * std::numbers::pi / 180;
-    toward_ = {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
-    right_ = unit3(cross3({0, 0, 1}, toward_));
-    up_ = cross3(toward_, right_);
+    const detail::View3 view = detail::standard_view();
+    right_ = view.right;
+    up_ = view.up;
+    toward_ = view.toward;
   }
   void draw();
   double panel_bottom() const { return panel_bottom_; }
 
  private:
   Pt at(V3 x) const {
-    return {centre_.x + scale_ * (dot3(x, right_) - mid_.x),
-            centre_.y - scale_ * (dot3(x, up_) - mid_.y)};
+    return {centre_.x + scale_ * (dot(x, right_) - mid_.x),
+            centre_.y - scale_ * (dot(x, up_) - mid_.y)};
   }
-  Pt dir(V3 d) const { return {dot3(d, right_), -dot3(d, up_)}; }
+  Pt dir(V3 d) const { return {dot(d, right_), -dot(d, up_)}; }
   void fit();
   void draw_bodies();
   void draw_contacts();
@@ -97,7 +87,7 @@ void SpatialDrawing::fit() {
   hi_ = {width_ - kSideW - 16, height_ - 16};
   Pt blo{1e300, 1e300}, bhi{-1e300, -1e300};
   auto widen = [&](V3 x) {
-    const Pt s{dot3(x, right_), dot3(x, up_)};
+    const Pt s{dot(x, right_), dot(x, up_)};
     blo = {std::min(blo.x, s.x), std::min(blo.y, s.y)};
     bhi = {std::max(bhi.x, s.x), std::max(bhi.y, s.y)};
   };
@@ -143,12 +133,12 @@ void SpatialDrawing::draw_bodies() {
     for (std::size_t t : f.triangles) {
       const auto& tri = m.triangles[t];
       const V3 a = v3(m.vertices[tri[0]]), b = v3(m.vertices[tri[1]]), c = v3(m.vertices[tri[2]]);
-      depth += dot3(a, toward_) + dot3(b, toward_) + dot3(c, toward_);
-      const V3 n = cross3(sub(b, a), sub(c, a));
+      depth += dot(a, toward_) + dot(b, toward_) + dot(c, toward_);
+      const V3 n = cross(sub(b, a), sub(c, a));
       normal = {normal[0] + n[0], normal[1] + n[1], normal[2] + n[2]};
     }
     f.depth = depth / (3.0 * static_cast<double>(f.triangles.size()));
-    f.front = dot3(normal, toward_) > 0;
+    f.front = dot(normal, toward_) > 0;
   }
   std::stable_sort(faces.begin(), faces.end(),
                    [](const Face& a, const Face& b) { return a.depth < b.depth; });
@@ -171,10 +161,10 @@ void SpatialDrawing::draw_bodies() {
       }
       d += (d.empty() ? "" : " ") + svg::polyline_path(pts, true);
       const V3 a = v3(m.vertices[tri[0]]);
-      const V3 n = cross3(sub(v3(m.vertices[tri[1]]), a), sub(v3(m.vertices[tri[2]]), a));
+      const V3 n = cross(sub(v3(m.vertices[tri[1]]), a), sub(v3(m.vertices[tri[2]]), a));
       normal = {normal[0] + n[0], normal[1] + n[1], normal[2] + n[2]};
     }
-    const double shade = 0.6 + 0.4 * std::max(0.0, dot3(unit3(normal), light));
+    const double shade = 0.6 + 0.4 * std::max(0.0, dot(unit3(normal), light));
     if (body.role != "ghost" && f.front) {
       unsigned r = 0, g = 0, bl = 0;
       std::sscanf(st.fill, "#%02x%02x%02x", &r, &g, &bl);
