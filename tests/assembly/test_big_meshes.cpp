@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -110,27 +111,32 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 
 TEST(BigMeshes, TheTimeLimitStopsABoxOfFiftyThousandTriangles) {
   const Assembly a = on_base(fine_box(64));  // 49,152 triangles
-  set_time_limit(0.1);                       // the whole plan takes about 1 s
+  set_time_limit(0.02);                      // the whole plan takes about 0.3 s
   const auto start = std::chrono::steady_clock::now();
   EXPECT_THROW(plan_assembly(a), LimitError);
   const double took = seconds_since(start);
   clear_time_limit();
-  std::printf("stopped by the limit of 0.1 s after %.2f s\n", took);
+  std::printf("stopped by the limit of 0.02 s after %.2f s\n", took);
   EXPECT_LT(took, 10.0) << "a guard against a loop that never checks, not a timing";
 }
 
 TEST(BigMeshes, AStopRequestEndsABoxOfFiftyThousandTriangles) {
   const Assembly a = on_base(fine_box(64));
+  // The request comes as soon as the planning reports its first stage, not after a fixed
+  // sleep: the whole plan now takes less than half a second, and a fixed sleep raced it.
+  std::atomic<bool> finished{false};
   const auto start = std::chrono::steady_clock::now();
-  std::thread stop([] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  std::thread stop([&finished] {
+    while (!finished.load() && Budget::process().progress().stage == nullptr)
+      std::this_thread::yield();
     request_stop(15);
   });
   EXPECT_THROW(plan_assembly(a), Interrupted);
+  finished.store(true);
   stop.join();
   const double took = seconds_since(start);
   clear_stop_request();
-  std::printf("stopped by the request at 0.5 s after %.2f s\n", took);
+  std::printf("stopped by a request at the first stage after %.2f s\n", took);
   EXPECT_LT(took, 10.0) << "a guard against a loop that never checks, not a timing";
 }
 
