@@ -85,6 +85,13 @@ int run_grasp(const GraspArgs& args) {
                             picture::grasp_wrench_cones_json(s.base, s.candidates, shown));
     pictures.write(args.html, [&](std::ostream& out) { picture::write_html(out, view); });
   }
+  // planar: the best grasps ranked, the candidates; spatial: an orthographic view of the best;
+  // at the time limit the best so far (the picture says so), before the exit code 3
+  if (!args.svg.empty() && !g.grasps.empty())
+    pictures.write(args.svg, [&](std::ostream& out) { picture::write_grasps_svg(out, s, g); });
+  else if (!args.svg.empty() && g.complete)
+    pictures.refuse(input_name(args.file) +
+                    ": --svg: no grasp closes, nothing to draw (the report is written)");
   std::ostringstream report;
   if (args.json)
     io::write_grasps_json(report, s, g);
@@ -97,16 +104,6 @@ int run_grasp(const GraspArgs& args) {
     throw LimitError("grasp synthesis " + g.stopped +
                      " (the report holds the best grasps so far); raise " +
                      option_key("time_limit") + " to go on");
-  if (!args.svg.empty()) {
-    // a picture that cannot be drawn never costs the report (FORMATS.md 6)
-    if (g.grasps.empty())
-      throw InputError(input_name(args.file) +
-                       ": --svg: no grasp closes, nothing to draw (the report is written)");
-    // planar: the best grasps ranked, the candidates; spatial: an orthographic view
-    std::ostringstream picture;
-    picture::write_grasps_svg(picture, s, g);
-    write_output(args.svg, picture.str());
-  }
   return kExitOk;
 }
 
@@ -150,6 +147,12 @@ int run_fixture(const FixtureArgs& args) {
                             picture::shapes_json({geometry::Shape{"part", s.part}}, "part"));
     pictures.write(args.html, [&](std::ostream& out) { picture::write_html(out, view); });
   }
+  if (!args.svg.empty() && f.fixtures.empty())
+    pictures.refuse(input_name(args.file) + ": --svg: no fixture holds the part, nothing to draw");
+  else
+    pictures.write(args.svg, [&](std::ostream& out) {
+      picture::write_fixtures_svg(out, s.part, f, s.name.empty() ? "fixtures" : s.name);
+    });
   std::ostringstream report;
   if (args.json)
     io::write_fixtures_json(report, s, f);
@@ -157,14 +160,6 @@ int run_fixture(const FixtureArgs& args) {
     io::write_fixtures_text(report, s, f);
   write_output(args.output, report.str());
   pictures.finish();
-  if (!args.svg.empty()) {
-    if (f.fixtures.empty())
-      throw InputError(input_name(args.file) +
-                       ": --svg: no fixture holds the part, nothing to draw");
-    std::ostringstream picture;
-    picture::write_fixtures_svg(picture, s.part, f, s.name.empty() ? "fixtures" : s.name);
-    write_output(args.svg, picture.str());
-  }
   return kExitOk;
 }
 

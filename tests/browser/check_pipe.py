@@ -6,7 +6,9 @@ SIGPIPE on the report's first write, and the pictures must already be whole on d
     check_pipe.py --polycone BIN --source DIR --out DIR
 """
 import argparse
+import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -33,6 +35,10 @@ def main():
     runs = [
         ("analyze", [f"{ex}/scenes/fig5.json"], [("--svg", "fig5.svg", b"</svg>")]),
         ("assembly", [f"{ex}/assembly/puzzle.json"], [("--svg", "puzzle.svg", b"</svg>")]),
+        ("synth", ["grasp", f"{ex}/synthesis/l_part.json", "-k", "7", "--best", "3"],
+         [("--svg", "l_part.svg", b"</svg>")]),
+        ("synth", ["fixture", f"{ex}/synthesis/fixture_l_plate.json", "--lattice", "1"],
+         [("--svg", "fixture.svg", b"</svg>")]),
     ]
     if args.html:
         runs[0][2].append(("--html", "fig5.html", b"</html>"))
@@ -71,8 +77,48 @@ def main():
         else:
             passed += 1
             print("ok   " + label)
+    problems = time_limit(args, ex)
+    print(("FAIL" if problems else "ok  ") + " synth grasp --svg at the time limit")
+    for x in problems:
+        print("  " + x)
+    failed, passed = failed + bool(problems), passed + (not problems)
     print(f"{passed} passed, {failed} failed")
     return 1 if failed else 0
+
+
+def time_limit(args, ex):
+    """synth grasp --svg at --time-limit: the picture of the best grasps so far is written
+    before the exit code 3, and it draws the grasps the report lists (a box with friction and
+    386 candidates: its 9.5 million 3-subsets take minutes)."""
+    scene = os.path.join(args.out, "box_friction.json")
+    with open(scene, "w") as f:
+        json.dump({"polycone": 1, "name": "a box with friction, candidates every 1/4",
+                   "space": "spatial", "object": {"mesh": os.path.abspath(f"{ex}/synthesis/box.off")},
+                   "friction": "1/2", "candidates": {"spacing": "1/4"}}, f)
+    svg = os.path.join(args.out, "box_friction.svg")
+    if os.path.exists(svg):
+        os.remove(svg)
+    p = subprocess.run([args.polycone, "synth", "grasp", scene, "-k", "3", "--best", "3",
+                        "--time-limit", "0.5", "--json", "--svg", svg],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if p.returncode != 3:
+        return [f"exit {p.returncode}, expected 3 (the time limit); stderr {p.stderr!r}"]
+    grasps = json.loads(p.stdout)["grasps"]
+    if not grasps:  # a machine too slow to close any subset in 0.5 s: nothing to draw
+        return [f"{svg} written with no grasp to draw"] if os.path.exists(svg) else []
+    if not os.path.exists(svg):
+        return [f"{len(grasps)} grasps so far, and no picture"]
+    with open(svg) as f:
+        text = f.read()
+    problems = [] if text.rstrip().endswith("</svg>") else ["the picture is cut short"]
+    if "(so far)" not in text:
+        problems.append("the picture does not say its grasps are the best so far")
+    for k, g in enumerate(grasps):
+        row = f">{k + 1}. " + "\u03b5 = "
+        names = ", ".join(f"c{i}" for i in g["candidates"])
+        if not any(line.endswith(names) for line in re.findall(re.escape(row) + r"[^<]*", text)):
+            problems.append(f"grasp {k + 1} ({names}) is not in the picture's ranked list")
+    return problems
 
 
 if __name__ == "__main__":
