@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """The cdd example files as yardstick instances: each .ine / .ext of the given folders,
-homogenized (homogenize.py) into OUT (integer files only:
-the peers' drivers read integers), with the manifest.tsv the shared yardstick's runner
-reads (expected counts '-': none is known in closed form; the runner's consensus column
-compares the tools).
+homogenized (homogenize.py) into OUT (integer and rational files: homogenize.py scales
+each row with fractions to integers, since the peers' drivers read integers), with the
+manifest.tsv the shared yardstick's runner reads (expected counts '-': none is known in
+closed form; the runner's consensus column compares the tools).
 
 usage: make_instances.py [--prefix P] OUT DIR...   (e.g. a cddlib snapshot's examples-ine,
        examples-ext; the instances are named P + the file name, P = cdd_ by default)
@@ -45,8 +45,8 @@ def main(out, dirs, prefix='cdd_'):
             if any(r[0] == base for r in rows):  # the same name in another folder
                 base += '_' + os.path.basename(os.path.normpath(d)).replace('-', '_')
             dst = os.path.join(out, base + name[-4:])
-            if number_type(src) != 'integer':  # the peers' readers take integers only
-                print('skipped', src, '(not integer)', file=sys.stderr)
+            if number_type(src) not in ('integer', 'rational'):  # 'real': not exact
+                print('skipped', src, '(number type %s)' % number_type(src), file=sys.stderr)
                 continue
             try:
                 homogenize.main(src, dst)

@@ -36,3 +36,8 @@ endforeach()
 add_test(NAME dd_compiled_once
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=${library_objects}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_compiled_once.cmake)
+# The benchmarks' homogenizing script (bench/examples/homogenize.py) on hand-worked cases: a V
+# row [t, v] with t > 0 is the point v / t, so the cone over it is spanned by [t, v].
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME bench_homogenize_self_test
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/examples/homogenize.py --self-test)
