@@ -1,7 +1,8 @@
 """Pictures in Jupyter (issue 31): ``_repr_html_`` on scenes, cones and the reports of
 analyze, modes, synth_grasp and assembly (the interactive 3-D page of the CLI's ``--html``,
 in an iframe so that its script and style stay apart from the notebook's), and
-``_repr_svg_`` on cones of R^2 and R^3 and on planar scenes (the CLI's ``--svg``).
+``_repr_svg_`` on cones of R^2 and R^3 and on scenes (the CLI's ``--svg``: planar, or an
+orthographic view of a spatial scene).
 
 The page embeds three.js and works offline; a module built without the viewer's files
 (web/node_modules, see scripts/bootstrap.sh) shows a short note instead of the page.
@@ -45,8 +46,8 @@ def _scene_repr_html(self: Any) -> Optional[str]:
 
 
 def _scene_repr_svg(self: Any) -> Optional[str]:
-    if self.space != "planar":
-        return None  # Jupyter then shows the next representation
+    # planar: the CLI's --svg; spatial: its orthographic view of the file's meshes (a Scene
+    # built from arrays has none: its contacts and normals alone)
     return _polycone._scene_svg(self)
 
 

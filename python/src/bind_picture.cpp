@@ -27,6 +27,7 @@ io::SceneFile scene_file_arg(py::handle obj) {
     file.source = "<Scene>";
     file.scene = s.scene;
     file.outline = s.outline;
+    if (s.geometry) file.geometry = *s.geometry;
     return file;
   }
   if (PyDict_Check(obj.ptr()))
@@ -75,13 +76,12 @@ void bind_pictures(py::module_& m) {
         const io::SceneFile file = scene_file_arg(scene_like);
         py::gil_scoped_release release;
         const Scene scene = io::scene_with_contacts(file);
-        if (scene.space != Space::planar)
-          throw InputError("_repr_svg_ draws planar scenes only; this scene is spatial");
-        std::ostringstream out;
+        std::ostringstream out;  // spatial: the orthographic view (write_spatial_svg)
         picture::write_scene_svg(out, file, scene, analyze(scene));
         return out.str();
       },
-      py::arg("scene"), "Internal: the --svg picture of a planar scene and its analysis.");
+      py::arg("scene"),
+      "Internal: the --svg picture of a scene and its analysis (spatial: an orthographic view).");
   m.def(
       "_cone_html",
       [](ConeObject& cone, const std::string& label) {

@@ -109,7 +109,8 @@ void write_json(std::string& out, py::handle obj, const NumberPolicy& policy,
 // A file read: its contacts derived, its quality frame.
 SceneObject scene_object_of(const io::SceneFile& file) {
   return SceneObject{io::scene_with_contacts(file), io::quality_frame(file),
-                     io::scene_outline(file)};
+                     io::scene_outline(file),
+                     std::make_shared<const geometry::Geometry>(file.geometry)};
 }
 
 SceneObject scene_from_dict(py::handle d, py::handle rationalize) {

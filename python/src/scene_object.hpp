@@ -3,11 +3,13 @@
 // scene: a Scene, a dict in the JSON format, or a path.
 #include <pybind11/pybind11.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "polycone/analysis/quality.hpp"
 #include "polycone/contact/scene.hpp"
+#include "polycone/geometry/shape.hpp"
 
 namespace polycone::python {
 
@@ -19,6 +21,9 @@ struct SceneObject {
   QualityFrame frame;
   /// The body's outline for pictures (io::scene_outline(), or from_arrays's outline).
   std::vector<std::vector<Rational>> outline;
+  /// The file's shapes, for pictures (the spatial _repr_svg_'s meshes); null when built
+  /// from arrays.
+  std::shared_ptr<const geometry::Geometry> geometry = nullptr;
 };
 
 /// The scene of a Scene object, or one built from a dict (the scene file's JSON format) or

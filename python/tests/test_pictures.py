@@ -1,6 +1,6 @@
 """Pictures from Python (issue 31, item 2): _repr_html_ on scenes, cones and reports (the
 3-D page of the CLI's --html, framed in an iframe for notebooks), _repr_svg_ on cones of
-R^2 and R^3 and on planar scenes. The pages are checked by what they carry: the data the
+R^2 and R^3 and on scenes (spatial ones as an orthographic view). The pages are checked by what they carry: the data the
 viewer draws (against the input files and hand-worked answers), the three.js licence, and
 no address to fetch anything from."""
 from __future__ import annotations
@@ -96,13 +96,53 @@ def test_cone_outside_the_pictures_dimensions_has_none():
     assert c._repr_html_() is None and c._repr_svg_() is None
 
 
-def test_scene_svg_planar_only():
+def test_scene_svg_planar_and_spatial():
     planar = pc.Scene.from_file(EX / "scenes" / "fig5.json")
     svg = ET.fromstring(planar._repr_svg_())
     contacts = [g for g in svg.iter("{http://www.w3.org/2000/svg}g") if g.get("class") == "contact"]
     assert len(contacts) == len(json.loads((EX / "scenes" / "fig5.json").read_text())["contacts"])
+    # a spatial scene without meshes: its 7 contacts, each with its normal, in an
+    # orthographic view
     spatial = pc.Scene.from_file(EX / "scenes" / "cube_7_contacts.json")
-    assert spatial._repr_svg_() is None
+    svg = ET.fromstring(spatial._repr_svg_())
+    ns = "{http://www.w3.org/2000/svg}"
+    views = [g for g in svg.iter(ns + "g") if g.get("class") == "view"]
+    assert [g.get("data-projection") for g in views] == ["orthographic"]
+    given = json.loads((EX / "scenes" / "cube_7_contacts.json").read_text())["contacts"]
+    contacts = [g for g in svg.iter(ns + "g") if g.get("class") == "contact"]
+    assert len(contacts) == len(given) == 7
+    assert all(len([n for n in g.iter(ns + "g") if n.get("class") == "normal"]) == 1
+               for g in contacts)
+
+
+def test_spatial_scene_svg_draws_the_meshes_orthographically():
+    # peg.obj's vertices seen along the view's direction (data-toward): the picture of the
+    # peg's front faces is the box of their projections, scaled by the picture's one scale
+    # (the same for the hole's block), so its aspect is the projections' aspect
+    s = pc.Scene.from_file(EX / "geometry" / "peg_in_hole_obj.json")
+    svg = ET.fromstring(s._repr_svg_())
+    ns = "{http://www.w3.org/2000/svg}"
+    view = [g for g in svg.iter(ns + "g") if g.get("class") == "view"][0]
+    toward = [float(x) for x in view.get("data-toward").split()]
+    right = [toward[1], -toward[0], 0.0]  # z x toward, normalized below
+    n = sum(x * x for x in right) ** 0.5
+    right = [x / n for x in right]
+    up = [toward[1] * right[2] - toward[2] * right[1], toward[2] * right[0] - toward[0] * right[2],
+          toward[0] * right[1] - toward[1] * right[0]]
+    faces = [p for p in svg.iter(ns + "path") if p.get("class") == "face"]
+    assert {p.get("data-body") for p in faces} == {"peg", "block"}
+    obj = [[float(x) for x in l.split()[1:4]]
+           for l in (EX / "geometry" / "peg.obj").read_text().splitlines() if l.startswith("v ")]
+    xs = [sum(a * b for a, b in zip(v, right)) for v in obj]
+    ys = [sum(a * b for a, b in zip(v, up)) for v in obj]
+    pts = [(float(x), float(y)) for p in faces if p.get("data-body") == "peg"
+           for x, y in re.findall(r"(-?[0-9.]+) (-?[0-9.]+)", p.get("d"))]
+    width = max(p[0] for p in pts) - min(p[0] for p in pts)
+    height = max(p[1] for p in pts) - min(p[1] for p in pts)
+    assert width > 20 and height > 20
+    assert abs(width / height - (max(xs) - min(xs)) / (max(ys) - min(ys))) < 0.02
+    contacts = [g for g in svg.iter(ns + "g") if g.get("class") == "contact"]
+    assert len(contacts) == len(s.contacts) > 0
 
 
 @needs_viewer
