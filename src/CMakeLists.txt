@@ -100,6 +100,7 @@ polycone_module(synthesis
     synthesis/candidates.cpp
     synthesis/grasp.cpp
     synthesis/grasp_filter.cpp
+    synthesis/grasp_regions.cpp
     synthesis/fixture.cpp
 )
 polycone_module(io

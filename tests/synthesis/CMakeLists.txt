@@ -10,3 +10,6 @@ polycone_add_test(test_fixture_synthesis test_fixture_synthesis.cpp
   LIBS nlohmann_json::nlohmann_json)
 # The float filter of grasp synthesis (issue 29): against the exact tests.
 polycone_add_test(test_grasp_filter test_grasp_filter.cpp)
+# Independent contact regions (issue 29, item 6): corners and random choices close, a region
+# grown by one step fails, Nguyen's intervals.
+polycone_add_test(test_grasp_regions test_grasp_regions.cpp)

@@ -1,0 +1,519 @@
+// Independent contact regions (grasp_regions.hpp).
+#include "polycone/synthesis/grasp_regions.hpp"
+
+#include <algorithm>
+#include <array>
+#include <string>
+#include <utility>
+#include <variant>
+
+#include "polycone/analysis/forces.hpp"
+#include "polycone/analysis/form_closure_test.hpp"
+#include "polycone/core/budget.hpp"
+#include "polycone/core/errors.hpp"
+#include "polycone/lp/verified.hpp"
+#include "polycone/synthesis/grasp_filter.hpp"
+
+namespace polycone::synthesis {
+
+using geometry::Point;
+
+namespace {
+
+using RRow = std::vector<Rational>;
+
+// The most choices of the kept "any" contacts a decision walks.
+constexpr std::size_t kMostKeptChoices = 4096;
+// The most vertex choices of the exact spatial test.
+constexpr std::size_t kMostVertexChoices = 1u << 16;
+// The sufficient test splits the cube's faces down to squares of side 2 / 2^kDepth.
+constexpr int kDepth = 4;
+
+RRow to_rational(const Vector& v) { return RRow(v.begin(), v.end()); }
+
+Rational dot(const RRow& a, const RRow& b) {
+  Rational s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
+  return s;
+}
+
+RRow sub(const Point& a, const Point& b) {
+  RRow r(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) r[i] = a[i] - b[i];
+  return r;
+}
+
+// x cross e: planar a scalar (one entry), spatial a vector.
+RRow cross_of(const RRow& x, const RRow& e) {
+  if (x.size() == 2) return {x[0] * e[1] - x[1] * e[0]};
+  return {x[1] * e[2] - x[2] * e[1], x[2] * e[0] - x[0] * e[2], x[0] * e[1] - x[1] * e[0]};
+}
+
+// One wrench of a growing finger, affine in its point: [e; tau + x cross e].
+struct AffineRow {
+  RRow e;
+  RRow tau;
+  RRow at(const Point& x) const {
+    RRow m = cross_of(x, e);
+    RRow w = e;
+    for (std::size_t i = 0; i < m.size(); ++i) w.push_back(tau[i] + m[i]);
+    return w;
+  }
+};
+
+// The scene whose contacts are `contacts`, with the closure's model: without friction, the
+// contacts' normals alone (form closure is kinematic: no friction, no torsion).
+Scene scene_of(const Scene& base, std::vector<Contact> contacts, bool friction) {
+  Scene s = base;
+  if (!friction)
+    for (Contact& c : contacts) {
+      c.friction.reset();
+      c.soft = false;
+      c.torsion.reset();
+    }
+  s.contacts = std::move(contacts);
+  return s;
+}
+
+// The fixed wrenches (the scene's own contacts and the fingers that do not grow), one matrix
+// per choice of their "any" contacts.
+std::vector<std::vector<RRow>> fixed_choices(const ChoiceTree& tree) {
+  std::vector<std::vector<RRow>> out;
+  std::size_t total = 1;
+  for (const auto& level : tree.levels) {
+    total *= level.size();
+    if (total > kMostKeptChoices)
+      throw LimitError("contact regions: more than " + std::to_string(kMostKeptChoices) +
+                       " choices of the \"any\" contacts kept");
+  }
+  std::vector<std::size_t> choice(tree.levels.size(), 0);
+  while (true) {
+    std::vector<RRow> rows;
+    for (const Vector& r : tree.common) rows.push_back(to_rational(r));
+    for (std::size_t k = 0; k < tree.levels.size(); ++k)
+      for (const Vector& r : tree.levels[k][choice[k]]) rows.push_back(to_rational(r));
+    out.push_back(std::move(rows));
+    std::size_t k = 0;
+    while (k < choice.size() && ++choice[k] == tree.levels[k].size()) choice[k++] = 0;
+    if (k == choice.size()) break;
+  }
+  return out;
+}
+
+// Whether integer-scaled rows positively span R^dim: the float filter, else exact.
+bool spans(const std::vector<RRow>& rows, std::size_t dim) {
+  Matrix m;
+  m.reserve(rows.size());
+  for (const RRow& r : rows) m.push_back(primitive_integer_vector(r));
+  const FilterVerdict v = positively_spans_filtered(float_rows(m, dim));
+  if (v != FilterVerdict::unknown) return v == FilterVerdict::yes;
+  return is_form_closed(m, dim);
+}
+
+struct Problem {
+  Space space = Space::planar;
+  std::size_t k = 2;                            // point dimension
+  std::size_t d = 3;                            // wrench dimension
+  std::vector<std::vector<RRow>> fixed;         // per choice of the kept "any" contacts
+  std::vector<std::vector<AffineRow>> growing;  // per growing finger
+  std::vector<std::vector<Point>> vertices;     // per growing finger, distinct
+  std::vector<std::size_t> finger_of;           // growing index -> finger index
+  std::size_t fingers = 0;
+  std::vector<Point> points;  // every finger's point (witness default)
+  bool one_row_each = true;
+};
+
+// m = 0: the forces alone, whatever the points (the force part of every wrench).
+bool forces_span(const Problem& p, const std::vector<RRow>& fixed) {
+  std::vector<RRow> forces;
+  for (const RRow& w : fixed) forces.emplace_back(w.begin(), w.begin() + p.k);
+  for (const auto& rows : p.growing)
+    for (const AffineRow& r : rows) forces.push_back(r.e);
+  return spans(forces, p.k);
+}
+
+RegionDecision failing(std::vector<Point> witness) {
+  RegionDecision out;
+  out.closes = false;
+  out.exact = true;
+  out.witness = std::move(witness);
+  return out;
+}
+
+// Planar, exact: for m = +1 and -1, the LP in (f, t): f . e + m t_i (D_i x e) <= -m (tau +
+// P_i x e) for each growing wrench, f . e' <= -m mu' for each fixed one, 0 <= t_i <= 1.
+RegionDecision planar_decision(const Problem& p) {
+  for (const auto& fixed : p.fixed) {
+    check_time_limit("contact regions");
+    if (!forces_span(p, fixed)) return failing(p.points);
+    for (const int m : {1, -1}) {
+      const std::size_t g = p.growing.size();
+      lp::Problem lp;
+      lp.num_vars = 2 + g;
+      for (const RRow& w : fixed) {
+        RRow a(lp.num_vars, Rational(0));
+        a[0] = w[0], a[1] = w[1];
+        lp.A.push_back(std::move(a));
+        lp.b.push_back(-m * w[2]);
+      }
+      for (std::size_t i = 0; i < g; ++i) {
+        const Point& P = p.vertices[i].front();
+        const Point& Q = p.vertices[i].back();
+        const RRow D = sub(Q, P);
+        for (const AffineRow& r : p.growing[i]) {
+          RRow a(lp.num_vars, Rational(0));
+          a[0] = r.e[0], a[1] = r.e[1];
+          a[2 + i] = m * cross_of(D, r.e)[0];
+          lp.A.push_back(std::move(a));
+          lp.b.push_back(-m * (r.tau[0] + cross_of(P, r.e)[0]));
+        }
+        RRow up(lp.num_vars, Rational(0)), down(lp.num_vars, Rational(0));
+        up[2 + i] = 1, down[2 + i] = -1;
+        lp.A.push_back(std::move(up));
+        lp.b.emplace_back(1);
+        lp.A.push_back(std::move(down));
+        lp.b.emplace_back(0);
+      }
+      const lp::Solution s = lp::solve_verified(lp);
+      if (s.status == lp::Status::infeasible) continue;
+      std::vector<Point> witness = p.points;
+      for (std::size_t i = 0; i < g; ++i) {
+        const Point& P = p.vertices[i].front();
+        const RRow D = sub(p.vertices[i].back(), P);
+        Point x(2);
+        for (std::size_t c = 0; c < 2; ++c) x[c] = P[c] + s.x[2 + i] * D[c];
+        witness[p.finger_of[i]] = std::move(x);
+      }
+      return failing(std::move(witness));
+    }
+  }
+  return {true, true, {}};
+}
+
+// Spatial, one wrench per growing finger: every choice of vertices (with `only`, those
+// where growing finger only->first stands at the vertex only->second: the rest closed before).
+RegionDecision vertex_decision(const Problem& p,
+                               std::optional<std::pair<std::size_t, Point>> only) {
+  std::size_t total = 1;
+  for (const auto& v : p.vertices) {
+    total *= v.size();
+    if (total > kMostVertexChoices)
+      throw LimitError("contact regions: more than " + std::to_string(kMostVertexChoices) +
+                       " choices of the regions' vertices");
+  }
+  // each vertex's wrenches once, exact and rounded
+  std::vector<std::vector<Matrix>> exact(p.vertices.size());
+  std::vector<std::vector<FloatRows>> rounded(p.vertices.size());
+  std::vector<std::size_t> lo(p.vertices.size(), 0), hi(p.vertices.size());
+  for (std::size_t i = 0; i < p.vertices.size(); ++i) {
+    hi[i] = p.vertices[i].size();
+    for (std::size_t k = 0; k < p.vertices[i].size(); ++k) {
+      Matrix m;
+      for (const AffineRow& r : p.growing[i])
+        m.push_back(primitive_integer_vector(r.at(p.vertices[i][k])));
+      rounded[i].push_back(float_rows(m, p.d));
+      exact[i].push_back(std::move(m));
+      if (only && only->first == i && p.vertices[i][k] == only->second) lo[i] = k, hi[i] = k + 1;
+    }
+  }
+  for (const auto& fixed : p.fixed) {
+    Matrix fixed_exact;
+    for (const RRow& r : fixed) fixed_exact.push_back(primitive_integer_vector(r));
+    const FloatRows fixed_rounded = float_rows(fixed_exact, p.d);
+    std::vector<std::size_t> choice = lo;
+    while (true) {
+      check_time_limit("contact regions");
+      FloatRows rows = fixed_rounded;
+      for (std::size_t i = 0; i < choice.size(); ++i) rows.append(rounded[i][choice[i]]);
+      FilterVerdict v = positively_spans_filtered(rows);
+      if (v == FilterVerdict::unknown) {
+        Matrix m = fixed_exact;
+        for (std::size_t i = 0; i < choice.size(); ++i)
+          m.insert(m.end(), exact[i][choice[i]].begin(), exact[i][choice[i]].end());
+        v = is_form_closed(m, p.d) ? FilterVerdict::yes : FilterVerdict::no;
+      }
+      if (v == FilterVerdict::no) {
+        std::vector<Point> witness = p.points;
+        for (std::size_t i = 0; i < choice.size(); ++i)
+          witness[p.finger_of[i]] = p.vertices[i][choice[i]];
+        return failing(std::move(witness));
+      }
+      std::size_t k = 0;
+      while (k < choice.size() && ++choice[k] == hi[k]) choice[k] = lo[k], ++k;
+      if (k == choice.size()) break;
+    }
+  }
+  return {true, true, {}};
+}
+
+// The sufficient spatial test on the cone over one square of a cube's face (generators g):
+// whether the LP in (f, mu) is infeasible, so that no failing y has m in the cone.
+bool cone_proves(const Problem& p, const std::vector<RRow>& fixed, const std::vector<RRow>& gens) {
+  const std::size_t q = gens.size();
+  lp::Problem lp;
+  lp.num_vars = 3 + q;
+  for (const RRow& w : fixed) {
+    RRow a(lp.num_vars, Rational(0));
+    for (std::size_t c = 0; c < 3; ++c) a[c] = w[c];
+    const RRow mom(w.begin() + 3, w.end());
+    for (std::size_t k = 0; k < q; ++k) a[3 + k] = dot(gens[k], mom);
+    lp.A.push_back(std::move(a));
+    lp.b.emplace_back(0);
+  }
+  for (std::size_t i = 0; i < p.growing.size(); ++i)
+    for (const AffineRow& r : p.growing[i]) {
+      RRow a(lp.num_vars, Rational(0));
+      for (std::size_t c = 0; c < 3; ++c) a[c] = r.e[c];
+      for (std::size_t k = 0; k < q; ++k) {
+        Rational least = 0;
+        bool first = true;
+        for (const Point& v : p.vertices[i]) {
+          const Rational x = dot(gens[k], cross_of(v, r.e));
+          if (first || x < least) least = x, first = false;
+        }
+        a[3 + k] = dot(gens[k], r.tau) + least;
+      }
+      lp.A.push_back(std::move(a));
+      lp.b.emplace_back(0);
+    }
+  for (std::size_t k = 0; k < q; ++k) {
+    RRow a(lp.num_vars, Rational(0));
+    a[3 + k] = -1;
+    lp.A.push_back(std::move(a));
+    lp.b.emplace_back(0);
+  }
+  RRow sum(lp.num_vars, Rational(0));
+  for (std::size_t k = 0; k < q; ++k) sum[3 + k] = 1;
+  lp.equality.assign(lp.A.size(), false);
+  lp.A.push_back(std::move(sum));
+  lp.b.emplace_back(1);
+  lp.equality.push_back(true);
+  return lp::solve_verified(lp).status == lp::Status::infeasible;
+}
+
+// The square [u0, u1] x [w0, w1] on the face x_axis = sign of the cube [-1, 1]^3, split
+// until each part's cone proves or the depth runs out.
+bool square_proves(const Problem& p, const std::vector<RRow>& fixed, std::size_t axis, int sign,
+                   const Rational& u0, const Rational& u1, const Rational& w0, const Rational& w1,
+                   int depth) {
+  check_time_limit("contact regions");
+  const auto corner = [&](const Rational& u, const Rational& w) {
+    RRow g(3);
+    g[axis] = sign;
+    g[(axis + 1) % 3] = u;
+    g[(axis + 2) % 3] = w;
+    return g;
+  };
+  if (cone_proves(p, fixed, {corner(u0, w0), corner(u1, w0), corner(u1, w1), corner(u0, w1)}))
+    return true;
+  if (depth == 0) return false;
+  const Rational um = (u0 + u1) / 2, wm = (w0 + w1) / 2;
+  return square_proves(p, fixed, axis, sign, u0, um, w0, wm, depth - 1) &&
+         square_proves(p, fixed, axis, sign, um, u1, w0, wm, depth - 1) &&
+         square_proves(p, fixed, axis, sign, um, u1, wm, w1, depth - 1) &&
+         square_proves(p, fixed, axis, sign, u0, um, wm, w1, depth - 1);
+}
+
+RegionDecision sufficient_decision(const Problem& p) {
+  for (const auto& fixed : p.fixed) {
+    if (!forces_span(p, fixed)) return failing(p.points);
+    for (std::size_t axis = 0; axis < 3; ++axis)
+      for (const int sign : {1, -1})
+        if (!square_proves(p, fixed, axis, sign, Rational(-1), Rational(1), Rational(-1),
+                           Rational(1), kDepth))
+          return {false, false, {}};
+  }
+  return {true, false, {}};
+}
+
+// The affine wrenches of a growing finger's contact: its rows with the point at the origin.
+std::vector<AffineRow> affine_rows(const Scene& base, const Contact& contact, bool friction) {
+  Contact at0 = contact;
+  at0.point.assign(contact.point.size(), Rational(0));
+  const ChoiceTree tree = contact_wrench_tree(scene_of(base, {at0}, friction));
+  const std::size_t k = point_dim(base.space);
+  std::vector<AffineRow> out;
+  for (const Vector& v : tree.common) {
+    const RRow w = to_rational(v);
+    out.push_back({RRow(w.begin(), w.begin() + k), RRow(w.begin() + k, w.end())});
+  }
+  return out;
+}
+
+bool on_segment(const Point& a, const Point& b, const Point& p) {
+  const RRow ab = sub(b, a), ap = sub(p, a);
+  if (ab[0] * ap[1] - ab[1] * ap[0] != 0) return false;
+  const Rational t = dot(ap, ab);
+  return t >= 0 && t <= dot(ab, ab);
+}
+
+// The corners of the finger's edge (planar) or triangle (spatial) holding `contact`: the one
+// whose line or plane holds the point and is normal to the contact's normal; none found, the
+// finger does not grow.
+std::vector<Point> finger_corners(const geometry::Shape& object, const Contact& contact) {
+  const Point& x = contact.point;
+  const RRow n(contact.normals[0].begin(), contact.normals[0].end());
+  if (const auto* poly = std::get_if<geometry::Polygon>(&object.body)) {
+    const auto& v = poly->vertices;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const Point& a = v[i];
+      const Point& b = v[(i + 1) % v.size()];
+      if (on_segment(a, b, x) && dot(sub(b, a), n) == 0) return {a, b};
+    }
+    return {};
+  }
+  const auto& poly = std::get<geometry::Polyhedron>(object.body);
+  for (const auto& t : poly.triangles) {
+    const Point& a = poly.vertices[t[0]];
+    const Point& b = poly.vertices[t[1]];
+    const Point& c = poly.vertices[t[2]];
+    const RRow normal = cross_of(sub(b, a), sub(c, a));
+    if (dot(normal, sub(x, a)) != 0) continue;
+    const RRow nn = cross_of(normal, n);
+    if (nn[0] != 0 || nn[1] != 0 || nn[2] != 0) continue;
+    const std::array<const Point*, 3> corner = {&a, &b, &c};
+    bool inside = true;
+    for (std::size_t k = 0; k < 3 && inside; ++k)
+      inside =
+          dot(cross_of(sub(*corner[(k + 1) % 3], *corner[k]), sub(x, *corner[k])), normal) >= 0;
+    if (inside) return {a, b, c};
+  }
+  return {};
+}
+
+Problem make_problem(const Scene& base, const Candidates& c, bool friction,
+                     const std::vector<FingerRegion>& regions) {
+  Problem p;
+  p.space = base.space;
+  p.k = point_dim(base.space);
+  p.d = dof(base.space);
+  p.fingers = regions.size();
+  std::vector<Contact> kept = base.contacts;
+  for (std::size_t f = 0; f < regions.size(); ++f) {
+    const FingerRegion& r = regions[f];
+    p.points.push_back(r.point);
+    const auto& contacts = c.contacts.at(r.candidate);
+    if (!r.grows) {
+      kept.insert(kept.end(), contacts.begin(), contacts.end());
+      continue;
+    }
+    std::vector<AffineRow> rows = affine_rows(base, contacts[0], friction);
+    p.one_row_each = p.one_row_each && rows.size() == 1;
+    p.growing.push_back(std::move(rows));
+    std::vector<Point> v;
+    for (const Point& x : r.vertices)
+      if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
+    p.vertices.push_back(std::move(v));
+    p.finger_of.push_back(f);
+  }
+  p.fixed = fixed_choices(contact_wrench_tree(scene_of(base, kept, friction)));
+  return p;
+}
+
+}  // namespace
+
+void update_vertices(FingerRegion& r, std::size_t steps) {
+  r.vertices.clear();
+  if (!r.grows) {
+    r.vertices.push_back(r.point);
+    return;
+  }
+  for (std::size_t d = 0; d < r.corners.size(); ++d) {
+    const Rational t(static_cast<long>(r.steps[d]), static_cast<long>(steps));
+    Point v(r.point.size());
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      v[i] = r.point[i] + t * (r.corners[d][i] - r.point[i]);
+      v[i].canonicalize();
+    }
+    r.vertices.push_back(std::move(v));
+  }
+}
+
+namespace {
+
+// The decision; `grown` (finger, corner): the regions are those of a decision that closed
+// with one vertex moved, so the vertex test tries only the choices with the new vertex.
+RegionDecision decide(const Scene& base, const Candidates& c, bool friction,
+                      const std::vector<FingerRegion>& regions,
+                      std::optional<std::pair<std::size_t, std::size_t>> grown) {
+  const Problem p = make_problem(base, c, friction, regions);
+  if (p.space == Space::planar) return planar_decision(p);
+  if (!p.one_row_each) return sufficient_decision(p);
+  std::optional<std::pair<std::size_t, Point>> only;
+  if (grown) {
+    const auto at = std::find(p.finger_of.begin(), p.finger_of.end(), grown->first);
+    only.emplace(static_cast<std::size_t>(at - p.finger_of.begin()),
+                 regions[grown->first].vertices[grown->second]);
+  }
+  return vertex_decision(p, only);
+}
+
+}  // namespace
+
+RegionDecision regions_close(const Scene& base, const Candidates& c, bool friction,
+                             const std::vector<FingerRegion>& regions) {
+  return decide(base, c, friction, regions, std::nullopt);
+}
+
+GraspRegions grasp_regions(const Scene& base, const geometry::Shape& object, const Candidates& c,
+                           bool friction, const std::vector<std::size_t>& grasp,
+                           const RegionOptions& options) {
+  if (options.steps < 1) throw InputError(option_key("region_steps") + ": expected at least 1");
+  GraspRegions out;
+  out.steps = options.steps;
+  for (std::size_t i : grasp) {
+    FingerRegion r;
+    r.candidate = i;
+    r.point = c.points.at(i);
+    const auto& contacts = c.contacts.at(i);
+    if (contacts.size() == 1 && contacts[0].normals.size() == 1) {
+      r.corners = finger_corners(object, contacts[0]);
+      r.grows = !r.corners.empty();
+    }
+    r.steps.assign(r.corners.size(), 0);
+    update_vertices(r, options.steps);
+    out.fingers.push_back(std::move(r));
+  }
+  const RegionDecision start = regions_close(base, c, friction, out.fingers);
+  ++out.decisions;
+  if (!start.closes && start.exact) throw InputError("contact regions: the grasp does not close");
+  out.exact = start.exact;
+  if (!start.closes) return out;  // not proven even at the points: the points alone
+  bool grew = true;
+  while (grew) {
+    grew = false;
+    for (std::size_t f = 0; f < out.fingers.size(); ++f)
+      for (std::size_t d = 0; d < out.fingers[f].steps.size(); ++d) {
+        FingerRegion& r = out.fingers[f];
+        if (r.steps[d] + 1 >= options.steps) continue;
+        ++r.steps[d];
+        update_vertices(r, options.steps);
+        const RegionDecision t = decide(base, c, friction, out.fingers, std::pair{f, d});
+        ++out.decisions;
+        if (t.closes) {
+          grew = true;
+          continue;
+        }
+        --r.steps[d];
+        update_vertices(r, options.steps);
+      }
+  }
+  return out;
+}
+
+std::vector<GraspRegions> synthesis_regions(const Scene& base, const geometry::Shape& object,
+                                            const Candidates& c, const GraspSynthesis& g,
+                                            const RegionOptions& options) {
+  if (g.grasps.size() > options.max_region_grasps)
+    throw LimitError("contact regions: " + std::to_string(g.grasps.size()) + " grasps, more than " +
+                     std::to_string(options.max_region_grasps) + " (" +
+                     option_key("max_region_grasps") + "); report fewer (--best N)");
+  std::vector<GraspRegions> out;
+  for (const Grasp& gr : g.grasps) {
+    check_time_limit("contact regions");
+    out.push_back(grasp_regions(base, object, c, g.friction, gr.candidates, options));
+  }
+  return out;
+}
+
+}  // namespace polycone::synthesis
