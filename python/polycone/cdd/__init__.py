@@ -27,9 +27,13 @@ The differences that matter:
   polycone.cdd gives floats (each correctly rounded from the exact answer), polycone.cdd.gmp
   Fractions. So cddlib's float-only failures ("numerical inconsistency") never happen.
 - A conversion (polyhedron_from_matrix, Polyhedron) is minimal: no redundant rows, one row
-  per vertex, ray or facet, a basis of the lines or equalities, in polycone's canonical
-  order, not in the order of cddlib's double description (row_order changes nothing).
-  Incidences and adjacencies follow that order.
+  per vertex, ray or facet, a basis of the lines or equalities. polyhedron_from_matrix
+  lists them in the order of cddlib's double description for its row_order (LEX_MIN by
+  default; MAX_INDEX, MIN_INDEX, LEX_MAX; the cutoff orders approximately), scaled as
+  cddlib scales them, from a model of that algorithm checked against cddlib. Where the
+  model and polycone's exact answer differ as sets (never seen), for RANDOM_ROW and for
+  large inputs (over 400 rows, 16 columns or 4000 intermediate rays), polycone's
+  canonical order is used. Incidences and adjacencies follow the order given.
 - An LP's optimal solution is an optimal vertex (the variables that the constraints leave
   undetermined set to 0); the dual solution lists the rows with a nonzero multiplier in
   row order, where cddlib lists its final basis in its pivoting order.
@@ -403,6 +407,7 @@ class Polyhedron:
                 out = _polycone._convert(std, False, 1_000_000, None)
                 if len(std.linearity) < len(self._input.lin_set):
                     out = _without_trivial_rows(out)
+                out = _in_cdd_order(self._input, getattr(self, "_row_order", RowOrderType.LEX_MIN), out)
                 self._other = Matrix._from_polycone(out, self._input)
                 self._out_exact = [[Fraction(x) for x in r] for r in out.rows]
         return self._other
@@ -455,11 +460,346 @@ def _without_trivial_rows(h: CddMatrix) -> CddMatrix:
     return CddMatrix(h.representation, [h.rows[i] for i in keep], lin, h.number_type, h.cols)
 
 
+def _direction(v: Sequence[Fraction]) -> Tuple[Fraction, ...]:
+    m = next(abs(x) for x in v if x != 0)
+    return tuple(x / m for x in v)
+
+
+def _in_cdd_order(mat: Matrix, row_order: Any, out: CddMatrix) -> CddMatrix:
+    """out (polycone's exact minimal conversion of mat) in cddlib's order and scaling, as the
+    model above gives them, when the model's rows are out's rows up to positive scaling
+    (the trivial row e0 aside) and its lines or equalities span the same space; else out."""
+    kind = int(row_order)
+    if kind == RowOrderType.RANDOM_ROW or mat.row_size == 0 or mat.row_size > 400 or mat.col_size > 16:
+        return out
+    rows = mat._exact_rows()
+    rep = "H" if mat.rep_type == RepType.INEQUALITY else "V"
+    try:
+        got, got_lin = _dd_output(rows, mat.lin_set, rep, kind)
+    except (ValueError, StopIteration, ZeroDivisionError):
+        return out
+    ours = [[Fraction(x) for x in r] for r in out.rows]
+    e0 = (Fraction(1),) + (Fraction(0),) * (mat.col_size - 1)
+
+    def directions(vs: List[List[Fraction]], lin: Iterable[int]) -> Set[Tuple[Fraction, ...]]:
+        skip = set(lin)
+        return {_direction(v) for i, v in enumerate(vs) if i not in skip and any(v)} - {e0}
+
+    if directions(got, got_lin) != directions(ours, out.linearity):
+        return out
+    a = [got[i] for i in got_lin]
+    b = [ours[i] for i in out.linearity]
+    if not (_rank(a) == _rank(b) == _rank(a + b)):
+        return out
+    return CddMatrix(out.representation, got, sorted(got_lin), out.number_type, out.cols)
+
+
 class _Polyhedron3(Polyhedron):
     # pycddlib 3's Polyhedron: made by polyhedron_from_matrix (an empty matrix allowed)
     def __init__(self, mat: Matrix):  # noqa: D107 (no super().__init__: its checks differ)
         self._input = mat.copy()
         self._other = None
+
+
+# ----------------------------------------------------------------------------------------
+# cddlib's output order: a model of its double description (Fukuda and Prodon, "Double
+# description method revisited": the initial simplicial cone of the first independent rows
+# in the row order, then one row at a time, new rays from the adjacent pairs of the edge
+# list kept for that row), written from that description and checked against cddlib as a
+# test-only oracle. It only orders (and scales, as cddlib does: a vertex with x0 = 1, a ray
+# or inequality divided by its smallest nonzero absolute entry) the exact minimal output of
+# polycone's conversion; when the two do not agree as sets, or the input is too large for
+# this Python model, polycone's own order is kept.
+
+_DD_INF = 1 << 60
+_DD_MAX_RAYS = 4000  # beyond this the model gives up (polycone's order is used)
+
+
+def _dd_dot(u, v):
+    s = Fraction(0)
+    for a, b in zip(u, v):
+        if a and b:
+            s += a * b
+    return s
+
+
+def _dd_scaled(v):
+    m = min((abs(x) for x in v if x != 0), default=None)
+    return list(v) if m is None or m == 1 else [x / m for x in v]
+
+
+def _dd_row_order(rows, kind):
+    idx = list(range(len(rows)))
+    if kind == 0:  # MAX_INDEX
+        return idx[::-1]
+    if kind == 1:  # MIN_INDEX
+        return idx
+    if kind == 6:  # LEX_MAX
+        return sorted(idx, key=lambda i: (tuple(rows[i]), -i), reverse=True)
+    return sorted(idx, key=lambda i: (tuple(rows[i]), i))  # LEX_MIN (default)
+
+
+def _dd_basis(rows, order, d):
+    """Rows in `order`, each independent of those before; (row, pivot column) pairs."""
+    reduced, used, out = [], set(), []
+    for i in order:
+        r = list(rows[i])
+        for p, q in reduced:
+            if r[p] != 0:
+                f = r[p] / q[p]
+                r = [a - f * b for a, b in zip(r, q)]
+        p = next((j for j in range(d) if j not in used and r[j] != 0), None)
+        if p is None:
+            continue
+        reduced.append((p, r))
+        used.add(p)
+        out.append((i, p))
+        if len(out) == d:
+            break
+    return out
+
+
+def _dd_solve(M, rhs):
+    n = len(M)
+    T = [list(M[i]) + [rhs[i]] for i in range(n)]
+    for c in range(n):
+        pr = next(i for i in range(c, n) if T[i][c] != 0)
+        T[c], T[pr] = T[pr], T[c]
+        for i in range(n):
+            if i != c and T[i][c] != 0:
+                f = T[i][c] / T[c][c]
+                T[i] = [a - f * b for a, b in zip(T[i], T[c])]
+    return [T[i][n] / T[i][i] for i in range(n)]
+
+
+def _dd_rays(rows, kind, eq=()):
+    if kind in (2, 3, 4):
+        return _dd_dynamic(rows, kind, eq)
+    return _dd_ordered(rows, kind, eq)
+
+
+def _dd_dynamic(rows, kind, eq):
+    d = len(rows[0])
+    eqs = set(eq)
+    base = _dd_row_order(rows, 5)
+    order = [i for i in base if i in eqs] + [i for i in base if i not in eqs]
+    basis = _dd_basis(rows, order, d)
+    if len(basis) < d:
+        raise ValueError("not full rank")
+    basis.sort(key=lambda t: t[1])
+    B = [rows[i] for i, _ in basis]
+    rays = []
+    for t in range(d):
+        if basis[t][0] not in eqs:
+            rays.append(_dd_scaled(_dd_solve(B, [Fraction(int(k == t)) for k in range(d)])))
+    added = [i for i, _ in basis]
+    rest = [i for i in order if i not in set(added)]
+    first = True
+    step = 0
+    while rest:
+        counts = [(sum(1 for r in rays if _dd_dot(rows[i], r) < 0), i) for i in rest]
+        if kind == 2 or (kind == 4 and step % 2 == 0):
+            c, i = min(counts, key=lambda t: (t[0], rest.index(t[1])))
+        else:
+            c, i = max(counts, key=lambda t: (t[0], -rest.index(t[1])))
+        step += 1
+        rest.remove(i)
+        vals = [_dd_dot(rows[i], r) for r in rays]
+        added.append(i)
+        if c == 0 and not first:
+            continue
+        first = False
+        Z = [frozenset(j for j in added[:-1] if _dd_dot(rows[j], r) == 0) for r in rays]
+        pos = [k for k in range(len(rays)) if vals[k] > 0]
+        neg = [k for k in range(len(rays)) if vals[k] < 0]
+        zero = [k for k in range(len(rays)) if vals[k] == 0]
+        new = []
+        for p in pos:
+            for q in neg:
+                cz = Z[p] & Z[q]
+                if len(cz) < d - 2 or any(k != p and k != q and cz <= Z[k] for k in range(len(rays))):
+                    continue
+                new.append(_dd_scaled([vals[p] * b - vals[q] * a for a, b in zip(rays[p], rays[q])]))
+        rays = [rays[k] for k in pos[::-1]] + new + [rays[k] for k in zero]
+        if len(rays) > _DD_MAX_RAYS:
+            raise ValueError("too many rays for the order model")
+    return rays
+
+
+def _dd_ordered(rows, kind, eq=()):
+    """Extreme rays of the pointed full-rank cone {z : rows . z >= 0}, in the order of cddlib's
+    double description with the (pre-ordered) row order `kind`. Raises ValueError if the
+    rows do not have full column rank."""
+    d = len(rows[0])
+    order = _dd_row_order(rows, kind)
+    eqs = set(eq)
+    order = [i for i in order if i in eqs] + [i for i in order if i not in eqs]
+    basis = _dd_basis(rows, order, d)
+    if len(basis) < d:
+        raise ValueError("not full rank")
+    basis.sort(key=lambda t: t[1])
+    brows = [i for i, _ in basis]
+    bset = set(brows)
+    seq = [i for i in order if i not in bset]
+    B = [rows[i] for i in brows]
+    # the initial rays: B r_t = e_t
+    cols = []
+    for t in range(d):
+        cols.append(_dd_scaled(_dd_solve(B, [Fraction(int(k == t)) for k in range(d)])))
+
+    def fii(v):
+        for k, i in enumerate(seq):
+            if _dd_dot(rows[i], v) < 0:
+                return k
+        return _DD_INF
+
+    rays = [[v, fii(v)] for (i, _), v in zip(basis, cols) if i not in eqs]
+    added = list(brows)
+    edges = [[] for _ in seq]
+
+    def add_edge(r1, r2):
+        if r1[1] != r2[1]:
+            f = min(r1[1], r2[1])
+            if f != _DD_INF:
+                edges[f].append((r1, r2))
+
+    for a in range(len(rays)):
+        for b in range(a + 1, len(rays)):
+            add_edge(rays[a], rays[b])
+    for k, i in enumerate(seq):
+        row = rows[i]
+        vals = {id(r): _dd_dot(row, r[0]) for r in rays}
+        neg = [r for r in rays if vals[id(r)] < 0]
+        added.append(i)
+        if not neg and k > 0:
+            continue
+        pos = [r for r in rays if vals[id(r)] > 0]
+        zero = [r for r in rays if vals[id(r)] == 0]
+        new = []
+        for r1, r2 in edges[k]:
+            v1, v2 = vals[id(r1)], vals[id(r2)]
+            if v1 < 0:
+                r1, r2, v1, v2 = r2, r1, v2, v1
+            if not (v1 > 0 and v2 < 0):
+                continue
+            nv = _dd_scaled([v1 * b - v2 * a for a, b in zip(r1[0], r2[0])])
+            new.append(([nv, fii(nv)], r1))
+        edges[k] = []
+        newr = [n for n, _ in new]
+        rays = pos[::-1] + newr + zero
+        if len(rays) > _DD_MAX_RAYS:
+            raise ValueError("too many rays for the order model")
+        Z = {id(r): frozenset(j for j in added if _dd_dot(rows[j], r[0]) == 0) for r in rays}
+
+        def adjacent(r1, r2):
+            c = Z[id(r1)] & Z[id(r2)]
+            if len(c) < d - 2:
+                return False
+            return not any(r is not r1 and r is not r2 and c <= Z[id(r)] for r in rays)
+
+        for n, p in reversed(new):
+            if adjacent(p, n):
+                add_edge(p, n)
+        hyp = newr + zero
+        isnew = {id(r) for r in newr}
+        for a in range(len(hyp)):
+            for b in range(a + 1, len(hyp)):
+                if (id(hyp[a]) in isnew or id(hyp[b]) in isnew) and adjacent(hyp[a], hyp[b]):
+                    add_edge(hyp[a], hyp[b])
+    return [r[0] for r in rays]
+
+
+def _dd_independent_cols(rows, ncols):
+    """First independent columns (in column order) of rows."""
+    basis = []  # reduced column vectors
+    out = []
+    m = len(rows)
+    red = []
+    for j in range(ncols):
+        c = [rows[i][j] for i in range(m)]
+        for p, q in red:
+            if c[p] != 0:
+                f = c[p] / q[p]
+                c = [a - f * b for a, b in zip(c, q)]
+        p = next((i for i in range(m) if c[i] != 0), None)
+        if p is None:
+            continue
+        red.append((p, c))
+        out.append(j)
+    return out
+
+
+def _dd_lines(rows, S, ncols):
+    out = []
+    for j in range(ncols):
+        if j in S:
+            continue
+        # x_j = 1, x_S with rows_S x_S = -rows_j (solve by least: pick independent rows)
+        sub = [[r[c] for c in S] + [-r[j]] for r in rows]
+        # gaussian elimination
+        T = [list(r) for r in sub]
+        piv = []
+        rr = 0
+        n = len(S)
+        for c in range(n):
+            pr = next((i for i in range(rr, len(T)) if T[i][c] != 0), None)
+            if pr is None:
+                continue
+            T[rr], T[pr] = T[pr], T[rr]
+            for i in range(len(T)):
+                if i != rr and T[i][c] != 0:
+                    f = T[i][c] / T[rr][c]
+                    T[i] = [a - f * b for a, b in zip(T[i], T[rr])]
+            piv.append(c)
+            rr += 1
+        x = [Fraction(0)] * ncols
+        x[j] = Fraction(1)
+        for i, c in enumerate(piv):
+            x[S[c]] = T[i][n] / T[i][c]
+        out.append(x)
+    return out
+
+
+def _dd_cone(rows, eq, kind):
+    """(rays, lines) of {z : rows . z >= 0, = 0 for eq}, rays in cddlib's order (model)."""
+    ncols = len(rows[0])
+    S = _dd_independent_cols(rows, ncols)
+    lines = _dd_lines(rows, S, ncols)
+    if not S:
+        return [], lines
+    red = [[r[c] for c in S] for r in rows]
+    rays = _dd_rays(red, kind, eq)
+    full = []
+    for v in rays:
+        x = [Fraction(0)] * ncols
+        for k, c in enumerate(S):
+            x[c] = v[k]
+        full.append(x)
+    return full, lines
+
+
+
+def _dd_output(rows, lin, rep, kind):
+    """(rows, lin_set) of cddlib's output for the input matrix (model)."""
+    rows = [[Fraction(x) for x in r] for r in rows]
+    n = len(rows[0])
+    lin = sorted(lin)
+    hom = all(r[0] == 0 for r in rows)
+    if rep == "H":
+        M = [r[1:] for r in rows] if hom else rows + [[Fraction(1)] + [Fraction(0)] * (n - 1)]
+    else:
+        M = [r[1:] for r in rows] if hom else rows
+    rays, lines = _dd_cone(M, lin, kind)
+    if hom:
+        rays = [[Fraction(0)] + r for r in rays]
+        lines = [[Fraction(0)] + r for r in lines]
+    if rep == "H":
+        rays = [[x / r[0] for x in r] if r[0] else r for r in rays]
+        if hom and not rays:
+            rays = [[Fraction(int(j == 0)) for j in range(n)]]
+        if not hom and not any(r[0] > 0 for r in rays):
+            return [], set()
+    return rays + lines, set(range(len(rays), len(rays) + len(lines)))
 
 
 # ----------------------------------------------------------------------------------------
@@ -1061,13 +1401,14 @@ def linprog_solve(lp: LinProg, solver: LPSolverType = LPSolverType.DUAL_SIMPLEX)
 
 def polyhedron_from_matrix(mat: Matrix, row_order: Optional[RowOrderType] = None) -> Polyhedron:
     """The polyhedron of mat (rep_type INEQUALITY or GENERATOR, else ValueError), its other
-    representation computed exactly and minimal. row_order is accepted (a RowOrderType)
-    and changes nothing."""
+    representation computed exactly and minimal, in the order cddlib's double description
+    gives for row_order (a RowOrderType; LEX_MIN by default), as the module's docstring says."""
     if mat.rep_type not in (RepType.INEQUALITY, RepType.GENERATOR):
         raise ValueError("rep_type must be INEQUALITY or GENERATOR")
     if row_order is not None:
         RowOrderType(row_order)
     poly = _Polyhedron3(mat)
+    poly._row_order = RowOrderType.LEX_MIN if row_order is None else RowOrderType(row_order)
     poly._converted()
     return poly
 

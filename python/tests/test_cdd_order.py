@@ -1,0 +1,124 @@
+"""polycone.cdd's output order: cddlib's double description order (the row orders of its
+reference manual, the DD of Fukuda and Prodon), modelled in the shim. Checked on cases with
+known answers (the unit square's vertices under each pre-ordered row order, as pycddlib
+documents them; sample H files with a free variable and an equality) and, where Debian's
+scdd_gmp is installed (test-only oracle), against its LexMin output on random inputs:
+every output equals polycone's minimal conversion as a set, and the order agrees on most
+inputs (the model is not complete; see docs/PYTHON.md)."""
+import os
+import random
+import shutil
+import subprocess
+import tempfile
+from fractions import Fraction
+
+import pytest
+
+import polycone.cdd as cdd
+import polycone.cdd.gmp as gmp
+
+H, V = cdd.RepType.INEQUALITY, cdd.RepType.GENERATOR
+SQUARE_V = [[1, 1, 0], [1, 0, 0], [1, 0, 1], [1, 1, 1]]
+SQUARE_H = [[0, 0, 1], [0, 1, 0], [1, 0, -1], [1, -1, 0]]
+
+
+@pytest.mark.parametrize(
+    "row_order,order",
+    [
+        (cdd.RowOrderType.MAX_INDEX, [2, 3, 0, 1]),
+        (cdd.RowOrderType.MIN_INDEX, [2, 1, 0, 3]),
+        (cdd.RowOrderType.LEX_MIN, [0, 1, 2, 3]),
+        (cdd.RowOrderType.LEX_MAX, [2, 3, 0, 1]),
+        (None, [0, 1, 2, 3]),
+    ],
+)
+def test_square_vertices_in_each_row_order(row_order, order):
+    poly = gmp.polyhedron_from_matrix(gmp.matrix_from_array(SQUARE_H, rep_type=H), row_order=row_order)
+    assert gmp.copy_generators(poly).array == [[Fraction(x) for x in SQUARE_V[i]] for i in order]
+
+
+def test_square_incidence_follows_the_order():
+    # MIN_INDEX: (0,1), (0,0), (1,0), (1,1); rows y>=0, x>=0, y<=1, x<=1, then x0>=0
+    poly = gmp.polyhedron_from_matrix(gmp.matrix_from_array(SQUARE_H, rep_type=H),
+                                      row_order=cdd.RowOrderType.MIN_INDEX)
+    assert gmp.copy_incidence(poly) == [{1, 2}, {0, 1}, {0, 3}, {2, 3}]
+    assert gmp.copy_input_incidence(poly) == [{1, 2}, {0, 1}, {0, 3}, {2, 3}, set()]
+
+
+def test_square_facets_from_vertices():
+    poly = gmp.polyhedron_from_matrix(gmp.matrix_from_array([[1, 0, 1], [1, 1, 0], [1, 1, 1], [1, 0, 0]], rep_type=V))
+    assert gmp.copy_inequalities(poly).array == [[Fraction(x) for x in r] for r in SQUARE_H]
+
+
+def test_free_variable_is_a_line_listed_last():
+    # x1 + x2 <= 2, x1, x2 >= 0, x3 free: the triangle's vertices with x0 = 1, then e3
+    poly = gmp.polyhedron_from_matrix(gmp.matrix_from_array([[2, -1, -1, 0], [0, 1, 0, 0], [0, 0, 1, 0]], rep_type=H))
+    gen = gmp.copy_generators(poly)
+    assert gen.array == [[1, 0, 0, 0], [1, 2, 0, 0], [1, 0, 2, 0], [0, 0, 0, 1]]
+    assert gen.lin_set == {3}
+
+
+def test_an_equality_cuts_the_square_to_an_edge():
+    # 7 >= 3x, 7 >= 3y, x >= -1, y >= -1, x = 3y - 7 (the equality), 3x <= 7 + y
+    rows = [[7, -3, 0], [7, 0, -3], [1, 1, 0], [1, 0, 1], [7, 1, -3], [7, -3, 1]]
+    mat = gmp.matrix_from_array(rows, lin_set={4}, rep_type=H)
+    got = gmp.copy_generators(gmp.polyhedron_from_matrix(mat)).array
+    assert got == [[1, -1, 2], [1, 0, Fraction(7, 3)]]
+    for x in got:  # each endpoint on the line and in the square
+        assert 7 + x[1] - 3 * x[2] == 0
+        assert all(r[0] + r[1] * x[1] + r[2] * x[2] >= 0 for r in rows)
+
+
+def _normalized_set(rows, lin):
+    out = set()
+    for i, r in enumerate(rows):
+        if i in lin or not any(r):
+            continue
+        m = next(abs(x) for x in r if x != 0)
+        out.add(tuple(Fraction(x) / m for x in r))
+    return out
+
+
+def test_every_row_order_gives_the_same_set():
+    rng = random.Random(4)
+    for _ in range(30):
+        d = rng.randint(2, 3)
+        rows = [[rng.randint(-3, 3) for _ in range(d + 1)] for _ in range(rng.randint(d + 1, d + 4))]
+        sets = set()
+        for order in cdd.RowOrderType:
+            g = gmp.copy_generators(gmp.polyhedron_from_matrix(gmp.matrix_from_array(rows, rep_type=H), row_order=order))
+            sets.add(frozenset(_normalized_set(g.array, g.lin_set)))
+        assert len(sets) == 1
+
+
+def _scdd_gmp(rows, rep):
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "in.ine")
+        with open(path, "w") as f:
+            f.write(f"{rep}-representation\nbegin\n{len(rows)} {len(rows[0])} rational\n")
+            for r in rows:
+                f.write(" ".join(str(x) for x in r) + "\n")
+            f.write("end\n")
+        subprocess.run(["scdd_gmp", path], cwd=tmp, capture_output=True, check=True, timeout=60)
+        text = open(os.path.join(tmp, "in.ext" if rep == "H" else "in.ine")).read().splitlines()
+    start = next(i for i, ln in enumerate(text) if ln.strip() == "begin")
+    n = int(text[start + 1].split()[0])
+    return [[Fraction(t) for t in text[start + 2 + k].split()] for k in range(n)]
+
+
+@pytest.mark.skipif(shutil.which("scdd_gmp") is None, reason="cddlib's scdd_gmp (libcdd-tools) not installed")
+def test_lexmin_order_agrees_with_scdd_gmp_on_most_random_inputs():
+    rng = random.Random(9)
+    agree = total = 0
+    for _ in range(60):
+        d = rng.randint(2, 3)
+        rows = [[rng.randint(-3, 3) for _ in range(d + 1)] for _ in range(rng.randint(d + 1, d + 3))]
+        ref = _scdd_gmp(rows, "H")
+        got = gmp.copy_generators(gmp.polyhedron_from_matrix(gmp.matrix_from_array(rows, rep_type=H))).array
+        # the same set always (up to positive scaling; lines as they come)
+        assert _normalized_set(got, ()) == _normalized_set(ref, ())
+        total += 1
+        agree += got == ref
+    # the model's order agreed on 57 of these 60 when written; cddlib's own list handling is
+    # not fully reproduced (docs/PYTHON.md)
+    assert agree >= 0.85 * total
