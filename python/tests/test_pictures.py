@@ -124,7 +124,7 @@ def test_spatial_scene_svg_draws_the_meshes_orthographically():
     ns = "{http://www.w3.org/2000/svg}"
     view = [g for g in svg.iter(ns + "g") if g.get("class") == "view"][0]
     toward = [float(x) for x in view.get("data-toward").split()]
-    right = [toward[1], -toward[0], 0.0]  # z x toward, normalized below
+    right = [-toward[1], toward[0], 0.0]  # z x toward, normalized below
     n = sum(x * x for x in right) ** 0.5
     right = [x / n for x in right]
     up = [toward[1] * right[2] - toward[2] * right[1], toward[2] * right[0] - toward[0] * right[2],

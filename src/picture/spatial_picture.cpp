@@ -32,6 +32,9 @@ using svg::Writer;
 
 constexpr double kSideW = 318;
 constexpr std::size_t kMaxNamed = 10;
+// The largest number of triangles put in a BSP tree (the tree's cost grows with their
+// square on a curved mesh, where every triangle is a face).
+constexpr std::size_t kMaxBspTriangles = 6000;
 
 struct Style {
   const char* fill;
@@ -106,89 +109,260 @@ void SpatialDrawing::fit() {
   centre_ = 0.5 * (lo_ + hi_);
 }
 
+// ---- the painter's order: a BSP tree of the bodies' faces (Fuchs, Kedem and Naylor 1980) ----
+// Every face is cut into convex pieces (its triangles, split where another face's plane
+// crosses them), and the tree gives an order in which each piece is drawn after every piece
+// behind it, for any set of faces that do not cross (the bodies' surfaces). Each piece keeps
+// which of its edges lie on its face's boundary, so that the face's edges are drawn with it
+// and covered by what is in front.
+
+// A convex piece of a face: its corners, and per edge k (corner k to k + 1) whether it lies on
+// the face's boundary.
+struct Piece {
+  std::vector<V3> pts;
+  std::vector<char> boundary;
+  std::size_t face = 0;
+};
+
+struct Plane {
+  V3 n;
+  double c = 0;
+};
+
+struct BspNode {
+  Plane plane;
+  std::vector<Piece> on;  // the pieces in its plane
+  std::ptrdiff_t front = -1, back = -1;
+};
+
+// Cuts a piece whose corners lie on both sides of `pl` (distances `d`, sides `side`) into
+// its front and back parts; the cut's edges are no boundary.
+void split(const Piece& p, const std::vector<double>& d, const std::vector<int>& side, Piece& front,
+           Piece& back) {
+  front = Piece{{}, {}, p.face};
+  back = Piece{{}, {}, p.face};
+  const std::size_t n = p.pts.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t k1 = (k + 1) % n;
+    const int sa = side[k], sb = side[k1];
+    const char f = p.boundary[k];
+    if (sa >= 0) {
+      front.pts.push_back(p.pts[k]);
+      front.boundary.push_back(sa > 0 || sb >= 0 ? f : 0);
+    }
+    if (sa <= 0) {
+      back.pts.push_back(p.pts[k]);
+      back.boundary.push_back(sa < 0 || sb <= 0 ? f : 0);
+    }
+    if ((sa > 0 && sb < 0) || (sa < 0 && sb > 0)) {
+      const double t = d[k] / (d[k] - d[k1]);
+      const V3& a = p.pts[k];
+      const V3& b = p.pts[k1];
+      const V3 x{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
+      front.pts.push_back(x);
+      front.boundary.push_back(sa < 0 ? f : 0);
+      back.pts.push_back(x);
+      back.boundary.push_back(sa > 0 ? f : 0);
+    }
+  }
+}
+
+// The pieces back to front as seen from `toward` (an orthographic view: the eye at infinity
+// along it). `planes[f]` is face f's plane; `eps` the distance within which a corner counts
+// as on a plane.
+std::vector<Piece> painter_order(std::vector<Piece> pieces, const std::vector<Plane>& planes,
+                                 const V3& toward, double eps) {
+  std::vector<BspNode> nodes;
+  // Build without recursion (a convex body's tree is a path as long as its faces).
+  struct Work {
+    std::vector<Piece> pieces;
+    std::ptrdiff_t parent;
+    bool front;
+  };
+  std::vector<Work> work;
+  work.push_back({std::move(pieces), -1, false});
+  while (!work.empty()) {
+    Work job = std::move(work.back());
+    work.pop_back();
+    if (job.pieces.empty()) continue;
+    const auto index = static_cast<std::ptrdiff_t>(nodes.size());
+    nodes.push_back(BspNode{planes[job.pieces.front().face], {}, -1, -1});
+    if (job.parent >= 0)
+      (job.front ? nodes[static_cast<std::size_t>(job.parent)].front
+                 : nodes[static_cast<std::size_t>(job.parent)].back) = index;
+    const Plane pl = nodes.back().plane;
+    std::vector<Piece> on, front, back;
+    std::vector<double> d;
+    std::vector<int> side;
+    for (Piece& p : job.pieces) {
+      d.assign(p.pts.size(), 0);
+      side.assign(p.pts.size(), 0);
+      bool pos = false, neg = false;
+      for (std::size_t k = 0; k < p.pts.size(); ++k) {
+        d[k] = dot(pl.n, p.pts[k]) - pl.c;
+        side[k] = d[k] > eps ? 1 : d[k] < -eps ? -1 : 0;
+        pos = pos || side[k] > 0;
+        neg = neg || side[k] < 0;
+      }
+      if (pos && neg) {
+        Piece f, b;
+        split(p, d, side, f, b);
+        front.push_back(std::move(f));
+        back.push_back(std::move(b));
+      } else if (pos) {
+        front.push_back(std::move(p));
+      } else if (neg) {
+        back.push_back(std::move(p));
+      } else {
+        on.push_back(std::move(p));
+      }
+    }
+    nodes[static_cast<std::size_t>(index)].on = std::move(on);
+    work.push_back({std::move(front), index, true});
+    work.push_back({std::move(back), index, false});
+  }
+  // Back to front: at each node the side away from the eye, the node, the side toward it.
+  std::vector<Piece> out;
+  struct Visit {
+    std::ptrdiff_t node;
+    bool emit;  // the node's own pieces (its far side done)
+  };
+  std::vector<Visit> stack;
+  if (!nodes.empty()) stack.push_back({0, false});
+  while (!stack.empty()) {
+    const Visit v = stack.back();
+    stack.pop_back();
+    if (v.node < 0) continue;
+    BspNode& node = nodes[static_cast<std::size_t>(v.node)];
+    const bool eye_in_front = dot(node.plane.n, toward) >= 0;
+    const std::ptrdiff_t far = eye_in_front ? node.back : node.front;
+    const std::ptrdiff_t near = eye_in_front ? node.front : node.back;
+    if (v.emit) {
+      for (Piece& p : node.on) out.push_back(std::move(p));
+      continue;
+    }
+    stack.push_back({near, false});
+    stack.push_back({v.node, true});
+    stack.push_back({far, false});
+  }
+  return out;
+}
+
 void SpatialDrawing::draw_bodies() {
-  // Every face of every body, back to front by the depth of its middle; a face is its
-  // triangles filled (no stroke) and its edges where it meets another face.
+  // Every face of every body (the triangles of one face id), drawn in a painter's order that
+  // is right for every pair of pieces (a BSP tree, painter_order); a face is its pieces filled
+  // (no stroke), the front faces only, and its edges where it meets another face (hidden
+  // ones dashed), drawn with it. Past kMaxBspTriangles, the triangles by the depth of their
+  // middles instead (a dense mesh: the order of neighbours is then right nearly everywhere).
   struct Face {
     std::size_t body;
     std::vector<std::size_t> triangles;
-    double depth = 0;
     bool front = false;
+    std::string fill;
   };
   std::vector<Face> faces;
+  std::size_t triangle_count = 0;
   for (std::size_t b = 0; b < p_.bodies.size(); ++b) {
     const geometry::Polyhedron& m = *p_.bodies[b].mesh;
     std::map<std::size_t, std::size_t> index;  // face id -> position in faces
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
       const std::size_t f = t < m.face_of.size() ? m.face_of[t] : t;
       auto [it, fresh] = index.try_emplace(f, faces.size());
-      if (fresh) faces.push_back({b, {}, 0, false});
+      if (fresh) faces.push_back({b, {}, false, ""});
       faces[it->second].triangles.push_back(t);
     }
+    triangle_count += m.triangles.size();
   }
-  for (Face& f : faces) {
+  const V3 light = unit3({0.25, -0.6, 1});
+  std::vector<Plane> planes;
+  std::vector<Piece> pieces;
+  double extent = 0;
+  for (std::size_t fi = 0; fi < faces.size(); ++fi) {
+    Face& f = faces[fi];
     const geometry::Polyhedron& m = *p_.bodies[f.body].mesh;
-    double depth = 0;
     V3 normal{0, 0, 0};
+    std::map<std::pair<std::size_t, std::size_t>, int> count;  // the face's boundary: once
     for (std::size_t t : f.triangles) {
       const auto& tri = m.triangles[t];
       const V3 a = v3(m.vertices[tri[0]]), b = v3(m.vertices[tri[1]]), c = v3(m.vertices[tri[2]]);
-      depth += dot(a, toward_) + dot(b, toward_) + dot(c, toward_);
       const V3 n = cross(sub(b, a), sub(c, a));
       normal = {normal[0] + n[0], normal[1] + n[1], normal[2] + n[2]};
+      for (std::size_t k = 0; k < 3; ++k) ++count[std::minmax(tri[k], tri[(k + 1) % 3])];
+      for (const V3& x : {a, b, c})
+        extent = std::max({extent, std::abs(x[0]), std::abs(x[1]), std::abs(x[2])});
     }
-    f.depth = depth / (3.0 * static_cast<double>(f.triangles.size()));
+    const V3 u = unit3(normal);
     f.front = dot(normal, toward_) > 0;
-  }
-  std::stable_sort(faces.begin(), faces.end(),
-                   [](const Face& a, const Face& b) { return a.depth < b.depth; });
-  const V3 light = unit3({0.25, -0.6, 1});
-  w_.open("g", {{"class", "faces"}});
-  for (const Face& f : faces) {
-    const SpatialBody& body = p_.bodies[f.body];
-    const geometry::Polyhedron& m = *body.mesh;
-    const Style st = style_of(body.role);
-    // The face's edges: those of its triangles not shared with another triangle of it.
-    std::map<std::pair<std::size_t, std::size_t>, int> count;
-    std::string d;
-    V3 normal{0, 0, 0};
+    const double shade = 0.6 + 0.4 * std::max(0.0, dot(u, light));
+    const Style st = style_of(p_.bodies[f.body].role);
+    unsigned r = 0, g = 0, bl = 0;
+    std::sscanf(st.fill, "#%02x%02x%02x", &r, &g, &bl);
+    char fill[16];
+    std::snprintf(fill, sizeof fill, "#%02x%02x%02x", static_cast<unsigned>(r * shade),
+                  static_cast<unsigned>(g * shade), static_cast<unsigned>(bl * shade));
+    f.fill = fill;
+    const V3 a0 = v3(m.vertices[m.triangles[f.triangles.front()][0]]);
+    planes.push_back({u, dot(u, a0)});
     for (std::size_t t : f.triangles) {
       const auto& tri = m.triangles[t];
-      std::vector<Pt> pts;
+      Piece p{{}, {}, fi};
       for (std::size_t k = 0; k < 3; ++k) {
-        pts.push_back(at(v3(m.vertices[tri[k]])));
-        ++count[std::minmax(tri[k], tri[(k + 1) % 3])];
+        p.pts.push_back(v3(m.vertices[tri[k]]));
+        p.boundary.push_back(count[std::minmax(tri[k], tri[(k + 1) % 3])] == 1 ? 1 : 0);
       }
-      d += (d.empty() ? "" : " ") + svg::polyline_path(pts, true);
-      const V3 a = v3(m.vertices[tri[0]]);
-      const V3 n = cross(sub(v3(m.vertices[tri[1]]), a), sub(v3(m.vertices[tri[2]]), a));
-      normal = {normal[0] + n[0], normal[1] + n[1], normal[2] + n[2]};
+      pieces.push_back(std::move(p));
     }
-    const double shade = 0.6 + 0.4 * std::max(0.0, dot(unit3(normal), light));
+  }
+  if (triangle_count <= kMaxBspTriangles) {
+    pieces = painter_order(std::move(pieces), planes, toward_, 1e-9 * std::max(extent, 1.0));
+  } else {
+    std::stable_sort(pieces.begin(), pieces.end(), [&](const Piece& a, const Piece& b) {
+      auto depth = [&](const Piece& p) {
+        double s = 0;
+        for (const V3& x : p.pts) s += dot(x, toward_);
+        return s / static_cast<double>(p.pts.size());
+      };
+      return depth(a) < depth(b);
+    });
+  }
+  w_.open("g", {{"class", "faces"},
+                {"data-order", triangle_count <= kMaxBspTriangles ? "bsp" : "depth"}});
+  // A run of pieces of one face is one path, followed by its boundary's edges.
+  for (std::size_t i = 0; i < pieces.size();) {
+    std::size_t j = i;
+    while (j < pieces.size() && pieces[j].face == pieces[i].face) ++j;
+    const Face& f = faces[pieces[i].face];
+    const SpatialBody& body = p_.bodies[f.body];
+    const Style st = style_of(body.role);
     if (body.role != "ghost" && f.front) {
-      unsigned r = 0, g = 0, bl = 0;
-      std::sscanf(st.fill, "#%02x%02x%02x", &r, &g, &bl);
-      char fill[16];
-      std::snprintf(fill, sizeof fill, "#%02x%02x%02x", static_cast<unsigned>(r * shade),
-                    static_cast<unsigned>(g * shade), static_cast<unsigned>(bl * shade));
+      std::string d;
+      for (std::size_t k = i; k < j; ++k) {
+        std::vector<Pt> pts;
+        for (const V3& x : pieces[k].pts) pts.push_back(at(x));
+        d += (d.empty() ? "" : " ") + svg::polyline_path(pts, true);
+      }
       w_.leaf("path", {{"class", "face"},
                        {"data-body", body.name},
+                       {"data-index", std::to_string(f.body)},
                        {"d", d},
-                       {"fill", fill},
+                       {"fill", f.fill},
                        {"fill-opacity", num(st.opacity)},
                        {"stroke", "none"}});
     }
-    for (const auto& [e, n] : count) {
-      if (n != 1) continue;
-      Attrs a = {{"class", f.front ? "edge" : "hidden-edge"},
-                 {"d", svg::polyline_path(
-                           {at(v3(m.vertices[e.first])), at(v3(m.vertices[e.second]))}, false)}};
-      for (auto& kv :
-           svg::stroke_attrs(f.front && body.role != "ghost" ? svg::Stroke{st.edge, 1.3, ""}
-                                                             : svg::Stroke{"#999", 0.8, "3 3"}))
-        a.push_back(kv);
-      w_.leaf("path", a);
+    const svg::Stroke stroke = f.front && body.role != "ghost" ? svg::Stroke{st.edge, 1.3, ""}
+                                                               : svg::Stroke{"#999", 0.8, "3 3"};
+    for (std::size_t k = i; k < j; ++k) {
+      const Piece& p = pieces[k];
+      for (std::size_t e = 0; e < p.pts.size(); ++e) {
+        if (!p.boundary[e]) continue;
+        Attrs a = {
+            {"class", f.front ? "edge" : "hidden-edge"},
+            {"d", svg::polyline_path({at(p.pts[e]), at(p.pts[(e + 1) % p.pts.size()])}, false)}};
+        for (auto& kv : svg::stroke_attrs(stroke)) a.push_back(kv);
+        w_.leaf("path", a);
+      }
     }
+    i = j;
   }
   w_.close();
   // Names, at each body's middle.
@@ -318,7 +492,10 @@ void SpatialDrawing::draw() {
   w_.open("g", {{"class", "view"},
                 {"data-projection", "orthographic"},
                 {"data-toward",
-                 num(toward_[0], 4) + " " + num(toward_[1], 4) + " " + num(toward_[2], 4)}});
+                 num(toward_[0], 4) + " " + num(toward_[1], 4) + " " + num(toward_[2], 4)},
+                // the screen point of x: (cx + s (x . right - mx), cy - s (x . up - my))
+                {"data-map", num(scale_, 6) + " " + num(centre_.x, 6) + " " + num(centre_.y, 6) +
+                                 " " + num(mid_.x, 6) + " " + num(mid_.y, 6)}});
   draw_triad();
   draw_bodies();
   draw_arrows();

@@ -303,6 +303,93 @@ def spatial(args):
         motions = groups(root, "motion")
         check(len(motions) == len(report["sequence"]) == steps,
               f"{f}: {len(motions)} step arrows, {len(report['sequence'])} steps")
+        with open(os.path.join(ex, "assembly", f)) as fh:
+            boxes = [[[float(frac(x)) for x in corner] for corner in s["box"]]
+                     for part in json.load(fh)["parts"] for s in part.get("shapes", [part])]
+        check_painter(root, boxes, f)
+
+
+def nearest_box(boxes, origin, toward):
+    """The box the line origin + t toward meets with the largest t (the nearest to an eye at
+    infinity along toward), by the slab method, and the t of the two nearest."""
+    hits = []
+    for i, (lo, hi) in enumerate(boxes):
+        t0, t1 = -1e300, 1e300
+        for k in range(3):
+            if abs(toward[k]) < 1e-15:
+                if not lo[k] <= origin[k] <= hi[k]:
+                    t0, t1 = 1, 0
+                continue
+            a, b = (lo[k] - origin[k]) / toward[k], (hi[k] - origin[k]) / toward[k]
+            t0, t1 = max(t0, min(a, b)), min(t1, max(a, b))
+        if t0 < t1:
+            hits.append((t1, i))
+    hits.sort(reverse=True)
+    return hits[0][1] if hits else None
+
+
+def check_painter(root, boxes, name):
+    """The painter's order of a spatial picture of boxes: at points of the view, the last face
+    drawn that covers the point is a face of the box nearest the eye there, found here by
+    casting the view's ray through the point at the boxes themselves (the input file's)."""
+    view = groups(root, "view")[0]
+    toward = [float(x) for x in view.get("data-toward").split()]
+    n = sum(x * x for x in toward) ** 0.5
+    toward = [x / n for x in toward]
+    right = [-toward[1], toward[0], 0.0]  # z x toward
+    n = sum(x * x for x in right) ** 0.5
+    right = [x / n for x in right]
+    up = [toward[1] * right[2] - toward[2] * right[1], toward[2] * right[0] - toward[0] * right[2],
+          toward[0] * right[1] - toward[1] * right[0]]
+    scale, cx, cy, mx, my = [float(x) for x in view.get("data-map").split()]
+    faces = []  # (body index, triangles in screen coordinates), in drawing order
+    for p in root.iter(SVG + "path"):
+        if "face" in classes(p):
+            pts = [(float(x), float(y)) for x, y in re.findall(r"(-?[0-9.]+) (-?[0-9.]+)", p.get("d"))]
+            rings, ring = [], []
+            for part in re.split(r"(?=M)", p.get("d")):
+                xy = [(float(x), float(y)) for x, y in re.findall(r"(-?[0-9.]+) (-?[0-9.]+)", part)]
+                if len(xy) >= 3:
+                    rings.append(xy)
+            faces.append((int(p.get("data-index")), rings, pts))
+
+    def inside(q, ring):
+        sign = 0
+        for k in range(len(ring)):
+            (x0, y0), (x1, y1) = ring[k], ring[(k + 1) % len(ring)]
+            c = (x1 - x0) * (q[1] - y0) - (y1 - y0) * (q[0] - x0)
+            if abs(c) < 1e-9:
+                continue
+            if sign == 0:
+                sign = 1 if c > 0 else -1
+            elif (c > 0) != (sign > 0):
+                return False
+        return True
+
+    def world(q):
+        a, b = mx + (q[0] - cx) / scale, my - (q[1] - cy) / scale
+        return [a * right[k] + b * up[k] for k in range(3)]
+
+    xs = [x for _, _, pts in faces for x, _ in pts]
+    ys = [y for _, _, pts in faces for _, y in pts]
+    checked = wrong = 0
+    for i in range(41):
+        for j in range(41):
+            q = (min(xs) + (max(xs) - min(xs)) * (i + 0.5) / 41, min(ys) + (max(ys) - min(ys)) * (j + 0.5) / 41)
+            want = nearest_box(boxes, world(q), toward)
+            if want is None or any(nearest_box(boxes, world((q[0] + dx, q[1] + dy)), toward) != want
+                                   for dx, dy in ((-2, 0), (2, 0), (0, -2), (0, 2))):
+                continue  # off the bodies, or near an outline
+            last = None
+            for body, rings, _ in faces:
+                if any(inside(q, r) for r in rings):
+                    last = body
+            checked += 1
+            if last != want:
+                wrong += 1
+    check(checked > 100 and wrong == 0,
+          f"{name}: the painter's order: at {wrong} of {checked} points the face drawn last is "
+          "not of the box nearest the eye")
 
 
 def structure(args):
