@@ -376,6 +376,7 @@ def resists(
     friction_model: str = "coulomb",
     max_friction_edges: int = 256,
     rationalize: Any = None,
+    tolerance: Optional[float] = None,
 ) -> Resistance:
     return Resistance.from_json(
         _polycone.resists(
@@ -385,12 +386,14 @@ def resists(
             friction_model=friction_model,
             max_friction_edges=max_friction_edges,
             rationalize=rationalize,
+            tolerance=tolerance,
         )
     )
 
 
-def form_closed_batch(sets: Any, n: Optional[int] = None, *, threads: Optional[int] = None, rationalize: Any = None) -> Any:
-    answers = _polycone.form_closed_batch(sets, n, threads=threads, rationalize=rationalize)
+def form_closed_batch(sets: Any, n: Optional[int] = None, *, threads: Optional[int] = None, rationalize: Any = None,
+                      tolerance: Optional[float] = None) -> Any:
+    answers = _polycone.form_closed_batch(sets, n, threads=threads, rationalize=rationalize, tolerance=tolerance)
     if type(sets).__module__ == "numpy" and type(sets).__name__ == "ndarray":
         import numpy
 
@@ -425,6 +428,7 @@ def convert(
     float: bool = False,
     max_rays: int = 1_000_000,
     rationalize: Any = None,
+    tolerance: Optional[float] = None,
     method: str = "auto",
     threads: int = 1,
     time_limit: Optional[float] = None,
@@ -446,7 +450,8 @@ def convert(
         matrix = read_cdd_matrix(matrix)
     if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
         raise InputError("threads: expected a positive int, got %r" % (threads,))
-    return _with_budget(progress, time_limit, _polycone._convert, matrix, float, max_rays, rationalize, method, threads)
+    return _with_budget(progress, time_limit, _polycone._convert, matrix, float, max_rays, rationalize, method, threads,
+                        tolerance)
 
 
 for _f in (analyze, modes, assembly, synth_grasp, synth_fixture, convert):

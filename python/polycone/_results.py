@@ -230,9 +230,10 @@ class CddMatrix:
         with open(path, "w", encoding="ascii") as f:
             f.write(self.to_string())
 
-    def to_cone(self, *, homogenize: bool = False) -> "Cone":
+    def to_cone(self, *, homogenize: bool = False, rationalize: Any = None, tolerance: Optional[float] = None) -> "Cone":
         """The cone of a homogeneous matrix (H: face form, V: span form), as read_cdd reads
-        a file; homogenize=True gives the cone of a polyhedron's homogenization."""
+        a file; homogenize=True gives the cone of a polyhedron's homogenization. Float rows
+        are read as Cone.from_face reads them (rationalize=, tolerance=)."""
         from . import _polycone
 
-        return _polycone._cone_of_matrix(self, homogenize, None)
+        return _polycone._cone_of_matrix(self, homogenize, rationalize, tolerance)

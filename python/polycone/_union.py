@@ -63,13 +63,15 @@ class ConeUnion:
         nonzero element of the NonzeroResult `certificate`."""
         return _polycone._union_is_zero(self._pieces, self._dim, method)
 
-    def find_piece_containing(self, vector: Any, method: str = "auto", *, rationalize: Any = None) -> Optional[int]:
+    def find_piece_containing(self, vector: Any, method: str = "auto", *, rationalize: Any = None,
+                              tolerance: Optional[float] = None) -> Optional[int]:
         """The index of the first piece holding the vector, or None."""
-        return _polycone._union_find(self._pieces, self._dim, vector, method, rationalize)
+        return _polycone._union_find(self._pieces, self._dim, vector, method, rationalize, tolerance)
 
-    def contains(self, vector: Any, method: str = "auto", *, rationalize: Any = None) -> bool:
+    def contains(self, vector: Any, method: str = "auto", *, rationalize: Any = None,
+                 tolerance: Optional[float] = None) -> bool:
         """Is the vector in some piece?"""
-        return self.find_piece_containing(vector, method, rationalize=rationalize) is not None
+        return self.find_piece_containing(vector, method, rationalize=rationalize, tolerance=tolerance) is not None
 
     def __contains__(self, vector: Any) -> bool:
         return self.contains(vector)

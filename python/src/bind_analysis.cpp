@@ -251,7 +251,7 @@ as_union() is a ConeUnion.)doc");
 
   m.def(
       "is_form_closed",
-      [](py::handle arg, py::handle n, py::handle rationalize) {
+      [](py::handle arg, py::handle n, py::handle rationalize, py::handle tolerance) {
         if (is_scene_like(arg)) {
           if (!n.is_none()) throw InputError("n: give n only with contact rows, not with a scene");
           Scene storage;
@@ -260,20 +260,22 @@ as_union() is a ConeUnion.)doc");
         }
         std::optional<std::size_t> dim;
         if (!n.is_none()) dim = n.cast<std::size_t>();
-        const Matrix rows = to_integer_matrix(arg, NumberPolicy::from(rationalize), "rows", dim);
+        const Matrix rows =
+            to_integer_matrix(arg, NumberPolicy::from(rationalize, tolerance), "rows", dim);
         if (!dim) throw InputError("rows: no rows, so the dimension is unknown: give n=");
         return without_gil([&] { return polycone::is_form_closed(rows, *dim); });
       },
       py::arg("rows"), py::arg("n") = py::none(), py::kw_only(),
-      py::arg("rationalize") = py::none(),
+      py::arg("rationalize") = py::none(), py::arg("tolerance") = py::none(),
       R"doc(Form closure, yes or no, fast and exact: do the contact vectors d_i (the rows, each of n
 numbers) positively span R^n, so that d_i . dq <= 0 for all i allows only dq = 0? Also
 takes a scene (then it is form_closure(scene).closed, by the fastest route).)doc");
 
   m.def(
       "form_closed_batch",
-      [](py::handle sets, py::handle n, py::handle threads, py::handle rationalize) {
-        const NumberPolicy policy = NumberPolicy::from(rationalize);
+      [](py::handle sets, py::handle n, py::handle threads, py::handle rationalize,
+         py::handle tolerance) {
+        const NumberPolicy policy = NumberPolicy::from(rationalize, tolerance);
         std::optional<std::size_t> dim;
         if (!n.is_none()) dim = n.cast<std::size_t>();
         std::size_t t = std::max(1u, std::thread::hardware_concurrency());
@@ -320,7 +322,7 @@ takes a scene (then it is form_closure(scene).closed, by the fastest route).)doc
         });
       },
       py::arg("sets"), py::arg("n") = py::none(), py::kw_only(), py::arg("threads") = py::none(),
-      py::arg("rationalize") = py::none(),
+      py::arg("rationalize") = py::none(), py::arg("tolerance") = py::none(),
       R"doc(is_form_closed for each set of contact rows (a list of row lists, or a 3-D numpy array of
 shape (k, m, n)), in order, as a list of bools. The sets are shared among `threads` threads
 (default: one per core; small batches run in one), without the GIL.)doc");
@@ -364,13 +366,13 @@ a dict with `closed` (exact force closure), `epsilon` (a float, 0 when not close
   m.def(
       "resists",
       [](py::handle scene_obj, py::handle wrench, std::size_t max_pieces,
-         const std::string& friction_model, std::size_t max_friction_edges,
-         py::handle rationalize) {
+         const std::string& friction_model, std::size_t max_friction_edges, py::handle rationalize,
+         py::handle tolerance) {
         Scene storage;
         const Scene& scene = scene_arg(scene_obj, storage);
         const AnalysisOptions o = options_of(max_pieces, friction_model, max_friction_edges);
-        const auto w = to_rational_vector(wrench, NumberPolicy::from(rationalize), Where{"wrench"},
-                                          dof(scene.space));
+        const auto w = to_rational_vector(wrench, NumberPolicy::from(rationalize, tolerance),
+                                          Where{"wrench"}, dof(scene.space));
         const Resistance r = without_gil([&] { return polycone::resists(scene, w, o); });
         py::dict d;
         d["resists"] = r.resists;
@@ -405,7 +407,7 @@ a dict with `closed` (exact force closure), `epsilon` (a float, 0 when not close
       py::arg("scene"), py::arg("wrench"), py::kw_only(),
       py::arg("max_pieces") = defaults.max_pieces, py::arg("friction_model") = "coulomb",
       py::arg("max_friction_edges") = defaults.max_friction_edges,
-      py::arg("rationalize") = py::none(),
+      py::arg("rationalize") = py::none(), py::arg("tolerance") = py::none(),
       R"doc(Do the contacts resist the external wrench [f; m] (moments about the scene's origin), as
 `polycone test resists` answers? A dict: `resists`; when yes, `balances` (per choice of the
 "any" contacts, the generators d = [f; x cross f] with multipliers >= 0 summing to the
@@ -451,11 +453,12 @@ generator of the failing `choice`, and `coulomb` (the no holds for the true Coul
 
   m.def(
       "contact_vector",
-      [](const std::string& space, py::handle point, py::handle normal, py::handle rationalize) {
+      [](const std::string& space, py::handle point, py::handle normal, py::handle rationalize,
+         py::handle tolerance) {
         if (space != "planar" && space != "spatial")
           throw InputError("space: expected \"planar\" or \"spatial\", got \"" + space + "\"");
         const Space s = space == "planar" ? Space::planar : Space::spatial;
-        const NumberPolicy p = NumberPolicy::from(rationalize);
+        const NumberPolicy p = NumberPolicy::from(rationalize, tolerance);
         const auto x = to_rational_vector(point, p, Where{"point"}, point_dim(s));
         const auto nn = to_rational_vector(normal, p, Where{"normal"}, point_dim(s));
         if (std::all_of(nn.begin(), nn.end(), [](const Rational& v) { return sgn(v) == 0; }))
@@ -463,7 +466,7 @@ generator of the failing `choice`, and `coulomb` (the no holds for the true Coul
         return python::to_python(polycone::contact_vector(s, x, nn));
       },
       py::arg("space"), py::arg("point"), py::arg("normal"), py::kw_only(),
-      py::arg("rationalize") = py::none(),
+      py::arg("rationalize") = py::none(), py::arg("tolerance") = py::none(),
       "d = [n; x cross n] as a primitive integer vector (planar: x cross n = x_x n_y - x_y n_x).");
 }
 

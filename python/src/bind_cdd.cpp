@@ -174,8 +174,8 @@ void bind_cdd(py::module_& m) {
   m.def(
       "_convert",
       [](py::handle obj, bool use_float, std::size_t max_rays, py::handle rationalize,
-         const std::string& method, unsigned threads) {
-        const io::CddMatrix in = from_python(obj, NumberPolicy::from(rationalize));
+         const std::string& method, unsigned threads, py::handle tolerance) {
+        const io::CddMatrix in = from_python(obj, NumberPolicy::from(rationalize, tolerance));
         if (max_rays == 0) throw InputError("max_rays: expected a positive number of rays, got 0");
         if (method != "auto" && method != "dd" && method != "rs")
           throw InputError("method: expected 'auto', 'dd' or 'rs', got '" + method + "'");
@@ -207,7 +207,7 @@ void bind_cdd(py::module_& m) {
         return to_python(out);
       },
       py::arg("matrix"), py::arg("use_float"), py::arg("max_rays"), py::arg("rationalize"),
-      py::arg("method") = "auto", py::arg("threads") = 1u);
+      py::arg("method") = "auto", py::arg("threads") = 1u, py::arg("tolerance") = py::none());
   // polycone.cdd's LP (linprog_solve, redundant, implicit_linearity, ...): rows b a read
   // b + a.x >= 0 (= 0 in linearity), the objective c_0 + c.x, solved exactly by
   // io::solve_cdd_lp. Returns (status, x, value, y, direction), status "optimal",
@@ -248,10 +248,12 @@ void bind_cdd(py::module_& m) {
       py::arg("rows"), py::arg("linearity"), py::arg("objective"), py::arg("maximize"));
   m.def(
       "_cone_of_matrix",
-      [](py::handle obj, bool homogenize, py::handle rationalize) {
-        return cone_of(from_python(obj, NumberPolicy::from(rationalize)), "matrix", homogenize);
+      [](py::handle obj, bool homogenize, py::handle rationalize, py::handle tolerance) {
+        return cone_of(from_python(obj, NumberPolicy::from(rationalize, tolerance)), "matrix",
+                       homogenize);
       },
-      py::arg("matrix"), py::arg("homogenize"), py::arg("rationalize"));
+      py::arg("matrix"), py::arg("homogenize"), py::arg("rationalize"),
+      py::arg("tolerance") = py::none());
   m.def(
       "read_cdd",
       [](py::handle path, bool homogenize) {

@@ -46,8 +46,8 @@ std::size_t require_dim(const std::optional<std::size_t>& dim, const char* what)
 }
 
 ConePtr from_face(py::handle rows, py::handle equalities, py::handle dim, py::handle rationalize,
-                  std::size_t max_rays) {
-  const NumberPolicy policy = NumberPolicy::from(rationalize);
+                  py::handle tolerance, std::size_t max_rays) {
+  const NumberPolicy policy = NumberPolicy::from(rationalize, tolerance);
   std::optional<std::size_t> d = dim_arg(dim);
   FaceForm f;
   f.inequalities = to_integer_matrix(rows, policy, "rows", d);
@@ -59,8 +59,8 @@ ConePtr from_face(py::handle rows, py::handle equalities, py::handle dim, py::ha
 }
 
 ConePtr from_span(py::handle rays, py::handle lines, py::handle dim, py::handle rationalize,
-                  std::size_t max_rays) {
-  const NumberPolicy policy = NumberPolicy::from(rationalize);
+                  py::handle tolerance, std::size_t max_rays) {
+  const NumberPolicy policy = NumberPolicy::from(rationalize, tolerance);
   std::optional<std::size_t> d = dim_arg(dim);
   SpanForm s;
   s.rays = to_integer_matrix(rays, policy, "rays", d);
@@ -75,7 +75,7 @@ py::object dict_get(const py::dict& d, const char* key) {
   return d.contains(key) ? py::object(d[key]) : py::object(py::list());
 }
 
-ConePtr from_dict(const py::dict& d, py::handle dim, py::handle rationalize) {
+ConePtr from_dict(const py::dict& d, py::handle dim, py::handle rationalize, py::handle tolerance) {
   for (auto item : d) {
     const std::string key = py::str(item.first).cast<std::string>();
     if (key != "rays" && key != "lines" && key != "faces" && key != "equalities")
@@ -85,8 +85,8 @@ ConePtr from_dict(const py::dict& d, py::handle dim, py::handle rationalize) {
   const py::object rays = dict_get(d, "rays"), lines = dict_get(d, "lines");
   if (py::len(rays) > 0 || py::len(lines) > 0 ||
       (!d.contains("faces") && !d.contains("equalities")))
-    return from_span(rays, lines, dim, rationalize, ConversionOptions{}.max_rays);
-  return from_face(dict_get(d, "faces"), dict_get(d, "equalities"), dim, rationalize,
+    return from_span(rays, lines, dim, rationalize, tolerance, ConversionOptions{}.max_rays);
+  return from_face(dict_get(d, "faces"), dict_get(d, "equalities"), dim, rationalize, tolerance,
                    ConversionOptions{}.max_rays);
 }
 
@@ -188,7 +188,7 @@ A Cone is immutable and safe to share between threads; long computations release
            "Cone.zero, Cone.whole_space and Cone.from_dict.");
   cone.def_static("from_face", &from_face, py::arg("rows"), py::arg("equalities") = py::tuple(),
                   py::kw_only(), py::arg("dim") = py::none(), py::arg("rationalize") = py::none(),
-                  py::arg("max_rays") = default_max_rays,
+                  py::arg("tolerance") = py::none(), py::arg("max_rays") = default_max_rays,
                   R"doc(face{rows} = {x | a . x <= 0 for each row a, e . x = 0 for each equality e}.
 
 rows, equalities: lists of vectors or 2-D numpy arrays of ints (any integer dtype), floats
@@ -197,12 +197,18 @@ No rows at all is the whole space: give dim= when there are no vectors.
 rationalize: None (floats exact), a positive int N (each float snapped to the closest
 fraction with denominator <= N), or "decimal" (each float read as its shortest decimal,
 so 0.1 is 1/10).
+tolerance: None (the default: floats exact) or a relative tolerance such as
+polycone.DEFAULT_TOLERANCE (1e-9), as the polytope functions read floats: in each vector the
+floats within tolerance * (its largest magnitude) of one another, chained, are one value,
+the shortest decimal of the group's middle member (so 0.1 is 1/10 and rounding noise is
+gone). Ints, Fractions, Decimals and strings are exact with or without it; rationalize,
+when given, decides instead.
 max_rays: the conversions this cone performs stop with LimitError past that many rays.
 Raises InputError naming the position of a bad entry ("rows[2][1]: nan is not a finite number").)doc");
   cone.def_static(
       "from_span", &from_span, py::arg("rays"), py::arg("lines") = py::tuple(), py::kw_only(),
       py::arg("dim") = py::none(), py::arg("rationalize") = py::none(),
-      py::arg("max_rays") = default_max_rays,
+      py::arg("tolerance") = py::none(), py::arg("max_rays") = default_max_rays,
       R"doc(span{rays} + lin{lines}: nonnegative combinations of the rays plus any combination
 of the lines. No vectors at all is the cone {0} (give dim=). Inputs as for from_face.)doc");
   cone.def_static(
@@ -213,7 +219,7 @@ of the lines. No vectors at all is the cone {0} (give dim=). Inputs as for from_
       "The whole space R^dim.");
   cone.def_static(
       "from_dict", &from_dict, py::arg("d"), py::kw_only(), py::arg("dim") = py::none(),
-      py::arg("rationalize") = py::none(),
+      py::arg("rationalize") = py::none(), py::arg("tolerance") = py::none(),
       R"doc(A cone from the report's object {"rays", "lines", "faces", "equalities"} (any of the
 keys; the span form is used when it has a vector, else the face form).)doc");
 
@@ -338,10 +344,11 @@ element; or, for the cone {0}, Gordan's certificate: positive `multipliers` y on
 rank n. method: "auto", "lp" or "conversion".)doc");
   cone.def(
       "contains",
-      [](ConeObject& c, py::handle vector, const std::string& method, py::handle rationalize) {
+      [](ConeObject& c, py::handle vector, const std::string& method, py::handle rationalize,
+         py::handle tolerance) {
         const Method mth = method_of(method);
-        const std::vector<Rational> r =
-            to_rational_vector(vector, NumberPolicy::from(rationalize), Where{"vector"}, c.dim());
+        const std::vector<Rational> r = to_rational_vector(
+            vector, NumberPolicy::from(rationalize, tolerance), Where{"vector"}, c.dim());
         Integer scale;
         const Vector v = scale_to_integers(r, &scale);
         const ElementResult res =
@@ -349,7 +356,7 @@ rank n. method: "auto", "lp" or "conversion".)doc");
         return element_result(res, scale, c.dim());
       },
       py::arg("vector"), py::arg("method") = "auto", py::kw_only(),
-      py::arg("rationalize") = py::none(),
+      py::arg("rationalize") = py::none(), py::arg("tolerance") = py::none(),
       R"doc(ELEMENT: is the vector in the cone?
 
 Returns an ElementResult (true in a boolean context when contained): when decided on a span
@@ -437,8 +444,8 @@ contained: `separating`, a face vector a of the cone with a . vector > 0.
       [](const py::tuple& t) {
         const py::object dim = t[0];
         if (t[1].cast<std::string>() == "span")
-          return from_span(t[2], t[3], dim, py::none(), ConversionOptions{}.max_rays);
-        return from_face(t[2], t[3], dim, py::none(), ConversionOptions{}.max_rays);
+          return from_span(t[2], t[3], dim, py::none(), py::none(), ConversionOptions{}.max_rays);
+        return from_face(t[2], t[3], dim, py::none(), py::none(), ConversionOptions{}.max_rays);
       }));
 
   // ---- unions (polycone.ConeUnion, in _union.py, calls these) ----
@@ -456,17 +463,27 @@ contained: `separating`, a face vector a of the cone with a . vector > 0.
   m.def(
       "_union_find",
       [](const py::sequence& pieces, std::size_t dim, py::handle vector, const std::string& method,
-         py::handle rationalize) -> py::object {
+         py::handle rationalize, py::handle tolerance) -> py::object {
         const Method mth = method_of(method);
-        const Vector v = scale_to_integers(
-            to_rational_vector(vector, NumberPolicy::from(rationalize), Where{"vector"}, dim));
+        const Vector v = scale_to_integers(to_rational_vector(
+            vector, NumberPolicy::from(rationalize, tolerance), Where{"vector"}, dim));
         const ConeUnion u = union_of(pieces, dim);
         const std::size_t k = without_gil([&] { return u.find_piece_containing(v, mth); });
         if (k == ConeUnion::npos) return py::none();
         return py::int_(k);
       },
       py::arg("pieces"), py::arg("dim"), py::arg("vector"), py::arg("method"),
-      py::arg("rationalize"));
+      py::arg("rationalize"), py::arg("tolerance") = py::none());
+  m.def(
+      "_exact_vector",
+      [](py::handle vector, py::handle rationalize, py::handle tolerance, const std::string& name) {
+        return to_python(
+            to_rational_vector(vector, NumberPolicy::from(rationalize, tolerance), Where{name}));
+      },
+      py::arg("vector"), py::kw_only(), py::arg("rationalize") = py::none(),
+      py::arg("tolerance") = py::none(), py::arg("name") = "vector",
+      "A vector's numbers as Fractions, read as Cone.from_face reads one row (for polycone.cdd: "
+      "the rows of matrix_from_array(..., tolerance=)).");
   m.def(
       "_union_polar",
       [](const py::sequence& pieces, std::size_t dim) {

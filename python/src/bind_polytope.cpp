@@ -58,25 +58,12 @@ FloatReading reading_of(py::handle tolerance, py::handle rationalize) {
       r.policy = NumberPolicy::from(rationalize);
     return r;
   }
-  if (tolerance.is_none()) return r;
-  if (PyBool_Check(tolerance.ptr()) ||
-      !(PyFloat_Check(tolerance.ptr()) || PyLong_Check(tolerance.ptr())))
-    throw InputError("tolerance: expected a number from 0 to 0.01, got " +
-                     py::repr(tolerance).cast<std::string>());
-  const double t = tolerance.cast<double>();
-  if (!(t >= 0 && t <= 0.01))
-    throw InputError("tolerance: expected a number from 0 to 0.01 (a relative tolerance), got " +
-                     py::repr(tolerance).cast<std::string>());
-  r.tolerance = t;
+  r.tolerance = tolerance_of(tolerance);
   return r;
 }
 
 // One entry: exact, or a float waiting for its group (tolerance mode).
-struct Cell {
-  Rational value;
-  double x = 0;
-  bool pending = false;
-};
+using Cell = FloatCell;
 using Cells = std::vector<std::vector<Cell>>;
 
 bool is_binary_float(py::handle o) {
@@ -167,38 +154,11 @@ Cells read_matrix_cells(py::handle obj, FloatReading& r, const Where& where,
   return out;
 }
 
-// The floats of one scope made one value per group of nearby floats (see the file's head).
-void settle(const std::vector<Cell*>& scope, double tolerance) {
-  std::vector<Cell*> floats;
-  double scale = 0;
-  for (Cell* c : scope) {
-    scale = std::max(scale, std::fabs(c->pending ? c->x : c->value.get_d()));
-    if (c->pending) floats.push_back(c);
-  }
-  if (floats.empty()) return;
-  const double within = tolerance * scale;
-  std::sort(floats.begin(), floats.end(), [](const Cell* a, const Cell* b) { return a->x < b->x; });
-  std::size_t start = 0;
-  for (std::size_t k = 1; k <= floats.size(); ++k) {
-    if (k < floats.size() && floats[k]->x - floats[k - 1]->x <= within) continue;
-    const double middle = floats[start + (k - 1 - start) / 2]->x;
-    char buf[64];
-    const auto res = std::to_chars(buf, buf + sizeof buf, middle);
-    Rational value;
-    if (!parse_rational(std::string(buf, res.ptr), value)) value = rational_from_double(middle);
-    for (std::size_t j = start; j < k; ++j) {
-      floats[j]->value = value;
-      floats[j]->pending = false;
-    }
-    start = k;
-  }
-}
-
 void settle_all(Cells& m, double tolerance) {
   std::vector<Cell*> scope;
   for (auto& row : m)
     for (auto& c : row) scope.push_back(&c);
-  settle(scope, tolerance);
+  settle_floats(scope, tolerance);
 }
 
 RVector values(const std::vector<Cell>& cells) {
@@ -239,7 +199,7 @@ Matrix homogenized_rows(Cells& a, std::vector<Cell>& b, const FloatReading& r, c
       std::vector<Cell*> scope;
       for (auto& c : a[i]) scope.push_back(&c);
       scope.push_back(&b[i]);
-      settle(scope, r.tolerance);
+      settle_floats(scope, r.tolerance);
     }
     RVector w = values(a[i]);
     w.push_back(-b[i].value);
@@ -304,7 +264,7 @@ RVector read_vector(py::handle obj, FloatReading& r, const char* name,
   if (r.tolerance > 0 && !r.explicit_policy) {
     std::vector<Cell*> scope;
     for (auto& x : c) scope.push_back(&x);
-    settle(scope, r.tolerance);
+    settle_floats(scope, r.tolerance);
   }
   return values(c);
 }
@@ -814,7 +774,7 @@ void bind_polytopes(py::module_& m) {
               std::vector<Cell*> scope;
               for (auto& x : rows[i]) scope.push_back(&x);
               scope.push_back(&rhs[i]);
-              settle(scope, r.tolerance);
+              settle_floats(scope, r.tolerance);
             }
             out.push_back(values(rows[i]));
             out_b.push_back(rhs[i].value);

@@ -62,6 +62,24 @@ std::string item(const std::string& path, std::size_t i) {
   return path + "[" + std::to_string(i) + "]";
 }
 
+// A list, tuple or 1-D array of numbers alone (no text, no nesting, no None or bool): the
+// scope `tolerance=` settles together.
+bool numbers_only(py::handle obj) {
+  if (is_numpy_array(obj)) {
+    if (py::len(obj.attr("shape")) != 1) return false;
+    const std::string kind = py::str(obj.attr("dtype").attr("kind")).cast<std::string>();
+    return kind == "i" || kind == "u" || kind == "f";
+  }
+  for (auto x : obj) {
+    PyObject* e = x.ptr();
+    if (e == Py_None || PyBool_Check(e) || PyUnicode_Check(e) || PyList_Check(e) ||
+        PyTuple_Check(e) || PyDict_Check(e) || is_numpy_array(x) ||
+        std::strcmp(Py_TYPE(e)->tp_name, "numpy.bool_") == 0)
+      return false;
+  }
+  return true;
+}
+
 void write_json(std::string& out, py::handle obj, const NumberPolicy& policy,
                 const std::string& path, int depth) {
   if (depth > 1000)
@@ -93,6 +111,16 @@ void write_json(std::string& out, py::handle obj, const NumberPolicy& policy,
       write_json(out, obj.attr("item")(), policy, path, depth + 1);
       return;
     }
+    if (policy.tolerance > 0 && numbers_only(obj)) {  // one scope: a point, a normal, ...
+      out += '[';
+      std::size_t i = 0;
+      for (const Rational& x : to_rational_vector(obj, policy, Where{path})) {
+        if (i++) out += ',';
+        write_json_number(out, x);
+      }
+      out += ']';
+      return;
+    }
     out += '[';
     std::size_t i = 0;
     for (auto x : obj) {
@@ -113,8 +141,8 @@ SceneObject scene_object_of(const io::SceneFile& file) {
                      std::make_shared<const geometry::Geometry>(file.geometry)};
 }
 
-SceneObject scene_from_dict(py::handle d, py::handle rationalize) {
-  return scene_object_of(io::parse_scene(dict_json(d, rationalize, "scene"), "<dict>"));
+SceneObject scene_from_dict(py::handle d, py::handle rationalize, py::handle tolerance) {
+  return scene_object_of(io::parse_scene(dict_json(d, rationalize, "scene", tolerance), "<dict>"));
 }
 
 SceneObject scene_from_file(py::handle path) {
@@ -196,8 +224,8 @@ std::vector<T> per_contact(py::handle value, std::size_t m, const char* name, F&
 SceneObject scene_from_arrays(py::handle points, py::handle normals, py::handle space,
                               py::handle combine, py::handle friction, py::handle friction_edges,
                               py::handle names, const std::string& name, py::handle outline,
-                              py::handle rationalize) {
-  const NumberPolicy policy = NumberPolicy::from(rationalize);
+                              py::handle rationalize, py::handle tolerance) {
+  const NumberPolicy policy = NumberPolicy::from(rationalize, tolerance);
   Scene s;
   s.name = name;
   std::optional<std::size_t> k;
@@ -285,12 +313,13 @@ SceneObject scene_from_arrays(py::handle points, py::handle normals, py::handle 
 
 }  // namespace
 
-std::string dict_json(py::handle d, py::handle rationalize, const char* what) {
+std::string dict_json(py::handle d, py::handle rationalize, const char* what,
+                      py::handle tolerance) {
   if (!PyDict_Check(d.ptr()))
     throw InputError(std::string(what) + ": expected a dict, got " +
                      py::repr(d).cast<std::string>());
   std::string text;
-  write_json(text, d, NumberPolicy::from(rationalize), "", 0);
+  write_json(text, d, NumberPolicy::from(rationalize, tolerance), "", 0);
   return text;
 }
 
@@ -301,7 +330,7 @@ std::string fspath(py::handle path) {
 const SceneObject& scene_object_arg(py::handle obj, SceneObject& storage) {
   if (py::isinstance<SceneObject>(obj)) return obj.cast<SceneObject&>();
   if (PyDict_Check(obj.ptr())) {
-    storage = scene_from_dict(obj, py::none());
+    storage = scene_from_dict(obj, py::none(), py::none());
     return storage;
   }
   if (PyUnicode_Check(obj.ptr()) || PyObject_HasAttrString(obj.ptr(), "__fspath__")) {
@@ -342,15 +371,22 @@ normals (Scene.from_arrays). Numbers are exact. Immutable.)doc");
             "Scene.from_json and Scene.from_arrays.");
   scene.def_static(
       "from_dict",
-      [](py::handle d, py::handle rationalize) { return scene_from_dict(d, rationalize); },
+      [](py::handle d, py::handle rationalize, py::handle tolerance) {
+        return scene_from_dict(d, rationalize, tolerance);
+      },
       py::arg("d"), py::kw_only(), py::arg("rationalize") = py::none(),
+      py::arg("tolerance") = py::none(),
       R"doc(A scene from a dict with the keys of a scene file ({"polycone": 1, "space": ..., "contacts": [...]},
 docs/FORMATS.md section 2), checked as a file is: unknown keys, wrong sizes, zero normals
 raise InputError naming the JSON path ("<dict>: contacts[2].normal: the normal is zero").
 
 Numbers may be ints, floats, Fractions, numpy scalars or arrays, or strings ("3/2", "0.1").
 A float is its exact binary value unless rationalize says otherwise (None, a positive int
-N for the closest fraction with denominator <= N, or "decimal" for its shortest decimal).
+N for the closest fraction with denominator <= N, or "decimal" for its shortest decimal)
+or tolerance= is given (a relative tolerance such as polycone.DEFAULT_TOLERANCE: in each
+list of numbers, a point or a normal, the floats within tolerance * (its largest magnitude)
+of one another are one value, the shortest decimal of the group's middle member, as
+Cone.from_face reads them; a lone float is its shortest decimal).
 A dict read with json.load keeps a file's decimals exact with
 json.load(f, parse_float=fractions.Fraction) (or pass the path itself).)doc");
   scene.def_static(
@@ -369,14 +405,15 @@ json.load(f, parse_float=fractions.Fraction) (or pass the path itself).)doc");
       "from_arrays",
       [](py::handle points, py::handle normals, py::handle space, py::handle combine,
          py::handle friction, py::handle friction_edges, py::handle names, const std::string& name,
-         py::handle outline, py::handle rationalize) {
+         py::handle outline, py::handle rationalize, py::handle tolerance) {
         return scene_from_arrays(points, normals, space, combine, friction, friction_edges, names,
-                                 name, outline, rationalize);
+                                 name, outline, rationalize, tolerance);
       },
       py::arg("points"), py::arg("normals"), py::kw_only(), py::arg("space") = py::none(),
       py::arg("combine") = "all", py::arg("friction") = py::none(),
       py::arg("friction_edges") = py::none(), py::arg("names") = py::none(), py::arg("name") = "",
       py::arg("outline") = py::none(), py::arg("rationalize") = py::none(),
+      py::arg("tolerance") = py::none(),
       R"doc(A scene with one contact per point.
 
 points: m points of 2 (planar) or 3 (spatial) numbers (a list or an (m, 2|3) numpy array;

@@ -1,5 +1,6 @@
 #include "convert.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -71,7 +72,8 @@ Rational from_binary_float(const Rational& exact, const NumberPolicy& policy, co
                            Shortest&& shortest) {
   switch (policy.kind) {
     case NumberPolicy::Kind::exact:
-      return exact;
+      // a float alone, read with a tolerance: its shortest decimal (settle_floats of one)
+      return policy.tolerance > 0 ? parse_text(shortest(), where) : exact;
     case NumberPolicy::Kind::max_denominator:
       return limit_denominator(exact, policy.max_denominator);
     case NumberPolicy::Kind::decimal:
@@ -197,9 +199,112 @@ py::object as_sequence(py::handle obj, const Where& where, const char* expected)
   return py::reinterpret_steal<py::object>(seq);
 }
 
+// Is obj a binary float (a Python float, numpy float64, float32, float16 or longdouble)? Its
+// value as a double in x, and whether it is a float32.
+bool binary_float(py::handle obj, double& x, bool& single) {
+  if (PyFloat_Check(obj.ptr())) {  // numpy.float64 too
+    x = PyFloat_AS_DOUBLE(obj.ptr());
+    single = false;
+    return true;
+  }
+  const char* name = Py_TYPE(obj.ptr())->tp_name;
+  single = std::strcmp(name, "numpy.float32") == 0;
+  if (single || std::strcmp(name, "numpy.float16") == 0 ||
+      std::strcmp(name, "numpy.longdouble") == 0 || std::strcmp(name, "numpy.float128") == 0) {
+    x = PyFloat_AsDouble(obj.ptr());
+    if (x == -1.0 && PyErr_Occurred()) throw py::error_already_set();
+    return true;
+  }
+  return false;
+}
+
+// tolerance > 0: the entries of one vector, read one by one, settled as one scope.
+// float_at(k, x, single) says whether entry k was a binary float, and which.
+template <class FloatAt>
+void settle_vector(std::vector<Rational>& v, double tolerance, FloatAt&& float_at) {
+  std::vector<FloatCell> cells(v.size());
+  std::vector<FloatCell*> scope;
+  scope.reserve(v.size());
+  bool any = false;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    cells[k].value = v[k];
+    cells[k].pending = float_at(k, cells[k].x, cells[k].single);
+    any = any || cells[k].pending;
+    scope.push_back(&cells[k]);
+  }
+  if (!any) return;
+  settle_floats(scope, tolerance);
+  for (std::size_t k = 0; k < v.size(); ++k) v[k] = cells[k].value;
+}
+
+// Entry k of a 1-D float row of a numpy array (kind 'f', itemsize 4 or 8) as a double.
+bool array_float(const ArrayView& v, const char* row, std::ptrdiff_t stride, std::size_t k,
+                 double& x, bool& single) {
+  if (v.kind != 'f') return false;
+  const char* p = row + static_cast<std::ptrdiff_t>(k) * stride;
+  single = v.itemsize == 4;
+  if (single) {
+    float f;
+    std::memcpy(&f, p, 4);
+    x = f;
+  } else {
+    std::memcpy(&x, p, 8);
+  }
+  return true;
+}
+
 }  // namespace
 
+double tolerance_of(py::handle tolerance) {
+  if (tolerance.is_none()) return 0;
+  if (PyBool_Check(tolerance.ptr()) ||
+      !(PyFloat_Check(tolerance.ptr()) || PyLong_Check(tolerance.ptr())))
+    throw InputError("tolerance: expected None or a number from 0 to 0.01, got " +
+                     shown(tolerance));
+  const double t = tolerance.cast<double>();
+  if (!(t >= 0 && t <= 0.01))
+    throw InputError("tolerance: expected a number from 0 to 0.01 (a relative tolerance), got " +
+                     shown(tolerance));
+  return t;
+}
+
+void settle_floats(const std::vector<FloatCell*>& scope, double tolerance) {
+  std::vector<FloatCell*> floats;
+  double scale = 0;
+  for (FloatCell* c : scope) {
+    scale = std::max(scale, std::fabs(c->pending ? c->x : c->value.get_d()));
+    if (c->pending) floats.push_back(c);
+  }
+  if (floats.empty()) return;
+  const double within = tolerance * scale;
+  std::sort(floats.begin(), floats.end(),
+            [](const FloatCell* a, const FloatCell* b) { return a->x < b->x; });
+  std::size_t start = 0;
+  for (std::size_t k = 1; k <= floats.size(); ++k) {
+    if (k < floats.size() && floats[k]->x - floats[k - 1]->x <= within) continue;
+    const FloatCell& middle = *floats[start + (k - 1 - start) / 2];
+    char buf[64];
+    const auto res = middle.single
+                         ? std::to_chars(buf, buf + sizeof buf, static_cast<float>(middle.x))
+                         : std::to_chars(buf, buf + sizeof buf, middle.x);
+    Rational value;
+    if (!parse_rational(std::string(buf, res.ptr), value)) value = rational_from_double(middle.x);
+    for (std::size_t j = start; j < k; ++j) {
+      floats[j]->value = value;
+      floats[j]->pending = false;
+    }
+    start = k;
+  }
+}
+
 // ---- policy, positions ----
+
+NumberPolicy NumberPolicy::from(py::handle rationalize, py::handle tolerance) {
+  const double t = tolerance_of(tolerance);  // checked even when rationalize decides
+  NumberPolicy p = from(rationalize);
+  if (rationalize.is_none()) p.tolerance = t;
+  return p;
+}
 
 NumberPolicy NumberPolicy::from(py::handle rationalize) {
   NumberPolicy p;
@@ -327,6 +432,10 @@ std::vector<Rational> to_rational_vector(py::handle obj, const NumberPolicy& pol
       for (std::size_t k = 0; k < v.shape[0]; ++k)
         out.push_back(element(v, v.data + static_cast<std::ptrdiff_t>(k) * v.strides[0], policy,
                               where.at(k)));
+      if (policy.tolerance > 0)
+        settle_vector(out, policy.tolerance, [&](std::size_t k, double& x, bool& single) {
+          return array_float(v, v.data, v.strides[0], k, x, single);
+        });
       return out;
     }
   }
@@ -343,6 +452,10 @@ std::vector<Rational> to_rational_vector(py::handle obj, const NumberPolicy& pol
            "expected a number, got a sequence " + shown(item));
     out.push_back(to_rational(item, policy, where.at(static_cast<std::size_t>(k))));
   }
+  if (policy.tolerance > 0)
+    settle_vector(out, policy.tolerance, [&](std::size_t k, double& x, bool& single) {
+      return binary_float(items[k], x, single);
+    });
   return out;
 }
 
@@ -412,6 +525,10 @@ Matrix to_integer_matrix(py::handle obj, const NumberPolicy& policy, const std::
         for (std::size_t c = 0; c < v.shape[1]; ++c)
           row[c] = element(v, p + static_cast<std::ptrdiff_t>(c) * v.strides[1], policy,
                            where.at(r).at(c));
+        if (policy.tolerance > 0)
+          settle_vector(row, policy.tolerance, [&](std::size_t c, double& x, bool& single) {
+            return array_float(v, p, v.strides[1], c, x, single);
+          });
         out.push_back(scale_to_integers(row));
       }
       return out;

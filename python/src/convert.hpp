@@ -31,11 +31,37 @@ struct NumberPolicy {
   };
   Kind kind = Kind::exact;
   Integer max_denominator;
+  /// `tolerance=` (relative, 0 = off; used with Kind::exact only): the floats of one vector
+  /// that lie within tolerance * (the vector's largest magnitude) of one another, chained,
+  /// are one value, the shortest decimal of the group's middle member (settle_floats); a
+  /// float read alone is its shortest decimal. Exact entries are never changed.
+  double tolerance = 0;
 
   /// From the `rationalize=` argument: None, a positive int, or "decimal".
   /// @throws InputError for anything else.
   static NumberPolicy from(py::handle rationalize);
+  /// From `rationalize=` and `tolerance=` (None, or a number from 0 to 0.01); rationalize,
+  /// when given, decides and the tolerance is not used.
+  static NumberPolicy from(py::handle rationalize, py::handle tolerance);
 };
+
+/// The `tolerance=` argument: None -> 0, else a number from 0 to 0.01.
+/// @throws InputError for anything else (a bool, a string, a negative number, ...).
+double tolerance_of(py::handle tolerance);
+
+/// An entry of a scope read with a tolerance: its value, and when it came from a binary float
+/// (`pending`), the float (`single`: a float32, whose own shortest decimal is used).
+struct FloatCell {
+  Rational value;
+  double x = 0;
+  bool pending = false;
+  bool single = false;
+};
+
+/// The floats of one scope settled with a relative tolerance (> 0): those within tolerance *
+/// (the scope's largest magnitude, exact entries included) of one another, chained, become
+/// one value, the shortest decimal of the group's middle member; exact entries are kept.
+void settle_floats(const std::vector<FloatCell*>& scope, double tolerance);
 
 /// The position of a number in an argument, built only when a message needs it: the name,
 /// then up to two indices ("rows", 2, 1 -> "rows[2][1]").

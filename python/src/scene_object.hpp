@@ -36,7 +36,9 @@ const SceneObject& scene_object_arg(py::handle obj, SceneObject& storage);
 /// A dict (the JSON formats: a scene, an assembly) as JSON text, its numbers exact (or
 /// rationalized by `rationalize`, as the scene readers do). `what` names it in messages.
 /// @throws InputError for a non-dict or a value JSON cannot hold.
-std::string dict_json(py::handle d, py::handle rationalize, const char* what);
+/// `tolerance` as NumberPolicy::from(rationalize, tolerance) reads it (None: off).
+std::string dict_json(py::handle d, py::handle rationalize, const char* what,
+                      py::handle tolerance = py::none());
 
 /// os.fspath(path) as a string.
 std::string fspath(py::handle path);
