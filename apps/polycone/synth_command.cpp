@@ -15,6 +15,7 @@
 #include "mpi_share.hpp"
 #include "pictures.hpp"
 #include "polycone/analysis/analyze.hpp"
+#include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
 #include "polycone/io/fixtures_report.hpp"
 #include "polycone/io/grasps_report.hpp"
@@ -34,6 +35,9 @@ struct GraspArgs {
   bool json = false;
   bool exact = false;
   bool no_filter = false;
+  bool regions = false;
+  std::size_t region_steps = synthesis::RegionOptions{}.steps;
+  std::size_t max_region_grasps = synthesis::RegionOptions{}.max_region_grasps;
   std::uint64_t sample = 0;
   std::uint64_t seed = 1;
   bool all = false;
@@ -61,6 +65,13 @@ int run_grasp(const GraspArgs& args) {
   o.prune = !args.no_filter;
   o.sample = args.sample;
   o.seed = args.seed;
+  synthesis::RegionOptions ro;
+  ro.steps = args.region_steps;
+  ro.max_region_grasps = args.max_region_grasps;
+  if (args.regions && o.best > ro.max_region_grasps)  // refused before the search
+    throw LimitError("contact regions: --best " + std::to_string(o.best) + ", more than " +
+                     std::to_string(ro.max_region_grasps) + " grasps (" +
+                     option_key("max_region_grasps") + ")");
   // Under mpirun, each rank walks its share and rank 0 writes the one report.
   const Ranks ranks = mpi_ranks();
   o.part = static_cast<std::size_t>(ranks.rank);
@@ -68,10 +79,29 @@ int run_grasp(const GraspArgs& args) {
   const synthesis::GraspSynthesis g =
       gather_shares(synthesis::synthesize_grasps(s.base, s.frame, s.candidates, o), o.best);
   if (ranks.rank != 0) return kExitOk;
+  // --regions: each reported grasp's independent contact regions (grasp_regions.hpp); at the
+  // time limit, the report without them
+  std::vector<synthesis::GraspRegions> regions;
+  bool regions_stopped = false;
+  if (args.regions && g.complete) {
+    try {
+      regions = synthesis::synthesis_regions(s.base, s.object, s.candidates, g, ro);
+    } catch (const LimitError&) {
+      bool timed_out = false;
+      try {
+        current_budget().check("contact regions");
+      } catch (const LimitError&) {
+        timed_out = true;
+      }
+      if (!timed_out) throw;
+      regions.clear();
+      regions_stopped = true;
+    }
+  }
   Pictures pictures;  // the 3-D page before the report (pictures.hpp)
   if (!args.html.empty()) {
     std::ostringstream json;
-    io::write_grasps_json(json, s, g);
+    io::write_grasps_json(json, s, g, regions);
     picture::HtmlView view;
     view.kind = "grasps";
     view.title = s.base.name;
@@ -94,9 +124,9 @@ int run_grasp(const GraspArgs& args) {
                     ": --svg: no grasp closes, nothing to draw (the report is written)");
   std::ostringstream report;
   if (args.json)
-    io::write_grasps_json(report, s, g);
+    io::write_grasps_json(report, s, g, regions);
   else
-    io::write_grasps_text(report, s, g, args.exact);
+    io::write_grasps_text(report, s, g, args.exact, regions);
   write_output(args.output, report.str());
   pictures.finish();
   // at the time limit: the report of the best grasps so far is written, then exit code 3
@@ -104,6 +134,11 @@ int run_grasp(const GraspArgs& args) {
     throw LimitError("grasp synthesis " + g.stopped +
                      " (the report holds the best grasps so far); raise " +
                      option_key("time_limit") + " to go on");
+  if (regions_stopped)
+    throw LimitError(
+        "contact regions stopped at the time limit (the report has the grasps, "
+        "without regions); raise " +
+        option_key("time_limit") + " to go on");
   return kExitOk;
 }
 
@@ -202,6 +237,23 @@ Command add_synth_command(CLI::App& parent) {
       ->check(CLI::Range(std::uint64_t(1), std::uint64_t(1) << 40))
       ->option_text("N");
   grasp->add_option("--seed", args->seed, "The seed of --sample (default 1)")->option_text("S");
+  grasp->add_flag("--regions", args->regions,
+                  "Independent contact regions: for each reported grasp, a segment (planar) or "
+                  "triangle (spatial) around each finger, on its edge or face, in which every "
+                  "choice of points still closes (exact in the plane and without friction; "
+                  "with friction in space a sufficient test, smaller regions)");
+  grasp
+      ->add_option("--region-steps", args->region_steps,
+                   "The regions' grid: each vertex at p + (k / N) (corner - p), 0 <= k < N")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t(1), std::size_t(1024)))
+      ->option_text("N");
+  grasp
+      ->add_option("--max-region-grasps", args->max_region_grasps,
+                   "--regions for at most N grasps; past it, stop with exit code 3")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t(1), std::size_t(1) << 20))
+      ->option_text("N");
   grasp->add_option("-o,--output", args->output, "Write the report to OUT (-: stdout)")
       ->option_text("OUT");
   grasp

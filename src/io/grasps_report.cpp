@@ -36,7 +36,8 @@ std::string coordinate(const Rational& x, bool exact) {
 
 }  // namespace
 
-detail::Json grasps_document(const SynthesisScene& s, const synthesis::GraspSynthesis& g) {
+detail::Json grasps_document(const SynthesisScene& s, const synthesis::GraspSynthesis& g,
+                             const std::vector<synthesis::GraspRegions>& regions) {
   json j;
   j["polycone"] = 1;
   j["name"] = s.base.name;
@@ -62,8 +63,10 @@ detail::Json grasps_document(const SynthesisScene& s, const synthesis::GraspSynt
     j["sample"] = json{{"drawn", count(g.sampled)}, {"distinct", count(g.visited)}};
   j["complete"] = g.complete;
   if (!g.complete) j["stopped"] = g.stopped;
+  if (!regions.empty()) j["region_steps"] = regions[0].steps;
   json grasps = json::array();
-  for (const synthesis::Grasp& gr : g.grasps) {
+  for (std::size_t k = 0; k < g.grasps.size(); ++k) {
+    const synthesis::Grasp& gr = g.grasps[k];
     json e;
     e["candidates"] = gr.candidates;
     json pts = json::array();
@@ -72,6 +75,18 @@ detail::Json grasps_document(const SynthesisScene& s, const synthesis::GraspSynt
     e["quality"] = gr.quality.epsilon;
     e["quality_squared"] = exact(gr.quality.epsilon_squared);
     e["quality_exact"] = gr.quality.exact;
+    if (k < regions.size()) {
+      // each finger's region: its vertices (one per corner of its edge or triangle, the
+      // point alone when it does not grow) and the grid steps toward the corners
+      json rs = json::array();
+      for (const synthesis::FingerRegion& r : regions[k].fingers) {
+        json vs = json::array();
+        for (const auto& v : r.vertices) vs.push_back(point(v));
+        rs.push_back(json{{"candidate", r.candidate}, {"vertices", vs}, {"steps", r.steps}});
+      }
+      e["regions"] = rs;
+      e["regions_exact"] = regions[k].exact;
+    }
     grasps.push_back(e);
   }
   j["grasps"] = grasps;
@@ -79,13 +94,15 @@ detail::Json grasps_document(const SynthesisScene& s, const synthesis::GraspSynt
 }
 
 void write_grasps_json(std::ostream& out, const SynthesisScene& s,
-                       const synthesis::GraspSynthesis& g) {
-  detail::write_json(out, grasps_document(s, g));
+                       const synthesis::GraspSynthesis& g,
+                       const std::vector<synthesis::GraspRegions>& regions) {
+  detail::write_json(out, grasps_document(s, g, regions));
   out << '\n';
 }
 
 void write_grasps_text(std::ostream& out, const SynthesisScene& s,
-                       const synthesis::GraspSynthesis& g, bool exact) {
+                       const synthesis::GraspSynthesis& g, bool exact,
+                       const std::vector<synthesis::GraspRegions>& regions) {
   out << "grasp synthesis" << (s.base.name.empty() ? "" : " \"" + s.base.name + "\"") << ": "
       << g.fingers << " fingers, " << g.candidates << " candidates, "
       << (g.friction ? "force closure (friction)" : "form closure (frictionless)") << "\n";
@@ -113,6 +130,23 @@ void write_grasps_text(std::ostream& out, const SynthesisScene& s,
       out << ")";
     }
     out << "\n";
+    if (k < regions.size()) {
+      // "regions (exact): 3 (x, y) .. (x, y); 7 (x, y, z) (x, y, z) (x, y, z); 9 (x, y) only"
+      out << "     regions (" << (regions[k].exact ? "exact" : "sufficient") << ", grid 1/"
+          << regions[k].steps << "):";
+      const auto& fs = regions[k].fingers;
+      for (std::size_t f = 0; f < fs.size(); ++f) {
+        out << (f ? ";" : "") << " " << fs[f].candidate;
+        for (std::size_t v = 0; v < fs[f].vertices.size(); ++v) {
+          out << (v == 0 ? " (" : (fs[f].vertices.size() == 2 ? " .. (" : " ("));
+          for (std::size_t c = 0; c < fs[f].vertices[v].size(); ++c)
+            out << (c ? ", " : "") << coordinate(fs[f].vertices[v][c], exact);
+          out << ")";
+        }
+        if (!fs[f].grows) out << " only";
+      }
+      out << "\n";
+    }
   }
 }
 

@@ -13,6 +13,7 @@
 #include "polycone/io/fixtures_report.hpp"
 #include "polycone/io/grasps_report.hpp"
 #include "polycone/io/quality_report.hpp"
+#include "polycone/synthesis/grasp_regions.hpp"
 
 namespace polycone::io {
 
@@ -22,7 +23,8 @@ Json analysis_document(const Scene& scene, const Analysis& a);
 Json quality_document(const Scene& scene, const QualityReport& r);
 Json resists_document(const Resistance& r, const std::vector<Rational>& wrench,
                       const std::string& file);
-Json grasps_document(const SynthesisScene& s, const synthesis::GraspSynthesis& g);
+Json grasps_document(const SynthesisScene& s, const synthesis::GraspSynthesis& g,
+                     const std::vector<synthesis::GraspRegions>& regions = {});
 Json fixtures_document(const FixtureScene& s, const synthesis::FixtureSynthesis& f);
 Json assembly_document(const assembly::Assembly& a, const assembly::AssemblyPlan& plan,
                        const AssemblyReportOptions& options);

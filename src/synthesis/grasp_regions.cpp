@@ -53,6 +53,7 @@ RRow cross_of(const RRow& x, const RRow& e) {
 struct AffineRow {
   RRow e;
   RRow tau;
+  std::vector<RRow> moments;  // v cross e at each of the region's vertices v
   RRow at(const Point& x) const {
     RRow m = cross_of(x, e);
     RRow w = e;
@@ -247,48 +248,40 @@ RegionDecision vertex_decision(const Problem& p,
 }
 
 // The sufficient spatial test on the cone over one square of a cube's face (generators g):
-// whether the LP in (f, mu) is infeasible, so that no failing y has m in the cone.
+// no failing y = (f, m) with m = sum_k mu_k g_k, mu >= 0, exists when the rows (e, a) (a_k =
+// g_k . tau + min_v g_k . (v cross e) for a growing wrench, g_k . M for a fixed one [F; M])
+// and the rows (0, -u_k) positively span R^(3 + q): a (f, mu) != 0 with every row . (f, mu)
+// <= 0 has mu >= 0, mu != 0 (mu = 0 would leave forces that do not span), and y . w <= a .
+// mu + e . f for every choice of points. The float filter decides, else the exact test.
 bool cone_proves(const Problem& p, const std::vector<RRow>& fixed, const std::vector<RRow>& gens) {
   const std::size_t q = gens.size();
-  lp::Problem lp;
-  lp.num_vars = 3 + q;
+  std::vector<RRow> rows;
   for (const RRow& w : fixed) {
-    RRow a(lp.num_vars, Rational(0));
-    for (std::size_t c = 0; c < 3; ++c) a[c] = w[c];
+    RRow a(w.begin(), w.begin() + 3);
     const RRow mom(w.begin() + 3, w.end());
-    for (std::size_t k = 0; k < q; ++k) a[3 + k] = dot(gens[k], mom);
-    lp.A.push_back(std::move(a));
-    lp.b.emplace_back(0);
+    for (std::size_t k = 0; k < q; ++k) a.push_back(dot(gens[k], mom));
+    rows.push_back(std::move(a));
   }
   for (std::size_t i = 0; i < p.growing.size(); ++i)
     for (const AffineRow& r : p.growing[i]) {
-      RRow a(lp.num_vars, Rational(0));
-      for (std::size_t c = 0; c < 3; ++c) a[c] = r.e[c];
+      RRow a = r.e;
       for (std::size_t k = 0; k < q; ++k) {
         Rational least = 0;
         bool first = true;
-        for (const Point& v : p.vertices[i]) {
-          const Rational x = dot(gens[k], cross_of(v, r.e));
+        for (const RRow& u : r.moments) {
+          const Rational x = dot(gens[k], u);
           if (first || x < least) least = x, first = false;
         }
-        a[3 + k] = dot(gens[k], r.tau) + least;
+        a.push_back(dot(gens[k], r.tau) + least);
       }
-      lp.A.push_back(std::move(a));
-      lp.b.emplace_back(0);
+      rows.push_back(std::move(a));
     }
   for (std::size_t k = 0; k < q; ++k) {
-    RRow a(lp.num_vars, Rational(0));
+    RRow a(3 + q, Rational(0));
     a[3 + k] = -1;
-    lp.A.push_back(std::move(a));
-    lp.b.emplace_back(0);
+    rows.push_back(std::move(a));
   }
-  RRow sum(lp.num_vars, Rational(0));
-  for (std::size_t k = 0; k < q; ++k) sum[3 + k] = 1;
-  lp.equality.assign(lp.A.size(), false);
-  lp.A.push_back(std::move(sum));
-  lp.b.emplace_back(1);
-  lp.equality.push_back(true);
-  return lp::solve_verified(lp).status == lp::Status::infeasible;
+  return spans(rows, 3 + q);
 }
 
 // The square [u0, u1] x [w0, w1] on the face x_axis = sign of the cube [-1, 1]^3, split
@@ -335,7 +328,7 @@ std::vector<AffineRow> affine_rows(const Scene& base, const Contact& contact, bo
   std::vector<AffineRow> out;
   for (const Vector& v : tree.common) {
     const RRow w = to_rational(v);
-    out.push_back({RRow(w.begin(), w.begin() + k), RRow(w.begin() + k, w.end())});
+    out.push_back({RRow(w.begin(), w.begin() + k), RRow(w.begin() + k, w.end()), {}});
   }
   return out;
 }
@@ -399,10 +392,12 @@ Problem make_problem(const Scene& base, const Candidates& c, bool friction,
     }
     std::vector<AffineRow> rows = affine_rows(base, contacts[0], friction);
     p.one_row_each = p.one_row_each && rows.size() == 1;
-    p.growing.push_back(std::move(rows));
     std::vector<Point> v;
     for (const Point& x : r.vertices)
       if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
+    for (AffineRow& row : rows)
+      for (const Point& x : v) row.moments.push_back(cross_of(x, row.e));
+    p.growing.push_back(std::move(rows));
     p.vertices.push_back(std::move(v));
     p.finger_of.push_back(f);
   }

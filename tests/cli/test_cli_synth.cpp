@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "run_cli.hpp"
@@ -67,6 +68,66 @@ TEST(CliSynth, ExamplesAreSortedAndThreadsAgree) {
     for (std::size_t i = 0; i < best.at("grasps").size(); ++i)
       EXPECT_EQ(best["grasps"][i]["candidates"], grasps[i]["candidates"]);
   }
+}
+
+// --regions (issue 29, item 6): each grasp's "regions", one per finger, with exact vertices
+// on the finger's edge; every choice of region ends is form closed by `analyze` (the hexagon's
+// fingers, as a scene of their own); the report without --regions is unchanged; too many
+// grasps for --regions stop with exit code 3, a bad grid with 2.
+TEST(CliSynth, RegionsAreFormClosedByAnalyze) {
+  const std::string path = (kExamples / "synthesis" / "hexagon.json").string();
+  const CliRun plain = run_cli({"synth", "grasp", path, "-k", "4", "--best", "2", "--json"});
+  const CliRun r =
+      run_cli({"synth", "grasp", path, "-k", "4", "--best", "2", "--json", "--regions"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  auto without = j;
+  without.erase("region_steps");
+  for (auto& g : without["grasps"]) g.erase("regions"), g.erase("regions_exact");
+  EXPECT_EQ(without, nlohmann::json::parse(plain.out));
+  EXPECT_EQ(j.at("region_steps"), 8);
+  ASSERT_EQ(j.at("grasps").size(), 2U);
+  const fs::path dir = fs::temp_directory_path() / "polycone_cli_regions";
+  fs::create_directories(dir);
+  for (const auto& g : j.at("grasps")) {
+    EXPECT_TRUE(g.at("regions_exact").get<bool>());
+    const auto& regions = g.at("regions");
+    ASSERT_EQ(regions.size(), 4U);
+    std::size_t grown = 0;
+    for (std::size_t f = 0; f < 4; ++f) {
+      EXPECT_EQ(regions[f].at("candidate"), g.at("candidates")[f]);
+      ASSERT_EQ(regions[f].at("vertices").size(), 2U);
+      for (const auto& k : regions[f].at("steps")) grown += k.get<std::size_t>();
+    }
+    EXPECT_GT(grown, 0U);
+    for (int choice = 0; choice < 16; ++choice) {
+      nlohmann::json scene = {
+          {"polycone", 1},
+          {"space", "planar"},
+          {"object", {{"polygon", {{2, 0}, {1, 2}, {-1, 2}, {-2, 0}, {-1, -2}, {1, -2}}}}},
+          {"fingers", nlohmann::json::array()}};
+      for (std::size_t f = 0; f < 4; ++f)
+        scene["fingers"].push_back({{"point", regions[f]["vertices"][(choice >> f) & 1]}});
+      const fs::path file = dir / "choice.json";
+      std::ofstream(file) << scene.dump();
+      const CliRun a = run_cli({"analyze", file.string(), "--json"});
+      ASSERT_EQ(a.code, 0) << a.err;
+      EXPECT_TRUE(nlohmann::json::parse(a.out).at("form_closure").get<bool>()) << scene.dump();
+    }
+  }
+  fs::remove_all(dir);
+  const CliRun text = run_cli({"synth", "grasp", path, "-k", "4", "--regions"});
+  EXPECT_NE(text.out.find("regions (exact, grid 1/8):"), std::string::npos) << text.out;
+  expect_one_line_error(run_cli({"synth", "grasp", path, "-k", "4", "--regions", "--all",
+                                 "--max-region-grasps", "3"}),
+                        3);
+  const CliRun many = run_cli({"synth", "grasp", path, "-k", "4", "--regions", "--best", "200"});
+  EXPECT_EQ(many.code, 3);
+  EXPECT_NE(many.err.find("--max-region-grasps"), std::string::npos) << many.err;
+  const CliRun zero =
+      run_cli({"synth", "grasp", path, "-k", "4", "--regions", "--region-steps", "0"});
+  EXPECT_EQ(zero.code, 2);
+  EXPECT_NE(zero.err.find("--region-steps"), std::string::npos) << zero.err;
 }
 
 // --svg draws the best N, ranked, each with its fingers, and every candidate (issue 31).
