@@ -63,7 +63,7 @@
     part: 0x4f81bd, environment: 0x9a9a9a, fixed: 0x8c8c8c, finger: 0x333333,
     single: 0xd62728, all: 0xff7f0e, any: 0x9467bd, normal: 0x222222, friction: 0xf2b134,
     translation: 0x2ca02c, axis: 0x7b3294, cone: 0x4f81bd, polar: 0xe66101, candidate: 0x777777,
-    chosen: 0xd62728, remove: 0xd62728
+    chosen: 0xd62728, remove: 0xd62728, touch: 0xf0a030
   };
   function css(c) { return '#' + ('000000' + c.toString(16)).slice(-6); }
 
@@ -232,7 +232,7 @@
         else if (b.vertices) b.object = meshFrom(b.vertices.map(v3), b.triangles, colour, opacity, parent, text);
         else if (b.point) {
           b.object = sphere(v3(b.point), size * 0.02, COLOURS.finger, scene, 'finger ' + b.name);
-          label(b.name, v3(b.point), COLOURS.finger);
+          label(b.name, v3(b.point), COLOURS.finger).owner = b.object;
         }
         if (role === 'part') {
           var ps = (b.polygon || b.vertices).map(v3);
@@ -521,6 +521,10 @@
     }
 
     // ---- assemblies: each step moves its parts along its direction ----
+    // Each step has its own picture: the parts removed before are hidden, the parts it
+    // removes are red and move along its direction, the parts they touch are orange, the
+    // translations their contacts allow are green arrows; beside it, the blocking graph of
+    // the parts left at that step along its direction (its NDBG cell's arcs among them).
     function drawAssembly() {
       var parts = {};
       (d.bodies || []).forEach(function (b) {
@@ -528,63 +532,103 @@
         scene.add(g);
         var ps = (b.polygon || b.vertices).map(v3);
         var colour = b.role === 'fixed' ? COLOURS.fixed : COLOURS.part;
-        if (b.polygon) polygonMesh(b.polygon.map(vec), colour, 0.85, g, 'part ' + b.part);
-        else meshFrom(ps, b.triangles, colour, 0.85, g, 'part ' + b.part);
+        var m = b.polygon ? polygonMesh(b.polygon.map(vec), colour, 0.85, g, 'part ' + b.part)
+          : meshFrom(ps, b.triangles, colour, 0.85, g, 'part ' + b.part);
+        g.userData.meshes = (g.userData.meshes || []).concat([m]);
+        g.userData.colour = colour;
         g.userData.points = (g.userData.points || []).concat(ps);
       });
-      Object.keys(parts).forEach(function (name) { label(name, boxOf(parts[name].userData.points).centre, 0x222222, parts[name]); });
+      Object.keys(parts).forEach(function (name) { label(name, boxOf(parts[name].userData.points).centre, 0x222222, parts[name]).owner = parts[name]; });
       section('Verdict');
       verdict('disassemblable', report.disassemblable === true);
       var steps = report.sequence || [];
       section('Disassembly (' + steps.length + ' step' + (steps.length === 1 ? '' : 's') + ')');
-      line('Click a step to animate it: its parts move along its direction, the parts removed before are hidden.', 'small');
-      var graph = el('div', {});
+      line('Click a step to see it: its parts (red) move along its direction, the parts they touch are orange, the parts removed before are hidden.', 'small');
+      var graph = el('div', { id: 'step-graph' });
+      var arrows = new THREE.Group();
+      scene.add(arrows);
       list(steps.map(function (s, i) {
         return 'remove ' + s.remove.join(', ') + ' from ' + (s.from.length ? s.from.join(', ') : 'nothing') + ' along ' + fmtVec(s.direction);
       }), function (i) {
-        Object.keys(parts).forEach(function (n) { parts[n].visible = true; parts[n].matrix.identity(); });
-        for (var k = 0; k < i; ++k) steps[k].remove.forEach(function (n) { if (parts[n]) parts[n].visible = false; });
         var step = steps[i];
-        var moving = new THREE.Group();
+        var touched = touchedBy(step);
+        Object.keys(parts).forEach(function (n) {
+          var g = parts[n];
+          g.visible = step.remove.indexOf(n) >= 0 || step.from.indexOf(n) >= 0;
+          g.matrix.identity();
+          var colour = step.remove.indexOf(n) >= 0 ? COLOURS.remove : touched[n] ? COLOURS.touch : g.userData.colour;
+          g.userData.meshes.forEach(function (m) { m.material.color.setHex(colour); });
+          g.userData.role = step.remove.indexOf(n) >= 0 ? 'remove' : touched[n] ? 'touch' : step.from.indexOf(n) >= 0 ? 'rest' : 'gone';
+        });
         motion = null;
-        var dir = v3(step.direction);
-        assemblyMotion = { parts: step.remove.map(function (n) { return parts[n]; }).filter(Boolean), dir: unit(dir) };
-        drawGraph(graph, step, i);
-        void moving;
+        var moving = step.remove.map(function (n) { return parts[n]; }).filter(Boolean);
+        assemblyMotion = { parts: moving, dir: unit(v3(step.direction)) };
+        while (arrows.children.length) arrows.remove(arrows.children[0]);
+        var ps = [];
+        moving.forEach(function (g) { ps = ps.concat(g.userData.points); });
+        var centre = boxOf(ps).centre;
+        arrow(centre, v3(step.direction), size * 0.35, COLOURS.remove, arrows, true);
+        var m = motionOf(step);
+        if (m) translationArrows(m.translations, centre, arrows, planar ? 2 : 3);
+        drawGraph(graph, step, i, touched, m);
+        viewer.step = i;
       });
       panel.appendChild(graph);
+      section('Legend');
+      legend([[COLOURS.remove, 'removed at this step, its direction'], [COLOURS.touch, 'touched by it'],
+        [COLOURS.translation, 'the translations its contacts allow']]);
       section('Picked');
       panel.appendChild(info);
       if (steps.length) deferred.push(function () { panel.querySelector('li.item').click(); });
     }
     var assemblyMotion = null;
-    function cellFor(dir) {
-      // the NDBG cell of the step's direction: the extended graph's, else the infinitesimal one's
-      var u = unit(v3(dir)), models = ['extended', 'infinitesimal'];
-      for (var m = 0; m < models.length; ++m) {
-        var g = report.ndbg && report.ndbg[models[m]];
-        var cells = (g && g.cells) || [];
-        for (var k = 0; k < cells.length; ++k)
-          if (norm(sub(unit(v3(cells[k].direction)), u)) < 1e-9) return { cell: cells[k], model: models[m] };
-      }
+    // the parts of the step's `from` that its removed parts touch: name -> contacts
+    function touchedBy(step) {
+      var out = {};
+      (report.touching || []).forEach(function (t) {
+        var a = t.parts[0], b = t.parts[1];
+        if (step.remove.indexOf(a) >= 0 && step.from.indexOf(b) >= 0) out[b] = (out[b] || 0) + num(t.contacts);
+        if (step.remove.indexOf(b) >= 0 && step.from.indexOf(a) >= 0) out[a] = (out[a] || 0) + num(t.contacts);
+      });
+      return out;
+    }
+    function sameSet(a, b) { return a.length === b.length && a.every(function (x) { return b.indexOf(x) >= 0; }); }
+    // the separating motion of the step's parts from the rest (the report's motions)
+    function motionOf(step) {
+      var ms = report.motions || [];
+      for (var k = 0; k < ms.length; ++k)
+        if (sameSet(ms[k].moving, step.remove) && sameSet(ms[k].rest, step.from)) return ms[k];
       return null;
     }
-    function drawGraph(holder, step, i) {
-      // the blocking graph of the step's cell: an arrow from each blocker to the part it blocks
+    function cellFor(step) {
+      // the step's NDBG cell (its "cell" in the extended graph's list), else the cell of its
+      // direction
+      var ext = report.ndbg && report.ndbg.extended, cells = (ext && ext.cells) || [];
+      if (step.cell !== undefined && cells[step.cell]) return cells[step.cell];
+      var u = unit(v3(step.direction));
+      for (var k = 0; k < cells.length; ++k)
+        if (norm(sub(unit(v3(cells[k].direction)), u)) < 1e-9) return cells[k];
+      return null;
+    }
+    function drawGraph(holder, step, i, touched, m) {
+      // the blocking graph of the parts left at this step, along its direction: an arrow
+      // from each blocker to the part it blocks (none enters the removed parts)
       holder.innerHTML = '';
       var names = (report.parts || []).map(function (p) { return p.name; });
-      var found = i === 0 ? cellFor(step.direction) : null;
-      holder.appendChild(el('h2', {}, 'Step ' + (i + 1) + ': ' + (found ? 'the blocking graph along ' + fmtVec(step.direction) : 'what touches')));
-      var n = names.length, w = 300, h = 230, r = 82;
+      var group = names.filter(function (n) { return step.remove.indexOf(n) >= 0 || step.from.indexOf(n) >= 0; });
+      var cell = cellFor(step);
+      holder.appendChild(el('h2', {}, 'Step ' + (i + 1) + ': remove ' + step.remove.join(', ') + ' along ' + fmtVec(step.direction)));
+      var n = group.length, w = 300, h = 230, r = 82;
       var ns = 'http://www.w3.org/2000/svg';
       var svg = document.createElementNS(ns, 'svg');
       svg.setAttribute('class', 'graph');
       svg.setAttribute('width', w);
       svg.setAttribute('height', h);
+      svg.setAttribute('data-step', String(i));
       svg.innerHTML = '<defs><marker id="head" viewBox="0 0 10 10" refX="10" refY="5" markerWidth="7" markerHeight="7" orient="auto"><path d="M0,0 L10,5 L0,10 z" fill="#444444"/></marker>' +
         '<marker id="headred" viewBox="0 0 10 10" refX="10" refY="5" markerWidth="7" markerHeight="7" orient="auto"><path d="M0,0 L10,5 L0,10 z" fill="' + css(COLOURS.remove) + '"/></marker></defs>';
-      var at = names.map(function (_, k) { var a = 2 * Math.PI * k / Math.max(n, 1) - Math.PI / 2; return [w / 2 + r * Math.cos(a), h / 2 + r * Math.sin(a)]; });
-      var removed = function (k) { return step.remove.indexOf(names[k]) >= 0; };
+      var at = group.map(function (_, k) { var a = 2 * Math.PI * k / Math.max(n, 1) - Math.PI / 2; return [w / 2 + r * Math.cos(a), h / 2 + r * Math.sin(a)]; });
+      var removed = function (k) { return step.remove.indexOf(group[k]) >= 0; };
       function edge(a, b, arrowHead, red, bend) {
         var dx = at[b][0] - at[a][0], dy = at[b][1] - at[a][1], len = Math.sqrt(dx * dx + dy * dy) || 1;
         var ux = dx / len, uy = dy / len, off = bend ? 5 : 0;
@@ -592,28 +636,35 @@
         var x2 = at[b][0] - ux * 9 - uy * off, y2 = at[b][1] - uy * 9 + ux * off;
         var ln = document.createElementNS(ns, 'line');
         ln.setAttribute('x1', x1); ln.setAttribute('y1', y1); ln.setAttribute('x2', x2); ln.setAttribute('y2', y2);
-        ln.setAttribute('stroke', red ? css(COLOURS.remove) : '#777777');
-        ln.setAttribute('stroke-width', red ? 2.2 : 1.2);
+        ln.setAttribute('stroke', red ? css(COLOURS.remove) : arrowHead ? '#444444' : '#999999');
+        ln.setAttribute('stroke-width', red ? 2.2 : arrowHead ? 1.4 : 1.2);
         ln.setAttribute('class', arrowHead ? 'arc' : 'touch');
+        ln.setAttribute(arrowHead ? 'data-from' : 'data-a', group[a]);
+        ln.setAttribute(arrowHead ? 'data-to' : 'data-b', group[b]);
         if (arrowHead) ln.setAttribute('marker-end', red ? 'url(#headred)' : 'url(#head)');
+        else ln.setAttribute('stroke-dasharray', '4 3');
         svg.appendChild(ln);
       }
-      if (found) {
-        var arcs = found.cell.arcs || [];
-        arcs.forEach(function (a) {
-          var both = arcs.some(function (b) { return b[0] === a[1] && b[1] === a[0]; });
-          edge(a[0], a[1], true, removed(a[0]) || removed(a[1]), both);
-        });
-      } else {
-        (report.touching || []).forEach(function (t) {
-          var a = names.indexOf(t.parts[0]), b = names.indexOf(t.parts[1]);
-          if (a >= 0 && b >= 0) edge(a, b, false, removed(a) !== removed(b), false);
-        });
-      }
-      names.forEach(function (name, k) {
+      var arcs = [];
+      ((cell && cell.arcs) || []).forEach(function (a) {
+        var x = group.indexOf(names[a[0]]), y = group.indexOf(names[a[1]]);
+        if (x >= 0 && y >= 0) arcs.push([x, y]);
+      });
+      arcs.forEach(function (a) {
+        var both = arcs.some(function (b) { return b[0] === a[1] && b[1] === a[0]; });
+        edge(a[0], a[1], true, removed(a[0]) || removed(a[1]), both);
+      });
+      (report.touching || []).forEach(function (t) {
+        var a = group.indexOf(t.parts[0]), b = group.indexOf(t.parts[1]);
+        if (a < 0 || b < 0 || arcs.some(function (x) { return (x[0] === a && x[1] === b) || (x[0] === b && x[1] === a); })) return;
+        edge(a, b, false, false, false);
+      });
+      group.forEach(function (name, k) {
         var c = document.createElementNS(ns, 'circle');
         c.setAttribute('cx', at[k][0]); c.setAttribute('cy', at[k][1]); c.setAttribute('r', 6);
-        c.setAttribute('fill', removed(k) ? css(COLOURS.remove) : '#555555');
+        c.setAttribute('fill', removed(k) ? css(COLOURS.remove) : touched[name] ? css(COLOURS.touch) : '#555555');
+        c.setAttribute('class', 'node');
+        c.setAttribute('data-name', name);
         svg.appendChild(c);
         var t = document.createElementNS(ns, 'text');
         t.setAttribute('x', at[k][0] + 9); t.setAttribute('y', at[k][1] - 6);
@@ -622,9 +673,22 @@
         svg.appendChild(t);
       });
       holder.appendChild(svg);
-      holder.appendChild(el('div', { class: 'small' }, found
-        ? 'An arrow from a blocker to the part it blocks along this direction (the ' + found.model + ' NDBG\'s cell, of the whole assembly); red: the parts removed and their arcs.'
-        : 'The report\'s cells are of the whole assembly; for this later step: which parts touch, red the removed parts and the contacts they leave.'));
+      holder.appendChild(el('div', { class: 'small' }, cell && cell.arcs
+        ? 'The blocking graph of the parts left (' + group.join(', ') + ') along ' + fmtVec(step.direction) +
+          ': an arrow from a blocker to the part it blocks; no arrow enters the removed parts (red). Dashed: parts that touch with no blocking between them.'
+        : 'Which parts touch (the report has no blocking arcs); red the removed parts.'));
+      var ts = Object.keys(touched);
+      var blocks = arcs.filter(function (a) { return removed(a[0]) && !removed(a[1]); }).map(function (a) { return group[a[1]]; });
+      holder.appendChild(el('div', { class: 'small', 'data-test': 'touches' }, 'Touches: ' + (ts.length ? ts.map(function (x) { return x + ' (' + touched[x] + ' contacts)'; }).join(', ') : 'nothing')));
+      holder.appendChild(el('div', { class: 'small', 'data-test': 'blocks' }, 'Blocks along ' + fmtVec(step.direction) + ' (they wait for it): ' + (blocks.length ? blocks.filter(function (x, k) { return blocks.indexOf(x) === k; }).join(', ') : 'nothing')));
+      if (m && m.translations) {
+        var rays = [];
+        m.translations.forEach(function (c) {
+          (c.rays || []).forEach(function (x) { rays.push(fmtVec(x)); });
+          (c.lines || []).forEach(function (x) { rays.push('\u00b1' + fmtVec(x)); });
+        });
+        holder.appendChild(el('div', { class: 'small', 'data-test': 'allowed' }, 'Its contacts with the rest allow the translations spanned by ' + (rays.length ? rays.join(' ') : 'none') + ' (green)'));
+      }
     }
 
     // ---- cones of R^2 and R^3 (clipped to the cube [-1, 1]^d) and polytopes ----
@@ -771,7 +835,41 @@
       placeCamera();
     }
     var clock = { t: 0, running: true, last: null };
-    function render() {
+    // Labels on what is hidden do not show through: a label is hidden when a surface drawn
+    // opaque enough (opacity 0.5 or more, depth-tested) lies between the eye and its point,
+    // other than its owner's (a part's name sits inside the part). Computed by casting the
+    // ray from the eye, on every still frame and at most every 150 ms while it moves.
+    var occlusion = { last: -1e9, ray: new THREE.Raycaster() };
+    function isWithin(o, owner) { while (o) { if (o === owner) return true; o = o.parent; } return false; }
+    function occluders() {
+      var list = [];
+      scene.traverseVisible(function (o) {
+        var m = o.material;
+        if (o.isMesh && m && m.depthTest !== false && (m.opacity === undefined || m.opacity >= 0.5)) list.push(o);
+      });
+      return list;
+    }
+    function updateOcclusion(quick) {
+      var now = (window.performance && performance.now()) || Date.now();
+      if (quick && now - occlusion.last < 150) return;
+      occlusion.last = now;
+      var list = occluders(), eye = camera.getWorldPosition(new THREE.Vector3());
+      var tolerance = 2e-3 * Math.max(radius, 1e-9);
+      labelList.forEach(function (l) {
+        var p = new THREE.Vector3(l.at[0], l.at[1], l.at[2]);
+        if (l.parent) p.applyMatrix4(l.parent.matrixWorld);
+        var dir = p.clone().sub(eye), dist = dir.length();
+        l.occluded = false;
+        if (!(dist > tolerance)) return;
+        occlusion.ray.set(eye, dir.divideScalar(dist));
+        occlusion.ray.near = 0;
+        occlusion.ray.far = dist - tolerance;
+        var hits = occlusion.ray.intersectObjects(list, false);
+        l.occluded = hits.some(function (h) { return !(l.owner && isWithin(h.object, l.owner)); });
+        l.div.setAttribute('data-occluded', l.occluded ? 'true' : 'false');
+      });
+    }
+    function render(quick) {
       if (motion && motion.range > 0) {
         var s = motion.range * 0.5 * (1 - Math.cos(clock.t * 1.6));
         motion.group.matrix.copy(screwMatrix(motion.screw, s));
@@ -787,12 +885,13 @@
       }
       scene.updateMatrixWorld(true);
       renderer.render(scene, camera);
+      updateOcclusion(quick === true);
       var w = view.clientWidth, h = view.clientHeight;
       labelList.forEach(function (l) {
         var v = new THREE.Vector3(l.at[0], l.at[1], l.at[2]);
         if (l.parent) v.applyMatrix4(l.parent.matrixWorld);
         v.project(camera);
-        var hidden = v.z > 1 || (l.parent && !l.parent.visible);
+        var hidden = v.z > 1 || (l.parent && !l.parent.visible) || l.occluded;
         l.div.style.display = hidden ? 'none' : '';
         l.div.style.left = ((v.x + 1) / 2 * w).toFixed(1) + 'px';
         l.div.style.top = ((1 - v.y) / 2 * h).toFixed(1) + 'px';
@@ -802,7 +901,7 @@
       if (clock.running) {
         if (clock.last !== null) clock.t += (now - clock.last) / 1000;
         clock.last = now;
-        render();
+        render(true);
       }
       requestAnimationFrame(loop);
     }
@@ -875,7 +974,9 @@
     // (column-major, three.js's order), or null when nothing moves
     viewer.seek = function (t) { clock.running = false; clock.t = t; render(); };
     viewer.motionMatrix = function () { return motion ? motion.group.matrix.toArray() : null; };
-    viewer.render = render;
+    viewer.render = function () { render(); };
+    // the eye's position, for tests (which labels face it)
+    viewer.eye = function () { return camera.getWorldPosition(new THREE.Vector3()).toArray(); };
     viewer.data = d;
     viewer.contactColour = function (i) { return COLOURS[contactKind(contacts[i])]; };
     viewer.background = 0xffffff;

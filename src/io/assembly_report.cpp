@@ -95,7 +95,8 @@ detail::Json assembly_document(const Assembly& a, const AssemblyPlan& plan,
   for (const auto& st : s.steps)
     steps.push_back(json{{"remove", names(a, st.remove)},
                          {"from", names(a, st.from)},
-                         {"direction", detail::json_integers(st.direction)}});
+                         {"direction", detail::json_integers(st.direction)},
+                         {"cell", st.cell}});  // in ndbg.extended.cells: its blocking graph
   j["sequence"] = steps;
   json blocked = json::array();
   for (const PartSet& g : s.blocked) blocked.push_back(names(a, g));

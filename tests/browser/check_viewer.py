@@ -230,18 +230,31 @@ def cases(source):
         "fig5": {"args": ["analyze", f"{ex}/scenes/fig5.json"],
                  "box": json.load(open(f"{ex}/scenes/fig5.json")).get("outline"),
                  "contacts": True, "escape": [1, 0, 0]},  # the piece slides out along +x
-        # a polytope from a cdd file: the cube [-1, 1]^3
+        # a polytope from a cdd file: the cube [-1, 1]^3; its facets' labels f1.. shown
+        # exactly where the facet faces the eye
         "cube": {"args": ["plot", f"{ex}/data/cube3.ine"],
-                 "box": [[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]},
+                 "box": [[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)],
+                 "facet_labels": True},
         # a cone of R^3 and its polar (clipped to the cube [-1, 1]^3)
         "cone": {"args": ["plot", f"{ex}/data/fig5_A1.ine"], "box": None},
         # a polytope from its vertices: the octahedron conv{+-e_i}
         "octahedron": {"args": ["plot", f"{ex}/data/octahedron.ext"],
                        "box": [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]],
-                       "fill": 0.4},
-        # an assembly, each step animated; contact modes; synthesized grasps
-        "assembly": {"args": ["assembly", f"{ex}/assembly/sliding_lid.json"], "box": None,
-                     "items": 2},
+                       "fill": 0.4, "facet_labels": True},
+        # an assembly, each step animated and drawn on its own: the crossed bars and cap in
+        # a bin (examples/assembly/tower.json), worked by hand from its boxes. Along +z, i
+        # blocks j when j moving up meets i: the floor under everything makes each part a
+        # blocker of the bin, bar y lies on bar x, the cap covers both; nothing blocks a part
+        # from above once the parts over it are gone. The removed part's top is red, seen
+        # from above.
+        "assembly": {"args": ["assembly", f"{ex}/assembly/tower.json"], "box": None,
+                     "items": 3, "steps": [
+                         {"arcs": {("bar x", "bin"), ("bar y", "bin"), ("cap", "bin"),
+                                   ("bar y", "bar x"), ("cap", "bar x"), ("cap", "bar y")},
+                          "touches": {"bin", "bar y"}, "top": [0, 0, 3]},
+                         {"arcs": {("bar x", "bin"), ("bar y", "bin"), ("bar y", "bar x")},
+                          "touches": {"bin", "bar x"}, "top": [0, 0, 2]},
+                         {"arcs": {("bar x", "bin")}, "touches": {"bin"}, "top": [2, 0, 1]}]},
         "modes": {"args": ["modes", f"{ex}/modes/box_on_table.json"], "box": None,
                   "contacts": True, "items": 4},
         "grasps": {"args": ["synth", "grasp", f"{ex}/synthesis/l_part.json", "-k", "7",
@@ -347,6 +360,10 @@ def check_case(name, case, args, browser):
             if changed < 50:
                 failures.append(f"escape: the animation changed only {changed} sampled pixels")
         page.evaluate("polyconeViewer.still(), 0")
+    if case.get("facet_labels"):
+        failures += facet_labels(page, "still")
+    if case.get("steps"):
+        failures += assembly_steps(page, case["steps"], left, top)
     if case.get("items"):
         n = page.evaluate("document.querySelectorAll('#panel li.item').length")
         if n != case["items"]:
@@ -358,6 +375,8 @@ def check_case(name, case, args, browser):
                   if image.pixel(x, y) != turned.pixel(x, y))
     if changed < 200:
         failures.append(f"the orbit changed only {changed} sampled pixels")
+    if case.get("facet_labels"):
+        failures += facet_labels(page, "orbited")
     if args.keep:
         with open(os.path.join(args.out, name + ".png"), "wb") as f:
             f.write(base64.b64decode(page.call("Page.captureScreenshot", {"format": "png"})["data"]))
@@ -365,6 +384,70 @@ def check_case(name, case, args, browser):
     failures += page.problems()
     page.call("Page.close")
     return failures
+
+
+def facet_labels(page, when):
+    """A convex polytope's facet label (fK at the middle of facet K) is on a face the eye sees
+    exactly when the eye is outside the facet's half-space b + a . x >= 0: shown then, and
+    hidden, not showing through, otherwise (facets seen nearly edge-on are not judged)."""
+    facets = [[eval_rational(x) for x in row] for row in page.evaluate("polyconeViewer.data.facets")]
+    eye = page.evaluate("polyconeViewer.eye()")
+    shown = dict(page.evaluate("Array.from(document.querySelectorAll('#labels div')).map(d => "
+                               "[d.textContent, d.style.display !== 'none'])"))
+    out, judged = [], 0
+    for k, row in enumerate(facets):
+        b, a = row[0], row[1:]
+        norm = sum(x * x for x in a) ** 0.5
+        value = b + sum(x * e for x, e in zip(a, eye))
+        if abs(value) < 0.05 * norm * sum(e * e for e in eye) ** 0.5:
+            continue
+        name = f"f{k + 1}"
+        if name not in shown:
+            out.append(f"{when}: no label {name}")
+            continue
+        judged += 1
+        if shown[name] != (value < 0):
+            out.append(f"{when}: label {name} {'shown' if shown[name] else 'hidden'}, but the eye "
+                       f"{'sees' if value < 0 else 'does not see'} its facet")
+    if judged < 4:
+        out.append(f"{when}: only {judged} facet labels judged")
+    return out
+
+
+def assembly_steps(page, steps, left, top):
+    """Each step's own picture: the blocking graph of the parts left, along its direction
+    (the panel's <line class="arc" data-from data-to>), the parts it touches, and the removed
+    part drawn red (its top's middle, seen from above)."""
+    out = []
+    n = page.evaluate("document.querySelectorAll('#panel li.item').length")
+    if n != len(steps):
+        return [f"{n} steps listed, expected {len(steps)}"]
+    page.evaluate("polyconeViewer.orbit(0, 1.2), 0")  # from above
+    pixel_js = ("(() => { const c = document.querySelector('#view canvas'); const t = "
+                "document.createElement('canvas'); t.width = c.width; t.height = c.height; "
+                "const g = t.getContext('2d'); g.drawImage(c, 0, 0); "
+                "return Array.from(g.getImageData(%d, %d, 1, 1).data); })()")
+    for i, want in enumerate(steps):
+        page.evaluate("document.querySelectorAll('#panel li.item')[%d].click(), "
+                      "polyconeViewer.still(), 0" % i)
+        arcs = {tuple(a) for a in page.evaluate(
+            "Array.from(document.querySelectorAll('#step-graph line.arc')).map(l => "
+            "[l.getAttribute('data-from'), l.getAttribute('data-to')])")}
+        if arcs != want["arcs"]:
+            out.append(f"step {i + 1}: arcs {sorted(arcs)}, expected {sorted(want['arcs'])}")
+        touches = page.evaluate("document.querySelector('#step-graph [data-test=touches]')"
+                                ".textContent")
+        named = {t.split(" (")[0] for t in touches.split(": ", 1)[1].split(", ")}
+        if named != want["touches"]:
+            out.append(f"step {i + 1}: {touches!r}, expected {sorted(want['touches'])}")
+        x, y = page.evaluate("polyconeViewer.render(), polyconeViewer.project(%r, %r, %r)"
+                             % tuple(want["top"]))
+        r, g, b, _ = page.evaluate(pixel_js % (int(x - left), int(y - top)))
+        if not (r > 100 and g < 0.45 * r and b < 0.45 * r):
+            out.append(f"step {i + 1}: the removed part's top at ({x:.0f}, {y:.0f}) is "
+                       f"({r}, {g}, {b}), not red")
+    page.evaluate("polyconeViewer.orbit(0, -1.2), 0")
+    return out
 
 
 def eval_rational(x):

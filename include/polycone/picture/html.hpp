@@ -16,7 +16,12 @@
 //    "vertices": [[x, y, z], ..] (kind "polytope")}
 // Numbers are exact: integers, or strings "p/q". The page's script exposes
 // window.polyconeViewer (ready, project(x, y, z) -> [px, py], orbit(azimuth, elevation),
-// render()) for tests.
+// render(), eye() -> the camera's position, step: the assembly step shown) for tests. A
+// label is hidden where an opaque surface (opacity 0.5 or more) lies between the eye and
+// its point (data-occluded on its element). An assembly's step shows its own picture: the
+// parts left, the removed ones red and moving, those they touch orange, the translations
+// their contacts allow, and the blocking graph of the parts left along its direction (the
+// step's "cell" in the report's ndbg.extended.cells, its arcs among the parts left).
 #include <iosfwd>
 #include <string>
 #include <vector>

@@ -143,11 +143,15 @@ struct SpatialPicture {
 };
 
 /// An orthographic view (azimuth -55 degrees, elevation 25, z up) of a spatial answer: the
-/// bodies' faces shaded back to front (the fixed ones see-through), the edges where faces
-/// meet (hidden ones thin and dashed), the contacts with their normals and names, the
-/// points, the arrows, an x-y-z triad, and the side panel. Groups: <g class="view"
-/// data-projection="orthographic" data-toward="x y z"> (the unit vector toward the viewer),
-/// <path class="face" data-body>, <path class="edge|hidden-edge">, <g class="contact"
+/// bodies' faces shaded back to front (the fixed ones see-through) in an order right for
+/// every pair of faces (a BSP tree of their planes, faces cut where another's plane crosses
+/// them; past 6,000 triangles, by the triangles' depth), the edges where faces meet (hidden
+/// ones thin and dashed), drawn with their face, the contacts with their normals and names,
+/// the points, the arrows, an x-y-z triad, and the side panel. Groups: <g class="view"
+/// data-projection="orthographic" data-toward="x y z" (the unit vector toward the viewer)
+/// data-map="s cx cy mx my"> (x is drawn at (cx + s (x . right - mx), cy - s (x . up - my))),
+/// <g class="faces" data-order="bsp|depth">, <path class="face" data-body data-index> (the
+/// body's index in `bodies`), <path class="edge|hidden-edge">, <g class="contact"
 /// id="contact-K" data-name> with <circle class="contact-point">, <circle class="candidate">,
 /// <g class="motion" data-label>, <g class="axes">, <g class="sets">.
 void write_spatial_svg(std::ostream& out, const SpatialPicture& picture,
