@@ -168,6 +168,14 @@ def _with_budget(
     return box["value"]
 
 
+def _floats_read(document: Any, tolerance: Optional[float]) -> Any:
+    # A dict (a scene, an assembly) with its floats read with `tolerance` (Scene.from_dict's
+    # reading: per list of numbers), as exact numbers; anything else, or tolerance=None, as is.
+    if tolerance is None or not isinstance(document, dict):
+        return document
+    return _json.loads(_polycone._dict_json(document, None, tolerance), parse_float=Fraction)
+
+
 def analyze(
     scene: Union[Scene, Dict[str, Any], str, "_os.PathLike[str]"],
     *,
@@ -176,6 +184,7 @@ def analyze(
     max_friction_edges: int = 256,
     time_limit: Optional[float] = None,
     progress: Optional[ProgressCallback] = None,
+    tolerance: Optional[float] = None,
 ) -> Analysis:
     """Everything the paper asks of a scene: the report of ``polycone analyze --json``, typed.
 
@@ -191,9 +200,14 @@ def analyze(
     same scene gives a report equal to json.loads of ``polycone analyze SCENE --json``, but
     with ints where the JSON holds integers past 64 bits as strings.
 
+    tolerance: how a dict's floats are read (None: exactly; a number: as Scene.from_dict's
+    tolerance=, docs/PYTHON.md); the same in modes, assembly, synth_grasp, synth_fixture,
+    epsilon_quality and resists.
+
     Raises InputError for a bad scene, LimitError past max_pieces tree nodes (or the time
     limit). Runs without the GIL: analyses in several threads run in parallel.
     """
+    scene = _floats_read(scene, tolerance)
     text = _with_budget(progress, time_limit, _polycone._analyze_json, scene, max_pieces, friction_model, max_friction_edges)
     return _pictures.attach(Analysis.from_json(_json.loads(text)), "scene", scene, text)
 
@@ -206,6 +220,7 @@ def modes(
     max_pieces: int = 100000,
     time_limit: Optional[float] = None,
     progress: Optional[ProgressCallback] = None,
+    tolerance: Optional[float] = None,
 ) -> Modes:
     """The contact modes of a scene: the report of ``polycone modes SCENE --json``, typed (Modes).
 
@@ -220,6 +235,7 @@ def modes(
     Raises InputError for a bad scene, LimitError past max_modes modes, max_pieces tree
     nodes, or the time limit. Runs without the GIL.
     """
+    scene = _floats_read(scene, tolerance)
     text = _with_budget(progress, time_limit, _polycone._modes_json, scene, friction, max_modes, max_pieces)
     return _pictures.attach(Modes.from_json(_json.loads(text)), "modes", scene, text)
 
@@ -249,6 +265,7 @@ def assembly(
     max_convex_pieces: Optional[int] = None,
     time_limit: Optional[float] = None,
     progress: Optional[ProgressCallback] = None,
+    tolerance: Optional[float] = None,
 ) -> AssemblyPlan:
     """Assembly planning: the report of ``polycone assembly FILE --json``, typed (AssemblyPlan).
 
@@ -263,6 +280,7 @@ def assembly(
     max_cells cells of an arrangement, max_convex_pieces convex pieces of a non-convex part
     (default: the library's, 4096) or the time limit. Runs without the GIL.
     """
+    assembly = _floats_read(assembly, tolerance)
     text = _with_budget(
         progress, time_limit, _polycone._assembly_json, assembly, arcs, max_cells, max_pieces,
         limits={"max_convex_pieces": max_convex_pieces},
@@ -290,6 +308,7 @@ def synth_grasp(
     max_pieces: int = 100000,
     time_limit: Optional[float] = None,
     progress: Optional[ProgressCallback] = None,
+    tolerance: Optional[float] = None,
 ) -> GraspSynthesis:
     """Grasp synthesis: the report of ``polycone synth grasp SCENE --fingers K --json``, typed.
 
@@ -303,6 +322,7 @@ def synth_grasp(
     Raises InputError for a bad scene or too many fingers, LimitError past max_subsets
     subsets or the time limit. Runs without the GIL.
     """
+    scene = _floats_read(scene, tolerance)
     text = _with_budget(
         progress, time_limit, _polycone._grasps_json, scene, fingers, 0 if best is None else best, threads, max_subsets, max_pieces
     )
@@ -319,6 +339,7 @@ def synth_fixture(
     max_holes: int = 4000000,
     time_limit: Optional[float] = None,
     progress: Optional[ProgressCallback] = None,
+    tolerance: Optional[float] = None,
 ) -> FixtureSynthesis:
     """Fixture synthesis: the report of ``polycone synth fixture SCENE --lattice PITCH
     --locator-radius R --json``, typed (FixtureSynthesis).
@@ -335,6 +356,7 @@ def synth_fixture(
     max_triples triples of lattice holes, max_holes holes near the part, or the time limit.
     Runs without the GIL.
     """
+    scene = _floats_read(scene, tolerance)
     text = _with_budget(
         progress, time_limit, _polycone._fixtures_json, scene, str(lattice), str(locator_radius), max_fixtures,
         max_triples, max_holes,
@@ -360,10 +382,11 @@ def epsilon_quality(
     max_pieces: int = 100000,
     friction_model: str = "coulomb",
     max_friction_edges: int = 256,
+    tolerance: Optional[float] = None,
 ) -> Quality:
     return Quality.from_json(
         _polycone.epsilon_quality(
-            scene, max_pieces=max_pieces, friction_model=friction_model, max_friction_edges=max_friction_edges
+            _floats_read(scene, tolerance), max_pieces=max_pieces, friction_model=friction_model, max_friction_edges=max_friction_edges
         )
     )
 
@@ -380,7 +403,7 @@ def resists(
 ) -> Resistance:
     return Resistance.from_json(
         _polycone.resists(
-            scene,
+            _floats_read(scene, tolerance),
             wrench,
             max_pieces=max_pieces,
             friction_model=friction_model,

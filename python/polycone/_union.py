@@ -58,6 +58,17 @@ class ConeUnion:
         """(A_1 u ... u A_N) n C = (A_1 n C) u ... u (A_N n C)."""
         return ConeUnion([p.intersection(cone) for p in self._pieces], dim=self._dim)
 
+    def __eq__(self, other: object) -> bool:
+        """The same pieces in the same order (and the same dimension): equality of the
+        representation, as a pickle round trip keeps it (not of the sets: use
+        simplified() on both, or compare polars, for that)."""
+        if not isinstance(other, ConeUnion):
+            return NotImplemented
+        return self._dim == other._dim and self._pieces == other._pieces
+
+    def __hash__(self) -> int:
+        return hash((self._dim, self._pieces))
+
     def is_zero(self, method: str = "auto") -> Tuple[bool, Optional[int], Optional[NonzeroResult]]:
         """Is every piece {0}? Returns (zero, k, certificate): when not, piece k holds the
         nonzero element of the NonzeroResult `certificate`."""

@@ -29,9 +29,11 @@ denominator <= N, or "exact"), with nothing merged. Exact inputs never depend on
 `tolerance`: they give identical results with any value of it.
 
 Results are numpy arrays: float64 (each entry correctly rounded from the exact answer)
-when an input held a float, else object arrays of fractions.Fraction; exact=True or
-exact=False asks for one or the other. In float results each row of A (and Aeq) is scaled
-to max |A[i, j]| = 1; exact rows are primitive integer vectors (as Fractions), canonical.
+when an input held a float, else object arrays of exact numbers, each an int when it is an
+integer and a fractions.Fraction otherwise (the module's one exact type, as in the
+reports); exact=True or exact=False asks for one or the other. In float results each row of
+A (and Aeq) is scaled to max |A[i, j]| = 1; exact rows are primitive integer vectors (ints),
+canonical.
 """
 from __future__ import annotations
 
@@ -131,7 +133,7 @@ class Polyhedron:
 
     Floats given to from_halfspaces / from_vertices are read with `tolerance` (the module's
     docstring); results come as float arrays when the input held floats, else as exact
-    Fraction arrays, unless exact= says otherwise (per call, or per object).
+    arrays (ints and Fractions), unless exact= says otherwise (per call, or per object).
     """
 
     __slots__ = ("_n", "_h", "_hmin", "_v", "_vmin", "_float", "_tol")
@@ -657,7 +659,7 @@ def _eq(a: Any, b: Any) -> bool:
 class LinprogResult:
     """The answer of polycone.linprog, named as scipy.optimize.linprog's OptimizeResult: status
     (0 optimal, 2 infeasible, 3 unbounded), success, x (a minimizer; for unbounded, a feasible
-    point), fun (c . x, exact: a Fraction unless floats were given; None unless optimal),
+    point), fun (c . x, exact: an int or a Fraction unless floats were given; None unless optimal),
     message; the multipliers as scipy's marginals (d fun / d b, for the rows of A_ub, A_eq
     and the lower and upper bounds: ineqlin, eqlin, lower, upper); certificate: for an
     infeasible problem the Farkas multipliers (the same order: A_ub, lower, upper, A_eq),

@@ -316,14 +316,15 @@ struct FractionCache {
   std::map<std::pair<long, long>, py::object> small;
 };
 
+// An exact number as the whole module gives one: an int when integral, else a Fraction.
 py::object number_out(const Rational& x, bool as_float, FractionCache* cache = nullptr) {
   if (as_float) return py::float_(to_double(x));
   if (cache == nullptr || !x.get_num().fits_slong_p() || !x.get_den().fits_slong_p())
-    return to_fraction(x);
+    return to_python_number(x);
   const std::pair<long, long> key(x.get_num().get_si(), x.get_den().get_si());
   const auto it = cache->small.find(key);
   if (it != cache->small.end()) return it->second;
-  py::object f = to_fraction(x);
+  py::object f = to_python_number(x);
   cache->small.emplace(key, f);
   return f;
 }

@@ -389,6 +389,14 @@ of one another are one value, the shortest decimal of the group's middle member,
 Cone.from_face reads them; a lone float is its shortest decimal).
 A dict read with json.load keeps a file's decimals exact with
 json.load(f, parse_float=fractions.Fraction) (or pass the path itself).)doc");
+  m.def(
+      "_dict_json",
+      [](py::handle d, py::handle rationalize, py::handle tolerance) {
+        return dict_json(d, rationalize, "scene", tolerance);
+      },
+      py::arg("d"), py::arg("rationalize"), py::arg("tolerance"),
+      "A dict in one of the JSON formats as JSON text, its floats read as rationalize= and "
+      "tolerance= say (Scene.from_dict's reading): for the report functions' tolerance=.");
   scene.def_static(
       "from_json",
       [](const std::string& text, const std::string& source) {

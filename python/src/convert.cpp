@@ -586,7 +586,7 @@ py::list to_python(const Vector& v) {
 py::list to_python(const std::vector<Rational>& v) {
   py::list out(v.size());
   for (std::size_t k = 0; k < v.size(); ++k)
-    PyList_SET_ITEM(out.ptr(), static_cast<Py_ssize_t>(k), to_fraction(v[k]).release().ptr());
+    PyList_SET_ITEM(out.ptr(), static_cast<Py_ssize_t>(k), to_python_number(v[k]).release().ptr());
   return out;
 }
 

@@ -123,11 +123,13 @@ Vector scale_to_integers(const std::vector<Rational>& v, Integer* factor = nullp
 
 // ---- out ----
 py::object to_python(const Integer& x);
-/// A Fraction (even when the denominator is 1: a rational result stays a Fraction).
+/// A Fraction (even when the denominator is 1). Results use to_python_number instead: one
+/// exact type throughout the module, as in the reports (docs/PYTHON.md).
 py::object to_fraction(const Rational& x);
 /// An int when the denominator is 1, else a Fraction.
 py::object to_python_number(const Rational& x);
 py::list to_python(const Vector& v);
+/// Each an int when integral, else a Fraction (to_python_number).
 py::list to_python(const std::vector<Rational>& v);
 py::list to_python(const std::vector<std::size_t>& v);
 /// A polycone.Rows (a list of integer vectors that knows its dimension and has as_array()).

@@ -49,6 +49,44 @@ bool is_missing_file(const ParseError& e) {
 
 std::string python_message(const std::exception& e) { return spelt_message(e, python_spelling); }
 
+// A ParseError as polycone.ParseError, or polycone.MissingFileError (a FileNotFoundError
+// too) for a missing file, with `message`. A file named inside another (a scene's mesh):
+// its strerror says where ("No such file or directory (named at scene.json: object.mesh)"),
+// which str() shows, as OSError's str() shows strerror and filename.
+void set_parse_error(const ParseError& e, const std::string& message) {
+  const bool missing = is_missing_file(e);
+  PyObject* type = missing ? missing_file_error : parse_error;
+  py::object exc =
+      py::reinterpret_steal<py::object>(PyObject_CallOneArg(type, py::str(message).ptr()));
+  if (!exc) return;  // the call set a Python error already
+  exc.attr("file") = e.file();
+  exc.attr("line") = e.line();
+  exc.attr("fault") = e.fault();
+  if (missing) {  // as open() would set them
+    std::string reason = std::strerror(ENOENT);
+    const std::size_t at = message.find(": " + e.file() + ": ");
+    if (at != std::string::npos && at > 0) reason += " (named at " + message.substr(0, at) + ")";
+    exc.attr("errno") = ENOENT;
+    exc.attr("strerror") = reason;
+    exc.attr("filename") = e.file();
+  }
+  PyErr_SetObject(type, exc.ptr());
+}
+
+// The missing-file ParseError nested beneath e (std::throw_with_nested), if that is what it
+// holds; it lives as long as the exception object, which the translator holds.
+const ParseError* nested_missing_file(const InputError& e) {
+  const auto* nested = dynamic_cast<const std::nested_exception*>(&e);
+  if (nested == nullptr || !nested->nested_ptr()) return nullptr;
+  try {
+    std::rethrow_exception(nested->nested_ptr());
+  } catch (const ParseError& inner) {
+    return is_missing_file(inner) ? &inner : nullptr;
+  } catch (...) {
+    return nullptr;
+  }
+}
+
 }  // namespace
 
 Method method_of(const std::string& name) {
@@ -96,21 +134,14 @@ void bind_errors(py::module_& m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const ParseError& e) {
-      const bool missing = is_missing_file(e);
-      PyObject* type = missing ? missing_file_error : parse_error;
-      py::object exc = py::reinterpret_steal<py::object>(
-          PyObject_CallOneArg(type, py::str(python_message(e)).ptr()));
-      if (!exc) return;  // the call set a Python error already
-      exc.attr("file") = e.file();
-      exc.attr("line") = e.line();
-      exc.attr("fault") = e.fault();
-      if (missing) {  // as open() would set them
-        exc.attr("errno") = ENOENT;
-        exc.attr("strerror") = std::strerror(ENOENT);
-        exc.attr("filename") = e.file();
-      }
-      PyErr_SetObject(type, exc.ptr());
+      set_parse_error(e, python_message(e));
     } catch (const InputError& e) {
+      // a file named inside a scene (a mesh) that does not exist: the reader's ParseError is
+      // nested beneath the message with the JSON path (io/scene_geometry_json.cpp)
+      if (const ParseError* inner = nested_missing_file(e)) {
+        set_parse_error(*inner, python_message(e));
+        return;
+      }
       PyErr_SetString(input_error, python_message(e).c_str());
     } catch (const LimitError& e) {
       PyErr_SetString(limit_error, python_message(e).c_str());

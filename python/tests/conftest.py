@@ -210,7 +210,9 @@ def check_element(cone, vector, result):
     if result.contains:
         if result.rays or result.lines:
             assert all(c >= 0 for c in result.ray_coefficients)
-            assert all(isinstance(c, Fraction) for c in result.ray_coefficients + result.line_coefficients)
+            # one exact type: an int when integral, else a Fraction
+            assert all(type(c) is int or (type(c) is Fraction and c.denominator != 1)
+                       for c in result.ray_coefficients + result.line_coefficients)
             rebuilt = [Fraction(0)] * cone.dim
             for c, r in zip(result.ray_coefficients, result.rays):
                 rebuilt = [t + c * x for t, x in zip(rebuilt, r)]

@@ -2,6 +2,7 @@
 TypeError in our words for a wrong constructor, and messages that name the Python keyword
 arguments (max_modes=), never the CLI's flags (--max-modes)."""
 import inspect
+import pathlib
 import json
 import re
 
@@ -118,3 +119,65 @@ def test_every_option_key_of_the_library_is_a_python_keyword():
     keys -= {"svg"}  # spelt assembly_svg(), checked above
     missing = {spelt.get(k, k) for k in keys} - keyword_arguments()
     assert not missing, f"option keys with no Python keyword argument: {sorted(missing)}"
+
+
+GEOMETRY = pathlib.Path(SOURCE_DIR) / "examples" / "geometry"
+
+
+def scene_dict(obj, env):
+    return {"polycone": 1, "space": "spatial", "object": {"mesh": str(obj)},
+            "environment": [{"name": "block", "mesh": str(env)}]}
+
+
+def synthesis_dict(obj, env):
+    return {"polycone": 1, "space": "spatial", "object": {"mesh": str(obj)},
+            "candidates": [{"point": [0, 0, 0]}]}
+
+
+@pytest.mark.parametrize(
+    "call, make, json_path",
+    [
+        (polycone.Scene.from_dict, scene_dict, "object.mesh"),
+        (polycone.Scene.from_dict, scene_dict, "environment[0].mesh"),
+        (polycone.analyze, scene_dict, "object.mesh"),
+        (polycone.form_closure, scene_dict, "environment[0].mesh"),
+        (lambda d: polycone.synth_grasp(d, 3), synthesis_dict, "object.mesh"),
+    ],
+    ids=["Scene.from_dict-object", "Scene.from_dict-environment", "analyze", "form_closure", "synth_grasp"],
+)
+def test_a_missing_mesh_named_in_a_scene_dict_is_file_not_found(tmp_path, call, make, json_path):
+    missing = tmp_path / "no" / "such.obj"
+    if json_path == "object.mesh":
+        d = make(missing, GEOMETRY / "hole.obj")
+    else:
+        d = make(GEOMETRY / "peg.obj", missing)
+    with pytest.raises(FileNotFoundError) as e:
+        call(d)
+    err = e.value
+    assert err.errno == 2 and err.filename == str(missing)
+    # the message names the dict, the JSON path and the file, as the CLI's does for a file;
+    # str() (OSError's: strerror and filename) says where it was named
+    assert err.args[0] == f"<dict>: {json_path}: {missing}: cannot open: No such file or directory"
+    assert err.strerror == f"No such file or directory (named at <dict>: {json_path})"
+    assert str(err) == f"[Errno 2] No such file or directory (named at <dict>: {json_path}): {str(missing)!r}"
+    assert isinstance(err, polycone.ParseError) and isinstance(err, polycone.InputError)
+
+
+def test_an_assembly_dict_with_a_missing_mesh_is_file_not_found(tmp_path):
+    missing = tmp_path / "gone.obj"
+    d = {"polycone": 1, "space": "spatial",
+         "parts": [{"name": "block", "fixed": True, "mesh": str(GEOMETRY / "hole.obj")},
+                   {"name": "peg", "mesh": str(missing)}]}
+    with pytest.raises(FileNotFoundError, match=r"named at <dict>: parts\[1\]\.mesh\): '.*gone\.obj'") as e:
+        polycone.assembly(d)
+    assert e.value.filename == str(missing)
+
+
+def test_a_mesh_that_exists_but_is_bad_is_no_file_not_found(tmp_path):
+    bad = tmp_path / "bad.obj"
+    bad.write_text("v 0 0 0\nf 1 2 3\n")
+    d = {"polycone": 1, "space": "spatial", "object": {"mesh": str(bad)},
+         "environment": [{"mesh": str(GEOMETRY / "hole.obj")}]}
+    with pytest.raises(polycone.InputError, match=r"<dict>: object\.mesh: ") as e:
+        polycone.Scene.from_dict(d)
+    assert not isinstance(e.value, FileNotFoundError)

@@ -374,7 +374,8 @@ def test_exact_inputs_do_not_depend_on_tolerance():
             assert v.dtype == object and np.array_equal(v, base_v)
             h = pc.halfspaces(W, **kw)
             assert all(np.array_equal(x, y) for x, y in zip(h, base_h))
-        assert all(isinstance(x, Fraction) for x in base_v.flat)
+        # one exact type: ints where integral, Fractions otherwise
+        assert all(type(x) is int or (type(x) is Fraction and x.denominator != 1) for x in base_v.flat)
 
 
 def test_numpy_in_and_out():

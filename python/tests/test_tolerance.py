@@ -173,3 +173,37 @@ def test_convert_with_tolerance():
     v = polycone.CddMatrix("V", [[0.0, 0.1, 1.0]], [], "real")
     assert v.to_cone(tolerance=TOL).rays == [[1, 10]]  # a homogeneous V matrix: the rays u of its rows [0, u]
     assert v.to_cone().rays == [[3602879701896397, 2**55]]
+
+
+def test_report_functions_read_a_dicts_floats_with_tolerance():
+    from conftest import SOURCE_DIR
+    path = SOURCE_DIR / "examples" / "scenes" / "sphere_3_fingers.json"
+    d = json.loads(path.read_text())  # its decimals (0.71, 0.16, ...) become floats
+    assert isinstance(d["friction"], float)
+    # with a tolerance the dict is the file: the same reports as from the path
+    assert polycone.analyze(d, tolerance=TOL) == polycone.analyze(path)
+    assert polycone.epsilon_quality(d, tolerance=TOL) == polycone.epsilon_quality(path)
+    assert polycone.modes(d, tolerance=TOL) == polycone.modes(path)
+    w = [0, 0, -1, 0, 0, 0]
+    assert polycone.resists(d, w, tolerance=TOL) == polycone.resists(path, w)
+    # without one, the floats' binary values: another scene (its contact vectors differ)
+    assert polycone.analyze(d).displacement_set != polycone.analyze(path).displacement_set
+
+
+def test_synthesis_and_assembly_dicts_with_tolerance():
+    # a hexagon scaled by 1/10 in floats (0.2, 0.1, ...): the candidates' points as the
+    # decimal scene gives them
+    hexagon = [[0.2, 0.0], [0.1, 0.2], [-0.1, 0.2], [-0.2, 0.0], [-0.1, -0.2], [0.1, -0.2]]
+    d = {"polycone": 1, "space": "planar", "object": {"polygon": hexagon}, "candidates": {"spacing": 0.1}}
+    text = json.dumps(d)
+    exact = polycone.synth_grasp(json.loads(text, parse_float=Fraction), 4)
+    assert polycone.synth_grasp(d, 4, tolerance=TOL) == exact
+    assert exact.grasps and all(isinstance(x, (int, Fraction)) for g in exact.grasps for p in g.points for x in p)
+    # an assembly: two unit squares side by side, in floats
+    a = {"polycone": 1, "space": "planar",
+         "parts": [{"name": "left", "fixed": True, "polygon": [[0.0, 0.0], [0.1, 0.0], [0.1, 0.1], [0.0, 0.1]]},
+                   {"name": "right", "polygon": [[0.1, 0.0], [0.2, 0.0], [0.2, 0.1], [0.1, 0.1]]}]}
+    e = json.loads(json.dumps(a), parse_float=Fraction)
+    assert polycone.assembly(a, tolerance=TOL) == polycone.assembly(e)
+    # a dict of exact numbers only: the same with or without a tolerance
+    assert polycone.assembly(e, tolerance=0.01) == polycone.assembly(e)

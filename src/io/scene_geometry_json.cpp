@@ -1,3 +1,4 @@
+#include <exception>
 #include <filesystem>
 #include <optional>
 #include <variant>
@@ -140,7 +141,9 @@ geometry::Shape read_shape(const Reader& r, const JsonValue& v, const std::strin
     try {
       mesh = io::read_mesh_file(full.string(), shown);
     } catch (const InputError& e) {
-      r.fail(at, e.what());
+      // r.fail's message, the reader's error nested beneath it: a missing file stays one
+      // (Python raises FileNotFoundError for it, python/src/module.cpp)
+      std::throw_with_nested(InputError(r.source() + ": " + at + ": " + e.what()));
     }
     // The default: 1e-9 of the object's bounding-box diagonal (of this mesh's, for the
     // object itself, or when the object is not read yet).
