@@ -70,13 +70,35 @@ def test_an_equality_cuts_the_square_to_an_edge():
 
 
 def _normalized_set(rows, lin):
+    """The rows outside lin, modulo the span of the lin rows, up to positive scaling, with
+    the trivial row e0 left out."""
+    basis = []  # (pivot, row with 1 at the pivot), reduced against each other
+    for i in sorted(lin):
+        r = _reduce([Fraction(x) for x in rows[i]], basis)
+        p = next((j for j, x in enumerate(r) if x != 0), None)
+        if p is not None:
+            basis.append((p, [x / r[p] for x in r]))
     out = set()
+    e0 = _reduce([Fraction(int(j == 0)) for j in range(len(rows[0]) if rows else 0)], basis)
     for i, r in enumerate(rows):
+        r = _reduce([Fraction(x) for x in r], basis)
         if i in lin or not any(r):
             continue
         m = next(abs(x) for x in r if x != 0)
-        out.add(tuple(Fraction(x) / m for x in r))
+        out.add(tuple(x / m for x in r))
+    if any(e0):
+        m = next(abs(x) for x in e0 if x != 0)
+        out.discard(tuple(x / m for x in e0))
     return out
+
+
+def _reduce(r, basis):
+    # each basis row is zero at the pivots before its own, so one pass in order zeroes all
+    for p, b in basis:
+        if r[p] != 0:
+            f = r[p]
+            r = [x - f * y for x, y in zip(r, b)]
+    return r
 
 
 def test_every_row_order_gives_the_same_set():
@@ -93,7 +115,7 @@ def test_every_row_order_gives_the_same_set():
 
 def _scdd_gmp(rows, rep):
     with tempfile.TemporaryDirectory() as tmp:
-        path = os.path.join(tmp, "in.ine")
+        path = os.path.join(tmp, "in.ine" if rep == "H" else "in.ext")
         with open(path, "w") as f:
             f.write(f"{rep}-representation\nbegin\n{len(rows)} {len(rows[0])} rational\n")
             for r in rows:
@@ -102,23 +124,32 @@ def _scdd_gmp(rows, rep):
         subprocess.run(["scdd_gmp", path], cwd=tmp, capture_output=True, check=True, timeout=60)
         text = open(os.path.join(tmp, "in.ext" if rep == "H" else "in.ine")).read().splitlines()
     start = next(i for i, ln in enumerate(text) if ln.strip() == "begin")
+    lin = set()
+    for ln in text[:start]:
+        if ln.startswith("linearity"):
+            lin = {int(t) - 1 for t in ln.split()[2:]}
     n = int(text[start + 1].split()[0])
-    return [[Fraction(t) for t in text[start + 2 + k].split()] for k in range(n)]
+    return [[Fraction(t) for t in text[start + 2 + k].split()] for k in range(n)], lin
 
 
 @pytest.mark.skipif(shutil.which("scdd_gmp") is None, reason="cddlib's scdd_gmp (libcdd-tools) not installed")
-def test_lexmin_order_agrees_with_scdd_gmp_on_most_random_inputs():
-    rng = random.Random(9)
+@pytest.mark.parametrize("rep", ["H", "V"])
+def test_lexmin_order_agrees_with_scdd_gmp_on_random_inputs(rep):
+    rng = random.Random(9 if rep == "H" else 10)
     agree = total = 0
-    for _ in range(60):
-        d = rng.randint(2, 3)
-        rows = [[rng.randint(-3, 3) for _ in range(d + 1)] for _ in range(rng.randint(d + 1, d + 3))]
-        ref = _scdd_gmp(rows, "H")
-        got = gmp.copy_generators(gmp.polyhedron_from_matrix(gmp.matrix_from_array(rows, rep_type=H))).array
-        # the same set always (up to positive scaling; lines as they come)
-        assert _normalized_set(got, ()) == _normalized_set(ref, ())
+    for _ in range(80):
+        d = rng.randint(2, 4)
+        rows = [[rng.randint(-3, 3) for _ in range(d + 1)] for _ in range(rng.randint(d + 1, d + 4))]
+        if rep == "V":
+            for r in rows:
+                r[0] = rng.randint(0, 1)  # points and rays
+        ref, ref_lin = _scdd_gmp(rows, rep)
+        poly = gmp.polyhedron_from_matrix(gmp.matrix_from_array(rows, rep_type=H if rep == "H" else V))
+        out = gmp.copy_generators(poly) if rep == "H" else gmp.copy_inequalities(poly)
+        # the same set always (up to positive scaling, modulo the equalities or lines)
+        assert _normalized_set(out.array, out.lin_set) == _normalized_set(ref, ref_lin)
         total += 1
-        agree += got == ref
-    # the model's order agreed on 57 of these 60 when written; cddlib's own list handling is
-    # not fully reproduced (docs/PYTHON.md)
-    assert agree >= 0.85 * total
+        agree += (out.array, set(out.lin_set)) == (ref, ref_lin)
+    # when written, rows, scaling and lin_set agreed on all 80 of each (and on 99% of
+    # 300-input batches, the misses all with parallel rows): the model is checked, not proved
+    assert agree >= 0.95 * total

@@ -460,6 +460,30 @@ def _without_trivial_rows(h: CddMatrix) -> CddMatrix:
     return CddMatrix(h.representation, [h.rows[i] for i in keep], lin, h.number_type, h.cols)
 
 
+def _echelon(vs: Sequence[Sequence[Fraction]]) -> List[Tuple[int, List[Fraction]]]:
+    """(pivot column, row) pairs of a reduced echelon basis of the span of vs."""
+    basis: List[Tuple[int, List[Fraction]]] = []
+    for v in vs:
+        r = _reduced(v, basis)
+        p = next((j for j, x in enumerate(r) if x != 0), None)
+        if p is None:
+            continue
+        r = [x / r[p] for x in r]
+        basis = [(q, [a - b[p] * c for a, c in zip(b, r)] if b[p] != 0 else b) for q, b in basis]
+        basis.append((p, r))
+    return basis
+
+
+def _reduced(v: Sequence[Fraction], basis: List[Tuple[int, List[Fraction]]]) -> List[Fraction]:
+    """v minus the combination of the echelon basis that zeroes its pivot columns."""
+    r = list(v)
+    for p, b in basis:
+        if r[p] != 0:
+            f = r[p]
+            r = [a - f * c for a, c in zip(r, b)]
+    return r
+
+
 def _direction(v: Sequence[Fraction]) -> Tuple[Fraction, ...]:
     m = next(abs(x) for x in v if x != 0)
     return tuple(x / m for x in v)
@@ -469,27 +493,40 @@ def _in_cdd_order(mat: Matrix, row_order: Any, out: CddMatrix) -> CddMatrix:
     """out (polycone's exact minimal conversion of mat) in cddlib's order and scaling, as the
     model above gives them, when the model's rows are out's rows up to positive scaling
     (the trivial row e0 aside) and its lines or equalities span the same space; else out."""
-    kind = int(row_order)
-    if kind == RowOrderType.RANDOM_ROW or mat.row_size == 0 or mat.row_size > 400 or mat.col_size > 16:
-        return out
-    rows = mat._exact_rows()
     rep = "H" if mat.rep_type == RepType.INEQUALITY else "V"
+    return _ordered_as_cdd(mat._exact_rows(), mat.lin_set, rep, int(row_order), out)
+
+
+def _ordered_as_cdd(rows: List[List[Fraction]], lin_set: Iterable[int], rep: str, kind: int,
+                    out: CddMatrix) -> CddMatrix:
+    """_in_cdd_order on the exact rows of an H or V matrix."""
+    if kind == RowOrderType.RANDOM_ROW or not rows or len(rows) > 400 or len(rows[0]) > 16:
+        return out
     try:
-        got, got_lin = _dd_output(rows, mat.lin_set, rep, kind)
+        got, got_lin = _dd_output(rows, lin_set, rep, kind)
     except (ValueError, StopIteration, ZeroDivisionError):
         return out
     ours = [[Fraction(x) for x in r] for r in out.rows]
-    e0 = (Fraction(1),) + (Fraction(0),) * (mat.col_size - 1)
+    e0 = (Fraction(1),) + (Fraction(0),) * (len(rows[0]) - 1)
 
-    def directions(vs: List[List[Fraction]], lin: Iterable[int]) -> Set[Tuple[Fraction, ...]]:
-        skip = set(lin)
-        return {_direction(v) for i, v in enumerate(vs) if i not in skip and any(v)} - {e0}
-
-    if directions(got, got_lin) != directions(ours, out.linearity):
-        return out
     a = [got[i] for i in got_lin]
     b = [ours[i] for i in out.linearity]
     if not (_rank(a) == _rank(b) == _rank(a + b)):
+        return out
+    span = _echelon(a)
+    trivial = tuple(_reduced(e0, span))
+
+    def directions(vs: List[List[Fraction]], lin: Iterable[int]) -> Set[Tuple[Fraction, ...]]:
+        # the rows outside lin modulo the span of lin, up to positive scaling, e0 aside
+        skip = set(lin)
+        out_set = set()
+        for i, v in enumerate(vs):
+            r = tuple(_reduced(v, span))
+            if i not in skip and any(r) and r != trivial:
+                out_set.add(_direction(r))
+        return out_set - ({_direction(trivial)} if any(trivial) else set())
+
+    if directions(got, got_lin) != directions(ours, out.linearity):
         return out
     return CddMatrix(out.representation, got, sorted(got_lin), out.number_type, out.cols)
 
@@ -503,13 +540,12 @@ class _Polyhedron3(Polyhedron):
 
 # ----------------------------------------------------------------------------------------
 # cddlib's output order: a model of its double description (Fukuda and Prodon, "Double
-# description method revisited": the initial simplicial cone of the first independent rows
-# in the row order, then one row at a time, new rays from the adjacent pairs of the edge
-# list kept for that row), written from that description and checked against cddlib as a
-# test-only oracle. It only orders (and scales, as cddlib does: a vertex with x0 = 1, a ray
-# or inequality divided by its smallest nonzero absolute entry) the exact minimal output of
-# polycone's conversion; when the two do not agree as sets, or the input is too large for
-# this Python model, polycone's own order is kept.
+# description method revisited"; the row orders of cddlib's reference manual), written from
+# that description and checked against cddlib as a test-only oracle on random inputs. It only
+# orders (and scales, as cddlib does: a vertex with x0 = 1, a ray or inequality divided by
+# its smallest nonzero absolute entry) the exact minimal output of polycone's conversion;
+# when the two differ as sets, or the input is too large for this Python model, polycone's
+# own order is kept.
 
 _DD_INF = 1 << 60
 _DD_MAX_RAYS = 4000  # beyond this the model gives up (polycone's order is used)
@@ -524,23 +560,27 @@ def _dd_dot(u, v):
 
 
 def _dd_scaled(v):
+    """v divided by its smallest nonzero absolute entry, as cddlib scales a new ray."""
     m = min((abs(x) for x in v if x != 0), default=None)
     return list(v) if m is None or m == 1 else [x / m for x in v]
 
 
 def _dd_row_order(rows, kind):
+    """The rows in cddlib's order (its reference manual): MAX_INDEX from the last row,
+    MIN_INDEX from the first, LEX_MIN (default) and LEX_MAX lexicographically."""
     idx = list(range(len(rows)))
-    if kind == 0:  # MAX_INDEX
+    if kind == RowOrderType.MAX_INDEX:
         return idx[::-1]
-    if kind == 1:  # MIN_INDEX
+    if kind == RowOrderType.MIN_INDEX:
         return idx
-    if kind == 6:  # LEX_MAX
+    if kind == RowOrderType.LEX_MAX:
         return sorted(idx, key=lambda i: (tuple(rows[i]), -i), reverse=True)
-    return sorted(idx, key=lambda i: (tuple(rows[i]), i))  # LEX_MIN (default)
+    return sorted(idx, key=lambda i: (tuple(rows[i]), i))
 
 
 def _dd_basis(rows, order, d):
-    """Rows in `order`, each independent of those before; (row, pivot column) pairs."""
+    """The first rows in `order` each independent of those before, with their pivot columns
+    (the first column not yet used where the reduced row is nonzero), sorted by column."""
     reduced, used, out = [], set(), []
     for i in order:
         r = list(rows[i])
@@ -556,6 +596,9 @@ def _dd_basis(rows, order, d):
         out.append((i, p))
         if len(out) == d:
             break
+    if len(out) < d:
+        raise ValueError("not full rank")
+    out.sort(key=lambda t: t[1])
     return out
 
 
@@ -572,107 +615,111 @@ def _dd_solve(M, rhs):
     return [T[i][n] / T[i][i] for i in range(n)]
 
 
+def _dd_initial(rows, basis, eqs):
+    """The initial simplicial cone's rays, one per basis row (positive on it, zero on the
+    others), in pivot column order; the rays of equality rows left out."""
+    B = [rows[i] for i, _ in basis]
+    d = len(B)
+    return [_dd_scaled(_dd_solve(B, [Fraction(int(k == t)) for k in range(d)]))
+            for t, (i, _) in enumerate(basis) if i not in eqs]
+
+
 def _dd_rays(rows, kind, eq=()):
-    if kind in (2, 3, 4):
-        return _dd_dynamic(rows, kind, eq)
-    return _dd_ordered(rows, kind, eq)
+    """The extreme rays of the pointed cone {z : rows . z >= 0, = 0 for eq} (rows of full
+    column rank), in the order of cddlib's double description for the row order kind."""
+    if kind in (RowOrderType.MIN_CUTOFF, RowOrderType.MAX_CUTOFF, RowOrderType.MIX_CUTOFF):
+        return _dd_dynamic(rows, kind, set(eq))
+    return _dd_ordered(rows, kind, set(eq))
 
 
-def _dd_dynamic(rows, kind, eq):
+def _dd_dynamic(rows, kind, eqs):
+    # Cutoff orders: the next row is the one cutting off the fewest (MIN_CUTOFF) or most
+    # (MAX_CUTOFF) rays, the two alternating for MIX_CUTOFF, ties to the lowest index; the
+    # new rays from every adjacent pair (combinatorial test), appended after the kept rays.
     d = len(rows[0])
-    eqs = set(eq)
-    base = _dd_row_order(rows, 5)
+    base = _dd_row_order(rows, RowOrderType.LEX_MIN)
     order = [i for i in base if i in eqs] + [i for i in base if i not in eqs]
     basis = _dd_basis(rows, order, d)
-    if len(basis) < d:
-        raise ValueError("not full rank")
-    basis.sort(key=lambda t: t[1])
-    B = [rows[i] for i, _ in basis]
-    rays = []
-    for t in range(d):
-        if basis[t][0] not in eqs:
-            rays.append(_dd_scaled(_dd_solve(B, [Fraction(int(k == t)) for k in range(d)])))
+    rays = _dd_initial(rows, basis, eqs)
     added = [i for i, _ in basis]
     rest = [i for i in order if i not in set(added)]
-    first = True
     step = 0
     while rest:
         counts = [(sum(1 for r in rays if _dd_dot(rows[i], r) < 0), i) for i in rest]
-        if kind == 2 or (kind == 4 and step % 2 == 0):
-            c, i = min(counts, key=lambda t: (t[0], rest.index(t[1])))
+        if kind == RowOrderType.MIN_CUTOFF or (kind == RowOrderType.MIX_CUTOFF and step % 2 == 0):
+            c, i = min(counts, key=lambda t: (t[0], t[1]))
         else:
-            c, i = max(counts, key=lambda t: (t[0], -rest.index(t[1])))
+            c, i = max(counts, key=lambda t: (t[0], -t[1]))
         step += 1
         rest.remove(i)
         vals = [_dd_dot(rows[i], r) for r in rays]
+        Z = [frozenset(j for j in added if _dd_dot(rows[j], r) == 0) for r in rays]
         added.append(i)
-        if c == 0 and not first:
+        if c == 0:
             continue
-        first = False
-        Z = [frozenset(j for j in added[:-1] if _dd_dot(rows[j], r) == 0) for r in rays]
         pos = [k for k in range(len(rays)) if vals[k] > 0]
         neg = [k for k in range(len(rays)) if vals[k] < 0]
-        zero = [k for k in range(len(rays)) if vals[k] == 0]
         new = []
-        for p in pos:
-            for q in neg:
+        for q in neg[::-1]:
+            for p in pos:
                 cz = Z[p] & Z[q]
                 if len(cz) < d - 2 or any(k != p and k != q and cz <= Z[k] for k in range(len(rays))):
                     continue
                 new.append(_dd_scaled([vals[p] * b - vals[q] * a for a, b in zip(rays[p], rays[q])]))
-        rays = [rays[k] for k in pos[::-1]] + new + [rays[k] for k in zero]
+        rays = [rays[k] for k in range(len(rays)) if vals[k] >= 0] + new
         if len(rays) > _DD_MAX_RAYS:
             raise ValueError("too many rays for the order model")
     return rays
 
 
-def _dd_ordered(rows, kind, eq=()):
-    """Extreme rays of the pointed full-rank cone {z : rows . z >= 0}, in the order of cddlib's
-    double description with the (pre-ordered) row order `kind`. Raises ValueError if the
-    rows do not have full column rank."""
+def _dd_ordered(rows, kind, eqs):
+    # Pre-ordered rows (Fukuda and Prodon's edge lists): each adjacent pair of rays is kept
+    # in the list of the first later row that separates them, and the new rays of a row
+    # come from its list. After a row the rays are: those positive on it (in reverse),
+    # the new ones, those on its hyperplane. A row cutting nothing is skipped, its reversal
+    # of the rays showing at the next row that cuts (the first row is always processed).
+    # The pairs on a row's hyperplane are tested in the order of the first later row each
+    # ray violates.
     d = len(rows[0])
     order = _dd_row_order(rows, kind)
-    eqs = set(eq)
     order = [i for i in order if i in eqs] + [i for i in order if i not in eqs]
     basis = _dd_basis(rows, order, d)
-    if len(basis) < d:
-        raise ValueError("not full rank")
-    basis.sort(key=lambda t: t[1])
-    brows = [i for i, _ in basis]
-    bset = set(brows)
+    bset = {i for i, _ in basis}
     seq = [i for i in order if i not in bset]
-    B = [rows[i] for i in brows]
-    # the initial rays: B r_t = e_t
-    cols = []
-    for t in range(d):
-        cols.append(_dd_scaled(_dd_solve(B, [Fraction(int(k == t)) for k in range(d)])))
 
-    def fii(v):
+    def first_violated(v):
         for k, i in enumerate(seq):
             if _dd_dot(rows[i], v) < 0:
                 return k
         return _DD_INF
 
-    rays = [[v, fii(v)] for (i, _), v in zip(basis, cols) if i not in eqs]
-    added = list(brows)
+    rays = [[v, first_violated(v)] for v in _dd_initial(rows, basis, eqs)]
+    added = [i for i, _ in basis]
     edges = [[] for _ in seq]
 
     def add_edge(r1, r2):
-        if r1[1] != r2[1]:
-            f = min(r1[1], r2[1])
-            if f != _DD_INF:
-                edges[f].append((r1, r2))
+        if r1[1] != r2[1] and min(r1[1], r2[1]) != _DD_INF:
+            edges[min(r1[1], r2[1])].append((r1, r2))
+
+    def adjacent(Z, r1, r2):
+        c = Z[id(r1)] & Z[id(r2)]
+        return len(c) >= d - 2 and not any(r is not r1 and r is not r2 and c <= Z[id(r)] for r in rays)
 
     for a in range(len(rays)):
         for b in range(a + 1, len(rays)):
             add_edge(rays[a], rays[b])
+    pending = []
     for k, i in enumerate(seq):
         row = rows[i]
         vals = {id(r): _dd_dot(row, r[0]) for r in rays}
-        neg = [r for r in rays if vals[id(r)] < 0]
         added.append(i)
-        if not neg and k > 0:
+        if k > 0 and not any(v < 0 for v in vals.values()):
+            pending.append(row)
             continue
+        for prow in pending:
+            pv = {id(r): _dd_dot(prow, r[0]) for r in rays}
+            rays = [r for r in rays if pv[id(r)] > 0][::-1] + [r for r in rays if pv[id(r)] == 0]
+        pending = []
         pos = [r for r in rays if vals[id(r)] > 0]
         zero = [r for r in rays if vals[id(r)] == 0]
         new = []
@@ -680,41 +727,34 @@ def _dd_ordered(rows, kind, eq=()):
             v1, v2 = vals[id(r1)], vals[id(r2)]
             if v1 < 0:
                 r1, r2, v1, v2 = r2, r1, v2, v1
-            if not (v1 > 0 and v2 < 0):
-                continue
-            nv = _dd_scaled([v1 * b - v2 * a for a, b in zip(r1[0], r2[0])])
-            new.append(([nv, fii(nv)], r1))
+            if v1 > 0 > v2:
+                nv = _dd_scaled([v1 * b - v2 * a for a, b in zip(r1[0], r2[0])])
+                new.append(([nv, first_violated(nv)], r1))
         edges[k] = []
         newr = [n for n, _ in new]
         rays = pos[::-1] + newr + zero
         if len(rays) > _DD_MAX_RAYS:
             raise ValueError("too many rays for the order model")
         Z = {id(r): frozenset(j for j in added if _dd_dot(rows[j], r[0]) == 0) for r in rays}
-
-        def adjacent(r1, r2):
-            c = Z[id(r1)] & Z[id(r2)]
-            if len(c) < d - 2:
-                return False
-            return not any(r is not r1 and r is not r2 and c <= Z[id(r)] for r in rays)
-
         for n, p in reversed(new):
-            if adjacent(p, n):
+            if adjacent(Z, p, n):
                 add_edge(p, n)
-        hyp = newr + zero
-        isnew = {id(r) for r in newr}
+        on = {id(r) for r in zero}
+        for f in range(k + 1, len(edges)):
+            if edges[f]:
+                edges[f] = [e for e in edges[f] if not (id(e[0]) in on and id(e[1]) in on)]
+        hyp = sorted(newr + zero, key=lambda r: r[1])
         for a in range(len(hyp)):
             for b in range(a + 1, len(hyp)):
-                if (id(hyp[a]) in isnew or id(hyp[b]) in isnew) and adjacent(hyp[a], hyp[b]):
+                if adjacent(Z, hyp[a], hyp[b]):
                     add_edge(hyp[a], hyp[b])
     return [r[0] for r in rays]
 
 
 def _dd_independent_cols(rows, ncols):
-    """First independent columns (in column order) of rows."""
-    basis = []  # reduced column vectors
-    out = []
+    """The first independent columns of rows, in column order."""
+    red, out = [], []
     m = len(rows)
-    red = []
     for j in range(ncols):
         c = [rows[i][j] for i in range(m)]
         for p, q in red:
@@ -722,25 +762,22 @@ def _dd_independent_cols(rows, ncols):
                 f = c[p] / q[p]
                 c = [a - f * b for a, b in zip(c, q)]
         p = next((i for i in range(m) if c[i] != 0), None)
-        if p is None:
-            continue
-        red.append((p, c))
-        out.append(j)
+        if p is not None:
+            red.append((p, c))
+            out.append(j)
     return out
 
 
 def _dd_lines(rows, S, ncols):
+    """A basis of the lineality space {z : rows . z = 0}: for each column j not in S, the z
+    with z_j = 1, zero on the other such columns."""
     out = []
+    n = len(S)
     for j in range(ncols):
         if j in S:
             continue
-        # x_j = 1, x_S with rows_S x_S = -rows_j (solve by least: pick independent rows)
-        sub = [[r[c] for c in S] + [-r[j]] for r in rows]
-        # gaussian elimination
-        T = [list(r) for r in sub]
-        piv = []
-        rr = 0
-        n = len(S)
+        T = [[r[c] for c in S] + [-r[j]] for r in rows]
+        piv, rr = [], 0
         for c in range(n):
             pr = next((i for i in range(rr, len(T)) if T[i][c] != 0), None)
             if pr is None:
@@ -761,16 +798,15 @@ def _dd_lines(rows, S, ncols):
 
 
 def _dd_cone(rows, eq, kind):
-    """(rays, lines) of {z : rows . z >= 0, = 0 for eq}, rays in cddlib's order (model)."""
+    """(rays, lines) of {z : rows . z >= 0, = 0 for eq}: the double description on the
+    first independent columns, the lineality space after it."""
     ncols = len(rows[0])
     S = _dd_independent_cols(rows, ncols)
     lines = _dd_lines(rows, S, ncols)
     if not S:
         return [], lines
-    red = [[r[c] for c in S] for r in rows]
-    rays = _dd_rays(red, kind, eq)
     full = []
-    for v in rays:
+    for v in _dd_rays([[r[c] for c in S] for r in rows], kind, eq):
         x = [Fraction(0)] * ncols
         for k, c in enumerate(S):
             x[c] = v[k]
@@ -778,18 +814,18 @@ def _dd_cone(rows, eq, kind):
     return full, lines
 
 
-
 def _dd_output(rows, lin, rep, kind):
-    """(rows, lin_set) of cddlib's output for the input matrix (model)."""
+    """(rows, lin_set) of cddlib's output for an H or V matrix (the model): an H input gets
+    the row x0 >= 0 when some b is nonzero (a homogeneous one is a cone in the other
+    columns); vertices are scaled to x0 = 1; lines and equalities come last."""
     rows = [[Fraction(x) for x in r] for r in rows]
     n = len(rows[0])
-    lin = sorted(lin)
     hom = all(r[0] == 0 for r in rows)
-    if rep == "H":
-        M = [r[1:] for r in rows] if hom else rows + [[Fraction(1)] + [Fraction(0)] * (n - 1)]
+    if rep == "H" and not hom:
+        M = rows + [[Fraction(1)] + [Fraction(0)] * (n - 1)]
     else:
         M = [r[1:] for r in rows] if hom else rows
-    rays, lines = _dd_cone(M, lin, kind)
+    rays, lines = _dd_cone(M, sorted(lin), kind)
     if hom:
         rays = [[Fraction(0)] + r for r in rays]
         lines = [[Fraction(0)] + r for r in lines]
@@ -1554,6 +1590,7 @@ def block_elimination(mat: Matrix, col_set: Iterable[int]) -> Matrix:
         out._set_exact([], ())
         return out
     gens = _polycone._convert(CddMatrix("H", h, lin, "rational", m + 1), False, 1_000_000, None)
+    gens = _ordered_as_cdd(h, lin, "H", RowOrderType.LEX_MIN, gens)  # cddlib's order of the rays y
     new_rows, new_lin = [], []
     for k, g in enumerate(gens.rows):
         y = _normalized([Fraction(t) for t in g[1:]])
