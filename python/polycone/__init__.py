@@ -309,6 +309,9 @@ def synth_grasp(
     time_limit: Optional[float] = None,
     progress: Optional[ProgressCallback] = None,
     tolerance: Optional[float] = None,
+    regions: bool = False,
+    region_steps: int = 8,
+    max_region_grasps: int = 100,
 ) -> GraspSynthesis:
     """Grasp synthesis: the report of ``polycone synth grasp SCENE --fingers K --json``, typed.
 
@@ -318,13 +321,17 @@ def synth_grasp(
     that holds (``--all``). ``report["grasps"]`` lists {"candidates": [indices], "points",
     "quality", "quality_squared" (exact), "quality_exact"}, best first; ``report["subsets"]``
     counts what was decided and pruned. threads=0: one per core (the same answer).
+    regions=True (the CLI's --regions, docs/FORMATS.md section 11) adds each reported
+    grasp's independent contact regions ("regions", on a grid of region_steps; for at most
+    max_region_grasps grasps, LimitError past it).
 
     Raises InputError for a bad scene or too many fingers, LimitError past max_subsets
     subsets or the time limit. Runs without the GIL.
     """
     scene = _floats_read(scene, tolerance)
     text = _with_budget(
-        progress, time_limit, _polycone._grasps_json, scene, fingers, 0 if best is None else best, threads, max_subsets, max_pieces
+        progress, time_limit, _polycone._grasps_json, scene, fingers, 0 if best is None else best, threads, max_subsets, max_pieces,
+        regions, region_steps, max_region_grasps,
     )
     return _pictures.attach(GraspSynthesis.from_json(_json.loads(text)), "grasps", scene, text)
 

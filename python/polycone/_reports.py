@@ -297,6 +297,8 @@ class Grasp(Report):
     quality: Optional[float]
     quality_squared: Optional[Number]
     quality_exact: Optional[bool]
+    regions: Optional[List[Dict[str, Any]]]
+    regions_exact: Optional[bool]
 
 
 class GraspSynthesis(Report):
@@ -310,6 +312,7 @@ class GraspSynthesis(Report):
     candidates: Optional[List[Any]]
     subsets: Optional[Dict[str, int]]
     grasps: Optional[List[Grasp]]
+    region_steps: Optional[int]
 
     _CONVERT = {"grasps": _list_of(Grasp)}
 

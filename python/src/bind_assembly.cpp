@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "bindings.hpp"
 #include "polycone/assembly/plan.hpp"
@@ -16,6 +17,7 @@
 #include "polycone/io/grasps_report.hpp"
 #include "polycone/io/questions.hpp"
 #include "polycone/picture/svg.hpp"
+#include "polycone/synthesis/grasp_regions.hpp"
 #include "scene_object.hpp"
 
 namespace polycone::python {
@@ -122,7 +124,8 @@ void bind_assembly(py::module_& m) {
   m.def(
       "_grasps_json",
       [](py::handle obj, std::size_t fingers, std::size_t best, std::size_t threads,
-         std::uint64_t max_subsets, std::size_t max_pieces) {
+         std::uint64_t max_subsets, std::size_t max_pieces, bool regions, std::size_t region_steps,
+         std::size_t max_region_grasps) {
         const io::SynthesisScene s = synthesis_arg(obj);
         synthesis::GraspOptions o;
         o.fingers = fingers;
@@ -131,15 +134,28 @@ void bind_assembly(py::module_& m) {
         o.max_subsets = max_subsets;
         if (max_pieces == 0) throw InputError("max_pieces: expected a positive number, got 0");
         o.analysis.max_pieces = max_pieces;
+        synthesis::RegionOptions ro;
+        ro.steps = region_steps;
+        ro.max_region_grasps = max_region_grasps;
+        if (regions && o.best > ro.max_region_grasps)  // refused before the search, as the CLI
+          throw LimitError("contact regions: best " + std::to_string(o.best) + ", more than " +
+                           std::to_string(ro.max_region_grasps) + " grasps (" +
+                           option_key("max_region_grasps") + ")");
         return without_gil([&] {
+          const synthesis::GraspSynthesis g =
+              synthesis::synthesize_grasps(s.base, s.frame, s.candidates, o);
+          std::vector<synthesis::GraspRegions> r;
+          if (regions && g.complete)
+            r = synthesis::synthesis_regions(s.base, s.object, s.candidates, g, ro);
           std::ostringstream out;
-          io::write_grasps_json(out, s,
-                                synthesis::synthesize_grasps(s.base, s.frame, s.candidates, o));
+          io::write_grasps_json(out, s, g, r);
           return out.str();
         });
       },
       py::arg("scene"), py::arg("fingers"), py::arg("best"), py::arg("threads"),
-      py::arg("max_subsets"), py::arg("max_pieces"));
+      py::arg("max_subsets"), py::arg("max_pieces"), py::arg("regions") = false,
+      py::arg("region_steps") = synthesis::RegionOptions{}.steps,
+      py::arg("max_region_grasps") = synthesis::RegionOptions{}.max_region_grasps);
   m.def(
       "_assembly_json",
       [](py::handle obj, bool arcs, std::size_t max_cells, std::size_t max_pieces) {

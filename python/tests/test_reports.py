@@ -186,3 +186,27 @@ def test_form_closed_batch_numpy_in_numpy_out():
     as_list = polycone.form_closed_batch([square, closed])
     assert type(as_list) is list and as_list == [polycone.is_form_closed(square), polycone.is_form_closed(closed)]
     assert as_list == [True, True]  # they sum to 0 with rank 3; +-y, -x and x +- z
+
+
+def test_grasp_regions_from_python():
+    # synth_grasp(regions=True) as `synth grasp --regions`: one region per finger, each a
+    # segment of the hexagon's boundary (planar: 2 vertices) holding the grasp's point
+    g = polycone.synth_grasp(EXAMPLES / "synthesis" / "hexagon.json", 4, regions=True)
+    assert g.grasps
+    for grasp in g.grasps:
+        regions = grasp["regions"]
+        assert len(regions) == 4 and [r["candidate"] for r in regions] == grasp.candidates
+        for r, p in zip(regions, grasp.points):
+            a, b = r["vertices"] if len(r["vertices"]) == 2 else (r["vertices"][0], r["vertices"][0])
+            # p on the segment ab: collinear, and between a and b
+            cross = (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])
+            dot = (p[0] - a[0]) * (b[0] - a[0]) + (p[1] - a[1]) * (b[1] - a[1])
+            assert cross == 0 and 0 <= dot <= (b[0] - a[0]) ** 2 + (b[1] - a[1]) ** 2
+    assert g.grasps[0].regions is grasp_regions_of(g) and g.region_steps == 8
+    assert "regions" not in polycone.synth_grasp(EXAMPLES / "synthesis" / "hexagon.json", 4).grasps[0]
+    with pytest.raises(polycone.LimitError, match="max_region_grasps="):
+        polycone.synth_grasp(EXAMPLES / "synthesis" / "hexagon.json", 4, best=3, regions=True, max_region_grasps=2)
+
+
+def grasp_regions_of(report):
+    return report["grasps"][0]["regions"]
