@@ -29,11 +29,13 @@ The differences that matter:
 - A conversion (polyhedron_from_matrix, Polyhedron) is minimal: no redundant rows, one row
   per vertex, ray or facet, a basis of the lines or equalities. polyhedron_from_matrix
   lists them in the order of cddlib's double description for its row_order (LEX_MIN by
-  default; MAX_INDEX, MIN_INDEX, LEX_MAX; the cutoff orders approximately), scaled as
-  cddlib scales them, from a model of that algorithm checked against cddlib. Where the
-  model and polycone's exact answer differ as sets (never seen), for RANDOM_ROW and for
-  large inputs (over 400 rows, 16 columns or 4000 intermediate rays), polycone's
-  canonical order is used. Incidences and adjacencies follow the order given.
+  default; MAX_INDEX, MIN_INDEX, LEX_MAX, MIN_CUTOFF, MAX_CUTOFF; MIX_CUTOFF on most
+  inputs), scaled as cddlib scales them, from a model of that algorithm checked against
+  cddlib (it agreed on 99-100% of random small inputs, the misses with parallel rows).
+  Where the model and polycone's exact answer differ as sets (never seen), for
+  RANDOM_ROW, and for inputs too large for the Python model (rows times output rows
+  squared above 3e6, or its work budget spent), polycone's canonical order is used.
+  Incidences and adjacencies follow the order given.
 - An LP's optimal solution is an optimal vertex (the variables that the constraints leave
   undetermined set to 0); the dual solution lists the rows with a nonzero multiplier in
   row order, where cddlib lists its final basis in its pivoting order.
@@ -41,6 +43,7 @@ The differences that matter:
 from __future__ import annotations
 
 import enum
+import math
 from fractions import Fraction
 from numbers import Integral
 from typing import Any, Callable, FrozenSet, Iterable, Iterator, List, Optional, Sequence, Set, Tuple, Union
@@ -500,7 +503,7 @@ def _in_cdd_order(mat: Matrix, row_order: Any, out: CddMatrix) -> CddMatrix:
 def _ordered_as_cdd(rows: List[List[Fraction]], lin_set: Iterable[int], rep: str, kind: int,
                     out: CddMatrix) -> CddMatrix:
     """_in_cdd_order on the exact rows of an H or V matrix."""
-    if kind == RowOrderType.RANDOM_ROW or not rows or len(rows) > 400 or len(rows[0]) > 16:
+    if kind == RowOrderType.RANDOM_ROW or not rows or len(rows) * len(out.rows) ** 2 > _DD_MAX_SIZE:
         return out
     try:
         got, got_lin = _dd_output(rows, lin_set, rep, kind)
@@ -544,25 +547,45 @@ class _Polyhedron3(Polyhedron):
 # that description and checked against cddlib as a test-only oracle on random inputs. It only
 # orders (and scales, as cddlib does: a vertex with x0 = 1, a ray or inequality divided by
 # its smallest nonzero absolute entry) the exact minimal output of polycone's conversion;
-# when the two differ as sets, or the input is too large for this Python model, polycone's
-# own order is kept.
+# when the two differ as sets, or the input is too large for this Python model (a size
+# bound and a budget of work), polycone's own order is kept.
 
 _DD_INF = 1 << 60
-_DD_MAX_RAYS = 4000  # beyond this the model gives up (polycone's order is used)
+_DD_BUDGET = 600_000  # the model's work (ray visits) before it gives up: polycone's order is used
+_DD_MAX_SIZE = 3_000_000  # rows x output rows^2 above which the model is not tried
 
 
-def _dd_dot(u, v):
-    s = Fraction(0)
-    for a, b in zip(u, v):
-        if a and b:
-            s += a * b
-    return s
+class _DDTooBig(ValueError):
+    pass
+
+
+def _dd_int_rows(rows):
+    """Each row times the positive lcm of its denominators: integer rows with the same signs
+    on every vector, so the same double description."""
+    out = []
+    for r in rows:
+        m = 1
+        for x in r:
+            m = m * x.denominator // math.gcd(m, x.denominator)
+        out.append([int(x * m) for x in r])
+    return out
+
+
+def _dd_primitive(v):
+    g = 0
+    for x in v:
+        g = math.gcd(g, x)
+    return v if g <= 1 else [x // g for x in v]
+
+
+def _dd_idot(u, v):
+    return sum(a * b for a, b in zip(u, v) if a and b)
 
 
 def _dd_scaled(v):
     """v divided by its smallest nonzero absolute entry, as cddlib scales a new ray."""
     m = min((abs(x) for x in v if x != 0), default=None)
-    return list(v) if m is None or m == 1 else [x / m for x in v]
+    return [Fraction(x) for x in v] if m is None else [Fraction(x, m) for x in v]
 
 
 def _dd_row_order(rows, kind):
@@ -583,7 +606,7 @@ def _dd_basis(rows, order, d):
     (the first column not yet used where the reduced row is nonzero), sorted by column."""
     reduced, used, out = [], set(), []
     for i in order:
-        r = list(rows[i])
+        r = [Fraction(x) for x in rows[i]]
         for p, q in reduced:
             if r[p] != 0:
                 f = r[p] / q[p]
@@ -604,7 +627,7 @@ def _dd_basis(rows, order, d):
 
 def _dd_solve(M, rhs):
     n = len(M)
-    T = [list(M[i]) + [rhs[i]] for i in range(n)]
+    T = [[Fraction(x) for x in M[i]] + [Fraction(rhs[i])] for i in range(n)]
     for c in range(n):
         pr = next(i for i in range(c, n) if T[i][c] != 0)
         T[c], T[pr] = T[pr], T[c]
@@ -616,20 +639,57 @@ def _dd_solve(M, rhs):
 
 
 def _dd_initial(rows, basis, eqs):
-    """The initial simplicial cone's rays, one per basis row (positive on it, zero on the
-    others), in pivot column order; the rays of equality rows left out."""
+    """The initial simplicial cone's rays (primitive integer vectors), one per basis row
+    (positive on it, zero on the others), in pivot column order; those of equality rows
+    left out."""
     B = [rows[i] for i, _ in basis]
     d = len(B)
-    return [_dd_scaled(_dd_solve(B, [Fraction(int(k == t)) for k in range(d)]))
-            for t, (i, _) in enumerate(basis) if i not in eqs]
+    out = []
+    for t, (i, _) in enumerate(basis):
+        if i in eqs:
+            continue
+        x = _dd_solve(B, [int(k == t) for k in range(d)])
+        m = 1
+        for y in x:
+            m = m * y.denominator // math.gcd(m, y.denominator)
+        out.append(_dd_primitive([int(y * m) for y in x]))
+    return out
 
 
 def _dd_rays(rows, kind, eq=()):
     """The extreme rays of the pointed cone {z : rows . z >= 0, = 0 for eq} (rows of full
-    column rank), in the order of cddlib's double description for the row order kind."""
+    column rank), as primitive integer vectors in the order of cddlib's double description
+    for the row order kind. Raises ValueError when too large for this model."""
+    rows = _dd_int_rows(rows)
     if kind in (RowOrderType.MIN_CUTOFF, RowOrderType.MAX_CUTOFF, RowOrderType.MIX_CUTOFF):
         return _dd_dynamic(rows, kind, set(eq))
     return _dd_ordered(rows, kind, set(eq))
+
+
+class _DDWork:
+    def __init__(self):
+        self.left = _DD_BUDGET
+
+    def spend(self, n):
+        self.left -= n
+        if self.left < 0:
+            raise _DDTooBig("too large for the order model")
+
+
+def _dd_adjacent(z1, z2, zs, d, work):
+    """Combinatorial adjacency: the common zero set (bit mask) has at least d - 2 rows and
+    lies in no other ray's zero set."""
+    c = z1 & z2
+    if bin(c).count("1") < d - 2:
+        return False
+    work.spend(len(zs))
+    n = 0
+    for z in zs:
+        if c & ~z == 0:
+            n += 1
+            if n > 2:
+                return False
+    return True
 
 
 def _dd_dynamic(rows, kind, eqs):
@@ -637,38 +697,43 @@ def _dd_dynamic(rows, kind, eqs):
     # (MAX_CUTOFF) rays, the two alternating for MIX_CUTOFF, ties to the lowest index; the
     # new rays from every adjacent pair (combinatorial test), appended after the kept rays.
     d = len(rows[0])
+    work = _DDWork()
     base = _dd_row_order(rows, RowOrderType.LEX_MIN)
     order = [i for i in base if i in eqs] + [i for i in base if i not in eqs]
     basis = _dd_basis(rows, order, d)
     rays = _dd_initial(rows, basis, eqs)
     added = [i for i, _ in basis]
+    zs = [sum(1 << j for j in added if _dd_idot(rows[j], r) == 0) for r in rays]
     rest = [i for i in order if i not in set(added)]
     step = 0
     while rest:
-        counts = [(sum(1 for r in rays if _dd_dot(rows[i], r) < 0), i) for i in rest]
+        work.spend(len(rays) * len(rest))
+        counts = [(sum(1 for r in rays if _dd_idot(rows[i], r) < 0), i) for i in rest]
         if kind == RowOrderType.MIN_CUTOFF or (kind == RowOrderType.MIX_CUTOFF and step % 2 == 0):
             c, i = min(counts, key=lambda t: (t[0], t[1]))
         else:
             c, i = max(counts, key=lambda t: (t[0], -t[1]))
         step += 1
         rest.remove(i)
-        vals = [_dd_dot(rows[i], r) for r in rays]
-        Z = [frozenset(j for j in added if _dd_dot(rows[j], r) == 0) for r in rays]
-        added.append(i)
+        vals = [_dd_idot(rows[i], r) for r in rays]
+        bit = 1 << i
         if c == 0:
+            zs = [z | bit if v == 0 else z for z, v in zip(zs, vals)]
             continue
         pos = [k for k in range(len(rays)) if vals[k] > 0]
         neg = [k for k in range(len(rays)) if vals[k] < 0]
-        new = []
+        new, newz = [], []
         for q in neg[::-1]:
             for p in pos:
-                cz = Z[p] & Z[q]
-                if len(cz) < d - 2 or any(k != p and k != q and cz <= Z[k] for k in range(len(rays))):
+                if not _dd_adjacent(zs[p], zs[q], zs, d, work):
                     continue
-                new.append(_dd_scaled([vals[p] * b - vals[q] * a for a, b in zip(rays[p], rays[q])]))
-        rays = [rays[k] for k in range(len(rays)) if vals[k] >= 0] + new
-        if len(rays) > _DD_MAX_RAYS:
-            raise ValueError("too many rays for the order model")
+                v = _dd_primitive([vals[p] * b - vals[q] * a for a, b in zip(rays[p], rays[q])])
+                new.append(v)
+                newz.append(sum(1 << j for j in added if _dd_idot(rows[j], v) == 0) | bit)
+        keep = [k for k in range(len(rays)) if vals[k] >= 0]
+        rays = [rays[k] for k in keep] + new
+        zs = [zs[k] | (bit if vals[k] == 0 else 0) for k in keep] + newz
+        added.append(i)
     return rays
 
 
@@ -679,31 +744,33 @@ def _dd_ordered(rows, kind, eqs):
     # the new ones, those on its hyperplane. A row cutting nothing is skipped, its reversal
     # of the rays showing at the next row that cuts (the first row is always processed).
     # The pairs on a row's hyperplane are tested in the order of the first later row each
-    # ray violates.
+    # ray violates, and pairs of rays both on it are registered again there.
     d = len(rows[0])
+    work = _DDWork()
     order = _dd_row_order(rows, kind)
     order = [i for i in order if i in eqs] + [i for i in order if i not in eqs]
     basis = _dd_basis(rows, order, d)
     bset = {i for i, _ in basis}
     seq = [i for i in order if i not in bset]
-
-    def first_violated(v):
-        for k, i in enumerate(seq):
-            if _dd_dot(rows[i], v) < 0:
-                return k
-        return _DD_INF
-
-    rays = [[v, first_violated(v)] for v in _dd_initial(rows, basis, eqs)]
     added = [i for i, _ in basis]
+
+    class Ray:
+        __slots__ = ("v", "first", "z")
+
+    def make(v, z):
+        r = Ray()
+        r.v = v
+        r.z = z
+        work.spend(len(seq))
+        r.first = next((k for k, i in enumerate(seq) if _dd_idot(rows[i], v) < 0), _DD_INF)
+        return r
+
+    rays = [make(v, sum(1 << j for j in added if _dd_idot(rows[j], v) == 0)) for v in _dd_initial(rows, basis, eqs)]
     edges = [[] for _ in seq]
 
     def add_edge(r1, r2):
-        if r1[1] != r2[1] and min(r1[1], r2[1]) != _DD_INF:
-            edges[min(r1[1], r2[1])].append((r1, r2))
-
-    def adjacent(Z, r1, r2):
-        c = Z[id(r1)] & Z[id(r2)]
-        return len(c) >= d - 2 and not any(r is not r1 and r is not r2 and c <= Z[id(r)] for r in rays)
+        if r1.first != r2.first and min(r1.first, r2.first) != _DD_INF:
+            edges[min(r1.first, r2.first)].append((r1, r2))
 
     for a in range(len(rays)):
         for b in range(a + 1, len(rays)):
@@ -711,13 +778,18 @@ def _dd_ordered(rows, kind, eqs):
     pending = []
     for k, i in enumerate(seq):
         row = rows[i]
-        vals = {id(r): _dd_dot(row, r[0]) for r in rays}
+        bit = 1 << i
+        work.spend(len(rays))
+        vals = {id(r): _dd_idot(row, r.v) for r in rays}
+        for r in rays:
+            if vals[id(r)] == 0:
+                r.z |= bit
         added.append(i)
         if k > 0 and not any(v < 0 for v in vals.values()):
             pending.append(row)
             continue
         for prow in pending:
-            pv = {id(r): _dd_dot(prow, r[0]) for r in rays}
+            pv = {id(r): _dd_idot(prow, r.v) for r in rays}
             rays = [r for r in rays if pv[id(r)] > 0][::-1] + [r for r in rays if pv[id(r)] == 0]
         pending = []
         pos = [r for r in rays if vals[id(r)] > 0]
@@ -728,27 +800,26 @@ def _dd_ordered(rows, kind, eqs):
             if v1 < 0:
                 r1, r2, v1, v2 = r2, r1, v2, v1
             if v1 > 0 > v2:
-                nv = _dd_scaled([v1 * b - v2 * a for a, b in zip(r1[0], r2[0])])
-                new.append(([nv, first_violated(nv)], r1))
+                nv = _dd_primitive([v1 * b - v2 * a for a, b in zip(r1.v, r2.v)])
+                work.spend(len(added))
+                new.append((make(nv, sum(1 << j for j in added if _dd_idot(rows[j], nv) == 0)), r1))
         edges[k] = []
         newr = [n for n, _ in new]
         rays = pos[::-1] + newr + zero
-        if len(rays) > _DD_MAX_RAYS:
-            raise ValueError("too many rays for the order model")
-        Z = {id(r): frozenset(j for j in added if _dd_dot(rows[j], r[0]) == 0) for r in rays}
+        zs = [r.z for r in rays]
         for n, p in reversed(new):
-            if adjacent(Z, p, n):
+            if _dd_adjacent(p.z, n.z, zs, d, work):
                 add_edge(p, n)
         on = {id(r) for r in zero}
         for f in range(k + 1, len(edges)):
             if edges[f]:
                 edges[f] = [e for e in edges[f] if not (id(e[0]) in on and id(e[1]) in on)]
-        hyp = sorted(newr + zero, key=lambda r: r[1])
+        hyp = sorted(newr + zero, key=lambda r: r.first)
         for a in range(len(hyp)):
             for b in range(a + 1, len(hyp)):
-                if adjacent(Z, hyp[a], hyp[b]):
+                if _dd_adjacent(hyp[a].z, hyp[b].z, zs, d, work):
                     add_edge(hyp[a], hyp[b])
-    return [r[0] for r in rays]
+    return [r.v for r in rays]
 
 
 def _dd_independent_cols(rows, ncols):
@@ -807,10 +878,10 @@ def _dd_cone(rows, eq, kind):
         return [], lines
     full = []
     for v in _dd_rays([[r[c] for c in S] for r in rows], kind, eq):
-        x = [Fraction(0)] * ncols
+        x = [0] * ncols
         for k, c in enumerate(S):
             x[c] = v[k]
-        full.append(x)
+        full.append(_dd_scaled(x))
     return full, lines
 
 
