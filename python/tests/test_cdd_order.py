@@ -29,12 +29,27 @@ SQUARE_H = [[0, 0, 1], [0, 1, 0], [1, 0, -1], [1, -1, 0]]
         (cdd.RowOrderType.MIN_INDEX, [2, 1, 0, 3]),
         (cdd.RowOrderType.LEX_MIN, [0, 1, 2, 3]),
         (cdd.RowOrderType.LEX_MAX, [2, 3, 0, 1]),
+        (cdd.RowOrderType.MIN_CUTOFF, [1, 0, 2, 3]),
+        (cdd.RowOrderType.MAX_CUTOFF, [1, 0, 2, 3]),
+        (cdd.RowOrderType.MIX_CUTOFF, [1, 0, 2, 3]),
         (None, [0, 1, 2, 3]),
     ],
 )
 def test_square_vertices_in_each_row_order(row_order, order):
     poly = gmp.polyhedron_from_matrix(gmp.matrix_from_array(SQUARE_H, rep_type=H), row_order=row_order)
     assert gmp.copy_generators(poly).array == [[Fraction(x) for x in SQUARE_V[i]] for i in order]
+
+
+def test_block_elimination_lists_the_dual_rays_in_cddlib_order():
+    # Fourier-Motzkin's textbook example: eliminating z combines the one row with a
+    # positive z coefficient (-7 + x - 5y + 2z >= 0) with each of the three negative ones,
+    # y scaled so that its smallest entry is 1: y = (1, 0, 2, 0), (0, 1, 3/2, 0), (0, 0, 3, 1)
+    rows = [[10, -2, 5, -4], [9, -3, 6, -3], [-7, 1, -5, 2], [12, 3, -2, -6]]
+    out = gmp.block_elimination(gmp.matrix_from_array(rows, rep_type=H), {3})
+    assert out.array == [[-4, 0, -5], [Fraction(-3, 2), Fraction(-3, 2), Fraction(-3, 2)], [-9, 6, -17]]
+    for y, r in zip([[1, 0, 2, 0], [0, 1, Fraction(3, 2), 0], [0, 0, 3, 1]], out.array):
+        assert sum(a * row[3] for a, row in zip(y, rows)) == 0
+        assert r == [sum(a * row[j] for a, row in zip(y, rows)) for j in range(3)]
 
 
 def test_square_incidence_follows_the_order():
