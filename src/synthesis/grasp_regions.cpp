@@ -284,133 +284,48 @@ bool cone_proves(const Problem& p, const std::vector<RRow>& fixed, const std::ve
   return spans(rows, 3 + q);
 }
 
-// The points that fail worst for the moment m: the LP in (f, alpha, t), x_i = sum_v
-// alpha_iv v (alpha >= 0, sum 1), minimizing t with y . w <= t for every wrench (linear, m
-// fixed).
-std::optional<std::vector<Point>> worst_points(const Problem& p, const std::vector<RRow>& fixed,
-                                               const RRow& m) {
-  std::size_t n = 3;
-  std::vector<std::size_t> first;  // each growing finger's first alpha
-  for (const auto& v : p.vertices) first.push_back(n), n += v.size();
-  const std::size_t t = n++;
-  lp::Problem lp;
-  lp.num_vars = n;
-  lp.c.assign(n, Rational(0));
-  lp.c[t] = -1;  // maximize -t
-  const auto add = [&](RRow a, const Rational& b, bool equality) {
-    lp.A.push_back(std::move(a));
-    lp.b.push_back(b);
-    lp.equality.push_back(equality);
-  };
-  for (const RRow& w : fixed) {
-    RRow a(n, Rational(0));
-    for (std::size_t c = 0; c < 3; ++c) a[c] = w[c];
-    a[t] = -1;
-    add(std::move(a), -dot(m, RRow(w.begin() + 3, w.end())), false);
-  }
-  for (std::size_t i = 0; i < p.growing.size(); ++i) {
-    for (const AffineRow& r : p.growing[i]) {
-      RRow a(n, Rational(0));
-      for (std::size_t c = 0; c < 3; ++c) a[c] = r.e[c];
-      for (std::size_t v = 0; v < r.moments.size(); ++v) a[first[i] + v] = dot(m, r.moments[v]);
-      a[t] = -1;
-      add(std::move(a), -dot(m, r.tau), false);
+// A failing choice looked for among a few points of each region: its vertices, its edges'
+// midpoints and its centroid, every combination (each decided exactly: the filter, else the
+// exact test). None found: unknown.
+std::optional<std::vector<Point>> witness_among(const Problem& p, const std::vector<RRow>& fixed) {
+  std::vector<std::vector<Point>> samples;
+  std::size_t total = 1;
+  for (const auto& v : p.vertices) {
+    std::vector<Point> s = v;
+    Point centre(v[0].size(), Rational(0));
+    for (std::size_t a = 0; a < v.size(); ++a) {
+      for (std::size_t c = 0; c < centre.size(); ++c) centre[c] += v[a][c] / v.size();
+      for (std::size_t b = a + 1; b < v.size(); ++b) {
+        Point mid(v[a].size());
+        for (std::size_t c = 0; c < mid.size(); ++c) mid[c] = (v[a][c] + v[b][c]) / 2;
+        s.push_back(std::move(mid));
+      }
     }
-    RRow sum(n, Rational(0));
-    for (std::size_t v = 0; v < p.vertices[i].size(); ++v) {
-      RRow a(n, Rational(0));
-      a[first[i] + v] = -1;
-      add(std::move(a), Rational(0), false);
-      sum[first[i] + v] = 1;
-    }
-    add(std::move(sum), Rational(1), true);
+    if (v.size() > 2) s.push_back(std::move(centre));
+    total *= s.size();
+    samples.push_back(std::move(s));
   }
-  const lp::Solution s = lp::solve_verified(lp);
-  if (s.status != lp::Status::optimal) return std::nullopt;
-  std::vector<Point> x = p.points;
-  for (std::size_t i = 0; i < p.growing.size(); ++i) {
-    Point q(3, Rational(0));
-    for (std::size_t v = 0; v < p.vertices[i].size(); ++v)
-      for (std::size_t c = 0; c < 3; ++c) q[c] += s.x[first[i] + v] * p.vertices[i][v][c];
-    x[p.finger_of[i]] = std::move(q);
-  }
-  return x;
-}
-
-// Every wrench with the growing fingers at the points x.
-std::vector<RRow> wrenches_at(const Problem& p, const std::vector<RRow>& fixed,
-                              const std::vector<Point>& x) {
-  std::vector<RRow> rows = fixed;
-  for (std::size_t i = 0; i < p.growing.size(); ++i)
-    for (const AffineRow& r : p.growing[i]) rows.push_back(r.at(x[p.finger_of[i]]));
-  return rows;
-}
-
-// The moment in the cone of `gens` that fails worst at the points x: the LP in (f, mu, t),
-// m = sum mu_k g_k (mu >= 0, sum 1), minimizing t with y . w(x) <= t.
-std::optional<RRow> worst_moment(const std::vector<RRow>& rows, const std::vector<RRow>& gens) {
-  const std::size_t q = gens.size(), n = 3 + q + 1, t = 3 + q;
-  lp::Problem lp;
-  lp.num_vars = n;
-  lp.c.assign(n, Rational(0));
-  lp.c[t] = -1;
-  for (const RRow& w : rows) {
-    RRow a(n, Rational(0));
-    for (std::size_t c = 0; c < 3; ++c) a[c] = w[c];
-    const RRow mom(w.begin() + 3, w.end());
-    for (std::size_t k = 0; k < q; ++k) a[3 + k] = dot(gens[k], mom);
-    a[t] = -1;
-    lp.A.push_back(std::move(a));
-    lp.b.emplace_back(0);
-    lp.equality.push_back(false);
-  }
-  RRow sum(n, Rational(0));
-  for (std::size_t k = 0; k < q; ++k) {
-    RRow a(n, Rational(0));
-    a[3 + k] = -1;
-    lp.A.push_back(std::move(a));
-    lp.b.emplace_back(0);
-    lp.equality.push_back(false);
-    sum[3 + k] = 1;
-  }
-  lp.A.push_back(std::move(sum));
-  lp.b.emplace_back(1);
-  lp.equality.push_back(true);
-  const lp::Solution s = lp::solve_verified(lp);
-  if (s.status != lp::Status::optimal) return std::nullopt;
-  RRow m(3, Rational(0));
-  for (std::size_t k = 0; k < q; ++k)
-    for (std::size_t c = 0; c < 3; ++c) m[c] += s.x[3 + k] * gens[k][c];
-  return m;
-}
-
-// A failing choice of points with the moment in the cone of `gens`, looked for by turns:
-// the worst points for a moment (from the cone's centre), the worst moment for those points,
-// and so on (a few rounds). Found: the grasp at those points does not close, exactly.
-std::optional<std::vector<Point>> witness_in(const Problem& p, const std::vector<RRow>& fixed,
-                                             const std::vector<RRow>& gens) {
-  RRow m(3, Rational(0));
-  for (const RRow& g : gens)
-    for (std::size_t c = 0; c < 3; ++c) m[c] += g[c];
-  for (int round = 0; round < 4; ++round) {
+  if (total > kMostVertexChoices) return std::nullopt;
+  std::vector<std::size_t> choice(samples.size(), 0);
+  while (true) {
     check_time_limit("contact regions");
-    const std::optional<std::vector<Point>> x = worst_points(p, fixed, m);
-    if (!x) return std::nullopt;
-    const std::vector<RRow> rows = wrenches_at(p, fixed, *x);
+    std::vector<Point> x = p.points;
+    for (std::size_t i = 0; i < choice.size(); ++i) x[p.finger_of[i]] = samples[i][choice[i]];
+    std::vector<RRow> rows = fixed;
+    for (std::size_t i = 0; i < p.growing.size(); ++i)
+      for (const AffineRow& r : p.growing[i]) rows.push_back(r.at(x[p.finger_of[i]]));
     if (!spans(rows, p.d)) return x;
-    const std::optional<RRow> next = worst_moment(rows, gens);
-    if (!next || *next == m) return std::nullopt;
-    m = *next;
+    std::size_t k = 0;
+    while (k < choice.size() && ++choice[k] == samples[k].size()) choice[k++] = 0;
+    if (k == choice.size()) return std::nullopt;
   }
-  return std::nullopt;
 }
 
 // The square [u0, u1] x [w0, w1] on the face x_axis = sign of the cube [-1, 1]^3, split
-// until each part's cone proves or the depth runs out; there, a failing choice for the
-// moment at the square's centre is looked for (`witness`).
+// until each part's cone proves or the depth runs out.
 bool square_proves(const Problem& p, const std::vector<RRow>& fixed, std::size_t axis, int sign,
                    const Rational& u0, const Rational& u1, const Rational& w0, const Rational& w1,
-                   int depth, std::optional<std::vector<Point>>& witness) {
+                   int depth) {
   check_time_limit("contact regions");
   const auto corner = [&](const Rational& u, const Rational& w) {
     RRow g(3);
@@ -421,28 +336,24 @@ bool square_proves(const Problem& p, const std::vector<RRow>& fixed, std::size_t
   };
   if (cone_proves(p, fixed, {corner(u0, w0), corner(u1, w0), corner(u1, w1), corner(u0, w1)}))
     return true;
-  if (depth == 0) {
-    witness =
-        witness_in(p, fixed, {corner(u0, w0), corner(u1, w0), corner(u1, w1), corner(u0, w1)});
-    return false;
-  }
+  if (depth == 0) return false;
   const Rational um = (u0 + u1) / 2, wm = (w0 + w1) / 2;
-  return square_proves(p, fixed, axis, sign, u0, um, w0, wm, depth - 1, witness) &&
-         square_proves(p, fixed, axis, sign, um, u1, w0, wm, depth - 1, witness) &&
-         square_proves(p, fixed, axis, sign, um, u1, wm, w1, depth - 1, witness) &&
-         square_proves(p, fixed, axis, sign, u0, um, wm, w1, depth - 1, witness);
+  return square_proves(p, fixed, axis, sign, u0, um, w0, wm, depth - 1) &&
+         square_proves(p, fixed, axis, sign, um, u1, w0, wm, depth - 1) &&
+         square_proves(p, fixed, axis, sign, um, u1, wm, w1, depth - 1) &&
+         square_proves(p, fixed, axis, sign, u0, um, wm, w1, depth - 1);
 }
 
-// Closes when proved on every cone; else a failing choice when the LP at the unproved cone's
-// centre finds one (exact), or unknown (not exact).
+// Closes when proved on every cone; else a failing choice among the regions' sample points
+// (exact), or unknown (not exact).
 RegionDecision sufficient_decision(const Problem& p) {
   for (const auto& fixed : p.fixed) {
     if (!forces_span(p, fixed)) return failing(p.points);
     for (std::size_t axis = 0; axis < 3; ++axis)
       for (const int sign : {1, -1}) {
-        std::optional<std::vector<Point>> witness;
         if (!square_proves(p, fixed, axis, sign, Rational(-1), Rational(1), Rational(-1),
-                           Rational(1), kDepth, witness)) {
+                           Rational(1), kDepth)) {
+          std::optional<std::vector<Point>> witness = witness_among(p, fixed);
           if (witness) return failing(std::move(*witness));
           return {false, false, {}};
         }

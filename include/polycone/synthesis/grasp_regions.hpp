@@ -16,23 +16,25 @@
 // - planar (with or without friction): y is (f, m) with m in {+1, -1} after scaling, or m = 0
 //   (then the forces alone must positively span the plane, whatever the points); for m = +-1
 //   the conditions are linear in (f, t_i), x_i = P_i + t_i (Q_i - P_i), t_i in [0, 1]: two
-//   exact LPs (lp::solve). A feasible LP gives a failing choice (the witness);
+//   exact LPs (lp::solve_verified). A feasible LP gives a failing choice (the witness);
 // - spatial, one wrench per finger (frictionless): y . w_i(x_i) is affine on R_i, so its
 //   least value is at a vertex, and every choice closes iff every choice of vertices closes
 //   (each a positive-spanning test, float filtered, exact where the filter cannot decide). A
 //   failing choice of vertices is the witness;
-// - spatial with friction or soft fingers: a sufficient test only. m = 0 as in the plane;
-//   m != 0 lies in one of the cones over the squares of the unit cube's faces, m = sum mu_k g_k
-//   (mu >= 0, sum mu = 1), and y . w_ij(x) >= e . f + sum_k mu_k (g_k . tau + min_v g_k . (v
-//   cross e)) over R_i's vertices v: when that LP is infeasible on every cone, no failing y
-//   exists. A feasible cone is split in four (down to squares of side 1/8); one still feasible
-//   there means "not proven" (the region may close, but is not reported so).
+// - spatial with friction or soft fingers: a sufficient test. m = 0 as in the plane; m != 0
+//   lies in one of the cones over the squares of the unit cube's faces, m = sum mu_k g_k
+//   (mu >= 0), and y . w_ij(x) >= e . f + sum_k mu_k (g_k . tau + min_v g_k . (v cross e))
+//   over R_i's vertices v: when the rows of that bound (and -mu_k >= 0's) positively span
+//   R^(3 + q) (float filtered, exact where the filter cannot decide), no failing y has m in
+//   the cone. A cone not proved is split in four, down to squares of side 1/8; one still not
+//   proved there, a failing choice is looked for among the regions' vertices, edge midpoints
+//   and centroids (each choice decided exactly). Neither proved nor shown to fail: unknown.
 //
 // The regions grow from the grasp's points (every k_d = 0): round after round, each finger's
-// each k_d is raised by one while the decision still says every choice closes. So each
-// region is maximal on its grid: raising any one k_d (below `steps`) fails, with a failing
-// choice of points as the witness where the decision is exact (`exact`), and only the
-// sufficient test's answer otherwise.
+// each k_d is raised by one while the decision says every choice closes. Every reported
+// region is guaranteed (a decision that closes is a proof); `exact` adds that each region is
+// maximal on its grid: every one-step growth (below `steps`) was shown to fail by a choice
+// of points that does not close (always so in the plane and with one wrench per finger).
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -68,14 +70,16 @@ struct FingerRegion {
 struct GraspRegions {
   std::vector<FingerRegion> fingers;  ///< in the grasp's candidate order
   std::size_t steps = 0;              ///< the grid (RegionOptions::steps)
-  /// true: decided exactly (planar, or spatial with one wrench per finger), each region
-  /// maximal on its grid; false: the sufficient test (spatial friction or soft fingers).
+  /// true: each region is maximal on its grid (every one-step growth shown to fail); false:
+  /// some growth was only not proved (the sufficient test, spatial friction or soft fingers).
   bool exact = true;
   std::size_t decisions = 0;  ///< region decisions made while growing
 };
 
 struct RegionDecision {
+  /// true: proved, every choice closes.
   bool closes = false;
+  /// !closes: true, some choice does not close (`witness`); false, not proved either way.
   bool exact = true;
   /// !closes and exact: one point per finger (in order) where the grasp does not close.
   std::vector<geometry::Point> witness;
