@@ -168,3 +168,18 @@ def test_lexmin_order_agrees_with_scdd_gmp_on_random_inputs(rep):
     # when written, rows, scaling and lin_set agreed on all 80 of each (and on 99% of
     # 300-input batches, the misses all with parallel rows): the model is checked, not proved
     assert agree >= 0.95 * total
+
+
+def test_adjacency_of_a_redundant_row_is_cddlibs():
+    # the unit square x, y >= 0, x, y <= 1 and the redundant row x >= -1 (row 4). Row j is
+    # adjacent to row i when it is not redundant once row i is an equality (redundant rows
+    # removed from the last): on x = 0 the facets are y = 0 and y = 1; on x = -1 the system
+    # has no solution and only x >= 0 stays (tested last, alone with x = -1). Weakly adjacent
+    # when row j's least value is <= 0 there (or the system without it has no solution).
+    rows = [[0, 1, 0], [0, 0, 1], [1, -1, 0], [1, 0, -1], [1, 1, 0]]
+    mat = gmp.matrix_from_array(rows, rep_type=H)
+    assert gmp.matrix_adjacency(mat) == [{1, 3}, {0, 2}, {1, 3}, {0, 2}, {0}]
+    assert gmp.matrix_weak_adjacency(mat) == [{1, 3}, {0, 2}, {1, 3}, {0, 2}, {0, 1, 2, 3}]
+    # without the redundant row: the square's facets sharing a vertex, both ways
+    sq = gmp.matrix_from_array(rows[:4], rep_type=H)
+    assert gmp.matrix_adjacency(sq) == gmp.matrix_weak_adjacency(sq) == [{1, 3}, {0, 2}, {1, 3}, {0, 2}]

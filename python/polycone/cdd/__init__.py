@@ -1304,18 +1304,56 @@ def _homogeneous_adjacency(mat: Matrix, weak: bool) -> List[Set[int]]:
     return out
 
 
+def _with_equality(mat: Matrix, i: int) -> Matrix:
+    m = mat.copy()
+    m._lin_set = mat.lin_set | {i}
+    return m
+
+
+def _lp_adjacency(mat: Matrix, weak: bool) -> List[Set[int]]:
+    """Row j is adjacent to row i when it is not redundant in the system with row i made an
+    equality (the redundant rows removed from the last to the first, as redundant_rows
+    does); weakly adjacent when its least value there (the system without row j) is <= 0,
+    or that system has no solution. On a matrix without redundant rows these are the
+    facets sharing a ridge and the facets meeting."""
+    _check_rep(mat)
+    m = mat.row_size
+    out: List[Set[int]] = [set() for _ in range(m)]
+    for i in range(m):
+        if i in mat.lin_set:
+            continue
+        mi = _with_equality(mat, i)
+        if weak:
+            for j in range(m):
+                if j != i and j not in mat.lin_set:
+                    r = _min_row(mi, j, [k for k in range(m) if k != j], True)
+                    if r.status != "optimal" or r.value <= 0:
+                        out[i].add(j)
+        else:
+            red = _redundant_set(mi)
+            out[i] = {j for j in range(m) if j != i and j not in red and j not in mat.lin_set}
+    return out
+
+
 def matrix_adjacency(mat: Matrix) -> List[Set[int]]:
     """For each row, the rows adjacent to it, by LPs alone: H, two facets sharing a ridge
     (a face of dimension one less); V, two vertices or rays on an edge. As pycddlib says,
-    mat must have no redundant rows (matrix_canonicalize first)."""
-    return _homogeneous_adjacency(mat, False)
+    mat should have no redundant rows (matrix_canonicalize first); on redundant rows the
+    answer is cddlib's: row j is adjacent to row i when it is not redundant in the system
+    with row i made an equality or line (the redundant rows removed from the last to the
+    first, as redundant_rows does), so the relation need not be symmetric."""
+    return _lp_adjacency(mat, False)
 
 
 def matrix_weak_adjacency(mat: Matrix) -> List[Set[int]]:
     """For each row, the rows weakly adjacent to it: H, two inequalities tight together at
-    some point of the polyhedron; V, two generators on a common proper face. mat must have
-    no redundant rows."""
-    return _homogeneous_adjacency(mat, True)
+    some point of the polyhedron; V, two generators on a common proper face. mat should
+    have no redundant rows; on redundant H rows the answer is cddlib's: row j is weakly
+    adjacent to row i when its least value over the system without it, row i made an
+    equality, is <= 0, or that system has no solution."""
+    if mat.rep_type == RepType.GENERATOR:
+        return _homogeneous_adjacency(mat, True)
+    return _lp_adjacency(mat, True)
 
 
 # ----------------------------------------------------------------------------------------
