@@ -204,6 +204,10 @@
     var frame = boxOf(focusPoints());
     var size = frame.size > 1e-9 && isFinite(frame.size) ? frame.size : 2;
     if (d.kind === 'cone' || d.kind === 'polytope') size = 2;
+    // cwc: the cone's picture beside the part, a cube of half-width insetScale, in the frame
+    var insetScale = size * 0.3, insetAt = [frame.hi[0] + size * 0.8, frame.centre[1], frame.centre[2]];
+    var cwcInset = null, framePoints = [];
+    if (d.kind === 'cwc') [-1, 1].forEach(function (a) { framePoints.push(add(insetAt, [a * insetScale * 1.8, a * insetScale * 1.8, a * insetScale * 1.8])); });
 
     // ---- the panel ----
     panel.appendChild(el('h1', {}, d.title || 'polycone'));
@@ -494,7 +498,60 @@
       if (d.kind === 'cwc' && d.cwc) {
         section('Contact wrench cone');
         line((d.cwc.rays || []).length + ' extreme rays, ' + (d.cwc.lines || []).length + ' lines; ' + (d.cwc.faces || []).length + ' facets, ' + (d.cwc.equalities || []).length + ' equalities (wrenches ' + (planar ? '(fx, fy, m)' : '(fx, fy, fz, mx, my, mz)') + ')', 'small');
-        (d.cwc.faces || []).slice(0, 40).forEach(function (r, i) { line('a' + (i + 1) + ' = ' + fmtVec(r) + '  (a . w <= 0)', 'small'); });
+        var views = d.cwc_views || [];
+        if (views.length) {
+          line(planar ? 'Drawn beside the part (orange), clipped to a cube: its rays w, its facets c.'
+            : 'Drawn beside the part (orange), clipped to a cube: a projection (click to choose), its rays w, its facets c.', 'small');
+          var cwcGroup = new THREE.Group();
+          scene.add(cwcGroup);
+          var cwcDetails = el('div', { id: 'cwc-view' });
+          var showView = function (k) {
+            while (cwcGroup.children.length) cwcGroup.remove(cwcGroup.children[0]);
+            labelList = labelList.filter(function (l) { if (l.cwc) { l.div.remove(); return false; } return true; });
+            var before = labelList.length;
+            var v = views[k];
+            cwcInset = new THREE.Group();
+            cwcInset.position.set(insetAt[0], insetAt[1], insetAt[2]);
+            cwcInset.scale.setScalar(insetScale);
+            cwcGroup.add(cwcInset);
+            cwcInset.updateMatrixWorld(true);
+            drawRegionInto(cwcInset, conePlanes(v.cone, 3), COLOURS.polar, 0.6, 'the contact wrench cone ' + v.name, 'c');
+            v.axes.forEach(function (name, j) {
+              var e = [0, 0, 0]; e[j] = 1;
+              segments([[scale(e, -1.25), scale(e, 1.25)]], 0x888888, cwcInset);
+              label(name, scale(e, 1.35), 0x555555, cwcInset);
+            });
+            var n = 0;
+            (v.cone.rays || []).forEach(function (r) {
+              var u = unit(v3(r));
+              arrow([0, 0, 0], u, 1.0, COLOURS.cone, cwcInset, true);
+              label('w' + (++n), scale(u, 1.12), COLOURS.cone, cwcInset).ray = true;
+            });
+            (v.cone.lines || []).forEach(function (r) {
+              var u = unit(v3(r));
+              arrow([0, 0, 0], u, 1.0, COLOURS.cone, cwcInset, true);
+              arrow([0, 0, 0], scale(u, -1), 1.0, COLOURS.cone, cwcInset, true);
+              label('\u00b1w' + (++n), scale(u, 1.12), COLOURS.cone, cwcInset).ray = true;
+            });
+            labelList.slice(before).forEach(function (l) { l.cwc = true; });
+            cwcDetails.innerHTML = '';
+            cwcDetails.appendChild(el('h2', {}, 'Drawn: ' + v.name));
+            var c = v.cone;
+            cwcDetails.appendChild(el('div', { class: 'small' }, (c.rays || []).length + ' rays, ' + (c.lines || []).length + ' lines; ' + (c.faces || []).length + ' facets, ' + (c.equalities || []).length + ' equalities' +
+              ((c.faces || []).length + (c.equalities || []).length === 0 ? ': all of R^3 (every ' + (planar ? 'wrench' : v.name.indexOf('forces') >= 0 ? 'force' : 'moment') + ' is reached)' : '')));
+            (c.rays || []).forEach(function (r, j) { cwcDetails.appendChild(el('div', { class: 'small' }, 'w' + (j + 1) + ' = ' + fmtVec(r))); });
+            (c.faces || []).forEach(function (r, j) { cwcDetails.appendChild(el('div', { class: 'small' }, 'c' + (j + 1) + ' = ' + fmtVec(r) + '  (c . w <= 0)')); });
+            viewer.cwcView = k;
+          };
+          var viewItems = views.length > 1 ? list(views.map(function (v) { return v.name; }), showView) : null;
+          panel.appendChild(cwcDetails);
+          deferred.push(function () { if (viewItems) viewItems[0].click(); else showView(0); });
+        }
+        if (!planar || !views.length) {
+          section('Its facets (in all ' + (planar ? '3' : '6') + ' coordinates)');
+          (d.cwc.faces || []).slice(0, 12).forEach(function (r, i) { line('a' + (i + 1) + ' = ' + fmtVec(r) + '  (a . w <= 0)', 'small'); });
+          if ((d.cwc.faces || []).length > 12) line('... ' + d.cwc.faces.length + ' in all (the report lists them)', 'small');
+        }
       }
       if (d.kind === 'quality' && report.quality !== undefined) {
         section('Quality');
@@ -749,7 +806,9 @@
         for (var k = 1; k + 1 < f.ring.length; ++k) tri.push([0, k, k + 1]);
         var p = planes[f.plane];
         meshFrom(f.ring, tri, colour, opacity, g, what + (p.face !== undefined ? ', on its face a' + (p.face + 1) : p.cube ? ' (clipped by the cube)' : ''));
-        if (faceLabels && p.face !== undefined) label(faceLabels + (p.face + 1), f.centre, colour);
+        if (faceLabels && p.face !== undefined) {
+          label(faceLabels + (p.face + 1), f.centre, colour, parent === scene ? null : parent);
+        }
       });
       if (!r.faces.length && r.vertices.length >= 2) {  // a segment: a ray alone, say
         segments([[r.vertices[0], r.vertices[1]]], colour, g);
@@ -814,10 +873,13 @@
     }
 
     // ---- camera and orbit ----
-    var all = boxOf(d.kind === 'cone' || d.kind === 'polytope' || !points.length ? (points.length ? points : [[-1, -1, -1], [1, 1, 1]]) : focusPoints());
+    var framed = d.kind === 'cone' || d.kind === 'polytope' ? points : focusPoints().concat(framePoints);
+    if (!framed.length) framed = points.length ? points : [[-1, -1, -1], [1, 1, 1]];
+    var all = boxOf(framed);
     var target = new THREE.Vector3(all.centre[0], all.centre[1], all.centre[2]);
     var radius = Math.max(all.size, 1e-6);
     var orbit = { azimuth: planar ? -Math.PI / 2 : -Math.PI / 3, elevation: planar ? Math.PI / 2 - 0.001 : 0.45, distance: radius * 2.2 };
+    if (planar && d.kind === 'cwc') { orbit.azimuth = -Math.PI / 3; orbit.elevation = 0.6; }  // the cone beside the part is 3-D
     function placeCamera() {
       var ce = Math.cos(orbit.elevation), se = Math.sin(orbit.elevation);
       camera.position.set(target.x + orbit.distance * ce * Math.cos(orbit.azimuth),
@@ -975,6 +1037,11 @@
     viewer.seek = function (t) { clock.running = false; clock.t = t; render(); };
     viewer.motionMatrix = function () { return motion ? motion.group.matrix.toArray() : null; };
     viewer.render = function () { render(); };
+    // cwc: the point of the cone's picture at cone coordinates x (the cube [-1, 1]^3 it is clipped to)
+    viewer.insetPoint = function (x) {
+      if (!cwcInset) return null;
+      return new THREE.Vector3(x[0], x[1], x[2]).applyMatrix4(cwcInset.matrixWorld).toArray();
+    };
     // the eye's position, for tests (which labels face it)
     viewer.eye = function () { return camera.getWorldPosition(new THREE.Vector3()).toArray(); };
     viewer.data = d;

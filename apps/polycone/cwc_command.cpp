@@ -46,7 +46,11 @@ int run_cwc(const CwcArgs& args) {
     view.file = &file;
     view.scene = &scene;
     view.extra.emplace_back("cwc", picture::cone_json(cwc));
-    pictures.write(args.html, [&](std::ostream& out) { picture::write_html(out, view); });
+    pictures.write(args.html, [&](std::ostream& out) {
+      // the cone drawn beside the scene: whole in the plane, projected in space
+      view.extra.emplace_back("cwc_views", picture::wrench_cone_views_json(cwc, scene.space));
+      picture::write_html(out, view);
+    });
   }
   if (args.span)  // the generating wrenches as given, or the minimal span of an intersection
     write_cone_form(cwc.stored_span() ? *cwc.stored_span() : cwc.span(), args.output);

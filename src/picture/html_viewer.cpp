@@ -197,6 +197,27 @@ std::string grasp_wrench_cones_json(const Scene& base, const synthesis::Candidat
   return js::json_string(cones, js::JsonLayout::one_line);
 }
 
+std::string wrench_cone_views_json(const Cone& cwc, Space space) {
+  Json views = Json::array();
+  auto add = [&views](const std::string& name, const std::vector<std::string>& axes,
+                      const Cone& cone) {
+    Json v = Json::object();
+    v["name"] = name;
+    Json a = Json::array();
+    for (const std::string& x : axes) a.push_back(x);
+    v["axes"] = a;
+    v["cone"] = js::json_cone(cone);
+    views.push_back(v);
+  };
+  if (space == Space::planar) {
+    add("the contact wrench cone in (fx, fy, m)", {"fx", "fy", "m"}, cwc);
+  } else {
+    add("projected on the forces (fx, fy, fz)", {"fx", "fy", "fz"}, projection(cwc, {0, 1, 2}));
+    add("projected on the moments (mx, my, mz)", {"mx", "my", "mz"}, projection(cwc, {3, 4, 5}));
+  }
+  return js::json_string(views, js::JsonLayout::one_line);
+}
+
 std::string shapes_json(const std::vector<geometry::Shape>& shapes, const std::string& role) {
   Json bodies = Json::array();
   for (const auto& shape : shapes) bodies.push_back(shape_json(shape, role));

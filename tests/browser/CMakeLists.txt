@@ -17,7 +17,7 @@ set(check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer.py
 add_test(NAME browser_scenes COMMAND ${check} --out ${CMAKE_CURRENT_BINARY_DIR}/scenes
          peg fig5 modes grasps)
 add_test(NAME browser_cones COMMAND ${check} --out ${CMAKE_CURRENT_BINARY_DIR}/cones
-         cube cone octahedron assembly)
+         cube cone octahedron assembly cwc)
 set_tests_properties(browser_scenes browser_cones PROPERTIES LABELS browser TIMEOUT 240)
 
 # Item 4: the pictures are whole on disk when the report's reader closed the pipe at once

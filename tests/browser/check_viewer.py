@@ -255,6 +255,11 @@ def cases(source):
                          {"arcs": {("bar x", "bin"), ("bar y", "bin"), ("bar y", "bar x")},
                           "touches": {"bin", "bar x"}, "top": [0, 0, 2]},
                          {"arcs": {("bar x", "bin")}, "touches": {"bin"}, "top": [2, 0, 1]}]},
+        # the contact wrench cone drawn beside the scene: a block in a concave corner and on
+        # the floor; by hand d = [n; x ny - y nx]: (-1, 0, 0) and (0, -1, 0) at the corner
+        # (0, 0), (0, -1, -2) at (2, 0); independent, so the cone has these three rays
+        "cwc": {"args": ["cwc", f"{ex}/scenes/block_in_corner.json"], "box": None,
+                "contacts": True, "cwc_rays": [[-1, 0, 0], [0, -1, 0], [0, -1, -2]]},
         "modes": {"args": ["modes", f"{ex}/modes/box_on_table.json"], "box": None,
                   "contacts": True, "items": 4},
         "grasps": {"args": ["synth", "grasp", f"{ex}/synthesis/l_part.json", "-k", "7",
@@ -362,6 +367,8 @@ def check_case(name, case, args, browser):
         page.evaluate("polyconeViewer.still(), 0")
     if case.get("facet_labels"):
         failures += facet_labels(page, "still")
+    if case.get("cwc_rays"):
+        failures += wrench_cone(page, case["cwc_rays"], image, left, top)
     if case.get("steps"):
         failures += assembly_steps(page, case["steps"], left, top)
     if case.get("items"):
@@ -411,6 +418,38 @@ def facet_labels(page, when):
                        f"{'sees' if value < 0 else 'does not see'} its facet")
     if judged < 4:
         out.append(f"{when}: only {judged} facet labels judged")
+    return out
+
+
+def wrench_cone(page, want, image, left, top):
+    """cwc --html draws the cone: its rays the hand-worked wrenches (each a positive multiple
+    of one), labelled w1.. with its facets c1..; inside it (along the rays' mean direction)
+    the cone's orange."""
+    out = []
+    views = page.evaluate("polyconeViewer.data.cwc_views")
+    if not views:
+        return ["no cwc_views in the page"]
+    rays = [[eval_rational(x) for x in r] for r in views[0]["cone"]["rays"]]
+
+    def unit(v):
+        n = sum(x * x for x in v) ** 0.5
+        return [x / n for x in v]
+    matched = sorted(k for r in rays for k, w in enumerate(want)
+                     if sum(a * b for a, b in zip(unit(r), unit(w))) > 1 - 1e-12)
+    if matched != list(range(len(want))) or views[0]["cone"].get("lines"):
+        out.append(f"the cone's rays {rays}, expected multiples of {want}")
+    texts = set(page.evaluate("Array.from(document.querySelectorAll('#labels div')).map(d => "
+                              "d.textContent)"))
+    names = {f"w{k + 1}" for k in range(len(want))} | {f"c{k + 1}" for k in
+                                                          range(len(views[0]["cone"]["faces"]))}
+    if not names <= texts or len(views[0]["cone"]["faces"]) != 3:
+        out.append(f"labels {sorted(texts)}, expected {sorted(names)} (3 facets)")
+    mean = unit([sum(unit(w)[k] for w in want) for k in range(3)])
+    p = page.evaluate("polyconeViewer.insetPoint(%r)" % [0.55 * x for x in mean])
+    x, y = page.evaluate("polyconeViewer.project(%r, %r, %r)" % tuple(p))
+    got = [image.pixel(int(x - left) + dx, int(y - top) + dy) for dx in (-2, 0, 2) for dy in (-2, 0, 2)]
+    if not any(r > 150 and r > b + 60 and r > g + 30 for r, g, b in got):
+        out.append(f"inside the cone at ({x:.0f}, {y:.0f}): colours {got[:3]}, not its orange")
     return out
 
 

@@ -13,6 +13,7 @@
 //    "scene": the scene as `write_scene_json` writes it (its contacts, derived ones too),
 //    "report": the command's JSON report as its `--json` writes it,
 //    "cone", "polar": {"rays", "lines", "faces", "equalities"} (kind "cone"),
+//    "cwc", "cwc_views" (kind "cwc": the cone, and its 3-D pictures, wrench_cone_views_json),
 //    "vertices": [[x, y, z], ..] (kind "polytope")}
 // Numbers are exact: integers, or strings "p/q". The page's script exposes
 // window.polyconeViewer (ready, project(x, y, z) -> [px, py], orbit(azimuth, elevation),
@@ -83,6 +84,12 @@ std::string cone_json(const Cone& cone);
 /// the plane (fx, fy, m): a JSON array of cones, for the data's "grasp_cones".
 std::string grasp_wrench_cones_json(const Scene& base, const synthesis::Candidates& candidates,
                                     const std::vector<std::vector<std::size_t>>& subsets);
+
+/// A contact wrench cone as the data's "cwc_views" (`cwc --html`), the 3-D pictures of it the
+/// page draws beside the scene: in the plane the cone itself, in (fx, fy, m); in space its
+/// projections on the forces (fx, fy, fz) and on the moments (mx, my, mz). A JSON array of
+/// {"name", "axes": [3 names], "cone": {"rays", "lines", "faces", "equalities"}}.
+std::string wrench_cone_views_json(const Cone& cwc, Space space);
 
 /// Shapes as the data's "bodies", each with `role`.
 std::string shapes_json(const std::vector<geometry::Shape>& shapes, const std::string& role);
