@@ -127,6 +127,7 @@ struct Problem {
 // m = 0: the forces alone, whatever the points (the force part of every wrench).
 bool forces_span(const Problem& p, const std::vector<RRow>& fixed) {
   std::vector<RRow> forces;
+  forces.reserve(fixed.size());
   for (const RRow& w : fixed) forces.emplace_back(w.begin(), w.begin() + p.k);
   for (const auto& rows : p.growing)
     for (const AffineRow& r : rows) forces.push_back(r.e);

@@ -131,8 +131,9 @@ void check_regions(const Scene& base, const Candidates& c, bool friction, const 
     for (const FingerRegion& f : r.fingers) pts.push_back(random_point(f, rng));
     ASSERT_TRUE(closes_at(base, c, friction, r, pts)) << "random choice " << t;
   }
-  if (!r.exact) return;
-  std::size_t grown = 0;
+  // the last round of growth changed nothing: every one-step growth fails, with a failing
+  // choice inside the grown regions where the decision is exact (always, when r.exact)
+  std::size_t grown = 0, shown = 0;
   for (std::size_t f = 0; f < r.fingers.size(); ++f)
     for (std::size_t d = 0; d < r.fingers[f].steps.size(); ++d) {
       if (r.fingers[f].steps[d] + 1 >= r.steps) continue;
@@ -140,23 +141,19 @@ void check_regions(const Scene& base, const Candidates& c, bool friction, const 
       ++bigger[f].steps[d];
       update_vertices(bigger[f], r.steps);
       const RegionDecision t = regions_close(base, c, friction, bigger);
-      EXPECT_FALSE(t.closes) << "finger " << f << " toward corner " << d;
-      EXPECT_TRUE(t.exact);
-      ASSERT_EQ(t.witness.size(), r.fingers.size());
-      for (std::size_t g = 0; g < bigger.size(); ++g) {
-        std::string where;
-        for (const Point& v : bigger[g].vertices) {
-          for (const Rational& q : v) where += q.get_str() + " ";
-          where += "| ";
-        }
-        where += "witness ";
-        for (const Rational& q : t.witness[g]) where += q.get_str() + " ";
-        EXPECT_TRUE(inside(bigger[g], t.witness[g])) << where;
-      }
-      EXPECT_FALSE(closes_at(base, c, friction, r, t.witness)) << "finger " << f << ", " << d;
       ++grown;
+      EXPECT_FALSE(t.closes) << "finger " << f << " toward corner " << d;
+      if (r.exact) {
+        EXPECT_TRUE(t.exact);
+      }
+      if (!t.exact) continue;
+      ++shown;
+      ASSERT_EQ(t.witness.size(), r.fingers.size());
+      for (std::size_t g = 0; g < bigger.size(); ++g) EXPECT_TRUE(inside(bigger[g], t.witness[g]));
+      EXPECT_FALSE(closes_at(base, c, friction, r, t.witness)) << "finger " << f << ", " << d;
     }
   EXPECT_GT(grown, 0U);  // some region could still grow, and failed
+  EXPECT_GT(shown, 0U);  // and some of these failures are shown by a choice of points
 }
 
 geometry::Shape square(long h) {
