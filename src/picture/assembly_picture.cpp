@@ -60,6 +60,21 @@ Pt label_point(const Assembly& a, std::size_t i) {
   return best;
 }
 
+// The parts of a step's `from` that its removed parts touch (a pair with contacts).
+PartSet touched_by(const AssemblyPlan& plan, const assembly::Step& st) {
+  PartSet out;
+  auto in = [](const PartSet& s, std::size_t i) {
+    return std::find(s.begin(), s.end(), i) != s.end();
+  };
+  for (const auto& p : plan.relations.pairs) {
+    if (p.contacts.empty()) continue;
+    if (in(st.remove, p.a) && in(st.from, p.b) && !in(out, p.b)) out.push_back(p.b);
+    if (in(st.remove, p.b) && in(st.from, p.a) && !in(out, p.a)) out.push_back(p.a);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 struct Drawn {
   std::size_t part;
   std::vector<std::vector<Pt>> pts;  ///< polygons, scene coordinates
@@ -110,12 +125,17 @@ void frame(svg::Writer& w, double x0, double y0, const Assembly& a, const std::v
     const std::string role = d.role;
     std::string fill = "#d9d9d9", stroke = "#333", dash;
     if (role == "fixed") fill = "url(#fixed-hatch)";
+    if (role == "touch") fill = "#f7d9a8";  // touched by the parts the step removes
+    if (role == "fixed-touch") fill = "url(#touch-hatch)";
     if (role == "remove") fill = "#8c8c8c";
     if (role == "ghost") fill = "none", stroke = "#666", dash = "5 4";
+    const bool touch = role == "touch" || role == "fixed-touch";
+    const std::string base = role == "touch" ? "from" : role == "fixed-touch" ? "fixed" : role;
     svg::Attrs pa{{"class", "part"},      {"data-name", a.parts[d.part].name},
-                  {"data-role", role},    {"d", path},
+                  {"data-role", base},    {"d", path},
                   {"fill", fill},         {"stroke", stroke},
                   {"stroke-width", "1.5"}};
+    if (touch) pa.push_back({"data-touch", "true"});  // touched by the removed parts
     if (!dash.empty()) pa.push_back({"stroke-dasharray", dash});
     w.leaf("path", pa);
     if (role != "ghost") names.push_back({c, a.parts[d.part].name, role == "remove"});
@@ -163,13 +183,15 @@ void draw_assembly(std::ostream& out, const Assembly& a, const AssemblyPlan& pla
   w.text("desc", {}, "polycone assembly: the parts, then each step of the disassembly");
   w.open("defs");
   svg::hatch_pattern(w, "fixed-hatch", "#8a8a8a", -45);
+  svg::hatch_pattern(w, "touch-hatch", "#d08a2a", -45);
   w.close();
   w.leaf("rect", {{"width", svg::num(width)}, {"height", svg::num(height)}, {"fill", "#fff"}});
   const std::string verdict = plan.sequence.disassemblable
                                   ? "disassemblable in " + std::to_string(steps.size()) + " steps"
                               : plan.sequence.decided ? "not disassemblable by translations"
                                                       : "no sequence found (undetermined)";
-  svg::label(w, {16, 36}, title + ": " + verdict, 1.3 * font, "start", "bold", "#000",
+  const std::string legend = steps.empty() ? "" : " (orange: touched)";
+  svg::label(w, {16, 36}, title + ": " + verdict + legend, 1.3 * font, "start", "bold", "#000",
              {{"class", "verdict"},
               {"data-disassemblable", plan.sequence.disassemblable ? "true" : "false"}});
   // Frame 0: the whole assembly.
@@ -185,10 +207,15 @@ void draw_assembly(std::ostream& out, const Assembly& a, const AssemblyPlan& pla
     const auto& st = steps[k];
     const std::vector<double> d = svg::direction(st.direction);
     const Pt u = svg::unit({d[0], d[1]});
+    const PartSet touched = touched_by(plan, st);
     std::vector<Drawn> parts;
-    for (std::size_t i : st.from)
+    for (std::size_t i : st.from) {
+      const bool touch = std::find(touched.begin(), touched.end(), i) != touched.end();
       parts.push_back(
-          {i, outline(a, i, {0, 0}), a.parts[i].fixed ? "fixed" : "from", label_point(a, i)});
+          {i, outline(a, i, {0, 0}),
+           a.parts[i].fixed ? (touch ? "fixed-touch" : "fixed") : (touch ? "touch" : "from"),
+           label_point(a, i)});
+    }
     for (std::size_t i : st.remove)
       parts.push_back({i, outline(a, i, {0, 0}), "ghost", label_point(a, i)});
     for (std::size_t i : st.remove)
@@ -234,8 +261,10 @@ void spatial_assembly_svg(std::ostream& out, const Assembly& a, const AssemblyPl
     const auto& st = seq.steps[k];
     std::string dir;
     for (const Integer& x : st.direction) dir += (dir.empty() ? "" : ", ") + x.get_str();
+    const PartSet touched = touched_by(plan, st);
     p.panel.push_back(std::to_string(k + 1) + ": " + assembly::set_text(a, st.remove) + " along (" +
-                      dir + ")");
+                      dir + ")" +
+                      (touched.empty() ? "" : ", touching " + assembly::set_text(a, touched)));
     std::vector<Rational> mid = {0, 0, 0};
     long n = 0;
     for (std::size_t i : st.remove)

@@ -309,6 +309,24 @@ def spatial(args):
         check_painter(root, boxes, f)
 
 
+def touched_frames(args):
+    """A planar disassembly's frames mark what each step's parts touch (data-touch): the stack
+    in its bin (examples/assembly/stack.json), by hand: each block spans the bin's inside,
+    x in [-2, 2], so it touches both walls and the block under it (the bottom one the floor)."""
+    ex = os.path.join(args.source, "examples", "assembly")
+    out = os.path.join(args.out, "stack_steps.svg")
+    if run([args.polycone, "assembly", os.path.join(ex, "stack.json"), "--svg", out]).returncode:
+        return
+    root = ET.parse(out).getroot()
+    want = {1: {"bin", "middle"}, 2: {"bin", "bottom"}, 3: {"bin"}}
+    for frame in groups(root, "frame"):
+        k = int(frame.get("data-step"))
+        got = {p.get("data-name") for p in frame.iter(SVG + "path")
+               if "part" in classes(p) and p.get("data-touch") == "true"}
+        check(got == want.get(k, set()), f"stack_steps.svg: step {k} marks {sorted(got)} touched, "
+              f"expected {sorted(want.get(k, set()))}")
+
+
 def nearest_box(boxes, origin, toward):
     """The box the line origin + t toward meets with the largest t (the nearest to an eye at
     infinity along toward), by the slab method, and the t of the two nearest."""
@@ -394,6 +412,7 @@ def check_painter(root, boxes, name):
 
 def structure(args):
     os.makedirs(args.out, exist_ok=True)
+    touched_frames(args)
     for scene in planar_scenes(args.source):
         out = os.path.join(args.out, os.path.basename(scene).replace(".json", ".svg"))
         report = draw_scene(args, scene, out)

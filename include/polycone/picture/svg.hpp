@@ -160,7 +160,8 @@ void write_spatial_svg(std::ostream& out, const SpatialPicture& picture,
 /// Draws a planar disassembly: a frame with the whole assembly, then one frame per step of
 /// the sequence, in rows of three. A step's frame shows its group: the `from` parts (fixed
 /// parts hatched), the removed parts where they were (dashed, data-role="ghost") and moved
-/// along the step's direction (dark, data-role="remove"), with an arrow between.
+/// along the step's direction (dark, data-role="remove"), with an arrow between; the parts
+/// of `from` they touch are orange (data-touch="true").
 /// Groups: <g class="frame" data-step="K" data-direction="x y"> (step 0: the assembly, no
 /// direction), <path class="part" data-name data-role="from|fixed|ghost|remove">,
 /// <g class="direction-arrow">, <text class="verdict" data-disassemblable>.
