@@ -111,6 +111,7 @@ std::string describe(const ConversionStats& st) {
   std::string s = "dd";
   if (st.redundant_rows_removed > 0)
     s = "redundancy removal (" + std::to_string(st.redundant_rows_removed) + " rows) + dd";
+  if (st.norm_order) s += " (rows by norm)";
   return s + ", peak " + std::to_string(st.max_intermediate_rays) + " rays";
 }
 

@@ -55,7 +55,9 @@ def main(out, dirs, prefix='cdd_'):
                 print('skipped', src, e, file=sys.stderr)
                 continue
             direction = 'HtoV' if name.endswith('.ine') else 'VtoH'
-            rows.append((base, os.path.basename(dst), prefix.rstrip('_') + 'ex', direction, n - 1, m, '-', '-'))
+            # each file its own family: the runner skips the larger instances of a family
+            # after a timeout, which must not skip unrelated files
+            rows.append((base, os.path.basename(dst), base, direction, n - 1, m, '-', '-'))
     with open(os.path.join(out, 'manifest.tsv'), 'w') as f:
         f.write('name\tfile\tfamily\tdir\tD\tm_in\texpected_out\texpected_lin\n')
         for r in sorted(rows, key=lambda r: (r[4], r[5])):

@@ -25,22 +25,23 @@ using detail::RowsRef;
 using detail::widened_rows;
 using detail::Wider;
 
-SpanForm convert_exact(const RowsRef& face, const ConversionOptions& options, ConversionStats& st) {
+SpanForm convert_exact(const RowsRef& face, const ConversionOptions& options, ConversionStats& st,
+                       const detail::EarlyRaysLimit& early = {}) {
   // Start in the narrowest arithmetic the input fits in.
   if (!options.gmp_only) {
     try {
       return detail::run_double_description(prepare<std::int64_t>(face, options.order), face.dim,
-                                            options, st);
+                                            options, st, early);
     } catch (const Overflow&) {  // an input number does not fit (the run itself widens)
     }
     try {
       return detail::run_double_description(prepare<detail::Int128>(face, options.order), face.dim,
-                                            options, st);
+                                            options, st, early);
     } catch (const Overflow&) {
     }
   }
   return detail::run_double_description(prepare<mpz_class>(face, options.order), face.dim, options,
-                                        st);
+                                        st, early);
 }
 
 // What the answer's rays are, for the size checks' messages, and whether they run: only
@@ -83,14 +84,42 @@ SpanForm convert_reverse_search(const RowsRef& face, const ConversionOptions& op
   return reverse_search_in<std::int64_t>(face, options, st, checks);
 }
 
-// automatic's choice between the two methods: the double description, bounded by
+// automatic's double description: in lex_min order, but where its intermediate cones grow
+// past 16 (m + d) rays (m rows in R^d) with a quarter of the rows still to come, again from
+// the start with the rows by norm (RowOrder::min_norm). Measured on 252 benchmark inputs
+// (bench/RESULTS.md section 22): neither order is faster on all; where lex_min is much faster
+// its cones stay below that (lrslib's kkd38_6.ine, trunc10.ine, cp6.ext) or grow late, as the
+// answer does (cyclic polytopes); where they grow early the norm order wins by far (lrslib's
+// Mit.ext: 4862 facets, 40,000 rays in lex_min order after 88 of 729 rows, at most 10,000 by
+// norm; cddlib's sampleh8.ine, lrslib's cp6.ine and mp5.ext). The answer is the same.
+SpanForm exact_two_orders(const RowsRef& face, const ConversionOptions& options,
+                          ConversionStats& st) {
+  const std::size_t rows = face.inequalities.size() + face.equalities.size();
+  const detail::EarlyRaysLimit early{16 * (rows + face.dim), 3 * rows / 4};
+  if (options.order != RowOrder::lex_min || early.rays >= options.max_rays || early.rows == 0)
+    return convert_exact(face, options, st);
+  try {
+    return convert_exact(face, options, st, early);
+  } catch (const detail::RaysLimit& e) {
+    if (e.at_last_row) throw;  // max_rays at the last row: the answer itself is that large
+  }
+  const std::size_t removed = st.redundant_rows_removed;
+  st = ConversionStats{};
+  st.redundant_rows_removed = removed;
+  st.norm_order = true;
+  ConversionOptions by_norm = options;
+  by_norm.order = RowOrder::min_norm;
+  return convert_exact(face, by_norm, st);
+}
+
+// automatic's choice between the two methods: the double description (above), bounded by
 // max_rays; if its intermediate cones outgrow that bound before the last row, reverse
 // search, which holds the answer only (bench/RESULTS.md section 14 found no cheaper
 // signal: on every benchmark input both finished, the double description was faster).
 SpanForm exact_or_reverse_search(const RowsRef& face, const ConversionOptions& options,
                                  ConversionStats& st, const AnswerChecks& checks) {
   try {
-    return convert_exact(face, options, st);
+    return exact_two_orders(face, options, st);
   } catch (const detail::RaysLimit& e) {
     if (e.at_last_row) throw;
   }

@@ -90,7 +90,8 @@ SpanForm run(DoubleDescription<T>& dd, const Rows<T>& rows, std::size_t dim, std
 
 template <class T>
 SpanForm run_double_description(const Rows<T>& rows, std::size_t dim,
-                                const ConversionOptions& options, ConversionStats& st) {
+                                const ConversionOptions& options, ConversionStats& st,
+                                const EarlyRaysLimit& early) {
   // progress (budget.hpp): the rows added; a conversion inside a longer stage reports nothing
   const ProgressStage progress("conversion", rows.count);
   if constexpr (std::is_same_v<T, std::int64_t>) {
@@ -98,6 +99,7 @@ SpanForm run_double_description(const Rows<T>& rows, std::size_t dim,
     // small conversion allocates (almost) nothing but its answer.
     thread_local DoubleDescription<T> dd;
     dd.reset(rows.dd_dim, rows.count, Arith<T>{}, options.max_rays, options.threads);
+    dd.set_early_limit(early);
     struct Trim {
       DoubleDescription<T>& dd;
       ~Trim() { dd.trim(std::size_t(1) << 20); }
@@ -105,16 +107,20 @@ SpanForm run_double_description(const Rows<T>& rows, std::size_t dim,
     return run<T>(dd, rows, dim, 0, st, progress);
   } else {
     DoubleDescription<T> dd(rows.dd_dim, rows.count, Arith<T>{}, options.max_rays, options.threads);
+    dd.set_early_limit(early);
     return run<T>(dd, rows, dim, 0, st, progress);
   }
 }
 
 template SpanForm run_double_description<std::int64_t>(const Rows<std::int64_t>&, std::size_t,
-                                                       const ConversionOptions&, ConversionStats&);
+                                                       const ConversionOptions&, ConversionStats&,
+                                                       const EarlyRaysLimit&);
 template SpanForm run_double_description<Int128>(const Rows<Int128>&, std::size_t,
-                                                 const ConversionOptions&, ConversionStats&);
+                                                 const ConversionOptions&, ConversionStats&,
+                                                 const EarlyRaysLimit&);
 template SpanForm run_double_description<mpz_class>(const Rows<mpz_class>&, std::size_t,
-                                                    const ConversionOptions&, ConversionStats&);
+                                                    const ConversionOptions&, ConversionStats&,
+                                                    const EarlyRaysLimit&);
 template DDResult<double> double_description<double>(std::size_t, const std::vector<double>&,
                                                      const std::vector<double>&,
                                                      const std::vector<std::size_t>&,

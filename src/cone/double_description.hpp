@@ -70,6 +70,14 @@ struct RaysLimit : LimitError {
   bool at_last_row = false;
 };
 
+/// A ray limit for the first rows only: more than `rays` rays while fewer than `rows` rows
+/// are processed is a RaysLimit too (0 rays: none). automatic's first order gives up so
+/// when its intermediate cones grow early (conversion.cpp, exact_two_orders).
+struct EarlyRaysLimit {
+  std::size_t rays = 0;
+  std::size_t rows = 0;
+};
+
 /// v in the wider arithmetic W (exact: machine integers to wider ones or to GMP).
 template <class W, class T>
 std::vector<W> widened(const std::vector<T>& v) {
@@ -117,6 +125,8 @@ class DoubleDescription {
     zero_set_words_ = std::max<std::size_t>(1, (rows + 63) / 64);
     arith_ = ar;
     max_rays_ = max_rays;
+    early_ = {};
+    rays_limit_ = max_rays;
     rows_added_ = 0;
     peak_rays_ = 0;
     line_storage_.assign(dim_ * dim_, T(0));
@@ -132,6 +142,12 @@ class DoubleDescription {
     pivot_line_.resize(dim_);
   }
 
+  /// See EarlyRaysLimit (reset() clears it).
+  void set_early_limit(const EarlyRaysLimit& early) {
+    early_ = early;
+    rays_limit_ = early_.rays > 0 && early_.rows > 0 ? std::min(max_rays_, early_.rays) : max_rays_;
+  }
+
   /// Drops buffers grown past `bytes` (after a large run, so that a reused object does not
   /// hold on to its memory).
   void trim(std::size_t bytes) {
@@ -144,6 +160,7 @@ class DoubleDescription {
         trim_one(pair_common_zero_sets_);
     trim_one(subset_candidates64_), trim_one(subset_keys64_), trim_one(subset_candidates128_),
         trim_one(subset_keys128_), trim_one(minus_rays_by_row_), trim_one(shared_row_count_);
+    trim_one(packed_minus_), trim_one(minus_simple_);
     trim_one(line_storage_), trim_one(line_slot_);
     tight_rays_by_row_.clear();
     tight_rays_by_row_.shrink_to_fit();
@@ -157,6 +174,8 @@ class DoubleDescription {
         zero_set_words_(from.zero_set_words_),
         arith_(ar),
         max_rays_(from.max_rays_),
+        early_(from.early_),
+        rays_limit_(from.rays_limit_),
         threads_(from.threads_),
         rows_added_(from.rows_added_),
         peak_rays_(from.peak_rays_),
@@ -176,6 +195,7 @@ class DoubleDescription {
     const std::size_t bit = rows_added_;
     if (!absorb_by_line(a, bit, equality)) cut(a, bit, equality);
     ++rows_added_;
+    if (rows_added_ == early_.rows) rays_limit_ = max_rays_;  // the early limit ends
   }
 
   DDResult<T> result() && {
@@ -355,6 +375,7 @@ class DoubleDescription {
     const double nm = static_cast<double>(minus_rays_.size());
     tight_rays_by_row_.clear();
     index_wanted_ = false;
+    index_shared_only_ = false;
     // The simple-ray shortcut needs exact zero sets: in double precision (tolerance) every
     // pair is tested, as the method always did.
     simple_zero_count_ = std::is_same_v<T, double> ? -1 : min_common + 1;
@@ -373,8 +394,13 @@ class DoubleDescription {
         np * nm * static_cast<double>(n) >
         4.0 * static_cast<double>(popcount_words(zero_sets_.data(), n * zero_set_words_));
     index_rows_ = bit;
-    if (inverted_lists_pay(bit)) {
+    // The count test on the shared rows only, where they take at most half the words.
+    const std::size_t key_words =
+        std::is_same_v<T, double> ? zero_set_words_ : shared_key_words(plus_rays_.size());
+    if (inverted_lists_pay(bit, key_words)) {
       find_pairs_inverted(min_common, kept, bit);
+    } else if (key_words < zero_set_words_) {
+      find_pairs_compressed(min_common, kept, key_words);
     } else if (threads_ > 1 && np * nm * static_cast<double>(zero_set_words_) >= kParallelPairs &&
                !std::is_same_v<T, double>) {
       find_pairs_parallel(min_common, kept);
@@ -439,7 +465,7 @@ class DoubleDescription {
   void note_pair(std::size_t p, std::size_t m, const std::uint64_t* common, std::size_t kept) {
     adjacent_pairs_.emplace_back(static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(m));
     pair_common_zero_sets_.insert(pair_common_zero_sets_.end(), common, common + zero_set_words_);
-    if (kept + adjacent_pairs_.size() > max_rays_) throw_limit(kept + adjacent_pairs_.size());
+    if (kept + adjacent_pairs_.size() > rays_limit_) throw_limit(kept + adjacent_pairs_.size());
   }
 
   // Several words per zero set: the same with the words' loop inlined (compiled twice too),
@@ -479,7 +505,7 @@ class DoubleDescription {
         if (simple || adjacent(common, p, m)) {
           pairs.emplace_back(static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(m));
           commons.insert(commons.end(), common, common + words);
-          if (kept + pairs.size() > max_rays_) throw_limit(kept + pairs.size());
+          if (kept + pairs.size() > rays_limit_) throw_limit(kept + pairs.size());
         }
       }
     }
@@ -531,8 +557,114 @@ class DoubleDescription {
       adjacent_pairs_.insert(adjacent_pairs_.end(), c.pairs.begin(), c.pairs.end());
       pair_common_zero_sets_.insert(pair_common_zero_sets_.end(), c.commons.begin(),
                                     c.commons.end());
-      if (kept + adjacent_pairs_.size() > max_rays_) throw_limit(kept + adjacent_pairs_.size());
+      if (kept + adjacent_pairs_.size() > rays_limit_) throw_limit(kept + adjacent_pairs_.size());
     }
+  }
+
+  // The rows a pair can share: those tight on some plus ray and on some minus ray
+  // (shared_rows_). A pair's common zero set lies in them, so the count test can run on the
+  // zero sets restricted to them, packed into fewer words (each ray's packed once), and only
+  // the pairs that pass it are tested on their whole zero sets. In cones with many rows, the
+  // rays cut off by a row often touch few of them (lrslib's Mit.ext in the order by norm:
+  // 20 to 130 of 700 rows). The number of words of the packed zero sets, or zero_set_words_
+  // when packing does not pay: where it does not halve the words, or where the plus rays are
+  // too few for the packing of every minus ray to pay back (each costs about one word test
+  // per row of it packed).
+  std::size_t shared_key_words(std::size_t plus_count) {
+    const std::size_t words = zero_set_words_;
+    if (words < 2 || plus_count * words < 32) return words;
+    shared_rows_.assign(words, 0);
+    minus_union_.assign(words, 0);
+    for (auto p : plus_rays_)
+      for (std::size_t w = 0; w < words; ++w) shared_rows_[w] |= zero_set(p)[w];
+    for (auto m : minus_rays_)
+      for (std::size_t w = 0; w < words; ++w) minus_union_[w] |= zero_set(m)[w];
+    std::size_t shared = 0;
+    shared_rank_.resize(words);
+    for (std::size_t w = 0; w < words; ++w) {
+      shared_rows_[w] &= minus_union_[w];
+      shared_rank_[w] = shared;  // the packed index of word w's first shared row
+      shared += static_cast<std::size_t>(__builtin_popcountll(shared_rows_[w]));
+    }
+    const std::size_t key_words = std::max<std::size_t>(1, (shared + 63) / 64);
+    return 2 * key_words <= words ? key_words : words;
+  }
+
+  // Ray i's zero set restricted to shared_rows_, packed in the rows' order, into kw words.
+  void pack_zero_set(std::size_t i, std::uint64_t* out, std::size_t kw) const {
+    std::fill(out, out + kw, 0);
+    const std::uint64_t* z = zero_set(i);
+    for (std::size_t w = 0; w < zero_set_words_; ++w) {
+      const std::uint64_t mask = shared_rows_[w];
+      for (std::uint64_t bits = z[w] & mask; bits; bits &= bits - 1) {
+        const std::uint64_t below = (bits & (~bits + 1)) - 1;  // the bits under the lowest
+        const std::size_t at =
+            shared_rank_[w] + static_cast<std::size_t>(__builtin_popcountll(mask & below));
+        out[at / 64] |= std::uint64_t(1) << (at % 64);
+      }
+    }
+  }
+
+  // The brute force on packed zero sets (see shared_key_words), in its order: by plus ray,
+  // then by minus ray. A pair's common zero set is whole before its adjacency test, whose
+  // column index needs only the shared rows' columns (every common row is one).
+  template <std::size_t KW>
+  [[gnu::always_inline]] inline void scan_packed_body(long min_common, std::size_t kept,
+                                                      std::size_t kw) {
+    const std::size_t words = zero_set_words_;
+    const std::size_t nm = minus_rays_.size();
+    const std::size_t stride = KW > 0 ? KW : kw;
+    packed_minus_.resize(nm * stride);
+    minus_simple_.resize(nm);
+    for (std::size_t k = 0; k < nm; ++k) {
+      pack_zero_set(minus_rays_[k], packed_minus_.data() + k * stride, stride);
+      minus_simple_[k] = popcount_words(zero_set(minus_rays_[k]), words) == simple_zero_count_;
+    }
+    index_shared_only_ = true;
+    packed_plus_.resize(stride);
+    std::uint64_t* kp = packed_plus_.data();
+    std::uint64_t* common = common_zero_set_.data();
+    for (auto p : plus_rays_) {
+      check_time_limit("the conversion");  // one step can be long: check per ray
+      pack_zero_set(p, kp, stride);
+      const std::uint64_t* zp = zero_set(p);
+      const bool p_simple = popcount_words(zp, words) == simple_zero_count_;
+      const std::uint64_t* km = packed_minus_.data();
+      for (std::size_t k = 0; k < nm; ++k, km += stride) {
+        long pop = 0;
+        for (std::size_t w = 0; w < stride; ++w) pop += __builtin_popcountll(kp[w] & km[w]);
+        if (pop < min_common) continue;
+        const std::size_t m = minus_rays_[k];
+        const std::uint64_t* zm = zero_set(m);
+        for (std::size_t w = 0; w < words; ++w) common[w] = zp[w] & zm[w];
+        if (p_simple || minus_simple_[k] || (use_index(), adjacent(common, p, m)))
+          note_pair(p, m, common, kept);
+      }
+    }
+  }
+  // one and two packed words unrolled, more in a loop; each compiled with and without POPCNT
+  POLYCONE_POPCNT_TARGET void scan_packed_popcnt(long min_common, std::size_t kept,
+                                                 std::size_t kw) {
+    if (kw == 1)
+      scan_packed_body<1>(min_common, kept, kw);
+    else if (kw == 2)
+      scan_packed_body<2>(min_common, kept, kw);
+    else
+      scan_packed_body<0>(min_common, kept, kw);
+  }
+  void scan_packed(long min_common, std::size_t kept, std::size_t kw) {
+    if (kw == 1)
+      scan_packed_body<1>(min_common, kept, kw);
+    else if (kw == 2)
+      scan_packed_body<2>(min_common, kept, kw);
+    else
+      scan_packed_body<0>(min_common, kept, kw);
+  }
+  void find_pairs_compressed(long min_common, std::size_t kept, std::size_t kw) {
+    if (cpu_has_popcnt())
+      scan_packed_popcnt(min_common, kept, kw);
+    else
+      scan_packed(min_common, kept, kw);
   }
 
   // Up to 64 rows (one word per zero set), the common case: inlined, and compiled twice,
@@ -685,10 +817,9 @@ class DoubleDescription {
   // ray): the minus rays tight on each row; a plus ray p counts, for every m, the rows of
   // Z(p) in m's zero set by walking the lists of its rows, so only the m sharing a row are
   // touched. Chosen when that walk is much shorter than |plus| |minus| word tests.
-  bool inverted_lists_pay(std::size_t rows) {
+  bool inverted_lists_pay(std::size_t rows, std::size_t brute_words) {
     const double brute = static_cast<double>(plus_rays_.size()) *
-                         static_cast<double>(minus_rays_.size()) *
-                         static_cast<double>(zero_set_words_);
+                         static_cast<double>(minus_rays_.size()) * static_cast<double>(brute_words);
     // one word per zero set is tested faster than any list walk; and the estimate itself
     // costs a pass over the rows and the zero sets
     if (zero_set_words_ < 2 ||
@@ -764,7 +895,7 @@ class DoubleDescription {
     for (std::size_t r = 0; r < n; ++r) {
       const std::uint64_t* z = zero_set(r);
       for (std::size_t w = 0; w < zero_set_words_; ++w) {
-        std::uint64_t bits = z[w];
+        std::uint64_t bits = index_shared_only_ ? z[w] & shared_rows_[w] : z[w];
         while (bits) {
           const std::size_t b = w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
           bits &= bits - 1;
@@ -824,13 +955,14 @@ class DoubleDescription {
 
   void note_peak() {
     peak_rays_ = std::max(peak_rays_, ray_count());
-    if (ray_count() > max_rays_) throw_limit(ray_count());
+    if (ray_count() > rays_limit_) throw_limit(ray_count());
   }
 
   [[noreturn]] void throw_limit(std::size_t n) const {
-    throw RaysLimit("conversion needs more than " + std::to_string(max_rays_) + " rays (reached " +
-                    std::to_string(n) + " at row " + std::to_string(rows_added_ + 1) +
-                    "); raise the limit (" + option_key("max_rays") + ") if memory allows");
+    throw RaysLimit("conversion needs more than " + std::to_string(rays_limit_) +
+                    " rays (reached " + std::to_string(n) + " at row " +
+                    std::to_string(rows_added_ + 1) + "); raise the limit (" +
+                    option_key("max_rays") + ") if memory allows");
   }
 
   // The run's parameters.
@@ -838,6 +970,8 @@ class DoubleDescription {
   std::size_t zero_set_words_ = 1;  // 64-bit words per zero set (one bit per row of the run)
   Arith<T> arith_;                  // the arithmetic (exact, or double with its tolerance)
   std::size_t max_rays_ = 0;        // the ray limit (RaysLimit past it)
+  EarlyRaysLimit early_;            // a smaller limit for the first rows (none: rays 0)
+  std::size_t rays_limit_ = 0;      // the limit for the current row: max_rays_ or early_'s
   unsigned threads_ = 1;            // threads for the brute-force pair search (>= 1)
   std::size_t rows_added_ = 0;      // rows processed so far: also the next row's bit
   std::size_t peak_rays_ = 0;       // the most rays held after any row
@@ -872,6 +1006,14 @@ class DoubleDescription {
   std::vector<std::pair<std::uint64_t, std::uint32_t>> subset_keys64_;
   std::vector<std::pair<Wide128, std::uint32_t>> subset_keys128_;
   std::vector<std::size_t> nonsimple_minus_rays_;
+  // see shared_key_words: the rows pairs can share (and the minus rays' rows), the packed
+  // index of each word's first shared row, the packed zero sets, whether each minus ray is
+  // simple, and whether the column index holds the shared rows' columns only
+  std::vector<std::uint64_t> shared_rows_, minus_union_;
+  std::vector<std::size_t> shared_rank_;
+  std::vector<std::uint64_t> packed_minus_, packed_plus_;
+  std::vector<char> minus_simple_;
+  bool index_shared_only_ = false;
   std::vector<KeyedCandidate<std::uint64_t>> subset_candidates64_;
   std::vector<KeyedCandidate<Wide128>> subset_candidates128_;
   // see find_pairs_inverted: the minus rays tight on each row (counts, CSR starts, fill

@@ -3,6 +3,7 @@
 // space projected out when it is large, and the canonical form of an answer (internal:
 // shared by the conversion and its double-precision check, float_verification.cpp).
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <numeric>
 #include <optional>
@@ -31,18 +32,33 @@ std::vector<T> primitive_rows(const Matrix& m, std::size_t dim) {
 }
 
 // Row order for the double description method. lex_min is cddlib's default: its rows are
-// the cdd rows c = -a, so ascending c is descending face vectors a.
+// the cdd rows c = -a, so ascending c is descending face vectors a. min_norm: by ascending
+// sum of absolute values, ties in lex_min order (the sums in doubles: an order for speed
+// only, the same on every machine; the answer does not depend on it).
 template <class T>
 std::vector<std::size_t> insertion_order(const std::vector<T>& rows, std::size_t dim,
                                          RowOrder order) {
   std::vector<std::size_t> idx(dim == 0 ? 0 : rows.size() / dim);
   std::iota(idx.begin(), idx.end(), 0);
-  if (order == RowOrder::lex_min) {
+  if (order == RowOrder::lex_min || order == RowOrder::min_norm) {
     std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
       const T* ra = rows.data() + a * dim;
       const T* rb = rows.data() + b * dim;
       return std::lexicographical_compare(rb, rb + dim, ra, ra + dim);
     });
+  }
+  if (order == RowOrder::min_norm) {
+    std::vector<double> norm(idx.size(), 0.0);
+    for (std::size_t i = 0; i < idx.size(); ++i)
+      for (std::size_t j = 0; j < dim; ++j) {
+        const T& x = rows[i * dim + j];
+        if constexpr (std::is_same_v<T, mpz_class>)
+          norm[i] += std::abs(x.get_d());
+        else
+          norm[i] += std::abs(static_cast<double>(x));
+      }
+    std::stable_sort(idx.begin(), idx.end(),
+                     [&](std::size_t a, std::size_t b) { return norm[a] < norm[b]; });
   }
   return idx;
 }
@@ -210,17 +226,21 @@ constexpr ArithmeticUsed arithmetic_name() {
 /// The double description method on `rows` in T from the first row (conversion.cpp's exact
 /// path): an Overflow carries the state over to the next wider arithmetic, which goes on
 /// from the failed row; the answer in canonical form, `dim` its dimension. Compiled once,
-/// in double_description.cpp, with the method itself.
+/// in double_description.cpp, with the method itself. `early`: a smaller ray limit for the
+/// first rows (EarlyRaysLimit, double_description.hpp).
 template <class T>
 SpanForm run_double_description(const Rows<T>& rows, std::size_t dim,
-                                const ConversionOptions& options, ConversionStats& st);
+                                const ConversionOptions& options, ConversionStats& st,
+                                const EarlyRaysLimit& early = {});
 extern template SpanForm run_double_description<std::int64_t>(const Rows<std::int64_t>&,
                                                               std::size_t, const ConversionOptions&,
-                                                              ConversionStats&);
+                                                              ConversionStats&,
+                                                              const EarlyRaysLimit&);
 extern template SpanForm run_double_description<Int128>(const Rows<Int128>&, std::size_t,
-                                                        const ConversionOptions&, ConversionStats&);
+                                                        const ConversionOptions&, ConversionStats&,
+                                                        const EarlyRaysLimit&);
 extern template SpanForm run_double_description<mpz_class>(const Rows<mpz_class>&, std::size_t,
                                                            const ConversionOptions&,
-                                                           ConversionStats&);
+                                                           ConversionStats&, const EarlyRaysLimit&);
 
 }  // namespace polycone::detail

@@ -13,6 +13,16 @@ foreach(method double_description reverse_search)
                     LIBS polycone_test_support DEFINES POLYCONE_TEST_METHOD=${method}
                     PREFIX "${method}.")
 endforeach()
+# and the double description with the rows by norm (automatic's second order)
+polycone_add_test(test_conversion_properties_min_norm test_conversion_properties.cpp
+                  DEFINES POLYCONE_TEST_METHOD=double_description POLYCONE_TEST_ORDER=min_norm
+                  PREFIX "min_norm.")
+polycone_add_test(test_conversion_cddlib_min_norm test_conversion_cddlib.cpp
+                  LIBS polycone_test_support
+                  DEFINES POLYCONE_TEST_METHOD=double_description POLYCONE_TEST_ORDER=min_norm
+                  PREFIX "min_norm.")
+# the pair search on packed zero sets and the norm order, against cddlib (issue 32)
+polycone_add_test(test_conversion_orders test_conversion_orders.cpp LIBS polycone_test_support)
 polycone_add_test(test_cone test_cone.cpp)
 polycone_add_test(test_decisions test_decisions.cpp)
 polycone_add_test(test_operations test_operations.cpp)

@@ -35,6 +35,10 @@ namespace polycone {
 enum class RowOrder {
   lex_min,    ///< cddlib's default: its row c = -a lexicographically smallest first
   max_index,  ///< rows in the order given, from the first
+  /// the primitive integer rows by ascending sum of absolute values, ties in lex_min order
+  /// (Normaliz orders generators by degree so); `automatic` turns to it where lex_min's
+  /// intermediate cones grow large (bench/RESULTS.md section 22)
+  min_norm,
 };
 
 /// How a conversion is computed (every method gives the same canonical answer).
@@ -91,6 +95,10 @@ struct ConversionStats {
   /// automatic chose reverse search because the double description's intermediate cones
   /// outgrew max_rays before its last row.
   bool after_rays_limit = false;
+  /// automatic ran the double description with the rows in RowOrder::min_norm, because in
+  /// lex_min order its intermediate cones outgrew 16 (m + d) rays (m rows in R^d) before
+  /// three quarters of the rows.
+  bool norm_order = false;
 };
 
 /// Face form -> minimal span form.

@@ -1,0 +1,92 @@
+// The double description's pair search on packed zero sets and its second row order
+// (issue 32): many rows, where the rays a row cuts off share few of them, and the rows by
+// norm (RowOrder::min_norm), which `automatic` turns to where lex_min's cones grow early.
+// Every answer is checked independently: each facet holds on every generator and is tight on
+// generators of rank d - 1 (the rank test), and the count equals cddlib's (GMP, a test-only
+// oracle); every order and method gives the same canonical answer.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "polycone/cone/conversion.hpp"
+#include "support/cdd_oracle.hpp"
+#include "support/cone_checks.hpp"
+
+namespace polycone {
+namespace {
+
+// The integer points x of R^k with |x|^2 = r2, as the rays (1, x) of the cone over their
+// convex hull, in lexicographic order of x.
+SpanForm sphere_points(std::size_t k, int r2) {
+  SpanForm s;
+  s.dim = k + 1;
+  int bound = 0;
+  while ((bound + 1) * (bound + 1) <= r2) ++bound;
+  std::vector<int> x(k, -bound);
+  for (;;) {
+    int sum = 0;
+    for (int v : x) sum += v * v;
+    if (sum == r2) {
+      Vector ray{Integer(1)};
+      for (int v : x) ray.emplace_back(v);
+      s.rays.push_back(std::move(ray));
+    }
+    std::size_t j = k;
+    while (j > 0 && x[j - 1] == bound) x[--j] = -bound;
+    if (j == 0) break;
+    ++x[j - 1];
+  }
+  return s;
+}
+
+// Every facet holds on every generator and is a facet: the generators tight on it have rank
+// dim - 1 (the rank test on the polar, whose rows are the generators).
+void expect_facets_of(const SpanForm& s, const FaceForm& f) {
+  EXPECT_TRUE(f.equalities.empty());
+  EXPECT_TRUE(testing::span_in_face(s, f));
+  const FaceForm polar{s.dim, s.rays, s.lines};
+  for (const Vector& a : f.inequalities) EXPECT_TRUE(testing::is_extreme(polar, a, 0));
+}
+
+ConversionOptions with(ConversionMethod method, RowOrder order) {
+  ConversionOptions o;
+  o.method = method;
+  o.order = order;
+  return o;
+}
+
+// 312 points in R^4 (|x|^2 = 18), 744 facets: more than 128 rows (five words of zero set),
+// and in lex_min order the rays cut off by a point share few of the points before it, so the
+// pair search runs on packed zero sets (63 of the 307 steps).
+TEST(ConversionOrders, PointsOnASphereGiveTheirFacetsInEveryOrder) {
+  const SpanForm s = sphere_points(4, 18);
+  ASSERT_EQ(s.rays.size(), 312u);
+  const FaceForm lex =
+      to_face_form(s, with(ConversionMethod::double_description, RowOrder::lex_min));
+  expect_facets_of(s, lex);
+  EXPECT_EQ(lex.inequalities.size(), testing::cdd_face_form(s).inequalities.size());
+  for (RowOrder order : {RowOrder::max_index, RowOrder::min_norm}) {
+    const FaceForm other = to_face_form(s, with(ConversionMethod::double_description, order));
+    EXPECT_EQ(other.inequalities, lex.inequalities);
+    EXPECT_EQ(other.equalities, lex.equalities);
+  }
+  const FaceForm automatic = to_face_form(s, with(ConversionMethod::automatic, RowOrder::lex_min));
+  EXPECT_EQ(automatic.inequalities, lex.inequalities);
+}
+
+// The norm order: the rows by ascending sum of absolute values, ties in lex_min order. On
+// points of two spheres, |x|^2 = 9 and 18 in R^4, the inner ones first: their facets are the
+// outer sphere's, whatever the order.
+TEST(ConversionOrders, NormOrderOnTwoSpheres) {
+  SpanForm s = sphere_points(4, 18);
+  const SpanForm inner = sphere_points(4, 9);
+  s.rays.insert(s.rays.end(), inner.rays.begin(), inner.rays.end());
+  const FaceForm by_norm =
+      to_face_form(s, with(ConversionMethod::double_description, RowOrder::min_norm));
+  const FaceForm outer = to_face_form(sphere_points(4, 18));
+  EXPECT_EQ(by_norm.inequalities, outer.inequalities);
+  expect_facets_of(s, by_norm);
+}
+
+}  // namespace
+}  // namespace polycone
