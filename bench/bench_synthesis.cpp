@@ -16,7 +16,13 @@
 // same best grasps; then the closure decisions alone on every 3-subset (the filter with its
 // exact fallback, is_form_closed alone, cddlib's GMP and double LPs), verdicts compared.
 //
-//   build/bench/bench_synthesis [--quick] [--spheres]
+// Issue 29's targets (--targets DIR, DIR written by scripts/make-grasp-objects.py DIR): the
+// 40-candidate icosphere, the 10^4-triangle mug with 2,000 candidates and --sample 100000,
+// the 320-triangle icosphere with 500 candidates exhaustive, each --best 10 on one thread;
+// then the decisions alone on 3-subsets of the icosphere's and the mug's candidates drawn
+// as --sample draws them, against cddlib's GMP and double LPs in the same run.
+//
+//   build/bench/bench_synthesis [--quick] [--spheres] [--targets DIR]
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -24,6 +30,7 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <string>
 
 #include "cdd_questions.hpp"
 #include "polycone/analysis/forces.hpp"
@@ -31,6 +38,7 @@
 #include "polycone/core/budget.hpp"
 #include "polycone/geometry/polygon.hpp"
 #include "polycone/geometry/polyhedron.hpp"
+#include "polycone/io/synthesis_scene_file.hpp"
 #include "polycone/synthesis/grasp.hpp"
 #include "polycone/synthesis/grasp_filter.hpp"
 #include "timing.hpp"
@@ -320,13 +328,133 @@ void run_decisions(const Instance& in, std::size_t gmp_count) {
   std::fflush(stdout);
 }
 
+// Issue 29's targets on the objects of scripts/make-grasp-objects.py (its benchmark set in
+// `dir`): one scene, K = 3, --best 10, one thread, exhaustive or sampled; the time to read
+// the scene (the mesh and the candidates' contacts) and the synthesis's.
+void run_target(const std::string& dir, const std::string& scene, std::uint64_t sample) {
+  double t = bench::now_seconds();
+  const io::SynthesisScene s = io::read_synthesis_scene_file(dir + "/" + scene);
+  const double s_read = bench::now_seconds() - t;
+  GraspOptions o;
+  o.fingers = 3;
+  o.best = 10;
+  o.threads = 1;
+  o.sample = sample;
+  Budget budget;
+  budget.set_time_limit(600);
+  const BudgetScope scope(budget);
+  t = bench::now_seconds();
+  const GraspSynthesis g = synthesize_grasps(s.base, s.frame, s.candidates, o);
+  const double s_synth = bench::now_seconds() - t;
+  std::printf(
+      "| %s | %zu | %s | %.2f s | %.2f s | %llu visited, %llu cut in branches, %llu by the "
+      "bound | %llu + %llu | %zu, best epsilon %.6f |%s\n",
+      scene.c_str(), s.candidates.points.size(),
+      sample > 0 ? ("--sample " + std::to_string(sample)).c_str() : "exhaustive", s_read, s_synth,
+      static_cast<unsigned long long>(g.visited),
+      static_cast<unsigned long long>(g.pruned_in_branches),
+      static_cast<unsigned long long>(g.pruned_by_bound),
+      static_cast<unsigned long long>(g.float_decisions),
+      static_cast<unsigned long long>(g.exact_decisions), g.grasps.size(),
+      g.grasps.empty() ? 0.0 : std::sqrt(g.grasps[0].quality.epsilon_squared.get_d()),
+      g.complete ? "" : " (stopped)");
+  std::fflush(stdout);
+}
+
+// The decisions alone on `count` 3-subsets of a scene's candidates drawn as --sample draws
+// them (seed 1): the filter with its exact fallback against cddlib's GMP and double LPs
+// (the GMP one on the first `gmp_count`), verdicts compared, as run_decisions.
+void run_scene_decisions(const std::string& dir, const std::string& scene, std::uint64_t count,
+                         std::size_t gmp_count) {
+  const io::SynthesisScene s = io::read_synthesis_scene_file(dir + "/" + scene);
+  const Candidates& c = s.candidates;
+  std::vector<Matrix> rows;
+  std::vector<FloatRows> frows;
+  for (const auto& cs : c.contacts) {
+    Scene one = s.base;
+    one.contacts = cs;
+    rows.push_back(contact_wrench_tree(one).common);
+    frows.push_back(float_rows(rows.back(), 6));
+  }
+  GraspOptions o;
+  o.fingers = 3;
+  o.sample = count;
+  std::vector<Matrix> sets;
+  std::vector<FloatRows> fsets;
+  for (const auto& sub : sample_subsets(c, o)) {
+    Matrix m;
+    FloatRows f;
+    f.dim = 6;
+    for (std::size_t i : sub) {
+      m.insert(m.end(), rows[i].begin(), rows[i].end());
+      f.append(frows[i]);
+    }
+    sets.push_back(std::move(m));
+    fsets.push_back(std::move(f));
+  }
+  double t = bench::now_seconds();
+  std::vector<bool> ours;
+  std::size_t fallbacks = 0;
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    std::vector<double> u;
+    const FilterVerdict v = positively_spans_filtered(fsets[k], &u);
+    if (v != FilterVerdict::unknown) {
+      ours.push_back(v == FilterVerdict::yes);
+      continue;
+    }
+    ++fallbacks;
+    ours.push_back(!(!u.empty() && closed_halfspace_certificate(sets[k], fsets[k], u)) &&
+                   is_form_closed(sets[k], 6));
+  }
+  const double s_ours = bench::now_seconds() - t;
+  double gmp = 0, flt = 0;
+  std::size_t gmp_disagree = 0, flt_disagree = 0, closed = 0;
+  const std::size_t exact_count = std::min(sets.size(), gmp_count);
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    closed += ours[k] ? 1 : 0;
+    const FaceForm f{6, sets[k], {}};
+    if (k < exact_count) {
+      const auto g = polycone::bench::cdd_gmp::nonzero(f, polycone::bench::CddSolver::dual_simplex)
+                         ->answer(&gmp);
+      gmp_disagree += !g.ok || g.yes == ours[k] ? 1 : 0;
+    }
+    const auto fl = polycone::bench::cdd_float::nonzero(f, polycone::bench::CddSolver::dual_simplex)
+                        ->answer(&flt);
+    flt_disagree += !fl.ok || fl.yes == ours[k] ? 1 : 0;
+  }
+  const double m = static_cast<double>(sets.size()), e = static_cast<double>(exact_count);
+  std::printf("| %s | %zu (%zu closed) | %.0f | %zu | %.0f | %.0f | %.1f | %zu/%zu | %zu/%zu |\n",
+              scene.c_str(), sets.size(), closed, m / s_ours, fallbacks, e / gmp, m / flt,
+              (m / s_ours) / (m / flt), gmp_disagree, exact_count, flt_disagree, sets.size());
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   bool quick = false, spheres = false;
+  std::string targets;
   for (int i = 1; i < argc; ++i) {
     quick = quick || std::strcmp(argv[i], "--quick") == 0;
     spheres = spheres || std::strcmp(argv[i], "--spheres") == 0;
+    if (std::strcmp(argv[i], "--targets") == 0 && i + 1 < argc) targets = argv[++i];
+  }
+  if (!targets.empty()) {
+    std::printf(
+        "| scene (friction 1/2, K = 3, --best 10, 1 thread) | candidates | mode | read | "
+        "synthesis | subsets | decisions float + exact | grasps |\n"
+        "|---|---|---|---|---|---|---|---|\n");
+    run_target(targets, "icosphere80_faces40.json", 0);
+    run_target(targets, "mug_faces2000.json", 100000);
+    if (!quick) run_target(targets, "icosphere320_faces500.json", 0);
+    std::printf(
+        "\n| decisions (3-subsets drawn as --sample, 24 wrench rows in R^6) | subsets | filter + "
+        "exact /s | exact fallbacks | cddlib GMP LP /s | cddlib double LP /s | filter / cdd "
+        "double | GMP disagrees | double disagrees |\n"
+        "|---|---|---|---|---|---|---|---|---|\n");
+    run_scene_decisions(targets, "icosphere320_faces500.json", quick ? 2000 : 20000, 300);
+    run_scene_decisions(targets, "mug_faces2000.json", quick ? 2000 : 20000, 300);
+    return 0;
   }
   if (spheres) {
     std::printf(

@@ -1,6 +1,7 @@
 #include "polycone/geometry/contacts.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <utility>
@@ -14,6 +15,7 @@
 #include "polycone/geometry/overlap.hpp"
 #include "polycone/geometry/polygon.hpp"
 #include "polycone/geometry/polyhedron.hpp"
+#include "solid.hpp"
 #include "touch.hpp"
 #include "vec.hpp"
 
@@ -179,7 +181,8 @@ std::string shape_label(const Shape& s, std::size_t i) {
 
 // Moves a point within the tolerance of the boundary onto it: to a vertex when one is that
 // close, else to the nearest boundary point (exact projections).
-Point snapped(const Shape& object, const Point& x, const Rational& tolerance) {
+Point snapped(const Shape& object, const Point& x, const Rational& tolerance,
+              const detail::Solid* solid) {
   if (tolerance <= 0) return x;
   const Rational t2 = tolerance * tolerance;
   const std::vector<Point>* vertices = nullptr;
@@ -189,20 +192,38 @@ Point snapped(const Shape& object, const Point& x, const Rational& tolerance) {
     vertices = &std::get<Polyhedron>(object.body).vertices;
   const Point* best = nullptr;
   Rational best_d;
+  // doubles first (issue 29: thousands of candidates on big meshes): a vertex clearly
+  // farther than the tolerance in doubles (each coordinate within 2^-52 of its exact value,
+  // the gap shrunk by more) is skipped, as the exact test would skip it
+  std::vector<double> xd;
+  for (const Rational& c : x) xd.push_back(c.get_d());
+  const double reach = tolerance.get_d() * (1 + 1e-12);
   for (const Point& v : *vertices) {
+    if (std::isfinite(reach) && v.size() == xd.size()) {
+      double far = 0;
+      for (std::size_t k = 0; k < xd.size(); ++k) {
+        const double vk = v[k].get_d();
+        far =
+            std::max(far, std::abs(vk - xd[k]) - 1e-15 * (std::abs(vk) + std::abs(xd[k])) - 1e-300);
+      }
+      if (far > reach) continue;
+    }
     const Rational d = dot(sub(v, x), sub(v, x));
     if (d <= t2 && (!best || d < best_d)) best = &v, best_d = d;
   }
   if (best) return *best;
-  const Point q = nearest_boundary_point(object, x);
+  const Point q =
+      solid ? kernel::to_point(detail::nearest_boundary_point(*solid, kernel::to_point3(x)))
+            : nearest_boundary_point(object, x);
   return dot(sub(q, x), sub(q, x)) <= t2 ? q : x;
 }
 
+// `solid`: the object's, made once for many fingers (none: made for each query).
 std::vector<Contact> finger_contacts(const Shape& object, const Finger& f, std::size_t i,
-                                     const Rational& tol) {
+                                     const Rational& tol, const detail::Solid* solid) {
   const std::string label = finger_label(f, i);
-  const Point x = snapped(object, f.point, tol);
-  const Local l = locate(object, x);
+  const Point x = snapped(object, f.point, tol, solid);
+  const Local l = solid ? detail::locate(*solid, kernel::to_point3(x)) : locate(object, x);
   if (l.where == Local::Where::inside)
     throw InputError(label + " at " + shown(f.point) + " is inside the object, " +
                      shown_distance(squared_boundary_distance(object, x)) + " deep");
@@ -262,8 +283,13 @@ std::vector<Contact> derive_contacts(const Geometry& g) {
     if (g.fingers[i].point.size() != point_dim(g.space))
       throw InputError(finger_label(g.fingers[i], i) + ": expected " +
                        std::to_string(point_dim(g.space)) + " coordinates");
+  // many fingers on a polyhedron (grasp candidates): its typed solid made once
+  std::optional<detail::Solid> solid;
+  if (g.fingers.size() > 1)
+    if (const auto* p = std::get_if<Polyhedron>(&g.object->body)) solid.emplace(*p);
   for (std::size_t i = 0; i < g.fingers.size(); ++i)
-    for (Contact& c : finger_contacts(*g.object, g.fingers[i], i, g.tolerance))
+    for (Contact& c :
+         finger_contacts(*g.object, g.fingers[i], i, g.tolerance, solid ? &*solid : nullptr))
       out.push_back(std::move(c));
   for (std::size_t i = 0; i < g.environment.size(); ++i) {
     const Shape& env = g.environment[i];

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -124,6 +126,68 @@ std::size_t running(const Polyhedron& p, const std::vector<std::size_t>& among, 
     for (std::size_t e = 0; e < 3; ++e)
       if (p.triangles[t][e] == a && p.triangles[t][(e + 1) % 3] == b) return t;
   throw InputError("internal: an edge of a closed surface with one triangle");
+}
+
+// Doubles of exact points, for the float prefilters (each only skips work whose exact answer
+// it proves: a triangle too far away to matter).
+using Approx3 = std::array<double, 3>;
+Approx3 approximate(const Point3& p) { return {p[0].get_d(), p[1].get_d(), p[2].get_d()}; }
+std::vector<Approx3> approximate(const std::vector<Point3>& points) {
+  std::vector<Approx3> out;
+  out.reserve(points.size());
+  for (const Point3& p : points) out.push_back(approximate(p));
+  return out;
+}
+
+// A lower bound of the distance from x to the box of a, b, c: each coordinate's double is
+// within 2^-52 of its exact value (relative), the gaps shrunk by more than that.
+double box_distance_below(const Approx3& x, const Approx3& a, const Approx3& b, const Approx3& c) {
+  double sum = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double lo = std::min({a[k], b[k], c[k]}), hi = std::max({a[k], b[k], c[k]});
+    const double cushion = 1e-15 * (std::abs(lo) + std::abs(hi) + std::abs(x[k])) + 1e-300;
+    const double gap = std::max({0.0, lo - x[k], x[k] - hi}) - cushion;
+    if (gap > 0) sum += gap * gap;
+  }
+  if (!std::isfinite(sum)) return 0;
+  return std::sqrt(sum * (1 - 1e-14)) * (1 - 1e-14);
+}
+
+double segment_distance(const Approx3& x, const Approx3& a, const Approx3& b) {
+  double ab2 = 0, t = 0;
+  for (std::size_t k = 0; k < 3; ++k)
+    ab2 += (b[k] - a[k]) * (b[k] - a[k]), t += (x[k] - a[k]) * (b[k] - a[k]);
+  t = ab2 > 0 ? std::clamp(t / ab2, 0.0, 1.0) : 0.0;
+  double d2 = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double q = a[k] + t * (b[k] - a[k]) - x[k];
+    d2 += q * q;
+  }
+  return std::sqrt(d2);
+}
+
+// The distance from x to the triangle a, b, c in doubles: an estimate (nearest_boundary_point
+// checks its answer exactly).
+double distance_estimate(const Approx3& x, const Approx3& a, const Approx3& b, const Approx3& c) {
+  const Approx3 u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const Approx3 n{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+  const double nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+  double best =
+      std::min({segment_distance(x, a, b), segment_distance(x, b, c), segment_distance(x, c, a)});
+  if (nn > 0) {
+    const double h = (n[0] * (x[0] - a[0]) + n[1] * (x[1] - a[1]) + n[2] * (x[2] - a[2])) / nn;
+    const Approx3 q{x[0] - h * n[0], x[1] - h * n[1], x[2] - h * n[2]};
+    // q inside: the three sub-triangles' normals all along n
+    const auto side = [&](const Approx3& p, const Approx3& r) {
+      const Approx3 e{r[0] - p[0], r[1] - p[1], r[2] - p[2]},
+          f{q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+      return n[0] * (e[1] * f[2] - e[2] * f[1]) + n[1] * (e[2] * f[0] - e[0] * f[2]) +
+             n[2] * (e[0] * f[1] - e[1] * f[0]);
+    };
+    if (side(a, b) >= 0 && side(b, c) >= 0 && side(c, a) >= 0)
+      best = std::min(best, std::abs(h) * std::sqrt(nn));
+  }
+  return std::isfinite(best) ? best : std::numeric_limits<double>::infinity();
 }
 
 // The closest point of the closed triangle a, b, c to x (exact).
@@ -588,7 +652,16 @@ Local locate(const Solid& s, const Point3& x) {
     near.resize(p.triangles.size());
     for (std::size_t t = 0; t < near.size(); ++t) near[t] = t;
   }
+  // doubles first (issue 29): a triangle whose box the point clearly misses in doubles is
+  // skipped, as the exact box test would
+  if (near.size() > 64 && s.approx.size() != s.vertices.size()) s.approx = approximate(s.vertices);
+  const std::vector<Approx3>& v = s.approx;
+  const Approx3 xd = approximate(x);
   for (std::size_t t : near) {
+    if (v.size() == s.vertices.size()) {
+      const auto& tri = p.triangles[t];
+      if (box_distance_below(xd, v[tri[0]], v[tri[1]], v[tri[2]]) > 0) continue;
+    }
     if (outside_box(s, t, x)) continue;
     const Point3& n = s.normal(t);
     if (sign_of_dot(n, x - s.corner(t, 0)) != 0) continue;
@@ -678,10 +751,50 @@ Local locate(const Solid& s, const Point3& x) {
 }
 
 Point3 nearest_boundary_point(const Solid& s, const Point3& x) {
+  // A float prefilter that decides nothing itself (issue 29: thousands of grasp candidates
+  // on meshes of 10^4 triangles): each triangle's distance is bounded below by its box's in
+  // doubles, rounding allowed for; only the triangles whose bound is within the least float
+  // estimate are projected exactly, and the exact winner is checked to be strictly nearer
+  // than every skipped triangle's bound (else every triangle is projected, as before).
+  const std::size_t m = s.mesh.triangles.size();
+  if (s.approx.size() != s.vertices.size()) s.approx = approximate(s.vertices);
+  const std::vector<Approx3>& v = s.approx;
+  const Approx3 xd = approximate(x);
+  std::vector<double> lower(m);
+  std::size_t closest_box = 0;
+  for (std::size_t t = 0; t < m; ++t) {
+    const auto& tri = s.mesh.triangles[t];
+    lower[t] = box_distance_below(xd, v[tri[0]], v[tri[1]], v[tri[2]]);
+    if (lower[t] < lower[closest_box]) closest_box = t;
+  }
+  // the estimate from the nearest box first, then from every box within it
+  const auto estimate = [&](std::size_t t) {
+    const auto& tri = s.mesh.triangles[t];
+    return distance_estimate(xd, v[tri[0]], v[tri[1]], v[tri[2]]);
+  };
+  double reach = m > 0 ? estimate(closest_box) : std::numeric_limits<double>::infinity();
+  for (std::size_t t = 0; t < m; ++t)
+    if (lower[t] <= reach) reach = std::min(reach, estimate(t));
+  reach = reach * (1 + 1e-9) + 1e-300;
   std::vector<Point3> candidates;
-  for (std::size_t t = 0; t < s.mesh.triangles.size(); ++t) {
+  double skipped = std::numeric_limits<double>::infinity();
+  for (std::size_t t = 0; t < m; ++t) {
     if ((t & 0xfff) == 0xfff) check_time_limit("the nearest boundary point");
+    if (std::isfinite(reach) && lower[t] > reach) {
+      skipped = std::min(skipped, lower[t]);
+      continue;
+    }
     candidates.push_back(closest_on_triangle(x, s.corner(t, 0), s.corner(t, 1), s.corner(t, 2)));
+  }
+  if (!candidates.empty() && candidates.size() < m) {
+    const Point3 q = nearest(candidates, x);
+    const Rational bound(skipped);
+    if (bound * bound > dot(q - x, q - x)) return q;
+  }
+  if (candidates.size() < m) {
+    candidates.clear();
+    for (std::size_t t = 0; t < m; ++t)
+      candidates.push_back(closest_on_triangle(x, s.corner(t, 0), s.corner(t, 1), s.corner(t, 2)));
   }
   return nearest(candidates, x);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Internal: a polyhedron's vertices and face normals as typed 3-D points, made once for the
 // many queries of one computation (locating points, distances).
+#include <array>
 #include <vector>
 
 #include "bvh.hpp"
@@ -21,6 +22,9 @@ struct Solid {
   /// The tree over the triangles' boxes (with_tree()): point and ray queries visit only the
   /// triangles whose boxes they meet; none: every triangle is visited.
   const Bvh* tree = nullptr;
+  /// The vertices in doubles, for the float prefilters of locate() and
+  /// nearest_boundary_point() (made on first use; a Solid serves one thread).
+  mutable std::vector<std::array<double, 3>> approx;
   /// The outward normal of triangle t: its face's.
   const kernel::Point3& normal(std::size_t t) const { return normals[mesh.face_of[t]]; }
   const kernel::Point3& corner(std::size_t t, std::size_t i) const {

@@ -104,20 +104,29 @@ Candidates make_candidates(Space space, const geometry::Shape& object, const Can
   out.object_vertices = geometry::shape_vertices(object);
   out.centroid = geometry::shape_centroid(object);
   if (space == Space::planar) out.outline = out.object_vertices;
+  // all the candidates as fingers of one derivation (the object's typed solid made once),
+  // grouped back by the finger each contact names
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    g.fingers.push_back(geometry::Finger{"candidate " + std::to_string(i), pts[i]});
+  std::vector<Contact> all;
+  try {
+    all = geometry::derive_contacts(g);
+  } catch (const InputError& e) {
+    // "fingers[i] ('candidate i')...": "candidates[i]..."
+    std::string what = e.what();
+    const std::size_t open = what.find("[");
+    const std::size_t close = what.find("')");
+    if (what.rfind("fingers[", 0) == 0 && open != std::string::npos && close != std::string::npos)
+      throw InputError("candidates" + what.substr(open, what.find(']') - open + 1) +
+                       what.substr(close + 2));
+    throw;
+  }
+  out.contacts.resize(pts.size());
+  std::size_t at = 0;
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    check_time_limit("the candidate points");
-    g.fingers = {geometry::Finger{"candidate " + std::to_string(i), pts[i]}};
-    std::vector<Contact> c;
-    try {
-      c = geometry::derive_contacts(g);
-    } catch (const InputError& e) {
-      std::string what = e.what();
-      const std::string prefix = "fingers[0] ('candidate " + std::to_string(i) + "')";
-      if (what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
-      throw InputError("candidates[" + std::to_string(i) + "]" + what);
-    }
-    out.points.push_back(c.empty() ? pts[i] : c[0].point);
-    out.contacts.push_back(std::move(c));
+    const std::string name = "candidate " + std::to_string(i);
+    while (at < all.size() && all[at].name == name) out.contacts[i].push_back(std::move(all[at++]));
+    out.points.push_back(out.contacts[i].empty() ? pts[i] : out.contacts[i][0].point);
   }
   return out;
 }

@@ -211,6 +211,29 @@ struct Walk {
   std::vector<std::size_t> order;  // walk index -> candidate index
   bool float_quality = false;
   const ProgressStage* progress = nullptr;
+  // Best N (issue 29's targets): a bar from a first, deterministic pass (the N-th best exact
+  // epsilon^2, rounded down, among subsets drawn as --sample draws them), and each
+  // candidate's rigorous support along fixed directions; a leaf whose bound
+  // min_u max_c h_c(u) / |u| puts it below the bar is cut before any decision
+  // (pruned_by_bound). Bar and directions depend on the input alone, so every count is
+  // still the same for any number of threads and shares.
+  bool barred = false;
+  double first_bar = 0;
+  std::size_t directions = 0;
+  std::vector<double> direction_scale;  // 1 / (a lower bound of |u|), rounded up
+  std::vector<double> kept_support;     // by direction
+  std::vector<double> support;          // by walk index, then direction
+
+  bool below_bar(const std::vector<std::size_t>& subset) const {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t q = 0; q < directions; ++q) {
+      double h = kept_support.empty() ? -std::numeric_limits<double>::infinity() : kept_support[q];
+      for (std::size_t i : subset) h = std::max(h, support[i * directions + q]);
+      best = std::min(best, std::max(h, 0.0) * direction_scale[q]);
+      if (best * best * (1 + 1e-12) < first_bar) return true;
+    }
+    return false;
+  }
 
   // One worker's findings.
   struct Share {
@@ -225,7 +248,23 @@ struct Walk {
     std::vector<Pending> pending;
   };
 
-  bool closed_exactly(const std::vector<std::size_t>& subset) const {
+  bool closed_exactly(const std::vector<std::size_t>& subset,
+                      const std::vector<double>& u = {}) const {
+    // no "any" contact: the wrench rows (each candidate's, built once) positively span, the
+    // fast exact test; else the closure test over the choices
+    bool any = kept.any;
+    for (std::size_t i : subset) any = any || prepared[i].any;
+    if (!any) {
+      Matrix rows = kept.common;
+      for (std::size_t i : subset)
+        rows.insert(rows.end(), prepared[i].common.begin(), prepared[i].common.end());
+      if (!u.empty()) {
+        FloatRows approx = kept.common_f;
+        for (std::size_t i : subset) approx.append(prepared[i].common_f);
+        if (closed_halfspace_certificate(rows, approx, u)) return false;
+      }
+      return is_form_closed(rows, dof);
+    }
     const Scene s = grasp_scene(base, cand, original(order, subset));
     if (!friction) return is_form_closed(s);
     const ForceClosure f = force_closure(s, closure);
@@ -252,8 +291,9 @@ struct Walk {
   bool forces_span(Share& sh, const std::vector<std::size_t>& subset) const {
     FloatRows rows = kept.forces_f;
     for (std::size_t i : subset) rows.append(prepared[i].forces_f);
+    std::vector<double> u;
     if (options.filter) {
-      const FilterVerdict v = positively_spans_filtered(rows);
+      const FilterVerdict v = positively_spans_filtered(rows, &u);
       if (v != FilterVerdict::unknown) {
         ++sh.result.float_decisions;
         return v == FilterVerdict::yes;
@@ -263,12 +303,15 @@ struct Walk {
     Matrix exact = kept.forces;
     for (std::size_t i : subset)
       exact.insert(exact.end(), prepared[i].forces.begin(), prepared[i].forces.end());
+    // on the boundary: an exact closed half-space holding every force, else the exact test
+    if (!u.empty() && closed_halfspace_certificate(exact, rows, u)) return false;
     return is_form_closed(exact, point_dim(base.space));
   }
 
   // Closure: every choice of the "any" contacts' normals positively spans (filtered, up to
   // 256 choices), else the exact test.
   bool closed(Share& sh, const std::vector<std::size_t>& subset) const {
+    std::vector<double> u;  // without "any" contacts: the filter's direction when unknown
     if (options.filter) {
       FloatRows common = kept.common_f;
       std::vector<const std::vector<FloatRows>*> levels;
@@ -282,7 +325,7 @@ struct Walk {
       for (std::size_t tried = 0; tried < 256; ++tried) {
         FloatRows rows = common;
         for (std::size_t k = 0; k < levels.size(); ++k) rows.append((*levels[k])[choice[k]]);
-        const FilterVerdict v = positively_spans_filtered(rows);
+        const FilterVerdict v = positively_spans_filtered(rows, levels.empty() ? &u : nullptr);
         if (v == FilterVerdict::no) {
           ++sh.result.float_decisions;
           return false;
@@ -300,7 +343,7 @@ struct Walk {
       }
     }
     ++sh.result.exact_decisions;
-    return closed_exactly(subset);
+    return closed_exactly(subset, u);
   }
 
   void count_leaf(Share& sh) const {
@@ -320,6 +363,10 @@ struct Walk {
         ++sh.result.pruned_by_count;
         return;
       }
+    }
+    if (barred && below_bar(subset)) {
+      ++sh.result.pruned_by_bound;
+      return;
     }
     if (!forces_span(sh, subset)) {
       ++sh.result.pruned_by_forces;
@@ -350,7 +397,9 @@ struct Walk {
       upper = epsilon_local_bound(points, dof, error, std::vector<double>(dof, 1));
     }
     sh.pending.push_back({subset, upper});
-    if (sh.pending.size() >= 64) flush(sh);
+    // a large batch, measured best bound first: few exact hulls before the N-th best is
+    // high (what waits at the time limit is left out, so not unbounded)
+    if (sh.pending.size() >= 4096) flush(sh);
   }
 
   // epsilon^2 of the N-th best, rounded down a little: a bound below it cuts.
@@ -399,6 +448,80 @@ struct Walk {
       }
       measure(sh, p.subset);
     }
+  }
+
+  // The bar and the directions (see `barred`): up to `draws` subsets drawn by
+  // sample_subsets() from the options' seed, the closed ones bounded by the float hull and
+  // measured exactly best bound first until the N-th best is above every bound left.
+  void set_bar(const std::vector<std::vector<std::size_t>>& drawn) {
+    if (options.best == 0 || !float_quality || !options.filter) return;
+    Share scratch;
+    std::vector<Share::Pending> closed_ones;
+    for (const auto& subset : drawn) {
+      check_time_limit("grasp synthesis");
+      if (!forces_span(scratch, subset) || !closed(scratch, subset)) continue;
+      std::vector<double> points;
+      double error = 0;
+      unit_points(subset, points, error);
+      closed_ones.push_back({subset, epsilon_upper_bound(points, dof, error).upper});
+    }
+    std::stable_sort(closed_ones.begin(), closed_ones.end(),
+                     [](const auto& a, const auto& b) { return a.upper > b.upper; });
+    for (const Share::Pending& p : closed_ones) {
+      if (const Grasp* t = threshold(scratch))
+        if (p.upper * p.upper * (1 + 1e-12) < cut_below(*t)) break;
+      measure(scratch, p.subset);
+    }
+    const Grasp* t = threshold(scratch);
+    if (!t) return;
+    // the directions: the axes both ways, force-only and moment-only diagonals, the first
+    // pass's weakest directions, and fixed pseudo-random ones (a 64-bit Mersenne twister,
+    // raw outputs: the same everywhere)
+    std::vector<double> dirs;
+    const auto add = [&](std::vector<double> u) {
+      double n2 = 0;
+      for (double x : u) n2 += x * x;
+      if (!(n2 > 0) || !std::isfinite(n2)) return;
+      dirs.insert(dirs.end(), u.begin(), u.end());
+    };
+    for (std::size_t j = 0; j < dof; ++j)
+      for (double sign : {1.0, -1.0}) {
+        std::vector<double> u(dof, 0);
+        u[j] = sign;
+        add(u);
+      }
+    const std::size_t half = dof / 2;
+    if (dof == 6)
+      for (std::size_t block = 0; block < 2; ++block)
+        for (int signs = 0; signs < 8; ++signs) {
+          std::vector<double> u(dof, 0);
+          for (std::size_t j = 0; j < half; ++j)
+            u[block * half + j] = (signs >> j) & 1 ? -1.0 : 1.0;
+          add(u);
+        }
+    for (const Grasp& g : scratch.kept)
+      if (g.quality.weakest_direction.size() == dof) add(g.quality.weakest_direction);
+    std::mt19937_64 rng(0x29);
+    while (dirs.size() < 160 * dof) {
+      std::vector<double> u(dof);
+      for (double& x : u) x = static_cast<double>(rng() >> 11) * 0x1p-52 - 1.0;
+      add(u);
+    }
+    directions = dirs.size() / dof;
+    const double g = 1e-15 * static_cast<double>(dof + 2);
+    for (std::size_t q = 0; q < directions; ++q) {
+      double n2 = 0;
+      for (std::size_t j = 0; j < dof; ++j) n2 += dirs[q * dof + j] * dirs[q * dof + j];
+      direction_scale.push_back((1 + 4 * g) / (std::sqrt(n2) * (1 - 4 * g)));
+    }
+    if (!kept.unit.empty())
+      kept_support = support_values(kept.unit, dof, kept.relative_error, dirs);
+    for (const Prepared& p : prepared) {
+      const std::vector<double> h = support_values(p.unit, dof, p.relative_error, dirs);
+      support.insert(support.end(), h.begin(), h.end());
+    }
+    first_bar = cut_below(*t);
+    barred = true;
   }
 
   // The number of K-subsets below a node with `chosen` picked and candidates from `next` on.
@@ -621,7 +744,8 @@ GraspSynthesis synthesize_grasps(const Scene& base, const QualityFrame& frame, c
                      " subsets, more than " + std::to_string(max_subsets) + " (" +
                      option_key("max_subsets") + "); raise it, or use fewer candidates");
   const QualityFrame grasps_frame = grasp_frame(frame, c);
-  Walk walk{base, c, options, grasps_frame, false, 0, {}, {}, {}, {}, false, nullptr};
+  Walk walk{base, c,     options, grasps_frame, false, 0, {}, {}, {},
+            {},   false, nullptr, false,        0,     0, {}, {}, {}};
   walk.dof = dof(base.space);
   Scene all = grasp_scene(base, c, {});
   for (const auto& k : c.contacts)
@@ -681,6 +805,20 @@ GraspSynthesis synthesize_grasps(const Scene& base, const QualityFrame& frame, c
     firsts = share_of(n, options.fingers, options.part, options.parts);
     for (std::size_t i : firsts) mine += walk.below(1, i + 1);
   }
+  // the first pass's draws (walk indices), for the bar of best N
+  std::vector<std::vector<std::size_t>> first_draws;
+  if (options.best > 0 && walk.float_quality && options.filter && options.prune) {
+    GraspOptions first = options;
+    first.sample = std::min<std::uint64_t>(4000, total.fits_ulong_p() ? total.get_ui() : 4000);
+    std::vector<std::size_t> at(n);
+    for (std::size_t i = 0; i < n; ++i) at[walk.order[i]] = i;
+    for (const auto& d : sample_subsets(c, first)) {
+      std::vector<std::size_t> w;
+      for (std::size_t i : d) w.push_back(at[i]);
+      std::sort(w.begin(), w.end());
+      first_draws.push_back(std::move(w));
+    }
+  }
   std::vector<Walk::Share> shares(
       workers(options.sample > 0 ? drawn.size() : firsts.size(), options.threads));
   const ProgressStage progress("grasp synthesis", mine);
@@ -691,6 +829,7 @@ GraspSynthesis synthesize_grasps(const Scene& base, const QualityFrame& frame, c
   bool stopped = false;
   std::string why;
   try {
+    walk.set_bar(first_draws);
     if (options.sample > 0) {
       parallel_for(drawn.size(), options.threads, [&](std::size_t k, std::size_t worker) {
         check_time_limit("grasp synthesis");

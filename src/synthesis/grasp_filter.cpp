@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "polycone/cone/conversion.hpp"
+#include "polycone/linalg/elimination.hpp"
 
 namespace polycone::synthesis {
 
@@ -273,8 +274,13 @@ FloatRows float_rows(const Matrix& rows, std::size_t dim) {
   return out;
 }
 
-FilterVerdict positively_spans_filtered(const FloatRows& w) {
+FilterVerdict positively_spans_filtered(const FloatRows& w, std::vector<double>* direction) {
   const std::size_t d = w.dim, m = w.rows();
+  // unknown: the last direction tried as a separation, for an exact certificate
+  const auto unknown = [&](const std::vector<double>& u) {
+    if (direction) *direction = u;
+    return FilterVerdict::unknown;
+  };
   if (!w.finite || d == 0) return FilterVerdict::unknown;
   if (m < d + 1) return FilterVerdict::no;  // fewer than d + 1 vectors never positively span
   // columns: mu_0..mu_{m-1}, t+, t-, then d + 1 artificials; rows: the d coordinates of
@@ -318,7 +324,7 @@ FilterVerdict positively_spans_filtered(const FloatRows& w) {
     if (separates(w, u)) return FilterVerdict::no;
     for (double& x : u) x = -x;
     if (separates(w, u)) return FilterVerdict::no;
-    return FilterVerdict::unknown;
+    return unknown(u);
   }
   // drive the artificials left at zero out of the basis where a column allows
   for (std::size_t i = 0; i <= d; ++i) {
@@ -342,14 +348,44 @@ FilterVerdict positively_spans_filtered(const FloatRows& w) {
     for (std::size_t k = 0; k < m; ++k) lambda[k] = tmin + x[k];
     return certifies_span(w, lambda) ? FilterVerdict::yes : FilterVerdict::unknown;
   }
-  if (tmin < -1e-12) {
-    // the dual: r_k . y + y_d >= 0 with y_d = t*, so u = -y separates
-    const std::vector<double> y = duals(cost2);
-    std::vector<double> u(d);
-    for (std::size_t j = 0; j < d; ++j) u[j] = -y[j];
-    return separates(w, u) ? FilterVerdict::no : FilterVerdict::unknown;
+  // the dual: r_k . y + y_d >= 0 with y_d = t*, so u = -y separates (t* < 0), or is a
+  // candidate for a closed half-space holding every row (t* = 0: the boundary)
+  const std::vector<double> y = duals(cost2);
+  std::vector<double> u(d);
+  for (std::size_t j = 0; j < d; ++j) u[j] = -y[j];
+  if (tmin < -1e-12 && separates(w, u)) return FilterVerdict::no;
+  return unknown(u);
+}
+
+bool closed_halfspace_certificate(const Matrix& rows, const FloatRows& approx,
+                                  const std::vector<double>& u) {
+  const std::size_t d = approx.dim, m = approx.rows();
+  if (rows.size() != m || u.size() != d || m == 0) return false;
+  double unorm = 0;
+  for (double x : u) unorm += std::abs(x);
+  if (!(unorm > 0) || !std::isfinite(unorm)) return false;
+  // the rows u is (nearly) orthogonal to: their exact null space, when a line, is the
+  // candidate normal v (this only proposes; the signs below are exact)
+  Matrix tight;
+  for (std::size_t k = 0; k < m; ++k) {
+    double s = 0;
+    for (std::size_t j = 0; j < d; ++j) s += approx.values[k * d + j] * u[j];
+    if (std::abs(s) <= 1e-9 * unorm) tight.push_back(rows[k]);
   }
-  return FilterVerdict::unknown;
+  if (tight.size() + 1 < d) return false;
+  const Matrix null = nullspace(tight, d);
+  if (null.size() != 1) return false;
+  const Vector& v = null[0];
+  int side = 0;
+  for (const Vector& w : rows) {
+    Integer s = 0;
+    for (std::size_t j = 0; j < d; ++j) s += w[j] * v[j];
+    const int sg = sgn(s);
+    if (sg == 0) continue;
+    if (side != 0 && sg != side) return false;
+    side = sg;
+  }
+  return true;  // every row on one side of v's hyperplane (or on it: rank < d)
 }
 
 EpsilonBound epsilon_upper_bound(const std::vector<double>& points, std::size_t dim,
@@ -395,6 +431,32 @@ EpsilonBound epsilon_upper_bound(const std::vector<double>& points, std::size_t 
   if (!(norm > 0)) return out;
   for (double& x : u) x /= norm;
   out.upper = support_bound(points, dim, relative_error, u);
+  return out;
+}
+
+std::vector<double> support_values(const std::vector<double>& points, std::size_t dim,
+                                   double relative_error, const std::vector<double>& directions) {
+  const std::size_t m = dim == 0 ? 0 : points.size() / dim;
+  const std::size_t nd = dim == 0 ? 0 : directions.size() / dim;
+  const double g = gamma(dim + 2);
+  std::vector<double> out(nd, -std::numeric_limits<double>::infinity());
+  for (std::size_t q = 0; q < nd; ++q) {
+    const double* u = &directions[q * dim];
+    double n2 = 0;
+    for (std::size_t j = 0; j < dim; ++j) n2 += u[j] * u[j];
+    for (std::size_t k = 0; k < m; ++k) {
+      const double* p = &points[k * dim];
+      double s = 0, mag = 0, p2 = 0;
+      for (std::size_t j = 0; j < dim; ++j) {
+        s += u[j] * p[j];
+        mag += std::abs(u[j] * p[j]);
+        p2 += p[j] * p[j];
+      }
+      const double len = std::sqrt(p2) * (1 + g) * std::sqrt(n2) * (1 + g);
+      out[q] = std::max(out[q], s + g * mag + relative_error * len * (1 + g) + kTiny);
+    }
+    if (!std::isfinite(out[q]) && m > 0) out[q] = std::numeric_limits<double>::infinity();
+  }
   return out;
 }
 

@@ -43,8 +43,18 @@ FloatRows float_rows(const Matrix& rows, std::size_t dim);
 
 enum class FilterVerdict { yes, no, unknown };
 
-/// Whether the exact rows that `rows` rounds positively span R^dim (see above).
-FilterVerdict positively_spans_filtered(const FloatRows& rows);
+/// Whether the exact rows that `rows` rounds positively span R^dim (see above). On unknown,
+/// `direction` (when given) gets the LP's last direction u that every row nearly opposes
+/// (r_k . u <= ~0), for an exact certificate (closed_halfspace_certificate()).
+FilterVerdict positively_spans_filtered(const FloatRows& rows,
+                                        std::vector<double>* direction = nullptr);
+
+/// An exact certificate that the integer `rows` (those `approx` rounds) do not positively
+/// span R^dim: the rows that `u` is nearly orthogonal to have a one-dimensional null space
+/// {t v}, and every row lies on one side of it (w . v <= 0 for all, or >= 0 for all), so a
+/// closed half-space holds them all. false: no certificate (decide another way).
+bool closed_halfspace_certificate(const Matrix& rows, const FloatRows& approx,
+                                  const std::vector<double>& u);
 
 struct EpsilonBound {
   /// The float estimate of epsilon, and a rigorous upper bound (+inf: none found).
@@ -62,6 +72,13 @@ EpsilonBound epsilon_upper_bound(const std::vector<double>& points, std::size_t 
 /// the hull, and as rigorous.
 double epsilon_directions_bound(const std::vector<double>& points, std::size_t dim,
                                 double relative_error, const std::vector<double>& extra = {});
+
+/// The support of `points` along each of `directions` (row-major, `dim` per direction), each
+/// exact point within relative_error of its double as above: max_k u . p_k rounded upward,
+/// not divided by |u| (a candidate's share of epsilon_directions_bound: the bound of a union
+/// of point sets along u is the largest of their supports, over a lower bound of |u|).
+std::vector<double> support_values(const std::vector<double>& points, std::size_t dim,
+                                   double relative_error, const std::vector<double>& directions);
 
 /// The same bound from a local search on the polar {a | p_k . a <= 1}: from `start`, each
 /// round maximizes v . a by a small LP and moves v to the vertex found, so |a| grows to a
