@@ -61,6 +61,27 @@ TEST(GraspFilter, AgreesWithTheExactTestOnRandomRows) {
       }
     }
   }
+  // 50,000 more with d + 1 rows (the exact test's fast minimal case), both dimensions: 10^5
+  // row sets in all (issue 29)
+  for (int trial = 0; trial < 50000; ++trial) {
+    const std::size_t d = trial % 2 == 0 ? 3 : 6;
+    const int span = trial % 4 == 0 ? 1 : (trial % 4 == 1 ? 2 : 1000);
+    std::uniform_int_distribution<int> entry(-span, span);
+    Matrix rows(d + 1, Vector(d));
+    for (auto& r : rows)
+      for (auto& x : r) x = entry(rng);
+    ++trials;
+    const bool exact = is_form_closed(rows, d);
+    const FilterVerdict v = verdict(rows, d);
+    if (v == FilterVerdict::unknown) {
+      ++unknown;
+      continue;
+    }
+    ++decided;
+    (v == FilterVerdict::yes ? yes : no)++;
+    ASSERT_EQ(v == FilterVerdict::yes, exact) << "d " << d << " minimal trial " << trial;
+  }
+  EXPECT_EQ(trials, 100000U);
   // the filter settles most of them, both ways
   EXPECT_GT(decided, trials * 8 / 10);
   EXPECT_GT(yes, 1000U);
