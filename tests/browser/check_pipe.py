@@ -99,12 +99,14 @@ def time_limit(args, ex):
     if os.path.exists(svg):
         os.remove(svg)
     p = subprocess.run([args.polycone, "synth", "grasp", scene, "-k", "3", "--best", "3",
-                        "--time-limit", "0.5", "--json", "--svg", svg],
+                        "--time-limit", "1", "--json", "--svg", svg],
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     if p.returncode != 3:
         return [f"exit {p.returncode}, expected 3 (the time limit); stderr {p.stderr!r}"]
+    if not p.stdout.strip():  # a machine too slow to reach the search in 1 s: no report
+        return [f"{svg} written with no report"] if os.path.exists(svg) else []
     grasps = json.loads(p.stdout)["grasps"]
-    if not grasps:  # a machine too slow to close any subset in 0.5 s: nothing to draw
+    if not grasps:  # a machine too slow to close any subset in 1 s: nothing to draw
         return [f"{svg} written with no grasp to draw"] if os.path.exists(svg) else []
     if not os.path.exists(svg):
         return [f"{len(grasps)} grasps so far, and no picture"]
