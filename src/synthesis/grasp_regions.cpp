@@ -24,7 +24,7 @@ using RRow = std::vector<Rational>;
 
 // The most choices of the kept "any" contacts a decision walks.
 constexpr std::size_t kMostKeptChoices = 4096;
-// The most vertex choices of the exact spatial test.
+// The most vertex choices of the exact spatial test (past it a growth is not proved).
 constexpr std::size_t kMostVertexChoices = 1u << 16;
 // The sufficient test splits the cube's faces down to squares of side 2 / 2^kDepth.
 constexpr int kDepth = 4;
@@ -199,9 +199,7 @@ RegionDecision vertex_decision(const Problem& p,
   std::size_t total = 1;
   for (const auto& v : p.vertices) {
     total *= v.size();
-    if (total > kMostVertexChoices)
-      throw LimitError("contact regions: more than " + std::to_string(kMostVertexChoices) +
-                       " choices of the regions' vertices");
+    if (total > kMostVertexChoices) return {false, false, {}};  // too many: not proved
   }
   // each vertex's wrenches once, exact and rounded
   std::vector<std::vector<Matrix>> exact(p.vertices.size());
