@@ -9,6 +9,7 @@ from fractions import Fraction
 
 import pytest
 
+import polycone
 import polycone.cdd as cdd
 import polycone.cdd.gmp as gmp
 
@@ -360,3 +361,33 @@ def test_matrix_adjacency_by_lps_agrees_with_the_conversion():
     weak = gmp.matrix_weak_adjacency(m)
     assert all(a <= w for a, w in zip(adj, weak))
     assert all(len(a) >= 3 for a in adj)  # a facet of a 3-polytope has at least 3 neighbours
+
+
+def test_tolerance_reads_the_floats_as_decimals():
+    # the triangle (0, 0), (0.3, 0), (0, 0.3) and the point (0.1, 0.2) on its long edge as
+    # decimals; in binary 0.1 + 0.2 > 0.3, so read exactly the point is a fourth vertex
+    rows = [[1, 0, 0], [1, 0.3, 0], [1, 0, 0.3], [1, 0.1, 0.2]]
+
+    def facets(**kw):
+        m = cdd.matrix_from_array(rows, rep_type=cdd.RepType.GENERATOR, **kw)
+        return len(cdd.copy_inequalities(cdd.polyhedron_from_matrix(m)).array)
+
+    assert facets() == 4
+    assert facets(tolerance=0) == 4
+    assert facets(tolerance=1e-9) == 3
+    # the matrix keeps the floats it was given, and its copies keep the tolerance
+    m = cdd.matrix_from_array(rows, rep_type=cdd.RepType.GENERATOR, tolerance=1e-9)
+    assert m.array[3] == [1.0, 0.1, 0.2]
+    c = cdd.matrix_copy(m)
+    assert len(cdd.copy_inequalities(cdd.polyhedron_from_matrix(c)).array) == 3
+    # pycddlib 2's constructor too
+    m2 = cdd.Matrix(rows, number_type="float", tolerance=1e-9)
+    m2.rep_type = cdd.RepType.GENERATOR
+    assert len(cdd.Polyhedron(m2).get_inequalities()) == 3
+    # integers stay exact whatever the tolerance
+    ints = [[1, 0, 0], [1, 3, 0], [1, 0, 3], [1, 1, 2]]
+    for tol in (None, 1e-9, 1e-3):
+        m3 = cdd.matrix_from_array(ints, rep_type=cdd.RepType.GENERATOR, tolerance=tol)
+        assert len(cdd.copy_inequalities(cdd.polyhedron_from_matrix(m3)).array) == 3
+    with pytest.raises(polycone.InputError, match="tolerance"):
+        cdd.matrix_from_array(rows, tolerance=-1)

@@ -180,7 +180,11 @@ class Matrix:
     pycddlib 3 makes it with matrix_from_array; Matrix(rows, linear, number_type) is
     pycddlib 2's constructor."""
 
-    def __init__(self, rows: Iterable[Sequence[Any]], linear: bool = False, number_type: Optional[str] = None):
+    def __init__(self, rows: Iterable[Sequence[Any]], linear: bool = False, number_type: Optional[str] = None,
+                 *, tolerance: Optional[float] = None):
+        if tolerance is not None:
+            _polycone._exact_vector([], tolerance=tolerance, name="tolerance")  # checks it
+        self._tolerance = tolerance
         rows = _rows_of(rows)
         if number_type is None:
             number_type = _number_type_of(rows)
@@ -207,7 +211,7 @@ class Matrix:
         return int(x) if x.denominator == 1 else x
 
     def _new(self) -> "Matrix":
-        m = Matrix([], number_type=self._number_type)
+        m = Matrix([], number_type=self._number_type, tolerance=self._tolerance)
         m._gmp = self._gmp
         return m
 
@@ -333,7 +337,11 @@ class Matrix:
 
     # --- polycone ---
     def _exact_rows(self) -> List[List[Fraction]]:
-        return [[_exact(x) for x in r] for r in self._rows]
+        if self._tolerance is None or self._number_type != "float":
+            return [[_exact(x) for x in r] for r in self._rows]
+        # floats as users mean them: each row read as Cone.from_face reads one (docs/PYTHON.md)
+        return [[Fraction(x) for x in _polycone._exact_vector(list(r), tolerance=self._tolerance, name=f"rows[{i}]")]
+                for i, r in enumerate(self._rows)]
 
     def _to_polycone(self, representation: str) -> CddMatrix:
         number_type = "real" if self._number_type == "float" else "rational"
@@ -1375,9 +1383,9 @@ def _array_shape(array: Any) -> List[List[Any]]:
 
 
 def _matrix_from_array(array: Any, lin_set: Iterable[int], rep_type: Any, obj_type: Any, obj_func: Any,
-                       gmp: bool) -> Matrix:
+                       gmp: bool, tolerance: Optional[float] = None) -> Matrix:
     rows = _array_shape(array)
-    m = Matrix([], number_type="fraction" if gmp else "float")
+    m = Matrix([], number_type="fraction" if gmp else "float", tolerance=tolerance)
     m._gmp = gmp
     m._convert = _conv_for(gmp)
     m._col_size = len(rows[0]) if rows else 0
@@ -1391,10 +1399,16 @@ def _matrix_from_array(array: Any, lin_set: Iterable[int], rep_type: Any, obj_ty
 
 
 def matrix_from_array(array: Any, lin_set: Iterable[int] = (), rep_type: RepType = RepType.UNSPECIFIED,
-                      obj_type: LPObjType = LPObjType.NONE, obj_func: Optional[Sequence[Any]] = None) -> Matrix:
+                      obj_type: LPObjType = LPObjType.NONE, obj_func: Optional[Sequence[Any]] = None,
+                      *, tolerance: Optional[float] = None) -> Matrix:
     """A Matrix of floats from rows [b A] (a list of lists or a 2-D numpy array); rows of
-    different lengths raise ValueError, an entry that is no real number TypeError."""
-    return _matrix_from_array(array, lin_set, rep_type, obj_type, obj_func, False)
+    different lengths raise ValueError, an entry that is no real number TypeError.
+
+    tolerance= (polycone's, not pycddlib's; default None) is how every computation on the
+    matrix reads its floats: None, each float's exact binary value (as pycddlib's exact
+    mode would); a number, each row read as Cone.from_face(..., tolerance=) reads one, so
+    0.1 is 1/10 (docs/PYTHON.md). The matrix keeps and shows the floats it was given."""
+    return _matrix_from_array(array, lin_set, rep_type, obj_type, obj_func, False, tolerance)
 
 
 def matrix_copy(mat: Matrix) -> Matrix:
