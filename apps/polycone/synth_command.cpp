@@ -46,6 +46,8 @@ struct GraspArgs {
   std::size_t threads = 0;
   std::uint64_t max_subsets = synthesis::GraspOptions{}.max_subsets;
   std::size_t max_pieces = AnalysisOptions{}.max_pieces;
+  std::string friction_model = "pyramid";
+  std::size_t max_friction_edges = AnalysisOptions{}.max_friction_edges;
 };
 
 int run_grasp(const GraspArgs& args) {
@@ -65,6 +67,13 @@ int run_grasp(const GraspArgs& args) {
   o.prune = !args.no_filter;
   o.sample = args.sample;
   o.seed = args.seed;
+  o.friction_model = args.friction_model == "coulomb" ? AnalysisOptions::FrictionModel::coulomb
+                                                      : AnalysisOptions::FrictionModel::pyramid;
+  o.analysis.max_friction_edges = args.max_friction_edges;
+  if (args.regions && o.friction_model == AnalysisOptions::FrictionModel::coulomb)
+    throw InputError(
+        "--regions: contact regions are decided on the inscribed pyramids; not with "
+        "--friction-model coulomb (use --friction-model pyramid)");
   synthesis::RegionOptions ro;
   ro.steps = args.region_steps;
   ro.max_region_grasps = args.max_region_grasps;
@@ -118,7 +127,8 @@ int run_grasp(const GraspArgs& args) {
   // planar: the best grasps ranked, the candidates; spatial: an orthographic view of the best;
   // at the time limit the best so far (the picture says so), before the exit code 3
   if (!args.svg.empty() && !g.grasps.empty())
-    pictures.write(args.svg, [&](std::ostream& out) { picture::write_grasps_svg(out, s, g); });
+    pictures.write(
+        args.svg, [&](std::ostream& out) { picture::write_grasps_svg(out, s, g, 6, {}, regions); });
   else if (!args.svg.empty() && g.complete)
     pictures.refuse(input_name(args.file) +
                     ": --svg: no grasp closes, nothing to draw (the report is written)");
@@ -237,6 +247,19 @@ Command add_synth_command(CLI::App& parent) {
       ->check(CLI::Range(std::uint64_t(1), std::uint64_t(1) << 40))
       ->option_text("N");
   grasp->add_option("--seed", args->seed, "The seed of --sample (default 1)")->option_text("S");
+  grasp
+      ->add_option("--friction-model", args->friction_model,
+                   "Spatial friction: pyramid (the inscribed pyramids decide; a \"no\" may be "
+                   "wrong for the true cones) or coulomb (what they do not close is tried on "
+                   "the circumscribed pyramids, then by the exact Coulomb test)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"coulomb", "pyramid"}));
+  grasp
+      ->add_option("--max-friction-edges", args->max_friction_edges,
+                   "Coulomb model: the most pyramid edges per contact the refinement may use; "
+                   "past it the subset is undetermined (counted, not closed)")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t(3), std::size_t(1) << 16));
   grasp->add_flag("--regions", args->regions,
                   "Independent contact regions: for each reported grasp, a segment (planar) or "
                   "triangle (spatial) around each finger, on its edge or face, in which every "

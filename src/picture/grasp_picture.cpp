@@ -31,6 +31,25 @@ std::string eps_text(const GraspQuality& q) {
   return std::string("ε = ") + buf + (q.exact ? "" : " (~)");
 }
 
+// The fingers' colours (a finger and its contact region), by its place in the grasp.
+constexpr const char* kFingerColours[] = {"#d62728", "#1f77b4", "#2ca02c", "#ff7f0e",
+                                          "#9467bd", "#8c564b", "#e377c2", "#17becf"};
+constexpr std::size_t kFingerColourCount = sizeof kFingerColours / sizeof kFingerColours[0];
+
+const char* finger_colour(std::size_t k) { return kFingerColours[k % kFingerColourCount]; }
+
+const char* regions_word(const synthesis::GraspRegions& r) {
+  return r.exact ? "maximal" : "guaranteed";
+}
+
+// The exact coordinates of a region's vertices, "x1 y1 x2 y2 ..".
+std::string exact_vertices(const synthesis::FingerRegion& f) {
+  std::string out;
+  for (const auto& v : f.vertices)
+    for (const auto& x : v) out.append(out.empty() ? "" : " ").append(x.get_str());
+  return out;
+}
+
 std::string finger_list(const std::vector<std::size_t>& c) {
   std::string s;
   for (std::size_t i : c) s.append(s.empty() ? "" : ", ").append("c" + std::to_string(i));
@@ -48,7 +67,8 @@ std::vector<Pt> outline_of(const io::SynthesisScene& s) {
 }
 
 void grasp_frame(svg::Writer& w, double x0, double y0, const io::SynthesisScene& s,
-                 const synthesis::Grasp& grasp, std::size_t rank, double font) {
+                 const synthesis::Grasp& grasp, std::size_t rank, double font,
+                 const synthesis::GraspRegions* regions) {
   const std::vector<Pt> body = outline_of(s);
   svg::Box box;
   for (Pt p : body) box.add(p);
@@ -56,12 +76,19 @@ void grasp_frame(svg::Writer& w, double x0, double y0, const io::SynthesisScene&
   // Room for the normals (30 pixels) and the names around the object.
   const svg::Fit map = svg::fit_box(box.lo, box.hi, x0 + kMargin, y0 + kTitleH + 24,
                                     kFrameW - 2 * kMargin, kFrameH - kTitleH - 24 - kMargin);
-  w.open("g", {{"class", "grasp"},
-               {"data-rank", std::to_string(rank + 1)},
-               {"data-epsilon", svg::num(grasp.quality.epsilon, 6)},
-               {"data-candidates", finger_list(grasp.candidates)}});
+  svg::Attrs group = {
+      {"class", "grasp"},
+      {"data-rank", std::to_string(rank + 1)},
+      {"data-epsilon", svg::num(grasp.quality.epsilon, 6)},
+      {"data-candidates", finger_list(grasp.candidates)},
+      {"data-map", svg::num(map.scale, 9) + " " + svg::num(map.tx, 9) + " " + svg::num(map.ty, 9)}};
+  if (regions) group.emplace_back("data-regions", regions_word(*regions));
+  w.open("g", group);
   svg::frame_box(w, x0, y0, kFrameW, kFrameH,
                  "rank " + std::to_string(rank + 1) + ": " + eps_text(grasp.quality), font);
+  if (regions)
+    svg::label(w, {x0 + 12, y0 + kFrameH - 12}, std::string("regions ") + regions_word(*regions),
+               font, "start", "normal", "#333", {{"class", "regions-label"}});
   std::vector<Pt> q;
   q.reserve(body.size());
   for (Pt p : body) q.push_back(map(p));
@@ -79,6 +106,24 @@ void grasp_frame(svg::Writer& w, double x0, double y0, const io::SynthesisScene&
                       {"r", "2.4"},
                       {"fill", "#888"}});
   }
+  // Each finger's contact region (--regions): a thick segment along its edge, in the finger's
+  // colour, under the fingers; a region of one vertex (a corner) draws nothing more.
+  if (regions)
+    for (std::size_t k = 0; k < regions->fingers.size(); ++k) {
+      const synthesis::FingerRegion& f = regions->fingers[k];
+      if (f.vertices.size() != 2) continue;
+      std::vector<Pt> ends;
+      for (const auto& v : f.vertices) ends.push_back(map({v[0].get_d(), v[1].get_d()}));
+      w.leaf("path", {{"class", "region"},
+                      {"data-candidate", std::to_string(f.candidate)},
+                      {"data-vertices", exact_vertices(f)},
+                      {"d", svg::polyline_path(ends, false)},
+                      {"fill", "none"},
+                      {"stroke", finger_colour(k)},
+                      {"stroke-width", "7"},
+                      {"stroke-opacity", "0.8"},
+                      {"stroke-linecap", "butt"}});
+    }
   const Scene g = synthesis::grasp_scene(s.base, s.candidates, grasp.candidates);
   const Pt lo{x0 + 6, y0 + kTitleH - 8}, hi{x0 + kFrameW - 6, y0 + kFrameH - 6};
   for (std::size_t k = 0; k < g.contacts.size(); ++k) {
@@ -99,7 +144,10 @@ void grasp_frame(svg::Writer& w, double x0, double y0, const io::SynthesisScene&
       }
       svg::arrow(w, p, p + 30.0 * d, {"#000", 1.6, ""}, false, 8);
     }
-    w.leaf("circle", {{"cx", svg::num(p.x)}, {"cy", svg::num(p.y)}, {"r", "5"}, {"fill", "#000"}});
+    w.leaf("circle", {{"cx", svg::num(p.x)},
+                      {"cy", svg::num(p.y)},
+                      {"r", "5"},
+                      {"fill", regions ? finger_colour(k) : "#000"}});
     Pt u = svg::unit(-1.0 * mean);
     if (svg::norm(u) == 0) u = {-0.7, 0.7};
     const std::size_t index = k < grasp.candidates.size() ? grasp.candidates[k] : k;
@@ -112,7 +160,7 @@ void grasp_frame(svg::Writer& w, double x0, double y0, const io::SynthesisScene&
 // The header's lines under the title: the counts, then the legend, wrapped to the width.
 std::vector<std::string> header_lines(const io::SynthesisScene& s,
                                       const synthesis::GraspSynthesis& g, std::size_t n,
-                                      double width, double font) {
+                                      double width, double font, bool regions) {
   std::ostringstream counts;
   counts << (g.complete ? "" : "so far ") << g.closed << " of " << g.subsets.get_str() << " "
          << g.fingers << "-finger subsets hold";
@@ -126,6 +174,13 @@ std::vector<std::string> header_lines(const io::SynthesisScene& s,
                      (g.friction ? ", and their friction cones" : ""),
                  width - 32, font))
     lines.push_back(l);
+  if (regions)
+    for (const std::string& l :
+         svg::wrap("coloured bars: each finger's independent contact region (every choice of "
+                   "one point in each still closes; \"maximal\": no region can grow a step on "
+                   "the grid, \"guaranteed\": maybe not the largest); fingers coloured alike",
+                   width - 32, font))
+      lines.push_back(l);
   return lines;
 }
 
@@ -139,11 +194,12 @@ double header_height(std::size_t lines, double font) {
 }
 
 void draw_planar(std::ostream& out, const io::SynthesisScene& s, const synthesis::GraspSynthesis& g,
-                 std::size_t n, const std::string& title, double font, svg::Placer* placer) {
+                 std::size_t n, const std::string& title, double font, svg::Placer* placer,
+                 const std::vector<synthesis::GraspRegions>& regions) {
   const std::size_t cols = std::max<std::size_t>(1, std::min<std::size_t>(n, 3));
   const std::size_t rows = std::max<std::size_t>(1, (n + cols - 1) / cols);
   const double width = planar_width(n);
-  const std::vector<std::string> lines = header_lines(s, g, n, width, font);
+  const std::vector<std::string> lines = header_lines(s, g, n, width, font, !regions.empty());
   const std::vector<std::string> titles = svg::wrap(title, width - 32, 1.25 * font);
   const double top = header_height(lines.size(), font) +
                      1.3 * 1.25 * font * static_cast<double>(titles.size() - 1);
@@ -167,14 +223,15 @@ void draw_planar(std::ostream& out, const io::SynthesisScene& s, const synthesis
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t row = k / cols, col = k % cols;
     grasp_frame(w, static_cast<double>(col) * kFrameW, top + static_cast<double>(row) * kFrameH, s,
-                g.grasps[k], k, font);
+                g.grasps[k], k, font, k < regions.size() ? &regions[k] : nullptr);
   }
   w.finish();
 }
 
 void spatial_grasps(std::ostream& out, const io::SynthesisScene& s,
                     const synthesis::GraspSynthesis& g, const std::string& title,
-                    const SvgOptions& options) {
+                    const SvgOptions& options,
+                    const std::vector<synthesis::GraspRegions>& regions) {
   SpatialPicture p;
   p.title = title;
   if (const auto* m = std::get_if<geometry::Polyhedron>(&s.object.body))
@@ -189,6 +246,23 @@ void spatial_grasps(std::ostream& out, const io::SynthesisScene& s,
   p.panel.push_back(std::to_string(g.closed) + " of " + g.subsets.get_str() + " " +
                     std::to_string(g.fingers) + "-finger subsets hold" +
                     (g.complete ? "" : " (so far)"));
+  if (!regions.empty()) {
+    std::size_t drawn = 0;
+    for (std::size_t k = 0; k < regions[0].fingers.size(); ++k) {
+      const synthesis::FingerRegion& f = regions[0].fingers[k];
+      if (f.vertices.size() < 3) continue;
+      p.regions.push_back({f.candidate, f.vertices, finger_colour(k)});
+      ++drawn;
+    }
+    p.panel.push_back(std::string("# Contact regions: ") + regions_word(regions[0]));
+    p.panel.push_back(
+        std::to_string(drawn) + " of " + std::to_string(regions[0].fingers.size()) +
+        " fingers' independent regions, coloured triangles (every choice of one point in each "
+        "still closes; grid 1/" +
+        std::to_string(regions[0].steps) + "; " +
+        (regions[0].exact ? "maximal: none can grow a step" : "guaranteed: maybe not the largest") +
+        ")");
+  }
   if (!g.grasps.empty()) p.panel.push_back("# Ranked (the best drawn)");
   for (std::size_t k = 0; k < g.grasps.size() && k < 12; ++k)
     p.panel.push_back(std::to_string(k + 1) + ". " + eps_text(g.grasps[k].quality) + ": " +
@@ -204,21 +278,22 @@ void spatial_grasps(std::ostream& out, const io::SynthesisScene& s,
 
 void write_grasps_svg(std::ostream& out, const io::SynthesisScene& s,
                       const synthesis::GraspSynthesis& g, std::size_t frames,
-                      const SvgOptions& options) {
+                      const SvgOptions& options,
+                      const std::vector<synthesis::GraspRegions>& regions) {
   const std::string title = !options.title.empty() ? options.title
                             : !s.base.name.empty() ? s.base.name
                                                    : "grasps";
-  if (s.base.space != Space::planar) return spatial_grasps(out, s, g, title, options);
+  if (s.base.space != Space::planar) return spatial_grasps(out, s, g, title, options, regions);
   const double font = std::max(12.0, options.font_size);
   const std::size_t n = std::min(frames, g.grasps.size());
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   svg::Placer placer;
   {
     std::ostringstream scratch;
-    draw_planar(scratch, s, g, n, title, font, &placer);
+    draw_planar(scratch, s, g, n, title, font, &placer, regions);
   }
   placer.place();
-  draw_planar(out, s, g, n, title, font, &placer);
+  draw_planar(out, s, g, n, title, font, &placer, regions);
 }
 
 }  // namespace polycone::picture

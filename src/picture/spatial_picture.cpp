@@ -70,6 +70,7 @@ class SpatialDrawing {
   Pt dir(V3 d) const { return {dot(d, right_), -dot(d, up_)}; }
   void fit();
   void draw_bodies();
+  void draw_region(std::size_t r, bool front, const std::string& clip);
   void draw_contacts();
   void draw_arrows();
   void draw_triad();
@@ -325,6 +326,38 @@ void SpatialDrawing::draw_bodies() {
       return depth(a) < depth(b);
     });
   }
+  // Each contact region's face: the one whose triangle holds its centroid.
+  constexpr std::size_t kNoFace = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> region_face(p_.regions.size(), kNoFace);
+  for (std::size_t r = 0; r < p_.regions.size(); ++r) {
+    const auto& vs = p_.regions[r].vertices;
+    if (vs.size() < 3) continue;
+    V3 c{0, 0, 0};
+    for (const auto& v : vs) {
+      const V3 x = v3(v);
+      c = {c[0] + x[0] / 3, c[1] + x[1] / 3, c[2] + x[2] / 3};
+    }
+    for (std::size_t fi = 0; fi < faces.size() && region_face[r] == kNoFace; ++fi) {
+      const geometry::Polyhedron& m = *p_.bodies[faces[fi].body].mesh;
+      for (std::size_t t : faces[fi].triangles) {
+        const auto& tri = m.triangles[t];
+        const V3 a = v3(m.vertices[tri[0]]), b = v3(m.vertices[tri[1]]), e = v3(m.vertices[tri[2]]);
+        const V3 n = cross(sub(b, a), sub(e, a));
+        const double nn = dot(n, n);
+        if (!(nn > 0) || std::abs(dot(n, sub(c, a))) > 1e-9 * std::sqrt(nn) * (1 + extent))
+          continue;
+        // inside: c on the inner side of each edge (within a little)
+        const double tol = -1e-9 * nn;
+        if (dot(cross(sub(b, a), sub(c, a)), n) >= tol &&
+            dot(cross(sub(e, b), sub(c, b)), n) >= tol &&
+            dot(cross(sub(a, e), sub(c, e)), n) >= tol) {
+          region_face[r] = fi;
+          break;
+        }
+      }
+    }
+  }
+  std::size_t clips = 0;
   w_.open("g", {{"class", "faces"},
                 {"data-order", triangle_count <= kMaxBspTriangles ? "bsp" : "depth"}});
   // A run of pieces of one face is one path, followed by its boundary's edges.
@@ -362,8 +395,29 @@ void SpatialDrawing::draw_bodies() {
         w_.leaf("path", a);
       }
     }
+    // The contact regions on this face: clipped to this run's pieces (what is drawn of the
+    // face here), so that the faces in front paint over them as over the face.
+    for (std::size_t r = 0; r < p_.regions.size(); ++r) {
+      if (region_face[r] != pieces[i].face) continue;
+      std::string clip;
+      if (f.front && body.role != "ghost") {
+        std::string d;
+        for (std::size_t k = i; k < j; ++k) {
+          std::vector<Pt> pts;
+          for (const V3& x : pieces[k].pts) pts.push_back(at(x));
+          d += (d.empty() ? "" : " ") + svg::polyline_path(pts, true);
+        }
+        clip = "region-clip-" + std::to_string(clips++);
+        w_.open("clipPath", {{"id", clip}});
+        w_.leaf("path", {{"d", d}});
+        w_.close();
+      }
+      draw_region(r, f.front && body.role != "ghost", clip);
+    }
     i = j;
   }
+  for (std::size_t r = 0; r < p_.regions.size(); ++r)
+    if (region_face[r] == kNoFace) draw_region(r, true, "");
   w_.close();
   // Names, at each body's middle.
   for (const SpatialBody& body : p_.bodies) {
@@ -377,6 +431,37 @@ void SpatialDrawing::draw_bodies() {
     svg::label_near(w_, at({c[0] / n, c[1] / n, c[2] / n}), body.name, fs_, "normal", "#000", lo_,
                     hi_);
   }
+}
+
+void SpatialDrawing::draw_region(std::size_t r, bool front, const std::string& clip) {
+  // A translucent triangle in the finger's colour on a face toward the viewer; on a face
+  // away from it, its outline dashed (as the hidden edges).
+  const SpatialRegion& region = p_.regions[r];
+  std::vector<Pt> pts;
+  std::string exact;
+  for (const auto& v : region.vertices) {
+    pts.push_back(at(v3(v)));
+    for (std::size_t k = 0; k < 3; ++k)
+      exact.append(exact.empty() ? "" : " ").append(k < v.size() ? v[k].get_str() : "0");
+  }
+  Attrs a = {{"class", "region"},
+             {"data-candidate", std::to_string(region.candidate)},
+             {"data-vertices", exact},
+             {"data-front", front ? "true" : "false"},
+             {"d", svg::polyline_path(pts, true)}};
+  if (front) {
+    a.insert(a.end(), {{"fill", region.colour},
+                       {"fill-opacity", "0.55"},
+                       {"stroke", region.colour},
+                       {"stroke-width", "1.5"}});
+    if (!clip.empty()) a.emplace_back("clip-path", "url(#" + clip + ")");
+  } else {
+    a.insert(a.end(), {{"fill", "none"},
+                       {"stroke", region.colour},
+                       {"stroke-width", "1.2"},
+                       {"stroke-dasharray", "3 3"}});
+  }
+  w_.leaf("path", a);
 }
 
 void SpatialDrawing::draw_contacts() {

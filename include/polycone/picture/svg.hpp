@@ -52,6 +52,7 @@
 #include "polycone/io/synthesis_scene_file.hpp"
 #include "polycone/synthesis/fixture.hpp"
 #include "polycone/synthesis/grasp.hpp"
+#include "polycone/synthesis/grasp_regions.hpp"
 
 namespace polycone::picture {
 
@@ -131,6 +132,14 @@ struct SpatialArrow {
   std::array<double, 3> direction{};
   std::string label;
 };
+/// A finger's independent contact region (grasp_regions.hpp): a translucent filled triangle
+/// in the finger's colour, on its face (drawn only when the face is toward the viewer;
+/// otherwise its outline dashed). Fewer than 3 vertices draw nothing.
+struct SpatialRegion {
+  std::size_t candidate = 0;
+  std::vector<std::vector<Rational>> vertices;
+  std::string colour;
+};
 /// What a spatial picture shows; `panel` is the side panel's text, a line beginning with
 /// "# " a heading.
 struct SpatialPicture {
@@ -139,6 +148,7 @@ struct SpatialPicture {
   std::vector<Contact> contacts;              ///< drawn with their normals, named
   std::vector<std::vector<Rational>> points;  ///< small grey dots (grasp candidates)
   std::vector<SpatialArrow> arrows;
+  std::vector<SpatialRegion> regions;  ///< drawn on the faces, under the contacts
   std::vector<std::string> panel;
 };
 
@@ -153,7 +163,8 @@ struct SpatialPicture {
 /// <g class="faces" data-order="bsp|depth">, <path class="face" data-body data-index> (the
 /// body's index in `bodies`), <path class="edge|hidden-edge">, <g class="contact"
 /// id="contact-K" data-name> with <circle class="contact-point">, <circle class="candidate">,
-/// <g class="motion" data-label>, <g class="axes">, <g class="sets">.
+/// <g class="motion" data-label>, <g class="axes">, <g class="sets">, <path class="region"
+/// data-candidate data-vertices="x y z x y z x y z" (exact) data-front="true|false">.
 void write_spatial_svg(std::ostream& out, const SpatialPicture& picture,
                        const SvgOptions& options = {});
 
@@ -175,11 +186,18 @@ void write_assembly_svg(std::ostream& out, const assembly::Assembly& a,
 /// object, every candidate point (grey dots) and the grasp's fingers (named c0, c1, .. by
 /// candidate index, as the report numbers them, with their normals and friction cones). Spatial: an
 /// orthographic view of the best grasp (write_spatial_svg) with the ranked list in the panel.
-/// Groups: <g class="grasp" data-rank data-epsilon data-candidates="c0, c3, c5">,
-/// <circle class="candidate">, <g class="finger" data-x data-y>.
+/// With `regions` (`--regions`, one per grasp in order), each finger's independent contact
+/// region in the finger's colour: planar, a thick segment along its edge; spatial, a
+/// translucent triangle on its face (the best grasp's); labelled "maximal" when
+/// GraspRegions::exact, else "guaranteed"; a region of one vertex draws nothing more.
+/// Groups: <g class="grasp" data-rank data-epsilon data-candidates="c0, c3, c5"
+/// data-map="s tx ty" (x drawn at (tx + s x, ty - s y)) data-regions="maximal|guaranteed">,
+/// <circle class="candidate">, <g class="finger" data-x data-y>, <path class="region"
+/// data-candidate data-vertices="x1 y1 x2 y2" (exact)>.
 void write_grasps_svg(std::ostream& out, const io::SynthesisScene& s,
                       const synthesis::GraspSynthesis& g, std::size_t frames = 6,
-                      const SvgOptions& options = {});
+                      const SvgOptions& options = {},
+                      const std::vector<synthesis::GraspRegions>& regions = {});
 
 /// Draws the best fixtures of a part (`polycone synth fixture ... --svg OUT`): one frame per
 /// design, up to `frames` of them, in rows of three, best first. A frame shows the lattice's
