@@ -12,6 +12,7 @@ Only the Python standard library is used.
 """
 import argparse
 import json
+import math
 import os
 import re
 import struct
@@ -410,9 +411,93 @@ def check_painter(root, boxes, name):
           "not of the box nearest the eye")
 
 
+def path_points(d):
+    return [(float(x), float(y)) for x, y in re.findall(r"[ML]\s*(-?[\d.]+)[ ,](-?[\d.]+)", d)]
+
+
+def grasp_regions(args):
+    """synth grasp --regions --svg draws each finger's contact region: planar, a segment whose
+    ends are the report's vertices mapped by the frame's data-map (x at (tx + s x, ty - s y)),
+    in the colour of the finger's dot, none for a one-vertex region; spatial, a triangle whose
+    corners are the vertices projected by the view's data-map. Each frame says "maximal" when
+    the report's regions_exact is true, else "guaranteed"."""
+    ex = os.path.join(args.source, "examples", "synthesis")
+    out = os.path.join(args.out, "grasp_regions.svg")
+    p = run([args.polycone, "synth", "grasp", os.path.join(ex, "hexagon_friction.json"), "-k", "3",
+             "--best", "3", "--regions", "--json", "--svg", out])
+    if p.returncode:
+        return
+    report = json.loads(p.stdout)
+    root = ET.parse(out).getroot()
+    frames = groups(root, "grasp")
+    check(len(frames) == len(report["grasps"]) == 3, f"grasp_regions.svg: {len(frames)} frames")
+    for frame, grasp in zip(frames, report["grasps"]):
+        word = "maximal" if grasp["regions_exact"] else "guaranteed"
+        check(frame.get("data-regions") == word, f"grasp_regions.svg: data-regions "
+              f"{frame.get('data-regions')!r}, the report's regions_exact {grasp['regions_exact']}")
+        texts = ["".join(t.itertext()) for t in frame.iter(SVG + "text")]
+        check("regions " + word in texts, f"grasp_regions.svg: no label 'regions {word}'")
+        s_, tx, ty = (float(v) for v in frame.get("data-map").split())
+        paths = [e for e in frame.iter(SVG + "path") if "region" in classes(e)]
+        dots = [next(f.iter(SVG + "circle")) for f in groups(frame, "finger")]
+        want = [r for r in grasp["regions"] if len(r["vertices"]) == 2]
+        check(len(paths) == len(want) == len(grasp["regions"]) == 3,
+              f"grasp_regions.svg: {len(paths)} region segments, {len(want)} in the report")
+        for k, (path, region) in enumerate(zip(paths, grasp["regions"])):
+            check(int(path.get("data-candidate")) == region["candidate"],
+                  f"grasp_regions.svg: region {k} of candidate {path.get('data-candidate')}")
+            exact = [frac(x) for v in region["vertices"] for x in v]
+            check([frac(x) for x in path.get("data-vertices").split()] == exact,
+                  f"grasp_regions.svg: data-vertices {path.get('data-vertices')}")
+            ends = path_points(path.get("d"))
+            mapped = [(tx + s_ * float(frac(v[0])), ty - s_ * float(frac(v[1])))
+                      for v in region["vertices"]]
+            check(len(ends) == 2 and all(abs(a - b) < 0.02 for e, m in zip(ends, mapped)
+                                         for a, b in zip(e, m)),
+                  f"grasp_regions.svg: region {k} drawn {ends}, the report's mapped {mapped}")
+            check(path.get("stroke") == dots[k].get("fill") != "#000",
+                  f"grasp_regions.svg: region {k} in {path.get('stroke')}, its finger "
+                  f"{dots[k].get('fill')}")
+    # spatial: the L part's best 7-finger grasp, its triangles on the faces
+    out = os.path.join(args.out, "grasp_regions_spatial.svg")
+    p = run([args.polycone, "synth", "grasp", os.path.join(ex, "l_part.json"), "-k", "7",
+             "--regions", "--json", "--svg", out])
+    if p.returncode:
+        return
+    grasp = json.loads(p.stdout)["grasps"][0]
+    root = ET.parse(out).getroot()
+    view = groups(root, "view")[0]
+    t = [float(v) for v in view.get("data-toward").split()]
+    s_, cx, cy, mx, my = (float(v) for v in view.get("data-map").split())
+    nr = math.hypot(t[1], t[0])
+    right = (-t[1] / nr, t[0] / nr, 0.0)  # z cross toward, unit
+    up = (t[1] * right[2] - t[2] * right[1], t[2] * right[0] - t[0] * right[2],
+          t[0] * right[1] - t[1] * right[0])
+    paths = [e for e in root.iter(SVG + "path") if "region" in classes(e)]
+    tri = [r for r in grasp["regions"] if len(r["vertices"]) == 3]
+    check(len(tri) == len(grasp["regions"]) == 7, f"grasp_regions_spatial: {len(tri)} triangles")
+    for region in tri:
+        mine = [e for e in paths if int(e.get("data-candidate")) == region["candidate"]]
+        check(len(mine) >= 1, f"grasp_regions_spatial: candidate {region['candidate']} not drawn")
+        pts = [[float(frac(x)) for x in v] for v in region["vertices"]]
+        want = [(cx + s_ * (sum(a * b for a, b in zip(x, right)) - mx),
+                 cy - s_ * (sum(a * b for a, b in zip(x, up)) - my)) for x in pts]
+        for e in mine:
+            got = path_points(e.get("d"))
+            check(len(got) == 3 and all(abs(a - b) < 0.05 for g, w in zip(got, want)
+                                        for a, b in zip(g, w)),
+                  f"grasp_regions_spatial: candidate {region['candidate']} drawn {got}, "
+                  f"projected {want}")
+    texts = ["".join(t.itertext()) for t in root.iter(SVG + "text")]
+    word = "maximal" if grasp["regions_exact"] else "guaranteed"
+    check(any("Contact regions: " + word in x for x in texts),
+          f"grasp_regions_spatial: no 'Contact regions: {word}' in the panel")
+
+
 def structure(args):
     os.makedirs(args.out, exist_ok=True)
     touched_frames(args)
+    grasp_regions(args)
     for scene in planar_scenes(args.source):
         out = os.path.join(args.out, os.path.basename(scene).replace(".json", ".svg"))
         report = draw_scene(args, scene, out)
