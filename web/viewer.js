@@ -65,6 +65,9 @@
     translation: 0x2ca02c, axis: 0x7b3294, cone: 0x4f81bd, polar: 0xe66101, candidate: 0x777777,
     chosen: 0xd62728, remove: 0xd62728, touch: 0xf0a030
   };
+  // the fingers' colours (a finger and its contact region), by its place in the grasp, as in
+  // the grasp pictures (src/picture/grasp_picture.cpp)
+  var FINGER_COLOURS = [0xd62728, 0x1f77b4, 0x2ca02c, 0xff7f0e, 0x9467bd, 0x8c564b, 0xe377c2, 0x17becf];
   function css(c) { return '#' + ('000000' + c.toString(16)).slice(-6); }
 
   function start(THREE, d) {
@@ -150,6 +153,35 @@
       segments(pairs, 0x222222, parent);
       if (info) pickables.push(mesh);
       return mesh;
+    }
+    // a contact region: unlit and translucent (REGION_OPACITY), drawn over its face
+    var REGION_OPACITY = 0.55;
+    function regionMaterial(colour) {
+      return new THREE.MeshBasicMaterial({
+        color: colour, transparent: true, opacity: REGION_OPACITY, side: THREE.DoubleSide,
+        depthWrite: false, polygonOffset: true, polygonOffsetFactor: -2, polygonOffsetUnits: -4
+      });
+    }
+    function regionTriangle(vs, colour, parent, info) {
+      var g = new THREE.BufferGeometry();
+      g.setAttribute('position', new THREE.Float32BufferAttribute([].concat(vs[0], vs[1], vs[2]), 3));
+      var m = new THREE.Mesh(g, regionMaterial(colour));
+      m.userData.info = info;
+      parent.add(m);
+      segments([[vs[0], vs[1]], [vs[1], vs[2]], [vs[2], vs[0]]], colour, parent);
+    }
+    function regionSegment(vs, colour, parent, info) {
+      // a band along the edge, size / 50 wide, in the plane z = 0 of a planar scene
+      var d = sub(vs[1], vs[0]), n = norm(d);
+      if (!(n > 0)) return;
+      var w = scale(unit([-d[1], d[0], 0]), size * 0.01);
+      var q = [add(vs[0], w), sub(vs[0], w), sub(vs[1], w), add(vs[1], w)];
+      var g = new THREE.BufferGeometry();
+      g.setAttribute('position', new THREE.Float32BufferAttribute([].concat(q[0], q[1], q[2], q[0], q[2], q[3]), 3));
+      var m = new THREE.Mesh(g, regionMaterial(colour));
+      m.material.opacity = 0.8;
+      m.userData.info = info;
+      parent.add(m);
     }
     function sphere(at, radius, colour, parent, info, onTop) {
       var m = new THREE.Mesh(new THREE.SphereGeometry(radius, 20, 14),
@@ -455,7 +487,35 @@
             '  candidates ' + g.candidates.join(' ');
         }), function (i) {
           while (chosen.children.length) chosen.remove(chosen.children[0]);
-          report.grasps[i].points.forEach(function (p) { sphere(v3(p), size * 0.022, COLOURS.chosen, chosen, 'finger of grasp ' + (i + 1), true); });
+          var regs = report.grasps[i].regions;
+          report.grasps[i].points.forEach(function (p, k) {
+            sphere(v3(p), size * 0.022, regs ? FINGER_COLOURS[k % FINGER_COLOURS.length] : COLOURS.chosen, chosen, 'finger of grasp ' + (i + 1), true);
+          });
+          regionsNote.textContent = '';
+          viewer.regions = [];
+          if (regs) {
+            // --regions: each finger's independent contact region, in the finger's colour: a
+            // translucent triangle on its face (spatial), a thick segment along its edge
+            // (planar); a region of one vertex (a corner, a mesh edge) draws nothing more
+            var regionGroup = new THREE.Group();
+            chosen.add(regionGroup);
+            var word = report.grasps[i].regions_exact ? 'maximal' : 'guaranteed';
+            regs.forEach(function (r, k) {
+              var colour = FINGER_COLOURS[k % FINGER_COLOURS.length];
+              var vs = r.vertices.map(v3);
+              var what = 'contact region of c' + r.candidate + ' (' + word + ')';
+              if (vs.length === 3) regionTriangle(vs, colour, regionGroup, what);
+              else if (vs.length === 2) regionSegment(vs, colour, regionGroup, what);
+              else return;
+              var c = scale(vs.reduce(add, [0, 0, 0]), 1 / vs.length);
+              viewer.regions.push({ candidate: r.candidate, finger: k, vertices: vs, centre: c, colour: colour, opacity: REGION_OPACITY });
+            });
+            viewer.showRegions = function (on) { regionGroup.visible = on; render(); };
+            regionsNote.textContent = 'Coloured on the part: grasp ' + (i + 1) + "'s independent contact regions, " +
+              'one per finger (every choice of one point in each still closes): ' + word +
+              (report.grasps[i].regions_exact ? ' (none can grow a step on the grid 1/' + report.region_steps + ')'
+                : ' (maybe not the largest on the grid 1/' + report.region_steps + ')') + '.';
+          }
           var cone = d.grasp_cones && d.grasp_cones[i];
           if (cone) {
             // its contact wrench cone, projected on the forces, clipped to a cube beside the part
@@ -470,6 +530,7 @@
           }
         });
         var cwcNote = line('', 'small');
+        var regionsNote = line('', 'small');
         if (lis.length) deferred.push(function () { lis[0].click(); });
       }
       if (d.kind === 'fixtures' && report.fixtures) {

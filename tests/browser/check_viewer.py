@@ -262,8 +262,9 @@ def cases(source):
                 "contacts": True, "cwc_rays": [[-1, 0, 0], [0, -1, 0], [0, -1, -2]]},
         "modes": {"args": ["modes", f"{ex}/modes/box_on_table.json"], "box": None,
                   "contacts": True, "items": 4},
+        # --regions: the best grasp's contact regions, translucent triangles on the faces
         "grasps": {"args": ["synth", "grasp", f"{ex}/synthesis/l_part.json", "-k", "7",
-                            "--best", "3"],
+                            "--best", "3", "--regions"], "regions": f"{ex}/synthesis/l_part.obj",
                    # an L: its box is a little more than half full seen from any side
                    "box": obj_vertices(f"{ex}/synthesis/l_part.obj"), "fill": 0.4, "items": 3},
     }
@@ -371,6 +372,8 @@ def check_case(name, case, args, browser):
         failures += wrench_cone(page, case["cwc_rays"], image, left, top)
     if case.get("steps"):
         failures += assembly_steps(page, case["steps"], left, top)
+    if case.get("regions"):
+        failures += contact_regions(page, case["regions"], image, project, (cw, ch))
     if case.get("items"):
         n = page.evaluate("document.querySelectorAll('#panel li.item').length")
         if n != case["items"]:
@@ -390,6 +393,104 @@ def check_case(name, case, args, browser):
     browser.pump(0.1)
     failures += page.problems()
     page.call("Page.close")
+    return failures
+
+
+def obj_triangles(path):
+    vs, tris = [], []
+    with open(path) as fh:
+        for line in fh:
+            w = line.split()
+            if w and w[0] == "v":
+                vs.append([float(x) for x in w[1:4]])
+            elif w and w[0] == "f":
+                idx = [int(x.split("/")[0]) - 1 for x in w[1:]]
+                tris += [(vs[idx[0]], vs[idx[k]], vs[idx[k + 1]]) for k in range(1, len(idx) - 1)]
+    return tris
+
+
+def contact_regions(page, obj, image, project, size):
+    """--regions: each region of the chosen grasp (the best) that the eye sees (its face, from
+    the OBJ's outward winding, toward the eye, and no triangle of the part between its centre
+    and the eye) shows at its projected centre its finger's colour laid over the part: the
+    pixel is opacity * colour + (1 - opacity) * the pixel with the regions hidden. The panel
+    says "maximal" when the report's regions_exact is true, else "guaranteed"."""
+    failures = []
+    sub = lambda a, b: [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+    dot = lambda a, b: a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+    cross = lambda a, b: [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                          a[0] * b[1] - a[1] * b[0]]
+    tris = obj_triangles(obj)
+    eye = page.evaluate("polyconeViewer.eye()")
+    grasp = page.evaluate("polyconeViewer.data.report.grasps[0]")
+    regions = page.evaluate("polyconeViewer.regions") or []
+    want = sum(1 for r in grasp["regions"] if len(r["vertices"]) >= 2)
+    if len(regions) != want:
+        failures.append(f"regions: {len(regions)} drawn, the report has {want}")
+    word = "maximal" if grasp["regions_exact"] else "guaranteed"
+    panel = page.evaluate("document.getElementById('panel').textContent")
+    if "independent contact regions" not in panel or word not in panel:
+        failures.append(f"regions: the panel does not say the regions are {word}")
+
+    def face_of(c):
+        for a, b, e in tris:
+            n = cross(sub(b, a), sub(e, a))
+            nn = dot(n, n) ** 0.5
+            if nn == 0 or abs(dot(n, sub(c, a))) > 1e-9 * nn:
+                continue
+            if all(dot(cross(sub(q, p), sub(c, p)), n) >= -1e-12 for p, q in ((a, b), (b, e), (e, a))):
+                return n
+        return None
+
+    def blocked(c):
+        d = sub(eye, c)  # Moller-Trumbore, t in (eps, 1)
+        for a, b, e in tris:
+            e1, e2 = sub(b, a), sub(e, a)
+            h = cross(d, e2)
+            det = dot(e1, h)
+            if abs(det) < 1e-12:
+                continue
+            s = sub(c, a)
+            u = dot(s, h) / det
+            q = cross(s, e1)
+            v = dot(d, q) / det
+            t = dot(e2, q) / det
+            if u >= 0 and v >= 0 and u + v <= 1 and 1e-6 < t < 1:
+                return True
+        return False
+
+    seen = []
+    for r in regions:
+        c = r["centre"]
+        vs = r["vertices"]
+        if len(vs) != 3 or dot(cross(sub(vs[1], vs[0]), sub(vs[2], vs[0])),
+                               cross(sub(vs[1], vs[0]), sub(vs[2], vs[0]))) < 1e-6:
+            continue  # a segment (two corners alike): its outline only
+        n = face_of(c)
+        if n is None:
+            failures.append(f"regions: candidate {r['candidate']}'s centre {c} is on no face")
+            continue
+        if dot(n, sub(eye, c)) <= 0 or blocked(c):
+            continue
+        px, py = project(c)
+        finger = [float(eval_rational(x)) for x in grasp["points"][r["finger"]]]
+        fx, fy = project(finger)
+        # away from the finger's dot (drawn on top) and inside the canvas
+        if ((px - fx) ** 2 + (py - fy) ** 2) ** 0.5 > 14 and 2 <= px < size[0] - 2 and 2 <= py < size[1] - 2:
+            seen.append((r, int(px), int(py)))
+    if not seen:
+        failures.append("regions: none seen away from its finger (check the view)")
+        return failures
+    page.evaluate("polyconeViewer.showRegions(false), 0")
+    under = page.screenshot()
+    page.evaluate("polyconeViewer.showRegions(true), 0")
+    for r, px, py in seen:
+        rgb = [(r["colour"] >> 16) & 255, (r["colour"] >> 8) & 255, r["colour"] & 255]
+        got, below = image.pixel(px, py), under.pixel(px, py)
+        expect = [r["opacity"] * a + (1 - r["opacity"]) * b for a, b in zip(rgb, below)]
+        if max(abs(a - b) for a, b in zip(got, expect)) > 12:
+            failures.append(f"regions: candidate {r['candidate']} at pixel ({px}, {py}): {got}, "
+                            f"expected {[round(x) for x in expect]} ({rgb} over {below})")
     return failures
 
 

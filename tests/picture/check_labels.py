@@ -226,6 +226,8 @@ def planar_pictures(polycone, source, out):
         syn, "hexagon_friction.json"), "--fingers", "3"]))
     jobs.append(("synth_hexagon_friction_best4", ["synth", "grasp", os.path.join(
         syn, "hexagon_friction.json"), "--fingers", "3", "--best", "4"]))
+    jobs.append(("synth_hexagon_friction_regions", ["synth", "grasp", os.path.join(
+        syn, "hexagon_friction.json"), "--fingers", "3", "--best", "4", "--regions"]))
     jobs.append(("synth_fixture_l_plate", ["synth", "fixture", os.path.join(
         syn, "fixture_l_plate.json"), "--lattice", "1", "--locator-radius", "1/4"]))
     for f in sorted(os.listdir(os.path.join(ex, "data"))):
