@@ -21,7 +21,8 @@ std::string serialize(const synthesis::GraspSynthesis& g) {
   out << g.decided << ' ' << g.pruned_by_count << ' ' << g.pruned_by_forces << ' '
       << g.pruned_by_bound << ' ' << g.closed << ' ' << g.visited << ' ' << g.pruned_branches << ' '
       << g.pruned_in_branches << ' ' << g.pruned_by_wrenches << ' ' << g.float_decisions << ' '
-      << g.exact_decisions << ' ' << (g.complete ? 1 : 0) << ' ' << g.grasps.size() << '\n';
+      << g.exact_decisions << ' ' << (g.complete ? 1 : 0) << ' ' << g.grasps.size() << ' '
+      << g.coulomb_exact << ' ' << g.coulomb_closed << ' ' << g.coulomb_undetermined << '\n';
   for (const synthesis::Grasp& gr : g.grasps) {
     out << gr.candidates.size();
     for (std::size_t i : gr.candidates) out << ' ' << i;
@@ -41,11 +42,13 @@ std::string serialize(const synthesis::GraspSynthesis& g) {
   g.fingers = like.fingers;
   g.candidates = like.candidates;
   g.subsets = like.subsets;
+  g.coulomb = like.coulomb;
   std::size_t n = 0;
   int complete = 1;
   in >> g.decided >> g.pruned_by_count >> g.pruned_by_forces >> g.pruned_by_bound >> g.closed >>
       g.visited >> g.pruned_branches >> g.pruned_in_branches >> g.pruned_by_wrenches >>
-      g.float_decisions >> g.exact_decisions >> complete >> n;
+      g.float_decisions >> g.exact_decisions >> complete >> n >> g.coulomb_exact >>
+      g.coulomb_closed >> g.coulomb_undetermined;
   g.complete = complete != 0;
   if (!g.complete) g.stopped = "a rank stopped at the time limit";
   for (std::size_t k = 0; k < n; ++k) {

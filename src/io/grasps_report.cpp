@@ -58,6 +58,12 @@ detail::Json grasps_document(const SynthesisScene& s, const synthesis::GraspSynt
                       {"pruned_in_branches", count(g.pruned_in_branches)},
                       {"pruned_by_wrenches", count(g.pruned_by_wrenches)}};
   j["filter"] = json{{"float", count(g.float_decisions)}, {"exact", count(g.exact_decisions)}};
+  if (g.coulomb) {  // --friction-model coulomb with spatial friction (keys added only then)
+    j["friction_model"] = "coulomb";
+    j["coulomb"] = json{{"exact", count(g.coulomb_exact)},
+                        {"closed", count(g.coulomb_closed)},
+                        {"undetermined", count(g.coulomb_undetermined)}};
+  }
   j["exhaustive"] = g.exhaustive;
   if (!g.exhaustive)
     j["sample"] = json{{"drawn", count(g.sampled)}, {"distinct", count(g.visited)}};
@@ -114,6 +120,10 @@ void write_grasps_text(std::ostream& out, const SynthesisScene& s,
   out << "visited " << g.visited << " one by one, " << g.pruned_in_branches << " in "
       << g.pruned_branches << " branches cut; decisions: " << g.float_decisions
       << " by the float filter, " << g.exact_decisions << " exact\n";
+  if (g.coulomb)
+    out << "Coulomb cones: " << g.coulomb_exact << " subsets decided by the exact Coulomb test, "
+        << g.coulomb_closed << " closed that the inscribed pyramids do not close, "
+        << g.coulomb_undetermined << " undetermined (not counted as closed)\n";
   if (!g.exhaustive)
     out << "not exhaustive: " << g.visited << " distinct subsets of " << g.sampled
         << " drawn (--sample), each decided and measured exactly\n";

@@ -11,6 +11,7 @@
 
 #include "polycone/analysis/forces.hpp"
 #include "polycone/analysis/form_closure_test.hpp"
+#include "polycone/contact/friction.hpp"
 #include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
 #include "polycone/core/parallel.hpp"
@@ -34,6 +35,9 @@ void add_counts(GraspSynthesis& into, const GraspSynthesis& from) {
   into.pruned_by_wrenches += from.pruned_by_wrenches;
   into.float_decisions += from.float_decisions;
   into.exact_decisions += from.exact_decisions;
+  into.coulomb_exact += from.coulomb_exact;
+  into.coulomb_closed += from.coulomb_closed;
+  into.coulomb_undetermined += from.coulomb_undetermined;
   into.complete = into.complete && from.complete;
   if (into.stopped.empty()) into.stopped = from.stopped;
 }
@@ -58,12 +62,16 @@ std::size_t rows_per_choice(const std::vector<Contact>& contacts) {
 }
 
 // The forces the contacts can apply (their friction cones' edges, the normals without
-// friction, every normal of an "any" contact), as primitive integer rows.
-Matrix force_rows(const Scene& s, const std::vector<Contact>& contacts) {
+// friction, every normal of an "any" contact), as primitive integer rows; `circumscribed`
+// (spatial): the circumscribed pyramids' edges, which hold the true cones.
+Matrix force_rows(const Scene& s, const std::vector<Contact>& contacts, bool circumscribed) {
   Matrix rows;
   for (const Contact& c : contacts)
     for (const auto& n : c.normals) {
-      if (c.friction && *c.friction > 0) {
+      if (c.friction && *c.friction > 0 && circumscribed) {
+        for (const auto& e : circumscribed_friction_edges(n, *c.friction, s.edges_of(c)))
+          rows.push_back(e);
+      } else if (c.friction && *c.friction > 0) {
         for (const auto& e : friction_edges(s.space, n, *c.friction, s.edges_of(c)))
           rows.push_back(primitive_integer_vector(e));
       } else {
@@ -86,6 +94,10 @@ struct Prepared {
   FloatRows common_f;
   FloatRows all_f;  // common_f and every alternative of the "any" contacts
   std::vector<std::vector<FloatRows>> levels_f;  // "any" contacts: one alternative per normal
+  // the Coulomb model: the circumscribed pyramids' wrenches (forces and all_f are then the
+  // circumscribed ones too, so the necessary conditions hold for the true cones)
+  FloatRows circ_common_f;
+  std::vector<std::vector<FloatRows>> circ_levels_f;
   bool any = false;
   bool soft = false;
   std::vector<double> unit;  // unit wrenches [f^; (x - c) x f^ / rho], row-major
@@ -126,12 +138,13 @@ FloatFrame float_frame(const QualityFrame& f, Space space) {
   return out;
 }
 
-Prepared prepare(const Scene& base, std::vector<Contact> contacts, const FloatFrame& frame) {
+Prepared prepare(const Scene& base, std::vector<Contact> contacts, const FloatFrame& frame,
+                 bool coulomb) {
   Prepared p;
   const std::size_t d = dof(base.space);
   p.contacts = std::move(contacts);
   p.rows = rows_per_choice(p.contacts);
-  p.forces = force_rows(base, p.contacts);
+  p.forces = force_rows(base, p.contacts, coulomb);
   p.forces_f = float_rows(p.forces, point_dim(base.space));
   Scene s = base;
   s.contacts = p.contacts;
@@ -147,6 +160,19 @@ Prepared prepare(const Scene& base, std::vector<Contact> contacts, const FloatFr
   p.all_f = p.common_f;
   for (const auto& level : p.levels_f)
     for (const FloatRows& r : level) p.all_f.append(r);
+  if (coulomb) {
+    const ChoiceTree circ = contact_wrench_tree(s, FrictionPyramid::circumscribed);
+    p.circ_common_f = float_rows(circ.common, d);
+    for (const auto& level : circ.levels) {
+      std::vector<FloatRows> alternatives;
+      alternatives.reserve(level.size());
+      for (const Matrix& m : level) alternatives.push_back(float_rows(m, d));
+      p.circ_levels_f.push_back(std::move(alternatives));
+    }
+    p.all_f = p.circ_common_f;
+    for (const auto& level : p.circ_levels_f)
+      for (const FloatRows& r : level) p.all_f.append(r);
+  }
   p.any = !p.levels_f.empty();
   for (const Contact& c : p.contacts) p.soft = p.soft || c.soft;
   if (p.any || p.soft || !frame.usable) return p;
@@ -223,6 +249,8 @@ struct Walk {
   std::vector<double> direction_scale;  // 1 / (a lower bound of |u|), rounded up
   std::vector<double> kept_support;     // by direction
   std::vector<double> support;          // by walk index, then direction
+  // The Coulomb model (GraspOptions::friction_model) with spatial friction.
+  bool coulomb = false;
 
   bool below_bar(const std::vector<std::size_t>& subset) const {
     double best = std::numeric_limits<double>::infinity();
@@ -310,7 +338,10 @@ struct Walk {
 
   // Closure: every choice of the "any" contacts' normals positively spans (filtered, up to
   // 256 choices), else the exact test.
-  bool closed(Share& sh, const std::vector<std::size_t>& subset) const {
+  // `edges` (the Coulomb model): the pyramid edges of each contact that closed it, when the
+  // inscribed pyramids did not (left empty otherwise).
+  bool closed(Share& sh, const std::vector<std::size_t>& subset,
+              std::vector<std::size_t>* edges = nullptr) const {
     std::vector<double> u;  // without "any" contacts: the filter's direction when unknown
     if (options.filter) {
       FloatRows common = kept.common_f;
@@ -327,6 +358,7 @@ struct Walk {
         for (std::size_t k = 0; k < levels.size(); ++k) rows.append((*levels[k])[choice[k]]);
         const FilterVerdict v = positively_spans_filtered(rows, levels.empty() ? &u : nullptr);
         if (v == FilterVerdict::no) {
+          if (coulomb) return refined(sh, subset, edges);
           ++sh.result.float_decisions;
           return false;
         }
@@ -342,8 +374,52 @@ struct Walk {
         }
       }
     }
+    if (coulomb) return refined(sh, subset, edges);
     ++sh.result.exact_decisions;
     return closed_exactly(subset, u);
+  }
+
+  // The Coulomb model, for a subset the inscribed pyramids' filter did not close: the
+  // circumscribed pyramids in the filter (a rigorous "no" there is a "no" for the true
+  // cones, which they hold), else the exact Coulomb test (which tries the inscribed
+  // pyramids exactly first). Undetermined: counted, not closed.
+  bool refined(Share& sh, const std::vector<std::size_t>& subset,
+               std::vector<std::size_t>* edges) const {
+    if (options.filter) {
+      FloatRows common = kept.circ_common_f;
+      std::vector<const std::vector<FloatRows>*> levels;
+      for (const auto& l : kept.circ_levels_f) levels.push_back(&l);
+      for (std::size_t i : subset) {
+        common.append(prepared[i].circ_common_f);
+        for (const auto& l : prepared[i].circ_levels_f) levels.push_back(&l);
+      }
+      std::vector<std::size_t> choice(levels.size(), 0);
+      for (std::size_t tried = 0; tried < 256; ++tried) {
+        FloatRows rows = common;
+        for (std::size_t k = 0; k < levels.size(); ++k) rows.append((*levels[k])[choice[k]]);
+        if (positively_spans_filtered(rows) == FilterVerdict::no) {
+          ++sh.result.float_decisions;
+          return false;
+        }
+        std::size_t k = 0;
+        while (k < levels.size() && ++choice[k] == levels[k]->size()) choice[k++] = 0;
+        if (k == levels.size()) break;
+      }
+    }
+    ++sh.result.exact_decisions;
+    ++sh.result.coulomb_exact;
+    AnalysisOptions o = closure;
+    o.friction_model = AnalysisOptions::FrictionModel::coulomb;
+    const ForceClosure f = force_closure(grasp_scene(base, cand, original(order, subset)), o);
+    if (!f.determined) {
+      ++sh.result.coulomb_undetermined;
+      return false;
+    }
+    if (f.closed && f.rounds > 1) {
+      ++sh.result.coulomb_closed;
+      if (edges) *edges = f.contact_edges;
+    }
+    return f.closed;
   }
 
   void count_leaf(Share& sh) const {
@@ -373,10 +449,13 @@ struct Walk {
       return;
     }
     ++sh.result.decided;
-    if (!closed(sh, subset)) return;
+    std::vector<std::size_t> edges;
+    if (!closed(sh, subset, &edges)) return;
     ++sh.result.closed;
-    if (options.best == 0 || !float_quality || !options.filter) {
-      measure(sh, subset);
+    // a grasp the Coulomb refinement closed is measured on its own pyramids (the float
+    // bounds below are of the inscribed ones)
+    if (options.best == 0 || !float_quality || !options.filter || !edges.empty()) {
+      measure(sh, subset, edges);
       return;
     }
     // best N: the quality's rigorous upper bounds first (fixed directions, then a local
@@ -418,12 +497,14 @@ struct Walk {
   }
 
   // The exact quality of a closed subset, kept if it is among the N best.
-  void measure(Share& sh, const std::vector<std::size_t>& subset) const {
+  void measure(Share& sh, const std::vector<std::size_t>& subset,
+               const std::vector<std::size_t>& edges = {}) const {
     const std::vector<std::size_t> indices = original(order, subset);
     QualityOptions q;
     q.frame = frame;
     q.analysis = options.analysis;
     q.analysis.friction_model = AnalysisOptions::FrictionModel::pyramid;
+    q.edges = edges;
     keep(sh, Grasp{indices, epsilon_quality(grasp_scene(base, cand, indices), q)});
   }
 
@@ -454,7 +535,9 @@ struct Walk {
   // sample_subsets() from the options' seed, the closed ones bounded by the float hull and
   // measured exactly best bound first until the N-th best is above every bound left.
   void set_bar(const std::vector<std::vector<std::size_t>>& drawn) {
-    if (options.best == 0 || !float_quality || !options.filter) return;
+    // the Coulomb model: no bar (its supports are the inscribed pyramids', no bound of a
+    // grasp the refinement closes)
+    if (options.best == 0 || !float_quality || !options.filter || coulomb) return;
     Share scratch;
     std::vector<Share::Pending> closed_ones;
     for (const auto& subset : drawn) {
@@ -602,6 +685,7 @@ GraspSynthesis merge_shares(std::vector<GraspSynthesis> shares, std::size_t best
   out.subsets = shares[0].subsets;
   out.exhaustive = shares[0].exhaustive;
   out.sampled = shares[0].sampled;
+  out.coulomb = shares[0].coulomb;
   for (GraspSynthesis& s : shares) {
     add_counts(out, s);
     for (Grasp& g : s.grasps) out.grasps.push_back(std::move(g));
@@ -744,8 +828,8 @@ GraspSynthesis synthesize_grasps(const Scene& base, const QualityFrame& frame, c
                      " subsets, more than " + std::to_string(max_subsets) + " (" +
                      option_key("max_subsets") + "); raise it, or use fewer candidates");
   const QualityFrame grasps_frame = grasp_frame(frame, c);
-  Walk walk{base, c,     options, grasps_frame, false, 0, {}, {}, {},
-            {},   false, nullptr, false,        0,     0, {}, {}, {}};
+  Walk walk{base,  c, options, grasps_frame, false, 0,  {},   {}, {}, {}, false, nullptr,
+            false, 0, 0,       {},           {},    {}, false};
   walk.dof = dof(base.space);
   Scene all = grasp_scene(base, c, {});
   for (const auto& k : c.contacts)
@@ -754,16 +838,18 @@ GraspSynthesis synthesize_grasps(const Scene& base, const QualityFrame& frame, c
   walk.friction = has_friction(all);
   walk.closure = options.analysis;
   walk.closure.friction_model = AnalysisOptions::FrictionModel::pyramid;
+  walk.coulomb = walk.friction && base.space == Space::spatial &&
+                 options.friction_model == AnalysisOptions::FrictionModel::coulomb;
   // Per-candidate work once (issue 29, item 1), in the walk's order: by the first normal's
   // height along a fixed direction, so that the candidates still to come face one way and
   // whole branches miss a half-space.
   const FloatFrame ff = float_frame(grasps_frame, base.space);
-  walk.kept = prepare(base, base.contacts, ff);
+  walk.kept = prepare(base, base.contacts, ff, walk.coulomb);
   std::vector<Prepared> by_index;
   std::vector<double> height(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     check_time_limit("grasp synthesis");
-    by_index.push_back(prepare(base, c.contacts[i], ff));
+    by_index.push_back(prepare(base, c.contacts[i], ff, walk.coulomb));
     const std::vector<double> g = {0.8017837257372732, 0.5345224838248488, 0.2672612419124244};
     if (!c.contacts[i].empty()) {
       const auto& nv = c.contacts[i][0].normals[0];
@@ -807,7 +893,7 @@ GraspSynthesis synthesize_grasps(const Scene& base, const QualityFrame& frame, c
   }
   // the first pass's draws (walk indices), for the bar of best N
   std::vector<std::vector<std::size_t>> first_draws;
-  if (options.best > 0 && walk.float_quality && options.filter && options.prune) {
+  if (options.best > 0 && walk.float_quality && options.filter && options.prune && !walk.coulomb) {
     GraspOptions first = options;
     first.sample = std::min<std::uint64_t>(4000, total.fits_ulong_p() ? total.get_ui() : 4000);
     std::vector<std::size_t> at(n);
@@ -863,6 +949,7 @@ GraspSynthesis synthesize_grasps(const Scene& base, const QualityFrame& frame, c
   }
   GraspSynthesis out = merge_shares(std::move(results), options.best);
   out.friction = walk.friction;
+  out.coulomb = walk.coulomb;
   out.fingers = options.fingers;
   out.candidates = n;
   out.subsets = total;

@@ -24,3 +24,6 @@ endif()
 # Independent contact regions (issue 29, item 6): corners and random choices close, a region
 # grown by one step fails, Nguyen's intervals.
 polycone_add_test(test_grasp_regions test_grasp_regions.cpp)
+# The Coulomb model of grasp synthesis (issue 29, item 2): Nguyen's pairs on a box by hand,
+# conversions of finer pyramids, a brute force by the analysis's Coulomb test.
+polycone_add_test(test_grasp_coulomb test_grasp_coulomb.cpp)

@@ -61,6 +61,14 @@ struct GraspOptions {
   /// decided and measured exactly. `seed` makes the draw reproducible.
   std::uint64_t sample = 0;
   std::uint64_t seed = 1;
+  /// Spatial friction: `pyramid` (the default) decides on the inscribed pyramids alone (a
+  /// "no" may be wrong for the true cones); `coulomb`: a subset the inscribed pyramids do not
+  /// close is tried on the circumscribed pyramids (the float filter first, rigorous), and
+  /// only where those close does the exact Coulomb test (force_closure(), Coulomb model)
+  /// decide. Its undetermined verdicts are counted, never closed. The necessary conditions
+  /// and branch cuts then use the circumscribed pyramids (which hold the true cones), and the
+  /// quality of a grasp the refinement closed is that of the pyramids that decided it.
+  AnalysisOptions::FrictionModel friction_model = AnalysisOptions::FrictionModel::pyramid;
 };
 
 struct Grasp {
@@ -103,6 +111,13 @@ struct GraspSynthesis {
   /// them distinct.
   bool exhaustive = true;
   std::uint64_t sampled = 0;
+  /// The Coulomb model (GraspOptions::friction_model, spatial friction): true when it was
+  /// used; subsets decided by the exact Coulomb test, those it closed that the inscribed
+  /// pyramids do not close, and those left undetermined (not closed, not in `closed`).
+  bool coulomb = false;
+  std::uint64_t coulomb_exact = 0;
+  std::uint64_t coulomb_closed = 0;
+  std::uint64_t coulomb_undetermined = 0;
 };
 
 /// The subsets `options.sample` draws (candidate indices, ascending, each once) from
