@@ -312,6 +312,8 @@ def synth_grasp(
     regions: bool = False,
     region_steps: int = 8,
     max_region_grasps: int = 100,
+    friction_model: str = "pyramid",
+    max_friction_edges: int = 256,
 ) -> GraspSynthesis:
     """Grasp synthesis: the report of ``polycone synth grasp SCENE --fingers K --json``, typed.
 
@@ -323,7 +325,11 @@ def synth_grasp(
     counts what was decided and pruned. threads=0: one per core (the same answer).
     regions=True (the CLI's --regions, docs/FORMATS.md section 11) adds each reported
     grasp's independent contact regions ("regions", on a grid of region_steps; for at most
-    max_region_grasps grasps, LimitError past it).
+    max_region_grasps grasps, LimitError past it). friction_model="coulomb" (the CLI's
+    --friction-model coulomb; spatial friction) also closes the subsets the inscribed
+    pyramids miss but the true Coulomb cones hold, counted in report["coulomb"] (at most
+    max_friction_edges pyramid edges per contact; past it a subset is undetermined, not
+    closed); the default "pyramid" decides on the inscribed pyramids.
 
     Raises InputError for a bad scene or too many fingers, LimitError past max_subsets
     subsets or the time limit. Runs without the GIL.
@@ -331,7 +337,7 @@ def synth_grasp(
     scene = _floats_read(scene, tolerance)
     text = _with_budget(
         progress, time_limit, _polycone._grasps_json, scene, fingers, 0 if best is None else best, threads, max_subsets, max_pieces,
-        regions, region_steps, max_region_grasps,
+        regions, region_steps, max_region_grasps, friction_model, max_friction_edges,
     )
     return _pictures.attach(GraspSynthesis.from_json(_json.loads(text)), "grasps", scene, text)
 

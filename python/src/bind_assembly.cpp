@@ -125,7 +125,8 @@ void bind_assembly(py::module_& m) {
       "_grasps_json",
       [](py::handle obj, std::size_t fingers, std::size_t best, std::size_t threads,
          std::uint64_t max_subsets, std::size_t max_pieces, bool regions, std::size_t region_steps,
-         std::size_t max_region_grasps) {
+         std::size_t max_region_grasps, const std::string& friction_model,
+         std::size_t max_friction_edges) {
         const io::SynthesisScene s = synthesis_arg(obj);
         synthesis::GraspOptions o;
         o.fingers = fingers;
@@ -134,6 +135,19 @@ void bind_assembly(py::module_& m) {
         o.max_subsets = max_subsets;
         if (max_pieces == 0) throw InputError("max_pieces: expected a positive number, got 0");
         o.analysis.max_pieces = max_pieces;
+        if (friction_model == "coulomb")
+          o.friction_model = AnalysisOptions::FrictionModel::coulomb;
+        else if (friction_model != "pyramid")
+          throw InputError("friction_model: expected \"pyramid\" or \"coulomb\", got \"" +
+                           friction_model + "\"");
+        if (max_friction_edges < 3 || max_friction_edges > (std::size_t(1) << 16))
+          throw InputError("max_friction_edges: expected 3 to 65536, got " +
+                           std::to_string(max_friction_edges));
+        o.analysis.max_friction_edges = max_friction_edges;
+        if (regions && o.friction_model == AnalysisOptions::FrictionModel::coulomb)
+          throw InputError(
+              "regions: contact regions are decided on the inscribed pyramids; not with "
+              "friction_model=\"coulomb\" (use friction_model=\"pyramid\")");
         synthesis::RegionOptions ro;
         ro.steps = region_steps;
         ro.max_region_grasps = max_region_grasps;
@@ -155,7 +169,9 @@ void bind_assembly(py::module_& m) {
       py::arg("scene"), py::arg("fingers"), py::arg("best"), py::arg("threads"),
       py::arg("max_subsets"), py::arg("max_pieces"), py::arg("regions") = false,
       py::arg("region_steps") = synthesis::RegionOptions{}.steps,
-      py::arg("max_region_grasps") = synthesis::RegionOptions{}.max_region_grasps);
+      py::arg("max_region_grasps") = synthesis::RegionOptions{}.max_region_grasps,
+      py::arg("friction_model") = "pyramid",
+      py::arg("max_friction_edges") = AnalysisOptions{}.max_friction_edges);
   m.def(
       "_assembly_json",
       [](py::handle obj, bool arcs, std::size_t max_cells, std::size_t max_pieces) {

@@ -122,6 +122,30 @@ def test_synth_grasp_is_the_cli(cli):
         polycone.synth_grasp(doc, 99)
 
 
+def test_synth_grasp_coulomb_closes_what_the_pyramids_miss():
+    # Nguyen's condition for two soft fingers on the box [0, 2]^3 with mu = 1/2: one on the top
+    # at (1.3, 1.3, 2), one on the bottom at (1 - c, 1 - c, 0); the segment leans from the
+    # normal by tan = (0.3 + c) / sqrt 2 along a diagonal, and the pair holds iff tan < mu for
+    # the true cone, tan < mu / sqrt 2 for the 4-edge inscribed pyramid (a diamond)
+    box = SOURCE_DIR / "examples" / "synthesis" / "box.off"
+    bottoms = {"1/2": False, "7/10": True, "1": True, "2/5": False}  # c: 1/2, 3/10, 0, 6/10
+    doc = {"polycone": 1, "space": "spatial", "object": {"mesh": str(box)}, "friction": "1/2",
+           "friction_edges": 4, "soft": True, "torsion": "1/10",
+           "candidates": [{"point": ["13/10", "13/10", 2]}] + [{"point": [x, x, 0]} for x in bottoms]}
+    tan = {x: (0.3 + 1 - float(Fraction(x))) / 2 ** 0.5 for x in bottoms}
+    coulomb = polycone.synth_grasp(doc, 2, best=None, friction_model="coulomb", threads=1)
+    pyramid = polycone.synth_grasp(doc, 2, best=None, threads=1)
+    holds = lambda report: {tuple(g.candidates) for g in report.grasps}
+    assert holds(coulomb) == {(0, k + 1) for k, x in enumerate(bottoms) if tan[x] < 0.5}
+    assert holds(pyramid) == {(0, k + 1) for k, x in enumerate(bottoms) if tan[x] < 0.5 / 2 ** 0.5}
+    assert holds(pyramid) < holds(coulomb)
+    assert coulomb["coulomb"]["undetermined"] == 0 and "coulomb" not in pyramid
+    with pytest.raises(InputError, match="friction_model"):
+        polycone.synth_grasp(doc, 2, friction_model="cone")
+    with pytest.raises(InputError, match="regions"):
+        polycone.synth_grasp(doc, 2, friction_model="coulomb", regions=True)
+
+
 def test_synth_fixture_is_the_cli(cli):
     plate = SOURCE_DIR / "examples" / "synthesis" / "fixture_l_plate.json"
     report = polycone.synth_fixture(plate, 1, locator_radius=Fraction(1, 4))

@@ -895,15 +895,18 @@ GraspSynthesis synthesize_grasps(const Scene& base, const QualityFrame& frame, c
   std::vector<std::vector<std::size_t>> first_draws;
   if (options.best > 0 && walk.float_quality && options.filter && options.prune && !walk.coulomb) {
     GraspOptions first = options;
-    first.sample = std::min<std::uint64_t>(4000, total.fits_ulong_p() ? total.get_ui() : 4000);
+    // at most a tenth of the subsets: on small searches the pass would cost more than it cuts
+    // (40 candidates, 9,880 subsets: 4,000 draws made --best 3 half as slow again)
+    first.sample = std::min<std::uint64_t>(4000, total.fits_ulong_p() ? total.get_ui() / 10 : 4000);
     std::vector<std::size_t> at(n);
     for (std::size_t i = 0; i < n; ++i) at[walk.order[i]] = i;
-    for (const auto& d : sample_subsets(c, first)) {
-      std::vector<std::size_t> w;
-      for (std::size_t i : d) w.push_back(at[i]);
-      std::sort(w.begin(), w.end());
-      first_draws.push_back(std::move(w));
-    }
+    if (first.sample > 0)
+      for (const auto& d : sample_subsets(c, first)) {
+        std::vector<std::size_t> w;
+        for (std::size_t i : d) w.push_back(at[i]);
+        std::sort(w.begin(), w.end());
+        first_draws.push_back(std::move(w));
+      }
   }
   std::vector<Walk::Share> shares(
       workers(options.sample > 0 ? drawn.size() : firsts.size(), options.threads));
