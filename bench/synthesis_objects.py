@@ -7,40 +7,24 @@ the first N face centres or at its vertices.
                              [--vertex-candidates] [--friction MU]
 """
 import argparse
+import importlib.util
 import json
-import math
 import os
+import pathlib
+
+
+def _objects_script():
+    """scripts/make-grasp-objects.py, which makes the project's test objects: this script
+    writes the benchmark's sphere scenes on its icosphere."""
+    path = pathlib.Path(__file__).resolve().parent.parent / "scripts" / "make-grasp-objects.py"
+    spec = importlib.util.spec_from_file_location("make_grasp_objects", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 def icosphere(subdivisions):
-    t = (1 + math.sqrt(5)) / 2
-    verts = [(-1, t, 0), (1, t, 0), (-1, -t, 0), (1, -t, 0), (0, -1, t), (0, 1, t),
-             (0, -1, -t), (0, 1, -t), (t, 0, -1), (t, 0, 1), (-t, 0, -1), (-t, 0, 1)]
-    faces = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4),
-             (11, 10, 2), (10, 7, 6), (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8),
-             (3, 8, 9), (4, 9, 5), (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1)]
-
-    def unit(p):
-        r = math.sqrt(sum(x * x for x in p))
-        return tuple(x / r for x in p)
-
-    verts = [unit(v) for v in verts]
-    for _ in range(subdivisions):
-        mids = {}
-
-        def mid(a, b):
-            key = (min(a, b), max(a, b))
-            if key not in mids:
-                verts.append(unit(tuple((x + y) / 2 for x, y in zip(verts[a], verts[b]))))
-                mids[key] = len(verts) - 1
-            return mids[key]
-
-        nf = []
-        for a, b, c in faces:
-            ab, bc, ca = mid(a, b), mid(b, c), mid(c, a)
-            nf += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
-        faces = nf
-    return verts, faces
+    return _objects_script().icosphere(subdivisions)
 
 
 def main():
