@@ -86,11 +86,12 @@ def main():
         expect(r.stdout == "", f"{what} wrote {r.stdout[:80]!r}")
         expect(took < 10, f"{what}: stopped {took:.1f} s after a limit of 1 s")
         # while the mesh is read and checked, and later, in the convex pieces or contacts
-        # (the later ones at 4 s: the whole run takes 5-9 s on one core; one that has already
-        # finished by then is reported, not failed: the signal then tests nothing)
+        # (the later ones at 2.2 s: the whole run takes 2.5-4 s on one core since the integer
+        # mesh check; one that has already finished by then is reported, not failed: the
+        # signal then tests nothing)
         for sig, name, delay in ((signal.SIGTERM, "SIGTERM", 1.5),
-                                 (signal.SIGTERM, "SIGTERM", 4),
-                                 (signal.SIGINT, r"Ctrl-C \(SIGINT\)", 4)):
+                                 (signal.SIGTERM, "SIGTERM", 2.2),
+                                 (signal.SIGINT, r"Ctrl-C \(SIGINT\)", 2.2)):
             p = subprocess.Popen([cli] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                  text=True)
             time.sleep(delay)
@@ -109,6 +110,12 @@ def main():
             after = time.monotonic() - sent
             print(f"{what} {sig.name} at {delay} s: exit {p.returncode} {after:.2f} s after it: "
                   f"{err.strip()}")
+            if p.returncode == 0 and after < 0.5 and not err:
+                # the run was writing its last lines as the signal came (CI saw this once at
+                # 4 s): its answer is whole, and it ended at once; a loop that never checks
+                # would run on for seconds after it
+                print(f"{what} finished as {sig.name} came")
+                continue
             expect(p.returncode == 128 + sig, f"{what} {sig.name}: exit {p.returncode}: {err}")
             expect(re.fullmatch(f"polycone: interrupted by {name}: [^\n]*\n", err),
                    f"{what} {sig.name}: {err!r}")
