@@ -787,7 +787,7 @@ Point3 nearest_boundary_point(const Solid& s, const Point3& x) {
     candidates.push_back(closest_on_triangle(x, s.corner(t, 0), s.corner(t, 1), s.corner(t, 2)));
   }
   if (!candidates.empty() && candidates.size() < m) {
-    const Point3 q = nearest(candidates, x);
+    Point3 q = nearest(candidates, x);
     const Rational bound(skipped);
     if (bound * bound > dot(q - x, q - x)) return q;
   }

@@ -114,7 +114,7 @@ Candidates make_candidates(Space space, const geometry::Shape& object, const Can
   } catch (const InputError& e) {
     // "fingers[i] ('candidate i')...": "candidates[i]..."
     std::string what = e.what();
-    const std::size_t open = what.find("[");
+    const std::size_t open = what.find('[');
     const std::size_t close = what.find("')");
     if (what.rfind("fingers[", 0) == 0 && open != std::string::npos && close != std::string::npos)
       throw InputError("candidates" + what.substr(open, what.find(']') - open + 1) +

@@ -876,16 +876,19 @@ GraspSynthesis synthesize_grasps(const Scene& base, const QualityFrame& frame, c
   std::vector<std::size_t> firsts;
   std::vector<std::vector<std::size_t>> drawn;
   std::uint64_t mine = 0;
+  std::vector<std::size_t> at(n);  // candidate index -> walk index
+  for (std::size_t i = 0; i < n; ++i) at[walk.order[i]] = i;
+  const auto in_walk_order = [&at](const std::vector<std::size_t>& subset) {
+    std::vector<std::size_t> w;
+    w.reserve(subset.size());
+    for (std::size_t i : subset) w.push_back(at[i]);
+    std::sort(w.begin(), w.end());
+    return w;
+  };
   if (options.sample > 0) {
-    std::vector<std::size_t> at(n);  // candidate index -> walk index
-    for (std::size_t i = 0; i < n; ++i) at[walk.order[i]] = i;
     const std::vector<std::vector<std::size_t>> sampled = sample_subsets(c, options);
-    for (std::size_t k = options.part; k < sampled.size(); k += options.parts) {
-      std::vector<std::size_t> w;
-      for (std::size_t i : sampled[k]) w.push_back(at[i]);
-      std::sort(w.begin(), w.end());
-      drawn.push_back(std::move(w));
-    }
+    for (std::size_t k = options.part; k < sampled.size(); k += options.parts)
+      drawn.push_back(in_walk_order(sampled[k]));
     mine = drawn.size();
   } else {
     firsts = share_of(n, options.fingers, options.part, options.parts);
@@ -898,15 +901,8 @@ GraspSynthesis synthesize_grasps(const Scene& base, const QualityFrame& frame, c
     // at most a tenth of the subsets: on small searches the pass would cost more than it cuts
     // (40 candidates, 9,880 subsets: 4,000 draws made --best 3 half as slow again)
     first.sample = std::min<std::uint64_t>(4000, total.fits_ulong_p() ? total.get_ui() / 10 : 4000);
-    std::vector<std::size_t> at(n);
-    for (std::size_t i = 0; i < n; ++i) at[walk.order[i]] = i;
     if (first.sample > 0)
-      for (const auto& d : sample_subsets(c, first)) {
-        std::vector<std::size_t> w;
-        for (std::size_t i : d) w.push_back(at[i]);
-        std::sort(w.begin(), w.end());
-        first_draws.push_back(std::move(w));
-      }
+      for (const auto& d : sample_subsets(c, first)) first_draws.push_back(in_walk_order(d));
   }
   std::vector<Walk::Share> shares(
       workers(options.sample > 0 ? drawn.size() : firsts.size(), options.threads));
