@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -118,9 +119,9 @@ TEST(Limits, EveryApiLimitThrowsLimitError) {
   set_time_limit(0.05);
   try {
     ConversionOptions options;
-    const SpanForm big = cyclic(40, 8);
+    const SpanForm big = cyclic(60, 8);  // about 4 s (it was minutes before issue 32)
     to_face_form(big, options);
-    ADD_FAILURE() << "C(40, 8) converted within 0.05 s";
+    ADD_FAILURE() << "C(60, 8) converted within 0.05 s";
   } catch (const LimitError& e) {
     EXPECT_NE(std::string(e.what()).find("(time_limit=SECONDS)"), std::string::npos) << e.what();
     EXPECT_EQ(e.option_keys(), std::vector<std::string>{"time_limit"});
@@ -129,12 +130,17 @@ TEST(Limits, EveryApiLimitThrowsLimitError) {
 }
 
 TEST(Interrupt, RequestStopEndsAConversionWithInterrupted) {
-  const SpanForm big = cyclic(40, 8);
-  std::thread stopper([] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const SpanForm big = cyclic(60, 8);  // about 4 s
+  // the request comes once the conversion reports its stage, not after a fixed sleep (which
+  // raced C(40, 8) once conversions got faster)
+  std::atomic<bool> finished{false};
+  std::thread stopper([&finished] {
+    while (!finished.load() && Budget::process().progress().stage == nullptr)
+      std::this_thread::yield();
     request_stop();
   });
   EXPECT_THROW(to_face_form(big), Interrupted);
+  finished.store(true);
   stopper.join();
   EXPECT_TRUE(stop_requested());
   clear_stop_request();

@@ -2,7 +2,8 @@
 
     check_progress_line.py POLYCONE WORKDIR
 
-A conversion of minutes (the cyclic polytope C(60, 8)'s vertices) stopped by --time-limit
+A conversion of more than 10 s (the cyclic polytope C(80, 8), 1.28 million facets; C(60, 8) took
+minutes once and now takes 4 s, past the limit no more) stopped by --time-limit
 2.5 is run with stderr on a pseudo-terminal: stderr shows the progress line ("polycone:
 conversion D/E (P%), S s", rewritten in place with '\r', from one second on), erased before
 the limit's message, which reads as without a terminal. With --quiet the terminal gets the
@@ -65,7 +66,7 @@ def check(what, ok, detail=""):
 
 
 LINE = rb"\rpolycone: conversion (\d+)/(\d+) \((\d+)%\), (\d+\.\d) s *"
-long_run = ["convert", cyclic(60, 8), "--time-limit", "2.5"]
+long_run = ["convert", cyclic(80, 8), "--time-limit", "2.5"]
 message = b"polycone: the conversion ran past the time limit of 2.5 s; raise it (--time-limit SECONDS) to go on"
 
 code, out, plain_err, _ = run(long_run, False)
