@@ -135,7 +135,7 @@ TEST(Stdin, TwiceIsRefused) {
 
 // ---- output paths ----
 
-// The cyclic polytope C(60, 8) in V form: about 10^6 facets, far more than a second's work.
+// The cyclic polytope C(60, 8) in V form: 393,525 facets, about 4 s of work.
 void write_cyclic(const fs::path& path, bool homogeneous) {
   std::ofstream out(path);
   out << "V-representation\nbegin\n 60 " << (homogeneous ? 10 : 9) << " integer\n";

@@ -76,7 +76,7 @@ TEST(Limits, EveryCliLimitStopsWithExitThreeAndSaysHowToRaiseIt) {
       {{"modes", (kExamples / "modes" / "box_on_table.json").string(), "--friction", "--max-modes",
         "2"},
        "--max-modes"},
-      {{"convert", write_cyclic(tmp, 40, 8).string(), "--time-limit", "0.2"}, "--time-limit"},
+      {{"convert", write_cyclic(tmp, 60, 8).string(), "--time-limit", "0.2"}, "--time-limit"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.args[0] + " " + c.option);
@@ -195,7 +195,7 @@ CliRun interrupted_run(const std::vector<std::string>& args, int signal,
 TEST(Interrupt, CtrlCStopsTheCliCleanly) {
   const fs::path tmp = fs::temp_directory_path() / ("polycone_ctrlc_" + std::to_string(getpid()));
   fs::create_directories(tmp);
-  const std::string cyclic = write_cyclic(tmp, 60, 8).string();  // minutes of work
+  const std::string cyclic = write_cyclic(tmp, 60, 8).string();  // about 4 s of work
   for (int signal : {SIGINT, SIGTERM}) {
     for (const char* method : {"dd", "rs"}) {
       SCOPED_TRACE(std::string(method) + (signal == SIGINT ? " SIGINT" : " SIGTERM"));
