@@ -119,7 +119,7 @@ TEST(Limits, EveryApiLimitThrowsLimitError) {
   set_time_limit(0.05);
   try {
     ConversionOptions options;
-    const SpanForm big = cyclic(60, 8);  // about 4 s (it was minutes before issue 32)
+    const SpanForm big = cyclic(60, 8);  // about 4 s
     to_face_form(big, options);
     ADD_FAILURE() << "C(60, 8) converted within 0.05 s";
   } catch (const LimitError& e) {

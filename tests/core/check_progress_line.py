@@ -2,8 +2,8 @@
 
     check_progress_line.py POLYCONE WORKDIR
 
-A conversion of more than 10 s (the cyclic polytope C(80, 8), 1.28 million facets; C(60, 8) took
-minutes once and now takes 4 s, past the limit no more) stopped by --time-limit
+A conversion of more than 10 s (the cyclic polytope C(80, 8), 1.28 million facets; C(60, 8)
+takes about 4 s, and on a quiet machine its conversion ended within the limit) stopped by --time-limit
 2.5 is run with stderr on a pseudo-terminal: stderr shows the progress line ("polycone:
 conversion D/E (P%), S s", rewritten in place with '\r', from one second on), erased before
 the limit's message, which reads as without a terminal. With --quiet the terminal gets the
