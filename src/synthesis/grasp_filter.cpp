@@ -224,16 +224,10 @@ bool certifies_span(const FloatRows& w, const std::vector<double>& lambda) {
   return true;
 }
 
-// max_k u . p_k for the exact points (each within relative_error |p~_k| of p~_k), over |u|,
-// rounded upward: an upper bound of epsilon for a u of length near 1 (+inf when not > 0).
-double support_bound(const std::vector<double>& points, std::size_t dim, double relative_error,
-                     const std::vector<double>& u) {
-  const std::size_t m = points.size() / dim;
-  const double g = gamma(dim + 2);
-  double n2 = 0;
-  for (double x : u) n2 += x * x;
-  const double norm = std::sqrt(n2) * (1 - g);  // |u| >= this
-  if (!(norm > 0)) return std::numeric_limits<double>::infinity();
+// max_k u . p_k over the first m points, rounded upward for the exact points (each within
+// relative_error |p~_k| of p~_k); n2 is u . u and g gamma(dim + 2); -inf when m = 0.
+double support_upper(const std::vector<double>& points, std::size_t dim, std::size_t m,
+                     double relative_error, const double* u, double n2, double g) {
   double h = -std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < m; ++k) {
     const double* p = &points[k * dim];
@@ -246,6 +240,20 @@ double support_bound(const std::vector<double>& points, std::size_t dim, double 
     const double len = std::sqrt(p2) * (1 + g) * std::sqrt(n2) * (1 + g);
     h = std::max(h, s + g * mag + relative_error * len * (1 + g) + kTiny);
   }
+  return h;
+}
+
+// max_k u . p_k for the exact points (each within relative_error |p~_k| of p~_k), over |u|,
+// rounded upward: an upper bound of epsilon for a u of length near 1 (+inf when not > 0).
+double support_bound(const std::vector<double>& points, std::size_t dim, double relative_error,
+                     const std::vector<double>& u) {
+  const std::size_t m = points.size() / dim;
+  const double g = gamma(dim + 2);
+  double n2 = 0;
+  for (double x : u) n2 += x * x;
+  const double norm = std::sqrt(n2) * (1 - g);  // |u| >= this
+  if (!(norm > 0)) return std::numeric_limits<double>::infinity();
+  const double h = support_upper(points, dim, m, relative_error, u.data(), n2, g);
   if (!(h > 0)) return std::numeric_limits<double>::infinity();
   return h / norm * (1 + g);
 }
@@ -444,17 +452,7 @@ std::vector<double> support_values(const std::vector<double>& points, std::size_
     const double* u = &directions[q * dim];
     double n2 = 0;
     for (std::size_t j = 0; j < dim; ++j) n2 += u[j] * u[j];
-    for (std::size_t k = 0; k < m; ++k) {
-      const double* p = &points[k * dim];
-      double s = 0, mag = 0, p2 = 0;
-      for (std::size_t j = 0; j < dim; ++j) {
-        s += u[j] * p[j];
-        mag += std::abs(u[j] * p[j]);
-        p2 += p[j] * p[j];
-      }
-      const double len = std::sqrt(p2) * (1 + g) * std::sqrt(n2) * (1 + g);
-      out[q] = std::max(out[q], s + g * mag + relative_error * len * (1 + g) + kTiny);
-    }
+    out[q] = support_upper(points, dim, m, relative_error, u, n2, g);
     if (!std::isfinite(out[q]) && m > 0) out[q] = std::numeric_limits<double>::infinity();
   }
   return out;
