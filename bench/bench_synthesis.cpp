@@ -22,7 +22,8 @@
 // then the decisions alone on 3-subsets of the icosphere's and the mug's candidates drawn
 // as --sample draws them, against cddlib's GMP and double LPs in the same run.
 //
-//   build/bench/bench_synthesis [--quick] [--spheres] [--targets DIR]
+//   build/bench/bench_synthesis [--quick] [--spheres] [--targets DIR [--decisions-only]]
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -398,75 +399,98 @@ void run_scene_decisions(const std::string& dir, const std::string& scene, std::
     sets.push_back(std::move(m));
     fsets.push_back(std::move(f));
   }
-  double t = bench::now_seconds();
+  // Both peers decide every subset in `passes` passes, taken in turn (ours, cddlib's double
+  // LP, ours, ...), so a change of the machine's load falls on both; each side's rate is its
+  // median pass. The GMP LP decides the first `gmp_count` subsets once.
+  constexpr int passes = 5;
   std::vector<bool> ours;
-  std::size_t fallbacks = 0, by_line = 0;
-  for (std::size_t k = 0; k < sets.size(); ++k) {
-    if (line_test(lsets[k]) == FilterVerdict::no) {
-      ours.push_back(false);
-      ++by_line;
-      continue;
+  std::size_t fallbacks = 0, by_line = 0, flt_disagree = 0;
+  std::vector<double> s_ours, s_flt;
+  for (int pass = 0; pass < passes; ++pass) {
+    ours.clear();
+    fallbacks = by_line = 0;
+    const double t = bench::now_seconds();
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+      if (line_test(lsets[k]) == FilterVerdict::no) {
+        ours.push_back(false);
+        ++by_line;
+        continue;
+      }
+      std::vector<double> u;
+      const FilterVerdict v = positively_spans_filtered(fsets[k], &u);
+      if (v != FilterVerdict::unknown) {
+        ours.push_back(v == FilterVerdict::yes);
+        continue;
+      }
+      ++fallbacks;
+      ours.push_back(!(!u.empty() && closed_halfspace_certificate(sets[k], fsets[k], u)) &&
+                     is_form_closed(sets[k], 6));
     }
-    std::vector<double> u;
-    const FilterVerdict v = positively_spans_filtered(fsets[k], &u);
-    if (v != FilterVerdict::unknown) {
-      ours.push_back(v == FilterVerdict::yes);
-      continue;
+    s_ours.push_back(bench::now_seconds() - t);
+    double flt = 0;
+    flt_disagree = 0;
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+      const FaceForm f{6, sets[k], {}};
+      const auto fl =
+          polycone::bench::cdd_float::nonzero(f, polycone::bench::CddSolver::dual_simplex)
+              ->answer(&flt);
+      flt_disagree += !fl.ok || fl.yes == ours[k] ? 1 : 0;
     }
-    ++fallbacks;
-    ours.push_back(!(!u.empty() && closed_halfspace_certificate(sets[k], fsets[k], u)) &&
-                   is_form_closed(sets[k], 6));
+    s_flt.push_back(flt);
   }
-  const double s_ours = bench::now_seconds() - t;
-  double gmp = 0, flt = 0;
-  std::size_t gmp_disagree = 0, flt_disagree = 0, closed = 0;
+  std::sort(s_ours.begin(), s_ours.end());
+  std::sort(s_flt.begin(), s_flt.end());
+  double gmp = 0;
+  std::size_t gmp_disagree = 0, closed = 0;
   const std::size_t exact_count = std::min(sets.size(), gmp_count);
   for (std::size_t k = 0; k < sets.size(); ++k) {
     closed += ours[k] ? 1 : 0;
-    const FaceForm f{6, sets[k], {}};
     if (k < exact_count) {
+      const FaceForm f{6, sets[k], {}};
       const auto g = polycone::bench::cdd_gmp::nonzero(f, polycone::bench::CddSolver::dual_simplex)
                          ->answer(&gmp);
       gmp_disagree += !g.ok || g.yes == ours[k] ? 1 : 0;
     }
-    const auto fl = polycone::bench::cdd_float::nonzero(f, polycone::bench::CddSolver::dual_simplex)
-                        ->answer(&flt);
-    flt_disagree += !fl.ok || fl.yes == ours[k] ? 1 : 0;
   }
   const double m = static_cast<double>(sets.size()), e = static_cast<double>(exact_count);
+  const double ours_rate = m / s_ours[passes / 2], flt_rate = m / s_flt[passes / 2];
   std::printf(
       "| %s | %zu (%zu closed, %zu open by the line test) | %.0f | %zu | %.0f | %.0f | %.1f | "
       "%zu/%zu | %zu/%zu |\n",
-      scene.c_str(), sets.size(), closed, by_line, m / s_ours, fallbacks, e / gmp, m / flt,
-      (m / s_ours) / (m / flt), gmp_disagree, exact_count, flt_disagree, sets.size());
+      scene.c_str(), sets.size(), closed, by_line, ours_rate, fallbacks, e / gmp, flt_rate,
+      ours_rate / flt_rate, gmp_disagree, exact_count, flt_disagree, sets.size());
   std::fflush(stdout);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, spheres = false;
+  bool quick = false, spheres = false, decisions_only = false;
   std::string targets;
   for (int i = 1; i < argc; ++i) {
     quick = quick || std::strcmp(argv[i], "--quick") == 0;
     spheres = spheres || std::strcmp(argv[i], "--spheres") == 0;
+    decisions_only = decisions_only || std::strcmp(argv[i], "--decisions-only") == 0;
     if (std::strcmp(argv[i], "--targets") == 0 && i + 1 < argc) targets = argv[++i];
   }
   if (!targets.empty()) {
-    std::printf(
-        "| scene (friction 1/2, K = 3, --best 10, 1 thread) | candidates | mode | read | "
-        "synthesis | subsets | decisions float + exact | grasps |\n"
-        "|---|---|---|---|---|---|---|---|\n");
-    run_target(targets, "icosphere80_faces40.json", 0);
-    run_target(targets, "mug_faces2000.json", 100000);
-    if (!quick) run_target(targets, "icosphere320_faces500.json", 0);
+    if (!decisions_only) {
+      std::printf(
+          "| scene (friction 1/2, K = 3, --best 10, 1 thread) | candidates | mode | read | "
+          "synthesis | subsets | decisions float + exact | grasps |\n"
+          "|---|---|---|---|---|---|---|---|\n");
+      run_target(targets, "icosphere80_faces40.json", 0);
+      run_target(targets, "mug_faces2000.json", 100000);
+      if (!quick) run_target(targets, "icosphere320_faces500.json", 0);
+    }
     std::printf(
         "\n| decisions (3-subsets drawn as --sample, 24 wrench rows in R^6) | subsets | filter + "
         "exact /s | exact fallbacks | cddlib GMP LP /s | cddlib double LP /s | filter / cdd "
         "double | GMP disagrees | double disagrees |\n"
         "|---|---|---|---|---|---|---|---|---|\n");
-    run_scene_decisions(targets, "icosphere320_faces500.json", quick ? 2000 : 20000, 300);
-    run_scene_decisions(targets, "mug_faces2000.json", quick ? 2000 : 20000, 300);
+    const std::size_t gmp_count = decisions_only ? 0 : 300;
+    run_scene_decisions(targets, "icosphere320_faces500.json", quick ? 2000 : 20000, gmp_count);
+    run_scene_decisions(targets, "mug_faces2000.json", quick ? 2000 : 20000, gmp_count);
     return 0;
   }
   if (spheres) {

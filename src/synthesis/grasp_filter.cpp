@@ -282,6 +282,294 @@ FloatRows float_rows(const Matrix& rows, std::size_t dim) {
   return out;
 }
 
+namespace {
+
+// The quick test of positively_spans_filtered: scratch space kept per thread, so that a call
+// allocates nothing once the space has grown.
+struct QuickSpace {
+  std::vector<double> t;    // the tableau, d rows of width m + d + 1
+  std::vector<double> obj;  // its reduced costs
+  std::vector<std::size_t> basis;
+  std::vector<double> sign, r, b, bmag, x, fix, mt, u, v, dots, g, z;
+  std::vector<char> in_basis;
+  std::vector<std::size_t> tight;
+};
+
+QuickSpace& quick_space() {
+  thread_local QuickSpace space;
+  return space;
+}
+
+// Whether the exact rows have a strictly positive dependency with lambda_k = 1 on every row
+// outside `basis` (d rows) and rank d, given R ~ M^-1 (row-major), M the d x d matrix whose
+// column i is row basis[i]. The exact lambda_B = M^-1 b, b = -sum_N w_k, is bounded as in
+// certifies_span: ||I - R M|| <= alpha < 1/2 proves M invertible with ||M^-1|| <= ||R|| /
+// (1 - alpha), and x~ within ||M^-1|| ||b - M x~|| of lambda_B.
+bool certifies_unit_dependency(const FloatRows& w, const std::vector<std::size_t>& basis,
+                               const std::vector<double>& rinv, QuickSpace& s) {
+  const std::size_t d = w.dim, m = w.rows();
+  s.in_basis.assign(m, 0);
+  for (std::size_t k : basis) s.in_basis[k] = 1;
+  s.b.assign(d, 0);
+  s.bmag.assign(d, 0);
+  for (std::size_t k = 0; k < m; ++k) {
+    if (s.in_basis[k]) continue;
+    const double* row = &w.values[k * d];
+    for (std::size_t j = 0; j < d; ++j) {
+      s.b[j] -= row[j];
+      s.bmag[j] += std::abs(row[j]);
+    }
+  }
+  const double gm = gamma(m + 1);
+  const double lsum = static_cast<double>(m - d);
+  double beta = 0;
+  for (std::size_t j = 0; j < d; ++j)
+    beta = std::max(beta, gm * s.bmag[j] + kRowError * lsum * (1 + gm) + kTiny);
+  // M~, row-major: M~_ji is entry j of row basis[i]
+  s.mt.resize(d * d);
+  for (std::size_t i = 0; i < d; ++i)
+    for (std::size_t j = 0; j < d; ++j) s.mt[j * d + i] = w.values[basis[i] * d + j];
+  // x~ = R b~, refined once by R (b~ - M~ x~)
+  s.x.assign(d, 0);
+  for (std::size_t i = 0; i < d; ++i)
+    for (std::size_t j = 0; j < d; ++j) s.x[i] += rinv[i * d + j] * s.b[j];
+  s.fix.assign(d, 0);
+  for (std::size_t i = 0; i < d; ++i) {
+    double v = s.b[i];
+    for (std::size_t j = 0; j < d; ++j) v -= s.mt[i * d + j] * s.x[j];
+    s.fix[i] = v;
+  }
+  for (std::size_t i = 0; i < d; ++i)
+    for (std::size_t j = 0; j < d; ++j) s.x[i] += rinv[i * d + j] * s.fix[j];
+  const double gd = gamma(d + 1);
+  double rnorm = 0, alpha = 0, res = 0, xnorm = 0;
+  for (std::size_t i = 0; i < d; ++i) {
+    double row = 0, a_row = 0;
+    for (std::size_t j = 0; j < d; ++j) {
+      row += std::abs(rinv[i * d + j]);
+      // (I - R M~)_ij and its rounding bound
+      double v = i == j ? 1 : 0, mag = std::abs(v);
+      for (std::size_t k = 0; k < d; ++k) {
+        const double p = rinv[i * d + k] * s.mt[k * d + j];
+        v -= p;
+        mag += std::abs(p);
+      }
+      a_row += std::abs(v) + gd * mag + kTiny;
+    }
+    rnorm = std::max(rnorm, row);
+    alpha = std::max(alpha, a_row);
+    xnorm = std::max(xnorm, std::abs(s.x[i]));
+  }
+  if (!std::isfinite(rnorm) || !std::isfinite(xnorm)) return false;
+  // ||I - R M|| <= ||I - R M~|| + ||R|| ||M~ - M||, ||M~ - M||_inf <= d kRowError
+  alpha += rnorm * static_cast<double>(d) * kRowError * (1 + gd);
+  if (!(alpha < 0.5)) return false;
+  for (std::size_t i = 0; i < d; ++i) {
+    double v = s.b[i], mag = std::abs(s.b[i]);
+    for (std::size_t j = 0; j < d; ++j) {
+      const double p = s.mt[i * d + j] * s.x[j];
+      v -= p;
+      mag += std::abs(p);
+    }
+    res = std::max(res, std::abs(v) + gd * mag + kTiny);
+  }
+  // ||b - M x~|| <= ||b~ - M~ x~|| + beta + ||M - M~|| ||x~||
+  res += beta + static_cast<double>(d) * kRowError * xnorm * (1 + gd);
+  const double dx = rnorm * res / (1 - alpha) * (1 + 4 * gd);
+  for (std::size_t i = 0; i < d; ++i)
+    if (!(s.x[i] - dx > 0)) return false;
+  return true;
+}
+
+// Solves G z = rhs in place (n x n, row-major, Gaussian elimination with partial pivoting);
+// false when a pivot is zero.
+bool solve_in_place(std::vector<double>& g, std::vector<double>& z, std::size_t n) {
+  for (std::size_t k = 0; k < n; ++k) {
+    std::size_t p = k;
+    for (std::size_t i = k + 1; i < n; ++i)
+      if (std::abs(g[i * n + k]) > std::abs(g[p * n + k])) p = i;
+    if (!(std::abs(g[p * n + k]) > 1e-300)) return false;
+    if (p != k) {
+      for (std::size_t j = 0; j < n; ++j) std::swap(g[p * n + j], g[k * n + j]);
+      std::swap(z[p], z[k]);
+    }
+    for (std::size_t i = k + 1; i < n; ++i) {
+      const double f = g[i * n + k] / g[k * n + k];
+      for (std::size_t j = k; j < n; ++j) g[i * n + j] -= f * g[k * n + j];
+      z[i] -= f * z[k];
+    }
+  }
+  for (std::size_t k = n; k-- > 0;) {
+    double v = z[k];
+    for (std::size_t j = k + 1; j < n; ++j) v -= g[k * n + j] * z[j];
+    z[k] = v / g[k * n + k];
+  }
+  return true;
+}
+
+// From a direction u with r_k . u <= ~0 for every row and < 0 for some: u + delta v, v with
+// r_k . v = -1 on the rows u is tight on (nearly: their least-norm solution), delta small
+// enough that the others stay negative; then checked rigorously (separates).
+bool strict_separation(const FloatRows& w, QuickSpace& s) {
+  const std::size_t d = w.dim, m = w.rows();
+  double big = 0;
+  for (double x : s.u) big = std::max(big, std::abs(x));
+  if (!(big > 0) || !std::isfinite(big)) return false;
+  for (double& x : s.u) x /= big;
+  s.dots.assign(m, 0);
+  s.tight.clear();
+  for (std::size_t k = 0; k < m; ++k) {
+    double v = 0;
+    for (std::size_t j = 0; j < d; ++j) v += w.values[k * d + j] * s.u[j];
+    s.dots[k] = v;
+    if (v > -1e-9) s.tight.push_back(k);
+  }
+  if (s.tight.empty()) return separates(w, s.u);
+  // v = the tight rows' pseudo-inverse of -1 (their Gram matrix regularized: more than d
+  // tight rows, or dependent ones, are common on symmetric objects)
+  const std::size_t nt = s.tight.size();
+  s.g.assign(nt * nt, 0);
+  s.z.assign(nt, -1);
+  double trace = 0;
+  for (std::size_t a = 0; a < nt; ++a)
+    for (std::size_t c = 0; c < nt; ++c) {
+      double v = 0;
+      for (std::size_t j = 0; j < d; ++j)
+        v += w.values[s.tight[a] * d + j] * w.values[s.tight[c] * d + j];
+      s.g[a * nt + c] = v;
+      if (a == c) trace += v;
+    }
+  for (std::size_t a = 0; a < nt; ++a) s.g[a * nt + a] += 1e-10 * trace;
+  if (!solve_in_place(s.g, s.z, nt)) return false;
+  s.v.assign(d, 0);
+  for (std::size_t a = 0; a < nt; ++a)
+    for (std::size_t j = 0; j < d; ++j) s.v[j] += s.z[a] * w.values[s.tight[a] * d + j];
+  double delta = 1;
+  for (std::size_t k = 0; k < m; ++k) {
+    if (s.dots[k] > -1e-9) continue;
+    double bk = 0;
+    for (std::size_t j = 0; j < d; ++j) bk += w.values[k * d + j] * s.v[j];
+    if (bk > 0) delta = std::min(delta, -0.5 * s.dots[k] / bk);
+  }
+  for (std::size_t j = 0; j < d; ++j) s.u[j] += delta * s.v[j];
+  return separates(w, s.u);
+}
+
+// The quick test: is minus the sum s of the rows in the cone of the rows? Phase 1 of the
+// simplex method on sum_k mu_k r_k = -s, mu >= 0 (Dantzig's rule, Bland's after a run of
+// degenerate pivots). Feasible: lambda = 1 + mu > 0 is a positive dependency, certified
+// with the final basis (certifies_unit_dependency; its inverse is the tableau's artificial
+// columns). Infeasible: the phase-1 duals u have r_k . u <= 0 for every row and s . u < 0,
+// made strict by strict_separation. Unknown otherwise (the caller tries the max-min LP).
+FilterVerdict quick_filter(const FloatRows& w) {
+  const std::size_t d = w.dim, m = w.rows(), n = m + d, width = n + 1;
+  QuickSpace& s = quick_space();
+  s.t.assign(d * width, 0);
+  s.obj.assign(width, 0);
+  s.basis.resize(d);
+  s.sign.resize(d);
+  double scale = 1;
+  for (std::size_t i = 0; i < d; ++i) {
+    double sum = 0;
+    for (std::size_t k = 0; k < m; ++k) sum += w.values[k * d + i];
+    s.sign[i] = sum > 0 ? -1 : 1;  // row i times sign: right-hand side |sum| >= 0
+    double* row = &s.t[i * width];
+    for (std::size_t k = 0; k < m; ++k) row[k] = s.sign[i] * w.values[k * d + i];
+    row[m + i] = 1;
+    row[n] = std::abs(sum);
+    scale = std::max(scale, std::abs(sum));
+    s.basis[i] = m + i;
+  }
+  for (std::size_t i = 0; i < d; ++i)
+    for (std::size_t j = 0; j < m; ++j) s.obj[j] += s.t[i * width + j];
+  const auto pivot = [&](std::size_t r, std::size_t c) {
+    double* pr = &s.t[r * width];
+    const double p = pr[c];
+    for (std::size_t j = 0; j < width; ++j) pr[j] /= p;
+    for (std::size_t i = 0; i < d; ++i) {
+      if (i == r) continue;
+      double* pi = &s.t[i * width];
+      const double f = pi[c];
+      if (f == 0) continue;
+      for (std::size_t j = 0; j < width; ++j) pi[j] -= f * pr[j];
+      pi[c] = 0;
+    }
+    const double f = s.obj[c];
+    for (std::size_t j = 0; j < width; ++j) s.obj[j] -= f * pr[j];
+    s.obj[c] = 0;
+    s.basis[r] = c;
+  };
+  const double feasible_tol = 1e-13 * scale;
+  bool feasible = false;
+  std::size_t degenerate = 0;
+  const std::size_t cap = 4 * (m + d) + 20;
+  for (std::size_t it = 0; it < cap; ++it) {
+    feasible = true;
+    for (std::size_t i = 0; i < d; ++i)
+      if (s.basis[i] >= m && s.t[i * width + n] > feasible_tol) feasible = false;
+    if (feasible) break;
+    std::size_t enter = m;
+    double best = 1e-11;
+    for (std::size_t j = 0; j < m; ++j)
+      if (s.obj[j] > best) {
+        enter = j;
+        if (degenerate > 2 * d) break;  // Bland's rule: the first improving column
+        best = s.obj[j];
+      }
+    if (enter == m) break;  // optimal, infeasible
+    std::size_t leave = d;
+    double ratio = 0, piv = 0;
+    for (std::size_t i = 0; i < d; ++i) {
+      const double a = s.t[i * width + enter];
+      if (a <= 1e-10) continue;
+      const double q = s.t[i * width + n] / a;
+      const bool take = leave == d || q < ratio ||
+                        (q == ratio && (s.basis[i] >= m) > (s.basis[leave] >= m)) ||
+                        (q == ratio && (s.basis[i] >= m) == (s.basis[leave] >= m) &&
+                         (degenerate > 2 * d ? s.basis[i] < s.basis[leave] : a > piv));
+      if (take) leave = i, ratio = q, piv = a;
+    }
+    if (leave == d) return FilterVerdict::unknown;  // phase 1 is bounded: numerical trouble
+    degenerate = ratio == 0 ? degenerate + 1 : 0;
+    pivot(leave, enter);
+  }
+  if (feasible) {
+    // artificials left at zero: pivoted out on the largest entry of a structural column
+    for (std::size_t i = 0; i < d; ++i) {
+      if (s.basis[i] < m) continue;
+      std::size_t c = m;
+      double big = 1e-9;
+      for (std::size_t j = 0; j < m; ++j) {
+        const double a = std::abs(s.t[i * width + j]);
+        if (a > big) big = a, c = j;
+      }
+      if (c == m) return FilterVerdict::unknown;  // rank < d, or nearly
+      pivot(i, c);
+    }
+    // M^-1 = (the artificial columns) D
+    s.r.resize(d * d);
+    for (std::size_t i = 0; i < d; ++i)
+      for (std::size_t l = 0; l < d; ++l) s.r[i * d + l] = s.t[i * width + m + l] * s.sign[l];
+    return certifies_unit_dependency(w, s.basis, s.r, s) ? FilterVerdict::yes
+                                                         : FilterVerdict::unknown;
+  }
+  double infeasible = 0;
+  for (std::size_t i = 0; i < d; ++i)
+    if (s.basis[i] >= m) infeasible += s.t[i * width + n];
+  if (!(infeasible > 1e-9 * scale)) return FilterVerdict::unknown;
+  // y = c_B B^-1 (cost -1 on the artificials), u = -D y
+  s.u.assign(d, 0);
+  for (std::size_t l = 0; l < d; ++l) {
+    double y = 0;
+    for (std::size_t i = 0; i < d; ++i)
+      if (s.basis[i] >= m) y -= s.t[i * width + m + l];
+    s.u[l] = -s.sign[l] * y;
+  }
+  return strict_separation(w, s) ? FilterVerdict::no : FilterVerdict::unknown;
+}
+
+}  // namespace
+
 FilterVerdict positively_spans_filtered(const FloatRows& w, std::vector<double>* direction) {
   const std::size_t d = w.dim, m = w.rows();
   // unknown: the last direction tried as a separation, for an exact certificate
@@ -291,6 +579,9 @@ FilterVerdict positively_spans_filtered(const FloatRows& w, std::vector<double>*
   };
   if (!w.finite || d == 0) return FilterVerdict::unknown;
   if (m < d + 1) return FilterVerdict::no;  // fewer than d + 1 vectors never positively span
+  const FilterVerdict quick = quick_filter(w);
+  if (quick != FilterVerdict::unknown) return quick;
+  // the max-min LP: max t, sum_k lambda_k r_k = 0, sum lambda = 1, lambda_k >= t
   // columns: mu_0..mu_{m-1}, t+, t-, then d + 1 artificials; rows: the d coordinates of
   // sum (t + mu_k) r_k = 0, then sum (t + mu_k) = 1
   Tableau t;
