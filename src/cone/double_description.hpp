@@ -101,6 +101,10 @@ struct DDResult {
   std::vector<T> rays;
   std::vector<T> lines;
   std::size_t peak_rays = 0;
+  // Whether every ray is primitive (the double description's are: each is formed by
+  // combine_normalized or is a line, which is too), so that the canonical form need not
+  // divide them by their gcds again.
+  bool primitive_rays = false;
   std::size_t ray_count() const { return dim == 0 ? 0 : rays.size() / dim; }
   std::size_t line_count() const { return dim == 0 ? 0 : lines.size() / dim; }
 };
@@ -220,6 +224,8 @@ class DoubleDescription {
       ray_coords_ = {};
     }
     r.peak_rays = peak_rays_;
+    r.primitive_rays =
+        std::is_integral_v<T> || std::is_same_v<T, Int128> || std::is_same_v<T, mpz_class>;
     return r;
   }
 
@@ -452,7 +458,7 @@ class DoubleDescription {
     new_zero_sets_.clear();
     const std::size_t words = zero_set_words_;
     if (threads_ > 1 &&
-        static_cast<double>(adjacent_pairs_.size() * dim_) * kProductCost >= kParallelPairs) {
+        static_cast<double>(adjacent_pairs_.size() * dim_) * kCombineCost >= kParallelPairs) {
       form_new_rays_parallel(bit);
       return;
     }
@@ -584,6 +590,8 @@ class DoubleDescription {
   static constexpr double kParallelPairs = 4e4;  // word tests (~20 us): below, threads cost more
   // a product of two entries against a word test, for the same threshold (GMP: more)
   static constexpr double kProductCost = std::is_same_v<T, mpz_class> ? 30.0 : 3.0;
+  // an entry of a new ray (two products and the gcd that normalizes it) against a word test
+  static constexpr double kCombineCost = std::is_same_v<T, mpz_class> ? 300.0 : 40.0;
   static constexpr unsigned char kAccepted = 0, kPending = 1, kRejected = 2;
 
   struct PairChunk {
@@ -1215,28 +1223,31 @@ class DoubleDescription {
   // common zero set: checking the shortest such column is enough.
   void index_columns(std::size_t rows, std::size_t n) {
     tight_rays_by_row_.assign(rows, {});
-    const std::size_t row_words = std::min(zero_set_words_, (rows + 63) / 64);
-    if (threads_ > 1 && row_words > 1 &&
-        static_cast<double>(n * zero_set_words_) * 16.0 >= kParallelPairs) {
-      // over threads by words (rows): each thread fills its own rows' lists, in ray order
-      const std::size_t parts = std::min<std::size_t>(threads_, row_words);
+    if (threads_ > 1 && rows >= 16 &&
+        static_cast<double>(n * (zero_set_words_ + dim_)) * 8.0 >= kParallelPairs) {
+      // over threads by ranges of rows: each thread fills its own rows' lists, in ray order
+      const std::size_t parts = std::min<std::size_t>(2 * threads_, rows / 8);
       split(parts, [&](std::size_t c, std::size_t) {
-        index_columns_of(rows, n, c * row_words / parts, (c + 1) * row_words / parts);
+        index_columns_of(n, c * rows / parts, (c + 1) * rows / parts);
       });
       return;
     }
-    index_columns_of(rows, n, 0, zero_set_words_);
+    index_columns_of(n, 0, rows);
   }
-  // The lists of the rows in words [w_begin, w_end) of the zero sets.
-  void index_columns_of(std::size_t rows, std::size_t n, std::size_t w_begin, std::size_t w_end) {
+  // The lists of the rows [r_begin, r_end).
+  void index_columns_of(std::size_t n, std::size_t r_begin, std::size_t r_end) {
+    if (r_begin >= r_end) return;
+    const std::size_t w_begin = r_begin / 64, w_end = (r_end + 63) / 64;
     for (std::size_t r = 0; r < n; ++r) {
       const std::uint64_t* z = zero_set(r);
       for (std::size_t w = w_begin; w < w_end; ++w) {
         std::uint64_t bits = index_shared_only_ ? z[w] & shared_rows_[w] : z[w];
+        if (w == w_begin) bits &= ~std::uint64_t(0) << (r_begin % 64);
+        if (w + 1 == w_end && r_end % 64 != 0) bits &= (std::uint64_t(1) << (r_end % 64)) - 1;
         while (bits) {
           const std::size_t b = w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
           bits &= bits - 1;
-          if (b < rows) tight_rays_by_row_[b].push_back(static_cast<std::uint32_t>(r));
+          tight_rays_by_row_[b].push_back(static_cast<std::uint32_t>(r));
         }
       }
     }
