@@ -305,9 +305,10 @@ QuickSpace& quick_space() {
 // column i is row basis[i]. The exact lambda_B = M^-1 b, b = -sum_N w_k, is bounded as in
 // certifies_span: ||I - R M|| <= alpha < 1/2 proves M invertible with ||M^-1|| <= ||R|| /
 // (1 - alpha), and x~ within ||M^-1|| ||b - M x~|| of lambda_B.
+template <std::size_t D>
 bool certifies_unit_dependency(const FloatRows& w, const std::vector<std::size_t>& basis,
                                const std::vector<double>& rinv, QuickSpace& s) {
-  const std::size_t d = w.dim, m = w.rows();
+  const std::size_t d = D != 0 ? D : w.dim, m = w.rows();
   s.in_basis.assign(m, 0);
   for (std::size_t k : basis) s.in_basis[k] = 1;
   s.b.assign(d, 0);
@@ -410,8 +411,9 @@ bool solve_in_place(std::vector<double>& g, std::vector<double>& z, std::size_t 
 // From a direction u with r_k . u <= ~0 for every row and < 0 for some: u + delta v, v with
 // r_k . v = -1 on the rows u is tight on (nearly: their least-norm solution), delta small
 // enough that the others stay negative; then checked rigorously (separates).
+template <std::size_t D>
 bool strict_separation(const FloatRows& w, QuickSpace& s) {
-  const std::size_t d = w.dim, m = w.rows();
+  const std::size_t d = D != 0 ? D : w.dim, m = w.rows();
   double big = 0;
   for (double x : s.u) big = std::max(big, std::abs(x));
   if (!(big > 0) || !std::isfinite(big)) return false;
@@ -461,31 +463,38 @@ bool strict_separation(const FloatRows& w, QuickSpace& s) {
 // with the final basis (certifies_unit_dependency; its inverse is the tableau's artificial
 // columns). Infeasible: the phase-1 duals u have r_k . u <= 0 for every row and s . u < 0,
 // made strict by strict_separation. Unknown otherwise (the caller tries the max-min LP).
+template <std::size_t D>
 FilterVerdict quick_filter(const FloatRows& w) {
-  const std::size_t d = w.dim, m = w.rows(), n = m + d, width = n + 1;
+  const std::size_t d = D != 0 ? D : w.dim, m = w.rows(), n = m + d, width = n + 1;
   QuickSpace& s = quick_space();
   s.t.assign(d * width, 0);
   s.obj.assign(width, 0);
   s.basis.resize(d);
   s.sign.resize(d);
+  s.b.assign(d, 0);  // the sum of the rows, in their order
+  for (std::size_t k = 0; k < m; ++k)
+    for (std::size_t i = 0; i < d; ++i) s.b[i] += w.values[k * d + i];
   double scale = 1;
   for (std::size_t i = 0; i < d; ++i) {
-    double sum = 0;
-    for (std::size_t k = 0; k < m; ++k) sum += w.values[k * d + i];
-    s.sign[i] = sum > 0 ? -1 : 1;  // row i times sign: right-hand side |sum| >= 0
-    double* row = &s.t[i * width];
-    for (std::size_t k = 0; k < m; ++k) row[k] = s.sign[i] * w.values[k * d + i];
-    row[m + i] = 1;
-    row[n] = std::abs(sum);
-    scale = std::max(scale, std::abs(sum));
+    s.sign[i] = s.b[i] > 0 ? -1 : 1;  // row i times sign: right-hand side |sum| >= 0
+    s.t[i * width + m + i] = 1;
+    s.t[i * width + n] = std::abs(s.b[i]);
+    scale = std::max(scale, std::abs(s.b[i]));
     s.basis[i] = m + i;
   }
-  for (std::size_t i = 0; i < d; ++i)
-    for (std::size_t j = 0; j < m; ++j) s.obj[j] += s.t[i * width + j];
+  for (std::size_t k = 0; k < m; ++k) {
+    double o = 0;
+    for (std::size_t i = 0; i < d; ++i) {
+      const double v = s.sign[i] * w.values[k * d + i];
+      s.t[i * width + k] = v;
+      o += v;
+    }
+    s.obj[k] = o;
+  }
   const auto pivot = [&](std::size_t r, std::size_t c) {
     double* pr = &s.t[r * width];
-    const double p = pr[c];
-    for (std::size_t j = 0; j < width; ++j) pr[j] /= p;
+    const double inv = 1 / pr[c];
+    for (std::size_t j = 0; j < width; ++j) pr[j] *= inv;
     for (std::size_t i = 0; i < d; ++i) {
       if (i == r) continue;
       double* pi = &s.t[i * width];
@@ -550,8 +559,8 @@ FilterVerdict quick_filter(const FloatRows& w) {
     s.r.resize(d * d);
     for (std::size_t i = 0; i < d; ++i)
       for (std::size_t l = 0; l < d; ++l) s.r[i * d + l] = s.t[i * width + m + l] * s.sign[l];
-    return certifies_unit_dependency(w, s.basis, s.r, s) ? FilterVerdict::yes
-                                                         : FilterVerdict::unknown;
+    return certifies_unit_dependency<D>(w, s.basis, s.r, s) ? FilterVerdict::yes
+                                                            : FilterVerdict::unknown;
   }
   double infeasible = 0;
   for (std::size_t i = 0; i < d; ++i)
@@ -565,10 +574,18 @@ FilterVerdict quick_filter(const FloatRows& w) {
       if (s.basis[i] >= m) y -= s.t[i * width + m + l];
     s.u[l] = -s.sign[l] * y;
   }
-  return strict_separation(w, s) ? FilterVerdict::no : FilterVerdict::unknown;
+  return strict_separation<D>(w, s) ? FilterVerdict::no : FilterVerdict::unknown;
 }
 
 }  // namespace
+
+FilterVerdict positively_spans_quick(const FloatRows& w) {
+  const std::size_t d = w.dim, m = w.rows();
+  if (!w.finite || d == 0) return FilterVerdict::unknown;
+  if (m < d + 1) return FilterVerdict::no;
+  // compiled for the common dimensions
+  return d == 6 ? quick_filter<6>(w) : (d == 3 ? quick_filter<3>(w) : quick_filter<0>(w));
+}
 
 FilterVerdict positively_spans_filtered(const FloatRows& w, std::vector<double>* direction) {
   const std::size_t d = w.dim, m = w.rows();
@@ -579,7 +596,7 @@ FilterVerdict positively_spans_filtered(const FloatRows& w, std::vector<double>*
   };
   if (!w.finite || d == 0) return FilterVerdict::unknown;
   if (m < d + 1) return FilterVerdict::no;  // fewer than d + 1 vectors never positively span
-  const FilterVerdict quick = quick_filter(w);
+  const FilterVerdict quick = positively_spans_quick(w);
   if (quick != FilterVerdict::unknown) return quick;
   // the max-min LP: max t, sum_k lambda_k r_k = 0, sum lambda = 1, lambda_k >= t
   // columns: mu_0..mu_{m-1}, t+, t-, then d + 1 artificials; rows: the d coordinates of
@@ -772,17 +789,17 @@ FilterVerdict line_test(const std::vector<const PointRows*>& contacts) {
                   e * (std::abs(p[j] * q[l]) + std::abs(p[l] * q[j])) + kTiny;
         }
         unsure.clear();
+        // one bound for every row: |r~_i| <= 1 (each row is scaled to max-abs 1), so the
+        // error of r~ . n~ against f . n / s is at most sum_i (1 + e + tiny) en_i + (e +
+        // tiny) |n~_i| and its rounding at most e sum_i |n~_i|
+        double bound = kTiny;
+        for (std::size_t i = 0; i < 3; ++i)
+          bound += (1 + e + kTiny) * en[i] + (2 * e + kTiny) * std::abs(n[i]);
+        bound *= 1 + 1e-6;  // the bound's own roundings
         const std::size_t rows = K.forces_f.size() / 3;
         for (std::size_t r = 0; r < rows && !fails; ++r) {
           const double* f = &K.forces_f[r * 3];
-          double dot = 0, bound = kTiny;
-          for (std::size_t i = 0; i < 3; ++i) {
-            dot += f[i] * n[i];
-            const double fa = std::abs(f[i]);
-            bound += (fa * (1 + e) + kTiny) * en[i] + (e * fa + kTiny) * std::abs(n[i]) +
-                     e * std::abs(f[i] * n[i]);
-          }
-          bound *= 1 + 1e-6;  // the bound's own roundings
+          const double dot = f[0] * n[0] + f[1] * n[1] + f[2] * n[2];
           const int sg = dot > bound ? 1 : (dot < -bound ? -1 : 0);
           if (sg == 0) {
             unsure.push_back(r);

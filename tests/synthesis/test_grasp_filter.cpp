@@ -2,9 +2,11 @@
 // against is_form_closed (and a conversion) on random and degenerate rows, where the filter
 // must defer on the boundary; Nguyen's antipodal pair at mu (1 +- 1e-9) under rational
 // rotations; the line test against is_form_closed on degenerate spatial subsets; the
-// quality's upper bound never below the exact epsilon.
+// quality's upper bound never below the exact epsilon; the filter's quick stage alone on
+// degenerate rows and on both sides of a rotated boundary.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -169,6 +171,123 @@ TEST(GraspFilter, NguyensPairNearTheBoundary) {
       }
     }
   EXPECT_GE(settled, rotations.size() * 2);  // mu = 1 and 1/4 at least
+}
+
+// A rational rotation of R^d: Givens rotations by Pythagorean angles on the coordinate
+// pairs (0, 1), (1, 2), ..., applied to v.
+std::vector<Rational> rotate(std::vector<Rational> v) {
+  const Rational c[] = {Rational(3, 5), Rational(5, 13), Rational(-8, 17), Rational(20, 29),
+                        Rational(7, 25)};
+  const Rational s[] = {Rational(4, 5), Rational(-12, 13), Rational(15, 17), Rational(21, 29),
+                        Rational(24, 25)};
+  for (std::size_t i = 0; i + 1 < v.size(); ++i) {
+    const Rational a = v[i], b = v[i + 1];
+    v[i] = c[i % 5] * a - s[i % 5] * b;
+    v[i + 1] = s[i % 5] * a + c[i % 5] * b;
+  }
+  return v;
+}
+
+// The quick stage alone (positively_spans_quick) against the exact test: random rows with
+// small entries (exact dependencies, rank deficits, rows on a hyperplane), and row sets on
+// a known side of the boundary, rotated by a rational rotation: +-b_i for a basis b_i of the
+// hyperplane n^perp (they positively span it), rows strictly on the side n . x < 0, and one
+// row eps n + c (c in the hyperplane). eps > 0: they positively span R^d (the hyperplane
+// and both sides); eps <= 0: every row lies in the closed half-space n . x <= 0, and since
+// +-b_i lie on its boundary no direction strictly separates them: the quick test must
+// answer unknown there, never a "no" it cannot certify. eps = +-1e-9 is near the boundary,
+// +-1e-27 past what the doubles resolve (their rounding may put the row on either side).
+TEST(GraspFilter, QuickTestAgreesWithTheExactTest) {
+  std::mt19937 rng(2905);
+  std::size_t yes = 0, no = 0, unknown = 0, trials = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const std::size_t d = trial % 2 == 0 ? 3 : 6;
+    const int span = trial % 3 == 0 ? 1 : (trial % 3 == 1 ? 3 : 1000);
+    std::uniform_int_distribution<int> entry(-span, span);
+    std::uniform_int_distribution<std::size_t> count(d + 1, 4 * d);
+    Matrix rows(count(rng), Vector(d));
+    for (auto& r : rows)
+      for (auto& x : r) x = entry(rng);
+    if (trial % 7 == 0)  // every row on the hyperplane x_0 = 0
+      for (auto& r : rows) r[0] = 0;
+    if (trial % 5 == 0) rows.push_back(rows[0]);  // a repeated row
+    ++trials;
+    const FilterVerdict v = positively_spans_quick(float_rows(rows, d));
+    if (v == FilterVerdict::unknown) {
+      ++unknown;
+      continue;
+    }
+    (v == FilterVerdict::yes ? yes : no)++;
+    ASSERT_EQ(v == FilterVerdict::yes, is_form_closed(rows, d)) << "d " << d << " trial " << trial;
+  }
+  EXPECT_GT(yes, 1000U);
+  EXPECT_GT(no, 1000U);
+  EXPECT_GT(yes + no, trials * 7 / 10);  // it settles most; the LP the rest
+  std::size_t near_yes = 0, boundary = 0;
+  const Rational tiny(1, 1000000000);
+  std::uniform_int_distribution<int> small(-3, 3);
+  for (int trial = 0; trial < 800; ++trial) {
+    const std::size_t d = trial % 2 == 0 ? 3 : 6;
+    // below 1e-16 the doubles cannot tell the side: only the bounds keep the answer right
+    const Rational eps = std::vector<Rational>{tiny,
+                                               -tiny,
+                                               0,
+                                               Rational(1, 1000),
+                                               Rational(-1, 1000),
+                                               1,
+                                               tiny * tiny * tiny,
+                                               -tiny * tiny * tiny}[trial % 8];
+    // coordinates before the rotation: the last one is n's
+    const auto row = [&](const std::vector<Rational>& v) {
+      return primitive_integer_vector(rotate(v));
+    };
+    Matrix rows;
+    for (std::size_t i = 0; i + 1 < d; ++i)
+      for (int sign : {1, -1}) {
+        std::vector<Rational> b(d, 0);
+        b[i] = sign;
+        rows.push_back(row(b));
+      }
+    for (int k = 0; k < 1 + trial % 3; ++k) {
+      std::vector<Rational> v(d);
+      for (std::size_t i = 0; i + 1 < d; ++i) v[i] = Rational(small(rng), 2);
+      v[d - 1] = -1 - (trial + k) % 2;
+      rows.push_back(row(v));
+    }
+    std::vector<Rational> last(d);
+    for (std::size_t i = 0; i + 1 < d; ++i) last[i] = Rational(small(rng), 4);
+    last[d - 1] = eps;
+    rows.push_back(row(last));
+    std::shuffle(rows.begin(), rows.end(), rng);
+    const bool spans = eps > 0;
+    ASSERT_EQ(is_form_closed(rows, d), spans) << "trial " << trial;
+    const FilterVerdict v = positively_spans_quick(float_rows(rows, d));
+    if (spans) {
+      EXPECT_NE(v, FilterVerdict::no) << "trial " << trial;
+      near_yes += v == FilterVerdict::yes && eps == tiny ? 1 : 0;
+    } else {
+      EXPECT_EQ(v, FilterVerdict::unknown) << "trial " << trial;
+      ++boundary;
+    }
+  }
+  EXPECT_EQ(boundary, 400U);
+  EXPECT_GT(near_yes, 50U);  // certified at a distance 1e-9 from the boundary
+  // Nguyen's pair (above) through the quick stage alone
+  for (const Rational& mu :
+       std::vector<Rational>{Rational(1, 2) * (1 + tiny), Rational(1, 2) * (1 - tiny),
+                             Rational(1, 2), Rational(1), Rational(1, 4)}) {
+    const Matrix rows = nguyen_rows(mu, Rational(20, 29), Rational(21, 29));
+    const FilterVerdict v = positively_spans_quick(float_rows(rows, 3));
+    if (v != FilterVerdict::unknown) {
+      EXPECT_EQ(v == FilterVerdict::yes, mu > Rational(1, 2)) << "mu " << mu;
+    }
+    if (mu == Rational(1, 2)) {
+      EXPECT_EQ(v, FilterVerdict::unknown);  // exactly on the boundary
+    }
+  }
+  std::cout << trials << " random row sets: " << yes << " spanning and " << no
+            << " not, by the quick test; " << unknown << " left; " << near_yes
+            << " certified at 1e-9 from the boundary\n";
 }
 
 // [f; x cross f] for each force f at the point x: one spatial point contact's wrench rows.

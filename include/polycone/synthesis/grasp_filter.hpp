@@ -4,9 +4,11 @@
 //
 // Positive spanning. Exact integer rows w_k in R^d are rounded to doubles r~_k = w_k / s_k
 // (s_k > 0 their largest entry's double, so |r~_k - w_k / s_k| <= 5e-16 entrywise: positive
-// factors change no verdict). One small LP in doubles (max t: sum_k lambda_k r_k = 0,
-// sum lambda = 1, lambda_k >= t) proposes a certificate, which is then checked with a priori
-// bounds of every rounding (Higham's gamma_n) and of the rows' own rounding:
+// factors change no verdict). A small LP in doubles proposes a certificate: first the
+// quick one (is -sum_k r_k in the rows' cone? positively_spans_quick()), then where that
+// does not settle it the max-min one (max t: sum_k lambda_k r_k = 0, sum lambda = 1,
+// lambda_k >= t). The certificate is then checked with a priori bounds of every rounding
+// (Higham's gamma_n) and of the rows' own rounding:
 // - spans: lambda~ > 0 and a basis B of d rows; the exact lambda_B = -B^-T sum_N lambda~_k w_k
 //   is bounded through an approximate inverse R with ||I - R B^T|| < 1 (so B is a basis):
 //   when every lambda_B is still > 0, the rows have a strictly positive dependency and rank
@@ -49,6 +51,15 @@ enum class FilterVerdict { yes, no, unknown };
 /// (r_k . u <= ~0), for an exact certificate (closed_halfspace_certificate()).
 FilterVerdict positively_spans_filtered(const FloatRows& rows,
                                         std::vector<double>* direction = nullptr);
+
+/// The first stage of positively_spans_filtered() alone: whether minus the sum s of the
+/// rows lies in their cone (phase 1 of the simplex method on sum mu_k r_k = -s, mu >= 0).
+/// Feasible: lambda = 1 + mu > 0 is a positive dependency, certified with a basis of d rows
+/// (lambda_B = M^-1 b bounded through an approximate inverse, as above); infeasible: the
+/// phase-1 duals u have r_k . u <= 0 on every row, made strict on the tight rows and checked
+/// with their bound. About d pivots where the max-min LP takes five times as many; unknown
+/// where it does not settle (positively_spans_filtered then runs the LP).
+FilterVerdict positively_spans_quick(const FloatRows& rows);
 
 /// An exact certificate that the integer `rows` (those `approx` rounds) do not positively
 /// span R^dim: the rows that `u` is nearly orthogonal to have a one-dimensional null space
