@@ -59,8 +59,10 @@ struct Loop {
 // A loop is open while the caller works on it; a helper enters it (counted in active_) only
 // while it is open, and takes items as the caller does. Once the caller has run out of
 // items it closes the loop and waits only for the helpers inside: a helper that has not woken
-// up by then (a busy machine) costs the caller nothing. Helpers that find no loop spin a few
-// microseconds (loops follow each other closely), then sleep on the condition variable.
+// up by then (a busy machine) costs the caller nothing. Helpers that find no loop stay awake up to
+// 300 us, yielding the core after the first few (a busy machine's other threads run), then
+// sleep on the condition variable: a helper asleep between two loops of a conversion would
+// arrive late for the second (a wake-up takes tens of microseconds on a virtual machine).
 //
 // The pool is never destroyed (its threads wait until the process ends: joining them from a
 // static destructor would race with other exit-time code), and a child of fork() has none of
@@ -96,7 +98,7 @@ class Pool {
     // open_; the caller stores open_, then reads active_ (all sequentially consistent):
     // either the caller sees the helper, or the helper sees the loop closed.
     open_.store(0, std::memory_order_seq_cst);
-    spin_while([&] { return active_.load(std::memory_order_seq_cst) != 0; });
+    spin_while([&] { return active_.load(std::memory_order_seq_cst) != 0; }, 20);
     if (active_.load(std::memory_order_seq_cst) != 0) {
       std::unique_lock<std::mutex> lock(mutex_);
       done_.wait(lock, [&] { return active_.load(std::memory_order_seq_cst) == 0; });
@@ -105,18 +107,30 @@ class Pool {
 
  private:
   static inline std::atomic<bool> forked_child{false};
+  // How long a helper waits awake for the next loop before it sleeps: the double
+  // description's loops come tens to hundreds of microseconds apart (its serial work between
+  // them), and a helper woken from sleep arrives after a short loop is over.
+  static constexpr long kHelperSpinUs = 300;
 
-  // Spins while `waiting()` holds, for at most about 20 us.
+  // Spins while `waiting()` holds, for at most about `us` microseconds. Past the first few
+  // microseconds it yields the core every few spins: on a busy machine the threads that want
+  // it run, on a quiet one the yield returns at once and the spinner stays awake.
   template <class F>
-  static void spin_while(F&& waiting) {
-    const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(20);
+  static void spin_while(F&& waiting, long us) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto until = start + std::chrono::microseconds(us);
+    const auto polite = start + std::chrono::microseconds(5);
     for (int spin = 0; waiting(); ++spin) {
 #if defined(__x86_64__) || defined(__i386__)
       __builtin_ia32_pause();
 #else
       std::this_thread::yield();
 #endif
-      if (spin % 32 == 31 && std::chrono::steady_clock::now() > until) return;
+      if (spin % 32 == 31) {
+        const auto now = std::chrono::steady_clock::now();
+        if (now > until) return;
+        if (now > polite) std::this_thread::yield();
+      }
     }
   }
 
@@ -130,7 +144,8 @@ class Pool {
   void serve(std::size_t index) {
     std::uint32_t seen = 0;
     for (;;) {
-      spin_while([&] { return generation_.load(std::memory_order_acquire) == seen; });
+      spin_while([&] { return generation_.load(std::memory_order_acquire) == seen; },
+                 kHelperSpinUs);
       if (generation_.load(std::memory_order_acquire) == seen) {
         std::unique_lock<std::mutex> lock(mutex_);
         wake_.wait(lock, [&] { return generation_.load(std::memory_order_acquire) != seen; });
