@@ -587,7 +587,9 @@ class DoubleDescription {
   // as one thread builds it on first use). The chunks' accepted pairs are joined in chunk
   // order: the pairs, their order and the error at the ray limit are those of one thread,
   // to the byte. The threads only read the rays, zero sets and index; each writes its chunk.
-  static constexpr double kParallelPairs = 4e4;  // word tests (~20 us): below, threads cost more
+  // word tests (~10 us): below, threads cost more (4e4 put 5 to 12% less of the ten largest
+  // yardstick conversions inside split loops; the pool's helpers stay awake between loops)
+  static constexpr double kParallelPairs = 2e4;
   // a product of two entries against a word test, for the same threshold (GMP: more)
   static constexpr double kProductCost = std::is_same_v<T, mpz_class> ? 30.0 : 3.0;
   // an entry of a new ray (two products and the gcd that normalizes it) against a word test

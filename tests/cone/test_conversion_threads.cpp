@@ -65,6 +65,14 @@ TEST(ConversionOverThreads, CyclicPolytopesInGmp) {
   expect_cyclic_round_trip(20, 6, true);
 }
 
+TEST(ConversionOverThreads, CyclicPolytopesWithFewRowsAndManyRays) {
+  // C(40, 4): 40 rows one way (one word of zero set, so the column index is split by ranges
+  // of rows within the word), 740 facets the other; in 64 bits and in GMP, whose new rays are
+  // split from about 20 pairs a step
+  expect_cyclic_round_trip(40, 4, false);
+  expect_cyclic_round_trip(40, 4, true);
+}
+
 std::string limit_message(const FaceForm& f, unsigned threads, std::size_t max_rays) {
   ConversionOptions o = dd_options(threads);
   o.max_rays = max_rays;
