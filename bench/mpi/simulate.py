@@ -1,6 +1,12 @@
 #!/usr/bin/env python3
 """Replays a recorded reverse-search tree (bench_mpi_tree's output) with P ranks and the
-budget rule of apps/polycone/mpi_convert.cpp, and prints the simulated speedup.
+rules of apps/polycone/mpi_convert.cpp, and prints the simulated speedup.
+
+Up to LEAD_WORKS ranks, work stealing (simulate_steal): every rank walks, rank 0 from the
+root; a rank that runs out of work takes, after STEAL_DELAY (the victim's next poll, two
+messages, the thief's sleep), the unexplored children of the shallowest node on a busy
+rank's path that has any (rank 0's first, else another's), and pays a job's start; the
+victim skips them. Past LEAD_WORKS ranks, the budget rule:
 
 The model (an event simulation, times in seconds):
 - node costs: each recorded node's time scaled so that they add up to one run's time
@@ -12,17 +18,18 @@ The model (an event simulation, times in seconds):
   until it has visited its budget of nodes; the children not entered on its path are its
   frontier, which goes back to the list L when the job ends;
 - rank 0 keeps L, hands each other rank up to 2 jobs (FIFO, from the front), with budget
-  BASES * SCALE while L holds more than LONG * P jobs, else BASES; it explores jobs itself
-  (from the back, budget BASES) while the ranks are at most LEAD_WORKS, and hands out only
-  between its own jobs (at once when it has none to do).
+  BASES * SCALE while L holds more than LONG * P jobs, else BASES; it explores no jobs
+  itself.
 Usage: simulate.py TREE.tsv [P ...] (default 1 2 4 8 ... 256).
 """
 import heapq
 import sys
 
 BASES, SCALE, LONG, HELD = 50, 10, 3, 2  # mpi_convert.cpp's kBases, kScale, kLong, kPerRank
-LEAD_WORKS = 4  # rank 0 explores jobs itself only up to this many ranks (mplrs: never)
+LEAD_WORKS = 4  # up to this many ranks, work stealing (rank 0 walks too); beyond, budgets
 LATENCY = 20e-6  # a job's two messages between ranks on one network
+SPLIT_POLL = 4  # SubtreeSplit::kSplitPoll: a walk's steps between polls for requests
+IDLE_SLEEP = 200e-6  # an idle rank's sleep between probes (wait_message)
 
 
 def read_tree(path):
@@ -69,7 +76,60 @@ def walk(start, budget, children, cost):
     return total, frontier
 
 
+def simulate_steal(ranks, children, cost, start_cost):
+    """Work stealing: (seconds, jobs). A rank's walk is a stack of [node, next, end]: the
+    node's children[next:end] are still to walk; a stolen job is one such level."""
+    mean = sum(cost) / len(cost)
+    delay = SPLIT_POLL * mean + 2 * LATENCY + IDLE_SLEEP
+    stacks = [[] for _ in range(ranks)]
+    clock = [0.0] * ranks
+    stacks[0] = [[0, 0, len(children[0])]]
+    clock[0] = cost[0]
+    jobs = 1
+    events = [(clock[0], 0)]
+    idle = list(range(1, ranks))
+    idle_since = {r: 0.0 for r in idle}
+
+    def steal(thief, t):
+        nonlocal jobs
+        order = [0] + [r for r in range(1, ranks) if r != thief]
+        for v in order:
+            if v == thief:
+                continue
+            for level in stacks[v]:
+                if level[1] < level[2]:
+                    stacks[thief] = [[level[0], level[1], level[2]]]
+                    level[2] = level[1]
+                    clock[thief] = max(t, idle_since[thief]) + delay + start_cost
+                    jobs += 1
+                    heapq.heappush(events, (clock[thief], thief))
+                    return True
+        return False
+
+    while events:
+        t, r = heapq.heappop(events)
+        stack = stacks[r]
+        while stack and stack[-1][1] == stack[-1][2]:
+            stack.pop()
+        if not stack:
+            idle_since[r] = t
+            idle.append(r)
+        else:
+            top = stack[-1]
+            child = children[top[0]][top[1]]
+            top[1] += 1
+            stack.append([child, 0, len(children[child])])
+            clock[r] = t + cost[child]
+            heapq.heappush(events, (clock[r], r))
+        for thief in list(idle):
+            if steal(thief, t):
+                idle.remove(thief)
+    return max(clock), jobs
+
+
 def simulate(ranks, children, cost, start_cost):
+    if ranks <= LEAD_WORKS:
+        return simulate_steal(ranks, children, cost, start_cost)
     L = [0]  # the jobs' roots; L[0] is the front
     held = [[] for _ in range(ranks)]  # jobs waiting at each rank (not rank 0's)
     busy_until = [0.0] * ranks
@@ -97,8 +157,6 @@ def simulate(ranks, children, cost, start_cost):
             if running[r] is None and held[r]:
                 root, b = held[r].pop(0)
                 start_job(r, root, b, t)
-        if running[0] is None and L and ranks <= LEAD_WORKS:
-            start_job(0, L.pop(), BASES, t)
 
     hand_out(0.0)
     finished_back = []  # frontiers at rank 0's door (picked up at its next service)

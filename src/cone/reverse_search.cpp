@@ -257,9 +257,13 @@ class Dictionary {
 
   /// The walk of the subtree under this basis (reverse_search.hpp), depth first; its rays
   /// appended to `out`, the children left by the budget to `frontier`. on_node() after
-  /// each node visited (the stats' bases already counted).
+  /// each node visited (the stats' bases already counted). With `from` (SearchJob) this
+  /// basis is not visited, and only its children whose entering variable is >= *from are.
+  /// `split` (null: none) is polled every kSplitPoll steps; the parts given away are
+  /// appended to `cuts` (null: not kept), and those in `cuts` on entry are skipped.
   template <class OnNode>
-  void walk(const SubtreeBudget& budget, std::vector<T>& out, std::vector<SearchBasis>& frontier,
+  void walk(const SubtreeBudget& budget, std::optional<std::uint32_t> from, SubtreeSplit* split,
+            std::vector<WalkCut>* cuts, std::vector<T>& out, std::vector<SearchBasis>& frontier,
             ReverseSearchStats& st, OnNode&& on_node) {
     const std::size_t pivots_before = pivots_;
     std::size_t visited = 0;
@@ -276,7 +280,6 @@ class Dictionary {
       if ((st.bases & 255u) == 0) check_time_limit("the conversion");
       on_node();
     };
-    visit();
     // The dictionaries of the path's last levels (lrs's cache): saved on the way down (a
     // copy into buffers reused), restored on the way back (a swap) instead of a pivot. Slot
     // depth % slots holds the last dictionary saved at that depth, which is the path's
@@ -289,9 +292,35 @@ class Dictionary {
     for (Saved& c : cache_) c.depth = kNone;
     std::size_t depth = 0;
     std::size_t last = kNone;  // the cobasic variable last tried at this basis (none yet)
+    // Per depth of the path: the bound on its node's children (those entering a variable of
+    // index below it are walked; kNone: all; lowered when the rest is given away) and the
+    // pivot down from it (down_), by which the path's cobases are rebuilt (give_away).
+    const std::size_t cuts_on_entry = cuts ? cuts->size() : 0;
+    down_.clear();
+    const auto enter = [&] {  // a node entered at `depth`: its bound
+      if (bound_.size() <= depth) bound_.resize(depth + 1);
+      bound_[depth] = kNone;
+      if (cuts_on_entry == 0) return;
+      SearchBasis here;
+      for (std::size_t q = 0; q < cuts_on_entry; ++q) {
+        const WalkCut& c = (*cuts)[q];
+        if (c.depth != depth) continue;
+        if (here.empty()) here = cobasis();
+        if (c.job.basis == here) bound_[depth] = std::min<std::size_t>(bound_[depth], *c.job.from);
+      }
+    };
+    if (from)
+      last = *from == 0 ? kNone : *from - 1;
+    else
+      visit();
+    enter();
+    std::size_t steps = 0;
     for (;;) {
+      if (split != nullptr && ++steps % SubtreeSplit::kSplitPoll == 0)
+        while (split->wanted()) split->give(give_away(depth, last, slots, cuts));
       bool descended = false;
       for (std::size_t j = next_column(last); j != kNone; j = next_column(col_var_[j])) {
+        if (col_var_[j] >= bound_[depth]) break;  // the rest given away
         const std::size_t r = child_row(j);
         if (r == kNone) continue;
         if ((budget.max_depth != 0 && depth >= budget.max_depth) ||
@@ -306,10 +335,13 @@ class Dictionary {
         c.col_var = col_var_;
         c.depth = depth;
         c.entered = col_var_[j];
+        if (down_.size() <= depth) down_.resize(depth + 1);
+        down_[depth] = {col_var_[j], row_var_[r]};
         pivot(r, j);
         ++depth;
         last = kNone;
         visit();
+        enter();
         descended = true;
         break;
       }
@@ -337,6 +369,54 @@ class Dictionary {
     st.pivots += pivots_ - pivots_before;
   }
 
+  // The part of the walk given away (SubtreeSplit::give): at the shallowest depth i of the
+  // path (at `depth` now, `last` tried there) whose node has children not yet walked, the
+  // children after the one the path went down by (after `last` at `depth`); the bound there
+  // lowered so that the walk skips them. A node's dictionary is this one at `depth`, the
+  // cache's above, or unknown (then its rest is given away unseen, perhaps empty).
+  std::optional<SearchJob> give_away(std::size_t depth, std::size_t last, std::size_t slots,
+                                     std::vector<WalkCut>* cuts) {
+    for (std::size_t i = 0; i <= depth; ++i) {
+      if (bound_[i] != kNone) continue;  // given away already
+      const std::size_t after = i < depth ? down_[i].first : last;
+      int any = -1;  // unknown
+      if (i == depth) {
+        any = has_child_after(after);
+      } else if (Saved& c = cache_[i % slots]; c.depth == i) {
+        A_.swap(c.A);
+        std::swap(delta_, c.delta);
+        row_var_.swap(c.row_var);
+        col_var_.swap(c.col_var);
+        any = has_child_after(after);
+        A_.swap(c.A);
+        std::swap(delta_, c.delta);
+        row_var_.swap(c.row_var);
+        col_var_.swap(c.col_var);
+      }
+      const auto first = static_cast<std::uint32_t>(after == kNone ? 0 : after + 1);
+      bound_[i] = first;
+      if (any == 0) continue;  // nothing left there
+      // The node's cobasis: this one's, with the pivots below depth i undone.
+      SearchBasis basis = cobasis();
+      for (std::size_t t = depth; t-- > i;) {
+        *std::find(basis.begin(), basis.end(), static_cast<std::uint32_t>(down_[t].second)) =
+            static_cast<std::uint32_t>(down_[t].first);
+      }
+      std::sort(basis.begin(), basis.end());
+      SearchJob job{std::move(basis), first};
+      if (cuts) cuts->push_back(WalkCut{i, job});
+      return job;
+    }
+    return std::nullopt;
+  }
+
+  // 1 when this basis has a child entering a variable of index above `after` (kNone: any).
+  int has_child_after(std::size_t after) {
+    for (std::size_t j = next_column(after); j != kNone; j = next_column(col_var_[j]))
+      if (child_row(j) != kNone) return 1;
+    return 0;
+  }
+
   /// One run from the root (this dictionary), with the estimate's probes (reverse_search.hpp):
   /// the extreme rays, each once, primitive (unsorted).
   std::vector<T> run(ReverseSearchStats& st) {
@@ -350,7 +430,7 @@ class Dictionary {
     Random random;
     // progress (budget.hpp): the bases visited, of an unknown number
     const ProgressStage progress("conversion (reverse search)");
-    walk(SubtreeBudget{}, out, frontier, st, [&] {
+    walk(SubtreeBudget{}, std::nullopt, nullptr, nullptr, out, frontier, st, [&] {
       if ((st.bases & 255u) == 0) progress.set_done(st.bases);
       if (root && probes.size() < kProbes &&
           (limits_.probe_at_once ||
@@ -663,6 +743,9 @@ class Dictionary {
     std::size_t depth = kNone, entered = kNone;
   };
   std::vector<Saved> cache_;
+  // the walk's path: each depth's bound on its children and the pivot down (entered, left)
+  std::vector<std::size_t> bound_;
+  std::vector<std::pair<std::size_t, std::size_t>> down_;
 };
 
 // The pieces' rays as bytes (SubtreePiece::rays): each number in base 16, a space after
@@ -724,10 +807,18 @@ class TreeSearch final : public SubtreeSearch {
   bool empty() const { return tree_.empty(); }
   SearchBasis root() const override { return tree_.root(); }
 
-  SubtreePiece explore(const SearchBasis& start, const SubtreeBudget& budget) override {
-    if (wider_) return wider_->explore(start, budget);
+  SubtreePiece explore(const SearchJob& job, const SubtreeBudget& budget,
+                       SubtreeSplit* split) override {
+    std::vector<WalkCut> cuts;
+    return explore(job, budget, split, cuts);
+  }
+
+  // `cuts`: the parts given away by the walks of this piece so far (in narrower integers).
+  SubtreePiece explore(const SearchJob& job, const SubtreeBudget& budget, SubtreeSplit* split,
+                       std::vector<WalkCut>& cuts) {
+    if (wider_) return wider_->explore(job, budget, split, cuts);
     try {
-      SubtreeRays<T> r = tree_.explore(start, budget);
+      SubtreeRays<T> r = tree_.explore(job, budget, split, &cuts);
       SubtreePiece p;
       p.rays = encode_rays(r.rays, rows_.dd_dim);
       p.frontier = std::move(r.frontier);
@@ -740,7 +831,7 @@ class TreeSearch final : public SubtreeSearch {
         throw;  // not thrown by GMP arithmetic
       } else {
         wider_ = std::make_unique<TreeSearch<Wide>>(widened_rows<Wide>(rows_), limits_);
-        return wider_->explore(start, budget);
+        return wider_->explore(job, budget, split, cuts);
       }
     }
   }
@@ -798,14 +889,20 @@ const SearchBasis& ReverseSearchTree<T>::root() const {
 template <class T>
 SubtreeRays<T> ReverseSearchTree<T>::explore(const SearchBasis& start,
                                              const SubtreeBudget& budget) {
+  return explore(SearchJob{start, std::nullopt}, budget, nullptr);
+}
+
+template <class T>
+SubtreeRays<T> ReverseSearchTree<T>::explore(const SearchJob& job, const SubtreeBudget& budget,
+                                             SubtreeSplit* split, std::vector<WalkCut>* cuts) {
   SubtreeRays<T> out;
   if (impl_->empty) throw std::logic_error("reverse search: the tree is empty (the cone is {0})");
   Dictionary<T>& d = impl_->work;
   d = impl_->root;  // the buffers reused
   const std::size_t before = d.pivots();
-  d.move_to(start);
+  d.move_to(job.basis);
   out.stats.pivots += d.pivots() - before;
-  d.walk(budget, out.rays, out.frontier, out.stats, [] {});
+  d.walk(budget, job.from, split, cuts, out.rays, out.frontier, out.stats, [] {});
   return out;
 }
 

@@ -107,6 +107,13 @@ struct SubtreeRays {
   ReverseSearchStats stats;
 };
 
+/// A part a walk gave away (SubtreeSplit): the job, and the depth below the walk's start of
+/// the node whose children it holds.
+struct WalkCut {
+  std::size_t depth = 0;
+  SearchJob job;
+};
+
 /// The reverse-search tree of the pointed cone of `rows` (above), to be explored in pieces.
 /// The root's dictionary is built once (the set-up's pivots) and kept; each explore copies
 /// it into a working dictionary (its buffers reused) and pivots it to the piece's start.
@@ -130,6 +137,13 @@ class ReverseSearchTree {
   /// same outcome), std::invalid_argument when `start` is not a basis of the dictionary,
   /// LimitError past limits.max_rays rays in this piece.
   SubtreeRays<T> explore(const SearchBasis& start, const SubtreeBudget& budget = {});
+  /// The same for a job (SearchJob: a whole subtree, or a node's children from `from` on),
+  /// giving parts of the walk away to `split` (subtree_search.hpp; null: none). Each part
+  /// given away is appended to `cuts` (null: not kept); a walk given `cuts` skips the parts
+  /// they name, so that a piece explored again (in wider integers, after an Overflow) skips
+  /// what its first walk gave away.
+  SubtreeRays<T> explore(const SearchJob& job, const SubtreeBudget& budget, SubtreeSplit* split,
+                         std::vector<WalkCut>* cuts = nullptr);
 
  private:
   struct Impl;

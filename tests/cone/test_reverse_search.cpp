@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -256,6 +257,147 @@ TEST(ReverseSearchPieces, PiecesThatOverflowAreExploredInWiderIntegers) {
     wide += st.arithmetic != ArithmeticUsed::int64;
   }
   EXPECT_GT(wide, 0);  // some piece overflowed
+}
+
+// Work stealing as mpi_convert.cpp does it, in one process: each job explored whole, its
+// walk asked every `every`-th poll to give a part away (SubtreeSplit), the parts given
+// away explored as jobs in turn (a stack: the last given first), by `workers` clones.
+class StealDriver : public SubtreeDriver, SubtreeSplit {
+ public:
+  StealDriver(std::size_t every, std::size_t workers) : every_(every), workers_(workers) {}
+  std::vector<SubtreePiece> run(SubtreeSearch& search) override {
+    std::vector<std::unique_ptr<SubtreeSearch>> clones;
+    for (std::size_t w = 0; w < workers_; ++w) clones.push_back(search.clone());
+    std::vector<SubtreePiece> out;
+    jobs_ = {SearchJob{search.root(), std::nullopt}};
+    for (std::size_t k = 0; !jobs_.empty(); ++k) {
+      const SearchJob job = jobs_.back();
+      jobs_.pop_back();
+      out.push_back(clones[k % workers_]->explore(job, {}, this));
+      EXPECT_TRUE(out.back().frontier.empty());  // no budget: nothing left
+    }
+    return out;
+  }
+  bool wanted() override {
+    if (asked_) {  // given once at this poll
+      asked_ = false;
+      return false;
+    }
+    asked_ = ++polls_ % every_ == 0;
+    return asked_;
+  }
+  void give(std::optional<SearchJob> job) override {
+    if (!job) {
+      ++none;
+      return;
+    }
+    EXPECT_TRUE(job->from.has_value());
+    ++given;
+    jobs_.push_back(std::move(*job));
+  }
+  std::size_t given = 0, none = 0;
+
+ private:
+  std::size_t every_, workers_, polls_ = 0;
+  bool asked_ = false;
+  std::vector<SearchJob> jobs_;
+};
+
+TEST(ReverseSearchPieces, WalksThatGiveWorkAwayGiveOneRunsBytes) {
+  using namespace families;
+  ConversionOptions rs;
+  rs.method = ConversionMethod::reverse_search;
+  const SpanForm cyc = homogenized_span(cyclic_v(12, 4));
+  for (const FaceForm& f :
+       {homogenized_face(cube_h(6)), homogenized_face(cross_h(5)),
+        homogenized_face(product_of_simplices_h(3, 4)), FaceForm{cyc.dim, cyc.rays, {}}}) {
+    ConversionStats one;
+    const SpanForm a = to_span_form(f, rs, &one);
+    for (const std::size_t every : {1u, 2u, 7u, 1000000u}) {
+      SCOPED_TRACE(::testing::Message() << "a part given away every " << every << " polls");
+      StealDriver driver(every, 2);
+      ConversionOptions steal = rs;
+      steal.subtree_driver = &driver;
+      ConversionStats st;
+      EXPECT_EQ(to_span_form(f, steal, &st).rays, a.rays);
+      EXPECT_EQ(st.bases, one.bases) << "each node visited once";
+      if (every == 1000000u) {
+        EXPECT_EQ(driver.given, 0u);
+      } else {
+        EXPECT_GT(driver.given, 0u);
+      }
+    }
+  }
+  // the cube's 2^d vertices and a cyclic polytope's facets (Gale's count), given away often
+  StealDriver driver(3, 1);
+  ConversionOptions steal = rs;
+  steal.subtree_driver = &driver;
+  EXPECT_EQ(to_span_form(homogenized_face(cube_h(7)), steal).rays.size(), 128u);
+  EXPECT_EQ(Integer(static_cast<long>(to_face_form(cyc, steal).inequalities.size())),
+            cyclic_facets(12, 4));
+  EXPECT_GT(driver.given, 10u);
+}
+
+// Gives a part away at every `every`-th poll, keeping the parts.
+class Giver : public SubtreeSplit {
+ public:
+  explicit Giver(std::size_t every) : every_(every) {}
+  bool wanted() override {
+    if (asked_) {
+      asked_ = false;
+      return false;
+    }
+    asked_ = ++polls_ % every_ == 0;
+    return asked_;
+  }
+  void give(std::optional<SearchJob> job) override {
+    if (job) parts.push_back(std::move(*job));
+  }
+  std::vector<SearchJob> parts;
+
+ private:
+  std::size_t every_, polls_ = 0;
+  bool asked_ = false;
+};
+
+TEST(ReverseSearchPieces, AWalkGivenItsCutsSkipsWhatWasGivenAway) {
+  // A piece explored again (as after an Overflow, in wider integers) with the cuts of its
+  // first walk: the same nodes and rays, though it gives nothing away itself; and the
+  // parts given away, explored, complete it to one run.
+  using namespace families;
+  const Rows<std::int64_t> rows = rows_of<std::int64_t>(homogenized_face(cube_h(6)));
+  ReverseSearchStats one;
+  const auto whole = detail::reverse_search<std::int64_t>(rows, {1000000}, &one);
+  ASSERT_EQ(whole.ray_count(), 64u);
+  ReverseSearchTree<std::int64_t> tree(rows, ReverseSearchLimits{1000000});
+  for (const std::size_t every : {1u, 3u, 10u}) {
+    SCOPED_TRACE(::testing::Message() << "every " << every);
+    Giver giver(every);
+    std::vector<detail::WalkCut> cuts;
+    const SearchJob root{tree.root(), std::nullopt};
+    const auto first = tree.explore(root, {}, &giver, &cuts);
+    ASSERT_FALSE(cuts.empty());
+    ASSERT_EQ(cuts.size(), giver.parts.size());
+    EXPECT_LT(first.stats.bases, one.bases);
+    std::vector<detail::WalkCut> again_cuts = cuts;
+    const auto again = tree.explore(root, {}, nullptr, &again_cuts);
+    EXPECT_EQ(again.stats.bases, first.stats.bases);
+    EXPECT_EQ(again.rays, first.rays);
+    EXPECT_EQ(again_cuts.size(), cuts.size());  // it gave nothing away
+    // the parts, each explored whole: every node once in all
+    std::size_t bases = first.stats.bases;
+    std::vector<std::vector<std::int64_t>> found{first.rays};
+    for (const SearchJob& part : giver.parts) {
+      const auto p = tree.explore(part, {}, nullptr);
+      bases += p.stats.bases;
+      found.push_back(p.rays);
+    }
+    EXPECT_EQ(bases, one.bases);
+    std::vector<const std::vector<std::int64_t>*> refs;
+    refs.reserve(found.size());
+    for (const auto& f : found) refs.push_back(&f);
+    EXPECT_EQ(detail::merge_pieces<std::int64_t>(rows.dd_dim, refs).rays, whole.rays);
+  }
 }
 
 template <class T>

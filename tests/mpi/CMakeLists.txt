@@ -92,3 +92,13 @@ mpi_test(mpi_convert_rs_three_ranks RANKS 3 WANT " 12 8 integer"
          ARGS convert ${data}/cube_d06.ext --method rs -o %OUT%)
 mpi_test(mpi_convert_rs_max_rays CODE 3 ARGS convert ${data}/cyclic_d4_n016.ine --method rs
          --max-rays 10)
+# Up to 4 ranks the walks give work away (stealing), past 4 the budgets (5 ranks); a tree of
+# one basis (the cone {x1 = x2 = 0, x0 >= 0}: its one ray); a limit hit mid-walk while
+# the other walks run (the 6-cube's 12 facets, a limit of 5: one message, exit 3).
+mpi_test(mpi_convert_rs_four_ranks RANKS 4 WANT " 12 8 integer"
+         ARGS convert ${data}/cube_d06.ext --method rs)
+mpi_test(mpi_convert_rs_five_ranks RANKS 5 WANT " 16 6 integer"
+         ARGS convert ${data}/cyclic_d4_n016.ine --method rs)
+mpi_test(mpi_convert_rs_one_basis WANT " 1 3 integer" ARGS convert ${data}/one_ray.ine --method rs)
+mpi_test(mpi_convert_rs_limit_mid_walk CODE 3 ARGS convert ${data}/cube_d06.ext --method rs
+         --max-rays 5)

@@ -14,12 +14,18 @@
 // and the merge (sorted, as one run's answer) does not depend on how the tree was cut, on
 // which process explored what, or on the order the pieces come back in.
 //
+// A piece may also give part of its walk away while it runs (work stealing, SubtreeSplit):
+// the unexplored children of the shallowest node of its path that has any, as a job
+// (SearchJob with `from`) that another piece explores; the first piece then skips them.
+// Each node is still visited by exactly one piece.
+//
 // On every process the conversion must be given the same input and options (the tree, the
 // variables' numbering and so the bases are then the same). A search's explore() is
 // deterministic and does not depend on the pieces explored before it on that process.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +44,28 @@ using SearchBasis = std::vector<std::uint32_t>;
 struct SubtreeBudget {
   std::size_t max_bases = 0;
   std::size_t max_depth = 0;
+};
+
+/// A job: the subtree under `basis` (no `from`), or, with `from`, only the subtrees of the
+/// basis's children whose entering variable (the cobasic variable pivoted into the basis)
+/// has an index >= *from: the rest of a node whose walk gave them away (SubtreeSplit); the
+/// node itself and its other children are another piece's.
+struct SearchJob {
+  SearchBasis basis;
+  std::optional<std::uint32_t> from;
+};
+
+/// Work stealing: a piece's walk calls wanted() every few nodes (kSplitPoll) and, when it
+/// returns true, give() once with the part it gives away (then asks wanted() again). Either
+/// may throw to abandon the piece (the exception passes out of explore()).
+class SubtreeSplit {
+ public:
+  static constexpr std::size_t kSplitPoll = 4;  ///< nodes between calls of wanted()
+  virtual ~SubtreeSplit() = default;
+  virtual bool wanted() = 0;
+  /// The unexplored children of the shallowest node on the walk's path that has any (which
+  /// the walk will now skip), or nullopt when no node on the path has unexplored children.
+  virtual void give(std::optional<SearchJob> job) = 0;
 };
 
 /// What a piece found: its rays (opaque bytes, merged by the conversion; a process may send
@@ -64,7 +92,12 @@ class SubtreeSearch {
   /// within `budget`. Throws std::invalid_argument when `start` is not a basis of the
   /// dictionary, LimitError past ConversionOptions::max_rays rays in the piece, and what
   /// check_time_limit throws (budget.hpp).
-  virtual SubtreePiece explore(const SearchBasis& start, const SubtreeBudget& budget) = 0;
+  /// With `split`, the walk may give parts away (SubtreeSplit) and `budget` should be {}.
+  virtual SubtreePiece explore(const SearchJob& job, const SubtreeBudget& budget,
+                               SubtreeSplit* split) = 0;
+  SubtreePiece explore(const SearchBasis& start, const SubtreeBudget& budget) {
+    return explore(SearchJob{start, std::nullopt}, budget, nullptr);
+  }
   /// An independent copy (another thread's).
   virtual std::unique_ptr<SubtreeSearch> clone() const = 0;
 };
