@@ -35,6 +35,8 @@ void add_counts(GraspSynthesis& into, const GraspSynthesis& from) {
   into.pruned_by_wrenches += from.pruned_by_wrenches;
   into.bound_branches += from.bound_branches;
   into.bar_raised = std::max(into.bar_raised, from.bar_raised);  // every share's own
+  into.cut_by_lines += from.cut_by_lines;
+  into.cut_by_learned += from.cut_by_learned;
   into.float_decisions += from.float_decisions;
   into.exact_decisions += from.exact_decisions;
   into.coulomb_exact += from.coulomb_exact;
@@ -105,6 +107,10 @@ struct Prepared {
   PointRows line;            // spatial, one point contact: its rows for line_test()
   std::vector<double> unit;  // unit wrenches [f^; (x - c) x f^ / rho], row-major
   double relative_error = 1e-11;
+  // for support_up(): the largest |unit row| rounded up, and the relative error of one dot
+  // product with a row (the sum's rounding, gamma_dof, and the row's own, relative_error)
+  double unit_norm = 0;
+  double dot_error = 0;
   // spatial, one contact: its point (x - c) / rho in doubles, for the line bound (Walk)
   bool has_point = false;
   std::array<double, 3> point{};
@@ -219,6 +225,13 @@ Prepared prepare(const Scene& base, std::vector<Contact> contacts, const FloatFr
   }
   for (double v : p.unit)
     if (!std::isfinite(v)) p.unit.clear();
+  const std::size_t d6 = dof(base.space);
+  for (std::size_t k = 0; k < p.unit.size(); k += d6) {
+    double n2 = 0;
+    for (std::size_t j = 0; j < d6; ++j) n2 += p.unit[k + j] * p.unit[k + j];
+    p.unit_norm = std::max(p.unit_norm, std::sqrt(n2) * (1 + 1e-15 * static_cast<double>(d6 + 2)));
+  }
+  p.dot_error = (1e-15 * static_cast<double>(d6 + 2) + p.relative_error) * (1 + 1e-15);
   if (!p.unit.empty() && base.space == Space::spatial && p.contacts.size() == 1) {
     for (std::size_t i = 0; i < 3; ++i)
       p.point[i] = (p.contacts[0].point[i].get_d() - frame.centroid[i]) / frame.rho;
@@ -326,7 +339,8 @@ struct Walk {
   // epsilon <= min(max_k u . p_k, max_k -u . p_k) / |u| over the whole subset, rounded
   // upward for the exact points as support_values() does. true: below the bar, over
   // every pair.
-  bool line_cut(const std::vector<std::size_t>& subset) const {
+  // `screened`: the pairs of the prefix (all but the last) were screened by last_finger().
+  bool line_cut(const std::vector<std::size_t>& subset, bool screened = false) const {
     if (!line_bound || subset.size() < 3) return false;
     for (std::size_t i : subset)
       if (!prepared[i].has_point) return false;
@@ -335,6 +349,7 @@ struct Walk {
     const double g = 2 * nu / (1 - nu);  // twice Higham's gamma_8, as grasp_filter's
     for (std::size_t a = 0; a < subset.size(); ++a)
       for (std::size_t b = a + 1; b < subset.size(); ++b) {
+        if (screened && b + 1 < subset.size()) continue;
         const auto& ya = prepared[subset[a]].point;
         const auto& yb = prepared[subset[b]].point;
         const double d[3] = {yb[0] - ya[0], yb[1] - ya[1], yb[2] - ya[2]};
@@ -374,6 +389,48 @@ struct Walk {
     return false;
   }
 
+  // A direction u for the bounded walk's screens: its length rounded up, `cut` (the bar
+  // times |u| rounded down: a subset whose support along u is below it is below the bar)
+  // and `support` (of the contacts it was screened against so far, rounded up).
+  struct Direction {
+    std::array<double, 6> u{};
+    double norm_up = 0;
+    double cut = 0;
+    double support = 0;
+    bool line = false;  // a pure moment about the line through two contacts
+  };
+  static constexpr std::size_t kLearned = 64;
+
+  // max_k u . p_k over a contact's unit wrenches, rounded upward for the exact ones: each
+  // p_k within relative_error |p~_k| of its double, the dot product within gamma_dof
+  // |u| |p~_k| (Higham; Cauchy-Schwarz bounds the sum of |u_j p_j|). -inf without rows.
+  double support_up(const Prepared& p, const Direction& d) const {
+    double h = -std::numeric_limits<double>::infinity();
+    const double* x = p.unit.data();
+    for (std::size_t k = 0; k < p.unit.size(); k += dof) {
+      double s = 0;
+      for (std::size_t j = 0; j < dof; ++j) s += d.u[j] * x[k + j];
+      h = std::max(h, s);
+    }
+    if (p.unit.empty()) return h;
+    return h + p.dot_error * d.norm_up * p.unit_norm * (1 + 1e-15) + 1e-300;
+  }
+
+  // `u` (dof entries) as a Direction at the current bar, its support that of the kept
+  // contacts.
+  Direction direction(const double* u) const {
+    Direction d;
+    double n2 = 0;
+    for (std::size_t j = 0; j < dof; ++j) d.u[j] = u[j], n2 += u[j] * u[j];
+    const double g = 1e-15 * static_cast<double>(dof + 2);
+    const double len = std::sqrt(n2);
+    d.norm_up = len * (1 + 4 * g);
+    d.cut = std::sqrt(bar_eps2) * len * (1 - 4 * g) * (1 - 1e-12);
+    d.support = support_up(kept, d);
+    if (!(n2 > 0) || !std::isfinite(n2)) d.cut = -std::numeric_limits<double>::infinity();
+    return d;
+  }
+
   // One worker's findings.
   struct Share {
     GraspSynthesis result;
@@ -385,7 +442,25 @@ struct Walk {
       double upper = 0;
     };
     std::vector<Pending> pending;
+    // the bounded walk: the directions the local bound cut leaves along in this work item
+    // (one first index), a ring of kLearned, `learned_total` ever added
+    std::vector<Direction> learned;
+    std::uint64_t learned_total = 0;
   };
+
+  // A direction the local bound cut a leaf along, kept for the work item's later leaves
+  // (its support then that of the kept contacts and the first index).
+  void learn(Share& sh, const std::vector<double>& u, std::size_t first) const {
+    Direction d = direction(u.data());
+    if (!(d.cut > 0)) return;
+    d.support = std::max(d.support, support_up(prepared[first], d));
+    if (sh.learned.size() < kLearned) {
+      sh.learned.push_back(d);
+    } else {
+      sh.learned[sh.learned_total % kLearned] = d;
+    }
+    ++sh.learned_total;
+  }
 
   bool closed_exactly(const std::vector<std::size_t>& subset,
                       const std::vector<double>& u = {}) const {
@@ -572,7 +647,7 @@ struct Walk {
         return;
       }
     }
-    if (barred && ((!screened && below_bar(subset)) || line_cut(subset))) {
+    if (barred && ((!screened && below_bar(subset)) || line_cut(subset, screened))) {
       ++sh.result.pruned_by_bound;
       return;
     }
@@ -583,13 +658,17 @@ struct Walk {
     double upper = std::numeric_limits<double>::infinity();
     if (barred) {
       unit_points(subset, points, error);
-      const double quick = epsilon_directions_bound(points, dof, error, start_dir);
+      // (the screened leaves passed these directions in the walk's bitsets already)
+      const double quick = screened ? std::numeric_limits<double>::infinity()
+                                    : epsilon_directions_bound(points, dof, error, start_dir);
       if (quick * quick * (1 + 1e-12) < bar_eps2) {
         ++sh.result.pruned_by_bound;
         return;
       }
-      upper = epsilon_local_bound(points, dof, error, start_dir);
+      std::vector<double> dir;
+      upper = epsilon_local_bound(points, dof, error, start_dir, &dir);
       if (upper * upper * (1 + 1e-12) < bar_eps2) {
+        if (screened && dir.size() == dof) learn(sh, dir, subset[0]);
         ++sh.result.pruned_by_bound;
         return;
       }
@@ -793,11 +872,97 @@ struct Walk {
     return positively_spans_filtered(rows) == FilterVerdict::no;
   }
 
+  // The bounded walk's last finger: candidates from `next` on that pass every fixed
+  // direction in `weak`, then every direction the prefix (the kept contacts and the chosen
+  // ones) fails of two kinds: the pure moments about the line through two of its contacts
+  // (line_cut(); the prefix's support there is about 0, so the last candidate alone must
+  // reach the bar), and the directions the local bound cut this work item's earlier leaves
+  // along (learned: the leaves of one first index have nearby weak directions). Each only
+  // cuts a subset whose support along it is below the bar, rigorously; the work item's own
+  // leaves alone decide what it learns, so the counts do not depend on the threads.
+  void last_finger(Share& sh, std::vector<std::size_t>& subset, std::size_t next,
+                   const std::vector<std::uint16_t>& weak) const {
+    const std::size_t n = prepared.size();
+    std::vector<std::uint64_t> ok(words, ~std::uint64_t{0});
+    for (std::uint16_t q : weak)
+      for (std::size_t w = next / 64; w < words; ++w) ok[w] &= strong[q * words + w];
+    std::vector<Direction> screens;
+    const auto prefix_support = [&](Direction& d, std::size_t from) {
+      for (std::size_t k = from; k < subset.size(); ++k)
+        d.support = std::max(d.support, support_up(prepared[subset[k]], d));
+      if (d.support < d.cut) screens.push_back(d);
+    };
+    if (line_bound)
+      for (std::size_t a = 0; a < subset.size(); ++a)
+        for (std::size_t b = a + 1; b < subset.size(); ++b) {
+          const Prepared& pa = prepared[subset[a]];
+          const Prepared& pb = prepared[subset[b]];
+          if (!pa.has_point || !pb.has_point) continue;
+          const auto& ya = pa.point;
+          const double d[3] = {pb.point[0] - ya[0], pb.point[1] - ya[1], pb.point[2] - ya[2]};
+          for (double sign : {1.0, -1.0}) {
+            const double u[6] = {sign * (ya[1] * d[2] - ya[2] * d[1]),
+                                 sign * (ya[2] * d[0] - ya[0] * d[2]),
+                                 sign * (ya[0] * d[1] - ya[1] * d[0]),
+                                 sign * d[0],
+                                 sign * d[1],
+                                 sign * d[2]};
+            Direction x = direction(u);
+            x.line = true;
+            prefix_support(x, 0);
+          }
+        }
+    std::uint64_t synced = 0;
+    const auto sync = [&]() {
+      if (synced == sh.learned_total) return;
+      // the directions learned since (the ring holds the newest kLearned)
+      const std::uint64_t from = std::max<std::uint64_t>(
+          synced, sh.learned_total > kLearned ? sh.learned_total - kLearned : 0);
+      for (std::uint64_t t = from; t < sh.learned_total; ++t) {
+        Direction x = sh.learned[t % kLearned];
+        prefix_support(x, 1);
+      }
+      synced = sh.learned_total;
+    };
+    std::uint64_t taken = 0;
+    for (std::size_t w = next / 64; w < words; ++w) {
+      std::uint64_t bits = ok[w];
+      if (w == next / 64) bits &= ~std::uint64_t{0} << (next % 64);
+      while (bits != 0) {
+        const std::size_t i = w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits));
+        bits &= bits - 1;
+        if (i >= n) break;
+        sync();
+        bool cut = false;
+        for (std::size_t k = 0; k < screens.size(); ++k)
+          if (support_up(prepared[i], screens[k]) < screens[k].cut) {
+            ++(screens[k].line ? sh.result.cut_by_lines : sh.result.cut_by_learned);
+            // what cut one candidate often cuts the next: tried first
+            std::swap(screens[k], screens[0]);
+            cut = true;
+            break;
+          }
+        if (cut) continue;
+        ++taken;
+        subset.push_back(i);
+        check_time_limit("grasp synthesis");
+        leaf(sh, subset, true);
+        subset.pop_back();
+      }
+    }
+    const std::uint64_t cut = (n - next) - taken;
+    sh.result.pruned_by_bound += cut;
+    sh.result.pruned_in_branches += cut;
+    if (cut == n - next) ++sh.result.bound_branches;
+    if (progress) progress->add(cut);
+  }
+
   // `weak`: the bar's directions that neither the kept contacts nor the chosen ones pass
   // (when barred).
   void dfs(Share& sh, std::vector<std::size_t>& subset, std::size_t next,
            const std::vector<std::uint16_t>& weak) const {
     check_time_limit("grasp synthesis");
+    if (subset.size() == 1) sh.learned.clear(), sh.learned_total = 0;
     if (subset.size() == options.fingers) {
       leaf(sh, subset);
       return;
@@ -835,30 +1000,7 @@ struct Walk {
         return;
       }
     if (need == 1) {
-      // the last candidate passes every weak direction
-      std::vector<std::uint64_t> ok(words, ~std::uint64_t{0});
-      for (std::uint16_t q : weak)
-        for (std::size_t w = next / 64; w < words; ++w) ok[w] &= strong[q * words + w];
-      std::uint64_t taken = 0;
-      for (std::size_t w = next / 64; w < words; ++w) {
-        std::uint64_t bits = ok[w];
-        if (w == next / 64) bits &= ~std::uint64_t{0} << (next % 64);
-        while (bits != 0) {
-          const std::size_t i = w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits));
-          bits &= bits - 1;
-          if (i >= n) break;
-          ++taken;
-          subset.push_back(i);
-          check_time_limit("grasp synthesis");
-          leaf(sh, subset, true);
-          subset.pop_back();
-        }
-      }
-      const std::uint64_t cut = (n - next) - taken;
-      sh.result.pruned_by_bound += cut;
-      sh.result.pruned_in_branches += cut;
-      if (cut == n - next) ++sh.result.bound_branches;
-      if (progress) progress->add(cut);
+      last_finger(sh, subset, next, weak);
       return;
     }
     std::vector<std::uint16_t> still;

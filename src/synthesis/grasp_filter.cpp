@@ -890,7 +890,8 @@ std::vector<double> support_values(const std::vector<double>& points, std::size_
 }
 
 double epsilon_local_bound(const std::vector<double>& points, std::size_t dim,
-                           double relative_error, const std::vector<double>& start) {
+                           double relative_error, const std::vector<double>& start,
+                           std::vector<double>* direction) {
   const double none = std::numeric_limits<double>::infinity();
   const std::size_t m = dim == 0 ? 0 : points.size() / dim;
   if (m == 0 || start.size() != dim) return none;
@@ -924,7 +925,9 @@ double epsilon_local_bound(const std::vector<double>& points, std::size_t dim,
     double n2 = 0;
     for (double x : a) n2 += x * x;
     if (!(n2 > 0) || !std::isfinite(n2)) break;
-    best = std::min(best, support_bound(points, dim, relative_error, a));
+    const double bound = support_bound(points, dim, relative_error, a);
+    if (bound < best && direction) *direction = a;
+    best = std::min(best, bound);
     if (n2 <= last * (1 + 1e-9)) break;  // a local farthest vertex
     last = n2;
     v = a;

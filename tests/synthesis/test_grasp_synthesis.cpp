@@ -206,6 +206,8 @@ void expect_same_counts(const GraspSynthesis& a, const GraspSynthesis& b) {
   EXPECT_EQ(a.pruned_by_bound, b.pruned_by_bound);
   EXPECT_EQ(a.bound_branches, b.bound_branches);
   EXPECT_EQ(a.bar_raised, b.bar_raised);
+  EXPECT_EQ(a.cut_by_lines, b.cut_by_lines);
+  EXPECT_EQ(a.cut_by_learned, b.cut_by_learned);
 }
 
 std::set<std::vector<std::size_t>> found(const GraspSynthesis& g) {
@@ -488,6 +490,8 @@ TEST(GraspSynthesis, CountsDoNotDependOnThreadsOrShares) {
   const GraspSynthesis one = synthesize_grasps(base_of(Space::spatial), {}, c, o);
   EXPECT_EQ(Integer(one.visited + one.pruned_in_branches), one.subsets);
   EXPECT_GT(one.pruned_branches, 0U);
+  EXPECT_GT(one.cut_by_lines, 0U);  // the last finger's screens cut (and count the same)
+  EXPECT_GT(one.cut_by_learned, 0U);
   for (std::size_t threads : {2U, 8U}) {
     o.threads = threads;
     const GraspSynthesis t = synthesize_grasps(base_of(Space::spatial), {}, c, o);
@@ -540,7 +544,7 @@ TEST(GraspSynthesis, BoundedWalkAgainstBruteForce) {
     EXPECT_EQ(all.grasps[i].candidates, want[i].candidates) << i;
     EXPECT_EQ(all.grasps[i].quality.epsilon_squared, want[i].quality.epsilon_squared) << i;
   }
-  std::uint64_t cut = 0;
+  std::uint64_t cut = 0, lines = 0, learned = 0;
   for (std::size_t n : {1U, 2U, 5U, 9U}) {
     o.best = n;
     const GraspSynthesis g = synthesize_grasps(base, {}, c, o);
@@ -551,8 +555,12 @@ TEST(GraspSynthesis, BoundedWalkAgainstBruteForce) {
     }
     EXPECT_EQ(Integer(g.visited + g.pruned_in_branches), g.subsets);
     cut += g.pruned_by_bound;
+    lines += g.cut_by_lines;
+    learned += g.cut_by_learned;
   }
-  EXPECT_GT(cut, 0U);  // the bound did cut
+  EXPECT_GT(cut, 0U);    // the bound did cut
+  EXPECT_GT(lines, 0U);  // and so did both screens of a leaf's last candidate
+  EXPECT_GT(learned, 0U);
 }
 
 // The bar rises between blocks with every share's grasps (GraspOptions::exchange, as MPI
@@ -567,6 +575,7 @@ TEST(GraspSynthesis, SharesExchangingTheBarCountAsOneProcess) {
   o.threads = 1;
   const GraspSynthesis one = synthesize_grasps(base_of(Space::spatial), {}, c, o);
   EXPECT_GT(one.bar_raised + one.pruned_by_bound, 0U);
+  EXPECT_GT(one.cut_by_learned, 0U);
   constexpr std::size_t kParts = 3;
   std::mutex m;
   std::map<std::size_t, std::vector<Grasp>> pools;

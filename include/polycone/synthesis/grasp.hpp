@@ -116,6 +116,11 @@ struct GraspSynthesis {
   /// pruned_in_branches is every subset.
   std::uint64_t bound_branches = 0;
   std::uint64_t bar_raised = 0;
+  /// Best N, of those in pruned_by_bound: a leaf's last candidates cut by the directions its
+  /// prefix fails (the pure moments about the line through two chosen contacts, and the
+  /// directions the local bound found weak on earlier leaves of the same first index).
+  std::uint64_t cut_by_lines = 0;
+  std::uint64_t cut_by_learned = 0;
   /// Decisions (forces and closure) settled by the float filter, and by exact arithmetic.
   std::uint64_t float_decisions = 0;
   std::uint64_t exact_decisions = 0;

@@ -119,8 +119,10 @@ std::vector<double> support_values(const std::vector<double>& points, std::size_
 /// The same bound from a local search on the polar {a | p_k . a <= 1}: from `start`, each
 /// round maximizes v . a by a small LP and moves v to the vertex found, so |a| grows to a
 /// local maximum (epsilon <= 1 / |a|, the bound taken from a / |a| as above). +inf when the
-/// LP fails.
+/// LP fails. `direction`, when given, gets the direction of the least bound found (left as
+/// it was when none).
 double epsilon_local_bound(const std::vector<double>& points, std::size_t dim,
-                           double relative_error, const std::vector<double>& start);
+                           double relative_error, const std::vector<double>& start,
+                           std::vector<double>* direction = nullptr);
 
 }  // namespace polycone::synthesis
