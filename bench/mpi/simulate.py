@@ -89,18 +89,20 @@ def simulate_steal(ranks, children, cost, start_cost):
     events = [(clock[0], 0)]
     idle = list(range(1, ranks))
     idle_since = {r: 0.0 for r in idle}
+    walking = [r == 0 for r in range(ranks)]
 
     def steal(thief, t):
         nonlocal jobs
         order = [0] + [r for r in range(1, ranks) if r != thief]
         for v in order:
-            if v == thief:
+            if v == thief or not walking[v]:
                 continue
             for level in stacks[v]:
                 if level[1] < level[2]:
                     stacks[thief] = [[level[0], level[1], level[2]]]
                     level[2] = level[1]
                     clock[thief] = max(t, idle_since[thief]) + delay + start_cost
+                    walking[thief] = False  # its job is on the way: nothing to give yet
                     jobs += 1
                     heapq.heappush(events, (clock[thief], thief))
                     return True
@@ -109,6 +111,7 @@ def simulate_steal(ranks, children, cost, start_cost):
     while events:
         t, r = heapq.heappop(events)
         stack = stacks[r]
+        walking[r] = True
         while stack and stack[-1][1] == stack[-1][2]:
             stack.pop()
         if not stack:
