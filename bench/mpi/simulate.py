@@ -3,7 +3,7 @@
 rules of apps/polycone/mpi_convert.cpp, and prints the simulated speedup.
 
 Up to LEAD_WORKS ranks, work stealing (simulate_steal): every rank walks, rank 0 from the
-root; a rank that runs out of work takes, after STEAL_DELAY (the victim's next poll, two
+root; a rank that runs out of work takes, after a delay (the victim's next poll, two
 messages, the thief's sleep), the unexplored children of the shallowest node on a busy
 rank's path that has any (rank 0's first, else another's), and pays a job's start; the
 victim skips them. Past LEAD_WORKS ranks, the budget rule:
