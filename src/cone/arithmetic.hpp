@@ -284,16 +284,40 @@ struct Arith<mpz_class> {
     for (std::size_t i = 0; i < n; ++i) mpz_neg(x[i].get_mpz_t(), x[i].get_mpz_t());
   }
   void normalize(T* x, std::size_t n) const {
-    // the gcd in a scratch number of the thread's, which keeps its limbs from call to call
+    // Start from the entry of fewest limbs: the gcds then run on numbers no larger than it,
+    // and once the gcd fits in one limb, against a limb (mpz_gcd_ui: a remainder, then a
+    // word gcd) instead of two long numbers (half of lrslib's truss2.ine went to mpz_gcd).
+    // The gcd in a scratch number of the thread's, which keeps its limbs from call to call
     // (a local one allocated on every call: a fifth of the GMP tier's time on lrslib's
-    // vol1.ext went to malloc)
-    thread_local mpz_class g;
-    mpz_set_ui(g.get_mpz_t(), 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (sgn(x[i]) != 0) {
-        mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), x[i].get_mpz_t());
-        if (g == 1) return;
+    // vol1.ext went to malloc).
+    std::size_t small = n;
+    for (std::size_t i = 0; i < n; ++i)
+      if (sgn(x[i]) != 0 &&
+          (small == n || mpz_size(x[i].get_mpz_t()) < mpz_size(x[small].get_mpz_t()))) {
+        small = i;
+        if (mpz_size(x[i].get_mpz_t()) == 1) break;
       }
+    if (small == n) return;
+    if (mpz_size(x[small].get_mpz_t()) == 1) {
+      auto g = static_cast<unsigned long>(mpz_getlimbn(x[small].get_mpz_t(), 0));
+      for (std::size_t i = 0; i < n && g > 1; ++i)
+        if (i != small && sgn(x[i]) != 0) g = mpz_gcd_ui(nullptr, x[i].get_mpz_t(), g);
+      if (g > 1)
+        for (std::size_t i = 0; i < n; ++i) mpz_divexact_ui(x[i].get_mpz_t(), x[i].get_mpz_t(), g);
+      return;
+    }
+    thread_local mpz_class g;
+    mpz_abs(g.get_mpz_t(), x[small].get_mpz_t());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i == small || sgn(x[i]) == 0) continue;
+      if (mpz_size(g.get_mpz_t()) == 1) {
+        const unsigned long h = mpz_gcd_ui(
+            nullptr, x[i].get_mpz_t(), static_cast<unsigned long>(mpz_getlimbn(g.get_mpz_t(), 0)));
+        mpz_set_ui(g.get_mpz_t(), h);
+      } else {
+        mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), x[i].get_mpz_t());
+      }
+      if (g == 1) return;
     }
     if (g > 1)
       for (std::size_t i = 0; i < n; ++i)

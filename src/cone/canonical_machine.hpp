@@ -72,8 +72,9 @@ class MachineCanonical {
   explicit MachineCanonical(std::size_t dim = 0) : d_(dim) {}
   void set_dim(std::size_t dim) { d_ = dim; }
 
-  /// From the lines of r. Leaves r a valid result (its rays may be made primitive), so
-  /// that a wider arithmetic can start over from it after an Overflow.
+  /// From the lines of r. Machine integers leave r a valid result (its rays may be made
+  /// primitive), so that a wider arithmetic can start over from it after an Overflow; GMP,
+  /// the last tier, takes r's numbers (projected in place and moved into the answer).
   SpanForm operator()(DDResult<T>& r) {
     basis_ = r.lines;
     k_ = r.line_count();
@@ -111,9 +112,11 @@ class MachineCanonical {
     SpanForm s;
     s.dim = d_;
     const std::size_t n = r.ray_count();
-    // without lines the rays are only made primitive, in place; with lines they are
-    // projected, which an Overflow could leave half done: on a copy
-    if (k_ > 0) {
+    // without lines the rays are only made primitive, in place (unless they are); with
+    // lines they are projected, which an Overflow could leave half done: on a copy (GMP
+    // numbers do not overflow: in place)
+    constexpr bool gmp = std::is_same_v<T, mpz_class>;
+    if (k_ > 0 && !gmp) {
       copy_ = r.rays;
       rays_ = &copy_;
     } else {
@@ -121,8 +124,9 @@ class MachineCanonical {
     }
     if (k_ > 0) {
       gram(projector, rank);
+      solve_once(projector, rank);
       for (std::size_t i = 0; i < n; ++i) project(rays_->data() + i * d_, projector, rank, onto);
-    } else {
+    } else if (!r.primitive_rays) {
       for (std::size_t i = 0; i < n; ++i) A::normalize(rays_->data() + i * d_, d_);
     }
     // sort, drop zero rows and duplicates
@@ -141,7 +145,7 @@ class MachineCanonical {
                  order_.end());
     s.lines = to_matrix(basis_.data(), k_);
     s.rays.reserve(order_.size());
-    for (std::size_t i : order_) s.rays.push_back(to_vector(row(i)));
+    for (std::size_t i : order_) s.rays.push_back(to_vector(rays_->data() + i * d_));
     const auto release = [](auto& v) {
       if (v.capacity() * sizeof(v[0]) > (std::size_t(1) << 20)) std::decay_t<decltype(v)>().swap(v);
     };
@@ -275,62 +279,76 @@ class MachineCanonical {
     }
   }
 
-  // v := its orthogonal projection off span(B) (onto it, with onto), primitive: v - B^T c
-  // (B^T c) with G c = B v, for the k independent rows B at b. The system is solved per
-  // ray, fraction-free with the rows kept primitive, so c's common denominator L is as
-  // small as this ray allows (not det G): w = L v - B^T (L c), or B^T (L c).
-  void project(T* v, const T* b, std::size_t k, bool onto) {
-    const std::size_t w = k + 1;
+  // The solution of G X = B once for all rays, fraction-free: Gauss-Jordan on [G | B] leaves
+  // row i as [g_i e_i | g_i x_i] with x_i row i of X = G^-1 B; with L the lcm of the g_i
+  // (made positive), m_ = L X, an integer k x d matrix, and l_ = L > 0. (Solving G c = B v
+  // per ray cost O(k^3) per ray, 78% of lrslib's tsp5.ext; now O(k d) per ray.)
+  void solve_once(const T* b, std::size_t k) {
+    const std::size_t w = k + d_;
     aug_.assign(k * w, T(0));
     for (std::size_t i = 0; i < k; ++i) {
       std::copy(gram_.begin() + static_cast<std::ptrdiff_t>(i * k),
                 gram_.begin() + static_cast<std::ptrdiff_t>((i + 1) * k),
                 aug_.begin() + static_cast<std::ptrdiff_t>(i * w));
-      dot(aug_[i * w + k], b + i * d_, v);
+      std::copy(b + i * d_, b + (i + 1) * d_,
+                aug_.begin() + static_cast<std::ptrdiff_t>(i * w + k));
+      A::normalize(aug_.data() + i * w, w);
     }
     if (gauss_jordan(aug_.data(), k, w, k, solve_pivots_) != k)
       throw Overflow{};  // G is invertible
-    // row i is [g_i e_i | g_i c_i]
     T lcm = 1;
     for (std::size_t i = 0; i < k; ++i) {
       T* a = aug_.data() + i * w;
-      if (a[i] < 0) {
-        a[i] = A::neg(a[i]);
-        a[k] = A::neg(a[k]);
-      }
+      if (a[i] < 0)
+        for (std::size_t j = 0; j < w; ++j) a[j] = A::neg(a[j]);
       const T common = static_cast<T>(A::gcd_u(A::uabs(lcm), A::uabs(a[i])));
       lcm = A::mul(T(lcm / common), a[i]);
     }
+    m_.assign(k * d_, T(0));
+    for (std::size_t i = 0; i < k; ++i) {
+      const T* a = aug_.data() + i * w;
+      const T f = T(lcm / a[i]);
+      for (std::size_t c = 0; c < d_; ++c) m_[i * d_ + c] = A::mul(f, a[k + c]);
+    }
+    l_ = lcm;
+  }
+
+  // v := its orthogonal projection off span(B) (onto it, with onto), primitive: v - B^T c
+  // with G c = B v, for the k independent rows B at b, G = B B^T. With L c = m_ v
+  // (solve_once): w = L v - B^T (m_ v), or B^T (m_ v), a positive multiple of the
+  // projection (L > 0), made primitive.
+  void project(T* v, const T* b, std::size_t k, bool onto) {
+    u_.resize(k);
+    for (std::size_t i = 0; i < k; ++i) dot(u_[i], m_.data() + i * d_, v);
     if (onto) {
       std::fill(v, v + d_, T(0));
-      for (std::size_t i = 0; i < k; ++i) {
-        const T* a = aug_.data() + i * w;
-        if (a[k] == 0) continue;
-        const T f = A::mul(T(lcm / a[i]), a[k]);  // L c_i
-        add_multiple(v, f, b + i * d_, true);
-      }
+      for (std::size_t i = 0; i < k; ++i)
+        if (u_[i] != 0) add_multiple(v, u_[i], b + i * d_, true);
     } else {
-      for (std::size_t c = 0; c < d_; ++c) v[c] = A::mul(lcm, v[c]);
-      for (std::size_t i = 0; i < k; ++i) {
-        const T* a = aug_.data() + i * w;
-        if (a[k] == 0) continue;
-        const T f = A::mul(T(lcm / a[i]), a[k]);  // L c_i
-        add_multiple(v, f, b + i * d_, false);
-      }
+      if (l_ != 1)
+        for (std::size_t c = 0; c < d_; ++c) v[c] = A::mul(l_, v[c]);
+      for (std::size_t i = 0; i < k; ++i)
+        if (u_[i] != 0) add_multiple(v, u_[i], b + i * d_, false);
     }
     A::normalize(v, d_);
   }
 
   // (A zero is default-constructed: GMP allocates nothing for it, and a lineality basis
   // of dimension close to d is mostly zeros.)
-  Vector to_vector(const T* v) const {
+  // GMP numbers are moved out (the rays and basis are not read again).
+  Vector to_vector(T* v) const {
     Vector out(d_);
-    for (std::size_t j = 0; j < d_; ++j)
-      if (v[j] != 0) out[j] = Arith<T>::to_integer(v[j]);
+    for (std::size_t j = 0; j < d_; ++j) {
+      if (v[j] == 0) continue;
+      if constexpr (std::is_same_v<T, mpz_class>)
+        out[j] = std::move(v[j]);
+      else
+        out[j] = Arith<T>::to_integer(v[j]);
+    }
     return out;
   }
 
-  Matrix to_matrix(const T* m, std::size_t rows) const {
+  Matrix to_matrix(T* m, std::size_t rows) const {
     Matrix out;
     out.reserve(rows);
     for (std::size_t i = 0; i < rows; ++i) out.push_back(to_vector(m + i * d_));
@@ -340,7 +358,8 @@ class MachineCanonical {
   std::size_t d_;
   std::size_t k_ = 0;     // lines in basis_
   std::vector<T> basis_;  // the lineality space's RREF, k_ x d_
-  std::vector<T> copy_, gram_, aug_;
+  std::vector<T> copy_, gram_, aug_, m_, u_;
+  T l_ = 1;  // see solve_once
   std::vector<T>* rays_ = nullptr;
   std::vector<std::size_t> pivots_, solve_pivots_, order_;
 };

@@ -163,6 +163,7 @@ DDResult<T> embedded(const DDResult<T>& r, const std::vector<std::size_t>& colum
                      std::size_t dim) {
   DDResult<T> out;
   out.dim = dim;
+  out.primitive_rays = r.primitive_rays;
   const std::size_t n = r.ray_count();
   out.rays.assign(n * dim, T(0));
   for (std::size_t i = 0; i < n; ++i)
@@ -174,8 +175,9 @@ DDResult<T> embedded(const DDResult<T>& r, const std::vector<std::size_t>& colum
 // The canonical form in T, or in the next wider arithmetic when a number does not fit.
 // With many lines (canonical_from_rows) or the lineality space projected out, it comes
 // from the rows' echelon form, else from the lines. Without lines it needs no arithmetic
-// but gcds; with lines projected off through their Gram matrix, 64-bit numbers go to 128
-// bits at once (the projections multiply them by squared norms).
+// but gcds. (With lines, 64-bit numbers went to 128 bits at once while each ray's projection
+// solved its own system; with the system solved once, MachineCanonical::solve_once, they
+// are tried first: lrslib's tsp5.ext spent 63% of its time in the 128-bit projections.)
 template <class T>
 SpanForm canonical(std::size_t dim, DDResult<T>& r, const Rows<T>& rows) {
   using Canonical = MachineCanonical<T>;
@@ -193,21 +195,20 @@ SpanForm canonical(std::size_t dim, DDResult<T>& r, const Rows<T>& rows) {
     return canon(r, e);
   };
   if constexpr (std::is_same_v<T, mpz_class>) {
-    Canonical canon;
+    thread_local Canonical canon;  // its numbers keep their limbs from call to call
     return attempt(canon);
   } else {
     thread_local Canonical canon;  // its buffers reused, as the DD's
     using W = typename Wider<T>::type;
-    if (!std::is_same_v<T, std::int64_t> || r.line_count() == 0 || from_rows) {
-      try {
-        return attempt(canon);
-      } catch (const Overflow&) {
-      }
+    try {
+      return attempt(canon);
+    } catch (const Overflow&) {
     }
     DDResult<W> wide;
     wide.dim = r.dim;
     wide.rays = widened<W>(r.rays);
     wide.lines = widened<W>(r.lines);
+    wide.primitive_rays = r.primitive_rays;
     return canonical<W>(dim, wide, widened_rows<W>(rows));
   }
 }

@@ -186,6 +186,7 @@ TEST(ArithmeticKernels, CanonicalFormFromTheRowsEqualsTheOneFromTheLines) {
     DDResult<mpz_class> from_rows;
     from_rows.dim = dim;
     from_rows.rays = from_lines.rays;
+    const std::vector<mpz_class> rays_in = from_lines.rays;  // GMP's canonical form takes them
     std::vector<mpz_class> flat;
     for (const auto& r : rows) flat.insert(flat.end(), r.begin(), r.end());
     const RowEchelon<mpz_class> e =
@@ -202,7 +203,7 @@ TEST(ArithmeticKernels, CanonicalFormFromTheRowsEqualsTheOneFromTheLines) {
       for (const auto& x : flat) flat64.push_back(x.get_si());
       DDResult<std::int64_t> r64;
       r64.dim = dim;
-      for (const auto& x : from_rows.rays) r64.rays.push_back(x.get_si());
+      for (const auto& x : rays_in) r64.rays.push_back(x.get_si());
       const auto e64 =
           MachineCanonical<std::int64_t>::row_echelon_from_right(flat64.data(), rows.size(), dim);
       const SpanForm c = MachineCanonical<std::int64_t>(dim)(r64, e64);
