@@ -587,6 +587,26 @@ FilterVerdict positively_spans_quick(const FloatRows& w) {
   return d == 6 ? quick_filter<6>(w) : (d == 3 ? quick_filter<3>(w) : quick_filter<0>(w));
 }
 
+namespace detail {
+
+bool certifies_unit_dependency(const FloatRows& w, const std::vector<std::size_t>& basis,
+                               const std::vector<double>& inverse) {
+  const std::size_t d = w.dim, m = w.rows();
+  if (!w.finite || d == 0 || m <= d || basis.size() != d || inverse.size() != d * d) return false;
+  std::vector<char> seen(m, 0);
+  for (std::size_t k : basis) {
+    if (k >= m || seen[k]) return false;
+    seen[k] = 1;
+  }
+  QuickSpace& s = quick_space();
+  // the instances positively_spans_quick() runs
+  return d == 6   ? synthesis::certifies_unit_dependency<6>(w, basis, inverse, s)
+         : d == 3 ? synthesis::certifies_unit_dependency<3>(w, basis, inverse, s)
+                  : synthesis::certifies_unit_dependency<0>(w, basis, inverse, s);
+}
+
+}  // namespace detail
+
 FilterVerdict positively_spans_filtered(const FloatRows& w, std::vector<double>* direction) {
   const std::size_t d = w.dim, m = w.rows();
   // unknown: the last direction tried as a separation, for an exact certificate

@@ -3,12 +3,15 @@
 // must defer on the boundary; Nguyen's antipodal pair at mu (1 +- 1e-9) under rational
 // rotations; the line test against is_form_closed on degenerate spatial subsets; the
 // quality's upper bound never below the exact epsilon; the filter's quick stage alone on
-// degenerate rows and on both sides of a rotated boundary.
+// degenerate rows and on both sides of a rotated boundary; its "yes" check alone on true
+// dependencies, on claims wrong by a hair (zero and negative coefficients, rank deficits,
+// forged inverses, extreme scales) and on random claims, against a rational oracle.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <numeric>
 #include <random>
 
 #include "polycone/analysis/form_closure_test.hpp"
@@ -288,6 +291,429 @@ TEST(GraspFilter, QuickTestAgreesWithTheExactTest) {
   std::cout << trials << " random row sets: " << yes << " spanning and " << no
             << " not, by the quick test; " << unknown << " left; " << near_yes
             << " certified at 1e-9 from the boundary\n";
+}
+
+// The quick stage's "yes" check alone (detail::certifies_unit_dependency). A claim is the
+// rows, a basis of d of them and an approximate inverse R of M (column i = row basis[i]);
+// it is true when the exact scaled rows v_k = w_k / s_k (s_k the double of the row's largest
+// entry, as float_rows documents) have M invertible and lambda_B = M^-1 (-sum_N v_k) > 0.
+// The oracle solves that in rationals; is_form_closed checks the conclusion.
+
+// v_k = w_k / s_k, exactly
+std::vector<std::vector<Rational>> exact_scaled(const Matrix& rows) {
+  std::vector<std::vector<Rational>> out;
+  for (const Vector& w : rows) {
+    double big = 0;
+    for (const Integer& x : w) big = std::max(big, std::abs(x.get_d()));
+    const Rational s = rational_from_double(big);
+    std::vector<Rational> v;
+    for (const Integer& x : w) v.push_back(Rational(x) / s);
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+// The claim's exact lambda_B, by Gauss-Jordan in rationals; empty when M is singular.
+std::vector<Rational> exact_lambda(const Matrix& rows, const std::vector<std::size_t>& basis) {
+  const auto v = exact_scaled(rows);
+  const std::size_t d = basis.size();
+  std::vector<std::vector<Rational>> a(d, std::vector<Rational>(d + 1, 0));  // [M | b]
+  for (std::size_t i = 0; i < d; ++i)
+    for (std::size_t j = 0; j < d; ++j) a[j][i] = v[basis[i]][j];
+  for (std::size_t k = 0; k < v.size(); ++k)
+    if (std::find(basis.begin(), basis.end(), k) == basis.end())
+      for (std::size_t j = 0; j < d; ++j) a[j][d] -= v[k][j];
+  for (std::size_t c = 0; c < d; ++c) {
+    std::size_t p = c;
+    while (p < d && a[p][c] == 0) ++p;
+    if (p == d) return {};
+    std::swap(a[p], a[c]);
+    for (std::size_t i = 0; i < d; ++i) {
+      if (i == c || a[i][c] == 0) continue;
+      const Rational f = a[i][c] / a[c][c];
+      for (std::size_t j = c; j <= d; ++j) a[i][j] -= f * a[c][j];
+    }
+  }
+  std::vector<Rational> lambda(d);
+  for (std::size_t i = 0; i < d; ++i) lambda[i] = a[i][d] / a[i][i];
+  return lambda;
+}
+
+bool all_positive(const std::vector<Rational>& lambda) {
+  return !lambda.empty() &&
+         std::all_of(lambda.begin(), lambda.end(), [](const Rational& l) { return l > 0; });
+}
+
+// M~ (row-major, column i = rounded row basis[i]) and its inverse in doubles (Gauss-Jordan
+// with partial pivoting; empty when a pivot is 0).
+std::vector<double> basis_matrix(const FloatRows& w, const std::vector<std::size_t>& basis) {
+  const std::size_t d = w.dim;
+  std::vector<double> m(d * d);
+  for (std::size_t i = 0; i < d; ++i)
+    for (std::size_t j = 0; j < d; ++j) m[j * d + i] = w.values[basis[i] * d + j];
+  return m;
+}
+
+std::vector<double> inverse(std::vector<double> m, std::size_t d) {
+  std::vector<double> r(d * d, 0);
+  for (std::size_t i = 0; i < d; ++i) r[i * d + i] = 1;
+  for (std::size_t c = 0; c < d; ++c) {
+    std::size_t p = c;
+    for (std::size_t i = c + 1; i < d; ++i)
+      if (std::abs(m[i * d + c]) > std::abs(m[p * d + c])) p = i;
+    if (m[p * d + c] == 0) return {};
+    for (std::size_t j = 0; j < d; ++j) {
+      std::swap(m[p * d + j], m[c * d + j]);
+      std::swap(r[p * d + j], r[c * d + j]);
+    }
+    const double piv = m[c * d + c];
+    for (std::size_t j = 0; j < d; ++j) m[c * d + j] /= piv, r[c * d + j] /= piv;
+    for (std::size_t i = 0; i < d; ++i) {
+      const double f = m[i * d + c];
+      if (i == c || f == 0) continue;
+      for (std::size_t j = 0; j < d; ++j)
+        m[i * d + j] -= f * m[c * d + j], r[i * d + j] -= f * r[c * d + j];
+    }
+  }
+  return r;
+}
+
+// Each entry times (1 + rel u), u uniform in [-1, 1].
+std::vector<double> jitter(std::vector<double> r, double rel, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (double& x : r) x *= 1 + rel * u(rng);
+  return r;
+}
+
+// Inverses a dishonest claim might bring along with `basis`: the float inverse, jittered,
+// times -1 and 3, and two forged so that R b~ (b~ = -sum_N r~_k) comes out positive: by far
+// and by a hair.
+std::vector<std::vector<double>> claimed_inverses(const FloatRows& w,
+                                                  const std::vector<std::size_t>& basis,
+                                                  std::mt19937& rng) {
+  const std::size_t d = w.dim, m = w.rows();
+  std::vector<double> r = inverse(basis_matrix(w, basis), d);
+  if (r.empty()) r = inverse(jitter(basis_matrix(w, basis), 1e-12, rng), d);
+  if (r.empty()) return {};
+  std::vector<std::vector<double>> out = {r, jitter(r, 1e-9, rng)};
+  for (double f : {-1.0, 3.0}) {
+    out.push_back(r);
+    for (double& x : out.back()) x *= f;
+  }
+  std::vector<double> b(d, 0);
+  for (std::size_t k = 0; k < m; ++k)
+    if (std::find(basis.begin(), basis.end(), k) == basis.end())
+      for (std::size_t j = 0; j < d; ++j) b[j] -= w.values[k * d + j];
+  double bb = 0, xmax = 0;
+  for (double x : b) bb += x * x;
+  std::vector<double> x(d, 0);
+  for (std::size_t i = 0; i < d; ++i) {
+    for (std::size_t j = 0; j < d; ++j) x[i] += r[i * d + j] * b[j];
+    xmax = std::max(xmax, std::abs(x[i]));
+  }
+  if (!(bb > 0)) return out;
+  for (double margin : {1.0, 1e-13 * xmax}) {
+    std::vector<double> forged = r;  // R + (t - R b~) b~^T / (b~ . b~), t = |x| + margin
+    for (std::size_t i = 0; i < d; ++i)
+      for (std::size_t j = 0; j < d; ++j)
+        forged[i * d + j] += (std::abs(x[i]) + margin - x[i]) * b[j] / bb;
+    out.push_back(std::move(forged));
+  }
+  return out;
+}
+
+// Rows from rational coordinates, permuted by `perm` and rationally rotated (rotate above),
+// as primitive integers.
+struct RowMaker {
+  std::vector<std::size_t> perm;
+  Vector operator()(const std::vector<Rational>& v) const {
+    std::vector<Rational> p(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) p[perm[i]] = v[i];
+    return primitive_integer_vector(rotate(p));
+  }
+};
+
+// Every entry times a power of 2 that puts the largest near 2^1015 (double's range ends at
+// 2^1024).
+void near_overflow(Matrix& rows) {
+  std::size_t bits = 0;
+  for (const Vector& r : rows)
+    for (const Integer& x : r) bits = std::max(bits, mpz_sizeinbase(x.get_mpz_t(), 2));
+  if (bits >= 1015) return;
+  for (Vector& r : rows)
+    for (Integer& x : r) x <<= static_cast<mp_bitcnt_t>(1015 - bits);
+}
+
+Rational power10(int e) {
+  Rational q = 1;
+  for (int i = 0; i < e; ++i) q /= 10;
+  return q;
+}
+
+std::vector<Rational> unit(std::size_t d, std::size_t i, int sign = 1) {
+  std::vector<Rational> v(d, 0);
+  v[i] = sign;
+  return v;
+}
+
+// (a) True dependencies of full rank, built with known coefficients: +-b_i (b_i a rotated
+// basis, the + rows the claim's basis) and rows -sum_i c_i b_i, c_i in {0..3}: lambda_i =
+// 1 + s_i sum_e c_ei / s_e >= 1. Certified with the float inverse and with a jittered one;
+// also near double's overflow (the entries times 2^k up to about 2^1015) and with subnormal parts
+// (+-(2^1023 e_i + e_{i+1}), scaled to e_i + 2^-1023 e_{i+1}: lambda = 1).
+TEST(GraspFilter, UnitDependencyCheckCertifiesTrueDependencies) {
+  std::mt19937 rng(2911);
+  std::uniform_int_distribution<int> coef(0, 3);
+  std::size_t certified = 0;
+  for (int trial = 0; trial < 240; ++trial) {
+    const std::size_t d = trial % 3 == 0 ? 3 : 6;
+    RowMaker row{std::vector<std::size_t>(d)};
+    std::iota(row.perm.begin(), row.perm.end(), 0);
+    std::shuffle(row.perm.begin(), row.perm.end(), rng);
+    Matrix rows;
+    std::vector<char> plus;
+    for (std::size_t i = 0; i < d; ++i)
+      for (int sign : {1, -1}) rows.push_back(row(unit(d, i, sign))), plus.push_back(sign > 0);
+    for (int e = 0; e < trial % 4; ++e) {
+      std::vector<Rational> v(d);
+      for (auto& x : v) x = -coef(rng);
+      v[static_cast<std::size_t>(e) % d] -= 1;
+      rows.push_back(row(v)), plus.push_back(0);
+    }
+    if (trial % 4 == 1) near_overflow(rows);
+    // shuffled, the basis the + rows in the order of their b_i
+    std::vector<std::size_t> order(rows.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), rng);
+    Matrix shuffled(rows.size());
+    std::vector<std::size_t> basis(d);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      shuffled[order[k]] = rows[k];
+      if (plus[k]) basis[k / 2] = order[k];
+    }
+    const FloatRows w = float_rows(shuffled, d);
+    ASSERT_TRUE(w.finite);
+    const std::vector<Rational> lambda = exact_lambda(shuffled, basis);
+    ASSERT_EQ(lambda.size(), d);
+    for (const Rational& l : lambda) ASSERT_GE(l, 1);  // the closed form's bound
+    const std::vector<double> r = inverse(basis_matrix(w, basis), d);
+    ASSERT_FALSE(r.empty());
+    EXPECT_TRUE(detail::certifies_unit_dependency(w, basis, r)) << "trial " << trial;
+    EXPECT_TRUE(detail::certifies_unit_dependency(w, basis, jitter(r, 1e-7, rng)))
+        << "trial " << trial;
+    ++certified;
+  }
+  for (std::size_t d : {3U, 6U}) {
+    Integer big = 1;
+    big <<= 1023U;
+    Matrix rows;
+    std::vector<std::size_t> basis;
+    for (std::size_t i = 0; i < d; ++i)
+      for (int sign : {1, -1}) {
+        Vector v(d, 0);
+        v[i] = big * sign, v[(i + 1) % d] = sign;
+        if (sign > 0) basis.push_back(rows.size());
+        rows.push_back(v);
+      }
+    const FloatRows w = float_rows(rows, d);
+    ASSERT_TRUE(w.finite);
+    ASSERT_EQ(w.values[1], std::ldexp(1.0, -1023));  // a subnormal entry
+    EXPECT_EQ(exact_lambda(rows, basis), std::vector<Rational>(d, 1));
+    EXPECT_TRUE(detail::certifies_unit_dependency(w, basis, inverse(basis_matrix(w, basis), d)));
+    // one row past double range: the rows are as true, but the check never guesses
+    for (Integer& x : rows[0]) x <<= 200U;
+    EXPECT_FALSE(detail::certifies_unit_dependency(float_rows(rows, d), basis,
+                                                   inverse(basis_matrix(w, basis), d)));
+  }
+  EXPECT_EQ(certified, 240U);
+}
+
+// (b) Wrong claims, each with every inverse of claimed_inverses (honest, jittered, negated,
+// tripled, forged positive): in rotated coordinates with H = {x_{d-1} = 0} and n = e_{d-1},
+// - a zero or negative coefficient: +-b_i spanning H, n, rows of H, and one row c + eps n,
+//   eps in {0, 1e-30, 1e-20, 1e-17, 1e-15, 1e-12, 1e-300} (the sum off by eps relative),
+//   the basis b_i and n: lambda_n = -eps s_n / s_c <= 0, and all rows lie in n . x >= 0;
+// - rank d - 1: the same rows without n, the basis b_i and a row of H (M is singular, M~
+//   only by rounding or not at all: a jittered inverse of it looks valid);
+// - a basis holding a row and its negative;
+// - near overflow (the integers times 2^k up to about 2^1015) and with subnormal scaled entries
+// (unrotated,
+//   2^1023 e_i, the rows' n parts 1 or 3).
+// None may be certified; the oracle confirms each claim is wrong.
+TEST(GraspFilter, UnitDependencyCheckRejectsWrongClaims) {
+  std::mt19937 rng(2912);
+  std::uniform_int_distribution<int> small(-3, 3);
+  const std::vector<Rational> epsilons = {0,           power10(30), power10(20), power10(17),
+                                          power10(15), power10(12), power10(300)};
+  std::size_t claims = 0;
+  for (int trial = 0; trial < 210; ++trial) {
+    const std::size_t d = trial % 3 == 0 ? 3 : 6;
+    RowMaker row{std::vector<std::size_t>(d)};
+    std::iota(row.perm.begin(), row.perm.end(), 0);
+    std::shuffle(row.perm.begin(), row.perm.end(), rng);
+    const Rational& eps = epsilons[static_cast<std::size_t>(trial) % epsilons.size()];
+    const int kind = trial % 3;  // 0, 1: a zero or negative coefficient; 2: rank d - 1
+    Matrix rows;
+    std::vector<std::size_t> basis;
+    for (std::size_t i = 0; i + 1 < d; ++i) {
+      basis.push_back(rows.size());
+      rows.push_back(row(unit(d, i)));
+      rows.push_back(row(unit(d, i, -1)));
+    }
+    if (kind != 2) basis.push_back(rows.size()), rows.push_back(row(unit(d, d - 1)));
+    for (int e = 0; e < 1 + trial % 2; ++e) {
+      std::vector<Rational> v(d, 0);
+      for (std::size_t i = 0; i + 1 < d; ++i) v[i] = Rational(small(rng), 2);
+      v[e % (d - 1)] += 1;
+      if (std::all_of(v.begin(), v.end(), [](const Rational& x) { return x == 0; })) v[0] = 1;
+      if (kind == 2 && e == 0) basis.push_back(rows.size());
+      rows.push_back(row(v));
+    }
+    if (kind != 2) {
+      std::vector<Rational> c(d, 0);
+      for (std::size_t i = 0; i + 1 < d; ++i) c[i] = Rational(small(rng), 4);
+      c[d - 1] = eps;
+      rows.push_back(row(c));
+    }
+    if (trial % 5 == 1) near_overflow(rows);
+    const FloatRows w = float_rows(rows, d);
+    ASSERT_TRUE(w.finite) << "trial " << trial;
+    const std::vector<Rational> lambda = exact_lambda(rows, basis);
+    if (kind == 2) {
+      ASSERT_TRUE(lambda.empty()) << "trial " << trial;
+    } else {
+      ASSERT_EQ(lambda.size(), d);
+      ASSERT_LE(lambda.back(), 0) << "trial " << trial;
+      ASSERT_EQ(lambda.back() == 0, eps == 0);
+    }
+    ASSERT_FALSE(is_form_closed(rows, d)) << "trial " << trial;
+    for (const auto& r : claimed_inverses(w, basis, rng)) {
+      EXPECT_FALSE(detail::certifies_unit_dependency(w, basis, r)) << "trial " << trial;
+      ++claims;
+    }
+    // the same rows with a basis holding b_0 and -b_0 (rows 0 and 1)
+    std::vector<std::size_t> twin = basis;
+    twin[1] = 1;
+    ASSERT_TRUE(exact_lambda(rows, twin).empty());
+    for (const auto& r : claimed_inverses(w, twin, rng)) {
+      EXPECT_FALSE(detail::certifies_unit_dependency(w, twin, r)) << "trial " << trial;
+      ++claims;
+    }
+  }
+  // subnormal scaled parts: +-2^1023 e_i (i < d - 1), n = 2^1023 e_{d-1} + e_0, and
+  // -2^1023 e_0 + t e_{d-1}: scaled, t 2^-1023 along n, lambda_n = -t 2^-1023 <= 0
+  for (std::size_t d : {3U, 6U})
+    for (int t : {0, 1, 3}) {
+      Integer big = 1;
+      big <<= 1023U;
+      Matrix rows;
+      std::vector<std::size_t> basis;
+      for (std::size_t i = 0; i + 1 < d; ++i)
+        for (int sign : {1, -1}) {
+          if (sign > 0) basis.push_back(rows.size());
+          rows.push_back(Vector(d, 0));
+          rows.back()[i] = big * sign;
+        }
+      basis.push_back(rows.size());
+      rows.push_back(Vector(d, 0));
+      rows.back()[d - 1] = big, rows.back()[0] = 1;
+      rows.push_back(Vector(d, 0));
+      rows.back()[0] = -big, rows.back()[d - 1] = t;
+      const FloatRows w = float_rows(rows, d);
+      ASSERT_TRUE(w.finite);
+      const std::vector<Rational> lambda = exact_lambda(rows, basis);
+      ASSERT_EQ(lambda.size(), d);
+      ASSERT_LE(lambda.back(), 0);
+      ASSERT_FALSE(is_form_closed(rows, d));
+      for (const auto& r : claimed_inverses(w, basis, rng)) {
+        EXPECT_FALSE(detail::certifies_unit_dependency(w, basis, r)) << "d " << d << " t " << t;
+        ++claims;
+      }
+    }
+  EXPECT_GT(claims, 2000U);
+}
+
+// (c) Random claims: rows with small entries (basis any d of them), rows -sum_i c_ki b_i +
+// noise over a random basis b_i, and +-b_i rotated with random extra rows; the float inverse,
+// jittered on every fourth. Every certified claim is true by the oracle and its rows
+// positively span (is_form_closed); the check certifies 9 in 10 of the claims true by a
+// margin (lambda's least entry at least 1e-3 of its largest).
+TEST(GraspFilter, UnitDependencyCheckAgreesWithTheExactTests) {
+  std::mt19937 rng(2913);
+  std::size_t certified = 0, rejected = 0, true_by_margin = 0, certified_by_margin = 0;
+  for (int trial = 0; trial < 6000; ++trial) {
+    const std::size_t d = trial % 2 == 0 ? 3 : 6;
+    const int family = trial % 3;
+    Matrix rows;
+    std::vector<std::size_t> basis;
+    if (family == 0) {
+      const int span = trial % 4 == 0 ? 1 : (trial % 4 == 1 ? 3 : 1000);
+      std::uniform_int_distribution<int> entry(-span, span);
+      std::uniform_int_distribution<std::size_t> count(d + 1, 4 * d);
+      rows.assign(count(rng), Vector(d));
+      for (auto& r : rows)
+        for (auto& x : r) x = entry(rng);
+      std::vector<std::size_t> all(rows.size());
+      std::iota(all.begin(), all.end(), 0);
+      std::shuffle(all.begin(), all.end(), rng);
+      basis.assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(d));
+    } else if (family == 1) {
+      std::uniform_int_distribution<int> entry(-5, 5), coef(0, 3), noise(-1, 1);
+      Matrix b(d, Vector(d));
+      for (auto& r : b)
+        for (auto& x : r) x = entry(rng);
+      for (std::size_t i = 0; i < d; ++i) basis.push_back(rows.size()), rows.push_back(b[i]);
+      for (std::size_t e = 0; e < 1 + static_cast<std::size_t>(trial) % (2 * d); ++e) {
+        Vector v(d, 0);
+        for (std::size_t i = 0; i < d; ++i) {
+          const int c = coef(rng);
+          for (std::size_t j = 0; j < d; ++j) v[j] -= c * b[i][j];
+        }
+        if (trial % 5 < 2)
+          for (auto& x : v) x += noise(rng);
+        rows.push_back(v);
+      }
+    } else {
+      RowMaker row{std::vector<std::size_t>(d)};
+      std::iota(row.perm.begin(), row.perm.end(), 0);
+      std::shuffle(row.perm.begin(), row.perm.end(), rng);
+      std::uniform_int_distribution<int> entry(-4, 4);
+      for (std::size_t i = 0; i < d; ++i) {
+        basis.push_back(rows.size());
+        rows.push_back(row(unit(d, i)));
+        rows.push_back(row(unit(d, i, -1)));
+      }
+      for (std::size_t e = 0; e < 1 + static_cast<std::size_t>(trial) % d; ++e) {
+        std::vector<Rational> v(d);
+        for (auto& x : v) x = Rational(entry(rng), 4);
+        rows.push_back(row(v));
+      }
+    }
+    const FloatRows w = float_rows(rows, d);
+    if (!w.finite) continue;  // a zero row
+    std::vector<double> r = inverse(basis_matrix(w, basis), d);
+    if (r.empty()) r.assign(d * d, 0);
+    if (trial % 4 == 3) r = jitter(r, 1e-9, rng);
+    const bool cert = detail::certifies_unit_dependency(w, basis, r);
+    const std::vector<Rational> lambda = exact_lambda(rows, basis);
+    if (cert) {
+      ++certified;
+      ASSERT_TRUE(all_positive(lambda)) << "trial " << trial;
+      ASSERT_TRUE(is_form_closed(rows, d)) << "trial " << trial;
+    } else {
+      ++rejected;
+    }
+    if (all_positive(lambda)) {
+      const Rational lo = *std::min_element(lambda.begin(), lambda.end());
+      const Rational hi = *std::max_element(lambda.begin(), lambda.end());
+      if (lo * 1000 >= hi) ++true_by_margin, certified_by_margin += cert ? 1 : 0;
+    }
+  }
+  EXPECT_GT(certified, 1000U);
+  EXPECT_GT(rejected, 1000U);
+  EXPECT_GE(certified_by_margin * 10, true_by_margin * 9);
+  std::cout << certified << " claims certified, " << rejected << " not; " << certified_by_margin
+            << " of the " << true_by_margin << " true by a margin certified\n";
 }
 
 // [f; x cross f] for each force f at the point x: one spatial point contact's wrench rows.

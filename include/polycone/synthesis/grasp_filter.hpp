@@ -61,6 +61,18 @@ FilterVerdict positively_spans_filtered(const FloatRows& rows,
 /// where it does not settle (positively_spans_filtered then runs the LP).
 FilterVerdict positively_spans_quick(const FloatRows& rows);
 
+namespace detail {
+/// positively_spans_quick()'s "yes" check alone (exposed for its tests): true only when it
+/// proves that the exact rows v_k = w_k / s_k that `rows` rounds (see above) have rank d and
+/// the strictly positive dependency sum_{k not in basis} v_k + sum_i lambda_i v_basis[i] = 0,
+/// lambda = M^-1 b > 0, M the matrix whose column i is row basis[i] and b = -sum_N v_k;
+/// `inverse` (d x d, row-major) is a claimed approximation of M^-1, trusted in nothing (only
+/// its bound ||I - inverse M|| < 1/2 is used). false also for rows out of double range,
+/// m <= d, or `basis` not d distinct row indices.
+bool certifies_unit_dependency(const FloatRows& rows, const std::vector<std::size_t>& basis,
+                               const std::vector<double>& inverse);
+}  // namespace detail
+
 /// An exact certificate that the integer `rows` (those `approx` rounds) do not positively
 /// span R^dim: the rows that `u` is nearly orthogonal to have a one-dimensional null space
 /// {t v}, and every row lies on one side of it (w . v <= 0 for all, or >= 0 for all), so a
