@@ -630,6 +630,53 @@ TEST(GraspFilter, UnitDependencyCheckRejectsWrongClaims) {
         ++claims;
       }
     }
+  // rows the doubles get wrong: get_d truncates 2^54 + 3 to 2^54. With B = 2^56 (each
+  // row's largest entry, so s_k = B), K rows (+-B carrier, n part 2^54 + 3): 1/4 + 3 2^-56,
+  // rounded 1/4; K rows (+-B, n part -2^54): -1/4; two (+-B, n part -6): -12 2^-56; every
+  // row -2^15 off its carrier (b_i = -sum_N v_i > 0, small). The basis e_i, n, with M = R =
+  // I: the rounded rows say lambda_n = 12 2^-56 > 0, the exact ones (12 - 3K) 2^-56 <= 0
+  // for K = 4 and 6; only the bound of the rows' rounding (beta) stands in the way.
+  for (std::size_t d : {3U, 6U})
+    for (int k : {4, 6}) {
+      Integer big = 1;
+      big <<= 56U;
+      Matrix rows;
+      std::vector<std::size_t> basis;
+      for (std::size_t i = 0; i < d; ++i) {
+        basis.push_back(rows.size());
+        rows.push_back(Vector(d, 0));
+        rows.back()[i] = 1;
+      }
+      const auto add = [&](std::size_t carrier, const Integer& c, long n_part) {
+        rows.push_back(Vector(d, Integer(-(1L << 15))));
+        rows.back()[carrier] = c;
+        rows.back()[d - 1] = n_part;
+      };
+      const Integer over = (Integer(1) << 54U) + 3;
+      for (int j = 0; j < k; ++j) {
+        add(static_cast<std::size_t>(j / 2) % (d - 1), j % 2 == 0 ? big : Integer(-big), 0);
+        rows.back()[d - 1] = over;
+        add(static_cast<std::size_t>(j / 2) % (d - 1), j % 2 == 0 ? big : Integer(-big), 0);
+        rows.back()[d - 1] = -(Integer(1) << 54U);
+      }
+      add(d - 2, big, -6);
+      add(d - 2, -big, -6);
+      const FloatRows w = float_rows(rows, d);
+      ASSERT_TRUE(w.finite);
+      ASSERT_EQ(w.values[(d + 1) * d - 1], 0.25);  // the first such row's n part, rounded
+      double bn = 0;
+      for (std::size_t r = d; r < rows.size(); ++r) bn -= w.values[r * d + d - 1];
+      ASSERT_EQ(bn, 12 * std::ldexp(1.0, -56));  // lambda_n > 0 in the rounded rows
+      const std::vector<Rational> lambda = exact_lambda(rows, basis);
+      ASSERT_EQ(lambda.size(), d);
+      ASSERT_EQ(lambda.back(), Rational(12 - 3 * k) / Rational(Integer(1) << 56U));
+      for (std::size_t i = 0; i + 1 < d; ++i) ASSERT_GT(lambda[i], 0);
+      std::vector<double> identity(d * d, 0);
+      for (std::size_t i = 0; i < d; ++i) identity[i * d + i] = 1;
+      EXPECT_FALSE(detail::certifies_unit_dependency(w, basis, identity))
+          << "d " << d << " K " << k;
+      ++claims;
+    }
   EXPECT_GT(claims, 2000U);
 }
 
