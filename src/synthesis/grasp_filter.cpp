@@ -304,10 +304,13 @@ QuickSpace& quick_space() {
 // outside `basis` (d rows) and rank d, given R ~ M^-1 (row-major), M the d x d matrix whose
 // column i is row basis[i]. The exact lambda_B = M^-1 b, b = -sum_N w_k, is bounded as in
 // certifies_span: ||I - R M|| <= alpha < 1/2 proves M invertible with ||M^-1|| <= ||R|| /
-// (1 - alpha), and x~ within ||M^-1|| ||b - M x~|| of lambda_B.
+// (1 - alpha), and x~ within ||M^-1|| ||b - M x~|| of lambda_B. Inlined into quick_filter, as
+// when it was the only caller (detail::certifies_unit_dependency, for the tests, is another).
 template <std::size_t D>
-bool certifies_unit_dependency(const FloatRows& w, const std::vector<std::size_t>& basis,
-                               const std::vector<double>& rinv, QuickSpace& s) {
+[[gnu::always_inline]] inline bool certifies_unit_dependency(const FloatRows& w,
+                                                             const std::vector<std::size_t>& basis,
+                                                             const std::vector<double>& rinv,
+                                                             QuickSpace& s) {
   const std::size_t d = D != 0 ? D : w.dim, m = w.rows();
   s.in_basis.assign(m, 0);
   for (std::size_t k : basis) s.in_basis[k] = 1;
@@ -599,7 +602,7 @@ bool certifies_unit_dependency(const FloatRows& w, const std::vector<std::size_t
     seen[k] = 1;
   }
   QuickSpace& s = quick_space();
-  // the instances positively_spans_quick() runs
+  // the dimensions positively_spans_quick() compiles
   return d == 6   ? synthesis::certifies_unit_dependency<6>(w, basis, inverse, s)
          : d == 3 ? synthesis::certifies_unit_dependency<3>(w, basis, inverse, s)
                   : synthesis::certifies_unit_dependency<0>(w, basis, inverse, s);
