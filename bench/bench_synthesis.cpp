@@ -454,10 +454,12 @@ void run_scene_decisions(const std::string& dir, const std::string& scene, std::
   }
   const double m = static_cast<double>(sets.size()), e = static_cast<double>(exact_count);
   const double ours_rate = m / s_ours[passes / 2], flt_rate = m / s_flt[passes / 2];
+  // --decisions-only runs no GMP LP: its rate is "-", not 0/0.
+  const std::string gmp_rate = exact_count == 0 ? "-" : std::to_string(std::lround(e / gmp));
   std::printf(
-      "| %s | %zu (%zu closed, %zu open by the line test) | %.0f | %zu | %.0f | %.0f | %.1f | "
+      "| %s | %zu (%zu closed, %zu open by the line test) | %.0f | %zu | %s | %.0f | %.1f | "
       "%zu/%zu | %zu/%zu |\n",
-      scene.c_str(), sets.size(), closed, by_line, ours_rate, fallbacks, e / gmp, flt_rate,
+      scene.c_str(), sets.size(), closed, by_line, ours_rate, fallbacks, gmp_rate.c_str(), flt_rate,
       ours_rate / flt_rate, gmp_disagree, exact_count, flt_disagree, sets.size());
   std::fflush(stdout);
 }
