@@ -71,30 +71,36 @@ struct Tableau {
   }
 };
 
-// Solves M x = b for a d x d row-major M by Gaussian elimination with partial pivoting; false
-// when a pivot is zero.
-bool solve(std::vector<double> m, std::vector<double>& b, std::size_t d) {
-  for (std::size_t k = 0; k < d; ++k) {
+// Solves G z = rhs in place (n x n, row-major, Gaussian elimination with partial pivoting);
+// false when a pivot's magnitude is not above `min_pivot` (NaN included).
+bool solve_in_place(std::vector<double>& g, std::vector<double>& z, std::size_t n,
+                    double min_pivot) {
+  for (std::size_t k = 0; k < n; ++k) {
     std::size_t p = k;
-    for (std::size_t i = k + 1; i < d; ++i)
-      if (std::abs(m[i * d + k]) > std::abs(m[p * d + k])) p = i;
-    if (m[p * d + k] == 0) return false;
+    for (std::size_t i = k + 1; i < n; ++i)
+      if (std::abs(g[i * n + k]) > std::abs(g[p * n + k])) p = i;
+    if (!(std::abs(g[p * n + k]) > min_pivot)) return false;
     if (p != k) {
-      for (std::size_t j = 0; j < d; ++j) std::swap(m[p * d + j], m[k * d + j]);
-      std::swap(b[p], b[k]);
+      for (std::size_t j = 0; j < n; ++j) std::swap(g[p * n + j], g[k * n + j]);
+      std::swap(z[p], z[k]);
     }
-    for (std::size_t i = k + 1; i < d; ++i) {
-      const double f = m[i * d + k] / m[k * d + k];
-      for (std::size_t j = k; j < d; ++j) m[i * d + j] -= f * m[k * d + j];
-      b[i] -= f * b[k];
+    for (std::size_t i = k + 1; i < n; ++i) {
+      const double f = g[i * n + k] / g[k * n + k];
+      for (std::size_t j = k; j < n; ++j) g[i * n + j] -= f * g[k * n + j];
+      z[i] -= f * z[k];
     }
   }
-  for (std::size_t k = d; k-- > 0;) {
-    double s = b[k];
-    for (std::size_t j = k + 1; j < d; ++j) s -= m[k * d + j] * b[j];
-    b[k] = s / m[k * d + k];
+  for (std::size_t k = n; k-- > 0;) {
+    double v = z[k];
+    for (std::size_t j = k + 1; j < n; ++j) v -= g[k * n + j] * z[j];
+    z[k] = v / g[k * n + k];
   }
   return true;
+}
+
+// Solves M x = b for a d x d row-major M, leaving M as it is; false when a pivot is zero.
+bool solve(std::vector<double> m, std::vector<double>& b, std::size_t d) {
+  return solve_in_place(m, b, d, 0);
 }
 
 // The rows r_k . u < 0 for every exact row: a separation.
@@ -385,32 +391,6 @@ template <std::size_t D>
   return true;
 }
 
-// Solves G z = rhs in place (n x n, row-major, Gaussian elimination with partial pivoting);
-// false when a pivot is zero.
-bool solve_in_place(std::vector<double>& g, std::vector<double>& z, std::size_t n) {
-  for (std::size_t k = 0; k < n; ++k) {
-    std::size_t p = k;
-    for (std::size_t i = k + 1; i < n; ++i)
-      if (std::abs(g[i * n + k]) > std::abs(g[p * n + k])) p = i;
-    if (!(std::abs(g[p * n + k]) > 1e-300)) return false;
-    if (p != k) {
-      for (std::size_t j = 0; j < n; ++j) std::swap(g[p * n + j], g[k * n + j]);
-      std::swap(z[p], z[k]);
-    }
-    for (std::size_t i = k + 1; i < n; ++i) {
-      const double f = g[i * n + k] / g[k * n + k];
-      for (std::size_t j = k; j < n; ++j) g[i * n + j] -= f * g[k * n + j];
-      z[i] -= f * z[k];
-    }
-  }
-  for (std::size_t k = n; k-- > 0;) {
-    double v = z[k];
-    for (std::size_t j = k + 1; j < n; ++j) v -= g[k * n + j] * z[j];
-    z[k] = v / g[k * n + k];
-  }
-  return true;
-}
-
 // From a direction u with r_k . u <= ~0 for every row and < 0 for some: u + delta v, v with
 // r_k . v = -1 on the rows u is tight on (nearly: their least-norm solution), delta small
 // enough that the others stay negative; then checked rigorously (separates).
@@ -445,7 +425,7 @@ bool strict_separation(const FloatRows& w, QuickSpace& s) {
       if (a == c) trace += v;
     }
   for (std::size_t a = 0; a < nt; ++a) s.g[a * nt + a] += 1e-10 * trace;
-  if (!solve_in_place(s.g, s.z, nt)) return false;
+  if (!solve_in_place(s.g, s.z, nt, 1e-300)) return false;
   s.v.assign(d, 0);
   for (std::size_t a = 0; a < nt; ++a)
     for (std::size_t j = 0; j < d; ++j) s.v[j] += s.z[a] * w.values[s.tight[a] * d + j];
