@@ -118,6 +118,7 @@ std::string describe(const ConversionStats& st) {
   if (st.redundant_rows_removed > 0)
     s = "redundancy removal (" + std::to_string(st.redundant_rows_removed) + " rows) + dd";
   if (st.norm_order) s += " (rows by norm)";
+  if (st.rival_order) s += " (rows as given, beside the first order)";
   return s + ", peak " + std::to_string(st.max_intermediate_rays) + " rays";
 }
 

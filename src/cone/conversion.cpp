@@ -26,22 +26,23 @@ using detail::widened_rows;
 using detail::Wider;
 
 SpanForm convert_exact(const RowsRef& face, const ConversionOptions& options, ConversionStats& st,
-                       const detail::EarlyRaysLimit& early = {}) {
+                       const detail::EarlyRaysLimit& early = {},
+                       const detail::RivalOrder& rival = {}) {
   // Start in the narrowest arithmetic the input fits in.
   if (!options.gmp_only) {
     try {
       return detail::run_double_description(prepare<std::int64_t>(face, options.order), face.dim,
-                                            options, st, early);
+                                            options, st, early, rival);
     } catch (const Overflow&) {  // an input number does not fit (the run itself widens)
     }
     try {
       return detail::run_double_description(prepare<detail::Int128>(face, options.order), face.dim,
-                                            options, st, early);
+                                            options, st, early, rival);
     } catch (const Overflow&) {
     }
   }
   return detail::run_double_description(prepare<mpz_class>(face, options.order), face.dim, options,
-                                        st, early);
+                                        st, early, rival);
 }
 
 // What the answer's rays are, for the size checks' messages, and whether they run: only
@@ -97,16 +98,21 @@ SpanForm convert_reverse_search(const RowsRef& face, const ConversionOptions& op
 // norm; cddlib's sampleh8.ine, lrslib's cp6.ine and mp5.ext). The limit was 16 (m + d)
 // before three quarters of the rows: lrslib's mp5.ext (32 rows in R^11) passed it only at
 // row 21, after 90% of its time, and cyclic_d4_n100.ext lost 20% to its late restart; the
-// grid of limits (3-16) x (1/2-3/4) on the 252 inputs put 4 and 3/5 best (section 23). The
-// answer is the same.
+// grid of limits (3-16) x (1/2-3/4) on the 252 inputs put 4 and 3/5 best (section 23).
+// Either order runs beside the rows as given (RowOrder::max_index) once it has taken 0.1 s,
+// the rival kept to half its pace and taking over where it gets as far in that time
+// (RivalOrder, exact_rows.hpp): cddlib's prodst62.ext (3,461 points in R^25, 168 facets)
+// grows slowly in lex_min order, never reaching the limit, and took 640 s; as given, 4 s
+// (bench/RESULTS.md section 25). The answer is the same.
 SpanForm exact_two_orders(const RowsRef& face, const ConversionOptions& options,
                           ConversionStats& st) {
   const std::size_t rows = face.inequalities.size() + face.equalities.size();
   const detail::EarlyRaysLimit early{4 * (rows + face.dim), 3 * rows / 5};
   if (options.order != RowOrder::lex_min || early.rays >= options.max_rays || early.rows == 0)
     return convert_exact(face, options, st);
+  detail::RivalOrder rival{&face, RowOrder::max_index, 1'000'000, 0.1, 0.5};
   try {
-    return convert_exact(face, options, st, early);
+    return convert_exact(face, options, st, early, rival);
   } catch (const detail::RaysLimit& e) {
     if (e.at_last_row) throw;  // max_rays at the last row: the answer itself is that large
   }
@@ -116,7 +122,7 @@ SpanForm exact_two_orders(const RowsRef& face, const ConversionOptions& options,
   st.norm_order = true;
   ConversionOptions by_norm = options;
   by_norm.order = RowOrder::min_norm;
-  return convert_exact(face, by_norm, st);
+  return convert_exact(face, by_norm, st, {}, rival);
 }
 
 // automatic's choice between the two methods: the double description (above), bounded by

@@ -26,6 +26,7 @@
 // again), so that an Overflow in checked machine arithmetic leaves the cone before the row:
 // the caller carries it over to a wider arithmetic and goes on from that row.
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
@@ -135,6 +136,7 @@ class DoubleDescription {
     rows_added_ = 0;
     peak_rays_ = 0;
     parallel_loops_ = 0;
+    work_ = 0;
     line_storage_.assign(dim_ * dim_, T(0));
     for (std::size_t i = 0; i < dim_; ++i) line_storage_[i * dim_ + i] = T(1);
     line_slot_.resize(dim_);
@@ -187,6 +189,7 @@ class DoubleDescription {
         rows_added_(from.rows_added_),
         peak_rays_(from.peak_rays_),
         parallel_loops_(from.parallel_loops_),
+        work_(from.work_),
         lineality_dim_(from.lineality_dim_),
         line_slot_(std::move(from.line_slot_)),
         zero_sets_(std::move(from.zero_sets_)) {
@@ -208,6 +211,11 @@ class DoubleDescription {
 
   /// The loops run over threads so far (ConversionStats::parallel_loops).
   std::size_t parallel_loops() const { return parallel_loops_; }
+
+  /// The work done so far, in rough units of one entry's product (see count_work): a
+  /// measure that depends on the input and the row order only, not on the machine or the
+  /// threads, by which automatic's orders share the processor (conversion.cpp).
+  std::uint64_t work() const { return work_; }
 
   DDResult<T> result() && {
     DDResult<T> r;
@@ -259,6 +267,7 @@ class DoubleDescription {
     }
     if (best == lineality_dim_) return false;
     const std::size_t n = ray_count();
+    count_work((lineality_dim_ + n) * dim_);
     ray_values_.resize(n);
     for (std::size_t i = 0; i < n; ++i) row_dot(ray_values_[i], a, ray(i));
     T* l = pivot_line_.data();
@@ -345,13 +354,21 @@ class DoubleDescription {
   // scratch (new_coords_, new_zero_sets_), and the rays change only in the last step.
   void cut(const T* a, std::size_t bit, bool equality) {
     classify_rays_by_sign(a, bit);
+    count_work(ray_count() * dim_);
     if (plus_rays_.empty() && (!equality || minus_rays_.empty())) return;  // a redundant row
     // the rays that stay: those on the row, and for an inequality those with a.r < 0
     const std::size_t kept = zero_rays_.size() + (equality ? 0 : minus_rays_.size());
+    count_work(plus_rays_.size() * minus_rays_.size() * zero_set_words_);
     find_adjacent_pairs(bit, kept);
     form_new_rays(bit);
+    count_work(adjacent_pairs_.size() * dim_);
     replace_cut_rays(equality);
   }
+
+  // work(): the products a.r (rays x entries), the pairs' zero sets (plus x minus x
+  // words: what the brute force would read; the searches that skip pairs do less, and
+  // the adjacency tests more, so a rough measure), the new rays (pairs x entries).
+  void count_work(std::size_t units) { work_ += units; }
 
   // Step 1 of cut: the values a.r into ray_values_, the rays by the sign of a.r into
   // plus_rays_, minus_rays_ and zero_rays_ (each in the rays' order), and the row's bit set
@@ -1258,8 +1275,18 @@ class DoubleDescription {
   bool adjacent(const std::uint64_t* common, std::size_t p, std::size_t m) const {
     if (tight_rays_by_row_.empty()) return adjacent_by_scan(common, p, m);
     const std::vector<std::uint32_t>* shortest = nullptr;
+    // The words where `common` has bits: with many rows (words) a common zero set of about
+    // d rows has bits in few of them, and the containment tests below read those only
+    // (cddlib's prodst62.ext: 55 words, bits in 13 of them on average, 1.3 times faster).
+    std::array<std::uint32_t, kMaxBusyWords> busy;
+    std::size_t busy_count = 0;
+    const bool collect = zero_set_words_ >= kMinBusyWords;
     for (std::size_t w = 0; w < zero_set_words_; ++w) {
       std::uint64_t bits = common[w];
+      if (collect && bits != 0 && busy_count <= kMaxBusyWords) {
+        if (busy_count < kMaxBusyWords) busy[busy_count] = static_cast<std::uint32_t>(w);
+        ++busy_count;
+      }
       while (bits) {
         const std::size_t b = w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
         bits &= bits - 1;
@@ -1271,12 +1298,24 @@ class DoubleDescription {
     // No common tight row: every other ray "contains" the empty set, so p and m are
     // adjacent only when they are the only two rays.
     if (!shortest) return ray_count() <= 2;
+    if (collect && busy_count <= kMaxBusyWords) {
+      for (std::uint32_t r : *shortest) {
+        if (r == p || r == m) continue;
+        const std::uint64_t* zr = zero_set(r);
+        std::size_t k = 0;
+        while (k < busy_count && (common[busy[k]] & ~zr[busy[k]]) == 0) ++k;
+        if (k == busy_count) return false;
+      }
+      return true;
+    }
     for (std::uint32_t r : *shortest) {
       if (r == p || r == m) continue;
       if (zero_set_contains(r, common)) return false;
     }
     return true;
   }
+  static constexpr std::size_t kMaxBusyWords = 32;
+  static constexpr std::size_t kMinBusyWords = 8;  // below, the plain test (4 words: 15% slower)
 
   // Does ray r's zero set contain `common`? Then r blocks the pair (p, m).
   bool zero_set_contains(std::size_t r, const std::uint64_t* common) const {
@@ -1326,6 +1365,7 @@ class DoubleDescription {
   std::size_t rows_added_ = 0;      // rows processed so far: also the next row's bit
   std::size_t peak_rays_ = 0;       // the most rays held after any row
   std::size_t parallel_loops_ = 0;  // loops run over threads (see split)
+  std::uint64_t work_ = 0;          // see work()
   // The current cone C_k: lin(lines) + cone(rays).
   std::vector<T> line_storage_;         // dim_ slots of dim_ entries; see line_slot_
   std::size_t lineality_dim_ = 0;       // the number of lines: dim lin C_k

@@ -117,6 +117,25 @@ struct RowsRef {
   const Matrix& equalities;
 };
 
+/// automatic's rival order (conversion.cpp, exact_two_orders). A run's clock starts where
+/// its work (DoubleDescription::work) passes `clock_after` (below that no clock is read).
+/// Once its time passes `after_seconds`, after each of its rows the same rows in `order`
+/// get a trial: the rival run (kept from trial to trial) adds rows while its
+/// time for its first k rows stays within `share` times the first run's for its first k,
+/// until it has as many rows as the first run. If it gets there, the first run is given up
+/// and the rival finishes alone; else the first run goes on. The answer is the same either
+/// way (the canonical form does not depend on the order); the rival costs at most `share`
+/// times the first run's time. Which run finishes may depend on the machine's speed where
+/// the two paces are close. The rival gives up on an overflow or a ray limit of its own.
+/// No face: no rival.
+struct RivalOrder {
+  const RowsRef* face = nullptr;
+  RowOrder order = RowOrder::max_index;
+  std::uint64_t clock_after = 0;
+  double after_seconds = 0;
+  double share = 0.5;
+};
+
 // See Rows: with fewer rows than half the dimension, or always (then also when no row is
 // nonzero, dd_dim = 0). Throws Overflow when the echelon form does not fit in T.
 template <class T>
@@ -228,20 +247,23 @@ constexpr ArithmeticUsed arithmetic_name() {
 /// path): an Overflow carries the state over to the next wider arithmetic, which goes on
 /// from the failed row; the answer in canonical form, `dim` its dimension. Compiled once,
 /// in double_description.cpp, with the method itself. `early`: a smaller ray limit for the
-/// first rows (EarlyRaysLimit, double_description.hpp).
+/// first rows (EarlyRaysLimit, double_description.hpp); `rival`: the same rows in another
+/// order, run beside it past a work bound (RivalOrder).
 template <class T>
 SpanForm run_double_description(const Rows<T>& rows, std::size_t dim,
                                 const ConversionOptions& options, ConversionStats& st,
-                                const EarlyRaysLimit& early = {});
+                                const EarlyRaysLimit& early = {}, const RivalOrder& rival = {});
 extern template SpanForm run_double_description<std::int64_t>(const Rows<std::int64_t>&,
                                                               std::size_t, const ConversionOptions&,
                                                               ConversionStats&,
-                                                              const EarlyRaysLimit&);
+                                                              const EarlyRaysLimit&,
+                                                              const RivalOrder&);
 extern template SpanForm run_double_description<Int128>(const Rows<Int128>&, std::size_t,
                                                         const ConversionOptions&, ConversionStats&,
-                                                        const EarlyRaysLimit&);
+                                                        const EarlyRaysLimit&, const RivalOrder&);
 extern template SpanForm run_double_description<mpz_class>(const Rows<mpz_class>&, std::size_t,
                                                            const ConversionOptions&,
-                                                           ConversionStats&, const EarlyRaysLimit&);
+                                                           ConversionStats&, const EarlyRaysLimit&,
+                                                           const RivalOrder&);
 
 }  // namespace polycone::detail

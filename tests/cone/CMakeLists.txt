@@ -23,6 +23,8 @@ polycone_add_test(test_conversion_cddlib_min_norm test_conversion_cddlib.cpp
                   PREFIX "min_norm.")
 # the pair search on packed zero sets and the norm order, against cddlib (issue 32)
 polycone_add_test(test_conversion_orders test_conversion_orders.cpp LIBS polycone_test_support)
+# white-box: automatic's race of two row orders (src/cone/exact_rows.hpp, RivalOrder)
+target_include_directories(test_conversion_orders PRIVATE ${PROJECT_SOURCE_DIR}/src)
 polycone_add_test(test_cone test_cone.cpp)
 polycone_add_test(test_decisions test_decisions.cpp)
 polycone_add_test(test_operations test_operations.cpp)

@@ -3,11 +3,14 @@
 // norm (RowOrder::min_norm), which `automatic` turns to where lex_min's cones grow early.
 // Every answer is checked independently: each facet holds on every generator and is tight on
 // generators of rank d - 1 (the rank test), and the count equals cddlib's (GMP, a test-only
-// oracle); every order and method gives the same canonical answer.
+// oracle); every order and method gives the same canonical answer, and so does automatic's
+// race of two orders (RivalOrder), the rival made to win at once or to lose.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <random>
 
+#include "cone/exact_rows.hpp"
 #include "polycone/cone/conversion.hpp"
 #include "support/cdd_oracle.hpp"
 #include "support/cone_checks.hpp"
@@ -86,6 +89,58 @@ TEST(ConversionOrders, NormOrderOnTwoSpheres) {
   const FaceForm outer = to_face_form(sphere_points(4, 18));
   EXPECT_EQ(by_norm.inequalities, outer.inequalities);
   expect_facets_of(s, by_norm);
+}
+
+// The face form f by the double description in lex_min order from 64-bit integers (widening
+// as it overflows), its rows in the order given as the rival: share 1e300 keeps the rival
+// within pace, so it wins its first trial, after the first row, and finishes alone; share
+// -1 never lets it add a row.
+SpanForm raced(const FaceForm& f, double share, ConversionStats& st) {
+  const detail::RowsRef ref{f.dim, f.inequalities, f.equalities};
+  const detail::RivalOrder rival{&ref, RowOrder::max_index, 0, 0.0, share};
+  return detail::run_double_description(detail::prepare<std::int64_t>(ref, RowOrder::lex_min),
+                                        f.dim, ConversionOptions{}, st, {}, rival);
+}
+
+void expect_same(const SpanForm& a, const SpanForm& b) {
+  EXPECT_EQ(a.rays, b.rays);
+  EXPECT_EQ(a.lines, b.lines);
+}
+
+TEST(ConversionOrders, EitherRunOfTheRaceGivesTheSameAnswer) {
+  const SpanForm points = sphere_points(4, 18);
+  std::vector<FaceForm> faces{FaceForm{points.dim, points.rays, {}}};
+  // 40 random points of R^5 with entries up to 2^28: the run overflows 64 and 128 bits
+  std::mt19937_64 rng(32);
+  std::uniform_int_distribution<long> entry(-(1L << 28), 1L << 28);
+  FaceForm wide{6, {}, {}};
+  for (int i = 0; i < 40; ++i) {
+    Vector row{Integer(-(1L << 28))};
+    for (int j = 0; j < 5; ++j) row.emplace_back(entry(rng));
+    wide.inequalities.push_back(std::move(row));
+  }
+  faces.push_back(wide);
+  // with equalities and a lineality space: the sphere's rows, one of them an equality, in R^6
+  FaceForm lifted{6, {}, {}};
+  for (const Vector& r : points.rays) {
+    Vector row = r;
+    row.emplace_back(0);
+    lifted.inequalities.push_back(std::move(row));
+  }
+  lifted.equalities.push_back(lifted.inequalities.back());
+  lifted.inequalities.pop_back();
+  faces.push_back(lifted);
+  for (const FaceForm& f : faces) {
+    ConversionOptions exact;
+    exact.method = ConversionMethod::double_description;
+    exact.gmp_only = true;
+    const SpanForm plain = to_span_form(f, exact);
+    ConversionStats won, lost;
+    expect_same(raced(f, 1e300, won), plain);
+    EXPECT_TRUE(won.rival_order);
+    expect_same(raced(f, -1.0, lost), plain);
+    EXPECT_FALSE(lost.rival_order);
+  }
 }
 
 }  // namespace

@@ -108,6 +108,9 @@ struct ConversionStats {
   /// lex_min order its intermediate cones outgrew 4 (m + d) rays (m rows in R^d) before
   /// three fifths of the rows.
   bool norm_order = false;
+  /// automatic's answer came from the rows in the order given (RowOrder::max_index), run
+  /// beside the first order once that had done much work, and finished first.
+  bool rival_order = false;
 };
 
 /// Face form -> minimal span form.
