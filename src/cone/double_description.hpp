@@ -249,13 +249,25 @@ class DoubleDescription {
   // a.v != 0 change, and the pivot line leaves the order without moving any other: with a
   // large lineality space (d lines at the start) a sparse row costs O(lines * nonzeros),
   // not O(lines * d).
+  //
+  // Exact arithmetic pivots on the line of least |a.l| (the first of those): every changed
+  // vector is multiplied by |a.l|, so the numbers grow least. Which line is taken changes
+  // only the rays' representatives modulo the lineality space, not the rays, their zero
+  // sets or their order, and the canonical form projects that space out: the answer is the
+  // same. On lrslib's vol1.ext (51-bit entries) the rays after its 8 pivots have at most
+  // 69 bits instead of 103 and the machine tiers take 5 rows instead of 1: 95 -> 83 us,
+  // and with the 128-bit tier's wide combinations (arithmetic.hpp) 70 -> 59 us. Double
+  // precision keeps the first line, as it always did.
   bool absorb_by_line(const T* a, std::size_t bit, bool equality) {
     find_support(a);
     std::size_t best = lineality_dim_;
     line_values_.resize(lineality_dim_);
     for (std::size_t i = 0; i < lineality_dim_; ++i) {
       row_dot(line_values_[i], a, line(i));
-      if (best == lineality_dim_ && arith_.sign(line_values_[i]) != 0) best = i;
+      if (arith_.sign(line_values_[i]) == 0) continue;
+      if (best == lineality_dim_ ||
+          (!std::is_same_v<T, double> && abs_less(line_values_[i], line_values_[best])))
+        best = i;
     }
     if (best == lineality_dim_) return false;
     const std::size_t n = ray_count();
@@ -313,6 +325,16 @@ class DoubleDescription {
       note_peak();
     }
     return true;
+  }
+
+  // |x| < |y| (exact arithmetic)
+  static bool abs_less(const T& x, const T& y) {
+    if constexpr (std::is_same_v<T, mpz_class>)
+      return mpz_cmpabs(x.get_mpz_t(), y.get_mpz_t()) < 0;
+    else if constexpr (std::is_same_v<T, double>)
+      return false;  // not used: double precision keeps the first line
+    else
+      return CheckedArith<T>::uabs(x) < CheckedArith<T>::uabs(y);
   }
 
   // The nonzero columns of a row, kept when they are few (at most half the entries): the
