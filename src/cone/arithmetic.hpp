@@ -6,6 +6,7 @@
 // double).
 #include <gmpxx.h>
 
+#include <algorithm>
 #include <bit>
 #include <climits>
 #include <cmath>
@@ -218,8 +219,60 @@ struct Arith<std::int64_t> : CheckedArith<std::int64_t> {
   static Integer to_integer(std::int64_t v) { return Integer(static_cast<long>(v)); }
 };
 
+/// 128-bit arithmetic whose products, sums and combinations that overflow 128 bits are
+/// formed in GMP numbers and narrowed back when the result (the combination made
+/// primitive) fits: as the 64-bit tier does in 128 bits, a step overflows only if its
+/// result does not fit, not when an intermediate does. On lrslib's vol1.ext the
+/// combinations of the rows 5 to 9 reach 157 bits before they are made primitive (at most
+/// 111 after), so that the run went on in GMP from row 5 (allocations, a GMP call per
+/// entry); now from row 10 (its values have 129 bits): 70 -> 59 us.
 template <>
 struct Arith<Int128> : CheckedArith<Int128> {
+  using T = Int128;
+  T dot(const T* a, const T* b, std::size_t n) const {
+    T s = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      T p;
+      if (__builtin_mul_overflow(a[i], b[i], &p) || __builtin_add_overflow(s, p, &s))
+        return wide_dot(a, b, nullptr, n);
+    }
+    return s;
+  }
+  T dot_at(const T* a, const T* b, const std::uint32_t* at, std::size_t n) const {
+    T s = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      T p;
+      if (__builtin_mul_overflow(a[at[i]], b[at[i]], &p) || __builtin_add_overflow(s, p, &s))
+        return wide_dot(a, b, at, n);
+    }
+    return s;
+  }
+  // out = a * x - b * y, made primitive (out may be x; on an Overflow it is unchanged)
+  void combine_normalized(T* out, const T& a, const T* x, const T& b, const T* y,
+                          std::size_t n) const {
+    constexpr std::size_t stack = 64;
+    T buf[stack];
+    std::vector<T> heap;
+    T* w = buf;
+    if (n > stack) {
+      heap.resize(n);
+      w = heap.data();
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      T p, q;
+      // (the symmetric range: normalize negates entries)
+      if (__builtin_mul_overflow(a, x[i], &p) || __builtin_mul_overflow(b, y[i], &q) ||
+          __builtin_sub_overflow(p, q, &w[i]) || w[i] == std::numeric_limits<T>::min()) {
+        wide_combine(out, a, x, b, y, n);
+        return;
+      }
+    }
+    normalize(w, n);
+    std::copy(w, w + n, out);
+  }
+  // the same in GMP numbers (defined below, after Arith<mpz_class>)
+  static T wide_dot(const T* a, const T* b, const std::uint32_t* at, std::size_t n);
+  static void wide_combine(T* out, const T& a, const T* x, const T& b, const T* y, std::size_t n);
   static Int128 from_integer(const Integer& x) {
     if (mpz_sizeinbase(x.get_mpz_t(), 2) > 120) throw Overflow{};
     if (x.fits_slong_p()) return x.get_si();
@@ -324,6 +377,82 @@ struct Arith<mpz_class> {
         mpz_divexact(x[i].get_mpz_t(), x[i].get_mpz_t(), g.get_mpz_t());
   }
 };
+
+// ---- the 128-bit tier's wide steps ---------------------------------------------------
+// In GMP numbers of the thread's, which keep their limbs from call to call (no allocation
+// once grown).
+
+/// z := v (64-bit limbs: two for a 128-bit number).
+inline void set_mpz(mpz_t z, Int128 v) {
+  static_assert(GMP_NUMB_BITS == 64, "two limbs per 128-bit number");
+  const UInt128 u = v < 0 ? UInt128(0) - static_cast<UInt128>(v) : static_cast<UInt128>(v);
+  const auto lo = static_cast<std::uint64_t>(u), hi = static_cast<std::uint64_t>(u >> 64);
+  if (hi == 0) {
+    mpz_set_ui(z, lo);
+  } else {
+    mp_limb_t* p = mpz_limbs_write(z, 2);
+    p[0] = lo;
+    p[1] = hi;
+    mpz_limbs_finish(z, 2);
+  }
+  if (v < 0) mpz_neg(z, z);
+}
+
+/// z as a 128-bit number of the symmetric range (|z| < 2^127), else Overflow.
+inline Int128 narrow_mpz(const mpz_t z) {
+  if (mpz_sgn(z) == 0) return 0;
+  if (mpz_sizeinbase(z, 2) > 127) throw Overflow{};
+  UInt128 u = mpz_getlimbn(z, 0);
+  if (mpz_size(z) > 1) u |= static_cast<UInt128>(mpz_getlimbn(z, 1)) << 64;
+  const auto r = static_cast<Int128>(u);
+  return mpz_sgn(z) < 0 ? -r : r;
+}
+
+inline Int128 Arith<Int128>::wide_dot(const T* a, const T* b, const std::uint32_t* at,
+                                      std::size_t n) {
+  thread_local mpz_class s, u, v;
+  mpz_set_ui(s.get_mpz_t(), 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = at ? at[k] : k;
+    if (a[i] == 0 || b[i] == 0) continue;
+    set_mpz(u.get_mpz_t(), a[i]);
+    set_mpz(v.get_mpz_t(), b[i]);
+    mpz_addmul(s.get_mpz_t(), u.get_mpz_t(), v.get_mpz_t());
+  }
+  return narrow_mpz(s.get_mpz_t());
+}
+
+inline void Arith<Int128>::wide_combine(T* out, const T& a, const T* x, const T& b, const T* y,
+                                        std::size_t n) {
+  thread_local std::vector<mpz_class> w;
+  thread_local mpz_class ma, mb, u;
+  if (w.size() < n) w.resize(n);
+  set_mpz(ma.get_mpz_t(), a);
+  set_mpz(mb.get_mpz_t(), b);
+  for (std::size_t i = 0; i < n; ++i) {
+    mpz_set_ui(w[i].get_mpz_t(), 0);
+    if (x[i] != 0) {
+      set_mpz(u.get_mpz_t(), x[i]);
+      mpz_mul(w[i].get_mpz_t(), ma.get_mpz_t(), u.get_mpz_t());
+    }
+    if (y[i] != 0) {
+      set_mpz(u.get_mpz_t(), y[i]);
+      mpz_submul(w[i].get_mpz_t(), mb.get_mpz_t(), u.get_mpz_t());
+    }
+  }
+  Arith<mpz_class>{}.normalize(w.data(), n);
+  // every entry narrowed before out is written: on an Overflow out (maybe x) is unchanged
+  constexpr std::size_t stack = 64;
+  T buf[stack];
+  std::vector<T> heap;
+  T* r = buf;
+  if (n > stack) {
+    heap.resize(n);
+    r = heap.data();
+  }
+  for (std::size_t i = 0; i < n; ++i) r[i] = narrow_mpz(w[i].get_mpz_t());
+  std::copy(r, r + n, out);
+}
 
 /// s := a . b (n entries); GMP: into s's own limbs, so that a scratch value reused from
 /// call to call allocates nothing once grown.
