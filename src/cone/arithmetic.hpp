@@ -313,23 +313,37 @@ struct Arith<mpz_class> {
     dot_at_into(s, a, b, at, n);
     return s;
   }
-  // s := a . b in s's own limbs: once they have grown, no allocation (dot_into below)
+  // s := a . b in s's own limbs: once they have grown, no allocation (dot_into below).
+  // Here and below a zero entry costs no GMP call: the rows and rays of lrslib's vol1.ext
+  // are half zeros (the zero tests, the divisibility test in normalize and the canonical
+  // form's sparse products: 64 -> 59 us).
   void dot_into(T& s, const T* a, const T* b, std::size_t n) const {
     mpz_set_ui(s.get_mpz_t(), 0);
     for (std::size_t i = 0; i < n; ++i)
-      mpz_addmul(s.get_mpz_t(), a[i].get_mpz_t(), b[i].get_mpz_t());
+      if (sgn(a[i]) != 0 && sgn(b[i]) != 0)
+        mpz_addmul(s.get_mpz_t(), a[i].get_mpz_t(), b[i].get_mpz_t());
   }
   void dot_at_into(T& s, const T* a, const T* b, const std::uint32_t* at, std::size_t n) const {
     mpz_set_ui(s.get_mpz_t(), 0);
     for (std::size_t i = 0; i < n; ++i)
-      mpz_addmul(s.get_mpz_t(), a[at[i]].get_mpz_t(), b[at[i]].get_mpz_t());
+      if (sgn(b[at[i]]) != 0) mpz_addmul(s.get_mpz_t(), a[at[i]].get_mpz_t(), b[at[i]].get_mpz_t());
   }
   // out = a * x - b * y, made primitive (out may be x)
   void combine_normalized(T* out, const T& a, const T* x, const T& b, const T* y,
                           std::size_t n) const {
     for (std::size_t i = 0; i < n; ++i) {
-      mpz_mul(out[i].get_mpz_t(), a.get_mpz_t(), x[i].get_mpz_t());
-      mpz_submul(out[i].get_mpz_t(), b.get_mpz_t(), y[i].get_mpz_t());
+      if (sgn(y[i]) == 0) {
+        if (sgn(x[i]) == 0)
+          mpz_set_ui(out[i].get_mpz_t(), 0);
+        else
+          mpz_mul(out[i].get_mpz_t(), a.get_mpz_t(), x[i].get_mpz_t());
+      } else if (sgn(x[i]) == 0) {
+        mpz_mul(out[i].get_mpz_t(), b.get_mpz_t(), y[i].get_mpz_t());
+        mpz_neg(out[i].get_mpz_t(), out[i].get_mpz_t());
+      } else {
+        mpz_mul(out[i].get_mpz_t(), a.get_mpz_t(), x[i].get_mpz_t());
+        mpz_submul(out[i].get_mpz_t(), b.get_mpz_t(), y[i].get_mpz_t());
+      }
     }
     normalize(out, n);
   }
@@ -342,7 +356,9 @@ struct Arith<mpz_class> {
     // word gcd) instead of two long numbers (half of lrslib's truss2.ine went to mpz_gcd).
     // The gcd in a scratch number of the thread's, which keeps its limbs from call to call
     // (a local one allocated on every call: a fifth of the GMP tier's time on lrslib's
-    // vol1.ext went to malloc).
+    // vol1.ext went to malloc). Once the gcd is that of the entries seen (mostly after one
+    // or two), the others are multiples of it: a divisibility test (14 ns for two limbs)
+    // before a gcd (100 ns) that would not change it.
     std::size_t small = n;
     for (std::size_t i = 0; i < n; ++i)
       if (sgn(x[i]) != 0 &&
@@ -356,13 +372,15 @@ struct Arith<mpz_class> {
       for (std::size_t i = 0; i < n && g > 1; ++i)
         if (i != small && sgn(x[i]) != 0) g = mpz_gcd_ui(nullptr, x[i].get_mpz_t(), g);
       if (g > 1)
-        for (std::size_t i = 0; i < n; ++i) mpz_divexact_ui(x[i].get_mpz_t(), x[i].get_mpz_t(), g);
+        for (std::size_t i = 0; i < n; ++i)
+          if (sgn(x[i]) != 0) mpz_divexact_ui(x[i].get_mpz_t(), x[i].get_mpz_t(), g);
       return;
     }
     thread_local mpz_class g;
     mpz_abs(g.get_mpz_t(), x[small].get_mpz_t());
     for (std::size_t i = 0; i < n; ++i) {
       if (i == small || sgn(x[i]) == 0) continue;
+      if (mpz_divisible_p(x[i].get_mpz_t(), g.get_mpz_t()) != 0) continue;
       if (mpz_size(g.get_mpz_t()) == 1) {
         const unsigned long h = mpz_gcd_ui(
             nullptr, x[i].get_mpz_t(), static_cast<unsigned long>(mpz_getlimbn(g.get_mpz_t(), 0)));
@@ -374,7 +392,7 @@ struct Arith<mpz_class> {
     }
     if (g > 1)
       for (std::size_t i = 0; i < n; ++i)
-        mpz_divexact(x[i].get_mpz_t(), x[i].get_mpz_t(), g.get_mpz_t());
+        if (sgn(x[i]) != 0) mpz_divexact(x[i].get_mpz_t(), x[i].get_mpz_t(), g.get_mpz_t());
   }
 };
 

@@ -257,7 +257,8 @@ class MachineCanonical {
     if constexpr (std::is_same_v<T, mpz_class>) {
       mpz_set_ui(s.get_mpz_t(), 0);
       for (std::size_t c = 0; c < d_; ++c)
-        mpz_addmul(s.get_mpz_t(), a[c].get_mpz_t(), b[c].get_mpz_t());
+        if (sgn(a[c]) != 0 && sgn(b[c]) != 0)  // (sparse lines: see Arith<mpz_class>::dot_into)
+          mpz_addmul(s.get_mpz_t(), a[c].get_mpz_t(), b[c].get_mpz_t());
     } else {
       s = 0;
       for (std::size_t c = 0; c < d_; ++c) s = A::add(s, A::mul(a[c], b[c]));
