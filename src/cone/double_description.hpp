@@ -79,16 +79,23 @@ struct EarlyRaysLimit {
   std::size_t rows = 0;
 };
 
-/// v in the wider arithmetic W (exact: machine integers to wider ones or to GMP).
+/// v in the wider arithmetic W (exact: machine integers to wider ones or to GMP). A GMP
+/// zero is default-constructed, which allocates nothing (mpz_init_set_si allocates a limb):
+/// the lines and rows carried over to GMP are mostly zeros (lrslib's vol1.ext: 2/3 of
+/// them; 61 -> 60 us).
 template <class W, class T>
 std::vector<W> widened(const std::vector<T>& v) {
   std::vector<W> out;
   out.reserve(v.size());
   for (const T& x : v) {
-    if constexpr (std::is_same_v<W, mpz_class>)
-      out.push_back(Arith<T>::to_integer(x));
-    else
+    if constexpr (std::is_same_v<W, mpz_class>) {
+      if (x == 0)
+        out.emplace_back();
+      else
+        out.push_back(Arith<T>::to_integer(x));
+    } else {
       out.push_back(static_cast<W>(x));
+    }
   }
   return out;
 }
