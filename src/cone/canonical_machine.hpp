@@ -122,6 +122,7 @@ class MachineCanonical {
     } else {
       rays_ = &r.rays;
     }
+    rays_primitive_ = r.primitive_rays;
     if (k_ > 0) {
       gram(projector, rank);
       solve_once(projector, rank);
@@ -326,6 +327,10 @@ class MachineCanonical {
       for (std::size_t i = 0; i < k; ++i)
         if (u_[i] != 0) add_multiple(v, u_[i], b + i * d_, true);
     } else {
+      // v already off span(B) and primitive: unchanged (lrslib's vol1.ext: its three lines
+      // are unit vectors at zero columns of every ray; 61 -> 59 us)
+      if (rays_primitive_ && std::all_of(u_.begin(), u_.end(), [](const T& x) { return x == 0; }))
+        return;
       if (l_ != 1)
         for (std::size_t c = 0; c < d_; ++c) v[c] = A::mul(l_, v[c]);
       for (std::size_t i = 0; i < k; ++i)
@@ -360,7 +365,8 @@ class MachineCanonical {
   std::size_t k_ = 0;     // lines in basis_
   std::vector<T> basis_;  // the lineality space's RREF, k_ x d_
   std::vector<T> copy_, gram_, aug_, m_, u_;
-  T l_ = 1;  // see solve_once
+  T l_ = 1;                      // see solve_once
+  bool rays_primitive_ = false;  // see finish, project
   std::vector<T>* rays_ = nullptr;
   std::vector<std::size_t> pivots_, solve_pivots_, order_;
 };
