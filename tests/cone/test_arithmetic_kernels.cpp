@@ -88,6 +88,72 @@ TEST(ArithmeticKernels, CombinationsAgreeWithGmpOrOverflow) {
   EXPECT_GT(overflowed, 100);
 }
 
+// The 128-bit tier's wide steps (products past 128 bits formed in GMP, narrowed back when
+// the primitive result fits): combinations and dot products of numbers of up to 126 bits
+// with large common factors and zeros, against GMP: equal when no Overflow is thrown, and
+// an Overflow only when the result does not fit, leaving the output (here also x) as it was.
+TEST(ArithmeticKernels, WideCombinationsOf128BitNumbersAgreeWithGmpOrOverflow) {
+  std::mt19937_64 rng(129);
+  const Arith<Int128> a128;
+  const Arith<mpz_class> gmp;
+  auto signed_of = [&](UInt128 u) {
+    const auto v = static_cast<Int128>(u >> 2);  // < 2^126
+    return rng() % 2 ? v : -v;
+  };
+  auto mpz_of = [](Int128 v) {
+    const Integer m = to_mpz(v < 0 ? UInt128(0) - static_cast<UInt128>(v) : UInt128(v));
+    return v < 0 ? Integer(-m) : m;
+  };
+  int wide = 0, overflowed = 0, dots = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const int bits = 2 + static_cast<int>(rng() % 125);
+    const int common_bits = static_cast<int>(rng() % (bits > 2 ? bits - 1 : 1));
+    const UInt128 common = random_u128(rng, 1 + common_bits) | 1;
+    const int rest = bits - common_bits;
+    auto draw = [&](bool may_be_zero) -> Int128 {
+      if (may_be_zero && rng() % 4 == 0) return 0;
+      return signed_of((random_u128(rng, rest) * common) << 2);
+    };
+    Int128 a = draw(false), b = draw(false), x[7], y[7];
+    for (int j = 0; j < 7; ++j) x[j] = draw(true), y[j] = draw(true);
+    mpz_class ga = mpz_of(a), gb = mpz_of(b), gx[7], gy[7], gw[7];
+    for (int j = 0; j < 7; ++j) gx[j] = mpz_of(x[j]), gy[j] = mpz_of(y[j]);
+    gmp.combine_normalized(gw, ga, gx, gb, gy, 7);
+    Int128 before[7];
+    std::copy(x, x + 7, before);
+    try {
+      a128.combine_normalized(x, a, x, b, y, 7);  // out = x, as the kernel allows
+      for (int j = 0; j < 7; ++j) ASSERT_EQ(mpz_of(x[j]), gw[j]) << k;
+      ++wide;
+    } catch (const Overflow&) {
+      ++overflowed;
+      bool fits = true;
+      for (auto& v : gw) fits = fits && mpz_sizeinbase(v.get_mpz_t(), 2) <= 127;
+      ASSERT_FALSE(fits) << k;
+      for (int j = 0; j < 7; ++j) ASSERT_EQ(x[j], before[j]) << k;
+    }
+    std::copy(before, before + 7, x);
+    mpz_class dot = 0;
+    for (int j = 0; j < 7; ++j) dot += gx[j] * gy[j];
+    const std::uint32_t at[3] = {1, 4, 6};
+    mpz_class dot_at = gx[1] * gy[1] + gx[4] * gy[4] + gx[6] * gy[6];
+    try {
+      ASSERT_EQ(mpz_of(a128.dot(x, y, 7)), dot) << k;
+      ++dots;
+    } catch (const Overflow&) {
+      ASSERT_GT(mpz_sizeinbase(dot.get_mpz_t(), 2), 127u) << k;
+    }
+    try {
+      ASSERT_EQ(mpz_of(a128.dot_at(x, y, at, 3)), dot_at) << k;
+    } catch (const Overflow&) {
+      ASSERT_GT(mpz_sizeinbase(dot_at.get_mpz_t(), 2), 127u) << k;
+    }
+  }
+  EXPECT_GT(wide, 500);
+  EXPECT_GT(overflowed, 500);
+  EXPECT_GT(dots, 100);
+}
+
 // The GMP tier's kernels that reuse numbers from call to call (dot_into into a scratch
 // value, normalize's gcd kept by the thread): on a run of random vectors of mixed sizes,
 // large ones before small ones (a stale limb would show), each result against the
