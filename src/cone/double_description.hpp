@@ -262,9 +262,10 @@ class DoubleDescription {
   // only the rays' representatives modulo the lineality space, not the rays, their zero
   // sets or their order, and the canonical form projects that space out: the answer is the
   // same. On lrslib's vol1.ext (51-bit entries) the rays after its 8 pivots have at most
-  // 69 bits instead of 103 and the machine tiers take 5 rows instead of 1: 95 -> 83 us,
-  // and with the 128-bit tier's wide combinations (arithmetic.hpp) 70 -> 59 us. Double
-  // precision keeps the first line, as it always did.
+  // 69 bits instead of 103 and the machine tiers take 5 rows instead of 1: 95 -> 83 us
+  // (alone); with the 128-bit tier's wide steps (arithmetic.hpp), which then carry the run
+  // through row 9, and the GMP kernels' zero tests in place, 84 -> 59 us. Double precision
+  // keeps the first line, as it always did.
   bool absorb_by_line(const T* a, std::size_t bit, bool equality) {
     find_support(a);
     std::size_t best = lineality_dim_;
