@@ -1,6 +1,8 @@
 #pragma once
 // Scalar kernels for the double description method, one per arithmetic:
-// checked int64 and int128 (throw Overflow, so the caller restarts wider), GMP, double.
+// checked int64 and int128 (a step whose intermediates overflow is formed wider, in 128
+// bits or in GMP, and throws Overflow only when its result does not fit, so the caller
+// goes on wider), GMP, double.
 // The method only needs: sign, dot product, the fraction-free combination
 // w = a * x - b * y made primitive, and normalization of a vector (gcd for integers, max-abs for
 // double).
