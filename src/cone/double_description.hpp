@@ -32,6 +32,7 @@
 #include <cstdint>
 #include <exception>
 #include <functional>
+#include <limits>
 #include <numeric>
 #include <string>
 #include <type_traits>
@@ -1279,9 +1280,14 @@ class DoubleDescription {
       split(parts, [&](std::size_t c, std::size_t) {
         index_columns_of(n, c * rows / parts, (c + 1) * rows / parts);
       });
-      return;
+    } else {
+      index_columns_of(n, 0, rows);
     }
-    index_columns_of(n, 0, rows);
+    // the lists' lengths packed, for adjacent's choice of the shortest (read per bit of
+    // every pair's common zero set: a vector's two pointers each were 35% of prodst62.ext)
+    column_sizes_.resize(rows);
+    for (std::size_t b = 0; b < rows; ++b)
+      column_sizes_[b] = static_cast<std::uint32_t>(tight_rays_by_row_[b].size());
   }
   // The lists of the rows [r_begin, r_end).
   void index_columns_of(std::size_t n, std::size_t r_begin, std::size_t r_end) {
@@ -1305,6 +1311,9 @@ class DoubleDescription {
   bool adjacent(const std::uint64_t* common, std::size_t p, std::size_t m) const {
     if (tight_rays_by_row_.empty()) return adjacent_by_scan(common, p, m);
     const std::vector<std::uint32_t>* shortest = nullptr;
+    const std::size_t rows = tight_rays_by_row_.size();
+    std::size_t shortest_row = rows;
+    std::uint32_t shortest_size = std::numeric_limits<std::uint32_t>::max();
     // The words where `common` has bits: with many rows (words) a common zero set of about
     // d rows has bits in few of them, and the containment tests below read those only
     // (cddlib's prodst62.ext: 55 words, bits in 13 of them on average, 1.3 times faster).
@@ -1320,11 +1329,13 @@ class DoubleDescription {
       while (bits) {
         const std::size_t b = w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
         bits &= bits - 1;
-        if (b < tight_rays_by_row_.size() &&
-            (!shortest || tight_rays_by_row_[b].size() < shortest->size()))
-          shortest = &tight_rays_by_row_[b];
+        if (b < rows && column_sizes_[b] < shortest_size) {
+          shortest_size = column_sizes_[b];
+          shortest_row = b;
+        }
       }
     }
+    if (shortest_row < rows) shortest = &tight_rays_by_row_[shortest_row];
     // No common tight row: every other ray "contains" the empty set, so p and m are
     // adjacent only when they are the only two rays.
     if (!shortest) return ray_count() <= 2;
@@ -1402,11 +1413,12 @@ class DoubleDescription {
   std::vector<std::size_t> line_slot_;  // the lines in their order: line i is slot line_slot_[i]
   // the column index (see index_columns): the rays tight on each row; empty when not built
   std::vector<std::vector<std::uint32_t>> tight_rays_by_row_;
-  bool index_wanted_ = false;             // this step would rather test adjacency by the index
-  std::size_t index_rows_ = 0;            // the rows the index covers (those before this one)
-  long simple_zero_count_ = -1;           // |Z| of a simple ray in this step (-1: no shortcut)
-  std::vector<T> ray_coords_;             // the rays, row-major: ray_count() x dim_
-  std::vector<std::uint64_t> zero_sets_;  // their zero sets: ray_count() x zero_set_words_
+  std::vector<std::uint32_t> column_sizes_;  // their lengths (see index_columns)
+  bool index_wanted_ = false;                // this step would rather test adjacency by the index
+  std::size_t index_rows_ = 0;               // the rows the index covers (those before this one)
+  long simple_zero_count_ = -1;              // |Z| of a simple ray in this step (-1: no shortcut)
+  std::vector<T> ray_coords_;                // the rays, row-major: ray_count() x dim_
+  std::vector<std::uint64_t> zero_sets_;     // their zero sets: ray_count() x zero_set_words_
   // Scratch reused from row to row (no allocation per row once grown).
   std::vector<T> line_values_;         // absorb_by_line: a.l for each line
   std::vector<T> ray_values_;          // a.r for each ray (both steps)
