@@ -76,6 +76,28 @@ inline UInt128 gcd_u128(UInt128 a, UInt128 b) {
   return a << shift;
 }
 
+// n numbers of scratch for one combination: on the stack up to 64 (the common case: no
+// allocation per ray), else on the heap.
+template <class W>
+class ScratchNumbers {
+ public:
+  explicit ScratchNumbers(std::size_t n) {
+    if (n > kStack) {
+      heap_.resize(n);
+      data_ = heap_.data();
+    }
+  }
+  ScratchNumbers(const ScratchNumbers&) = delete;
+  ScratchNumbers& operator=(const ScratchNumbers&) = delete;
+  W* data() { return data_; }
+
+ private:
+  static constexpr std::size_t kStack = 64;
+  W stack_[kStack];
+  std::vector<W> heap_;
+  W* data_ = stack_;
+};
+
 template <class T>
 struct CheckedArith {
   using U = std::conditional_t<sizeof(T) == 8, std::uint64_t, UInt128>;
@@ -192,14 +214,8 @@ struct Arith<std::int64_t> : CheckedArith<std::int64_t> {
   }
   void combine_normalized(T* out, const T& a, const T* x, const T& b, const T* y,
                           std::size_t n) const {
-    constexpr std::size_t stack = 64;
-    Int128 buf[stack];
-    std::vector<Int128> heap;
-    Int128* w = buf;
-    if (n > stack) {
-      heap.resize(n);
-      w = heap.data();
-    }
+    ScratchNumbers<Int128> scratch(n);
+    Int128* w = scratch.data();
     bool wide = false;
     for (std::size_t i = 0; i < n; ++i) {
       // |a x|, |b y| <= 2^126: the difference fits in 128 bits
@@ -252,14 +268,8 @@ struct Arith<Int128> : CheckedArith<Int128> {
   // out = a * x - b * y, made primitive (out may be x; on an Overflow it is unchanged)
   void combine_normalized(T* out, const T& a, const T* x, const T& b, const T* y,
                           std::size_t n) const {
-    constexpr std::size_t stack = 64;
-    T buf[stack];
-    std::vector<T> heap;
-    T* w = buf;
-    if (n > stack) {
-      heap.resize(n);
-      w = heap.data();
-    }
+    ScratchNumbers<T> scratch(n);
+    T* w = scratch.data();
     for (std::size_t i = 0; i < n; ++i) {
       T p, q;
       // (the symmetric range: normalize negates entries)
