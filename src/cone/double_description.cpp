@@ -69,9 +69,6 @@ SpanForm finish(DoubleDescription<T>& dd, const Rows<T>& rows, std::size_t dim,
   return canonical<T>(dim, result, rows);
 }
 
-// The rival order of a run in T (RivalOrder, exact_rows.hpp): its own rows and method,
-// advanced by keep_up between the first run's rows. Gone (alive() false) after an overflow
-// or a ray limit of its own, or when its rows do not fit in T.
 using Clock = std::chrono::steady_clock;
 
 template <class T>
@@ -154,11 +151,9 @@ struct Race {
   // faster, and is to finish alone.
   bool step(std::size_t i, std::uint64_t work) {
     if (rival.face == nullptr) return false;
-    if (!start) {  // the clock from the first row on, read once more where the work passes
-      start = Clock::now();
-      seconds.assign(rows, -1.0);
-    }
+    if (!start) start = Clock::now();  // from the first row; read again past clock_after
     if (work <= rival.clock_after) return false;
+    if (seconds.empty()) seconds.assign(rows, -1.0);
     const double own = std::chrono::duration<double>(Clock::now() - *start).count() -
                        (racer ? racer->seconds() : 0.0);
     // the rows before the clock was read: at most this time
