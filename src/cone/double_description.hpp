@@ -222,7 +222,8 @@ class DoubleDescription {
 
   /// The work done so far, in rough units of one entry's product (see count_work): a
   /// measure that depends on the input and the row order only, not on the machine or the
-  /// threads, by which automatic's orders share the processor (conversion.cpp).
+  /// threads. automatic's race of two orders reads no clock until it passes a bound
+  /// (RivalOrder, exact_rows.hpp), so that small conversions pay nothing for the race.
   std::uint64_t work() const { return work_; }
 
   DDResult<T> result() && {
@@ -1310,7 +1311,6 @@ class DoubleDescription {
 
   bool adjacent(const std::uint64_t* common, std::size_t p, std::size_t m) const {
     if (tight_rays_by_row_.empty()) return adjacent_by_scan(common, p, m);
-    const std::vector<std::uint32_t>* shortest = nullptr;
     const std::size_t rows = tight_rays_by_row_.size();
     std::size_t shortest_row = rows;
     std::uint32_t shortest_size = std::numeric_limits<std::uint32_t>::max();
@@ -1335,12 +1335,12 @@ class DoubleDescription {
         }
       }
     }
-    if (shortest_row < rows) shortest = &tight_rays_by_row_[shortest_row];
     // No common tight row: every other ray "contains" the empty set, so p and m are
     // adjacent only when they are the only two rays.
-    if (!shortest) return ray_count() <= 2;
+    if (shortest_row == rows) return ray_count() <= 2;
+    const std::vector<std::uint32_t>& shortest = tight_rays_by_row_[shortest_row];
     if (collect && busy_count <= kMaxBusyWords) {
-      for (std::uint32_t r : *shortest) {
+      for (std::uint32_t r : shortest) {
         if (r == p || r == m) continue;
         const std::uint64_t* zr = zero_set(r);
         std::size_t k = 0;
@@ -1349,7 +1349,7 @@ class DoubleDescription {
       }
       return true;
     }
-    for (std::uint32_t r : *shortest) {
+    for (std::uint32_t r : shortest) {
       if (r == p || r == m) continue;
       if (zero_set_contains(r, common)) return false;
     }
