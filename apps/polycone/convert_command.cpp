@@ -107,6 +107,7 @@ void solve_lp(const ConvertArgs& args, const io::CddMatrix& input) {
 // What the conversion did, for --benchmark's note (the method chosen per instance).
 std::string describe(const ConversionStats& st) {
   if (st.zero_by_lp) return "lp (the answer is {0} or the whole space, by Gordan's certificate)";
+  if (st.simplicial) return "simplicial (independent rows: the answer in closed form)";
   if (st.reverse_search) {
     std::string s = "rs, " + std::to_string(st.bases) + " bases";
     if (st.redundant_rows_removed > 0)

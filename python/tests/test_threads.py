@@ -143,8 +143,9 @@ def test_gil_is_released_during_a_conversion():
 
 
 def test_request_stop_from_another_thread_raises_keyboard_interrupt():
-    # the cyclic polytope C(40, 8): its facets take many seconds; another thread stops it
-    points = [[1] + [t**k for k in range(1, 9)] for t in range(1, 41)]
+    # the cyclic polytope C(60, 8): its 393,525 facets take about 3 s (C(40, 8)'s took 0.2 s
+    # until the subsets search's hash index made it 0.1 s); another thread stops it at 0.2 s
+    points = [[1] + [t**k for k in range(1, 9)] for t in range(1, 61)]
     cone = Cone.from_span(points)
     stopper = threading.Timer(0.2, polycone.request_stop)
     stopper.start()

@@ -3,7 +3,9 @@
 // the run (internal): checked machine integers, or GMP integers. The lineality basis is
 // the reduced row echelon form of the lineality space L (each row primitive, pivot > 0);
 // each ray is its orthogonal projection off L, primitive; the rays are sorted. Throws
-// Overflow when a number does not fit; the caller then goes on in a wider arithmetic.
+// Overflow when a number does not fit, or returns no answer when the numbers of the
+// projection's system could not fit (solve_bits, tested before any work); the caller then
+// goes on in a wider arithmetic.
 //
 // Two routes give these same vectors; the caller takes the cheaper (canonical_from_rows):
 //  - from the lines (k of them): their RREF by fraction-free Gauss-Jordan, and for each
@@ -15,8 +17,10 @@
 // With a lineality space of dimension close to d (10 rows in R^200: k = 190, r = 10) the
 // first route is cubic in k and the second costs little more than writing L's basis.
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <numeric>
+#include <optional>
 #include <type_traits>
 #include <vector>
 
@@ -75,7 +79,7 @@ class MachineCanonical {
   /// From the lines of r. Machine integers leave r a valid result (its rays may be made
   /// primitive), so that a wider arithmetic can start over from it after an Overflow; GMP,
   /// the last tier, takes r's numbers (projected in place and moved into the answer).
-  SpanForm operator()(DDResult<T>& r) {
+  std::optional<SpanForm> operator()(DDResult<T>& r) {
     basis_ = r.lines;
     k_ = r.line_count();
     row_echelon();
@@ -85,9 +89,43 @@ class MachineCanonical {
   /// The same from the rows whose kernel the lineality space is, given by their echelon
   /// form (see row_echelon_from_right); r may have no lines (its rays then lie in any
   /// complement of the lineality space: they are projected onto the row space).
-  SpanForm operator()(DDResult<T>& r, const RowEchelon<T>& rows) {
+  std::optional<SpanForm> operator()(DDResult<T>& r, const RowEchelon<T>& rows) {
     kernel_basis_from_rows(rows);
     return finish(r, rows.basis.data(), rows.rank(), true);
+  }
+
+  /// Rays that already lie in the rows' space (the orthogonal complement of the lineality
+  /// space, which is the rows' kernel) made canonical: primitive and sorted, beside the
+  /// lineality basis read off the rows' echelon form. No projection (simplicial.hpp).
+  std::optional<SpanForm> in_row_space(DDResult<T>& r, const RowEchelon<T>& rows) {
+    kernel_basis_from_rows(rows);
+    return finish(r, rows.basis.data(), rows.rank(), true, /*projected=*/false);
+  }
+
+  /// Fraction-free Gauss-Jordan on the k x n rows at m: every pivot column is zero but in
+  /// its row. Returns the rank (the rows past it are zero) and the pivot columns. The first
+  /// `cols` columns are taken from the left, or with from_right from column cols - 1 down.
+  static std::size_t gauss_jordan(T* m, std::size_t k, std::size_t n, std::size_t cols,
+                                  std::vector<std::size_t>& pivots, bool from_right = false) {
+    pivots.clear();
+    std::size_t rank = 0;
+    for (std::size_t step = 0; step < cols && rank < k; ++step) {
+      const std::size_t c = from_right ? cols - 1 - step : step;
+      std::size_t p = rank;
+      while (p < k && m[p * n + c] == 0) ++p;
+      if (p == k) continue;
+      if (p != rank) std::swap_ranges(m + p * n, m + (p + 1) * n, m + rank * n);
+      T* pr = m + rank * n;
+      for (std::size_t i = 0; i < k; ++i) {
+        T* ri = m + i * n;
+        if (i == rank || ri[c] == 0) continue;
+        const T e = ri[c];
+        combine(ri, pr[c], pr, e, n);
+      }
+      pivots.push_back(c);
+      ++rank;
+    }
+    return rank;
   }
 
   /// The echelon form of the count x dim rows at m (row-major), by fraction-free
@@ -106,24 +144,33 @@ class MachineCanonical {
   const T* row(std::size_t i) const { return rays_->data() + i * d_; }
   T* brow(std::size_t i) { return basis_.data() + i * d_; }
 
-  // The rays projected (off span(basis) or, with onto, onto it), sorted and unique, and
-  // the lineality basis basis_ (k_ rows).
-  SpanForm finish(DDResult<T>& r, const T* projector, std::size_t rank, bool onto) {
+  // The rays projected (off span(basis) or, with onto, onto it; not with !projected: they
+  // are there), sorted and unique, and the lineality basis basis_ (k_ rows). No answer,
+  // before any work, when the projection's system has numbers too wide for T (solve_bits).
+  std::optional<SpanForm> finish(DDResult<T>& r, const T* projector, std::size_t rank, bool onto,
+                                 bool projected = true) {
+    constexpr bool gmp = std::is_same_v<T, mpz_class>;
+    const bool project_rays = projected && k_ > 0;
+    if constexpr (!gmp) {
+      // 2 bits of margin: the bound is computed in doubles, and the last elimination step
+      // forms a difference of two such products
+      if (project_rays && solve_bits(projector, rank) > static_cast<double>(8 * sizeof(T) - 3))
+        return std::nullopt;
+    }
     SpanForm s;
     s.dim = d_;
     const std::size_t n = r.ray_count();
     // without lines the rays are only made primitive, in place (unless they are); with
     // lines they are projected, which an Overflow could leave half done: on a copy (GMP
     // numbers do not overflow: in place)
-    constexpr bool gmp = std::is_same_v<T, mpz_class>;
-    if (k_ > 0 && !gmp) {
+    if (project_rays && !gmp) {
       copy_ = r.rays;
       rays_ = &copy_;
     } else {
       rays_ = &r.rays;
     }
     rays_primitive_ = r.primitive_rays;
-    if (k_ > 0) {
+    if (project_rays) {
       gram(projector, rank);
       solve_once(projector, rank);
       for (std::size_t i = 0; i < n; ++i) project(rays_->data() + i * d_, projector, rank, onto);
@@ -154,43 +201,20 @@ class MachineCanonical {
     return s;
   }
 
-  // x := a x - b y (checked), made primitive (GMP: in x's limbs, no temporaries)
+  // x := a x - b y, made primitive (GMP: in x's limbs, no temporaries)
   static void combine(T* x, const T& a, const T* y, const T& b, std::size_t n) {
     if constexpr (std::is_same_v<T, mpz_class>) {
       for (std::size_t j = 0; j < n; ++j) {
         mpz_mul(x[j].get_mpz_t(), x[j].get_mpz_t(), a.get_mpz_t());
         mpz_submul(x[j].get_mpz_t(), b.get_mpz_t(), y[j].get_mpz_t());
       }
+      A::normalize(x, n);
     } else {
-      for (std::size_t j = 0; j < n; ++j) x[j] = A::sub(A::mul(a, x[j]), A::mul(b, y[j]));
+      // the products formed in the next wider numbers and made primitive before they are
+      // narrowed (Arith<T>): an Overflow only when the primitive combination does not fit
+      // (Gauss-Jordan without Bareiss's division: the unreduced products are the wide ones)
+      Arith<T>{}.combine_normalized(x, a, x, b, y, n);
     }
-    A::normalize(x, n);
-  }
-
-  // Fraction-free Gauss-Jordan on the k x n rows at m: every pivot column is zero but in
-  // its row. Returns the rank (the rows past it are zero) and the pivot columns. The first
-  // `cols` columns are taken from the left, or with from_right from column cols - 1 down.
-  static std::size_t gauss_jordan(T* m, std::size_t k, std::size_t n, std::size_t cols,
-                                  std::vector<std::size_t>& pivots, bool from_right = false) {
-    pivots.clear();
-    std::size_t rank = 0;
-    for (std::size_t step = 0; step < cols && rank < k; ++step) {
-      const std::size_t c = from_right ? cols - 1 - step : step;
-      std::size_t p = rank;
-      while (p < k && m[p * n + c] == 0) ++p;
-      if (p == k) continue;
-      if (p != rank) std::swap_ranges(m + p * n, m + (p + 1) * n, m + rank * n);
-      T* pr = m + rank * n;
-      for (std::size_t i = 0; i < k; ++i) {
-        T* ri = m + i * n;
-        if (i == rank || ri[c] == 0) continue;
-        const T e = ri[c];
-        combine(ri, pr[c], pr, e, n);
-      }
-      pivots.push_back(c);
-      ++rank;
-    }
-    return rank;
   }
 
   // Each of the first k rows at m (of n entries) primitive, with a positive entry in its
@@ -244,6 +268,31 @@ class MachineCanonical {
       }
       A::normalize(v, d_);
     }
+  }
+
+  // log2 of Hadamard's bound on the k x k minors of [G | B], G = B B^T, for the k rows at b
+  // (the product of the rows' Euclidean norms), in doubles. solve_once's fraction-free
+  // elimination ends with such minors (Cramer's rule) and passes through numbers at least as
+  // wide, so past T's width it would only overflow, after most of its work and an exception
+  // (randsph_d6_m004.ine, 4 rows in R^6: 40% of the conversion). The bound only sends the
+  // work to a wider tier sooner: it never changes an answer.
+  double solve_bits(const T* b, std::size_t k) const {
+    std::vector<double>& g = float_gram_;
+    g.assign(k * k, 0.0);
+    for (std::size_t i = 0; i < k; ++i)
+      for (std::size_t j = 0; j <= i; ++j) {
+        double s = 0;
+        for (std::size_t c = 0; c < d_; ++c)
+          s += static_cast<double>(b[i * d_ + c]) * static_cast<double>(b[j * d_ + c]);
+        g[i * k + j] = g[j * k + i] = s;
+      }
+    double bits = 0;
+    for (std::size_t i = 0; i < k; ++i) {
+      double norm2 = g[i * k + i];  // |B_i|^2
+      for (std::size_t j = 0; j < k; ++j) norm2 += g[i * k + j] * g[i * k + j];
+      bits += 0.5 * std::log2(norm2);
+    }
+    return bits;
   }
 
   // The Gram matrix G = B B^T of the k rows at b.
@@ -365,8 +414,9 @@ class MachineCanonical {
   std::size_t k_ = 0;     // lines in basis_
   std::vector<T> basis_;  // the lineality space's RREF, k_ x d_
   std::vector<T> copy_, gram_, aug_, m_, u_;
-  T l_ = 1;                      // see solve_once
-  bool rays_primitive_ = false;  // see finish, project
+  mutable std::vector<double> float_gram_;  // see solve_bits
+  T l_ = 1;                                 // see solve_once
+  bool rays_primitive_ = false;             // see finish, project
   std::vector<T>* rays_ = nullptr;
   std::vector<std::size_t> pivots_, solve_pivots_, order_;
 };

@@ -10,6 +10,7 @@
 #include "polycone/core/errors.hpp"
 #include "preprocess.hpp"
 #include "reverse_search.hpp"
+#include "simplicial.hpp"
 
 namespace polycone {
 namespace {
@@ -207,6 +208,13 @@ SpanForm convert_rows(const RowsRef& face, const ConversionOptions& options, Con
   if (options.method == ConversionMethod::reverse_search)
     return convert_reverse_search(face, options, st, checks);
   if (options.method == ConversionMethod::automatic) {
+    // independent rows: the closed form (simplicial.hpp), the same answer
+    if (std::optional<SpanForm> s = detail::simplicial(face, options.gmp_only)) {
+      st.simplicial = true;
+      st.double_description_dim = 0;
+      st.max_intermediate_rays = s->rays.size();
+      return std::move(*s);
+    }
     detail::Preprocessor pre(face);
     if (pre.zero()) {
       st.zero_by_lp = true;

@@ -175,7 +175,8 @@ class DoubleDescription {
     trim_one(plus_rays_), trim_one(minus_rays_), trim_one(zero_rays_), trim_one(adjacent_pairs_),
         trim_one(pair_common_zero_sets_);
     trim_one(subset_candidates64_), trim_one(subset_keys64_), trim_one(subset_candidates128_),
-        trim_one(subset_keys128_), trim_one(minus_rays_by_row_), trim_one(shared_row_count_);
+        trim_one(subset_keys128_), trim_one(minus_rays_by_row_), trim_one(shared_row_count_),
+        trim_one(subset_heads_), trim_one(subset_next_);
     trim_one(packed_minus_), trim_one(minus_simple_);
     trim_one(line_storage_), trim_one(line_slot_);
     for (PairChunk& c : pair_chunks_) trim_one(c.pairs), trim_one(c.commons), trim_one(c.state);
@@ -1012,6 +1013,33 @@ class DoubleDescription {
     }
   }
 
+  // The subsets search's hash index over its keys: 2^b >= 2 |keys| buckets, each the first
+  // key (its index + 1; 0: none) of a chain through subset_next_, in the keys' order. It
+  // replaced a sort of the keys and a binary search per lookup: the sort was 74% of
+  // cyclic_d4_n100.ext's time (4,850 facets of 100 points in R^5, about 5,000 keys a
+  // step). The candidates are sorted by (p, m) after the lookups, as before: the same
+  // pairs in the same order.
+  template <class K>
+  static std::size_t subset_hash(K key, int shift) {
+    auto h = static_cast<std::uint64_t>(key);
+    if constexpr (!std::is_same_v<K, std::uint64_t>)
+      h ^= static_cast<std::uint64_t>(key >> 64) * 0x9E3779B97F4A7C15ULL;
+    return static_cast<std::size_t>((h * 0xD6E8FEB86659FD93ULL) >> shift);
+  }
+  template <class K>
+  void index_subset_keys(const std::vector<std::pair<K, std::uint32_t>>& keys) {
+    int bits = 1;
+    while ((std::size_t(1) << bits) < 2 * keys.size()) ++bits;
+    subset_shift_ = 64 - bits;
+    subset_heads_.assign(std::size_t(1) << bits, 0);
+    subset_next_.resize(keys.size());
+    for (std::size_t i = keys.size(); i-- > 0;) {
+      std::uint32_t& head = subset_heads_[subset_hash(keys[i].first, subset_shift_)];
+      subset_next_[i] = head;
+      head = static_cast<std::uint32_t>(i + 1);
+    }
+  }
+
   template <class K>
   [[gnu::always_inline]] inline void find_pairs_by_subsets_body(long min_common, std::size_t kept,
                                                                 std::size_t bit, std::size_t n) {
@@ -1019,7 +1047,7 @@ class DoubleDescription {
     std::vector<std::pair<K, std::uint32_t>>& keys = subset_keys<K>();
     std::vector<KeyedCandidate<K>>& candidates = subset_candidates<K>();
     collect_subset_keys(keys);
-    std::sort(keys.begin(), keys.end());
+    index_subset_keys(keys);
     // every plus ray's candidates, as one chunk of the threaded search
     std::size_t tested = 0;  // candidates that need the combinatorial test
     subsets_chunk_body<K>(0, plus_rays_.size(), min_common, candidates, tested);
@@ -1084,9 +1112,10 @@ class DoubleDescription {
       if (p_simple) {
         for (K bits = zp; bits; bits &= bits - 1) {
           const K key = zp & ~(bits & (~bits + 1));
-          auto it = std::lower_bound(keys.begin(), keys.end(), std::pair<K, std::uint32_t>(key, 0));
-          for (; it != keys.end() && it->first == key; ++it)
-            out.push_back({static_cast<std::uint32_t>(p), it->second, key});
+          for (std::uint32_t e = subset_heads_[subset_hash(key, subset_shift_)]; e != 0;
+               e = subset_next_[e - 1])
+            if (keys[e - 1].first == key)
+              out.push_back({static_cast<std::uint32_t>(p), keys[e - 1].second, key});
         }
       }
       for (auto m : (p_simple ? nonsimple_minus_rays_ : minus_rays_)) {
@@ -1121,19 +1150,7 @@ class DoubleDescription {
     const long simple = simple_zero_count_;
     std::vector<std::pair<K, std::uint32_t>>& keys = subset_keys<K>();
     collect_subset_keys(keys);
-    // the keys in parts sorted over the threads, then merged
-    const std::size_t key_parts =
-        std::min<std::size_t>(threads_, std::max<std::size_t>(1, keys.size() / 1024));
-    const auto key_at = [&](std::size_t c) {
-      return keys.begin() + static_cast<std::ptrdiff_t>(c * keys.size() / key_parts);
-    };
-    if (key_parts > 1) {
-      split(key_parts, [&](std::size_t c, std::size_t) { std::sort(key_at(c), key_at(c + 1)); });
-      for (std::size_t c = 1; c < key_parts; ++c)
-        std::inplace_merge(keys.begin(), key_at(c), key_at(c + 1));
-    } else {
-      std::sort(keys.begin(), keys.end());
-    }
+    index_subset_keys(keys);  // (one pass: the lookups below are split)
     const std::size_t np = plus_rays_.size();
     const std::size_t parts = std::min<std::size_t>(np, 4 * threads_);
     auto& chunks = subset_chunks<K>();
@@ -1436,6 +1453,8 @@ class DoubleDescription {
   std::vector<std::uint64_t> pair_common_zero_sets_;  // their common zero sets, in order
   // see find_pairs_by_subsets: the keys (a zero set less one row) of one and two words, the
   // minus rays that are not simple, and the candidate pairs
+  std::vector<std::uint32_t> subset_heads_, subset_next_;  // see index_subset_keys
+  int subset_shift_ = 63;
   std::vector<std::pair<std::uint64_t, std::uint32_t>> subset_keys64_;
   std::vector<std::pair<Wide128, std::uint32_t>> subset_keys128_;
   std::vector<std::size_t> nonsimple_minus_rays_;

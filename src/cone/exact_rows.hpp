@@ -201,7 +201,7 @@ template <class T>
 SpanForm canonical(std::size_t dim, DDResult<T>& r, const Rows<T>& rows) {
   using Canonical = MachineCanonical<T>;
   const bool from_rows = rows.echelon || canonical_from_rows(r.line_count(), dim);
-  const auto attempt = [&](Canonical& canon) {
+  const auto attempt = [&](Canonical& canon) -> std::optional<SpanForm> {
     canon.set_dim(dim);
     if (rows.echelon) {
       DDResult<T> rays = embedded(r, rows.columns, dim);
@@ -215,12 +215,12 @@ SpanForm canonical(std::size_t dim, DDResult<T>& r, const Rows<T>& rows) {
   };
   if constexpr (std::is_same_v<T, mpz_class>) {
     thread_local Canonical canon;  // its numbers keep their limbs from call to call
-    return attempt(canon);
+    return *attempt(canon);        // GMP numbers always fit
   } else {
     thread_local Canonical canon;  // its buffers reused, as the DD's
     using W = typename Wider<T>::type;
     try {
-      return attempt(canon);
+      if (std::optional<SpanForm> s = attempt(canon)) return std::move(*s);
     } catch (const Overflow&) {
     }
     DDResult<W> wide;

@@ -4,6 +4,7 @@
 // give a valid but non-canonical (or wrong) answer far away, so they are checked directly.
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <random>
 
 #include "cone/arithmetic.hpp"
@@ -208,14 +209,16 @@ TEST(ArithmeticKernels, MachineCanonicalFormEqualsGmps) {
     g.dim = dim;
     g.lines = widened<mpz_class>(r.lines);
     g.rays = widened<mpz_class>(r.rays);
-    const SpanForm exact = MachineCanonical<mpz_class>(dim)(g);
+    const SpanForm exact = *MachineCanonical<mpz_class>(dim)(g);  // (GMP: always an answer)
     for (const auto& ray : exact.rays)
       for (const auto& l : exact.lines) ASSERT_EQ(dot(ray, l), 0) << k;
     try {
-      const SpanForm machine = MachineCanonical<Int128>(dim)(r);
-      ASSERT_EQ(machine.lines, exact.lines) << k;
-      ASSERT_EQ(machine.rays, exact.rays) << k;
-      ++fitted;
+      // no answer: the bound on the projection's system passes 128 bits (solve_bits)
+      if (const std::optional<SpanForm> machine = MachineCanonical<Int128>(dim)(r)) {
+        ASSERT_EQ(machine->lines, exact.lines) << k;
+        ASSERT_EQ(machine->rays, exact.rays) << k;
+        ++fitted;
+      }
     } catch (const Overflow&) {
     }
   }
@@ -258,8 +261,8 @@ TEST(ArithmeticKernels, CanonicalFormFromTheRowsEqualsTheOneFromTheLines) {
     const RowEchelon<mpz_class> e =
         MachineCanonical<mpz_class>::row_echelon_from_right(flat.data(), rows.size(), dim);
     ASSERT_EQ(e.rank() + kernel.size(), dim) << k;
-    const SpanForm a = MachineCanonical<mpz_class>(dim)(from_lines);
-    const SpanForm b = MachineCanonical<mpz_class>(dim)(from_rows, e);
+    const SpanForm a = *MachineCanonical<mpz_class>(dim)(from_lines);
+    const SpanForm b = *MachineCanonical<mpz_class>(dim)(from_rows, e);
     ASSERT_EQ(a.lines, kernel) << k;
     ASSERT_EQ(a.lines, b.lines) << k;
     ASSERT_EQ(a.rays, b.rays) << k;
@@ -272,10 +275,11 @@ TEST(ArithmeticKernels, CanonicalFormFromTheRowsEqualsTheOneFromTheLines) {
       for (const auto& x : rays_in) r64.rays.push_back(x.get_si());
       const auto e64 =
           MachineCanonical<std::int64_t>::row_echelon_from_right(flat64.data(), rows.size(), dim);
-      const SpanForm c = MachineCanonical<std::int64_t>(dim)(r64, e64);
-      ASSERT_EQ(c.lines, b.lines) << k;
-      ASSERT_EQ(c.rays, b.rays) << k;
-      ++fitted;
+      if (const std::optional<SpanForm> c = MachineCanonical<std::int64_t>(dim)(r64, e64)) {
+        ASSERT_EQ(c->lines, b.lines) << k;
+        ASSERT_EQ(c->rays, b.rays) << k;
+        ++fitted;
+      }
     } catch (const Overflow&) {
     }
   }

@@ -70,6 +70,12 @@ void expect_same_as_cddlib(const FaceForm& f, const SpanForm& ours) {
     for (const auto& l : ours.lines) ASSERT_EQ(dot(r, l), 0);
 }
 
+ConversionOptions dd_only() {
+  ConversionOptions o;
+  o.method = ConversionMethod::double_description;
+  return o;
+}
+
 TEST(HighLineality, FewRowsInHighDimensionAgreeWithCddlib) {
   std::mt19937_64 rng(200);
   for (auto [d, m] : {std::pair<std::size_t, std::size_t>{200, 10}, {120, 6}, {61, 30}, {40, 1}}) {
@@ -77,7 +83,12 @@ TEST(HighLineality, FewRowsInHighDimensionAgreeWithCddlib) {
     const FaceForm f{d, random_rows(rng, m, d, 9), {}};
     ConversionStats st;
     const SpanForm ours = to_span_form(f, {}, &st);
-    EXPECT_EQ(st.double_description_dim, m);  // the lineality space was projected out
+    // the closed form of independent rows (small cases), else the lineality space projected
+    // out; the double description alone projects it out, with the same answer
+    EXPECT_TRUE(st.simplicial || st.double_description_dim == m);
+    ConversionStats dd_st;
+    EXPECT_EQ(to_span_form(f, dd_only(), &dd_st).rays, ours.rays);
+    EXPECT_EQ(dd_st.double_description_dim, m);
     EXPECT_EQ(ours.lines.size(), d - m);
     EXPECT_EQ(ours.rays.size(), m);
     expect_same_as_cddlib(f, ours);
@@ -98,7 +109,10 @@ TEST(HighLineality, FewRaysInHighDimensionAgreeWithCddlib) {
     const SpanForm s{d, random_rows(rng, m, d, 9), {}};
     ConversionStats st;
     const FaceForm ours = to_face_form(s, {}, &st);
-    EXPECT_EQ(st.double_description_dim, m);
+    EXPECT_TRUE(st.simplicial || st.double_description_dim == m);
+    ConversionStats dd_st;
+    EXPECT_EQ(to_face_form(s, dd_only(), &dd_st).inequalities, ours.inequalities);
+    EXPECT_EQ(dd_st.double_description_dim, m);
     const FaceForm cdd = testing::cdd_face_form(s);
     EXPECT_EQ(canonical_basis(cdd.equalities, d), ours.equalities);
     EXPECT_EQ(ours.equalities.size(), d - m);
@@ -134,7 +148,12 @@ TEST(HighLineality, OneHalfSpaceInR1999) {
   const Vector& a = f.inequalities[0];
   ConversionStats st;
   const SpanForm s = to_span_form(f, {}, &st);
-  EXPECT_EQ(st.double_description_dim, 1u);
+  EXPECT_TRUE(st.simplicial);  // one row: independent, in closed form
+  ConversionStats dd_st;
+  const SpanForm by_dd = to_span_form(f, dd_only(), &dd_st);
+  EXPECT_EQ(dd_st.double_description_dim, 1u);  // the double description projects L out
+  EXPECT_EQ(by_dd.rays, s.rays);
+  EXPECT_EQ(by_dd.lines, s.lines);
   Vector minus_a = a;
   for (auto& x : minus_a) x = -x;
   make_primitive(minus_a);

@@ -190,6 +190,79 @@ TEST(ConversionMethods, PositiveSpanningRowsGiveZeroOrTheirOrthogonalSpace) {
     }
 }
 
+// m <= d rows in R^d with entries of about `bits` bits (and the equalities first); with
+// `dependent`, the last row is a combination of two others.
+FaceForm few_rows(std::mt19937_64& rng, std::size_t dim, std::size_t m, std::size_t equalities,
+                  unsigned bits, bool dependent) {
+  FaceForm f{dim, {}, {}};
+  const auto entry = [&] {
+    Integer x = static_cast<unsigned long>(rng() >> (64 - std::min(bits, 60u)));
+    for (unsigned b = 60; b < bits; b += 60) x = (x << 60) + static_cast<unsigned long>(rng() >> 4);
+    return rng() % 2 ? Integer(-x) : x;
+  };
+  for (std::size_t i = 0; i < m; ++i) {
+    Vector r(dim);
+    if (dependent && i + 1 == m && i >= 2) {
+      for (std::size_t j = 0; j < dim; ++j)
+        r[j] = 2 * f.inequalities[0][j] + 3 * f.inequalities[1][j];
+    } else {
+      for (auto& x : r) x = entry();
+    }
+    (i < equalities ? f.equalities : f.inequalities).push_back(r);
+  }
+  return f;
+}
+
+TEST(ConversionMethods, IndependentRowsInClosedFormAsTheDoubleDescription) {
+  // automatic's closed form for linearly independent rows (simplicial.hpp) against the
+  // double description, both directions (generators read as rows): small entries (where
+  // the closed form pays), 40 and 70 bits (where it does not, in every tier), in GMP only;
+  // and the rays solve A w_i = -e_i up to a positive factor. Dependent rows take the other
+  // routes.
+  std::mt19937_64 rng(7707);
+  int closed = 0, dependent = 0;
+  for (int c = 0; c < 150; ++c) {
+    const std::size_t dim = 2 + c % 7, m = 1 + rng() % dim;
+    const std::size_t eq = c % 5 == 4 ? rng() % (m + 1) : 0;
+    const unsigned bits = c % 4 == 0 ? 2 : c % 4 == 1 ? 7 : c % 4 == 2 ? 40 : 70;
+    const bool dep = c % 6 == 5 && m >= 3;
+    const FaceForm f = few_rows(rng, dim, m, std::min(eq, dep ? m - 3 : m), bits, dep);
+    SCOPED_TRACE(::testing::Message() << "case " << c << " dim " << dim << " rows " << m);
+    ConversionStats st, st2;
+    SpanForm s;
+    expect_agrees_with_dd(f, ConversionMethod::automatic, st, st2, s);
+    Matrix all = f.equalities;
+    all.insert(all.end(), f.inequalities.begin(), f.inequalities.end());
+    const bool independent = rank(all, dim) == m;  // (small random entries may not be)
+    EXPECT_FALSE(independent && dep);
+    EXPECT_FALSE(!independent && (st.simplicial || st2.simplicial));
+    closed += st.simplicial + st2.simplicial;
+    dependent += !independent;
+    ConversionOptions gmp = with(ConversionMethod::automatic);
+    gmp.gmp_only = true;
+    EXPECT_EQ(to_span_form(f, gmp).rays, s.rays);
+    if (!independent) continue;
+    EXPECT_EQ(s.rays.size(), f.inequalities.size());
+    EXPECT_EQ(s.lines.size(), dim - m);
+    for (const Vector& w : s.rays) {  // a.w = 0 for all rows but one inequality, where < 0
+      int negative = 0;
+      for (const Matrix* rows : {&f.equalities, &f.inequalities})
+        for (const Vector& a : *rows) {
+          Integer p = 0;
+          for (std::size_t j = 0; j < dim; ++j) p += a[j] * w[j];
+          EXPECT_LE(sgn(p), 0);
+          negative += sgn(p) < 0;
+          if (rows == &f.equalities) {
+            EXPECT_EQ(sgn(p), 0);
+          }
+        }
+      EXPECT_EQ(negative, 1);
+    }
+  }
+  EXPECT_GT(closed, 100);
+  EXPECT_GT(dependent, 10);
+}
+
 TEST(ConversionMethods, CountsAgreeWithCddlib) {
   std::mt19937_64 rng(3303);
   for (int c = 0; c < 60; ++c) {
