@@ -10,7 +10,10 @@
 #define POLYCONE_DD_INSTANTIATION
 #include "double_description.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <climits>
+#include <cmath>
 #include <optional>
 #include <type_traits>
 
@@ -45,6 +48,22 @@ POLYCONE_POPCNT_TARGET long count_bits_popcnt(const std::uint64_t* a, std::size_
   return pop;
 }
 
+// The count, or once it reaches `cap` (checked every 64 words) some count >= cap (inlined
+// into the copy with the POPCNT instruction and the one without).
+[[gnu::always_inline]] inline long count_bits_capped_body(const std::uint64_t* a, std::size_t words,
+                                                          long cap) {
+  long pop = 0;
+  for (std::size_t w = 0; w < words && pop < cap; w += 64) {
+    const std::size_t end = std::min(words, w + 64);
+    for (std::size_t i = w; i < end; ++i) pop += __builtin_popcountll(a[i]);
+  }
+  return pop;
+}
+POLYCONE_POPCNT_TARGET long count_bits_capped_popcnt(const std::uint64_t* a, std::size_t words,
+                                                     long cap) {
+  return count_bits_capped_body(a, words, cap);
+}
+
 }  // namespace
 
 // Chosen by a branch on cpu_has_popcnt(), as the kernel's other *_popcnt copies are, not
@@ -53,6 +72,14 @@ POLYCONE_POPCNT_TARGET long count_bits_popcnt(const std::uint64_t* a, std::size_
 // program at start (the tsan preset found it).
 long popcount_words(const std::uint64_t* a, std::size_t words) {
   return cpu_has_popcnt() ? count_bits_popcnt(a, words) : count_bits(a, words);
+}
+
+bool popcount_below(const std::uint64_t* a, std::size_t words, double bound) {
+  if (!(bound > 0)) return false;
+  const long cap = bound >= 9e18 ? LONG_MAX : static_cast<long>(std::ceil(bound));
+  const long pop = cpu_has_popcnt() ? count_bits_capped_popcnt(a, words, cap)
+                                    : count_bits_capped_body(a, words, cap);
+  return pop < cap;
 }
 
 namespace {

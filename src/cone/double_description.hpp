@@ -61,6 +61,10 @@ namespace polycone::detail {
 /// The number of set bits in `words` words (x86: with the POPCNT instruction where the CPU
 /// has it, chosen at run time by cpu_has_popcnt()).
 long popcount_words(const std::uint64_t* a, std::size_t words);
+/// Whether that number is below `bound`, counting only until it is not (the column
+/// index's cost tests: cube_d12.ext's 4,096-bit zero sets, counted whole at every step,
+/// were 7% of its conversion).
+bool popcount_below(const std::uint64_t* a, std::size_t words, double bound);
 /// Whether the CPU has the POPCNT instruction (asked once; true off x86, where the base
 /// instruction set counts bits).
 bool cpu_has_popcnt();
@@ -152,7 +156,7 @@ class DoubleDescription {
     lineality_dim_ = dim_;
     ray_coords_.clear();
     zero_sets_.clear();
-    tight_rays_by_row_.clear();
+    columns_built_ = false;
     index_wanted_ = false;
     common_zero_set_.resize(zero_set_words_);
     pivot_line_.resize(dim_);
@@ -180,6 +184,8 @@ class DoubleDescription {
     trim_one(packed_minus_), trim_one(minus_simple_);
     trim_one(line_storage_), trim_one(line_slot_);
     for (PairChunk& c : pair_chunks_) trim_one(c.pairs), trim_one(c.commons), trim_one(c.state);
+    columns_built_ = false;
+    trim_one(column_sizes_);
     tight_rays_by_row_.clear();
     tight_rays_by_row_.shrink_to_fit();
   }
@@ -456,7 +462,7 @@ class DoubleDescription {
     pair_common_zero_sets_.clear();
     const double np = static_cast<double>(plus_rays_.size());
     const double nm = static_cast<double>(minus_rays_.size());
-    tight_rays_by_row_.clear();
+    columns_built_ = false;
     index_wanted_ = false;
     index_shared_only_ = false;
     // The simple-ray shortcut needs exact zero sets: in double precision (tolerance) every
@@ -475,9 +481,8 @@ class DoubleDescription {
     // The column index costs one pass over every set bit of every zero set; it pays off
     // only when the pairs' brute force scans (each over all n rays) would cost more.
     // Built on first use: pairs with a simple ray need no test at all.
-    index_wanted_ =
-        np * nm * static_cast<double>(n) >
-        4.0 * static_cast<double>(popcount_words(zero_sets_.data(), n * zero_set_words_));
+    index_wanted_ = popcount_below(zero_sets_.data(), n * zero_set_words_,
+                                   np * nm * static_cast<double>(n) / 4.0);
     index_rows_ = bit;
     // The count test on the shared rows only, where they take at most half the words.
     const std::size_t key_words =
@@ -765,7 +770,7 @@ class DoubleDescription {
       }
     });
     if (packed) index_shared_only_ = true;  // every common row is a shared one
-    const bool test_now = !index_wanted_ || !tight_rays_by_row_.empty();
+    const bool test_now = !index_wanted_ || columns_built_;
     const std::size_t parts = std::min<std::size_t>(np, 4 * t);
     if (pair_chunks_.size() < parts) pair_chunks_.resize(parts);
     const bool popcnt = cpu_has_popcnt();
@@ -1051,8 +1056,8 @@ class DoubleDescription {
     // every plus ray's candidates, as one chunk of the threaded search
     std::size_t tested = 0;  // candidates that need the combinatorial test
     subsets_chunk_body<K>(0, plus_rays_.size(), min_common, candidates, tested);
-    if (static_cast<double>(tested) * static_cast<double>(n) >
-        4.0 * static_cast<double>(popcount_words(zero_sets_.data(), n * zero_set_words_)))
+    if (popcount_below(zero_sets_.data(), n * zero_set_words_,
+                       static_cast<double>(tested) * static_cast<double>(n) / 4.0))
       index_columns(bit, n);
     std::uint64_t common[2];
     for (const auto& c : candidates) {
@@ -1166,8 +1171,8 @@ class DoubleDescription {
     });
     std::size_t tested = 0;  // candidates that need the combinatorial test
     for (std::size_t c = 0; c < parts; ++c) tested += pair_chunks_[c].pending;
-    if (static_cast<double>(tested) * static_cast<double>(n) >
-        4.0 * static_cast<double>(popcount_words(zero_sets_.data(), n * zero_set_words_)))
+    if (popcount_below(zero_sets_.data(), n * zero_set_words_,
+                       static_cast<double>(tested) * static_cast<double>(n) / 4.0))
       index_columns(bit, n);
     split(parts, [&](std::size_t c, std::size_t) {
       PairChunk& out = pair_chunks_[c];
@@ -1282,33 +1287,41 @@ class DoubleDescription {
   // Builds the column index if this step wants one and it is not built yet; true when
   // there is one.
   bool use_index() {
-    if (index_wanted_ && tight_rays_by_row_.empty()) index_columns(index_rows_, ray_count());
-    return !tight_rays_by_row_.empty();
+    if (index_wanted_ && !columns_built_) index_columns(index_rows_, ray_count());
+    return columns_built_;
   }
 
-  // For each processed row b, the rays tight on it. A ray r that could block the pair
-  // (p, m) has Z(r) containing Z(p) & Z(m), so it is in the column of every bit of the
-  // common zero set: checking the shortest such column is enough.
+  // For each processed row b, the rays tight on it, in ray order (each row's list kept
+  // from step to step and cleared, not freed: a vector per row allocated again at every
+  // step cost cwc_box_k03_e4.ext 15% in malloc). A ray r that could block the pair (p, m)
+  // has Z(r) containing Z(p) & Z(m), so it is in the column of every bit of the common
+  // zero set: checking the shortest such column is enough.
   void index_columns(std::size_t rows, std::size_t n) {
-    tight_rays_by_row_.assign(rows, {});
+    if (tight_rays_by_row_.size() < rows) tight_rays_by_row_.resize(rows);
+    for (std::size_t b = 0; b < rows; ++b) tight_rays_by_row_[b].clear();
+    const auto fill = [this](std::size_t r, std::size_t b) {
+      tight_rays_by_row_[b].push_back(static_cast<std::uint32_t>(r));
+    };
     if (threads_ > 1 && rows >= 16 &&
         static_cast<double>(n * (zero_set_words_ + dim_)) * 8.0 >= kParallelPairs) {
       // over threads by ranges of rows: each thread fills its own rows' lists, in ray order
       const std::size_t parts = std::min<std::size_t>(2 * threads_, rows / 8);
       split(parts, [&](std::size_t c, std::size_t) {
-        index_columns_of(n, c * rows / parts, (c + 1) * rows / parts);
+        for_each_tight(n, c * rows / parts, (c + 1) * rows / parts, fill);
       });
     } else {
-      index_columns_of(n, 0, rows);
+      for_each_tight(n, 0, rows, fill);
     }
     // the lists' lengths packed, for adjacent's choice of the shortest (read per bit of
     // every pair's common zero set: a vector's two pointers each were 35% of prodst62.ext)
     column_sizes_.resize(rows);
     for (std::size_t b = 0; b < rows; ++b)
       column_sizes_[b] = static_cast<std::uint32_t>(tight_rays_by_row_[b].size());
+    columns_built_ = rows > 0;
   }
-  // The lists of the rows [r_begin, r_end).
-  void index_columns_of(std::size_t n, std::size_t r_begin, std::size_t r_end) {
+  // visit(r, b) for every ray r (in order) and row b in [r_begin, r_end) tight on it
+  template <class Visit>
+  void for_each_tight(std::size_t n, std::size_t r_begin, std::size_t r_end, const Visit& visit) {
     if (r_begin >= r_end) return;
     const std::size_t w_begin = r_begin / 64, w_end = (r_end + 63) / 64;
     for (std::size_t r = 0; r < n; ++r) {
@@ -1320,15 +1333,15 @@ class DoubleDescription {
         while (bits) {
           const std::size_t b = w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
           bits &= bits - 1;
-          tight_rays_by_row_[b].push_back(static_cast<std::uint32_t>(r));
+          visit(r, b);
         }
       }
     }
   }
 
   bool adjacent(const std::uint64_t* common, std::size_t p, std::size_t m) const {
-    if (tight_rays_by_row_.empty()) return adjacent_by_scan(common, p, m);
-    const std::size_t rows = tight_rays_by_row_.size();
+    if (!columns_built_) return adjacent_by_scan(common, p, m);
+    const std::size_t rows = column_sizes_.size();
     std::size_t shortest_row = rows;
     std::uint32_t shortest_size = std::numeric_limits<std::uint32_t>::max();
     // The words where `common` has bits: with many rows (words) a common zero set of about
@@ -1429,13 +1442,16 @@ class DoubleDescription {
   std::size_t lineality_dim_ = 0;       // the number of lines: dim lin C_k
   std::vector<std::size_t> line_slot_;  // the lines in their order: line i is slot line_slot_[i]
   // the column index (see index_columns): the rays tight on each row; empty when not built
+  // the column index (see index_columns): its rows' lists (the first column_sizes_.size()
+  // of them) and their lengths
   std::vector<std::vector<std::uint32_t>> tight_rays_by_row_;
-  std::vector<std::uint32_t> column_sizes_;  // their lengths (see index_columns)
-  bool index_wanted_ = false;                // this step would rather test adjacency by the index
-  std::size_t index_rows_ = 0;               // the rows the index covers (those before this one)
-  long simple_zero_count_ = -1;              // |Z| of a simple ray in this step (-1: no shortcut)
-  std::vector<T> ray_coords_;                // the rays, row-major: ray_count() x dim_
-  std::vector<std::uint64_t> zero_sets_;     // their zero sets: ray_count() x zero_set_words_
+  std::vector<std::uint32_t> column_sizes_;
+  bool columns_built_ = false;
+  bool index_wanted_ = false;             // this step would rather test adjacency by the index
+  std::size_t index_rows_ = 0;            // the rows the index covers (those before this one)
+  long simple_zero_count_ = -1;           // |Z| of a simple ray in this step (-1: no shortcut)
+  std::vector<T> ray_coords_;             // the rays, row-major: ray_count() x dim_
+  std::vector<std::uint64_t> zero_sets_;  // their zero sets: ray_count() x zero_set_words_
   // Scratch reused from row to row (no allocation per row once grown).
   std::vector<T> line_values_;         // absorb_by_line: a.l for each line
   std::vector<T> ray_values_;          // a.r for each ray (both steps)
