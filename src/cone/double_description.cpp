@@ -117,6 +117,7 @@ class RivalRun {
       return;
     }
     dd_.reset(rows_.dd_dim, rows_.count, Arith<T>{}, options.max_rays, options.threads);
+    dd_.set_parallel_grain(options.parallel_grain);
     alive_ = true;
   }
 
@@ -236,6 +237,7 @@ SpanForm run_double_description(const Rows<T>& rows, std::size_t dim,
     // small conversion allocates (almost) nothing but its answer.
     thread_local DoubleDescription<T> dd;
     dd.reset(rows.dd_dim, rows.count, Arith<T>{}, options.max_rays, options.threads);
+    dd.set_parallel_grain(options.parallel_grain);
     dd.set_early_limit(early);
     struct Trim {
       DoubleDescription<T>& dd;
@@ -244,6 +246,7 @@ SpanForm run_double_description(const Rows<T>& rows, std::size_t dim,
     return run<T>(dd, rows, dim, 0, st, progress, rival, options);
   } else {
     DoubleDescription<T> dd(rows.dd_dim, rows.count, Arith<T>{}, options.max_rays, options.threads);
+    dd.set_parallel_grain(options.parallel_grain);
     dd.set_early_limit(early);
     return run<T>(dd, rows, dim, 0, st, progress, rival, options);
   }

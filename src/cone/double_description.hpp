@@ -136,9 +136,14 @@ class DoubleDescription {
 
   /// A new run (the object's buffers keep their capacity: a thread can reuse one object for
   /// many small conversions without allocating).
+  /// The work (in word tests) from which a step's loop is split over the threads; 0: the
+  /// default, kParallelPairs (ConversionOptions::parallel_grain).
+  void set_parallel_grain(double grain) { parallel_grain_ = grain > 0 ? grain : kParallelPairs; }
+
   void reset(std::size_t dim, std::size_t rows, const Arith<T>& ar, std::size_t max_rays,
              unsigned threads = 1) {
     threads_ = std::max(1u, threads);
+    parallel_grain_ = kParallelPairs;
     dim_ = dim;
     zero_set_words_ = std::max<std::size_t>(1, (rows + 63) / 64);
     arith_ = ar;
@@ -201,6 +206,7 @@ class DoubleDescription {
         early_(from.early_),
         rays_limit_(from.rays_limit_),
         threads_(from.threads_),
+        parallel_grain_(from.parallel_grain_),
         rows_added_(from.rows_added_),
         peak_rays_(from.peak_rays_),
         parallel_loops_(from.parallel_loops_),
@@ -418,7 +424,7 @@ class DoubleDescription {
     plus_rays_.clear();
     minus_rays_.clear();
     zero_rays_.clear();
-    if (threads_ > 1 && static_cast<double>(n * dim_) * kProductCost >= kParallelPairs) {
+    if (threads_ > 1 && static_cast<double>(n * dim_) * kProductCost >= parallel_grain_) {
       // the products over threads (each into its own value), then the signs in order
       const std::size_t parts = std::min<std::size_t>(4 * threads_, n);
       split(parts, [&](std::size_t c, std::size_t) {
@@ -470,7 +476,11 @@ class DoubleDescription {
     simple_zero_count_ = std::is_same_v<T, double> ? -1 : min_common + 1;
     if (!std::is_same_v<T, double> && zero_set_words_ <= 2 && np * nm > 16.0 * (np + nm) &&
         min_common >= 1) {
-      if (pairs_in_parallel(np * nm))
+      // its work: a key or a lookup per ray and row of its zero set (s + 1 of them), about
+      // kSubsetCost word tests each (with the keys in a hash index, no longer np nm: that
+      // sent steps of a few microseconds to the threads, two of them slower than one)
+      const double subsets_work = (np + nm) * static_cast<double>(min_common + 1) * kSubsetCost;
+      if (pairs_in_parallel(subsets_work))
         find_pairs_by_subsets_parallel_any(min_common, kept, bit, n);
       else if (cpu_has_popcnt())
         find_pairs_by_subsets_popcnt(min_common, kept, bit, n);
@@ -513,7 +523,7 @@ class DoubleDescription {
     new_zero_sets_.clear();
     const std::size_t words = zero_set_words_;
     if (threads_ > 1 &&
-        static_cast<double>(adjacent_pairs_.size() * dim_) * kCombineCost >= kParallelPairs) {
+        static_cast<double>(adjacent_pairs_.size() * dim_) * kCombineCost >= parallel_grain_) {
       form_new_rays_parallel(bit);
       return;
     }
@@ -642,11 +652,14 @@ class DoubleDescription {
   // as one thread builds it on first use). The chunks' accepted pairs are joined in chunk
   // order: the pairs, their order and the error at the ray limit are those of one thread,
   // to the byte. The threads only read the rays, zero sets and index; each writes its chunk.
-  // word tests (~10 us): below, threads cost more (4e4 put 5 to 12% less of the ten largest
-  // yardstick conversions inside split loops; the pool's helpers stay awake between loops)
-  static constexpr double kParallelPairs = 2e4;
+  // word tests (~50 us): below, threads cost more. It was 2e4 until the steps got faster
+  // (the subsets search's hash index): then two threads took 1.30 times one thread's time
+  // on the ten largest yardstick conversions, and with 1e5 1.13 (bench/RESULTS.md section
+  // 26; no threshold made two threads faster than one there on this machine).
+  static constexpr double kParallelPairs = 1e5;
   // a product of two entries against a word test, for the same threshold (GMP: more)
   static constexpr double kProductCost = std::is_same_v<T, mpz_class> ? 30.0 : 3.0;
+  static constexpr double kSubsetCost = 8.0;  // a key, or a lookup, of the subsets search
   // an entry of a new ray (two products and the gcd that normalizes it) against a word test
   static constexpr double kCombineCost = std::is_same_v<T, mpz_class> ? 300.0 : 40.0;
   static constexpr unsigned char kAccepted = 0, kPending = 1, kRejected = 2;
@@ -666,7 +679,7 @@ class DoubleDescription {
   }
 
   bool pairs_in_parallel(double word_tests) const {
-    return threads_ > 1 && word_tests >= kParallelPairs && !std::is_same_v<T, double>;
+    return threads_ > 1 && word_tests >= parallel_grain_ && !std::is_same_v<T, double>;
   }
 
   // The error one thread throws at the ray limit: at the first pair past it.
@@ -1303,7 +1316,7 @@ class DoubleDescription {
       tight_rays_by_row_[b].push_back(static_cast<std::uint32_t>(r));
     };
     if (threads_ > 1 && rows >= 16 &&
-        static_cast<double>(n * (zero_set_words_ + dim_)) * 8.0 >= kParallelPairs) {
+        static_cast<double>(n * (zero_set_words_ + dim_)) * 8.0 >= parallel_grain_) {
       // over threads by ranges of rows: each thread fills its own rows' lists, in ray order
       const std::size_t parts = std::min<std::size_t>(2 * threads_, rows / 8);
       split(parts, [&](std::size_t c, std::size_t) {
@@ -1433,10 +1446,11 @@ class DoubleDescription {
   EarlyRaysLimit early_;            // a smaller limit for the first rows (none: rays 0)
   std::size_t rays_limit_ = 0;      // the limit for the current row: max_rays_ or early_'s
   unsigned threads_ = 1;            // threads for the brute-force pair search (>= 1)
-  std::size_t rows_added_ = 0;      // rows processed so far: also the next row's bit
-  std::size_t peak_rays_ = 0;       // the most rays held after any row
-  std::size_t parallel_loops_ = 0;  // loops run over threads (see split)
-  std::uint64_t work_ = 0;          // see work()
+  double parallel_grain_ = kParallelPairs;  // see set_parallel_grain
+  std::size_t rows_added_ = 0;              // rows processed so far: also the next row's bit
+  std::size_t peak_rays_ = 0;               // the most rays held after any row
+  std::size_t parallel_loops_ = 0;          // loops run over threads (see split)
+  std::uint64_t work_ = 0;                  // see work()
   // The current cone C_k: lin(lines) + cone(rays).
   std::vector<T> line_storage_;         // dim_ slots of dim_ entries; see line_slot_
   std::size_t lineality_dim_ = 0;       // the number of lines: dim lin C_k

@@ -327,6 +327,7 @@ TEST(ConversionThreads, IdenticalBytesForEveryThreadCount) {
     for (unsigned t : {2u, 3u}) {
       ConversionOptions many = one;
       many.threads = t;
+      many.parallel_grain = 2e4;  // (the default before 1e5: these small steps split too)
       const SpanForm par = to_span_form(f, many);
       EXPECT_EQ(par.rays, serial.rays);
       EXPECT_EQ(par.lines, serial.lines);
@@ -474,6 +475,7 @@ TEST(ConversionThreads, CyclicPolytopesFacetsBackToVertices) {
     ASSERT_EQ(vertices.rays.size(), n);
     ConversionOptions two = one;
     two.threads = 2;
+    two.parallel_grain = 2e4;  // (as in ConversionThreads)
     EXPECT_EQ(to_face_form(cyc, two).inequalities, facets.inequalities);
     EXPECT_EQ(to_span_form(facets, two).rays, vertices.rays);
   }

@@ -19,11 +19,14 @@ using families::cyclic_facets;
 using families::cyclic_v;
 using families::homogenized_span;
 
+// (the grain of the split loops as it was before the default rose to 1e5, so that these
+// small conversions still split: the split code is what the tests check)
 ConversionOptions dd_options(unsigned threads, bool gmp_only = false) {
   ConversionOptions o;
   o.method = ConversionMethod::double_description;
   o.threads = threads;
   o.gmp_only = gmp_only;
+  o.parallel_grain = 2e4;
   return o;
 }
 
