@@ -1,6 +1,6 @@
 #pragma once
 // The closed form of a face form whose rows are linearly independent (internal; automatic's
-// first step, conversion.cpp). Few contacts give such cones: m <= d independent rows a_i
+// first step, conversion.cpp). Few contacts give such cones: m < d independent rows a_i
 // (inequalities and equalities together, A the m x d matrix) make
 //   C = {x | a_i . x <= 0 (inequalities), e_j . x = 0 (equalities)} = L + cone(w_i),
 // L = ker A the lineality space, one extreme ray w_i per inequality: the vector of the row
@@ -12,6 +12,7 @@
 // description carried 6 lines through 4 rows, then projected the rays off the 2 left).
 #include <algorithm>
 #include <climits>
+#include <cmath>
 #include <cstddef>
 #include <optional>
 #include <stdexcept>
@@ -136,19 +137,27 @@ std::optional<SpanForm> simplicial_in(const RowsRef& face) {
 }
 
 /// The same in 64 bits (else, after an Overflow, the next tiers), where it pays (gmp_only:
-/// in GMP alone). At once nothing where the rows' largest entries alone show that it does
-/// not pay (|G_ii| >= max_c a_ic^2, so Hadamard's bound is at least their product).
+/// in GMP alone). Not with m = d rows: without a lineality space the double description
+/// ends with nothing to project and was cheaper (lrslib's simp15.ext, 16 rows in R^16: 6.2 us
+/// against 18 us; 6 random rows in R^6: 2.4 against 2.9 us). At once nothing where the rows'
+/// norms alone show that it does not pay: row i of [G | I] has norm at least
+/// G_ii = |a_i|^2, so Hadamard's bound is at least the product of the |a_i|^2 (a refusal
+/// then costs about a microsecond less than after simplicial_pays; 10 rows in R^10).
 inline std::optional<SpanForm> simplicial(const RowsRef& face, bool gmp_only) {
   const std::size_t m = face.equalities.size() + face.inequalities.size();
-  if (m == 0 || m > face.dim) return std::nullopt;
-  std::size_t at_least = 0;  // bits of the bound
+  if (m == 0 || m >= face.dim) return std::nullopt;
+  double at_least = 0;  // log2 of the bound
   for (const Matrix* rows : {&face.equalities, &face.inequalities})
     for (const Vector& row : *rows) {
-      std::size_t widest = 0;
-      for (const Integer& x : row)
-        if (sgn(x) != 0) widest = std::max(widest, mpz_sizeinbase(x.get_mpz_t(), 2));
-      if (widest > 0) at_least += 2 * (widest - 1);
-      if (at_least > 61) return std::nullopt;
+      double norm2 = 0;
+      for (const Integer& x : row) {
+        if (sgn(x) == 0) continue;
+        const double v = x.get_d();
+        norm2 += v * v;
+      }
+      if (norm2 == 0) return std::nullopt;  // a zero row: dependent
+      at_least += std::log2(norm2);
+      if (!(at_least <= 61)) return std::nullopt;  // (also infinity)
     }
   if (!gmp_only) {
     try {

@@ -116,7 +116,7 @@ struct ConversionStats {
   /// automatic's answer came from the rows in the order given (RowOrder::max_index), run
   /// beside the first order once that had done much work, and finished first.
   bool rival_order = false;
-  /// automatic found the rows linearly independent (at most d of them) and gave the answer
+  /// automatic found the rows linearly independent (fewer than d of them) and gave the answer
   /// in closed form: one extreme ray -A^T (A A^T)^-1 e_i per inequality i beside the
   /// lineality space ker A (A: all the rows). No double description ran.
   bool simplicial = false;
