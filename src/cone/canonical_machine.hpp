@@ -68,6 +68,37 @@ RowEchelon<W> widened(const RowEchelon<T>& e) {
   return RowEchelon<W>{e.dim, widened<W>(e.basis), e.pivots};
 }
 
+/// log2 of Hadamard's bound on the k x k minors of [G | R], G = B B^T for the k rows of d
+/// entries at b (row-major), R = B (with_rows) or the k x k identity: the sum of the logs
+/// of the rows' Euclidean norms, in doubles (infinity, or NaN, where they overflow). The
+/// size of the numbers a fraction-free elimination of that system ends with: the
+/// canonical form's projection (R = B) and the closed form of independent rows (R = I,
+/// simplicial.hpp) test it before they start.
+template <class T>
+double gram_system_bits(const T* b, std::size_t k, std::size_t d, bool with_rows) {
+  const auto value = [](const T& x) {
+    if constexpr (std::is_same_v<T, mpz_class>)
+      return x.get_d();
+    else
+      return static_cast<double>(x);
+  };
+  const auto dot = [&](std::size_t i, std::size_t j) {
+    double s = 0;
+    for (std::size_t c = 0; c < d; ++c) s += value(b[i * d + c]) * value(b[j * d + c]);
+    return s;
+  };
+  double bits = 0;
+  for (std::size_t i = 0; i < k; ++i) {
+    double norm2 = with_rows ? dot(i, i) : 1.0;  // the row of R
+    for (std::size_t j = 0; j < k; ++j) {
+      const double g = dot(i, j);
+      norm2 += g * g;
+    }
+    bits += 0.5 * std::log2(norm2);
+  }
+  return bits;
+}
+
 template <class T>
 class MachineCanonical {
   using A = CanonicalOps<T>;
@@ -270,30 +301,13 @@ class MachineCanonical {
     }
   }
 
-  // log2 of Hadamard's bound on the k x k minors of [G | B], G = B B^T, for the k rows at b
-  // (the product of the rows' Euclidean norms), in doubles. solve_once's fraction-free
-  // elimination ends with such minors (Cramer's rule) and passes through numbers at least as
-  // wide, so past T's width it would only overflow, after most of its work and an exception
-  // (randsph_d6_m004.ine, 4 rows in R^6: 40% of the conversion). The bound only sends the
-  // work to a wider tier sooner: it never changes an answer.
-  double solve_bits(const T* b, std::size_t k) const {
-    std::vector<double>& g = float_gram_;
-    g.assign(k * k, 0.0);
-    for (std::size_t i = 0; i < k; ++i)
-      for (std::size_t j = 0; j <= i; ++j) {
-        double s = 0;
-        for (std::size_t c = 0; c < d_; ++c)
-          s += static_cast<double>(b[i * d_ + c]) * static_cast<double>(b[j * d_ + c]);
-        g[i * k + j] = g[j * k + i] = s;
-      }
-    double bits = 0;
-    for (std::size_t i = 0; i < k; ++i) {
-      double norm2 = g[i * k + i];  // |B_i|^2
-      for (std::size_t j = 0; j < k; ++j) norm2 += g[i * k + j] * g[i * k + j];
-      bits += 0.5 * std::log2(norm2);
-    }
-    return bits;
-  }
+  // log2 of Hadamard's bound on the k x k minors of [G | B], G = B B^T (gram_system_bits).
+  // solve_once's fraction-free elimination ends with such minors (Cramer's rule) and passes
+  // through numbers at least as wide, so past T's width it would only overflow, after most
+  // of its work and an exception (randsph_d6_m004.ine, 4 rows in R^6: 40% of the
+  // conversion). The bound only sends the work to a wider tier sooner: it never changes an
+  // answer.
+  double solve_bits(const T* b, std::size_t k) const { return gram_system_bits(b, k, d_, true); }
 
   // The Gram matrix G = B B^T of the k rows at b.
   void gram(const T* b, std::size_t k) {
@@ -414,9 +428,8 @@ class MachineCanonical {
   std::size_t k_ = 0;     // lines in basis_
   std::vector<T> basis_;  // the lineality space's RREF, k_ x d_
   std::vector<T> copy_, gram_, aug_, m_, u_;
-  mutable std::vector<double> float_gram_;  // see solve_bits
-  T l_ = 1;                                 // see solve_once
-  bool rays_primitive_ = false;             // see finish, project
+  T l_ = 1;                      // see solve_once
+  bool rays_primitive_ = false;  // see finish, project
   std::vector<T>* rays_ = nullptr;
   std::vector<std::size_t> pivots_, solve_pivots_, order_;
 };

@@ -34,25 +34,7 @@ namespace polycone::detail {
 /// either way the answer is the same.
 template <class T>
 bool simplicial_pays(const T* a, std::size_t m, std::size_t d) {
-  constexpr double kBound = 0x1p122;  // (2^61)^2: the bound squared
-  const auto value = [](const T& x) {
-    if constexpr (std::is_same_v<T, mpz_class>)
-      return x.get_d();
-    else
-      return static_cast<double>(x);
-  };
-  double product = 1;
-  for (std::size_t i = 0; i < m; ++i) {
-    double norm2 = 1;  // the row of I
-    for (std::size_t j = 0; j < m; ++j) {
-      double g = 0;
-      for (std::size_t c = 0; c < d; ++c) g += value(a[i * d + c]) * value(a[j * d + c]);
-      norm2 += g * g;
-    }
-    product *= norm2;
-    if (!(product <= kBound)) return false;  // (also NaN)
-  }
-  return true;
+  return gram_system_bits(a, m, d, /*with_rows=*/false) <= 61;  // (false for NaN)
 }
 
 /// The canonical span form of the face form when its rows are linearly independent (at
