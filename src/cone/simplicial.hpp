@@ -124,7 +124,8 @@ std::optional<SpanForm> simplicial_in(const RowsRef& face) {
 /// against 18 us; 6 random rows in R^6: 2.4 against 2.9 us). At once nothing where the rows'
 /// norms alone show that it does not pay: row i of [G | I] has norm at least
 /// G_ii = |a_i|^2, so Hadamard's bound is at least the product of the |a_i|^2 (a refusal
-/// then costs about a microsecond less than after simplicial_pays; 10 rows in R^10).
+/// then costs about 0.5 us: 8 random rows of entries up to 9 in R^10, 12.4 us against 11.8
+/// us for the double description alone; lrslib's lcube.ine 2.3 us as before).
 inline std::optional<SpanForm> simplicial(const RowsRef& face, bool gmp_only) {
   const std::size_t m = face.equalities.size() + face.inequalities.size();
   if (m == 0 || m >= face.dim) return std::nullopt;
