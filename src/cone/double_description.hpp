@@ -134,12 +134,12 @@ class DoubleDescription {
   }
   DoubleDescription() = default;
 
-  /// A new run (the object's buffers keep their capacity: a thread can reuse one object for
-  /// many small conversions without allocating).
   /// The work (in word tests) from which a step's loop is split over the threads; 0: the
   /// default, kParallelPairs (ConversionOptions::parallel_grain).
   void set_parallel_grain(double grain) { parallel_grain_ = grain > 0 ? grain : kParallelPairs; }
 
+  /// A new run (the object's buffers keep their capacity: a thread can reuse one object for
+  /// many small conversions without allocating).
   void reset(std::size_t dim, std::size_t rows, const Arith<T>& ar, std::size_t max_rays,
              unsigned threads = 1) {
     threads_ = std::max(1u, threads);
@@ -161,7 +161,7 @@ class DoubleDescription {
     lineality_dim_ = dim_;
     ray_coords_.clear();
     zero_sets_.clear();
-    columns_built_ = false;
+    column_sizes_.clear();  // no column index
     index_wanted_ = false;
     common_zero_set_.resize(zero_set_words_);
     pivot_line_.resize(dim_);
@@ -189,7 +189,7 @@ class DoubleDescription {
     trim_one(packed_minus_), trim_one(minus_simple_);
     trim_one(line_storage_), trim_one(line_slot_);
     for (PairChunk& c : pair_chunks_) trim_one(c.pairs), trim_one(c.commons), trim_one(c.state);
-    columns_built_ = false;
+    column_sizes_.clear();
     trim_one(column_sizes_);
     tight_rays_by_row_.clear();
     tight_rays_by_row_.shrink_to_fit();
@@ -468,7 +468,7 @@ class DoubleDescription {
     pair_common_zero_sets_.clear();
     const double np = static_cast<double>(plus_rays_.size());
     const double nm = static_cast<double>(minus_rays_.size());
-    columns_built_ = false;
+    column_sizes_.clear();  // no column index
     index_wanted_ = false;
     index_shared_only_ = false;
     // The simple-ray shortcut needs exact zero sets: in double precision (tolerance) every
@@ -783,7 +783,7 @@ class DoubleDescription {
       }
     });
     if (packed) index_shared_only_ = true;  // every common row is a shared one
-    const bool test_now = !index_wanted_ || columns_built_;
+    const bool test_now = !index_wanted_ || columns_built();
     const std::size_t parts = std::min<std::size_t>(np, 4 * t);
     if (pair_chunks_.size() < parts) pair_chunks_.resize(parts);
     const bool popcnt = cpu_has_popcnt();
@@ -1300,8 +1300,8 @@ class DoubleDescription {
   // Builds the column index if this step wants one and it is not built yet; true when
   // there is one.
   bool use_index() {
-    if (index_wanted_ && !columns_built_) index_columns(index_rows_, ray_count());
-    return columns_built_;
+    if (index_wanted_ && !columns_built()) index_columns(index_rows_, ray_count());
+    return columns_built();
   }
 
   // For each processed row b, the rays tight on it, in ray order (each row's list kept
@@ -1330,8 +1330,9 @@ class DoubleDescription {
     column_sizes_.resize(rows);
     for (std::size_t b = 0; b < rows; ++b)
       column_sizes_[b] = static_cast<std::uint32_t>(tight_rays_by_row_[b].size());
-    columns_built_ = rows > 0;
   }
+  // The index covers column_sizes_.size() rows; none: not built (this step).
+  bool columns_built() const { return !column_sizes_.empty(); }
   // visit(r, b) for every ray r (in order) and row b in [r_begin, r_end) tight on it
   template <class Visit>
   void for_each_tight(std::size_t n, std::size_t r_begin, std::size_t r_end, const Visit& visit) {
@@ -1353,7 +1354,7 @@ class DoubleDescription {
   }
 
   bool adjacent(const std::uint64_t* common, std::size_t p, std::size_t m) const {
-    if (!columns_built_) return adjacent_by_scan(common, p, m);
+    if (!columns_built()) return adjacent_by_scan(common, p, m);
     const std::size_t rows = column_sizes_.size();
     std::size_t shortest_row = rows;
     std::uint32_t shortest_size = std::numeric_limits<std::uint32_t>::max();
@@ -1455,12 +1456,10 @@ class DoubleDescription {
   std::vector<T> line_storage_;         // dim_ slots of dim_ entries; see line_slot_
   std::size_t lineality_dim_ = 0;       // the number of lines: dim lin C_k
   std::vector<std::size_t> line_slot_;  // the lines in their order: line i is slot line_slot_[i]
-  // the column index (see index_columns): the rays tight on each row; empty when not built
   // the column index (see index_columns): its rows' lists (the first column_sizes_.size()
-  // of them) and their lengths
+  // of them, kept from step to step) and their lengths (empty: not built)
   std::vector<std::vector<std::uint32_t>> tight_rays_by_row_;
   std::vector<std::uint32_t> column_sizes_;
-  bool columns_built_ = false;
   bool index_wanted_ = false;             // this step would rather test adjacency by the index
   std::size_t index_rows_ = 0;            // the rows the index covers (those before this one)
   long simple_zero_count_ = -1;           // |Z| of a simple ray in this step (-1: no shortcut)
