@@ -193,8 +193,46 @@ void check_product_bound(const RowsRef& face, const ConversionOptions& options, 
                    "limit (" + option_key("max_rays") + ") if memory allows");
 }
 
-// The LP steps of preprocess.hpp where the signals say they pay, then the double
-// description on what is left (or reverse search, above).
+// The LP steps of preprocess.hpp where the signals say they pay, then the double description
+// on what is left (or reverse search).
+SpanForm convert_with_lp_steps(const RowsRef& face, const ConversionOptions& options,
+                               ConversionStats& st, const AnswerChecks& checks,
+                               detail::Preprocessor& pre) {
+  if (pre.zero()) {
+    st.zero_by_lp = true;
+    st.double_description_dim = 0;
+    return SpanForm{face.dim, {}, {}};
+  }
+  if (pre.removal_pays()) {
+    // First the double description alone, on a short leash (2 (m + d) rays): when its
+    // intermediate cones stay that small it beats the LPs (lrslib's metric80_16: 16
+    // facets among 81 rows in R^16, 59 us alone, 1.1 ms with the LPs); when they grow
+    // (sampleh8, Mit.ext) it stops within milliseconds.
+    ConversionOptions trial = options;
+    const std::size_t budget =
+        options.trial_rays > 0
+            ? options.trial_rays
+            : 2 * (face.inequalities.size() + face.equalities.size() + face.dim);
+    trial.max_rays = std::min(options.max_rays, budget);
+    try {
+      return convert_exact(face, trial, st);
+    } catch (const detail::RaysLimit&) {
+    }
+    st = ConversionStats{};
+    const std::vector<std::size_t> kept = pre.irredundant();
+    if (kept.size() < face.inequalities.size()) {
+      st.redundant_rows_removed = face.inequalities.size() - kept.size();
+      Matrix rows;
+      rows.reserve(kept.size());
+      for (std::size_t i : kept) rows.push_back(face.inequalities[i]);
+      return exact_or_reverse_search(RowsRef{face.dim, rows, face.equalities}, options, st,
+                                     checks);
+    }
+  }
+  return exact_or_reverse_search(face, options, st, checks);
+}
+
+// The closed form, the LP steps and the double description (or reverse search, above).
 //
 // First, where the answer may not fit in max_rays (ray_count_upper_bound: never for small
 // inputs), the certain product bound, and reverse search's estimate (reverse_search.hpp).
@@ -216,38 +254,9 @@ SpanForm convert_rows(const RowsRef& face, const ConversionOptions& options, Con
       return std::move(*s);
     }
     detail::Preprocessor pre(face);
-    if (pre.zero()) {
-      st.zero_by_lp = true;
-      st.double_description_dim = 0;
-      return SpanForm{face.dim, {}, {}};
-    }
-    if (pre.removal_pays()) {
-      // First the double description alone, on a short leash (2 (m + d) rays): when its
-      // intermediate cones stay that small it beats the LPs (lrslib's metric80_16: 16
-      // facets among 81 rows in R^16, 59 us alone, 1.1 ms with the LPs); when they grow
-      // (sampleh8, Mit.ext) it stops within milliseconds.
-      ConversionOptions trial = options;
-      const std::size_t budget =
-          options.trial_rays > 0
-              ? options.trial_rays
-              : 2 * (face.inequalities.size() + face.equalities.size() + face.dim);
-      trial.max_rays = std::min(options.max_rays, budget);
-      try {
-        return convert_exact(face, trial, st);
-      } catch (const detail::RaysLimit&) {
-      }
-      st = ConversionStats{};
-      const std::vector<std::size_t> kept = pre.irredundant();
-      if (kept.size() < face.inequalities.size()) {
-        st.redundant_rows_removed = face.inequalities.size() - kept.size();
-        Matrix rows;
-        rows.reserve(kept.size());
-        for (std::size_t i : kept) rows.push_back(face.inequalities[i]);
-        return exact_or_reverse_search(RowsRef{face.dim, rows, face.equalities}, options, st,
-                                       checks);
-      }
-    }
-    return exact_or_reverse_search(face, options, st, checks);
+    SpanForm s = convert_with_lp_steps(face, options, st, checks, pre);
+    st.lps_spared = pre.lps_spared();
+    return s;
   }
   return convert_exact(face, options, st);
 }

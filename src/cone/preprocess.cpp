@@ -1,6 +1,7 @@
 #include "preprocess.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
 
@@ -26,28 +27,134 @@ bool certified_zero_cone(const RowsRef& f, const lp::ConeMembership& cone) {
   return rank(std::move(all), d) == d;
 }
 
+}  // namespace
+
+// Float screens in front of the LPs: each looks, in O(m d), for the direction that would
+// make an LP's answer "no", and where it finds one the LP is not asked. They prove nothing
+// and need not: a skipped LP could only have proved (the cone {0}, a row redundant), and
+// what is not proved is left to the double description, so no answer changes; only which
+// LPs run does. With equalities they find nothing (their directions would have to lie in
+// the equalities' null space), and every LP runs as before.
+//
+// The rows a_j (each scaled to max-abs 1) and a center g with a_j . g > 0 on every row,
+// found from g = the rows' sum by a few rounds of the perceptron (each adds the rows not
+// yet strictly positive on g): then x = -g has a_j . x < 0 on every row, so the cone is more
+// than {0}. Row i is irredundant when some x has a_i . x > 0 >= a_j . x for every other row
+// j (no nonnegative combination of the others is a_i); the screen tries x = a_i - mu g over
+// all mu at once: each row bounds mu on one side, and an open interval left means a witness.
+// The LP steps' sample spent 16 LPs on cones whose rows are all facets (prodsimp_10x10.ext:
+// 61% of its conversion), where this witness exists for every row.
+class FloatScreen {
+ public:
+  explicit FloatScreen(const lp::ConeMembership& cone)
+      : rows_(cone.scaled_generators()),
+        m_(cone.line_count() == 0 ? rows_.size() / std::max<std::size_t>(cone.dim(), 1) : 0),
+        d_(cone.dim()),
+        g_(d_, 0.0),
+        ag_(m_, 0.0) {
+    for (std::size_t j = 0; j < m_; ++j)
+      for (std::size_t k = 0; k < d_; ++k) g_[k] += rows_[j * d_ + k];
+    for (int round = 0; round < kRounds && m_ > 0; ++round) {
+      double size = 0;
+      for (double x : g_) size += std::fabs(x);
+      tolerance_ = 1e-9 * std::max(size, 1.0);
+      std::vector<double> step(d_, 0.0);
+      bool all = true;
+      for (std::size_t j = 0; j < m_; ++j) {
+        ag_[j] = dot(j, g_.data());
+        if (ag_[j] > tolerance_) continue;
+        all = false;
+        for (std::size_t k = 0; k < d_; ++k) step[k] += rows_[j * d_ + k];
+      }
+      if (all) {
+        centered_ = true;
+        break;
+      }
+      for (std::size_t k = 0; k < d_; ++k) g_[k] += step[k];
+    }
+  }
+
+  // -g is strictly inside every row: the cone is not {0} (in doubles).
+  bool interior_found() const { return centered_; }
+
+  // Row i has the witness x = a_i - mu g against the other active rows (in doubles).
+  bool looks_irredundant(std::size_t i, const lp::ConeMembership& cone) const {
+    if (!centered_) return false;
+    const double* ai = rows_.data() + i * d_;
+    const double inf = std::numeric_limits<double>::infinity();
+    double lo = -inf, hi = inf;
+    // a_i . x = a_i . a_i - mu a_i . g > 0
+    const double aii = dot(i, ai);
+    if (!bound_mu(aii, ag_[i], false, lo, hi)) return false;
+    for (std::size_t j = 0; j < m_; ++j) {
+      if (j == i || !cone.active(j)) continue;
+      // a_j . x = a_j . a_i - mu a_j . g <= 0
+      if (!bound_mu(dot(j, ai), ag_[j], true, lo, hi)) return false;
+    }
+    return lo + 1e-9 * std::max({1.0, std::fabs(lo), std::fabs(hi)}) < hi;
+  }
+
+ private:
+  double dot(std::size_t j, const double* x) const {
+    const double* a = rows_.data() + j * d_;
+    double s = 0;
+    for (std::size_t k = 0; k < d_; ++k) s += a[k] * x[k];
+    return s;
+  }
+  // Narrows [lo, hi] to the mu with c - mu b <= 0 (at_most_zero) or c - mu b > 0; false
+  // where no mu is left for sure (b about 0 and c of the wrong sign).
+  bool bound_mu(double c, double b, bool at_most_zero, double& lo, double& hi) const {
+    if (std::fabs(b) <= tolerance_) return at_most_zero ? c < -tolerance_ : c > tolerance_;
+    const double r = c / b;  // c - mu b changes sign at mu = r
+    // c - mu b <= 0: mu >= r for b > 0, mu <= r for b < 0; > 0 the other way round
+    if ((b > 0) == at_most_zero)
+      lo = std::max(lo, r);
+    else
+      hi = std::min(hi, r);
+    return lo < hi;
+  }
+
+  const std::vector<double>& rows_;
+  std::size_t m_, d_;
+  static constexpr int kRounds = 8;  // of the perceptron (each O(m d))
+  std::vector<double> g_, ag_;       // g, and a_j . g
+  double tolerance_ = 0;
+  bool centered_ = false;  // a_j . g > 0 on every row
+};
+
+namespace {
+
 // A sample of 16 rows, evenly spaced, of which at least 4 look redundant (an estimate
 // only: what is dropped is proved). On cones whose rows are all facets (cyclic_d6_n020:
 // 800 rows in R^7) the sample costs about 1% of the conversion, where testing every row
-// would cost 30%.
-bool sample_looks_redundant(const RowsRef& f, lp::ConeMembership& cone) {
+// would cost 30%. A row the screen shows irredundant costs no LP, and the count stops as
+// soon as it is decided.
+bool sample_looks_redundant(const RowsRef& f, lp::ConeMembership& cone,
+                            const FloatScreen& screen, std::size_t& spared) {
   constexpr std::size_t kSample = 16, kEnough = 4;
   const std::size_t m = f.inequalities.size();
   std::size_t redundant = 0;
-  for (std::size_t k = 0; k < kSample; ++k) {
+  for (std::size_t k = 0; k < kSample && redundant < kEnough; ++k) {
+    if (redundant + (kSample - k) < kEnough) return false;
     const std::size_t i = k * m / kSample;
     cone.set_active(i, false);
-    redundant += cone.looks_member(f.inequalities[i]);
+    if (screen.looks_irredundant(i, cone))
+      ++spared;
+    else
+      redundant += cone.looks_member(f.inequalities[i]);
     cone.set_active(i, true);
   }
   return redundant >= kEnough;
 }
 
-std::vector<std::size_t> irredundant_inequalities(const RowsRef& f, lp::ConeMembership& cone) {
+std::vector<std::size_t> irredundant_inequalities(const RowsRef& f, lp::ConeMembership& cone,
+                                                  const FloatScreen& screen, std::size_t& spared) {
   std::vector<std::size_t> kept;
   for (std::size_t i = 0; i < f.inequalities.size(); ++i) {
     cone.set_active(i, false);
-    if (!cone.certify_member(f.inequalities[i])) {
+    const bool witness = screen.looks_irredundant(i, cone);
+    spared += witness;
+    if (witness || !cone.certify_member(f.inequalities[i])) {
       cone.set_active(i, true);
       kept.push_back(i);
     }
@@ -156,23 +263,35 @@ std::optional<ProductSplit> product_split(const RowsRef& f) {
 }
 
 Preprocessor::Preprocessor(const RowsRef& f) : f_(f) {}
+Preprocessor::~Preprocessor() = default;
 
 lp::ConeMembership& Preprocessor::cone() {
   if (!cone_) cone_.emplace(f_.dim, f_.inequalities, f_.equalities, kTask);
   return *cone_;
 }
 
+const FloatScreen& Preprocessor::screen() {
+  if (!screen_) screen_ = std::make_unique<FloatScreen>(cone());
+  return *screen_;
+}
+
 bool Preprocessor::zero() {
   // (no inequality: the cone is a linear space, which the double description finds quickly)
-  return f_.inequalities.size() > 2 * f_.dim + 2 && certified_zero_cone(f_, cone());
+  if (f_.inequalities.size() <= 2 * f_.dim + 2) return false;
+  if (screen().interior_found()) {
+    ++spared_;
+    return false;
+  }
+  return certified_zero_cone(f_, cone());
 }
 
 bool Preprocessor::removal_pays() {
-  return f_.dim >= 5 && f_.inequalities.size() > 4 * f_.dim && sample_looks_redundant(f_, cone());
+  return f_.dim >= 5 && f_.inequalities.size() > 4 * f_.dim &&
+         sample_looks_redundant(f_, cone(), screen(), spared_);
 }
 
 std::vector<std::size_t> Preprocessor::irredundant() {
-  return irredundant_inequalities(f_, cone());
+  return irredundant_inequalities(f_, cone(), screen(), spared_);
 }
 
 }  // namespace polycone::detail

@@ -6,6 +6,7 @@
 // exactly. Whatever cannot be proved is left to the double description, so no answer
 // changes.
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -15,28 +16,43 @@
 
 namespace polycone::detail {
 
+class FloatScreen;  // preprocess.cpp: the float tests that spare LPs whose answer they foresee
+
 /// The LP steps on the rows of f, where cheap signals say they pay (bench/RESULTS.md
-/// sections 12 and 14). One float copy of the rows serves every LP.
+/// sections 12, 14 and 27). One float copy of the rows serves every LP and the screens in
+/// front of them.
 class Preprocessor {
  public:
   explicit Preprocessor(const RowsRef& f);
+  ~Preprocessor();
+  Preprocessor(const Preprocessor&) = delete;
+  Preprocessor& operator=(const Preprocessor&) = delete;
   /// With more than 2 dim + 2 inequality rows: whether the cone is {0}, proved: the rows
   /// have rank dim and -(sum of the inequality rows) is a nonnegative combination of them
   /// plus a combination of the equalities, so a strictly positive combination of the
-  /// inequalities lies in the equalities' span (Gordan). False when not proved.
+  /// inequalities lies in the equalities' span (Gordan). False when not proved, and at
+  /// once, with no LP, where the float screen finds a direction strictly inside every row.
   bool zero();
   /// With more than 4 dim rows (dim >= 5): whether at least 4 of 16 evenly spaced rows
-  /// look redundant to the float LP (an estimate: what is dropped is proved).
+  /// look redundant to the float LP (an estimate: what is dropped is proved). A row the
+  /// float screen shows irredundant costs no LP; the count stops once it is decided.
   bool removal_pays();
   /// The indices of the inequality rows kept: each row dropped was certified, one by one,
   /// to be a nonnegative combination of the rows still kept plus the equalities (so it is
-  /// implied by them and the cone is the same).
+  /// implied by them and the cone is the same). A row the screen shows irredundant is kept
+  /// without its LP.
   std::vector<std::size_t> irredundant();
+  /// The LPs these steps left out because a float screen foresaw their answer
+  /// (ConversionStats::lps_spared).
+  std::size_t lps_spared() const { return spared_; }
 
  private:
   const RowsRef& f_;
   std::optional<lp::ConeMembership> cone_;  // built on first use
   lp::ConeMembership& cone();
+  std::unique_ptr<FloatScreen> screen_;  // built on first use, on cone()'s float rows
+  const FloatScreen& screen();
+  std::size_t spared_ = 0;
 };
 
 /// An upper bound on the extreme rays of the cone of f (modulo its lineality space), from

@@ -150,6 +150,10 @@ TEST(ConversionMethods, ClosedFormCountsWithRedundantRows) {
     EXPECT_EQ(s.rays.size(), std::size_t(1) << d) << "d = " << d;
     EXPECT_TRUE(s.lines.empty());
     EXPECT_EQ(st.redundant_rows_removed, f.inequalities.size() - facets) << "d = " << d;
+    // the float screens: -(sum of the rows) is strictly inside (no LP for {0}), and each
+    // facet x_i - t <= 0 has the witness x = a_i - mu g (the sums of pairs, the redundant
+    // rows, have none), so the removal certifies only the redundant rows by LP
+    EXPECT_GE(st.lps_spared, facets + 1) << "d = " << d;
     // by default the double description first runs alone on a short leash (2 (m + d)
     // rays); on the cube with its few facets it finishes there, and no LP runs
     ConversionStats trial;
@@ -187,7 +191,33 @@ TEST(ConversionMethods, PositiveSpanningRowsGiveZeroOrTheirOrthogonalSpace) {
       } else if (f.inequalities.size() > 2 * d + 2) {
         EXPECT_TRUE(st.zero_by_lp);
       }
+      // no direction is strictly inside both a and -a: the float screen must find none
+      EXPECT_EQ(st.lps_spared, 0u) << "d " << d << " k " << k;
     }
+}
+
+TEST(ConversionMethods, FloatScreensSpareTheLpsWhereEveryRowIsAFacet) {
+  // The cone over the cube [-1,1]^k from its 2^k vertices (1, +-1, ..., +-1): 2^k rows in
+  // R^(k+1), every one extreme, so no LP step can prove anything. The sum of the rows is
+  // 2^k e_0, inside every row; vertex v has the witness v - mu 2^k e_0 for mu between the
+  // largest v.w / 2^k over the other vertices w, (k - 1) / 2^k, and v.v / 2^k = (k + 1) / 2^k.
+  // So the screens spare the {0} LP and every LP of the sample of 16 rows until it is
+  // decided: after 13 rows with none redundant, 4 of 16 can no longer be reached.
+  for (std::size_t k = 5; k <= 7; ++k) {
+    SpanForm cube{k + 1, {}, {}};
+    for (std::size_t mask = 0; mask < (std::size_t(1) << k); ++mask) {
+      Vector v(k + 1, Integer(1));
+      for (std::size_t i = 0; i < k; ++i) v[1 + i] = (mask >> i & 1) ? 1 : -1;
+      cube.rays.push_back(v);
+    }
+    ConversionStats st;
+    const FaceForm f = to_face_form(cube, {}, &st);
+    const FaceForm dd = to_face_form(cube, with(ConversionMethod::double_description));
+    EXPECT_EQ(f.inequalities, dd.inequalities) << "k = " << k;
+    EXPECT_EQ(f.inequalities.size(), 2 * k) << "k = " << k;
+    EXPECT_EQ(st.redundant_rows_removed, 0u);
+    EXPECT_EQ(st.lps_spared, 1u + 13u) << "k = " << k;
+  }
 }
 
 // m <= d rows in R^d with entries of about `bits` bits (and the equalities first); with

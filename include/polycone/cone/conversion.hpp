@@ -99,6 +99,11 @@ struct ConversionStats {
   bool zero_by_lp = false;
   /// Rows dropped before the double description, each proved redundant by an LP.
   std::size_t redundant_rows_removed = 0;
+  /// LPs of those steps left out because a float screen foresaw their answer: a direction
+  /// strictly inside every row (the cone is not {0}), or a witness that a row is not
+  /// redundant. The screens prove nothing; a skipped LP could only have proved something
+  /// that the double description then finds anyway, so the answer is the same.
+  std::size_t lps_spared = 0;
   /// The answer came from reverse search (method reverse_search, or automatic's choice),
   /// which visited this many bases; max_intermediate_rays is then the answer's size.
   bool reverse_search = false;

@@ -33,6 +33,11 @@ class ConeMembership {
   bool looks_member(const Vector& v) const;
 
   std::size_t dim() const { return dim_; }
+  /// The generators in doubles, row-major, each scaled to max-abs 1 (what the float phase
+  /// reads), and the number of lines: for float screens that decide whether an LP is worth
+  /// asking (cone/preprocess.cpp).
+  const std::vector<double>& scaled_generators() const { return gen_; }
+  std::size_t line_count() const { return lines_.size(); }
 
  private:
   detail::FloatBasis float_basis(const Vector& v, std::vector<std::size_t>& source) const;
