@@ -136,7 +136,10 @@ class DoubleDescription {
 
   /// The work (in word tests) from which a step's loop is split over the threads; 0: the
   /// default, kParallelPairs (ConversionOptions::parallel_grain).
-  void set_parallel_grain(double grain) { parallel_grain_ = grain > 0 ? grain : kParallelPairs; }
+  void set_parallel_grain(double grain) {
+    parallel_grain_ = grain > 0 ? grain : kParallelPairs;
+    grain_given_ = grain > 0;
+  }
 
   /// A new run (the object's buffers keep their capacity: a thread can reuse one object for
   /// many small conversions without allocating).
@@ -144,6 +147,7 @@ class DoubleDescription {
              unsigned threads = 1) {
     threads_ = std::max(1u, threads);
     parallel_grain_ = kParallelPairs;
+    grain_given_ = false;
     dim_ = dim;
     zero_set_words_ = std::max<std::size_t>(1, (rows + 63) / 64);
     arith_ = ar;
@@ -207,6 +211,7 @@ class DoubleDescription {
         rays_limit_(from.rays_limit_),
         threads_(from.threads_),
         parallel_grain_(from.parallel_grain_),
+        grain_given_(from.grain_given_),
         rows_added_(from.rows_added_),
         peak_rays_(from.peak_rays_),
         parallel_loops_(from.parallel_loops_),
@@ -424,7 +429,7 @@ class DoubleDescription {
     plus_rays_.clear();
     minus_rays_.clear();
     zero_rays_.clear();
-    if (threads_ > 1 && static_cast<double>(n * dim_) * kProductCost >= parallel_grain_) {
+    if (loop_threads() > 1 && static_cast<double>(n * dim_) * kProductCost >= parallel_grain_) {
       // the products over threads (each into its own value), then the signs in order
       const std::size_t parts = std::min<std::size_t>(4 * threads_, n);
       split(parts, [&](std::size_t c, std::size_t) {
@@ -522,7 +527,7 @@ class DoubleDescription {
     new_coords_.clear();
     new_zero_sets_.clear();
     const std::size_t words = zero_set_words_;
-    if (threads_ > 1 &&
+    if (loop_threads() > 1 &&
         static_cast<double>(adjacent_pairs_.size() * dim_) * kCombineCost >= parallel_grain_) {
       form_new_rays_parallel(bit);
       return;
@@ -669,8 +674,18 @@ class DoubleDescription {
     std::vector<std::uint64_t> commons;      // their common zero sets
     std::vector<unsigned char> state;        // kAccepted, kPending (not tested yet), kRejected
     std::vector<std::uint64_t> packed_plus;  // the packed search: the plus ray's packed set
+    std::vector<std::uint64_t> common;       // the pair's common zero set, while tested
     std::size_t accepted = 0, pending = 0;
   };
+
+  // The threads a step's loops may use. The GMP tier's stay on one unless the grain was
+  // given (ConversionOptions::parallel_grain): split, its loops took as long on two threads
+  // as on one (cwc_box_k48_e8.ine: 71 ms inside them either way), every number's limbs
+  // being allocated, grown and freed across the threads, and the whole conversion took
+  // 1.1-1.3 times longer (bench/RESULTS.md section 27).
+  unsigned loop_threads() const {
+    return std::is_same_v<T, mpz_class> && !grain_given_ ? 1u : threads_;
+  }
 
   // One loop of a step over the threads (parallel_for), counted.
   void split(std::size_t items, const std::function<void(std::size_t, std::size_t)>& body) {
@@ -679,7 +694,7 @@ class DoubleDescription {
   }
 
   bool pairs_in_parallel(double word_tests) const {
-    return threads_ > 1 && word_tests >= parallel_grain_ && !std::is_same_v<T, double>;
+    return loop_threads() > 1 && word_tests >= parallel_grain_ && !std::is_same_v<T, double>;
   }
 
   // The error one thread throws at the ray limit: at the first pair past it.
@@ -702,7 +717,9 @@ class DoubleDescription {
     out.state.clear();
     out.accepted = out.pending = 0;
     if constexpr (Packed) out.packed_plus.resize(stride);
+    out.common.resize(words);
     std::uint64_t* kp = out.packed_plus.data();
+    std::uint64_t* common = out.common.data();
     for (std::size_t j = begin; j < end; ++j) {
       const std::size_t p = plus_rays_[j];
       check_time_limit("the conversion");  // one step can be long: check per ray
@@ -711,28 +728,26 @@ class DoubleDescription {
       long pop_p = 0;
       for (std::size_t w = 0; w < words; ++w) pop_p += __builtin_popcountll(zp[w]);
       const bool p_simple = pop_p == simple_zero_count_;
-      for (std::size_t k = 0; k < nm; ++k) {
-        const std::size_t m = minus_rays_[k];
-        const std::uint64_t* zm = zero_set(m);
+      // the count test as the serial scans run it (scan_packed_body): the minus ray and
+      // its whole zero set read only for a pair that passes
+      const std::uint64_t* km = Packed ? packed_minus_.data() : nullptr;
+      for (std::size_t k = 0; k < nm; ++k, km += stride) {
         long pop = 0;
         if constexpr (Packed) {
-          const std::uint64_t* km = packed_minus_.data() + k * stride;
           for (std::size_t w = 0; w < stride; ++w) pop += __builtin_popcountll(kp[w] & km[w]);
         } else {
+          const std::uint64_t* zm = zero_set(minus_rays_[k]);
           for (std::size_t w = 0; w < words; ++w) pop += __builtin_popcountll(zp[w] & zm[w]);
         }
         if (pop < min_common) continue;
-        const std::size_t at = out.commons.size();
-        out.commons.resize(at + words);
-        std::uint64_t* common = out.commons.data() + at;
+        const std::size_t m = minus_rays_[k];
+        const std::uint64_t* zm = zero_set(m);
         for (std::size_t w = 0; w < words; ++w) common[w] = zp[w] & zm[w];
         unsigned char state = kAccepted;
         if (!p_simple && minus_simple_[k] == 0)
           state = !test_now ? kPending : adjacent(common, p, m) ? kAccepted : kRejected;
-        if (state == kRejected) {
-          out.commons.resize(at);
-          continue;
-        }
+        if (state == kRejected) continue;
+        out.commons.insert(out.commons.end(), common, common + words);
         out.pairs.emplace_back(static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(m));
         out.state.push_back(state);
         if (state == kPending) {
@@ -765,6 +780,26 @@ class DoubleDescription {
       scan_chunk_body<Packed, 0>(begin, end, min_common, kept, kw, test_now, out);
   }
 
+  // The minus rays minus_rays_[begin..end): packed into kw words each (kw > 0), and
+  // whether each is simple; compiled with and without POPCNT, as the scans are.
+  [[gnu::always_inline]] inline void prepare_minus_body(std::size_t begin, std::size_t end,
+                                                        std::size_t kw) {
+    for (std::size_t k = begin; k < end; ++k) {
+      if (kw > 0) pack_zero_set(minus_rays_[k], packed_minus_.data() + k * kw, kw);
+      const std::uint64_t* z = zero_set(minus_rays_[k]);
+      long pop = 0;
+      for (std::size_t w = 0; w < zero_set_words_; ++w) pop += __builtin_popcountll(z[w]);
+      minus_simple_[k] = pop == simple_zero_count_;
+    }
+  }
+  POLYCONE_POPCNT_TARGET void prepare_minus_popcnt(std::size_t begin, std::size_t end,
+                                                   std::size_t kw) {
+    prepare_minus_body(begin, end, kw);
+  }
+  void prepare_minus(std::size_t begin, std::size_t end, std::size_t kw) {
+    prepare_minus_body(begin, end, kw);
+  }
+
   // The pairs of this step over threads: on zero sets packed into kw words (kw <
   // zero_set_words_: see shared_key_words) or on whole ones (kw = zero_set_words_).
   void find_pairs_parallel(long min_common, std::size_t kept, std::size_t kw) {
@@ -775,18 +810,18 @@ class DoubleDescription {
     packed_minus_.resize(packed ? nm * kw : 0);
     minus_simple_.resize(nm);
     const std::size_t minus_parts = std::min<std::size_t>(t, (nm + 255) / 256);
+    const bool popcnt = cpu_has_popcnt();
     split(minus_parts, [&](std::size_t c, std::size_t) {
-      for (std::size_t k = c * nm / minus_parts; k < (c + 1) * nm / minus_parts; ++k) {
-        if (packed) pack_zero_set(minus_rays_[k], packed_minus_.data() + k * kw, kw);
-        minus_simple_[k] =
-            popcount_words(zero_set(minus_rays_[k]), zero_set_words_) == simple_zero_count_;
-      }
+      const std::size_t begin = c * nm / minus_parts, end = (c + 1) * nm / minus_parts;
+      if (popcnt)
+        prepare_minus_popcnt(begin, end, packed ? kw : 0);
+      else
+        prepare_minus(begin, end, packed ? kw : 0);
     });
     if (packed) index_shared_only_ = true;  // every common row is a shared one
     const bool test_now = !index_wanted_ || columns_built();
     const std::size_t parts = std::min<std::size_t>(np, 4 * t);
     if (pair_chunks_.size() < parts) pair_chunks_.resize(parts);
-    const bool popcnt = cpu_has_popcnt();
     split(parts, [&](std::size_t c, std::size_t) {
       const std::size_t begin = c * np / parts, end = (c + 1) * np / parts;
       PairChunk& out = pair_chunks_[c];
@@ -874,7 +909,7 @@ class DoubleDescription {
   }
 
   // Ray i's zero set restricted to shared_rows_, packed in the rows' order, into kw words.
-  void pack_zero_set(std::size_t i, std::uint64_t* out, std::size_t kw) const {
+  [[gnu::always_inline]] inline void pack_zero_set(std::size_t i, std::uint64_t* out, std::size_t kw) const {
     std::fill(out, out + kw, 0);
     const std::uint64_t* z = zero_set(i);
     for (std::size_t w = 0; w < zero_set_words_; ++w) {
@@ -1315,7 +1350,7 @@ class DoubleDescription {
     const auto fill = [this](std::size_t r, std::size_t b) {
       tight_rays_by_row_[b].push_back(static_cast<std::uint32_t>(r));
     };
-    if (threads_ > 1 && rows >= 16 &&
+    if (loop_threads() > 1 && rows >= 16 &&
         static_cast<double>(n * (zero_set_words_ + dim_)) * 8.0 >= parallel_grain_) {
       // over threads by ranges of rows: each thread fills its own rows' lists, in ray order
       const std::size_t parts = std::min<std::size_t>(2 * threads_, rows / 8);
@@ -1448,6 +1483,7 @@ class DoubleDescription {
   std::size_t rays_limit_ = 0;      // the limit for the current row: max_rays_ or early_'s
   unsigned threads_ = 1;            // threads for the brute-force pair search (>= 1)
   double parallel_grain_ = kParallelPairs;  // see set_parallel_grain
+  bool grain_given_ = false;                // set by the caller (see loop_threads)
   std::size_t rows_added_ = 0;              // rows processed so far: also the next row's bit
   std::size_t peak_rays_ = 0;               // the most rays held after any row
   std::size_t parallel_loops_ = 0;          // loops run over threads (see split)

@@ -64,8 +64,29 @@ TEST(ConversionOverThreads, CyclicPolytopesInMachineIntegers) {
 }
 
 TEST(ConversionOverThreads, CyclicPolytopesInGmp) {
-  // the products and new rays of GMP numbers over threads
+  // the products and new rays of GMP numbers over threads (the grain given: see below)
   expect_cyclic_round_trip(20, 6, true);
+}
+
+TEST(ConversionOverThreads, TheGmpTierStaysOnOneThreadUnlessTheGrainIsGiven) {
+  // With the default grain the GMP tier's loops run on one thread (split, they took as
+  // long as on one: bench/RESULTS.md section 27); with the grain given they split. The same
+  // bytes either way. C(20, 6), with the default's value given: its GMP steps pass it.
+  const SpanForm cyc = homogenized_span(cyclic_v(20, 6));
+  ConversionOptions defaults;
+  defaults.method = ConversionMethod::double_description;
+  defaults.gmp_only = true;
+  defaults.threads = 2;
+  ConversionOptions given = defaults;
+  given.parallel_grain = 1e5;  // the default's value
+  ConversionStats st, split;
+  const FaceForm f = to_face_form(cyc, defaults, &st);
+  const FaceForm g = to_face_form(cyc, given, &split);
+  EXPECT_EQ(st.arithmetic, ArithmeticUsed::gmp);
+  EXPECT_EQ(st.parallel_loops, 0u);
+  EXPECT_GT(split.parallel_loops, 0u);
+  EXPECT_EQ(f.inequalities, g.inequalities);
+  EXPECT_EQ(f.equalities, g.equalities);
 }
 
 TEST(ConversionOverThreads, CyclicPolytopesWithFewRowsAndManyRays) {

@@ -75,8 +75,10 @@ struct ConversionOptions {
   unsigned threads = 1;
   /// With threads > 1: the work of a double description step (in tests of one word of two
   /// zero sets, about 0.5 ns each) from which its loops are split over the threads. 0: the
-  /// default, 1e5 (bench/RESULTS.md section 26); lower values split small conversions too
-  /// (the tests of the split loops). The answer is the same for every value.
+  /// default, 1e5 (bench/RESULTS.md section 26), and then the GMP tier's loops stay on one
+  /// thread (split, they did not run faster: section 27); a value given splits every
+  /// tier's loops from it, and lower values split small conversions too (the tests of the
+  /// split loops). The answer is the same for every value.
   double parallel_grain = 0;
   /// Reverse search (method reverse_search, or automatic's fallback) in pieces by this
   /// driver, e.g. over MPI ranks (polycone/cone/subtree_search.hpp); the same answer. Null:
