@@ -7,6 +7,7 @@
 // alone; a processor time-sliced between the two slows both.
 //
 //   c++ -O2 -pthread bench/threads/core_probe.cpp -o /tmp/core_probe && /tmp/core_probe
+// (bench/threads/measure.sh runs it before and after the two-thread table)
 #include <pthread.h>
 #include <sched.h>
 
@@ -24,10 +25,9 @@ std::uint64_t throughput_kernel(std::uint64_t seed) {
   std::uint64_t s = 0;
   for (int r = 0; r < 60000; ++r)
     for (std::size_t i = 0; i + 3 < a.size(); i += 4)
-      s += static_cast<std::uint64_t>(__builtin_popcountll(a[i] & a[(i + r) & 2047]) +
-                                      __builtin_popcountll(a[i + 1] ^ s) +
-                                      __builtin_popcountll(a[i + 2] | r) +
-                                      __builtin_popcountll(a[i + 3]));
+      s += static_cast<std::uint64_t>(
+          __builtin_popcountll(a[i] & a[(i + r) & 2047]) + __builtin_popcountll(a[i + 1] ^ s) +
+          __builtin_popcountll(a[i + 2] | r) + __builtin_popcountll(a[i + 3]));
   return s;
 }
 
@@ -80,7 +80,7 @@ int main() {
               best2t, tp);
   std::printf("latency kernel:    one thread %.3f s, two at once %.3f s: speedup %.2f\n", best1l,
               best2l, lat);
-  const char* verdict = tp >= 1.8 ? "independent cores: two threads can approach 2"
+  const char* verdict = tp >= 1.8    ? "independent cores: two threads can approach 2"
                         : lat >= 1.8 ? "two hardware threads of one core (SMT siblings): "
                                        "integer work like the double description's gains little"
                                      : "processors shared with other work: no speedup to expect";

@@ -82,7 +82,7 @@ def main():
     info, best = instances(runs)
     out = []
     logs = []
-    misses, fmisses, rob, wrong = [], [], [], []
+    misses, fmisses, rob, wrong, unfinished = [], [], [], [], []
     slow, methods = [], []
     rows = []
     for key, r in info.items():
@@ -97,7 +97,10 @@ def main():
         if pc and 'method:' in pc[2] and 'method: dd,' not in pc[2]:
             methods.append('%s %s: %s' % (r['instance'], r['dir'], pc[2].split('method: ')[1].split(', peak')[0]))
         if not pc:
-            wrong.append('%s %s: polycone did not finish' % (r['instance'], r['dir']))
+            done = [t for t in EXACT_PEERS if per.get(t)]
+            unfinished.append('%s %s: polycone did not finish (%s)' % (
+                r['instance'], r['dir'], 'finished by ' + ', '.join(done) if done
+                else 'nor did any exact peer'))
             continue
         exp = r['expected']
         if (cons and pc[1] != cons) or (exp not in ('', '-') and pc[1][0] != int(exp)):
@@ -136,6 +139,8 @@ def main():
     out.append('| exact peer < 1 s, polycone > 2 s | %d instances |' % len(slow))
     out.append('| polycone counts = exact consensus | %s |' % ('all %d' % len(rows) if not wrong else
                                                                '%d wrong' % len(wrong)))
+    out.append('| polycone did not finish | %s |' % (
+        '%d (%s)' % (len(unfinished), '; '.join(unfinished)) if unfinished else 'none'))
     for d in ('HtoV', 'VtoH'):
         ls = [math.log(x[3]) for x in rows if x[0]['dir'] == d and x[3]]
         out.append('| geometric mean, %s only | %s (%d) |' % (

@@ -210,9 +210,8 @@ SpanForm convert_with_lp_steps(const RowsRef& face, const ConversionOptions& opt
     // (sampleh8, Mit.ext) it stops within milliseconds.
     ConversionOptions trial = options;
     const std::size_t budget =
-        options.trial_rays > 0
-            ? options.trial_rays
-            : 2 * (face.inequalities.size() + face.equalities.size() + face.dim);
+        options.trial_rays > 0 ? options.trial_rays
+                               : 2 * (face.inequalities.size() + face.equalities.size() + face.dim);
     trial.max_rays = std::min(options.max_rays, budget);
     try {
       return convert_exact(face, trial, st);
@@ -225,8 +224,7 @@ SpanForm convert_with_lp_steps(const RowsRef& face, const ConversionOptions& opt
       Matrix rows;
       rows.reserve(kept.size());
       for (std::size_t i : kept) rows.push_back(face.inequalities[i]);
-      return exact_or_reverse_search(RowsRef{face.dim, rows, face.equalities}, options, st,
-                                     checks);
+      return exact_or_reverse_search(RowsRef{face.dim, rows, face.equalities}, options, st, checks);
     }
   }
   return exact_or_reverse_search(face, options, st, checks);

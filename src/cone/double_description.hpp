@@ -909,7 +909,8 @@ class DoubleDescription {
   }
 
   // Ray i's zero set restricted to shared_rows_, packed in the rows' order, into kw words.
-  [[gnu::always_inline]] inline void pack_zero_set(std::size_t i, std::uint64_t* out, std::size_t kw) const {
+  [[gnu::always_inline]] inline void pack_zero_set(std::size_t i, std::uint64_t* out,
+                                                   std::size_t kw) const {
     std::fill(out, out + kw, 0);
     const std::uint64_t* z = zero_set(i);
     for (std::size_t w = 0; w < zero_set_words_; ++w) {

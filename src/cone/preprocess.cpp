@@ -129,8 +129,8 @@ namespace {
 // 800 rows in R^7) the sample costs about 1% of the conversion, where testing every row
 // would cost 30%. A row the screen shows irredundant costs no LP, and the count stops as
 // soon as it is decided.
-bool sample_looks_redundant(const RowsRef& f, lp::ConeMembership& cone,
-                            const FloatScreen& screen, std::size_t& spared) {
+bool sample_looks_redundant(const RowsRef& f, lp::ConeMembership& cone, const FloatScreen& screen,
+                            std::size_t& spared) {
   constexpr std::size_t kSample = 16, kEnough = 4;
   const std::size_t m = f.inequalities.size();
   std::size_t redundant = 0;
