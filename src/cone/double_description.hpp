@@ -935,10 +935,7 @@ class DoubleDescription {
     const std::size_t stride = KW > 0 ? KW : kw;
     packed_minus_.resize(nm * stride);
     minus_simple_.resize(nm);
-    for (std::size_t k = 0; k < nm; ++k) {
-      pack_zero_set(minus_rays_[k], packed_minus_.data() + k * stride, stride);
-      minus_simple_[k] = popcount_words(zero_set(minus_rays_[k]), words) == simple_zero_count_;
-    }
+    prepare_minus_body(0, nm, stride);
     index_shared_only_ = true;
     packed_plus_.resize(stride);
     std::uint64_t* kp = packed_plus_.data();
