@@ -5,6 +5,7 @@
 #include <limits>
 #include <numeric>
 
+#include "arithmetic.hpp"
 #include "polycone/linalg/elimination.hpp"
 
 namespace polycone::detail {
@@ -96,10 +97,7 @@ class FloatScreen {
 
  private:
   double dot(std::size_t j, const double* x) const {
-    const double* a = rows_.data() + j * d_;
-    double s = 0;
-    for (std::size_t k = 0; k < d_; ++k) s += a[k] * x[k];
-    return s;
+    return Arith<double>{}.dot(rows_.data() + j * d_, x, d_);
   }
   // Narrows [lo, hi] to the mu with c - mu b <= 0 (at_most_zero) or c - mu b > 0; false
   // where no mu is left for sure (b about 0 and c of the wrong sign).
