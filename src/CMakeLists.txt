@@ -18,6 +18,7 @@ polycone_module(numeric
     numeric/integer.cpp
     numeric/sqrt.cpp
     numeric/quadratic_tower.cpp
+    numeric/gmp_memory.cpp
 )
 polycone_module(linalg
   USES core numeric
