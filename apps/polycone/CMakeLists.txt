@@ -4,6 +4,7 @@ find_package(CLI11 CONFIG REQUIRED)
 
 add_executable(polycone_cli
   main.cpp
+  process_memory.cpp
   progress_line.cpp
   convert_command.cpp
   analyze_command.cpp

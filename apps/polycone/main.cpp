@@ -18,7 +18,7 @@
 #include "option_spelling.hpp"
 #include "polycone/core/budget.hpp"
 #include "polycone/core/errors.hpp"
-#include "polycone/numeric/gmp_memory.hpp"
+#include "process_memory.hpp"
 #include "progress_line.hpp"
 
 #ifndef POLYCONE_VERSION
@@ -208,9 +208,7 @@ int run(int argc, char** argv) {
 }  // namespace polycone::cli
 
 int main(int argc, char** argv) {
-  // Before any GMP number exists (gmp_memory.hpp): an exact answer's numbers are one heap
-  // block each, made and freed by the thousand.
-  polycone::use_gmp_block_cache();
+  polycone::cli::set_up_process_memory();  // before any GMP number or thread exists
   try {
     return polycone::cli::run(argc, argv);
   } catch (const std::exception& e) {  // from setting up the parser: a bug
