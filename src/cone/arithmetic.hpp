@@ -166,7 +166,10 @@ struct CheckedArith {
     if (g <= 1) return;
     for (std::size_t i = 0; i < n; ++i) {
       if (x[i] == 0) continue;
-      g = gcd_u(g, mod_u(uabs(x[i]), g));
+      const U u = uabs(x[i]);
+      // (a division only where u is much larger than g: else the binary gcd's few steps
+      // cost less than one)
+      g = gcd_u(g, u < (g << 4) ? u : mod_u(u, g));
       if (g == 1) return;
     }
     {
@@ -230,9 +233,15 @@ struct Arith<std::int64_t> : CheckedArith<std::int64_t> {
     CheckedArith<Int128>::normalize(w, n);
     for (std::size_t i = 0; i < n; ++i) out[i] = narrow(w[i]);
   }
+  // |x| < 2^63 (the symmetric range), read off the limbs: no library call (mpz_fits_slong_p
+  // and mpz_get_si were 6% of the small conversions' time)
   static std::int64_t from_integer(const Integer& x) {
-    if (!x.fits_slong_p() || x.get_si() == LONG_MIN) throw Overflow{};
-    return x.get_si();
+    const mpz_srcptr z = x.get_mpz_t();
+    const std::size_t limbs = mpz_size(z);
+    if (limbs == 0) return 0;
+    const mp_limb_t v = mpz_getlimbn(z, 0);
+    if (limbs > 1 || v > static_cast<mp_limb_t>(INT64_MAX)) throw Overflow{};
+    return mpz_sgn(z) < 0 ? -static_cast<std::int64_t>(v) : static_cast<std::int64_t>(v);
   }
   static Integer to_integer(std::int64_t v) { return Integer(static_cast<long>(v)); }
 };

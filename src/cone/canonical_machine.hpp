@@ -411,6 +411,8 @@ class MachineCanonical {
       if (v[j] == 0) continue;
       if constexpr (std::is_same_v<T, mpz_class>)
         out[j] = std::move(v[j]);
+      else if constexpr (std::is_same_v<T, std::int64_t>)
+        mpz_set_si(out[j].get_mpz_t(), v[j]);  // in place: no temporary number
       else
         out[j] = Arith<T>::to_integer(v[j]);
     }

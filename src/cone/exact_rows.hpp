@@ -22,12 +22,15 @@ namespace polycone::detail {
 // numbers, same cone). Throws Overflow when an entry does not fit.
 template <class T>
 std::vector<T> primitive_rows(const Matrix& m, std::size_t dim) {
-  std::vector<T> out;
-  out.reserve(m.size() * dim);
-  for (const auto& row : m)
-    for (const auto& x : row) out.push_back(Arith<T>::from_integer(x));
+  std::vector<T> out(m.size() * dim);
   const Arith<T> ar{};
-  for (std::size_t i = 0; i < m.size(); ++i) ar.normalize(out.data() + i * dim, dim);
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    if (m[i].size() != dim)  // (the callers validate the rows first)
+      throw std::logic_error("conversion: a row of the wrong length");
+    T* o = out.data() + i * dim;
+    for (std::size_t j = 0; j < dim; ++j) o[j] = Arith<T>::from_integer(m[i][j]);
+    ar.normalize(o, dim);
+  }
   return out;
 }
 
@@ -41,11 +44,23 @@ std::vector<std::size_t> insertion_order(const std::vector<T>& rows, std::size_t
   std::vector<std::size_t> idx(dim == 0 ? 0 : rows.size() / dim);
   std::iota(idx.begin(), idx.end(), 0);
   if (order == RowOrder::lex_min || order == RowOrder::min_norm) {
-    std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
+    const auto before = [&](std::size_t a, std::size_t b) {
       const T* ra = rows.data() + a * dim;
       const T* rb = rows.data() + b * dim;
       return std::lexicographical_compare(rb, rb + dim, ra, ra + dim);
-    });
+    };
+    if (idx.size() <= 24) {
+      // a stable insertion sort in place: std::stable_sort would allocate its buffer first
+      // (a tenth of a small conversion's ordering)
+      for (std::size_t i = 1; i < idx.size(); ++i) {
+        const std::size_t x = idx[i];
+        std::size_t j = i;
+        for (; j > 0 && before(x, idx[j - 1]); --j) idx[j] = idx[j - 1];
+        idx[j] = x;
+      }
+    } else {
+      std::stable_sort(idx.begin(), idx.end(), before);
+    }
   }
   if (order == RowOrder::min_norm) {
     std::vector<double> norm(idx.size(), 0.0);
@@ -164,11 +179,12 @@ template <class T>
 Rows<T> prepare(const RowsRef& f, RowOrder row_order, bool project_always = false) {
   const std::size_t dim = f.dim;
   Rows<T> rows;
-  rows.data = primitive_rows<T>(f.equalities, dim);
-  const std::vector<T> ineq = primitive_rows<T>(f.inequalities, dim);
   rows.equalities = f.equalities.size();
   rows.count = f.equalities.size() + f.inequalities.size();
   rows.dd_dim = dim;
+  rows.data = primitive_rows<T>(f.equalities, dim);
+  rows.data.reserve(rows.count * dim);  // (one allocation, not one per doubling below)
+  const std::vector<T> ineq = primitive_rows<T>(f.inequalities, dim);
   for (std::size_t i : insertion_order(ineq, dim, row_order))
     rows.data.insert(rows.data.end(), ineq.begin() + static_cast<std::ptrdiff_t>(i * dim),
                      ineq.begin() + static_cast<std::ptrdiff_t>((i + 1) * dim));

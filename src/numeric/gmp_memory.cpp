@@ -3,6 +3,7 @@
 #include <gmp.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <cstring>
 
@@ -25,6 +26,13 @@ constexpr bool kSanitized = false;
 
 constexpr std::size_t kLimb = 8;
 constexpr std::size_t kClasses = kGmpCachedBytes / kLimb;
+
+// gmp_cached_blocks_per_class by class, read on every free
+constexpr auto kBlocksPerClass = [] {
+  std::array<std::size_t, kClasses> n{};
+  for (std::size_t c = 0; c < kClasses; ++c) n[c] = gmp_cached_blocks_per_class(c + 1);
+  return n;
+}();
 
 using AllocateFn = void* (*)(std::size_t);
 using ReallocateFn = void* (*)(void*, std::size_t, std::size_t);
@@ -96,7 +104,7 @@ void release(void* p, std::size_t bytes) {
   }
   const std::size_t c = size_class(bytes);
   Lists& l = lists;
-  if (l.closed || l.count[c] >= kGmpCachedPerClass) {
+  if (l.closed || l.count[c] >= kBlocksPerClass[c]) {
     previous_free(p, (c + 1) * kLimb);
     return;
   }

@@ -92,12 +92,15 @@ TEST(GmpBlockCache, FreedBlocksAreHandedOutAgain) {
 TEST(GmpBlockCache, ListsStayBounded) {
   if (!cache_expected()) GTEST_SKIP() << "GMP's own memory functions in this build";
   {
-    std::vector<Integer> many(3 * kGmpCachedPerClass);
+    std::vector<Integer> many(3 * gmp_cached_blocks_per_class(1));  // one limb each
     for (std::size_t i = 0; i < many.size(); ++i) many[i] = static_cast<long>(i) + 1;
   }
   const GmpBlockCacheCounts counts = gmp_block_cache_counts();
-  EXPECT_GE(counts.cached, kGmpCachedPerClass);                        // one class full
-  EXPECT_LE(counts.cached, kGmpCachedBytes / 8 * kGmpCachedPerClass);  // and no list past it
+  std::size_t bound = 0;  // every list full
+  for (std::size_t limbs = 1; limbs * 8 <= kGmpCachedBytes; ++limbs)
+    bound += gmp_cached_blocks_per_class(limbs);
+  EXPECT_GE(counts.cached, gmp_cached_blocks_per_class(1));  // the one-limb list full
+  EXPECT_LE(counts.cached, bound);                           // and no list past its bound
 }
 
 // Numbers made on two threads and freed on the other one: each block joins the freeing

@@ -23,9 +23,17 @@ namespace polycone {
 
 /// Blocks up to this many bytes are cached (GMP asks for whole limbs: 1 to 8 of them).
 inline constexpr std::size_t kGmpCachedBytes = 64;
-/// At most this many blocks of each size class stay on one thread's list; a block freed
-/// past it goes back to malloc (so a thread holds at most about 4.7 MB of cached blocks).
-inline constexpr std::size_t kGmpCachedPerClass = 16384;
+/// At most this many bytes of blocks of each size class stay on one thread's list; a block
+/// freed past it goes back to malloc (so a thread holds at most 32 MB of cached blocks, and
+/// only blocks it once held in live numbers). 4 MB holds the 12-cube's answer (53,248
+/// one-limb entries) several times over; a bound of 16,384 blocks a class did not, and its
+/// overflow cost cube_d12.ine 20% in malloc's slow paths (bench/RESULTS.md section 29).
+inline constexpr std::size_t kGmpCachedBytesPerClass = std::size_t(4) << 20;
+
+/// The bound of kGmpCachedBytesPerClass in blocks of `limbs` limbs (1 to 8).
+constexpr std::size_t gmp_cached_blocks_per_class(std::size_t limbs) {
+  return kGmpCachedBytesPerClass / (limbs * 8);
+}
 
 /// Installs the cache as GMP's memory functions. Returns true when this call installed it;
 /// false when it was installed already, when the environment sets POLYCONE_GMP_CACHE=0 (for
