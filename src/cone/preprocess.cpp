@@ -122,14 +122,16 @@ class FloatScreen {
 
 namespace {
 
-// A sample of 16 rows, evenly spaced, of which at least 4 look redundant (an estimate
+// A sample of 8 rows, evenly spaced, of which at least 2 look redundant (an estimate
 // only: what is dropped is proved). On cones whose rows are all facets (cyclic_d6_n020:
 // 800 rows in R^7) the sample costs about 1% of the conversion, where testing every row
 // would cost 30%. A row the screen shows irredundant costs no LP, and the count stops as
-// soon as it is decided.
+// soon as it is decided. (16 rows and 4 until bench/RESULTS.md section 29: on cones of few
+// rows the sample's LPs were most of the conversion, cyclic_d6_n010.ine 96 -> 68 us with 8;
+// 1.02 over the 251 inputs, no decision changed on them.)
 bool sample_looks_redundant(const RowsRef& f, lp::ConeMembership& cone, const FloatScreen& screen,
                             std::size_t& spared) {
-  constexpr std::size_t kSample = 16, kEnough = 4;
+  constexpr std::size_t kSample = 8, kEnough = 2;
   const std::size_t m = f.inequalities.size();
   std::size_t redundant = 0;
   for (std::size_t k = 0; k < kSample && redundant < kEnough; ++k) {

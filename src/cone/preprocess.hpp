@@ -33,7 +33,7 @@ class Preprocessor {
   /// inequalities lies in the equalities' span (Gordan). False when not proved, and at
   /// once, with no LP, where the float screen finds a direction strictly inside every row.
   bool zero();
-  /// With more than 4 dim rows (dim >= 5): whether at least 4 of 16 evenly spaced rows
+  /// With more than 4 dim rows (dim >= 5): whether at least 2 of 8 evenly spaced rows
   /// look redundant to the float LP (an estimate: what is dropped is proved). A row the
   /// float screen shows irredundant costs no LP; the count stops once it is decided.
   bool removal_pays();

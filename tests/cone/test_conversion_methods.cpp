@@ -201,8 +201,8 @@ TEST(ConversionMethods, FloatScreensSpareTheLpsWhereEveryRowIsAFacet) {
   // R^(k+1), every one extreme, so no LP step can prove anything. The sum of the rows is
   // 2^k e_0, inside every row; vertex v has the witness v - mu 2^k e_0 for mu between the
   // largest v.w / 2^k over the other vertices w, (k - 1) / 2^k, and v.v / 2^k = (k + 1) / 2^k.
-  // So the screens spare the {0} LP and every LP of the sample of 16 rows until it is
-  // decided: after 13 rows with none redundant, 4 of 16 can no longer be reached.
+  // So the screens spare the {0} LP and every LP of the sample of 8 rows until it is
+  // decided: after 7 rows with none redundant, 2 of 8 can no longer be reached.
   for (std::size_t k = 5; k <= 7; ++k) {
     SpanForm cube{k + 1, {}, {}};
     for (std::size_t mask = 0; mask < (std::size_t(1) << k); ++mask) {
@@ -216,7 +216,7 @@ TEST(ConversionMethods, FloatScreensSpareTheLpsWhereEveryRowIsAFacet) {
     EXPECT_EQ(f.inequalities, dd.inequalities) << "k = " << k;
     EXPECT_EQ(f.inequalities.size(), 2 * k) << "k = " << k;
     EXPECT_EQ(st.redundant_rows_removed, 0u);
-    EXPECT_EQ(st.lps_spared, 1u + 13u) << "k = " << k;
+    EXPECT_EQ(st.lps_spared, 1u + 7u) << "k = " << k;
   }
 }
 
