@@ -4,7 +4,10 @@
 // multiplies), each run alone and then in two threads at once. Two independent cores give
 // both kernels the same time in two threads as in one; two hardware threads of one core
 // (SMT siblings) slow the throughput kernel to about half and leave the latency kernel
-// alone; a processor time-sliced between the two slows both.
+// alone; a processor time-sliced between the two slows both. Each kernel also runs alone on
+// processor 1: a virtual machine's two processors need not be equally fast (on 2026-12-25
+// processor 1 ran polycone 1.3-1.6 times slower than processor 0, alone), and two threads
+// split evenly then wait for the slower one.
 //
 //   c++ -O2 -pthread bench/threads/core_probe.cpp -o /tmp/core_probe && /tmp/core_probe
 // (bench/threads/measure.sh runs it before and after the two-thread table)
@@ -44,15 +47,15 @@ void pin(int cpu) {
   pthread_setaffinity_np(pthread_self(), sizeof set, &set);
 }
 
-// seconds for `threads` copies of the kernel at once (threads on processors 0, 1)
+// seconds for `threads` copies of the kernel at once (threads on processors first, first + 1)
 template <class K>
-double run(K kernel, int threads) {
+double run(K kernel, int threads, int first = 0) {
   std::vector<std::thread> pool;
   std::vector<std::uint64_t> out(threads);
   const auto t0 = std::chrono::steady_clock::now();
   for (int t = 0; t < threads; ++t)
     pool.emplace_back([&, t] {
-      pin(t);
+      pin(first + t);
       out[t] = kernel(static_cast<std::uint64_t>(t) + 1);
     });
   for (auto& th : pool) th.join();
@@ -68,19 +71,26 @@ int main() {
     std::puts("one processor: no two-thread speedup is possible");
     return 0;
   }
-  double best1t = 1e9, best2t = 1e9, best1l = 1e9, best2l = 1e9;
+  double best1t = 1e9, best2t = 1e9, best1l = 1e9, best2l = 1e9, other1t = 1e9, other1l = 1e9;
   for (int round = 0; round < 3; ++round) {
     best1t = std::min(best1t, run(throughput_kernel, 1));
+    other1t = std::min(other1t, run(throughput_kernel, 1, 1));
     best2t = std::min(best2t, run(throughput_kernel, 2));
     best1l = std::min(best1l, run(latency_kernel, 1));
+    other1l = std::min(other1l, run(latency_kernel, 1, 1));
     best2l = std::min(best2l, run(latency_kernel, 2));
   }
   const double tp = 2 * best1t / best2t, lat = 2 * best1l / best2l;
+  std::printf("processor 1 alone: %.2f (throughput), %.2f (latency) of processor 0's speed\n",
+              best1t / other1t, best1l / other1l);
   std::printf("throughput kernel: one thread %.3f s, two at once %.3f s: speedup %.2f\n", best1t,
               best2t, tp);
   std::printf("latency kernel:    one thread %.3f s, two at once %.3f s: speedup %.2f\n", best1l,
               best2l, lat);
-  const char* verdict = tp >= 1.8    ? "independent cores: two threads can approach 2"
+  const char* verdict = best1t / other1t < 0.85 || best1l / other1l < 0.85
+                            ? "processor 1 slower than processor 0 alone: an even split of two "
+                              "threads waits for it"
+                        : tp >= 1.8    ? "independent cores: two threads can approach 2"
                         : lat >= 1.8 ? "two hardware threads of one core (SMT siblings): "
                                        "integer work like the double description's gains little"
                                      : "processors shared with other work: no speedup to expect";
