@@ -90,7 +90,7 @@ int main() {
   const char* verdict = best1t / other1t < 0.85 || best1l / other1l < 0.85
                             ? "processor 1 slower than processor 0 alone: an even split of two "
                               "threads waits for it"
-                        : tp >= 1.8    ? "independent cores: two threads can approach 2"
+                        : tp >= 1.8  ? "independent cores: two threads can approach 2"
                         : lat >= 1.8 ? "two hardware threads of one core (SMT siblings): "
                                        "integer work like the double description's gains little"
                                      : "processors shared with other work: no speedup to expect";

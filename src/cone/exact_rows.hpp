@@ -182,8 +182,10 @@ Rows<T> prepare(const RowsRef& f, RowOrder row_order, bool project_always = fals
   rows.equalities = f.equalities.size();
   rows.count = f.equalities.size() + f.inequalities.size();
   rows.dd_dim = dim;
+  // (rows.data not reserved to its final size: on lrslib's c30-15.ext, one conversion of
+  // 2.3 s, that moved later blocks so that 46,000 more pages were faulted in, 1 s on this
+  // virtual machine; bench/RESULTS.md section 29)
   rows.data = primitive_rows<T>(f.equalities, dim);
-  rows.data.reserve(rows.count * dim);  // (one allocation, not one per doubling below)
   const std::vector<T> ineq = primitive_rows<T>(f.inequalities, dim);
   for (std::size_t i : insertion_order(ineq, dim, row_order))
     rows.data.insert(rows.data.end(), ineq.begin() + static_cast<std::ptrdiff_t>(i * dim),

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <random>
+#include <vector>
 
 #include "cone/arithmetic.hpp"
 #include "cone/canonical_machine.hpp"
@@ -284,6 +285,74 @@ TEST(ArithmeticKernels, CanonicalFormFromTheRowsEqualsTheOneFromTheLines) {
     }
   }
   EXPECT_GT(fitted, 100);
+}
+
+// The 64-bit tier reads an input number off its limbs (Arith<int64>::from_integer): every
+// number of the symmetric range |x| < 2^63 exactly, and an Overflow for everything else,
+// against GMP's own fits_slong_p (which also admits -2^63, whose negation would not fit).
+TEST(ArithmeticKernels, InputNumbersReadIn64BitsOrOverflow) {
+  const Integer two63 = Integer(1) << 63;
+  std::vector<Integer> xs = {0,
+                             1,
+                             -1,
+                             two63 - 1,
+                             -(two63 - 1),
+                             two63,
+                             -two63,
+                             two63 + 1,
+                             -(two63 + 1),
+                             Integer(1) << 64,
+                             -(Integer(1) << 64),
+                             (Integer(1) << 64) - 1,
+                             (Integer(1) << 200) + 5};
+  std::mt19937_64 rng(64);
+  xs.reserve(xs.size() + 2000);
+  for (int k = 0; k < 2000; ++k) {
+    Integer x = static_cast<unsigned long>(rng() >> (rng() % 64));
+    if (k % 3 == 0) x = (x << 64) + static_cast<unsigned long>(rng());
+    xs.push_back(k % 2 ? x : Integer(-x));
+  }
+  for (const Integer& x : xs) {
+    const bool fits = x.fits_slong_p() && x != -two63;
+    std::optional<std::int64_t> v;
+    try {
+      v = Arith<std::int64_t>::from_integer(x);
+    } catch (const Overflow&) {
+    }
+    ASSERT_EQ(v.has_value(), fits) << x;
+    if (v) {
+      ASSERT_EQ(Integer(static_cast<long>(*v)), x);
+    }
+  }
+}
+
+// normalize divides a vector by the gcd of its entries (a division only where an entry is
+// at least 16 times the running gcd, else the binary gcd alone): against GMP's gcd, on
+// vectors with large and small common factors, zeros and signs.
+TEST(ArithmeticKernels, NormalizeDividesByTheGcdOfTheEntries) {
+  std::mt19937_64 rng(77);
+  for (int k = 0; k < 20000; ++k) {
+    const std::size_t n = 1 + rng() % 8;
+    const std::int64_t common = 1 + static_cast<std::int64_t>(rng() % (k % 2 ? 7 : 100000));
+    std::vector<std::int64_t> x(n);
+    for (auto& v : x) {
+      const int bits = 1 + static_cast<int>(rng() % 40);
+      v = rng() % 5 == 0 ? 0 : static_cast<std::int64_t>(rng() >> (64 - bits)) * common;
+      if (rng() % 2) v = -v;
+    }
+    Integer g = 0;
+    for (auto v : x) {
+      const Integer e = static_cast<long>(v);
+      mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), e.get_mpz_t());
+    }
+    std::vector<std::int64_t> y = x;
+    CheckedArith<std::int64_t>::normalize(y.data(), n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Integer want =
+          g == 0 ? Integer(static_cast<long>(x[i])) : Integer(Integer(static_cast<long>(x[i])) / g);
+      ASSERT_EQ(Integer(static_cast<long>(y[i])), want) << k << " " << i;
+    }
+  }
 }
 
 }  // namespace

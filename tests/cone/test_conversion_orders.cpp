@@ -7,6 +7,7 @@
 // race of two orders (RivalOrder), the rival made to win at once or to lose.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <random>
 
@@ -140,6 +141,28 @@ TEST(ConversionOrders, EitherRunOfTheRaceGivesTheSameAnswer) {
     EXPECT_TRUE(won.rival_order);
     expect_same(raced(f, -1.0, lost), plain);
     EXPECT_FALSE(lost.rival_order);
+  }
+}
+
+// The lex_min order of the rows (detail::insertion_order): a stable insertion sort for up to
+// 24 rows, std::stable_sort past that; both the same order as a reference stable sort, on rows
+// with many ties (repeated rows keep their order among themselves).
+TEST(ConversionOrders, LexMinOrderIsStableForFewAndManyRows) {
+  std::mt19937_64 rng(2424);
+  for (std::size_t m : {0, 1, 2, 5, 23, 24, 25, 40, 100}) {
+    const std::size_t dim = 3;
+    std::vector<std::int64_t> rows(m * dim);
+    for (auto& x : rows) x = static_cast<std::int64_t>(rng() % 3) - 1;  // many equal rows
+    std::vector<std::size_t> want(m);
+    for (std::size_t i = 0; i < m; ++i) want[i] = i;
+    std::stable_sort(want.begin(), want.end(), [&](std::size_t a, std::size_t b) {
+      return std::lexicographical_compare(
+          rows.begin() + static_cast<std::ptrdiff_t>(b * dim),
+          rows.begin() + static_cast<std::ptrdiff_t>((b + 1) * dim),
+          rows.begin() + static_cast<std::ptrdiff_t>(a * dim),
+          rows.begin() + static_cast<std::ptrdiff_t>((a + 1) * dim));
+    });
+    EXPECT_EQ(detail::insertion_order(rows, dim, RowOrder::lex_min), want) << "m = " << m;
   }
 }
 
