@@ -278,6 +278,13 @@ const FloatScreen& Preprocessor::screen() {
 bool Preprocessor::zero() {
   // (no inequality: the cone is a linear space, which the double description finds quickly)
   if (f_.inequalities.size() <= 2 * f_.dim + 2) return false;
+  // In R^4 and below, a pointed cone of k rows is a polygon or a 3-polytope in section: at
+  // most 2k - 4 rays at any step, so with up to 16 rows the double description finds {0}
+  // itself in about the time of the screen and the LP, and is faster than both on a cone
+  // that is not {0} (cddlib's sampleh7.ine, 11 rows in R^4: 3.1 -> 1.9 us). On random {0}
+  // cones in R^4 the LP path and the double description cost the same at 16 rows (2.1 and
+  // 2.3 us); at 20 rows the LP path is faster (2.5 and 3.3 us), at 12 slower (4.3 and 2.6).
+  if (f_.dim <= 4 && f_.inequalities.size() <= 16) return false;
   if (screen().interior_found()) {
     ++spared_;
     return false;

@@ -27,11 +27,12 @@ class Preprocessor {
   ~Preprocessor();
   Preprocessor(const Preprocessor&) = delete;
   Preprocessor& operator=(const Preprocessor&) = delete;
-  /// With more than 2 dim + 2 inequality rows: whether the cone is {0}, proved: the rows
-  /// have rank dim and -(sum of the inequality rows) is a nonnegative combination of them
-  /// plus a combination of the equalities, so a strictly positive combination of the
-  /// inequalities lies in the equalities' span (Gordan). False when not proved, and at
-  /// once, with no LP, where the float screen finds a direction strictly inside every row.
+  /// With more than 2 dim + 2 inequality rows (and more than 16 for dim <= 4): whether the
+  /// cone is {0}, proved: the rows have rank dim and -(sum of the inequality rows) is a
+  /// nonnegative combination of them plus a combination of the equalities, so a strictly
+  /// positive combination of the inequalities lies in the equalities' span (Gordan). False
+  /// when not proved, and at once, with no LP, where the float screen finds a direction
+  /// strictly inside every row.
   bool zero();
   /// With more than 4 dim rows (dim >= 5): whether at least 2 of 8 evenly spaced rows
   /// look redundant to the float LP (an estimate: what is dropped is proved). A row the

@@ -189,7 +189,9 @@ TEST(ConversionMethods, PositiveSpanningRowsGiveZeroOrTheirOrthogonalSpace) {
       if (k < d) {
         EXPECT_FALSE(st.zero_by_lp);
       } else if (f.inequalities.size() > 2 * d + 2) {
-        EXPECT_TRUE(st.zero_by_lp);
+        // the LP runs past 2 d + 2 rows, except in R^4 and below with up to 16 rows, where
+        // the double description finds {0} itself
+        EXPECT_EQ(st.zero_by_lp, d > 4 || f.inequalities.size() > 16) << "d " << d;
       }
       // no direction is strictly inside both a and -a: the float screen must find none
       EXPECT_EQ(st.lps_spared, 0u) << "d " << d << " k " << k;
