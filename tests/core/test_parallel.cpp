@@ -71,7 +71,11 @@ TEST(ParallelFor, WorkersRunWithTheCallersBudget) {
 
 TEST(ParallelFor, TheFirstExceptionStopsTheOthersAndIsRethrown) {
   std::atomic<std::size_t> ran{0};
-  const std::size_t items = 100000;
+  // Many items: the worker that throws at item 10 may be preempted before its catch stops
+  // the loop (4 workers on 2 busy processors), and meanwhile the others take items. With
+  // 100,000 they once took them all (a fresh clone's test run, 2026-12-25); 2^24 of them
+  // take a second or more, past any preemption, and stopping leaves most of them untaken.
+  const std::size_t items = std::size_t(1) << 24;
   try {
     parallel_for(items, 4, [&](std::size_t i, std::size_t) {
       ++ran;
