@@ -91,6 +91,7 @@ SpanForm finish(DoubleDescription<T>& dd, const Rows<T>& rows, std::size_t dim,
   st.arithmetic = arithmetic_name<T>();
   st.double_description_dim = rows.dd_dim;
   st.parallel_loops = dd.parallel_loops();
+  st.signs_from_doubles = dd.signs_from_doubles();
   DDResult<T> result = std::move(dd).result();
   st.max_intermediate_rays = result.peak_rays;
   return canonical<T>(dim, result, rows);

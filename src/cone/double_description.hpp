@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <exception>
@@ -164,6 +165,10 @@ class DoubleDescription {
     std::iota(line_slot_.begin(), line_slot_.end(), std::size_t(0));
     lineality_dim_ = dim_;
     ray_coords_.clear();
+    ray_approx_.clear();
+    approx_valid_ = false;
+    last_new_rays_ = 0;
+    signs_from_doubles_ = 0;
     zero_sets_.clear();
     column_sizes_.clear();  // no column index
     index_wanted_ = false;
@@ -191,6 +196,7 @@ class DoubleDescription {
         trim_one(subset_keys128_), trim_one(minus_rays_by_row_), trim_one(shared_row_count_),
         trim_one(subset_heads_), trim_one(subset_next_);
     trim_one(packed_minus_), trim_one(minus_simple_);
+    trim_one(ray_approx_), trim_one(ray_signs_), trim_one(value_known_);
     trim_one(line_storage_), trim_one(line_slot_);
     for (PairChunk& c : pair_chunks_) trim_one(c.pairs), trim_one(c.commons), trim_one(c.state);
     column_sizes_.clear();
@@ -237,6 +243,9 @@ class DoubleDescription {
 
   /// The loops run over threads so far (ConversionStats::parallel_loops).
   std::size_t parallel_loops() const { return parallel_loops_; }
+
+  /// The GMP tier's signs of a.r proved in doubles so far (ConversionStats::signs_from_doubles).
+  std::size_t signs_from_doubles() const { return signs_from_doubles_; }
 
   /// The work done so far, in rough units of one entry's product (see count_work): a
   /// measure that depends on the input and the row order only, not on the machine or the
@@ -353,12 +362,20 @@ class DoubleDescription {
     line_slot_.erase(line_slot_.begin() + static_cast<std::ptrdiff_t>(best));
     --lineality_dim_;
     for (std::size_t i = 0; i < n; ++i) set_bit(zero_set(i), bit);
+    if constexpr (std::is_same_v<T, mpz_class>) {
+      if (approx_valid_)  // else classify makes them all, when they pay
+        for (const std::size_t i : changed_rays_)
+          approximate(ray(i), ray_approx_.data() + i * dim_, dim_);
+    }
     if (!equality) {
       // l itself is the new extreme ray; it is tight on every earlier row but this one.
       ray_coords_.insert(ray_coords_.end(), l, l + dim_);
       zero_sets_.insert(zero_sets_.end(), zero_set_words_, 0);
       std::uint64_t* z = zero_set(ray_count() - 1);
       for (std::size_t b = 0; b < bit; ++b) set_bit(z, b);
+      if constexpr (std::is_same_v<T, mpz_class>) {
+        if (approx_valid_) approximate_rays(n);
+      }
       note_peak();
     }
     return true;
@@ -410,6 +427,7 @@ class DoubleDescription {
     const std::size_t kept = zero_rays_.size() + (equality ? 0 : minus_rays_.size());
     count_work(plus_rays_.size() * minus_rays_.size() * zero_set_words_);
     find_adjacent_pairs(bit, kept);
+    exact_values_for_pairs(a);
     form_new_rays(bit);
     count_work(adjacent_pairs_.size() * dim_);
     replace_cut_rays(equality);
@@ -429,6 +447,10 @@ class DoubleDescription {
     plus_rays_.clear();
     minus_rays_.clear();
     zero_rays_.clear();
+    if constexpr (std::is_same_v<T, mpz_class>) {
+      classify_by_approximations(a, n, bit);
+      return;
+    }
     if (loop_threads() > 1 && static_cast<double>(n * dim_) * kProductCost >= parallel_grain_) {
       // the products over threads (each into its own value), then the signs in order
       const std::size_t parts = std::min<std::size_t>(4 * threads_, n);
@@ -448,6 +470,126 @@ class DoubleDescription {
       }
     }
     for (auto i : zero_rays_) set_bit(zero_set(i), bit);
+  }
+
+  // ---- The GMP tier's signs from doubles --------------------------------------------------
+  // In the GMP tier most of a step's products a.r only give a sign: the rays that stay are
+  // the zero and minus rays, and a new ray needs the exact values of its pair alone (on
+  // lrslib-sized cwc_box_k48_e8.ine, 36 plus and 1,486 minus rays at a typical step, 35
+  // pairs; the products were half the conversion). Each ray keeps a copy in doubles, scaled
+  // by a power of 2 (ray_approx_: entry j is r_j 2^-e, e the bit length of the ray's largest
+  // entry, so nothing overflows), made when the ray is made. A step then computes
+  // s = sum a~_j r~_j and m = sum |a~_j r~_j| in doubles. Each a~_j and r~_j is within a
+  // relative 2^-52 of the exact scaled entry (mpz_get_d_2exp truncates; ldexp is exact but
+  // where it underflows, below 2^-1022 of the largest entry), and the sum of d products is
+  // within d 2^-53 m (1 + small) of the sum of those products. So |s| > (d + 4) 2^-50 m +
+  // d 2^-1000 proves the sign of a.r; only the other rays get their exact product here, and
+  // the rays of the pairs theirs before their new rays are formed (exact_values_for_pairs).
+
+  // The ray's scaled copy (see above) into out[0..dim).
+  static void approximate(const mpz_class* r, double* out, std::size_t dim) {
+    long top = 0;
+    bool any = false;
+    for (std::size_t j = 0; j < dim; ++j) {
+      if (sgn(r[j]) == 0) continue;
+      const long bits = static_cast<long>(mpz_sizeinbase(r[j].get_mpz_t(), 2));
+      top = any ? std::max(top, bits) : bits;
+      any = true;
+    }
+    for (std::size_t j = 0; j < dim; ++j) {
+      if (sgn(r[j]) == 0) {
+        out[j] = 0;
+        continue;
+      }
+      long e = 0;
+      const double mant =
+          mpz_get_d_2exp(&e, r[j].get_mpz_t());  // r_j = mant 2^e, |mant| in [1/2, 1)
+      const long shift = std::max(e - top, -2000L);
+      out[j] = std::ldexp(mant, static_cast<int>(shift));
+    }
+  }
+  // ray_approx_ for rays [from, ray_count()) (the others kept).
+  void approximate_rays(std::size_t from) {
+    if constexpr (std::is_same_v<T, mpz_class>) {
+      const std::size_t n = ray_count();
+      ray_approx_.resize(n * dim_);
+      for (std::size_t i = from; i < n; ++i)
+        approximate(ray(i), ray_approx_.data() + i * dim_, dim_);
+    }
+  }
+
+  // The doubles pay where the rays outnumber the new ones, whose copies cost about as much
+  // as the exact products saved. Where the last step made more than half as many new rays as
+  // there are rays now, or there are fewer than 32 rays, every product is exact and the
+  // copies lapse (made again, all at once, when they pay again). With the doubles at every
+  // step, lrslib's vol1.ext took 1.06 times as long; with a quarter instead of half,
+  // randhs_d6_m032.ext gained 1.01 instead of 1.08.
+  void classify_by_approximations(const T* a, std::size_t n, std::size_t bit) {
+    value_known_.assign(n, 0);
+    ray_signs_.resize(n);
+    if (n < 32 || n < 2 * last_new_rays_) {
+      approx_valid_ = false;
+      for (std::size_t i = 0; i < n; ++i) {
+        dot_into(arith_, ray_values_[i], a, ray(i), dim_);
+        value_known_[i] = 1;
+        const int sign = arith_.sign(ray_values_[i]);
+        ray_signs_[i] = static_cast<signed char>(sign);
+        (sign > 0 ? plus_rays_ : sign < 0 ? minus_rays_ : zero_rays_).push_back(i);
+      }
+      for (auto i : zero_rays_) set_bit(zero_set(i), bit);
+      return;
+    }
+    if (!approx_valid_) {
+      approximate_rays(0);
+      approx_valid_ = true;
+    }
+    row_approx_.resize(dim_);
+    approximate(a, row_approx_.data(), dim_);
+    const double rel = static_cast<double>(dim_ + 4) * 0x1p-50;
+    const double abs_slack = static_cast<double>(dim_) * 0x1p-1000;
+    const double* ah = row_approx_.data();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double* r = ray_approx_.data() + i * dim_;
+      double sum = 0, mag = 0;
+      for (std::size_t j = 0; j < dim_; ++j) {
+        const double p = ah[j] * r[j];
+        sum += p;
+        mag += std::fabs(p);
+      }
+      int sign;
+      if (std::fabs(sum) > rel * mag + abs_slack) {
+        sign = sum > 0 ? 1 : -1;
+        ++signs_from_doubles_;
+      } else {
+        dot_into(arith_, ray_values_[i], a, ray(i), dim_);
+        value_known_[i] = 1;
+        sign = arith_.sign(ray_values_[i]);
+      }
+      ray_signs_[i] = static_cast<signed char>(sign);
+      (sign > 0 ? plus_rays_ : sign < 0 ? minus_rays_ : zero_rays_).push_back(i);
+    }
+    for (auto i : zero_rays_) set_bit(zero_set(i), bit);
+  }
+
+  // The exact a.r of every ray in a pair (GMP tier; the other tiers have them all).
+  void exact_values_for_pairs(const T* a) {
+    if constexpr (std::is_same_v<T, mpz_class>) {
+      for (const auto& [p, m] : adjacent_pairs_) {
+        for (const std::size_t i : {std::size_t(p), std::size_t(m)}) {
+          if (value_known_[i]) continue;
+          dot_into(arith_, ray_values_[i], a, ray(i), dim_);
+          value_known_[i] = 1;
+        }
+      }
+    }
+  }
+
+  // The sign of a.r for ray i at this step (after classify_rays_by_sign).
+  int ray_sign(std::size_t i) const {
+    if constexpr (std::is_same_v<T, mpz_class>)
+      return ray_signs_[i];
+    else
+      return arith_.sign(ray_values_[i]);
   }
 
   // Step 2 of cut: the adjacent pairs (p, m), p a plus ray and m a minus ray, with their
@@ -571,13 +713,18 @@ class DoubleDescription {
   void replace_cut_rays(bool equality) {
     const std::size_t n = ray_count();
     std::size_t kept = 0;
+    constexpr bool approximated = std::is_same_v<T, mpz_class>;
     for (std::size_t i = 0; i < n; ++i) {
-      const int s = arith_.sign(ray_values_[i]);
+      const int s = ray_sign(i);
       if (s > 0 || (s < 0 && equality)) continue;
       if (kept != i) {
         for (std::size_t j = 0; j < dim_; ++j)
           ray_coords_[kept * dim_ + j] = std::move(ray_coords_[i * dim_ + j]);
         std::copy(zero_set(i), zero_set(i) + zero_set_words_, zero_set(kept));
+        if (approximated && approx_valid_)
+          std::copy(ray_approx_.begin() + static_cast<std::ptrdiff_t>(i * dim_),
+                    ray_approx_.begin() + static_cast<std::ptrdiff_t>((i + 1) * dim_),
+                    ray_approx_.begin() + static_cast<std::ptrdiff_t>(kept * dim_));
       }
       ++kept;
     }
@@ -586,6 +733,10 @@ class DoubleDescription {
     ray_coords_.insert(ray_coords_.end(), std::make_move_iterator(new_coords_.begin()),
                        std::make_move_iterator(new_coords_.end()));
     zero_sets_.insert(zero_sets_.end(), new_zero_sets_.begin(), new_zero_sets_.end());
+    if constexpr (approximated) {
+      last_new_rays_ = ray_count() - kept;
+      if (approx_valid_) approximate_rays(kept);
+    }
     note_peak();
   }
 
@@ -1501,7 +1652,7 @@ class DoubleDescription {
   std::vector<std::uint64_t> zero_sets_;  // their zero sets: ray_count() x zero_set_words_
   // Scratch reused from row to row (no allocation per row once grown).
   std::vector<T> line_values_;         // absorb_by_line: a.l for each line
-  std::vector<T> ray_values_;          // a.r for each ray (both steps)
+  std::vector<T> ray_values_;          // a.r for each ray (both steps; GMP: see value_known_)
   std::vector<T> pivot_line_;          // absorb_by_line: the pivot line, oriented a.l < 0
   std::vector<T> new_coords_;          // the vectors a step forms, dim_ entries each: the
                                        // changed lines (absorb_by_line), the new rays (cut)
@@ -1538,6 +1689,14 @@ class DoubleDescription {
   // positions, the lists), and per plus ray the rows shared with each minus ray it touches
   std::vector<std::size_t> minus_count_by_row_, minus_row_start_, minus_row_fill_;
   std::vector<std::uint32_t> minus_rays_by_row_, shared_row_count_, touched_minus_rays_;
+  // The GMP tier (see classify_by_approximations): each ray in doubles, scaled; the row's;
+  // the signs of a.r; and which of ray_values_ are exact at this step.
+  std::vector<double> ray_approx_, row_approx_;
+  std::vector<signed char> ray_signs_;
+  std::vector<unsigned char> value_known_;
+  bool approx_valid_ = false;  // ray_approx_ holds every ray's copy
+  std::size_t signs_from_doubles_ = 0;
+  std::size_t last_new_rays_ = 0;  // the new rays of the last step
 };
 
 // The method is compiled once, in double_description.cpp (which does not see these

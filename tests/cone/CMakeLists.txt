@@ -35,6 +35,8 @@ target_include_directories(test_arithmetic_kernels PRIVATE ${PROJECT_SOURCE_DIR}
 polycone_add_test(test_float_verification test_float_verification.cpp)
 polycone_add_test(test_conversion_lineality test_conversion_lineality.cpp LIBS polycone_test_support)
 polycone_add_test(test_conversion_methods test_conversion_methods.cpp LIBS polycone_test_support)
+# the GMP tier's signs proved in doubles, against the machine tiers and closed forms (issue 32)
+polycone_add_test(test_conversion_gmp_signs test_conversion_gmp_signs.cpp)
 # the double description over threads: closed forms, the same bytes, the loops run (issue 32)
 polycone_add_test(test_conversion_threads test_conversion_threads.cpp LIBS polycone_test_support
                   LABELS threads)

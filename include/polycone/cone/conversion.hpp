@@ -91,6 +91,10 @@ struct ConversionStats {
   /// Loops of the double description run over threads (ConversionOptions::threads > 1:
   /// the large steps' products, pair searches, adjacency tests and new rays); 0 on one.
   std::size_t parallel_loops = 0;
+  /// The double description's signs of a.r (a row, r a ray) that the GMP tier proved from
+  /// the numbers' copies in doubles, without the exact product (src/cone/
+  /// double_description.hpp, classify_by_approximations); 0 in the machine tiers.
+  std::size_t signs_from_doubles = 0;
   ArithmeticUsed arithmetic = ArithmeticUsed::int64;
   /// The dimension the double description ran in: the ambient one, or the rank r of the
   /// rows when the lineality space was projected out first (fewer rows than half the
