@@ -527,40 +527,36 @@ class DoubleDescription {
   void classify_by_approximations(const T* a, std::size_t n, std::size_t bit) {
     value_known_.assign(n, 0);
     ray_signs_.resize(n);
-    if (n < 32 || n < 2 * last_new_rays_) {
+    const bool doubles = n >= 32 && n >= 2 * last_new_rays_;
+    if (!doubles) {
       approx_valid_ = false;
-      for (std::size_t i = 0; i < n; ++i) {
-        dot_into(arith_, ray_values_[i], a, ray(i), dim_);
-        value_known_[i] = 1;
-        const int sign = arith_.sign(ray_values_[i]);
-        ray_signs_[i] = static_cast<signed char>(sign);
-        (sign > 0 ? plus_rays_ : sign < 0 ? minus_rays_ : zero_rays_).push_back(i);
+    } else {
+      if (!approx_valid_) {
+        approximate_rays(0);
+        approx_valid_ = true;
       }
-      for (auto i : zero_rays_) set_bit(zero_set(i), bit);
-      return;
+      row_approx_.resize(dim_);
+      approximate(a, row_approx_.data(), dim_);
     }
-    if (!approx_valid_) {
-      approximate_rays(0);
-      approx_valid_ = true;
-    }
-    row_approx_.resize(dim_);
-    approximate(a, row_approx_.data(), dim_);
     const double rel = static_cast<double>(dim_ + 4) * 0x1p-50;
     const double abs_slack = static_cast<double>(dim_) * 0x1p-1000;
     const double* ah = row_approx_.data();
     for (std::size_t i = 0; i < n; ++i) {
-      const double* r = ray_approx_.data() + i * dim_;
-      double sum = 0, mag = 0;
-      for (std::size_t j = 0; j < dim_; ++j) {
-        const double p = ah[j] * r[j];
-        sum += p;
-        mag += std::fabs(p);
+      int sign = 0;
+      if (doubles) {
+        const double* r = ray_approx_.data() + i * dim_;
+        double sum = 0, mag = 0;
+        for (std::size_t j = 0; j < dim_; ++j) {
+          const double p = ah[j] * r[j];
+          sum += p;
+          mag += std::fabs(p);
+        }
+        if (std::fabs(sum) > rel * mag + abs_slack) {
+          sign = sum > 0 ? 1 : -1;
+          ++signs_from_doubles_;
+        }
       }
-      int sign;
-      if (std::fabs(sum) > rel * mag + abs_slack) {
-        sign = sum > 0 ? 1 : -1;
-        ++signs_from_doubles_;
-      } else {
+      if (sign == 0) {  // not proved in doubles: the exact product
         dot_into(arith_, ray_values_[i], a, ray(i), dim_);
         value_known_[i] = 1;
         sign = arith_.sign(ray_values_[i]);
